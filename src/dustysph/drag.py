@@ -1,0 +1,229 @@
+"""Gas-dust drag: the explicit SPH rate and its implicit pairwise solutions.
+
+Monaghan (1997), sections 2-4.  For a gas particle a and a dust particle j,
+
+    s_aj = s K_aj W_aj / (rhohat_a rhohat_j (r_aj^2 + eta^2))          (3.3)
+    dv_a/dt = - sum_j m_j s_aj (v_aj . r_aj) r_aj                        (3.1)
+    dv_j/dt = + sum_a m_a s_aj (v_aj . r_aj) r_aj                        (3.2)
+
+(the drag terms of (2.18) and (2.19)); s is the number of dimensions.  Every
+pair interaction acts along the line of centres, so linear and angular
+momentum are conserved exactly.
+
+Implicit schemes, one pair at a time (a Gauss-Seidel sweep), x0 = v_aj . r_aj,
+M = m_a + m_j:
+
+backward Euler (3.7)-(3.9), beta = dt M s r^2:
+    x1 = x0 / (1 + beta);  v_a -= dt m_j s x1 r;  v_j += dt m_a s x1 r
+two-stage (4.7)-(4.10), Delta = dt/2, beta' = Delta M s r^2:
+    xt = x0 (1 - 0.4 beta') / (1 + 0.6 beta')
+    vt_a = v_a - Delta m_j s (0.6 xt + 0.4 x0) r   (and + m_a for j)
+    x1 = (1.4 xt - 0.4 x0) / (1 + 0.6 beta')
+    v1_a = 1.4 vt_a - 0.4 v_a - 0.6 Delta m_j s x1 r   (and + m_a for j)
+
+With n sweeps each sweep advances dt/n (sections 3 and 4).  Each sweep is
+therefore one step of a pairwise operator splitting; ``exact_be`` solves the
+coupled backward-Euler system (3.3)/(3.4) directly instead, as the reference
+that separates splitting error from time-stepping error.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from . import kernel
+from .pairs import PairList
+
+SCHEMES = ("explicit", "backward_euler", "two_stage", "exact_be")
+PAIRWISE = {"backward_euler": 0, "two_stage": 1}
+
+try:  # the compiled sweep is an optional extra; the Python loop is the oracle
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
+
+
+def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
+                   rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float) -> np.ndarray:
+    """s_aj of eq. (3.3) for every gas-dust pair; eta^2 = eta2_factor h^2 (2.16).
+
+    ``K`` is a constant or one value per pair.
+    """
+    Wp = kernel.W(pairs.r, h, dim)
+    eta2 = eta2_factor * h * h
+    return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+
+
+def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
+                      v_g: np.ndarray, v_d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Explicit drag accelerations (2.17): the drag terms D_a of (2.18), D_j of (2.19)."""
+    x = np.einsum("pd,pd->p", v_g[pairs.i] - v_d[pairs.j], pairs.dx)
+    f = (s * x)[:, None] * pairs.dx
+    a_g = np.zeros_like(v_g)
+    a_d = np.zeros_like(v_d)
+    np.add.at(a_g, pairs.i, -m_d[pairs.j, None] * f)
+    np.add.at(a_d, pairs.j, m_g[pairs.i, None] * f)
+    return a_g, a_d
+
+
+def drag_matrix(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray) -> sp.csr_matrix:
+    """The matrix A with dv/dt = -A v for v = [v_g; v_d] flattened, [n*dim, n*dim].
+
+    Built from (3.1)/(3.2): each pair adds m s r r^T blocks.  A = M^-1 L with
+    L symmetric positive semi-definite, so its eigenvalues are real and >= 0.
+    """
+    ng, dim = m_g.size, pairs.dx.shape[1]
+    n = (ng + m_d.size) * dim
+    a = pairs.i
+    j = pairs.j + ng
+    rows, cols, vals = [], [], []
+    for d1 in range(dim):
+        for d2 in range(dim):
+            rr = s * pairs.dx[:, d1] * pairs.dx[:, d2]
+            ra, rj = a * dim + d1, j * dim + d1
+            ca, cj = a * dim + d2, j * dim + d2
+            wa = m_d[pairs.j] * rr  # acting on gas a
+            wj = m_g[pairs.i] * rr  # acting on dust j
+            rows += [ra, ra, rj, rj]
+            cols += [ca, cj, cj, ca]
+            vals += [wa, -wa, wj, -wj]
+    A = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
+    return A.tocsr()
+
+
+def _stack(v_g, v_d):
+    return np.concatenate([v_g, v_d]).ravel()
+
+
+def _unstack(v, ng, dim):
+    v = v.reshape(-1, dim)
+    return v[:ng].copy(), v[ng:].copy()
+
+
+def explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
+    """Forward Euler on (3.1)/(3.2), n substeps of dt/n at fixed positions."""
+    for _ in range(n):
+        a_g, a_d = drag_acceleration(pairs, s, m_g, m_d, v_g, v_d)
+        v_g = v_g + (dt / n) * a_g
+        v_d = v_d + (dt / n) * a_d
+    return v_g, v_d
+
+
+def exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
+    """The coupled backward Euler (3.3)/(3.4), (I + dt/n A) v1 = v0, n times, by sparse LU."""
+    ng, dim = v_g.shape
+    A = drag_matrix(pairs, s, m_g, m_d)
+    lu = spla.splu((sp.identity(A.shape[0], format="csc") + (dt / n) * A).tocsc())
+    v = _stack(v_g, v_d)
+    for _ in range(n):
+        v = lu.solve(v)
+    return _unstack(v, ng, dim)
+
+
+def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
+    """n Gauss-Seidel sweeps of (3.7)-(3.9) or (4.7)-(4.10) in the given pair order.
+
+    The plain loop: the oracle for the compiled path.  Returns new arrays.
+    """
+    v_g = np.array(v_g, dtype=float)
+    v_d = np.array(v_d, dtype=float)
+    h = dt / n
+    for _ in range(n):
+        for p in range(i.size):
+            a, b = i[p], j[p]
+            r = dx[p]
+            x0 = float(np.dot(v_g[a] - v_d[b], r))
+            ma, mj = m_g[a], m_d[b]
+            if scheme == 0:  # backward Euler (3.7)-(3.9)
+                beta = h * (ma + mj) * s[p] * float(np.dot(r, r))
+                x1 = x0 / (1.0 + beta)
+                v_g[a] = v_g[a] - h * mj * s[p] * x1 * r
+                v_d[b] = v_d[b] + h * ma * s[p] * x1 * r
+            else:  # two-stage (4.7)-(4.10) with Delta = h/2
+                D = 0.5 * h
+                beta = D * (ma + mj) * s[p] * float(np.dot(r, r))
+                xt = x0 * (1.0 - 0.4 * beta) / (1.0 + 0.6 * beta)
+                y = 0.6 * xt + 0.4 * x0
+                vta = v_g[a] - D * mj * s[p] * y * r
+                vtj = v_d[b] + D * ma * s[p] * y * r
+                x1 = (1.4 * xt - 0.4 * x0) / (1.0 + 0.6 * beta)
+                v_g[a] = 1.4 * vta - 0.4 * v_g[a] - 0.6 * D * mj * s[p] * x1 * r
+                v_d[b] = 1.4 * vtj - 0.4 * v_d[b] + 0.6 * D * ma * s[p] * x1 * r
+    return v_g, v_d
+
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
+        dim = dx.shape[1]
+        h = dt / n
+        for _ in range(n):
+            for p in range(i.size):
+                a = i[p]
+                b = j[p]
+                x0 = 0.0
+                r2 = 0.0
+                for d in range(dim):
+                    x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+                    r2 += dx[p, d] * dx[p, d]
+                ma = m_g[a]
+                mj = m_d[b]
+                sp_ = s[p]
+                if scheme == 0:
+                    beta = h * (ma + mj) * sp_ * r2
+                    x1 = x0 / (1.0 + beta)
+                    for d in range(dim):
+                        v_g[a, d] -= h * mj * sp_ * x1 * dx[p, d]
+                        v_d[b, d] += h * ma * sp_ * x1 * dx[p, d]
+                else:
+                    D = 0.5 * h
+                    beta = D * (ma + mj) * sp_ * r2
+                    xt = x0 * (1.0 - 0.4 * beta) / (1.0 + 0.6 * beta)
+                    y = 0.6 * xt + 0.4 * x0
+                    x1 = (1.4 * xt - 0.4 * x0) / (1.0 + 0.6 * beta)
+                    for d in range(dim):
+                        vta = v_g[a, d] - D * mj * sp_ * y * dx[p, d]
+                        vtj = v_d[b, d] + D * ma * sp_ * y * dx[p, d]
+                        v_g[a, d] = 1.4 * vta - 0.4 * v_g[a, d] - 0.6 * D * mj * sp_ * x1 * dx[p, d]
+                        v_d[b, d] = 1.4 * vtj - 0.4 * v_d[b, d] + 0.6 * D * ma * sp_ * x1 * dx[p, d]
+
+
+def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
+    """n pairwise sweeps; the compiled loop when numba is present, else the Python loop.
+
+    Both visit the pairs in exactly the given order, so they agree to round-off.
+    """
+    if fast and HAVE_NUMBA:
+        v_g = np.array(v_g, dtype=float, order="C")
+        v_d = np.array(v_d, dtype=float, order="C")
+        _sweeps_compiled(np.ascontiguousarray(i, dtype=np.int64), np.ascontiguousarray(j, dtype=np.int64),
+                         np.ascontiguousarray(dx, dtype=float), np.ascontiguousarray(s, dtype=float),
+                         np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),
+                         v_g, v_d, float(dt), int(n), int(scheme))
+        return v_g, v_d
+    return pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+
+
+def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
+                  fast: bool = True):
+    """Advance the velocities by dt under drag alone with the named scheme.
+
+    ``pairs`` must already be in the chosen sweep order.  ``sweeps`` is the
+    number of sweeps (pairwise schemes) or substeps (explicit, exact_be), each
+    of dt/sweeps.
+    """
+    if scheme == "explicit":
+        return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
+    if scheme == "exact_be":
+        return exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
+    try:
+        code = PAIRWISE[scheme]
+    except KeyError:
+        raise ValueError(f"drag: unknown scheme {scheme!r}; expected one of {SCHEMES}") from None
+    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast)
+

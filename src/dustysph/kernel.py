@@ -1,0 +1,59 @@
+"""The cubic-spline (M4) smoothing kernel in 1, 2 and 3 dimensions.
+
+Monaghan (1997), section 2 and eq. (2.8); the kernel itself is the standard
+M4 spline (Monaghan 1992, ARA&A 30, 543):
+
+    W(r, h) = sigma_D h^-D f(q),  q = r / h,
+    f(q) = 1 - 1.5 q^2 + 0.75 q^3   for 0 <= q < 1,
+           0.25 (2 - q)^3           for 1 <= q < 2,
+           0                        otherwise,
+
+with sigma_1 = 2/3, sigma_2 = 10/(7 pi), sigma_3 = 1/pi.  The support radius
+is 2h.  grad_a W_ab = r_ab F_ab with F = W'(r)/r <= 0 (2.8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+SUPPORT = 2.0  # kernel support in units of h
+
+SIGMA = {1: 2.0 / 3.0, 2: 10.0 / (7.0 * np.pi), 3: 1.0 / np.pi}
+
+
+def _sigma(dim: int) -> float:
+    try:
+        return SIGMA[dim]
+    except KeyError:
+        raise ValueError(f"kernel: dimension must be 1, 2 or 3, got {dim}") from None
+
+
+def W(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
+    """Kernel value W(r, h) for separations r >= 0."""
+    q = np.asarray(r, dtype=float) / h
+    f = np.where(
+        q < 1.0,
+        1.0 - 1.5 * q**2 + 0.75 * q**3,
+        np.where(q < 2.0, 0.25 * (2.0 - q) ** 3, 0.0),
+    )
+    return _sigma(dim) * f / np.power(h, dim)
+
+
+def dWdr(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
+    """Radial derivative dW/dr (<= 0)."""
+    q = np.asarray(r, dtype=float) / h
+    df = np.where(
+        q < 1.0,
+        -3.0 * q + 2.25 * q**2,
+        np.where(q < 2.0, -0.75 * (2.0 - q) ** 2, 0.0),
+    )
+    return _sigma(dim) * df / np.power(h, dim + 1)
+
+
+def F(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
+    """F = W'(r)/r of eq. (2.8), finite at r = 0 (where it is -3 sigma/h^(D+2))."""
+    q = np.asarray(r, dtype=float) / h
+    with np.errstate(divide="ignore", invalid="ignore"):
+        outer = -0.75 * (2.0 - q) ** 2 / q
+    f_over_q = np.where(q < 1.0, -3.0 + 2.25 * q, np.where(q < 2.0, outer, 0.0))
+    return _sigma(dim) * f_over_q / np.power(h, dim + 2)

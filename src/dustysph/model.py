@@ -1,0 +1,188 @@
+"""The physical model of one run: which terms are on, and their parameters.
+
+The integrators see only two operations of a model (see ``integrators``):
+
+* :meth:`Model.explicit_rates` - pressure and viscosity accelerations and
+  the density and void-fraction rates, everything except drag and gravity;
+* :meth:`Model.implicit_drag` - advance the velocities under drag alone.
+
+Nothing that is switched off is computed: a drag-only model finds no
+gas-gas pairs and evaluates no pressure.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import continuity, drag, pressure, viscosity
+from .kernel import SUPPORT
+from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
+from .state import Phase, State
+
+
+@dataclass(frozen=True)
+class DragModel:
+    """Drag with a constant coefficient K (every test in the paper uses one).
+
+    scheme   : one of ``drag.SCHEMES``
+    sweeps   : sweeps (pairwise) or substeps (explicit, exact_be), each dt/sweeps
+    order    : pair order of a sweep, one of ``pairs.ORDERS``
+    seed     : seed of the random order (drawn anew each step from (seed, step))
+    eta2     : eta^2 / h^2, the clipping constant of (2.16)
+    sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
+               'full' (each sweep advances dt: a hypothesis for Table I, B)
+    fast     : use the compiled sweep when available
+    """
+
+    K: float
+    scheme: str = "two_stage"
+    sweeps: int = 2
+    order: str = "gas_major"
+    seed: int = 0
+    eta2: float = 0.001
+    sweep_dt: str = "split"
+    fast: bool = True
+
+
+@dataclass(frozen=True)
+class ViscosityModel:
+    """Monaghan artificial viscosity parameters (see ``viscosity``)."""
+
+    alpha: float = 1.0
+    beta: float = 2.0
+    eta2: float = 0.01  # eta^2 / h^2 in mu_ab
+
+
+@dataclass(frozen=True)
+class Rates:
+    """Explicit rates at one state.  Arrays are None where the term is off.
+
+    a_g, a_d : [n, dim] pressure + viscosity accelerations (no drag, no gravity)
+    R_g, R_d : [n] d rhohat/dt by continuity (2.5), (2.6)
+    T_g      : [n] d theta_g/dt by (2.11)
+    """
+
+    a_g: np.ndarray
+    a_d: np.ndarray
+    R_g: np.ndarray | None = None
+    R_d: np.ndarray | None = None
+    T_g: np.ndarray | None = None
+    wall_force: np.ndarray | None = None  # [dim] total force of the walls on the gas
+
+
+@dataclass(frozen=True)
+class Model:
+    """Everything a step needs besides the state.
+
+    h              : smoothing length (one value for all particles, as in the paper)
+    rho_d          : intrinsic dust density (constant)
+    c              : isothermal sound speed of the gas, used when ``pressure``
+    gravity        : [dim] constant acceleration, or None
+    continuity     : evolve rhohat and theta (False: held fixed, section 5)
+    void_fraction  : 'rate' (2.11) or 'summation' (2.10)
+    dust_density   : 'continuity' (2.6) or 'summation'
+    boundary       : an object with ``extend(gas) -> (Phase, n_real)`` adding
+                     ghost gas particles (walls), or None
+    """
+
+    dim: int
+    h: float
+    rho_d: float
+    box: Box | None = None
+    drag: DragModel | None = None
+    pressure: bool = False
+    c: float = 1.0
+    viscosity: ViscosityModel | None = None
+    gravity: np.ndarray | None = None
+    continuity: bool = False
+    void_fraction: str = "rate"
+    dust_density: str = "continuity"
+    boundary: object | None = None
+    counters: dict = field(default_factory=lambda: {"pair_updates": 0, "steps": 0}, compare=False)
+
+    @property
+    def radius(self) -> float:
+        return SUPPORT * self.h
+
+    # -- pairs ---------------------------------------------------------------
+    def gas_dust_pairs(self, x_g, x_d) -> PairList:
+        return cross_pairs(x_g, x_d, self.radius, self.box)
+
+    def _gas_with_ghosts(self, gas: Phase) -> tuple[Phase, int]:
+        if self.boundary is None:
+            return gas, gas.n
+        return self.boundary.extend(gas)
+
+    # -- explicit part ---------------------------------------------------------
+    def explicit_rates(self, state: State, accelerations: bool = True) -> Rates:
+        """Pressure/viscosity accelerations and density rates at ``state``.
+
+        With ``accelerations=False`` only the density and void-fraction rates
+        are computed (the end of a predictor-corrector step needs no more).
+        """
+        gas, dust = state.gas, state.dust
+        dim, h = self.dim, self.h
+        zero_g = np.zeros_like(gas.v)
+        zero_d = np.zeros_like(dust.v)
+        with_pressure = self.pressure and accelerations
+        need_gg = with_pressure or self.continuity
+        need_gd = with_pressure or (self.continuity and self.void_fraction == "rate")
+        need_dd = self.continuity and self.dust_density == "continuity"
+
+        a_g, a_d, R_g, R_d, T_g, wall_force = zero_g, zero_d, None, None, None, None
+        gd = self.gas_dust_pairs(gas.x, dust.x) if need_gd and dust.n else None
+        if need_gg:
+            full, n_real = self._gas_with_ghosts(gas)
+            gg = self_pairs(full.x, self.radius, self.box)
+            if with_pressure:
+                P = pressure.isothermal_pressure(full.rhohat, full.theta, self.c)
+                Pi = None
+                if self.viscosity is not None:
+                    Pi = viscosity.monaghan_pi(gg, full.v, full.rhohat, self.c, h,
+                                               self.viscosity.alpha, self.viscosity.beta, self.viscosity.eta2)
+                acc = pressure.gas_gas_acceleration(gg, full.m, full.rhohat, full.theta, P, h, dim, Pi)
+                a_g = acc[:n_real]
+                if n_real < full.n:  # real-real pairs cancel, what remains is the walls' force
+                    wall_force = (full.m[:n_real, None] * a_g).sum(0)
+                if gd is not None:
+                    ag2, a_d = pressure.gas_dust_acceleration(gd, gas.m, dust.m, gas.rhohat, dust.rhohat,
+                                                              dust.theta, P[:n_real], h, dim)
+                    a_g = a_g + ag2
+            if self.continuity:
+                R_g = continuity.continuity_rate(gg, full.m, full.v, h, dim)[:n_real]
+        if self.continuity:
+            if need_dd:
+                dd = self_pairs(dust.x, self.radius, self.box)
+                R_d = continuity.continuity_rate(dd, dust.m, dust.v, h, dim)
+            if self.void_fraction == "rate":
+                T_g = (continuity.void_fraction_rate(gd, dust.m, gas.v, dust.v, self.rho_d, h, dim, gas.n)
+                       if gd is not None else np.zeros(gas.n))
+        return Rates(a_g, a_d, R_g, R_d, T_g, wall_force)
+
+    def summation_fields(self, gas: Phase, dust: Phase) -> tuple[Phase, Phase]:
+        """Replace the fields that are defined by summation ((2.10), dust summation density)."""
+        if not self.continuity:
+            return gas, dust
+        if self.dust_density == "summation" and dust.n:
+            dd = self_pairs(dust.x, self.radius, self.box)
+            rhohat = continuity.summation_density(dd, dust.m, self.h, self.dim)
+            dust = dust.with_(rhohat=rhohat, theta=rhohat / self.rho_d)
+        if self.void_fraction == "summation":
+            gd = self.gas_dust_pairs(gas.x, dust.x)
+            gas = gas.with_(theta=continuity.void_fraction_summation(gd, dust.m, self.rho_d, self.h, self.dim, gas.n))
+        return gas, dust
+
+    # -- implicit part ---------------------------------------------------------
+    def implicit_drag(self, gas: Phase, dust: Phase, v_g, v_d, dt: float, step: int = 0):
+        """Velocities after drag alone over dt, with coefficients from (gas, dust) (3.3)."""
+        d = self.drag
+        if d is None or d.K == 0.0 or not dust.n or not gas.n:
+            return v_g, v_d
+        pairs = self.gas_dust_pairs(gas.x, dust.x)
+        pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
+        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2)
+        dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
+        self.counters["pair_updates"] += d.sweeps * len(pairs)
+        return drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps, fast=d.fast)

@@ -1,0 +1,47 @@
+"""Pressure accelerations of the gas and the dust, and the isothermal equation of state.
+
+Monaghan (1997), eqs. (2.18) and (2.19) without drag, viscosity or gravity:
+
+    dv_a/dt = - sum_b m_b (P_a theta_a/rhohat_a^2 + P_b theta_b/rhohat_b^2) r_ab F_ab
+              - sum_j m_j P_a theta_j / (rhohat_a rhohat_j) r_aj F_aj
+    dv_j/dt = - theta_j sum_a m_a P_a / (rhohat_j rhohat_a) r_ja F_ja
+
+Every term is antisymmetric in its pair, so the pressure forces conserve linear
+momentum exactly (up to round-off).  The gas is isothermal, P = c^2 rho_g with
+rho_g = rhohat_g / theta_g.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import kernel
+from .pairs import PairList
+
+
+def isothermal_pressure(rhohat_g: np.ndarray, theta_g: np.ndarray, c: float) -> np.ndarray:
+    """P = c^2 rho_g, rho_g = rhohat_g/theta_g (section 6; (2.3))."""
+    return c * c * rhohat_g / theta_g
+
+
+def gas_gas_acceleration(gg: PairList, m_g, rhohat_g, theta_g, P, h, dim, Pi=None) -> np.ndarray:
+    """First sum of (2.18), with the artificial viscosity Pi_ab added to the bracket when given."""
+    A = P * theta_g / rhohat_g**2
+    bracket = A[gg.i] + A[gg.j]
+    if Pi is not None:
+        bracket = bracket + Pi
+    f = (bracket * kernel.F(gg.r, h, dim))[:, None] * gg.dx
+    acc = np.zeros((m_g.size, gg.dx.shape[1]))
+    np.add.at(acc, gg.i, -m_g[gg.j, None] * f)
+    np.add.at(acc, gg.j, m_g[gg.i, None] * f)
+    return acc
+
+
+def gas_dust_acceleration(gd: PairList, m_g, m_d, rhohat_g, rhohat_d, theta_d, P, h, dim):
+    """Second sum of (2.18) (on the gas) and the sum of (2.19) (on the dust)."""
+    c = (P[gd.i] / (rhohat_g[gd.i] * rhohat_d[gd.j]) * theta_d[gd.j] * kernel.F(gd.r, h, dim))[:, None] * gd.dx
+    acc_g = np.zeros((m_g.size, gd.dx.shape[1]))
+    acc_d = np.zeros((m_d.size, gd.dx.shape[1]))
+    np.add.at(acc_g, gd.i, -m_d[gd.j, None] * c)
+    np.add.at(acc_d, gd.j, m_g[gd.i, None] * c)  # r_ja = -r_aj
+    return acc_g, acc_d

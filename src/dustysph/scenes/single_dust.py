@@ -1,0 +1,65 @@
+"""One dust particle moving through gas at rest: Monaghan (1997), section 5, Table I.
+
+Initial conditions: n gas particles on a lattice of spacing dp in
+[xmin, xmax], one dust particle at ``scene.x0`` with velocity dust.v0.
+Masses m = rhohat dp (section 5).  Exact solutions (``theory.drag``): the
+continuum decay exp(-K t / rhohat_d) (5.1); the same with the SPH-summed rate
+lambda of the actual gas placement; and the frozen linear SPH system.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import drag
+from ..config import CaseError
+from ..pairs import cross_pairs
+from ..schema import num
+from ..theory import drag as theory
+from .common import lattice, make_setup, uniform_phases
+
+NAME = "single_dust"
+PARAMS = {"x0": num("Initial position of the dust particle.", 0.0, "length")}
+
+
+def check(doc: dict) -> None:
+    if doc["dust"]["n"] != 1:
+        raise CaseError("dust.n", f"the single_dust scene has exactly one dust particle, got {doc['dust']['n']}")
+    if not doc["domain"]["xmin"] <= doc["scene"]["x0"] <= doc["domain"]["xmax"]:
+        raise CaseError("scene.x0", "must lie inside the domain")
+
+
+def build(case):
+    x_g, dp = lattice(case["domain.xmin"], case["domain.xmax"], case["gas.n"], case["layout.gas_placement"])
+    state = uniform_phases(case, x_g, np.array([case["scene.x0"]]), dp, dp)
+    return make_setup(case, state, dp)
+
+
+def frozen_matrix(setup, state):
+    """The SPH drag matrix A (dv/dt = -A v) at the given positions."""
+    m = setup.model
+    pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
+    s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2)
+    return drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
+
+
+def metrics(case, setup, frames) -> dict:
+    s0 = frames[0][2]
+    t = np.array([f[1] for f in frames])
+    v = np.array([f[2].dust.v[0, 0] for f in frames])
+    v0 = s0.dust.v[0, 0]
+    K, rh_d = case["drag.K"], s0.dust.rhohat[0]
+    lam = theory.summed_drag_rate(s0.dust.x[0, 0], s0.gas.x[:, 0], s0.gas.m, s0.gas.rhohat, rh_d, K,
+                                  setup.model.h, 1, case["drag.eta2"])
+    A = frozen_matrix(setup, s0)
+    v_all = np.concatenate([s0.gas.v, s0.dust.v]).ravel()
+    frozen = np.array([theory.frozen_exact(A, v_all, ti)[-1] for ti in t])
+    return {
+        "t": t.tolist(),
+        "v_dust": v.tolist(),
+        "exact_continuum": theory.single_particle_velocity(t, K, rh_d, v0).tolist(),
+        "exact_summed": (v0 * np.exp(-lam * t)).tolist(),
+        "exact_frozen": frozen.tolist(),
+        "summed_rate_over_continuum": float(lam * rh_d / K),
+        "max_gas_speed": float(np.abs(frames[-1][2].gas.v).max()),
+    }

@@ -1,0 +1,75 @@
+"""A dust stream passing through a gas stream: Monaghan (1997), section 5, Figs 1 and 2.
+
+Both phases on lattices of the same spacing in [xmin, xmax], the dust
+staggered by half a spacing (``layout.interleave``); masses m = rhohat dp.
+The ends are free, so particles near them see a truncated kernel sum.
+Theory (``theory.drag``): the continuum relaxation of the relative velocity,
+exp(-K (1/rhohat_g + 1/rhohat_d) t), to the centre-of-mass velocity; and the
+frozen linear SPH system exp(-A t) v0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..config import CaseError
+from ..kernel import SUPPORT
+from ..theory import drag as theory
+from .common import lattice, make_setup, uniform_phases
+from .single_dust import frozen_matrix
+
+NAME = "two_streams"
+PARAMS = {}
+
+
+def check(doc: dict) -> None:
+    if doc["dust"]["n"] < 1:
+        raise CaseError("dust.n", "two_streams needs at least one dust particle")
+
+
+def build(case):
+    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
+    x_g, dp = lattice(xmin, xmax, case["gas.n"], case["layout.gas_placement"])
+    x_d, dp_d = lattice(xmin, xmax, case["dust.n"], case["layout.gas_placement"])
+    if case["layout.interleave"] == "staggered":
+        x_d = x_d + 0.5 * dp_d
+    state = uniform_phases(case, x_g, x_d, dp, dp_d)
+    return make_setup(case, state, dp)
+
+
+def interior(x, xmin, xmax, margin):
+    return (x > xmin + margin) & (x < xmax - margin)
+
+
+def metrics(case, setup, frames) -> dict:
+    s0 = frames[0][2]
+    t = np.array([f[1] for f in frames])
+    margin = 2 * SUPPORT * setup.model.h  # free edges: keep two kernel supports away
+    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
+    ig0 = interior(s0.gas.x[:, 0], xmin, xmax, margin)
+    id0 = interior(s0.dust.x[:, 0], xmin, xmax, margin)
+    vg = np.array([f[2].gas.v[ig0, 0].mean() for f in frames])
+    vd = np.array([f[2].dust.v[id0, 0].mean() for f in frames])
+    rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
+    K = case["drag.K"]
+    vg_th, vd_th = theory.two_streams_velocity(t, K, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
+    A = frozen_matrix(setup, s0)
+    v_all = np.concatenate([s0.gas.v, s0.dust.v]).ravel()
+    ng = s0.gas.n
+    frozen = [theory.frozen_exact(A, v_all, ti) for ti in t]
+    fg = np.array([f[:ng][ig0].mean() for f in frozen])
+    fd = np.array([f[ng:][id0].mean() for f in frozen])
+    p = np.array([f[2].momentum()[0] for f in frames])
+    return {
+        "t": t.tolist(),
+        "v_gas_interior": vg.tolist(),
+        "v_dust_interior": vd.tolist(),
+        "v_gas_continuum": np.broadcast_to(vg_th, t.shape).tolist(),
+        "v_dust_continuum": np.broadcast_to(vd_th, t.shape).tolist(),
+        "v_gas_frozen": fg.tolist(),
+        "v_dust_frozen": fd.tolist(),
+        "v_centre_of_mass": float((rh_g * case["gas.v0"] + rh_d * case["dust.v0"]) / (rh_g + rh_d)),
+        "momentum_drift": float(np.abs(p - p[0]).max() / max(abs(p[0]), 1e-300)),
+        "relative_velocity_final": float(vg[-1] - vd[-1]),
+        "relative_velocity_continuum_final": float(vg_th[-1] - vd_th[-1]),
+    }

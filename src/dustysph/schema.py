@@ -1,0 +1,181 @@
+"""The case-file schema: one JSON Schema shared by the CLI, the Snakefile and
+the documentation (``cases/README.md`` is generated from it).
+
+Every key has a description, a default (or is required), units where it has
+any, and its allowed range.  Unknown keys are errors.  Scene-specific
+parameters live under ``scene`` and each scene module contributes its own
+properties (see ``scenes``).
+"""
+
+from __future__ import annotations
+
+import copy
+
+
+def num(desc, default=None, units="", minimum=None, exclusive_minimum=None, maximum=None,
+        exclusive_maximum=None, nullable=False):
+    s = {"type": ["number", "null"] if nullable else "number", "description": desc}
+    if default is not None or nullable:
+        s["default"] = default
+    if units:
+        s["units"] = units
+    for key, val in (("minimum", minimum), ("exclusiveMinimum", exclusive_minimum),
+                     ("maximum", maximum), ("exclusiveMaximum", exclusive_maximum)):
+        if val is not None:
+            s[key] = val
+    return s
+
+
+def integer(desc, default=None, minimum=None, maximum=None, nullable=False):
+    s = {"type": ["integer", "null"] if nullable else "integer", "description": desc}
+    if default is not None or nullable:
+        s["default"] = default
+    if minimum is not None:
+        s["minimum"] = minimum
+    if maximum is not None:
+        s["maximum"] = maximum
+    return s
+
+
+def boolean(desc, default):
+    return {"type": "boolean", "description": desc, "default": default}
+
+
+def choice(desc, values, default):
+    return {"type": "string", "enum": list(values), "description": desc, "default": default}
+
+
+def section(desc, properties, required=()):
+    return {"type": "object", "description": desc, "additionalProperties": False,
+            "properties": properties, "required": list(required), "default": {}}
+
+
+FRACTION = dict(exclusive_minimum=0.0, exclusive_maximum=1.0)
+
+BASE = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "dustysph case",
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["scene"],
+    "properties": {
+        "description": {"type": "string", "description": "What the case reproduces (free text).", "default": ""},
+        "scene": section("Which initial conditions to build, and the scene's own parameters.", {
+            "name": {"type": "string", "description": "Scene module that builds the initial state and its exact solution."},
+        }, required=["name"]),
+        "physics": section("Which physical terms are switched on. Nothing switched off is computed.", {
+            "drag": boolean("Gas-dust drag (2.17), integrated by `drag.scheme`.", True),
+            "pressure": boolean("Pressure terms of (2.18), (2.19) with P = c^2 rho_g.", False),
+            "viscosity": boolean("Monaghan artificial viscosity Pi_ab in (2.18).", False),
+            "gravity": boolean("Constant gravity `gravity.g` towards -x.", False),
+            "continuity": boolean("Evolve densities and the gas void fraction (2.5), (2.6), (2.11); "
+                                  "off: held fixed (section 5).", False),
+            "walls": boolean("Rigid walls at the domain ends (mirror ghost particles).", False),
+        }),
+        "integrator": choice("Time stepper: `drag_only` (section 5), `predictor_corrector` (section 6), "
+                             "or `auto` (drag_only when only drag is on).",
+                             ["auto", "drag_only", "predictor_corrector"], "auto"),
+        "gas": section("The gas phase.", {
+            "rho": num("Intrinsic gas density rho_g (uniform initial value).", 1.0, "mass/length^dim",
+                       exclusive_minimum=0.0),
+            "theta": num("Gas volume fraction theta_g; theta_g + theta_d = 1 is validated.", 0.9, "", **FRACTION),
+            "v0": num("Initial gas velocity.", 0.0, "length/time"),
+            "c": num("Isothermal sound speed c (P = c^2 rho_g).", 1.0, "length/time", exclusive_minimum=0.0),
+            "n": integer("Number of gas particles.", 50, minimum=1),
+        }),
+        "dust": section("The dust phase.", {
+            "rho": num("Intrinsic dust density rho_d (a constant).", 1.0, "mass/length^dim", exclusive_minimum=0.0),
+            "theta": num("Dust volume fraction theta_d.", 0.1, "", **FRACTION),
+            "v0": num("Initial dust velocity.", 0.0, "length/time"),
+            "n": integer("Number of dust particles.", 50, minimum=0),
+            "density": choice("How rhohat_d evolves: continuity (2.6), as in the paper, or summation.",
+                              ["continuity", "summation"], "continuity"),
+        }),
+        "domain": section("The 1D domain [xmin, xmax].", {
+            "xmin": num("Left end of the domain.", -1.0, "length"),
+            "xmax": num("Right end of the domain.", 1.0, "length"),
+            "periodic": boolean("Periodic boundaries.", False),
+        }),
+        "layout": section("Particle placement: choices the paper leaves open.", {
+            "gas_placement": choice("Gas lattice: `cell_centred` (x = xmin + (i + 1/2) dp) or `lattice` "
+                                    "(x = xmin + i dp, a particle on x = xmin).",
+                                    ["cell_centred", "lattice"], "cell_centred"),
+            "interleave": choice("Dust relative to gas: `staggered` (dust half a spacing from the gas) or "
+                                 "`coincident` (dust on the gas sites).", ["staggered", "coincident"], "staggered"),
+        }),
+        "kernel": section("The cubic-spline kernel.", {
+            "h_factor": num("Smoothing length in units of the gas spacing, h = h_factor dp.", 1.5, "",
+                            exclusive_minimum=0.0),
+        }),
+        "drag": section("Drag with a constant coefficient K.", {
+            "K": num("Drag coefficient K (2.12)-(2.13).", 1.0, "mass/(length^dim time)", minimum=0.0),
+            "scheme": choice("Drag integrator.", ["explicit", "backward_euler", "two_stage", "exact_be"], "two_stage"),
+            "sweeps": integer("Sweeps per step (pairwise schemes) or substeps (explicit, exact_be), each dt/sweeps.",
+                              2, minimum=1, maximum=1000),
+            "order": choice("Pair order of a sweep.", ["gas_major", "dust_major", "distance", "random", "colour"],
+                            "gas_major"),
+            "seed": integer("Seed of the random pair order.", 0, minimum=0),
+            "eta2": num("Clipping constant eta^2 in units of h^2 (2.16).", 0.001, "h^2", minimum=0.0),
+            "sweep_dt": choice("Time advanced by each sweep: `split` = dt/sweeps (the paper's rule) or "
+                               "`full` = dt (a hypothesis for Table I, column B).", ["split", "full"], "split"),
+        }),
+        "viscosity": section("Monaghan artificial viscosity (used when physics.viscosity).", {
+            "alpha": num("Linear coefficient alpha.", 1.0, "", minimum=0.0),
+            "beta": num("Quadratic coefficient beta.", 2.0, "", minimum=0.0),
+            "eta2": num("eta^2 in mu_ab, in units of h^2.", 0.01, "h^2", exclusive_minimum=0.0),
+        }),
+        "gravity": section("Constant gravity (used when physics.gravity).", {
+            "g": num("Magnitude of the gravitational acceleration, directed towards -x.", 10.0, "length/time^2",
+                     minimum=0.0),
+        }),
+        "density": section("Density and void-fraction options (used when physics.continuity).", {
+            "void_fraction": choice("Gas void fraction by the rate (2.11), as in the paper, or summation (2.10).",
+                                    ["rate", "summation"], "rate"),
+        }),
+        "time": section("Time stepping. Give exactly one of dt and courant, and at most one of steps and t_end.", {
+            "dt": num("Time step.", None, "time", exclusive_minimum=0.0, nullable=True),
+            "courant": num("Time step as dt = courant h / c.", None, "", exclusive_minimum=0.0, nullable=True),
+            "steps": integer("Number of steps.", None, minimum=0, nullable=True),
+            "t_end": num("End time; steps = round(t_end / dt).", None, "time", minimum=0.0, nullable=True),
+        }),
+        "output": section("What is written.", {
+            "every": integer("Write particles every this many steps (and the last step).", 1, minimum=1),
+        }),
+        "run": section("Divergence detection and execution.", {
+            "runaway_factor": num("A speed beyond this multiple of the reference speed (the largest initial "
+                                  "speed, or c when pressure is on, or 1) is a divergence.", 100.0, "",
+                                  exclusive_minimum=1.0),
+            "energy_rtol": num("Drag-only scenes: growth of the kinetic energy beyond this relative amount in a "
+                               "step is a divergence (drag must dissipate).", 1e-9, "", exclusive_minimum=0.0),
+            "fast": boolean("Use the compiled pair sweep when numba is installed (the plain loop otherwise).", True),
+        }),
+    },
+}
+
+
+def build_schema(scene_properties: dict) -> dict:
+    """The full schema with the scene's own properties merged into ``scene``."""
+    schema = copy.deepcopy(BASE)
+    schema["properties"]["scene"]["properties"].update(copy.deepcopy(scene_properties))
+    return schema
+
+
+def defaults(schema: dict) -> dict:
+    """The default document of an object schema (recursively)."""
+    out = {}
+    for key, sub in schema.get("properties", {}).items():
+        if sub.get("type") == "object":
+            out[key] = defaults(sub)
+        elif "default" in sub:
+            out[key] = copy.deepcopy(sub["default"])
+    return out
+
+
+def walk(schema: dict, prefix: str = ""):
+    """Yield (dotted key, subschema) for every leaf key."""
+    for key, sub in schema.get("properties", {}).items():
+        path = f"{prefix}{key}"
+        if sub.get("type") == "object":
+            yield from walk(sub, path + ".")
+        else:
+            yield path, sub

@@ -1,0 +1,1 @@
+"""Theory: every exact or reference value the report compares against."""
