@@ -14,6 +14,7 @@ FIXTURE = REPO / "tests" / "data" / "report"
 
 _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
 build = importlib.util.module_from_spec(_spec)
+sys.modules["report_build"] = build  # dataclasses look their module up here
 _spec.loader.exec_module(build)
 
 

@@ -1,0 +1,33 @@
+# Shared pieces: the generic run rule and the list of report inputs.
+import shlex
+
+from dustysph.layout import parse_variant
+
+# Every topic appends the metrics, figures and tables its report section reads.
+REPORT_INPUTS = []
+
+
+def set_args(wildcards):
+    """`--set` arguments of a variant directory name (key=value,key=value)."""
+    return " ".join(f"--set {shlex.quote(k + '=' + v)}" for k, v in sorted(parse_variant(wildcards.variant).items()))
+
+
+rule run_case:
+    """One simulation: dustysph run. A diverged run (exit 3) is data, not a failed job."""
+    input:
+        case="cases/{case}.yaml",
+    output:
+        particles="results/runs/{case}/{variant}/particles.csv",
+        summary="results/runs/{case}/{variant}/summary.json",
+    params:
+        sets=set_args,
+        out=lambda wc: f"results/runs/{wc.case}/{wc.variant}",
+    log:
+        "results/logs/run/{case}/{variant}.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    shell:
+        "dustysph run {input.case} --out {params.out} {params.sets} --no-progress > {log} 2>&1"
+        " || [ $? -eq 3 ]"
