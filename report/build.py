@@ -94,7 +94,7 @@ def num(x, sig: int = 4) -> str:
 
 
 def given(x) -> str:
-    """A number typed in the claims file (paper value, tolerance), as written."""
+    """A number typed in the claims file (paper value, tolerance), in short %g form."""
     return "—" if x is None else f"{x:g}"
 
 
@@ -103,6 +103,8 @@ class Metrics(dict):
 
 
 class Study(dict):
+    """One study's metrics, {key: value}, knowing its own name for error messages."""
+
     def __init__(self, name: str, values: dict):
         super().__init__(values)
         self.study_name = name
@@ -222,10 +224,31 @@ def load_provenance(path: Path) -> list[tuple[str, str]]:
     return flatten(data)
 
 
+def expand_includes(manifest, manifest_path: Path):
+    """Replace each ``{include: FILE}`` entry of ``sections`` by the list of sections in FILE.
+
+    Each topic keeps its sections in report/sections/<topic>.yaml; the
+    manifest only orders them.
+    """
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("sections"), list):
+        return manifest
+    out = []
+    for entry in manifest["sections"]:
+        if isinstance(entry, dict) and set(entry) == {"include"}:
+            path = manifest_path.parent / str(entry["include"])
+            included = load_yaml(path)
+            if not isinstance(included, list):
+                raise BuildError(f"{path}: must hold a list of sections")
+            out.extend(included)
+        else:
+            out.append(entry)
+    return {**manifest, "sections": out}
+
+
 def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".") -> Report:
     """Read every input and render the manifest's texts: the format-free report."""
     root = Path(root)
-    manifest = load_yaml(manifest_path)
+    manifest = expand_includes(load_yaml(manifest_path), Path(manifest_path))
     validate(manifest, MANIFEST_SCHEMA, str(manifest_path), "section")
     raw = load_metrics(metrics_dir)
     results = evaluate(load_claims(claims_path), raw)
@@ -354,7 +377,7 @@ def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python report/build.py", description=__doc__.split("\n")[0])
     parser.add_argument("--manifest", required=True, help="report manifest YAML")
-    parser.add_argument("--claims", required=True, help="claims YAML")
+    parser.add_argument("--claims", required=True, help="claims YAML file, or a directory of them")
     parser.add_argument("--metrics", required=True, help="directory of <study>.json metrics")
     parser.add_argument("--provenance", required=True, help="provenance JSON from the workflow")
     parser.add_argument("--html", required=True, help="HTML file to write")

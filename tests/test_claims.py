@@ -104,6 +104,15 @@ def test_reference_theory_needs_theory(tmp_path):
         cl.load_claims(write_claims(tmp_path, [row]))
 
 
+def test_claims_directory_is_read_in_name_order(tmp_path):
+    (tmp_path / "b.yaml").write_text(yaml.safe_dump([{**ROW, "id": "first"}]), encoding="utf-8")
+    (tmp_path / "a.yaml").write_text(yaml.safe_dump([{**ROW, "id": "second"}]), encoding="utf-8")
+    assert [r["id"] for r in cl.load_claims(tmp_path)] == ["second", "first"]
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump([{**ROW, "id": "first"}]), encoding="utf-8")
+    with pytest.raises(cl.ClaimsError, match="c.yaml: claim 'first': duplicate id"):
+        cl.load_claims(tmp_path)
+
+
 def test_duplicate_id_and_bad_yaml(tmp_path):
     with pytest.raises(cl.ClaimsError, match="claim 'wave-speed': duplicate id"):
         cl.load_claims(write_claims(tmp_path, [ROW, ROW]))

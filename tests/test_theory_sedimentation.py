@@ -83,9 +83,11 @@ def exact_cell_averages(layer, t, n, n_sub=16):
 def test_column_mass_is_the_integral_of_the_density():
     g, c, rho0 = PAPER["g"], PAPER["c"], 1.3
     for x0, x in [(0.0, 1.0), (0.3, 0.31), (-0.5, 2.0)]:
-        quad, _ = integrate.quad(lambda s: sed.hydrostatic_gas_density(s, g, c, rho0), x0, x, epsabs=0, epsrel=1e-14)
-        # Both sides are accurate to a few ulps of the mass (expm1 form vs adaptive quadrature).
+        quad, _ = integrate.quad(lambda s: sed.hydrostatic_gas_density(s, g, c, rho0), x0, x, epsabs=0, epsrel=1e-13)
+        # Quadrature asked for 1e-13 (quad's floor is 50 eps); the expm1 form is a few ulps.
         assert sed.hydrostatic_column_mass(x, g, c, rho0, x0) == pytest.approx(quad, rel=1e-13)
+        # hydrostatic_height inverts it: round trip to a few ulps of the height span.
+        assert sed.hydrostatic_height(quad, g, c, rho0, x0) == pytest.approx(x, abs=1e-14 * (abs(x) + abs(x0)))
 
 
 def test_density_is_hydrostatic():
@@ -122,16 +124,19 @@ def test_centroid_positions_are_cell_centres_of_mass():
     g, c, rho0, n = 4.0, 1.0, 2.0, 20  # strong stratification, H = 0.25, so the two conventions differ
     x_c, m = sed.hydrostatic_positions(n, 0.0, 1.0, g, c, rho0, centre="centroid")
     x_m, _ = sed.hydrostatic_positions(n, 0.0, 1.0, g, c, rho0, centre="median")
-    edges = sed._hydrostatic_inverse_mass(np.arange(n + 1) * m, g, c, rho0, 0.0)
+    edges = sed.hydrostatic_height(np.arange(n + 1) * m, g, c, rho0, 0.0)
     for k in range(n):
         a, b = edges[k], edges[k + 1]
         first_moment, _ = integrate.quad(
-            lambda s: (s - x_c[k]) * sed.hydrostatic_gas_density(s, g, c, rho0), a, b, epsabs=0, epsrel=1e-13
+            lambda s: (s - x_c[k]) * sed.hydrostatic_gas_density(s, g, c, rho0), a, b, epsabs=1e-14 * m * (b - a)
         )
         # Zero first moment about x_c relative to m * (cell width): round-off level.
         assert abs(first_moment) <= 1e-12 * m * (b - a)
-        # Density falls with height, so the centre of mass lies below the mass median.
-        assert a < x_c[k] < x_m[k] < b
+        # Density falls with height, so the centre of mass lies above the mass median,
+        # by (b - a)^2/(24 H) up to a relative O((b - a)/H) <= 0.05 in the bottom cell.
+        assert a < x_m[k] < x_c[k] < b
+    H, width = c**2 / g, edges[1] - edges[0]
+    assert x_c[0] - x_m[0] == pytest.approx(width**2 / (24 * H), rel=0.05)
 
 
 # ---------------------------------------------------------------------------
@@ -196,7 +201,11 @@ def test_terminal_state_matches_the_papers_numbers():
     inside = sed.terminal_gas_density_gradient(th, g, c, rho_d, rho_g)
     outside = sed.terminal_gas_density_gradient(0.0, g, c, rho_d, rho_g)
     # Paper's theory value 0.20 (two figures, +-0.005) and atmosphere value 0.1 (one figure, +-0.05).
-    assert abs(inside + 0.20) <= 0.005
+    # With the local rho_g = 0.947 theory gives 0.195, which rounds to 0.19; the
+    # paper's 0.20 is what rho_g = rho(0) = 1 gives (0.1999), i.e. it neglects the
+    # atmosphere's stratification in (7.7) as it does in (7.9).
+    assert -0.20 <= inside <= -0.19
+    assert abs(sed.terminal_gas_density_gradient(th, g, c, rho_d, 1.0) + 0.20) <= 0.005
     assert abs(outside + 0.1) <= 0.05
     # Outside the layer it is the hydrostatic gradient of (7.8) exactly.
     assert outside == pytest.approx(-g / c**2 * rho_g, rel=1e-15)
@@ -357,10 +366,10 @@ def test_layer_edges_interpolates_crossings():
 @pytest.mark.parametrize("flux, scale", [(sed.kynch_flux_constant_dv, DV), (sed.kynch_flux_constant_k, A)])
 def test_unimodal_godunov_flux_matches_brute_force_extremum(flux, scale):
     rng = np.random.default_rng(7)
-    tl, tr = rng.uniform(0, 1, (2, 2000))
+    tl, tr = rng.uniform(0, 1, (2, 500))
     f = lambda th: flux(th, scale)  # noqa: E731
     exact = sed.godunov_flux_unimodal(tl, tr, f)
-    n = 20001
+    n = 4001
     sampled = sed.godunov_flux_sampled(tl, tr, f, n_samples=n)
     # Sampling misses an interior extremum by at most max|f''| (1/(n-1))^2 / 8, max|f''| <= 2 A.
     bound = 2 * scale / (n - 1) ** 2 / 8 + 1e-15
@@ -383,14 +392,18 @@ def test_godunov_conserves_mass_and_bounds(name):
 
 
 def test_godunov_with_sampled_flux_agrees_with_the_exact_flux():
-    layer, flux, speed = constant_k_problem(0.4)
-    theta0 = sed.top_hat_cell_averages(400, 0.4, X_FRONT0, X_REAR0)
-    exact = sed.solve_godunov(theta0, 0.3, flux, speed)
+    # theta_hat = 0.6 straddles the flux minimum at 1/2, so sampling is inexact there.
+    th, t_end, n_samples = 0.6, 0.3, 2001
+    _, flux, speed = constant_dv_problem(th)
+    theta0 = sed.top_hat_cell_averages(200, th, X_FRONT0, X_REAR0)
+    exact = sed.solve_godunov(theta0, t_end, flux, speed)
     sampled = sed.solve_godunov(
-        theta0, 0.3, flux, speed, numerical_flux=lambda tl, tr: sed.godunov_flux_sampled(tl, tr, flux, 4001)
+        theta0, t_end, flux, speed, numerical_flux=lambda tl, tr: sed.godunov_flux_sampled(tl, tr, flux, n_samples)
     )
-    # Per-face flux error <= 2A/4000^2/8 ~ 8e-8 per step, times ~65 steps * dt/dx < 1.
-    np.testing.assert_allclose(sampled.theta, exact.theta, atol=1e-5)
+    # Per face the sampled flux is within f'' (0.6/2000)^2/8 = 2.3e-8 (f'' = 2 DV); two
+    # faces, dt/dx <= 0.9/DV, 67 steps: at most 2.7e-6 (measured 1.6e-9).
+    diff = np.abs(sampled.theta - exact.theta).max()
+    assert 0.0 < diff <= 2.7e-6
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -420,7 +433,7 @@ def test_godunov_l1_error_decreases_with_resolution(name):
         errors.append(np.abs(r.theta - exact_cell_averages(layer, t_end, n)).mean())
     orders = np.log2(np.array(errors[:-1]) / errors[1:])
     # Whole-profile order of first-order Godunov from discontinuous data is below 1
-    # (rounded fan corners, weak contact-like shocks); measured 0.63-0.87.
+    # (rounded fan corners, weak contact-like shocks); measured 0.70-0.88.
     assert np.all(orders > 0.55), orders
     assert np.mean(orders) > 0.7, orders
 

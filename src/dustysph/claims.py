@@ -20,6 +20,8 @@ CLI::
 
     python -m dustysph.claims --claims report/claims.yaml \
         --metrics results/metrics --out results/claims.csv
+
+``--claims`` may also be a directory; its ``*.yaml`` files are read in name order.
 """
 
 from __future__ import annotations
@@ -198,19 +200,25 @@ def _where(data, path: list, row_name: str) -> tuple[str, str]:
 
 
 def load_claims(path: str | os.PathLike) -> list[dict]:
-    """Read and validate a claims file; returns its rows."""
-    rows = load_yaml(path)
-    validate(rows, {"type": "array", "minItems": 1, "items": CLAIM_SCHEMA}, str(path), "claim")
-    seen = set()
-    for row in rows:
-        cid = row["id"]
-        if cid in seen:
-            raise ClaimsError(f"{path}: claim '{cid}': duplicate id")
-        seen.add(cid)
-        if row["reference"] == "theory" and "theory" not in row:
-            raise ClaimsError(f"{path}: claim '{cid}': reference 'theory' needs key 'theory'")
-        if row["reference"] == "paper" and row["paper"]["value"] is None:
-            raise ClaimsError(f"{path}: claim '{cid}': reference 'paper' needs a number in 'paper.value'")
+    """Read and validate a claims file, or every ``*.yaml`` in a directory (sorted)."""
+    path = Path(path)
+    files = sorted(path.glob("*.yaml")) if path.is_dir() else [path]
+    if not files:
+        raise ClaimsError(f"{path}: no claims files (*.yaml) in directory")
+    rows, seen = [], {}
+    for file in files:
+        file_rows = load_yaml(file)
+        validate(file_rows, {"type": "array", "minItems": 1, "items": CLAIM_SCHEMA}, str(file), "claim")
+        for row in file_rows:
+            cid = row["id"]
+            if cid in seen:
+                raise ClaimsError(f"{file}: claim '{cid}': duplicate id (also in {seen[cid]})")
+            seen[cid] = file
+            if row["reference"] == "theory" and "theory" not in row:
+                raise ClaimsError(f"{file}: claim '{cid}': reference 'theory' needs key 'theory'")
+            if row["reference"] == "paper" and row["paper"]["value"] is None:
+                raise ClaimsError(f"{file}: claim '{cid}': reference 'paper' needs a number in 'paper.value'")
+        rows += file_rows
     return rows
 
 
@@ -343,7 +351,7 @@ def write_claims_csv(results: list[ClaimResult], path: str | os.PathLike) -> Non
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m dustysph.claims", description=__doc__.split("\n")[0])
-    parser.add_argument("--claims", required=True, help="claims YAML file")
+    parser.add_argument("--claims", required=True, help="claims YAML file, or a directory of them")
     parser.add_argument("--metrics", required=True, help="directory of <study>.json metrics")
     parser.add_argument("--out", required=True, help="CSV file to write")
     args = parser.parse_args(argv)

@@ -24,7 +24,9 @@ two-stage (4.7)-(4.10), Delta = dt/2, beta' = Delta M s r^2:
 With n sweeps each sweep advances dt/n (sections 3 and 4).  Each sweep is
 therefore one step of a pairwise operator splitting; ``exact_be`` solves the
 coupled backward-Euler system (3.3)/(3.4) directly instead, as the reference
-that separates splitting error from time-stepping error.
+that separates splitting error from time-stepping error, and ``exact``
+applies the matrix exponential of the system frozen over the step, the
+reference free of both.
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ import scipy.sparse.linalg as spla
 from . import kernel
 from .pairs import PairList
 
-SCHEMES = ("explicit", "backward_euler", "two_stage", "exact_be")
+SCHEMES = ("explicit", "backward_euler", "two_stage", "exact_be", "exact")
 PAIRWISE = {"backward_euler": 0, "two_stage": 1}
 
 try:  # the compiled sweep is an optional extra; the Python loop is the oracle
@@ -122,6 +124,13 @@ def exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
     for _ in range(n):
         v = lu.solve(v)
     return _unstack(v, ng, dim)
+
+
+def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
+    """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference)."""
+    ng, dim = v_g.shape
+    A = drag_matrix(pairs, s, m_g, m_d)
+    return _unstack(spla.expm_multiply(-dt * A, _stack(v_g, v_d)), ng, dim)
 
 
 def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
@@ -221,6 +230,8 @@ def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float
         return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
     if scheme == "exact_be":
         return exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
+    if scheme == "exact":
+        return exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt)
     try:
         code = PAIRWISE[scheme]
     except KeyError:

@@ -109,7 +109,10 @@ BASE = {
         }),
         "drag": section("Drag with a constant coefficient K.", {
             "K": num("Drag coefficient K (2.12)-(2.13).", 1.0, "mass/(length^dim time)", minimum=0.0),
-            "scheme": choice("Drag integrator.", ["explicit", "backward_euler", "two_stage", "exact_be"], "two_stage"),
+            "scheme": choice("Drag integrator: forward Euler, pairwise backward Euler (3.7)-(3.9), pairwise "
+                             "two-stage (4.7)-(4.10), the coupled backward Euler (3.3)/(3.4) by sparse LU, or "
+                             "`exact` = exp(-A dt) of the system frozen over the step (a reference).",
+                             ["explicit", "backward_euler", "two_stage", "exact_be", "exact"], "two_stage"),
             "sweeps": integer("Sweeps per step (pairwise schemes) or substeps (explicit, exact_be), each dt/sweeps.",
                               2, minimum=1, maximum=1000),
             "order": choice("Pair order of a sweep.", ["gas_major", "dust_major", "distance", "random", "colour"],

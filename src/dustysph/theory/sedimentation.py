@@ -28,7 +28,7 @@ In the Kynch theory theta means the dust volume fraction theta_d.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -100,8 +100,12 @@ def hydrostatic_column_mass(x, g, c, rho0=1.0, x0=0.0):
     return -rho0 * H * np.exp(-x0 / H) * np.expm1(-(x - x0) / H)
 
 
-def _hydrostatic_inverse_mass(M, g, c, rho0, x0):
-    """x such that hydrostatic_column_mass(x, g, c, rho0, x0) = M."""
+def hydrostatic_height(M, g, c, rho0=1.0, x0=0.0):
+    """x = x0 - H ln(1 - M e^{x0/H} / (rho0 H)), the inverse of :func:`hydrostatic_column_mass`; from (7.8).
+
+    The height below which the isothermal atmosphere above x0 holds mass M
+    (``log1p`` keeps small M accurate).
+    """
     H = _scale_height(g, c)
     return x0 - H * np.log1p(-np.asarray(M, dtype=float) * np.exp(x0 / H) / (rho0 * H))
 
@@ -122,7 +126,8 @@ def hydrostatic_positions(n, x0, x1, g, c, rho0=1.0, centre="median"):
         x_k = int_cell x rho dx / int_cell rho dx, the cell's centre of mass,
         which for rho proportional to e^{-x/H} on [a, b] is
         x_k = H + (a e^{-a/H} - b e^{-b/H}) / (e^{-a/H} - e^{-b/H}).
-        It lies below the median by O(dx^2/H).
+        Density falls with height, so it lies above the median, by
+        (b - a)^2 / (24 H) to leading order.
 
     Parameters
     ----------
@@ -147,10 +152,10 @@ def hydrostatic_positions(n, x0, x1, g, c, rho0=1.0, centre="median"):
     m = float(hydrostatic_column_mass(x1, g, c, rho0, x0)) / n
     k = np.arange(n, dtype=float)
     if centre == "median":
-        return _hydrostatic_inverse_mass((k + 0.5) * m, g, c, rho0, x0), m
+        return hydrostatic_height((k + 0.5) * m, g, c, rho0, x0), m
     if centre == "centroid":
         H = _scale_height(g, c)
-        edges = _hydrostatic_inverse_mass(np.arange(n + 1) * m, g, c, rho0, x0)
+        edges = hydrostatic_height(np.arange(n + 1) * m, g, c, rho0, x0)
         edges[0], edges[-1] = x0, x1
         a, b = edges[:-1], edges[1:]
         # The centroid formula with e^{-a/H} factored out, using expm1 so that
