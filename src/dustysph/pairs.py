@@ -4,6 +4,11 @@ Pairs are found without an O(N^2) step: in 1D by a sorted search
 (``np.searchsorted``), in 2D and 3D with ``scipy.spatial.cKDTree``.  The pair
 list is an explicit value passed to every interaction, never hidden state.
 
+In 1D, when numba is installed, one compiled pass does the sorted search, the
+distance test and the canonical ordering together (``_pairs_1d_compiled``);
+it returns exactly the pairs, separations and order of the numpy path, which
+stays as the fallback and the test oracle (``cross_pairs(..., fast=False)``).
+
 A pair list always comes in the canonical *first-index-major* order (sorted
 by the first index, then the second); other sweep orders are permutations of
 it (see :func:`order_pairs`).
@@ -15,6 +20,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+try:  # the compiled 1D search is an optional extra; the numpy path is the oracle
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
 
 ORDERS = ("gas_major", "dust_major", "distance", "random", "colour")
 
@@ -107,14 +119,104 @@ def _finish(xa, xb, ia, jb, radius, box) -> PairList:
     return PairList(ia[order], jb[order], dx[order], r[order])
 
 
-def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None) -> PairList:
-    """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim]."""
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _pairs_1d_compiled(xa, xb, xs, idx, radius, L, upper):  # pragma: no cover - compiled
+        """Pairs (a, j) with |xa[a] - xb[j]| < radius in canonical order.
+
+        xs, idx: candidate positions sorted ascending and the index into xb of
+        each (periodic images included); L > 0 wraps separations to the
+        minimum image as ``_wrap`` does; ``upper`` keeps only j > a.
+        """
+        na = xa.size
+        lo = np.searchsorted(xs, xa - radius, side="left")
+        hi = np.searchsorted(xs, xa + radius, side="right")
+        counts = np.zeros(na, np.int64)
+        for a in range(na):
+            c = 0
+            for k in range(lo[a], hi[a]):
+                jb = idx[k]
+                if upper and jb <= a:
+                    continue
+                d = xa[a] - xb[jb]
+                if L > 0.0:
+                    d = d - L * np.rint(d / L)
+                if np.sqrt(d * d) < radius:
+                    c += 1
+            counts[a] = c
+        n = 0
+        for a in range(na):
+            n += counts[a]
+        ia = np.empty(n, np.int64)
+        ja = np.empty(n, np.int64)
+        dx = np.empty(n)
+        r = np.empty(n)
+        p = 0
+        for a in range(na):
+            start = p
+            for k in range(lo[a], hi[a]):
+                jb = idx[k]
+                if upper and jb <= a:
+                    continue
+                d = xa[a] - xb[jb]
+                if L > 0.0:
+                    d = d - L * np.rint(d / L)
+                rr = np.sqrt(d * d)
+                if rr < radius:
+                    ia[p] = a
+                    q = p  # insertion by j: a group is a handful of pairs, already sorted unless wrapped
+                    while q > start and ja[q - 1] > jb:
+                        ja[q] = ja[q - 1]
+                        dx[q] = dx[q - 1]
+                        r[q] = r[q - 1]
+                        q -= 1
+                    ja[q] = jb
+                    dx[q] = d
+                    r[q] = rr
+                    p += 1
+        return ia, ja, dx, r
+
+
+def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool) -> PairList:
+    a = np.ascontiguousarray(xa[:, 0], dtype=float)
+    b = np.ascontiguousarray(xb[:, 0], dtype=float)
+    index = np.arange(b.size)
+    L = 0.0
+    if box is not None and box.periodic:
+        if np.any(2.0 * radius >= box.length):
+            raise ValueError("pairs: the kernel support 2h must be less than half the periodic box")
+        lo, hi, L = box.lo[0], box.hi[0], float(box.length[0])
+        left = b < lo + radius
+        right = b >= hi - radius
+        b_ext = np.concatenate([b, b[left] + L, b[right] - L])
+        index = np.concatenate([index, index[left], index[right]])
+    else:
+        b_ext = b
+    if b_ext.size > 1 and not np.all(b_ext[1:] >= b_ext[:-1]):  # a lattice is usually sorted already
+        order = np.argsort(b_ext, kind="stable")
+        b_ext, index = b_ext[order], index[order]
+    ia, jb, dx, r = _pairs_1d_compiled(a, b, b_ext, index, float(radius), L, upper)
+    return PairList(ia, jb, dx.reshape(-1, 1), r)
+
+
+def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
+                fast: bool = True) -> PairList:
+    """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim].
+
+    ``fast`` uses the compiled 1D search when numba is present; both paths
+    give identical pair lists.
+    """
+    if fast and HAVE_NUMBA and xa.shape[1] == 1:
+        return _pairs_1d_fast(xa, xb, radius, box, upper=False)
     ia, jb = _candidates(xa, xb, radius, box)
     return _finish(xa, xb, ia, jb, radius, box)
 
 
-def self_pairs(x: np.ndarray, radius: float, box: Box | None = None) -> PairList:
+def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True) -> PairList:
     """Unordered pairs (i < j) within one set closer than ``radius``."""
+    if fast and HAVE_NUMBA and x.shape[1] == 1:
+        return _pairs_1d_fast(x, x, radius, box, upper=True)
     ia, jb = _candidates(x, x, radius, box)
     keep = ia < jb
     return _finish(x, x, ia[keep], jb[keep], radius, box)

@@ -9,17 +9,24 @@ lambda of the actual gas placement; and the frozen linear SPH system.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from .. import drag
 from ..config import CaseError
 from ..pairs import cross_pairs
-from ..schema import num
+from ..schema import choice, num
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
 
 NAME = "single_dust"
-PARAMS = {"x0": num("Initial position of the dust particle.", 0.0, "length")}
+PARAMS = {
+    "x0": num("Initial position of the dust particle.", 0.0, "length"),
+    "dust_mass": choice("Dust particle mass: `bulk` m = rhohat_d dp (section 5's rule) or `intrinsic` "
+                        "m = rho_d dp (a hypothesis for the tail of Table I at K = 1).",
+                        ["bulk", "intrinsic"], "bulk"),
+}
 
 
 def check(doc: dict) -> None:
@@ -32,6 +39,8 @@ def check(doc: dict) -> None:
 def build(case):
     x_g, dp = lattice(case["domain.xmin"], case["domain.xmax"], case["gas.n"], case["layout.gas_placement"])
     state = uniform_phases(case, x_g, np.array([case["scene.x0"]]), dp, dp)
+    if case["scene.dust_mass"] == "intrinsic":
+        state = replace(state, dust=state.dust.with_(m=np.full(1, case["dust.rho"] * dp)))
     return make_setup(case, state, dp)
 
 

@@ -1,0 +1,219 @@
+"""A periodic dusty sound wave against the exact finite-drag linear solution.
+
+Not a test of the paper: it goes past it.  Section 7 of Monaghan (1997)
+checks only the two limits of the drag, (7.1) and (7.2); this scene checks
+the whole range of K against the exact linear theory of the same two-fluid
+model (``theory.waves``: the cubic dispersion relation and expm(M t) y0).
+
+Initial conditions.  Both phases on periodic lattices of the same spacing
+dp in [xmin, xmax) (dust staggered or coincident, ``layout.interleave``),
+masses m = rhohat dp.  One Fourier mode of wavenumber k = 2 pi n / L
+(n = ``scene.wavelengths``) perturbs all four fields of the linear theory,
+y = [d rhohat_g, d rhohat_d, v_g, v_d], as Re[y e^{ikq}] at the lattice
+site q of each particle:
+
+* ``scene.mode = travelling``: y is the right-moving eigenmode of M (the
+  exact solution is then one damped travelling wave);
+* ``scene.mode = velocity``: only v_g = v_d = A cos(kq) (all four modes
+  of M are excited; the exact solution still is expm(M t) y0).
+
+A density perturbation is carried both by the particle positions and by
+rhohat: each particle is displaced by xi = Re[i d rhohat / (k rhohat) e^{ikq}]
+(the Lagrangian displacement of continuity, d rhohat = -rhohat dxi/dx) and
+its rhohat is set to the perturbed value, so that a summation density would
+agree with it to O(h^2).  The gas void fraction is theta_g = 1 - rhohat_d/rho_d
+of the exact dust field at the gas particle (2.4); the dust theta follows
+rhohat_d / rho_d (2.3).
+
+Measurement (``metrics``).  At every output time each field is projected
+onto e^{ikx} over the particles of its phase (a discrete Fourier
+coefficient at the current positions), giving a complex 4-vector y_sim(t).
+Its component along the right-moving eigenmode is a(t) = l . y_sim / l . e,
+with l, e the left and right eigenvectors of M for that root; the other
+three modes drop out exactly.  A straight-line fit of log a(t) =
+log a0 + lambda t (modulus and unwrapped phase) gives the measured
+damping rate -Re lambda and phase speed -Im lambda / k.  The fields are also
+compared with expm(M t) y0 pointwise at every output time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from ..config import CaseError
+from ..schema import choice, integer, num
+from ..state import State
+from ..theory import waves as theory
+from .common import lattice, make_setup, phase
+
+NAME = "dustywave"
+PARAMS = {
+    "amplitude": num("Gas velocity amplitude of the perturbation, in units of gas.c.", 1e-4, "gas.c",
+                     exclusive_minimum=0.0, maximum=0.1),
+    "wavelengths": integer("Number of wavelengths in the periodic box, n (k = 2 pi n / L).", 1, minimum=1),
+    "mode": choice("`travelling`: the right-moving eigenmode of the linear operator (all four fields); "
+                   "`velocity`: v_g = v_d = A cos(kx) only.", ["travelling", "velocity"], "travelling"),
+}
+
+
+def check(doc: dict) -> None:
+    if not doc["domain"]["periodic"]:
+        raise CaseError("domain.periodic", "the dustywave scene needs a periodic domain")
+    if doc["dust"]["n"] != doc["gas"]["n"]:
+        raise CaseError("dust.n", f"dustywave puts the phases on lattices of one spacing: dust.n must equal "
+                                  f"gas.n = {doc['gas']['n']}")
+    if not doc["physics"]["pressure"] or not doc["physics"]["continuity"]:
+        raise CaseError("physics.pressure", "a sound wave needs physics.pressure and physics.continuity")
+    if doc["gas"]["n"] < 8 * doc["scene"]["wavelengths"]:
+        raise CaseError("scene.wavelengths", "fewer than 8 particles per wavelength")
+    if doc["scene"]["mode"] == "travelling":
+        m = medium_from_doc(doc)
+        L = doc["domain"]["xmax"] - doc["domain"]["xmin"]
+        if not theory.wave_mode(m, 2 * np.pi * doc["scene"]["wavelengths"] / L).propagating:
+            raise CaseError("drag.K", "no propagating wave at this K and wavelength (the overdamped band); "
+                                      "use scene.mode = velocity")
+
+
+def medium_from_doc(doc: dict) -> theory.WaveMedium:
+    """The linear-theory medium of a case document (K = 0 when drag is off)."""
+    K = doc["drag"]["K"] if doc["physics"]["drag"] else 0.0
+    return theory.WaveMedium(c0=doc["gas"]["c"], theta_g=doc["gas"]["theta"], rho_g=doc["gas"]["rho"],
+                             rho_d=doc["dust"]["rho"], K=K)
+
+
+def medium(case) -> theory.WaveMedium:
+    return medium_from_doc(case.doc)
+
+
+def wavenumber(case) -> float:
+    return 2.0 * np.pi * case["scene.wavelengths"] / (case["domain.xmax"] - case["domain.xmin"])
+
+
+def initial_amplitudes(case) -> np.ndarray:
+    """y0 = [d rhohat_g, d rhohat_d, v_g, v_d] of the case (complex, fields Re[y0 e^{ikx}])."""
+    m, k = medium(case), wavenumber(case)
+    A = case["scene.amplitude"] * case["gas.c"]
+    if case["scene.mode"] == "travelling":
+        return theory.travelling_mode_amplitudes(m, k, A)
+    return np.array([0.0, 0.0, A, A], dtype=complex)
+
+
+def build(case):
+    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
+    L = xmax - xmin
+    n = case["gas.n"]
+    q_g, dp = lattice(xmin, xmax, n, case["layout.gas_placement"])
+    q_d = q_g + (0.5 * dp if case["layout.interleave"] == "staggered" else 0.0)
+    m, k = medium(case), wavenumber(case)
+    y0 = initial_amplitudes(case)
+    Rg, Rd = m.rhohat_g, m.rhohat_d
+
+    def field(amp, q):
+        return (amp * np.exp(1j * k * q)).real
+
+    def place(q, d_rhohat, R):
+        x = q + field(1j * d_rhohat / (k * R), q)  # Lagrangian displacement of continuity
+        return xmin + np.mod(x - xmin, L)
+
+    x_g, x_d = place(q_g, y0[0], Rg), place(q_d, y0[1], Rd)
+    rh_g = Rg + field(y0[0], q_g)
+    rh_d = Rd + field(y0[1], q_d)
+    theta_g = 1.0 - (Rd + field(y0[1], q_g)) / m.rho_d  # (2.4) with the exact dust field at the gas
+    gas = phase(x_g, field(y0[2], q_g), Rg * dp, rh_g, theta_g)
+    dust = phase(x_d, field(y0[3], q_d), Rd * dp, rh_d, rh_d / m.rho_d)
+    return make_setup(case, State(gas, dust), dp)
+
+
+# ------------------------------------------------------------------ measurement
+
+def fourier_amplitudes(state: State, base: theory.WaveMedium, k: float) -> np.ndarray:
+    """y_sim = [d rhohat_g, d rhohat_d, v_g, v_d]: each field's coefficient of e^{ikx} over its phase."""
+    out = np.empty(4, dtype=complex)
+    for n, (p, R) in enumerate(((state.gas, base.rhohat_g), (state.dust, base.rhohat_d))):
+        e = np.exp(-1j * k * p.x[:, 0])
+        out[n] = 2.0 * np.mean((p.rhohat - R) * e)
+        out[n + 2] = 2.0 * np.mean(p.v[:, 0] * e)
+    return out
+
+
+def right_mode(base: theory.WaveMedium, k: float):
+    """(lambda, e, l): the right-moving root of M with its right and left eigenvectors."""
+    lam_exact = -1j * k * theory.wave_mode(base, k).phase_speed - theory.wave_mode(base, k).damping_rate
+    w, vl, vr = scipy.linalg.eig(theory.linear_operator(base, k), left=True, right=True)
+    i = int(np.argmin(np.abs(w - lam_exact)))
+    return w[i], vr[:, i], vl[:, i].conj()
+
+
+def fit_growth(t: np.ndarray, a: np.ndarray) -> complex:
+    """lambda of a least-squares fit log a(t) = log a0 + lambda t (modulus and unwrapped phase)."""
+    A = np.vstack([np.ones_like(t), t]).T
+    re = np.linalg.lstsq(A, np.log(np.abs(a)), rcond=None)[0][1]
+    im = np.linalg.lstsq(A, np.unwrap(np.angle(a)), rcond=None)[0][1]
+    return complex(re, im)
+
+
+def measure(case, frames) -> dict:
+    """Measured and exact phase speed and damping rate of the right-moving wave."""
+    m, k = medium(case), wavenumber(case)
+    t = np.array([f[1] for f in frames])
+    ys = np.array([fourier_amplitudes(f[2], m, k) for f in frames])
+    lam, e, l = right_mode(m, k)
+    a = ys @ l / (l @ e)
+    lam_fit = fit_growth(t, a)
+    mode = theory.wave_mode(m, k)
+    return {
+        "t": t, "mode_amplitude": a, "lambda": lam_fit,
+        "phase_speed": -lam_fit.imag / k, "damping_rate": -lam_fit.real,
+        "phase_speed_exact": float(mode.phase_speed), "damping_rate_exact": float(mode.damping_rate),
+    }
+
+
+def field_errors(case, frames) -> dict:
+    """Max over particles and output times of |field - exact| / amplitude, for v_g, v_d and rhohat."""
+    m, k = medium(case), wavenumber(case)
+    y0 = initial_amplitudes(case)
+    t = np.array([f[1] for f in frames])
+    y = theory.exact_linear_solution(m, k, y0, t)  # [nt, 4]
+    amp = np.abs(y0)
+    out = {}
+    for name, idx, get in (("v_gas", 2, lambda s: (s.gas.x, s.gas.v[:, 0], 0.0)),
+                           ("v_dust", 3, lambda s: (s.dust.x, s.dust.v[:, 0], 0.0)),
+                           ("rhohat_gas", 0, lambda s: (s.gas.x, s.gas.rhohat, m.rhohat_g)),
+                           ("rhohat_dust", 1, lambda s: (s.dust.x, s.dust.rhohat, m.rhohat_d))):
+        if amp[idx] == 0.0:
+            continue
+        worst = 0.0
+        for n, (_, _, s) in enumerate(frames):
+            x, f, base = get(s)
+            exact = (y[n, idx] * np.exp(1j * k * x[:, 0])).real
+            worst = max(worst, float(np.abs(f - base - exact).max()))
+        out[f"max_error_{name}"] = worst / amp[idx]
+    return out
+
+
+def metrics(case, setup, frames) -> dict:
+    m, k = medium(case), wavenumber(case)
+    meas = measure(case, frames)
+    c, g = meas["phase_speed"], meas["damping_rate"]
+    ce, ge = meas["phase_speed_exact"], meas["damping_rate_exact"]
+    out = {
+        "k": k,
+        "K": float(m.K),
+        "h": setup.model.h,
+        "stopping_time": float(m.stopping_time),
+        "h_over_c_ts": float(setup.model.h / (m.c_no_drag * m.stopping_time)),
+        "c_no_drag": float(m.c_no_drag),
+        "c_infinite_drag": float(m.c_infinite_drag),
+        "phase_speed": c,
+        "phase_speed_exact": ce,
+        "phase_speed_rel_error": (c - ce) / ce,
+        "damping_rate": g,
+        "damping_rate_exact": ge,
+        "damping_rate_rel_error": (g - ge) / ge if ge > 0 else float("nan"),
+        "damping_rate_error_over_omega": (g - ge) / (k * ce),
+        "t": meas["t"].tolist(),
+        "mode_amplitude_abs": np.abs(meas["mode_amplitude"]).tolist(),
+    }
+    out.update(field_errors(case, frames))
+    return out

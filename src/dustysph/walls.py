@@ -1,0 +1,101 @@
+"""Rigid walls at the ends of a 1D domain: hydrostatic mirror ghosts.
+
+Monaghan (1997), section 7, puts the gas of the falling-layer test between
+rigid walls at x = 0 and x = 1 but does not say how they are made.  This
+module makes them with *mirror ghost* gas particles.  Every real gas particle
+a within the kernel support 2h of a wall, at distance d from it, gets a
+ghost at the mirror point (x_w - d below the lower wall, x_w + d above the
+upper one) with
+
+    v_ghost      = -v_a                  (no flow through the wall),
+    theta_ghost  = theta_a,
+    rhohat_ghost = rhohat_a exp(+-2 lambda d),
+    m_ghost      = m_a exp(+-2 lambda d) (so m/rhohat, the particle's volume, is mirrored),
+
+with the + sign at the lower wall, - at the upper, and lambda = g/c^2 the
+inverse scale height of the isothermal atmosphere (7.8).  The ghost pressure
+P = c^2 rhohat/theta is then the real particle's pressure continued
+hydrostatically across the wall, P(x_w - d) = P(x_w + d) e^{2 lambda d},
+which is exact for (7.8); with lambda = 0 this is the plain mirror.
+
+Why mirror ghosts, and why the hydrostatic factor:
+
+* ghosts enter the same symmetric pair sums (2.18), (2.5) as real particles,
+  so the wall force is a sum of pair forces, its impulse is measurable
+  (``Model`` accumulates it in ``counters['wall_impulse']``) and the
+  momentum budget closes to round-off;
+* a pressure perturbation is mirrored evenly and the velocity oddly, the
+  reflection conditions of a rigid wall for sound;
+* a plain mirror makes the pressure even about the wall, i.e. a zero
+  pressure gradient there, so the first few particles would not be held up
+  against gravity and the atmosphere would start to move; the hydrostatic
+  factor removes that error (the tests measure both).
+
+Notes: only the gas gets ghosts (the model's pressure and continuity sums
+between gas particles); dust within 2h of a wall sees no image.  The falling
+layer never comes that close in the paper's test.  Particles that cross a
+wall are reflected by :meth:`MirrorWalls.enforce`; the momentum this changes
+is kept in ``reflection_impulse`` (zero in every test run so far).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .state import Phase
+
+
+@dataclass(frozen=True)
+class MirrorWalls:
+    """Rigid walls at x = lo and x = hi (axis 0) made of hydrostatic mirror ghosts.
+
+    lo, hi : wall positions
+    radius : kernel support 2h; real particles closer than this to a wall get a ghost
+    lam    : g/c^2, the hydrostatic extrapolation factor (0 for a plain mirror)
+    """
+
+    lo: float
+    hi: float
+    radius: float
+    lam: float = 0.0
+    counters: dict = field(default_factory=lambda: {"reflection_impulse": 0.0, "reflections": 0},
+                           compare=False)
+
+    def ghosts(self, gas: Phase) -> Phase:
+        """The ghost particles of ``gas`` (lower wall first), as a Phase."""
+        x = gas.x[:, 0]
+        d_lo, d_hi = x - self.lo, self.hi - x
+        near_lo = np.flatnonzero(d_lo < self.radius)
+        near_hi = np.flatnonzero(d_hi < self.radius)
+        idx = np.concatenate([near_lo, near_hi])
+        x_ghost = np.concatenate([self.lo - d_lo[near_lo], self.hi + d_hi[near_hi]])
+        factor = np.exp(2.0 * self.lam * np.concatenate([d_lo[near_lo], -d_hi[near_hi]]))
+        pos = gas.x[idx].copy()
+        pos[:, 0] = x_ghost
+        vel = gas.v[idx].copy()
+        vel[:, 0] = -vel[:, 0]
+        return Phase(x=pos, v=vel, m=gas.m[idx] * factor, rhohat=gas.rhohat[idx] * factor,
+                     theta=gas.theta[idx].copy())
+
+    def extend(self, gas: Phase) -> tuple[Phase, int]:
+        """(gas with its ghosts appended, number of real particles)."""
+        g = self.ghosts(gas)
+        full = Phase(x=np.concatenate([gas.x, g.x]), v=np.concatenate([gas.v, g.v]),
+                     m=np.concatenate([gas.m, g.m]), rhohat=np.concatenate([gas.rhohat, g.rhohat]),
+                     theta=np.concatenate([gas.theta, g.theta]))
+        return full, gas.n
+
+    def enforce(self, p: Phase) -> Phase:
+        """Reflect particles that crossed a wall (position mirrored, normal velocity reversed)."""
+        x = p.x[:, 0]
+        out = (x < self.lo) | (x > self.hi)
+        if not out.any():
+            return p
+        pos, vel = p.x.copy(), p.v.copy()
+        pos[:, 0] = np.where(x < self.lo, 2.0 * self.lo - x, np.where(x > self.hi, 2.0 * self.hi - x, x))
+        vel[out, 0] = -vel[out, 0]
+        self.counters["reflection_impulse"] += float((p.m[out] * (vel[out, 0] - p.v[out, 0])).sum())
+        self.counters["reflections"] += int(out.sum())
+        return p.with_(x=pos, v=vel)

@@ -1,0 +1,93 @@
+# Drag-only tests: Table I (one dust particle) and the two streams (Figs 1, 2).
+configfile: "workflow/config/drag.yaml"
+
+TWO_STREAM_RUNS = [
+    f"results/runs/two_streams/drag.K={K},drag.scheme={s}/summary.json"
+    for K in config["two_streams"]["K"]
+    for s in config["two_streams"]["schemes"]
+] + [
+    f"results/runs/two_streams/drag.K={K},drag.scheme=explicit,drag.sweeps=1/summary.json"
+    for K in config["two_streams"]["explicit"]["K"]
+]
+
+REPORT_INPUTS += [
+    "results/metrics/table1.json",
+    "results/tables/table1.csv",
+    "results/tables/table1_hypotheses.csv",
+    "results/figures/table1.png",
+    "results/metrics/two_streams.json",
+    "results/figures/two_streams_K10.png",
+    "results/figures/two_streams_K1000.png",
+]
+
+
+rule table1:
+    """Table I: every variant of the one-particle test, in one process (tiny runs)."""
+    input:
+        case="cases/single_dust.yaml",
+        paper="src/dustysph/data/paper_drag.yaml",
+        code="src/dustysph/studies/table1.py",
+    output:
+        table="results/tables/table1.csv",
+        hypotheses="results/tables/table1_hypotheses.csv",
+        metrics="results/metrics/table1.json",
+    log:
+        "results/logs/table1.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.table1 run --case {input.case} --out results > {log} 2>&1"
+
+
+rule table1_figure:
+    input:
+        "results/tables/table1.csv",
+        code="src/dustysph/studies/table1.py",
+    output:
+        "results/figures/table1.png",
+    log:
+        "results/logs/table1_figure.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.table1 figure --out results > {log} 2>&1"
+
+
+rule two_streams_metrics:
+    input:
+        TWO_STREAM_RUNS,
+        case="cases/two_streams.yaml",
+        paper="src/dustysph/data/paper_drag.yaml",
+        code="src/dustysph/studies/two_streams.py",
+    output:
+        "results/metrics/two_streams.json",
+    log:
+        "results/logs/two_streams_metrics.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.two_streams metrics --runs results/runs/two_streams"
+        " --case {input.case} --out results > {log} 2>&1"
+
+
+rule two_streams_figures:
+    input:
+        [p.replace("summary.json", "particles.csv") for p in TWO_STREAM_RUNS],
+        code="src/dustysph/studies/two_streams.py",
+    output:
+        "results/figures/two_streams_K10.png",
+        "results/figures/two_streams_K1000.png",
+    log:
+        "results/logs/two_streams_figures.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.two_streams figure --runs results/runs/two_streams --out results > {log} 2>&1"

@@ -1,0 +1,59 @@
+# The claims verdicts, the provenance record, and the HTML and PDF reports.
+
+
+rule provenance:
+    """Git commit, versions, and the hash of every resolved case that was run."""
+    input:
+        REPORT_INPUTS,
+    output:
+        "results/provenance.json",
+    log:
+        "results/logs/provenance.log",
+    threads: 1
+    resources:
+        mem_mb=300,
+        runtime=2,
+    shell:
+        "python -m dustysph.studies.provenance --results results --out {output} > {log} 2>&1"
+
+
+rule claims:
+    input:
+        REPORT_INPUTS,
+        expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
+    output:
+        "results/claims.csv",
+    log:
+        "results/logs/claims.log",
+    threads: 1
+    resources:
+        mem_mb=300,
+        runtime=2,
+    shell:
+        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output} > {log} 2>&1"
+
+
+rule report:
+    """Both reports from the same generated data: Jinja2 HTML and Typst PDF."""
+    input:
+        REPORT_INPUTS,
+        "results/claims.csv",
+        "results/provenance.json",
+        "report/report.yaml",
+        "report/build.py",
+        "report/templates/report.html.j2",
+        "report/templates/report.typ.j2",
+        expand("report/sections/{name}.yaml", name=glob_wildcards("report/sections/{name}.yaml").name),
+    output:
+        html="report/dustysph.html",
+        pdf="report/dustysph.pdf",
+    log:
+        "results/logs/report.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "python report/build.py --manifest report/report.yaml --claims report/claims"
+        " --metrics results/metrics --provenance results/provenance.json"
+        " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build > {log} 2>&1"
