@@ -18,3 +18,4 @@ introduction:
     say which choice was made and measure its effect where it matters.
 sections:
   - include: sections/drag.yaml
+  - include: sections/sedimentation.yaml

@@ -50,13 +50,23 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
 
 
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
-                   rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float) -> np.ndarray:
+                   rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float,
+                   fast: bool = True) -> np.ndarray:
     """s_aj of eq. (3.3) for every gas-dust pair; eta^2 = eta2_factor h^2 (2.16).
 
-    ``K`` is a constant or one value per pair.
+    ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
+    compiled pass when numba is present (the same M4 spline as ``kernel.W``,
+    equal to the numpy expression to round-off); the numpy expression is the
+    oracle.
     """
-    Wp = kernel.W(pairs.r, h, dim)
     eta2 = eta2_factor * h * h
+    if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
+        out = np.empty(pairs.r.size)  # allocated by numpy (huge pages), filled by the compiled pass
+        _s_compiled(pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
+                    np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim],
+                    float(eta2), out)
+        return out
+    Wp = kernel.W(pairs.r, h, dim)
     return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
 
 
@@ -133,6 +143,21 @@ def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
     return _unstack(spla.expm_multiply(-dt * A, _stack(v_g, v_d)), ng, dim)
 
 
+def _two_stage_kick(x0: float, beta: float) -> float:
+    """The two-stage pair update (4.7)-(4.10) as one kick, divided by Delta s_aj.
+
+    Solving (4.7)/(4.8) for xt = x0 (1 - 0.4 b')/(1 + 0.6 b') and (4.9)/(4.10)
+    for x1 = (1.4 xt - 0.4 x0)/(1 + 0.6 b') gives
+        v1_a = v0_a - Delta m_j s_aj (1.4 y + 0.6 x1) r_aj,  y = 0.6 xt + 0.4 x0,
+    and likewise for j.  Notes: y is computed as x0/(1 + 0.6 b'), which it
+    equals exactly; the literal 0.6 xt + 0.4 x0 cancels catastrophically when
+    b' is large and loses the centre-of-mass limit (3.10) to round-off.
+    """
+    q = 1.0 / (1.0 + 0.6 * beta)
+    xt = x0 * (1.0 - 0.4 * beta) * q
+    return 1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q
+
+
 def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
     """n Gauss-Seidel sweeps of (3.7)-(3.9) or (4.7)-(4.10) in the given pair order.
 
@@ -152,20 +177,60 @@ def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
                 x1 = x0 / (1.0 + beta)
                 v_g[a] = v_g[a] - h * mj * s[p] * x1 * r
                 v_d[b] = v_d[b] + h * ma * s[p] * x1 * r
-            else:  # two-stage (4.7)-(4.10) with Delta = h/2
+            else:  # two-stage (4.7)-(4.10) with Delta = h/2, see _two_stage_kick
                 D = 0.5 * h
                 beta = D * (ma + mj) * s[p] * float(np.dot(r, r))
-                xt = x0 * (1.0 - 0.4 * beta) / (1.0 + 0.6 * beta)
-                y = 0.6 * xt + 0.4 * x0
-                vta = v_g[a] - D * mj * s[p] * y * r
-                vtj = v_d[b] + D * ma * s[p] * y * r
-                x1 = (1.4 * xt - 0.4 * x0) / (1.0 + 0.6 * beta)
-                v_g[a] = 1.4 * vta - 0.4 * v_g[a] - 0.6 * D * mj * s[p] * x1 * r
-                v_d[b] = 1.4 * vtj - 0.4 * v_d[b] + 0.6 * D * ma * s[p] * x1 * r
+                kick = D * s[p] * _two_stage_kick(x0, beta)
+                v_g[a] = v_g[a] - mj * kick * r
+                v_d[b] = v_d[b] + ma * kick * r
     return v_g, v_d
 
 
 if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _s_compiled(r, i, j, K, rhohat_g, rhohat_d, h, dim, sigma, eta2, out):  # pragma: no cover - compiled
+        """(3.3) pair by pair, with W = sigma h^-dim f(r/h) the M4 spline of ``kernel``.
+
+        Both branches of f are evaluated and one selected (no jumps, so the loop vectorises).
+        """
+        norm = sigma / h**dim
+        c0 = dim * K
+        for p in range(r.size):
+            q = r[p] / h
+            u = 2.0 - q
+            inner = 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q)
+            outer = 0.25 * (u * u * u)
+            f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
+            out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
+
+    @numba.njit(cache=True)
+    def _sweeps_compiled_1d(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
+        """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order."""
+        h = dt / n
+        for _ in range(n):
+            for p in range(i.size):
+                a = i[p]
+                b = j[p]
+                r = dx[p]
+                x0 = (v_g[a] - v_d[b]) * r
+                r2 = r * r
+                ma = m_g[a]
+                mj = m_d[b]
+                sp_ = s[p]
+                if scheme == 0:
+                    beta = h * (ma + mj) * sp_ * r2
+                    x1 = x0 / (1.0 + beta)
+                    v_g[a] -= h * mj * sp_ * x1 * r
+                    v_d[b] += h * ma * sp_ * x1 * r
+                else:  # the kick form of _two_stage_kick
+                    D = 0.5 * h
+                    beta = D * (ma + mj) * sp_ * r2
+                    q = 1.0 / (1.0 + 0.6 * beta)
+                    xt = x0 * (1.0 - 0.4 * beta) * q
+                    kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
+                    v_g[a] -= mj * kick * r
+                    v_d[b] += ma * kick * r
 
     @numba.njit(cache=True)
     def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
@@ -192,14 +257,12 @@ if HAVE_NUMBA:
                 else:
                     D = 0.5 * h
                     beta = D * (ma + mj) * sp_ * r2
-                    xt = x0 * (1.0 - 0.4 * beta) / (1.0 + 0.6 * beta)
-                    y = 0.6 * xt + 0.4 * x0
-                    x1 = (1.4 * xt - 0.4 * x0) / (1.0 + 0.6 * beta)
+                    q = 1.0 / (1.0 + 0.6 * beta)
+                    xt = x0 * (1.0 - 0.4 * beta) * q
+                    kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
                     for d in range(dim):
-                        vta = v_g[a, d] - D * mj * sp_ * y * dx[p, d]
-                        vtj = v_d[b, d] + D * ma * sp_ * y * dx[p, d]
-                        v_g[a, d] = 1.4 * vta - 0.4 * v_g[a, d] - 0.6 * D * mj * sp_ * x1 * dx[p, d]
-                        v_d[b, d] = 1.4 * vtj - 0.4 * v_d[b, d] + 0.6 * D * ma * sp_ * x1 * dx[p, d]
+                        v_g[a, d] -= mj * kick * dx[p, d]
+                        v_d[b, d] += ma * kick * dx[p, d]
 
 
 def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
@@ -210,10 +273,17 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
     if fast and HAVE_NUMBA:
         v_g = np.array(v_g, dtype=float, order="C")
         v_d = np.array(v_d, dtype=float, order="C")
-        _sweeps_compiled(np.ascontiguousarray(i, dtype=np.int64), np.ascontiguousarray(j, dtype=np.int64),
-                         np.ascontiguousarray(dx, dtype=float), np.ascontiguousarray(s, dtype=float),
-                         np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),
-                         v_g, v_d, float(dt), int(n), int(scheme))
+        dx = np.ascontiguousarray(dx, dtype=float)
+        args = (np.ascontiguousarray(s, dtype=float), np.ascontiguousarray(m_g, dtype=float),
+                np.ascontiguousarray(m_d, dtype=float))
+        i = np.ascontiguousarray(i, dtype=np.int64)
+        j = np.ascontiguousarray(j, dtype=np.int64)
+        if dx.shape[1] == 1:  # flat arrays: the inner loop over dimensions costs a third here
+            # reshape(-1) of a C-contiguous [n, 1] array is a contiguous view (typed as such by numba)
+            _sweeps_compiled_1d(i, j, dx.reshape(-1), *args, v_g.reshape(-1), v_d.reshape(-1), float(dt), int(n),
+                                int(scheme))
+        else:
+            _sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), int(scheme))
         return v_g, v_d
     return pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
 

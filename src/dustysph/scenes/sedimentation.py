@@ -48,6 +48,7 @@ from scipy.integrate import cumulative_trapezoid
 
 from .. import kernel
 from ..config import CaseError
+from ..pairs import cross_pairs
 from ..schema import choice, integer, num
 from ..state import Phase, State
 from ..theory import sedimentation as theory
@@ -68,6 +69,9 @@ PARAMS = {
                              "(gas.theta inside the layer, 1 outside).", ["summation", "step"], "summation"),
     "wall_ghosts": choice("Wall ghosts: `hydrostatic` (mirror ghosts with the pressure continued by "
                           "exp(2 g d / c^2)) or `mirror` (plain mirror).", ["hydrostatic", "mirror"], "hydrostatic"),
+    "gas_lattice": choice("Gas particles: `uniform` (cell centres of a uniform lattice, spacing (xmax - xmin)/n, "
+                          "masses m_a = rhohat_g(x_a) dp) or `equal_mass` (equal masses at the mass medians of "
+                          "rhohat_g, the paper's suggestion).", ["uniform", "equal_mass"], "uniform"),
     "grid": integer("Points of the fine grid used to build the initial profiles.", 8001, minimum=101),
 }
 
@@ -76,8 +80,10 @@ def check(doc: dict) -> None:
     sc, dom = doc["scene"], doc["domain"]
     if dom["periodic"]:
         raise CaseError("domain.periodic", "the sedimentation scene has rigid walls; periodic must be false")
-    if not (dom["xmin"] <= sc["layer_bottom"] < sc["layer_top"] <= dom["xmax"]):
-        raise CaseError("scene.layer_top", "need xmin <= layer_bottom < layer_top <= xmax")
+    if not dom["xmin"] <= sc["layer_bottom"] < sc["layer_top"]:
+        raise CaseError("scene.layer_bottom", "need domain.xmin <= layer_bottom < layer_top")
+    if not sc["layer_top"] <= dom["xmax"]:
+        raise CaseError("scene.layer_top", "must be <= domain.xmax")
     if not doc["physics"]["pressure"]:
         raise CaseError("physics.pressure", "the sedimentation scene needs the gas pressure")
     if not doc["physics"]["walls"]:
@@ -136,10 +142,13 @@ def quasi_static_gas_flux(x, theta_g, rho_g, J_d, rho_d, lam):
 
 def smoothed(x, x_p, q_p, h):
     """sum_p q_p W(x - x_p, h): the SPH field of particle quantities q_p (e.g. m_j for rhohat_d)."""
+    x = np.asarray(x, dtype=float)
+    out = np.zeros(x.size)
     if x_p.size == 0:
-        return np.zeros_like(np.asarray(x, dtype=float))
-    r = np.abs(np.asarray(x, dtype=float)[:, None] - x_p[None, :])
-    return (kernel.W(r, h, 1) * q_p[None, :]).sum(1)
+        return out
+    pp = cross_pairs(x[:, None], np.asarray(x_p, dtype=float)[:, None], kernel.SUPPORT * h)
+    np.add.at(out, pp.i, kernel.W(pp.r, h, 1) * np.asarray(q_p, dtype=float)[pp.j])
+    return out
 
 
 def shepard(x, p: Phase, q, h):
@@ -203,13 +212,20 @@ def build(case):
     if case["scene.start"] == "equilibrium":
         mass = np.trapezoid(theta_gX * rho_gX, X)
         rho_gX = equilibrium_gas_density(X, theta_gX, rhohat_dX, lam, mass)
-    x_g, m_g = equal_mass_positions(X, theta_gX * rho_gX, n_g)
+    if case["scene.gas_lattice"] == "uniform":
+        x_g = xmin + (np.arange(n_g) + 0.5) * dp
+    else:
+        x_g, _ = equal_mass_positions(X, theta_gX * rho_gX, n_g)
     if case["scene.gas_theta_init"] == "summation":
         theta_g = 1.0 - smoothed(x_g, x_d, m_d, h) / rho_d  # (2.10)
     else:
         theta_g = np.interp(x_g, X, theta_gX)
     rho_g = np.interp(x_g, X, rho_gX)
-    gas = Phase(x=x_g[:, None], v=np.zeros((n_g, 1)), m=np.full(n_g, m_g), rhohat=theta_g * rho_g, theta=theta_g)
+    if case["scene.gas_lattice"] == "uniform":
+        m_g = theta_g * rho_g * dp
+    else:
+        m_g = np.full(n_g, np.trapezoid(theta_gX * rho_gX, X) / n_g)
+    gas = Phase(x=x_g[:, None], v=np.zeros((n_g, 1)), m=m_g, rhohat=theta_g * rho_g, theta=theta_g)
 
     if case["scene.start"] == "equilibrium" and n_d:
         rho_g_at_d = np.interp(x_d, X, rho_gX)

@@ -1,0 +1,81 @@
+# The falling dust layer (Monaghan 1997, section 7, Figs 4-7): the walls, the layer, the kinematic theories.
+configfile: "workflow/config/sedimentation.yaml"
+
+SED_CODE = [
+    "src/dustysph/studies/sedimentation.py",
+    "src/dustysph/scenes/sedimentation.py",
+    "src/dustysph/theory/sedimentation.py",
+    "src/dustysph/walls.py",
+]
+SED_TABLES = [
+    f"results/tables/sedimentation_{name}.csv"
+    for name in ("runs", "summary", "frames", "series", "kynch", "profiles", "gradient")
+]
+SED_FIGURES = [
+    f"results/figures/sedimentation_{name}.png"
+    for name in ("fig4", "fig5", "fig6", "fig7", "kynch", "gradient", "walls")
+]
+
+REPORT_INPUTS += [
+    "results/metrics/sedimentation.json",
+    "results/metrics/sedimentation_walls.json",
+    "results/tables/sedimentation_summary.csv",
+] + SED_FIGURES
+
+
+rule sedimentation_layer:
+    """Every variant of the falling layer in one process, and both kinematic theories."""
+    input:
+        SED_CODE,
+        case=config["sedimentation"]["case"],
+        config="workflow/config/sedimentation.yaml",
+        paper="src/dustysph/data/paper_sedimentation.yaml",
+    output:
+        SED_TABLES,
+        metrics="results/metrics/sedimentation.json",
+    log:
+        "results/logs/sedimentation_layer.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.sedimentation layer --config {input.config} --out results > {log} 2>&1"
+
+
+rule sedimentation_walls:
+    """The dust-free atmosphere between the walls: hydrostatic ghosts and the alternatives."""
+    input:
+        SED_CODE,
+        case=config["sedimentation"]["case"],
+        config="workflow/config/sedimentation.yaml",
+    output:
+        table="results/tables/sedimentation_walls.csv",
+        metrics="results/metrics/sedimentation_walls.json",
+    log:
+        "results/logs/sedimentation_walls.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.sedimentation walls --config {input.config} --out results > {log} 2>&1"
+
+
+rule sedimentation_figures:
+    """Figs 4-7, the kinematic comparison, the gradient and the walls, from the tables only."""
+    input:
+        SED_TABLES,
+        "results/tables/sedimentation_walls.csv",
+        code="src/dustysph/studies/sedimentation.py",
+        config="workflow/config/sedimentation.yaml",
+    output:
+        SED_FIGURES,
+    log:
+        "results/logs/sedimentation_figures.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.sedimentation figure --config {input.config} --out results > {log} 2>&1"
