@@ -83,7 +83,9 @@ def test_two_stage_amplification_properties():
     assert np.all(a[b > 2.5] < 0) and np.all(a[b < 2.5] > 0)
     # series (4.4): 1 - b + 0.51 b^2; BE (4.6): 1 - b + b^2; exact 1 - b + 0.5 b^2
     small = 1e-3
-    assert (theory.amplification_two_stage(small) - (1 - small + 0.51 * small**2)) == pytest.approx(0, abs=1e-11)
+    # the next term is O(b^3) = 1e-9 with an order-one coefficient
+    assert (theory.amplification_two_stage(small) - (1 - small + 0.51 * small**2)) == pytest.approx(0, abs=1e-9)
+    assert abs(theory.amplification_two_stage(small) - (1 - small + 0.50 * small**2)) > 5e-9  # 0.01 b^2 is real
     err_ratio = ((theory.amplification_backward_euler(small) - np.exp(-small))
                  / (theory.amplification_two_stage(small) - np.exp(-small)))
     assert err_ratio == pytest.approx(50, rel=0.01)  # "a factor 50 smaller", to O(b)

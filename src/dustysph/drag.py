@@ -136,11 +136,27 @@ def exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
     return _unstack(v, ng, dim)
 
 
+DENSE_EXACT_MAX = 3000  # unknowns up to which exp(-A dt) is taken by a symmetric eigendecomposition
+
+
 def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
-    """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference)."""
+    """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference).
+
+    A = M^-1 L with L symmetric, so B = M^(1/2) A M^(-1/2) is symmetric and
+    exp(-A dt) = M^(-1/2) V exp(-Lambda dt) V^T M^(1/2): exact and cheap for
+    small systems at any stiffness.  Larger systems use scipy's
+    expm_multiply, whose cost grows with |A| dt.
+    """
     ng, dim = v_g.shape
     A = drag_matrix(pairs, s, m_g, m_d)
-    return _unstack(spla.expm_multiply(-dt * A, _stack(v_g, v_d)), ng, dim)
+    v0 = _stack(v_g, v_d)
+    if A.shape[0] > DENSE_EXACT_MAX:
+        return _unstack(spla.expm_multiply(-dt * A, v0), ng, dim)
+    root_m = np.sqrt(np.repeat(np.concatenate([m_g, m_d]), dim))
+    B = (root_m[:, None] * A.toarray()) / root_m[None, :]
+    lam, V = np.linalg.eigh(0.5 * (B + B.T))
+    w = V @ (np.exp(-np.clip(lam, 0.0, None) * dt) * (V.T @ (root_m * v0)))
+    return _unstack(w / root_m, ng, dim)
 
 
 def _two_stage_kick(x0: float, beta: float) -> float:

@@ -28,3 +28,10 @@ def parse_variant(name: str) -> dict:
     if name == "default":
         return {}
     return dict(item.split("=", 1) for item in name.split(","))
+
+
+def set_args(variant: str) -> str:
+    """`--set` arguments of a variant directory name (key=value,key=value), shell-quoted."""
+    import shlex
+
+    return " ".join(f"--set {shlex.quote(k + '=' + v)}" for k, v in sorted(parse_variant(variant).items()))

@@ -1,15 +1,8 @@
 # Shared pieces: the generic run rule and the list of report inputs.
-import shlex
-
-from dustysph.layout import parse_variant
+from dustysph.layout import set_args
 
 # Every topic appends the metrics, figures and tables its report section reads.
 REPORT_INPUTS = []
-
-
-def set_args(wildcards):
-    """`--set` arguments of a variant directory name (key=value,key=value)."""
-    return " ".join(f"--set {shlex.quote(k + '=' + v)}" for k, v in sorted(parse_variant(wildcards.variant).items()))
 
 
 rule run_case:
@@ -20,8 +13,10 @@ rule run_case:
         particles="results/runs/{case}/{variant}/particles.csv",
         summary="results/runs/{case}/{variant}/summary.json",
     params:
-        sets=set_args,
+        sets=lambda wc: set_args(wc.variant),
         out=lambda wc: f"results/runs/{wc.case}/{wc.variant}",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/run/{case}/{variant}.log",
     threads: 1

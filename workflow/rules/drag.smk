@@ -31,6 +31,8 @@ rule table1:
         table="results/tables/table1.csv",
         hypotheses="results/tables/table1_hypotheses.csv",
         metrics="results/metrics/table1.json",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/table1.log",
     threads: 1
@@ -47,6 +49,8 @@ rule table1_figure:
         code="src/dustysph/studies/table1.py",
     output:
         "results/figures/table1.png",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/table1_figure.log",
     threads: 1
@@ -65,6 +69,8 @@ rule two_streams_metrics:
         code="src/dustysph/studies/two_streams.py",
     output:
         "results/metrics/two_streams.json",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/two_streams_metrics.log",
     threads: 1
@@ -83,6 +89,8 @@ rule two_streams_figures:
     output:
         "results/figures/two_streams_K10.png",
         "results/figures/two_streams_K1000.png",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/two_streams_figures.log",
     threads: 1

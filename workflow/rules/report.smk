@@ -7,6 +7,8 @@ rule provenance:
         REPORT_INPUTS,
     output:
         "results/provenance.json",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/provenance.log",
     threads: 1
@@ -23,6 +25,8 @@ rule claims:
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
     output:
         "results/claims.csv",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/claims.log",
     threads: 1
@@ -47,6 +51,8 @@ rule report:
     output:
         html="report/dustysph.html",
         pdf="report/dustysph.pdf",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/report.log",
     threads: 1

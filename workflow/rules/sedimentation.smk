@@ -33,6 +33,8 @@ rule sedimentation_layer:
     output:
         SED_TABLES,
         metrics="results/metrics/sedimentation.json",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/sedimentation_layer.log",
     threads: 1
@@ -52,6 +54,8 @@ rule sedimentation_walls:
     output:
         table="results/tables/sedimentation_walls.csv",
         metrics="results/metrics/sedimentation_walls.json",
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/sedimentation_walls.log",
     threads: 1
@@ -71,6 +75,8 @@ rule sedimentation_figures:
         config="workflow/config/sedimentation.yaml",
     output:
         SED_FIGURES,
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/sedimentation_figures.log",
     threads: 1

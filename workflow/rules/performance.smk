@@ -1,0 +1,243 @@
+# Speed against accuracy (issue 6): work-precision, stability where methods fail, sweeps and
+# pair order, scaling against a compiled C loop, and the cheapest configuration of every case.
+# Parameters: workflow/config/performance.yaml.  Studies write data; rule perf_figures
+# (cheap, kept local on a cluster) draws it.  Timings are of the machine that runs the rule.
+configfile: "workflow/config/performance.yaml"
+
+PERF_CONFIG = "workflow/config/performance.yaml"
+PERF_WP = config["performance"]["work_precision"]
+PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
+
+REPORT_INPUTS += [
+    "results/metrics/work_precision.json",
+    "results/metrics/work_precision_wave.json",
+    "results/metrics/stability.json",
+    "results/metrics/stability_courant.json",
+    "results/metrics/sweeps.json",
+    "results/metrics/performance.json",
+    "results/metrics/economy.json",
+    "results/tables/work_precision_cheapest.csv",
+    "results/tables/work_precision_orders.csv",
+    "results/tables/stability_same_dt_K1000.csv",
+    "results/tables/stability_courant.csv",
+    "results/tables/sweeps_satisfactory.csv",
+    "results/tables/scaling.csv",
+    "results/tables/economy_cases.csv",
+    "results/tables/economy_cheapest.csv",
+] + expand("results/figures/work_precision_{scene}.png", scene=PERF_WP_SCENES) + [
+    "results/figures/work_precision_split.png",
+    "results/figures/stability_two_stage.png",
+    "results/figures/stability_explicit.png",
+    "results/figures/sweeps_orders.png",
+    "results/figures/scaling.png",
+]
+
+localrules:
+    perf_figures,
+
+
+rule perf_work_precision_drag:
+    """Error against time and pair updates, every drag scheme, three frozen drag scenes."""
+    input:
+        "cases/single_dust.yaml",
+        "cases/two_streams.yaml",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/work_precision.py",
+    output:
+        "results/metrics/work_precision.json",
+        "results/tables/work_precision.csv",
+        "results/tables/work_precision_cheapest.csv",
+        "results/tables/work_precision_orders.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_work_precision_drag.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.work_precision drag --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_work_precision_wave:
+    """The dusty wave, every term on, over a ladder of dt."""
+    input:
+        "cases/dustywave.yaml",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/work_precision.py",
+    output:
+        "results/metrics/work_precision_wave.json",
+        "results/tables/work_precision_wave.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_work_precision_wave.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.work_precision wave --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_stability_drag:
+    """Explicit Euler boundary, two-stage negative amplification, explicit vs implicit at one dt."""
+    input:
+        "cases/single_dust.yaml",
+        "cases/two_streams.yaml",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/stability.py",
+    output:
+        "results/metrics/stability.json",
+        "results/tables/stability_explicit_bisection.csv",
+        "results/tables/stability_two_stage_one_pair.csv",
+        "results/tables/stability_two_stage_oscillation.csv",
+        "results/tables/stability_same_dt_K1000.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_stability_drag.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.stability drag --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_stability_courant:
+    """The Courant limit of the predictor-corrector on the wave, drag implicit and explicit."""
+    input:
+        "cases/dustywave.yaml",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/stability.py",
+    output:
+        "results/metrics/stability_courant.json",
+        "results/tables/stability_courant.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_stability_courant.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.stability courant --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_sweeps:
+    """Sweeps and pair order at infinite drag; 'two sweeps are satisfactory' in numbers."""
+    input:
+        "cases/single_dust.yaml",
+        "cases/two_streams.yaml",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/sweeps.py",
+    output:
+        "results/metrics/sweeps.json",
+        "results/tables/sweeps_infinite_drag.csv",
+        "results/tables/sweeps_satisfactory.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_sweeps.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.sweeps run --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_scaling:
+    """Time per step against N = 1e3 ... 1e6 and the C reference loop (dustysph bench drag)."""
+    input:
+        "cases/two_streams.yaml",
+        "src/dustysph/bench.py",
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/performance.py",
+    output:
+        "results/metrics/performance.json",
+        "results/tables/scaling.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_scaling.log",
+    threads: 1
+    resources:
+        mem_mb=3000,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.performance scaling --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_economy:
+    """Every case: physics, particle counts, wall time; the cheapest configuration passing its checks."""
+    input:
+        expand("cases/{name}.yaml", name=glob_wildcards("cases/{name}.yaml").name),
+        expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
+        config=PERF_CONFIG,
+        code="src/dustysph/studies/economy.py",
+    output:
+        "results/metrics/economy.json",
+        "results/tables/economy_cases.csv",
+        "results/tables/economy_trials.csv",
+        "results/tables/economy_cheapest.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_economy.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.economy run --config {input.config} --out results > {log} 2>&1"
+
+
+rule perf_figures:
+    """Every figure of the performance studies, from their tables (cheap: one process, kept local)."""
+    input:
+        "results/tables/work_precision.csv",
+        "results/tables/work_precision_wave.csv",
+        "results/metrics/stability.json",
+        "results/tables/stability_explicit_bisection.csv",
+        "results/tables/stability_two_stage_one_pair.csv",
+        "results/tables/stability_two_stage_oscillation.csv",
+        "results/metrics/sweeps.json",
+        "results/tables/sweeps_infinite_drag.csv",
+        "results/metrics/performance.json",
+        "results/tables/scaling.csv",
+        code="src/dustysph/studies/performance_figures.py",
+    output:
+        expand("results/figures/work_precision_{scene}.png", scene=PERF_WP_SCENES),
+        "results/figures/work_precision_split.png",
+        "results/figures/stability_two_stage.png",
+        "results/figures/stability_explicit.png",
+        "results/figures/sweeps_orders.png",
+        "results/figures/scaling.png",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/perf_figures.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.performance_figures all --out results > {log} 2>&1"

@@ -1,0 +1,94 @@
+# The wave test (Monaghan 1997, section 7, Fig. 3) and the dusty-wave dispersion study.
+configfile: "workflow/config/waves.yaml"
+
+WAVES_CODE = [
+    "src/dustysph/studies/waves.py",
+    "src/dustysph/studies/waves_linear.py",
+    "src/dustysph/scenes/waves.py",
+    "src/dustysph/scenes/dustywave.py",
+    "src/dustysph/theory/waves.py",
+]
+
+REPORT_INPUTS += [
+    "results/metrics/waves.json",
+    "results/metrics/waves_dispersion.json",
+    "results/tables/waves_pulse_summary.csv",
+    "results/tables/waves_dispersion_summary.csv",
+    "results/figures/waves_fig3.png",
+    "results/figures/waves_pulse_speed.png",
+    "results/figures/waves_dispersion.png",
+    "results/figures/waves_overdamping.png",
+]
+
+
+rule waves_pulse:
+    """Fig. 3: the Gaussian pulse, stated and consistent parameters, over h/dx and the box length."""
+    input:
+        WAVES_CODE,
+        case="cases/waves.yaml",
+        config="workflow/config/waves.yaml",
+        paper="src/dustysph/data/paper_waves.yaml",
+    output:
+        metrics="results/metrics/waves.json",
+        table="results/tables/waves_pulse.csv",
+        summary="results/tables/waves_pulse_summary.csv",
+        profiles="results/tables/waves_fig3.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/waves_pulse.log",
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.waves pulse --config {input.config} --out results > {log} 2>&1"
+
+
+rule waves_dispersion:
+    """Phase speed and damping of the periodic dusty wave against K, at each resolution."""
+    input:
+        WAVES_CODE,
+        case="cases/dustywave.yaml",
+        config="workflow/config/waves.yaml",
+    output:
+        metrics="results/metrics/waves_dispersion.json",
+        table="results/tables/waves_dispersion.csv",
+        summary="results/tables/waves_dispersion_summary.csv",
+        theory="results/tables/waves_dispersion_theory.csv",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/waves_dispersion.log",
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.waves dispersion --config {input.config} --out results > {log} 2>&1"
+
+
+rule waves_figures:
+    """The wave figures, drawn from the tables alone (restyling reruns no simulation)."""
+    input:
+        "results/tables/waves_pulse.csv",
+        "results/tables/waves_fig3.csv",
+        "results/tables/waves_dispersion.csv",
+        "results/tables/waves_dispersion_theory.csv",
+        paper="src/dustysph/data/paper_waves.yaml",
+        code="src/dustysph/studies/waves.py",
+    output:
+        "results/figures/waves_fig3.png",
+        "results/figures/waves_pulse_speed.png",
+        "results/figures/waves_dispersion.png",
+        "results/figures/waves_overdamping.png",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/waves_figures.log",
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
+    shell:
+        "python -m dustysph.studies.waves figures --out results > {log} 2>&1"
