@@ -19,3 +19,4 @@ introduction:
 sections:
   - include: sections/drag.yaml
   - include: sections/sedimentation.yaml
+  - include: sections/performance.yaml

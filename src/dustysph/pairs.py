@@ -122,19 +122,43 @@ def _finish(xa, xb, ia, jb, radius, box) -> PairList:
 if HAVE_NUMBA:
 
     @numba.njit(cache=True)
-    def _pairs_1d_compiled(xa, xb, xs, idx, radius, L, upper):  # pragma: no cover - compiled
-        """Pairs (a, j) with |xa[a] - xb[j]| < radius in canonical order.
+    def _is_sorted(x):  # pragma: no cover - compiled
+        for k in range(1, x.size):
+            if x[k] < x[k - 1]:
+                return False
+        return True
+
+    @numba.njit(cache=True)
+    def _search_window(xs, xa, radius, perm, lo, hi):  # pragma: no cover - compiled
+        """lo, hi with xs[lo:hi] the candidates in [xa - radius, xa + radius], as np.searchsorted.
+
+        One linear merge of the sorted xs with the queries in ascending order:
+        xa itself when ``perm`` is empty, else xa[perm].
+        """
+        nb = xs.size
+        kl = 0
+        kh = 0
+        for k in range(xa.size):
+            a = perm[k] if perm.size else k
+            left = xa[a] - radius
+            right = xa[a] + radius
+            while kl < nb and xs[kl] < left:
+                kl += 1
+            while kh < nb and xs[kh] <= right:
+                kh += 1
+            lo[a] = kl
+            hi[a] = kh
+
+    @numba.njit(cache=True)
+    def _count_1d(xa, xb, xs, idx, lo, hi, radius, L, upper):  # pragma: no cover - compiled
+        """Number of pairs |xa[a] - xb[j]| < radius among the candidates xs[lo:hi] of each a.
 
         xs, idx: candidate positions sorted ascending and the index into xb of
         each (periodic images included); L > 0 wraps separations to the
         minimum image as ``_wrap`` does; ``upper`` keeps only j > a.
         """
-        na = xa.size
-        lo = np.searchsorted(xs, xa - radius, side="left")
-        hi = np.searchsorted(xs, xa + radius, side="right")
-        counts = np.zeros(na, np.int64)
-        for a in range(na):
-            c = 0
+        n = 0
+        for a in range(xa.size):
             for k in range(lo[a], hi[a]):
                 jb = idx[k]
                 if upper and jb <= a:
@@ -143,17 +167,20 @@ if HAVE_NUMBA:
                 if L > 0.0:
                     d = d - L * np.rint(d / L)
                 if np.sqrt(d * d) < radius:
-                    c += 1
-            counts[a] = c
-        n = 0
-        for a in range(na):
-            n += counts[a]
-        ia = np.empty(n, np.int64)
-        ja = np.empty(n, np.int64)
-        dx = np.empty(n)
-        r = np.empty(n)
+                    n += 1
+        return n
+
+    @numba.njit(cache=True)
+    def _fill_1d(xa, xb, xs, idx, lo, hi, radius, L, upper, ia, ja, dx, r):  # pragma: no cover - compiled
+        """Write the pairs counted by ``_count_1d`` in canonical order (by a, then j)."""
+        # Candidates come by increasing j when xs is xb itself, in order; else sort each group.
+        ordered = L == 0.0 and xs.size == xb.size
+        for k in range(idx.size):
+            if idx[k] != k:
+                ordered = False
+                break
         p = 0
-        for a in range(na):
+        for a in range(xa.size):
             start = p
             for k in range(lo[a], hi[a]):
                 jb = idx[k]
@@ -165,39 +192,47 @@ if HAVE_NUMBA:
                 rr = np.sqrt(d * d)
                 if rr < radius:
                     ia[p] = a
-                    q = p  # insertion by j: a group is a handful of pairs, already sorted unless wrapped
-                    while q > start and ja[q - 1] > jb:
-                        ja[q] = ja[q - 1]
-                        dx[q] = dx[q - 1]
-                        r[q] = r[q - 1]
-                        q -= 1
+                    q = p
+                    if not ordered:  # insertion by j: a group is a handful of pairs
+                        while q > start and ja[q - 1] > jb:
+                            ja[q] = ja[q - 1]
+                            dx[q] = dx[q - 1]
+                            r[q] = r[q - 1]
+                            q -= 1
                     ja[q] = jb
                     dx[q] = d
                     r[q] = rr
                     p += 1
-        return ia, ja, dx, r
 
 
 def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool) -> PairList:
+    """The compiled 1D search; every large array is allocated by numpy (which asks for huge pages)."""
     a = np.ascontiguousarray(xa[:, 0], dtype=float)
     b = np.ascontiguousarray(xb[:, 0], dtype=float)
-    index = np.arange(b.size)
+    radius = float(radius)
     L = 0.0
     if box is not None and box.periodic:
         if np.any(2.0 * radius >= box.length):
             raise ValueError("pairs: the kernel support 2h must be less than half the periodic box")
-        lo, hi, L = box.lo[0], box.hi[0], float(box.length[0])
-        left = b < lo + radius
-        right = b >= hi - radius
-        b_ext = np.concatenate([b, b[left] + L, b[right] - L])
-        index = np.concatenate([index, index[left], index[right]])
+        lo_box, hi_box, L = float(box.lo[0]), float(box.hi[0]), float(box.length[0])
+        right = np.flatnonzero(b >= hi_box - radius)
+        left = np.flatnonzero(b < lo_box + radius)
+        # images below, b, images above: sorted whenever b is
+        xs = np.concatenate([b[right] - L, b, b[left] + L])
+        index = np.concatenate([right, np.arange(b.size), left])
     else:
-        b_ext = b
-    if b_ext.size > 1 and not np.all(b_ext[1:] >= b_ext[:-1]):  # a lattice is usually sorted already
-        order = np.argsort(b_ext, kind="stable")
-        b_ext, index = b_ext[order], index[order]
-    ia, jb, dx, r = _pairs_1d_compiled(a, b, b_ext, index, float(radius), L, upper)
-    return PairList(ia, jb, dx.reshape(-1, 1), r)
+        xs, index = b, np.arange(b.size)
+    if not _is_sorted(xs):  # particles have crossed; timsort is linear on nearly sorted data
+        order = np.argsort(xs, kind="stable")
+        xs, index = xs[order], index[order]
+    perm = np.empty(0, np.int64) if _is_sorted(a) else np.argsort(a, kind="stable")
+    lo, hi = np.empty(a.size, np.int64), np.empty(a.size, np.int64)
+    _search_window(xs, a, radius, perm, lo, hi)
+    args = (a, b, xs, index, lo, hi, radius, L, upper)
+    n = _count_1d(*args)
+    ia, jb, dx, r = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n), np.empty(n)
+    _fill_1d(*args, ia, jb, dx, r)
+    return PairList(ia, jb, dx.reshape(n, 1), r)
 
 
 def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
@@ -248,10 +283,9 @@ def order_pairs(pairs: PairList, order: str, seed: int = 0) -> PairList:
     elif order == "random":
         idx = np.random.default_rng(seed).permutation(n)
     elif order == "colour":
-        from .colouring import edge_colouring
+        from .colouring import colour_groups, edge_colouring
 
-        colour = edge_colouring(pairs.i, pairs.j)
-        idx = np.lexsort((np.arange(n), colour))
+        idx, _ = colour_groups(edge_colouring(pairs.i, pairs.j))
     else:
         raise ValueError(f"pairs: unknown order {order!r}; expected one of {ORDERS}")
     return pairs.take(idx)

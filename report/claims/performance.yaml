@@ -1,0 +1,81 @@
+# Claims on speed, stability and sweep convergence (Monaghan 1997, sections 3-5), checked by the
+# rules of workflow/rules/performance.smk.
+- id: perf-explicit-limit-paper
+  section: performance-stability
+  statement: "Explicit Euler on the two streams is stable only for dt < 0.5/K: the boundary measured by bisection on dt in real runs (K = 1000), in units of 1/K."
+  paper: {value: 0.5, text: "the explicit Euler requires a time step < 0.5/K for stability"}
+  reference: paper
+  ours: stability.two_streams_K1000_dtK_measured
+  compare: rel
+  tolerance: 0.02
+  tolerance_why: "0.5/K is the continuum limit 2/(K(1/ρ̂_g + 1/ρ̂_d)); the SPH drag matrix replaces the continuum rate by kernel sums over the lattice, which for h = 1.5 dp are 1 to within 2 %."
+  checked_in: "rule perf_stability_drag"
+
+- id: perf-explicit-limit-sph
+  section: performance-stability
+  statement: "The measured explicit boundary is the exact 2/λ_max of the SPH drag matrix at the initial positions (K = 1000)."
+  paper: {value: null, text: "(not in the paper) forward Euler on dv/dt = −A v is stable iff dt λ ≤ 2 for every eigenvalue λ of A"}
+  reference: theory
+  theory: stability.two_streams_K1000_dtK_theory_sph
+  ours: stability.two_streams_K1000_dtK_measured
+  compare: rel
+  tolerance: 0.003
+  tolerance_why: "The bisection brackets the boundary to 2⁻¹⁰ of [0, 4/λ_max], i.e. 0.2 % of 2/λ_max; the two streams reach their common velocity within a few steps, after which the lattice moves almost rigidly, so A hardly changes over the 200 steps."
+  checked_in: "rule perf_stability_drag"
+
+- id: perf-two-sweeps-tenfold-nn
+  section: performance-sweeps
+  statement: "With infinite drag and alternate, equally spaced gas and dust coupled to their nearest neighbours, two sweeps (gas-major) reduce the velocity difference by a factor close to 10: measured with the library's sweep on a periodic lattice."
+  paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference between the dust and gas fluids is reduced by a factor close to 10"}
+  reference: theory
+  theory: sweeps.nn_theory_reduction_two_sweeps
+  ours: sweeps.nearest_gas_major_sweeps2_reduction
+  compare: rel
+  tolerance: 1.0e-6
+  tolerance_why: "The chain calculation gives exactly (1 − w + w²)²/(w(1 − w))² = 9 for equal masses; K = 1e16 leaves each pair a relative velocity below 1e-10 of its start, and the middle half of a 64-particle periodic lattice is the infinite chain."
+  checked_in: "rule perf_sweeps; tests/test_performance_studies.py"
+
+- id: perf-two-sweeps-tenfold-real
+  section: performance-sweeps
+  statement: "The ten-fold reduction after two sweeps at infinite drag also holds for the paper's smoothing length h = 1.5 dp (six pairs per particle) in the gas-major order."
+  paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference ... is reduced by a factor close to 10"}
+  reference: paper
+  ours: sweeps.real_gas_major_sweeps2_reduction
+  compare: rel
+  tolerance: 0.15
+  tolerance_why: "The paper's 'close to 10' for the nearest-neighbour chain is 9; a reduction within 15 % of 10 covers that reading."
+  explanation:
+    statement: "With six pairs per particle the gas-major order (and dust-major) passes the relative velocity along the chain and reduces it only about two-fold per two sweeps; taking the pairs by distance, nearest first, reduces it by more than ten in two sweeps (as do the random and colour orders), so the claim depends on the unstated pair order."
+    metric: sweeps.real_distance_two_sweeps_at_least_tenfold
+    expect: 1
+    atol: 0
+  checked_in: "rule perf_sweeps"
+
+- id: perf-two-sweeps-satisfactory
+  section: performance-sweeps
+  statement: "Two sweeps of the two-stage scheme give satisfactory convergence for all the drag tests (Table I at K = 0.01, 0.1, 1; two streams at K = 10 and 1000): largest error over every step, against the exact solution of the SPH drag system, in units of the initial velocity spread."
+  paper: {value: null, text: "As before two complete sweeps give satisfactory convergence."}
+  reference: theory
+  theory: sweeps.exact_reference_error
+  ours: sweeps.two_stage_two_sweeps_error_max_over_scenes
+  compare: abs
+  tolerance: 0.01
+  tolerance_why: "'Satisfactory' is read as invisible in the paper's velocity plots: 1 % of the velocity range is about the width of a plotted symbol."
+  explanation:
+    statement: "The largest error comes from the first step at K = 1000 (λ_max dt ≈ 12), where two sweeps leave about a tenth of the velocity difference; by the paper's last frame (15 steps) every scene is within 1 %."
+    metric: sweeps.two_stage_two_sweeps_error_final_max_over_scenes
+    expect: 0.0
+    atol: 0.01
+  checked_in: "rule perf_sweeps"
+
+- id: perf-two-stage-negative
+  section: performance-stability
+  statement: "The two-stage amplification (4.4) changes sign at b = 2.5 (measured in runs of one gas-dust pair, one sweep, by bisection on b)."
+  paper: {value: null, text: "(4.4): y1 = y0 (1 − 0.4b)/(1 + 0.3b)², stated for small b; the paper does not discuss b > 2.5"}
+  reference: theory
+  theory: stability.two_stage_sign_change_b_theory
+  ours: stability.two_stage_sign_change_b_measured
+  compare: rel
+  tolerance: 1.0e-5
+  tolerance_why: "The bisection on b runs 20 halvings of [2, 3] (1e-6); the pair update is (4.4) exactly, so only the bisection limits the agreement."
+  checked_in: "rule perf_stability_drag; tests/test_performance_studies.py"

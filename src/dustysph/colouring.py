@@ -1,0 +1,197 @@
+"""Edge colouring of the bipartite gas-dust pair graph, and the sweep it allows.
+
+A sweep of the pairwise drag (Monaghan 1997, sections 3 and 4) is
+sequential: each pair update reads the velocities the previous updates
+wrote.  Pairs that share no particle commute, so if the pairs are ordered
+colour by colour, where no two pairs of one colour share a particle, every
+colour group can be updated at once and the result is *exactly* the
+sequential sweep in that order (the same arithmetic on the same numbers).
+
+The pair graph is bipartite (gas on one side, dust on the other), so by
+Koenig's edge-colouring theorem it can be coloured with exactly Delta
+colours, Delta its maximum degree; no proper colouring has fewer, because
+the Delta pairs of the busiest particle all need different colours.
+:func:`edge_colouring` reaches Delta by the alternating-path method: colour
+the pairs one at a time; if the colour ``a`` free at the gas end is taken at
+the dust end, where ``b`` is free, swap ``a`` and ``b`` along the path of
+alternating ``a``/``b`` pairs that starts at the dust end.  In a bipartite
+graph that path never returns to the gas end, so afterwards ``a`` is free at
+both (e.g. Schrijver, Combinatorial Optimization, 2003, section 20.1).
+Cost: O(P) per swap path in the worst case; on an SPH lattice the paths are
+a few pairs long, so it is close to linear in the number of pairs P.
+
+The loop is plain Python, compiled by numba when it is installed (the same
+function either way, so both give the same colouring).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
+
+
+def _alternating_path_colouring(u, w, n_u, n_w, delta):
+    """Colour the edges (u[e], w[e]) of a bipartite graph with ``delta`` colours.
+
+    ``at_u[x, c]`` / ``at_w[y, c]`` hold the edge of colour c at a vertex, or -1.
+    """
+    n = u.size
+    colour = np.full(n, -1, np.int64)
+    at_u = np.full((n_u, delta), -1, np.int64)
+    at_w = np.full((n_w, delta), -1, np.int64)
+    path = np.empty(n, np.int64)
+    for e in range(n):
+        x = u[e]
+        y = w[e]
+        a = 0
+        while at_u[x, a] != -1:  # a colour free at the gas end (one exists: degree <= delta)
+            a += 1
+        if at_w[y, a] != -1:
+            b = 0
+            while at_w[y, b] != -1:  # a colour free at the dust end
+                b += 1
+            if at_u[x, b] == -1:
+                a = b  # free at both ends already
+            else:
+                # The a/b alternating path from y: y -a- . -b- . -a- ...; it cannot reach x.
+                m = 0
+                side = 1  # 1: at a dust vertex, looking for colour c; 0: at a gas vertex
+                v = y
+                c = a
+                while True:
+                    f = at_w[v, c] if side == 1 else at_u[v, c]
+                    if f == -1:
+                        break
+                    path[m] = f
+                    m += 1
+                    v = u[f] if side == 1 else w[f]
+                    side = 1 - side
+                    c = b if c == a else a
+                for k in range(m):  # clear, then re-enter with the colours swapped
+                    f = path[k]
+                    at_u[u[f], colour[f]] = -1
+                    at_w[w[f], colour[f]] = -1
+                for k in range(m):
+                    f = path[k]
+                    c = b if colour[f] == a else a
+                    colour[f] = c
+                    at_u[u[f], c] = f
+                    at_w[w[f], c] = f
+        colour[e] = a
+        at_u[x, a] = e
+        at_w[y, a] = e
+    return colour
+
+
+if HAVE_NUMBA:
+    _colouring_kernel = numba.njit(cache=True)(_alternating_path_colouring)
+else:  # pragma: no cover
+    _colouring_kernel = _alternating_path_colouring
+
+
+def max_degree(i: np.ndarray, j: np.ndarray) -> int:
+    """Delta: the largest number of pairs any gas or dust particle belongs to."""
+    if i.size == 0:
+        return 0
+    return int(max(np.bincount(i).max(), np.bincount(j).max()))
+
+
+def edge_colouring(i: np.ndarray, j: np.ndarray, compiled: bool = True) -> np.ndarray:
+    """A proper edge colouring of the pairs (i[p], j[p]) with exactly Delta colours.
+
+    i : [n_pairs] gas indices, j : [n_pairs] dust indices (one pair at most
+    once).  Returns colour[p] in 0 .. Delta-1; pairs of one colour share no
+    particle.  Deterministic: it depends only on the pairs and their order.
+    """
+    i = np.ascontiguousarray(i, dtype=np.int64)
+    j = np.ascontiguousarray(j, dtype=np.int64)
+    if i.size == 0:
+        return np.zeros(0, np.int64)
+    delta = max_degree(i, j)
+    kernel = _colouring_kernel if compiled else _alternating_path_colouring
+    return kernel(i, j, int(i.max()) + 1, int(j.max()) + 1, delta)
+
+
+def colour_groups(colour: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The colour order and its group boundaries.
+
+    Returns (order, bounds): ``order`` sorts the pairs by colour, keeping the
+    given order within a colour (the ``colour`` order of ``pairs.order_pairs``);
+    colour c is order[bounds[c]:bounds[c + 1]].
+    """
+    key = colour.astype(np.int16) if colour.size and colour.max() < 2**15 else colour
+    order = np.argsort(key, kind="stable")  # = lexsort((arange, colour)); radix sort on int16
+    bounds = np.concatenate([[0], np.cumsum(np.bincount(colour))]) if colour.size else np.zeros(1, np.int64)
+    return order, bounds.astype(np.int64)
+
+
+def is_proper(i: np.ndarray, j: np.ndarray, colour: np.ndarray) -> bool:
+    """True when no two pairs of one colour share a gas or a dust particle."""
+    n = int(colour.max()) + 1 if colour.size else 1
+    key_i = i.astype(np.int64) * n + colour
+    key_j = j.astype(np.int64) * n + colour
+    return np.unique(key_i).size == i.size and np.unique(key_j).size == j.size
+
+
+def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
+    """n sweeps of (3.7)-(3.9) (scheme 0) or (4.7)-(4.10) (scheme 1), one colour group at a time.
+
+    The pairs (i, j, dx, s) must be in colour order with group boundaries
+    ``bounds`` (see :func:`colour_groups`).  Within a group no particle
+    repeats, so the vectorised update of the group is the sequential update
+    of its pairs in any order: the result equals
+    ``drag.pairwise_sweeps_python`` on the same pair order (the factors that
+    do not depend on the velocities are formed once, in the loop's own
+    association order, so the arithmetic is the same).  Pure numpy.
+    Returns new arrays.
+    """
+    dim = dx.shape[1]
+    flat = dim == 1  # 1D: flat arrays, no broadcasting over a length-1 axis
+    v_g = np.array(v_g, dtype=float)
+    v_d = np.array(v_d, dtype=float)
+    vg = v_g[:, 0] if flat else v_g
+    vd = v_d[:, 0] if flat else v_d
+    h = dt / n
+    D = 0.5 * h
+    groups = []
+    for c in range(bounds.size - 1):  # each group's velocity-independent factors, once for all sweeps
+        sl = slice(bounds[c], bounds[c + 1])
+        a, b, r, sp = i[sl], j[sl], dx[sl], s[sl]
+        ma, mj = m_g[a], m_d[b]
+        r2 = np.einsum("pd,pd->p", r, r)
+        if flat:
+            r = r[:, 0]
+        if scheme == 0:
+            beta = h * (ma + mj) * sp * r2
+            groups.append((a, b, r, 1.0 + beta, h * mj * sp, h * ma * sp))
+        else:
+            beta = D * (ma + mj) * sp * r2
+            q = 1.0 / (1.0 + 0.6 * beta)
+            groups.append((a, b, r, 1.0 - 0.4 * beta, q, D * sp, mj, ma))
+
+    def along(coef, r):  # coef [P] times the separation r: [P] in 1D, [P, dim] otherwise
+        return coef * r if flat else coef[:, None] * r
+
+    for _ in range(n):
+        for g in groups:
+            a, b, r = g[0], g[1], g[2]
+            va, vj = vg[a], vd[b]
+            x0 = (va - vj) * r if flat else np.einsum("pd,pd->p", va - vj, r)
+            if scheme == 0:
+                den, ca, cj = g[3:]
+                x1 = x0 / den
+                vg[a] = va - along(ca * x1, r)
+                vd[b] = vj + along(cj * x1, r)
+            else:  # the kick form of drag._two_stage_kick
+                num, q, Ds, mj, ma = g[3:]
+                xt = x0 * num * q
+                kick = Ds * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
+                vg[a] = va - along(mj * kick, r)
+                vd[b] = vj + along(ma * kick, r)
+    return v_g, v_d

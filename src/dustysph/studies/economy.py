@@ -1,0 +1,192 @@
+"""Model no more than a scene needs: what each case switches on, what it costs, and the
+cheapest configuration that still passes its checks.
+
+    python -m dustysph.studies.economy run --config workflow/config/performance.yaml --out results
+
+Every case file in ``cases/`` is run once as it stands, in process: the
+physics it switches on, the particle counts, the steps, the pair updates of
+the drag and the wall time.  For the cases listed in the configuration the
+knobs -- resolution (particle counts times a factor), dt (times a factor, at
+the same end time) and sweeps -- are tried from the least work up
+(particles x steps, then sweeps), and the first configuration whose checks
+all pass is the cheapest that still does the job.  A check compares a
+figure of merit of the scene (``scene.metrics``) with theory (another
+figure of merit), with the same configuration run with the exact frozen
+drag (scheme ``exact``), or with the value the case gives as it stands, within the
+tolerance of the claim it stands for; when that claim is in
+``report/claims/*.yaml`` its tolerance is read from there, so the two
+cannot drift apart.  Wall times are of this machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from ..layout import CASES
+from ..runner import simulate
+from . import base, frozen
+
+
+def claim_tolerances(claims_dir: Path) -> dict:
+    out = {}
+    for path in sorted(Path(claims_dir).glob("*.yaml")):
+        for row in yaml.safe_load(path.read_text()) or []:
+            out[row["id"]] = float(row["tolerance"])
+    return out
+
+
+_RUNS: dict = {}
+
+
+def run_case(case_path, overrides):
+    """Run a case with overrides (each distinct run once): (case, setup, result, figures of merit)."""
+    key = (str(Path(case_path).resolve()), tuple(sorted((k, str(v)) for k, v in overrides.items())))
+    if key not in _RUNS:
+        case = frozen.load(case_path, overrides)
+        setup, result = simulate(case, progress=False)
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # e.g. a coarse lattice with no interior: NaN, a failed check
+            fom = case.scene.metrics(case, setup, result.frames) if not result.diverged else {}
+        _RUNS[key] = (case, setup, result, fom)
+    return _RUNS[key]
+
+
+def describe(case, setup, result) -> dict:
+    physics = [k for k, v in case["physics"].items() if v]
+    return {"physics": "+".join(physics), "n_gas": setup.state.gas.n, "n_dust": setup.state.dust.n,
+            "steps": setup.steps, "dt": setup.dt, "stepper": setup.stepper,
+            "scheme": case["drag.scheme"] if case["physics.drag"] else "", "sweeps": case["drag.sweeps"],
+            "pair_updates": result.counters.get("pair_updates", 0), "wall_seconds": result.wall_time,
+            "diverged": result.diverged}
+
+
+def knob_overrides(case, resolution: float, dt_factor: float, sweeps: int) -> dict:
+    """--set values for one configuration, at the case's own end time."""
+    out = {"drag.sweeps": sweeps}
+    if resolution != 1.0:
+        out["gas.n"] = max(2, int(round(case["gas.n"] * resolution)))
+        if case["dust.n"] > 1:
+            out["dust.n"] = max(2, int(round(case["dust.n"] * resolution)))
+    t = case["time"]
+    if dt_factor != 1.0:
+        if t["dt"] is not None:
+            out["time.dt"] = t["dt"] * dt_factor
+        else:
+            out["time.courant"] = t["courant"] * dt_factor
+        if t["steps"] is not None:
+            out["time.steps"] = max(1, int(round(t["steps"] / dt_factor)))
+    return out
+
+
+def evaluate(check: dict, fom: dict, default_fom: dict, exact_fom: dict | None, tolerance: float):
+    """(error, passed) of one check; a missing or non-finite error fails."""
+    if not fom:
+        return float("inf"), False
+    kind = check["kind"]
+    if kind == "max_abs_diff":  # lists of the run against lists of theory, or of the exact-drag run
+        ref = exact_fom if check.get("reference") == "exact_scheme" else fom
+        if not ref:
+            return float("inf"), False
+        with np.errstate(all="ignore"):
+            err = max(float(np.abs(np.subtract(fom[a], ref[b])).max()) for a, b in zip(check["a"], check["b"]))
+    elif kind in ("abs_diff", "rel_diff"):
+        ref = default_fom[check["a"]] if check["reference"] == "default" else fom[check["reference"]]
+        err = abs(fom[check["a"]] - ref)
+        if kind == "rel_diff":
+            err /= abs(ref)
+    else:
+        raise ValueError(f"economy: unknown check kind {kind!r}")
+    err = float(err) if np.isfinite(err) else float("inf")
+    return err, bool(err <= tolerance)
+
+
+def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
+    sets = entry.get("set") or {}
+    case0, setup0, res0, fom0 = run_case(entry["case"], sets)
+    configs = []
+    for res, dtf, sw in itertools.product(entry["knobs"]["resolution"], entry["knobs"]["dt"],
+                                          entry["knobs"]["sweeps"]):
+        over = {**sets, **knob_overrides(case0, res, dtf, sw)}
+        case = frozen.load(entry["case"], over)
+        setup = case.scene.build(case)
+        work = (setup.state.gas.n + setup.state.dust.n) * setup.steps
+        configs.append((work, sw, res, dtf, over))
+    configs.sort(key=lambda c: (c[0], c[1], -c[2], -c[3]))
+    rows, cheapest = [], None
+    for work, sw, res, dtf, over in configs:  # from the least work up; stop at the first that passes
+        case, setup, result, fom = run_case(entry["case"], over)
+        exact_fom = None
+        if any(c.get("reference") == "exact_scheme" for c in entry["checks"]):
+            exact_fom = run_case(entry["case"], {**over, "drag.scheme": "exact", "drag.sweeps": 1})[3]
+        row = {"case": entry["name"], "resolution": res, "dt_factor": dtf, "sweeps": sw, "work": work,
+               **describe(case, setup, result)}
+        ok = True
+        for n, check in enumerate(entry["checks"]):
+            tol = tolerances.get(check.get("claim"), check["tolerance"])
+            err, passed = evaluate(check, fom, fom0, exact_fom, tol)
+            row[f"check{n}_error"] = err
+            row[f"check{n}_tolerance"] = tol
+            ok &= passed
+        row["passes"] = ok
+        rows.append(row)
+        if ok:
+            cheapest = row
+            break
+    return rows, cheapest
+
+
+def run_study(cfg: dict, out: Path) -> dict:
+    m, listing = {}, []
+    for path in sorted(CASES.glob("*.yaml")):
+        case, setup, result, _ = run_case(path, {})
+        row = {"case": path.stem, **describe(case, setup, result)}
+        listing.append(row)
+        for key in ("physics", "n_gas", "n_dust", "steps", "wall_seconds", "pair_updates"):
+            m[f"{path.stem}_{key}"] = row[key]
+    tolerances = claim_tolerances(cfg["claims_dir"])
+    trials, cheap_rows = [], []
+    for entry in cfg["cases"]:
+        rows, cheapest = search(entry, tolerances)
+        trials += rows
+        n = entry["name"]
+        m[f"{n}_configurations_tried"] = len(rows)
+        m[f"{n}_cheapest_found"] = int(cheapest is not None)
+        if cheapest is not None:
+            for key in ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust", "steps", "dt", "wall_seconds"):
+                m[f"{n}_cheapest_{key}"] = cheapest[key]
+            case0, setup0, res0, _ = run_case(entry["case"], entry.get("set") or {})
+            m[f"{n}_cheapest_work_fraction"] = cheapest["work"] / ((setup0.state.gas.n + setup0.state.dust.n)
+                                                                   * setup0.steps)
+            m[f"{n}_cheapest_wall_fraction"] = cheapest["wall_seconds"] / res0.wall_time
+        cheap_rows.append({"case": n, "checks": "; ".join(c["why"] for c in entry["checks"]),
+                           **({k: cheapest[k] for k in ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust",
+                                                          "steps", "dt", "wall_seconds")} if cheapest
+                              else {"resolution": "none passes"})})
+    base.write_csv(out / "tables" / "economy_cases.csv", pd.DataFrame(listing))
+    base.write_csv(out / "tables" / "economy_trials.csv", pd.DataFrame(trials))
+    base.write_csv(out / "tables" / "economy_cheapest.csv", pd.DataFrame(cheap_rows))
+    m["cases"] = [r["case"] for r in listing]
+    m["wall_seconds_all_cases"] = float(sum(r["wall_seconds"] for r in listing))
+    base.write_json(out / "metrics" / "economy.json", m)
+    return m
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dustysph.studies.economy")
+    p.add_argument("what", choices=["run"])
+    p.add_argument("--config", required=True)
+    p.add_argument("--out", default="results")
+    a = p.parse_args(argv)
+    run_study(yaml.safe_load(Path(a.config).read_text())["performance"]["economy"], Path(a.out))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

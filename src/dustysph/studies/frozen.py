@@ -1,0 +1,144 @@
+"""The drag system of a case frozen at its initial positions, and its exact solution.
+
+Not a study: the shared tool of the work-precision, stability and sweep
+studies.  With the positions (so the pairs and s_aj of (3.3)) held fixed,
+drag alone is the linear system dv/dt = -A v with A = M^-1 L
+(``drag.drag_matrix``), L symmetric positive semi-definite and M the
+diagonal of the masses.  The generalised eigenproblem L phi = lambda M phi
+gives M-orthonormal modes, so
+
+    v(t) = Phi exp(-Lambda t) Phi^T M v(0)
+
+at any t for the cost of two small matrix products (the systems here have
+a few hundred unknowns, so the dense eigensolver is exact to round-off and
+cheap).  Any one-step scheme that is a rational function g(b), b = lambda h,
+of the step applied to the *coupled* system acts mode by mode, which gives
+the coupled (unsplit) versions of the pairwise schemes for free:
+
+    explicit Euler      g = 1 - b
+    backward Euler      g = 1 / (1 + b)                      (4.6)
+    two-stage           g = (1 - 0.4 b) / (1 + 0.3 b)^2      (4.4)
+
+The difference between a pairwise sweep and its coupled scheme at the same
+substep is the pair-splitting error; between the coupled scheme and the
+exact solution, the time-stepping error.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from .. import drag
+from ..config import apply_override, read_case_file, validate
+from ..pairs import PairList, order_pairs
+from ..theory import drag as theory
+
+COUPLED = {
+    "explicit": theory.amplification_explicit_euler,
+    "backward_euler": theory.amplification_backward_euler,
+    "two_stage": theory.amplification_two_stage,
+}
+
+
+@dataclass(frozen=True)
+class FrozenSystem:
+    """Pairs, coefficients, masses and initial velocities of a case at t = 0.
+
+    v_g0 [ng, dim], v_d0 [nd, dim]; ``lam`` [n] the eigenvalues of A (>= 0),
+    ``phi`` [n, n] its M-orthonormal modes (columns), ``mass`` [n] the
+    diagonal of M, n = (ng + nd) dim.
+    """
+
+    pairs: PairList
+    s: np.ndarray
+    m_g: np.ndarray
+    m_d: np.ndarray
+    v_g0: np.ndarray
+    v_d0: np.ndarray
+    lam: np.ndarray
+    phi: np.ndarray
+    mass: np.ndarray
+
+    @property
+    def ng(self) -> int:
+        return int(self.m_g.size)
+
+    @property
+    def dim(self) -> int:
+        return int(self.v_g0.shape[1])
+
+    @property
+    def lambda_max(self) -> float:
+        return float(self.lam.max())
+
+    def stack(self, v_g, v_d) -> np.ndarray:
+        return np.concatenate([v_g, v_d]).ravel()
+
+    def unstack(self, v) -> tuple[np.ndarray, np.ndarray]:
+        v = v.reshape(-1, self.dim)
+        return v[: self.ng], v[self.ng:]
+
+    def modal(self, v) -> np.ndarray:
+        """Mode amplitudes c = Phi^T M v."""
+        return self.phi.T @ (self.mass * v)
+
+    def exact(self, t) -> np.ndarray:
+        """v(t) stacked, for one time or [n_t] times (then [n_t, n])."""
+        scalar = np.ndim(t) == 0
+        c0 = self.modal(self.stack(self.v_g0, self.v_d0))
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        out = (np.exp(-np.outer(t, self.lam)) * c0) @ self.phi.T
+        return out[0] if scalar else out
+
+    def coupled(self, scheme: str, dt: float, steps: int, substeps: int) -> np.ndarray:
+        """The coupled scheme, ``substeps`` of dt/substeps per step: [steps + 1, n] velocities."""
+        g = COUPLED[scheme](self.lam * dt / substeps) ** substeps
+        c0 = self.modal(self.stack(self.v_g0, self.v_d0))
+        powers = np.ones((steps + 1, g.size))
+        powers[1:] = g
+        return (np.cumprod(powers, axis=0) * c0) @ self.phi.T
+
+
+@functools.lru_cache(maxsize=None)
+def _case_document(case_path: str) -> dict:
+    return read_case_file(case_path)
+
+
+def load(case_path, overrides: dict | None = None):
+    """A validated case with overrides, like ``base.load``, for studies that load one case many times.
+
+    The file is read and parsed once (the strict YAML reader is the slow
+    part); None becomes YAML null (``base.load`` would write 'None').
+    """
+    doc = copy.deepcopy(_case_document(str(case_path)))
+    for key, value in (overrides or {}).items():
+        apply_override(doc, f"{key}={'null' if value is None else value}")
+    return validate(doc, source=str(case_path))
+
+
+def freeze(setup, order: str = "gas_major", seed: int = 0) -> FrozenSystem:
+    """The frozen drag system of a built case (``scene.build(case)``), pairs in ``order``."""
+    model, st = setup.model, setup.state
+    g, d = st.gas, st.dust
+    pairs = order_pairs(model.gas_dust_pairs(g.x, d.x), order, seed=seed)
+    s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+    A = drag.drag_matrix(pairs, s, g.m, d.m).toarray()
+    dim = model.dim
+    mass = np.repeat(np.concatenate([g.m, d.m]), dim)
+    L = mass[:, None] * A
+    L = 0.5 * (L + L.T)  # symmetric in exact arithmetic; remove the round-off
+    lam, phi = scipy.linalg.eigh(L, np.diag(mass))
+    lam = np.clip(lam, 0.0, None)  # the zero modes (momentum) come out at +-1e-16
+    return FrozenSystem(pairs, s, g.m, d.m, g.v.copy(), d.v.copy(), lam, phi, mass)
+
+
+def velocity_scale(system: FrozenSystem) -> float:
+    """The initial spread of velocities, max v - min v: the unit of the errors."""
+    v = system.stack(system.v_g0, system.v_d0)
+    spread = float(v.max() - v.min())
+    return spread if spread > 0 else 1.0

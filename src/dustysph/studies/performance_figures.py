@@ -1,0 +1,234 @@
+"""Figures of the performance studies, drawn from their tables (no simulation here).
+
+    python -m dustysph.studies.performance_figures all --out results
+    python -m dustysph.studies.performance_figures work_precision --out results
+    python -m dustysph.studies.performance_figures stability --out results
+    python -m dustysph.studies.performance_figures sweeps --out results
+    python -m dustysph.studies.performance_figures scaling --out results
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import base
+
+STYLE = {"explicit": ("k", "o"), "BE": ("C3", "s"), "two-stage": ("C0", "^"), "exact_be": ("C2", "D"),
+         "exact": ("C2", "D")}
+DASH = {1: ":", 2: "-", 4: "--", 8: "-."}
+
+
+def _style(method: str):
+    family, _, n = method.partition(" x")
+    colour, marker = STYLE.get(family, ("C7", "."))
+    return colour, marker, DASH.get(int(n) if n.isdigit() else 1, "-")
+
+
+def _work_precision_axes(axes, frame, err_col, x_cols, x_labels):
+    for method, g in frame.groupby("method", sort=False):
+        g = g[~g["diverged"] & np.isfinite(g[err_col]) & (g[err_col] > 0)]
+        if g.empty:
+            continue
+        colour, marker, dash = _style(method)
+        for ax, x in zip(axes, x_cols):
+            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, ms=3.5, lw=1.1, label=method)
+    for ax, lab in zip(axes, x_labels):
+        ax.set_xlabel(lab)
+        for tol in (1e-2, 1e-4):
+            ax.axhline(tol, color="0.6", lw=0.7, ls=":")
+
+
+def work_precision(out: Path) -> None:
+    plt = base.mpl()
+    frame = pd.read_csv(out / "tables" / "work_precision.csv")
+    for scene, f in frame.groupby("scene", sort=False):
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+        _work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
+                             ["time to t_end, single core [s]", "pair updates to t_end"])
+        axes[0].set_ylabel("max error / initial velocity spread")
+        n_div = int(f["diverged"].sum())
+        axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
+        axes[1].set_title("error against pair updates")
+        axes[1].legend(ncol=2, fontsize=7, loc="lower left")
+        fig.tight_layout()
+        base.save_figure(fig, out / "figures" / f"work_precision_{scene}.png")
+
+    # time-stepping against pair-splitting error
+    scenes = list(dict.fromkeys(frame["scene"]))
+    fig, axes = plt.subplots(1, len(scenes), figsize=(4 * len(scenes), 3.6), sharey=True)
+    for ax, scene in zip(np.atleast_1d(axes), scenes):
+        f = frame[(frame["scene"] == scene) & frame["method"].isin(["BE x2", "two-stage x2"])]
+        for method, g in f.groupby("method", sort=False):
+            colour, marker, _ = _style(method)
+            ax.loglog(g["dt"], g["error_time"], "-", color=colour, marker=marker, ms=3.5, label=f"{method}: time-stepping")
+            ax.loglog(g["dt"], g["error_split"], "--", color=colour, marker=marker, ms=3.5, mfc="none",
+                      label=f"{method}: pair splitting")
+        dt = np.array([f["dt"].min(), f["dt"].max()])
+        ax.loglog(dt, 0.3 * f["error_split"].max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")
+        ax.set_title(scene)
+        ax.set_xlabel("dt")
+    np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
+    np.atleast_1d(axes)[0].legend(fontsize=7)
+    fig.tight_layout()
+    base.save_figure(fig, out / "figures" / "work_precision_split.png")
+
+    wave_path = out / "tables" / "work_precision_wave.csv"
+    if wave_path.exists():
+        w = pd.read_csv(wave_path)
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+        _work_precision_axes(axes, w, "error_dt", ["seconds", "pair_updates"],
+                             ["time to t_end, single core [s]", "drag pair updates to t_end"])
+        for method, g in w.groupby("method", sort=False):
+            g = g[~g["diverged"]]
+            colour, marker, dash = _style(method)
+            axes[0].loglog(g["seconds"], g["error"], dash, color=colour, lw=0.6, alpha=0.4)
+        axes[0].set_ylabel("max velocity error / wave amplitude")
+        axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
+        axes[1].set_title("error against drag pair updates")
+        axes[1].legend(ncol=2, fontsize=7, loc="lower left")
+        fig.tight_layout()
+        base.save_figure(fig, out / "figures" / f"work_precision_{w['scene'].iloc[0]}.png")
+
+
+def stability(out: Path) -> None:
+    plt = base.mpl()
+    amp = pd.read_csv(out / "tables" / "stability_two_stage_one_pair.csv")
+    osc = pd.read_csv(out / "tables" / "stability_two_stage_oscillation.csv")
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    b = np.linspace(0.0, amp["b"].max(), 400)
+    ax = axes[0]
+    ax.plot(b, (1 - 0.4 * b) / (1 + 0.3 * b) ** 2, "C0-", lw=1, label="(4.4) two-stage")
+    ax.plot(b, 1 / (1 + b), "C3-", lw=1, label="(4.6) backward Euler")
+    ax.plot(b, np.exp(-b), "k:", lw=1, label="exact exp(-b)")
+    for scheme, colour, marker in (("two_stage", "C0", "^"), ("backward_euler", "C3", "s")):
+        g = amp[amp["scheme"] == scheme]
+        ax.plot(g["b"], g["ratio"], marker, color=colour, ms=5, mfc="none", label=f"run: {scheme.replace('_', ' ')}")
+    ax.axhline(0, color="0.5", lw=0.7)
+    ax.axvline(2.5, color="0.5", lw=0.7, ls="--")
+    ax.set_xscale("log")
+    ax.set_xlabel("b = dt (m_a + m_j) s_aj r² (one pair)")
+    ax.set_ylabel("relative velocity after one step / before")
+    ax.set_title("one gas-dust pair, one sweep")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    ax.semilogy(osc["step"], np.abs(osc["two_stage"]), "C0^-", label="|two-stage|")
+    neg = osc["two_stage"] < 0
+    ax.semilogy(osc["step"][neg], np.abs(osc["two_stage"][neg]), "C0v", ms=9, mfc="none", label="two-stage < 0")
+    ax.semilogy(osc["step"], osc["backward_euler"], "C3s-", label="backward Euler")
+    ax.semilogy(osc["step"], osc["exact"], "k:", label="exact")
+    ax.set_xlabel("step")
+    ax.set_ylabel("|relative velocity| / initial")
+    ax.set_title("b = 4 for several steps: the sign flips every step")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    base.save_figure(fig, out / "figures" / "stability_two_stage.png")
+
+    bis = pd.read_csv(out / "tables" / "stability_explicit_bisection.csv")
+    m = json.loads((out / "metrics" / "stability.json").read_text())
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    cases = list(dict.fromkeys(bis["case"]))
+    for k, case in enumerate(cases):
+        g = bis[bis["case"] == case]
+        x = g["dt_lambda_max"] / 2.0
+        ok = ~g["diverged"].astype(bool)
+        ax.plot(x[ok], np.full(ok.sum(), k), "o", color="C2", mfc="none", ms=6, label="stable run" if k == 0 else None)
+        ax.plot(x[~ok], np.full((~ok).sum(), k), "x", color="C3", ms=6, label="diverged run" if k == 0 else None)
+        if case.startswith("two_streams"):  # the paper's rule dt < 0.5/K is stated for the two streams
+            ax.plot(m[f"{case}_paper_over_theory"], k, "k|", ms=16, mew=2,
+                    label="the paper's 0.5/K" if k == len(cases) - 1 else None)
+    ax.axvline(1.0, color="k", lw=0.8, ls="--", label="exact limit 2/λ_max")
+    ax.set_yticks(range(len(cases)), cases)
+    ax.set_xlim(0.4, 1.6)
+    ax.set_xlabel("dt / (2/λ_max), λ_max the largest eigenvalue of the SPH drag matrix")
+    ax.set_title("explicit Euler: bisection on dt in real runs (positions moving)")
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    base.save_figure(fig, out / "figures" / "stability_explicit.png")
+
+
+def sweeps(out: Path) -> None:
+    plt = base.mpl()
+    f = pd.read_csv(out / "tables" / "sweeps_infinite_drag.csv")
+    m = json.loads((out / "metrics" / "sweeps.json").read_text())
+    couplings = list(dict.fromkeys(f["coupling"]))
+    fig, axes = plt.subplots(1, len(couplings), figsize=(5 * len(couplings), 3.8), sharey=True)
+    floor = 1e-13
+    for ax, c in zip(np.atleast_1d(axes), couplings):
+        g = f[f["coupling"] == c]
+        for k, (order, go) in enumerate(g.groupby("order", sort=False)):
+            med = go.groupby("sweeps")["residual_middle"].median().clip(lower=floor)
+            ax.semilogy(med.index, med.values, "o-", color=f"C{k}", ms=4, label=order)
+            if order == "random":
+                lo = go.groupby("sweeps")["residual_middle"].min().clip(lower=floor)
+                hi = go.groupby("sweeps")["residual_middle"].max().clip(lower=floor)
+                ax.fill_between(med.index, lo.values, hi.values, color=f"C{k}", alpha=0.2)
+        n = np.array(sorted(g["sweeps"].unique()))
+        if c == "nearest":
+            ax.semilogy(n, abs(m["nn_theory_factor_one_sweep"]) ** n, "k:", lw=1.2, label="theory, gas-major: 3⁻ⁿ")
+        ax.axhline(0.1, color="0.5", lw=0.7, ls="--")
+        ax.set_title(f"{c}: {m[f'{c}_pairs_per_particle']:.0f} pairs per particle")
+        ax.set_xlabel("sweeps n")
+    np.atleast_1d(axes)[0].set_ylabel("|Δv after n sweeps| / |Δv before| (infinite drag)")
+    np.atleast_1d(axes)[0].legend(fontsize=7)
+    fig.tight_layout()
+    base.save_figure(fig, out / "figures" / "sweeps_orders.png")
+
+
+def scaling(out: Path) -> None:
+    plt = base.mpl()
+    f = pd.read_csv(out / "tables" / "scaling.csv")
+    m = json.loads((out / "metrics" / "performance.json").read_text())
+    n = f["n_per_phase"]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    ax = axes[0]
+    ax.loglog(n, f["seconds_per_step"], "ko-", label=f"whole step (slope {m['slope_seconds_per_step']:.3f})")
+    ax.loglog(n, f["sweeps_seconds"], "C0^-", label=f"sweeps (slope {m['slope_sweeps']:.3f})")
+    ax.loglog(n, f["pair_finding_seconds"], "C1s--", label="pair finding")
+    ax.loglog(n, f["coefficients_seconds"], "C4d--", label="coefficients (3.3)")
+    if "reference_c_seconds" in f and f["reference_c_seconds"].notna().all():
+        ax.loglog(n, f["reference_c_seconds"], "C3x:", label="C reference sweeps (gcc -O3)")
+    ax.loglog(n, f["seconds_per_step"].iloc[-1] * n / n.iloc[-1], color="0.6", lw=0.8, ls=":", label="slope 1")
+    ax.set_xlabel("particles per phase N")
+    ax.set_ylabel("seconds per step")
+    ax.set_title(f"two-stream lattice, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    ax.semilogx(n, f["pair_updates_per_s"], "C0^-", label="ours (numba, sequential)")
+    if "reference_c_pair_updates_per_s" in f and f["reference_c_pair_updates_per_s"].notna().all():
+        ax.semilogx(n, f["reference_c_pair_updates_per_s"], "C3x:", label="C loop, gcc -O3, one core")
+    if "coloured_pair_updates_per_s" in f:
+        g = f[f["coloured_pair_updates_per_s"].notna()]
+        ax.semilogx(g["n_per_phase"], g["coloured_pair_updates_per_s"], "C2o--", label="numpy, colour groups")
+    ax.set_xlabel("particles per phase N")
+    ax.set_ylabel("pair updates per second")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+    ax.set_title("sweep rate (timings of this machine)")
+    fig.tight_layout()
+    base.save_figure(fig, out / "figures" / "scaling.png")
+
+
+FIGURES = {"work_precision": work_precision, "stability": stability, "sweeps": sweeps, "scaling": scaling}
+
+
+def all_figures(out: Path) -> None:
+    for draw in FIGURES.values():
+        draw(out)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dustysph.studies.performance_figures")
+    p.add_argument("what", choices=["all", *sorted(FIGURES)])
+    p.add_argument("--out", default="results")
+    a = p.parse_args(argv)
+    (all_figures if a.what == "all" else FIGURES[a.what])(Path(a.out))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,274 @@
+"""Work-precision: the error of each drag scheme against the time it costs.
+
+    python -m dustysph.studies.work_precision drag --config workflow/config/performance.yaml --out results
+    python -m dustysph.studies.work_precision wave --config workflow/config/performance.yaml --out results
+
+``drag``: for each scene (Table I's single dust particle, two streams at
+K = 10 and 1000) the drag system is frozen at the initial positions
+(``frozen``), so the exact solution exp(-A t) v0 is known; each scheme --
+explicit Euler, backward Euler and the two-stage scheme with 1, 2, 4, 8
+sweeps, and the coupled ``exact_be`` -- is stepped to t_end with the
+library's own ``drag.implicit_drag`` over a ladder of dt.  Per run: the
+error (max over particles and steps, in units of the initial velocity
+spread), its split into time-stepping error (the coupled scheme with the
+same substeps against the exact solution) and pair-splitting error (the
+sweeps against the coupled scheme), the CPU time of the stepping loop
+(single core, median step x steps) and the pair updates.  Then the cheapest run that
+reaches each error tolerance, and the convergence orders.
+
+``wave``: the dusty wave with every term on (predictor-corrector, section 6),
+against the exact linear solution; its error includes the SPH
+discretisation error, which no dt removes.
+
+CPU times are of this machine; everything else is deterministic.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from .. import drag
+from . import base, frozen
+
+PAIRWISE_SWEEPS = (1, 2, 4, 8)
+ORDER_FIT_POINTS = 4  # the smallest dt above the round-off floor used to fit an order
+ROUND_OFF_FLOOR = 1e-12
+ASYMPTOTIC_B = 0.5  # orders are fitted where lambda_max dt <= 0.5, where the error expansions hold
+
+
+def methods() -> list[tuple[str, str, int]]:
+    """(label, scheme, sweeps) of every method on the charts."""
+    out = [("explicit", "explicit", 1)]
+    for s in PAIRWISE_SWEEPS:
+        out.append((f"BE x{s}", "backward_euler", s))
+    for s in PAIRWISE_SWEEPS:
+        out.append((f"two-stage x{s}", "two_stage", s))
+    out.append(("exact_be", "exact_be", 1))
+    return out
+
+
+def step_frozen(system: frozen.FrozenSystem, scheme: str, sweeps: int, dt: float, steps: int):
+    """Run the scheme on the frozen system: (trajectory [steps+1, n], CPU seconds).
+
+    The time is steps x the median time of one step (``time.perf_counter``;
+    the loop is single-threaded, so on a quiet machine this is its CPU
+    time), so that a single disturbed step (another process, a page fault)
+    does not count.  ``time.process_time`` would be the CPU time proper, but
+    it is a system call costing tens of microseconds here, as much as a step.
+    """
+    p = system.pairs
+    v_g, v_d = system.v_g0.copy(), system.v_d0.copy()
+    states = [(v_g, v_d)]
+    per_step = np.empty(steps)
+    clock = time.perf_counter
+    with np.errstate(all="ignore"):
+        for k in range(steps):
+            t0 = clock()
+            v_g, v_d = drag.implicit_drag(scheme, p, system.s, system.m_g, system.m_d, v_g, v_d, dt, sweeps)
+            per_step[k] = clock() - t0
+            states.append((v_g, v_d))
+    return np.array([system.stack(g, d) for g, d in states]), float(steps * np.median(per_step))
+
+
+def max_error(a: np.ndarray, b: np.ndarray, scale: float) -> float:
+    with np.errstate(all="ignore"):
+        e = np.abs(a - b).max() / scale
+    return float(e) if np.isfinite(e) else float("inf")
+
+
+def pair_updates(scheme: str, sweeps: int, n_pairs: int, steps: int) -> int:
+    """Pair interactions evaluated: every sweep or substep visits every pair once.
+
+    For exact_be this counts the assembly of A; its sparse LU is extra work
+    not counted here (the CPU time includes it).
+    """
+    return int(steps * sweeps * n_pairs)
+
+
+def run_scene(scene: dict, cfg: dict) -> pd.DataFrame:
+    case = frozen.load(scene["case"], scene.get("set"))
+    setup = case.scene.build(case)
+    system = frozen.freeze(setup, case["drag.order"], case["drag.seed"])
+    scale = frozen.velocity_scale(system)
+    rows = []
+    for steps in cfg["steps"]:
+        dt = cfg["t_end"] / steps
+        exact = system.exact(dt * np.arange(steps + 1))
+        for label, scheme, sweeps in methods():
+            if scheme == "exact_be" and steps > cfg["exact_be_max_steps"]:
+                continue
+            traj, cpu = step_frozen(system, scheme, sweeps, dt, steps)
+            coupled_scheme = "backward_euler" if scheme == "exact_be" else scheme
+            coupled = system.coupled(coupled_scheme, dt, steps, sweeps)
+            err = max_error(traj, exact, scale)
+            rows.append({
+                "scene": scene["name"], "method": label, "scheme": scheme, "sweeps": sweeps,
+                "dt": dt, "dt_K": dt * case["drag.K"], "b_max": dt * system.lambda_max, "steps": steps,
+                "pair_updates": pair_updates(scheme, sweeps, len(system.pairs), steps),
+                "seconds": cpu,
+                "error": err,
+                "error_time": max_error(coupled, exact, scale),
+                "error_split": max_error(traj, coupled, scale),
+                # an error beyond the whole initial velocity spread: the run has blown up
+                "diverged": bool(not err <= 1.0),
+            })
+    return pd.DataFrame(rows)
+
+
+def fitted_order(dt: np.ndarray, err: np.ndarray, b_max: np.ndarray | None = None) -> float:
+    """Slope of log(err) against log(dt) over the smallest dt with err above the round-off floor.
+
+    With ``b_max`` (lambda_max dt) only the asymptotic range b_max <= ASYMPTOTIC_B counts; fewer
+    than two such points give NaN (no order is claimed outside that range).
+    """
+    ok = np.isfinite(err) & (err > ROUND_OFF_FLOOR) & (err < 1.0)
+    if b_max is not None:
+        ok &= b_max <= ASYMPTOTIC_B
+    dt, err = dt[ok], err[ok]
+    if dt.size < 2:
+        return float("nan")
+    idx = np.argsort(dt)[:ORDER_FIT_POINTS]
+    return float(np.polyfit(np.log(dt[idx]), np.log(err[idx]), 1)[0])
+
+
+def cheapest(frame: pd.DataFrame, tol: float, by: str) -> dict | None:
+    ok = frame[(frame["error"] <= tol) & ~frame["diverged"]]
+    if ok.empty:
+        return None
+    row = ok.sort_values([by, "error"], kind="stable").iloc[0]
+    return row.to_dict()
+
+
+def tag(x: float) -> str:
+    """A key-safe name of a tolerance: 1e-2 -> 'err1e2' (no '-', so templates can use m.study.key)."""
+    return f"err1e{int(round(-np.log10(x)))}"
+
+
+def summarise(frame: pd.DataFrame, cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    m, cheap_rows, order_rows = {}, [], []
+    for name, f in frame.groupby("scene", sort=False):
+        for tol in cfg["tolerances"]:
+            for by in ("pair_updates", "seconds"):
+                row = cheapest(f, tol, by)
+                key = f"{name}_cheapest_{tag(tol)}_by_{'updates' if by == 'pair_updates' else 'time'}"
+                m[f"{key}_method"] = row["method"] if row else "none"
+                m[f"{key}_dt"] = row["dt"] if row else None
+                m[f"{key}_pair_updates"] = row["pair_updates"] if row else None
+                m[f"{key}_seconds"] = row["seconds"] if row else None
+                cheap_rows.append({"scene": name, "tolerance": tol, "by": by,
+                                   **({k: row[k] for k in ("method", "dt", "steps", "pair_updates",
+                                                           "seconds", "error")} if row else {"method": "none"})})
+        for label, g in f.groupby("method", sort=False):
+            slug = label.replace(" ", "_").replace("-", "_")
+            orders = {kind: fitted_order(g["dt"].to_numpy(), g[col].to_numpy(), g["b_max"].to_numpy())
+                      for kind, col in (("total", "error"), ("time", "error_time"), ("split", "error_split"))}
+            for kind, value in orders.items():
+                m[f"{name}_{slug}_order_{kind}"] = value
+            at_paper = g[g["steps"] == cfg["paper_steps"]]
+            if not at_paper.empty:
+                r = at_paper.iloc[0]
+                m[f"{name}_{slug}_error_paper_dt"] = r["error"]
+                m[f"{name}_{slug}_error_time_paper_dt"] = r["error_time"]
+                m[f"{name}_{slug}_error_split_paper_dt"] = r["error_split"]
+            order_rows.append({"scene": name, "method": label, **{f"order_{k}": v for k, v in orders.items()}})
+    return m, pd.DataFrame(cheap_rows), pd.DataFrame(order_rows)
+
+
+def drag_study(cfg: dict, out: Path) -> dict:
+    frame = pd.concat([run_scene(s, cfg) for s in cfg["scenes"]], ignore_index=True)
+    m, cheap, orders = summarise(frame, cfg)
+    ok = frame[~frame["diverged"]]
+    m["n_runs"] = int(len(frame))
+    m["n_diverged"] = int(frame["diverged"].sum())
+    m["seconds_total"] = float(frame["seconds"].sum())
+    # checks of the split itself: explicit has no pairwise splitting, exact_be is the coupled BE
+    m["max_split_error_explicit"] = float(ok.loc[ok["scheme"] == "explicit", "error_split"].max())
+    m["max_split_error_exact_be"] = float(ok.loc[ok["scheme"] == "exact_be", "error_split"].max())
+    base.write_csv(out / "tables" / "work_precision.csv", frame)
+    base.write_csv(out / "tables" / "work_precision_cheapest.csv", cheap)
+    base.write_csv(out / "tables" / "work_precision_orders.csv", orders)
+    base.write_json(out / "metrics" / "work_precision.json", m)
+    return m
+
+
+# ------------------------------------------------------------------ the wave
+
+def _wave_run(w: dict, steps: int, scheme: str, sweeps: int):
+    dt = w["set"]["time.t_end"] / steps
+    case = frozen.load(w["case"], {**w["set"], "time.dt": dt, "drag.scheme": scheme, "drag.sweeps": sweeps})
+    setup = case.scene.build(case)
+    setup, result = base.simulate(case, setup, progress=False)
+    return case, setup, result
+
+
+def wave_study(cfg: dict, out: Path) -> dict:
+    """The dusty wave over a ladder of dt, every term on, against two references.
+
+    ``error``: against the exact linear solution of the continuum model (the
+    SPH discretisation error included: a floor no dt removes); ``error_dt``:
+    against the same particles stepped with the exact frozen drag at a finer
+    dt (``reference_steps``), i.e. the time-stepping and drag-splitting error
+    alone.  Both in units of the wave's velocity amplitudes, at t_end.
+    """
+    w = cfg["wave"]
+    _, _, ref = _wave_run(w, w["reference_steps"], "exact", 1)
+    ref_state = ref.frames[-1][2]
+    rows = []
+    for steps in w["steps"]:
+        for scheme, sweeps in w["methods"]:
+            case, setup, result = _wave_run(w, steps, scheme, sweeps)
+            diverged = result.diverged
+            fom = {} if diverged else case.scene.metrics(case, setup, result.frames)
+            err = max(fom["max_error_v_gas"], fom["max_error_v_dust"]) if fom else float("inf")
+            y0 = np.abs(case.scene.initial_amplitudes(case))
+            if diverged:
+                err_dt = float("inf")
+            else:
+                s = result.frames[-1][2]
+                err_dt = max(np.abs(s.gas.v - ref_state.gas.v).max() / y0[2],
+                             np.abs(s.dust.v - ref_state.dust.v).max() / y0[3])
+            label = f"{'BE' if scheme == 'backward_euler' else scheme.replace('_', '-')} x{sweeps}"
+            rows.append({"scene": w["name"], "method": label, "scheme": scheme, "sweeps": sweeps,
+                         "dt": setup.dt, "courant": setup.dt * case["gas.c"] / setup.model.h, "steps": setup.steps,
+                         "dt_K": setup.dt * case["drag.K"],
+                         "pair_updates": result.counters.get("pair_updates", 0),
+                         "seconds": result.wall_time if not diverged else float("nan"),
+                         "error": err, "error_dt": float(err_dt),
+                         "phase_speed_rel_error": fom.get("phase_speed_rel_error", float("nan")),
+                         # a run the runner let through but whose error exceeds the wave itself has failed too
+                         "diverged": bool(diverged or not err_dt <= 1.0)})
+    frame = pd.DataFrame(rows)
+    m = {"scene": w["label"], "n_runs": int(len(frame)), "K": float(w["set"]["drag.K"])}
+    for tol in cfg["tolerances"]:
+        row = cheapest(frame.assign(error=frame["error_dt"]), tol, "pair_updates")
+        m[f"cheapest_dt_{tag(tol)}_method"] = row["method"] if row else "none"
+        m[f"cheapest_dt_{tag(tol)}_courant"] = row["courant"] if row else None
+    m["error_floor_linear_theory"] = float(frame.loc[~frame["diverged"], "error"].min())
+    for label, g in frame.groupby("method", sort=False):
+        slug = label.replace(" ", "_").replace("-", "_")
+        m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
+        m[f"{slug}_diverged_at_courant"] = [float(c) for c in g.loc[g["diverged"], "courant"]]
+    base.write_csv(out / "tables" / "work_precision_wave.csv", frame)
+    base.write_json(out / "metrics" / "work_precision_wave.json", m)
+    return m
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dustysph.studies.work_precision")
+    p.add_argument("what", choices=["drag", "wave"])
+    p.add_argument("--config", required=True)
+    p.add_argument("--out", default="results")
+    a = p.parse_args(argv)
+    cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["work_precision"]
+    (drag_study if a.what == "drag" else wave_study)(cfg, Path(a.out))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,72 @@
+"""`dustysph bench drag`: the JSON it prints, its C reference, its bad-input handling.
+
+No timing is asserted (speed is measured only by the benchmark itself); what is
+tested is that every documented key is there, that the counts are exact, and
+that the C reference loop does the same arithmetic as our sweep (equal to the
+last bit where a compiler is present).
+"""
+
+import json
+
+import pytest
+
+from dustysph import bench
+from dustysph.pairs import brute_force_pairs
+
+KEYS = {
+    "n_per_phase", "n_pairs", "scheme", "sweeps", "order", "seconds_per_step", "pair_updates_per_s",
+    "sweeps_seconds", "pair_finding_seconds", "ordering_seconds", "coefficients_seconds", "colouring_seconds",
+    "overhead_seconds_per_step", "overhead_in_sweeps", "reference_c_status", "reference_c_pair_updates_per_s",
+    "ratio_to_reference_c", "reference_c_max_abs_difference", "coloured_pair_updates_per_s",
+    "coloured_max_abs_difference", "colours", "max_degree",
+}
+
+
+def test_bench_prints_json_with_every_key(capsys):
+    assert bench.main(["drag", "--n", "300", "--scheme", "two_stage", "--sweeps", "2", "--repeat", "1"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert KEYS <= set(out)
+    assert out["n_per_phase"] == 300
+    # the pairs of the sweep are those of the half-step positions: count them by brute force
+    _, setup = bench.build_lattice(300, "two_stage", 2, "gas_major", 1000.0)
+    g, d, dt = setup.state.gas, setup.state.dust, setup.dt
+    brute = brute_force_pairs(g.x + 0.5 * dt * g.v, d.x + 0.5 * dt * d.v, setup.model.radius)
+    assert out["n_pairs"] == len(brute)
+    assert 5 * 300 < len(brute) <= 6 * 300  # six neighbours each inside, fewer at the two free ends
+    assert out["pair_updates_per_s"] > 0 and out["seconds_per_step"] > 0
+    assert out["colours"] == out["max_degree"] == 6
+    assert out["coloured_max_abs_difference"] == 0.0
+
+
+@pytest.mark.parametrize("scheme", bench.BENCH_SCHEMES)
+def test_reference_loop_matches_our_sweep_exactly(scheme):
+    out = bench.run_drag_bench(200, scheme, 3, repeat=1, coloured=False)
+    if bench.find_compiler() is None:
+        assert out["reference_c_status"].startswith("skipped")
+        assert out["ratio_to_reference_c"] is None
+        pytest.skip("no C compiler: the reference loop is skipped, as documented")
+    assert out["reference_c_status"] == "ok"
+    assert out["reference_c_max_abs_difference"] == 0.0
+    assert out["ratio_to_reference_c"] > 0
+
+
+def test_without_a_compiler_the_reference_is_skipped(monkeypatch):
+    monkeypatch.setattr(bench, "find_compiler", lambda: None)
+    out = bench.run_drag_bench(100, repeat=1, coloured=False)
+    assert out["reference_c_status"].startswith("skipped")
+    assert out["ratio_to_reference_c"] is None and out["reference_c_pair_updates_per_s"] is None
+
+
+@pytest.mark.parametrize("argv, word", [
+    (["drag", "--n", "5"], "--n"),
+    (["drag", "--n", "1.5e3x"], "--n"),
+    (["drag", "--scheme", "explicit"], "--scheme"),
+    (["drag", "--sweeps", "0"], "--sweeps"),
+    (["drag", "--K", "-1"], "--K"),
+])
+def test_bad_input_is_one_line_and_exit_2(argv, word, capsys):
+    with pytest.raises(SystemExit) as exc:
+        bench.main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error:") and word in err and err.count("\n") == 1
