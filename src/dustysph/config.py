@@ -5,8 +5,18 @@ its scene's parameters merged in.  Everything that can go wrong with an input
 raises :class:`CaseError`, which names the key and the problem; the CLI turns
 it into a one-line ``error:`` and exit status 2.
 
-The YAML reader is strict: UTF-8 only, no anchors or aliases (so no alias
-bombs), no duplicate keys, no tags beyond the plain scalars, a size limit.
+The YAML reader is strict: UTF-8 only, no anchors, aliases or merge keys (so
+no alias bombs), no explicit tags, no duplicate keys, string keys only, a
+size limit.  Integers are integers (``50.0`` is not a particle count), every
+number must be finite, and the cross-key rules (``_check_common`` and each
+scene's ``check``) hold before anything is built.
+
+The same entry point serves the CLI, the studies and the Snakefile:
+``load_case(path, overrides)`` returns a validated :class:`Case` or raises
+:class:`CaseError`; ``overrides`` are ``"key=value"`` strings or a dict.
+
+Resource limits (:class:`Limits`) are set by whoever runs a case (CLI flags
+or environment variables), never by the case itself.
 """
 
 from __future__ import annotations
@@ -15,54 +25,121 @@ import copy
 import hashlib
 import json
 import math
+import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import jsonschema
 import yaml
+from yaml.nodes import MappingNode, ScalarNode
 
 from . import schema as schema_mod
 
 MAX_CASE_BYTES = 256 * 1024
+CASE_SUFFIXES = (".yaml", ".yml")
+_STR_TAG = "tag:yaml.org,2002:str"
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+def _one_line(text: str, limit: int = 300) -> str:
+    """Control characters escaped and length capped, so an error is one readable line."""
+    out = "".join(ch if ch.isprintable() else repr(ch)[1:-1] for ch in str(text))
+    return out if len(out) <= limit else out[: limit - 3] + "..."
+
+
+def _short(value) -> str:
+    return _one_line(repr(value), 80)
 
 
 class CaseError(ValueError):
-    """Bad input: ``key`` is the dotted key (or 'case' for the file as a whole)."""
+    """Bad input: ``key`` is the dotted key (or 'case' for the file as a whole,
+    '--set' / '--out' for a command-line argument)."""
 
     def __init__(self, key: str, problem: str):
+        key, problem = _one_line(key, 120) or "case", _one_line(problem)
         super().__init__(f"{key}: {problem}")
         self.key = key
         self.problem = problem
 
 
+# -- the strict YAML reader ---------------------------------------------------------
+
+
 class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader that refuses aliases and duplicate keys."""
+    """SafeLoader that refuses anchors, aliases, merge keys, explicit tags,
+    non-string and duplicate keys, naming the dotted key where it can."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._keys: list[str] = []
+
+    def _where(self) -> str:
+        return ".".join(self._keys) or "case"
 
     def compose_node(self, parent, index):
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
-            raise CaseError("case", f"YAML aliases are not allowed (line {event.start_mark.line + 1})")
         event = self.peek_event()
-        if getattr(event, "anchor", None):
-            raise CaseError("case", f"YAML anchors are not allowed (line {event.start_mark.line + 1})")
+        line = event.start_mark.line + 1
+        if self.check_event(yaml.AliasEvent):
+            raise CaseError(self._where(), f"YAML aliases are not allowed (line {line})")
+        if getattr(event, "anchor", None) is not None:
+            raise CaseError(self._where(), f"YAML anchors are not allowed (line {line})")
+        if getattr(event, "tag", None) not in (None, "!"):
+            raise CaseError(self._where(), f"YAML tags are not allowed, found {event.tag!r} (line {line})")
         return super().compose_node(parent, index)
 
-    def construct_mapping(self, node, deep=False):
+    def compose_sequence_node(self, anchor):
+        start = self.get_event()
+        node = yaml.SequenceNode(self.resolve(yaml.SequenceNode, None, start.implicit), [],
+                                 start.start_mark, None, flow_style=start.flow_style)
+        while not self.check_event(yaml.SequenceEndEvent):
+            self._keys.append(str(len(node.value)))
+            node.value.append(self.compose_node(node, len(node.value)))
+            self._keys.pop()
+        node.end_mark = self.get_event().end_mark
+        return node
+
+    def compose_mapping_node(self, anchor):
+        start = self.get_event()
+        node = MappingNode(self.resolve(MappingNode, None, start.implicit), [],
+                           start.start_mark, None, flow_style=start.flow_style)
         seen = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if not isinstance(key, str):
-                raise CaseError("case", f"keys must be strings, got {key!r} (line {key_node.start_mark.line + 1})")
-            if key in seen:
-                raise CaseError(key, f"duplicate key (line {key_node.start_mark.line + 1})")
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
+        while not self.check_event(yaml.MappingEndEvent):
+            key = self.compose_node(node, None)
+            line = key.start_mark.line + 1
+            if key.tag == _MERGE_TAG:
+                raise CaseError(self._where(), f"YAML merge keys (<<) are not allowed (line {line})")
+            if not isinstance(key, ScalarNode) or key.tag != _STR_TAG:
+                shown = key.value if isinstance(key, ScalarNode) else "[a collection]"
+                raise CaseError(".".join(self._keys + [shown]),
+                                f"keys must be strings, got {key.tag.rsplit(':', 1)[-1]} {_short(shown)} (line {line})")
+            self._keys.append(key.value)
+            if key.value in seen:
+                raise CaseError(self._where(), f"duplicate key (line {line})")
+            seen.add(key.value)
+            value = self.compose_node(node, key)
+            self._keys.pop()
+            node.value.append((key, value))
+        node.end_mark = self.get_event().end_mark
+        return node
+
+
+# YAML 1.1 (PyYAML) reads 1e-3 and 1.0e6 as text; YAML 1.2 and every reader of
+# numbers read them as floats, and so do we (in case files and --set values).
+_StrictLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
 
 
 def parse_yaml(text: str, what: str = "case"):
+    """Parse YAML text strictly; errors name ``what`` (the file, or a --set key)."""
     try:
         return yaml.load(text, Loader=_StrictLoader)
-    except CaseError:
+    except CaseError as exc:
+        if what != "case":  # a --set value: name the key being set
+            raise CaseError(what, exc.problem) from None
         raise
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
@@ -74,19 +151,31 @@ def parse_yaml(text: str, what: str = "case"):
 
 
 def read_case_file(path: str | Path) -> dict:
+    """The raw case document of a file: a regular ``.yaml``/``.yml`` file of at
+    most MAX_CASE_BYTES bytes of UTF-8 holding a mapping."""
     path = Path(path)
     try:
-        if not path.is_file():
+        real = path.resolve()
+        if real.suffix not in CASE_SUFFIXES:
+            raise CaseError("case", f"a case file must end in .yaml or .yml: {path}")
+        if not real.exists():
             raise CaseError("case", f"no such case file: {path}")
-        if path.stat().st_size > MAX_CASE_BYTES:
-            raise CaseError("case", f"case file larger than {MAX_CASE_BYTES} bytes: {path}")
-        raw = path.read_bytes()
+        if not real.is_file() or real.parts[1:2] in (("proc",), ("sys",), ("dev",)):
+            raise CaseError("case", f"not a regular file: {path}")
+        with open(real, "rb") as fh:  # never trust st_size: read at most one byte too many
+            raw = fh.read(MAX_CASE_BYTES + 1)
     except OSError as exc:
-        raise CaseError("case", f"cannot read {path}: {exc.strerror}") from None
+        raise CaseError("case", f"cannot read {path}: {exc.strerror or exc}") from None
+    except RuntimeError as exc:  # a symlink loop (Python < 3.13)
+        raise CaseError("case", f"cannot resolve {path}: {exc}") from None
+    if len(raw) > MAX_CASE_BYTES:
+        raise CaseError("case", f"case file larger than {MAX_CASE_BYTES} bytes: {path}")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise CaseError("case", f"{path} is not valid UTF-8 (byte {exc.start})") from None
+    if "\x00" in text:
+        raise CaseError("case", f"{path} contains a NUL byte")
     doc = parse_yaml(text)
     if not isinstance(doc, dict):
         raise CaseError("case", f"{path} must hold a mapping of sections, got {type(doc).__name__}")
@@ -95,13 +184,13 @@ def read_case_file(path: str | Path) -> dict:
 
 def apply_override(doc: dict, assignment: str) -> None:
     """Apply one ``--set KEY=VALUE``; VALUE is read as a YAML scalar."""
-    if "=" not in assignment:
-        raise CaseError(assignment or "--set", "expected KEY=VALUE")
+    if not isinstance(assignment, str) or "=" not in assignment:
+        raise CaseError("--set", f"expected KEY=VALUE, got {_short(assignment)}")
     key, _, text = assignment.partition("=")
     key = key.strip()
     parts = key.split(".")
-    if not key or any(not p for p in parts):
-        raise CaseError(key or "--set", "empty key in --set")
+    if not key or any(not p.strip() for p in parts):
+        raise CaseError("--set", f"empty key in {_short(assignment)}")
     value = parse_yaml(text, what=key) if text.strip() else None
     if isinstance(value, (dict, list)):
         raise CaseError(key, "--set takes a scalar value")
@@ -116,6 +205,27 @@ def apply_override(doc: dict, assignment: str) -> None:
     node[parts[-1]] = value
 
 
+# -- schema validation ----------------------------------------------------------------
+
+
+def _is_integer(checker, instance) -> bool:
+    """Integers are ints; JSON Schema would also accept 50.0, which no count should be."""
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+_Validator = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer),
+)
+
+
+def schema_for(scene_name: str) -> dict:
+    """The full JSON Schema of a scene's cases (for ``snakemake.utils.validate`` or any other tool)."""
+    from . import scenes
+
+    return schema_mod.build_schema(scenes.SCENES[scene_name].PARAMS)
+
+
 def _path(error: jsonschema.ValidationError) -> str:
     return ".".join(str(p) for p in error.absolute_path)
 
@@ -124,7 +234,7 @@ def _format(error: jsonschema.ValidationError) -> CaseError:
     path = _path(error)
     if error.validator == "additionalProperties":
         allowed = set(error.schema.get("properties", {}))
-        extra = sorted(k for k in error.instance if k not in allowed)
+        extra = sorted(str(k) for k in error.instance if k not in allowed)
         key = ".".join(filter(None, [path, extra[0]])) if extra else path
         return CaseError(key, f"unknown key; allowed here: {', '.join(sorted(allowed))}")
     if error.validator == "required":
@@ -133,21 +243,29 @@ def _format(error: jsonschema.ValidationError) -> CaseError:
     if error.validator == "type":
         want = error.validator_value
         want = " or ".join(want) if isinstance(want, list) else want
-        return CaseError(path or "case", f"must be of type {want}, got {error.instance!r}")
+        return CaseError(path or "case", f"must be of type {want}, got {_short(error.instance)}")
     if error.validator == "enum":
-        return CaseError(path, f"must be one of {', '.join(map(str, error.validator_value))}, got {error.instance!r}")
+        return CaseError(path, f"must be one of {', '.join(map(str, error.validator_value))}, "
+                               f"got {_short(error.instance)}")
     bounds = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
     if error.validator in bounds:
-        return CaseError(path, f"must be {bounds[error.validator]} {error.validator_value}, got {error.instance!r}")
+        return CaseError(path, f"must be {bounds[error.validator]} {error.validator_value}, "
+                               f"got {_short(error.instance)}")
     return CaseError(path or "case", error.message)
 
 
 def _check_finite(node, prefix=""):
+    """Every number finite and representable as a float (NaN, inf, 10**400 are refused)."""
     if isinstance(node, dict):
         for k, v in node.items():
             _check_finite(v, f"{prefix}{k}.")
     elif isinstance(node, float) and not math.isfinite(node):
         raise CaseError(prefix[:-1], f"must be finite, got {node}")
+    elif isinstance(node, int) and not isinstance(node, bool):
+        try:
+            float(node)
+        except OverflowError:
+            raise CaseError(prefix[:-1], "is too large to be a number of this program") from None
 
 
 def _merge(defaults: dict, doc: dict) -> dict:
@@ -181,23 +299,38 @@ class Case:
     @property
     def hash(self) -> str:
         """SHA-256 of the resolved case as canonical JSON."""
-        return hashlib.sha256(json.dumps(self.doc, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+        return case_hash(self.doc)
 
 
-def validate(doc: dict, source: str = "<case>") -> Case:
+def case_hash(doc: dict) -> str:
+    """SHA-256 of a resolved case document as canonical JSON (sorted keys, no spaces)."""
+    return hashlib.sha256(json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) -> Case:
+    """Validate a raw case document against its scene's schema and the cross-key rules.
+
+    With ``limits`` the particle, step and output-row counts that can be read
+    from the document are checked too (before anything is allocated).
+    """
     from . import scenes
 
     if not isinstance(doc, dict):
         raise CaseError("case", "must be a mapping")
     scene = doc.get("scene")
-    if not isinstance(scene, dict) or "name" not in scene:
+    if scene is None:
+        raise CaseError("scene.name", "is required")
+    if not isinstance(scene, dict):
+        raise CaseError("scene", f"must be a mapping with a name, got {_short(scene)}")
+    if "name" not in scene:
         raise CaseError("scene.name", "is required")
     name = scene["name"]
-    if name not in scenes.SCENES:
-        raise CaseError("scene.name", f"unknown scene {name!r}; expected one of {', '.join(sorted(scenes.SCENES))}")
+    if not isinstance(name, str) or name not in scenes.SCENES:
+        raise CaseError("scene.name", f"unknown scene {_short(name)}; "
+                                      f"expected one of {', '.join(sorted(scenes.SCENES))}")
     module = scenes.SCENES[name]
     full = schema_mod.build_schema(module.PARAMS)
-    validator = jsonschema.Draft202012Validator(full)
+    validator = _Validator(full)
     errors = sorted(validator.iter_errors(doc), key=lambda e: (len(e.absolute_path), _path(e), str(e.validator)))
     if errors:
         raise _format(errors[0])
@@ -205,6 +338,8 @@ def validate(doc: dict, source: str = "<case>") -> Case:
     resolved = _merge(schema_mod.defaults(full), doc)
     _check_common(resolved)
     module.check(resolved)
+    if limits is not None:
+        limits.check_document(resolved)
     return Case(resolved, module, source)
 
 
@@ -212,8 +347,11 @@ def _check_common(doc: dict) -> None:
     tg, td = doc["gas"]["theta"], doc["dust"]["theta"]
     if abs(tg + td - 1.0) > 1e-12:
         raise CaseError("dust.theta", f"gas.theta + dust.theta must be 1, got {tg} + {td} = {tg + td}")
-    if not doc["domain"]["xmax"] > doc["domain"]["xmin"]:
+    dom = doc["domain"]
+    if not dom["xmax"] > dom["xmin"]:
         raise CaseError("domain.xmax", "must be greater than domain.xmin")
+    if not math.isfinite(dom["xmax"] - dom["xmin"]):
+        raise CaseError("domain.xmax", "domain.xmax - domain.xmin must be a finite length")
     t = doc["time"]
     if (t["dt"] is None) == (t["courant"] is None):
         raise CaseError("time.dt", "give exactly one of time.dt and time.courant")
@@ -223,11 +361,99 @@ def _check_common(doc: dict) -> None:
         raise CaseError("time.steps", "give one of time.steps and time.t_end")
     if t["courant"] is not None and not doc["physics"]["pressure"]:
         raise CaseError("time.courant", "needs physics.pressure (dt = courant h / c)")
+    if t["dt"] is not None and t["t_end"] is not None and not math.isfinite(t["t_end"] / t["dt"]):
+        raise CaseError("time.t_end", f"time.t_end / time.dt = {t['t_end']} / {t['dt']} is not a finite step count")
+    ph = doc["physics"]
+    if ph["viscosity"] and not ph["pressure"]:
+        raise CaseError("physics.viscosity", "needs physics.pressure (the viscosity enters the pressure terms)")
+    others = [k for k in ("pressure", "viscosity", "gravity", "continuity", "walls") if ph[k]]
+    if doc["integrator"] == "drag_only" and others:
+        raise CaseError("integrator", f"drag_only integrates drag alone, but physics.{others[0]} is on")
 
 
-def load_case(path: str | Path, overrides: list[str] | tuple = ()) -> Case:
-    """Read, override (``--set``) and validate a case file."""
+# -- resource limits --------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one run may ask for: particles, steps, and rows of particles.csv
+    (particles x output frames, which is also what the run keeps in memory).
+
+    Set by whoever runs the case: ``dustysph run --max-particles N --max-steps N
+    --max-rows N``, or the environment variables in ``ENV``; never by the case.
+    The defaults are far above every test of the paper (at most a few hundred
+    particles and a few thousand steps) and far below what exhausts a laptop.
+    """
+
+    particles: int = 200_000
+    steps: int = 1_000_000
+    rows: int = 2_000_000
+
+    ENV = {"particles": "DUSTYSPH_MAX_PARTICLES", "steps": "DUSTYSPH_MAX_STEPS", "rows": "DUSTYSPH_MAX_ROWS"}
+    FLAGS = {"particles": "--max-particles", "steps": "--max-steps", "rows": "--max-rows"}
+
+    @classmethod
+    def from_env(cls, environ=None, **given) -> "Limits":
+        """Limits from explicit values (None: not given), else the environment, else the defaults."""
+        environ = os.environ if environ is None else environ
+        values = {}
+        for name, var in cls.ENV.items():
+            if given.get(name) is not None:
+                values[name] = _positive(given[name], cls.FLAGS[name])
+            elif environ.get(var, "").strip():
+                values[name] = _positive(environ[var], var)
+        return cls(**values)
+
+    def _raise(self, key: str, what: str, value: int, name: str) -> None:
+        limit = getattr(self, name)
+        if value > limit:
+            raise CaseError(key, f"asks for {what} = {value}, more than the limit {limit} "
+                                 f"(raise it with {self.FLAGS[name]} or {self.ENV[name]})")
+
+    def check(self, n_particles: int, steps: int, every: int, key_n: str = "gas.n",
+              key_steps: str = "time.steps") -> None:
+        """Refuse counts beyond the limits; the error names the case key that sets them."""
+        self._raise(key_n, "particles", n_particles, "particles")
+        self._raise(key_steps, "steps", steps, "steps")
+        frames = steps // every + 2
+        self._raise("output.every", f"output rows ({n_particles} particles x {frames} frames)",
+                    n_particles * frames, "rows")
+
+    def check_document(self, doc: dict) -> None:
+        """The counts a resolved document states (scenes size their phases by gas.n and dust.n)."""
+        n_g, n_d = doc["gas"]["n"], doc["dust"]["n"]
+        t = doc["time"]
+        key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
+        steps = t["steps"]
+        if steps is None and t["dt"] is not None:
+            steps = round(t["t_end"] / t["dt"])
+        self.check(n_g + n_d, steps or 0, doc["output"]["every"],
+                   key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
+
+
+def _positive(value, name: str) -> int:
+    try:
+        n = int(str(value).strip())
+    except ValueError:
+        raise CaseError(name, f"must be a positive integer, got {_short(value)}") from None
+    if n < 1:
+        raise CaseError(name, f"must be a positive integer, got {n}")
+    return n
+
+
+def load_case(path: str | Path, overrides: list[str] | tuple | dict = (), limits: Limits | None = None) -> Case:
+    """Read, override (``--set``) and validate a case file.
+
+    ``overrides`` are ``"key=value"`` strings, or a dict {key: value} (values
+    are written out and read back as YAML scalars, exactly like ``--set``;
+    None clears a key back to its default).  Raises
+    :class:`CaseError` naming the key.  The Snakefile calls this at parse time
+    for every case and variant it will run, so a bad variant stops the
+    workflow before any job starts.
+    """
     doc = read_case_file(path)
+    if isinstance(overrides, dict):
+        overrides = [f"{k}={'' if v is None else v}" for k, v in overrides.items()]  # None: back to the default
     for assignment in overrides:
         apply_override(doc, assignment)
-    return validate(doc, source=str(path))
+    return validate(doc, source=str(path), limits=limits)

@@ -104,8 +104,9 @@ BASE = {
                                  "`coincident` (dust on the gas sites).", ["staggered", "coincident"], "staggered"),
         }),
         "kernel": section("The cubic-spline kernel.", {
-            "h_factor": num("Smoothing length in units of the gas spacing, h = h_factor dp.", 1.5, "",
-                            exclusive_minimum=0.0),
+            "h_factor": num("Smoothing length in units of the gas spacing, h = h_factor dp (at most 10: "
+                            "about 40 neighbours, far beyond the paper's 1.3-1.5, and it bounds the pair count).",
+                            1.5, "", exclusive_minimum=0.0, maximum=10.0),
         }),
         "drag": section("Drag with a constant coefficient K.", {
             "K": num("Drag coefficient K (2.12)-(2.13).", 1.0, "mass/(length^dim time)", minimum=0.0),
@@ -117,7 +118,7 @@ BASE = {
                               2, minimum=1, maximum=1000),
             "order": choice("Pair order of a sweep.", ["gas_major", "dust_major", "distance", "random", "colour"],
                             "gas_major"),
-            "seed": integer("Seed of the random pair order.", 0, minimum=0),
+            "seed": integer("Seed of the random pair order.", 0, minimum=0, maximum=2**63 - 1),
             "eta2": num("Clipping constant eta^2 in units of h^2 (2.16).", 0.001, "h^2", minimum=0.0),
             "sweep_dt": choice("Time advanced by each sweep: `split` = dt/sweeps (the paper's rule) or "
                                "`full` = dt (a hypothesis for Table I, column B).", ["split", "full"], "split"),

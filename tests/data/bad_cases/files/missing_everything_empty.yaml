@@ -1,0 +1,3 @@
+# error-key: case
+# class: missing section
+# why: an empty file

@@ -1,0 +1,4 @@
+# error-key: case
+# class: missing section
+# why: comments only
+# nothing here

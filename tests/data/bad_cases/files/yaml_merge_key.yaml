@@ -1,0 +1,14 @@
+# error-key: gas
+# class: yaml hostile
+# why: a merge key that would hide a second gas.n
+scene: {name: two_streams}
+physics: {drag: true}
+gas:
+  n: 20
+  rho: 1.0
+  theta: 0.5
+  <<: {n: 1000000000}
+dust: {rho: 1.0, theta: 0.5, v0: 0.5, n: 20}
+domain: {xmin: -1.0, xmax: 1.0}
+drag: {K: 10.0, scheme: backward_euler}
+time: {dt: 0.003, steps: 5}

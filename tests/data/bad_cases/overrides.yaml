@@ -1,0 +1,45 @@
+# Hostile --set values, each applied to tests/data/bad_cases/base.yaml (a valid case).
+# key: the key the one-line error must name; set: the --set arguments; why: what it tries.
+- {key: drag.K, set: ["drag.K=nan"], why: "nan without the dot is text, not a number"}
+- {key: drag.K, set: ["drag.K=.nan"], why: "a NaN drag coefficient passes the minimum (NaN compares false)"}
+- {key: drag.K, set: ["drag.K=.NAN"], why: "NaN spelt in capitals"}
+- {key: gas.v0, set: ["gas.v0=.inf"], why: "an infinite velocity"}
+- {key: dust.v0, set: ["dust.v0=-.inf"], why: "minus infinity"}
+- {key: gas.v0, set: ["gas.v0=1e999"], why: "an exponent that overflows to infinity"}
+- {key: time.dt, set: ["time.dt=inf"], why: "inf without the dot is text"}
+- {key: gas.n, set: ["gas.n=1e9"], why: "a count written as a float"}
+- {key: gas.n, set: ["gas.n=1000000000"], why: "a billion particles: the particle limit"}
+- {key: gas.n, set: ["gas.n=0x7fffffffffffffff"], why: "2^63 - 1 particles in hexadecimal"}
+- {key: dust.n, set: ["dust.n=99999999999999999999999999"], why: "a count beyond 64 bits"}
+- {key: gas.n, set: ["gas.n=-1"], why: "a negative count"}
+- {key: gas.n, set: ["gas.n=0"], why: "no gas"}
+- {key: time.steps, set: ["time.steps=10000000000"], why: "ten billion steps: the step limit"}
+- {key: time.t_end, set: ["time.steps=", "time.t_end=1.0e+9"], why: "an end time of 3 x 10^11 steps"}
+- {key: output.every, set: ["time.steps=500000"], why: "40 particles x 500002 frames of output rows"}
+- {key: time.dt, set: ["time.dt=0"], why: "a zero time step"}
+- {key: time.dt, set: ["time.dt=-1.0"], why: "a negative time step"}
+- {key: time.dt, set: ["time.dt="], why: "an empty value removes the time step"}
+- {key: kernel.h_factor, set: ["kernel.h_factor=0"], why: "a zero smoothing length"}
+- {key: kernel.h_factor, set: ["domain.periodic=true", "kernel.h_factor=9"], why: "a kernel wider than half the periodic box"}
+- {key: drag.seed, set: ["drag.seed=-1"], why: "a negative seed"}
+- {key: output.every, set: ["output.every=0"], why: "output every zero steps"}
+- {key: dust.theta, set: ["gas.theta=0.7"], why: "volume fractions no longer adding up to 1"}
+- {key: gas, set: ["gas=5"], why: "a section replaced by a number"}
+- {key: gas.n, set: ["gas.n.x=1"], why: "a key treated as a section"}
+- {key: --set, set: ["=5"], why: "an empty key"}
+- {key: --set, set: ["drag.K"], why: "no '=' at all"}
+- {key: --set, set: ["gas..n=5"], why: "an empty part of a dotted key"}
+- {key: drag.K, set: ["drag.K=[1, 2]"], why: "a list value"}
+- {key: drag.K, set: ["drag.K={a: 1}"], why: "a mapping value"}
+- {key: drag.K, set: ["drag.K=&a 1"], why: "a YAML anchor"}
+- {key: drag.K, set: ["drag.K=*a"], why: "a YAML alias"}
+- {key: drag.K, set: ["drag.K=!!python/object/apply:os.system [ls]"], why: "a Python object tag"}
+- {key: drag.K, set: ["drag.K='10"], why: "an unclosed quote"}
+- {key: drag.K, set: ["drag.K=yes"], why: "YAML 1.1 reads yes as a boolean"}
+- {key: drag.K, set: ["drag.K=1\n2"], why: "a value with a newline (the error stays one line)"}
+- {key: scene.name, set: ["scene.name=../../etc/passwd"], why: "a scene name that is a path"}
+- {key: scene.name, set: ["scene.name=__init__"], why: "a module of the scenes package that is not a scene"}
+- {key: unknown, set: ["unknown.key=1"], why: "an unknown section"}
+- {key: drag.scheme, set: ["drag.scheme=implicit"], why: "an unknown scheme"}
+- {key: physics.drag, set: ["physics.drag=maybe"], why: "a switch that is neither true nor false"}
+- {key: integrator, set: ["physics.pressure=true", "integrator=drag_only"], why: "drag_only would silently drop the pressure"}
