@@ -11,6 +11,7 @@
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/drag.smk"
+include: "workflow/rules/waves.smk"
 include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"
 include: "workflow/rules/report.smk"

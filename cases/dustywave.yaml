@@ -27,7 +27,7 @@ layout:
   gas_placement: cell_centred
   interleave: staggered # dust half a spacing from the gas, as in the wave test
 kernel:
-  h_factor: 1.3         # as in the paper's wave test
+  h_factor: 1.0         # M4 lattice sums exact at h = dx (and 2 dx); at 1.3 dx they are not (report: waves-dispersion)
 drag:
   K: 1.0                # swept from 1e-2 to 1e4 by the waves study
   scheme: two_stage     # section 6: two-stage, two-sweep implicit drag

@@ -18,5 +18,6 @@ introduction:
     say which choice was made and measure its effect where it matters.
 sections:
   - include: sections/drag.yaml
+  - include: sections/waves.yaml
   - include: sections/sedimentation.yaml
   - include: sections/performance.yaml

@@ -17,22 +17,27 @@ from . import kernel
 from .pairs import PairList
 
 
-def _self_rate(pp: PairList, m, v, h, dim):
-    vr = np.einsum("pd,pd->p", v[pp.i] - v[pp.j], pp.dx) * kernel.F(pp.r, h, dim)
+def _self_rate(pp: PairList, m, v, h, dim, F=None):
+    F = kernel.F(pp.r, h, dim) if F is None else F
+    vr = np.einsum("pd,pd->p", v[pp.i] - v[pp.j], pp.dx) * F
     rate = np.zeros(m.size)
     np.add.at(rate, pp.i, m[pp.j] * vr)
     np.add.at(rate, pp.j, m[pp.i] * vr)  # v_ji . r_ji = v_ij . r_ij
     return rate
 
 
-def continuity_rate(pp: PairList, m, v, h, dim) -> np.ndarray:
-    """d rhohat/dt within one phase, eq. (2.5) for the gas and (2.6) for the dust."""
-    return _self_rate(pp, m, v, h, dim)
+def continuity_rate(pp: PairList, m, v, h, dim, F=None) -> np.ndarray:
+    """d rhohat/dt within one phase, eq. (2.5) for the gas and (2.6) for the dust.
+
+    ``F`` optionally supplies kernel.F(pp.r, h, dim) already computed for these pairs.
+    """
+    return _self_rate(pp, m, v, h, dim, F)
 
 
-def void_fraction_rate(gd: PairList, m_d, v_g, v_d, rho_d: float, h, dim, n_gas: int) -> np.ndarray:
-    """d theta_a/dt of the gas, eq. (2.11)."""
-    vr = np.einsum("pd,pd->p", v_g[gd.i] - v_d[gd.j], gd.dx) * kernel.F(gd.r, h, dim)
+def void_fraction_rate(gd: PairList, m_d, v_g, v_d, rho_d: float, h, dim, n_gas: int, F=None) -> np.ndarray:
+    """d theta_a/dt of the gas, eq. (2.11); ``F`` as in :func:`continuity_rate`."""
+    F = kernel.F(gd.r, h, dim) if F is None else F
+    vr = np.einsum("pd,pd->p", v_g[gd.i] - v_d[gd.j], gd.dx) * F
     rate = np.zeros(n_gas)
     np.add.at(rate, gd.i, -m_d[gd.j] * vr / rho_d)
     return rate

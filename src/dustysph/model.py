@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import continuity, drag, pressure, viscosity
+from . import continuity, drag, kernel, pressure, viscosity
 from .kernel import SUPPORT
 from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
 from .state import Phase, State
@@ -101,14 +101,46 @@ class Model:
     dust_density: str = "continuity"
     boundary: object | None = None
     counters: dict = field(default_factory=lambda: {"pair_updates": 0, "steps": 0}, compare=False)
+    _pair_cache: list = field(default_factory=list, init=False, compare=False, repr=False)  # fresh per model
 
     @property
     def radius(self) -> float:
         return SUPPORT * self.h
 
     # -- pairs ---------------------------------------------------------------
+    # A step asks for the pairs of the same positions more than once (the
+    # midpoint rates and the drag; the end of one step and the start of the
+    # next), so the last few pair lists are kept, keyed by the positions
+    # themselves (compared by value, so a cached list is never stale).
+    PAIR_CACHE_SIZE = 6
+
+    def _cached_pairs(self, kind: str, xa: np.ndarray, xb: np.ndarray | None) -> PairList:
+        for k, a, b, pairs, _ in self._pair_cache:
+            if k == kind and a.shape == xa.shape and np.array_equal(a, xa) and (
+                    b is None or (b.shape == xb.shape and np.array_equal(b, xb))):
+                return pairs
+        if xb is None:
+            pairs = self_pairs(xa, self.radius, self.box)
+        else:
+            pairs = cross_pairs(xa, xb, self.radius, self.box)
+        self._pair_cache.insert(0, (kind, xa.copy(), None if xb is None else xb.copy(), pairs, {}))
+        del self._pair_cache[self.PAIR_CACHE_SIZE:]
+        return pairs
+
+    def kernel_F(self, pairs: PairList) -> np.ndarray:
+        """F_ab = W'(r_ab)/r_ab of (2.8) for a pair list, computed once per cached list."""
+        for _, _, _, cached, derived in self._pair_cache:
+            if cached is pairs:
+                if "F" not in derived:
+                    derived["F"] = kernel.F(pairs.r, self.h, self.dim)
+                return derived["F"]
+        return kernel.F(pairs.r, self.h, self.dim)
+
     def gas_dust_pairs(self, x_g, x_d) -> PairList:
-        return cross_pairs(x_g, x_d, self.radius, self.box)
+        return self._cached_pairs("gd", x_g, x_d)
+
+    def same_phase_pairs(self, x) -> PairList:
+        return self._cached_pairs("self", x, None)
 
     def _gas_with_ghosts(self, gas: Phase) -> tuple[Phase, int]:
         if self.boundary is None:
@@ -135,29 +167,31 @@ class Model:
         gd = self.gas_dust_pairs(gas.x, dust.x) if need_gd and dust.n else None
         if need_gg:
             full, n_real = self._gas_with_ghosts(gas)
-            gg = self_pairs(full.x, self.radius, self.box)
+            gg = self.same_phase_pairs(full.x)
             if with_pressure:
                 P = pressure.isothermal_pressure(full.rhohat, full.theta, self.c)
                 Pi = None
                 if self.viscosity is not None:
                     Pi = viscosity.monaghan_pi(gg, full.v, full.rhohat, self.c, h,
                                                self.viscosity.alpha, self.viscosity.beta, self.viscosity.eta2)
-                acc = pressure.gas_gas_acceleration(gg, full.m, full.rhohat, full.theta, P, h, dim, Pi)
+                acc = pressure.gas_gas_acceleration(gg, full.m, full.rhohat, full.theta, P, h, dim, Pi,
+                                                    F=self.kernel_F(gg))
                 a_g = acc[:n_real]
                 if n_real < full.n:  # real-real pairs cancel, what remains is the walls' force
                     wall_force = (full.m[:n_real, None] * a_g).sum(0)
                 if gd is not None:
                     ag2, a_d = pressure.gas_dust_acceleration(gd, gas.m, dust.m, gas.rhohat, dust.rhohat,
-                                                              dust.theta, P[:n_real], h, dim)
+                                                              dust.theta, P[:n_real], h, dim, F=self.kernel_F(gd))
                     a_g = a_g + ag2
             if self.continuity:
-                R_g = continuity.continuity_rate(gg, full.m, full.v, h, dim)[:n_real]
+                R_g = continuity.continuity_rate(gg, full.m, full.v, h, dim, F=self.kernel_F(gg))[:n_real]
         if self.continuity:
             if need_dd:
-                dd = self_pairs(dust.x, self.radius, self.box)
-                R_d = continuity.continuity_rate(dd, dust.m, dust.v, h, dim)
+                dd = self.same_phase_pairs(dust.x)
+                R_d = continuity.continuity_rate(dd, dust.m, dust.v, h, dim, F=self.kernel_F(dd))
             if self.void_fraction == "rate":
-                T_g = (continuity.void_fraction_rate(gd, dust.m, gas.v, dust.v, self.rho_d, h, dim, gas.n)
+                T_g = (continuity.void_fraction_rate(gd, dust.m, gas.v, dust.v, self.rho_d, h, dim, gas.n,
+                                                     F=self.kernel_F(gd))
                        if gd is not None else np.zeros(gas.n))
         return Rates(a_g, a_d, R_g, R_d, T_g, wall_force)
 
@@ -166,7 +200,7 @@ class Model:
         if not self.continuity:
             return gas, dust
         if self.dust_density == "summation" and dust.n:
-            dd = self_pairs(dust.x, self.radius, self.box)
+            dd = self.same_phase_pairs(dust.x)
             rhohat = continuity.summation_density(dd, dust.m, self.h, self.dim)
             dust = dust.with_(rhohat=rhohat, theta=rhohat / self.rho_d)
         if self.void_fraction == "summation":

@@ -24,22 +24,27 @@ def isothermal_pressure(rhohat_g: np.ndarray, theta_g: np.ndarray, c: float) -> 
     return c * c * rhohat_g / theta_g
 
 
-def gas_gas_acceleration(gg: PairList, m_g, rhohat_g, theta_g, P, h, dim, Pi=None) -> np.ndarray:
-    """First sum of (2.18), with the artificial viscosity Pi_ab added to the bracket when given."""
+def gas_gas_acceleration(gg: PairList, m_g, rhohat_g, theta_g, P, h, dim, Pi=None, F=None) -> np.ndarray:
+    """First sum of (2.18), with the artificial viscosity Pi_ab added to the bracket when given.
+
+    ``F`` optionally supplies kernel.F(gg.r, h, dim) already computed for these pairs.
+    """
     A = P * theta_g / rhohat_g**2
     bracket = A[gg.i] + A[gg.j]
     if Pi is not None:
         bracket = bracket + Pi
-    f = (bracket * kernel.F(gg.r, h, dim))[:, None] * gg.dx
+    F = kernel.F(gg.r, h, dim) if F is None else F
+    f = (bracket * F)[:, None] * gg.dx
     acc = np.zeros((m_g.size, gg.dx.shape[1]))
     np.add.at(acc, gg.i, -m_g[gg.j, None] * f)
     np.add.at(acc, gg.j, m_g[gg.i, None] * f)
     return acc
 
 
-def gas_dust_acceleration(gd: PairList, m_g, m_d, rhohat_g, rhohat_d, theta_d, P, h, dim):
-    """Second sum of (2.18) (on the gas) and the sum of (2.19) (on the dust)."""
-    c = (P[gd.i] / (rhohat_g[gd.i] * rhohat_d[gd.j]) * theta_d[gd.j] * kernel.F(gd.r, h, dim))[:, None] * gd.dx
+def gas_dust_acceleration(gd: PairList, m_g, m_d, rhohat_g, rhohat_d, theta_d, P, h, dim, F=None):
+    """Second sum of (2.18) (on the gas) and the sum of (2.19) (on the dust); ``F`` as above."""
+    F = kernel.F(gd.r, h, dim) if F is None else F
+    c = (P[gd.i] / (rhohat_g[gd.i] * rhohat_d[gd.j]) * theta_d[gd.j] * F)[:, None] * gd.dx
     acc_g = np.zeros((m_g.size, gd.dx.shape[1]))
     acc_d = np.zeros((m_d.size, gd.dx.shape[1]))
     np.add.at(acc_g, gd.i, -m_d[gd.j, None] * c)

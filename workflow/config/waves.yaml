@@ -23,6 +23,7 @@ waves:
     K_line: [0.01, 10000, 121]           # dense grid of the exact curves: from, to, points
     t_end: 0.6                           # 0.6 to 0.85 of a period at c = 1 to 0.71
     quality_bar_rel: 0.02                # the issue's target where h < c t_s
+    stability_check: {K: 10000, resolution: n32_h1, t_end: 1.5, schemes: [two_stage, exact]}   # dt/t_s ~ 190
     K_overdamping_example: 100           # a K past h = c t_s quoted in the report
     reference_resolution: n64_h1         # the one whose drag-smoothed theory gives the predicted threshold
     dt_check: {K: 10, resolution: n32_h1, courant: [0.3, 0.15, 0.075]}   # time stepping's share of the error

@@ -35,6 +35,8 @@ rule waves_pulse:
         profiles="results/tables/waves_fig3.csv",
     conda:
         "../envs/dustysph.yaml"
+    conda:
+        "../envs/dustysph.yaml"
     log:
         "results/logs/waves_pulse.log",
     threads: 1
@@ -56,6 +58,8 @@ rule waves_dispersion:
         table="results/tables/waves_dispersion.csv",
         summary="results/tables/waves_dispersion_summary.csv",
         theory="results/tables/waves_dispersion_theory.csv",
+    conda:
+        "../envs/dustysph.yaml"
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -82,6 +86,8 @@ rule waves_figures:
         "results/figures/waves_pulse_speed.png",
         "results/figures/waves_dispersion.png",
         "results/figures/waves_overdamping.png",
+    conda:
+        "../envs/dustysph.yaml"
     conda:
         "../envs/dustysph.yaml"
     log:

@@ -19,11 +19,14 @@ site q of each particle:
 
 A density perturbation is carried both by the particle positions and by
 rhohat: each particle is displaced by xi = Re[i d rhohat / (k rhohat) e^{ikq}]
-(the Lagrangian displacement of continuity, d rhohat = -rhohat dxi/dx) and
-its rhohat is set to the perturbed value, so that a summation density would
-agree with it to O(h^2).  The gas void fraction is theta_g = 1 - rhohat_d/rho_d
-of the exact dust field at the gas particle (2.4); the dust theta follows
-rhohat_d / rho_d (2.3).
+(the Lagrangian displacement of continuity, d rhohat = -rhohat dxi/dx).  With
+``scene.density_init = summation`` (the default) rhohat of both phases and
+theta_g are then set by summation over the displaced particles ((2.10) for
+theta_g), each scaled by its value on the undisplaced lattice: continuity SPH
+keeps rhohat minus its summation value constant in time, so a mismatch
+between the two would excite static modes (lambda = 0) beside the wave and
+bias the measured damping.  With ``analytic`` they are the exact fields at
+the sites.  The dust theta is rhohat_d / rho_d (2.3).
 
 Measurement (``metrics``).  At every output time each field is projected
 onto e^{ikx} over the particles of its phase (a discrete Fourier
@@ -38,20 +41,27 @@ compared with expm(M t) y0 pointwise at every output time.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import scipy.linalg
 
+from .. import continuity
 from ..config import CaseError
 from ..schema import choice, integer, num
 from ..state import State
 from ..theory import waves as theory
 from .common import lattice, make_setup, phase
+from .waves import propagate
 
 NAME = "dustywave"
 PARAMS = {
     "amplitude": num("Gas velocity amplitude of the perturbation, in units of gas.c.", 1e-4, "gas.c",
                      exclusive_minimum=0.0, maximum=0.1),
     "wavelengths": integer("Number of wavelengths in the periodic box, n (k = 2 pi n / L).", 1, minimum=1),
+    "density_init": choice("How the perturbed rhohat and theta_g are set: `summation` over the displaced "
+                           "particles (consistent with the positions) or `analytic` (the exact fields at the sites).",
+                           ["summation", "analytic"], "summation"),
     "mode": choice("`travelling`: the right-moving eigenmode of the linear operator (all four fields); "
                    "`velocity`: v_g = v_d = A cos(kx) only.", ["travelling", "velocity"], "travelling"),
 }
@@ -122,7 +132,39 @@ def build(case):
     theta_g = 1.0 - (Rd + field(y0[1], q_g)) / m.rho_d  # (2.4) with the exact dust field at the gas
     gas = phase(x_g, field(y0[2], q_g), Rg * dp, rh_g, theta_g)
     dust = phase(x_d, field(y0[3], q_d), Rd * dp, rh_d, rh_d / m.rho_d)
-    return make_setup(case, State(gas, dust), dp)
+    setup = make_setup(case, State(gas, dust), dp)
+    if case["scene.density_init"] == "summation":
+        gas, dust = consistent_fields(setup.model, gas, dust, q_g, q_d, m)
+        setup = replace(setup, state=State(gas, dust))
+    return setup
+
+
+def consistent_fields(model, gas, dust, q_g, q_d, m):
+    """rhohat of both phases and theta_g by summation over the displaced particles, (2.10).
+
+    Each is scaled by its value on the undisplaced lattice, so the uniform
+    state keeps the case's densities exactly while the perturbation is the one
+    the particle positions carry.  Continuity SPH keeps rhohat - (summation)
+    constant in time, so fields set this way excite none of the static modes
+    a mismatch would add (``studies.waves_linear``).
+    """
+    def summed(x_g, x_d):
+        rg = continuity.summation_density(model.same_phase_pairs(x_g), gas.m, model.h, model.dim)
+        rd = continuity.summation_density(model.same_phase_pairs(x_d), dust.m, model.h, model.dim)
+        tg = continuity.void_fraction_summation(model.gas_dust_pairs(x_g, x_d), dust.m, m.rho_d, model.h,
+                                                model.dim, gas.n)
+        return rg, rd, tg
+
+    rg, rd, tg = summed(gas.x, dust.x)
+    rg0, rd0, tg0 = summed(q_g[:, None], _wrapped(q_d, model)[:, None])
+    rh_g, rh_d = m.rhohat_g * rg / rg0, m.rhohat_d * rd / rd0
+    theta_g = 1.0 - m.theta_d * (1.0 - tg) / (1.0 - tg0)
+    return gas.with_(rhohat=rh_g, theta=theta_g), dust.with_(rhohat=rh_d, theta=rh_d / m.rho_d)
+
+
+def _wrapped(q, model):
+    box = model.box
+    return box.lo[0] + np.mod(q - box.lo[0], box.length[0])
 
 
 # ------------------------------------------------------------------ measurement
@@ -170,12 +212,18 @@ def measure(case, frames) -> dict:
 
 
 def field_errors(case, frames) -> dict:
-    """Max over particles and output times of |field - exact| / amplitude, for v_g, v_d and rhohat."""
+    """Max over particles and output times of |field - exact| / amplitude, for v_g, v_d and rhohat.
+
+    The amplitude is the wave's in that quantity: the larger of the gas and dust velocity
+    amplitudes for the velocities, of the two bulk-density amplitudes for the densities (the
+    dust's own amplitude can be much smaller than the wave's, e.g. at small K).
+    """
     m, k = medium(case), wavenumber(case)
     y0 = initial_amplitudes(case)
     t = np.array([f[1] for f in frames])
-    y = theory.exact_linear_solution(m, k, y0, t)  # [nt, 4]
+    y = propagate(theory.linear_operator(m, k)[None], y0[None], t)[0]  # expm(M t) y0, [nt, 4]
     amp = np.abs(y0)
+    scale = {0: amp[:2].max(), 1: amp[:2].max(), 2: amp[2:].max(), 3: amp[2:].max()}
     out = {}
     for name, idx, get in (("v_gas", 2, lambda s: (s.gas.x, s.gas.v[:, 0], 0.0)),
                            ("v_dust", 3, lambda s: (s.dust.x, s.dust.v[:, 0], 0.0)),
@@ -188,7 +236,7 @@ def field_errors(case, frames) -> dict:
             x, f, base = get(s)
             exact = (y[n, idx] * np.exp(1j * k * x[:, 0])).real
             worst = max(worst, float(np.abs(f - base - exact).max()))
-        out[f"max_error_{name}"] = worst / amp[idx]
+        out[f"max_error_{name}"] = worst / scale[idx]
     return out
 
 

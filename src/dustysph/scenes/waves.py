@@ -11,14 +11,14 @@ uniform density and void fraction, and the velocity perturbation (7.3)
 given to the phases named by ``scene.perturb``.
 
 Measurement of the pulse speed (``pulse_track``).  At every output time the
-gas velocity of the particles is fitted, by nonlinear least squares, with
-two Gaussians (each with its own amplitude, centre and width, and their
-periodic images), one per half-pulse.  The speed is the slope of a
-straight-line fit of the half-separation of the two centres against time,
-over the frames in which both fitted centres lie between ``scene.fit_from``
-widths from the start and ``scene.fit_from`` widths from the antipode of
-the box (so that the two halves have separated and have not yet met
-across the periodic boundary).
+peak of each half-pulse of the gas velocity is located: the right one in
+(x0, x0 + L/2), the left one in (x0 - L/2, x0), each as the vertex of a
+least-squares parabola through the particles within d/2 of the fastest
+particle of that half.  The speed is the slope of a straight-line fit of the
+half-separation of the two peaks against time, over the frames in which
+both peaks lie at least ``scene.fit_from`` d from the origin and from its
+antipode (the two halves have separated and have not yet met across the
+periodic boundary).
 
 Theory.  (7.1), (7.2), and the exact linear solution of the same initial
 condition at the case's finite K (``linear_pulse``): every Fourier mode of
@@ -29,7 +29,6 @@ the same fit, so that the theory speed carries the same method bias.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from ..config import CaseError
 from ..schema import choice, num
@@ -101,65 +100,104 @@ def build(case):
 
 # ------------------------------------------------------------------ measurement
 
-def _two_gaussians(p, x, L):
-    out = np.zeros_like(x)
-    for amp, centre, width in (p[0:3], p[3:6]):
-        for image in (-L, 0.0, L):
-            out += amp * np.exp(-((x - centre - image) / width) ** 2)
-    return out
-
-
-def fit_half_pulses(x, v, L, guess) -> np.ndarray:
-    """[A1, X1, w1, A2, X2, w2]: two periodic Gaussians fitted to v(x) by least squares."""
-    res = least_squares(lambda p: _two_gaussians(p, x, L) - v, guess, method="lm", xtol=1e-12, ftol=1e-12)
-    return res.x
+def peak_position(s, v, half_window) -> float:
+    """Vertex of a least-squares parabola through the points within ``half_window`` of the largest v."""
+    i = int(np.argmax(v))
+    near = np.abs(s - s[i]) <= half_window
+    if near.sum() < 3:
+        return float(s[i])
+    a, b, _ = np.polyfit(s[near] - s[i], v[near], 2)
+    if a >= 0.0:
+        return float(s[i])
+    return float(s[i] - 0.5 * b / a)
 
 
 def pulse_track(case, times, positions, velocities) -> dict:
-    """Fitted half-pulse centres at each time and the speed of their linear fit (module docstring).
+    """Fitted peak of each half-pulse at each time, and the speed of their linear fit.
 
     positions, velocities: sequences of [n] arrays (gas particles) at ``times``.
+    The right half-pulse is looked for in (x0, x0 + L/2), the left one in
+    (x0 - L/2, x0); each peak is the vertex of a parabola fitted to the gas
+    velocities within d/2 of the fastest particle of that half.
     """
     L, x0 = box_length(case), case["scene.x0"]
     d = case["scene.width"] * spacing(case)
-    A = case["scene.amplitude"] * case["gas.c"]
-    c_guess = float(medium(case).c_infinite_drag)
-    rows = []
-    prev = None
-    for t, x, v in zip(times, positions, velocities):
+    X_right, X_left, A_right, A_left = [], [], [], []
+    for x, v in zip(positions, velocities):
         s = x - x0
-        s = s - L * np.round(s / L)  # coordinates centred on the pulse origin, in [-L/2, L/2)
-        if prev is None or t == 0.0:
-            X = max(c_guess * t, 0.5 * d)
-            guess = np.array([0.5 * A, X, d, 0.5 * A, -X, d])
-        else:
-            guess = prev
-        p = fit_half_pulses(s, v, L, guess)
-        if p[1] < p[4]:  # keep the right-moving half first
-            p = np.concatenate([p[3:6], p[0:3]])
-        prev = p
-        rows.append((t, *p))
-    rows = np.array(rows)
-    t, X_right, X_left = rows[:, 0], rows[:, 2], rows[:, 5]
-    half_sep = 0.5 * (X_right - X_left)
+        s = s - L * np.round(s / L)  # centred on the pulse origin, in [-L/2, L/2]
+        right, left = s > 0.0, s < 0.0
+        X_right.append(peak_position(s[right], v[right], 0.5 * d))
+        X_left.append(peak_position(s[left], v[left], 0.5 * d))
+        A_right.append(float(v[right].max()))
+        A_left.append(float(v[left].max()))
+    t = np.asarray(times, dtype=float)
+    X_right, X_left = np.array(X_right), np.array(X_left)
     margin = case["scene.fit_from"] * d
-    window = (np.minimum(X_right, -X_left) >= margin) & (np.maximum(X_right, -X_left) <= 0.5 * L - margin)
-    out = {"t": t, "X_right": X_right, "X_left": X_left, "amp_right": rows[:, 1], "amp_left": rows[:, 4],
-           "width_right": rows[:, 3], "width_left": rows[:, 6], "window": window,
-           "speed": float("nan"), "speed_right": float("nan"), "speed_left": float("nan"), "n_fit": int(window.sum())}
+    near, far = np.minimum(X_right, -X_left), np.maximum(X_right, -X_left)
+    window = (near >= margin) & (far <= 0.5 * L - margin)
+    out = {"t": t, "X_right": X_right, "X_left": X_left, "amp_right": np.array(A_right),
+           "amp_left": np.array(A_left), "window": window, "n_fit": int(window.sum()),
+           "speed": float("nan"), "speed_right": float("nan"), "speed_left": float("nan")}
     if window.sum() >= 3:
         tw = t[window]
-        out["speed"] = float(np.polyfit(tw, half_sep[window], 1)[0])
+        out["speed"] = float(np.polyfit(tw, 0.5 * (X_right - X_left)[window], 1)[0])
         out["speed_right"] = float(np.polyfit(tw, X_right[window], 1)[0])
         out["speed_left"] = float(-np.polyfit(tw, X_left[window], 1)[0])
     return out
 
 
-def linear_pulse(case, times, n_grid: int = 512):
-    """Exact linear evolution of the case's initial pulse at its finite K: (x, v_gas [nt, n_grid]).
+def batched_expm(A: np.ndarray, order: int = 14) -> np.ndarray:
+    """expm of a stack of matrices [..., m, m]: scaling and squaring of a Taylor polynomial.
 
-    Each Fourier mode of the periodic box is advanced by expm(M t) (``theory.waves``);
-    the initial densities are uniform and the velocities those of ``build``.
+    A is scaled by 2^-s so that every ||A||_1 <= 1/2, the Taylor series is
+    summed to ``order`` terms (truncation < 0.5^15 / 15! ~ 2e-17 relative),
+    and the result squared s times.  Vectorised over the stack.
+    """
+    norm = np.abs(A).sum(axis=-2).max() if A.size else 0.0
+    s = max(0, int(np.ceil(np.log2(norm / 0.5)))) if norm > 0.5 else 0
+    X = A / 2.0**s
+    term = np.broadcast_to(np.eye(A.shape[-1], dtype=A.dtype), A.shape).copy()
+    E = term.copy()
+    for n in range(1, order + 1):
+        term = term @ X / n
+        E = E + term
+    for _ in range(s):
+        E = E @ E
+    return E
+
+
+def propagate(M, y0, t):
+    """expm(M t) y0 for a stack of operators: M [nk, m, m], y0 [nk, m], t [nt] -> [nk, nt, m].
+
+    Marches through the sorted times with expm(M (t_{i+1} - t_i)), one matrix
+    exponential per distinct increment (output times are usually equally
+    spaced), which stays exact where M is defective (K = 0) and stiff (large K).
+    """
+    t = np.asarray(t, dtype=float)
+    nk, m = M.shape[0], M.shape[-1]
+    out = np.empty((nk, t.size, m), dtype=complex)
+    y = np.array(y0, dtype=complex)
+    now, cache = 0.0, {}
+    for i in np.argsort(t, kind="stable"):
+        step = t[i] - now
+        if step != 0.0:
+            key = float(f"{step:.12g}")  # equal increments up to the rounding of t
+            if key not in cache:
+                cache[key] = batched_expm(M * step)
+            y = np.einsum("kij,kj->ki", cache[key], y)
+            now = t[i]
+        out[:, i] = y
+    return out
+
+
+def linear_pulse(case, times, n_grid: int = 400):
+    """Exact linear evolution of the case's initial pulse at its finite K: (x [n_grid], v_gas [nt, n_grid]).
+
+    Each Fourier mode of the periodic box is advanced by expm(M t)
+    (``theory.waves.linear_operator``); the initial densities are uniform and
+    the velocities those of ``build``.  The mean (k = 0) velocities relax to
+    the centre-of-mass velocity under drag alone.
     """
     L, xmin = box_length(case), case["domain.xmin"]
     x = xmin + np.arange(n_grid) * L / n_grid
@@ -168,18 +206,16 @@ def linear_pulse(case, times, n_grid: int = 512):
     Vg, Vd = np.fft.rfft(vg0), np.fft.rfft(vd0)
     m = medium(case)
     k = 2.0 * np.pi * np.fft.rfftfreq(n_grid, d=L / n_grid)
-    times = np.asarray(times, dtype=float)
-    out = np.zeros((times.size, k.size), dtype=complex)
-    out[:, 0] = Vg[0]  # k = 0: drag alone would mix the means; both means are zero-mean-free here
-    for i in range(1, k.size):
-        if abs(Vg[i]) < 1e-16 * abs(Vg).max() and abs(Vd[i]) < 1e-16 * abs(Vd).max():
-            continue
-        y = theory.exact_linear_solution(m, k[i], np.array([0.0, 0.0, Vg[i], Vd[i]]), times)
-        out[:, i] = y[:, 2]
-    if case["scene.perturb"] == "gas" and m.K > 0:  # the k = 0 means relax to the centre of mass
-        lam = float(m.relaxation_rate)
-        vcm = (m.rhohat_g * Vg[0] + m.rhohat_d * Vd[0]) / (m.rhohat_g + m.rhohat_d)
-        out[:, 0] = vcm + (Vg[0] - vcm) * np.exp(-lam * times)
+    t = np.asarray(times, dtype=float)
+    keep = np.flatnonzero((np.abs(Vg) + np.abs(Vd)) > 1e-14 * np.abs(Vg).max())
+    keep = keep[keep > 0]
+    y0 = np.zeros((keep.size, 4), dtype=complex)
+    y0[:, 2], y0[:, 3] = Vg[keep], Vd[keep]
+    out = np.zeros((t.size, k.size), dtype=complex)
+    out[:, keep] = propagate(theory.linear_operator(m, k[keep]), y0, t)[..., 2].T  # the gas velocity
+    lam = float(m.relaxation_rate)
+    vcm = (m.rhohat_g * Vg[0] + m.rhohat_d * Vd[0]) / (m.rhohat_g + m.rhohat_d)
+    out[:, 0] = vcm + (Vg[0] - vcm) * np.exp(-lam * t)
     return x, np.fft.irfft(out, n=n_grid, axis=1)
 
 
@@ -212,4 +248,5 @@ def metrics(case, setup, frames) -> dict:
         "X_left": track["X_left"].tolist(),
         "amp_right": track["amp_right"].tolist(),
         "amp_right_linear_theory": lin["amp_right"].tolist(),
+        "X_right_linear_theory": lin["X_right"].tolist(),
     }
