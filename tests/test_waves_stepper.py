@@ -2,11 +2,8 @@
 measured order against the exact solution of the linearised SPH equations (studies.waves_linear)."""
 
 import numpy as np
-import pytest
 
-from dustysph import drag as drag_mod
 from dustysph.integrators import STEPPERS, predictor_corrector_step
-from dustysph.model import DragModel
 from dustysph.scenes.waves import propagate
 from dustysph.state import State
 from dustysph.studies import base, waves_linear as wl

@@ -8,7 +8,7 @@ from hypothesis import given, settings, strategies as st
 from dustysph import continuity, kernel, pressure, viscosity
 from dustysph.integrators import STEPPERS
 from dustysph.model import DragModel, Model, ViscosityModel
-from dustysph.pairs import Box, brute_force_pairs, cross_pairs, self_pairs
+from dustysph.pairs import Box, cross_pairs, self_pairs
 from dustysph.state import Phase, State
 
 

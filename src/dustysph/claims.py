@@ -34,12 +34,13 @@ import math
 import os
 import re
 import sys
-import tempfile
 from dataclasses import astuple, dataclass, fields
 from pathlib import Path
 
 import jsonschema
 import yaml
+
+from .io import atomic_write_bytes
 
 VERDICTS = ("reproduced", "explained", "not reproduced")
 
@@ -122,22 +123,8 @@ class ClaimResult:
 # ---------------------------------------------------------------- files
 
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same directory."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    raw = data.encode("utf-8") if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(raw)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual mode
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """Write ``data`` to ``path`` atomically (``dustysph.io.atomic_write_bytes``)."""
+    atomic_write_bytes(path, data.encode("utf-8") if isinstance(data, str) else data)
 
 
 def load_yaml(path: str | os.PathLike):

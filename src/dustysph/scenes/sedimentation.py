@@ -188,7 +188,7 @@ def build(case):
     n_g, n_d = case["gas.n"], case["dust.n"]
     lo, hi = case["scene.layer_bottom"], case["scene.layer_top"]
     rho_d, theta_d, K = case["dust.rho"], case["dust.theta"], case["drag.K"]
-    g, c, lam = case["gravity.g"], case["gas.c"], _lam(case)
+    g, lam = case["gravity.g"], _lam(case)
     dp = (xmax - xmin) / n_g
     h = case["kernel.h_factor"] * dp
 
@@ -246,7 +246,7 @@ def build(case):
 def layer_state(case, setup, state: State) -> dict:
     """Figures of merit of one frame: the layer's interior velocities against (7.6), (7.10), (7.11)."""
     h = setup.model.h
-    g, c, K, rho_d = case["gravity.g"], case["gas.c"], case["drag.K"], case["dust.rho"]
+    g, K, rho_d = case["gravity.g"], case["drag.K"], case["dust.rho"]
     gas, dust = state.gas, state.dust
     out = {"t": state.t, "v_gas_max_abs": float(np.abs(gas.v[:, 0]).max())}
     if not dust.n:
