@@ -220,6 +220,25 @@ if HAVE_NUMBA:
             f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
             out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
 
+    @numba.njit(cache=True, inline="always")
+    def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
+        """One pair update of the compiled sweeps: v_a -= ca r_aj, v_j += cj r_aj.
+
+        Backward Euler (3.7)-(3.9), or the two-stage scheme in the kick form of
+        ``_two_stage_kick``; the products are taken in the Python oracle's order,
+        so both paths agree bit for bit.
+        """
+        if scheme == 0:
+            beta = h * (ma + mj) * sp_ * r2
+            x1 = x0 / (1.0 + beta)
+            return h * mj * sp_ * x1, h * ma * sp_ * x1
+        D = 0.5 * h
+        beta = D * (ma + mj) * sp_ * r2
+        q = 1.0 / (1.0 + 0.6 * beta)
+        xt = x0 * (1.0 - 0.4 * beta) * q
+        kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
+        return mj * kick, ma * kick
+
     @numba.njit(cache=True)
     def _sweeps_compiled_1d(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
         """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order."""
@@ -231,22 +250,9 @@ if HAVE_NUMBA:
                 r = dx[p]
                 x0 = (v_g[a] - v_d[b]) * r
                 r2 = r * r
-                ma = m_g[a]
-                mj = m_d[b]
-                sp_ = s[p]
-                if scheme == 0:
-                    beta = h * (ma + mj) * sp_ * r2
-                    x1 = x0 / (1.0 + beta)
-                    v_g[a] -= h * mj * sp_ * x1 * r
-                    v_d[b] += h * ma * sp_ * x1 * r
-                else:  # the kick form of _two_stage_kick
-                    D = 0.5 * h
-                    beta = D * (ma + mj) * sp_ * r2
-                    q = 1.0 / (1.0 + 0.6 * beta)
-                    xt = x0 * (1.0 - 0.4 * beta) * q
-                    kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
-                    v_g[a] -= mj * kick * r
-                    v_d[b] += ma * kick * r
+                ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+                v_g[a] -= ca * r
+                v_d[b] += cj * r
 
     @numba.njit(cache=True)
     def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
@@ -261,24 +267,10 @@ if HAVE_NUMBA:
                 for d in range(dim):
                     x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
                     r2 += dx[p, d] * dx[p, d]
-                ma = m_g[a]
-                mj = m_d[b]
-                sp_ = s[p]
-                if scheme == 0:
-                    beta = h * (ma + mj) * sp_ * r2
-                    x1 = x0 / (1.0 + beta)
-                    for d in range(dim):
-                        v_g[a, d] -= h * mj * sp_ * x1 * dx[p, d]
-                        v_d[b, d] += h * ma * sp_ * x1 * dx[p, d]
-                else:
-                    D = 0.5 * h
-                    beta = D * (ma + mj) * sp_ * r2
-                    q = 1.0 / (1.0 + 0.6 * beta)
-                    xt = x0 * (1.0 - 0.4 * beta) * q
-                    kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
-                    for d in range(dim):
-                        v_g[a, d] -= mj * kick * dx[p, d]
-                        v_d[b, d] += ma * kick * dx[p, d]
+                ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+                for d in range(dim):
+                    v_g[a, d] -= ca * dx[p, d]
+                    v_d[b, d] += cj * dx[p, d]
 
 
 def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
