@@ -188,7 +188,10 @@ def test_explicit_drag_has_no_infinite_drag_limit(seed, sweeps, log_beta):
     rel0 = cfg.v_g[0, 0] - cfg.v_d[0, 0]
     factor = (1.0 - beta / sweeps) ** sweeps
     rel1 = v_g[0, 0] - v_d[0, 0]
-    assert rel1 == pytest.approx(factor * rel0, rel=64 * EPS * sweeps * (1 + beta), abs=1e-300)
+    # Each substep computes x (1 - beta/n) as x - (beta/n) x: its rounding is relative to |x| (1 + beta/n),
+    # so relative to the result it is amplified by 1/|1 - beta/n| (the cancellation near beta/n = 1).
+    conditioning = 1.0 / min(1.0, abs(1.0 - beta / sweeps))
+    assert rel1 == pytest.approx(factor * rel0, rel=64 * EPS * sweeps * (1 + beta) * conditioning, abs=1e-300)
     if beta / sweeps > 2.0:
         assert abs(rel1) > abs(rel0)
 
