@@ -54,3 +54,87 @@ def test_orders_are_permutations():
     assert np.array_equal(order_pairs(p, "random", 4).i, order_pairs(p, "random", 4).i)  # deterministic
     with pytest.raises(ValueError):
         order_pairs(p, "sideways")
+
+
+# -- the compiled searches (1D sorted, 2D/3D cell lists) against brute force ---------------------
+
+from dustysph import pairs as pairs_module  # noqa: E402
+from dustysph.storage import ArrayPool  # noqa: E402
+
+FIELDS = ("i", "j", "dx", "r")
+
+
+def _assert_identical(got, want, what=""):
+    for name in FIELDS:
+        a, b = getattr(got, name), getattr(want, name)
+        assert a.shape == b.shape, (what, name, a.shape, b.shape)
+        np.testing.assert_array_equal(a, b, err_msg=f"{what} {name}")
+
+
+def _configurations(dim, periodic):
+    """(xa, xb, radius, box): random clouds, lattices with exact distances, edge radii, empty sets."""
+    rng = np.random.default_rng(100 * dim + periodic)
+    L = 2.0
+    box = Box(np.full(dim, -1.0), np.full(dim, 1.0), periodic=True) if periodic else None
+    side = 6 if dim == 3 else 10
+    axis = -1.0 + (np.arange(side) + 0.5) * (L / side)
+    lattice = np.stack(np.meshgrid(*([axis] * dim), indexing="ij"), -1).reshape(-1, dim)
+    dp = L / side
+    out = []
+    for radius in (0.3, 0.55, 0.99 if periodic else 1.7):
+        out.append((rng.uniform(-1, 1, (70, dim)), rng.uniform(-1, 1, (50, dim)), radius, box))
+    for radius in (dp, 2 * dp, np.sqrt(2) * dp, 1.5 * dp):  # distances exactly on the radius
+        out.append((lattice, lattice + 0.5 * dp * (np.arange(dim) == 0), radius, box))
+        out.append((lattice, lattice, radius, box))
+    out.append((rng.uniform(-1, 1, (40, dim)), rng.uniform(-1, 1, (30, dim)), 1e-3, box))  # (almost) no pairs
+    if not periodic:  # positions outside any box, far apart clusters (a coarse grid), huge radius
+        far = np.concatenate([rng.uniform(0, 1, (20, dim)), 1e6 + rng.uniform(0, 1, (20, dim))])
+        out.append((far, far[::-1].copy(), 0.2, None))
+        out.append((rng.uniform(-1, 1, (30, dim)), rng.uniform(-1, 1, (30, dim)), 50.0, None))
+    else:  # positions outside the box are wrapped; a radius just under half the box
+        out.append((rng.uniform(-3, 3, (60, dim)), rng.uniform(-3, 3, (40, dim)), 0.999, box))
+    out.append((np.zeros((0, dim)), rng.uniform(-1, 1, (10, dim)), 0.5, box))  # an empty phase
+    out.append((rng.uniform(-1, 1, (10, dim)), np.zeros((0, dim)), 0.5, box))
+    return out
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("periodic", [False, True])
+def test_compiled_search_equals_brute_force_in_value_and_order(dim, periodic):
+    if not pairs_module.HAVE_NUMBA:
+        pytest.skip("numba is not installed: the compiled searches are not there")
+    pool = ArrayPool()
+    for k, (xa, xb, radius, box) in enumerate(_configurations(dim, periodic)):
+        brute = brute_force_pairs(xa, xb, radius, box)
+        _assert_identical(cross_pairs(xa, xb, radius, box), brute, f"cross {k}")
+        _assert_identical(cross_pairs(xa, xb, radius, box, pool=pool), brute, f"cross pooled {k}")
+        _assert_identical(cross_pairs(xa, xb, radius, box, fast=False), brute, f"numpy {k}")
+        upper = brute_force_pairs(xa, xa, radius, box)
+        upper = upper.take(upper.i < upper.j)
+        _assert_identical(self_pairs(xa, radius, box, pool=pool), upper, f"self {k}")
+        _assert_identical(self_pairs(xa, radius, box, fast=False), upper, f"self numpy {k}")
+
+
+def test_search_results_survive_later_searches_into_the_same_pool():
+    # storage is reused only once nothing refers to it: a list that is still held keeps its values
+    rng = np.random.default_rng(5)
+    pool = ArrayPool()
+    x = [rng.uniform(-1, 1, (400, 3)) for _ in range(4)]
+    held = [cross_pairs(x[k], x[k + 1], 0.4, pool=pool) for k in range(3)]
+    for k in range(3):
+        _assert_identical(held[k], brute_force_pairs(x[k], x[k + 1], 0.4), f"held {k}")
+
+
+def test_radius_zero_or_negative_gives_no_pairs():
+    x = np.zeros((3, 2))
+    for radius in (0.0, -1.0):
+        for fast in (True, False):
+            assert len(cross_pairs(x, x, radius, fast=fast)) == 0 and len(self_pairs(x, radius, fast=fast)) == 0
+
+
+def test_periodic_box_must_exceed_twice_the_radius_in_every_path():
+    box = Box(np.zeros(3), np.ones(3), periodic=True)
+    x = np.full((2, 3), 0.5)
+    for fast in (True, False):
+        with pytest.raises(ValueError, match="half the periodic box"):
+            cross_pairs(x, x, 0.5, box, fast=fast)

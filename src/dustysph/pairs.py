@@ -1,17 +1,26 @@
 """Neighbour pairs within the kernel support.
 
-Pairs are found without an O(N^2) step: in 1D by a sorted search
-(``np.searchsorted``), in 2D and 3D with ``scipy.spatial.cKDTree``.  The pair
-list is an explicit value passed to every interaction, never hidden state.
+Pairs are found without an O(N^2) step.  The pair list is an explicit value
+passed to every interaction, never hidden state.
 
-In 1D, when numba is installed, one compiled pass does the sorted search, the
-distance test and the canonical ordering together (``_pairs_1d_compiled``);
-it returns exactly the pairs, separations and order of the numpy path, which
-stays as the fallback and the test oracle (``cross_pairs(..., fast=False)``).
+* The numpy path (``fast=False``, and the fallback without numba): in 1D a
+  sorted search (``np.searchsorted``), in 2D and 3D ``scipy.spatial.cKDTree``.
+* The compiled path (numba): in 1D one pass of a sorted search; in 2D and 3D
+  a cell list (cells at least the search radius wide, so the neighbours of a
+  particle lie in its own and the adjacent cells).  Both return exactly the
+  pairs, separations and order of the numpy path.
+
+:func:`brute_force_pairs` (all pairs) is the oracle of both in the tests.
 
 A pair list always comes in the canonical *first-index-major* order (sorted
 by the first index, then the second); other sweep orders are permutations of
-it (see :func:`order_pairs`).
+it (see :func:`order_pairs`).  Separations are dx = x_a - x_b, wrapped to the
+minimum image on periodic boxes, and r = sqrt(dx_0^2 + dx_1^2 + ...) summed
+in axis order, the same arithmetic on every path.
+
+Storage: a search may be given a ``storage.ArrayPool``, whose arrays it
+reuses from one search to the next (a model keeps one), so that a time step
+allocates nothing proportional to the number of pairs.
 """
 
 from __future__ import annotations
@@ -21,7 +30,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-try:  # the compiled 1D search is an optional extra; the numpy path is the oracle
+from .storage import ArrayPool, empty
+
+try:  # the compiled searches are an optional extra; the numpy path is the oracle
     import numba
 
     HAVE_NUMBA = True
@@ -29,6 +40,12 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
     HAVE_NUMBA = False
 
 ORDERS = ("gas_major", "dust_major", "distance", "random", "colour")
+
+# Cells are made this much wider than the search radius, so that rounding in the
+# cell index of a point (a relative 1e-16 of up to ~1e7 cells) can never put two
+# points closer than the radius two cells apart.
+CELL_MARGIN = 1e-6
+MAX_CELLS_PER_POINT = 4  # a sparse, spread-out set gets coarser cells rather than a huge empty grid
 
 
 @dataclass(frozen=True)
@@ -64,11 +81,24 @@ class PairList:
         return PairList(self.i[idx], self.j[idx], self.dx[idx], self.r[idx])
 
 
+def _check_periodic(radius: float, box: Box | None) -> None:
+    if box is not None and box.periodic and np.any(2.0 * radius >= box.length):
+        raise ValueError("pairs: the kernel support 2h must be less than half the periodic box")
+
+
 def _wrap(dx: np.ndarray, box: Box | None) -> np.ndarray:
     if box is None or not box.periodic:
         return dx
     L = box.length
     return dx - L * np.round(dx / L)
+
+
+def _distance(dx: np.ndarray) -> np.ndarray:
+    """sqrt(dx_0^2 + dx_1^2 + ...), summed in axis order (as the compiled searches do)."""
+    r2 = dx[:, 0] * dx[:, 0]
+    for d in range(1, dx.shape[1]):
+        r2 = r2 + dx[:, d] * dx[:, d]
+    return np.sqrt(r2)
 
 
 def _sorted_search_1d(xa: np.ndarray, xb: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -86,14 +116,16 @@ def _sorted_search_1d(xa: np.ndarray, xb: np.ndarray, radius: float) -> tuple[np
 def _candidates(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
     """Candidate (ia, jb) index pairs, with periodic images handled."""
     dim = xa.shape[1]
-    if box is not None and box.periodic and np.any(2.0 * radius >= box.length):
-        raise ValueError("pairs: the kernel support 2h must be less than half the periodic box")
+    _check_periodic(radius, box)
+    if xa.shape[0] == 0 or xb.shape[0] == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
     if dim == 1:
         a = xa[:, 0]
         b = xb[:, 0]
         index = np.arange(b.size)
         if box is not None and box.periodic:
             lo, hi, L = box.lo[0], box.hi[0], box.length[0]
+            a, b = _in_box_1d(a, lo, hi), _in_box_1d(b, lo, hi)
             left = b < lo + radius
             right = b >= hi - radius
             b = np.concatenate([b, b[left] + L, b[right] - L])
@@ -112,11 +144,15 @@ def _candidates(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
 
 def _finish(xa, xb, ia, jb, radius, box) -> PairList:
     dx = _wrap(xa[ia] - xb[jb], box)
-    r = np.sqrt(np.einsum("pd,pd->p", dx, dx))
+    r = _distance(dx)
     keep = r < radius
     ia, jb, dx, r = ia[keep], jb[keep], dx[keep], r[keep]
     order = np.lexsort((jb, ia))
     return PairList(ia[order], jb[order], dx[order], r[order])
+
+
+def _empty(dim: int) -> PairList:
+    return PairList(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, dim)), np.zeros(0))
 
 
 if HAVE_NUMBA:
@@ -129,11 +165,39 @@ if HAVE_NUMBA:
         return True
 
     @numba.njit(cache=True)
+    def _insertion_sort(keys, index, identity, budget):  # pragma: no cover - compiled
+        """Sort keys ascending in place, carrying index along (stable); cost O(n + moves).
+
+        ``identity``: index starts as 0, 1, ... (written here).  Meant for
+        nearly sorted data (particles that moved a little since the last
+        step).  Gives up and returns False after ``budget`` moves.
+        """
+        if identity:
+            for k in range(index.size):
+                index[k] = k
+        moves = 0
+        for k in range(1, keys.size):
+            x = keys[k]
+            ix = index[k]
+            q = k
+            while q > 0 and keys[q - 1] > x:
+                keys[q] = keys[q - 1]
+                index[q] = index[q - 1]
+                q -= 1
+            moves += k - q
+            keys[q] = x
+            index[q] = ix
+            if moves > budget:
+                return False
+        return True
+
+    @numba.njit(cache=True)
     def _search_window(xs, xa, radius, perm, lo, hi):  # pragma: no cover - compiled
         """lo, hi with xs[lo:hi] the candidates in [xa - radius, xa + radius], as np.searchsorted.
 
         One linear merge of the sorted xs with the queries in ascending order:
-        xa itself when ``perm`` is empty, else xa[perm].
+        xa itself when ``perm`` is empty, else xa[perm].  Returns the number
+        of candidates, an upper bound on the number of pairs.
         """
         nb = xs.size
         kl = 0
@@ -148,42 +212,26 @@ if HAVE_NUMBA:
                 kh += 1
             lo[a] = kl
             hi[a] = kh
-
-    @numba.njit(cache=True)
-    def _count_1d(xa, xb, xs, idx, lo, hi, radius, L, upper):  # pragma: no cover - compiled
-        """Number of pairs |xa[a] - xb[j]| < radius among the candidates xs[lo:hi] of each a.
-
-        xs, idx: candidate positions sorted ascending and the index into xb of
-        each (periodic images included); L > 0 wraps separations to the
-        minimum image as ``_wrap`` does; ``upper`` keeps only j > a.
-        """
-        n = 0
+        total = 0
         for a in range(xa.size):
-            for k in range(lo[a], hi[a]):
-                jb = idx[k]
-                if upper and jb <= a:
-                    continue
-                d = xa[a] - xb[jb]
-                if L > 0.0:
-                    d = d - L * np.rint(d / L)
-                if np.sqrt(d * d) < radius:
-                    n += 1
-        return n
+            total += hi[a] - lo[a]
+        return total
 
     @numba.njit(cache=True)
     def _fill_1d(xa, xb, xs, idx, lo, hi, radius, L, upper, ia, ja, dx, r):  # pragma: no cover - compiled
-        """Write the pairs counted by ``_count_1d`` in canonical order (by a, then j)."""
-        # Candidates come by increasing j when xs is xb itself, in order; else sort each group.
-        ordered = L == 0.0 and xs.size == xb.size
-        for k in range(idx.size):
-            if idx[k] != k:
-                ordered = False
-                break
+        """The pairs |xa[a] - xb[j]| < radius in canonical order (by a, then j); returns their number.
+
+        xs: candidate positions sorted ascending, ``idx`` the index into xb of
+        each (periodic images included), or empty when xs is xb itself in
+        order; L > 0 wraps separations to the minimum image as ``_wrap`` does;
+        ``upper`` keeps only j > a.  The outputs hold at least sum(hi - lo).
+        """
+        ordered = L == 0.0 and idx.size == 0  # candidates come by increasing j; else sort each group
         p = 0
         for a in range(xa.size):
             start = p
             for k in range(lo[a], hi[a]):
-                jb = idx[k]
+                jb = idx[k] if idx.size else k
                 if upper and jb <= a:
                     continue
                 d = xa[a] - xb[jb]
@@ -203,55 +251,355 @@ if HAVE_NUMBA:
                     dx[q] = d
                     r[q] = rr
                     p += 1
+        return p
+
+    @numba.njit(cache=True)
+    def _bin(x, origin, width, nc, L, periodic, w, cell):  # pragma: no cover - compiled
+        """Cell index of every point (row-major over the axes) and its position w relative to the grid.
+
+        w [n, 3]: x - origin, wrapped into [0, L) on periodic boxes, zero on
+        the axes beyond dim (so the search below always works on three axes).
+        """
+        dim = x.shape[1]
+        for k in range(x.shape[0]):
+            c = 0
+            for d in range(3):
+                u = 0.0
+                q = 0
+                if d < dim:
+                    u = x[k, d] - origin[d]
+                    if periodic:
+                        u = u - L[d] * np.floor(u / L[d])
+                    q = int(u / width[d])
+                    if q < 0:
+                        q = 0
+                    elif q >= nc[d]:
+                        q = nc[d] - 1
+                    c = c * nc[d] + q
+                w[k, d] = u
+            cell[k] = c
+
+    @numba.njit(cache=True)
+    def _counting_sort(cell, ncell, start, order):  # pragma: no cover - compiled
+        """order: the points grouped by cell, by index within a cell; cell c is order[start[c]:start[c+1]]."""
+        start[:] = 0
+        for k in range(cell.size):
+            start[cell[k] + 1] += 1
+        for c in range(ncell):
+            start[c + 1] += start[c]
+        for k in range(cell.size):  # start[c] runs ahead while filling, then is shifted back
+            c = cell[k]
+            order[start[c]] = k
+            start[c] += 1
+        for c in range(ncell, 0, -1):
+            start[c] = start[c - 1]
+        start[0] = 0
+
+    @numba.njit(cache=True)
+    def _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
+                    ia, ja, dx, r, key, gdx, gr, slot):  # pragma: no cover - compiled
+        """The pairs of A with the points of B in the 3^dim cells around each a, in canonical order.
+
+        B is grouped by cell: ``order`` its indices, ``start`` the cell
+        boundaries (``_counting_sort``), ``wb`` [nb, 3] its grid positions in
+        that order; ``wa``, ``cell_a`` those of A (``_bin``).  A candidate is
+        screened on the grid positions, shifted by -L, 0 or +L per axis from
+        the cell offset (no division per candidate), with a margin ``slack``
+        for their rounding; a survivor gets the exact separation and
+        distance of ``_finish`` from the original positions and the exact
+        test r < radius.  Writes while there is room in the outputs and returns
+        the number of pairs, so that a second call with longer outputs
+        completes a first one that ran out.  key, gdx, gr, slot: scratch for
+        the pairs of one a (as long as B), sorted there by j.
+        """
+        dim = xa.shape[1]
+        cap = ia.size
+        lim2 = (radius + slack) * (radius + slack)
+        shift_lo = np.zeros(3)
+        shift_hi = np.zeros(3)
+        off_lo = np.zeros(3, np.int64)
+        off_hi = np.zeros(3, np.int64)
+        ncp = np.ones(3, np.int64)
+        use_shift = True  # periodic cells come with one image shift each when there are >= 3 per axis
+        for d in range(dim):
+            ncp[d] = nc[d]
+            off_lo[d] = -1
+            off_hi[d] = 1
+            if periodic:
+                shift_lo[d] = L[d]  # a cell below 0 wrapped to the top: a sits one box length above it
+                shift_hi[d] = -L[d]
+                if nc[d] < 3:  # the wrapped offsets would visit a cell twice: visit each once, wrap by rint
+                    off_lo[d] = 0
+                    off_hi[d] = nc[d] - 1
+                    use_shift = False
+        Lw = np.ones(3)
+        for d in range(dim):
+            Lw[d] = L[d]
+        ca = np.zeros(3, np.int64)
+        sh = np.zeros(3)
+        p = 0
+        for a in range(xa.shape[0]):
+            c = cell_a[a]
+            for d in range(2, -1, -1):
+                ca[d] = c % ncp[d]
+                c //= ncp[d]
+            w0 = wa[a, 0]
+            w1 = wa[a, 1]
+            w2 = wa[a, 2]
+            m = 0
+            for o0 in range(off_lo[0], off_hi[0] + 1):
+                c0 = ca[0] + o0
+                sh[0] = 0.0
+                if c0 < 0:
+                    if not periodic:
+                        continue
+                    c0 += ncp[0]
+                    sh[0] = shift_lo[0]
+                elif c0 >= ncp[0]:
+                    if not periodic:
+                        continue
+                    c0 -= ncp[0]
+                    sh[0] = shift_hi[0]
+                for o1 in range(off_lo[1], off_hi[1] + 1):
+                    c1 = ca[1] + o1
+                    sh[1] = 0.0
+                    if c1 < 0:
+                        if not periodic:
+                            continue
+                        c1 += ncp[1]
+                        sh[1] = shift_lo[1]
+                    elif c1 >= ncp[1]:
+                        if not periodic:
+                            continue
+                        c1 -= ncp[1]
+                        sh[1] = shift_hi[1]
+                    for o2 in range(off_lo[2], off_hi[2] + 1):
+                        c2 = ca[2] + o2
+                        sh[2] = 0.0
+                        if c2 < 0:
+                            if not periodic:
+                                continue
+                            c2 += ncp[2]
+                            sh[2] = shift_lo[2]
+                        elif c2 >= ncp[2]:
+                            if not periodic:
+                                continue
+                            c2 -= ncp[2]
+                            sh[2] = shift_hi[2]
+                        cc = (c0 * ncp[1] + c1) * ncp[2] + c2
+                        s0 = w0 + sh[0]  # a moved by the wrap of this cell: b's image near a is wb - sh
+                        s1 = w1 + sh[1]
+                        s2 = w2 + sh[2]
+                        for k in range(start[cc], start[cc + 1]):
+                            e0 = s0 - wb[k, 0]
+                            e1 = s1 - wb[k, 1]
+                            e2 = s2 - wb[k, 2]
+                            if not use_shift:
+                                e0 = e0 - Lw[0] * np.rint(e0 / Lw[0])
+                                e1 = e1 - Lw[1] * np.rint(e1 / Lw[1])
+                                e2 = e2 - Lw[2] * np.rint(e2 / Lw[2])
+                            if e0 * e0 + e1 * e1 + e2 * e2 >= lim2:
+                                continue
+                            b = order[k]
+                            if upper and b <= a:
+                                continue
+                            r2 = 0.0
+                            for d in range(dim):  # exact: as _finish, from the original positions
+                                e = xa[a, d] - xb[b, d]
+                                if periodic:
+                                    e = e - L[d] * np.rint(e / L[d])
+                                gdx[m, d] = e
+                                r2 += e * e
+                            rr = np.sqrt(r2)
+                            if rr < radius:
+                                key[m] = b
+                                gr[m] = rr
+                                m += 1
+            if p + m <= cap:
+                for q in range(m):
+                    slot[q] = q
+                for q in range(1, m):  # insertion sort of the group by j, on a small index
+                    s = slot[q]
+                    kq = key[s]
+                    t = q
+                    while t > 0 and key[slot[t - 1]] > kq:
+                        slot[t] = slot[t - 1]
+                        t -= 1
+                    slot[t] = s
+                for q in range(m):
+                    s = slot[q]
+                    ia[p + q] = a
+                    ja[p + q] = key[s]
+                    for d in range(dim):
+                        dx[p + q, d] = gdx[s, d]
+                    r[p + q] = gr[s]
+            p += m
+        return p
 
 
-def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool) -> PairList:
-    """The compiled 1D search; every large array is allocated by numpy (which asks for huge pages)."""
-    a = np.ascontiguousarray(xa[:, 0], dtype=float)
+def _sort_with_index(x: np.ndarray, index: np.ndarray, pool: ArrayPool | None):
+    """(x sorted, index carried along; index empty means 0, 1, ...), in storage from ``pool``.
+
+    A few particles out of place (the usual case between steps) are put back
+    by an insertion sort, in time linear in n; a stronger disorder is sorted
+    by numpy (any ascending order of the candidates will do: the fill puts
+    each group in canonical order).
+    """
+    keys = empty(pool, x.size)
+    keys[:] = x
+    carried = empty(pool, x.size, np.int64)
+    if index.size:
+        carried[:] = index
+    if _insertion_sort(keys, carried, index.size == 0, 16 * x.size + 64):
+        return keys, carried
+    order = np.argsort(x, kind="stable")
+    return x[order], (index[order] if index.size else order)
+
+
+def _in_box_1d(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """x itself when every point lies in [lo, hi), else a copy wrapped into it (positions only: the
+    separations are always taken from the original positions, to the minimum image)."""
+    if x.size == 0 or (x.min() >= lo and x.max() < hi):
+        return x
+    return lo + np.mod(x - lo, hi - lo)
+
+
+def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
+                   pool: ArrayPool | None) -> PairList:
+    """The compiled 1D search: one merge for the candidate windows, one pass to fill."""
+    a = np.ascontiguousarray(xa[:, 0], dtype=float)  # a view when xa is a C-contiguous [n, 1] array
     b = np.ascontiguousarray(xb[:, 0], dtype=float)
     radius = float(radius)
     L = 0.0
+    index = np.zeros(0, np.int64)  # empty: xs is b itself
+    aw = a  # the positions the candidates are searched with (wrapped into the box if periodic)
     if box is not None and box.periodic:
-        if np.any(2.0 * radius >= box.length):
-            raise ValueError("pairs: the kernel support 2h must be less than half the periodic box")
+        _check_periodic(radius, box)
         lo_box, hi_box, L = float(box.lo[0]), float(box.hi[0]), float(box.length[0])
-        right = np.flatnonzero(b >= hi_box - radius)
-        left = np.flatnonzero(b < lo_box + radius)
+        aw, bw = _in_box_1d(a, lo_box, hi_box), _in_box_1d(b, lo_box, hi_box)
+        right = np.flatnonzero(bw >= hi_box - radius)
+        left = np.flatnonzero(bw < lo_box + radius)
         # images below, b, images above: sorted whenever b is
-        xs = np.concatenate([b[right] - L, b, b[left] + L])
-        index = np.concatenate([right, np.arange(b.size), left])
+        n_xs = b.size + right.size + left.size
+        xs, index = empty(pool, n_xs), empty(pool, n_xs, np.int64)
+        xs[:right.size] = bw[right] - L
+        xs[right.size:right.size + b.size] = bw
+        xs[right.size + b.size:] = bw[left] + L
+        index[:right.size] = right
+        index[right.size:right.size + b.size] = np.arange(b.size)
+        index[right.size + b.size:] = left
     else:
-        xs, index = b, np.arange(b.size)
-    if not _is_sorted(xs):  # particles have crossed; timsort is linear on nearly sorted data
-        order = np.argsort(xs, kind="stable")
-        xs, index = xs[order], index[order]
-    perm = np.empty(0, np.int64) if _is_sorted(a) else np.argsort(a, kind="stable")
-    lo, hi = np.empty(a.size, np.int64), np.empty(a.size, np.int64)
-    _search_window(xs, a, radius, perm, lo, hi)
-    args = (a, b, xs, index, lo, hi, radius, L, upper)
-    n = _count_1d(*args)
-    ia, jb, dx, r = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n), np.empty(n)
-    _fill_1d(*args, ia, jb, dx, r)
-    return PairList(ia, jb, dx.reshape(n, 1), r)
+        xs = b
+    if not _is_sorted(xs):  # particles have crossed
+        xs, index = _sort_with_index(xs, index, pool)
+    perm = np.zeros(0, np.int64)
+    if not _is_sorted(aw):
+        _, perm = _sort_with_index(aw, perm, pool)
+    lo, hi = empty(pool, a.size, np.int64), empty(pool, a.size, np.int64)
+    bound = _search_window(xs, aw, radius, perm, lo, hi)
+    ia, ja = empty(pool, bound, np.int64), empty(pool, bound, np.int64)
+    dx, r = empty(pool, bound), empty(pool, bound)
+    n = _fill_1d(a, b, xs, index, lo, hi, radius, L, upper, ia, ja, dx, r)
+    return PairList(ia[:n], ja[:n], dx[:n].reshape(n, 1), r[:n])
+
+
+def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
+    """(origin, width, nc, periodic) of a grid of cells at least ``radius`` wide covering both sets.
+
+    Periodic boxes are divided evenly (floor(L / radius) cells per axis);
+    otherwise the grid spans the bounding box of the points, made coarser
+    if it would have more than MAX_CELLS_PER_POINT cells per point.
+    """
+    wide = radius * (1.0 + CELL_MARGIN)
+    if box is not None and box.periodic:
+        origin = np.asarray(box.lo, dtype=float)
+        extent = np.asarray(box.length, dtype=float)
+    else:
+        both = np.concatenate([xa, xb])
+        origin = both.min(axis=0)
+        extent = both.max(axis=0) - origin
+    nc = np.maximum(1, np.floor(extent / wide)).astype(np.int64)
+    limit = MAX_CELLS_PER_POINT * (len(xa) + len(xb)) + 27
+    while np.prod(nc.astype(float)) > limit:
+        nc = np.maximum(1, nc // 2)
+    width = np.where(nc > 1, extent / nc, np.maximum(extent, wide) * 2.0)  # one cell: any width will do
+    return origin, width, nc, bool(box is not None and box.periodic)
+
+
+def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
+                      pool: ArrayPool | None) -> PairList:
+    """The compiled cell-list search (2D, 3D)."""
+    dim = xa.shape[1]
+    radius = float(radius)
+    _check_periodic(radius, box)
+    na, nb = xa.shape[0], xb.shape[0]
+    if na == 0 or nb == 0:
+        return _empty(dim)
+    xa = np.ascontiguousarray(xa, dtype=float)
+    xb = np.ascontiguousarray(xb, dtype=float)
+    origin, width, nc, periodic = cell_grid(xa, xb, radius, box)
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    # the screen works on rounded grid positions: a margin of a few ulp of the largest coordinate
+    scale = max(float(np.abs(xa).max()), float(np.abs(xb).max()), float(np.abs(origin).max()), float(L.max()))
+    slack = 1e-12 * radius + 64.0 * np.finfo(float).eps * scale
+    ncell = int(np.prod(nc))
+    cell_a, cell_b = empty(pool, na, np.int64), empty(pool, nb, np.int64)
+    wa, wb0 = empty(pool, (na, 3)), empty(pool, (nb, 3))
+    _bin(xa, origin, width, nc, L, periodic, wa, cell_a)
+    _bin(xb, origin, width, nc, L, periodic, wb0, cell_b)
+    start, order = empty(pool, ncell + 1, np.int64), empty(pool, nb, np.int64)
+    _counting_sort(cell_b, ncell, start, order)
+    wb = empty(pool, (nb, 3))
+    np.take(wb0, order, axis=0, out=wb)
+    del wb0
+    scratch = (empty(pool, nb, np.int64), empty(pool, (nb, dim)), empty(pool, nb),
+               empty(pool, nb, np.int64))
+    key = (na, nb, dim, upper)
+    hints = pool.hints if pool is not None else {}
+    cap = int(hints.get(key, 0))
+    while True:
+        ia, ja = empty(pool, cap, np.int64), empty(pool, cap, np.int64)
+        dx, r = empty(pool, (cap, dim)), empty(pool, cap)
+        n = _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
+                        ia, ja, dx, r, *scratch)
+        if n <= cap:
+            break
+        del ia, ja, dx, r  # release the short arrays before asking for long ones
+        cap = n
+    hints[key] = n
+    return PairList(ia[:n], ja[:n], dx[:n], r[:n])
+
+
+def _fast(fast: bool, dim: int) -> bool:
+    return fast and HAVE_NUMBA and dim in (1, 2, 3)
 
 
 def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
-                fast: bool = True) -> PairList:
+                fast: bool = True, pool: ArrayPool | None = None) -> PairList:
     """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim].
 
-    ``fast`` uses the compiled 1D search when numba is present; both paths
-    give identical pair lists.
+    ``fast`` uses the compiled search when numba is present; both paths give
+    identical pair lists.  ``pool``: storage to reuse (``storage.ArrayPool``).
     """
-    if fast and HAVE_NUMBA and xa.shape[1] == 1:
-        return _pairs_1d_fast(xa, xb, radius, box, upper=False)
+    dim = xa.shape[1]
+    if not radius > 0.0:
+        return _empty(dim)
+    if _fast(fast, dim):
+        search = _pairs_1d_fast if dim == 1 else _pairs_cells_fast
+        return search(xa, xb, radius, box, False, pool)
     ia, jb = _candidates(xa, xb, radius, box)
     return _finish(xa, xb, ia, jb, radius, box)
 
 
-def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True) -> PairList:
+def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True,
+               pool: ArrayPool | None = None) -> PairList:
     """Unordered pairs (i < j) within one set closer than ``radius``."""
-    if fast and HAVE_NUMBA and x.shape[1] == 1:
-        return _pairs_1d_fast(x, x, radius, box, upper=True)
+    dim = x.shape[1]
+    if not radius > 0.0:
+        return _empty(dim)
+    if _fast(fast, dim):
+        search = _pairs_1d_fast if dim == 1 else _pairs_cells_fast
+        return search(x, x, radius, box, True, pool)
     ia, jb = _candidates(x, x, radius, box)
     keep = ia < jb
     return _finish(x, x, ia[keep], jb[keep], radius, box)

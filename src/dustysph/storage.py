@@ -1,0 +1,85 @@
+"""Storage reused from one time step to the next: a pool of large arrays.
+
+A step makes arrays as long as the number of pairs (the pair list, its
+coefficients, search scratch) and as long as the number of particles (the
+shifted positions, the new velocities).  Fresh memory for each of them
+costs page faults, and with transparent huge pages sometimes a stall while
+the kernel compacts memory: at N = 1e6 per phase these made the step several
+times the cost of its sweeps, and its time unstable.  A model therefore
+keeps an :class:`ArrayPool` and takes its large arrays from it.
+
+Safety comes from reference counts: :meth:`ArrayPool.take` hands out a view
+of a pooled array only when nothing outside the pool refers to that array.
+Every numpy view holds a reference to the array that owns its memory, so as
+long as any part of an earlier result is alive (in a cache, a caller's
+variable, a frame kept for output, a study's frozen system) its storage is
+not handed out again; a busy pool simply allocates.  Results therefore stay
+plain values, exactly as if they had been freshly allocated.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+MIN_BYTES = 1 << 16  # smaller arrays come from numpy directly: malloc serves them without page faults
+
+
+class ArrayPool:
+    """Large arrays kept for reuse; see the module docstring."""
+
+    LIMIT = 48  # pooled arrays kept at most (a step of every kind uses a few dozen)
+
+    def __init__(self):
+        self._pool: list[np.ndarray] = []
+        self.hints: dict = {}  # users' notes for their next call (e.g. the last pair count of a search)
+
+    def _idle(self, k: int) -> bool:
+        return sys.getrefcount(self._pool[k]) == 2  # the pool's list and getrefcount's own argument
+
+    def take(self, n: int, dtype=float) -> np.ndarray:
+        """An uninitialised array of n elements of ``dtype``: a view of an idle pooled array."""
+        n = int(n)
+        if n < MIN_BYTES // 8:  # (every dtype used here has 8 bytes; smaller ones only pool later)
+            return np.empty(n, dtype)
+        dtype = np.dtype(dtype)
+        if n * dtype.itemsize < MIN_BYTES:
+            return np.empty(n, dtype)
+        best, small = -1, -1
+        for k in range(len(self._pool)):  # (no local name for a pooled array: it would count as a user)
+            if self._pool[k].dtype != dtype or not self._idle(k):
+                continue
+            size = self._pool[k].size
+            if size >= n and (best < 0 or size < self._pool[best].size):
+                best = k
+            elif size < n:
+                small = k
+        if best >= 0:
+            return self._pool[best][:n]
+        buf = np.empty(n + n // 16, dtype)  # a little room, so that a slowly growing count still fits
+        if small >= 0:
+            self._pool[small] = buf  # the idle array that was too small is dropped
+        else:
+            self._pool.append(buf)
+            if len(self._pool) > self.LIMIT:  # forget an idle array, else the oldest (its users keep it)
+                drop = next((k for k in range(len(self._pool) - 1) if self._idle(k)), 0)
+                del self._pool[drop]
+        return buf[:n]
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes held by the pool (idle or in use)."""
+        return int(sum(b.nbytes for b in self._pool))
+
+
+def empty(pool: ArrayPool | None, shape, dtype=float) -> np.ndarray:
+    """np.empty(shape, dtype), from ``pool`` when one is given."""
+    if pool is None:
+        return np.empty(shape, dtype)
+    if isinstance(shape, (int, np.integer)):
+        return pool.take(shape, dtype)
+    n = 1
+    for k in shape:
+        n *= int(k)
+    return pool.take(n, dtype).reshape(shape)
