@@ -28,6 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .storage import empty
+
 try:
     import numba
 
@@ -36,16 +38,17 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
     HAVE_NUMBA = False
 
 
-def _alternating_path_colouring(u, w, n_u, n_w, delta):
-    """Colour the edges (u[e], w[e]) of a bipartite graph with ``delta`` colours.
+def _alternating_path_colouring(u, w, colour, at_u, at_w, path):
+    """Colour the edges (u[e], w[e]) of a bipartite graph with delta colours, into ``colour``.
 
-    ``at_u[x, c]`` / ``at_w[y, c]`` hold the edge of colour c at a vertex, or -1.
+    ``at_u[x, c]`` / ``at_w[y, c]`` [n_vertices, delta] hold the edge of
+    colour c at a vertex, or -1; ``path`` is scratch as long as u.  All four
+    are given uninitialised (storage reused from one call to the next).
     """
     n = u.size
-    colour = np.full(n, -1, np.int64)
-    at_u = np.full((n_u, delta), -1, np.int64)
-    at_w = np.full((n_w, delta), -1, np.int64)
-    path = np.empty(n, np.int64)
+    colour[:] = -1
+    at_u[:, :] = -1
+    at_w[:, :] = -1
     for e in range(n):
         x = u[e]
         y = w[e]
@@ -86,7 +89,6 @@ def _alternating_path_colouring(u, w, n_u, n_w, delta):
         colour[e] = a
         at_u[x, a] = e
         at_w[y, a] = e
-    return colour
 
 
 if HAVE_NUMBA:
@@ -102,20 +104,24 @@ def max_degree(i: np.ndarray, j: np.ndarray) -> int:
     return int(max(np.bincount(i).max(), np.bincount(j).max()))
 
 
-def edge_colouring(i: np.ndarray, j: np.ndarray, compiled: bool = True) -> np.ndarray:
+def edge_colouring(i: np.ndarray, j: np.ndarray, compiled: bool = True, pool=None) -> np.ndarray:
     """A proper edge colouring of the pairs (i[p], j[p]) with exactly Delta colours.
 
     i : [n_pairs] gas indices, j : [n_pairs] dust indices (one pair at most
     once).  Returns colour[p] in 0 .. Delta-1; pairs of one colour share no
     particle.  Deterministic: it depends only on the pairs and their order.
+    ``pool``: a ``storage.ArrayPool`` to take the storage from.
     """
     i = np.ascontiguousarray(i, dtype=np.int64)
     j = np.ascontiguousarray(j, dtype=np.int64)
     if i.size == 0:
         return np.zeros(0, np.int64)
     delta = max_degree(i, j)
-    kernel = _colouring_kernel if compiled else _alternating_path_colouring
-    return kernel(i, j, int(i.max()) + 1, int(j.max()) + 1, delta)
+    n_u, n_w = int(i.max()) + 1, int(j.max()) + 1
+    colour, path = empty(pool, i.size, np.int64), empty(pool, i.size, np.int64)
+    at_u, at_w = empty(pool, (n_u, delta), np.int64), empty(pool, (n_w, delta), np.int64)
+    (_colouring_kernel if compiled else _alternating_path_colouring)(i, j, colour, at_u, at_w, path)
+    return colour
 
 
 def colour_groups(colour: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -194,4 +200,118 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
                 kick = Ds * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
                 vg[a] = va - along(mj * kick, r)
                 vd[b] = vj + along(ma * kick, r)
+    return v_g, v_d
+
+
+# -- the colour order of a pair list, and the threaded colour-group sweep ------------------------
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _group_by_colour(colour, n_colours, i, j, dx, r, bounds, gi, gj, gdx, gr):  # pragma: no cover - compiled
+        """The pairs regrouped by colour, keeping their order within a colour (a stable counting sort).
+
+        The same permutation as ``colour_groups``; bounds [n_colours + 1].
+        """
+        bounds[:] = 0
+        for p in range(colour.size):
+            bounds[colour[p] + 1] += 1
+        for c in range(n_colours):
+            bounds[c + 1] += bounds[c]
+        for p in range(colour.size):
+            c = colour[p]
+            q = bounds[c]
+            gi[q] = i[p]
+            gj[q] = j[p]
+            for d in range(dx.shape[1]):
+                gdx[q, d] = dx[p, d]
+            gr[q] = r[p]
+            bounds[c] = q + 1
+        for c in range(n_colours, 0, -1):
+            bounds[c] = bounds[c - 1]
+        bounds[0] = 0
+
+    from .drag import _pair_coefficients
+
+    @numba.njit(cache=True, parallel=True)
+    def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
+        """n sweeps, one colour group at a time, the pairs of a group shared among the threads.
+
+        Within a group no particle repeats, so its pair updates are
+        independent: any split among threads gives the same numbers, and the
+        arithmetic of each update is that of ``drag._sweeps_compiled`` (same
+        helper, same order of the dot products), so the result equals the
+        sequential compiled sweep in colour order bit for bit.
+        """
+        dim = dx.shape[1]
+        h = dt / n
+        for _ in range(n):
+            for c in range(bounds.size - 1):
+                for p in numba.prange(bounds[c], bounds[c + 1]):
+                    a = i[p]
+                    b = j[p]
+                    x0 = 0.0
+                    r2 = 0.0
+                    for d in range(dim):
+                        x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+                        r2 += dx[p, d] * dx[p, d]
+                    ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+                    for d in range(dim):
+                        v_g[a, d] -= ca * dx[p, d]
+                        v_d[b, d] += cj * dx[p, d]
+
+
+def colour_order(pairs, pool=None):
+    """(pairs in the colour order of ``pairs.order_pairs``, group bounds): colour c is [bounds[c], bounds[c+1]).
+
+    ``pool``: a ``storage.ArrayPool`` for the storage of the colouring and
+    of the reordered list (the compiled path writes into it; the numpy path
+    is ``colour_groups`` and ``PairList.take``).
+    """
+    from .pairs import PairList
+
+    colour = edge_colouring(pairs.i, pairs.j, compiled=HAVE_NUMBA, pool=pool)
+    if not HAVE_NUMBA or not colour.size:
+        order, bounds = colour_groups(colour)
+        return pairs.take(order), bounds
+    n, dim = len(pairs), pairs.dx.shape[1]
+    n_colours = int(colour.max()) + 1
+    bounds = np.empty(n_colours + 1, np.int64)
+    gi, gj = empty(pool, n, np.int64), empty(pool, n, np.int64)
+    gdx, gr = empty(pool, (n, dim)), empty(pool, n)
+    _group_by_colour(colour, n_colours, pairs.i, pairs.j, np.ascontiguousarray(pairs.dx), pairs.r, bounds,
+                     gi, gj, gdx, gr)
+    return PairList(gi, gj, gdx, gr), bounds
+
+
+def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
+                  threads: int = 1, fast: bool = True, out=None):
+    """``drag.implicit_drag`` for pairs in colour order (``colour_order``), the sweeps on ``threads`` threads.
+
+    The pairwise schemes run colour group by colour group: compiled and
+    threaded when numba is present, else the numpy ``coloured_sweeps``; both
+    equal the sequential sweep in this order.  The other schemes do not
+    depend on the order and are ``drag.implicit_drag`` itself.  ``out``:
+    storage for the result, as in ``drag.pairwise_sweeps``.
+    """
+    from . import drag
+
+    if scheme not in drag.PAIRWISE:
+        return drag.implicit_drag(scheme, pairs, s, m_g, m_d, v_g, v_d, dt, sweeps, fast=fast)
+    code = drag.PAIRWISE[scheme]
+    if not (fast and HAVE_NUMBA):
+        v_g, v_d = coloured_sweeps(pairs.i, pairs.j, pairs.dx, s, bounds, m_g, m_d, v_g, v_d, dt, sweeps, code)
+        return (v_g, v_d) if out is None else drag._outputs(v_g, v_d, out)
+    v_g, v_d = drag._outputs(v_g, v_d, out)
+    previous = numba.get_num_threads()
+    numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+    try:
+        _coloured_sweeps_compiled(np.ascontiguousarray(pairs.i, dtype=np.int64),
+                                  np.ascontiguousarray(pairs.j, dtype=np.int64),
+                                  np.ascontiguousarray(pairs.dx, dtype=float), np.ascontiguousarray(s, dtype=float),
+                                  np.ascontiguousarray(bounds, dtype=np.int64),
+                                  np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),
+                                  v_g, v_d, float(dt), int(sweeps), int(code))
+    finally:
+        numba.set_num_threads(previous)
     return v_g, v_d

@@ -51,23 +51,28 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
 
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
                    rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float,
-                   fast: bool = True) -> np.ndarray:
+                   fast: bool = True, out: np.ndarray | None = None) -> np.ndarray:
     """s_aj of eq. (3.3) for every gas-dust pair; eta^2 = eta2_factor h^2 (2.16).
 
     ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
     compiled pass when numba is present (the same M4 spline as ``kernel.W``,
     equal to the numpy expression to round-off); the numpy expression is the
-    oracle.
+    oracle.  ``out``: an array of len(pairs) to write the result into (a
+    model passes reused storage, see ``storage``).
     """
     eta2 = eta2_factor * h * h
     if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
-        out = np.empty(pairs.r.size)  # allocated by numpy (huge pages), filled by the compiled pass
+        out = np.empty(pairs.r.size) if out is None else out
         _s_compiled(pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
                     np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim],
                     float(eta2), out)
         return out
     Wp = kernel.W(pairs.r, h, dim)
-    return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+    s = dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+    if out is None:
+        return s
+    out[...] = s
+    return out
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
@@ -273,14 +278,24 @@ if HAVE_NUMBA:
                     v_d[b, d] += cj * dx[p, d]
 
 
-def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
+def _outputs(v_g, v_d, out):
+    """Copies of v_g, v_d to update in place: new arrays, or written into ``out`` = (for v_g, for v_d)."""
+    if out is None:
+        return np.array(v_g, dtype=float, order="C"), np.array(v_d, dtype=float, order="C")
+    np.copyto(out[0], v_g)
+    np.copyto(out[1], v_d)
+    return out
+
+
+def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, out=None):
     """n pairwise sweeps; the compiled loop when numba is present, else the Python loop.
 
     Both visit the pairs in exactly the given order, so they agree to round-off.
+    ``out``: two C-contiguous float arrays shaped like v_g and v_d to hold
+    the result (a model passes reused storage); else new arrays.
     """
     if fast and HAVE_NUMBA:
-        v_g = np.array(v_g, dtype=float, order="C")
-        v_d = np.array(v_d, dtype=float, order="C")
+        v_g, v_d = _outputs(v_g, v_d, out)
         dx = np.ascontiguousarray(dx, dtype=float)
         args = (np.ascontiguousarray(s, dtype=float), np.ascontiguousarray(m_g, dtype=float),
                 np.ascontiguousarray(m_d, dtype=float))
@@ -293,16 +308,18 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
         else:
             _sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), int(scheme))
         return v_g, v_d
-    return pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+    v_g, v_d = pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+    return (v_g, v_d) if out is None else _outputs(v_g, v_d, out)
 
 
 def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
-                  fast: bool = True):
+                  fast: bool = True, out=None):
     """Advance the velocities by dt under drag alone with the named scheme.
 
     ``pairs`` must already be in the chosen sweep order.  ``sweeps`` is the
     number of sweeps (pairwise schemes) or substeps (explicit, exact_be), each
-    of dt/sweeps.
+    of dt/sweeps.  ``out``: storage for the result of the pairwise schemes
+    (see ``pairwise_sweeps``); the others return new arrays.
     """
     if scheme == "explicit":
         return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
@@ -314,5 +331,5 @@ def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float
         code = PAIRWISE[scheme]
     except KeyError:
         raise ValueError(f"drag: unknown scheme {scheme!r}; expected one of {SCHEMES}") from None
-    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast)
+    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast, out=out)
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from .model import Model
 from .state import Phase, State
+from .storage import empty
 
 
 def _wrap(model: Model, x: np.ndarray) -> np.ndarray:
@@ -26,6 +27,19 @@ def _wrap(model: Model, x: np.ndarray) -> np.ndarray:
     if box is None or not box.periodic:
         return x
     return box.lo + np.mod(x - box.lo, box.length)
+
+
+def _shifted(model: Model, x: np.ndarray, v: np.ndarray, c: float) -> np.ndarray:
+    """_wrap(model, x + c v), the same numbers, in storage from the model's pool (``storage``)."""
+    out = empty(model.pool, x.shape)
+    np.multiply(v, c, out=out)
+    out += x
+    box = model.box
+    if box is not None and box.periodic:
+        out -= box.lo
+        np.mod(out, box.length, out=out)
+        out += box.lo
+    return out
 
 
 def _finish(model: Model, gas: Phase, dust: Phase) -> tuple[Phase, Phase]:
@@ -37,11 +51,11 @@ def _finish(model: Model, gas: Phase, dust: Phase) -> tuple[Phase, Phase]:
 def drag_only_step(model: Model, state: State, dt: float) -> State:
     """One step of section 5."""
     g, d = state.gas, state.dust
-    g_mid = g.with_(x=_wrap(model, g.x + 0.5 * dt * g.v))
-    d_mid = d.with_(x=_wrap(model, d.x + 0.5 * dt * d.v))
+    g_mid = g.with_(x=_shifted(model, g.x, g.v, 0.5 * dt))
+    d_mid = d.with_(x=_shifted(model, d.x, d.v, 0.5 * dt))
     v_g, v_d = model.implicit_drag(g_mid, d_mid, g.v, d.v, dt, state.step)
-    gas = g_mid.with_(x=_wrap(model, g_mid.x + 0.5 * dt * v_g), v=v_g)
-    dust = d_mid.with_(x=_wrap(model, d_mid.x + 0.5 * dt * v_d), v=v_d)
+    gas = g_mid.with_(x=_shifted(model, g_mid.x, v_g, 0.5 * dt), v=v_g)
+    dust = d_mid.with_(x=_shifted(model, d_mid.x, v_d, 0.5 * dt), v=v_d)
     gas, dust = _finish(model, gas, dust)
     return State(gas, dust, state.t + dt, state.step + 1)
 

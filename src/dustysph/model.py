@@ -17,9 +17,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import continuity, drag, kernel, pressure, viscosity
+from .colouring import colour_order, coloured_drag
 from .kernel import SUPPORT
 from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
 from .state import Phase, State
+from .storage import ArrayPool, empty
 
 
 @dataclass(frozen=True)
@@ -34,6 +36,8 @@ class DragModel:
     sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
                'full' (each sweep advances dt: a hypothesis for Table I, B)
     fast     : use the compiled sweep when available
+    threads  : threads of the colour-group sweep (order 'colour'); the result
+               does not depend on it
     """
 
     K: float
@@ -44,6 +48,7 @@ class DragModel:
     eta2: float = 0.001
     sweep_dt: str = "split"
     fast: bool = True
+    threads: int = 1
 
 
 @dataclass(frozen=True)
@@ -70,6 +75,28 @@ class Rates:
     R_d: np.ndarray | None = None
     T_g: np.ndarray | None = None
     wall_force: np.ndarray | None = None  # [dim] total force of the walls on the gas
+
+
+@dataclass
+class _CacheEntry:
+    """One cached pair list: the positions it was found for (copies), and F of (2.8) once computed."""
+
+    xa: np.ndarray
+    xb: np.ndarray | None
+    pairs: PairList
+    F: np.ndarray | None = None
+
+    def holds(self, xa: np.ndarray, xb: np.ndarray | None) -> bool:
+        return (self.xa.shape == xa.shape and np.array_equal(self.xa, xa)
+                and (xb is None or (self.xb is not None and self.xb.shape == xb.shape and np.array_equal(self.xb, xb))))
+
+
+def _copy(x: np.ndarray, old: np.ndarray | None) -> np.ndarray:
+    """A copy of x, written into ``old`` (the evicted entry's copy) when it has the same shape."""
+    if old is not None and old.shape == x.shape:
+        np.copyto(old, x)
+        return old
+    return x.copy()
 
 
 @dataclass(frozen=True)
@@ -101,46 +128,56 @@ class Model:
     dust_density: str = "continuity"
     boundary: object | None = None
     counters: dict = field(default_factory=lambda: {"pair_updates": 0, "steps": 0}, compare=False)
-    _pair_cache: list = field(default_factory=list, init=False, compare=False, repr=False)  # fresh per model
+    _pair_cache: dict = field(default_factory=dict, init=False, compare=False, repr=False)  # fresh per model
+    pool: ArrayPool = field(default_factory=ArrayPool, init=False, compare=False, repr=False)  # see ``storage``
 
     @property
     def radius(self) -> float:
         return SUPPORT * self.h
 
     # -- pairs ---------------------------------------------------------------
-    # A step asks for the pairs of the same positions more than once (the
-    # midpoint rates and the drag; the end of one step and the start of the
-    # next), so the last few pair lists are kept, keyed by the positions
-    # themselves (compared by value, so a cached list is never stale).
-    PAIR_CACHE_SIZE = 6
+    # A step asks for the pairs of the same positions more than once: the
+    # midpoint rates and the drag; the end-of-step rates and the start of the
+    # next step.  Between two such requests no other positions of the same
+    # kind are searched, so one list per kind (gas-dust, gas-gas, dust-dust) is
+    # all a step can reuse, and all that is kept.  It is keyed by the
+    # positions themselves (compared by value, so it is never stale).  Its
+    # storage comes from the model's pool (``storage``): once a list is dropped
+    # from the cache (and nobody else holds it) the next search reuses its arrays.
 
     def _cached_pairs(self, kind: str, xa: np.ndarray, xb: np.ndarray | None) -> PairList:
-        for k, a, b, pairs, _ in self._pair_cache:
-            if k == kind and a.shape == xa.shape and np.array_equal(a, xa) and (
-                    b is None or (b.shape == xb.shape and np.array_equal(b, xb))):
-                return pairs
+        entry = self._pair_cache.get(kind)
+        if entry is not None and entry.holds(xa, xb):
+            return entry.pairs
+        old_xa, old_xb = (entry.xa, entry.xb) if entry is not None else (None, None)
+        self._pair_cache.pop(kind, None)  # drop the old list before the search, so that its storage is reused
+        entry = None
         if xb is None:
-            pairs = self_pairs(xa, self.radius, self.box)
+            pairs = self_pairs(xa, self.radius, self.box, pool=self.pool)
         else:
-            pairs = cross_pairs(xa, xb, self.radius, self.box)
-        self._pair_cache.insert(0, (kind, xa.copy(), None if xb is None else xb.copy(), pairs, {}))
-        del self._pair_cache[self.PAIR_CACHE_SIZE:]
+            pairs = cross_pairs(xa, xb, self.radius, self.box, pool=self.pool)
+        self._pair_cache[kind] = _CacheEntry(_copy(xa, old_xa), None if xb is None else _copy(xb, old_xb), pairs)
         return pairs
+
+    def clear_pairs(self) -> None:
+        """Forget the cached pair lists (for a timing that must include the search)."""
+        self._pair_cache.clear()
 
     def kernel_F(self, pairs: PairList) -> np.ndarray:
         """F_ab = W'(r_ab)/r_ab of (2.8) for a pair list, computed once per cached list."""
-        for _, _, _, cached, derived in self._pair_cache:
-            if cached is pairs:
-                if "F" not in derived:
-                    derived["F"] = kernel.F(pairs.r, self.h, self.dim)
-                return derived["F"]
+        for entry in self._pair_cache.values():
+            if entry.pairs is pairs:
+                if entry.F is None:
+                    entry.F = kernel.F(pairs.r, self.h, self.dim)
+                return entry.F
         return kernel.F(pairs.r, self.h, self.dim)
 
     def gas_dust_pairs(self, x_g, x_d) -> PairList:
-        return self._cached_pairs("gd", x_g, x_d)
+        return self._cached_pairs("gas-dust", x_g, x_d)
 
-    def same_phase_pairs(self, x) -> PairList:
-        return self._cached_pairs("self", x, None)
+    def same_phase_pairs(self, x, phase: str = "gas") -> PairList:
+        """Pairs i < j within one phase ('gas', ghosts included, or 'dust')."""
+        return self._cached_pairs(f"{phase}-{phase}", x, None)
 
     def _gas_with_ghosts(self, gas: Phase) -> tuple[Phase, int]:
         if self.boundary is None:
@@ -187,7 +224,7 @@ class Model:
                 R_g = continuity.continuity_rate(gg, full.m, full.v, h, dim, F=self.kernel_F(gg))[:n_real]
         if self.continuity:
             if need_dd:
-                dd = self.same_phase_pairs(dust.x)
+                dd = self.same_phase_pairs(dust.x, "dust")
                 R_d = continuity.continuity_rate(dd, dust.m, dust.v, h, dim, F=self.kernel_F(dd))
             if self.void_fraction == "rate":
                 T_g = (continuity.void_fraction_rate(gd, dust.m, gas.v, dust.v, self.rho_d, h, dim, gas.n,
@@ -200,7 +237,7 @@ class Model:
         if not self.continuity:
             return gas, dust
         if self.dust_density == "summation" and dust.n:
-            dd = self.same_phase_pairs(dust.x)
+            dd = self.same_phase_pairs(dust.x, "dust")
             rhohat = continuity.summation_density(dd, dust.m, self.h, self.dim)
             dust = dust.with_(rhohat=rhohat, theta=rhohat / self.rho_d)
         if self.void_fraction == "summation":
@@ -215,8 +252,22 @@ class Model:
         if d is None or d.K == 0.0 or not dust.n or not gas.n:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
-        pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
-        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2)
         dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
         self.counters["pair_updates"] += d.sweeps * len(pairs)
-        return drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps, fast=d.fast)
+        if d.order == "colour":  # colour groups: the sweep in that order, on d.threads threads
+            pairs, bounds = colour_order(pairs, self.pool)
+            s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2,
+                                    out=self.pool.take(len(pairs)))
+            return coloured_drag(d.scheme, pairs, bounds, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
+                                 threads=d.threads, fast=d.fast, out=self._velocity_storage(v_g, v_d))
+        if d.order == "random":
+            pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
+        else:
+            pairs = order_pairs(pairs, d.order)
+        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2,
+                                out=self.pool.take(len(pairs)))
+        return drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps, fast=d.fast,
+                                  out=self._velocity_storage(v_g, v_d))
+
+    def _velocity_storage(self, v_g, v_d):
+        return empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)

@@ -1,0 +1,168 @@
+"""Reused storage, the pair cache, the threaded colour sweep and the numpy fallback (issue 13).
+
+* ``storage.ArrayPool`` hands out only storage nothing refers to: results a caller keeps are
+  never overwritten by later steps, and a run gives the same bytes as with fresh allocation;
+* the model keeps one pair list per kind and searches each set of positions once per step;
+* the colour-group sweep gives the same velocities on 1 and 2 threads, equal to the sequential
+  sweep in colour order (1D to the last bit, like the other compiled paths);
+* with numba switched off, the pure numpy/Python paths run the same steps.
+"""
+
+import copy
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from dustysph import bench, colouring, drag, pairs, storage
+from dustysph.integrators import STEPPERS, drag_only_step
+from dustysph.model import DragModel, Model
+from dustysph.pairs import Box, cross_pairs, order_pairs
+from dustysph.state import Phase, State
+from dustysph.storage import ArrayPool
+
+numba_only = pytest.mark.skipif(not drag.HAVE_NUMBA, reason="numba is not installed")
+
+
+def test_pool_reuses_only_idle_storage():
+    pool = ArrayPool()
+    n = storage.MIN_BYTES  # elements, so well above the pooling threshold
+    a = pool.take(n)
+    a[:] = 1.0
+    b = pool.take(n)  # a is held: b is other storage
+    assert not np.shares_memory(a, b)
+    view = a[10:20]
+    del a
+    c = pool.take(n)  # a's view is still held
+    assert not np.shares_memory(c, view)
+    del view, c
+    d = pool.take(n // 2)  # now idle: reused
+    assert d.base is not None and any(d.base is buf for buf in pool._pool)
+    assert pool.take(10).base is None  # small arrays are not pooled
+    assert storage.empty(pool, (n // 4, 3)).shape == (n // 4, 3)
+    held = [pool.take(n) for _ in range(2 * ArrayPool.LIMIT)]  # results kept by their users (output frames)
+    assert len(pool._pool) <= ArrayPool.LIMIT  # the pool forgets them rather than grow
+    assert len({id(h.base) for h in held}) == len(held)
+    assert storage.empty(None, (2, 3)).shape == (2, 3)
+
+
+def _streams(n, dim, order="gas_major", threads=1, scheme="two_stage"):
+    model, state, dt = bench.build_lattice_nd(n, dim, scheme, 2, order, 1000.0) if dim > 1 else (None, None, None)
+    if dim == 1:
+        _, setup = bench.build_lattice(n, scheme, 2, order, 1000.0)
+        model, state, dt = setup.model, setup.state, setup.dt
+    return replace(model, drag=replace(model.drag, threads=threads)), state, dt
+
+
+def _run(model, state, dt, steps):
+    states = [state]
+    for _ in range(steps):
+        states.append(drag_only_step(model, states[-1], dt))
+    return states
+
+
+def _assert_same_states(a, b):
+    for s, t in zip(a, b):
+        for p, q in ((s.gas, t.gas), (s.dust, t.dust)):
+            np.testing.assert_array_equal(p.x, q.x)
+            np.testing.assert_array_equal(p.v, q.v)
+
+
+@pytest.mark.parametrize("dim", [1, 3])
+def test_pooled_steps_give_the_bytes_of_fresh_storage_and_keep_what_is_held(dim, monkeypatch):
+    model, state, dt = _streams(10_000 if dim == 1 else 4096, dim)  # velocities large enough to be pooled
+    pooled = _run(model, state, dt, 6)  # every state is held: nothing of theirs may be reused
+    snapshot = copy.deepcopy(pooled)
+    again = _run(replace(model), state, dt, 6)
+    monkeypatch.setattr(ArrayPool, "take", lambda self, n, dtype=float: np.empty(int(n), dtype))
+    fresh = _run(replace(model), state, dt, 6)
+    _assert_same_states(pooled, snapshot)
+    _assert_same_states(pooled, fresh)
+    _assert_same_states(pooled, again)
+    assert any(pooled[-1].gas.v.base is buf for buf in model.pool._pool)  # (the pool was in use)
+
+
+def test_model_keeps_one_list_per_kind_and_searches_each_position_once(monkeypatch):
+    import dustysph.model as model_module
+
+    calls = []
+
+    def counting(search, kind):
+        def run(*args, **kwargs):
+            calls.append(kind)
+            return search(*args, **kwargs)
+        return run
+
+    monkeypatch.setattr(model_module, "cross_pairs", counting(pairs.cross_pairs, "gas-dust"))
+    monkeypatch.setattr(model_module, "self_pairs", counting(pairs.self_pairs, "self"))
+    rng = np.random.default_rng(3)
+
+    def phase(n):
+        return Phase(np.sort(rng.uniform(0, 1, (n, 1)), axis=0), rng.normal(size=(n, 1)) * 0.01,
+                     np.full(n, 1.0 / n), np.full(n, 1.0), np.full(n, 0.5))
+
+    box = Box(np.zeros(1), np.ones(1), periodic=True)
+    m = Model(dim=1, h=0.03, rho_d=3.0, box=box, drag=DragModel(K=10.0), pressure=True, continuity=True)
+    st = State(phase(60), phase(50))
+    steps = 4
+    for _ in range(steps):
+        st = STEPPERS["predictor_corrector"](m, st, 1e-3)
+    # positions x0, then per step the midpoint and the end: each searched once per kind
+    assert calls.count("gas-dust") == 1 + 2 * steps
+    assert calls.count("self") == 2 * (1 + 2 * steps)  # gas-gas and dust-dust
+    assert sorted(m._pair_cache) == ["dust-dust", "gas-dust", "gas-gas"]
+
+
+@numba_only
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("scheme", sorted(drag.PAIRWISE))
+def test_colour_sweep_on_two_threads_equals_one_thread_and_the_sequential_sweep(dim, scheme):
+    rng = np.random.default_rng(dim)
+    n = 300
+    x_g, x_d = rng.uniform(0, 1, (n, dim)), rng.uniform(0, 1, (n, dim))
+    p = cross_pairs(x_g, x_d, 0.04 if dim == 1 else 0.2)
+    cp, bounds = colouring.colour_order(p, ArrayPool())
+    want = order_pairs(p, "colour")
+    for name in ("i", "j", "dx", "r"):
+        np.testing.assert_array_equal(getattr(cp, name), getattr(want, name))
+    assert colouring.is_proper(cp.i, cp.j, np.repeat(np.arange(bounds.size - 1), np.diff(bounds)))
+    s = rng.uniform(1.0, 300.0, len(cp))
+    m_g, m_d = rng.uniform(0.5, 2, n) / n, rng.uniform(0.5, 2, n) / n
+    v_g, v_d = rng.normal(size=(n, dim)), rng.normal(size=(n, dim))
+    args = (cp, bounds, s, m_g, m_d, v_g, v_d, 0.01, 2)
+    one = colouring.coloured_drag(scheme, *args, threads=1)
+    two = colouring.coloured_drag(scheme, *args, threads=2)
+    seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, drag.PAIRWISE[scheme])
+    oracle = drag.pairwise_sweeps_python(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, drag.PAIRWISE[scheme])
+    for k in range(2):
+        np.testing.assert_array_equal(one[k], two[k])  # the split among threads changes no bit
+        np.testing.assert_array_equal(one[k], seq[k])  # the same arithmetic as the sequential loop
+        if dim == 1:
+            np.testing.assert_array_equal(one[k], oracle[k])
+        else:  # dot products may round differently from np.dot: a few ulp over the chained updates
+            np.testing.assert_allclose(one[k], oracle[k], rtol=1e-13, atol=1e-13)
+
+
+@numba_only
+def test_colour_order_steps_are_the_same_on_one_and_two_threads():
+    model, state, dt = _streams(2000, 1, order="colour")
+    one = _run(model, state, dt, 3)
+    two = _run(replace(model, drag=replace(model.drag, threads=2)), state, dt, 3)
+    _assert_same_states(one, two)
+    seq = _run(replace(model, drag=replace(model.drag, fast=False)), state, dt, 1)  # the numpy colour sweep
+    np.testing.assert_array_equal(seq[1].gas.v, one[1].gas.v)
+
+
+@pytest.mark.parametrize("dim", [1, 3])
+@pytest.mark.parametrize("order", ["gas_major", "colour"])
+def test_without_numba_the_numpy_paths_run_the_same_steps(dim, order, monkeypatch):
+    model, state, dt = _streams(40 if dim == 1 else 216, dim, order=order)
+    compiled = _run(model, state, dt, 2)
+    for module in (pairs, drag, colouring):
+        monkeypatch.setattr(module, "HAVE_NUMBA", False)
+    plain = _run(replace(model), state, dt, 2)
+    for s, t in zip(compiled, plain):
+        for p, q in ((s.gas, t.gas), (s.dust, t.dust)):
+            # s_aj of the numpy expression differs by a few ulp (q**3 against q*q*q), which the sweeps carry
+            np.testing.assert_allclose(p.v, q.v, rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(p.x, q.x, rtol=1e-12, atol=1e-12)
