@@ -8,6 +8,7 @@ last bit where a compiler is present).
 
 import json
 
+import numpy as np
 import pytest
 
 from dustysph import bench
@@ -15,6 +16,9 @@ from dustysph.pairs import brute_force_pairs
 
 KEYS = {
     "n_per_phase", "n_pairs", "scheme", "sweeps", "order", "seconds_per_step", "pair_updates_per_s",
+    "seconds_per_step_median", "sweeps_seconds_median", "pair_finding_seconds_median", "step_over_sweeps",
+    "pair_finding_over_sweeps", "seconds_per_step_spread", "sweeps_seconds_spread", "dim", "threads",
+    "thread_speedup", "load_average", "first_step_seconds", "pair_storage_bytes", "pair_list_bytes",
     "sweeps_seconds", "pair_finding_seconds", "ordering_seconds", "coefficients_seconds", "colouring_seconds",
     "overhead_seconds_per_step", "overhead_in_sweeps", "reference_c_status", "reference_c_pair_updates_per_s",
     "ratio_to_reference_c", "reference_c_max_abs_difference", "coloured_pair_updates_per_s",
@@ -57,7 +61,36 @@ def test_without_a_compiler_the_reference_is_skipped(monkeypatch):
     assert out["ratio_to_reference_c"] is None and out["reference_c_pair_updates_per_s"] is None
 
 
+def test_bench_in_3d_counts_the_pairs_of_its_periodic_lattice(capsys):
+    assert bench.main(["drag", "--dim", "3", "--n", "300", "--repeat", "2", "--no-colouring"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert KEYS - {"colours", "max_degree", "coloured_pair_updates_per_s", "coloured_max_abs_difference"} <= set(out)
+    assert out["dim"] == 3 and out["n_per_phase"] == 7**3 and out["periodic"]
+    model, state, dt = bench.build_lattice_nd(300, 3, "two_stage", 2, "gas_major", 1000.0)
+    g, d = state.gas, state.dust
+    mid = [model.box.lo + np.mod(p.x + 0.5 * dt * p.v - model.box.lo, model.box.length) for p in (g, d)]
+    brute = brute_force_pairs(*mid, model.radius, model.box)
+    assert out["n_pairs"] == len(brute)
+    # a perfect lattice: every gas particle has the same dust neighbours, the same number of them
+    assert len(brute) % g.n == 0 and out["pairs_per_particle"] == len(brute) // g.n
+    assert out["reference_c_status"].startswith("skipped") and out["ratio_to_reference_c"] is None
+    assert out["thread_speedup"] is None
+
+
+def test_bench_colour_order_on_threads_reports_the_speed_up(capsys):
+    if bench.max_threads() < 2:
+        pytest.skip("one thread only here")
+    assert bench.main(["drag", "--n", "2000", "--order", "colour", "--threads", "2", "--repeat", "2",
+                       "--no-colouring", "--no-reference"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["threads"] == 2 and out["thread_speedup"] > 0
+    assert out["threads_max_abs_difference"] == 0.0  # the same velocities on 1 and 2 threads
+
+
 @pytest.mark.parametrize("argv, word", [
+    (["drag", "--threads", "2"], "--threads"),  # threads are for the colour order only
+    (["drag", "--order", "colour", "--threads", "100000"], "--threads"),
+    (["drag", "--dim", "4"], "--dim"),
     (["drag", "--n", "5"], "--n"),
     (["drag", "--n", "1.5e3x"], "--n"),
     (["drag", "--scheme", "explicit"], "--scheme"),

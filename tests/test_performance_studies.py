@@ -114,3 +114,28 @@ def test_infinite_drag_reductions_regression(num_regression):
     num_regression.check({"residual_middle": frame["residual_middle"].to_numpy(),
                           "residual_all": frame["residual_all"].to_numpy()},
                          default_tolerance={"rtol": 1e-8, "atol": 1e-12})
+
+
+def test_work_precision_steps_the_colour_order_and_times_the_whole_step(system, monkeypatch):
+    import dustysph.model as model_module
+    from dustysph.pairs import order_pairs
+
+    assert {order for *_, order in work_precision.methods()} == {"gas_major", "colour"}
+    case = frozen.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
+    setup = case.scene.build(case)
+    searches = []
+    search = model_module.cross_pairs
+    monkeypatch.setattr(model_module, "cross_pairs", lambda *a, **k: searches.append(1) or search(*a, **k))
+    dt, steps = 0.01, 3
+    traj, seconds = work_precision.step_frozen(system, setup, "two_stage", 2, "colour", dt, steps)
+    assert len(searches) == steps and seconds > 0  # every timed step searched its pairs
+    # the colour order is the sequential sweep over the colour-ordered pairs (the Python oracle here)
+    p = order_pairs(system.pairs, "colour")
+    g, d = setup.state.gas, setup.state.dust
+    s = drag.s_coefficients(p, 30.0, g.rhohat, d.rhohat, setup.model.h, 1, setup.model.drag.eta2, fast=False)
+    v_g, v_d = system.v_g0, system.v_d0
+    for k in range(steps):
+        v_g, v_d = drag.pairwise_sweeps_python(p.i, p.j, p.dx, s, g.m, d.m, v_g, v_d, dt, 2, 1)
+        np.testing.assert_allclose(traj[k + 1], system.stack(v_g, v_d), rtol=1e-13, atol=1e-14)
+    gas_major, _ = work_precision.step_frozen(system, setup, "two_stage", 2, "gas_major", dt, steps)
+    assert np.abs(gas_major - traj).max() > 1e-6  # a different sweep order: a different answer

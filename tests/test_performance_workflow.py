@@ -55,3 +55,19 @@ def test_performance_rules_dry_run_with_resources_and_local_figures(tmp_path):
     smk = (ROOT / "workflow" / "rules" / "performance.smk").read_text()
     local = re.search(r"^localrules:\n((?:    \w+,\n)+)", smk, flags=re.M)
     assert local and re.findall(r"\w+", local.group(1)) == ["perf_figures"]
+
+
+TIMING_RULES = {"perf_scaling": "results/metrics/performance.json",
+                "perf_work_precision_drag": "results/metrics/work_precision.json"}
+
+
+@pytest.mark.parametrize("cores", [1, 2])
+def test_timing_rules_take_every_core_and_record_a_benchmark(cores):
+    # threads = workflow.cores: Snakemake runs nothing beside them, so their published timings are clean
+    res = dry_run("--cores", str(cores), "--forceall", *TIMING_RULES.values())
+    assert res.returncode == 0, res.stderr[-2000:]
+    for name in TIMING_RULES:
+        body = re.search(rf"^rule {name}:\n(.*?)(?=\n\n|\n\[|\Z)", res.stdout, flags=re.S | re.M).group(1)
+        assert f"benchmark: results/benchmarks/{name}.tsv" in body, body
+        threads = re.search(r"^\s+threads: (\d+)$", body, flags=re.M)
+        assert (int(threads.group(1)) if threads else 1) == cores, body  # (Snakemake does not print 1)

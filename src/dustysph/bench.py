@@ -1,34 +1,54 @@
-"""The drag benchmark: ``dustysph bench drag --n N --scheme two_stage --sweeps 2``.
+"""The drag benchmark: ``dustysph bench drag --n N --scheme two_stage --sweeps 2 [--dim D] [--threads T]``.
 
-It builds the 1D two-stream lattice of ``cases/two_streams.yaml`` (Monaghan
-1997, section 5, Fig. 2: K = 1000, dt = 0.003, h = 1.5 dp) with N particles
-per phase in [-1, 1], times the pieces of one drag-only step and prints JSON:
+In 1D it builds the two-stream lattice of ``cases/two_streams.yaml``
+(Monaghan 1997, section 5, Fig. 2: K = 1000, dt = 0.003, h = 1.5 dp) with N
+particles per phase in [-1, 1]; with ``--dim 2`` or ``3``, the same streams
+(gas at 1.5, dust at 0.5 along x) on cubic lattices of about N particles per
+phase in the periodic box [-1, 1]^dim, the dust half a spacing off the gas
+along every axis, h = 1.2 dp (the lattices of the multi-D issue).  It times
+the pieces of one drag-only step and prints JSON:
 
 * ``seconds_per_step``      a whole ``integrators.drag_only_step``: the
                             position shifts, pair finding, sweep order,
                             coefficients (3.3) and the sweeps (the samples
-                            continue one run, so ``Model``'s cache of recent
-                            pair lists never hits);
-* ``pair_updates_per_s``    sweeps x pairs / the time of the sweeps alone
-                            (``drag.pairwise_sweeps``, its output copies included);
-* ``pair_finding_seconds``, ``ordering_seconds``, ``coefficients_seconds``,
-  ``sweeps_seconds``        the pieces, each timed on its own;
+                            continue one run, so ``Model``'s pair cache never
+                            hits, as in a real run), after WARM_UP_ROUNDS rounds
+                            of every sample that fill the storage
+                            (``first_step_seconds``: the first step of the run);
+* ``sweeps_seconds``        the sweeps alone (``drag.pairwise_sweeps``, or for
+                            ``--order colour`` the colour-group sweep on
+                            ``--threads`` threads, its output copies included),
+                            and ``pair_updates_per_s`` = sweeps x pairs / that;
+* ``pair_finding_seconds``, ``ordering_seconds``, ``coefficients_seconds``
+                            the other pieces, each timed on its own (the search
+                            into reused storage, as a model does);
+* ``step_over_sweeps``, ``pair_finding_over_sweeps``: ratios of the medians;
+  ``*_spread``: (max - min) / median of the samples;
+* ``sweeps_seconds_one_thread``, ``thread_speedup``  with ``--threads T > 1``
+                            the same sweep on one thread, interleaved with the
+                            T-thread samples, and the ratio of the medians;
+* ``pair_storage_bytes``    what the model's ``storage.ArrayPool`` holds after the steps
+                            (its one cached list, the coefficients and the search
+                            scratch), against ``pair_list_bytes`` of one list;
 * ``colouring_seconds``     the edge colouring of the pair graph and its
                             colour order (``colouring``), with the rate of the
                             numpy colour-group sweep (``coloured_*``);
-* ``reference_c_*``         the same sweep, same pairs, same order, by a plain
-                            sequential C loop compiled at run time with
+* ``reference_c_*``         (1D) the same sweep, same pairs, same order, by a
+                            plain sequential C loop compiled at run time with
                             ``gcc -O3`` (single core), loaded with ctypes; its
                             rate, our rate over its rate (``ratio_to_reference_c``)
                             and the largest difference of the velocities
                             (``reference_c_max_abs_difference``; 0 when the two
                             loops do the same arithmetic in the same order).
-                            Null, with the reason, when no compiler is found.
+                            Null, with the reason, when no compiler is found
+                            (or in 2D/3D, where there is no C loop).
 
-Every time is the minimum over ``--repeat`` samples (the least disturbed
-one; the medians are reported too), our loop and the C loop interleaved so
-both see the same machine.  Timings are of this machine at this moment;
-nothing here is used by a test.
+Every time ``x`` is reported as the minimum over ``--repeat`` samples (the
+least disturbed one) and ``x_median``; the ratios use the medians.  The
+samples of the step, of the sweeps and of the C loop are interleaved, so all
+see the same machine.  ``load_average`` is the 1-minute load when the
+benchmark started.  Timings are of this machine at this moment; nothing here
+is used by a test.
 """
 
 from __future__ import annotations
@@ -43,6 +63,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +72,10 @@ from . import colouring, drag
 from .config import load_case
 from .integrators import drag_only_step
 from .layout import CASES
-from .pairs import cross_pairs, order_pairs
+from .model import DragModel, Model
+from .pairs import Box, cross_pairs, order_pairs
+from .state import Phase, State
+from .storage import ArrayPool, empty
 
 BENCH_SCHEMES = ("two_stage", "backward_euler")
 
@@ -109,11 +133,10 @@ class ReferenceLoop:
                                         ctypes.c_int]
         self._lib.sweeps_1d.restype = None
 
-    def sweeps(self, i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
-        """Same signature and result as ``drag.pairwise_sweeps`` (1D); returns new arrays."""
+    def sweeps(self, i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, out=None):
+        """Same signature and result as ``drag.pairwise_sweeps`` (1D): new arrays, or written into ``out``."""
         D, L = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
-        v_g = np.array(v_g, dtype=float, order="C")
-        v_d = np.array(v_d, dtype=float, order="C")
+        v_g, v_d = drag._outputs(v_g, v_d, out)
         keep = [np.ascontiguousarray(i, dtype=np.int64), np.ascontiguousarray(j, dtype=np.int64),
                 np.ascontiguousarray(dx[:, 0], dtype=float), np.ascontiguousarray(s, dtype=float),
                 np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float)]
@@ -124,6 +147,15 @@ class ReferenceLoop:
 
     def close(self):
         self._dir.cleanup()
+
+
+def max_threads() -> int:
+    """Threads the colour-group sweep can use: numba's pool (one per core by default), 1 without numba."""
+    if not colouring.HAVE_NUMBA:
+        return 1
+    import numba
+
+    return int(numba.config.NUMBA_NUM_THREADS)
 
 
 def find_compiler() -> str | None:
@@ -138,9 +170,14 @@ def _best(samples):
     return min(samples), statistics.median(samples)
 
 
-def _timed(fn, *args):
+def _spread(samples) -> float:
+    """(max - min) / median: how far apart the samples are."""
+    return (max(samples) - min(samples)) / statistics.median(samples)
+
+
+def _timed(fn, *args, **kwargs):
     t0 = time.perf_counter()
-    out = fn(*args)
+    out = fn(*args, **kwargs)
     return time.perf_counter() - t0, out
 
 
@@ -152,29 +189,95 @@ def build_lattice(n: int, scheme: str, sweeps: int, order: str, K: float):
     return case, case.scene.build(case)
 
 
+LATTICE_H = 1.2  # h / dp of the 2D and 3D lattices
+WARM_UP_ROUNDS = 2  # rounds of (step, sweeps, C loop) before the samples
+
+
+def build_lattice_nd(n: int, dim: int, scheme: str, sweeps: int, order: str, K: float):
+    """The two streams on cubic lattices of round(n^(1/dim))^dim particles per phase, periodic [-1, 1]^dim.
+
+    Gas on cell centres moving at 1.5 along x, dust half a spacing off along
+    every axis moving at 0.5; rhohat = 0.5 for both, m = rhohat dp^dim,
+    h = LATTICE_H dp, dt = 0.003.  Returns (model, state, dt).
+    """
+    side = max(2, int(round(n ** (1.0 / dim))))
+    dp = 2.0 / side
+    axis = -1.0 + (np.arange(side) + 0.5) * dp
+    x_g = np.stack(np.meshgrid(*([axis] * dim), indexing="ij"), -1).reshape(-1, dim)
+    x_d = x_g + 0.5 * dp
+    x_d = -1.0 + np.mod(x_d + 1.0, 2.0)
+    count = x_g.shape[0]
+
+    def phase(x, v):
+        vel = np.zeros((count, dim))
+        vel[:, 0] = v
+        return Phase(x=x, v=vel, m=np.full(count, 0.5 * dp**dim), rhohat=np.full(count, 0.5),
+                     theta=np.full(count, 0.5))
+
+    box = Box(np.full(dim, -1.0), np.full(dim, 1.0), periodic=True)
+    model = Model(dim=dim, h=LATTICE_H * dp, rho_d=1.0, box=box,
+                  drag=DragModel(K=K, scheme=scheme, sweeps=sweeps, order=order))
+    return model, State(phase(x_g, 1.5), phase(x_d, 0.5)), 0.003
+
+
+def _sweeper(order: str, threads: int, pool: ArrayPool):
+    """The sweep of the step for this order: f(pairs, bounds, s, m_g, m_d, v_g, v_d, dt, sweeps, code).
+
+    Its outputs come from ``pool``, as a model's do.
+    """
+    def sweep(p, bounds, s, m_g, m_d, v_g, v_d, dt, n, code):
+        out = empty(pool, v_g.shape), empty(pool, v_d.shape)
+        if order == "colour":
+            scheme = next(k for k, v in drag.PAIRWISE.items() if v == code)
+            return colouring.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
+        return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out)
+    return sweep
+
+
+def _ordered(pairs, order: str, pool=None):
+    """(pairs in the sweep order, colour bounds or None), as ``Model.implicit_drag`` orders them."""
+    if order == "colour":
+        return colouring.colour_order(pairs, pool)
+    return order_pairs(pairs, order, seed=0), None
+
+
 def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: str = "gas_major",
                    K: float = 1000.0, repeat: int = 3, reference: bool = True, coloured: bool = True,
-                   steps_per_sample: int = 1) -> dict:
+                   steps_per_sample: int = 1, dim: int = 1, threads: int = 1) -> dict:
     """Time one drag-only step on the two-stream lattice and its pieces; a flat dict."""
     if scheme not in BENCH_SCHEMES:
         raise ValueError(f"bench: scheme must be one of {BENCH_SCHEMES}, got {scheme!r}")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
     t0 = time.perf_counter()
-    case, setup = build_lattice(n, scheme, sweeps, order, K)
-    model, state, dt = setup.model, setup.state, setup.dt
+    if dim == 1:
+        _, setup = build_lattice(n, scheme, sweeps, order, K)
+        model, state, dt = setup.model, setup.state, setup.dt
+    else:
+        model, state, dt = build_lattice_nd(n, dim, scheme, sweeps, order, K)
+    model = replace(model, drag=replace(model.drag, threads=threads))
     build_seconds = time.perf_counter() - t0
     code = drag.PAIRWISE[scheme]
     g, d = state.gas, state.dust
+    outputs = ArrayPool()  # the outputs of the sweeps and of the C loop, reused as a model reuses its own
+    sweep = _sweeper(order, threads, outputs)
 
     # The inputs of the sweep, as a step makes them (positions at the half step).
     xg_mid, xd_mid = g.x + 0.5 * dt * g.v, d.x + 0.5 * dt * d.v
-    pairs = order_pairs(model.gas_dust_pairs(xg_mid, xd_mid), order, seed=0)
+    if model.box is not None and model.box.periodic:
+        xg_mid = model.box.lo + np.mod(xg_mid - model.box.lo, model.box.length)
+        xd_mid = model.box.lo + np.mod(xd_mid - model.box.lo, model.box.length)
+    raw = cross_pairs(xg_mid, xd_mid, model.radius, model.box)
+    pairs, bounds = _ordered(raw, order)
     s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
-    sweep_args = (pairs.i, pairs.j, pairs.dx, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
-    drag.pairwise_sweeps(*sweep_args)  # warm-up: loads the compiled code
+    sweep_args = (pairs, bounds, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
+    sweep(*sweep_args)  # warm-up: loads the compiled code
+    one_thread = _sweeper(order, 1, outputs) if threads > 1 else None
 
     ref, ref_info = None, {}
-    compiler = find_compiler() if reference else None
-    if reference and compiler is None:
+    compiler = find_compiler() if reference and dim == 1 else None
+    if reference and dim != 1:
+        ref_info["reference_c_status"] = "skipped: the C reference loop is 1D"
+    elif reference and compiler is None:
         ref_info["reference_c_status"] = "skipped: no C compiler (gcc or $CC) on the PATH"
     elif reference:
         try:
@@ -186,57 +289,113 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     else:
         ref_info["reference_c_status"] = "not requested"
 
-    step_t, sweep_t, ref_t = [], [], []
-    st = drag_only_step(model, state, dt)  # the samples continue one run: no step sees positions twice
-    for _ in range(repeat):
+    def sample_round(st):
+        """One sample of each: the step(s), our sweeps (and on one thread), the C loop."""
         t1 = time.perf_counter()
         for _ in range(steps_per_sample):
             st = drag_only_step(model, st, dt)
-        step_t.append((time.perf_counter() - t1) / steps_per_sample)
-        ts, ours = _timed(drag.pairwise_sweeps, *sweep_args)
-        sweep_t.append(ts)
+        times = [(time.perf_counter() - t1) / steps_per_sample]
+        outs = []
+        for fn in (sweep, one_thread):
+            if fn is not None:
+                t, v = _timed(fn, *sweep_args)
+                times.append(t)
+                outs.append(v)
         if ref is not None:
-            tr, theirs = _timed(ref.sweeps, *sweep_args)
-            ref_t.append(tr)
-    pf_t, ord_t, s_t = [], [], []
+            t, v = _timed(ref.sweeps, pairs.i, pairs.j, pairs.dx, s, g.m, d.m, g.v, d.v, dt, sweeps, code,
+                          out=(empty(outputs, g.v.shape), empty(outputs, d.v.shape)))
+            times.append(t)
+            outs.append(v)
+        return st, times, outs
+
+    # The samples continue one run, so no step sees positions twice.  The first rounds fill the
+    # model's storage and bring the heap to its working size; they are not sampled (the first step
+    # is timed apart).
+    first_step, st = _timed(drag_only_step, model, state, dt)
+    for _ in range(WARM_UP_ROUNDS):
+        st = sample_round(st)[0]  # (keeping none of its outputs, whose storage the next rounds reuse)
+    samples, outs = [], None
     for _ in range(repeat):
+        outs = None  # (the last round's outputs: their storage is reused by this one)
+        st, times, outs = sample_round(st)
+        samples.append(times)
+    columns = list(zip(*samples))
+    step_t, sweep_t = list(columns[0]), list(columns[1])
+    one_t = list(columns[2]) if one_thread is not None else []
+    ref_t = list(columns[-1]) if ref is not None else []
+    ours = outs[0]
+    single = outs[1] if one_thread is not None else None
+    theirs = outs[-1] if ref is not None else None
+    del raw
+    storage = model.pool.nbytes
+    pf_t, ord_t, s_t = [], [], []
+    model._pair_cache.clear()  # its storage is now idle:
+    pool = model.pool  # the search into the storage the steps used, as a model does
+    for k in range(repeat + 1):
         # the search itself, not Model's cache of recent pair lists
-        tp, raw = _timed(cross_pairs, xg_mid, xd_mid, model.radius, model.box)
-        pf_t.append(tp)
-        to, _ = _timed(order_pairs, raw, order, 0)
-        ord_t.append(to)
-        tc, _ = _timed(drag.s_coefficients, pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
-        s_t.append(tc)
+        tp, found = _timed(cross_pairs, xg_mid, xd_mid, model.radius, model.box, pool=pool)
+        to, _ = _timed(_ordered, found, order, pool)
+        tc, _ = _timed(drag.s_coefficients, pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
+                       out=pool.take(len(pairs)))
+        if k:  # the first fills the storage
+            pf_t.append(tp)
+            ord_t.append(to)
+            s_t.append(tc)
+        del found
 
     n_pairs = len(pairs)
     updates = sweeps * n_pairs
     step_min, step_med = _best(step_t)
     sw_min, sw_med = _best(sweep_t)
+    pf_min, pf_med = _best(pf_t)
     out = {
-        "n_per_phase": n,
+        "n_per_phase": int(g.n),
+        "dim": dim,
         "n_pairs": n_pairs,
-        "pairs_per_particle": n_pairs / n,
+        "pairs_per_particle": n_pairs / g.n,
         "scheme": scheme,
         "sweeps": sweeps,
         "order": order,
+        "threads": threads,
         "K": K,
         "dt": dt,
+        "h_over_dp": LATTICE_H if dim > 1 else model.h / setup.dp,
+        "periodic": bool(model.box is not None and model.box.periodic),
         "repeat": repeat,
         "steps_per_sample": steps_per_sample,
+        "load_average": load,
         "compiled_sweep": bool(drag.HAVE_NUMBA),
+        "first_step_seconds": first_step,
         "seconds_per_step": step_min,
         "seconds_per_step_median": step_med,
+        "seconds_per_step_spread": _spread(step_t),
+        "seconds_per_step_samples": step_t,
         "sweeps_seconds": sw_min,
         "sweeps_seconds_median": sw_med,
+        "sweeps_seconds_spread": _spread(sweep_t),
+        "sweeps_seconds_samples": sweep_t,
         "pair_updates_per_s": updates / sw_min,
-        "pair_finding_seconds": min(pf_t),
+        "pair_finding_seconds": pf_min,
+        "pair_finding_seconds_median": pf_med,
         "ordering_seconds": min(ord_t),
         "coefficients_seconds": min(s_t),
+        "step_over_sweeps": step_med / sw_med,
+        "pair_finding_over_sweeps": pf_med / sw_med,
         "overhead_seconds_per_step": step_min - sw_min,
         "overhead_in_sweeps": (step_min - sw_min) / sw_min * sweeps,
-        "pair_finding_in_sweeps": min(pf_t) / sw_min * sweeps,
+        "pair_finding_in_sweeps": pf_min / sw_min * sweeps,
+        "pair_storage_bytes": storage,
+        "pair_list_bytes": int(sum(a.nbytes for a in (pairs.i, pairs.j, pairs.dx, pairs.r))),
         "build_seconds": build_seconds,
     }
+    if one_t:
+        o_min, o_med = _best(one_t)
+        out.update({"sweeps_seconds_one_thread": o_min, "sweeps_seconds_one_thread_median": o_med,
+                    "thread_speedup": o_med / sw_med,
+                    "threads_max_abs_difference": float(max(np.abs(single[0] - ours[0]).max(),
+                                                            np.abs(single[1] - ours[1]).max()))})
+    else:
+        out.update({"sweeps_seconds_one_thread": None, "thread_speedup": None})
     out.update(ref_info)
     if ref is not None:
         rmin, rmed = _best(ref_t)
@@ -253,10 +412,10 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
             out[key] = None
     if coloured:
         tcol, colour = _timed(colouring.edge_colouring, pairs.i, pairs.j)
-        tgrp, (corder, bounds) = _timed(colouring.colour_groups, colour)
+        tgrp, (corder, cbounds) = _timed(colouring.colour_groups, colour)
         cp = pairs.take(corder)
         cs = s[corder]
-        args = (cp.i, cp.j, cp.dx, cs, bounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
+        args = (cp.i, cp.j, cp.dx, cs, cbounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
         tcs, vc = _timed(colouring.coloured_sweeps, *args)
         seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, cs, g.m, d.m, g.v, d.v, dt, sweeps, code)
         out.update({
@@ -306,9 +465,14 @@ def _positive_float(text: str) -> float:
 
 
 def _cmd_drag(args) -> int:
+    if args.threads > 1 and args.order != "colour":
+        args.parser.error("--threads: only the colour-group sweep runs on threads (use it with --order colour)")
+    if args.threads > max_threads():
+        args.parser.error(f"--threads: at most {max_threads()} threads here (numba's pool), got {args.threads}")
     try:
         result = run_drag_bench(args.n, args.scheme, args.sweeps, args.order, args.K, args.repeat,
-                                reference=not args.no_reference, coloured=not args.no_colouring)
+                                reference=not args.no_reference, coloured=not args.no_colouring,
+                                dim=args.dim, threads=args.threads)
     except MemoryError:
         print(f"error: --n: not enough memory for {args.n} particles per phase", file=sys.stderr)
         return 2
@@ -322,8 +486,12 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
     bench = subparsers.add_parser("bench", help="benchmarks (prints JSON)")
     sub = bench.add_subparsers(dest="benchmark", required=True, parser_class=type(bench))
-    p = sub.add_parser("drag", help="one drag step on the 1D two-stream lattice, against a C reference loop")
-    p.add_argument("--n", type=_lattice_size, default=100_000, help="particles per phase (default 1e5)")
+    p = sub.add_parser("drag", help="one drag step on the two-stream lattice, against a C reference loop (1D)")
+    p.add_argument("--n", type=_lattice_size, default=100_000,
+                   help="particles per phase (default 1e5; in 2D/3D rounded to a square/cubic lattice)")
+    p.add_argument("--dim", type=int, choices=(1, 2, 3), default=1, help="dimensions (default 1)")
+    p.add_argument("--threads", type=_positive_int, default=1,
+                   help="threads of the colour-group sweep, --order colour (default 1)")
     p.add_argument("--scheme", choices=BENCH_SCHEMES, default="two_stage")
     p.add_argument("--sweeps", type=_positive_int, default=2)
     p.add_argument("--order", choices=ORDERS, default="gas_major", help="pair order of a sweep")
@@ -331,7 +499,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--repeat", type=_positive_int, default=3, help="timing samples; the minimum is reported")
     p.add_argument("--no-reference", action="store_true", help="skip the compiled C reference loop")
     p.add_argument("--no-colouring", action="store_true", help="skip the edge colouring and the numpy sweep")
-    p.set_defaults(func=_cmd_drag)
+    p.set_defaults(func=_cmd_drag, parser=p)
     return bench
 
 

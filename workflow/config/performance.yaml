@@ -87,13 +87,31 @@ performance:
       - {name: two_streams_K1000, case: cases/two_streams.yaml, set: {drag.K: 1000}}
 
   scaling:
+    # dustysph bench drag at each N (particles per phase): medians of `repeat` samples, each the
+    # mean of `steps_per_sample` steps (small N: many steps, so a sample is well above the clock's grain)
     n: [1000, 10000, 100000, 1000000]
     scheme: two_stage
     sweeps: 2
     K: 1000.0
-    repeat: {1000: 7, 10000: 7, 100000: 5, 1000000: 3}
+    repeat: {1000: 7, 10000: 7, 100000: 5, 1000000: 5}
     steps_per_sample: {1000: 50, 10000: 10, 100000: 1, 1000000: 1}
     coloured_up_to: 1000000       # the numpy colour-group sweep is measured up to this N
+    three_d:                      # --dim 3: periodic cubic lattices, round(N^(1/3))^3 per phase, h = 1.2 dp
+      n: [1000, 10000, 100000]    # 1e6 per phase (58M pairs, ~7 GB) only by the CLI: dustysph bench drag --dim 3 --n 1e6
+      repeat: {1000: 7, 10000: 5, 100000: 5}
+      steps_per_sample: {1000: 20, 10000: 2, 100000: 1}
+    colour_threads:               # --order colour --threads T against one thread, at the largest 1D N
+      n: 1000000
+      threads: 2
+      repeat: 5
+    goals:                        # the speed issue's goals, and the earlier quality bars
+      step_over_sweeps: 2.0       # a whole 1D step at the largest N, at most this many times its sweeps
+      spread: 0.2                 # ... with (max - min) / median of the step samples below this
+      pair_finding_over_sweeps_3d: 3.0   # 3D, largest N
+      step_over_sweeps_3d: 5.0
+      thread_speedup: 1.5         # the colour-group sweep on `threads` threads against one
+      slope_tolerance: 0.05       # log-log slope of time per step against N within 1 +- this
+      rate_ratio_to_c: 0.8        # our sweep's rate over the gcc -O3 loop's, at the largest N
 
   economy:
     # Model no more than a scene needs.  Every case in cases/ is run once as it stands (physics on,

@@ -2,6 +2,8 @@
 # pair order, scaling against a compiled C loop, and the cheapest configuration of every case.
 # Parameters: workflow/config/performance.yaml.  Studies write data; rule perf_figures
 # (cheap, kept local on a cluster) draws it.  Timings are of the machine that runs the rule.
+# The rules whose timings are published take every core (threads: workflow.cores), so that
+# Snakemake runs nothing beside them, and record their own cost (benchmark:, results/benchmarks/).
 configfile: "workflow/config/performance.yaml"
 
 PERF_CONFIG = "workflow/config/performance.yaml"
@@ -52,13 +54,15 @@ rule perf_work_precision_drag:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_work_precision_drag.log",
-    threads: 1
+    benchmark:
+        "results/benchmarks/perf_work_precision_drag.tsv"
+    # its CPU times are the x axis of the work-precision charts: run alone (every core), single-threaded
+    threads: workflow.cores
     resources:
         mem_mb=800,
         runtime=10,
     shell:
-        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS=1"
         " python -m dustysph.studies.work_precision drag --config {input.config} --out results > {log} 2>&1"
 
 
@@ -75,6 +79,8 @@ rule perf_work_precision_wave:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_work_precision_wave.log",
+    benchmark:
+        "results/benchmarks/perf_work_precision_wave.tsv"
     threads: 1
     resources:
         mem_mb=800,
@@ -161,7 +167,7 @@ rule perf_sweeps:
 
 
 rule perf_scaling:
-    """Time per step against N = 1e3 ... 1e6 and the C reference loop (dustysph bench drag)."""
+    """Time per step against N (1D to 1e6, 3D to 1e5 per phase), threads, the C loop (dustysph bench drag)."""
     input:
         "cases/two_streams.yaml",
         "src/dustysph/bench.py",
@@ -174,13 +180,15 @@ rule perf_scaling:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_scaling.log",
-    threads: 1
+    benchmark:
+        "results/benchmarks/perf_scaling.tsv"
+    # the published timings: run alone (every core); the colour-group sweep may use them all
+    threads: workflow.cores
     resources:
         mem_mb=3000,
         runtime=10,
     shell:
-        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS={threads}"
         " python -m dustysph.studies.performance scaling --config {input.config} --out results > {log} 2>&1"
 
 
@@ -200,6 +208,8 @@ rule perf_economy:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_economy.log",
+    benchmark:
+        "results/benchmarks/perf_economy.tsv"
     threads: 1
     resources:
         mem_mb=800,

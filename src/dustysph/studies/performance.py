@@ -1,15 +1,24 @@
-"""Scaling of the drag step with N, against a compiled C reference loop.
+"""Scaling of the drag step with N in 1D and 3D, the threaded colour sweep, against a compiled C loop.
 
     python -m dustysph.studies.performance scaling --config workflow/config/performance.yaml --out results
 
 Runs the drag benchmark (``dustysph.bench``, the same code as
-``dustysph bench drag``) on the 1D two-stream lattice for N = 1e3 ... 1e6
-particles per phase and writes the time per step, its pieces and the rates
-of our sweep, of the numpy colour-group sweep and of a single-core
-``gcc -O3`` sequential loop, with the log-log slope of time per step
-against N.  Every number here is a timing of this machine at this moment:
-the quality bars (rate >= 0.8 x the C loop at N = 1e6, slope within 10 %
-of 1) are judged on a quiet machine.
+``dustysph bench drag``):
+
+* 1D, the two-stream lattice, N = 1e3 ... 1e6 particles per phase: the time
+  per step, its pieces and the rates of our sweep, of the numpy colour-group
+  sweep and of a single-core ``gcc -O3`` sequential loop;
+* 3D (``--dim 3``), the periodic two-stream lattices, N up to ``n_3d``;
+* the colour-group sweep at the largest 1D N on ``threads`` threads against
+  one thread (``--order colour --threads T``), when the machine has them;
+
+with the log-log slopes of time per step against N and the goals of the
+speed issue as 0/1 flags (``goal_*``): a whole 1D step at most 2x its sweeps
+with a spread under 20 %, in 3D at 1e5 per phase pair finding at most 3x and
+the step at most 5x the sweeps, at least 1.5x from two threads, slopes within
+1 +- 0.05.  Every number here is a timing of this machine at this moment (the
+1-minute load average is recorded beside each row), so the goals are judged
+on a quiet machine; the rule runs alone for that reason.
 """
 
 from __future__ import annotations
@@ -25,54 +34,119 @@ import yaml
 from .. import bench
 from . import base
 
+SAMPLE_KEYS = ("seconds_per_step_samples", "sweeps_seconds_samples")  # lists: kept out of the table
+
 
 def loglog_slope(n, t) -> float:
     return float(np.polyfit(np.log(np.asarray(n, float)), np.log(np.asarray(t, float)), 1)[0])
 
 
+def _row(result: dict) -> dict:
+    return {k: v for k, v in result.items() if k not in SAMPLE_KEYS}
+
+
 def scaling_study(cfg: dict, out: Path) -> dict:
     rows = []
     for n in cfg["n"]:
-        r = bench.run_drag_bench(n, cfg["scheme"], cfg["sweeps"], "gas_major", cfg["K"], cfg["repeat"][n],
-                                 reference=True, coloured=n <= cfg["coloured_up_to"],
-                                 steps_per_sample=cfg["steps_per_sample"][n])
-        rows.append(r)
+        rows.append(_row(bench.run_drag_bench(n, cfg["scheme"], cfg["sweeps"], "gas_major", cfg["K"], cfg["repeat"][n],
+                                              reference=True, coloured=n <= cfg["coloured_up_to"],
+                                              steps_per_sample=cfg["steps_per_sample"][n])))
+    c3 = cfg["three_d"]
+    for n in c3["n"]:
+        rows.append(_row(bench.run_drag_bench(n, cfg["scheme"], cfg["sweeps"], "gas_major", cfg["K"], c3["repeat"][n],
+                                              reference=False, coloured=False,
+                                              steps_per_sample=c3["steps_per_sample"][n], dim=3)))
+    ct = cfg["colour_threads"]
+    threads = min(int(ct["threads"]), bench.max_threads())
+    if threads > 1:
+        rows.append(_row(bench.run_drag_bench(ct["n"], cfg["scheme"], cfg["sweeps"], "colour", cfg["K"], ct["repeat"],
+                                              reference=False, coloured=False, threads=threads)))
     frame = pd.DataFrame(rows)
-    big = frame.iloc[-1]
+    one = frame[(frame["dim"] == 1) & (frame["order"] == "gas_major")]
+    three = frame[frame["dim"] == 3]
+    big = one.iloc[-1]
     m = {
         "machine": platform.processor() or platform.machine(),
-        "n_values": [int(x) for x in frame["n_per_phase"]],
-        "seconds_per_step": [float(x) for x in frame["seconds_per_step"]],
-        "slope_seconds_per_step": loglog_slope(frame["n_per_phase"], frame["seconds_per_step"]),
-        "slope_sweeps": loglog_slope(frame["n_per_phase"], frame["sweeps_seconds"]),
+        "n_values": [int(x) for x in one["n_per_phase"]],
+        "seconds_per_step": [float(x) for x in one["seconds_per_step_median"]],
+        "slope_seconds_per_step": loglog_slope(one["n_per_phase"], one["seconds_per_step_median"]),
+        "slope_sweeps": loglog_slope(one["n_per_phase"], one["sweeps_seconds_median"]),
         "n_max": int(big["n_per_phase"]),
         "n_pairs_max": int(big["n_pairs"]),
+        "load_average_max_n": big["load_average"],
         "pair_updates_per_s": float(big["pair_updates_per_s"]),
-        "seconds_per_step_max_n": float(big["seconds_per_step"]),
-        "sweeps_seconds_max_n": float(big["sweeps_seconds"]),
-        "pair_finding_seconds_max_n": float(big["pair_finding_seconds"]),
+        "seconds_per_step_max_n": float(big["seconds_per_step_median"]),
+        "sweeps_seconds_max_n": float(big["sweeps_seconds_median"]),
+        "step_over_sweeps_max_n": float(big["step_over_sweeps"]),
+        "seconds_per_step_spread_max_n": float(big["seconds_per_step_spread"]),
+        "sweeps_seconds_spread_max_n": float(big["sweeps_seconds_spread"]),
+        "repeat_max_n": int(big["repeat"]),
+        "pair_finding_seconds_max_n": float(big["pair_finding_seconds_median"]),
         "coefficients_seconds_max_n": float(big["coefficients_seconds"]),
         "ordering_seconds_max_n": float(big["ordering_seconds"]),
-        "overhead_seconds_per_step_max_n": float(big["overhead_seconds_per_step"]),
-        "overhead_in_sweeps_max_n": float(big["overhead_in_sweeps"]),
-        "pair_finding_in_sweeps_max_n": float(big["pair_finding_in_sweeps"]),
+        "overhead_seconds_per_step_max_n": float(big["seconds_per_step_median"] - big["sweeps_seconds_median"]),
+        "overhead_in_sweeps_max_n": float((big["step_over_sweeps"] - 1.0) * big["sweeps"]),
+        "pair_finding_in_sweeps_max_n": float(big["pair_finding_over_sweeps"] * big["sweeps"]),
+        "pair_storage_bytes_max_n": int(big["pair_storage_bytes"]),
+        "pair_list_bytes_max_n": int(big["pair_list_bytes"]),
         "reference_c_status": str(big["reference_c_status"]),
         "compiled_sweep": bool(big["compiled_sweep"]),
     }
+    if not three.empty:
+        b3 = three.iloc[-1]
+        m.update({
+            "n_values_3d": [int(x) for x in three["n_per_phase"]],
+            "seconds_per_step_3d": [float(x) for x in three["seconds_per_step_median"]],
+            "slope_seconds_per_step_3d": loglog_slope(three["n_per_phase"], three["seconds_per_step_median"])
+            if len(three) > 1 else None,
+            "n_max_3d": int(b3["n_per_phase"]),
+            "n_pairs_max_3d": int(b3["n_pairs"]),
+            "pairs_per_particle_3d": float(b3["pairs_per_particle"]),
+            "load_average_max_n_3d": b3["load_average"],
+            "seconds_per_step_max_n_3d": float(b3["seconds_per_step_median"]),
+            "sweeps_seconds_max_n_3d": float(b3["sweeps_seconds_median"]),
+            "pair_finding_seconds_max_n_3d": float(b3["pair_finding_seconds_median"]),
+            "step_over_sweeps_max_n_3d": float(b3["step_over_sweeps"]),
+            "pair_finding_over_sweeps_max_n_3d": float(b3["pair_finding_over_sweeps"]),
+        })
+    col = frame[frame["order"] == "colour"]
+    if not col.empty:
+        c = col.iloc[-1]
+        m.update({"threads": int(c["threads"]), "n_threads_row": int(c["n_per_phase"]),
+                  "colour_sweeps_seconds_threads": float(c["sweeps_seconds_median"]),
+                  "colour_sweeps_seconds_one_thread": float(c["sweeps_seconds_one_thread_median"]),
+                  "thread_speedup": float(c["thread_speedup"]),
+                  "threads_max_abs_difference": float(c["threads_max_abs_difference"]),
+                  "colour_seconds_per_step": float(c["seconds_per_step_median"]),
+                  "colour_ordering_seconds": float(c["ordering_seconds"]),
+                  "load_average_threads": c["load_average"]})
+    else:
+        m["thread_speedup"] = None
+        m["thread_speedup__unmeasured"] = f"one thread only here (bench.max_threads() = {bench.max_threads()})"
     if big.get("ratio_to_reference_c") is not None and np.isfinite(big["ratio_to_reference_c"]):
         m["reference_c_pair_updates_per_s"] = float(big["reference_c_pair_updates_per_s"])
         m["ratio_to_reference_c"] = float(big["ratio_to_reference_c"])
         m["reference_c_max_abs_difference"] = float(big["reference_c_max_abs_difference"])
-        m["ratios_to_reference_c"] = [float(x) for x in frame["ratio_to_reference_c"]]
-    if "coloured_pair_updates_per_s" in frame and np.isfinite(big.get("coloured_pair_updates_per_s", np.nan)):
+        m["ratios_to_reference_c"] = [float(x) for x in one["ratio_to_reference_c"]]
+    if "coloured_pair_updates_per_s" in one and np.isfinite(big.get("coloured_pair_updates_per_s", np.nan)):
         m["coloured_pair_updates_per_s"] = float(big["coloured_pair_updates_per_s"])
         m["coloured_over_reference_c"] = float(big["coloured_pair_updates_per_s"] / big["reference_c_pair_updates_per_s"])
         m["colouring_seconds_max_n"] = float(big["colouring_seconds"])
         m["colours"] = int(big["colours"])
         m["max_degree"] = int(big["max_degree"])
         m["coloured_max_abs_difference"] = float(big["coloured_max_abs_difference"])
-    m["quality_rate_ratio_ok"] = int(m.get("ratio_to_reference_c", 0.0) >= 0.8)
-    m["quality_slope_ok"] = int(abs(m["slope_seconds_per_step"] - 1.0) <= 0.1)
+    goals = cfg["goals"]
+    m["quality_rate_ratio_ok"] = int(m.get("ratio_to_reference_c", 0.0) >= goals["rate_ratio_to_c"])
+    m["quality_slope_ok"] = int(abs(m["slope_seconds_per_step"] - 1.0) <= goals["slope_tolerance"])
+    m["goal_step_over_sweeps_ok"] = int(m["step_over_sweeps_max_n"] <= goals["step_over_sweeps"]
+                                        and m["seconds_per_step_spread_max_n"] < goals["spread"])
+    if "n_max_3d" in m:
+        m["goal_3d_pair_finding_ok"] = int(m["pair_finding_over_sweeps_max_n_3d"] <= goals["pair_finding_over_sweeps_3d"])
+        m["goal_3d_step_ok"] = int(m["step_over_sweeps_max_n_3d"] <= goals["step_over_sweeps_3d"])
+        if m["slope_seconds_per_step_3d"] is not None:
+            m["goal_slope_3d_ok"] = int(abs(m["slope_seconds_per_step_3d"] - 1.0) <= goals["slope_tolerance"])
+    if m["thread_speedup"] is not None:
+        m["goal_thread_speedup_ok"] = int(m["thread_speedup"] >= goals["thread_speedup"])
     base.write_csv(out / "tables" / "scaling.csv", frame)
     base.write_json(out / "metrics" / "performance.json", m)
     return m
@@ -85,8 +159,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
     cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["scaling"]
-    cfg["repeat"] = {int(k): int(v) for k, v in cfg["repeat"].items()}
-    cfg["steps_per_sample"] = {int(k): int(v) for k, v in cfg["steps_per_sample"].items()}
+    for section in (cfg, cfg["three_d"]):
+        section["repeat"] = {int(k): int(v) for k, v in section["repeat"].items()}
+        section["steps_per_sample"] = {int(k): int(v) for k, v in section["steps_per_sample"].items()}
     scaling_study(cfg, Path(a.out))
     return 0
 

@@ -24,9 +24,12 @@ DASH = {1: ":", 2: "-", 4: "--", 8: "-."}
 
 
 def _style(method: str):
+    """(colour, marker, line style, marker face) of a method label "family xN[ colour]"."""
     family, _, n = method.partition(" x")
+    n, _, order = n.partition(" ")
     colour, marker = STYLE.get(family, ("C7", "."))
-    return colour, marker, DASH.get(int(n) if n.isdigit() else 1, "-")
+    face = "none" if order == "colour" else colour  # the colour-group order: open markers
+    return colour, marker, DASH.get(int(n) if n.isdigit() else 1, "-"), face
 
 
 def _work_precision_axes(axes, frame, err_col, x_cols, x_labels):
@@ -34,9 +37,9 @@ def _work_precision_axes(axes, frame, err_col, x_cols, x_labels):
         g = g[~g["diverged"] & np.isfinite(g[err_col]) & (g[err_col] > 0)]
         if g.empty:
             continue
-        colour, marker, dash = _style(method)
+        colour, marker, dash, face = _style(method)
         for ax, x in zip(axes, x_cols):
-            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, ms=3.5, lw=1.1, label=method)
+            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, mfc=face, ms=3.5, lw=1.1, label=method)
     for ax, lab in zip(axes, x_labels):
         ax.set_xlabel(lab)
         for tol in (1e-2, 1e-4):
@@ -49,12 +52,12 @@ def work_precision(out: Path) -> None:
     for scene, f in frame.groupby("scene", sort=False):
         fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
         _work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
-                             ["time to t_end, single core [s]", "pair updates to t_end"])
+                             ["time of the whole drag steps to t_end, single core [s]", "pair updates to t_end"])
         axes[0].set_ylabel("max error / initial velocity spread")
         n_div = int(f["diverged"].sum())
         axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
-        axes[1].set_title("error against pair updates")
-        axes[1].legend(ncol=2, fontsize=7, loc="lower left")
+        axes[1].set_title("against pair updates (open: colour order)")
+        axes[1].legend(ncol=2, fontsize=6, loc="lower left")
         fig.tight_layout()
         base.save_figure(fig, out / "figures" / f"work_precision_{scene}.png")
 
@@ -64,7 +67,7 @@ def work_precision(out: Path) -> None:
     for ax, scene in zip(np.atleast_1d(axes), scenes):
         f = frame[(frame["scene"] == scene) & frame["method"].isin(["BE x2", "two-stage x2"])]
         for method, g in f.groupby("method", sort=False):
-            colour, marker, _ = _style(method)
+            colour, marker, _, _ = _style(method)
             ax.loglog(g["dt"], g["error_time"], "-", color=colour, marker=marker, ms=3.5, label=f"{method}: time-stepping")
             ax.loglog(g["dt"], g["error_split"], "--", color=colour, marker=marker, ms=3.5, mfc="none",
                       label=f"{method}: pair splitting")
@@ -85,7 +88,7 @@ def work_precision(out: Path) -> None:
                              ["time to t_end, single core [s]", "drag pair updates to t_end"])
         for method, g in w.groupby("method", sort=False):
             g = g[~g["diverged"]]
-            colour, marker, dash = _style(method)
+            colour, marker, dash, _ = _style(method)
             axes[0].loglog(g["seconds"], g["error"], dash, color=colour, lw=0.6, alpha=0.4)
         axes[0].set_ylabel("max velocity error / wave amplitude")
         axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
@@ -181,22 +184,30 @@ def sweeps(out: Path) -> None:
 
 def scaling(out: Path) -> None:
     plt = base.mpl()
-    f = pd.read_csv(out / "tables" / "scaling.csv")
+    frame = pd.read_csv(out / "tables" / "scaling.csv")
     m = json.loads((out / "metrics" / "performance.json").read_text())
+    f = frame[(frame["dim"] == 1) & (frame["order"] == "gas_major")]
+    f3 = frame[frame["dim"] == 3]
     n = f["n_per_phase"]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     ax = axes[0]
-    ax.loglog(n, f["seconds_per_step"], "ko-", label=f"whole step (slope {m['slope_seconds_per_step']:.3f})")
-    ax.loglog(n, f["sweeps_seconds"], "C0^-", label=f"sweeps (slope {m['slope_sweeps']:.3f})")
-    ax.loglog(n, f["pair_finding_seconds"], "C1s--", label="pair finding")
-    ax.loglog(n, f["coefficients_seconds"], "C4d--", label="coefficients (3.3)")
+    ax.loglog(n, f["seconds_per_step_median"], "ko-", label=f"1D whole step (slope {m['slope_seconds_per_step']:.3f})")
+    ax.loglog(n, f["sweeps_seconds_median"], "C0^-", label=f"1D sweeps (slope {m['slope_sweeps']:.3f})")
+    ax.loglog(n, f["pair_finding_seconds_median"], "C1s--", label="1D pair finding")
+    ax.loglog(n, f["coefficients_seconds"], "C4d--", label="1D coefficients (3.3)")
     if "reference_c_seconds" in f and f["reference_c_seconds"].notna().all():
-        ax.loglog(n, f["reference_c_seconds"], "C3x:", label="C reference sweeps (gcc -O3)")
-    ax.loglog(n, f["seconds_per_step"].iloc[-1] * n / n.iloc[-1], color="0.6", lw=0.8, ls=":", label="slope 1")
+        ax.loglog(n, f["reference_c_seconds"], "C3x:", label="1D C reference sweeps (gcc -O3)")
+    if not f3.empty:
+        slope3 = m.get("slope_seconds_per_step_3d")
+        ax.loglog(f3["n_per_phase"], f3["seconds_per_step_median"], "ko-", mfc="none",
+                  label="3D whole step" + (f" (slope {slope3:.3f})" if slope3 is not None else ""))
+        ax.loglog(f3["n_per_phase"], f3["sweeps_seconds_median"], "C0^-", mfc="none", label="3D sweeps")
+        ax.loglog(f3["n_per_phase"], f3["pair_finding_seconds_median"], "C1s--", mfc="none", label="3D pair finding")
+    ax.loglog(n, f["seconds_per_step_median"].iloc[-1] * n / n.iloc[-1], color="0.6", lw=0.8, ls=":", label="slope 1")
     ax.set_xlabel("particles per phase N")
-    ax.set_ylabel("seconds per step")
-    ax.set_title(f"two-stream lattice, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
-    ax.legend(fontsize=7)
+    ax.set_ylabel("seconds per step (median)")
+    ax.set_title(f"two-stream lattices, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
+    ax.legend(fontsize=6)
     ax = axes[1]
     ax.semilogx(n, f["pair_updates_per_s"], "C0^-", label="ours (numba, sequential)")
     if "reference_c_pair_updates_per_s" in f and f["reference_c_pair_updates_per_s"].notna().all():
@@ -204,10 +215,19 @@ def scaling(out: Path) -> None:
     if "coloured_pair_updates_per_s" in f:
         g = f[f["coloured_pair_updates_per_s"].notna()]
         ax.semilogx(g["n_per_phase"], g["coloured_pair_updates_per_s"], "C2o--", label="numpy, colour groups")
+    if m.get("thread_speedup") is not None:
+        c = frame[frame["order"] == "colour"].iloc[-1]
+        updates = c["sweeps"] * c["n_pairs"]
+        ax.semilogx([c["n_per_phase"]], [updates / c["sweeps_seconds_one_thread_median"]], "C5v", ms=6,
+                    label="numba, colour groups, 1 thread")
+        ax.semilogx([c["n_per_phase"]], [updates / c["sweeps_seconds_median"]], "C5^", ms=6,
+                    label=f"numba, colour groups, {int(c['threads'])} threads (×{m['thread_speedup']:.2f})")
+    if not f3.empty:
+        ax.semilogx(f3["n_per_phase"], f3["pair_updates_per_s"], "C0^-", mfc="none", label="ours, 3D")
     ax.set_xlabel("particles per phase N")
     ax.set_ylabel("pair updates per second")
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6)
     ax.set_title("sweep rate (timings of this machine)")
     fig.tight_layout()
     base.save_figure(fig, out / "figures" / "scaling.png")

@@ -7,13 +7,15 @@
 K = 10 and 1000) the drag system is frozen at the initial positions
 (``frozen``), so the exact solution exp(-A t) v0 is known; each scheme --
 explicit Euler, backward Euler and the two-stage scheme with 1, 2, 4, 8
-sweeps, and the coupled ``exact_be`` -- is stepped to t_end with the
-library's own ``drag.implicit_drag`` over a ladder of dt.  Per run: the
-error (max over particles and steps, in units of the initial velocity
-spread), its split into time-stepping error (the coupled scheme with the
-same substeps against the exact solution) and pair-splitting error (the
-sweeps against the coupled scheme), the CPU time of the stepping loop
-(single core, median step x steps) and the pair updates.  Then the cheapest run that
+sweeps in gas-major order, both pairwise schemes with 1, 2, 4 sweeps in the
+colour-group order, and the coupled ``exact_be`` -- is stepped to t_end with
+the library's own whole drag step (``Model.implicit_drag``: pair search,
+order, coefficients, sweeps) over a ladder of dt.  Per run: the error (max
+over particles and steps, in units of the initial velocity spread), its
+split into time-stepping error (the coupled scheme with the same substeps
+against the exact solution) and pair-splitting error (the sweeps against the
+coupled scheme), the CPU time of the whole drag steps (single core, median
+step x steps) and the pair updates.  Then the cheapest run that
 reaches each error tolerance, and the convergence orders.
 
 ``wave``: the dusty wave with every term on (predictor-corrector, section 6),
@@ -27,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +37,7 @@ import pandas as pd
 import yaml
 
 from .. import drag
+from ..pairs import order_pairs
 from . import base, frozen
 
 PAIRWISE_SWEEPS = (1, 2, 4, 8)
@@ -42,38 +46,67 @@ ROUND_OFF_FLOOR = 1e-12
 ASYMPTOTIC_B = 0.5  # orders are fitted where lambda_max dt <= 0.5, where the error expansions hold
 
 
-def methods() -> list[tuple[str, str, int]]:
-    """(label, scheme, sweeps) of every method on the charts."""
-    out = [("explicit", "explicit", 1)]
+COLOUR_SWEEPS = (1, 2, 4)  # the colour-group order (colouring.py), beside gas-major
+
+
+def methods() -> list[tuple[str, str, int, str]]:
+    """(label, scheme, sweeps, pair order) of every method on the charts."""
+    out = [("explicit", "explicit", 1, "gas_major")]
     for s in PAIRWISE_SWEEPS:
-        out.append((f"BE x{s}", "backward_euler", s))
+        out.append((f"BE x{s}", "backward_euler", s, "gas_major"))
     for s in PAIRWISE_SWEEPS:
-        out.append((f"two-stage x{s}", "two_stage", s))
-    out.append(("exact_be", "exact_be", 1))
+        out.append((f"two-stage x{s}", "two_stage", s, "gas_major"))
+    for s in COLOUR_SWEEPS:
+        out.append((f"BE x{s} colour", "backward_euler", s, "colour"))
+    for s in COLOUR_SWEEPS:
+        out.append((f"two-stage x{s} colour", "two_stage", s, "colour"))
+    out.append(("exact_be", "exact_be", 1, "gas_major"))
     return out
 
 
-def step_frozen(system: frozen.FrozenSystem, scheme: str, sweeps: int, dt: float, steps: int):
-    """Run the scheme on the frozen system: (trajectory [steps+1, n], CPU seconds).
+TIMED_STEPS = 16  # whole steps timed per run: a frozen step costs the same at every step
 
-    The time is steps x the median time of one step (``time.perf_counter``;
-    the loop is single-threaded, so on a quiet machine this is its CPU
-    time), so that a single disturbed step (another process, a page fault)
-    does not count.  ``time.process_time`` would be the CPU time proper, but
-    it is a system call costing tens of microseconds here, as much as a step.
+
+def step_frozen(system: frozen.FrozenSystem, setup, scheme: str, sweeps: int, order: str, dt: float, steps: int):
+    """Run the scheme on the frozen system: (trajectory [steps+1, n], CPU seconds of the run).
+
+    The trajectory is stepped with ``drag.implicit_drag`` on the system's
+    pairs in the method's order.  The cost is that of the whole drag step of
+    a run, ``Model.implicit_drag``: the pair search (the model's cache is
+    emptied first, since in a run the positions move), the sweep order (the
+    colouring, for the colour order), the coefficients (3.3) and the sweeps
+    or solve.  It is timed on the first TIMED_STEPS steps, whose velocities
+    must equal the trajectory's to the last bit (checked), and charged as
+    steps x the median time of one step (``time.perf_counter``; the loop is
+    single-threaded, so on a quiet machine this is its CPU time), so that a
+    single disturbed step (another process, a page fault) does not count.
+    ``time.process_time`` would be the CPU time proper, but it is a system
+    call costing tens of microseconds here, as much as a step.
     """
-    p = system.pairs
+    model = replace(setup.model, drag=replace(setup.model.drag, scheme=scheme, sweeps=sweeps, order=order))
+    g, d = setup.state.gas, setup.state.dust
+    pairs, s = system.pairs, system.s
+    if order != "gas_major":
+        pairs = order_pairs(pairs, order)
+        s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
     v_g, v_d = system.v_g0.copy(), system.v_d0.copy()
     states = [(v_g, v_d)]
-    per_step = np.empty(steps)
-    clock = time.perf_counter
     with np.errstate(all="ignore"):
-        for k in range(steps):
-            t0 = clock()
-            v_g, v_d = drag.implicit_drag(scheme, p, system.s, system.m_g, system.m_d, v_g, v_d, dt, sweeps)
-            per_step[k] = clock() - t0
+        for _ in range(steps):
+            v_g, v_d = drag.implicit_drag(scheme, pairs, s, system.m_g, system.m_d, v_g, v_d, dt, sweeps)
             states.append((v_g, v_d))
-    return np.array([system.stack(g, d) for g, d in states]), float(steps * np.median(per_step))
+        timed = min(steps, TIMED_STEPS)
+        per_step = np.empty(timed)
+        clock = time.perf_counter
+        for k in range(timed):
+            model.clear_pairs()
+            t0 = clock()
+            w_g, w_d = model.implicit_drag(g, d, *states[k], dt, k)
+            per_step[k] = clock() - t0
+            if not (np.array_equal(w_g, states[k + 1][0], equal_nan=True)
+                    and np.array_equal(w_d, states[k + 1][1], equal_nan=True)):
+                raise RuntimeError(f"work_precision: the whole step of {scheme} x{sweeps} ({order}) differs from its sweeps")
+    return np.array([system.stack(a, b) for a, b in states]), float(steps * np.median(per_step))
 
 
 def max_error(a: np.ndarray, b: np.ndarray, scale: float) -> float:
@@ -100,15 +133,15 @@ def run_scene(scene: dict, cfg: dict) -> pd.DataFrame:
     for steps in cfg["steps"]:
         dt = cfg["t_end"] / steps
         exact = system.exact(dt * np.arange(steps + 1))
-        for label, scheme, sweeps in methods():
+        for label, scheme, sweeps, order in methods():
             if scheme == "exact_be" and steps > cfg["exact_be_max_steps"]:
                 continue
-            traj, cpu = step_frozen(system, scheme, sweeps, dt, steps)
+            traj, cpu = step_frozen(system, setup, scheme, sweeps, order, dt, steps)
             coupled_scheme = "backward_euler" if scheme == "exact_be" else scheme
             coupled = system.coupled(coupled_scheme, dt, steps, sweeps)
             err = max_error(traj, exact, scale)
             rows.append({
-                "scene": scene["name"], "method": label, "scheme": scheme, "sweeps": sweeps,
+                "scene": scene["name"], "method": label, "scheme": scheme, "sweeps": sweeps, "order": order,
                 "dt": dt, "dt_K": dt * case["drag.K"], "b_max": dt * system.lambda_max, "steps": steps,
                 "pair_updates": pair_updates(scheme, sweeps, len(system.pairs), steps),
                 "seconds": cpu,
