@@ -29,6 +29,7 @@ def test_pool_reuses_only_idle_storage():
     n = storage.MIN_BYTES  # elements, so well above the pooling threshold
     a = pool.take(n)
     a[:] = 1.0
+    storage_of_a = id(a.base)  # (an id, not a reference: a reference would keep it busy)
     b = pool.take(n)  # a is held: b is other storage
     assert not np.shares_memory(a, b)
     view = a[10:20]
@@ -36,8 +37,10 @@ def test_pool_reuses_only_idle_storage():
     c = pool.take(n)  # a's view is still held
     assert not np.shares_memory(c, view)
     del view, c
-    d = pool.take(n // 2)  # now idle: reused
-    assert d.base is not None and any(d.base is buf for buf in pool._pool)
+    assert id(pool.take(n // 8).base) != storage_of_a  # far too large for it: kept for its own size
+    d = pool.take(n - 5)  # now idle: reused
+    assert id(d.base) == storage_of_a
+    del d
     assert pool.take(10).base is None  # small arrays are not pooled
     assert storage.empty(pool, (n // 4, 3)).shape == (n // 4, 3)
     held = [pool.take(n) for _ in range(2 * ArrayPool.LIMIT)]  # results kept by their users (output frames)

@@ -195,6 +195,23 @@
       sweeps' worth). Time per step against N = 10³ … 10⁶ has a log–log slope of
       {{ m.performance.slope_seconds_per_step | fmt(3) }} (sweeps alone {{ m.performance.slope_sweeps | fmt(3) }}). All of these are timings of
       the machine that ran the workflow; `dustysph bench drag --n 1e6` repeats them.
+    - >-
+      The whole step against its sweeps (medians of {{ m.performance.repeat_max_n }} steps; the timing rules run
+      alone). In 1D at N = {{ m.performance.n_max | fmt(2) }} a step costs {{ m.performance.step_over_sweeps_max_n | fmt(3) }}
+      times its sweeps (goal at most 2), its samples {{ (m.performance.seconds_per_step_spread_max_n * 100) | fmt(2) }} % apart
+      (goal under 20 %): nothing is allocated per step, the model's reused storage holding
+      {{ (m.performance.pair_storage_bytes_max_n / 1e6) | fmt(3) }} MB against {{ (m.performance.pair_list_bytes_max_n / 1e6) | fmt(3) }} MB
+      for one pair list. In 3D (periodic lattice, {{ m.performance.n_max_3d }} particles per phase,
+      {{ m.performance.pairs_per_particle_3d | fmt(3) }} pairs each) the compiled cell-list search costs
+      {{ m.performance.pair_finding_over_sweeps_max_n_3d | fmt(3) }} times the sweeps (goal at most 3) and the whole step
+      {{ m.performance.step_over_sweeps_max_n_3d | fmt(3) }} times (goal at most 5); time per step against N has slope
+      {{ m.performance.slope_seconds_per_step_3d | fmt(3) }} in 3D up to that N (1e6 per phase: `dustysph bench drag --dim 3 --n 1e6`).
+      {% if m.performance.thread_speedup is not none %}The colour-group sweep on {{ m.performance.threads }} threads runs
+      {{ m.performance.thread_speedup | fmt(3) }} times as fast as on one at N = {{ m.performance.n_threads_row | fmt(2) }},
+      with the same velocities (largest difference {{ m.performance.threads_max_abs_difference | fmt(2) }}); its colouring
+      costs {{ m.performance.colour_ordering_seconds | fmt(2) }} s a step. Its accuracy, a different sweep order from
+      gas-major, is on the work–precision charts (open markers).{% else %}The colour-group sweep on threads was not
+      measured: {{ m.performance.thread_speedup__unmeasured }}.{% endif %}
   figures:
     - {path: results/figures/scaling.png, caption: "Time per step and its pieces against N (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
   tables:

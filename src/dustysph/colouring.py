@@ -231,34 +231,22 @@ if HAVE_NUMBA:
             bounds[c] = bounds[c - 1]
         bounds[0] = 0
 
-    from .drag import _pair_coefficients
+    from .drag import _pair_update
 
     @numba.njit(cache=True, parallel=True)
     def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
         """n sweeps, one colour group at a time, the pairs of a group shared among the threads.
 
         Within a group no particle repeats, so its pair updates are
-        independent: any split among threads gives the same numbers, and the
-        arithmetic of each update is that of ``drag._sweeps_compiled`` (same
-        helper, same order of the dot products), so the result equals the
-        sequential compiled sweep in colour order bit for bit.
+        independent: any split among threads gives the same numbers, and each
+        update is ``drag._pair_update``, that of the sequential compiled sweep,
+        so the result equals that sweep in colour order bit for bit.
         """
-        dim = dx.shape[1]
         h = dt / n
         for _ in range(n):
             for c in range(bounds.size - 1):
                 for p in numba.prange(bounds[c], bounds[c + 1]):
-                    a = i[p]
-                    b = j[p]
-                    x0 = 0.0
-                    r2 = 0.0
-                    for d in range(dim):
-                        x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
-                        r2 += dx[p, d] * dx[p, d]
-                    ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
-                    for d in range(dim):
-                        v_g[a, d] -= ca * dx[p, d]
-                        v_d[b, d] += cj * dx[p, d]
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme)
 
 
 def colour_order(pairs, pool=None):

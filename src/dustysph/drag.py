@@ -259,23 +259,27 @@ if HAVE_NUMBA:
                 v_g[a] -= ca * r
                 v_d[b] += cj * r
 
+    @numba.njit(cache=True, inline="always")
+    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover - compiled
+        """Update pair p in place, any dimension: the dot products summed in axis order."""
+        a = i[p]
+        b = j[p]
+        x0 = 0.0
+        r2 = 0.0
+        for d in range(dx.shape[1]):
+            x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+            r2 += dx[p, d] * dx[p, d]
+        ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+        for d in range(dx.shape[1]):
+            v_g[a, d] -= ca * dx[p, d]
+            v_d[b, d] += cj * dx[p, d]
+
     @numba.njit(cache=True)
     def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
-        dim = dx.shape[1]
         h = dt / n
         for _ in range(n):
             for p in range(i.size):
-                a = i[p]
-                b = j[p]
-                x0 = 0.0
-                r2 = 0.0
-                for d in range(dim):
-                    x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
-                    r2 += dx[p, d] * dx[p, d]
-                ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
-                for d in range(dim):
-                    v_g[a, d] -= ca * dx[p, d]
-                    v_d[b, d] += cj * dx[p, d]
+                _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme)
 
 
 def _outputs(v_g, v_d, out):

@@ -295,6 +295,15 @@ if HAVE_NUMBA:
             start[c] = start[c - 1]
         start[0] = 0
 
+    @numba.njit(cache=True, inline="always")
+    def _neighbour_cell(c, nc, periodic, shift_lo, shift_hi):  # pragma: no cover - compiled
+        """(cell, shift of a, inside): cell index c along one axis, wrapped on a periodic box."""
+        if c < 0:
+            return c + nc, shift_lo, periodic
+        if c >= nc:
+            return c - nc, shift_hi, periodic
+        return c, 0.0, True
+
     @numba.njit(cache=True)
     def _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
                     ia, ja, dx, r, key, gdx, gr, slot):  # pragma: no cover - compiled
@@ -336,7 +345,6 @@ if HAVE_NUMBA:
         for d in range(dim):
             Lw[d] = L[d]
         ca = np.zeros(3, np.int64)
-        sh = np.zeros(3)
         p = 0
         for a in range(xa.shape[0]):
             c = cell_a[a]
@@ -348,48 +356,21 @@ if HAVE_NUMBA:
             w2 = wa[a, 2]
             m = 0
             for o0 in range(off_lo[0], off_hi[0] + 1):
-                c0 = ca[0] + o0
-                sh[0] = 0.0
-                if c0 < 0:
-                    if not periodic:
-                        continue
-                    c0 += ncp[0]
-                    sh[0] = shift_lo[0]
-                elif c0 >= ncp[0]:
-                    if not periodic:
-                        continue
-                    c0 -= ncp[0]
-                    sh[0] = shift_hi[0]
+                c0, sh0, ok0 = _neighbour_cell(ca[0] + o0, ncp[0], periodic, shift_lo[0], shift_hi[0])
+                if not ok0:
+                    continue
                 for o1 in range(off_lo[1], off_hi[1] + 1):
-                    c1 = ca[1] + o1
-                    sh[1] = 0.0
-                    if c1 < 0:
-                        if not periodic:
-                            continue
-                        c1 += ncp[1]
-                        sh[1] = shift_lo[1]
-                    elif c1 >= ncp[1]:
-                        if not periodic:
-                            continue
-                        c1 -= ncp[1]
-                        sh[1] = shift_hi[1]
+                    c1, sh1, ok1 = _neighbour_cell(ca[1] + o1, ncp[1], periodic, shift_lo[1], shift_hi[1])
+                    if not ok1:
+                        continue
                     for o2 in range(off_lo[2], off_hi[2] + 1):
-                        c2 = ca[2] + o2
-                        sh[2] = 0.0
-                        if c2 < 0:
-                            if not periodic:
-                                continue
-                            c2 += ncp[2]
-                            sh[2] = shift_lo[2]
-                        elif c2 >= ncp[2]:
-                            if not periodic:
-                                continue
-                            c2 -= ncp[2]
-                            sh[2] = shift_hi[2]
+                        c2, sh2, ok2 = _neighbour_cell(ca[2] + o2, ncp[2], periodic, shift_lo[2], shift_hi[2])
+                        if not ok2:
+                            continue
                         cc = (c0 * ncp[1] + c1) * ncp[2] + c2
-                        s0 = w0 + sh[0]  # a moved by the wrap of this cell: b's image near a is wb - sh
-                        s1 = w1 + sh[1]
-                        s2 = w2 + sh[2]
+                        s0 = w0 + sh0  # a moved by the wrap of this cell: b's image near a is wb - sh
+                        s1 = w1 + sh1
+                        s2 = w2 + sh2
                         for k in range(start[cc], start[cc + 1]):
                             e0 = s0 - wb[k, 0]
                             e1 = s1 - wb[k, 1]

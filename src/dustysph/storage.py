@@ -51,8 +51,8 @@ class ArrayPool:
             if self._pool[k].dtype != dtype or not self._idle(k):
                 continue
             size = self._pool[k].size
-            if size >= n and (best < 0 or size < self._pool[best].size):
-                best = k
+            if n <= size <= 2 * n and (best < 0 or size < self._pool[best].size):
+                best = k  # (a much larger array is kept for a request of its own size)
             elif size < n:
                 small = k
         if best >= 0:

@@ -45,6 +45,26 @@ def _row(result: dict) -> dict:
     return {k: v for k, v in result.items() if k not in SAMPLE_KEYS}
 
 
+def _series(rows: pd.DataFrame, suffix: str) -> dict:
+    """N, the median time per step at each N and the log-log slope (None from one N)."""
+    n, t = rows["n_per_phase"], rows["seconds_per_step_median"]
+    return {f"n_values{suffix}": [int(x) for x in n], f"seconds_per_step{suffix}": [float(x) for x in t],
+            f"slope_seconds_per_step{suffix}": loglog_slope(n, t) if len(rows) > 1 else None}
+
+
+def _headline(row, suffix: str) -> dict:
+    """The figures of the largest N: times (medians), their ratios, the spread, the load."""
+    keys = {"n_max": "n_per_phase", "n_pairs_max": "n_pairs"}
+    out = {f"{k}{suffix}": int(row[c]) for k, c in keys.items()}
+    for key, col in (("seconds_per_step", "seconds_per_step_median"), ("sweeps_seconds", "sweeps_seconds_median"),
+                     ("pair_finding_seconds", "pair_finding_seconds_median"), ("step_over_sweeps", "step_over_sweeps"),
+                     ("pair_finding_over_sweeps", "pair_finding_over_sweeps"),
+                     ("seconds_per_step_spread", "seconds_per_step_spread")):
+        out[f"{key}_max_n{suffix}"] = float(row[col])
+    out[f"load_average_max_n{suffix}"] = row["load_average"]
+    return out
+
+
 def scaling_study(cfg: dict, out: Path) -> dict:
     rows = []
     for n in cfg["n"]:
@@ -65,23 +85,12 @@ def scaling_study(cfg: dict, out: Path) -> dict:
     one = frame[(frame["dim"] == 1) & (frame["order"] == "gas_major")]
     three = frame[frame["dim"] == 3]
     big = one.iloc[-1]
-    m = {
-        "machine": platform.processor() or platform.machine(),
-        "n_values": [int(x) for x in one["n_per_phase"]],
-        "seconds_per_step": [float(x) for x in one["seconds_per_step_median"]],
-        "slope_seconds_per_step": loglog_slope(one["n_per_phase"], one["seconds_per_step_median"]),
+    m = {"machine": platform.processor() or platform.machine(), **_series(one, ""), **_headline(big, "")}
+    m.update({
         "slope_sweeps": loglog_slope(one["n_per_phase"], one["sweeps_seconds_median"]),
-        "n_max": int(big["n_per_phase"]),
-        "n_pairs_max": int(big["n_pairs"]),
-        "load_average_max_n": big["load_average"],
         "pair_updates_per_s": float(big["pair_updates_per_s"]),
-        "seconds_per_step_max_n": float(big["seconds_per_step_median"]),
-        "sweeps_seconds_max_n": float(big["sweeps_seconds_median"]),
-        "step_over_sweeps_max_n": float(big["step_over_sweeps"]),
-        "seconds_per_step_spread_max_n": float(big["seconds_per_step_spread"]),
         "sweeps_seconds_spread_max_n": float(big["sweeps_seconds_spread"]),
         "repeat_max_n": int(big["repeat"]),
-        "pair_finding_seconds_max_n": float(big["pair_finding_seconds_median"]),
         "coefficients_seconds_max_n": float(big["coefficients_seconds"]),
         "ordering_seconds_max_n": float(big["ordering_seconds"]),
         "overhead_seconds_per_step_max_n": float(big["seconds_per_step_median"] - big["sweeps_seconds_median"]),
@@ -91,24 +100,10 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         "pair_list_bytes_max_n": int(big["pair_list_bytes"]),
         "reference_c_status": str(big["reference_c_status"]),
         "compiled_sweep": bool(big["compiled_sweep"]),
-    }
+    })
     if not three.empty:
-        b3 = three.iloc[-1]
-        m.update({
-            "n_values_3d": [int(x) for x in three["n_per_phase"]],
-            "seconds_per_step_3d": [float(x) for x in three["seconds_per_step_median"]],
-            "slope_seconds_per_step_3d": loglog_slope(three["n_per_phase"], three["seconds_per_step_median"])
-            if len(three) > 1 else None,
-            "n_max_3d": int(b3["n_per_phase"]),
-            "n_pairs_max_3d": int(b3["n_pairs"]),
-            "pairs_per_particle_3d": float(b3["pairs_per_particle"]),
-            "load_average_max_n_3d": b3["load_average"],
-            "seconds_per_step_max_n_3d": float(b3["seconds_per_step_median"]),
-            "sweeps_seconds_max_n_3d": float(b3["sweeps_seconds_median"]),
-            "pair_finding_seconds_max_n_3d": float(b3["pair_finding_seconds_median"]),
-            "step_over_sweeps_max_n_3d": float(b3["step_over_sweeps"]),
-            "pair_finding_over_sweeps_max_n_3d": float(b3["pair_finding_over_sweeps"]),
-        })
+        m.update({**_series(three, "_3d"), **_headline(three.iloc[-1], "_3d"),
+                  "pairs_per_particle_3d": float(three.iloc[-1]["pairs_per_particle"])})
     col = frame[frame["order"] == "colour"]
     if not col.empty:
         c = col.iloc[-1]
@@ -157,11 +152,19 @@ def main(argv=None) -> int:
     p.add_argument("what", choices=["scaling"])
     p.add_argument("--config", required=True)
     p.add_argument("--out", default="results")
+    p.add_argument("--n-3d", type=float, nargs="+", metavar="N",
+                   help="the 3D particle counts instead of the config's, e.g. 1e3 1e4 1e5 1e6 (1e6: ~7 GB, ~2 min)")
     a = p.parse_args(argv)
     cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["scaling"]
     for section in (cfg, cfg["three_d"]):
         section["repeat"] = {int(k): int(v) for k, v in section["repeat"].items()}
         section["steps_per_sample"] = {int(k): int(v) for k, v in section["steps_per_sample"].items()}
+    if a.n_3d:
+        c3 = cfg["three_d"]
+        c3["n"] = [int(n) for n in a.n_3d]
+        for n in c3["n"]:  # counts beyond the config's: as its largest
+            c3["repeat"].setdefault(n, c3["repeat"][max(c3["repeat"])])
+            c3["steps_per_sample"].setdefault(n, 1)
     scaling_study(cfg, Path(a.out))
     return 0
 
