@@ -1,6 +1,8 @@
 """Scaling of the drag step with N in 1D and 3D, the threaded colour sweep, against a compiled C loop.
 
     python -m dustysph.studies.performance scaling --config workflow/config/performance.yaml --out results
+    python -m dustysph.studies.performance scaling --config workflow/config/performance.yaml --out DIR \
+        --n-3d 1e3 1e4 1e5 1e6      (the 3D slope up to 1e6 per phase: ~7 GB, a few minutes)
 
 Runs the drag benchmark (``dustysph.bench``, the same code as
 ``dustysph bench drag``):
