@@ -1,4 +1,4 @@
-"""Shared pytest set-up.
+"""Shared pytest set-up, and the ``cli_main`` fixture (the CLI run in this interpreter).
 
 Hypothesis runs derandomized by default, so CI draws the same examples every
 time and a red run can be replayed; set HYPOTHESIS_PROFILE=explore to draw
@@ -7,8 +7,26 @@ fresh random examples when hunting for failures.
 
 import os
 
+import pytest
 from hypothesis import settings
 
 settings.register_profile("deterministic", derandomize=True)
 settings.register_profile("explore", derandomize=False)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "deterministic"))
+
+
+@pytest.fixture
+def cli_main(capsys):
+    """Run ``dustysph`` in this interpreter: argv -> (exit status, stdout, stderr), never a traceback."""
+    from dustysph import cli
+
+    def run(argv):
+        try:
+            rc = cli.main(argv)
+        except SystemExit as exc:  # argparse: --help, --version, usage errors
+            rc = exc.code
+        out, err = capsys.readouterr()
+        assert "Traceback" not in err
+        return rc, out, err
+
+    return run

@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from dustysph import cli
+from dustysph import cli, runner
 
 CORPUS = Path(__file__).parent / "data" / "bad_cases"
 FILES = sorted((CORPUS / "files").iterdir())
@@ -69,11 +69,41 @@ def assert_refused(rc, out, err, key, written: list[Path], before=None, root=Non
 
 
 def test_corpus_is_large_and_covers_every_class():
-    classes = {header(p, "class") for p in FILES}
+    classes = {header(p, "class") for p in FILES} | {e["class"] for e in OVERRIDES if "class" in e}
     assert len(FILES) + len(OVERRIDES) + len(UNDECODABLE) + len(PATHS) + len(LIMITS) >= 50
     assert {"wrong type", "missing section", "unknown key", "nan/inf", "zero/negative size", "huge count",
-            "yaml hostile", "non-UTF-8", "duplicate key", "cross-key"} <= classes
+            "yaml hostile", "non-UTF-8", "duplicate key", "cross-key",
+            # issue 10
+            "yaml 1.1 number", "huge number", "underflow", "degenerate", "precision", "unphysical", "cost"} <= classes
     assert any(b"\xff" in p.read_bytes() or b"\xe9" in p.read_bytes() for p in FILES)
+
+
+YAML12 = [  # (value in a case file and in --set, what it must read as)
+    ("description: 2020-01-01", "description", "2020-01-01"),  # text in YAML 1.2 (a date, refused, in 1.1)
+    ("description: yes", "description", "yes"),
+    ("gas: {n: 0o24}", "gas.n", 20),  # YAML 1.2 octal (a ValueError traceback before)
+    ("gas: {n: 0x14}", "gas.n", 20),
+    ("gas: {n: 20}", "gas.n", 20),
+    ("gas: {v0: 1e-3}", "gas.v0", 0.001),
+    ("gas: {v0: -0.0}", "gas.v0", 0.0),
+    ("gas: {v0: 2.2250738585072014e-308}", "gas.v0", 2.2250738585072014e-308),  # the smallest normal float
+    ("gas: {v0: 007.5}", "gas.v0", 7.5),  # a float: no octal reading in either version
+    ("physics: {drag: True}", "physics.drag", True),
+]
+
+
+@pytest.mark.parametrize("line,key,want", YAML12, ids=[y[0] for y in YAML12])
+def test_numbers_are_read_as_yaml_1_2_does(line, key, want, project):
+    """The controls of the YAML 1.1 corpus entries: the same values in a case file's text and through --set."""
+    from dustysph.config import load_case, parse_yaml
+
+    doc = parse_yaml(line)  # the reader of case files
+    section, _, leaf = key.partition(".")
+    got = doc[section][leaf] if leaf else doc[section]
+    assert got == want and type(got) is type(want)
+    text = line.split(": ", 1)[1].strip("{}").split(": ")[-1] if leaf else line.split(": ", 1)[1]
+    merged = load_case(project / "base.yaml", [f"{key}={text}"])
+    assert merged[key] == want and type(merged[key]) is type(want)
 
 
 def test_the_base_case_is_valid(project, capsys):
@@ -90,7 +120,7 @@ def test_bad_case_file(path, project, capsys):
     assert_refused(rc, out, err, header(path, "error-key"), [project / "out"], before, project)
 
 
-@pytest.mark.parametrize("entry", OVERRIDES, ids=lambda e: " ".join(e["set"]))
+@pytest.mark.parametrize("entry", OVERRIDES, ids=lambda e: " ".join(e["set"])[:80])
 def test_bad_set_value(entry, project, capsys):
     before = tree(project)
     argv = ["run", "base.yaml", "--out", "out/x", "--no-progress"]
@@ -175,6 +205,38 @@ def _case_dir(proj):
     return "dir.yaml", ["--out", "out/x"]
 
 
+def _out_under_file(proj):
+    (proj / "taken").write_text("not a directory\n")
+    return "base.yaml", ["--out", "taken/run"]
+
+
+def _out_output_is_dir(name):
+    def make(proj):
+        (proj / "out" / "x" / name).mkdir(parents=True)
+        return "base.yaml", ["--out", "out/x"]
+    return make
+
+
+_HELD: list = []  # file descriptors holding a lock for the length of one test
+
+
+def _out_locked(proj):
+    """Another run holds the lock of the output directory (the lock lives as long as the test's fd)."""
+    import fcntl
+
+    (proj / "busy").mkdir()
+    fd = os.open(proj / "busy", os.O_RDONLY | os.O_DIRECTORY)
+    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    _HELD.append(fd)
+    return "base.yaml", ["--out", "busy"]
+
+
+def _case_named_txt(proj):
+    """The suffix is checked on the name given, not on a link's target."""
+    (proj / "case.txt").symlink_to(proj / "base.yaml")
+    return "case.txt", ["--out", "out/x"]
+
+
 # (id, builder(project) -> (case path, argv after it), the key the error names)
 PATHS = [
     ("out-etc", out("--out", "/etc/dustysph-test"), "--out"),
@@ -182,15 +244,19 @@ PATHS = [
     ("out-usr-with-flag", out("--out", "/usr/local/dustysph-test", "--allow-outside-project"), "--out"),
     ("out-root-with-flag", out("--out", "/", "--allow-outside-project"), "--out"),
     ("out-proc-with-flag", out("--out", "/proc/self/dustysph-test", "--allow-outside-project"), "--out"),
-    ("out-dotdot", out("--out", "../outside/run"), "--out"),
-    ("out-dotdot-hidden", out("--out", "sub/../../outside/run"), "--out"),
-    ("out-absolute-outside", _out_outside, "--out"),
-    ("out-home-tilde", out("--out", "~/dustysph-test-out"), "--out"),
-    ("out-symlink-outside", _out_symlink(_outside), "--out"),
+    ("out-var-lib", out("--out", "/var/lib/dustysph-test"), "--out"),
+    ("out-dotdot-into-etc", out("--out", "/tmp/../etc/dustysph-test"), "--out"),
     ("out-symlink-etc", _out_symlink("/etc"), "--out"),
-    ("out-project-itself", out("--out", "."), "--out"),
+    ("out-symlink-usr-local", _out_symlink("/usr/local"), "--out"),
     ("out-empty", out("--out", ""), "--out"),
     ("out-is-a-file", _out_file, "--out"),
+    ("out-under-a-file", _out_under_file, "--out"),
+    ("out-name-too-long", out("--out", "out/" + "x" * 300), "--out"),
+    ("out-path-too-long", out("--out", "/".join(["d" * 200] * 25)), "--out"),
+    ("out-too-deep", out("--out", "out/a/b/c/d/run"), "--out"),
+    ("out-particles-is-a-directory", _out_output_is_dir("particles.csv"), "--out"),
+    ("out-summary-is-a-directory", _out_output_is_dir("summary.json"), "--out"),
+    ("out-locked-by-another-run", _out_locked, "--out"),
     ("case-etc-passwd", case("/etc/passwd"), "case"),
     ("case-dev-zero", case("/dev/zero"), "case"),
     ("case-symlink-dev-zero", _case_link("/dev/zero"), "case"),
@@ -200,6 +266,7 @@ PATHS = [
     ("case-symlink-loop", _case_loop, "case"),
     ("case-missing", case("nowhere.yaml"), "case"),
     ("case-too-big", _case_big, "case"),
+    ("case-txt-name-linked-to-yaml", _case_named_txt, "case"),
 ]
 
 
@@ -207,19 +274,41 @@ PATHS = [
 def test_bad_path(name, make, key, project, capsys):
     case_path, rest = make(project)
     before = tree(project)
-    rc, out_, err = run_main(["run", case_path, *rest, "--no-progress"], capsys)
-    written = [project / "out", _outside(project), Path("/etc/dustysph-test"), Path("/usr/local/dustysph-test"),
-               Path("~/dustysph-test-out").expanduser()]
+    try:
+        rc, out_, err = run_main(["run", case_path, *rest, "--no-progress"], capsys)
+    finally:
+        while _HELD:
+            os.close(_HELD.pop())
+    written = [_outside(project), Path("/etc/dustysph-test"), Path("/usr/local/dustysph-test"),
+               Path("/var/lib/dustysph-test")]  # and, by the tree, nothing in the project
     assert_refused(rc, out_, err, key, written, before, project)
 
 
-def test_outside_the_project_with_the_flag(project, capsys):
-    """The control of the path policy: the flag lets a run write outside the project."""
-    target = _outside(project) / "run"
-    rc, _, err = run_main(["run", "base.yaml", "--out", str(target), "--allow-outside-project",
-                           "--no-progress"], capsys)
+# Any directory the user can write to is allowed (issue 12, item 5); all but the last were refused before.
+ALLOWED_OUT = [
+    ("dotdot", lambda proj: "../outside/run"),
+    ("dotdot-hidden", lambda proj: "sub/../../outside/run"),
+    ("absolute-outside", lambda proj: str(_outside(proj) / "run")),
+    ("home-tilde", lambda proj: "~/dustysph-out"),
+    ("symlink-outside", lambda proj: ((proj / "link").symlink_to(_outside(proj)), "link/run")[1]),
+    ("the-working-directory", lambda proj: "."),
+    ("absolute-outside-with-the-old-flag", lambda proj: str(_outside(proj) / "old")),
+]
+
+
+@pytest.mark.parametrize("name,where", ALLOWED_OUT, ids=[a[0] for a in ALLOWED_OUT])
+def test_out_may_be_any_writable_directory(name, where, project, capsys, monkeypatch):
+    home, outside = project.parent / "home", _outside(project)
+    home.mkdir()
+    outside.mkdir()
+    monkeypatch.setenv("HOME", str(home))
+    target = where(project)
+    flags = ["--allow-outside-project"] if name.endswith("old-flag") else []
+    rc, _, err = run_main(["run", "base.yaml", "--out", target, "--no-progress", *flags], capsys)
     assert rc == 0, err
-    assert (target / "summary.json").is_file()
+    final = (project / Path(target).expanduser()).resolve()
+    assert runner.finished(final)
+    assert err.rstrip().endswith(str(final))
 
 
 # -- limits: set by whoever runs the case ------------------------------------------------
@@ -236,6 +325,12 @@ LIMITS = [
     ("flag-negative", {}, ["--max-steps", "-3"], "--max-steps"),
     ("flag-not-a-number", {}, ["--max-rows", "many"], "argument --max-rows"),
     ("flag-beats-env", {"DUSTYSPH_MAX_STEPS": "1000"}, ["--max-steps", "4"], "time.steps"),
+    # issue 10: the estimated computing time is a limit too
+    ("flag-seconds", {}, ["--max-seconds", "1", "--set", "time.steps=100000", "--set", "output.every=100000"],
+     "time.steps"),
+    ("env-seconds", {"DUSTYSPH_MAX_SECONDS": "1"}, ["--set", "time.steps=100000", "--set", "output.every=100000"],
+     "time.steps"),
+    ("env-seconds-not-a-number", {"DUSTYSPH_MAX_SECONDS": "soon"}, [], "DUSTYSPH_MAX_SECONDS"),
 ]
 
 
@@ -246,7 +341,8 @@ def test_limits_refuse(name, env, flags, key, project, capsys, monkeypatch):
     before = tree(project)
     rc, out, err = run_main(["run", "base.yaml", "--out", "out/x", "--no-progress", *flags], capsys)
     assert_refused(rc, out, err, key, [project / "out"], before, project)
-    if name.startswith(("flag-p", "flag-s", "flag-r", "env-p", "env-s", "env-r", "flag-beats")):
+    if name.startswith(("flag-p", "flag-s", "flag-r", "env-p", "env-s", "env-r", "flag-beats")) \
+            and not name.endswith("not-a-number"):
         assert "more than the limit" in err
 
 

@@ -27,6 +27,7 @@ import json
 import math
 import os
 import re
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -88,6 +89,13 @@ class _StrictLoader(yaml.SafeLoader):
             raise CaseError(self._where(), f"YAML tags are not allowed, found {event.tag!r} (line {line})")
         return super().compose_node(parent, index)
 
+    def compose_scalar_node(self, anchor):
+        node = super().compose_scalar_node(anchor)
+        problem = _number_problem(node.tag, node.value) if node.style is None else ""
+        if problem:
+            raise CaseError(self._where(), f"{problem} (line {node.start_mark.line + 1})")
+        return node
+
     def compose_sequence_node(self, anchor):
         start = self.get_event()
         node = yaml.SequenceNode(self.resolve(yaml.SequenceNode, None, start.implicit), [],
@@ -124,13 +132,82 @@ class _StrictLoader(yaml.SafeLoader):
         return node
 
 
-# YAML 1.1 (PyYAML) reads 1e-3 and 1.0e6 as text; YAML 1.2 and every reader of
-# numbers read them as floats, and so do we (in case files and --set values).
-_StrictLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
-)
+# -- numbers as YAML 1.2 reads them -------------------------------------------------------
+#
+# PyYAML implements YAML 1.1, which reads 010 as 8 (octal), 1:30 as 90 (base 60),
+# 1_000 as 1000, yes/no/on/off as booleans and 2020-01-01 as a date, and reads
+# 1e-3 as text.  Case files and --set values are read with the YAML 1.2 core
+# schema instead (https://yaml.org/spec/1.2.2/#1032-tag-resolution): null, true/
+# false, decimal, 0o octal and 0x hex integers, floats with a dot or an exponent,
+# .inf and .nan.  Everything else is text, so 1:30 or on given for a number is a
+# type error naming the key.  One form is refused outright because the two YAML
+# versions disagree on it: an integer with a leading zero (010 is 8 in YAML 1.1
+# and 10 in YAML 1.2).  Numbers that no float holds are refused where they are
+# read, naming the key: integers of more than MAX_INT_DIGITS digits (Python
+# refuses to convert 4300 digits and more; floats end at 1.8e308), and literals
+# like 1e-400 that underflow to 0 or to a subnormal float.
+
+MAX_INT_DIGITS = 309  # the largest float, 1.8e308, has 309 digits
+
+_NULL = re.compile(r"^(?:~|null|Null|NULL|)$")
+_BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
+_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+                    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$")
+_LEADING_ZERO = re.compile(r"^[-+]?0[0-9]")
+_CORE_RESOLVERS = [  # (tag, pattern, first characters); the int pattern is tried before the float one
+    ("tag:yaml.org,2002:null", _NULL, ["~", "n", "N", ""]),
+    ("tag:yaml.org,2002:bool", _BOOL, list("tTfF")),
+    ("tag:yaml.org,2002:int", _INT, list("-+0123456789")),
+    ("tag:yaml.org,2002:float", _FLOAT, list("-+0123456789.")),
+    (_MERGE_TAG, re.compile(r"^<<$"), ["<"]),  # recognised only to be refused with a clear message
+]
+_StrictLoader.yaml_implicit_resolvers = {}
+for _tag, _pattern, _first in _CORE_RESOLVERS:
+    _StrictLoader.add_implicit_resolver(_tag, _pattern, _first)
+
+
+# What YAML 1.1 alone reads as a number, a boolean or a date: base 60, underscores, 0b, yes/no/on/off, dates.
+_YAML11_ONLY = re.compile(r"^(?:[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?|[-+]?[0-9][0-9_]*_[0-9_]*(?:\.[0-9_]*)?"
+                          r"|[-+]?0b[01_]+|yes|Yes|YES|no|No|NO|on|On|ON|off|Off|OFF|y|Y|n|N"
+                          r"|[0-9]{4}-[0-9]{1,2}-[0-9]{1,2}.*)$")
+
+
+def _number_problem(tag: str, text: str) -> str:
+    """Why a plain scalar resolved as a number cannot be read as one ('' if it can)."""
+    if tag == "tag:yaml.org,2002:int":
+        digits = text.lstrip("+-")
+        body = digits[2:] if digits[:2] in ("0x", "0o") else digits
+        if len(body) > MAX_INT_DIGITS:
+            return f"an integer of {len(body)} digits is too large to be a number of this program"
+        if _LEADING_ZERO.match(text):
+            sign = "-" if text.startswith("-") else ""
+            octal = f"octal {sign}{int(digits, 8)}" if set(digits) <= set("01234567") else "invalid octal"
+            octal_form = "" if sign else f" (or 0o{digits.lstrip('0') or '0'} for octal)"
+            return (f"the integer {_short(text)} has a leading zero: YAML 1.1 reads it as {octal}, YAML 1.2 "
+                    f"as {sign}{int(digits)}; write {sign}{int(digits)}{octal_form}")
+    elif tag == "tag:yaml.org,2002:float" and not text.lstrip("+-").startswith("."):
+        value = float(text)
+        if value != 0.0 and abs(value) < sys.float_info.min:
+            return f"{_short(text)} is below the smallest normal float {sys.float_info.min:.3g} (it would lose " \
+                   "precision or become 0)"
+        if value == 0.0 and re.search(r"[1-9]", re.split(r"[eE]", text)[0]):
+            return f"{_short(text)} underflows to 0"
+    return ""
+
+
+def _construct_int(loader, node) -> int:
+    text = loader.construct_scalar(node)
+    sign = -1 if text.startswith("-") else 1
+    digits = text.lstrip("+-")
+    if digits.startswith("0x"):
+        return sign * int(digits[2:], 16)
+    if digits.startswith("0o"):
+        return sign * int(digits[2:], 8)
+    return sign * int(digits, 10)
+
+
+_StrictLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 
 
 def parse_yaml(text: str, what: str = "case"):
@@ -154,10 +231,10 @@ def read_case_file(path: str | Path) -> dict:
     """The raw case document of a file: a regular ``.yaml``/``.yml`` file of at
     most MAX_CASE_BYTES bytes of UTF-8 holding a mapping."""
     path = Path(path)
+    if path.suffix not in CASE_SUFFIXES:  # the name given, not a link's target (which may be any name)
+        raise CaseError("case", f"a case file must end in .yaml or .yml: {path}")
     try:
         real = path.resolve()
-        if real.suffix not in CASE_SUFFIXES:
-            raise CaseError("case", f"a case file must end in .yaml or .yml: {path}")
         if not real.exists():
             raise CaseError("case", f"no such case file: {path}")
         if not real.is_file() or real.parts[1:2] in (("proc",), ("sys",), ("dev",)):
@@ -243,7 +320,10 @@ def _format(error: jsonschema.ValidationError) -> CaseError:
     if error.validator == "type":
         want = error.validator_value
         want = " or ".join(want) if isinstance(want, list) else want
-        return CaseError(path or "case", f"must be of type {want}, got {_short(error.instance)}")
+        hint = ""
+        if isinstance(error.instance, str) and _YAML11_ONLY.match(error.instance):
+            hint = " (YAML 1.2 reads it as text; only YAML 1.1 reads it as a number, a switch or a date)"
+        return CaseError(path or "case", f"must be of type {want}, got {_short(error.instance)}{hint}")
     if error.validator == "enum":
         return CaseError(path, f"must be one of {', '.join(map(str, error.validator_value))}, "
                                f"got {_short(error.instance)}")
@@ -376,21 +456,29 @@ def _check_common(doc: dict) -> None:
 
 @dataclass(frozen=True)
 class Limits:
-    """What one run may ask for: particles, steps, and rows of particles.csv
-    (particles x output frames, which is also what the run keeps in memory).
+    """What one run may ask for: particles, steps, rows of particles.csv
+    (particles x output frames, which is also what the run keeps in memory),
+    and estimated computing time, which bounds time as the others bound memory
+    (the ``exact`` scheme at 3000 unknowns takes seconds per step).
 
     Set by whoever runs the case: ``dustysph run --max-particles N --max-steps N
-    --max-rows N``, or the environment variables in ``ENV``; never by the case.
-    The defaults are far above every test of the paper (at most a few hundred
-    particles and a few thousand steps) and far below what exhausts a laptop.
+    --max-rows N --max-seconds N``, or the environment variables in ``ENV``;
+    never by the case.  The defaults are far above every test of the paper (at
+    most a few hundred particles, a few thousand steps, a few seconds) and far
+    below what exhausts a laptop or an afternoon.
     """
 
     particles: int = 200_000
     steps: int = 1_000_000
     rows: int = 2_000_000
+    seconds: int = 600
 
-    ENV = {"particles": "DUSTYSPH_MAX_PARTICLES", "steps": "DUSTYSPH_MAX_STEPS", "rows": "DUSTYSPH_MAX_ROWS"}
-    FLAGS = {"particles": "--max-particles", "steps": "--max-steps", "rows": "--max-rows"}
+    ENV = {"particles": "DUSTYSPH_MAX_PARTICLES", "steps": "DUSTYSPH_MAX_STEPS", "rows": "DUSTYSPH_MAX_ROWS",
+           "seconds": "DUSTYSPH_MAX_SECONDS"}
+    FLAGS = {"particles": "--max-particles", "steps": "--max-steps", "rows": "--max-rows",
+             "seconds": "--max-seconds"}
+    WHAT = {"particles": "particles", "steps": "steps", "rows": "rows of particles.csv (particles x frames)",
+            "seconds": "estimated seconds of computing (runner.estimate_seconds)"}
 
     @classmethod
     def from_env(cls, environ=None, **given) -> "Limits":
@@ -419,6 +507,12 @@ class Limits:
         self._raise("output.every", f"output rows ({n_particles} particles x {frames} frames)",
                     n_particles * frames, "rows")
 
+    def check_seconds(self, seconds: float, key: str) -> None:
+        """Refuse a run whose estimated computing time is beyond the limit; ``key`` is what dominates it."""
+        if seconds > self.seconds:
+            raise CaseError(key, f"asks for about {seconds:.3g} s of computing (estimated), more than the limit "
+                                 f"{self.seconds} s (raise it with {self.FLAGS['seconds']} or {self.ENV['seconds']})")
+
     def check_document(self, doc: dict) -> None:
         """The counts a resolved document states (scenes size their phases by gas.n and dust.n)."""
         n_g, n_d = doc["gas"]["n"], doc["dust"]["n"]
@@ -426,9 +520,19 @@ class Limits:
         key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
         steps = t["steps"]
         if steps is None and t["dt"] is not None:
-            steps = round(t["t_end"] / t["dt"])
+            steps = step_count(t["t_end"], t["dt"])
         self.check(n_g + n_d, steps or 0, doc["output"]["every"],
                    key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
+
+
+def step_count(t_end: float, dt: float) -> int:
+    """The number of steps for an end time: t_end / dt to the nearest integer, halves rounded up.
+
+    (Not Python's round(), which rounds halves to even: 2.5 -> 2 but 3.5 -> 4.)
+    The run then ends at steps dt, within dt/2 of t_end; summary.json records it
+    as ``t_final``.
+    """
+    return int(math.floor(t_end / dt + 0.5))
 
 
 def _positive(value, name: str) -> int:

@@ -140,17 +140,22 @@ BASE = {
             "dt": num("Time step.", None, "time", exclusive_minimum=0.0, nullable=True),
             "courant": num("Time step as dt = courant h / c.", None, "", exclusive_minimum=0.0, nullable=True),
             "steps": integer("Number of steps.", None, minimum=0, nullable=True),
-            "t_end": num("End time; steps = round(t_end / dt).", None, "time", minimum=0.0, nullable=True),
+            "t_end": num("End time; steps = t_end / dt to the nearest integer, halves rounded up (the run ends at "
+                         "steps dt, within dt/2 of t_end: `t_final` in summary.json).", None, "time", minimum=0.0,
+                         nullable=True),
         }),
         "output": section("What is written.", {
             "every": integer("Write particles every this many steps (and the last step).", 1, minimum=1),
         }),
-        "run": section("Divergence detection and execution.", {
+        "run": section("Divergence detection and execution. Every stepper also stops at a non-finite or "
+                       "unphysical state (rhohat <= 0, theta_g outside (0, 1.001], theta_d outside (0, 1]).", {
             "runaway_factor": num("A speed beyond this multiple of the reference speed (the largest initial "
-                                  "speed, or c when pressure is on, or 1) is a divergence.", 100.0, "",
-                                  exclusive_minimum=1.0),
-            "energy_rtol": num("Drag-only scenes: growth of the kinetic energy beyond this relative amount in a "
-                               "step is a divergence (drag must dissipate).", 1e-9, "", exclusive_minimum=0.0),
+                                  "speed, c when pressure is on, g t_end when gravity is on) is a divergence.",
+                                  100.0, "", exclusive_minimum=1.0),
+            "energy_rtol": num("Kinetic energy gained in a step's drag update beyond this relative amount is a "
+                               "divergence (drag must dissipate), in every stepper; computed on velocities scaled "
+                               "by their maximum, so the same at any velocity scale.", 1e-9, "",
+                               exclusive_minimum=0.0),
             "fast": boolean("Use the compiled pair sweep when numba is installed (the plain loop otherwise).", True),
         }),
     },

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import Case
+from ..config import Case, step_count
 from ..model import DragModel, Model, ViscosityModel
 from ..pairs import Box
 from ..state import Phase, State
@@ -85,7 +85,7 @@ def build_model(case: Case, dp: float, boundary=None) -> Model:
 def time_grid(case: Case, model: Model) -> tuple[float, int]:
     t = case["time"]
     dt = t["dt"] if t["dt"] is not None else t["courant"] * model.h / model.c
-    steps = t["steps"] if t["steps"] is not None else int(round(t["t_end"] / dt))
+    steps = t["steps"] if t["steps"] is not None else step_count(t["t_end"], dt)
     return float(dt), int(steps)
 
 

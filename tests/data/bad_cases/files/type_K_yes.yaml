@@ -1,6 +1,6 @@
 # error-key: drag.K
 # class: wrong type
-# why: YAML 1.1 reads yes as true: a boolean drag coefficient
+# why: yes is a boolean in YAML 1.1 and text in YAML 1.2: either way not a drag coefficient
 scene: {name: two_streams}
 physics: {drag: true}
 gas: {rho: 1.0, theta: 0.5, v0: 1.5, n: 20}

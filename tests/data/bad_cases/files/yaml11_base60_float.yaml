@@ -1,11 +1,10 @@
-# error-key: description
-# class: wrong type
-# why: YAML reads 2020-01-01 as a date
+# error-key: time.dt
+# class: yaml 1.1 number
+# why: 1:30.5 is 90.5 in YAML 1.1
 scene: {name: two_streams}
 physics: {drag: true}
 gas: {rho: 1.0, theta: 0.5, v0: 1.5, n: 20}
 dust: {rho: 1.0, theta: 0.5, v0: 0.5, n: 20}
 domain: {xmin: -1.0, xmax: 1.0}
 drag: {K: 10.0, scheme: backward_euler}
-time: {dt: 0.003, steps: 5}
-description: 2020-01-01
+time: {dt: 1:30.5, steps: 5}

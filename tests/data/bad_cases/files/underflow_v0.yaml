@@ -1,0 +1,10 @@
+# error-key: gas.v0
+# class: underflow
+# why: 1e-400 silently became 0 before
+scene: {name: two_streams}
+physics: {drag: true}
+gas: {rho: 1.0, theta: 0.5, v0: 1.0e-400, n: 20}
+dust: {rho: 1.0, theta: 0.5, v0: 0.5, n: 20}
+domain: {xmin: -1.0, xmax: 1.0}
+drag: {K: 10.0, scheme: backward_euler}
+time: {dt: 0.003, steps: 5}

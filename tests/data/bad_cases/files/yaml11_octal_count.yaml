@@ -1,0 +1,10 @@
+# error-key: gas.n
+# class: yaml 1.1 number
+# why: YAML 1.1 reads 010 as 8, YAML 1.2 as 10: refused
+scene: {name: two_streams}
+physics: {drag: true}
+gas: {rho: 1.0, theta: 0.5, v0: 1.5, n: 010}
+dust: {rho: 1.0, theta: 0.5, v0: 0.5, n: 20}
+domain: {xmin: -1.0, xmax: 1.0}
+drag: {K: 10.0, scheme: backward_euler}
+time: {dt: 0.003, steps: 5}
