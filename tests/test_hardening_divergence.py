@@ -5,15 +5,17 @@ How each scheme is driven past its limit:
 
 * ``explicit``: drag alone on the two streams at K = 1000, dt = 0.003, so
   K dt = 3 is six times the explicit limit 0.5 (SPEC.md, test 2).  The
-  kinetic-energy check (drag must dissipate) catches it at step 1.
+  kinetic-energy check of the drag update (drag must dissipate) catches it at
+  step 1, in either stepper.
 * ``backward_euler``, ``two_stage``, ``exact_be``, ``exact``: under drag alone
   they are unconditionally stable - every update is dissipative, the kinetic
   energy never grows whatever K dt (tested below on random configurations, up
   to K dt = 10^6), so drag alone cannot drive them past a limit.  What limits
   a full run is the Courant condition of the explicit pressure step of the
   section-6 predictor-corrector, dt < ~h/c.  The wave case (periodic, with a
-  pulse) at dt = 10 h/c diverges with every scheme, and the runaway-speed
-  check (100 x the reference speed c) catches it within a few steps.  The drag
+  pulse) at dt = 10 h/c diverges with every scheme: the gas void fraction
+  leaves (0, 1] within a few steps (the unphysical-state check catches it
+  before the speeds run away).  The drag
   is weakened there to K = 1: at the case's K = 500 the heavy dust (rho_d =
   100) is locked to the gas, and exact_be and exact then damp the pressure
   instability (they stay bounded at dt = 10 h/c), while the pairwise schemes
@@ -37,12 +39,12 @@ from dustysph import cli, drag
 from dustysph.config import load_case
 from dustysph.layout import CASES
 from dustysph.pairs import ORDERS, order_pairs
-from dustysph.runner import divergence, simulate
+from dustysph.runner import advance, prepare, simulate
 from test_hardening_invariants import EPS, SETTINGS, abs_momentum, configs
 
 # scheme -> (case, --set overrides that drive it past its limit, the check expected to fire)
 BEYOND_COURANT = ("waves", {"time.courant": 10.0, "time.t_end": None, "time.steps": 30, "drag.K": 1.0},
-                  "exceeds 100 x the reference speed")
+                  "unphysical state")
 UNSTABLE = {
     "explicit": ("two_streams", {"drag.K": 1000}, "kinetic energy grew"),
     "backward_euler": BEYOND_COURANT,
@@ -87,19 +89,12 @@ def test_diverged_run_exits_3_and_records_the_first_failing_step(scheme, tmp_pat
 
     # "First": replaying the steps, every step before n passes the checks and step n fails.
     case = load_case(case_path, sets(scheme))
-    from dustysph.integrators import STEPPERS
-    from dustysph.runner import prepare
-
     setup = prepare(case)
-    step = STEPPERS[setup.stepper]
     state = setup.state
-    args = (setup, case["run.runaway_factor"], case["run.energy_rtol"], setup.stepper == "drag_only")
-    with np.errstate(all="ignore"):
-        for k in range(1, n + 1):
-            new = step(setup.model, state, setup.dt)
-            reason = divergence(state, new, *args)
-            assert bool(reason) == (k == n), f"step {k}: {reason!r}"
-            state = new
+    for k in range(1, n + 1):
+        new, reason = advance(setup, state, case["run.runaway_factor"], case["run.energy_rtol"])
+        assert bool(reason) == (k == n), f"step {k}: {reason!r}"
+        state = new
 
 
 @pytest.mark.parametrize("scheme", [s for s in drag.SCHEMES if s != "explicit"])

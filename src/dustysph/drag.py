@@ -49,6 +49,10 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
     HAVE_NUMBA = False
 
 
+class DragError(ArithmeticError):
+    """The drag update cannot be computed from this state (a coefficient of (3.3) is not finite)."""
+
+
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
                    rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float,
                    fast: bool = True) -> np.ndarray:
@@ -57,7 +61,9 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
     ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
     compiled pass when numba is present (the same M4 spline as ``kernel.W``,
     equal to the numpy expression to round-off); the numpy expression is the
-    oracle.
+    oracle.  A pair with r^2 + eta^2 = 0 (coincident particles and eta2 = 0)
+    gets s = inf (nan if K = 0) on both paths, never an exception: the callers refuse it
+    (``runner.check_setup`` before a run, ``Model.implicit_drag`` during one).
     """
     eta2 = eta2_factor * h * h
     if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
@@ -67,7 +73,31 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
                     float(eta2), out)
         return out
     Wp = kernel.W(pairs.r, h, dim)
-    return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+
+
+def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
+    """E1/E0 - 1 of the kinetic energy over a drag update, which drag must not make positive.
+
+    Every velocity is divided by the largest initial velocity component
+    before it is squared, so the gain is the same at any velocity scale
+    (1e-155 or 1e150) and nothing underflows or overflows.  From rest
+    (E0 = 0) drag can create no motion: the gain is inf if anything moves
+    afterwards, else 0.
+    """
+    scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
+    with np.errstate(all="ignore"):
+        if scale == 0.0:
+            moved = np.any(v_g1 != 0.0) or np.any(v_d1 != 0.0)
+            return float("inf") if moved else 0.0
+
+        def energy(m, v):  # 2 sum m (v / scale)^2; not v * (1 / scale), which overflows for a subnormal scale
+            w = (v / scale).reshape(-1)
+            return float(np.dot(m if v.shape[1] == 1 else np.repeat(m, v.shape[1]), w * w))
+
+        gain = (energy(m_g, v_g1) + energy(m_d, v_d1)) / (energy(m_g, v_g0) + energy(m_d, v_d0)) - 1.0
+    return gain if np.isfinite(gain) else float("inf")
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
@@ -137,26 +167,81 @@ def exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
 
 
 DENSE_EXACT_MAX = 3000  # unknowns up to which exp(-A dt) is taken by a symmetric eigendecomposition
+EXPM_NORM_MAX = 1e3     # ||A t||_1 up to which expm_multiply is used beyond DENSE_EXACT_MAX unknowns
+
+
+class TooCostly(ValueError):
+    """An exact solution whose cost would be unbounded (expm_multiply far into the stiff range)."""
+
+
+def exact_seconds(unknowns: int, nnz: int, norm: float = EXPM_NORM_MAX) -> float:
+    """Estimated seconds of one exact solution exp(-A t) v (``runner.estimate_seconds``).
+
+    Measured on the development machine: the dense eigendecomposition costs
+    1.3e-10 k^3 s for k unknowns (numpy eigh: 3.4 s at k = 3000, 0.12 s at
+    1000); expm_multiply about 6 ||A t||_1 + 60 sparse products of 5e-9 s per
+    nonzero of A (bounded by EXPM_NORM_MAX).
+    """
+    if unknowns <= DENSE_EXACT_MAX:
+        return 1.3e-10 * unknowns**3
+    return (6.0 * min(norm, EXPM_NORM_MAX) + 60.0) * 5e-9 * nnz
+
+
+def expm_cost(A, t: float) -> float:
+    """||A t||_1, which sets the cost of expm_multiply: about 6 ||A t||_1 + 60 products with A."""
+    return float(abs(A).sum(axis=0).max() * t) if A.shape[0] else 0.0
+
+
+def check_expm_cost(A, t: float, what: str = "expm_multiply") -> None:
+    """Raise TooCostly when expm_multiply of -A t would take more than EXPM_NORM_MAX-worth of products."""
+    norm = expm_cost(A, t)
+    if not norm <= EXPM_NORM_MAX:
+        raise TooCostly(f"{what}: ||A t||_1 = {norm:.3g} exceeds {EXPM_NORM_MAX:g} for {A.shape[0]} unknowns "
+                        f"(more than {DENSE_EXACT_MAX} unknowns, where the dense eigendecomposition is not used); "
+                        "its cost grows with ||A t||_1")
+
+
+def frozen_modes(A, mass: np.ndarray):
+    """The modes of A = M^-1 L (``drag_matrix``), ``mass`` the diagonal of M: (lam, V, root_m).
+
+    B = M^(1/2) A M^(-1/2) is symmetric, so exp(-A t) = M^(-1/2) V exp(-Lambda t) V^T M^(1/2)
+    with (Lambda, V) the eigendecomposition of B: exact at any stiffness, for
+    the cost of one dense eigendecomposition, about (n dim)^3.
+    """
+    root_m = np.sqrt(mass)
+    B = (root_m[:, None] * A.toarray()) / root_m[None, :]
+    lam, V = np.linalg.eigh(0.5 * (B + B.T))
+    # The eigenvalues carry round-off of about k eps max(lam): below that a mode is a conserved one (the
+    # centre-of-mass velocity of each connected group of pairs, lam = 0), and is kept exactly, at any K.
+    floor = lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
+    return np.where(lam > floor, lam, 0.0), V, root_m
+
+
+def frozen_propagate(modes, v0: np.ndarray, dt: float) -> np.ndarray:
+    """exp(-A dt) v0 from ``frozen_modes`` (exp(-inf) = 0 where lam dt overflows)."""
+    lam, V, root_m = modes
+    with np.errstate(over="ignore", under="ignore"):
+        w = V @ (np.exp(-lam * dt) * (V.T @ (root_m * v0)))
+    return w / root_m
 
 
 def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
     """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference).
 
-    A = M^-1 L with L symmetric, so B = M^(1/2) A M^(-1/2) is symmetric and
-    exp(-A dt) = M^(-1/2) V exp(-Lambda dt) V^T M^(1/2): exact and cheap for
-    small systems at any stiffness.  Larger systems use scipy's
-    expm_multiply, whose cost grows with |A| dt.
+    Up to DENSE_EXACT_MAX unknowns by the symmetric eigendecomposition
+    (``frozen_modes``): exact and cheap for small systems at any stiffness.
+    Larger systems use scipy's expm_multiply, whose cost grows with
+    ||A dt||_1; beyond EXPM_NORM_MAX it raises TooCostly (``runner.check_setup``
+    refuses such a case before it runs).
     """
     ng, dim = v_g.shape
     A = drag_matrix(pairs, s, m_g, m_d)
     v0 = _stack(v_g, v_d)
     if A.shape[0] > DENSE_EXACT_MAX:
+        check_expm_cost(A, dt, "drag.scheme exact")
         return _unstack(spla.expm_multiply(-dt * A, v0), ng, dim)
-    root_m = np.sqrt(np.repeat(np.concatenate([m_g, m_d]), dim))
-    B = (root_m[:, None] * A.toarray()) / root_m[None, :]
-    lam, V = np.linalg.eigh(0.5 * (B + B.T))
-    w = V @ (np.exp(-np.clip(lam, 0.0, None) * dt) * (V.T @ (root_m * v0)))
-    return _unstack(w / root_m, ng, dim)
+    modes = frozen_modes(A, np.repeat(np.concatenate([m_g, m_d]), dim))
+    return _unstack(frozen_propagate(modes, v0, dt), ng, dim)
 
 
 def _two_stage_kick(x0: float, beta: float) -> float:
@@ -204,7 +289,7 @@ def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
 
 if HAVE_NUMBA:
 
-    @numba.njit(cache=True)
+    @numba.njit(cache=True, error_model="numpy")  # x/0 is inf as in numpy, never a ZeroDivisionError
     def _s_compiled(r, i, j, K, rhohat_g, rhohat_d, h, dim, sigma, eta2, out):  # pragma: no cover - compiled
         """(3.3) pair by pair, with W = sigma h^-dim f(r/h) the M4 spline of ``kernel``.
 

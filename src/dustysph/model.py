@@ -216,7 +216,17 @@ class Model:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
         pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
-        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2)
+        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast)
+        bad = np.flatnonzero(~np.isfinite(s))
+        if bad.size:
+            p = bad[0]
+            raise drag.DragError(f"the drag coefficient (3.3) of gas particle {pairs.i[p]} and dust particle "
+                                 f"{pairs.j[p]} is {s[p]} (r = {pairs.r[p]:.3g}, eta^2 = {d.eta2:g} h^2)")
         dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
         self.counters["pair_updates"] += d.sweeps * len(pairs)
-        return drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps, fast=d.fast)
+        v1_g, v1_d = drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
+                                        fast=d.fast)
+        # drag must dissipate: the largest gain since the runner last looked (runner.divergence)
+        gain = drag.energy_gain(gas.m, dust.m, v_g, v_d, v1_g, v1_d)
+        self.counters["drag_energy_gain"] = max(self.counters.get("drag_energy_gain", gain), gain)
+        return v1_g, v1_d

@@ -1,13 +1,28 @@
-"""Running a case: the step loop, divergence detection, progress, outputs.
+"""Running a case: the checks before a run, the step loop, divergence detection, progress, outputs.
 
-Divergence (``divergence``) is checked after every step, and the run stops
-at the first step that fails a check:
+Before anything is computed (``check_setup``, called by ``prepare``), a
+built setup is refused with a CaseError naming the key (exit status 2) when
+it cannot give a meaningful run: a non-finite dt or h; a kernel wider than the
+domain (or than half a periodic box); positions too far from the origin for
+floats to resolve the particle spacing; an unphysical initial state (see
+``unphysical``); drag switched on with no gas-dust pair within the kernel, or
+pressure with no gas-gas pair; coincident gas and dust particles with
+``drag.eta2 = 0`` (3.3 divides by zero); drag coefficients that overflow;
+the ``exact`` scheme where its cost is unbounded; and anything beyond the
+resource limits, including the estimated computing time (``estimate_seconds``).
 
-* a non-finite position, velocity, density or volume fraction;
+After every step the run stops at the first step that fails a check
+(``divergence``), in every stepper alike:
+
+* a non-finite position, velocity, density or volume fraction, or an
+  arithmetic failure inside the step;
+* an unphysical state: a density rhohat <= 0, a gas void fraction outside
+  (0, 1 + VOID_FRACTION_SLACK], a dust volume fraction outside (0, 1];
 * a speed beyond ``run.runaway_factor`` times the reference speed (the
-  largest initial speed, or c when pressure is on, or 1);
-* in drag-only runs, kinetic energy growing by more than ``run.energy_rtol``
-  in one step (drag must dissipate it).
+  largest initial speed, c when pressure is on, g t_end when gravity is on);
+* kinetic energy gained in the drag update by more than ``run.energy_rtol``
+  relative (drag must dissipate it; ``drag.energy_gain`` computes it on
+  velocities scaled by their own maximum, so it is the same at any scale).
 
 The state that failed is not kept: the frames end with the last good step,
 and the summary records ``diverged``, ``diverged_step`` (the step that
@@ -27,10 +42,17 @@ from pathlib import Path
 
 import numpy as np
 
+from . import drag
 from .config import Case, CaseError, Limits
 from .integrators import STEPPERS
-from .io import (atomic_write_bytes, atomic_write_text, canonical_json, particle_rows, provenance,
-                 remove_stale_temporaries)
+from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
+
+# The rate form (2.11) of the gas void fraction does not keep theta_g <= 1 exactly where dust leaves a
+# region: the paper's falling layer overshoots 1 by 2e-8.  A thousandth of the volume is far beyond that
+# round-off of the method and still a small fraction of any dust fraction that matters.
+VOID_FRACTION_SLACK = 1e-3
+# Positions are resolved when a float step at the largest |x| is at most this fraction of the particle spacing.
+POSITION_RESOLUTION = 1e-8
 
 
 @dataclass
@@ -45,35 +67,221 @@ class RunResult:
     counters: dict = field(default_factory=dict)
 
 
+# -- the checks of a state ---------------------------------------------------------------------
+
+
 def reference_speed(setup) -> float:
-    s = setup.state
-    v = s.max_speed()
-    if setup.model.pressure:
-        v = max(v, setup.model.c)
-    return v if v > 0 else 1.0
+    """The speed scale of a run: the largest initial speed, c when pressure is on, g t_end with gravity.
+
+    Zero when nothing can move (no initial velocity, no pressure, no gravity):
+    then drag can create no motion either, which the energy check enforces.
+    """
+    v = setup.state.max_speed()
+    model = setup.model
+    if model.pressure:
+        v = max(v, model.c)
+    if model.gravity is not None:
+        v = max(v, float(np.abs(model.gravity).max()) * setup.dt * setup.steps)
+    return v
 
 
-def divergence(prev, new, setup, factor: float, energy_rtol: float, ke_check: bool) -> str:
-    """Why ``new`` is a divergence, or '' if it is not."""
-    if not new.finite():
-        return f"non-finite value at step {new.step}"
+def _where(p, i: int) -> str:
+    return f"particle {i} (x = {', '.join(f'{c:.6g}' for c in p.x[i])})"
+
+
+def unphysical(state) -> tuple[str, str]:
+    """(kind, what) for a state that is not physical, kind 'non-finite value' or 'unphysical state'; ('', '') if it is.
+
+    Every position, velocity, mass, density and fraction must be finite;
+    masses and densities rhohat > 0; the gas void fraction in
+    (0, 1 + VOID_FRACTION_SLACK]; the dust volume fraction in (0, 1].
+    """
+    phases = [(name, p) for name, p in (("gas", state.gas), ("dust", state.dust)) if p.n]
+    with np.errstate(all="ignore"):  # one cheap pass; only a state that fails it is examined particle by particle
+        if all(np.isfinite(p.x.sum() + p.v.sum() + p.m.sum() + p.rhohat.sum() + p.theta.sum())
+               and p.m.min() > 0.0 and p.rhohat.min() > 0.0 and p.theta.min() > 0.0
+               and p.theta.max() <= (1.0 + VOID_FRACTION_SLACK if name == "gas" else 1.0) for name, p in phases):
+            return "", ""
+    for name, p in phases:
+        for label, values in (("position", p.x), ("velocity", p.v), ("mass", p.m), ("density rhohat", p.rhohat),
+                              ("volume fraction", p.theta)):
+            ok = np.isfinite(values) if values.ndim == 1 else np.isfinite(values).all(axis=1)
+            bad = np.flatnonzero(~ok)
+            if bad.size:
+                i = int(bad[0])
+                return "non-finite value", f"{name} {label} of particle {i} is not finite ({bad.size} particles)"
+    for name, p in phases:
+        top = 1.0 + VOID_FRACTION_SLACK if name == "gas" else 1.0
+        fraction = "void fraction theta_g" if name == "gas" else "volume fraction theta_d"
+        for label, values, ok, rule in (  # the fraction first: masses and densities follow from it
+                (fraction, p.theta, (p.theta > 0.0) & (p.theta <= top), f"must lie in (0, {top:g}]"),
+                ("density rhohat", p.rhohat, p.rhohat > 0.0, "must be > 0"),
+                ("mass", p.m, p.m > 0.0, "must be > 0")):
+            bad = np.flatnonzero(~ok)
+            if bad.size:
+                i = int(bad[0])
+                return "unphysical state", (f"{name} {label} = {values[i]:.6g} at {_where(p, i)}, which {rule} "
+                                            f"({bad.size} {name} particles)")
+    return "", ""
+
+
+def divergence(new, setup, factor: float, energy_rtol: float, drag_gain: float = 0.0,
+               vref: float | None = None) -> str:
+    """Why the state ``new`` is a divergence, or '' if it is not.
+
+    ``drag_gain`` is the relative kinetic energy gained in the step's drag
+    update (``drag.energy_gain``, recorded by ``Model.implicit_drag``);
+    ``vref`` the reference speed (``reference_speed(setup)`` when not given).
+    """
+    kind, what = unphysical(new)
+    if kind:
+        return f"{kind} at step {new.step}: {what}"
     vmax = new.max_speed()
-    vref = reference_speed(setup)
-    if vmax > factor * vref:
+    vref = reference_speed(setup) if vref is None else vref
+    if vref > 0.0 and vmax > factor * vref:
         return f"speed {vmax:.3g} exceeds {factor:g} x the reference speed {vref:.3g} at step {new.step}"
-    if ke_check:
-        ke0, ke1 = prev.kinetic_energy(), new.kinetic_energy()
-        if ke1 > ke0 * (1.0 + energy_rtol) + 1e-300:
-            return (f"kinetic energy grew by a factor {ke1 / ke0:.6g} at step {new.step}; "
-                    "drag alone must dissipate it")
+    if drag_gain > energy_rtol:
+        return (f"kinetic energy grew by a factor {1.0 + drag_gain:.6g} in the drag update at step {new.step}; "
+                "drag alone must dissipate it")
     return ""
 
 
-def check_setup(case: Case, setup, limits: Limits | None = None) -> None:
+def advance(setup, state, factor: float, energy_rtol: float, vref: float | None = None):
+    """One step of the run's stepper and its checks: (new state, '') or (None, why it diverged)."""
+    model = setup.model
+    model.counters.pop("drag_energy_gain", None)
+    try:
+        new = STEPPERS[setup.stepper](model, state, setup.dt)
+    except ArithmeticError as exc:  # drag.DragError, a division by zero in compiled code, an overflow
+        return None, f"arithmetic failure at step {state.step + 1}: {exc}"
+    reason = divergence(new, setup, factor, energy_rtol, model.counters.pop("drag_energy_gain", 0.0), vref)
+    return (None, reason) if reason else (new, "")
+
+
+# -- the checks before a run ---------------------------------------------------------------------
+
+
+def _spacing(x: np.ndarray) -> float:
+    """The smallest distance between distinct sorted positions of one phase (inf for fewer than two)."""
+    xs = np.unique(x[:, 0]) if x.size else x[:, 0]
+    return float(np.diff(xs).min()) if xs.size > 1 else math.inf
+
+
+def _check_geometry(case: Case, setup) -> None:
+    model, state = setup.model, setup.state
+    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
+    length = xmax - xmin
+    box = model.box
+    if box is not None and box.periodic:
+        if np.any(2.0 * model.radius >= box.length):
+            raise CaseError("kernel.h_factor", f"the kernel support 2h = {model.radius:.6g} must be less than "
+                                               f"half the periodic box, {float(np.min(box.length)):.6g}/2")
+    elif model.radius >= length:
+        raise CaseError("kernel.h_factor", f"the kernel support 2h = {model.radius:.6g} is wider than the domain, "
+                                           f"xmax - xmin = {length:.6g}")
+    far = max(abs(xmin), abs(xmax))
+    step = float(np.spacing(far))
+    spacing = min(setup.dp, _spacing(state.dust.x), model.h)
+    if step > POSITION_RESOLUTION * spacing:
+        key = "domain.xmin" if abs(xmin) >= abs(xmax) else "domain.xmax"
+        raise CaseError(key, f"at |x| = {far:.6g} floats are {step:.3g} apart, more than {POSITION_RESOLUTION:g} of "
+                             f"the particle spacing {spacing:.6g}: the positions would lose their precision; "
+                             "move the domain towards 0")
+
+
+def _check_initial_state(setup) -> None:
+    kind, what = unphysical(setup.state)
+    if not kind:
+        return
+    key = "dust.theta" if "fraction" in what else ("gas" if what.startswith("gas") else "dust")
+    dust = setup.state.dust
+    hint = ""
+    if what.startswith("gas void") and dust.n:
+        hint = (f"; the SPH sum (2.10) over {dust.n} dust particles {_spacing(dust.x):.3g} apart, with h = "
+                f"{setup.model.h:.3g}, concentrates the dust: more dust particles (dust.n) or less dust avoid it")
+    raise CaseError(key, f"the initial state is unphysical: {what}{hint}")
+
+
+def _check_interactions(setup) -> int:
+    """The pairs the first step will use exist and give finite coefficients; returns the gas-dust pair count."""
+    model, state = setup.model, setup.state
+    d = model.drag
+    n_pairs = 0
+    if d is not None and d.K > 0.0 and state.gas.n and state.dust.n:
+        pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
+        if not len(pairs):
+            raise CaseError("kernel.h_factor", f"no gas-dust pair lies within the kernel support 2h = "
+                                               f"{model.radius:.6g}, so the drag would do nothing")
+        if d.eta2 == 0.0 and np.any(pairs.r == 0.0):
+            p = int(np.flatnonzero(pairs.r == 0.0)[0])
+            raise CaseError("drag.eta2", f"is 0 while gas particle {pairs.i[p]} and dust particle {pairs.j[p]} "
+                                         f"coincide (x = {state.gas.x[pairs.i[p], 0]:.6g}), so (3.3) divides by zero;"
+                                         " use drag.eta2 > 0 (or layout.interleave: staggered)")
+        s = drag.s_coefficients(pairs, d.K, state.gas.rhohat, state.dust.rhohat, model.h, model.dim, d.eta2,
+                                fast=d.fast)
+        with np.errstate(all="ignore"):
+            beta = setup.dt * (state.gas.m[pairs.i] + state.dust.m[pairs.j]) * s * pairs.r**2
+        if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):
+            raise CaseError("drag.K", f"= {d.K:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
+                                      f"{np.nanmax(s):.3g}, dt (m_a + m_j) s_aj r^2 = {np.nanmax(beta):.3g})")
+        n_pairs = len(pairs)
+        unknowns = (state.gas.n + state.dust.n) * model.dim
+        if d.scheme == "exact" and unknowns > drag.DENSE_EXACT_MAX:
+            norm = drag.expm_cost(drag.drag_matrix(pairs, s, state.gas.m, state.dust.m), setup.dt)
+            if not norm <= drag.EXPM_NORM_MAX:
+                raise CaseError("drag.scheme", f"exact on {unknowns} unknowns (more than {drag.DENSE_EXACT_MAX}, the "
+                                               f"dense limit) needs expm_multiply with ||A dt||_1 = {norm:.3g} every "
+                                               f"step, beyond {drag.EXPM_NORM_MAX:g} (its cost grows with it); use "
+                                               "a pairwise scheme, exact_be, a smaller time.dt or fewer particles")
+    if model.pressure and not len(model.same_phase_pairs(state.gas.x)):
+        raise CaseError("kernel.h_factor", f"no gas-gas pair lies within the kernel support 2h = "
+                                           f"{model.radius:.6g}, so the pressure would do nothing")
+    return n_pairs
+
+
+def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
+    """Estimated computing time of a run, and the key that dominates it.
+
+    A cost model, not a measurement: seconds per step measured on the
+    development machine (2 shared cores, numba present), within a factor of
+    about 2 of the runs it was fitted to: drag_only 1e-4 + 3e-8 n + 1e-8 u,
+    predictor_corrector 8e-4 + 6e-7 n + 1e-8 u (n particles, u pair updates
+    per step: two_streams 0.10 ms at n = 100, 9.1 ms at 1e5; waves 0.75 ms at
+    200, 7.3 ms at 1e4); the explicit scheme 2.5e-8 per pair and substep;
+    exact_be 4e-7 per unknown and (1 + substeps); exact ``drag.exact_seconds``
+    per step; plus the scene's post-processing (``metrics_seconds`` of the
+    scene, if it has one).
+    """
+    model, state = setup.model, setup.state
+    n = state.gas.n + state.dust.n
+    d = model.drag
+    sweeps = d.sweeps if d is not None else 0
+    updates = sweeps * n_pairs
+    if setup.stepper == "drag_only":
+        per_step = 1e-4 + 3e-8 * n + 1e-8 * updates
+    else:
+        per_step = 8e-4 + 6e-7 * n + 1e-8 * updates
+    scheme = 0.0
+    if d is not None and n_pairs:
+        k = n * model.dim
+        if d.scheme == "explicit":
+            scheme = 2.5e-8 * n_pairs * sweeps
+        elif d.scheme == "exact_be":
+            scheme = 4e-7 * k * (1 + sweeps)
+        elif d.scheme == "exact":
+            scheme = drag.exact_seconds(k, 4 * n_pairs * model.dim**2)
+    post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
+    total = setup.steps * (per_step + scheme) + post
+    key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")
+    return total, key
+
+
+def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
     """Refuse a built setup that cannot run, or that asks for more than ``limits``.
 
     These are the checks that need the scene's numbers (the particle spacing,
-    the smoothing length, dt from a Courant number).
+    the smoothing length, dt from a Courant number, the pairs).  Returns the
+    estimated computing time in seconds (``estimate_seconds``).
     """
     t = case["time"]
     dt_key = "time.dt" if t["dt"] is not None else "time.courant"
@@ -82,15 +290,17 @@ def check_setup(case: Case, setup, limits: Limits | None = None) -> None:
     h = setup.model.h
     if not (math.isfinite(h) and h > 0.0):
         raise CaseError("kernel.h_factor", f"gives the smoothing length h = {h!r}, which must be finite and > 0")
-    box = setup.model.box
-    if box is not None and box.periodic and np.any(2.0 * setup.model.radius >= box.length):
-        raise CaseError("kernel.h_factor", f"the kernel support 2h = {setup.model.radius:.6g} must be less than "
-                                           f"half the periodic box, {float(np.min(box.length)):.6g}/2")
+    _check_geometry(case, setup)
+    _check_initial_state(setup)
+    n_pairs = _check_interactions(setup)
+    seconds, key = estimate_seconds(case, setup, n_pairs)
     if limits is not None:
         key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
         n_g, n_d = setup.state.gas.n, setup.state.dust.n
         limits.check(n_g + n_d, setup.steps, case["output.every"],
                      key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
+        limits.check_seconds(seconds, key)
+    return seconds
 
 
 def prepare(case: Case, limits: Limits | None = None):
@@ -101,9 +311,12 @@ def prepare(case: Case, limits: Limits | None = None):
         raise CaseError("time", f"the time step or the step count is out of range ({exc})") from None
     except MemoryError:
         raise CaseError("gas.n", "the initial state does not fit in memory; lower the particle counts "
-                                 "or the limits (--max-particles)") from None
+                                 "(gas.n, dust.n) or the limits (--max-particles)") from None
     check_setup(case, setup, limits)
     return setup
+
+
+# -- the run ------------------------------------------------------------------------------------------
 
 
 def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[object, RunResult]:
@@ -113,10 +326,8 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
     depend on nothing but the case, the code and the libraries.
     """
     setup = setup or prepare(case)
-    step = STEPPERS[setup.stepper]
     every = case["output.every"]
     factor, rtol = case["run.runaway_factor"], case["run.energy_rtol"]
-    ke_check = setup.stepper == "drag_only"
     if progress is None:
         progress = sys.stderr.isatty()
     state = setup.state
@@ -128,20 +339,22 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
         from tqdm import tqdm
 
         bar = tqdm(total=setup.steps, desc=case.scene.NAME, unit="step", file=sys.stderr, leave=False)
-    with np.errstate(all="ignore"):
-        for n in range(setup.steps):
-            new = step(setup.model, state, setup.dt)
-            reason = divergence(state, new, setup, factor, rtol, ke_check)
-            if reason:
-                result.diverged, result.diverged_step, result.reason = True, new.step, reason
-                break
-            state = new
-            if state.step % every == 0 or n == setup.steps - 1:
-                frames.append((state.step, state.t, state))
-            if bar is not None:
-                bar.update(1)
-    if bar is not None:
-        bar.close()
+    try:
+        with np.errstate(all="ignore"):  # what goes wrong inside a step is judged by divergence()
+            vref = reference_speed(setup)
+            for n in range(setup.steps):
+                new, reason = advance(setup, state, factor, rtol, vref)
+                if reason:
+                    result.diverged, result.diverged_step, result.reason = True, state.step + 1, reason
+                    break
+                state = new
+                if state.step % every == 0 or n == setup.steps - 1:
+                    frames.append((state.step, state.t, state))
+                if bar is not None:
+                    bar.update(1)
+    finally:
+        if bar is not None:
+            bar.close()
     if frames[-1][2] is not state:
         frames.append((state.step, state.t, state))
     result.wall_time = time.perf_counter() - t0
@@ -160,17 +373,20 @@ def _jsonable(x):
         return float(x)
     if isinstance(x, (np.integer,)):
         return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
     return x
 
 
 def summary(case: Case, setup, result: RunResult) -> dict:
+    """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``)."""
     fom = {}
     if result.frames:
         try:
             fom = case.scene.metrics(case, setup, result.frames)
-        except (FloatingPointError, ValueError, np.linalg.LinAlgError) as exc:  # a diverged run may have none
+        except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:  # a diverged run may have none
             fom = {"error": str(exc)}
-    return _jsonable({
+    return json_safe(_jsonable({
         "case": case.doc,
         "case_hash": case.hash,
         "source": case.source,
@@ -180,6 +396,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "dt": setup.dt,
         "steps": setup.steps,
         "steps_done": result.frames[-1][0],
+        "t_final": result.frames[-1][1],
         "h": setup.model.h,
         "dp": setup.dp,
         "n_gas": setup.state.gas.n,
@@ -190,20 +407,32 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "pair_updates": result.counters.get("pair_updates", 0),
         "figures_of_merit": fom,
         "provenance": provenance(),
-    })
+    }))
 
+
+# -- outputs ------------------------------------------------------------------------------------------
 
 OUTPUTS = ("particles.csv", "summary.json")
+BYTES_PER_ROW_AT_LEAST = 60  # a particles.csv row: 9 numbers (17 digits for the 6 floats)
 
 
-def invalidate(out_dir: str | Path) -> None:
-    """Before a run starts: remove the previous run's completion mark (and stale temporaries),
-    so a run killed midway never leaves the old outputs looking like its own."""
-    out = Path(out_dir)
-    remove_stale_temporaries(out, OUTPUTS)
-    marker = out / "summary.json"
-    if marker.is_file():
-        marker.unlink()
+def _open(out_dir) -> tuple[OutputDir, bool]:
+    if isinstance(out_dir, OutputDir):
+        return out_dir, False
+    return OutputDir.open(Path(out_dir)), True
+
+
+def invalidate(out_dir) -> None:
+    """Before a run starts: remove the previous run's outputs (and stale temporaries), so a run
+    killed midway never leaves the old outputs looking like its own, or an old particles.csv behind."""
+    od, own = _open(out_dir)
+    try:
+        od.remove_temporaries(OUTPUTS)
+        od.remove("summary.json")  # the completion mark first
+        od.remove("particles.csv")
+    finally:
+        if own:
+            od.close()
 
 
 def finished(out_dir: str | Path) -> bool:
@@ -217,20 +446,30 @@ def finished(out_dir: str | Path) -> bool:
     return summ.get("particles_sha256") == hashlib.sha256(rows).hexdigest()
 
 
-def write_outputs(out_dir: str | Path, case: Case, setup, result: RunResult) -> dict:
+def write_outputs(out_dir, case: Case, setup, result: RunResult) -> dict:
     """Write particles.csv, then summary.json, each atomically (temporary file + rename).
 
     summary.json is the mark of a finished run: it is removed first and
     written last, and it records the SHA-256 of the particles.csv it belongs
-    to, so an interrupted rewrite never leaves an old summary beside new
-    particles.
+    to.  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
+    path.  If anything fails (a full disk, a signal), what this call wrote is
+    removed again: the directory holds the whole run or none of it.
     """
-    out = Path(out_dir)
     summ = summary(case, setup, result)
-    marker = out / "summary.json"
-    invalidate(out)
     rows = particle_rows(result.frames).encode("utf-8")
     summ["particles_sha256"] = hashlib.sha256(rows).hexdigest()
-    atomic_write_bytes(out / "particles.csv", rows)
-    atomic_write_text(marker, canonical_json(summ))
+    text = canonical_json(summ).encode("utf-8")
+    od, own = _open(out_dir)
+    try:
+        invalidate(od)
+        try:
+            od.write_bytes("particles.csv", rows)
+            od.write_bytes("summary.json", text)
+        except BaseException:
+            od.remove("summary.json")
+            od.remove("particles.csv")
+            raise
+    finally:
+        if own:
+            od.close()
     return summ

@@ -72,7 +72,8 @@ PARAMS = {
     "gas_lattice": choice("Gas particles: `uniform` (cell centres of a uniform lattice, spacing (xmax - xmin)/n, "
                           "masses m_a = rhohat_g(x_a) dp) or `equal_mass` (equal masses at the mass medians of "
                           "rhohat_g, the paper's suggestion).", ["uniform", "equal_mass"], "uniform"),
-    "grid": integer("Points of the fine grid used to build the initial profiles.", 8001, minimum=101),
+    "grid": integer("Points of the fine grid used to build the initial profiles.", 8001, minimum=101,
+                    maximum=1_000_000),
 }
 
 
@@ -253,6 +254,14 @@ def layer_state(case, setup, state: State) -> dict:
         return out
     x_d = dust.x[:, 0]
     inner = interior(x_d, kernel.SUPPORT * h)
+    if not inner.any():  # the layer is thinner than two kernel supports (it has piled up on the wall)
+        keys = ("delta_v_interior", "delta_v_theory_interior", "delta_v_rel_error", "v_dust_interior",
+                "v_dust_theory_interior", "v_gas_layer", "v_gas_theory_layer")
+        why = f"no dust particle lies more than 2h = {kernel.SUPPORT * h:.3g} inside the layer"
+        out.update({k: float("nan") for k in keys}, **{f"{k}__unmeasured": why for k in keys})  # null in JSON
+        out.update({"dust_bottom": float(x_d.min()), "dust_top": float(x_d.max()),
+                    "rhohat_dust_min": float(dust.rhohat.min()), "rhohat_dust_max": float(dust.rhohat.max())})
+        return out
     v_g_at_d = shepard(x_d, gas, gas.v[:, 0], h)
     rho_g_at_d = shepard(x_d, gas, gas.rhohat / gas.theta, h)
     dv = v_g_at_d - dust.v[:, 0]

@@ -48,8 +48,31 @@ def frozen_matrix(setup, state):
     """The SPH drag matrix A (dv/dt = -A v) at the given positions."""
     m = setup.model
     pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
-    s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2)
+    s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2,
+                            fast=m.drag.fast)
     return drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
+
+
+def metrics_seconds(case, setup) -> float:
+    """Estimated seconds of the frozen exact solution in ``metrics`` (for ``runner.estimate_seconds``)."""
+    st, m = setup.state, setup.model
+    pairs = m.gas_dust_pairs(st.gas.x, st.dust.x) if st.gas.n and st.dust.n else ()
+    return drag.exact_seconds((st.gas.n + st.dust.n) * m.dim, 4 * len(pairs) * m.dim**2)
+
+
+def frozen_velocities(setup, state, times):
+    """The exact solution of the SPH drag system frozen at ``state``: ([n_t, n] stacked velocities, reason).
+
+    The velocities are None, with the reason, when the exact solution would
+    cost more than ``drag.TooCostly`` allows (a large, very stiff system).
+    """
+    A = frozen_matrix(setup, state)
+    mass = np.repeat(np.concatenate([state.gas.m, state.dust.m]), state.dim)
+    v0 = np.concatenate([state.gas.v, state.dust.v]).ravel()
+    try:
+        return theory.frozen_trajectory(A, mass, v0, times), ""
+    except drag.TooCostly as exc:
+        return None, str(exc)
 
 
 def metrics(case, setup, frames) -> dict:
@@ -58,17 +81,20 @@ def metrics(case, setup, frames) -> dict:
     v = np.array([f[2].dust.v[0, 0] for f in frames])
     v0 = s0.dust.v[0, 0]
     K, rh_d = case["drag.K"], s0.dust.rhohat[0]
+    box = setup.model.box
     lam = theory.summed_drag_rate(s0.dust.x[0, 0], s0.gas.x[:, 0], s0.gas.m, s0.gas.rhohat, rh_d, K,
-                                  setup.model.h, 1, case["drag.eta2"])
-    A = frozen_matrix(setup, s0)
-    v_all = np.concatenate([s0.gas.v, s0.dust.v]).ravel()
-    frozen = np.array([theory.frozen_exact(A, v_all, ti)[-1] for ti in t])
-    return {
+                                  setup.model.h, 1, case["drag.eta2"],
+                                  box_length=float(box.length[0]) if box is not None and box.periodic else None)
+    frozen, why = frozen_velocities(setup, s0, t)
+    out = {
         "t": t.tolist(),
         "v_dust": v.tolist(),
         "exact_continuum": theory.single_particle_velocity(t, K, rh_d, v0).tolist(),
         "exact_summed": (v0 * np.exp(-lam * t)).tolist(),
-        "exact_frozen": frozen.tolist(),
+        "exact_frozen": (np.full(t.size, np.nan) if frozen is None else frozen[:, -1]).tolist(),
         "summed_rate_over_continuum": float(lam * rh_d / K),
         "max_gas_speed": float(np.abs(frames[-1][2].gas.v).max()),
     }
+    if frozen is None:
+        out["exact_frozen__unmeasured"] = why
+    return out

@@ -16,7 +16,7 @@ from ..config import CaseError
 from ..kernel import SUPPORT
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
-from .single_dust import frozen_matrix
+from .single_dust import frozen_velocities, metrics_seconds  # noqa: F401 (the scene's cost hook)
 
 NAME = "two_streams"
 PARAMS = {}
@@ -48,28 +48,40 @@ def metrics(case, setup, frames) -> dict:
     xmin, xmax = case["domain.xmin"], case["domain.xmax"]
     ig0 = interior(s0.gas.x[:, 0], xmin, xmax, margin)
     id0 = interior(s0.dust.x[:, 0], xmin, xmax, margin)
-    vg = np.array([f[2].gas.v[ig0, 0].mean() for f in frames])
-    vd = np.array([f[2].dust.v[id0, 0].mean() for f in frames])
     rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
     K = case["drag.K"]
     vg_th, vd_th = theory.two_streams_velocity(t, K, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
-    A = frozen_matrix(setup, s0)
-    v_all = np.concatenate([s0.gas.v, s0.dust.v]).ravel()
-    ng = s0.gas.n
-    frozen = [theory.frozen_exact(A, v_all, ti) for ti in t]
-    fg = np.array([f[:ng][ig0].mean() for f in frozen])
-    fd = np.array([f[ng:][id0].mean() for f in frozen])
     p = np.array([f[2].momentum()[0] for f in frames])
-    return {
+    scale = float((s0.gas.m * np.abs(s0.gas.v[:, 0])).sum() + (s0.dust.m * np.abs(s0.dust.v[:, 0])).sum())
+    drift = float(np.abs(p - p[0]).max())
+    out = {
         "t": t.tolist(),
-        "v_gas_interior": vg.tolist(),
-        "v_dust_interior": vd.tolist(),
         "v_gas_continuum": np.broadcast_to(vg_th, t.shape).tolist(),
         "v_dust_continuum": np.broadcast_to(vd_th, t.shape).tolist(),
-        "v_gas_frozen": fg.tolist(),
-        "v_dust_frozen": fd.tolist(),
         "v_centre_of_mass": float((rh_g * case["gas.v0"] + rh_d * case["dust.v0"]) / (rh_g + rh_d)),
-        "momentum_drift": float(np.abs(p - p[0]).max() / max(abs(p[0]), 1e-300)),
-        "relative_velocity_final": float(vg[-1] - vd[-1]),
+        # relative to the momentum scale sum m |v| (= |p| when every particle moves the same way)
+        "momentum_drift": drift / scale if scale > 0.0 else (0.0 if drift == 0.0 else float("inf")),
         "relative_velocity_continuum_final": float(vg_th[-1] - vd_th[-1]),
     }
+    # Figures that cannot be measured are NaN in memory (what the studies test against) with the reason
+    # beside them; summary.json writes them as null (io.json_safe).
+    nan = np.full(t.size, np.nan)
+    interior_keys = ("v_gas_interior", "v_dust_interior", "v_gas_frozen", "v_dust_frozen", "relative_velocity_final")
+    if not (ig0.any() and id0.any()):
+        why = f"no gas or no dust particle lies more than 2 kernel supports ({margin:.3g}) from both free ends"
+        out.update({k: (nan.tolist() if k != "relative_velocity_final" else float("nan")) for k in interior_keys})
+        out.update({f"{k}__unmeasured": why for k in interior_keys})
+        return out
+    vg = np.array([f[2].gas.v[ig0, 0].mean() for f in frames])
+    vd = np.array([f[2].dust.v[id0, 0].mean() for f in frames])
+    out.update({"v_gas_interior": vg.tolist(), "v_dust_interior": vd.tolist(),
+                "relative_velocity_final": float(vg[-1] - vd[-1])})
+    ng = s0.gas.n
+    frozen, why = frozen_velocities(setup, s0, t)
+    if frozen is None:
+        out.update({"v_gas_frozen": nan.tolist(), "v_dust_frozen": nan.tolist(),
+                    "v_gas_frozen__unmeasured": why, "v_dust_frozen__unmeasured": why})
+    else:
+        out.update({"v_gas_frozen": frozen[:, :ng][:, ig0].mean(axis=1).tolist(),
+                    "v_dust_frozen": frozen[:, ng:][:, id0].mean(axis=1).tolist()})
+    return out

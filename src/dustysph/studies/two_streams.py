@@ -39,7 +39,10 @@ def lambda_max(case_path: Path, K) -> float:
     case = base.load(case_path, {"drag.K": K})
     setup = case.scene.build(case)
     A = frozen_matrix(setup, setup.state)
-    return float(spla.eigs(A, k=1, which="LR", return_eigenvectors=False, tol=1e-10)[0].real)
+    # ARPACK's own random start vector changes from call to call (1e-14 in lambda_max, so in claims.csv):
+    # a seeded one makes it deterministic (not a constant vector: that is the null mode of A)
+    v0 = np.random.default_rng(0).random(A.shape[0])
+    return float(spla.eigs(A, k=1, which="LR", return_eigenvectors=False, tol=1e-10, v0=v0)[0].real)
 
 
 def compute(runs: Path, case_path: Path) -> dict:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse.linalg as spla
 
-from .. import kernel
+from .. import drag, kernel
 
 
 def single_particle_velocity(t, K, rhohat_d, v0=1.0):
@@ -20,14 +20,19 @@ def single_particle_velocity(t, K, rhohat_d, v0=1.0):
     return v0 * np.exp(-np.asarray(t, dtype=float) * K / rhohat_d)
 
 
-def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor):
+def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, box_length=None):
     """SPH-summed decay rate of one dust particle in gas held at rest.
 
     From (3.2) with v_a = 0: dv_j/dt = -lambda v_j (1D) with
     lambda = (s K / rhohat_j) sum_a (m_a / rhohat_a) W_aj r^2/(r^2 + eta^2).
     It equals K/rhohat_j only where the SPH sum of the kernel is exactly one.
+    ``box_length``: the period of a periodic domain, whose separations are
+    taken by the minimum image (the kernel support 2h is less than half the
+    box, so each gas particle is seen once, as in the run's pair search).
     """
     dx = np.asarray(x_gas, dtype=float) - float(x_dust)
+    if box_length is not None:
+        dx = dx - box_length * np.round(dx / box_length)
     r2 = dx**2
     w = kernel.W(np.abs(dx), h, dim)
     eta2 = eta2_factor * h * h
@@ -79,5 +84,39 @@ def amplification_explicit_euler(b):
 
 
 def frozen_exact(A, v0, t):
-    """Exact solution v(t) = exp(-A t) v0 of the frozen linear drag system dv/dt = -A v."""
+    """Exact solution v(t) = exp(-A t) v0 of the frozen linear drag system dv/dt = -A v, by expm_multiply.
+
+    Its cost grows with ||A t||_1: beyond ``drag.EXPM_NORM_MAX`` (for systems
+    of more than ``drag.DENSE_EXACT_MAX`` unknowns) it raises
+    ``drag.TooCostly`` rather than run for hours; small systems are always
+    evaluated (independently of the eigendecomposition of ``frozen_trajectory``).
+    """
+    if A.shape[0] > drag.DENSE_EXACT_MAX:
+        drag.check_expm_cost(A, float(t), "the frozen exact solution")
     return spla.expm_multiply(-float(t) * A, v0)
+
+
+def frozen_trajectory(A, mass, v0, times):
+    """exp(-A t) v0 for each of ``times``: [n_t, n]; ``mass`` is the diagonal of M in A = M^-1 L.
+
+    The method is chosen by size, so the cost is bounded at any stiffness:
+    up to ``drag.DENSE_EXACT_MAX`` unknowns one symmetric eigendecomposition
+    (``drag.frozen_modes``) serves every time, exact whatever K t; larger
+    systems march through the sorted times by expm_multiply, refused with
+    ``drag.TooCostly`` when ||A t_max||_1 exceeds ``drag.EXPM_NORM_MAX``.
+    """
+    times = np.asarray(times, dtype=float)
+    v0 = np.asarray(v0, dtype=float)
+    out = np.empty((times.size, v0.size))
+    if A.shape[0] <= drag.DENSE_EXACT_MAX:
+        modes = drag.frozen_modes(A, mass)
+        for k, t in enumerate(times):
+            out[k] = drag.frozen_propagate(modes, v0, t)
+        return out
+    drag.check_expm_cost(A, float(times.max(initial=0.0)), "the frozen exact solution")
+    v, now = v0, 0.0
+    for k in np.argsort(times, kind="stable"):
+        if times[k] != now:
+            v, now = spla.expm_multiply(-(times[k] - now) * A, v), times[k]
+        out[k] = v
+    return out
