@@ -118,7 +118,7 @@ def test_atomic_write_replaces_or_keeps(tmp_path, monkeypatch):
     assert path.read_text() == "old\n"
     assert oct(path.stat().st_mode & 0o777) == oct(0o666 & ~io._umask())  # not mkstemp's 0600
 
-    def crash(*args):  # a crash after the data is written, before the rename
+    def crash(*args, **kwargs):  # a crash after the data is written, before the rename
         raise KeyboardInterrupt
 
     monkeypatch.setattr(os, "replace", crash)
@@ -156,14 +156,14 @@ def test_an_interrupted_rewrite_never_pairs_an_old_summary_with_new_particles(tm
 
     case_b = load_case(CASES / "two_streams.yaml", {"time.steps": 4})
     setup, result = runner.simulate(case_b, progress=False)
-    real = runner.atomic_write_text
+    real = io.OutputDir.write_bytes
 
-    def crash_on_summary(path, text):
-        if Path(path).name == "summary.json":
+    def crash_on_summary(self, name, data):
+        if name == "summary.json":
             raise KeyboardInterrupt
-        real(path, text)
+        real(self, name, data)
 
-    monkeypatch.setattr(runner, "atomic_write_text", crash_on_summary)
+    monkeypatch.setattr(io.OutputDir, "write_bytes", crash_on_summary)
     with pytest.raises(KeyboardInterrupt):
         runner.write_outputs(out, case_b, setup, result)
     assert_nothing_looks_finished(out)

@@ -1,55 +1,120 @@
 """The ``dustysph`` command line.
 
-    dustysph run CASE.yaml --out DIR [--set KEY=VALUE ...] [--allow-outside-project]
-                 [--max-particles N] [--max-steps N] [--max-rows N] [--no-progress]
+    dustysph run CASE.yaml --out DIR [--set KEY=VALUE ...] [--max-particles N] [--max-steps N]
+                 [--max-rows N] [--max-seconds N] [--no-progress]
     dustysph check CASE.yaml [--set KEY=VALUE ...] [--max-...]
     dustysph schema [--markdown]
+    dustysph --version
 
 Exit status: 0 success, 2 bad input (one line on stderr starting ``error:``
-and naming the key, nothing written), 3 the run diverged (outputs written,
-``diverged: true`` in summary.json), 130 interrupted.
+and naming the key, nothing written), 3 the run diverged or reached an
+unphysical state (outputs written, ``diverged: true`` in summary.json),
+130 interrupted (SIGINT), 143 terminated (SIGTERM); an interrupted run
+leaves neither its own outputs nor the previous ones.
 
 Every input is checked before anything is computed or written: the case
 (``config.load_case``), the resource limits (``config.Limits``: flags, else
-the DUSTYSPH_MAX_* environment variables, else the defaults) and the output
-directory (``io.check_out_dir``: inside the working directory unless
-``--allow-outside-project``, never a system directory).
+the DUSTYSPH_MAX_* environment variables, else the defaults), the setup
+(``runner.check_setup``, which ``check`` runs too) and the output directory
+(``io.check_out_dir``: any directory the user can write to except the
+system directories; at most ``io.MAX_NEW_DIRS`` missing levels are created).
+The output directory is then opened once and locked (``io.OutputDir``): a
+second run into the same directory at the same time is refused.  What can
+only fail when writing (a full disk) exits 2 with one line, and leaves no
+half-written outputs.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib.util
+import signal
 import sys
 
+from . import __version__
 from .config import CaseError, Limits, load_case
 
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
 EXIT_INTERRUPTED = 130
+EXIT_TERMINATED = 128 + signal.SIGTERM
+
+
+class Terminated(BaseException):
+    """SIGTERM arrived; raised from the signal handler so that every cleanup runs."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated
+
+
+class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows every option's default, except where there is none (None, False) or the help says it already."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if action.default in (None, False, argparse.SUPPRESS) or "default" in text:
+            return text
+        return super()._get_help_string(action)
 
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+    def _add_action(self, action):  # an option without help still shows its default
+        if action.help is None and action.option_strings and action.default not in (None, False):
+            action.help = "(default: %(default)s)"
+        return super()._add_action(action)
+
     def error(self, message):  # one line, exit 2, no usage dump
         print(f"error: {' '.join(str(message).split())}", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
 
 
 def _limits(args) -> Limits:
-    return Limits.from_env(particles=args.max_particles, steps=args.max_steps, rows=args.max_rows)
+    return Limits.from_env(**{name: getattr(args, f"max_{name}") for name in Limits.FLAGS})
+
+
+def _check_free_space(out, case, setup) -> None:
+    from .io import free_bytes
+    from .runner import BYTES_PER_ROW_AT_LEAST
+
+    rows = (setup.state.gas.n + setup.state.dust.n) * (setup.steps // case["output.every"] + 2)
+    need, free = rows * BYTES_PER_ROW_AT_LEAST, free_bytes(out)
+    if free is not None and need > free:
+        raise CaseError("--out", f"particles.csv needs at least {need / 1e6:.3g} MB, but only {free / 1e6:.3g} MB "
+                                 f"are free on the filesystem of {out}")
 
 
 def _cmd_run(args) -> int:
-    from .io import check_out_dir
-    from .runner import invalidate, prepare, simulate, write_outputs
+    from .io import OutputDir, OutputInUse, check_out_dir
+    from .runner import OUTPUTS, invalidate, prepare, simulate, write_outputs
 
     limits = _limits(args)
-    out = check_out_dir(args.out, allow_outside=args.allow_outside_project)
+    out = check_out_dir(args.out, names=OUTPUTS)
     case = load_case(args.case, args.set or [], limits=limits)
     setup = prepare(case, limits)
-    invalidate(out)  # only now that the input is known to be good
-    _, result = simulate(case, setup, progress=None if not args.no_progress else False)
-    write_outputs(out, case, setup, result)
+    _check_free_space(out, case, setup)
+    try:
+        od = OutputDir.open(out)
+    except OSError as exc:
+        raise CaseError("--out", f"cannot open {out}: {exc.strerror or exc}") from None
+    with od:
+        try:
+            od.lock()
+        except OutputInUse:
+            raise CaseError("--out", f"{out} is in use by another dustysph run; wait for it to finish "
+                                     "or choose another --out") from None
+        invalidate(od)  # only now that the input is known to be good, and the directory is ours
+        _, result = simulate(case, setup, progress=None if not args.no_progress else False)
+        try:
+            write_outputs(od, case, setup, result)
+        except OSError as exc:
+            name = exc.filename or "the outputs"
+            raise CaseError("--out", f"cannot write {name} in {out}: {exc.strerror or exc}; nothing was kept") \
+                from None
     print(f"dustysph: {case.scene.NAME}: {result.frames[-1][0]} of {setup.steps} steps "
           f"in {result.wall_time:.3g} s -> {out}", file=sys.stderr)
     if result.diverged:
@@ -59,13 +124,15 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_check(args) -> int:
-    from .runner import prepare
+    from .runner import check_setup, prepare
 
     limits = _limits(args)
     case = load_case(args.case, args.set or [], limits=limits)
     setup = prepare(case, limits)
+    seconds = check_setup(case, setup)
     print(f"ok: {args.case}: scene {case.scene.NAME}, {setup.state.gas.n} gas + {setup.state.dust.n} dust "
-          f"particles, {setup.steps} steps of dt = {setup.dt:.6g}, case sha256 {case.hash[:16]}")
+          f"particles, {setup.steps} steps of dt = {setup.dt:.6g}, about {seconds:.2g} s of computing, "
+          f"case sha256 {case.hash[:16]}")
     return 0
 
 
@@ -77,32 +144,42 @@ def _cmd_schema(args) -> int:
 
 
 def _add_case_arguments(p) -> None:
-    p.add_argument("case", help="case YAML file")
-    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a case key by its dotted path")
+    p.add_argument("case", help="case YAML file (its name must end in .yaml or .yml)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a case key by its dotted path; VALUE is read as YAML 1.2 (default: none)")
     for name, flag in Limits.FLAGS.items():
         p.add_argument(flag, type=int, default=None, metavar="N", dest=f"max_{name}",
-                       help=f"refuse a case needing more {name} than N "
+                       help=f"refuse a case needing more {Limits.WHAT[name]} than N "
                             f"(default: ${Limits.ENV[name]}, else {getattr(Limits, name)})")
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .io import MAX_NEW_DIRS
+
     p = _Parser(prog="dustysph", description="Two-fluid SPH with implicit pairwise drag (Monaghan 1997).")
+    p.add_argument("--version", action="version", version=f"dustysph {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     r = sub.add_parser("run", help="run one case")
     _add_case_arguments(r)
-    r.add_argument("--out", required=True, help="output directory (inside the working directory)")
+    r.add_argument("--out", required=True,
+                   help="output directory: any directory you can write to, except the system directories; "
+                        f"up to {MAX_NEW_DIRS} missing levels are created (required)")
     r.add_argument("--allow-outside-project", action="store_true",
-                   help="allow --out outside the working directory (system directories stay refused)")
-    r.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+                   help="no effect, kept so that old scripts still run: --out may be outside the working "
+                        "directory without it")
+    r.add_argument("--no-progress", action="store_true",
+                   help="never show a progress bar (default: a bar on a terminal, for runs of 50 steps or more)")
     r.set_defaults(func=_cmd_run)
 
-    c = sub.add_parser("check", help="validate a case (and its --set overrides and limits) without running it")
+    c = sub.add_parser("check", help="validate a case (its --set overrides, the setup and the limits) without "
+                                     "running it")
     _add_case_arguments(c)
     c.set_defaults(func=_cmd_check)
 
     s = sub.add_parser("schema", help="print the case schema (JSON) or its reference (--markdown)")
-    s.add_argument("--markdown", action="store_true")
+    s.add_argument("--markdown", action="store_true",
+                   help="print the Markdown reference of cases/README.md (default: the JSON schema)")
     s.set_defaults(func=_cmd_schema)
 
     # Hook: `dustysph bench` lives in dustysph/bench.py, which adds its own
@@ -117,6 +194,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    except ValueError:  # not the main thread (an embedding program): its own handlers stay
+        previous = None
+    try:
         return args.func(args)
     except CaseError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -124,6 +205,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except Terminated:
+        print("error: terminated (SIGTERM); nothing was kept", file=sys.stderr)
+        return EXIT_TERMINATED
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -29,34 +29,58 @@ def _row(key, sub):
 
 
 def _limits_and_paths() -> list[str]:
-    from .config import CASE_SUFFIXES, MAX_CASE_BYTES, Limits
-    from .io import ALLOWED_UNDER_SYSTEM, SYSTEM_DIRS
+    from .config import CASE_SUFFIXES, MAX_CASE_BYTES, MAX_INT_DIGITS, Limits
+    from .io import ALLOWED_UNDER_SYSTEM, MAX_NEW_DIRS, SYSTEM_DIRS
 
-    rows = [f"| {name} | `{Limits.FLAGS[name]}` | `{Limits.ENV[name]}` | {getattr(Limits, name):,} |"
+    rows = [f"| {Limits.WHAT[name]} | `{Limits.FLAGS[name]}` | `{Limits.ENV[name]}` | {getattr(Limits, name):,} |"
             for name in Limits.ENV]
     return [
+        "## Numbers",
+        "",
+        "Case files and `--set` values are read as YAML 1.2 (core schema): `true`/`false`, `null`, decimal,",
+        "`0o` octal and `0x` hexadecimal integers, floats with a dot or an exponent (`1e-3`), `.inf`, `.nan`.",
+        "Everything else is text, so the YAML 1.1 forms `1:30` (base 60), `1_000`, `yes`/`on` or a date given",
+        "for a number or a switch are type errors naming the key. An integer with a leading zero (`010`: 8 in",
+        "YAML 1.1, 10 in YAML 1.2) is refused, and so are numbers no float holds: integers of more than",
+        f"{MAX_INT_DIGITS} digits, NaN and infinities, and literals that underflow (`1e-400`) or would be",
+        "subnormal. `time.t_end / time.dt` is rounded to the nearest whole number of steps, halves up.",
+        "",
         "## Limits, paths and exit status",
         "",
         "A run is refused (exit 2, nothing computed) when it asks for more than a limit. The limits belong to",
         "whoever runs the case, never to the case: a command-line flag, else an environment variable, else the",
         "default. Output rows are particles x output frames (the size of particles.csv, and what the run keeps",
-        "in memory).",
+        "in memory); the computing time is estimated from the particle, pair and step counts and the drag",
+        "scheme (`runner.estimate_seconds`), so that `check` refuses what would run for hours.",
         "",
         "| limit | flag | environment | default |",
         "|---|---|---|---|",
         *rows,
         "",
-        f"A case file is a regular file ending in {' or '.join(CASE_SUFFIXES)}, at most {MAX_CASE_BYTES:,} bytes.",
-        "`--out` must resolve (symbolic links followed) to a subdirectory of the working directory, the",
-        "project; `--allow-outside-project` lifts that, but the filesystem root and the system directories",
-        f"({', '.join(f'`{d}`' for d in SYSTEM_DIRS)}; except {', '.join(f'`{d}`' for d in ALLOWED_UNDER_SYSTEM)})",
-        "are refused whatever the flags.",
+        f"A case file is a regular file whose name ends in {' or '.join(CASE_SUFFIXES)} (a link is judged by its",
+        f"own name), at most {MAX_CASE_BYTES:,} bytes.",
+        "`--out` may be any directory you can write to (relative paths start at the working directory),",
+        "except the filesystem root and the system directories",
+        f"({', '.join(f'`{d}`' for d in SYSTEM_DIRS)}; except {', '.join(f'`{d}`' for d in ALLOWED_UNDER_SYSTEM)}),",
+        "which are refused after symbolic links are resolved. Missing directories are created once, at the",
+        f"start, at most {MAX_NEW_DIRS} levels deep; the run then opens the directory once and writes relative",
+        "to it without following links, and locks it: a second run into the same directory at the same time",
+        "is refused. `--allow-outside-project` is accepted and has no effect (it was needed before).",
         "",
-        "Exit status: 0 finished; 2 bad input (one line `error: KEY: problem` on stderr, nothing written);",
-        "3 diverged (particles.csv up to the last good step and summary.json with `diverged: true`,",
-        "`diverged_step` and the reason are written: a diverged run is a result). Every file is written to a",
-        "temporary name and renamed into place; summary.json, written last, marks a finished run and records",
-        "the SHA-256 of its particles.csv, the resolved case, its hash and the provenance (git commit, versions).",
+        "Before anything is computed, a run is also refused when it cannot mean anything: a kernel wider",
+        "than the domain, positions too far from 0 for floats to resolve the spacing, an unphysical initial",
+        "state, drag or pressure with no pair to act on, coincident gas and dust with `drag.eta2: 0`, drag",
+        "coefficients that overflow, or outputs whose names are taken by directories or that cannot fit on the",
+        "disk.",
+        "",
+        "Exit status: 0 finished; 2 bad input (one line `error: KEY: problem` on stderr, nothing written; also",
+        "when writing fails, e.g. a full disk, and then nothing is kept); 3 diverged or unphysical",
+        "(particles.csv up to the last good step and summary.json with `diverged: true`, `diverged_step` and",
+        "the reason are written: a diverged run is a result); 130 interrupted, 143 terminated (SIGTERM), with",
+        "neither this run's nor the previous run's outputs left. Every file is written to a temporary name and",
+        "renamed into place; summary.json, written last, marks a finished run and records the SHA-256 of its",
+        "particles.csv, the resolved case, its hash and the provenance (git commit, versions). It is strict",
+        "JSON: a figure that is not finite is `null`, with its reason under `<name>__unmeasured`.",
     ]
 
 
