@@ -29,6 +29,7 @@ the same fit, so that the theory speed carries the same method bias.
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg import expm
 
 from ..config import CaseError
 from ..schema import choice, num
@@ -147,32 +148,18 @@ def pulse_track(case, times, positions, velocities) -> dict:
     return out
 
 
-def batched_expm(A: np.ndarray, order: int = 14) -> np.ndarray:
-    """expm of a stack of matrices [..., m, m]: scaling and squaring of a Taylor polynomial.
-
-    A is scaled by 2^-s so that every ||A||_1 <= 1/2, the Taylor series is
-    summed to ``order`` terms (truncation < 0.5^15 / 15! ~ 2e-17 relative),
-    and the result squared s times.  Vectorised over the stack.
-    """
-    norm = np.abs(A).sum(axis=-2).max() if A.size else 0.0
-    s = max(0, int(np.ceil(np.log2(norm / 0.5)))) if norm > 0.5 else 0
-    X = A / 2.0**s
-    term = np.broadcast_to(np.eye(A.shape[-1], dtype=A.dtype), A.shape).copy()
-    E = term.copy()
-    for n in range(1, order + 1):
-        term = term @ X / n
-        E = E + term
-    for _ in range(s):
-        E = E @ E
-    return E
-
-
 def propagate(M, y0, t):
     """expm(M t) y0 for a stack of operators: M [nk, m, m], y0 [nk, m], t [nt] -> [nk, nt, m].
 
     Marches through the sorted times with expm(M (t_{i+1} - t_i)), one matrix
     exponential per distinct increment (output times are usually equally
     spaced), which stays exact where M is defective (K = 0) and stiff (large K).
+
+    ``scipy.linalg.expm`` takes the whole stack and scales each matrix by its own
+    norm. Measured on every stack the wave studies exponentiate (93 calls, 7544
+    matrices of 4x4 and 7x7): 0.11 s against 0.06 s for the hand-written Taylor
+    scaling-and-squaring it replaced, agreeing to 3e-12 relative; the 0.05 s is
+    no reason to keep our own exponential.
     """
     t = np.asarray(t, dtype=float)
     nk, m = M.shape[0], M.shape[-1]
@@ -184,7 +171,7 @@ def propagate(M, y0, t):
         if step != 0.0:
             key = float(f"{step:.12g}")  # equal increments up to the rounding of t
             if key not in cache:
-                cache[key] = batched_expm(M * step)
+                cache[key] = expm(M * step)  # scipy: a stack [nk, m, m], each scaled for itself
             y = np.einsum("kij,kj->ki", cache[key], y)
             now = t[i]
         out[:, i] = y
