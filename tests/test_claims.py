@@ -115,11 +115,23 @@ def test_claims_directory_is_read_in_name_order(tmp_path):
 
 def test_duplicate_id_and_bad_yaml(tmp_path):
     with pytest.raises(cl.ClaimsError, match="claim 'wave-speed': duplicate id"):
-        cl.load_claims(write_claims(tmp_path, [ROW, ROW]))
+        cl.load_claims(write_claims(tmp_path, [ROW, copy.deepcopy(ROW)]))  # no YAML aliases
     bad = tmp_path / "bad.yaml"
     bad.write_text("- id: [unclosed\n", encoding="utf-8")
     with pytest.raises(cl.ClaimsError, match="invalid YAML at line"):
         cl.load_claims(bad)
+
+
+def test_claims_files_are_read_strictly(tmp_path):
+    """The case files' strict reader: a duplicate key (which plain YAML lets the last one win) fails."""
+    text = yaml.safe_dump([ROW], allow_unicode=True)
+    path = tmp_path / "dup.yaml"
+    path.write_text(text.replace("  tolerance:", "  tolerance: 99\n  tolerance:", 1), encoding="utf-8")
+    with pytest.raises(cl.ClaimsError, match=r"dup.yaml: invalid YAML at key '0.tolerance': duplicate key"):
+        cl.load_claims(path)
+    path.write_text("- &row " + text[2:], encoding="utf-8")
+    with pytest.raises(cl.ClaimsError, match="anchors are not allowed"):
+        cl.load_claims(path)
 
 
 # ---------------------------------------------------------------- verdicts

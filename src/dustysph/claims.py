@@ -38,8 +38,8 @@ from dataclasses import astuple, dataclass, fields
 from pathlib import Path
 
 import jsonschema
-import yaml
 
+from .config import CaseError, parse_yaml
 from .io import atomic_write_bytes
 
 VERDICTS = ("reproduced", "explained", "not reproduced")
@@ -128,19 +128,18 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
 
 
 def load_yaml(path: str | os.PathLike):
-    """Parse a YAML file; problems become a one-line :class:`ClaimsError`."""
+    """Parse a YAML file strictly (``config.parse_yaml``); problems become a one-line :class:`ClaimsError`."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise ClaimsError(f"{path}: {e.strerror or e}") from None
     try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark else ""
-        problem = getattr(e, "problem", None) or str(e)
-        raise ClaimsError(f"{path}: invalid YAML{where}: {problem}") from None
+        return parse_yaml(text)  # the case files' strict reader: duplicate keys, aliases, tags fail
+    except CaseError as e:
+        where = "" if e.key == "case" else f" at key '{e.key}'"
+        problem = e.problem.removeprefix("YAML does not parse")
+        raise ClaimsError(f"{path}: invalid YAML{where}{problem if problem.startswith(' at') else ': ' + problem}") from None
 
 
 def validate(data, schema: dict, source: str, row_name: str = "row") -> None:

@@ -29,17 +29,14 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from ..claims import load_claims
 from ..layout import CASES
 from ..runner import simulate
 from . import base, frozen
 
 
 def claim_tolerances(claims_dir: Path) -> dict:
-    out = {}
-    for path in sorted(Path(claims_dir).glob("*.yaml")):
-        for row in yaml.safe_load(path.read_text()) or []:
-            out[row["id"]] = float(row["tolerance"])
-    return out
+    return {row["id"]: float(row["tolerance"]) for row in load_claims(claims_dir)}  # strict reader
 
 
 _RUNS: dict = {}
