@@ -9,12 +9,20 @@
 # topic's rules live in workflow/rules/<topic>.smk and its parameters (the
 # variants) in workflow/config/<topic>.yaml.
 
+# What `snakemake --report` says about the workflow; each marked result has its own caption.
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/drag.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"
 include: "workflow/rules/report.smk"
+
+
+localrules:
+    all,
 
 
 rule all:

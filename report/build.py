@@ -1,11 +1,22 @@
 """Build the dustysph report, HTML and PDF, from generated files only.
 
 Inputs: a manifest (title, introduction and sections, whose paragraphs are
-Jinja2 templates over the metrics ``m['study']['key']``), the claims file, the
-metrics directory and the workflow's provenance JSON. Every number in the
-text is read from those files. Outputs are written atomically; the PDF is
-compiled by the Typst compiler in the ``typst`` wheel, with its bundled fonts
-only and no document date, so equal inputs give byte-identical files.
+Jinja2 templates over the metrics ``m['study']['key']``) and its table layout
+(``layout:``, report/tables.yaml: the columns each table shows, their headers
+with units, which go to the appendix), the claims file, the metrics directory
+and the workflow's provenance JSON. Every number in the text is read from those
+files.
+
+What the reader gets: a table of contents; a summary that names the claims not
+reproduced and the fragile ones first, each linked to its section and figures;
+the provenance warnings, if any, at the top; figures printed at the size they
+were drawn (never wider than the text), each linked to the CSV of what it draws;
+tables that fit the page (numbers to 4 figures, long text as footnotes, wide
+tables transposed or split, long ones in the appendix), each linked to its CSV.
+
+Outputs are written atomically; the PDF is compiled by the Typst compiler in
+the ``typst`` wheel, with its bundled fonts only and no document date, so equal
+inputs give byte-identical files.
 
 Usage::
 
@@ -26,6 +37,7 @@ import csv
 import io
 import json
 import math
+import os
 import re
 import sys
 from dataclasses import dataclass, field
@@ -40,30 +52,6 @@ from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate,
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-
-_CAPTIONED = {
-    "type": "object", "additionalProperties": False, "required": ["path", "caption"],
-    "properties": {"path": {"type": "string", "minLength": 1}, "caption": {"type": "string"}},
-}
-_TEXTS = {"type": "array", "items": {"type": "string"}}
-MANIFEST_SCHEMA = {
-    "type": "object", "additionalProperties": False,
-    "required": ["title", "introduction", "sections"],
-    "properties": {
-        "title": {"type": "string", "minLength": 1},
-        "introduction": _TEXTS,
-        "sections": {"type": "array", "items": {
-            "type": "object", "additionalProperties": False, "required": ["id", "title"],
-            "properties": {
-                "id": {"type": "string", "pattern": SLUG},
-                "title": {"type": "string", "minLength": 1},
-                "paragraphs": _TEXTS,
-                "figures": {"type": "array", "items": _CAPTIONED},
-                "tables": {"type": "array", "items": _CAPTIONED},
-            },
-        }},
-    },
-}
 
 
 class BuildError(Exception):
@@ -138,22 +126,152 @@ def render_text(template: str, context: dict, where: str) -> str:
     return " ".join(text.split())
 
 
+# ---------------------------------------------------------------- page and table geometry
+
+# One source for the page: the Typst template sets its margins from these, the table
+# layout fits into the text width, figures are checked against it, and the PDF check
+# (tests/test_report_pdf.py) looks for words outside these margins.
+PAGE = {"paper": "a4", "width_mm": 210.0, "height_mm": 297.0, "margin_x_mm": 20.0, "margin_y_mm": 22.0}
+PT_PER_MM = 72.0 / 25.4
+TEXT_WIDTH_PT = (PAGE["width_mm"] - 2 * PAGE["margin_x_mm"]) * PT_PER_MM  # 481.9 pt = 6.69 in
+TABLE_FONT_PT = 7.5
+CELL_INSET_PT = 3.0       # horizontal padding on each side of a table cell
+CHAR_EM = 0.49            # Libertinus Serif advance per character, measured: 0.40 (prose) to 0.48 (identifiers) em
+BOLD = 1.10               # headers are bold (measured 1.09-1.10 times wider)
+LONG_TABLE_ROWS = 15      # a table with more rows goes to the appendix (unless its layout says)
+WRAP_AFTER = re.compile(r"([_+/,;=&])")  # where a long word in a text cell may wrap
+
+VERDICT_MEANING = {
+    "reproduced": "error within tolerance",
+    "explained": "not within tolerance, but a second measured check accounts for the difference",
+    "refuted": "a measurement contradicts what the paper states or how it explains it",
+    "not reproduced": "outside tolerance, and no measured check accounts for it",
+}
+# Claims read first in the summary: the ones not reproduced, then the fragile ones.
+_READ_FIRST = {"not reproduced": 0, "refuted": 1}
+_EXTRA_CLAIM_FIELDS = (("robustness", "Robustness"), ("convergence", "Convergence"),
+                       ("counterfactual", "Counterfactual"), ("model", "Model"))
+
+_CAPTIONED = {
+    "type": "object", "additionalProperties": False, "required": ["path", "caption"],
+    "properties": {"path": {"type": "string", "minLength": 1}, "caption": {"type": "string"}},
+}
+_TEXTS = {"type": "array", "items": {"type": "string"}}
+MANIFEST_SCHEMA = {
+    "type": "object", "additionalProperties": False,
+    "required": ["title", "introduction", "sections"],
+    "properties": {
+        "title": {"type": "string", "minLength": 1},
+        "layout": {"type": "string", "minLength": 1},
+        "introduction": _TEXTS,
+        "sections": {"type": "array", "items": {
+            "type": "object", "additionalProperties": False, "required": ["id", "title"],
+            "properties": {
+                "id": {"type": "string", "pattern": SLUG},
+                "title": {"type": "string", "minLength": 1},
+                "paragraphs": _TEXTS,
+                "figures": {"type": "array", "items": _CAPTIONED},
+                "tables": {"type": "array", "items": _CAPTIONED},
+            },
+        }},
+    },
+}
+_NAMES = {"type": "array", "minItems": 1, "items": {"type": "string", "minLength": 1}}
+_HEADERS = {"type": "object", "additionalProperties": {"type": "string", "minLength": 1}}
+LAYOUT_SCHEMA = {
+    "type": "object", "additionalProperties": False,
+    "properties": {
+        "headers": _HEADERS,
+        "tables": {"type": "object", "additionalProperties": {
+            "type": "object", "additionalProperties": False,
+            "properties": {"show": _NAMES, "headers": _HEADERS, "footnotes": _NAMES,
+                           "transpose": {"type": "boolean"}, "appendix": {"type": "boolean"},
+                           "note": {"type": "string", "minLength": 1}},
+        }},
+    },
+}
+
+
 # ---------------------------------------------------------------- document model
 
 @dataclass
 class Figure:
     number: int
-    name: str  # file name inside the Typst build directory
+    source: str       # path as in the manifest
+    name: str         # file name inside the Typst build directory
     caption: str
-    png: bytes
+    data: bytes
+    mime: str
+    width_pt: float
+    height_pt: float
+    csv: str          # the CSV of what the figure draws, beside it
+
+    @property
+    def width_px(self) -> int:  # CSS px are 1/96 in, pt 1/72 in
+        return round(self.width_pt * 4 / 3)
+
+    @property
+    def height_px(self) -> int:
+        return round(self.height_pt * 4 / 3)
+
+
+@dataclass
+class TablePart:
+    header: list[str]
+    rows: list[list[str]]
+    align: list[str]          # "left" or "right", per column
+    widths_pt: list[float]    # for the PDF
+    wrap_headers: bool = False  # headers that are data (a transposed table) wrap like text
 
 
 @dataclass
 class Table:
     number: int
     caption: str
-    header: list[str]
-    rows: list[list[str]]
+    csv: str
+    parts: list[TablePart]
+    n_rows: int
+    n_columns: int
+    hidden: list[str]
+    footnotes: list[str]
+    note: str | None
+    appendix: bool
+    transposed: bool
+
+
+@dataclass
+class Claim:
+    """A judged claim (``claims.ClaimResult``) as the report shows it. The columns that
+    issue-9 results may carry (robust, robustness, ...) are read when present."""
+
+    result: ClaimResult
+    section_number: int
+    section_id: str
+    section_title: str
+    figures: list[int]
+
+    def __getattr__(self, name):
+        return getattr(self.result, name)
+
+    @property
+    def fragile(self) -> bool:
+        robust = getattr(self.result, "robust", None)
+        return robust is False or str(robust).strip().lower() == "false"
+
+    @property
+    def extras(self) -> list[tuple[str, str]]:
+        out = []
+        for key, label in _EXTRA_CLAIM_FIELDS:
+            value = getattr(self.result, key, None)
+            if value not in (None, ""):
+                out.append((label, str(value)))
+        return out
+
+    @property
+    def rank(self) -> int:
+        if self.verdict in _READ_FIRST:
+            return _READ_FIRST[self.verdict]
+        return 2 if self.fragile else 3 if self.verdict == "explained" else 4
 
 
 @dataclass
@@ -164,11 +282,10 @@ class Section:
     paragraphs: list[str]
     figures: list[Figure] = field(default_factory=list)
     tables: list[Table] = field(default_factory=list)
-    claims: list[ClaimResult] = field(default_factory=list)
+    claims: list[Claim] = field(default_factory=list)
 
-    @property
-    def counts(self) -> dict[str, int]:
-        return {v: sum(c.verdict == v for c in self.claims) for v in VERDICTS}
+    def count(self, verdict: str) -> int:
+        return sum(c.verdict == verdict for c in self.claims)
 
 
 @dataclass
@@ -177,15 +294,44 @@ class Report:
     introduction: list[str]
     sections: list[Section]
     provenance: list[tuple[str, str]]
+    warnings: list[str]
+    facts: list[tuple[str, str]]   # what the results came from, for the line under the title
 
     @property
     def figures(self) -> list[Figure]:
         return [f for s in self.sections for f in s.figures]
 
     @property
-    def counts(self) -> dict[str, int]:
-        return {v: sum(s.counts[v] for s in self.sections) for v in VERDICTS}
+    def claims(self) -> list[Claim]:
+        return [c for s in self.sections for c in s.claims]
 
+    @property
+    def claims_read_first(self) -> list[Claim]:
+        """Every claim, the ones not reproduced and the fragile ones first (stable otherwise)."""
+        return sorted(self.claims, key=lambda c: c.rank)
+
+    @property
+    def verdicts(self) -> list[str]:
+        seen = {c.verdict for c in self.claims}
+        return list(VERDICTS) + sorted(seen - set(VERDICTS))
+
+    def count(self, verdict: str) -> int:
+        return sum(c.verdict == verdict for c in self.claims)
+
+    @property
+    def robustness_known(self) -> bool:
+        return any(getattr(c.result, "robust", None) not in (None, "") for c in self.claims)
+
+    @property
+    def n_fragile(self) -> int:
+        return sum(c.fragile for c in self.claims)
+
+    @property
+    def appendix(self) -> list[Table]:
+        return [t for s in self.sections for t in s.tables if t.appendix]
+
+
+# ---------------------------------------------------------------- reading inputs
 
 def _read(path: Path, what: str) -> bytes:
     try:
@@ -214,14 +360,21 @@ def flatten(obj, prefix: str = "") -> list[tuple[str, str]]:
     return [(prefix, obj if isinstance(obj, str) else json.dumps(obj))]
 
 
-def load_provenance(path: Path) -> list[tuple[str, str]]:
+def load_provenance(path: Path) -> tuple[list[tuple[str, str]], list[str], list[tuple[str, str]]]:
+    """(rows of the provenance table, its warnings, the facts for the line under the title)."""
     try:
         data = json.loads(_read(path, "provenance").decode("utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
         raise BuildError(f"provenance {path}: invalid JSON: {e}") from None
     if not isinstance(data, dict):
         raise BuildError(f"provenance {path}: must be a JSON object")
-    return flatten(data)
+    warnings = data.pop("warnings", [])
+    if not isinstance(warnings, list) or not all(isinstance(w, str) for w in warnings):
+        raise BuildError(f"provenance {path}: 'warnings' must be a list of strings")
+    facts = [(label, str(data[key])) for key, label in
+             (("dustysph", "dustysph"), ("git_commit", "commit"), ("date", "date"), ("cpu", "CPU"))
+             if data.get(key) not in (None, "")]
+    return flatten(data), warnings, facts
 
 
 def expand_includes(manifest, manifest_path: Path):
@@ -245,11 +398,185 @@ def expand_includes(manifest, manifest_path: Path):
     return {**manifest, "sections": out}
 
 
+_SVG_ROOT = re.compile(rb"<svg\b[^>]*>", re.S)
+_LENGTH = re.compile(r"^\s*([0-9.]+)\s*(pt|in|px|mm|cm)?\s*$")
+_PT_PER = {"pt": 1.0, "in": 72.0, "px": 0.75, "mm": PT_PER_MM, "cm": 10 * PT_PER_MM, None: 0.75}
+
+
+def figure_size(data: bytes, where: str) -> tuple[str, float, float]:
+    """(MIME type, width pt, height pt): the size a figure was drawn at, from its file."""
+    if data.startswith(PNG_SIGNATURE):
+        pos = len(PNG_SIGNATURE)
+        width = height = None
+        while pos + 8 <= len(data):
+            length, kind = int.from_bytes(data[pos:pos + 4], "big"), data[pos + 4:pos + 8]
+            body = data[pos + 8:pos + 8 + length]
+            if kind == b"IHDR":
+                width, height = int.from_bytes(body[0:4], "big"), int.from_bytes(body[4:8], "big")
+            elif kind == b"pHYs" and body[8] == 1 and width:  # pixels per metre
+                ppm_x, ppm_y = int.from_bytes(body[0:4], "big"), int.from_bytes(body[4:8], "big")
+                return "image/png", width / ppm_x / 0.0254 * 72, height / ppm_y / 0.0254 * 72
+            pos += 12 + length
+        raise BuildError(f"figure {where}: a PNG without its print size (pHYs); save it with a dpi")
+    root = _SVG_ROOT.search(data[:4096])
+    if root is None:
+        raise BuildError(f"figure {where}: neither an SVG nor a PNG file")
+    size = []
+    for attr in ("width", "height"):
+        m = re.search(rb'\s' + attr.encode() + rb'="([^"]*)"', root.group(0))
+        length = _LENGTH.match(m.group(1).decode("ascii", "replace")) if m else None
+        if length is None:
+            raise BuildError(f"figure {where}: the SVG states no {attr} in pt, in, px, mm or cm")
+        size.append(float(length.group(1)) * _PT_PER[length.group(2)])
+    return "image/svg+xml", size[0], size[1]
+
+
+def load_layout(path: Path | None) -> dict:
+    if path is None:
+        return {"headers": {}, "tables": {}}
+    layout = load_yaml(path) or {}
+    validate(layout, LAYOUT_SCHEMA, str(path), "table")
+    return {"headers": layout.get("headers", {}), "tables": layout.get("tables", {})}
+
+
+# ---------------------------------------------------------------- tables that fit
+
+def _is_number(cell: str) -> bool:
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True
+
+
+def display_cell(cell: str) -> str:
+    """A CSV cell as shown: numbers to 4 significant figures (×10ⁿ for small and large ones),
+    true/false as written, an empty cell as a dash."""
+    if cell == "":
+        return "—"
+    if not _is_number(cell) or cell.strip().lower() in ("true", "false"):
+        return cell
+    x = float(cell)
+    if math.isnan(x):
+        return "NaN"
+    if math.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    if re.fullmatch(r"-?\d+", cell.strip()) and abs(x) < 1e7:
+        return cell.strip()          # counts stay whole
+    text = f"{x:.4g}"
+    mantissa, _, exponent = text.partition("e")
+    text = f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
+    return text.replace("-", "−", 1) if text.startswith("-") else text
+
+
+def _width(text: str, bold: bool = False) -> float:
+    return len(text) * CHAR_EM * TABLE_FONT_PT * (BOLD if bold else 1.0)
+
+
+def _words(text: str) -> list[str]:
+    """The pieces a cell can wrap into: words, and long words after _ + / , ; = &."""
+    return [w for w in WRAP_AFTER.sub(r"\1 ", text).split() if w] or [""]
+
+
+def _fit_widths(header: list[str], rows: list[list[str]], numeric: list[bool],
+                wrap_headers: bool = False) -> list[tuple[float, float, float]]:
+    """Per column, in pt: (smallest, unwrapped data, unwrapped data and header) width.
+    Numbers never wrap; text may, at spaces and after _ + / , ; = &; headers at spaces
+    (or as text, ``wrap_headers``: the headers of a transposed table are its first column)."""
+    out = []
+    for j, head in enumerate(header):
+        cells = [r[j] for r in rows]
+        head_words = [_width(w, True) for w in (_words(head) if wrap_headers else head.split() or [""])]
+        if numeric[j]:
+            narrow = max([_width(c) for c in cells] + head_words)
+        else:
+            narrow = max([_width(w) for c in cells for w in _words(c)] + head_words)
+        data = max([narrow] + [_width(c) for c in cells])
+        whole = max(data, _width(head, True))
+        out.append(tuple(w + 2 * CELL_INSET_PT for w in (narrow, data, whole)))
+    return out
+
+
+def _part(header, rows, numeric, cols, fits, wrap_headers=False) -> TablePart:
+    """The columns ``cols`` as one table: each at its smallest width, then widened with the
+    space left, first so that no cell wraps, then so that no header does."""
+    widths = [fits[j][0] for j in cols]
+    for level in (1, 2):
+        spare = TEXT_WIDTH_PT - sum(widths)
+        want = [max(0.0, fits[j][level] - w) for j, w in zip(cols, widths)]
+        if spare <= 0 or sum(want) <= 0:
+            continue
+        share = min(1.0, spare / sum(want))
+        widths = [w + share * d for w, d in zip(widths, want)]
+    return TablePart([header[j] for j in cols], [[r[j] for j in cols] for r in rows],
+                     ["right" if numeric[j] else "left" for j in cols], [round(w, 2) for w in widths],
+                     wrap_headers)
+
+
+def split_columns(low: list[float], keys: int = 1) -> list[list[int]]:
+    """Column groups that each fit the text width, every group led by the first ``keys`` columns."""
+    lead = list(range(min(keys, len(low))))
+    groups, current = [], list(lead)
+    for j in range(len(lead), len(low)):
+        if len(current) > len(lead) and sum(low[k] for k in current + [j]) > TEXT_WIDTH_PT:
+            groups.append(current)
+            current = list(lead)
+        current.append(j)
+    groups.append(current)
+    return groups
+
+
+def build_table(number: int, caption: str, path: str, header: list[str], rows: list[list[str]],
+                spec: dict, headers: dict) -> Table:
+    """A CSV as the report shows it: the chosen columns with their headers (units), numbers to
+    4 figures, long text as footnotes, transposed or split so that every part fits the text width."""
+    named = spec.get("show", []) + spec.get("footnotes", []) + list(spec.get("headers", {}))
+    unknown = sorted({c for c in named if c not in header})
+    if unknown:
+        raise BuildError(f"table {path}: the layout names columns not in the CSV: {', '.join(unknown)}")
+    shown = spec.get("show") or header
+    idx = [header.index(c) for c in shown]
+    footnote_cols, footnotes = set(spec.get("footnotes", [])), []
+    body = []
+    for r, row in enumerate(rows):
+        if len(row) != len(header):
+            raise BuildError(f"table {path}: row {r + 2} has {len(row)} cells, the header {len(header)}")
+        cells = []
+        for i in idx:
+            if header[i] in footnote_cols and row[i]:
+                if row[i] not in footnotes:
+                    footnotes.append(row[i])
+                cells.append(f"({footnotes.index(row[i]) + 1})")
+            else:
+                cells.append(row[i])
+        body.append(cells)
+    labels = [spec.get("headers", {}).get(c) or headers.get(c) or c for c in shown]
+    if spec.get("transpose"):
+        labels, body = [labels[0]] + [r[0] for r in body], [[labels[j]] + [r[j] for r in body]
+                                                             for j in range(1, len(labels))]
+    numeric = []
+    for j in range(len(labels)):
+        cells = [r[j] for r in body if r[j] != ""]
+        numeric.append(bool(cells) and sum(_is_number(c) for c in cells) * 2 > len(cells)
+                       and not (spec.get("transpose") and j == 0))
+    body = [[display_cell(c) for c in r] for r in body]
+    fits = _fit_widths(labels, body, numeric, wrap_headers=bool(spec.get("transpose")))
+    parts = [_part(labels, body, numeric, cols, fits, bool(spec.get("transpose")))
+             for cols in split_columns([f[0] for f in fits])]
+    appendix = spec.get("appendix", len(rows) > LONG_TABLE_ROWS)
+    return Table(number, caption, path, parts, len(rows), len(header),
+                 [c for c in header if c not in shown and c not in footnote_cols], footnotes,
+                 spec.get("note"), appendix, bool(spec.get("transpose")))
+
+
+# ---------------------------------------------------------------- assembling
+
 def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".") -> Report:
     """Read every input and render the manifest's texts: the format-free report."""
     root = Path(root)
     manifest = expand_includes(load_yaml(manifest_path), Path(manifest_path))
     validate(manifest, MANIFEST_SCHEMA, str(manifest_path), "section")
+    layout = load_layout(Path(manifest_path).parent / manifest["layout"] if "layout" in manifest else None)
     raw = load_metrics(metrics_dir)
     results = evaluate(load_claims(claims_path), raw)
     metrics = Metrics({name: Study(name, values) for name, values in raw.items()})
@@ -261,6 +588,10 @@ def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".")
     for r in results:
         if r.section not in ids:
             raise BuildError(f"claim '{r.id}': section '{r.section}' is not in {manifest_path}")
+    paths = [t["path"] for s in manifest["sections"] for t in s.get("tables", [])]
+    stale = sorted(set(layout["tables"]) - set(paths))
+    if stale:
+        raise BuildError(f"table layout names tables the report does not show: {', '.join(stale)}")
 
     intro = [render_text(t, context, f"introduction paragraph {i + 1}")
              for i, t in enumerate(manifest["introduction"])]
@@ -269,23 +600,32 @@ def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".")
         sid = spec["id"]
         section = Section(number, sid, spec["title"],
                           [render_text(t, context, f"section '{sid}' paragraph {i + 1}")
-                           for i, t in enumerate(spec.get("paragraphs", []))],
-                          claims=[r for r in results if r.section == sid])
+                           for i, t in enumerate(spec.get("paragraphs", []))])
         for fig in spec.get("figures", []):
-            png = _read(root / fig["path"], "figure")
-            if not png.startswith(PNG_SIGNATURE):
-                raise BuildError(f"figure {root / fig['path']}: not a PNG file")
             n_fig += 1
-            section.figures.append(Figure(n_fig, f"figure-{n_fig:02d}.png",
+            data = _read(root / fig["path"], "figure")
+            mime, width, height = figure_size(data, str(root / fig["path"]))
+            if width > TEXT_WIDTH_PT + 0.5:
+                raise BuildError(f"figure {root / fig['path']}: drawn {width / 72:.2f} in wide, wider than the "
+                                 f"text ({TEXT_WIDTH_PT / 72:.2f} in); draw it at the size it is printed")
+            data_csv = str(Path(fig["path"]).with_suffix(".csv"))
+            if not (root / data_csv).is_file():
+                raise BuildError(f"figure {root / fig['path']}: no {root / data_csv} (the CSV of what it draws)")
+            ext = "svg" if mime == "image/svg+xml" else "png"
+            section.figures.append(Figure(n_fig, fig["path"], f"figure-{n_fig:02d}.{ext}",
                                           render_text(fig["caption"], context, f"section '{sid}' figure {n_fig}"),
-                                          png))
+                                          data, mime, width, height, data_csv))
         for tab in spec.get("tables", []):
             n_tab += 1
             header, rows = read_csv_table(root / tab["path"])
-            section.tables.append(Table(n_tab, render_text(tab["caption"], context, f"section '{sid}' table {n_tab}"),
-                                        header, rows))
+            section.tables.append(build_table(
+                n_tab, render_text(tab["caption"], context, f"section '{sid}' table {n_tab}"), tab["path"],
+                header, rows, layout["tables"].get(tab["path"], {}), layout["headers"]))
+        section.claims = [Claim(r, number, sid, spec["title"], [f.number for f in section.figures])
+                          for r in results if r.section == sid]
         sections.append(section)
-    return Report(manifest["title"], intro, sections, load_provenance(Path(provenance_path)))
+    provenance, warnings, facts = load_provenance(Path(provenance_path))
+    return Report(manifest["title"], intro, sections, provenance, warnings, facts)
 
 
 # ---------------------------------------------------------------- HTML
@@ -299,15 +639,21 @@ def _inline(text: str, escape, emph) -> str:
     return "".join(emph(escape(p)) if i % 2 else escape(p) for i, p in enumerate(parts))
 
 
-def render_html(report: Report) -> str:
+def _common_filters(env) -> None:
+    env.filters.update(num=num, given=given, meaning=lambda v: VERDICT_MEANING.get(v, ""),
+                       slug=lambda v: re.sub(r"[^a-z0-9]+", "-", str(v).lower()).strip("-"))
+
+
+def render_html(report: Report, link_prefix: str = "") -> str:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=True,
                              undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
+    _common_filters(env)
     env.filters.update(
-        num=num, given=given,
         inline=lambda t: Markup(_inline(t, lambda s: str(escape(s)), lambda s: f"<em>{s}</em>")),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
+        breakable=lambda t: Markup(WRAP_AFTER.sub(r"\1<wbr>", str(escape(t)))),
     )
-    return env.get_template("report.html.j2").render(report=report, verdicts=VERDICTS)
+    return env.get_template("report.html.j2").render(report=report, link=link_prefix)
 
 
 # ---------------------------------------------------------------- Typst / PDF
@@ -329,32 +675,56 @@ def typst_string(text: str) -> TypstMarkup:
     return TypstMarkup(json.dumps(text, ensure_ascii=False))
 
 
-def render_typst(report: Report) -> str:
+def typst_header(text: str) -> TypstMarkup:
+    """Escaped header text that wraps at spaces only (a word joiner after each /)."""
+    return TypstMarkup(typst_escape(text).replace("\\/", "\\/\u2060"))
+
+
+def typst_breakable(text: str) -> TypstMarkup:
+    """Escaped text that may wrap after _ + / , ; = & (a zero-width space there)."""
+    return TypstMarkup("".join(typst_escape(p) + ("\u200b" if WRAP_AFTER.fullmatch(p) else "")
+                               for p in WRAP_AFTER.split(text) if p))
+
+
+def typst_label(name) -> TypstMarkup:
+    """The name inside a Typst label <...>: ids are slugs, numbers are numbers."""
+    text = str(name)
+    if not re.fullmatch(r"[A-Za-z0-9_-]+", text):
+        raise BuildError(f"'{text}' cannot be a Typst label")
+    return TypstMarkup(text)
+
+
+def render_typst(report: Report, link_prefix: str = "") -> str:
     # Every {{ }} output is escaped unless a filter has already made it markup.
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=False, undefined=jinja2.StrictUndefined,
         trim_blocks=True, lstrip_blocks=True,
         finalize=lambda v: v if isinstance(v, TypstMarkup) else typst_escape(str(v)))
+    _common_filters(env)
     env.filters.update(
         num=lambda x, sig=4: TypstMarkup(typst_escape(num(x, sig))),
         given=lambda x: TypstMarkup(typst_escape(given(x))),
         inline=lambda t: TypstMarkup(_inline(t, typst_escape, lambda s: f"#emph[{s}];")),
-        tstr=typst_string,
+        tstr=typst_string, breakable=typst_breakable, header=typst_header,
+        pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
+        markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it
     )
-    return env.get_template("report.typ.j2").render(report=report, verdicts=VERDICTS)
+    return env.get_template("report.typ.j2").render(report=report, link=link_prefix, page=PAGE,
+                                                    table_font=TABLE_FONT_PT, inset=CELL_INSET_PT)
 
 
 def compile_pdf(source: str, figures: list[Figure], build_dir: Path, stem: str) -> bytes:
     """Write the .typ file and figures into ``build_dir``; return the PDF bytes."""
     for fig in figures:
-        write_atomic(build_dir / fig.name, fig.png)
+        write_atomic(build_dir / fig.name, fig.data)
     main = build_dir / f"{stem}.typ"
     write_atomic(main, source)
     try:
         pdf, warnings = typst.compile_with_warnings(
             str(main), root=str(build_dir), font_paths=[], ignore_system_fonts=True, format="pdf")
     except typst.TypstError as e:
-        raise BuildError(f"typst ({main}): {e.message}") from None
+        where = re.search(r"┌─ (\S+)", getattr(e, "diagnostic", "") or "")
+        raise BuildError(f"typst ({where.group(1) if where else main}): {e.message}") from None
     for w in warnings:
         print(f"warning: typst: {w.message}", file=sys.stderr)
     return pdf
@@ -362,12 +732,18 @@ def compile_pdf(source: str, figures: list[Figure], build_dir: Path, stem: str) 
 
 # ---------------------------------------------------------------- entry point
 
+def _link_prefix(root: Path, out_dir: Path) -> str:
+    """How a link written in ``out_dir`` reaches a path relative to ``root``."""
+    rel = os.path.relpath(root.resolve(), out_dir.resolve())
+    return "" if rel == "." else rel.replace(os.sep, "/") + "/"
+
+
 def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=None) -> Report:
     """Build both outputs; neither is written unless both could be made."""
     html, pdf = Path(html), Path(pdf)
     report = assemble(manifest, claims, metrics, provenance, root)
-    html_text = render_html(report)
-    pdf_bytes = compile_pdf(render_typst(report), report.figures,
+    html_text = render_html(report, _link_prefix(Path(root), html.parent))
+    pdf_bytes = compile_pdf(render_typst(report, _link_prefix(Path(root), pdf.parent)), report.figures,
                             Path(build_dir) if build_dir else pdf.parent / "build", pdf.stem)
     write_atomic(html, html_text)
     write_atomic(pdf, pdf_bytes)
@@ -391,8 +767,7 @@ def main(argv: list[str] | None = None) -> int:
     except (BuildError, ClaimsError, OSError) as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2
-    counts = report.counts
-    print(f"wrote {args.html} and {args.pdf}: " + ", ".join(f"{n} {v}" for v, n in counts.items()))
+    print(f"wrote {args.html} and {args.pdf}: " + ", ".join(f"{report.count(v)} {v}" for v in report.verdicts))
     return 0
 
 

@@ -2,6 +2,7 @@
 # Each topic keeps its sections in report/sections/<topic>.yaml and its claims
 # in report/claims/<topic>.yaml.  Every number in the text is read from
 # results/metrics/*.json by a Jinja2 expression, never typed.
+layout: tables.yaml   # how each table is shown: columns, headers with units, appendix
 title: "dustysph: a verification of Monaghan (1997), Implicit SPH Drag and Dusty Gas Dynamics"
 introduction:
   - >-

@@ -46,7 +46,7 @@
       {{ m.table1.A_K1_floor_intrinsic_mass | fmt(2) }}, which suggests the paper's dust mass used the
       intrinsic density.
   figures:
-    - path: results/figures/table1.png
+    - path: results/figures/table1.svg
       caption: "Table I: dust velocity against step, ours (lines) and the paper's (symbols), for K = 0.01, 0.1, 1."
   tables:
     - path: results/tables/table1.csv
@@ -87,7 +87,7 @@
       ({{ m.two_streams.K1000_explicit_reason }}). Total momentum is conserved to a relative
       {{ m.two_streams.momentum_drift_max | fmt(2) }} over every run.
   figures:
-    - path: results/figures/two_streams_K10.png
+    - path: results/figures/two_streams_K10.svg
       caption: "Fig. 1 regenerated: K = 10, velocities against x after steps 1, 3, 7, 15, BE (top) and two-stage (bottom)."
-    - path: results/figures/two_streams_K1000.png
+    - path: results/figures/two_streams_K1000.svg
       caption: "Fig. 2 regenerated: K = 1000, as Fig. 1."

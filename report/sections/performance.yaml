@@ -58,11 +58,11 @@
       fine-dt run is reached most cheaply by {{ m.work_precision_wave.cheapest_dt_err1e2_method }} at
       dt c/h = {{ m.work_precision_wave.cheapest_dt_err1e2_courant | fmt(2) }}.
   figures:
-    - {path: results/figures/work_precision_single_dust_K0p1.png, caption: "Work–precision, one dust particle (Table I, K = 0.1): error against time and against pair updates, every scheme over dt = t_end/2 … t_end/1024."}
-    - {path: results/figures/work_precision_two_streams_K10.png, caption: "Work–precision, two streams at K = 10 (Fig. 1)."}
-    - {path: results/figures/work_precision_two_streams_K1000.png, caption: "Work–precision, two streams at K = 1000 (Fig. 2); explicit Euler diverges above its limit (not shown)."}
-    - {path: results/figures/work_precision_dustywave_K100.png, caption: "Work–precision, dusty wave at K = 100, every term on: error against a fine-dt run (faint: against the linear theory)."}
-    - {path: results/figures/work_precision_split.png, caption: "Time-stepping error (solid) and pair-splitting error (dashed) of BE and two-stage with two sweeps, against dt."}
+    - {path: results/figures/work_precision_single_dust_K0p1.svg, caption: "Work–precision, one dust particle (Table I, K = 0.1): error against time and against pair updates, every scheme over dt = t_end/2 … t_end/1024."}
+    - {path: results/figures/work_precision_two_streams_K10.svg, caption: "Work–precision, two streams at K = 10 (Fig. 1)."}
+    - {path: results/figures/work_precision_two_streams_K1000.svg, caption: "Work–precision, two streams at K = 1000 (Fig. 2); explicit Euler diverges above its limit (not shown)."}
+    - {path: results/figures/work_precision_dustywave_K100.svg, caption: "Work–precision, dusty wave at K = 100, every term on: error against a fine-dt run (faint: against the linear theory)."}
+    - {path: results/figures/work_precision_split.svg, caption: "Time-stepping error (solid) and pair-splitting error (dashed) of BE and two-stage with two sweeps, against dt."}
   tables:
     - {path: results/tables/work_precision_cheapest.csv, caption: "Work–precision: the cheapest run reaching each error, by pair updates and by time."}
     - {path: results/tables/work_precision_orders.csv, caption: "Orders: slopes of log error against log dt over the four smallest dt (total, time-stepping, pair-splitting)."}
@@ -119,8 +119,8 @@
       {{ m.stability_courant.bisection_resolution | fmt(2) }}). Implicit drag removes the drag limit and
       leaves the Courant limit unchanged.
   figures:
-    - {path: results/figures/stability_explicit.png, caption: "Explicit Euler: the runs of the bisection on dt, in units of the exact limit 2/λ_max; bars: the paper's 0.5/K."}
-    - {path: results/figures/stability_two_stage.png, caption: "One gas–dust pair: measured one-step ratio against (4.4), (4.6) and exp(−b); right, b = 4 over several steps."}
+    - {path: results/figures/stability_explicit.svg, caption: "Explicit Euler: the runs of the bisection on dt, in units of the exact limit 2/λ_max; bars: the paper's 0.5/K."}
+    - {path: results/figures/stability_two_stage.svg, caption: "One gas–dust pair: measured one-step ratio against (4.4), (4.6) and exp(−b); right, b = 4 over several steps."}
   tables:
     - {path: results/tables/stability_same_dt_K1000.csv, caption: "Same dt: explicit against implicit schemes on two streams at K = 1000 (divergence is data)."}
     - {path: results/tables/stability_courant.csv, caption: "Courant limit bisection on the dusty wave, drag implicit and explicit."}
@@ -163,7 +163,7 @@
       times the cost. For the wave see the work–precision section: its error is dominated by the
       pressure stepping, not by the sweeps.
   figures:
-    - {path: results/figures/sweeps_orders.png, caption: "Infinite drag: remaining velocity difference after n sweeps, every pair order; left nearest neighbours (dotted: 3⁻ⁿ), right h = 1.5 dp; band: 8 random orders."}
+    - {path: results/figures/sweeps_orders.svg, caption: "Infinite drag: remaining velocity difference after n sweeps, every pair order; left nearest neighbours (dotted: 3⁻ⁿ), right h = 1.5 dp; band: 8 random orders."}
   tables:
     - {path: results/tables/sweeps_satisfactory.csv, caption: "Error of 1, 2, 4, 8 sweeps at the paper's dt, every drag scene, with its time-stepping and pair-splitting parts."}
 
@@ -196,7 +196,7 @@
       {{ m.performance.slope_seconds_per_step | fmt(3) }} (sweeps alone {{ m.performance.slope_sweeps | fmt(3) }}). All of these are timings of
       the machine that ran the workflow; `dustysph bench drag --n 1e6` repeats them.
   figures:
-    - {path: results/figures/scaling.png, caption: "Time per step and its pieces against N (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
+    - {path: results/figures/scaling.svg, caption: "Time per step and its pieces against N (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
   tables:
     - {path: results/tables/scaling.csv, caption: "The benchmark at each N (JSON fields of dustysph bench drag)."}
 

@@ -38,7 +38,7 @@
       h = 1.5 Δx each dust particle also feels a force that depends on where it sits between gas
       particles, and the layer breaks up (section "layer" below). We therefore run with h = 2 Δx.
   figures:
-    - path: results/figures/sedimentation_walls.png
+    - path: results/figures/sedimentation_walls.svg
       caption: "The atmosphere without dust between the walls: largest gas speed against time for the walls and lattice used and for the alternatives."
   tables:
     - path: results/tables/sedimentation_summary.csv
@@ -111,7 +111,7 @@
       {{ m.sedimentation.equilibrium_quasi_static_v_gas_rms_vs_quasi_static | fmt(2) }}). The dashed
       lines in Fig. 5 are this prediction.
   figures:
-    - path: results/figures/sedimentation_fig5.png
+    - path: results/figures/sedimentation_fig5.svg
       caption: "Fig. 5 regenerated: gas and dust velocities at t = 0.433 with 1.0 added, as in the paper (workflow/config/sedimentation.yaml: velocity_offset), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
 
 - id: sedimentation-layer
@@ -144,9 +144,9 @@
       ({{ m.sedimentation.rest_h_alt_rear_spread | fmt(2) }} spacings at the rear): the lattice force of
       (2.19) breaks the layer up.
   figures:
-    - path: results/figures/sedimentation_fig4.png
+    - path: results/figures/sedimentation_fig4.svg
       caption: "Fig. 4 regenerated: gas density ρ_g and dust bulk density ρ̂_d at t = 0.166 (grey: t = 0), dust by continuity (the paper's) and by summation."
-    - path: results/figures/sedimentation_fig6.png
+    - path: results/figures/sedimentation_fig6.svg
       caption: "Fig. 6 regenerated: densities at t = 0.433."
 
 - id: sedimentation-kynch
@@ -187,7 +187,7 @@
       of θ̂_d, not zero. So the answer depends on how the dust density evolves: continuity follows the
       paper's constant-ΔV picture, summation the constant-K theory of the drag law actually used.
   figures:
-    - path: results/figures/sedimentation_kynch.png
+    - path: results/figures/sedimentation_kynch.svg
       caption: "Left: lowest and highest dust particle against kinematic time, continuity and summation (rest start) and continuity (equilibrium start), against the 2 % and 98 % mass quantiles of the constant-ΔV theory (7.12) and the constant-K theory. Right: θ_d/θ̂_d of the particles at t = 0.433 against both theories."
 
 - id: sedimentation-gradient
@@ -213,7 +213,7 @@
       inside and {{ m.sedimentation.rest_h_alt_grad_outside | fmt(3) }} outside, the lattice error of
       section "set-up" at work.
   figures:
-    - path: results/figures/sedimentation_fig7.png
+    - path: results/figures/sedimentation_fig7.svg
       caption: "Fig. 7 regenerated: close-up of the gas density at t = 0.161 with the fitted gradient inside the layer and that of (7.7)."
-    - path: results/figures/sedimentation_gradient.png
+    - path: results/figures/sedimentation_gradient.svg
       caption: "Local gas density gradient between neighbouring gas particles at t = 0.161, rest and equilibrium starts, against (7.7) for each and the dust-free (7.8)."

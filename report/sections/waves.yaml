@@ -91,13 +91,13 @@
       the linearised SPH operator accounts for all but {{ (m.waves.rel_error_zero_drag_vs_sph_linear * 100) | fmt(2) }} %
       (the lattice error of h = 1.3Δx again).
   figures:
-    - path: results/figures/waves_fig3.png
+    - path: results/figures/waves_fig3.svg
       caption: >-
         Fig. 3 regenerated: gas (dots) and dust (crosses) velocity at several times, with the exact linear
         solution (dashed). Top: the parameters as stated (θ_g = {{ m.waves.theta_g_stated }}); bottom: θ_g = {{ m.waves.theta_g_consistent }}.
         The pulse splits into two; at h/(c t_s) = {{ m.waves.h_over_c_ts_consistent | fmt(2) }} (bottom) the SPH pulses
         spread far more than the physics allows.
-    - path: results/figures/waves_pulse_speed.png
+    - path: results/figures/waves_pulse_speed.svg
       caption: >-
         Measured pulse speed against h/Δx (left) and against h/(c t_s) by shrinking the box (right), beside (7.2),
         the exact linear solution and the linearised SPH operator measured the same way.
@@ -164,7 +164,7 @@
       ripple vanishes and the runs converge (tests/test_waves_dustywave.py measures order 2 for the linearised
       operator).
   figures:
-    - path: results/figures/waves_dispersion.png
+    - path: results/figures/waves_dispersion.svg
       caption: >-
         Phase speed (top) and damping rate (bottom) of the dusty wave against K: exact roots of the cubic (black),
         SPH runs at three resolutions (symbols), and the drag-smoothed continuum theory of each (dashed).
@@ -205,7 +205,7 @@
       {{ m.waves_dispersion.stability_growth_exact | fmt(3) }} of its initial value. The dispersion points at the largest K
       are measured over t = {{ m.waves_dispersion.t_end }}, before this mode matters.
   figures:
-    - path: results/figures/waves_overdamping.png
+    - path: results/figures/waves_overdamping.svg
       caption: >-
         |γ_SPH/γ_exact − 1| against h/(c t_s): runs (symbols), the linearised SPH operator (dotted), the
         drag-smoothed theory (dashed), the {{ (m.waves_dispersion.quality_bar_rel * 100) | fmt(1) }} % bar and h = c t_s.

@@ -1,6 +1,8 @@
 # Shared pieces: the generic run rule and the list of report inputs.
 from dustysph.layout import set_args
 
+include: "report_marks.smk"
+
 # Every topic appends the metrics, figures and tables its report section reads.
 REPORT_INPUTS = []
 
@@ -17,6 +19,8 @@ rule run_case:
         out=lambda wc: f"results/runs/{wc.case}/{wc.variant}",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"  # seconds each; on a cluster one job with the drag studies (the drag tests are its only users)
     log:
         "results/logs/run/{case}/{variant}.log",
     threads: 1

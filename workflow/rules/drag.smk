@@ -14,11 +14,13 @@ REPORT_INPUTS += [
     "results/metrics/table1.json",
     "results/tables/table1.csv",
     "results/tables/table1_hypotheses.csv",
-    "results/figures/table1.png",
     "results/metrics/two_streams.json",
-    "results/figures/two_streams_K10.png",
-    "results/figures/two_streams_K1000.png",
-]
+] + figure_inputs(["table1", "two_streams_K10", "two_streams_K1000"])
+
+# Figures are drawn from tables in a second or two: on a cluster, on the submitting node.
+localrules:
+    table1_figure,
+    two_streams_figures,
 
 
 rule table1:
@@ -28,11 +30,13 @@ rule table1:
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/table1.py",
     output:
-        table="results/tables/table1.csv",
-        hypotheses="results/tables/table1_hypotheses.csv",
+        table=report_table("results/tables/table1.csv", "table1", "Drag only"),
+        hypotheses=report_table("results/tables/table1_hypotheses.csv", "table1", "Drag only"),
         metrics="results/metrics/table1.json",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"
     log:
         "results/logs/table1.log",
     threads: 1
@@ -48,7 +52,7 @@ rule table1_figure:
         "results/tables/table1.csv",
         code="src/dustysph/studies/table1.py",
     output:
-        "results/figures/table1.png",
+        figure_outputs(["table1"], "table1", "Drag only"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -71,6 +75,8 @@ rule two_streams_metrics:
         "results/metrics/two_streams.json",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"
     log:
         "results/logs/two_streams_metrics.log",
     threads: 1
@@ -87,8 +93,7 @@ rule two_streams_figures:
         [p.replace("summary.json", "particles.csv") for p in TWO_STREAM_RUNS],
         code="src/dustysph/studies/two_streams.py",
     output:
-        "results/figures/two_streams_K10.png",
-        "results/figures/two_streams_K1000.png",
+        figure_outputs(["two_streams_K10", "two_streams_K1000"], "two_streams", "Drag only"),
     conda:
         "../envs/dustysph.yaml"
     log:

@@ -7,6 +7,9 @@ configfile: "workflow/config/performance.yaml"
 PERF_CONFIG = "workflow/config/performance.yaml"
 PERF_WP = config["performance"]["work_precision"]
 PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
+PERF_FIGURES = [f"work_precision_{scene}" for scene in PERF_WP_SCENES] + [
+    "work_precision_split", "stability_two_stage", "stability_explicit", "sweeps_orders", "scaling",
+]
 
 REPORT_INPUTS += [
     "results/metrics/work_precision.json",
@@ -24,13 +27,7 @@ REPORT_INPUTS += [
     "results/tables/scaling.csv",
     "results/tables/economy_cases.csv",
     "results/tables/economy_cheapest.csv",
-] + expand("results/figures/work_precision_{scene}.png", scene=PERF_WP_SCENES) + [
-    "results/figures/work_precision_split.png",
-    "results/figures/stability_two_stage.png",
-    "results/figures/stability_explicit.png",
-    "results/figures/sweeps_orders.png",
-    "results/figures/scaling.png",
-]
+] + figure_inputs(PERF_FIGURES)
 
 localrules:
     perf_figures,
@@ -46,8 +43,8 @@ rule perf_work_precision_drag:
     output:
         "results/metrics/work_precision.json",
         "results/tables/work_precision.csv",
-        "results/tables/work_precision_cheapest.csv",
-        "results/tables/work_precision_orders.csv",
+        report_table("results/tables/work_precision_cheapest.csv", "perf_work_precision_drag", "Performance"),
+        report_table("results/tables/work_precision_orders.csv", "perf_work_precision_drag", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -97,7 +94,7 @@ rule perf_stability_drag:
         "results/tables/stability_explicit_bisection.csv",
         "results/tables/stability_two_stage_one_pair.csv",
         "results/tables/stability_two_stage_oscillation.csv",
-        "results/tables/stability_same_dt_K1000.csv",
+        report_table("results/tables/stability_same_dt_K1000.csv", "perf_stability", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -120,7 +117,7 @@ rule perf_stability_courant:
         code="src/dustysph/studies/stability.py",
     output:
         "results/metrics/stability_courant.json",
-        "results/tables/stability_courant.csv",
+        report_table("results/tables/stability_courant.csv", "perf_stability", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -145,7 +142,7 @@ rule perf_sweeps:
     output:
         "results/metrics/sweeps.json",
         "results/tables/sweeps_infinite_drag.csv",
-        "results/tables/sweeps_satisfactory.csv",
+        report_table("results/tables/sweeps_satisfactory.csv", "perf_sweeps", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -169,7 +166,7 @@ rule perf_scaling:
         code="src/dustysph/studies/performance.py",
     output:
         "results/metrics/performance.json",
-        "results/tables/scaling.csv",
+        report_table("results/tables/scaling.csv", "perf_scaling", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -193,9 +190,9 @@ rule perf_economy:
         code="src/dustysph/studies/economy.py",
     output:
         "results/metrics/economy.json",
-        "results/tables/economy_cases.csv",
+        report_table("results/tables/economy_cases.csv", "perf_economy", "Performance"),
         "results/tables/economy_trials.csv",
-        "results/tables/economy_cheapest.csv",
+        report_table("results/tables/economy_cheapest.csv", "perf_economy", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -225,12 +222,7 @@ rule perf_figures:
         "results/tables/scaling.csv",
         code="src/dustysph/studies/performance_figures.py",
     output:
-        expand("results/figures/work_precision_{scene}.png", scene=PERF_WP_SCENES),
-        "results/figures/work_precision_split.png",
-        "results/figures/stability_two_stage.png",
-        "results/figures/stability_explicit.png",
-        "results/figures/sweeps_orders.png",
-        "results/figures/scaling.png",
+        figure_outputs(PERF_FIGURES, "perf_figures", "Performance"),
     conda:
         "../envs/dustysph.yaml"
     log:

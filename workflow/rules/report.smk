@@ -1,5 +1,11 @@
 # The claims verdicts, the provenance record, and the HTML and PDF reports.
 
+# Seconds each, reading only files: on a cluster, on the submitting node.
+localrules:
+    provenance,
+    claims,
+    report,
+
 
 rule provenance:
     """Git commit, versions, and the hash of every resolved case that was run."""
@@ -24,7 +30,7 @@ rule claims:
         REPORT_INPUTS,
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
     output:
-        "results/claims.csv",
+        report("results/claims.csv", caption="../report/claims.rst", category="Report"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -49,8 +55,8 @@ rule report:
         "report/templates/report.typ.j2",
         expand("report/sections/{name}.yaml", name=glob_wildcards("report/sections/{name}.yaml").name),
     output:
-        html="report/dustysph.html",
-        pdf="report/dustysph.pdf",
+        html=report("report/dustysph.html", caption="../report/report.rst", category="Report"),
+        pdf=report("report/dustysph.pdf", caption="../report/report.rst", category="Report"),
     conda:
         "../envs/dustysph.yaml"
     log:

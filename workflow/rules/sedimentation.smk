@@ -12,15 +12,17 @@ SED_TABLES = [
     for name in ("runs", "summary", "frames", "series", "kynch", "profiles", "gradient")
 ]
 SED_FIGURES = [
-    f"results/figures/sedimentation_{name}.png"
-    for name in ("fig4", "fig5", "fig6", "fig7", "kynch", "gradient", "walls")
+    f"sedimentation_{name}" for name in ("fig4", "fig5", "fig6", "fig7", "kynch", "gradient", "walls")
 ]
 
 REPORT_INPUTS += [
     "results/metrics/sedimentation.json",
     "results/metrics/sedimentation_walls.json",
     "results/tables/sedimentation_summary.csv",
-] + SED_FIGURES
+] + figure_inputs(SED_FIGURES)
+
+localrules:
+    sedimentation_figures,
 
 
 rule sedimentation_layer:
@@ -31,10 +33,12 @@ rule sedimentation_layer:
         config="workflow/config/sedimentation.yaml",
         paper="src/dustysph/data/paper_sedimentation.yaml",
     output:
-        SED_TABLES,
+        [report_table(t, "sedimentation_layer", "Dust layer") if t.endswith("_summary.csv") else t for t in SED_TABLES],
         metrics="results/metrics/sedimentation.json",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "sedimentation"
     log:
         "results/logs/sedimentation_layer.log",
     threads: 1
@@ -56,6 +60,8 @@ rule sedimentation_walls:
         metrics="results/metrics/sedimentation_walls.json",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "sedimentation"
     log:
         "results/logs/sedimentation_walls.log",
     threads: 1
@@ -74,7 +80,7 @@ rule sedimentation_figures:
         code="src/dustysph/studies/sedimentation.py",
         config="workflow/config/sedimentation.yaml",
     output:
-        SED_FIGURES,
+        figure_outputs(SED_FIGURES, "sedimentation_figures", "Dust layer"),
     conda:
         "../envs/dustysph.yaml"
     log:

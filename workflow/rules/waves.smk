@@ -9,16 +9,17 @@ WAVES_CODE = [
     "src/dustysph/theory/waves.py",
 ]
 
+WAVES_FIGURES = ["waves_fig3", "waves_pulse_speed", "waves_dispersion", "waves_overdamping"]
+
 REPORT_INPUTS += [
     "results/metrics/waves.json",
     "results/metrics/waves_dispersion.json",
     "results/tables/waves_pulse_summary.csv",
     "results/tables/waves_dispersion_summary.csv",
-    "results/figures/waves_fig3.png",
-    "results/figures/waves_pulse_speed.png",
-    "results/figures/waves_dispersion.png",
-    "results/figures/waves_overdamping.png",
-]
+] + figure_inputs(WAVES_FIGURES)
+
+localrules:
+    waves_figures,
 
 
 rule waves_pulse:
@@ -31,12 +32,12 @@ rule waves_pulse:
     output:
         metrics="results/metrics/waves.json",
         table="results/tables/waves_pulse.csv",
-        summary="results/tables/waves_pulse_summary.csv",
+        summary=report_table("results/tables/waves_pulse_summary.csv", "waves_pulse", "Waves"),
         profiles="results/tables/waves_fig3.csv",
     conda:
         "../envs/dustysph.yaml"
-    conda:
-        "../envs/dustysph.yaml"
+    group:
+        "waves"
     log:
         "results/logs/waves_pulse.log",
     threads: 1
@@ -56,12 +57,12 @@ rule waves_dispersion:
     output:
         metrics="results/metrics/waves_dispersion.json",
         table="results/tables/waves_dispersion.csv",
-        summary="results/tables/waves_dispersion_summary.csv",
+        summary=report_table("results/tables/waves_dispersion_summary.csv", "waves_dispersion", "Waves"),
         theory="results/tables/waves_dispersion_theory.csv",
     conda:
         "../envs/dustysph.yaml"
-    conda:
-        "../envs/dustysph.yaml"
+    group:
+        "waves"
     log:
         "results/logs/waves_dispersion.log",
     threads: 1
@@ -82,12 +83,7 @@ rule waves_figures:
         paper="src/dustysph/data/paper_waves.yaml",
         code="src/dustysph/studies/waves.py",
     output:
-        "results/figures/waves_fig3.png",
-        "results/figures/waves_pulse_speed.png",
-        "results/figures/waves_dispersion.png",
-        "results/figures/waves_overdamping.png",
-    conda:
-        "../envs/dustysph.yaml"
+        figure_outputs(WAVES_FIGURES, "waves_figures", "Waves"),
     conda:
         "../envs/dustysph.yaml"
     log:

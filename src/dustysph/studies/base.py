@@ -1,7 +1,8 @@
-"""Shared plumbing of the studies: in-process runs and atomic outputs."""
+"""Shared plumbing of the studies: in-process runs, atomic outputs, and figures at print size."""
 
 from __future__ import annotations
 
+import csv
 import io
 import json
 from pathlib import Path
@@ -59,25 +60,147 @@ def write_csv(path, frame) -> None:
     atomic_write_text(path, frame.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
 
 
-def save_figure(fig, path) -> None:
-    """PNG bytes written atomically; matplotlib's PNG carries no timestamp."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120, metadata={"Software": None})
-    atomic_write_bytes(path, buf.getvalue())
-    import matplotlib.pyplot as plt
+# ---------------------------------------------------------------- figures
+#
+# Every figure is drawn at the size the report prints it (at 100 %, never scaled):
+# at most TEXT_WIDTH wide, the A4 text column of report/templates/report.typ.j2
+# (210 mm less two 20 mm margins = 6.69 in, less a little), with every text at
+# least MIN_FONT_PT at that size. save_figure checks both, and that no two tick
+# labels of an axis collide, so a figure that would print unreadably fails to be
+# written at all.
 
-    plt.close(fig)
+TEXT_WIDTH = 6.5      # inches: a full-width figure
+WIDE = (TEXT_WIDTH, 2.7)   # the usual row of two panels
+SINGLE = (4.6, 3.0)   # one panel
+MIN_FONT_PT = 7.0
+
+_RC = {
+    "figure.figsize": SINGLE, "figure.constrained_layout.use": True,
+    "font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "figure.titlesize": 8,
+    "xtick.labelsize": 7, "ytick.labelsize": 7, "legend.fontsize": 7, "legend.title_fontsize": 7,
+    "legend.framealpha": 0.85, "legend.borderaxespad": 0.3, "legend.handlelength": 1.8,
+    "legend.labelspacing": 0.3, "axes.grid": True, "grid.alpha": 0.3, "grid.linewidth": 0.5,
+    "axes.linewidth": 0.6, "lines.linewidth": 1.0, "lines.markersize": 3.5,
+    "xtick.major.width": 0.6, "ytick.major.width": 0.6,
+    # Deterministic vector output: text as paths (no font needed to view it), ids
+    # from a fixed salt instead of random ones, and (save_figure) no date.
+    "svg.fonttype": "path", "svg.hashsalt": "dustysph", "savefig.dpi": 200,
+}
 
 
 def mpl():
+    """matplotlib.pyplot, headless, with the report's print-size style."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    plt.rcParams.update({"figure.figsize": (6.4, 4.0), "axes.grid": True, "grid.alpha": 0.3,
-                         "font.size": 9, "legend.fontsize": 8})
+    plt.rcParams.update(_RC)
     return plt
+
+
+def _tidy_log_axes(fig) -> None:
+    """A log axis spanning under two decades gets plain labels at 1, 2, 5 × 10^k, and
+    no minor labels: matplotlib's default labels every minor tick there, and they collide."""
+    from matplotlib import ticker
+
+    for ax in fig.axes:
+        for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+            if axis.get_scale() != "log" or min(lo, hi) <= 0 or abs(np.log10(hi / lo)) >= 2:
+                continue
+            axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+            axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_locator(ticker.LogLocator(base=10, subs=np.arange(2, 10) * 1.0))
+            axis.set_minor_formatter(ticker.NullFormatter())
+
+
+def check_print_size(fig) -> None:
+    """Refuse a figure wider than the text, with text under MIN_FONT_PT, or with colliding tick labels."""
+    from matplotlib.text import Text
+
+    width, _ = fig.get_size_inches()
+    if width > TEXT_WIDTH + 1e-9:
+        raise ValueError(f"figure is {width:g} in wide; the report prints at most {TEXT_WIDTH} in")
+    renderer = fig.canvas.get_renderer()
+    fig.draw_without_rendering()
+    for text in fig.findobj(Text):
+        if text.get_visible() and text.get_text().strip() and text.get_fontsize() < MIN_FONT_PT - 1e-9:
+            raise ValueError(f"text {text.get_text()!r} is {text.get_fontsize():g} pt; at least {MIN_FONT_PT} pt")
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            labels = [t for t in axis.get_ticklabels(which="both") if t.get_visible() and t.get_text()]
+            boxes = [t.get_window_extent(renderer) for t in labels]
+            for i in range(len(boxes)):
+                for j in range(i + 1, len(boxes)):
+                    if boxes[i].overlaps(boxes[j]):
+                        raise ValueError(f"tick labels {labels[i].get_text()!r} and {labels[j].get_text()!r} collide")
+
+
+def _data_rows(fig) -> list[list]:
+    """Every line, point set and shaded area of the figure, in data coordinates, as drawn."""
+    from matplotlib.collections import PolyCollection
+
+    rows = []
+    for number, ax in enumerate(fig.axes, start=1):
+        panel = f"{number}: {ax.get_title()}" if ax.get_title() else str(number)
+        head = [" ".join(t.split()) for t in (panel, ax.get_xlabel(), ax.get_ylabel())]
+        to_data = ax.transData.inverted()
+
+        def as_drawn(artist, xy):
+            if artist.get_transform() == ax.transData:
+                return np.asarray(xy, dtype=float)
+            return to_data.transform(artist.get_transform().transform(xy))  # e.g. axhline: x spans the axes
+
+        def label(artist, kind):
+            name = artist.get_label()
+            return kind if not name or name.startswith("_") else name
+
+        for line in ax.get_lines():
+            xy = np.column_stack([np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)])
+            rows += [head + [label(line, "line"), "line", x, y] for x, y in as_drawn(line, xy)]
+        for coll in ax.collections:
+            if isinstance(coll, PolyCollection):  # fill_between bands
+                for path in coll.get_paths():
+                    rows += [head + [label(coll, "area"), "area", x, y] for x, y in as_drawn(coll, path.vertices)]
+            else:  # scatter
+                rows += [head + [label(coll, "points"), "points", x, y] for x, y in np.asarray(coll.get_offsets())]
+        for patch in ax.patches:
+            xy = patch.get_patch_transform().transform(patch.get_path().vertices)
+            rows += [head + [label(patch, "area"), "area", x, y] for x, y in as_drawn(patch, xy)]
+    return rows
+
+
+def figure_data_csv(fig) -> str:
+    """The CSV of what a figure draws: one row per point, tagged with its panel and series."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(["panel", "x_axis", "y_axis", "series", "kind", "x", "y"])
+    for row in _data_rows(fig):
+        writer.writerow(row[:5] + ["" if not np.isfinite(v) else f"{v:.10g}" for v in row[5:]])
+    return buf.getvalue()
+
+
+def save_figure(fig, path) -> None:
+    """The figure at print size, and beside it (same name, .csv) the data it draws.
+
+    ``.svg`` (vector; the default of the report's figures) or ``.png``; the
+    bytes are deterministic: no date, no software stamp, fixed SVG ids.
+    """
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    _tidy_log_axes(fig)
+    check_print_size(fig)
+    buf = io.BytesIO()
+    if path.suffix == ".svg":
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    elif path.suffix == ".png":
+        fig.savefig(buf, format="png", metadata={"Software": None})
+    else:
+        raise ValueError(f"{path}: a figure is .svg or .png")
+    atomic_write_text(path.with_suffix(".csv"), figure_data_csv(fig))
+    atomic_write_bytes(path, buf.getvalue())
+    plt.close(fig)
 
 
 def out_path(p) -> Path:

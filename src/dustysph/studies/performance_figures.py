@@ -47,20 +47,19 @@ def work_precision(out: Path) -> None:
     plt = base.mpl()
     frame = pd.read_csv(out / "tables" / "work_precision.csv")
     for scene, f in frame.groupby("scene", sort=False):
-        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.3), sharey=True)
         _work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
                              ["time to t_end, single core [s]", "pair updates to t_end"])
         axes[0].set_ylabel("max error / initial velocity spread")
         n_div = int(f["diverged"].sum())
         axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
         axes[1].set_title("error against pair updates")
-        axes[1].legend(ncol=2, fontsize=7, loc="lower left")
-        fig.tight_layout()
-        base.save_figure(fig, out / "figures" / f"work_precision_{scene}.png")
+        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
+        base.save_figure(fig, out / "figures" / f"work_precision_{scene}.svg")
 
     # time-stepping against pair-splitting error
     scenes = list(dict.fromkeys(frame["scene"]))
-    fig, axes = plt.subplots(1, len(scenes), figsize=(4 * len(scenes), 3.6), sharey=True)
+    fig, axes = plt.subplots(1, len(scenes), figsize=(base.TEXT_WIDTH, 3.3), sharey=True)
     for ax, scene in zip(np.atleast_1d(axes), scenes):
         f = frame[(frame["scene"] == scene) & frame["method"].isin(["BE x2", "two-stage x2"])]
         for method, g in f.groupby("method", sort=False):
@@ -73,14 +72,13 @@ def work_precision(out: Path) -> None:
         ax.set_title(scene)
         ax.set_xlabel("dt")
     np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
-    np.atleast_1d(axes)[0].legend(fontsize=7)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "work_precision_split.png")
+    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
+    base.save_figure(fig, out / "figures" / "work_precision_split.svg")
 
     wave_path = out / "tables" / "work_precision_wave.csv"
     if wave_path.exists():
         w = pd.read_csv(wave_path)
-        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.3), sharey=True)
         _work_precision_axes(axes, w, "error_dt", ["seconds", "pair_updates"],
                              ["time to t_end, single core [s]", "drag pair updates to t_end"])
         for method, g in w.groupby("method", sort=False):
@@ -90,16 +88,15 @@ def work_precision(out: Path) -> None:
         axes[0].set_ylabel("max velocity error / wave amplitude")
         axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
         axes[1].set_title("error against drag pair updates")
-        axes[1].legend(ncol=2, fontsize=7, loc="lower left")
-        fig.tight_layout()
-        base.save_figure(fig, out / "figures" / f"work_precision_{w['scene'].iloc[0]}.png")
+        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
+        base.save_figure(fig, out / "figures" / f"work_precision_{w['scene'].iloc[0]}.svg")
 
 
 def stability(out: Path) -> None:
     plt = base.mpl()
     amp = pd.read_csv(out / "tables" / "stability_two_stage_one_pair.csv")
     osc = pd.read_csv(out / "tables" / "stability_two_stage_oscillation.csv")
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.0))
     b = np.linspace(0.0, amp["b"].max(), 400)
     ax = axes[0]
     ax.plot(b, (1 - 0.4 * b) / (1 + 0.3 * b) ** 2, "C0-", lw=1, label="(4.4) two-stage")
@@ -114,7 +111,7 @@ def stability(out: Path) -> None:
     ax.set_xlabel("b = dt (m_a + m_j) s_aj r² (one pair)")
     ax.set_ylabel("relative velocity after one step / before")
     ax.set_title("one gas-dust pair, one sweep")
-    ax.legend(fontsize=7)
+    ax.legend()
     ax = axes[1]
     ax.semilogy(osc["step"], np.abs(osc["two_stage"]), "C0^-", label="|two-stage|")
     neg = osc["two_stage"] < 0
@@ -124,13 +121,12 @@ def stability(out: Path) -> None:
     ax.set_xlabel("step")
     ax.set_ylabel("|relative velocity| / initial")
     ax.set_title("b = 4 for several steps: the sign flips every step")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "stability_two_stage.png")
+    ax.legend(loc="lower left")
+    base.save_figure(fig, out / "figures" / "stability_two_stage.svg")
 
     bis = pd.read_csv(out / "tables" / "stability_explicit_bisection.csv")
     m = json.loads((out / "metrics" / "stability.json").read_text())
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    fig, ax = plt.subplots(figsize=(base.TEXT_WIDTH, 2.6))
     cases = list(dict.fromkeys(bis["case"]))
     for k, case in enumerate(cases):
         g = bis[bis["case"] == case]
@@ -146,9 +142,8 @@ def stability(out: Path) -> None:
     ax.set_xlim(0.4, 1.6)
     ax.set_xlabel("dt / (2/λ_max), λ_max the largest eigenvalue of the SPH drag matrix")
     ax.set_title("explicit Euler: bisection on dt in real runs (positions moving)")
-    ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "stability_explicit.png")
+    ax.legend(loc="upper left")
+    base.save_figure(fig, out / "figures" / "stability_explicit.svg")
 
 
 def sweeps(out: Path) -> None:
@@ -156,7 +151,7 @@ def sweeps(out: Path) -> None:
     f = pd.read_csv(out / "tables" / "sweeps_infinite_drag.csv")
     m = json.loads((out / "metrics" / "sweeps.json").read_text())
     couplings = list(dict.fromkeys(f["coupling"]))
-    fig, axes = plt.subplots(1, len(couplings), figsize=(5 * len(couplings), 3.8), sharey=True)
+    fig, axes = plt.subplots(1, len(couplings), figsize=(base.TEXT_WIDTH, 3.1), sharey=True)
     floor = 1e-13
     for ax, c in zip(np.atleast_1d(axes), couplings):
         g = f[f["coupling"] == c]
@@ -173,10 +168,9 @@ def sweeps(out: Path) -> None:
         ax.axhline(0.1, color="0.5", lw=0.7, ls="--")
         ax.set_title(f"{c}: {m[f'{c}_pairs_per_particle']:.0f} pairs per particle")
         ax.set_xlabel("sweeps n")
-    np.atleast_1d(axes)[0].set_ylabel("|Δv after n sweeps| / |Δv before| (infinite drag)")
-    np.atleast_1d(axes)[0].legend(fontsize=7)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "sweeps_orders.png")
+    np.atleast_1d(axes)[0].set_ylabel("|Δv after n sweeps| / |Δv before|\n(infinite drag)")
+    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=6)
+    base.save_figure(fig, out / "figures" / "sweeps_orders.svg")
 
 
 def scaling(out: Path) -> None:
@@ -184,7 +178,7 @@ def scaling(out: Path) -> None:
     f = pd.read_csv(out / "tables" / "scaling.csv")
     m = json.loads((out / "metrics" / "performance.json").read_text())
     n = f["n_per_phase"]
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.0))
     ax = axes[0]
     ax.loglog(n, f["seconds_per_step"], "ko-", label=f"whole step (slope {m['slope_seconds_per_step']:.3f})")
     ax.loglog(n, f["sweeps_seconds"], "C0^-", label=f"sweeps (slope {m['slope_sweeps']:.3f})")
@@ -196,7 +190,7 @@ def scaling(out: Path) -> None:
     ax.set_xlabel("particles per phase N")
     ax.set_ylabel("seconds per step")
     ax.set_title(f"two-stream lattice, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
-    ax.legend(fontsize=7)
+    ax.legend()
     ax = axes[1]
     ax.semilogx(n, f["pair_updates_per_s"], "C0^-", label="ours (numba, sequential)")
     if "reference_c_pair_updates_per_s" in f and f["reference_c_pair_updates_per_s"].notna().all():
@@ -207,10 +201,9 @@ def scaling(out: Path) -> None:
     ax.set_xlabel("particles per phase N")
     ax.set_ylabel("pair updates per second")
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize=7)
+    ax.legend()
     ax.set_title("sweep rate (timings of this machine)")
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "scaling.png")
+    base.save_figure(fig, out / "figures" / "scaling.svg")
 
 
 FIGURES = {"work_precision": work_precision, "stability": stability, "sweeps": sweeps, "scaling": scaling}

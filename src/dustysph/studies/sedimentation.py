@@ -477,22 +477,26 @@ def figures(cfg: dict, out: Path) -> None:
         ax.set_ylabel("density (mass/length)")
         ax.set_title(f"Densities at t = {g.t.iloc[0]:.3f} (rest start)")
         ax.legend(loc="lower left")
-        base.save_figure(fig, figs / f"{fname}.png")
+        base.save_figure(fig, figs / f"{fname}.svg")
 
-    # Fig 5: velocities at 0.433, rest and equilibrium starts.
-    fig, axes = plt.subplots(1, 2, figsize=(9.6, 4.0), sharey=True)
-    for ax, run, title in ((axes[0], "rest", "rest start (the paper's)"),
-                           (axes[1], "equilibrium_quasi_static", "equilibrium start")):
+    # Fig 5: velocities at 0.433, rest and equilibrium starts; gas (top) and dust (bottom)
+    # each on its own velocity range (on one axis the gap between them left half the panel blank).
+    fig, axes = plt.subplots(2, 2, figsize=(base.TEXT_WIDTH, 3.9), sharex=True, sharey="row")
+    for col, (run, title) in enumerate((("rest", "rest start (the paper's)"),
+                                        ("equilibrium_quasi_static", "equilibrium start"))):
         g, d = sel(run, "fig5_6", "gas"), sel(run, "fig5_6", "dust")
-        ax.plot(g.x, g.v + offset, ".-", ms=3, lw=0.8, label=f"gas v_g + {offset:g}")
-        ax.plot(d.x, d.v + offset, "o", ms=3, label=f"dust v_d + {offset:g}")
-        ax.plot(g.x, g.v_quasi_static + offset, "k--", lw=0.8, label=f"quasi-static v_g + {offset:g}")
-        ax.axhline(offset, color="0.5", lw=0.5)
-        ax.set_xlabel("x (length)")
-        ax.set_title(f"{title}, t = {g.t.iloc[0]:.3f}")
-        ax.legend(loc="best")
-    axes[0].set_ylabel("velocity + offset (length/time)")
-    base.save_figure(fig, figs / "sedimentation_fig5.png")
+        top, bottom = axes[0][col], axes[1][col]
+        top.plot(g.x, g.v + offset, ".-", ms=3, lw=0.8, label=f"gas v_g + {offset:g}")
+        top.plot(g.x, g.v_quasi_static + offset, "k--", lw=0.8, label=f"quasi-static v_g + {offset:g}")
+        top.axhline(offset, color="0.5", lw=0.5)
+        bottom.plot(d.x, d.v + offset, "o", color="C1", ms=3, label=f"dust v_d + {offset:g}")
+        bottom.set_xlabel("x (length)")
+        top.set_title(f"{title}, t = {g.t.iloc[0]:.3f}")
+    axes[0][0].set_ylabel(f"gas v_g + {offset:g}\n(length/time)")
+    axes[1][0].set_ylabel(f"dust v_d + {offset:g}\n(length/time)")
+    axes[0][0].legend(loc="lower center")
+    axes[1][0].legend(loc="lower right")
+    base.save_figure(fig, figs / "sedimentation_fig5.svg")
 
     # Fig 7: close-up of the gas density at 0.161 with the fitted and (7.7) gradients.
     runs = pd.read_csv(tables / "sedimentation_runs.csv").set_index("run")
@@ -512,11 +516,11 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_ylabel("gas density ρ_g (mass/length)")
     ax.set_title(f"Close-up at t = {g.t.iloc[0]:.3f} (outside: fit {r.grad_outside:.3f}, "
                  f"theory {r.grad_outside_theory:.3f})")
-    ax.legend()
-    base.save_figure(fig, figs / "sedimentation_fig7.png")
+    ax.legend(loc="lower left")
+    base.save_figure(fig, figs / "sedimentation_fig7.svg")
 
     # Front and rear against time, and the profiles at 0.433, against both kinematic theories.
-    fig, axes = plt.subplots(1, 2, figsize=(10.4, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.7))
     ax = axes[0]
     for run, style in (("rest", "-"), ("rest_summation", "-."), ("equilibrium", ":")):
         s = se[se.run == run]
@@ -529,7 +533,6 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_xlabel("kinematic time t − τ(1 − e^(−t/τ)) (time)")
     ax.set_ylabel("x of the lowest / highest dust particle (length)")
     ax.set_title("Front and rear of the layer")
-    ax.legend(fontsize=6, loc="lower left")
     ax = axes[1]
     ax.plot(pr.x, pr.constant_dv, "k--", lw=0.8, label="constant ΔV (7.12)")
     ax.plot(pr.x, pr.constant_k, color="0.5", lw=2, alpha=0.6, label="constant K (Godunov)")
@@ -540,11 +543,18 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_xlabel("x (length)")
     ax.set_ylabel("θ_d / θ̂_d")
     ax.set_title(f"Dust fraction at t = 0.433 (kinematic time {pr.t_kinematic.iloc[0]:.3f})")
-    ax.legend(fontsize=7)
-    base.save_figure(fig, figs / "sedimentation_kynch.png")
+    handles, labels = [], []
+    for a in axes:
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    fig.legend(handles, labels, loc="outside lower center", ncol=3)
+    base.save_figure(fig, figs / "sedimentation_kynch.svg")
 
-    # Gas density gradient inside and outside the layer against (7.7).
-    fig, ax = plt.subplots()
+    # Gas density gradient inside and outside the layer against (7.7); the legend below
+    # the axes (inside, it covered the data).
+    fig, ax = plt.subplots(figsize=(base.SINGLE[0], 3.6))
     for run, mk, col in (("rest", "o", "C0"), ("equilibrium_quasi_static", "s", "C1")):
         d = gr[gr.run == run]
         ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=f"SPH −dρ_g/dx, {run} start")
@@ -554,8 +564,8 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_xlabel("x (length)")
     ax.set_ylabel("−dρ_g/dx (mass/length²)")
     ax.set_title(f"Gas density gradient at t = {d.t.iloc[0]:.3f}")
-    ax.legend()
-    base.save_figure(fig, figs / "sedimentation_gradient.png")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=1)
+    base.save_figure(fig, figs / "sedimentation_gradient.svg")
 
     # The walls: largest gas speed of the dust-free atmosphere.
     fig, ax = plt.subplots()
@@ -569,7 +579,7 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_ylabel("max |v_g| (length/time)")
     ax.set_title("Atmosphere without dust between the walls")
     ax.legend()
-    base.save_figure(fig, figs / "sedimentation_walls.png")
+    base.save_figure(fig, figs / "sedimentation_walls.svg")
 
 
 def main(argv=None) -> int:

@@ -168,23 +168,37 @@ def compute(case_path: Path) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
 def figure(out: Path) -> None:
     plt = base.mpl()
     table = pd.read_csv(out / "tables" / "table1.csv")
-    fig, axes = plt.subplots(1, 3, figsize=(10, 3.4), sharey=False)
+    fig, axes = plt.subplots(1, 3, figsize=(base.TEXT_WIDTH, 2.75))
     for ax, (k, sub) in zip(axes, table.groupby("K")):
         n = sub["t/dt"]
         ax.plot(n, sub["exact_sph"], "k-", label="exact (SPH system)")
-        ax.plot(n, sub["exact_continuum"], "k:", label="exp(-Kt/ρ̂_d)")
-        ax.plot(n, sub["A"], "o-", color="C0", label="A two-stage (ours)")
-        ax.plot(n, sub["B"], "s-", color="C3", label="B backward Euler (ours)")
-        ax.plot(n, sub["paper_A"], "x", color="C0", ms=8, label="A (paper)")
-        ax.plot(n, sub["paper_B"], "+", color="C3", ms=9, label="B (paper)")
-        ax.plot(n, sub["paper_exact"], "*", color="k", ms=6, label="Exact (paper)")
+        ax.plot(n, sub["exact_continuum"], "k:", label="exp(−Kt/ρ̂_d)")
+        ax.plot(n, sub["A"], "o-", color="C0", ms=3, label="A two-stage (ours)")
+        ax.plot(n, sub["B"], "s-", color="C3", ms=3, label="B backward Euler (ours)")
+        ax.plot(n, sub["paper_A"], "x", color="C0", ms=6, label="A (paper)")
+        ax.plot(n, sub["paper_B"], "+", color="C3", ms=7, label="B (paper)")
+        ax.plot(n, sub["paper_exact"], "*", color="k", ms=5, label="Exact (paper)")
         ax.set_title(f"K = {k:g}")
         ax.set_xlabel("step t/dt (dt = 0.003)")
-        ax.set_yscale("log" if k >= 1 else "linear")
+        if k >= 1:
+            # Log scale, limited to the data: the continuum exp(-Kt/ρ̂_d) falls to 1e-20 and
+            # leaves the panel. The paper prints 0.000 (below 0.0005) where ours is ~3e-4.
+            ours = sub[["exact_sph", "A", "B"]].to_numpy().ravel()
+            ax.set_yscale("log")
+            ax.set_ylim(0.3 * ours[ours > 0].min(), 2.0 * sub[["exact_sph", "A", "B"]].to_numpy().max())
+            for col, colour in (("paper_A", "C0"), ("paper_B", "C3"), ("paper_exact", "k")):
+                zero = sub[col] == 0
+                ax.plot(n[zero], np.full(zero.sum(), 5e-4), "v", color=colour, mfc="none", ms=4,
+                        label="paper 0.000, drawn at 5e-4" if col == "paper_exact" else None)
     axes[0].set_ylabel("dust velocity v_j (v_j(0) = 1)")
-    axes[0].legend(loc="lower left")
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "table1.png")
+    handles, labels = [], []
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    fig.legend(handles, labels, loc="outside lower center", ncol=4)
+    base.save_figure(fig, out / "figures" / "table1.svg")
 
 
 def main(argv=None) -> int:

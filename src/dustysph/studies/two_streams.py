@@ -86,24 +86,22 @@ def compute(runs: Path, case_path: Path) -> dict:
 
 def figure(runs: Path, out: Path) -> None:
     plt = base.mpl()
-    for K, fig_no in zip(KS, (1, 2)):
-        fig, axes = plt.subplots(2, 4, figsize=(11, 5), sharex=True, sharey=True)
+    for K in KS:
+        fig, axes = plt.subplots(2, 4, figsize=(base.TEXT_WIDTH, 3.6), sharex=True, sharey=True)
         for row, scheme in enumerate(("backward_euler", "two_stage")):
             df = pd.read_csv(run_dir(runs, K, scheme) / "particles.csv")
             for ax, step in zip(axes[row], FRAMES):
                 fr = df[df["step"] == step]
                 g, d = fr[fr["phase"] == "gas"], fr[fr["phase"] == "dust"]
-                ax.plot(g["x"], g["v"], "o", mfc="none", ms=4, label="gas")
-                ax.plot(d["x"], d["v"], ".", color="k", ms=4, label="dust")
-                ax.axhline(1.0, color="0.6", lw=0.8, ls="--")
-                ax.set_title(f"{scheme.replace('_', ' ')}, step {step}", fontsize=8)
+                ax.plot(g["x"], g["v"], "o", mfc="none", ms=3, mew=0.6, label="gas")
+                ax.plot(d["x"], d["v"], ".", color="k", ms=3, label="dust")
+                ax.axhline(1.0, color="0.6", lw=0.8, ls="--", label="centre of mass")
+                ax.set_title(f"{'BE' if scheme == 'backward_euler' else 'two-stage'}, step {step}")
                 if row == 1:
                     ax.set_xlabel("x")
             axes[row][0].set_ylabel("velocity v")
-        axes[0][0].legend(loc="lower left")
-        fig.suptitle(f"Fig. {fig_no}: two streams, K = {K}, dt = 0.003 (circles gas, dots dust)")
-        fig.tight_layout()
-        base.save_figure(fig, out / "figures" / f"two_streams_K{K}.png")
+        fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
+        base.save_figure(fig, out / "figures" / f"two_streams_K{K}.svg")
 
 
 def main(argv=None) -> int:

@@ -21,8 +21,8 @@ linearised SPH operator and the drag-smoothed continuum
 (results/metrics/waves_dispersion.json, results/tables/waves_dispersion.csv,
 results/tables/waves_dispersion_theory.csv).
 
-``figures`` draws results/figures/waves_fig3.png, waves_pulse_speed.png,
-waves_dispersion.png and waves_overdamping.png from those tables alone.
+``figures`` draws results/figures/waves_fig3.svg, waves_pulse_speed.svg,
+waves_dispersion.svg and waves_overdamping.svg (each with the CSV of what it draws) from those tables alone.
 """
 
 from __future__ import annotations
@@ -493,7 +493,7 @@ def figures(out: Path) -> None:
     th = pd.read_csv(out / "tables" / "waves_dispersion_theory.csv")
 
     # Fig. 3 regenerated
-    fig, axes = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(base.TEXT_WIDTH, 4.4), sharex=True)
     paper = base.paper("waves")["reported"]
     first = {r.label: r for r in pulse.itertuples()}
     titles = {v: f"{'stated' if v == 'stated' else 'consistent'}: θ_g = {first[v].theta_g:g}, "
@@ -508,14 +508,13 @@ def figures(out: Path) -> None:
             ax.plot(g.x, g.v, "o-", ms=2.5, lw=0.8, color=col, label=f"gas, t = {t:.2f}")
             ax.plot(d.x, d.v, "x", ms=2.5, color=col)
             ax.plot(lt.x, lt.v, "--", lw=0.8, color=col)
-        ax.set_title(titles[variant], fontsize=9)
+        ax.set_title(titles[variant])
         ax.set_ylabel("velocity v / c0")
         ax.legend(ncol=2, loc="upper right")
     axes[1].set_xlabel("x")
     axes[0].text(0.01, 0.95, "dots: gas, x: dust, dashed: exact linear theory", transform=axes[0].transAxes,
                  fontsize=7, va="top")
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "waves_fig3.png")
+    base.save_figure(fig, out / "figures" / "waves_fig3.svg")
 
     # pulse speed against h/dx and against h / (c t_s)
     cons = pulse[pulse.label.str.startswith("consistent_h") | (pulse.label == "consistent")]
@@ -523,7 +522,7 @@ def figures(out: Path) -> None:
     boxes = pulse[pulse.label.str.startswith("consistent_L") | (pulse.label == "consistent")]
     boxes = boxes.drop_duplicates("box_length").sort_values("h_over_c_ts")
     c72 = float(cons.c_infinite_drag.iloc[0])
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.0, 3.6))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.0))
     a1.plot(cons.h_over_dx, cons.speed, "o-", label="SPH run (half-separation)")
     a1.plot(cons.h_over_dx, cons.speed_right, "^", ms=3, label="right half")
     a1.plot(cons.h_over_dx, cons.speed_left, "v", ms=3, label="left half")
@@ -534,21 +533,20 @@ def figures(out: Path) -> None:
     a1.axhspan(c_p * (1 - dv), c_p * (1 + dv), color="0.85", label=f"paper: {c_p:g} ± {100 * dv:g} %")
     a1.set_xlabel("h / Δx")
     a1.set_ylabel("pulse speed / c0")
-    a1.set_title(f"θ_g = {first['consistent'].theta_g:g}, box length {first['consistent'].box_length:g}", fontsize=9)
-    a1.legend(fontsize=6)
+    a1.set_title(f"θ_g = {first['consistent'].theta_g:g}, box length {first['consistent'].box_length:g}")
+    a1.legend()
     a2.semilogx(boxes.h_over_c_ts, boxes.speed, "o-", label="SPH run")
     a2.semilogx(boxes.h_over_c_ts, boxes.speed_sph_linear, "s--", ms=3, label="linearised SPH")
     a2.semilogx(boxes.h_over_c_ts, boxes.speed_linear_theory, "k:", label="exact linear, K = 500")
     a2.axhline(c72, color="k", lw=0.8, label="(7.2)")
     a2.set_xlabel("h / (c_f t_s)  (box length varied)")
     a2.set_ylabel("pulse speed / c0")
-    a2.set_title(f"h = {first['consistent'].h_over_dx:g} Δx", fontsize=9)
-    a2.legend(fontsize=6)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "waves_pulse_speed.png")
+    a2.set_title(f"h = {first['consistent'].h_over_dx:g} Δx")
+    a2.legend()
+    base.save_figure(fig, out / "figures" / "waves_pulse_speed.svg")
 
     # dispersion curves
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(base.TEXT_WIDTH, 5.2), sharex=True)
     a1.semilogx(th.K, th.phase_speed_exact, "k-", lw=1.2, label="exact (cubic)")
     a2.loglog(th.K, th.damping_rate_exact, "k-", lw=1.2, label="exact (cubic)")
     marks = {0: "o", 1: "s", 2: "^", 3: "D"}
@@ -569,15 +567,19 @@ def figures(out: Path) -> None:
             a2.loglog(th.K, th[key], "--", color=col, lw=0.8, label=f"drag-smoothed theory, {n}, h = {hx:g} Δx")
     a1.axhline(float(th.phase_speed_exact.iloc[0]), color="0.5", lw=0.5)
     a1.set_ylabel("phase speed / c0")
-    a1.legend(fontsize=6)
     a2.set_ylabel("damping rate γ (1/time)")
     a2.set_xlabel("drag coefficient K")
-    a2.legend(fontsize=6)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "waves_dispersion.png")
+    handles, labels = [], []  # one legend below both panels (inside, it covered the data)
+    for ax in (a1, a2):
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    fig.legend(handles, labels, loc="outside lower center", ncol=2)
+    base.save_figure(fig, out / "figures" / "waves_dispersion.svg")
 
     # over-damping: relative damping error against h / (c t_s)
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    fig, ax = plt.subplots(figsize=(base.TEXT_WIDTH, 3.3))
     for i, lab in enumerate(disp.label.unique()):
         sub = disp[(disp.label == lab) & (disp.K > 0) & disp.stable.astype(bool)].sort_values("h_over_c_ts")
         n, hx = int(sub.n.iloc[0]), float(sub.h_over_dx.iloc[0])
@@ -590,10 +592,9 @@ def figures(out: Path) -> None:
     ax.axvline(1.0, color="0.5", lw=0.8, label="h = c t_s")
     ax.set_xlabel("h / (c_f t_s)")
     ax.set_ylabel("|γ_SPH / γ_exact − 1|")
-    ax.set_title("dotted: linearised SPH operator (no time stepping); dashed: drag-smoothed theory", fontsize=8)
-    ax.legend(fontsize=6)
-    fig.tight_layout()
-    base.save_figure(fig, out / "figures" / "waves_overdamping.png")
+    ax.set_title("dotted: linearised SPH operator (no time stepping); dashed: drag-smoothed theory")
+    ax.legend()
+    base.save_figure(fig, out / "figures" / "waves_overdamping.svg")
 
 
 def main(argv=None) -> int:

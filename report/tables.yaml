@@ -1,0 +1,152 @@
+# How the report lays out each table (report/build.py reads this through `layout:` in
+# report.yaml). Only layout lives here: which columns a table shows (the rest stay in its
+# CSV, which the report links), their headers with units, which long text becomes
+# footnotes, whether it is transposed, and whether it goes to the appendix (by default a
+# table of more than 15 rows does). A table wider than the text is split into parts
+# automatically, its first column repeated.
+#
+# Units: the paper's code units are named by their dimension in brackets ([time],
+# [length/time]); [s] is wall-clock time on the machine that ran the workflow; ratios,
+# counts and errors relative to a stated scale have no unit.
+
+headers:   # every table: CSV column -> header
+  K: "K"
+  dt: "dt [time]"
+  steps: "steps"
+  sweeps: "sweeps"
+  scheme: "scheme"
+  scene: "scene"
+  method: "method"
+  run: "run"
+  case: "case"
+  seconds: "time [s]"
+  wall_seconds: "wall time [s]"
+  pair_updates: "pair updates"
+  diverged: "diverged"
+  n_gas: "gas particles"
+  n_dust: "dust particles"
+
+tables:
+  results/tables/table1.csv:
+    headers:
+      t/dt: "step t/dt"
+      paper_exact: "paper Exact"
+      paper_A: "paper A"
+      paper_B: "paper B"
+      exact_continuum: "exp(−Kt/ρ̂_d)"
+      exact_sph: "exact, SPH"
+      A: "A, ours"
+      B: "B, ours"
+    note: "Dust velocity v_j in units of v_j(0) = 1, at dt = 0.003."
+
+  results/tables/table1_hypotheses.csv:
+    headers:
+      column: "paper column"
+      placement: "gas placement"
+      sweep_dt: "time per sweep"
+      candidate: "candidate"
+      max_dev: "largest |deviation|"
+      rms_dev: "rms deviation"
+    note: "Deviations in units of v_j(0) = 1."
+
+  results/tables/waves_pulse_summary.csv:
+    headers:
+      L: "L [length]"
+      A/c0: "amplitude / c0"
+      "(7.2)": "(7.2) / c0"
+      exact linear: "exact linear / c0"
+      linearised SPH: "linearised SPH / c0"
+      SPH run: "SPH run / c0"
+      right half: "right half / c0"
+      left half: "left half / c0"
+    note: "Pulse speeds in units of the gas sound speed c0."
+
+  results/tables/waves_dispersion_summary.csv:
+    headers:
+      c exact: "c exact / c0"
+      c linearised SPH: "c linearised SPH / c0"
+      c SPH run: "c SPH run / c0"
+      γ exact: "γ exact [1/time]"
+      γ linearised SPH: "γ linearised SPH [1/time]"
+      γ SPH run: "γ SPH run [1/time]"
+    note: "c: phase speed; γ: damping rate."
+
+  results/tables/sedimentation_summary.csv:
+    transpose: true
+    headers:
+      run: "run"
+      delta_v: "ΔV at t = 0.433 [length/time]"
+      delta_v_76: "ΔV of (7.6) [length/time]"
+      delta_v_late_ratio: "ΔV / (7.6), mean over t > 0.22"
+      v_gas_layer: "gas velocity in the layer [length/time]"
+      v_gas_quasi_static: "quasi-static gas velocity [length/time]"
+      rear: "highest dust particle [length]"
+      rear_constant_dv: "rear, constant-ΔV theory [length]"
+      rear_constant_k: "rear, constant-K theory [length]"
+      follows: "nearer theory"
+      thickness_ratio: "thickness / initial"
+      rear_kink: "rear kink"
+      grad_inside: "dρ_g/dx inside, t = 0.161 [mass/length²]"
+      grad_inside_theory: "dρ_g/dx of (7.7) [mass/length²]"
+
+  results/tables/work_precision_cheapest.csv:
+    headers:
+      tolerance: "error reached"
+      by: "cheapest by"
+      error: "error"
+    note: "Error: the largest velocity error over all particles and steps, in units of the initial velocity spread."
+
+  results/tables/work_precision_orders.csv:
+    headers:
+      order_total: "order, total"
+      order_time: "order, time-stepping"
+      order_split: "order, pair splitting"
+
+  results/tables/stability_same_dt_K1000.csv:
+    footnotes: [reason]
+    headers:
+      dt_sub_K: "K × dt per sweep"
+      diverged_step: "diverged at step"
+      reason: "why it stopped"
+      dv_final: "final Δv [length/time]"
+      error_vs_exact_interior: "error against exact (interior)"
+
+  results/tables/stability_courant.csv:
+    headers:
+      drag: "drag"
+      courant: "c dt / h"
+      grown: "short-wave mode grown"
+
+  results/tables/sweeps_satisfactory.csv:
+    headers:
+      b_max: "largest b"
+      error: "error, every step"
+      error_final: "error, last step"
+      error_time: "time-stepping part"
+      error_split: "pair-splitting part"
+    note: "Errors in units of the initial velocity spread."
+
+  results/tables/scaling.csv:
+    show: [n_per_phase, n_pairs, seconds_per_step, sweeps_seconds, pair_finding_seconds,
+           coefficients_seconds, pair_updates_per_s, reference_c_pair_updates_per_s, ratio_to_reference_c]
+    headers:
+      n_per_phase: "N per phase"
+      n_pairs: "pairs"
+      seconds_per_step: "step [s]"
+      sweeps_seconds: "sweeps [s]"
+      pair_finding_seconds: "pair finding [s]"
+      coefficients_seconds: "coefficients [s]"
+      pair_updates_per_s: "pair updates [1/s]"
+      reference_c_pair_updates_per_s: "C loop, pair updates [1/s]"
+      ratio_to_reference_c: "ours / C loop"
+
+  results/tables/economy_cases.csv:
+    headers:
+      physics: "physics"
+      stepper: "stepper"
+
+  results/tables/economy_cheapest.csv:
+    headers:
+      checks: "checks passed"
+      resolution: "resolution × default"
+      dt_factor: "dt × default"

@@ -1,0 +1,164 @@
+"""The PDF report's text layer: no word outside the margins, none printed over another.
+
+Read with pypdfium2 (the `test` extra: a wheel with PDFium inside, so CI needs no system
+package). Every word's box (the union of its characters' tight glyph boxes) is taken from
+the text layer, page by page:
+
+* outside the margins: a box beyond the text area of report/build.py's PAGE by more than
+  MARGIN_SLACK_PT, except the page number centred in the footer;
+* overprinted: two words whose boxes overlap by more than OVERLAP_FRACTION of the smaller
+  one (words on neighbouring lines touch at most by a descender).
+
+The check runs on the fixture report (always) and on the real report/dustysph.pdf when the
+workflow has built it (CI runs the workflow first); a deliberately broken page shows that the
+check does fail.
+"""
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pdfium = pytest.importorskip("pypdfium2")
+import pypdfium2.raw as pdfium_c  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+REPORT_PDF = REPO / "report" / "dustysph.pdf"
+
+if "report_build" not in sys.modules:
+    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
+    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
+    _spec.loader.exec_module(sys.modules["report_build"])
+build = sys.modules["report_build"]
+
+MARGIN_SLACK_PT = (1.5, 2.0)  # (x, y): ink may overhang the text area a little: Typst hangs a line's
+                              # final comma or full stop into the margin (at most ~0.14 em), and the
+                              # first line's ascenders rise above its top edge (the cap height)
+OVERLAP_FRACTION = 0.25       # of the smaller word's box
+
+
+def page_words(page) -> tuple[list[str], np.ndarray]:
+    """The words of a page and their boxes [n, 4] (left, bottom, right, top), in pt.
+
+    A word is a run of visible characters in text order, ended by a space, a line break
+    or a zero-width space (where a table cell may wrap); its box is the union of the tight
+    glyph boxes of its characters, so the ligatures, kerning and accents inside a word
+    never count against it.
+    """
+    text = page.get_textpage()
+    words, boxes, word, box, prev = [], [], "", None, None
+
+    def end():
+        nonlocal word, box, prev
+        if word:
+            words.append(word)
+            boxes.append(box)
+        word, box, prev = "", None, None
+
+    for i in range(text.count_chars()):
+        ch = chr(pdfium_c.FPDFText_GetUnicode(text.raw, i))
+        if ch.isspace() or not ch.isprintable() or ch == "\u200b":
+            end()
+            continue
+        left, bottom, right, top = text.get_charbox(i)
+        if right - left <= 0 or top - bottom <= 0:
+            continue
+        if prev is not None and (left < prev[0] - 0.1 or (not prev[1] < 0.5 * (bottom + top) < prev[3]
+                                                          and not bottom < 0.5 * (prev[1] + prev[3]) < top)):
+            end()  # x went back (a new line, or text placed over text), or another baseline
+        word += ch
+        prev = (left, bottom, right, top)
+        box = prev if box is None else (min(box[0], left), min(box[1], bottom), max(box[2], right), max(box[3], top))
+    end()
+    return words, np.array(boxes, dtype=float).reshape(-1, 4)
+
+
+def outside_margins(words: list[str], boxes: np.ndarray, width: float, height: float) -> list[str]:
+    mx = build.PAGE["margin_x_mm"] * build.PT_PER_MM - MARGIN_SLACK_PT[0]
+    my = build.PAGE["margin_y_mm"] * build.PT_PER_MM - MARGIN_SLACK_PT[1]
+    footer = boxes[:, 3] < my                                   # below the text area
+    centred = np.abs(0.5 * (boxes[:, 0] + boxes[:, 2]) - 0.5 * width) < 20
+    page_number = footer & centred & np.array([w.isdigit() for w in words], dtype=bool)
+    bad = ((boxes[:, 0] < mx) | (boxes[:, 2] > width - mx) | (boxes[:, 3] > height - my) | footer) & ~page_number
+    return [f"{words[i]!r} at x = {boxes[i, 0]:.1f}…{boxes[i, 2]:.1f}, y = {boxes[i, 1]:.1f}…{boxes[i, 3]:.1f}"
+            for i in np.flatnonzero(bad)]
+
+
+def overprinted(words: list[str], boxes: np.ndarray) -> list[str]:
+    """Pairs of words whose boxes overlap by more than OVERLAP_FRACTION (a sweep over x)."""
+    if len(boxes) < 2:
+        return []
+    order = np.argsort(boxes[:, 0], kind="stable")
+    b = boxes[order]
+    area = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    # b is sorted by left edge: every box that can overlap box p starts before p's right edge
+    reach = np.searchsorted(b[:, 0], b[:, 2], side="left") - np.arange(len(b))
+    found = []
+    for k in range(1, int(reach.max()) + 1):
+        i = np.arange(len(b) - k)
+        j = i + k
+        dx = np.minimum(b[i, 2], b[j, 2]) - np.maximum(b[i, 0], b[j, 0])
+        dy = np.minimum(b[i, 3], b[j, 3]) - np.maximum(b[i, 1], b[j, 1])
+        hit = (dx > 0) & (dy > 0) & (dx * dy > OVERLAP_FRACTION * np.minimum(area[i], area[j]))
+        found += [tuple(sorted((order[p], order[q]))) for p, q in zip(i[hit], j[hit])]
+    return [f"{words[p]!r} and {words[q]!r} at x = {boxes[p, 0]:.1f}, y = {boxes[p, 1]:.1f}"
+            for p, q in sorted(found)]
+
+
+def check_pdf(path: Path) -> list[str]:
+    """Every problem of the text layer, as 'page N: ...' lines."""
+    problems = []
+    pdf = pdfium.PdfDocument(str(path))
+    try:
+        for number, page in enumerate(pdf, start=1):
+            width, height = page.get_size()
+            words, boxes = page_words(page)
+            problems += [f"page {number}: outside the margins: {p}" for p in outside_margins(words, boxes, width, height)]
+            problems += [f"page {number}: overprinted: {p}" for p in overprinted(words, boxes)]
+    finally:
+        pdf.close()
+    return problems
+
+
+def _report(problems: list[str]) -> str:
+    return f"{len(problems)} problems, e.g.\n" + "\n".join(problems[:40])
+
+
+@pytest.mark.skipif(not REPORT_PDF.exists(), reason="report/dustysph.pdf not built (run the workflow)")
+def test_the_report_pdf_keeps_every_word_inside_the_margins_and_apart():
+    problems = check_pdf(REPORT_PDF)
+    assert not problems, _report(problems)
+
+
+def test_the_fixture_report_pdf_passes_the_text_layer_check(tmp_path):
+    out = tmp_path / "out"
+    argv = ["--manifest", str(REPO / "tests/data/report/report.yaml"),
+            "--claims", str(REPO / "tests/data/report/claims.yaml"),
+            "--metrics", str(REPO / "tests/data/report/metrics"),
+            "--provenance", str(REPO / "tests/data/report/provenance.json"),
+            "--root", str(REPO / "tests/data/report"), "--html", str(out / "r.html"),
+            "--pdf", str(out / "r.pdf"), "--build-dir", str(out / "build")]
+    assert build.main(argv) == 0
+    problems = check_pdf(out / "r.pdf")
+    assert not problems, _report(problems)
+
+
+def test_the_check_finds_overprinted_and_outside_text(tmp_path):
+    """A page with two words set over each other (as an overfull table cell runs into the next)
+    and one pushed past the right margin. (PDFium drops a word drawn twice at the same place,
+    the fake-bold trick, so the two words differ.)"""
+    import typst
+
+    source = tmp_path / "bad.typ"
+    source.write_text(
+        '#set page(paper: "a4", margin: (x: 20mm, y: 22mm))\n'
+        '#set text(font: "Libertinus Serif", size: 10pt)\n'
+        'Plain words. #place(dx: 0pt, dy: 0pt)[Overprinted] #place(dx: 4pt, dy: 0.5pt)[Collision]\n'
+        '#place(dx: 480pt, dy: 40pt)[Outside]\n', encoding="utf-8")
+    (tmp_path / "bad.pdf").write_bytes(typst.compile(str(source), font_paths=[], ignore_system_fonts=True))
+    problems = check_pdf(tmp_path / "bad.pdf")
+    assert [p for p in problems if "overprinted" in p] == [
+        p for p in problems if "'Overprinted' and 'Collision'" in p or "'Collision' and 'Overprinted'" in p] != []
+    assert [p.split(" at ")[0] for p in problems if "outside" in p] == ["page 1: outside the margins: 'Outside'"]
