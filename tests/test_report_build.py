@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
@@ -44,9 +45,14 @@ def test_builds_are_byte_identical(two_builds):
 
 
 def test_html_is_self_contained(two_builds):
+    """Figures inline; the only links out of the file are relative ones to the data (CSV) files."""
     html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
-    assert html.count('src="data:image/png;base64,') == 1
-    assert not re.search(r"<script|<link|(src|href)=\"(?!data:|#)", html)
+    assert html.count('src="data:image/svg+xml;base64,') == 1
+    assert not re.search(r"<script|<link|src=\"(?!data:)", html)
+    outside = set(re.findall(r'href="(?!#)([^"]*)"', html))
+    assert outside and all(h.endswith(".csv") and "://" not in h for h in outside)
+    for href in outside:  # they resolve from where the HTML is
+        assert (two_builds[0] / href).resolve().is_file(), href
 
 
 def test_html_claims_tables_carry_the_verdicts(two_builds):
@@ -56,8 +62,8 @@ def test_html_claims_tables_carry_the_verdicts(two_builds):
     for cid, verdict in expected.items():
         row = re.search(rf'<tr id="claim-{cid}">(.*?)</tr>', html, re.S).group(1)
         assert f'<span class="verdict v-{verdict.replace(" ", "-")}">{verdict}</span>' in row
-    headers = "<th>claim</th><th>paper</th><th>theory</th><th>ours</th><th>error</th><th>tolerance</th><th>verdict</th>"
-    assert html.count(headers) == 3  # one claims table per section with claims
+    headers = "<th>verdict</th><th>claim</th><th>paper</th><th>theory</th><th>ours</th><th>error</th><th>tolerance</th>"
+    assert html.count(headers) == 3  # one claims table per section with claims, the verdict first
     summary = html[html.index('id="summary"'):html.index('id="drag-one-particle"')]
     assert '<th>all</th><th class="num">4</th><th class="num">2</th><th class="num">1</th><th class="num">7</th>' in summary
 
@@ -68,7 +74,7 @@ def test_text_numbers_come_from_metrics_and_markup_is_escaped(two_builds):
     assert "v = 0.4012 after three steps" in html and "e^(−t/τ) = 0.4066" in html
     assert "<em>two-stage</em>" in html and "moves as a unit: true" in html
     assert "#hash, $dollar, [brackets], &lt;angle&gt;, @at, a_b, 2*3 = 6" in html
-    assert "<td>packages.numpy</td><td>1.26.4</td>" in html and "<td>git_dirty</td><td>false</td>" in html
+    assert "<td>packages.numpy</td><td>1.26.4</td>" in html and "<td>git_<wbr>dirty</td><td>false</td>" in html
     typ = (out / "build" / "r.typ").read_text(encoding="utf-8")
     assert r"\#hash, \$dollar, \[brackets\], \<angle\>, \@at, a\_b, 2\*3 \= 6 and \/\/ slashes" in typ
     assert "#emph[two" in typ
@@ -103,7 +109,13 @@ def broken_copy(tmp_path, file, old, new):
     ("report.yaml", "m.waves.c_measured_stated", "m.waves.c_nope",
      "section 'waves' paragraph 1: no metric 'waves.c_nope'"),
     ("report.yaml", "m.table1.pair_order", "m.tableX.pair_order", "no metrics file for study 'tableX'"),
-    ("report.yaml", "figures/wave_profile.png", "figures/missing.png", "missing.png"),
+    ("report.yaml", "figures/wave_profile.svg", "figures/missing.svg", "missing.svg"),
+    ("report.yaml", "path: tables/long.csv", "path: tables/table1_k0p1.csv",
+     "table layout names tables the report does not show: tables/long.csv"),
+    ("layout.yaml", "show: [case, K, steps, note]", "show: [case, K, stepz]",
+     "table tables/long.csv: the layout names columns not in the CSV: stepz"),
+    ("layout.yaml", "    footnotes: [note]", "    footnote: [note]", "unknown key 'tables.tables/long.csv.footnote'"),
+    ("provenance.json", '"warnings": [', '"warnings": [1, ', "'warnings' must be a list of strings"),
     ("report.yaml", "- id: dust-layer", "- id: dust-layers", "claim 'layer-relative-velocity': section 'dust-layer'"),
     ("claims.yaml", "ours: layer.rear_kink", "ours: layer.rear_kinks", "claim 'layer-rear-kink' (ours)"),
     ("provenance.json", '"python"', 'python', "provenance"),
@@ -127,3 +139,141 @@ def test_bad_manifest_from_the_command_line(tmp_path):
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
     assert "Traceback" not in proc.stderr and "unknown key 'titel'" in proc.stderr
     assert list(out.iterdir()) == []
+
+
+# ---------------------------------------------------------------- figures at print size
+
+def test_figure_without_its_data_or_wider_than_the_text_is_refused(tmp_path, capsys):
+    data = broken_copy(tmp_path, "report.yaml", "layout: layout.yaml", "layout: layout.yaml")
+    (data / "figures" / "wave_profile.csv").unlink()
+    assert build.main(argv(data, tmp_path / "out")) == 2
+    assert "wave_profile.csv (the CSV of what it draws)" in capsys.readouterr().err
+    (data / "figures" / "wave_profile.csv").write_text("panel,x,y\n", encoding="utf-8")
+    svg = data / "figures" / "wave_profile.svg"
+    svg.write_text(re.sub(r'width="[0-9.]+pt"', 'width="600pt"', svg.read_text(encoding="utf-8"), count=1),
+                   encoding="utf-8")
+    assert build.main(argv(data, tmp_path / "out")) == 2
+    assert "wider than the text (6.69 in)" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+def test_figures_are_printed_at_the_size_they_were_drawn(two_builds):
+    svg = (FIXTURE / "figures" / "wave_profile.svg").read_bytes()
+    mime, width, height = build.figure_size(svg, "fixture")
+    assert mime == "image/svg+xml" and (width, height) == (230.4, 144.0)  # 3.2 in x 2 in
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    assert 'image("figure-01.svg", width: 230.40pt)' in typ
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    assert 'width="307" height="192"' in html  # CSS px: 96 per inch
+    assert 'Data: <a class="data" href="' in html and "figures/wave_profile.csv" in html
+    assert 'Data: #link("' in typ and "figures/wave_profile.csv" in typ
+
+
+def test_png_figures_need_their_print_size():
+    import struct
+    import zlib
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+    ihdr = chunk(b"IHDR", struct.pack(">IIBBBBB", 200, 100, 8, 0, 0, 0, 0))
+    png = build.PNG_SIGNATURE + ihdr + chunk(b"IEND", b"")
+    with pytest.raises(build.BuildError, match="without its print size"):
+        build.figure_size(png, "x.png")
+    phys = chunk(b"pHYs", struct.pack(">IIB", 3937, 3937, 1))  # 100 dpi
+    mime, width, height = build.figure_size(build.PNG_SIGNATURE + ihdr + phys + chunk(b"IEND", b""), "x.png")
+    assert mime == "image/png" and width == pytest.approx(144.0, rel=1e-3) and height == pytest.approx(72.0, rel=1e-3)
+
+
+# ---------------------------------------------------------------- tables that fit
+
+def test_tables_are_laid_out_by_the_layout_file(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    # headers with units from the layout; text columns left, numbers right
+    assert '<th class="num">step t/dt</th>' in html and "first quantity [length/time]" in html
+    assert '<td class="text">run_<wbr>00</td><td class="num">0.01</td>' in html
+    # the long table: a pointer in its section, the table itself in the appendix
+    pointer = html.index('id="table-2-pointer"')
+    assert pointer < html.index('id="appendix"') < html.index('id="table-2"')
+    assert "In the #link(<tab-2>)[appendix]" in typ
+    # long text as numbered footnotes; the columns not shown are named, the CSV linked
+    assert "<td class=\"text\">(1)</td>" in html and "(1) kinetic energy grew by a factor 23.8 at step 1" in html
+    assert "1 more columns (wall_seconds)" in html
+    # the wide table is split, each part within the text width, its first column repeated
+    assert "Table 3 (continued)." in html and "Table 3 (continued)]" in typ
+
+
+def test_wide_tables_split_into_parts_that_fit_the_text_width():
+    header = ["run"] + [f"quantity {k}" for k in range(20)]
+    rows = [[f"variant_{r}"] + [f"{(r + 1) * (k + 1) * 1.2345678e-3:.6g}" for k in range(20)] for r in range(3)]
+    table = build.build_table(1, "wide", "wide.csv", header, rows, {}, {})
+    assert len(table.parts) >= 2
+    for part in table.parts:
+        assert part.header[0] == "run" and sum(part.widths_pt) <= build.TEXT_WIDTH_PT + 1e-6
+    assert [h for part in table.parts for h in part.header[1:]] == header[1:]
+    transposed = build.build_table(1, "t", "t.csv", header[:4], [r[:4] for r in rows], {"transpose": True}, {})
+    assert transposed.parts[0].header == ["run", "variant_0", "variant_1", "variant_2"]
+    assert [r[0] for r in transposed.parts[0].rows] == header[1:4]
+
+
+@pytest.mark.parametrize("cell, shown", [
+    ("0.970446", "0.9704"), ("26190", "26190"), ("1.32363e+08", "1.324×10⁸"), ("9.216e-06", "9.216×10⁻⁶"),
+    ("-2.7304e-05", "−2.73×10⁻⁵"), ("inf", "∞"), ("", "—"), ("True", "True"), ("two_stage", "two_stage"),
+    ("0.003", "0.003"),
+])
+def test_table_cells_show_numbers_to_four_figures(cell, shown):
+    assert build.display_cell(cell) == shown
+
+
+# ---------------------------------------------------------------- navigation
+
+def test_contents_and_links_to_every_claim_section_and_figure(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    toc = html[html.index('<nav class="toc"'):html.index("</nav>")]
+    for anchor in ("summary", "drag-one-particle", "waves", "dust-layer", "appendix", "provenance"):
+        assert f'href="#{anchor}"' in toc and f'id="{anchor}"' in html
+    for target in set(re.findall(r'href="#([^"]+)"', html)):
+        assert f'id="{target}"' in html, target
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    assert "#outline(title: [Contents]" in typ
+    for label in set(re.findall(r"#link\(<([^>]+)>\)", typ)):
+        assert re.search(rf"<{re.escape(label)}>(?!\))", typ.replace(f"#link(<{label}>)", "")), label
+
+
+def test_summary_names_the_claims_not_reproduced_first(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    index = html[html.index('id="claims-index"'):html.index('id="drag-one-particle"')]
+    ids = re.findall(r'href="#claim-([^"]+)"', index)
+    assert ids[0] == "layer-rear-kink" and len(ids) == 7  # the one not reproduced, then the rest
+    assert ids.index("table1-backward-euler-k0p1") < ids.index("table1-two-stage-k0p1")  # explained before reproduced
+    assert '<a href="#drag-one-particle">§1</a>' in index and '<a href="#figure-1">1</a>' in index
+
+
+def test_provenance_warnings_are_shown_at_the_top(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    warn = html.index("2 runs were made at another commit")
+    assert html.index('id="warnings"') < warn < html.index('<nav class="toc"')
+    assert "<td>warnings" not in html  # shown once, at the top
+    assert "Results of commit 3f9c2a1d0b7e4c6a8f1e2d3c4b5a69788796a5b4; date 2026-01-02T03:04:05+00:00; CPU Example" in html
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    assert typ.index("Warnings from the workflow") < typ.index("#outline(")
+
+
+def _claim(cid, verdict, **extra):
+    result = SimpleNamespace(id=cid, verdict=verdict, **extra)
+    return build.Claim(result, 1, "s", "S", [])
+
+
+def test_fragile_and_refuted_claims_are_read_first():
+    """The columns issue 9 adds (robust, robustness, ... and the verdict 'refuted') are shown when there."""
+    claims = [_claim("a", "reproduced", robust="true"), _claim("b", "explained", robust=False),
+              _claim("c", "refuted", robust="true"), _claim("d", "not reproduced", robust="true"),
+              _claim("e", "reproduced", robust="false", robustness="h: not reproduced", convergence="dt: 1.02")]
+    section = build.Section(1, "s", "S", [], claims=claims)
+    report = build.Report("t", [], [section], [], [], [])
+    assert [c.id for c in report.claims_read_first] == ["d", "c", "b", "e", "a"]
+    assert report.robustness_known and report.n_fragile == 2
+    assert "refuted" in report.verdicts and report.count("refuted") == 1
+    assert claims[4].extras == [("Robustness", "h: not reproduced"), ("Convergence", "dt: 1.02")]
+    old = build.Report("t", [], [build.Section(1, "s", "S", [], claims=[_claim("x", "reproduced")])], [], [], [])
+    assert not old.robustness_known and old.claims[0].extras == [] and not old.claims[0].fragile

@@ -50,6 +50,7 @@ rule report:
         "results/claims.csv",
         "results/provenance.json",
         "report/report.yaml",
+        "report/tables.yaml",
         "report/build.py",
         "report/templates/report.html.j2",
         "report/templates/report.typ.j2",

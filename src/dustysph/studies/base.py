@@ -73,6 +73,7 @@ TEXT_WIDTH = 6.5      # inches: a full-width figure
 WIDE = (TEXT_WIDTH, 2.7)   # the usual row of two panels
 SINGLE = (4.6, 3.0)   # one panel
 MIN_FONT_PT = 7.0
+MIN_TICK_GAP_PT = 2.0  # between neighbouring tick labels
 
 _RC = {
     "figure.figsize": SINGLE, "figure.constrained_layout.use": True,
@@ -115,7 +116,8 @@ def _tidy_log_axes(fig) -> None:
 
 
 def check_print_size(fig) -> None:
-    """Refuse a figure wider than the text, with text under MIN_FONT_PT, or with colliding tick labels."""
+    """Refuse a figure wider than the text, with text under MIN_FONT_PT, or with tick labels
+    closer than MIN_TICK_GAP_PT (or overlapping)."""
     from matplotlib.text import Text
 
     width, _ = fig.get_size_inches()
@@ -128,12 +130,28 @@ def check_print_size(fig) -> None:
             raise ValueError(f"text {text.get_text()!r} is {text.get_fontsize():g} pt; at least {MIN_FONT_PT} pt")
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
-            labels = [t for t in axis.get_ticklabels(which="both") if t.get_visible() and t.get_text()]
-            boxes = [t.get_window_extent(renderer) for t in labels]
+            lo, hi = sorted(axis.get_view_interval())
+            span = (hi - lo) * 1e-9
+            labels = [tick.label1 for tick in axis.get_major_ticks() + axis.get_minor_ticks()
+                      if tick.label1.get_visible() and tick.label1.get_text() and lo - span <= tick.get_loc() <= hi + span]
+            gap = fig.dpi / 72 * MIN_TICK_GAP_PT / 2  # display units (pixels) per side
+            boxes = [t.get_window_extent(renderer).padded(gap) for t in labels]
             for i in range(len(boxes)):
                 for j in range(i + 1, len(boxes)):
                     if boxes[i].overlaps(boxes[j]):
-                        raise ValueError(f"tick labels {labels[i].get_text()!r} and {labels[j].get_text()!r} collide")
+                        raise ValueError(f"tick labels {labels[i].get_text()!r} and {labels[j].get_text()!r} "
+                                         f"are closer than {MIN_TICK_GAP_PT} pt")
+
+
+def figure_legend(fig, axes, ncol: int) -> None:
+    """One legend below the panels, every label of ``axes`` once (inside, legends cover data)."""
+    handles, labels = [], []
+    for ax in np.atleast_1d(axes).ravel():
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
+    fig.legend(handles, labels, loc="outside lower center", ncol=ncol)
 
 
 def _data_rows(fig) -> list[list]:

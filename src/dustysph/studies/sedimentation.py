@@ -543,13 +543,7 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_xlabel("x (length)")
     ax.set_ylabel("θ_d / θ̂_d")
     ax.set_title(f"Dust fraction at t = 0.433 (kinematic time {pr.t_kinematic.iloc[0]:.3f})")
-    handles, labels = [], []
-    for a in axes:
-        for h, lab in zip(*a.get_legend_handles_labels()):
-            if lab not in labels:
-                handles.append(h)
-                labels.append(lab)
-    fig.legend(handles, labels, loc="outside lower center", ncol=3)
+    base.figure_legend(fig, axes, ncol=3)
     base.save_figure(fig, figs / "sedimentation_kynch.svg")
 
     # Gas density gradient inside and outside the layer against (7.7); the legend below

@@ -191,13 +191,7 @@ def figure(out: Path) -> None:
                 ax.plot(n[zero], np.full(zero.sum(), 5e-4), "v", color=colour, mfc="none", ms=4,
                         label="paper 0.000, drawn at 5e-4" if col == "paper_exact" else None)
     axes[0].set_ylabel("dust velocity v_j (v_j(0) = 1)")
-    handles, labels = [], []
-    for ax in axes:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            if lab not in labels:
-                handles.append(h)
-                labels.append(lab)
-    fig.legend(handles, labels, loc="outside lower center", ncol=4)
+    base.figure_legend(fig, axes, ncol=4)
     base.save_figure(fig, out / "figures" / "table1.svg")
 
 

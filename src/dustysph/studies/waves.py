@@ -569,13 +569,7 @@ def figures(out: Path) -> None:
     a1.set_ylabel("phase speed / c0")
     a2.set_ylabel("damping rate γ (1/time)")
     a2.set_xlabel("drag coefficient K")
-    handles, labels = [], []  # one legend below both panels (inside, it covered the data)
-    for ax in (a1, a2):
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            if lab not in labels:
-                handles.append(h)
-                labels.append(lab)
-    fig.legend(handles, labels, loc="outside lower center", ncol=2)
+    base.figure_legend(fig, (a1, a2), ncol=2)
     base.save_figure(fig, out / "figures" / "waves_dispersion.svg")
 
     # over-damping: relative damping error against h / (c t_s)

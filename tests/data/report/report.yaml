@@ -1,4 +1,5 @@
 # Fixture manifest: the same format as report/report.yaml.
+layout: layout.yaml
 title: "Implicit SPH drag and dusty gas dynamics — fixture report"
 introduction:
   - >-
@@ -17,6 +18,10 @@ sections:
     tables:
       - path: tables/table1_k0p1.csv
         caption: "Table I, K = {{ m.table1.K[1] }}: the paper's columns and ours."
+      - path: tables/long.csv
+        caption: "Twenty runs, more than fit a page of text: the appendix."
+      - path: tables/wide.csv
+        caption: "Fifteen columns, wider than the text: split."
   - id: waves
     title: "Waves in a dusty gas"
     paragraphs:
@@ -24,7 +29,7 @@ sections:
         For the stated parameters (7.2) gives c = {{ m.waves.c_theory_infinite_drag_stated | fmt }}
         and the solver {{ m.waves.c_measured_stated | fmt }}, with h/Δx = {{ m.waves.h_over_dx }}.
     figures:
-      - path: figures/wave_profile.png
+      - path: figures/wave_profile.svg
         caption: "The initial velocity perturbation, {{ m.waves.n_particles }} particles."
   - id: dust-layer
     title: "A dust layer settling through an isothermal atmosphere"

@@ -1,0 +1,75 @@
+"""Figures at print size (studies/base.py): refused when they would print unreadably,
+deterministic SVG, and the CSV of what they draw beside them."""
+
+import csv
+import io
+
+import numpy as np
+import pytest
+
+from dustysph.studies import base
+
+
+@pytest.fixture
+def plt():
+    return base.mpl()
+
+
+def _figure(plt, width=3.0, **text):
+    fig, ax = plt.subplots(figsize=(width, 2.0))
+    ax.plot([0, 1, 2], [1.0, 0.5, 0.25], "o-", label="ours")
+    ax.axhline(0.5, color="k", label="reference")
+    ax.fill_between([0, 1], [0.1, 0.2], [0.3, 0.4], label="band")
+    ax.set_xlabel("x [length]", **text)
+    ax.set_ylabel("v")
+    ax.set_title("panel")
+    return fig
+
+
+def test_a_figure_is_refused_wider_than_the_text_or_with_small_text(plt, tmp_path):
+    with pytest.raises(ValueError, match="6.6 in wide; the report prints at most 6.5 in"):
+        base.save_figure(_figure(plt, width=6.6), tmp_path / "wide.svg")
+    with pytest.raises(ValueError, match="'x \\[length\\]' is 6 pt; at least 7.0 pt"):
+        base.save_figure(_figure(plt, fontsize=6), tmp_path / "small.svg")
+    fig, ax = plt.subplots(figsize=(1.5, 1.0))
+    ax.plot([0, 1e6], [0, 1])
+    ax.set_xticks(np.linspace(0, 1e6, 9))
+    with pytest.raises(ValueError, match="tick labels .* closer than 2.0 pt"):
+        base.save_figure(fig, tmp_path / "crowded.svg")
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_svg_bytes_are_deterministic_and_undated(plt, tmp_path):
+    base.save_figure(_figure(plt), tmp_path / "a.svg")
+    base.save_figure(_figure(plt), tmp_path / "b.svg")
+    a = (tmp_path / "a.svg").read_bytes()
+    assert a == (tmp_path / "b.svg").read_bytes()
+    assert b"<dc:date>" not in a and b'width="216pt" height="144pt"' in a
+    assert b"<text" not in a  # text drawn as paths: no font needed to view it
+
+
+def test_the_csv_beside_a_figure_holds_what_it_draws(plt, tmp_path):
+    base.save_figure(_figure(plt), tmp_path / "f.svg")
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "f.csv").read_text(encoding="utf-8"))))
+    ours = [(float(r["x"]), float(r["y"])) for r in rows if r["series"] == "ours"]
+    assert ours == [(0.0, 1.0), (1.0, 0.5), (2.0, 0.25)]
+    assert {r["panel"] for r in rows} == {"1: panel"} and {r["x_axis"] for r in rows} == {"x [length]"}
+    reference = [r for r in rows if r["series"] == "reference"]
+    assert {float(r["y"]) for r in reference} == {0.5} and len(reference) == 2  # axhline, in data coordinates
+    assert {r["kind"] for r in rows} == {"line", "area"}
+
+
+def test_short_log_axes_get_plain_labels_that_do_not_collide(plt, tmp_path):
+    def draw():
+        fig, ax = plt.subplots(figsize=(2.2, 2.0))
+        ax.loglog([0.02, 0.19], [1e-2, 1e-1])
+        return fig, ax
+
+    fig, _ = draw()
+    with pytest.raises(ValueError, match="closer than"):  # matplotlib's own labels: 2x10^-2, 3x10^-2, ...
+        base.check_print_size(fig)
+    fig, ax = draw()
+    base.save_figure(fig, tmp_path / "log.svg")
+    labels = [t.get_text() for t in ax.xaxis.get_majorticklabels()
+              if ax.get_xlim()[0] <= t.get_position()[0] <= ax.get_xlim()[1]]
+    assert labels == ["0.02", "0.05", "0.1", "0.2"]

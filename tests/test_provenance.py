@@ -1,0 +1,25 @@
+"""The workflow's provenance record (results/provenance.json): tool versions, date and CPU."""
+
+from importlib import metadata
+
+from dustysph.studies import provenance
+
+
+def test_the_record_names_the_workflow_tools_the_date_and_the_cpu(tmp_path):
+    info = provenance.collect(tmp_path, environ={"SOURCE_DATE_EPOCH": "1767323045"})
+    for tool in ("snakemake", "matplotlib", "typst"):
+        assert info[tool] == metadata.version(tool)
+    assert info["date"] == "2026-01-02T03:04:05+00:00"  # SOURCE_DATE_EPOCH: a rerun can give the same bytes
+    assert isinstance(info["cpu"], str) and info["cpu"]
+    assert "platform" not in info and info["runs"] == {}
+
+
+def test_the_date_is_now_without_source_date_epoch():
+    assert provenance.run_date({}).endswith("+00:00") and "T" in provenance.run_date({})
+
+
+def test_cpu_model_from_cpuinfo(tmp_path):
+    cpuinfo = tmp_path / "cpuinfo"
+    cpuinfo.write_text("processor\t: 0\nvendor_id\t: GenuineIntel\nmodel name\t: Example CPU @ 2.0GHz\n")
+    assert provenance.cpu_model(cpuinfo) == "Example CPU @ 2.0GHz"
+    assert provenance.cpu_model(tmp_path / "missing")  # falls back to the platform module

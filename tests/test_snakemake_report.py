@@ -1,0 +1,29 @@
+"""`snakemake --report` carries every figure of the report, with its caption (after the workflow ran).
+
+Like tests/test_report_pdf.py this needs the workflow's results, so it runs where the workflow
+has built the report (CI runs the workflow first) and is skipped on a bare checkout.
+"""
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILT = (ROOT / "report" / "dustysph.pdf").exists() and (ROOT / ".snakemake").is_dir()
+
+
+@pytest.mark.skipif(shutil.which("snakemake") is None or not BUILT, reason="the workflow has not run here")
+def test_snakemake_report_carries_every_figure_and_table_of_the_report(tmp_path):
+    out = tmp_path / "snakemake-report.html"
+    res = subprocess.run(["snakemake", "--report", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr[-2000:]
+    added = set(re.findall(r"^Adding (\S+) \(", res.stdout + res.stderr, flags=re.M))
+    sections = "\n".join(p.read_text(encoding="utf-8") for p in sorted((ROOT / "report" / "sections").glob("*.yaml")))
+    shown = set(re.findall(r"path: results/(?:figures|tables)/([\w.-]+\.(?:svg|png|csv))", sections))
+    assert shown and shown <= added, sorted(shown - added)
+    assert {"dustysph.html", "dustysph.pdf", "claims.csv"} <= added
+    html = out.read_text(encoding="utf-8", errors="replace")
+    assert "Figs 1 (K = 10) and 2 (K = 1000) of the paper regenerated" in html  # a caption, from workflow/report/
