@@ -251,6 +251,8 @@ class Claim:
     figures: list[int]
 
     def __getattr__(self, name):
+        if name == "result":  # not yet set (copy, pickle): no recursion
+            raise AttributeError(name)
         return getattr(self.result, name)
 
     @property

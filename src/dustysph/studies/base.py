@@ -115,7 +115,7 @@ def _tidy_log_axes(fig) -> None:
             axis.set_minor_formatter(ticker.NullFormatter())
 
 
-def check_print_size(fig) -> None:
+def check_print_size(fig, drawn: bool = False) -> None:
     """Refuse a figure wider than the text, with text under MIN_FONT_PT, or with tick labels
     closer than MIN_TICK_GAP_PT (or overlapping)."""
     from matplotlib.text import Text
@@ -124,7 +124,8 @@ def check_print_size(fig) -> None:
     if width > TEXT_WIDTH + 1e-9:
         raise ValueError(f"figure is {width:g} in wide; the report prints at most {TEXT_WIDTH} in")
     renderer = fig.canvas.get_renderer()
-    fig.draw_without_rendering()
+    if not drawn:  # lay the figure out (save_figure checks after saving, which drew it)
+        fig.draw_without_rendering()
     for text in fig.findobj(Text):
         if text.get_visible() and text.get_text().strip() and text.get_fontsize() < MIN_FONT_PT - 1e-9:
             raise ValueError(f"text {text.get_text()!r} is {text.get_fontsize():g} pt; at least {MIN_FONT_PT} pt")
@@ -207,15 +208,15 @@ def save_figure(fig, path) -> None:
     import matplotlib.pyplot as plt
 
     path = Path(path)
+    if path.suffix not in (".svg", ".png"):
+        raise ValueError(f"{path}: a figure is .svg or .png")
     _tidy_log_axes(fig)
-    check_print_size(fig)
     buf = io.BytesIO()
     if path.suffix == ".svg":
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
-    elif path.suffix == ".png":
-        fig.savefig(buf, format="png", metadata={"Software": None})
     else:
-        raise ValueError(f"{path}: a figure is .svg or .png")
+        fig.savefig(buf, format="png", metadata={"Software": None})
+    check_print_size(fig, drawn=True)  # on the layout just saved; nothing is written if it fails
     atomic_write_text(path.with_suffix(".csv"), figure_data_csv(fig))
     atomic_write_bytes(path, buf.getvalue())
     plt.close(fig)
