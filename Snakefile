@@ -2,7 +2,7 @@
 #
 #   snakemake --cores all          everything, then report/dustysph.html and report/dustysph.pdf
 #   snakemake -n                   dry run
-#   snakemake --report             Snakemake's own provenance report
+#   snakemake --report             Snakemake's own report: every figure and table, captioned
 #
 # Simulation and study rules write data under results/; separate figure and
 # table rules read it, so restyling a plot never reruns a simulation.  Each
