@@ -31,7 +31,9 @@ def test_run_writes_the_two_outputs_and_exits_0(tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("argv", [[], ["frobnicate"], ["run"], ["run", "x.yaml"], ["run", "--out", "o"],
-                                  ["run", "x.yaml", "--out", "o", "--max-steps", "lots"], ["schema", "--json"]])
+                                  ["run", "x.yaml", "--out", "o", "--max-steps", "lots"], ["schema", "--json"],
+                                  ["run", "x.yaml", "--out", "o", "--max-seconds", "soon"], ["--frobnicate"],
+                                  ["check"]])
 def test_usage_errors_are_one_line_exit_2(argv, capsys):
     rc, out, err = run(argv, capsys)
     assert rc == 2
