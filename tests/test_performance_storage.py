@@ -153,7 +153,8 @@ def test_colour_order_steps_are_the_same_on_one_and_two_threads():
     two = _run(replace(model, drag=replace(model.drag, threads=2)), state, dt, 3)
     _assert_same_states(one, two)
     seq = _run(replace(model, drag=replace(model.drag, fast=False)), state, dt, 1)  # the numpy colour sweep
-    np.testing.assert_array_equal(seq[1].gas.v, one[1].gas.v)
+    # (with fast=False s_aj is the numpy expression, a few ulp from the compiled one: carried by the sweeps)
+    np.testing.assert_allclose(seq[1].gas.v, one[1].gas.v, rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("dim", [1, 3])

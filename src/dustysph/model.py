@@ -252,22 +252,30 @@ class Model:
         if d is None or d.K == 0.0 or not dust.n or not gas.n:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
-        dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
-        self.counters["pair_updates"] += d.sweeps * len(pairs)
         if d.order == "colour":  # colour groups: the sweep in that order, on d.threads threads
             pairs, bounds = colour_order(pairs, self.pool)
-            s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2,
-                                    out=self.pool.take(len(pairs)))
-            return coloured_drag(d.scheme, pairs, bounds, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
-                                 threads=d.threads, fast=d.fast, out=self._velocity_storage(v_g, v_d))
-        if d.order == "random":
+        elif d.order == "random":
             pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
         else:
             pairs = order_pairs(pairs, d.order)
-        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2,
+        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
                                 out=self.pool.take(len(pairs)))
-        return drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps, fast=d.fast,
-                                  out=self._velocity_storage(v_g, v_d))
-
-    def _velocity_storage(self, v_g, v_d):
-        return empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)
+        if not np.isfinite(np.sum(s)):  # (a sum, not a mask: nothing as long as the pairs per step)
+            bad = np.flatnonzero(~np.isfinite(s))
+            if bad.size:
+                p = bad[0]
+                raise drag.DragError(f"the drag coefficient (3.3) of gas particle {pairs.i[p]} and dust particle "
+                                     f"{pairs.j[p]} is {s[p]} (r = {pairs.r[p]:.3g}, eta^2 = {d.eta2:g} h^2)")
+        dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
+        self.counters["pair_updates"] += d.sweeps * len(pairs)
+        out = empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)
+        if d.order == "colour":
+            v1_g, v1_d = coloured_drag(d.scheme, pairs, bounds, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
+                                       threads=d.threads, fast=d.fast, out=out)
+        else:
+            v1_g, v1_d = drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
+                                            fast=d.fast, out=out)
+        # drag must dissipate: the largest gain since the runner last looked (runner.divergence)
+        gain = drag.energy_gain(gas.m, dust.m, v_g, v_d, v1_g, v1_d)
+        self.counters["drag_energy_gain"] = max(self.counters.get("drag_energy_gain", gain), gain)
+        return v1_g, v1_d
