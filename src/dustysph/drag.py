@@ -99,6 +99,9 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
             return float("inf") if moved else 0.0
 
         def energy(m, v):  # 2 sum m (v / scale)^2; not v * (1 / scale), which overflows for a subnormal scale
+            if HAVE_NUMBA:  # the same sum in one pass, without arrays as long as v (made every step)
+                return float(_scaled_energy(np.ascontiguousarray(m, dtype=float),
+                                            np.ascontiguousarray(v, dtype=float), float(scale)))
             w = (v / scale).reshape(-1)
             return float(np.dot(m if v.shape[1] == 1 else np.repeat(m, v.shape[1]), w * w))
 
@@ -310,6 +313,16 @@ if HAVE_NUMBA:
             outer = 0.25 * (u * u * u)
             f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
             out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
+
+    @numba.njit(cache=True)
+    def _scaled_energy(m, v, scale):  # pragma: no cover - compiled
+        """sum_i m_i |v_i / scale|^2 (see ``energy_gain``)."""
+        total = 0.0
+        for i in range(v.shape[0]):
+            for d in range(v.shape[1]):
+                w = v[i, d] / scale
+                total += m[i] * (w * w)
+        return total
 
     @numba.njit(cache=True, inline="always")
     def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
