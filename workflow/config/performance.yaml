@@ -98,7 +98,7 @@ performance:
     coloured_up_to: 1000000       # the numpy colour-group sweep is measured up to this N
     three_d:                      # --dim 3: periodic cubic lattices, round(N^(1/3))^3 per phase, h = 1.2 dp
       n: [1000, 10000, 100000]    # 1e6 per phase (58M pairs, ~7 GB) only by the CLI: dustysph bench drag --dim 3 --n 1e6
-      repeat: {1000: 7, 10000: 5, 100000: 5}
+      repeat: {1000: 7, 10000: 5, 100000: 3}
       steps_per_sample: {1000: 20, 10000: 2, 100000: 1}
     colour_threads:               # --order colour --threads T against one thread, at the largest 1D N
       n: 1000000
