@@ -170,3 +170,30 @@ def test_without_numba_the_numpy_paths_run_the_same_steps(dim, order, monkeypatc
             # s_aj of the numpy expression differs by a few ulp (q**3 against q*q*q), which the sweeps carry
             np.testing.assert_allclose(p.v, q.v, rtol=1e-12, atol=1e-12)
             np.testing.assert_allclose(p.x, q.x, rtol=1e-12, atol=1e-12)
+
+
+@numba_only
+@pytest.mark.parametrize("disorder", ["sorted", "a few crossed", "shuffled"])
+def test_sort_of_crossed_particles_equals_a_stable_argsort(disorder):
+    rng = np.random.default_rng(4)
+    x = np.sort(rng.uniform(0, 1, 5000))
+    x[100:110] = x[100:110][::-1].copy()
+    if disorder == "a few crossed":
+        x[2000], x[2003] = x[2003], x[2000]
+    elif disorder == "shuffled":  # beyond the insertion sort's budget: numpy sorts it
+        rng.shuffle(x)
+    x[50] = x[51]  # a tie: kept in index order
+    keys, index = pairs._sort_with_index(x, np.zeros(0, np.int64), ArrayPool())
+    order = np.argsort(x, kind="stable")
+    np.testing.assert_array_equal(index, order)
+    np.testing.assert_array_equal(keys, x[order])
+
+
+def test_compiled_energy_gain_equals_the_numpy_sum(monkeypatch):
+    rng = np.random.default_rng(8)
+    m_g, m_d = rng.uniform(0.5, 2, 300), rng.uniform(0.5, 2, 200)
+    v = [rng.normal(size=(300, 3)), rng.normal(size=(200, 3))]
+    w = [0.9 * v[0], 0.8 * v[1]]
+    compiled = drag.energy_gain(m_g, m_d, *v, *w)
+    monkeypatch.setattr(drag, "HAVE_NUMBA", False)
+    assert compiled == pytest.approx(drag.energy_gain(m_g, m_d, *v, *w), rel=1e-13)  # summed in another order
