@@ -496,9 +496,8 @@ def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
         origin = np.asarray(box.lo, dtype=float)
         extent = np.asarray(box.length, dtype=float)
     else:
-        both = np.concatenate([xa, xb])
-        origin = both.min(axis=0)
-        extent = both.max(axis=0) - origin
+        origin = np.minimum(xa.min(axis=0), xb.min(axis=0))
+        extent = np.maximum(xa.max(axis=0), xb.max(axis=0)) - origin
     nc = np.maximum(1, np.floor(extent / wide)).astype(np.int64)
     limit = MAX_CELLS_PER_POINT * (len(xa) + len(xb)) + 27
     while np.prod(nc.astype(float)) > limit:
@@ -521,7 +520,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     origin, width, nc, periodic = cell_grid(xa, xb, radius, box)
     L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
     # the screen works on rounded grid positions: a margin of a few ulp of the largest coordinate
-    scale = max(float(np.abs(xa).max()), float(np.abs(xb).max()), float(np.abs(origin).max()), float(L.max()))
+    scale = max(-float(xa.min()), float(xa.max()), -float(xb.min()), float(xb.max()),
+                float(np.abs(origin).max()), float(L.max()))
     slack = 1e-12 * radius + 64.0 * np.finfo(float).eps * scale
     ncell = int(np.prod(nc))
     cell_a, cell_b = empty(pool, na, np.int64), empty(pool, nb, np.int64)
@@ -537,7 +537,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
                empty(pool, nb, np.int64))
     key = (na, nb, dim, upper)
     hints = pool.hints if pool is not None else {}
-    cap = int(hints.get(key, 0))
+    last = hints.get(key)
+    cap = 0 if last is None else last + last // 16 + 16  # the last count and a little: no second pass as it grows
     while True:
         ia, ja = empty(pool, cap, np.int64), empty(pool, cap, np.int64)
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
