@@ -92,21 +92,24 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
     (E0 = 0) drag can create no motion: the gain is inf if anything moves
     afterwards, else 0.
     """
-    scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
+    if HAVE_NUMBA:  # the same sums compiled, without arrays as long as v (this runs every step)
+        arrays = [np.ascontiguousarray(a, dtype=float) for a in (m_g, m_d, v_g0, v_d0, v_g1, v_d1)]
+        scale, e0, e1 = _energies(*arrays)
+    else:
+        scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
     with np.errstate(all="ignore"):
         if scale == 0.0:
             moved = np.any(v_g1 != 0.0) or np.any(v_d1 != 0.0)
             return float("inf") if moved else 0.0
 
         def energy(m, v):  # 2 sum m (v / scale)^2; not v * (1 / scale), which overflows for a subnormal scale
-            if HAVE_NUMBA:  # the same sum in one pass, without arrays as long as v (made every step)
-                return float(_scaled_energy(np.ascontiguousarray(m, dtype=float),
-                                            np.ascontiguousarray(v, dtype=float), float(scale)))
             w = (v / scale).reshape(-1)
             return float(np.dot(m if v.shape[1] == 1 else np.repeat(m, v.shape[1]), w * w))
 
-        gain = (energy(m_g, v_g1) + energy(m_d, v_d1)) / (energy(m_g, v_g0) + energy(m_d, v_d0)) - 1.0
-    return gain if np.isfinite(gain) else float("inf")
+        if not HAVE_NUMBA:
+            e0, e1 = energy(m_g, v_g0) + energy(m_d, v_d0), energy(m_g, v_g1) + energy(m_d, v_d1)
+        gain = np.float64(e1) / np.float64(e0) - 1.0  # (numpy floats: a nan or 0/0 gives inf below, no exception)
+    return float(gain) if np.isfinite(gain) else float("inf")
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
@@ -315,14 +318,63 @@ if HAVE_NUMBA:
             out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
 
     @numba.njit(cache=True)
-    def _scaled_energy(m, v, scale):  # pragma: no cover - compiled
-        """sum_i m_i |v_i / scale|^2 (see ``energy_gain``)."""
-        total = 0.0
+    def _scaled_square_sum(m, v):  # pragma: no cover - compiled
+        """(scale, q): scale = max |v| (nan if v holds a nan), q = sum_i m_i |v_i / scale|^2, in one pass.
+
+        The scale is the running maximum, and q is rescaled when it grows
+        (as a safe 2-norm is accumulated), so nothing overflows or underflows.
+        """
+        scale = 0.0
+        q = 0.0
         for i in range(v.shape[0]):
             for d in range(v.shape[1]):
+                a = abs(v[i, d])
+                if a != a:
+                    return a, a
+                if a > scale:
+                    ratio = scale / a
+                    q = m[i] + q * (ratio * ratio)
+                    scale = a
+                elif a > 0.0:
+                    w = a / scale
+                    q += m[i] * (w * w)
+        return scale, q
+
+    @numba.njit(cache=True)
+    def _scaled_energy(m, v, scale):  # pragma: no cover - compiled
+        """sum_i m_i |v_i / scale|^2, in two partial sums (so the additions overlap)."""
+        even = 0.0
+        odd = 0.0
+        dim = v.shape[1]
+        for i in range(0, v.shape[0] - 1, 2):
+            for d in range(dim):
                 w = v[i, d] / scale
-                total += m[i] * (w * w)
-        return total
+                u = v[i + 1, d] / scale
+                even += m[i] * (w * w)
+                odd += m[i + 1] * (u * u)
+        if v.shape[0] % 2:
+            i = v.shape[0] - 1
+            for d in range(dim):
+                w = v[i, d] / scale
+                even += m[i] * (w * w)
+        return even + odd
+
+    @numba.njit(cache=True)
+    def _energies(m_g, m_d, v_g0, v_d0, v_g1, v_d1):  # pragma: no cover - compiled
+        """(scale, E0, E1) of ``energy_gain``: the largest initial |v|, and sum m |v / scale|^2 before, after.
+
+        One pass over the initial velocities (``_scaled_square_sum``), one over the final ones.
+        """
+        s_g, q_g = _scaled_square_sum(m_g, v_g0)
+        s_d, q_d = _scaled_square_sum(m_d, v_d0)
+        if s_g != s_g or s_d != s_d:
+            return np.nan, 0.0, 0.0
+        scale = max(s_g, s_d)
+        if scale == 0.0:
+            return 0.0, 0.0, 0.0
+        e0 = q_g * (s_g / scale) ** 2 + q_d * (s_d / scale) ** 2
+        e1 = _scaled_energy(m_g, v_g1, scale) + _scaled_energy(m_d, v_d1, scale)
+        return scale, e0, e1
 
     @numba.njit(cache=True, inline="always")
     def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled

@@ -218,6 +218,44 @@ if HAVE_NUMBA:
         return total
 
     @numba.njit(cache=True)
+    def _search_walk(xs, xa, radius, lo, hi, budget):  # pragma: no cover - compiled
+        """As ``_search_window`` for queries in any order: each window edge walks from the last one.
+
+        lo[a] is the first k with xs[k] >= xa[a] - radius, hi[a] the first
+        with xs[k] > xa[a] + radius (np.searchsorted left and right).  The
+        cost is the distance the edges walk: one pass over xs for queries in
+        order, a little more for a few out of place.  Gives up (returns -1)
+        after ``budget`` steps; else returns the number of candidates.
+        """
+        nb = xs.size
+        kl = 0
+        kh = 0
+        moves = 0
+        for a in range(xa.size):
+            left = xa[a] - radius
+            right = xa[a] + radius
+            while kl > 0 and xs[kl - 1] >= left:
+                kl -= 1
+                moves += 1
+            while kl < nb and xs[kl] < left:
+                kl += 1
+                moves += 1
+            while kh > 0 and xs[kh - 1] > right:
+                kh -= 1
+                moves += 1
+            while kh < nb and xs[kh] <= right:
+                kh += 1
+                moves += 1
+            lo[a] = kl
+            hi[a] = kh
+            if moves > budget:
+                return -1
+        total = 0
+        for a in range(xa.size):
+            total += hi[a] - lo[a]
+        return total
+
+    @numba.njit(cache=True)
     def _fill_1d(xa, xb, xs, idx, lo, hi, radius, L, upper, ia, ja, dx, r):  # pragma: no cover - compiled
         """The pairs |xa[a] - xb[j]| < radius in canonical order (by a, then j); returns their number.
 
@@ -473,11 +511,11 @@ def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | Non
         xs = b
     if not _is_sorted(xs):  # particles have crossed
         xs, index = _sort_with_index(xs, index, pool)
-    perm = np.zeros(0, np.int64)
-    if not _is_sorted(aw):
-        _, perm = _sort_with_index(aw, perm, pool)
     lo, hi = empty(pool, a.size, np.int64), empty(pool, a.size, np.int64)
-    bound = _search_window(xs, aw, radius, perm, lo, hi)
+    bound = _search_walk(xs, aw, radius, lo, hi, 4 * (a.size + xs.size) + 64)
+    if bound < 0:  # the queries are far from sorted: merge them in sorted order
+        _, perm = _sort_with_index(aw, np.zeros(0, np.int64), pool)
+        bound = _search_window(xs, aw, radius, perm, lo, hi)
     ia, ja = empty(pool, bound, np.int64), empty(pool, bound, np.int64)
     dx, r = empty(pool, bound), empty(pool, bound)
     n = _fill_1d(a, b, xs, index, lo, hi, radius, L, upper, ia, ja, dx, r)
