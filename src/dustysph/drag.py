@@ -318,63 +318,49 @@ if HAVE_NUMBA:
             out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
 
     @numba.njit(cache=True)
-    def _scaled_square_sum(m, v):  # pragma: no cover - compiled
-        """(scale, q): scale = max |v| (nan if v holds a nan), q = sum_i m_i |v_i / scale|^2, in one pass.
-
-        The scale is the running maximum, and q is rescaled when it grows
-        (as a safe 2-norm is accumulated), so nothing overflows or underflows.
-        """
-        scale = 0.0
-        q = 0.0
-        for i in range(v.shape[0]):
-            for d in range(v.shape[1]):
-                a = abs(v[i, d])
-                if a != a:
-                    return a, a
-                if a > scale:
-                    ratio = scale / a
-                    q = m[i] + q * (ratio * ratio)
-                    scale = a
-                elif a > 0.0:
-                    w = a / scale
-                    q += m[i] * (w * w)
-        return scale, q
+    def _max_abs(v):  # pragma: no cover - compiled
+        """max |v| (0 when empty), nan when v holds a nan, as np.abs(v).max(initial=0.0)."""
+        top = 0.0
+        for x in v.ravel():
+            a = abs(x)
+            if a > top:
+                top = a
+            elif a != a:
+                return a
+        return top
 
     @numba.njit(cache=True)
-    def _scaled_energy(m, v, scale):  # pragma: no cover - compiled
-        """sum_i m_i |v_i / scale|^2, in two partial sums (so the additions overlap)."""
-        even = 0.0
-        odd = 0.0
-        dim = v.shape[1]
-        for i in range(0, v.shape[0] - 1, 2):
-            for d in range(dim):
-                w = v[i, d] / scale
-                u = v[i + 1, d] / scale
-                even += m[i] * (w * w)
-                odd += m[i + 1] * (u * u)
-        if v.shape[0] % 2:
-            i = v.shape[0] - 1
-            for d in range(dim):
-                w = v[i, d] / scale
-                even += m[i] * (w * w)
-        return even + odd
+    def _scaled_energies(m, v0, v1, scale):  # pragma: no cover - compiled
+        """sum_i m_i |v0_i / scale|^2 and the same of v1, in one pass.
+
+        Times 1/scale where that is finite (a normal scale): within an ulp
+        of the quotient, without a division per element.
+        """
+        inv = 1.0 / scale
+        exact = not inv < np.inf  # a subnormal scale: 1/scale overflows, divide
+        e0 = 0.0
+        e1 = 0.0
+        for i in range(v0.shape[0]):
+            for d in range(v0.shape[1]):
+                if exact:
+                    a = v0[i, d] / scale
+                    b = v1[i, d] / scale
+                else:
+                    a = v0[i, d] * inv
+                    b = v1[i, d] * inv
+                e0 += m[i] * (a * a)
+                e1 += m[i] * (b * b)
+        return e0, e1
 
     @numba.njit(cache=True)
     def _energies(m_g, m_d, v_g0, v_d0, v_g1, v_d1):  # pragma: no cover - compiled
-        """(scale, E0, E1) of ``energy_gain``: the largest initial |v|, and sum m |v / scale|^2 before, after.
-
-        One pass over the initial velocities (``_scaled_square_sum``), one over the final ones.
-        """
-        s_g, q_g = _scaled_square_sum(m_g, v_g0)
-        s_d, q_d = _scaled_square_sum(m_d, v_d0)
-        if s_g != s_g or s_d != s_d:
-            return np.nan, 0.0, 0.0
-        scale = max(s_g, s_d)
-        if scale == 0.0:
-            return 0.0, 0.0, 0.0
-        e0 = q_g * (s_g / scale) ** 2 + q_d * (s_d / scale) ** 2
-        e1 = _scaled_energy(m_g, v_g1, scale) + _scaled_energy(m_d, v_d1, scale)
-        return scale, e0, e1
+        """(scale, E0, E1) of ``energy_gain``: the largest initial |v|, and sum m |v / scale|^2 before, after."""
+        scale = max(_max_abs(v_g0), _max_abs(v_d0))
+        if scale == 0.0 or scale != scale:
+            return scale, 0.0, 0.0
+        e0_g, e1_g = _scaled_energies(m_g, v_g0, v_g1, scale)
+        e0_d, e1_d = _scaled_energies(m_d, v_d0, v_d1, scale)
+        return scale, e0_g + e0_d, e1_g + e1_d
 
     @numba.njit(cache=True, inline="always")
     def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
