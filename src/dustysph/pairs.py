@@ -268,13 +268,16 @@ if HAVE_NUMBA:
         p = 0
         for a in range(xa.size):
             start = p
+            x = xa[a]
             for k in range(lo[a], hi[a]):
                 jb = idx[k] if idx.size else k
                 if upper and jb <= a:
                     continue
-                d = xa[a] - xb[jb]
-                if L > 0.0:
+                if L > 0.0:  # xs holds images: from xb itself, to the minimum image
+                    d = x - xb[jb]
                     d = d - L * np.rint(d / L)
+                else:  # xs[k] is xb[jb] (a copy, in sorted order): read in order, not gathered
+                    d = x - xs[k]
                 rr = np.sqrt(d * d)
                 if rr < radius:
                     ia[p] = a
