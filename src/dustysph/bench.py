@@ -190,7 +190,7 @@ def build_lattice(n: int, scheme: str, sweeps: int, order: str, K: float):
 
 
 LATTICE_H = 1.2  # h / dp of the 2D and 3D lattices
-WARM_UP_ROUNDS = 1  # rounds of (step, sweeps, C loop) before the samples
+WARM_UP_ROUNDS = 2  # rounds of (step, sweeps, C loop) before the samples (the ends of the streams cross by the third step)
 
 
 def build_lattice_nd(n: int, dim: int, scheme: str, sweeps: int, order: str, K: float):
