@@ -71,9 +71,15 @@ def test_unknown_key_is_an_error_naming_row_and_key(tmp_path, where, key, shown)
     assert "\n" not in message
 
 
-def test_unknown_key_in_explanation(tmp_path):
-    row = {**ROW, "explanation": {"statement": "x", "metric": "waves.alt", "expect": 1.0, "because": 2}}
-    with pytest.raises(cl.ClaimsError, match=r"claim 'wave-speed': unknown key 'explanation.because'"):
+def test_unknown_key_in_counterfactual(tmp_path):
+    row = {**ROW, "counterfactual": {"choice": "x", "ours": "waves.alt", "because": 2}}
+    with pytest.raises(cl.ClaimsError, match=r"claim 'wave-speed': unknown key 'counterfactual.because'"):
+        cl.load_claims(write_claims(tmp_path, [row]))
+
+
+def test_the_old_explanation_key_is_gone(tmp_path):
+    row = {**ROW, "explanation": {"statement": "x", "metric": "waves.alt", "expect": 1.0}}
+    with pytest.raises(cl.ClaimsError, match=r"unknown key 'explanation'"):
         cl.load_claims(write_claims(tmp_path, [row]))
 
 
@@ -91,6 +97,10 @@ def test_missing_field_is_an_error(tmp_path, key):
     ({"ours": "no_dot_here"}, "key 'ours'"),
     ({"reference": "paper", "paper": {"value": None, "text": "Fig. 6"}}, "needs a number in 'paper.value'"),
     ({"theory": None}, "key 'theory'"),
+    ({"reference": "zero"}, "key 'theory' needs reference 'theory'"),
+    ({"reference": "threshold"}, "reference 'threshold' and key 'threshold' go together"),
+    ({"model": {"name": "m", "statement": "s", "predicts": "waves.alt", "tolerance": 0.1}},
+     "'tolerance_why' is a dependency of 'tolerance'"),
 ])
 def test_invalid_values_are_errors(tmp_path, changes, match):
     row = {**ROW, **changes}
@@ -124,9 +134,11 @@ def test_duplicate_id_and_bad_yaml(tmp_path):
 
 # ---------------------------------------------------------------- verdicts
 
-METRICS = {"waves": {"c_theory": 1.0, "c_ours": 1.008, "alt": 0.7115, "ok": True, "list": [0.5, 1.5]}}
-EXPLANATION = {"statement": "Other parameters give the paper's value.", "metric": "waves.alt",
-               "expect": 0.712, "atol": 0.001}
+METRICS = {"waves": {"c_theory": 1.0, "c_ours": 1.008, "alt": 0.7115, "ok": True, "list": [0.5, 1.5],
+                     "model": 1.0075, "model_far": 1.05, "gone": None,
+                     "gone__unmeasured": "the fit refused: too few frames"}}
+COUNTERFACTUAL = {"choice": "θ_g = 0.99", "ours": "waves.alt"}
+MODEL = {"name": "linear model", "statement": "The model predicts ours.", "predicts": "waves.model"}
 
 
 @pytest.mark.parametrize("compare, tolerance, ours, verdict", [
@@ -135,10 +147,15 @@ EXPLANATION = {"statement": "Other parameters give the paper's value.", "metric"
     ("rel", 0.01, "waves.c_ours", "reproduced"),       # 0.008 / 1
     ("rel", 0.5, "waves.list[0]", "reproduced"),       # |0.5 - 1| / 1 = 0.5, at the edge
     ("rel", 0.49, "waves.list[0]", "not reproduced"),
+    ("at_least", 0.0, "waves.list[1]", "reproduced"),  # 1.5 >= 1
+    ("at_least", 0.4, "waves.list[0]", "not reproduced"),  # 0.5 falls 0.5 short of 1
+    ("at_most", 0.0, "waves.list[0]", "reproduced"),
+    ("at_most", 0.4, "waves.list[1]", "not reproduced"),
 ])
-def test_verdict_without_explanation(compare, tolerance, ours, verdict):
+def test_verdict_without_evidence(compare, tolerance, ours, verdict):
     r = judge(METRICS, compare=compare, tolerance=tolerance, ours=ours)
-    assert r.verdict == verdict and r.note == ""
+    assert r.verdict == verdict and r.note == "" and r.counterfactual == r.model == r.robustness == ""
+    assert r.robust is True
 
 
 def test_rel_error_divides_by_the_reference():
@@ -156,22 +173,91 @@ def test_tolerance_boundary_survives_decimal_rounding():
 def test_reference_paper_uses_paper_value():
     r = judge(METRICS, reference="paper", ours="waves.alt", tolerance=0.001)
     assert r.verdict == "reproduced" and math.isclose(r.error, 0.0005)
-    assert r.theory == 1.0 and r.paper_value == 0.712
+    assert r.theory is None and r.paper_value == 0.712
 
 
-@pytest.mark.parametrize("explanation, verdict", [
-    (EXPLANATION, "explained"),
-    ({**EXPLANATION, "atol": 0.0001}, "not reproduced"),
-    ({**EXPLANATION, "metric": "waves.ok", "expect": True}, "explained"),
-    ({**EXPLANATION, "metric": "waves.ok", "expect": False}, "not reproduced"),
+def test_zero_and_threshold_references_are_not_computed():
+    row = {k: v for k, v in ROW.items() if k != "theory"}
+    r = judge(METRICS, **{**row, "reference": "zero", "ours": "waves.list[0]", "tolerance": 0.5})
+    assert r.verdict == "reproduced" and r.theory is None and r.target == 0.0 and r.error == 0.5
+    r = cl.evaluate_claim({**row, "reference": "threshold", "threshold": 1.0, "compare": "at_least",
+                           "tolerance": 0.0, "ours": "waves.c_ours"}, METRICS)
+    assert r.verdict == "reproduced" and r.target == 1.0
+
+
+@pytest.mark.parametrize("tolerance, counterfactual, model, verdict", [
+    (0.001, COUNTERFACTUAL, None, "explained"),            # |0.7115 - 1| fails, but the cf must recover 1.0 ...
+    (0.01, None, None, "reproduced"),                      # within tolerance: evidence not needed
+    (0.005, None, MODEL, "refuted"),                       # model predicts 1.0075 within 0.005 of ours 1.008
+    (0.005, None, {**MODEL, "predicts": "waves.model_far"}, "not reproduced"),  # the model misses ours
+    (0.005, None, {**MODEL, "predicts": "waves.c_theory"}, "not reproduced"),   # agrees with the reference
 ])
-def test_explanation_decides_only_a_failed_claim(explanation, verdict):
-    r = judge(METRICS, tolerance=0.001, explanation=explanation)
+def test_the_ladder(tolerance, counterfactual, model, verdict):
+    extra = {"ours": "waves.c_ours", "tolerance": tolerance}
+    if counterfactual:
+        extra["counterfactual"] = {**counterfactual, "ours": "waves.c_theory"}  # recovers the reference exactly
+    if model:
+        extra["model"] = model
+    r = judge(METRICS, **extra)
     assert r.verdict == verdict
-    assert EXPLANATION["statement"] in r.note
-    assert ("check fails" in r.note) == (verdict == "not reproduced")
-    # Within tolerance the explanation is not consulted.
-    assert judge(METRICS, tolerance=0.01, explanation=explanation).verdict == "reproduced"
+    if counterfactual:
+        assert r.counterfactual.startswith("θ_g = 0.99: 1") and "within" in r.counterfactual
+    if model:
+        assert r.model.startswith("linear model: ")
+
+
+def test_a_counterfactual_that_misses_explains_nothing():
+    r = judge(METRICS, tolerance=0.001, counterfactual=COUNTERFACTUAL)  # 0.7115 is not 1.0
+    assert r.verdict == "not reproduced" and "outside" in r.counterfactual
+
+
+def test_an_unmeasured_metric_is_not_reproduced_with_its_reason():
+    r = judge(METRICS, ours="waves.gone")
+    assert r.verdict == "not reproduced" and r.ours is None and r.error is None
+    assert "waves.gone unmeasured: the fit refused: too few frames" in r.note
+
+
+def test_a_null_without_reason_is_an_error():
+    with pytest.raises(cl.MetricError, match="null without a reason"):
+        judge({"waves": {**METRICS["waves"], "gone__unmeasured": ""}}, ours="waves.gone")
+
+
+ROBUST = {"waves.c_ours@order_random": 1.002, "waves.c_theory@order_random": 1.0,
+          "waves.c_ours@dt_half": 1.02, "waves.c_theory@dt_half": 1.0,
+          "waves.c_ours@dt_quarter": 1.0, "waves.c_theory@dt_quarter": 1.0,
+          "variation_labels": {"order_random": "order=random", "dt_half": "dt/2"}}
+
+
+def test_robustness_judges_every_variation_with_the_ladder():
+    metrics = {**METRICS, "robust": ROBUST}
+    r = judge(metrics, robustness={"from": "robust", "variations": ["order_random", "dt_half"]})
+    assert r.verdict == "reproduced"
+    assert r.robustness == "order=random: reproduced; dt/2: not reproduced" and r.robust is False
+    r = judge(metrics, robustness={"from": "robust", "variations": ["order_random"]})
+    assert r.robust is True
+
+
+def test_observed_convergence_order_from_three_levels():
+    metrics = {**METRICS, "robust": ROBUST}
+    # ours 1.008, 1.02, 1.0: differences -0.012 and 0.02 change sign
+    r = judge(metrics, robustness={"from": "robust", "variations": ["dt_half"],
+                                   "convergence": {"dt": ["base", "dt_half", "dt_quarter"]}})
+    assert r.convergence.startswith("dt: ") and "differences change sign" in r.convergence
+    assert cl._order([1.0, 0.5, 0.25]) == "1.00" and cl._order([1.0, 0.25, 0.0625]) == "2.00"
+    assert cl._order([1.0, None, 0.5]) == "unmeasured"
+
+
+def test_a_variation_metric_that_is_missing_is_an_error():
+    metrics = {**METRICS, "robust": ROBUST}
+    with pytest.raises(cl.MetricError, match="c_ours@n_double"):
+        judge(metrics, robustness={"from": "robust", "variations": ["n_double"]})
+
+
+def test_notes_are_templates_over_the_metrics():
+    r = judge(METRICS, note="ours is {{ m.waves.c_ours | fmt(2) }} and {{ m.waves.list[1] }}")
+    assert r.note == "ours is 1.0 and 1.5"
+    with pytest.raises(cl.MetricError, match="claim 'wave-speed' \\(note\\)"):
+        judge(METRICS, note="{{ m.waves.nope }}")
 
 
 # ---------------------------------------------------------------- missing metrics
@@ -182,8 +268,8 @@ def test_explanation_decides_only_a_failed_claim(explanation, verdict):
     ({"ours": "waves.list[2]"}, "index 2 out of range"),
     ({"ours": "waves.list"}, "is \\[0.5, 1.5\\], not a number"),
     ({"ours": "waves.ok"}, "is True, not a number"),
-    ({"tolerance": 0.0, "explanation": {**EXPLANATION, "metric": "waves.gone"}},
-     "claim 'wave-speed' \\(explanation\\): metric 'waves.gone'"),
+    ({"tolerance": 0.0, "counterfactual": {**COUNTERFACTUAL, "ours": "waves.missing"}},
+     "claim 'wave-speed' \\(cf_ours\\): metric 'waves.missing'"),
 ])
 def test_missing_or_unusable_metric_raises(changes, match):
     with pytest.raises(cl.MetricError, match=match):
@@ -207,6 +293,7 @@ def test_claims_csv_is_deterministic_and_atomic(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.csv", "b.csv"]
     lines = a.read_text(encoding="utf-8").splitlines()
     assert lines[0].startswith("id,section,statement,paper_value,paper_text,theory,ours,error,tolerance,verdict,note")
+    assert ",counterfactual,model,robustness,robust,convergence," in lines[0]
     assert len(lines) == 1 + len(results)
 
 
@@ -214,7 +301,7 @@ def test_cli(tmp_path, capsys):
     out = tmp_path / "claims.csv"
     argv = ["--claims", str(FIXTURE / "claims.yaml"), "--metrics", str(FIXTURE / "metrics"), "--out", str(out)]
     assert cl.main(argv) == 0 and out.exists()
-    assert "4 reproduced, 2 explained, 1 not reproduced" in capsys.readouterr().out
+    assert "4 reproduced, 2 explained, 0 refuted, 1 not reproduced" in capsys.readouterr().out
 
     out.unlink()
     argv[3] = str(tmp_path / "no-metrics")

@@ -59,7 +59,8 @@ def test_html_claims_tables_carry_the_verdicts(two_builds):
     headers = "<th>claim</th><th>paper</th><th>theory</th><th>ours</th><th>error</th><th>tolerance</th><th>verdict</th>"
     assert html.count(headers) == 3  # one claims table per section with claims
     summary = html[html.index('id="summary"'):html.index('id="drag-one-particle"')]
-    assert '<th>all</th><th class="num">4</th><th class="num">2</th><th class="num">1</th><th class="num">7</th>' in summary
+    assert ('<th>all</th><th class="num">4</th><th class="num">2</th><th class="num">0</th><th class="num">1</th>'
+            '<th class="num">7</th>') in summary  # reproduced, explained, refuted, not reproduced, total
 
 
 def test_text_numbers_come_from_metrics_and_markup_is_escaped(two_builds):

@@ -9,6 +9,9 @@
   compare: rel
   tolerance: 0.02
   tolerance_why: "0.5/K is the continuum limit 2/(K(1/ρ̂_g + 1/ρ̂_d)); the SPH drag matrix replaces the continuum rate by kernel sums over the lattice, which for h = 1.5 dp are 1 to within 2 %."
+  robustness:
+    from: stability
+    variations: [h_minus, h_plus]
   checked_in: "rule perf_stability_drag"
 
 - id: perf-explicit-limit-sph
@@ -21,6 +24,9 @@
   compare: rel
   tolerance: 0.003
   tolerance_why: "The bisection brackets the boundary to 2⁻¹⁰ of [0, 4/λ_max], i.e. 0.2 % of 2/λ_max; the two streams reach their common velocity within a few steps, after which the lattice moves almost rigidly, so A hardly changes over the 200 steps."
+  robustness:
+    from: stability
+    variations: [h_minus, h_plus]
   checked_in: "rule perf_stability_drag"
 
 - id: perf-two-sweeps-tenfold-nn
@@ -33,6 +39,9 @@
   compare: rel
   tolerance: 1.0e-6
   tolerance_why: "The chain calculation gives exactly (1 − w + w²)²/(w(1 − w))² = 9 for equal masses; K = 1e16 leaves each pair a relative velocity below 1e-10 of its start, and the middle half of a 64-particle periodic lattice is the infinite chain."
+  robustness:
+    from: sweeps
+    variations: [order_dust_major, order_distance, order_random]
   checked_in: "rule perf_sweeps; tests/test_performance_studies.py"
 
 - id: perf-two-sweeps-tenfold-real
@@ -41,31 +50,34 @@
   paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference ... is reduced by a factor close to 10"}
   reference: paper
   ours: sweeps.real_gas_major_sweeps2_reduction
-  compare: rel
-  tolerance: 0.15
-  tolerance_why: "The paper's 'close to 10' for the nearest-neighbour chain is 9; a reduction within 15 % of 10 covers that reading."
-  explanation:
-    statement: "With six pairs per particle the gas-major order (and dust-major) passes the relative velocity along the chain and reduces it only about two-fold per two sweeps; taking the pairs by distance, nearest first, reduces it by more than ten in two sweeps (as do the random and colour orders), so the claim depends on the unstated pair order."
-    metric: sweeps.real_distance_two_sweeps_at_least_tenfold
-    expect: 1
-    atol: 0
+  compare: at_least
+  tolerance: 1.5
+  tolerance_why: "'Close to 10' as 'sufficiently rapid convergence': at least 8.5, which the nearest-neighbour chain's exact 9 meets; more is better, not a failure."
+  counterfactual:
+    choice: "pairs taken nearest first (drag.order = distance)"
+    ours: sweeps.real_distance_sweeps2_reduction
+  note: "In gas-major (and dust-major) order each particle meets its far neighbours on one side last and passes the difference along the chain."
+  robustness:
+    from: sweeps
+    variations: [order_dust_major, order_distance, order_random]
   checked_in: "rule perf_sweeps"
 
 - id: perf-two-sweeps-satisfactory
   section: performance-sweeps
   statement: "Two sweeps of the two-stage scheme give satisfactory convergence for all the drag tests (Table I at K = 0.01, 0.1, 1; two streams at K = 10 and 1000): largest error over every step, against the exact solution of the SPH drag system, in units of the initial velocity spread."
   paper: {value: null, text: "As before two complete sweeps give satisfactory convergence."}
-  reference: theory
-  theory: sweeps.exact_reference_error
+  reference: zero
   ours: sweeps.two_stage_two_sweeps_error_max_over_scenes
   compare: abs
   tolerance: 0.01
   tolerance_why: "'Satisfactory' is read as invisible in the paper's velocity plots: 1 % of the velocity range is about the width of a plotted symbol."
-  explanation:
-    statement: "The largest error comes from the first step at K = 1000 (λ_max dt ≈ 12), where two sweeps leave about a tenth of the velocity difference; by the paper's last frame (15 steps) every scene is within 1 %."
-    metric: sweeps.two_stage_two_sweeps_error_final_max_over_scenes
-    expect: 0.0
-    atol: 0.01
+  counterfactual:
+    choice: "pairs taken nearest first (drag.order = distance)"
+    ours: sweeps.two_stage_two_sweeps_error_max_over_scenes_cf
+  note: "The largest error is the first step at K = 1000 (λ_max dt ≈ 12) in the {{ m.sweeps.two_stage_two_sweeps_worst_scene }} scene; by the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}, but the criterion is every step."
+  robustness:
+    from: sweeps
+    variations: [order_dust_major, order_distance, order_random]
   checked_in: "rule perf_sweeps"
 
 - id: perf-two-stage-negative
@@ -79,3 +91,14 @@
   tolerance: 1.0e-5
   tolerance_why: "The bisection on b runs 20 halvings of [2, 3] (1e-6); the pair update is (4.4) exactly, so only the bisection limits the agreement."
   checked_in: "rule perf_stability_drag; tests/test_performance_studies.py"
+
+- id: generalisation-2d-3d
+  section: generalisation
+  statement: "The generalisation to multiphase problems in two and three dimensions is straightforward because all the SPH equations are in vector form."
+  paper: {value: null, text: "Section 9: 'generalisation to multiphase problems in two and three dimensions is straightforward'"}
+  reference: zero
+  ours: dimensions.generalisation_2d3d
+  compare: abs
+  tolerance: 0
+  tolerance_why: "Placeholder until the 2D/3D tests exist (issue 11), which will replace the metric and its tolerance."
+  checked_in: "rule dimensions (issue 11 adds the tests)"

@@ -1,25 +1,35 @@
 # Claims of the falling dust layer (Monaghan 1997, section 7, Figs 4-7), checked by rules
-# sedimentation_layer and sedimentation_walls (workflow/rules/sedimentation.smk).
+# sedimentation_layer and sedimentation_walls (workflow/rules/sedimentation.smk) and, for robustness
+# and convergence, rule robustness (sedimentation): every layer run rerun in each pair order, at
+# h/dx -+ 0.1, with equal gas masses, without the viscosity, at dt/2, dt/4, and with 2N, 4N particles
+# (c dt/h kept at 0.5).
 - id: sed-walls-at-rest
   section: sedimentation-walls
   statement: "With no dust, the isothermal atmosphere (7.8) set up at rest between the rigid walls stays at rest until t = 0.433 (largest gas speed)."
-  paper: {value: 0.0, text: "the gas is at rest under gravity in (7.8), between rigid walls (the test's premise)"}
-  reference: paper
+  paper: {value: null, text: "the gas is at rest under gravity in (7.8), between rigid walls (the test's premise)"}
+  reference: zero
   ours: sedimentation_walls.hydrostatic_v_max
   compare: abs
   tolerance: 1.0e-5
   tolerance_why: "The only force left on the atmosphere is the kernel-smoothing bias g((sinh u/u)^4 − 1) = 6.7e-6, u = gh/(2c²) (tested to 1e-9); it can drive at most 6.7e-6 × 0.433 = 2.9e-6. 1e-5 leaves a factor three."
+  robustness:
+    from: robustness_sedimentation
+    variations: [h_minus, h_plus, placement_equal_mass, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_walls; tests/test_sedimentation_walls.py"
 
 - id: sed-momentum-budget
   section: sedimentation-walls
   statement: "The momentum budget closes: change of total momentum = gravity impulse + wall impulse (relative residual, largest over every layer run)."
-  paper: {value: 0.0, text: "drag and pressure act pairwise, so linear momentum is conserved (sections 2 and 3)"}
-  reference: paper
+  paper: {value: null, text: "drag and pressure act pairwise, so linear momentum is conserved (sections 2 and 3)"}
+  reference: zero
   ours: sedimentation.momentum_budget_rel_max
   compare: abs
   tolerance: 1.0e-12
   tolerance_why: "Every force except gravity and the ghosts' is a pair force, and the wall impulse is summed from the same midpoint forces that move the particles; only round-off on ~1000 steps of sums of order 10 remains (1e-15 per step)."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
   checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py::test_momentum_budget_closes"
 
 - id: sed-relative-velocity
@@ -32,11 +42,14 @@
   compare: rel
   tolerance: 0.02
   tolerance_why: "From rest the relative velocity relaxes as 1 − e^(−t/τ), τ = ρ̂_d/K = 0.1, which still leaves 1.3 % at t = 0.433; 'close to' is read as that plus 0.7 % for the particle scatter."
-  explanation:
-    statement: "The excess is the r²/(r² + η²) clipping of the drag (2.17): in 1D a dust particle that passes a gas particle loses that pair's drag, so the mean drag sum is <S> = 0.936 for η² = 0.001 h² and the terminal ΔV is (7.6)/<S>. With η² = 1e-6 h² (bias 0.2 %) the terminal ΔV of an equilibrium start, averaged over t > 0.22, is within 1 % of (7.6)."
-    metric: sedimentation.equilibrium_eta_small_delta_v_late_rel_error
-    expect: 0.0
-    atol: 0.01
+  counterfactual:
+    choice: "η² = 1e-6 h² instead of 0.001 h² (the r²/(r² + η²) clipping of (2.17) nearly removed)"
+    ours: sedimentation.rest_eta_small_delta_v
+  note: "The excess is the η clipping (the mean drag sum of a dust particle passing the gas lattice is 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K); with η² = 1e-6 h² ΔV is {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} % from (7.6), the relaxation deficit plus the thinning of the layer, just outside the 2 %."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py::test_terminal_relative_velocity_against_7_6"
 
 - id: sed-bar-delta-v
@@ -49,40 +62,63 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: "The target set for the suite: the drag balance (7.6) is what the terminal state solves, so a consistent discretisation should meet it to the particle scatter."
-  explanation:
-    statement: "Missed by the η clipping of (2.17) (bias 1/<S> = 1.068 computed from the gas lattice); with η² = 1e-6 h² the same measurement is within 1 % of (7.6)."
-    metric: sedimentation.equilibrium_eta_small_delta_v_late_rel_error
-    expect: 0.0
-    atol: 0.01
+  counterfactual:
+    choice: "η² = 1e-6 h²"
+    ours: sedimentation.equilibrium_eta_small_delta_v_late
+    theory: sedimentation.equilibrium_eta_small_delta_v_76_late
+  note: "Missed by the η clipping of (2.17): bias 1/<S> = {{ m.sedimentation.eta_bias_sph | fmt(4) }}, computed from the gas lattice."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gas-velocity
   section: sedimentation-velocity
-  statement: "Fig. 5: the gas velocity in the layer at t = 0.433 is close to zero, i.e. to (7.10) (θ_d ΔV = 0.001), on the scale of ΔV = 1."
+  statement: "Fig. 5: the gas velocity in the layer at t = 0.433 is the small value (7.10) predicts, θ_d ΔV."
   paper: {value: null, text: "the gas velocity ... is close to zero; although small, larger than predicted by a few percentages"}
   reference: theory
   theory: sedimentation.rest_v_gas_710
   ours: sedimentation.rest_v_gas_layer
   compare: abs
-  tolerance: 0.03
-  tolerance_why: "'Close to zero' on the scale of Fig. 5, where ΔV = 1; the paper itself allows 'a few percentages' of it."
+  tolerance: 0.001
+  tolerance_why: "(7.10) itself is 0.001: 'predicted' is read as within its own size; anything larger is an order of magnitude the formula does not contain."
+  model:
+    name: "quasi-static compressible gas column (scenes.sedimentation.quasi_static_gas_flux)"
+    statement: "Keeping every gas column in the balance (7.7) as the layer falls gives the gas flux of a compressible gas; (7.10) neglects the compressibility."
+    predicts: sedimentation.rest_v_gas_quasi_static
+    compare: abs
+    tolerance: 0.001
+    tolerance_why: "The same precision as the claim's: the model must account for the excess over (7.10) to the size of (7.10)."
+  note: "The paper itself finds the gas faster than predicted. From rest the gas also oscillates acoustically (up to {{ m.sedimentation.rest_v_gas_max_run | fmt(2) }} during the run), which the quasi-static model does not contain."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gas-velocity-equilibrium
   section: sedimentation-velocity
-  statement: "The gas velocity exceeds (7.10) because the initial state is not in exact equilibrium: started in the terminal state ((7.7) gas column, (7.10)/(7.11) velocities), the gas velocity in the layer at t = 0.433 is (7.10)."
+  statement: "The gas velocity exceeds (7.10) because the initial state is not in exact equilibrium: started in the terminal state (the (7.7) gas column carrying the layer, its quasi-static gas velocity, the dust at (7.11)), the gas velocity in the layer at t = 0.433 would be (7.10)."
   paper: {value: null, text: "this is due to the initial state not being in exact equilibrium"}
   reference: theory
-  theory: sedimentation.equilibrium_v_gas_710
-  ours: sedimentation.equilibrium_v_gas_layer
+  theory: sedimentation.equilibrium_quasi_static_v_gas_710
+  ours: sedimentation.equilibrium_quasi_static_v_gas_layer
   compare: abs
-  tolerance: 0.002
-  tolerance_why: "If the excess were a start-up transient, an equilibrium start would leave a residue no larger than (7.10) itself (0.001); twice that allows for the particle noise."
-  explanation:
-    statement: "Not a start-up effect: (7.10) neglects the gas's compressibility. As the layer falls, its weight (ΔP = g M_d = 2) is handed from the gas below to the gas above, and the quasi-static compressible column (scenes.sedimentation.quasi_static_gas_flux) predicts the measured gas velocity of an equilibrium start to within 0.002."
-    metric: sedimentation.equilibrium_quasi_static_v_gas_minus_quasi_static
-    expect: 0.0
-    atol: 0.002
+  tolerance: 0.001
+  tolerance_why: "As for sed-gas-velocity: within the size of (7.10) itself."
+  model:
+    name: "quasi-static compressible gas column"
+    statement: "The compressible column predicts the gas velocity of the equilibrium start, so the excess is not a start-up effect: the paper's stated cause is contradicted."
+    predicts: sedimentation.equilibrium_quasi_static_v_gas_quasi_static
+    compare: abs
+    tolerance: 0.001
+    tolerance_why: "The same precision as the claim's: the model must account for the excess over (7.10) to the size of (7.10)."
+  note: "Started with the gas at (7.10) instead the gas moves at {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }} at t = 0.433, {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }} times (7.10)."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double, start_710]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py"
 
 - id: sed-moves-as-unit
@@ -94,49 +130,65 @@
   compare: abs
   tolerance: 0
   tolerance_why: "A yes/no property measured by the two thresholds in the statement (a rear fan spreading at 2ΔVt would double the thickness by t = 0.1)."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
   checked_in: "rule sedimentation_layer"
 
 - id: sed-rear-kink
   section: sedimentation-layer
-  statement: "Fig. 6: a kink of 4 % in the dust density at the rear of the layer at t = 0.433 (largest excess of the five rearmost particles over the interior median)."
+  statement: "Fig. 6: a kink of 4 % in the dust density at the rear of the layer at t = 0.433 (largest excess of the five rearmost particles over the interior median, measured only where it stands out of the interior scatter)."
   paper: {value: 0.04, text: "The kink of 4% in the density at the rear is associated with the kinematic shock"}
   reference: paper
-  ours: sedimentation.rest_rear_kink
+  ours: sedimentation.rest_rear_kink_clean
   compare: abs
   tolerance: 0.02
   tolerance_why: "Read off a figure; a kink between 2 % and 6 % is 'a 4 % kink'."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
   checked_in: "rule sedimentation_layer"
 
 - id: sed-theory-continuity
   section: sedimentation-kynch
-  statement: "With the dust density by continuity (2.6) the layer follows the paper's kinematic theory (7.12) with constant ΔV (rear shock), not the constant-K theory (rear fan): the highest dust particle at t = 0.433 is nearer the constant-ΔV rear."
-  paper: {value: 1, text: "in agreement with the approximate theory: front fan of width 2ΔVθ̂t, rear kinematic shock"}
-  reference: paper
-  ours: sedimentation.rest_follows_constant_dv
+  statement: "With the dust density by continuity (2.6) the layer follows the paper's kinematic theory (7.12) with constant ΔV (rear shock), not the constant-K theory (rear fan): the highest dust particle at t = 0.433 against the constant-ΔV rear."
+  paper: {value: null, text: "in agreement with the approximate theory: front fan of width 2ΔVθ̂t, rear kinematic shock"}
+  reference: theory
+  theory: sedimentation.rest_rear_constant_dv
+  ours: sedimentation.rest_rear
   compare: abs
-  tolerance: 0
-  tolerance_why: "A yes/no comparison: the two theories' rears are 0.26 apart at t = 0.433, far more than the 0.02 either front is off."
+  tolerance: 0.03
+  tolerance_why: "An eighth of the 0.26 between the two theories' rears at t = 0.433, so agreement tells them apart; a dust particle spacing is 0.008."
+  note: "The constant-K rear is {{ m.sedimentation.rest_rear_constant_k | fmt(3) }}."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-theory-summation
   section: sedimentation-kynch
-  statement: "With the dust density by summation the layer also follows (7.12) with constant ΔV."
-  paper: {value: 1, text: "(the paper ran continuity; this is the same claim for the other density option)"}
-  reference: paper
-  ours: sedimentation.rest_summation_follows_constant_dv
+  statement: "With the dust density by summation the layer also follows (7.12) with constant ΔV (the paper ran continuity; this is the same claim for the other density option)."
+  paper: {value: null, text: "(the paper ran continuity; this is the same claim for the other density option)"}
+  reference: theory
+  theory: sedimentation.rest_summation_rear_constant_dv
+  ours: sedimentation.rest_summation_rear
   compare: abs
-  tolerance: 0
-  tolerance_why: "A yes/no comparison of the rear, as for continuity."
-  explanation:
-    statement: "With summation the edge particles start with a partial kernel sum, so intermediate θ_d exist; with constant K, ΔV ∝ θ_d (7.6), dilute dust falls slowly and the rear opens into the fan of the constant-K Kynch solution (front shock, rear fan), which the layer follows."
-    metric: sedimentation.rest_summation_follows_constant_k
-    expect: 1
-    atol: 0
+  tolerance: 0.03
+  tolerance_why: "As for continuity: an eighth of the separation of the two theories' rears."
+  model:
+    name: "constant-K Kynch theory (front shock, rear fan; Godunov)"
+    statement: "With summation the edge particles start with partial kernel sums, so intermediate θ_d exist, and with constant K (ΔV ∝ θ_d) the dilute rear opens into a fan."
+    predicts: sedimentation.rest_summation_rear_constant_k
+  note: "The summation layer's rear is nearer the constant-K rear, but its top particle keeps a quarter of θ̂_d and does not reach the fan's edge."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-inside
   section: sedimentation-gradient
-  statement: "Fig. 7 and quality bar: at t = 0.161 the gas density gradient inside the layer is that of the pressure gradient (7.7), within 5 %."
+  statement: "Fig. 7 and quality bar: at t = 0.161 the gas density gradient inside the layer is that of the pressure gradient (7.7), within 5 % (the paper's rest start)."
   paper: {value: 0.22, text: "the gradient changes ... to 0.22, compared with the theoretical value of 0.20 deduced from (7.7)"}
   reference: theory
   theory: sedimentation.rest_grad_inside_theory_magnitude
@@ -144,11 +196,15 @@
   compare: rel
   tolerance: 0.05
   tolerance_why: "The issue's target (the paper itself was 10 % off): the SPH gradient of a smooth density on 12 particles is exact to far better than 1 %, so 5 % leaves room for the layer's own scatter."
-  explanation:
-    statement: "At t = 0.161 the rest start is not in its terminal state: the dust is still accelerating (ΔV is 80 % of terminal) and the gas oscillates. The mixture's momentum balance with the measured accelerations, c² dρ_g/dx = −g(ρ̂_g + ρ̂_d) − ρ̂_g a_g − ρ̂_d a_d, gives the SPH gradient within 2 %; from an equilibrium start (7.7) itself holds within 5 % (see the text)."
-    metric: sedimentation.rest_grad_inside_vs_dynamic
-    expect: 0.0
-    atol: 0.02
+  counterfactual:
+    choice: "start in the terminal state (scene.start = equilibrium, quasi-static gas velocity)"
+    ours: sedimentation.equilibrium_quasi_static_grad_inside_magnitude
+    theory: sedimentation.equilibrium_quasi_static_grad_inside_theory_magnitude
+  note: "At t = 0.161 the rest start is not in its terminal state: the mixture's momentum balance with the measured accelerations gives the SPH gradient to {{ (100 * m.sedimentation.rest_grad_inside_vs_dynamic) | fmt(2) }} %."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-outside
@@ -160,7 +216,11 @@
   ours: sedimentation.rest_grad_outside_magnitude
   compare: rel
   tolerance: 0.05
-  tolerance_why: "The same 5 % as inside, for the same reasons."
+  tolerance_why: "The paper states the value to one significant figure, 0.1: half a unit of its last digit is 5 %."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-paper-value
@@ -172,4 +232,8 @@
   compare: rel
   tolerance: 0.05
   tolerance_why: "The same 5 % as against (7.7)."
+  robustness:
+    from: robustness_sedimentation
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: "rule sedimentation_layer"

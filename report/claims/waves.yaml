@@ -1,4 +1,7 @@
-# Claims of the wave test (Monaghan 1997, section 7, Fig. 3), each judged against our numbers.
+# Claims of the wave test (Monaghan 1997, section 7, Fig. 3) and of the dusty-wave dispersion study,
+# checked by rules waves_pulse and waves_dispersion and, for robustness and convergence, by rule
+# robustness (waves).  The pulse runs are rerun in each pair order, at h/dx -+ 0.1, with the gas on
+# the lattice, at dt/2, dt/4 and with 2N, 4N particles (the pulse width kept in length units).
 - id: waves-theory-speed
   section: waves
   statement: For the wave test's parameters the infinite-drag theory (7.2) gives a wave speed of 0.707.
@@ -8,13 +11,10 @@
   compare: rel
   tolerance: 0.001
   tolerance_why: A computed formula against a value printed to three figures (±0.0005 of 0.707).
-  explanation:
-    statement: >-
-      0.707 is 1/√2, (7.2) for a dust-to-gas mass ratio of 1 in the limit θ_d → 0 (the dilute formula
-      c0/√(1 + f)); for the stated θ_g = 0.9 (mass ratio 10/0.9) (7.2) gives less than half of it.
-    metric: waves.c_infinite_drag_dilute_mass_ratio_1
-    expect: 0.707
-    atol: 0.0005
+  counterfactual:
+    choice: "dust-to-gas mass ratio 1 in the dilute limit θ_d → 0 (the formula c0/√(1 + f))"
+    ours: waves.c_infinite_drag_dilute_mass_ratio_1
+  note: "For the stated θ_g = {{ m.waves.theta_g_stated }} (mass ratio {{ m.waves.mass_ratio_stated | fmt(3) }}) (7.2) gives less than half of 0.707."
   checked_in: tests/test_waves_pulse.py::test_stated_parameters_cannot_give_the_papers_speed
 
 - id: waves-sph-speed
@@ -26,20 +26,20 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: The paper's own spread with h/Δx (±1 %).
-  explanation:
-    statement: >-
-      With θ_g = 0.99 (θ_d = 0.01, dust-to-gas mass ratio 1/0.99), for which (7.2) rounds to 0.712, and everything
-      else as stated, the solver gives a speed within the paper's 1 % of 0.712.
-    metric: waves.pulse_speed_consistent
-    expect: 0.712
-    atol: 0.00712
+  counterfactual:
+    choice: "θ_g = 0.99 (θ_d = 0.01), for which (7.2) rounds to 0.712"
+    ours: waves.pulse_speed_consistent
+  robustness:
+    from: robustness_waves
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-sph-matches-theory
   section: waves
   statement: >-
     At K = 500 the drag is effectively infinite and the SPH pulse speed agrees with the infinite-drag speed (7.2)
-    (0.712 against 0.707).
+    (0.712 against 0.707); θ_g = 0.99, for which the paper's numbers are consistent.
   paper: {value: 0.712, text: "Section 7: SPH 0.712 against theory 0.707, 'K is effectively infinite'"}
   reference: theory
   theory: waves.c_infinite_drag_consistent
@@ -49,31 +49,84 @@
   tolerance_why: >-
     The issue's target for consistent parameters and 100 particles per phase; the exact linear pulse at K = 500
     moves within 0.03 % of (7.2), and the speed measurement itself is good to 0.1 %.
+  note: >-
+    The agreement rests on errors that cancel: the h = 1.3Δx lattice error
+    ({{ m.waves.lattice_sound_speed_ratio_h1p3 | fmt(4) }} c at long wavelengths) and the over-damping of an
+    unresolved stopping length (h/(c t_s) = {{ m.waves.h_over_c_ts_consistent | fmt(3) }}) push the speed in
+    opposite directions; see the robustness column.
+  robustness:
+    from: robustness_waves
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-h-variation
   section: waves
-  statement: The SPH wave speed varies by about 1 % with the ratio of h to the particle spacing.
+  statement: The SPH wave speed varies by about 1 % with the ratio of h to the particle spacing (largest relative change over h/Δx = 1 to 2, θ_g = 0.99).
   paper: {value: 0.01, text: "Section 7: 'with variations of 1% depending on the ratio of h to the particle spacing'"}
   reference: paper
   ours: waves.h_spread_max_rel
   compare: abs
   tolerance: 0.005
   tolerance_why: The largest relative change of the speed over h/Δx = 1 to 2 against the paper's 1 %, to half a point.
-  explanation:
+  model:
+    name: "linearised SPH equations on the same lattice (no time stepping)"
     statement: >-
-      The spread is the M4 kernel's lattice error (exact only at h/Δx = 1 and 2) combined with the over-damping of an
-      unresolved stopping length (h ≫ c t_s): the linearised SPH equations on the same lattice, with no time
-      stepping, predict the measured speed at every h/Δx to within 3 % (the rest is the first-order pressure/drag
-      splitting at dt/t_s ≈ 8 and the pair order, which the linear operator does not contain).
-    metric: waves.h_sim_vs_sph_linear_max_rel
-    expect: 0.0
-    atol: 0.03
+      The exact solution of the linearised SPH operator, measured the same way, predicts the spread we measure:
+      the M4 lattice error (exact only at h/Δx = 1 and 2) and the over-damping of an unresolved stopping length
+      are properties of the SPH equations (2.17)–(2.19), and they contradict the paper's 1 %.
+    predicts: waves.h_spread_sph_linear_max_rel
+    compare: rel
+    tolerance: 0.1
+    tolerance_why: >-
+      The operator has no time stepping; the runs differ from it by the first-order pressure/drag splitting at
+      dt/t_s ≈ 8 (a few per cent per speed), which moves a spread of tens of per cent by up to a tenth of itself.
+  robustness:
+    from: robustness_waves
+    variations: [order_distance, order_random, placement_lattice, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_speed_changes_with_h_over_dx_as_the_linearised_sph_predicts
+
+- id: waves-pulse-splits
+  section: waves
+  statement: "Fig. 3: the initial pulse splits into two equal disturbances, one propagating to the left and one to the right (stated parameters): relative difference of the two peak amplitudes at the last fitted frame."
+  paper: {value: null, text: "An initial gaussian velocity perturbation has split into two disturbances, one propagating to the left and one to the right."}
+  reference: zero
+  ours: waves.amp_asymmetry_stated
+  compare: abs
+  tolerance: 0.01
+  tolerance_why: "The initial state and both lattices are mirror-symmetric about the pulse centre, so the equations give two equal disturbances; 1 % of the amplitude is what Fig. 3 can show."
+  counterfactual:
+    choice: "pairs in random order (drag.order = random) instead of gas-major"
+    ours: waves.amp_asymmetry_stated_cf
+  note: "A Gauss–Seidel sweep in gas-major order treats left and right differently; the speeds of the two halves also differ (consistent parameters: {{ (100 * m.waves.half_pulse_asymmetry_consistent) | fmt(2) }} %)."
+  robustness:
+    from: robustness_waves
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+  checked_in: "rule waves_pulse"
+
+- id: waves-phases-together
+  section: waves
+  statement: "Fig. 3: the drag is large enough to keep the dust and gas moving together (stated parameters): largest |v_g − v_d| over the run, the dust velocity interpolated to the gas particles, over the pulse amplitude."
+  paper: {value: null, text: "The drag factor is sufficiently large to keep the dust and gas moving together."}
+  reference: zero
+  ours: waves.relative_velocity_max_stated
+  compare: abs
+  tolerance: 0.01
+  tolerance_why: "'Together' to the precision of the figure, 1 % of the amplitude; the continuum relative velocity at K = 500 is of order ω t_s ≈ 0.4 % of it."
+  counterfactual:
+    choice: "θ_g = 0.99 (θ_d = 0.01), the parameters of the paper's 0.712"
+    ours: waves.relative_velocity_max_consistent
+  robustness:
+    from: robustness_waves
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+  checked_in: "rule waves_pulse"
 
 - id: waves-zero-drag
   section: waves-dispersion
-  statement: With zero drag sound travels at the speed (7.1).
+  statement: With zero drag sound travels at the speed (7.1) (periodic dusty wave, 64 particles per wavelength, h = Δx).
   paper: {value: null, text: "Section 7, (7.1): c² = c0² (1 + θ_d ρ_g/(θ_g ρ_d)) when the drag is zero"}
   reference: theory
   theory: waves_dispersion.c_no_drag
@@ -81,11 +134,15 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: The O((kh)²) kernel error at 64 particles per wavelength, (kh)² = 0.0096, with h = Δx.
+  robustness:
+    from: robustness_waves
+    variations: [h_minus, h_plus, h_paper, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_dustywave.py::test_linearised_sph_converges_to_7_1_at_second_order_with_h_equal_dx
 
 - id: waves-large-drag
   section: waves-dispersion
-  statement: With large drag sound travels at the speed (7.2).
+  statement: With large drag sound travels at the speed (7.2) (the largest K with h < c t_s, K = 30, at 64 particles per wavelength and h = Δx).
   paper: {value: null, text: "Section 7, (7.2): c² = c0²/(θ_g (θ_g + θ_d ρ_d/ρ_g)) when the drag is infinite"}
   reference: theory
   theory: waves_dispersion.c_infinite_drag
@@ -95,4 +152,9 @@
   tolerance_why: >-
     At the largest K with h < c t_s (64 per wavelength, h = Δx) the exact root still sits a few tenths of a per cent
     above (7.2) (k c t_s is not small there), plus the O((kh)²) kernel error, (kh)² = 0.0096.
+  note: "At the paper's h = 1.3Δx the strongest resolved drag is K = {{ m.waves_dispersion.strong_resolved_K_n64_h1p3 | fmt }}, whose speed is {{ (100 * m.waves_dispersion.strong_resolved_rel_error_vs_7_2_n64_h1p3) | fmt(2) }} % from (7.2)."
+  robustness:
+    from: robustness_waves
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, h_paper, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_dustywave.py::test_exact_dispersion_limits_are_7_1_and_7_2_for_the_case_medium

@@ -146,7 +146,8 @@
       far neighbours on one side last and passes the difference along; by distance (nearest pairs first)
       {{ m.sweeps.real_distance_sweeps2_reduction | fmt(3) }}, random {{ m.sweeps.real_random_sweeps2_reduction | fmt(3) }}
       (median of 8 seeds, at least {{ m.sweeps.real_random_sweeps2_reduction_min | fmt(3) }}). The paper's order is
-      not stated; our cases use gas-major, the worst of these.
+      not stated; our cases use gas-major, the worst of these, so the "close to 10" holds only in the other orders
+      (claim perf-two-sweeps-tenfold-real: explained by the order).
     - >-
       What "two sweeps are satisfactory" means in numbers (table "satisfactory"): the largest error over
       every step at the paper's dt against the exact solution of the SPH system, per scene. Two-stage, two
@@ -157,8 +158,11 @@
       {{ m.sweeps.two_streams_K1000_two_stage_error_sweeps2 | fmt(2) }} (BE:
       {{ m.sweeps.two_streams_K1000_backward_euler_error_sweeps2 | fmt(2) }}). {{ m.sweeps.two_stage_two_sweeps_scenes_satisfactory }}
       of {{ m.sweeps.two_stage_scenes }} scenes are within 1 % of the velocity spread at every step; at K = 1000
-      the first step leaves about a tenth of the difference, and by the last frame every scene is within
-      {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}. Going from two to eight sweeps
+      the first step leaves {{ m.sweeps.two_streams_K1000_two_stage_error_sweeps2 | fmt(2) }} of the spread, and by
+      the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}.
+      The claim is about every step, so it is not reproduced; with the pairs taken nearest first the largest
+      error over every step and scene falls to {{ m.sweeps.two_stage_two_sweeps_error_max_over_scenes_cf | fmt(2) }},
+      still above 1 %. Going from two to eight sweeps
       cuts the two-stream K = 10 error by a factor {{ m.sweeps.two_streams_K10_two_stage_two_over_eight | fmt(2) }}, at four
       times the cost. For the wave see the work–precision section: its error is dominated by the
       pressure stepping, not by the sweeps.

@@ -73,7 +73,8 @@
       *The η clipping of the drag.* The drag (2.17) weighs each pair by r²/(r² + η²). In one dimension a
       falling dust particle passes right by every gas particle, and each time that pair's drag drops to
       zero over a distance ~η. Averaged over one gas spacing, the drag sum of a dust particle is
-      <S> = 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K for η² = 0.001 h²: the drag is 6 % weak, so
+      <S> = 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K for η² = 0.001 h²: the drag is
+      {{ (100 * (1 - 1 / m.sedimentation.eta_bias_sph)) | fmt(2) }} % weak, so
       the terminal ΔV is (7.6) × {{ m.sedimentation.eta_bias_sph | fmt(4) }}. The SPH terminal state
       (equilibrium start, mean over t > 0.22) gives {{ m.sedimentation.equilibrium_delta_v_late_ratio | fmt(4) }}
       × (7.6), {{ (m.sedimentation.equilibrium_delta_v_late_vs_eta_bias * 100) | fmt(2) }} % from that
@@ -82,22 +83,24 @@
       {{ m.sedimentation.eta_bias_sph_small | fmt(4) }}) the same measurement is
       {{ m.sedimentation.equilibrium_eta_small_delta_v_late_ratio | fmt(4) }} × (7.6), inside the 1 %
       quality bar, and the rest start at t = 0.433 gives {{ m.sedimentation.rest_eta_small_delta_v_ratio | fmt(4) }}
-      × (7.6), the relaxation factor above. With the paper's η the quality bar is missed, and the
-      reason is this term of the method, not the walls or the time step. The kicks the dip gives each
-      dust particle as it passes a gas particle (up to a third of its drag for one step) are also one
-      source of the velocity scatter of the dust in Fig. 5.
+      × (7.6), the relaxation factor above, and {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} %
+      from (7.6) at the layer's nominal θ_d, just outside the 2 % of claim sed-relative-velocity (not reproduced).
+      With the paper's η the quality bar is missed, and the reason is this term of the method, not the walls or
+      the time step (claim sed-bar-delta-v: explained). The kicks the dip gives each dust particle as it passes
+      a gas particle are also one source of the velocity scatter of the dust in Fig. 5.
     - >-
       *The gas velocity.* In the layer at t = 0.433 the gas moves at
       {{ m.sedimentation.rest_v_gas_layer | fmt(2) }} against {{ m.sedimentation.rest_v_gas_710 | fmt(2) }}
-      from (7.10) ({{ m.sedimentation.rest_v_gas_over_710 | fmt(2) }} times larger), near zero on the
-      scale of Fig. 5, as the paper says, and of the order of a percent of ΔV, as the paper also found. To test the
-      paper's explanation (an initial state not in exact equilibrium) we start in the terminal state: the
-      gas column in the balance (7.7) with the layer's weight, the same gas mass, the dust at (7.11) and
-      the gas at (7.10). The gas velocity in the layer at t = 0.433 is then
-      {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }}, still {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }}
-      times (7.10): the start-up transient explains only the acoustic part of the excess (the rest start's
-      gas oscillates at up to {{ m.sedimentation.rest_v_gas_max_run | fmt(2) }} during the run, the
-      equilibrium start's at {{ m.sedimentation.equilibrium_v_gas_max_run | fmt(2) }}).
+      from (7.10) ({{ m.sedimentation.rest_v_gas_over_710 | fmt(2) }} times larger): near zero on the
+      scale of Fig. 5, as the paper says, and of the order of a percent of ΔV, larger than predicted as the paper
+      also found, but not (7.10) (claim sed-gas-velocity: not reproduced). To test the paper's explanation (an
+      initial state not in exact equilibrium) we start in the terminal state: the gas column in the balance
+      (7.7) with the layer's weight, the same gas mass, the dust at (7.11) and the gas at (7.10). The gas
+      velocity in the layer at t = 0.433 is then {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }}, still
+      {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }} times (7.10): the start-up transient explains only
+      the acoustic part of the excess (the rest start's gas oscillates at up to
+      {{ m.sedimentation.rest_v_gas_max_run | fmt(2) }} during the run, the equilibrium start's at
+      {{ m.sedimentation.equilibrium_v_gas_max_run | fmt(2) }}).
     - >-
       What remains is the compressibility of the gas that (7.10) neglects ("we neglect the time and
       space variations of ρ_g in the gas continuity equation"). The layer's weight, g M_d = 2, is carried
@@ -109,7 +112,11 @@
       the SPH {{ m.sedimentation.equilibrium_quasi_static_v_gas_layer | fmt(2) }} (equilibrium start with
       that velocity; rms difference over the whole column
       {{ m.sedimentation.equilibrium_quasi_static_v_gas_rms_vs_quasi_static | fmt(2) }}). The dashed
-      lines in Fig. 5 are this prediction.
+      lines in Fig. 5 are this prediction. Started in the compressible column's own equilibrium the gas moves at
+      {{ m.sedimentation.equilibrium_quasi_static_v_gas_layer | fmt(2) }}, {{ m.sedimentation.equilibrium_quasi_static_v_gas_over_710 | fmt(2) }}
+      times (7.10), and the model predicts it to {{ m.sedimentation.equilibrium_quasi_static_v_gas_minus_quasi_static | fmt(2) }}:
+      the paper's cause is refuted (claim sed-gas-velocity-equilibrium). From the rest start the model is off by the
+      acoustic oscillation, so there it accounts for part of the excess only.
   figures:
     - path: results/figures/sedimentation_fig5.png
       caption: "Fig. 5 regenerated: gas and dust velocities at t = 0.433 with 1.0 added, as in the paper (workflow/config/sedimentation.yaml: velocity_offset), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
@@ -138,8 +145,9 @@
       {{ (m.sedimentation.equilibrium_rear_kink * 100) | fmt(2) }} % and with η² = 1e-6 h²
       {{ (m.sedimentation.rest_eta_small_rear_kink * 100) | fmt(2) }} % (interior scatter
       {{ (m.sedimentation.rest_eta_small_interior_scatter * 100) | fmt(2) }} %). Its sign and size change from
-      run to run with the scatter, so we cannot confirm the paper's 4 % kink as a property of the
-      kinematic shock. At h = 1.5 Δx the density spans {{ m.sedimentation.rest_h_alt_rhohat_d_min | fmt(2) }}
+      run to run with the scatter, so we cannot confirm the paper's {{ (100 * m.sedimentation.paper_rear_kink) | fmt(1) }} % kink as a property of the
+      kinematic shock: where the excess lies within the interior scatter the measurement refuses to give a
+      number (claim sed-rear-kink: unmeasured, not reproduced). At h = 1.5 Δx the density spans {{ m.sedimentation.rest_h_alt_rhohat_d_min | fmt(2) }}
       to {{ m.sedimentation.rest_h_alt_rhohat_d_max | fmt(2) }} and the edges spread
       ({{ m.sedimentation.rest_h_alt_rear_spread | fmt(2) }} spacings at the rear): the lattice force of
       (2.19) breaks the layer up.
@@ -197,9 +205,10 @@
       At t = 0.161 a straight-line fit to ρ_g over the {{ m.sedimentation.rest_n_inside }} gas particles more
       than 2h inside the layer gives {{ m.sedimentation.rest_grad_inside | fmt(3) }}, against
       {{ m.sedimentation.rest_grad_inside_theory | fmt(3) }} from (7.7) for the same particles
-      ({{ (m.sedimentation.rest_grad_inside_rel_error * 100) | fmt(2) }} %; the paper found 0.22 against
-      0.20); outside the layer {{ m.sedimentation.rest_grad_outside | fmt(3) }} against
-      {{ m.sedimentation.rest_grad_outside_theory | fmt(3) }} (the paper: 0.1). At t = 0.161 the rest start
+      ({{ (m.sedimentation.rest_grad_inside_rel_error * 100) | fmt(2) }} %; the paper found
+      {{ m.sedimentation.paper_gradient_inside }} against {{ m.sedimentation.paper_gradient_inside_theory }});
+      outside the layer {{ m.sedimentation.rest_grad_outside | fmt(3) }} against
+      {{ m.sedimentation.rest_grad_outside_theory | fmt(3) }} (the paper: {{ m.sedimentation.paper_gradient_outside }}). At t = 0.161 the rest start
       is not in the terminal state (7.7) describes: the dust is still accelerating and the gas oscillating.
       The mixture's momentum balance with the accelerations measured from the neighbouring frames,
       c² dρ_g/dx = −g(ρ̂_g + ρ̂_d) − ρ̂_g a_g − ρ̂_d a_d, gives {{ m.sedimentation.rest_grad_inside_dynamic | fmt(3) }}
@@ -208,7 +217,8 @@
       gradient inside is {{ m.sedimentation.equilibrium_quasi_static_grad_inside | fmt(3) }} against
       {{ m.sedimentation.equilibrium_quasi_static_grad_inside_theory | fmt(3) }}
       ({{ (m.sedimentation.equilibrium_quasi_static_grad_inside_rel_error * 100) | fmt(2) }} %), to be set
-      against the 5 % quality bar. We could not reproduce the paper's 0.22; we note
+      against the 5 % quality bar, which it meets (claim sed-gradient-inside: explained by the start). We could
+      not reproduce the paper's {{ m.sedimentation.paper_gradient_inside }}; we note
       without drawing a conclusion that our h = 1.5 Δx run gives {{ m.sedimentation.rest_h_alt_grad_inside | fmt(3) }}
       inside and {{ m.sedimentation.rest_h_alt_grad_outside | fmt(3) }} outside, the lattice error of
       section "set-up" at work.

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .chain import source_digest
 from .config import Case, CaseError, Limits
 from .integrators import STEPPERS
 from .io import (atomic_write_bytes, atomic_write_text, canonical_json, particle_rows, provenance,
@@ -190,6 +191,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "pair_updates": result.counters.get("pair_updates", 0),
         "figures_of_merit": fom,
         "provenance": provenance(),
+        "source_sha256": source_digest(),  # the solver source the run was made with (dustysph.chain)
     })
 
 

@@ -1,5 +1,14 @@
-# Shared pieces: the generic run rule and the list of report inputs.
+# Shared pieces: the solver source every run depends on, the generic run rule, the report inputs.
+# (Included on its own by tests/test_hardening_atomic.py: it needs no configuration.)
+import os
+
+from dustysph.chain import solver_sources
 from dustysph.layout import set_args
+
+# Every rule that runs the solver lists its source (the package's .py files except the studies,
+# the verdict machinery and the docs; dustysph.chain.solver_sources), so editing drag.py,
+# kernel.py, integrators.py, ... replans the runs, the studies, the claims and the report.
+SOLVER = sorted(os.path.relpath(p) for p in solver_sources())
 
 # Every topic appends the metrics, figures and tables its report section reads.
 REPORT_INPUTS = []
@@ -8,6 +17,7 @@ REPORT_INPUTS = []
 rule run_case:
     """One simulation: dustysph run. A diverged run (exit 3) is data, not a failed job."""
     input:
+        SOLVER,
         case="cases/{case}.yaml",
     output:
         particles="results/runs/{case}/{variant}/particles.csv",

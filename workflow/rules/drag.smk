@@ -1,14 +1,14 @@
 # Drag-only tests: Table I (one dust particle) and the two streams (Figs 1, 2).
-configfile: "workflow/config/drag.yaml"
+# Parameters: config["drag"] (workflow/config/drag.yaml, or --config).
+TS = config["drag"]["two_streams"]
+two_stream_run = wf.two_stream_run
 
-TWO_STREAM_RUNS = [
-    f"results/runs/two_streams/drag.K={K},drag.scheme={s}/summary.json"
-    for K in config["two_streams"]["K"]
-    for s in config["two_streams"]["schemes"]
-] + [
-    f"results/runs/two_streams/drag.K={K},drag.scheme=explicit,drag.sweeps=1/summary.json"
-    for K in config["two_streams"]["explicit"]["K"]
-]
+
+TWO_STREAM_RUNS = [two_stream_run(K, s) for K in TS["K"] for s in TS["schemes"]] + [
+    two_stream_run(K, "explicit", explicit=True) for K in TS["explicit"]["K"]
+] + [two_stream_run(K, s, extra=TS["counterfactual"]) for K in TS["K"] for s in ("backward_euler", "two_stage")]
+TWO_STREAM_FIGURE_RUNS = [two_stream_run(K, s).replace("summary.json", "particles.csv")
+                          for K in TS["figures"] for s in ("backward_euler", "two_stage")]
 
 REPORT_INPUTS += [
     "results/metrics/table1.json",
@@ -16,21 +16,22 @@ REPORT_INPUTS += [
     "results/tables/table1_hypotheses.csv",
     "results/figures/table1.png",
     "results/metrics/two_streams.json",
-    "results/figures/two_streams_K10.png",
-    "results/figures/two_streams_K1000.png",
-]
+    "results/tables/two_streams_K.csv",
+] + [f"results/figures/two_streams_K{K}.png" for K in TS["figures"]]
 
 
 rule table1:
     """Table I: every variant of the one-particle test, in one process (tiny runs)."""
     input:
-        case="cases/single_dust.yaml",
+        SOLVER,
+        case=config["drag"]["table1"]["case"],
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/table1.py",
     output:
         table="results/tables/table1.csv",
         hypotheses="results/tables/table1_hypotheses.csv",
         metrics="results/metrics/table1.json",
+        digest="results/digests/table1_run.json",
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -49,6 +50,7 @@ rule table1_figure:
         code="src/dustysph/studies/table1.py",
     output:
         "results/figures/table1.png",
+        digest="results/digests/table1_figure.json",
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -64,11 +66,16 @@ rule table1_figure:
 rule two_streams_metrics:
     input:
         TWO_STREAM_RUNS,
-        case="cases/two_streams.yaml",
+        SOLVER,
+        case=TS["case"],
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/two_streams.py",
     output:
-        "results/metrics/two_streams.json",
+        metrics="results/metrics/two_streams.json",
+        table="results/tables/two_streams_K.csv",
+        digest="results/digests/two_streams_metrics.json",
+    params:
+        config=wf.study_config(config, "drag", "two_streams"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -79,16 +86,18 @@ rule two_streams_metrics:
         runtime=5,
     shell:
         "python -m dustysph.studies.two_streams metrics --runs results/runs/two_streams"
-        " --case {input.case} --out results > {log} 2>&1"
+        " --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule two_streams_figures:
     input:
-        [p.replace("summary.json", "particles.csv") for p in TWO_STREAM_RUNS],
+        TWO_STREAM_FIGURE_RUNS,
         code="src/dustysph/studies/two_streams.py",
     output:
-        "results/figures/two_streams_K10.png",
-        "results/figures/two_streams_K1000.png",
+        [f"results/figures/two_streams_K{K}.png" for K in TS["figures"]],
+        digest="results/digests/two_streams_figure.json",
+    params:
+        config=wf.study_config(config, "drag", "two_streams"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -98,4 +107,5 @@ rule two_streams_figures:
         mem_mb=500,
         runtime=5,
     shell:
-        "python -m dustysph.studies.two_streams figure --runs results/runs/two_streams --out results > {log} 2>&1"
+        "python -m dustysph.studies.two_streams figure --runs results/runs/two_streams"
+        " --config {params.config:q} --out results > {log} 2>&1"

@@ -1,10 +1,8 @@
 # Speed against accuracy (issue 6): work-precision, stability where methods fail, sweeps and
 # pair order, scaling against a compiled C loop, and the cheapest configuration of every case.
-# Parameters: workflow/config/performance.yaml.  Studies write data; rule perf_figures
-# (cheap, kept local on a cluster) draws it.  Timings are of the machine that runs the rule.
-configfile: "workflow/config/performance.yaml"
-
-PERF_CONFIG = "workflow/config/performance.yaml"
+# Parameters: config["performance"] (workflow/config/performance.yaml, or --config); each study gets
+# its own section as JSON.  Studies write data; rule perf_figures (cheap, kept local on a cluster)
+# draws it.  Timings are of the machine that runs the rule.
 PERF_WP = config["performance"]["work_precision"]
 PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
 
@@ -41,13 +39,16 @@ rule perf_work_precision_drag:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
         "results/metrics/work_precision.json",
         "results/tables/work_precision.csv",
         "results/tables/work_precision_cheapest.csv",
         "results/tables/work_precision_orders.csv",
+        digest="results/digests/work_precision_drag.json",
+    params:
+        config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -59,18 +60,21 @@ rule perf_work_precision_drag:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.work_precision drag --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.work_precision drag --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_work_precision_wave:
     """The dusty wave, every term on, over a ladder of dt."""
     input:
         "cases/dustywave.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
         "results/metrics/work_precision_wave.json",
         "results/tables/work_precision_wave.csv",
+        digest="results/digests/work_precision_wave.json",
+    params:
+        config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -82,7 +86,7 @@ rule perf_work_precision_wave:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.work_precision wave --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.work_precision wave --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_stability_drag:
@@ -90,7 +94,7 @@ rule perf_stability_drag:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
         "results/metrics/stability.json",
@@ -98,6 +102,9 @@ rule perf_stability_drag:
         "results/tables/stability_two_stage_one_pair.csv",
         "results/tables/stability_two_stage_oscillation.csv",
         "results/tables/stability_same_dt_K1000.csv",
+        digest="results/digests/stability_drag.json",
+    params:
+        config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -109,18 +116,21 @@ rule perf_stability_drag:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.stability drag --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.stability drag --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_stability_courant:
     """The Courant limit of the predictor-corrector on the wave, drag implicit and explicit."""
     input:
         "cases/dustywave.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
         "results/metrics/stability_courant.json",
         "results/tables/stability_courant.csv",
+        digest="results/digests/stability_courant.json",
+    params:
+        config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -132,7 +142,7 @@ rule perf_stability_courant:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.stability courant --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.stability courant --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_sweeps:
@@ -140,12 +150,15 @@ rule perf_sweeps:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/sweeps.py",
     output:
         "results/metrics/sweeps.json",
         "results/tables/sweeps_infinite_drag.csv",
         "results/tables/sweeps_satisfactory.csv",
+        digest="results/digests/sweeps.json",
+    params:
+        config=wf.study_config(config, "performance", "sweeps"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -157,7 +170,7 @@ rule perf_sweeps:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.sweeps run --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.sweeps run --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_scaling:
@@ -165,11 +178,14 @@ rule perf_scaling:
     input:
         "cases/two_streams.yaml",
         "src/dustysph/bench.py",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/performance.py",
     output:
         "results/metrics/performance.json",
         "results/tables/scaling.csv",
+        digest="results/digests/performance_scaling.json",
+    params:
+        config=wf.study_config(config, "performance", "scaling"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -181,7 +197,7 @@ rule perf_scaling:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.performance scaling --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.performance scaling --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_economy:
@@ -189,13 +205,16 @@ rule perf_economy:
     input:
         expand("cases/{name}.yaml", name=glob_wildcards("cases/{name}.yaml").name),
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/economy.py",
     output:
         "results/metrics/economy.json",
         "results/tables/economy_cases.csv",
         "results/tables/economy_trials.csv",
         "results/tables/economy_cheapest.csv",
+        digest="results/digests/economy.json",
+    params:
+        config=wf.study_config(config, "performance", "economy"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -207,7 +226,7 @@ rule perf_economy:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.economy run --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.economy run --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_figures:
@@ -231,6 +250,7 @@ rule perf_figures:
         "results/figures/stability_explicit.png",
         "results/figures/sweeps_orders.png",
         "results/figures/scaling.png",
+        digest="results/digests/performance_figures_all.json",
     conda:
         "../envs/dustysph.yaml"
     log:

@@ -2,9 +2,12 @@
 
 
 rule provenance:
-    """Git commit, versions, and the hash of every resolved case that was run."""
+    """Git commit, versions, solver source; the commit and source of every run and study the report rests
+    on (warnings where a commit differs; a different solver source fails: a stale result)."""
     input:
         REPORT_INPUTS,
+        SOLVER,
+        code="src/dustysph/studies/provenance.py",
     output:
         "results/provenance.json",
     conda:
@@ -20,9 +23,12 @@ rule provenance:
 
 
 rule claims:
+    """Every claim judged on the verdict ladder, after verifying the chain of digests (dustysph.chain)."""
     input:
         REPORT_INPUTS,
+        SOLVER,
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
+        code="src/dustysph/claims.py",
     output:
         "results/claims.csv",
     conda:
@@ -34,7 +40,8 @@ rule claims:
         mem_mb=300,
         runtime=2,
     shell:
-        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output} > {log} 2>&1"
+        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output}"
+        " --verify results > {log} 2>&1"
 
 
 rule report:
@@ -47,6 +54,7 @@ rule report:
         "report/build.py",
         "report/templates/report.html.j2",
         "report/templates/report.typ.j2",
+        SOLVER,
         expand("report/sections/{name}.yaml", name=glob_wildcards("report/sections/{name}.yaml").name),
     output:
         html="report/dustysph.html",
@@ -60,6 +68,7 @@ rule report:
         mem_mb=1000,
         runtime=5,
     shell:
-        "python report/build.py --manifest report/report.yaml --claims report/claims"
+        "python -m dustysph.chain verify results > {log} 2>&1 &&"
+        " python report/build.py --manifest report/report.yaml --claims report/claims"
         " --metrics results/metrics --provenance results/provenance.json"
-        " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build > {log} 2>&1"
+        " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build >> {log} 2>&1"

@@ -1,5 +1,5 @@
 # The falling dust layer (Monaghan 1997, section 7, Figs 4-7): the walls, the layer, the kinematic theories.
-configfile: "workflow/config/sedimentation.yaml"
+# Parameters: config["sedimentation"] (workflow/config/sedimentation.yaml, or --config).
 
 SED_CODE = [
     "src/dustysph/studies/sedimentation.py",
@@ -27,12 +27,15 @@ rule sedimentation_layer:
     """Every variant of the falling layer in one process, and both kinematic theories."""
     input:
         SED_CODE,
+        SOLVER,
         case=config["sedimentation"]["case"],
-        config="workflow/config/sedimentation.yaml",
         paper="src/dustysph/data/paper_sedimentation.yaml",
     output:
         SED_TABLES,
         metrics="results/metrics/sedimentation.json",
+        digest="results/digests/sedimentation_layer.json",
+    params:
+        config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -42,18 +45,21 @@ rule sedimentation_layer:
         mem_mb=800,
         runtime=5,
     shell:
-        "python -m dustysph.studies.sedimentation layer --config {input.config} --out results > {log} 2>&1"
+        "python -m dustysph.studies.sedimentation layer --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule sedimentation_walls:
     """The dust-free atmosphere between the walls: hydrostatic ghosts and the alternatives."""
     input:
         SED_CODE,
+        SOLVER,
         case=config["sedimentation"]["case"],
-        config="workflow/config/sedimentation.yaml",
     output:
         table="results/tables/sedimentation_walls.csv",
         metrics="results/metrics/sedimentation_walls.json",
+        digest="results/digests/sedimentation_walls.json",
+    params:
+        config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -63,7 +69,7 @@ rule sedimentation_walls:
         mem_mb=500,
         runtime=5,
     shell:
-        "python -m dustysph.studies.sedimentation walls --config {input.config} --out results > {log} 2>&1"
+        "python -m dustysph.studies.sedimentation walls --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule sedimentation_figures:
@@ -72,9 +78,11 @@ rule sedimentation_figures:
         SED_TABLES,
         "results/tables/sedimentation_walls.csv",
         code="src/dustysph/studies/sedimentation.py",
-        config="workflow/config/sedimentation.yaml",
     output:
         SED_FIGURES,
+        digest="results/digests/sedimentation_figure.json",
+    params:
+        config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -84,4 +92,4 @@ rule sedimentation_figures:
         mem_mb=800,
         runtime=5,
     shell:
-        "python -m dustysph.studies.sedimentation figure --config {input.config} --out results > {log} 2>&1"
+        "python -m dustysph.studies.sedimentation figure --config {params.config:q} --out results > {log} 2>&1"

@@ -1,5 +1,5 @@
 # The wave test (Monaghan 1997, section 7, Fig. 3) and the dusty-wave dispersion study.
-configfile: "workflow/config/waves.yaml"
+# Parameters: config["waves"] (workflow/config/waves.yaml, or --config).
 
 WAVES_CODE = [
     "src/dustysph/studies/waves.py",
@@ -25,16 +25,17 @@ rule waves_pulse:
     """Fig. 3: the Gaussian pulse, stated and consistent parameters, over h/dx and the box length."""
     input:
         WAVES_CODE,
-        case="cases/waves.yaml",
-        config="workflow/config/waves.yaml",
+        SOLVER,
+        case=config["waves"]["pulse"]["case"],
         paper="src/dustysph/data/paper_waves.yaml",
     output:
         metrics="results/metrics/waves.json",
         table="results/tables/waves_pulse.csv",
         summary="results/tables/waves_pulse_summary.csv",
         profiles="results/tables/waves_fig3.csv",
-    conda:
-        "../envs/dustysph.yaml"
+        digest="results/digests/waves_pulse.json",
+    params:
+        config=wf.study_config(config, "waves"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -44,22 +45,23 @@ rule waves_pulse:
         mem_mb=600,
         runtime=5,
     shell:
-        "python -m dustysph.studies.waves pulse --config {input.config} --out results > {log} 2>&1"
+        "python -m dustysph.studies.waves pulse --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule waves_dispersion:
     """Phase speed and damping of the periodic dusty wave against K, at each resolution."""
     input:
         WAVES_CODE,
-        case="cases/dustywave.yaml",
-        config="workflow/config/waves.yaml",
+        SOLVER,
+        case=config["waves"]["dispersion"]["case"],
     output:
         metrics="results/metrics/waves_dispersion.json",
         table="results/tables/waves_dispersion.csv",
         summary="results/tables/waves_dispersion_summary.csv",
         theory="results/tables/waves_dispersion_theory.csv",
-    conda:
-        "../envs/dustysph.yaml"
+        digest="results/digests/waves_dispersion.json",
+    params:
+        config=wf.study_config(config, "waves"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -69,7 +71,7 @@ rule waves_dispersion:
         mem_mb=600,
         runtime=5,
     shell:
-        "python -m dustysph.studies.waves dispersion --config {input.config} --out results > {log} 2>&1"
+        "python -m dustysph.studies.waves dispersion --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule waves_figures:
@@ -86,8 +88,7 @@ rule waves_figures:
         "results/figures/waves_pulse_speed.png",
         "results/figures/waves_dispersion.png",
         "results/figures/waves_overdamping.png",
-    conda:
-        "../envs/dustysph.yaml"
+        digest="results/digests/waves_figures.json",
     conda:
         "../envs/dustysph.yaml"
     log:

@@ -204,9 +204,15 @@ def measure(case, frames) -> dict:
     a = ys @ l / (l @ e)
     lam_fit = fit_growth(t, a)
     mode = theory.wave_mode(m, k)
+    # An exponential fit to a modulus that goes up and down measures nothing: refuse the rate.
+    d = np.diff(np.abs(a))
+    monotone = bool(np.all(d < 0.0) or np.all(d > 0.0))
     return {
         "t": t, "mode_amplitude": a, "lambda": lam_fit,
-        "phase_speed": -lam_fit.imag / k, "damping_rate": -lam_fit.real,
+        "phase_speed": -lam_fit.imag / k, "damping_rate": -lam_fit.real if monotone else None,
+        "damping_rate_unmeasured": "" if monotone else
+        f"the mode amplitude is not monotone ({int((d > 0).sum())} rises, {int((d < 0).sum())} falls): "
+        "no exponential to fit",
         "phase_speed_exact": float(mode.phase_speed), "damping_rate_exact": float(mode.damping_rate),
     }
 
@@ -257,9 +263,10 @@ def metrics(case, setup, frames) -> dict:
         "phase_speed_exact": ce,
         "phase_speed_rel_error": (c - ce) / ce,
         "damping_rate": g,
+        "damping_rate_unmeasured": meas["damping_rate_unmeasured"],
         "damping_rate_exact": ge,
-        "damping_rate_rel_error": (g - ge) / ge if ge > 0 else float("nan"),
-        "damping_rate_error_over_omega": (g - ge) / (k * ce),
+        "damping_rate_rel_error": (g - ge) / ge if ge > 0 and g is not None else None,
+        "damping_rate_error_over_omega": None if g is None else (g - ge) / (k * ce),
         "t": meas["t"].tolist(),
         "mode_amplitude_abs": np.abs(meas["mode_amplitude"]).tolist(),
     }

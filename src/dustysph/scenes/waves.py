@@ -138,13 +138,38 @@ def pulse_track(case, times, positions, velocities) -> dict:
     window = (near >= margin) & (far <= 0.5 * L - margin)
     out = {"t": t, "X_right": X_right, "X_left": X_left, "amp_right": np.array(A_right),
            "amp_left": np.array(A_left), "window": window, "n_fit": int(window.sum()),
-           "speed": float("nan"), "speed_right": float("nan"), "speed_left": float("nan")}
-    if window.sum() >= 3:
+           "speed": float("nan"), "speed_right": float("nan"), "speed_left": float("nan"),
+           "unmeasured": fit_refusal(t[window], 0.5 * (X_right - X_left)[window], spacing(case))}
+    if not out["unmeasured"]:
         tw = t[window]
         out["speed"] = float(np.polyfit(tw, 0.5 * (X_right - X_left)[window], 1)[0])
         out["speed_right"] = float(np.polyfit(tw, X_right[window], 1)[0])
         out["speed_left"] = float(-np.polyfit(tw, X_left[window], 1)[0])
     return out
+
+
+MIN_FIT_FRAMES = 5        # a straight line through fewer frames says nothing about its own scatter
+MAX_FIT_SCATTER = 1.0     # rms of the peak positions about the line, in particle spacings: beyond one
+                          # spacing the vertex of the fitted parabola is not following a clean peak
+
+
+def fit_refusal(t: np.ndarray, X: np.ndarray, dx: float) -> str:
+    """Why the half-separation X(t) cannot give a speed, or '' when it can.
+
+    Refused: fewer than MIN_FIT_FRAMES frames in the window; peaks that do
+    not move monotonically outwards (no clean peak to follow, e.g. a pulse
+    diffused into the background at K = 5000); peak positions scattering by
+    more than MAX_FIT_SCATTER spacings about the fitted line.
+    """
+    if t.size < MIN_FIT_FRAMES:
+        return f"only {t.size} frames with both half-pulses inside the fit window (at least {MIN_FIT_FRAMES} needed)"
+    if np.any(np.diff(X) <= 0.0):
+        return "the fitted peaks do not move monotonically outwards: no clean peak to follow"
+    resid = X - np.polyval(np.polyfit(t, X, 1), t)
+    scatter = float(np.sqrt(np.mean(resid**2))) / dx
+    if scatter > MAX_FIT_SCATTER:
+        return f"the peak positions scatter by {scatter:.2g} spacings about the fitted line (limit {MAX_FIT_SCATTER:g})"
+    return ""
 
 
 def batched_expm(A: np.ndarray, order: int = 14) -> np.ndarray:
@@ -226,19 +251,21 @@ def metrics(case, setup, frames) -> dict:
     xg, vlin = linear_pulse(case, times)
     lin = pulse_track(case, times, [xg] * len(times), list(vlin))
     c_inf, c_f = float(m.c_infinite_drag), float(m.c_no_drag)
-    s = track["speed"]
+    s = None if track["unmeasured"] else track["speed"]
+    lin_s = None if lin["unmeasured"] else lin["speed"]
     return {
         "pulse_speed": s,
-        "pulse_speed_right": track["speed_right"],
-        "pulse_speed_left": track["speed_left"],
-        "pulse_speed_linear_theory": lin["speed"],
+        "pulse_speed_right": None if s is None else track["speed_right"],
+        "pulse_speed_left": None if s is None else track["speed_left"],
+        "pulse_speed_unmeasured": track["unmeasured"],
+        "pulse_speed_linear_theory": lin_s,
         "c_no_drag": c_f,
         "c_infinite_drag": c_inf,
-        "rel_error_vs_infinite_drag": (s - c_inf) / c_inf,
-        "rel_error_vs_linear_theory": (s - lin["speed"]) / lin["speed"],
+        "rel_error_vs_infinite_drag": None if s is None else (s - c_inf) / c_inf,
+        "rel_error_vs_linear_theory": None if s is None or lin_s is None else (s - lin_s) / lin_s,
         "n_frames_fitted": track["n_fit"],
-        "fit_t_first": float(np.array(times)[track["window"]].min()) if track["n_fit"] else float("nan"),
-        "fit_t_last": float(np.array(times)[track["window"]].max()) if track["n_fit"] else float("nan"),
+        "fit_t_first": float(np.array(times)[track["window"]].min()) if track["n_fit"] else None,
+        "fit_t_last": float(np.array(times)[track["window"]].max()) if track["n_fit"] else None,
         "h": setup.model.h,
         "dt": setup.dt,
         "stopping_time": float(m.stopping_time),

@@ -174,8 +174,26 @@ def run_study(cfg: dict, out: Path) -> dict:
     base.write_csv(out / "tables" / "economy_cheapest.csv", pd.DataFrame(cheap_rows))
     m["cases"] = [r["case"] for r in listing]
     m["wall_seconds_all_cases"] = float(sum(r["wall_seconds"] for r in listing))
-    base.write_json(out / "metrics" / "economy.json", m)
+    for entry in cfg["cases"]:
+        if not m[f"{entry['name']}_cheapest_found"]:
+            for key in CHEAPEST:
+                base.unmeasured(m, f"{entry['name']}_cheapest_{key}", "no configuration of the knobs passes every check")
+    base.write_metrics(out, "economy", m, declared_metrics({"performance": {"economy": cfg}})["economy"])
     return m
+
+
+CHEAPEST = ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust", "steps", "dt", "wall_seconds", "work_fraction",
+            "wall_fraction")
+
+
+def declared_metrics(config: dict) -> dict[str, set[str]]:
+    """The names this module writes: every case file of cases/, and every case the configuration searches."""
+    cfg = config["performance"]["economy"]
+    names = base.declare("{c}_{k}", c=[p.stem for p in sorted(CASES.glob("*.yaml"))],
+                         k=("physics", "n_gas", "n_dust", "steps", "wall_seconds", "pair_updates"))
+    names |= base.declare("{n}_cheapest_{k}", n=[e["name"] for e in cfg["cases"]], k=CHEAPEST)
+    names |= base.declare("{n}_configurations_tried", "{n}_cheapest_found", n=[e["name"] for e in cfg["cases"]])
+    return {"economy": names | {"cases", "wall_seconds_all_cases"}}
 
 
 def main(argv=None) -> int:
@@ -184,8 +202,8 @@ def main(argv=None) -> int:
     p.add_argument("--config", required=True)
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    run_study(yaml.safe_load(Path(a.config).read_text())["performance"]["economy"], Path(a.out))
-    return 0
+    cfg = base.load_config(a.config)["performance"]["economy"]
+    return base.study_main("economy", Path(a.out), lambda: run_study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":

@@ -20,7 +20,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from .. import bench
 from . import base
@@ -73,22 +72,44 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         m["coloured_max_abs_difference"] = float(big["coloured_max_abs_difference"])
     m["quality_rate_ratio_ok"] = int(m.get("ratio_to_reference_c", 0.0) >= 0.8)
     m["quality_slope_ok"] = int(abs(m["slope_seconds_per_step"] - 1.0) <= 0.1)
+    for key in REFERENCE_C:
+        if key not in m:
+            base.unmeasured(m, key, f"no reference C loop ({m['reference_c_status']})")
+    for key in COLOURED:
+        if key not in m:
+            base.unmeasured(m, key, "the coloured sweep was not measured at the largest N")
     base.write_csv(out / "tables" / "scaling.csv", frame)
-    base.write_json(out / "metrics" / "performance.json", m)
+    base.write_metrics(out, "performance", m, declared_metrics(None)["performance"])
     return m
+
+
+REFERENCE_C = ("reference_c_pair_updates_per_s", "ratio_to_reference_c", "reference_c_max_abs_difference",
+               "ratios_to_reference_c")
+COLOURED = ("coloured_pair_updates_per_s", "coloured_over_reference_c", "colouring_seconds_max_n", "colours",
+            "max_degree", "coloured_max_abs_difference")
+
+
+def declared_metrics(config) -> dict[str, set[str]]:
+    """The names this module writes (results/metrics/performance.json)."""
+    return {"performance": {
+        "machine", "n_values", "seconds_per_step", "slope_seconds_per_step", "slope_sweeps", "n_max", "n_pairs_max",
+        "pair_updates_per_s", "seconds_per_step_max_n", "sweeps_seconds_max_n", "pair_finding_seconds_max_n",
+        "coefficients_seconds_max_n", "ordering_seconds_max_n", "overhead_seconds_per_step_max_n",
+        "overhead_in_sweeps_max_n", "pair_finding_in_sweeps_max_n", "reference_c_status", "compiled_sweep",
+        "quality_rate_ratio_ok", "quality_slope_ok", *REFERENCE_C, *COLOURED}}
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.performance")
     p.add_argument("what", choices=["scaling"])
-    p.add_argument("--config", required=True)
+    p.add_argument("--config", required=True,
+                   help="JSON {'performance': {'scaling': ...}} or a YAML file holding it")
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["scaling"]
+    cfg = base.load_config(a.config)["performance"]["scaling"]
     cfg["repeat"] = {int(k): int(v) for k, v in cfg["repeat"].items()}
     cfg["steps_per_sample"] = {int(k): int(v) for k, v in cfg["steps_per_sample"].items()}
-    scaling_study(cfg, Path(a.out))
-    return 0
+    return base.study_main("performance_scaling", Path(a.out), lambda: scaling_study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":

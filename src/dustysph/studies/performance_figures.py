@@ -226,8 +226,8 @@ def main(argv=None) -> int:
     p.add_argument("what", choices=["all", *sorted(FIGURES)])
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    (all_figures if a.what == "all" else FIGURES[a.what])(Path(a.out))
-    return 0
+    return base.study_main(f"performance_figures_{a.what}", Path(a.out),
+                           lambda: (all_figures if a.what == "all" else FIGURES[a.what])(Path(a.out)))
 
 
 if __name__ == "__main__":

@@ -1,31 +1,56 @@
-"""The provenance record of a workflow run: versions, git commit, and the hash of
-every resolved case that was run (from each run's summary.json) and of every
-case file.
+"""The provenance record of a workflow run: versions, the git commit and solver source of the
+report, and of every run and study it rests on; warnings where they differ.
 
     python -m dustysph.studies.provenance --results results --out results/provenance.json
+
+The chain of digests is verified first (``dustysph.chain.verify``): a result
+made with another solver source than the installed one is stale, and the
+record is not written (one ``error:`` line, exit status 2).  A run or study
+made at another git commit with the same solver source is not stale (only
+files outside the solver changed), but the record says so in ``warnings``,
+which the report shows.
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
-import json
+import sys
 from pathlib import Path
 
+from .. import chain
 from ..io import provenance
 from ..layout import CASES
 from . import base
 
 
+def _short(commit: str) -> str:
+    return commit[:12] + ("-dirty" if commit.endswith("-dirty") else "")
+
+
 def collect(results: Path) -> dict:
     info = provenance()
     info.pop("platform", None)  # the report is about the method, and must build identically elsewhere
-    runs = {}
-    for summary in sorted((results / "runs").glob("*/*/summary.json")):
-        s = json.loads(summary.read_text())
-        runs[f"{summary.parent.parent.name}/{summary.parent.name}"] = "sha256:" + s["case_hash"][:16]
+    found = chain.verify(results)
+    source = chain.source_digest()
+    runs = {name: {"case": "sha256:" + s["case_hash"][:16], "git_commit": s["provenance"]["git_commit"],
+                   "source": "sha256:" + s["source_sha256"][:16]} for name, s in found["runs"].items()}
+    studies = {name: {"git_commit": d["git_commit"], "source": "sha256:" + d["source_sha256"][:16]}
+               for name, d in found["studies"].items()}
+    here = info["git_commit"]
+    others: dict[str, list[str]] = {}
+    for kind, items in (("run", runs), ("study", studies)):
+        for name, rec in items.items():
+            if rec["git_commit"] != here:
+                others.setdefault(rec["git_commit"], []).append(f"{kind} {name}")
+    warnings = []
+    for commit, what in sorted(others.items()):
+        warnings.append(f"{len(what)} of the results this report rests on were made at commit {_short(commit)}, "
+                        f"the report at {_short(here)} (same solver source sha256:{source[:12]}, so not stale): "
+                        + ", ".join(what[:4]) + (", ..." if len(what) > 4 else ""))
     cases = {p.name: "sha256:" + hashlib.sha256(p.read_bytes()).hexdigest()[:16] for p in sorted(CASES.glob("*.yaml"))}
-    return {**info, "case_files": cases, "runs": runs}
+    return {**info, "source_sha256": "sha256:" + source[:16], "warnings": warnings, "case_files": cases,
+            "runs": runs, "studies": studies}
 
 
 def main(argv=None) -> int:
@@ -33,7 +58,14 @@ def main(argv=None) -> int:
     p.add_argument("--results", default="results", type=Path)
     p.add_argument("--out", default="results/provenance.json", type=Path)
     a = p.parse_args(argv)
-    base.write_json(a.out, collect(a.results))
+    try:
+        record = collect(a.results)
+    except chain.ChainError as e:
+        print("error: " + " ".join(str(e).split()), file=sys.stderr)
+        return 2
+    base.write_json(a.out, record)
+    for w in record["warnings"]:
+        print("warning: " + w, file=sys.stderr)
     return 0
 
 

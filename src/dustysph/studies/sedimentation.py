@@ -31,15 +31,12 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from .. import kernel
 from ..scenes import sedimentation as scene
 from ..theory import sedimentation as theory
 from . import base
 
-# Quantile of each edge: the mass fraction carried by half an SPH dust particle (n = 25).
-N_DUST_REF = 25
 SERIES_EVERY = 5  # time series sampled every 5 steps
 # "Moves as a unit with sharp front and rear": thickness within 5 % of the initial one (a rear fan
 # spreading at 2 DeltaV t would double it by t = 0.1) and the five outermost particles at each edge no
@@ -222,6 +219,19 @@ def kynch_theories(case, cfg, t_grid, q, t_profile):
             "delta_v": dv, "A": A, "t_interaction_k": layer_k.t_interaction, "layer_k": layer_k, "edges": edges}
 
 
+_KYNCH_CACHE: dict = {}
+
+
+def _kynch_cached(case, cfg, t_grid, q, t_profile):
+    """kynch_theories, computed once per set of the parameters it reads (the robustness reruns share them)."""
+    key = (tuple(case[k] for k in ("gravity.g", "gas.c", "drag.K", "dust.rho", "scene.layer_bottom",
+                                    "scene.layer_top", "dust.theta", "domain.xmin", "domain.xmax", "gas.rho")),
+           cfg["godunov_cells"], tuple(np.round(t_grid, 12)), tuple(q), round(t_profile, 12))
+    if key not in _KYNCH_CACHE:
+        _KYNCH_CACHE[key] = kynch_theories(case, cfg, t_grid, q, t_profile)
+    return _KYNCH_CACHE[key]
+
+
 def effective_time(t, start, tau):
     """Kinematic time: the distance a particle from rest has fallen over its terminal speed.
 
@@ -238,24 +248,85 @@ def effective_time(t, start, tau):
 # ---------------------------------------------------------------------------
 
 
+ROW_KEYS = ("start", "dust_density", "eta2", "h_factor", "delta_v", "delta_v_76", "delta_v_ratio", "delta_v_late",
+            "delta_v_76_late", "delta_v_late_ratio", "v_gas_layer", "v_gas_710", "v_gas_quasi_static",
+            "v_gas_rms_vs_quasi_static", "v_dust", "v_dust_711", "front", "rear", "front_constant_dv",
+            "rear_constant_dv", "front_constant_k", "rear_constant_k", "rms_vs_constant_dv", "rms_vs_constant_k",
+            "follows", "thickness_ratio", "front_spread", "rear_spread", "rear_kink", "interior_scatter",
+            "rhohat_d_min", "rhohat_d_max", "grad_inside", "grad_inside_theory", "grad_inside_dynamic",
+            "grad_outside", "grad_outside_theory", "grad_outside_dynamic", "n_inside", "grad_time",
+            "momentum_budget_rel", "wall_reflections", "v_gas_max_run")
+PER_RUN_DERIVED = ("follows_constant_dv", "follows_constant_k", "moves_as_unit", "rear_kink_clean",
+                   "rear_minus_constant_dv", "rear_minus_constant_k")
+GRADIENT_RUNS = ("rest", "equilibrium_quasi_static", "rest_eta_small", "rest_summation")
+GRADIENT_DERIVED = ("grad_inside_rel_error", "grad_outside_rel_error", "grad_inside_vs_dynamic",
+                    "grad_inside_magnitude", "grad_inside_theory_magnitude", "grad_outside_magnitude",
+                    "grad_outside_theory_magnitude")
+LAYER_METRICS = ("eta_bias_sph", "eta_bias_sph_small", "godunov_check_time", "godunov_vs_exact_constant_k_max",
+                 "kynch_A", "kynch_constant_dv_fan_width_final", "kynch_delta_v", "kynch_t_interaction_constant_k",
+                 "momentum_budget_rel_max", "paper_gradient_inside", "paper_gradient_inside_theory",
+                 "paper_gradient_outside", "paper_rear_kink", "relaxation_factor_final", "tau_dust", "times",
+                 "equilibrium_delta_v_late_vs_eta_bias", "rest_delta_v_rel_error", "equilibrium_delta_v_late_rel_error",
+                 "equilibrium_eta_small_delta_v_late_rel_error", "equilibrium_quasi_static_v_gas_minus_quasi_static",
+                 "rest_v_gas_over_710", "equilibrium_v_gas_over_710", "equilibrium_quasi_static_v_gas_over_710")
+WALL_METRICS = ("v_max_over_c", "t_end")
+WALL_PER_RUN = ("residual_acceleration_max", "v_max", "diverged", "momentum_budget_rel")
+
+
+def declared_metrics(config: dict) -> dict[str, set[str]]:
+    """The names this module writes, per metrics file (the run names come from the configuration)."""
+    cfg = config["sedimentation"]
+    names = list(_variants(cfg))
+    layer = set(LAYER_METRICS) | base.declare("{r}_{k}", r=names, k=ROW_KEYS + PER_RUN_DERIVED)
+    layer |= base.declare("{r}_{k}", r=[n for n in GRADIENT_RUNS if n in names], k=GRADIENT_DERIVED)
+    walls = set(WALL_METRICS) | base.declare("{r}_{k}", r=list(_wall_variants(cfg)), k=WALL_PER_RUN)
+    return {"sedimentation": layer, "sedimentation_walls": walls}
+
+
 def run_layer(cfg: dict, out: Path) -> dict:
+    L = compute_layer(cfg)
+    M, rows, case0, kyn = L["metrics"], L["rows"], L["case0"], L["kyn"]
+    base.write_metrics(out, "sedimentation", M, declared_metrics({"sedimentation": cfg})["sedimentation"])
+    base.write_csv(out / "tables" / "sedimentation_runs.csv", pd.DataFrame(rows))
+    summary = pd.DataFrame(rows)[SUMMARY_COLUMNS]
+    numeric = summary.select_dtypes("number").columns
+    summary[numeric] = summary[numeric].apply(lambda col: [float(f"{v:.4g}") for v in col])
+    base.write_csv(out / "tables" / "sedimentation_summary.csv", summary)
+    base.write_csv(out / "tables" / "sedimentation_frames.csv", pd.concat(L["frames_rows"], ignore_index=True))
+    base.write_csv(out / "tables" / "sedimentation_series.csv", pd.DataFrame(L["series_rows"]))
+    base.write_csv(out / "tables" / "sedimentation_kynch.csv", L["kyn_table"])
+    t_prof, th_dv, th_k = kyn["profile"]
+    th = case0["dust.theta"]
+    base.write_csv(out / "tables" / "sedimentation_profiles.csv",
+                   pd.DataFrame({"x": kyn["x"], "t_kinematic": t_prof, "constant_dv": th_dv / th,
+                                 "constant_k": th_k / th}))
+    base.write_csv(out / "tables" / "sedimentation_gradient.csv", pd.concat(L["grad_rows"], ignore_index=True))
+    return M
+
+
+def compute_layer(cfg: dict, names=None, extra: dict | None = None) -> dict:
+    """Run the layer variants ``names`` (default: all), each with the overrides ``extra`` on top of its own,
+    and measure them; the metrics of results/metrics/sedimentation.json that those runs determine."""
     case_path = cfg["case"]
     times = cfg["times"]
     t_fig7, t_fig4, t_end = times
     M, rows, frames_rows, series_rows, grad_rows = {}, [], [], [], []
     runs = {}
     for name, ov in _variants(cfg).items():
-        case, setup, result = base.run(case_path, ov)
+        if names is not None and name not in names:
+            continue
+        case, setup, result = base.run(case_path, {**ov, **(extra or {})})
         if result.diverged:
-            raise SystemExit(f"error: run {name} diverged: {result.reason}")
+            raise RuntimeError(f"sedimentation: run {name} {extra or ''} diverged: {result.reason}")
         runs[name] = (case, setup, result)
 
-    case0 = runs["rest"][0]
-    q = (np.arange(N_DUST_REF) + 0.5) / N_DUST_REF
+    first = next(iter(runs))
+    case0 = runs[first][0]
+    q = (np.arange(case0["dust.n"]) + 0.5) / case0["dust.n"]  # one mass quantile per dust particle
     tau = case0["dust.theta"] * case0["dust.rho"] / case0["drag.K"]
-    t_out = np.array([f[1] for f in runs["rest"][2].frames])
+    t_out = np.array([f[1] for f in runs[first][2].frames])
     t_kin = np.unique(np.concatenate([t_out, effective_time(t_out, "rest", tau)]))
-    kyn = kynch_theories(case0, cfg, t_kin, q, float(effective_time(t_end, "rest", tau)))
+    kyn = _kynch_cached(case0, cfg, t_kin, q, float(effective_time(t_end, "rest", tau)))
     kyn_rows = []
     for i, t in enumerate(t_kin):
         kyn_rows.append({"t_kinematic": t, "front_constant_dv": kyn["q_dv"][i, 0], "rear_constant_dv": kyn["q_dv"][i, -1],
@@ -352,15 +423,28 @@ def run_layer(cfg: dict, out: Path) -> dict:
         if name in ("rest", "equilibrium_quasi_static"):
             grad_rows.append(local_gradient_rows(case, setup, frame_at(frames, t_fig7), name))
 
-    # Headline numbers and derived comparisons.
-    M["eta_bias_sph"] = eta_bias(case0, runs["rest"][1])
-    M["eta_bias_sph_small"] = eta_bias(runs["rest_eta_small"][0], runs["rest_eta_small"][1])
-    M["equilibrium_delta_v_late_vs_eta_bias"] = M["equilibrium_delta_v_late_ratio"] / M["eta_bias_sph"] - 1.0
+    # Headline numbers and derived comparisons (those the runs made determine).
+    have = set(runs)
+    if "rest" in have:
+        M["eta_bias_sph"] = eta_bias(case0, runs["rest"][1])
+        M["rest_delta_v_rel_error"] = M["rest_delta_v_ratio"] - 1.0
+        M["rest_v_gas_over_710"] = M["rest_v_gas_layer"] / M["rest_v_gas_710"]
+    if "rest_eta_small" in have:
+        M["eta_bias_sph_small"] = eta_bias(runs["rest_eta_small"][0], runs["rest_eta_small"][1])
+    if {"rest", "equilibrium"} <= have:
+        M["equilibrium_delta_v_late_vs_eta_bias"] = M["equilibrium_delta_v_late_ratio"] / M["eta_bias_sph"] - 1.0
+    if "equilibrium" in have:
+        M["equilibrium_delta_v_late_rel_error"] = M["equilibrium_delta_v_late_ratio"] - 1.0
+        M["equilibrium_v_gas_over_710"] = M["equilibrium_v_gas_layer"] / M["equilibrium_v_gas_710"]
+    if "equilibrium_eta_small" in have:
+        M["equilibrium_eta_small_delta_v_late_rel_error"] = M["equilibrium_eta_small_delta_v_late_ratio"] - 1.0
+    if "equilibrium_quasi_static" in have:
+        M["equilibrium_quasi_static_v_gas_minus_quasi_static"] = (M["equilibrium_quasi_static_v_gas_layer"]
+                                                                  - M["equilibrium_quasi_static_v_gas_quasi_static"])
+        M["equilibrium_quasi_static_v_gas_over_710"] = (M["equilibrium_quasi_static_v_gas_layer"]
+                                                        / M["equilibrium_quasi_static_v_gas_710"])
     M["relaxation_factor_final"] = float(1.0 - np.exp(-t_end / tau))
-    M["rest_delta_v_rel_error"] = M["rest_delta_v_ratio"] - 1.0
-    M["equilibrium_delta_v_late_rel_error"] = M["equilibrium_delta_v_late_ratio"] - 1.0
-    M["equilibrium_eta_small_delta_v_late_rel_error"] = M["equilibrium_eta_small_delta_v_late_ratio"] - 1.0
-    for name in ("rest", "equilibrium_quasi_static", "rest_eta_small", "rest_summation"):
+    for name in (n for n in GRADIENT_RUNS if n in have):
         M[f"{name}_grad_inside_rel_error"] = M[f"{name}_grad_inside"] / M[f"{name}_grad_inside_theory"] - 1.0
         M[f"{name}_grad_outside_rel_error"] = M[f"{name}_grad_outside"] / M[f"{name}_grad_outside_theory"] - 1.0
         M[f"{name}_grad_inside_vs_dynamic"] = M[f"{name}_grad_inside"] / M[f"{name}_grad_inside_dynamic"] - 1.0
@@ -371,31 +455,26 @@ def run_layer(cfg: dict, out: Path) -> dict:
         M[f"{name}_follows_constant_k"] = int(M[f"{name}_follows"] == "constant_k")
         M[f"{name}_moves_as_unit"] = int(abs(M[f"{name}_thickness_ratio"] - 1.0) < UNIT_THICKNESS
                                          and max(M[f"{name}_front_spread"], M[f"{name}_rear_spread"]) < UNIT_SPREAD)
-    M["paper_gradient_inside"] = base.paper("sedimentation")["fig7"]["gradient_inside"]
-    M["equilibrium_quasi_static_v_gas_minus_quasi_static"] = (M["equilibrium_quasi_static_v_gas_layer"]
-                                                              - M["equilibrium_quasi_static_v_gas_quasi_static"])
-    M["rest_v_gas_over_710"] = M["rest_v_gas_layer"] / M["rest_v_gas_710"]
-    M["equilibrium_v_gas_over_710"] = M["equilibrium_v_gas_layer"] / M["equilibrium_v_gas_710"]
+        M[f"{name}_rear_minus_constant_dv"] = M[f"{name}_rear"] - M[f"{name}_rear_constant_dv"]
+        M[f"{name}_rear_minus_constant_k"] = M[f"{name}_rear"] - M[f"{name}_rear_constant_k"]
+        # A kink the interior scatter could make is no measured kink: refuse it rather than quote the noise.
+        kink, scatter = M[f"{name}_rear_kink"], M[f"{name}_interior_scatter"]
+        if abs(kink) > scatter:
+            M[f"{name}_rear_kink_clean"] = kink
+        else:
+            base.unmeasured(M, f"{name}_rear_kink_clean",
+                            f"the rear excess {100 * kink:.3g} % lies within the {100 * scatter:.3g} % scatter of "
+                            "the interior densities: no kink can be told from the noise")
+    fig7 = base.paper("sedimentation")["fig7"]
+    M["paper_gradient_inside"] = fig7["gradient_inside"]
+    M["paper_gradient_inside_theory"] = fig7["gradient_inside_theory"]
+    M["paper_gradient_outside"] = fig7["gradient_outside"]
+    M["paper_rear_kink"] = base.paper("sedimentation")["fig6"]["rear_kink"]
     M["momentum_budget_rel_max"] = max(r["momentum_budget_rel"] for r in rows)
     M["times"] = times
     M["tau_dust"] = tau
-
-    base.write_json(out / "metrics" / "sedimentation.json", M)
-    base.write_csv(out / "tables" / "sedimentation_runs.csv", pd.DataFrame(rows))
-    summary = pd.DataFrame(rows)[SUMMARY_COLUMNS]
-    numeric = summary.select_dtypes("number").columns
-    summary[numeric] = summary[numeric].apply(lambda col: [float(f"{v:.4g}") for v in col])
-    base.write_csv(out / "tables" / "sedimentation_summary.csv", summary)
-    base.write_csv(out / "tables" / "sedimentation_frames.csv", pd.concat(frames_rows, ignore_index=True))
-    base.write_csv(out / "tables" / "sedimentation_series.csv", pd.DataFrame(series_rows))
-    base.write_csv(out / "tables" / "sedimentation_kynch.csv", kyn_table)
-    t_prof, th_dv, th_k = kyn["profile"]
-    th = case0["dust.theta"]
-    base.write_csv(out / "tables" / "sedimentation_profiles.csv",
-                   pd.DataFrame({"x": kyn["x"], "t_kinematic": t_prof, "constant_dv": th_dv / th,
-                                 "constant_k": th_k / th}))
-    base.write_csv(out / "tables" / "sedimentation_gradient.csv", pd.concat(grad_rows, ignore_index=True))
-    return M
+    return {"metrics": M, "rows": rows, "frames_rows": frames_rows, "series_rows": series_rows,
+            "grad_rows": grad_rows, "kyn_table": kyn_table, "kyn": kyn, "case0": case0}
 
 
 def eta_bias(case, setup):
@@ -422,9 +501,20 @@ def eta_bias(case, setup):
 
 
 def run_walls(cfg: dict, out: Path) -> dict:
+    M, series = compute_walls(cfg)
+    base.write_metrics(out, "sedimentation_walls", M,
+                       declared_metrics({"sedimentation": cfg})["sedimentation_walls"])
+    base.write_csv(out / "tables" / "sedimentation_walls.csv", pd.concat(series, ignore_index=True))
+    return M
+
+
+def compute_walls(cfg: dict, names=None, extra: dict | None = None):
+    """The dust-free atmosphere in each wall variant ``names`` (default: all), with the overrides ``extra``."""
     M, series = {}, []
     for name, ov in _wall_variants(cfg).items():
-        case, setup, result = base.run(cfg["case"], ov)
+        if names is not None and name not in names:
+            continue
+        case, setup, result = base.run(cfg["case"], {**ov, **(extra or {})})
         s0 = setup.state
         rates = setup.model.explicit_rates(s0)
         a = rates.a_g[:, 0] + setup.model.gravity[0]
@@ -435,11 +525,10 @@ def run_walls(cfg: dict, out: Path) -> dict:
         mb = scene.momentum_budget(setup, result.frames)
         M[f"{name}_momentum_budget_rel"] = mb["momentum_budget_rel"]
         series.append(pd.DataFrame({"run": name, "t": [f[1] for f in result.frames], "v_max": vmax}))
-    M["v_max_over_c"] = M["hydrostatic_v_max"] / case["gas.c"]
+    if "hydrostatic_v_max" in M:
+        M["v_max_over_c"] = M["hydrostatic_v_max"] / case["gas.c"]
     M["t_end"] = float(result.frames[-1][1])
-    base.write_json(out / "metrics" / "sedimentation_walls.json", M)
-    base.write_csv(out / "tables" / "sedimentation_walls.csv", pd.concat(series, ignore_index=True))
-    return M
+    return M, series
 
 
 # ---------------------------------------------------------------------------
@@ -575,17 +664,13 @@ def figures(cfg: dict, out: Path) -> None:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.sedimentation")
     p.add_argument("action", choices=["layer", "walls", "figure"])
-    p.add_argument("--config", default="workflow/config/sedimentation.yaml", type=Path)
+    p.add_argument("--config", default="workflow/config/sedimentation.yaml",
+                   help="JSON {'sedimentation': ...} as the workflow passes it, or a YAML file holding it")
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
-    cfg = yaml.safe_load(a.config.read_text())["sedimentation"]
-    if a.action == "layer":
-        run_layer(cfg, a.out)
-    elif a.action == "walls":
-        run_walls(cfg, a.out)
-    else:
-        figures(cfg, a.out)
-    return 0
+    cfg = base.load_config(a.config)["sedimentation"]
+    action = {"layer": run_layer, "walls": run_walls, "figure": figures}[a.action]
+    return base.study_main(f"sedimentation_{a.action}", a.out, lambda: action(cfg, a.out))
 
 
 if __name__ == "__main__":

@@ -35,7 +35,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 from scipy.optimize import minimize_scalar
 
 from .. import drag
@@ -192,7 +191,7 @@ def same_dt(cfg: dict) -> tuple[dict, pd.DataFrame]:
                      "seconds": res.wall_time, "diverged": res.diverged, "diverged_step": res.diverged_step,
                      "reason": res.reason, "dv_final": fom.get("relative_velocity_final", float("nan")),
                      "error_vs_exact_interior": err})
-        key = f"{r['scheme']}_x{r['sweeps']}_dt{r['dt']:g}".replace(".", "p").replace("-", "m")
+        key = _same_dt_key(r)
         m[f"{key}_diverged"] = int(res.diverged)
         m[f"{key}_diverged_step"] = res.diverged_step if res.diverged else -1
         m[f"{key}_error"] = err
@@ -204,11 +203,15 @@ def drag_study(cfg: dict, out: Path) -> dict:
     m2, amp, osc = two_stage_amplification(cfg["two_stage"])
     m3, same = same_dt(cfg["same_dt"])
     m = {**m1, **m2, **{f"same_dt_{k}": v for k, v in m3.items()}}
+    m.update(robustness(cfg))
     base.write_csv(out / "tables" / "stability_explicit_bisection.csv", boundary)
     base.write_csv(out / "tables" / "stability_two_stage_one_pair.csv", amp)
     base.write_csv(out / "tables" / "stability_two_stage_oscillation.csv", osc)
     base.write_csv(out / "tables" / "stability_same_dt_K1000.csv", same)
-    base.write_json(out / "metrics" / "stability.json", m)
+    for key in [k for k, v in m.items() if isinstance(v, float) and not np.isfinite(v)]:
+        if key.startswith("same_dt_") and key.endswith("_error"):
+            base.unmeasured(m, key, "the run diverged: no error against the exact solution")
+    base.write_metrics(out, "stability", m, declared_metrics({"performance": {"stability": cfg}})["stability"])
     return m
 
 
@@ -242,19 +245,64 @@ def courant_study(cfg: dict, out: Path) -> dict:
                                                           m[f"K{K:g}_drag_limit_courant"]))
     m["bisection_resolution"] = c["courant_hi"] / 2 ** c["bisections"]
     base.write_csv(out / "tables" / "stability_courant.csv", pd.DataFrame(rows))
-    base.write_json(out / "metrics" / "stability_courant.json", m)
+    base.write_metrics(out, "stability_courant", m,
+                       declared_metrics({"performance": {"stability": cfg}})["stability_courant"])
     return m
+
+
+# Robustness of the explicit-limit claims: the boundary depends on h/dx through the kernel sums of A.
+ROBUST_H = {"h_minus": -0.1, "h_plus": 0.1}
+ROBUST_CASE = "two_streams_K1000"
+ROBUST_KEYS = ("dtK_measured", "dtK_theory_sph")
+
+
+def robustness(cfg: dict) -> dict:
+    """The K = 1000 explicit boundary rerun at h/dx -+ 0.1: "stability.<key>@h_minus" and "@h_plus"."""
+    entry = next(c for c in cfg["explicit"]["cases"] if c["name"] == ROBUST_CASE)
+    r = {"variation_labels": {"h_minus": "h/Δx−0.1", "h_plus": "h/Δx+0.1"}}
+    for v, dh in ROBUST_H.items():
+        h = frozen.load(entry["case"], entry["set"])["kernel.h_factor"] + dh
+        sub = {**cfg["explicit"], "cases": [{**entry, "set": {**entry["set"], "kernel.h_factor": round(h, 12)}}]}
+        mv, _ = explicit_boundary(sub)
+        for key in ROBUST_KEYS:
+            r[f"stability.{ROBUST_CASE}_{key}@{v}"] = mv[f"{ROBUST_CASE}_{key}"]
+    return r
+
+
+def _same_dt_key(r: dict) -> str:
+    return f"{r['scheme']}_x{r['sweeps']}_dt{r['dt']:g}".replace(".", "p").replace("-", "m")
+
+
+def declared_metrics(config: dict) -> dict[str, set[str]]:
+    """The names this module writes, per metrics file, for the workflow config."""
+    cfg = config["performance"]["stability"]
+    names = base.declare("{n}_{f}", n=[c["name"] for c in cfg["explicit"]["cases"]],
+                         f=("lambda_max", "dtK_measured", "dtK_measured_upper", "dtK_theory_sph", "dtK_paper",
+                            "measured_over_theory", "paper_over_theory", "paper_dt_over_measured_limit"))
+    names |= {"one_pair_max_abs_diff_from_4p4", "one_pair_max_abs_diff_from_4p6", "backward_euler_always_positive",
+              "two_stage_negative_for_b_above_2p5", "two_stage_sign_change_b_measured", "two_stage_sign_change_b_theory",
+              "two_stage_min_ratio", "two_stage_min_ratio_b", "two_stage_min_ratio_theory", "oscillation_b",
+              "oscillation_sign_flips", "oscillation_steps"}
+    names |= base.declare("same_dt_{k}_{f}", k=[_same_dt_key(r) for r in cfg["same_dt"]["runs"]],
+                          f=("diverged", "diverged_step", "error"))
+    names |= base.declare("stability.{c}_{k}@{v}", c=[ROBUST_CASE], k=ROBUST_KEYS, v=list(ROBUST_H))
+    names.add("variation_labels")
+    courant = base.declare("K{K}_{f}", K=[f"{K:g}" for K in cfg["courant"]["K"]],
+                           f=("drag_limit_courant", "implicit_courant_limit", "implicit_courant_limit_upper",
+                              "explicit_courant_limit", "explicit_courant_limit_upper", "explicit_over_min_of_limits"))
+    return {"stability": names, "stability_courant": courant | {"bisection_resolution"}}
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.stability")
     p.add_argument("what", choices=["drag", "courant"])
-    p.add_argument("--config", required=True)
+    p.add_argument("--config", required=True,
+                   help="JSON {'performance': {'stability': ...}} or a YAML file holding it")
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["stability"]
-    (drag_study if a.what == "drag" else courant_study)(cfg, Path(a.out))
-    return 0
+    cfg = base.load_config(a.config)["performance"]["stability"]
+    study = drag_study if a.what == "drag" else courant_study
+    return base.study_main(f"stability_{a.what}", Path(a.out), lambda: study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":

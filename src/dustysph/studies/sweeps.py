@@ -35,7 +35,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from .. import drag
 from ..theory import drag as theory
@@ -175,24 +174,107 @@ def satisfactory(cfg: dict) -> tuple[dict, pd.DataFrame]:
     return m, frame
 
 
+# Robustness of the sweep claims (report/claims/performance.yaml): the pair orders the paper leaves open,
+# written as "sweeps.<key>@order_<order>" beside the gas-major values they vary.
+ROBUST_ORDERS = ("dust_major", "distance", "random")
+COUNTERFACTUAL_ORDER = "distance"  # "two sweeps are satisfactory" with the pairs taken nearest first
+
+
+def satisfactory_error_max(cfg: dict, order: str) -> float:
+    """Largest error over every step and scene of the two-stage scheme with two sweeps, pair order ``order``."""
+    worst = 0.0
+    for scene in cfg["satisfactory_scenes"]:
+        case = frozen.load(scene["case"], {**scene["set"], "drag.order": order})
+        setup = case.scene.build(case)
+        system = frozen.freeze(setup, order, case["drag.seed"])
+        scale = frozen.velocity_scale(system)
+        dt, steps = setup.dt, setup.steps
+        exact = system.exact(dt * np.arange(steps + 1))
+        v_g, v_d = system.v_g0, system.v_d0
+        traj = [system.stack(v_g, v_d)]
+        for _ in range(steps):
+            v_g, v_d = drag.implicit_drag("two_stage", system.pairs, system.s, system.m_g, system.m_d, v_g, v_d, dt, 2)
+            traj.append(system.stack(v_g, v_d))
+        worst = max(worst, float(np.abs(np.array(traj) - exact).max() / scale))
+    return worst
+
+
+def robustness(cfg: dict, m: dict) -> dict:
+    """The claims' sweep metrics under each pair order, and the counterfactual (pairs nearest first)."""
+    r = {}
+    errors = {o: satisfactory_error_max(cfg, o) for o in ROBUST_ORDERS}
+    r["two_stage_two_sweeps_error_max_over_scenes_cf"] = errors[COUNTERFACTUAL_ORDER]
+    for o in ROBUST_ORDERS:
+        v = f"order_{o}"
+        r[f"sweeps.two_stage_two_sweeps_error_max_over_scenes@{v}"] = errors[o]
+        r[f"sweeps.two_stage_two_sweeps_error_max_over_scenes_cf@{v}"] = errors[COUNTERFACTUAL_ORDER]
+        r[f"sweeps.exact_reference_error@{v}"] = m["exact_reference_error"]
+        for coupling in ("nearest", "real"):
+            key = f"{coupling}_gas_major_sweeps2_reduction"
+            r[f"sweeps.{key}@{v}"] = m[f"{coupling}_{o}_sweeps2_reduction"]
+        r[f"sweeps.nn_theory_reduction_two_sweeps@{v}"] = m["nn_theory_reduction_two_sweeps"]
+        r[f"sweeps.real_distance_sweeps2_reduction@{v}"] = m["real_distance_sweeps2_reduction"]  # the cf's own order
+    r["variation_labels"] = {f"order_{o}": f"order={o.replace('_', '-')}" for o in ROBUST_ORDERS}
+    return r
+
+
+def declared_metrics(config: dict) -> dict[str, set[str]]:
+    """The names this module writes (results/metrics/sweeps.json) for the workflow config."""
+    cfg = config["performance"]["sweeps"]
+    couplings = [c["name"] for c in cfg["couplings"]]
+    names = {"nn_theory_factor_one_sweep", "nn_theory_reduction_two_sweeps", "paper_reduction_two_sweeps",
+             "satisfactory_threshold", "exact_reference_error", "variation_labels",
+             "two_stage_two_sweeps_error_max_over_scenes_cf"}
+    names |= base.declare("{c}_{o}_sweeps{n}_{f}", c=couplings, o=cfg["orders"], n=cfg["sweeps"],
+                          f=("residual", "residual_all", "reduction", "overshoots"))
+    if "random" in cfg["orders"]:
+        names |= base.declare("{c}_random_sweeps{n}_{f}", c=couplings, n=cfg["sweeps"],
+                              f=("reduction_min", "reduction_max"))
+    names |= base.declare("{c}_pairs_per_particle", "{c}_two_sweeps_reduction_min_over_orders",
+                          "{c}_two_sweeps_worst_order", c=couplings)
+    names |= base.declare("{c}_{o}_two_sweeps_at_least_tenfold", c=couplings, o=cfg["orders"])
+    scenes = [s["name"] for s in cfg["satisfactory_scenes"]]
+    names |= base.declare("{s}_{k}_error_sweeps{n}", s=scenes, k=SCHEMES, n=SATISFACTORY_SWEEPS)
+    names |= base.declare("{s}_{k}_{f}", s=scenes, k=SCHEMES,
+                          f=("error_final_sweeps2", "split_share_sweeps2", "two_over_eight",
+                             "two_sweeps_satisfactory", "b_max"))
+    names |= base.declare("{k}_{f}", k=SCHEMES, f=("two_sweeps_error_max_over_scenes", "two_sweeps_worst_scene",
+                                                   "two_sweeps_error_final_max_over_scenes",
+                                                   "two_sweeps_scenes_satisfactory", "scenes"))
+    for o in ROBUST_ORDERS:
+        v = f"order_{o}"
+        names |= {f"sweeps.{k}@{v}" for k in ("two_stage_two_sweeps_error_max_over_scenes",
+                                               "two_stage_two_sweeps_error_max_over_scenes_cf", "exact_reference_error",
+                                               "nearest_gas_major_sweeps2_reduction", "real_gas_major_sweeps2_reduction",
+                                               "nn_theory_reduction_two_sweeps",
+                                               "real_distance_sweeps2_reduction")}
+    return {"sweeps": names}
+
+
 def run_study(cfg: dict, out: Path) -> dict:
     m1, inf = infinite_drag(cfg)
     m2, sat = satisfactory(cfg)
     base.write_csv(out / "tables" / "sweeps_infinite_drag.csv", inf)
     base.write_csv(out / "tables" / "sweeps_satisfactory.csv", sat)
     m = {**m1, **m2}
-    base.write_json(out / "metrics" / "sweeps.json", m)
+    m.update(robustness(cfg, m))
+    for key, value in list(m.items()):
+        if value is None and key.endswith(("_reduction", "_reduction_min", "_reduction_max")):
+            m[key + base.UNMEASURED] = "the sweeps converged exactly (residual 0): no finite reduction factor"
+        elif value is None and "@" in key:
+            m[key + base.UNMEASURED] = "the sweeps converged exactly (residual 0): no finite reduction factor"
+    base.write_metrics(out, "sweeps", m, declared_metrics({"performance": {"sweeps": cfg}})["sweeps"])
     return m
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.sweeps")
     p.add_argument("what", choices=["run"])
-    p.add_argument("--config", required=True)
+    p.add_argument("--config", required=True, help="JSON {'performance': {'sweeps': ...}} or a YAML file holding it")
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    run_study(yaml.safe_load(Path(a.config).read_text())["performance"]["sweeps"], Path(a.out))
-    return 0
+    cfg = base.load_config(a.config)["performance"]["sweeps"]
+    return base.study_main("sweeps", Path(a.out), lambda: run_study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":

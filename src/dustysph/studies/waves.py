@@ -32,7 +32,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from ..theory import waves as theory
 from . import base
@@ -54,8 +53,29 @@ def box(L: float) -> dict:
     return {"domain.xmin": -0.5 * L, "domain.xmax": 0.5 * L}
 
 
+def _nan(x):
+    return float("nan") if x is None else x
+
+
+def relative_velocity_max(case, frames) -> float:
+    """Largest |v_g - v_d| over the run, the dust velocity interpolated to each gas particle, over the
+    pulse amplitude: how far the phases are from "moving together" (Fig. 3)."""
+    L, amp = case.scene.box_length(case), case["scene.amplitude"] * case["gas.c"]
+    worst = 0.0
+    for _, _, s in frames:
+        o = np.argsort(s.dust.x[:, 0])
+        xd, vd = s.dust.x[o, 0], s.dust.v[o, 0]
+        vi = np.interp(s.gas.x[:, 0], np.concatenate([xd - L, xd, xd + L]), np.concatenate([vd, vd, vd]))
+        worst = max(worst, float(np.abs(s.gas.v[:, 0] - vi).max()))
+    return worst / amp
+
+
 def pulse_run(case_path, overrides: dict, label: str, keep_profiles=False) -> tuple[dict, dict | None]:
-    """One pulse run: its measured speeds and the three references, as one table row."""
+    """One pulse run: its measured speeds and the three references, as one table row.
+
+    A speed the fit refuses (``scenes.waves.fit_refusal``) is NaN in the row, with the reason
+    under ``unmeasured``.
+    """
     case, setup, result = base.run(case_path, _overrides(overrides))
     if result.diverged:
         raise RuntimeError(f"waves: pulse run {label} diverged: {result.reason}")
@@ -66,6 +86,10 @@ def pulse_run(case_path, overrides: dict, label: str, keep_profiles=False) -> tu
     v_sph = lin.sph_linear_evolution(setup, s0.gas.v[:, 0], s0.dust.v[:, 0], times)
     sph = scene.pulse_track(case, times, [s0.gas.x[:, 0]] * len(times), list(v_sph))
     m = scene.medium(case)
+    track = scene.pulse_track(case, times, [f[2].gas.x[:, 0] for f in result.frames],
+                              [f[2].gas.v[:, 0] for f in result.frames])
+    w = track["window"]
+    speed = _nan(fom["pulse_speed"])
     row = {
         "label": label,
         "theta_g": case["gas.theta"],
@@ -78,26 +102,92 @@ def pulse_run(case_path, overrides: dict, label: str, keep_profiles=False) -> tu
         "h_over_c_ts": fom["h_over_c_ts"],
         "c_no_drag": fom["c_no_drag"],
         "c_infinite_drag": fom["c_infinite_drag"],
-        "speed_linear_theory": fom["pulse_speed_linear_theory"],
+        "speed_linear_theory": _nan(fom["pulse_speed_linear_theory"]),
         "speed_sph_linear": sph["speed"],
-        "speed": fom["pulse_speed"],
-        "speed_right": fom["pulse_speed_right"],
-        "speed_left": fom["pulse_speed_left"],
-        "rel_error_vs_7_2": fom["rel_error_vs_infinite_drag"],
-        "rel_error_vs_linear_theory": fom["rel_error_vs_linear_theory"],
-        "rel_error_vs_sph_linear": fom["pulse_speed"] / sph["speed"] - 1.0,
+        "speed": speed,
+        "speed_right": _nan(fom["pulse_speed_right"]),
+        "speed_left": _nan(fom["pulse_speed_left"]),
+        "rel_error_vs_7_2": _nan(fom["rel_error_vs_infinite_drag"]),
+        "rel_error_vs_linear_theory": _nan(fom["rel_error_vs_linear_theory"]),
+        "rel_error_vs_sph_linear": speed / sph["speed"] - 1.0,
         "amp_right_end": fom["amp_right"][-1],
         "amp_right_end_linear_theory": fom["amp_right_linear_theory"][-1],
         "amp_right_end_sph_linear": float(sph["amp_right"][-1]),
-        "t_fit_first": fom["fit_t_first"],
-        "t_fit_last": fom["fit_t_last"],
+        # the two disturbances at the last fitted frame: equal amplitudes for a symmetric splitting
+        "amp_asymmetry": (float(abs(track["amp_right"][w][-1] - track["amp_left"][w][-1])
+                                / (0.5 * (track["amp_right"][w][-1] + track["amp_left"][w][-1])))
+                          if w.any() else float("nan")),
+        "relative_velocity_max": relative_velocity_max(case, result.frames),
+        "t_fit_first": _nan(fom["fit_t_first"]),
+        "t_fit_last": _nan(fom["fit_t_last"]),
         "frames_fitted": fom["n_frames_fitted"],
         "steps": setup.steps,
+        "unmeasured": fom["pulse_speed_unmeasured"],
     }
     profiles = None
     if keep_profiles:
         profiles = {"case": case, "setup": setup, "frames": result.frames, "v_sph": v_sph}
     return row, profiles
+
+
+def h_spread(h_rows: list[dict], ref_row: dict) -> dict:
+    """The largest relative change of the speed over h/dx, of the runs and of the linearised SPH operator."""
+    c_h = np.array([r["speed"] for r in h_rows])
+    c_h_sph = np.array([r["speed_sph_linear"] for r in h_rows])
+    return {"h_spread_max_rel": float(np.max(np.abs(c_h / ref_row["speed"] - 1.0))),
+            "h_spread_sph_linear_max_rel": float(np.max(np.abs(c_h_sph / ref_row["speed_sph_linear"] - 1.0))),
+            "h_sim_vs_sph_linear_max_rel": float(np.max(np.abs(c_h / c_h_sph - 1.0)))}
+
+
+def h_rows_for(case_path, consistent: dict, h_factors, cons_row: dict, extra: dict) -> list[dict]:
+    rows = []
+    for hf in h_factors:
+        if hf == cons_row["h_over_dx"] and not extra:
+            r = dict(cons_row)
+        else:
+            r = pulse_run(case_path, {**consistent, **extra, "kernel.h_factor": hf}, f"consistent_h{hf:g}")[0]
+        r["label"] = f"consistent_h{hf:g}"
+        rows.append(r)
+    return rows
+
+
+def _refusals(rows: list[dict]) -> str:
+    return "; ".join(f"{r['label']}: {r['unmeasured']}" for r in rows if r["unmeasured"])
+
+
+def pulse_claim_metrics(cfg: dict, extra: dict, h_sweep: bool = True) -> dict:
+    """The pulse metrics the claims judge, every run with the overrides ``extra`` (robustness reruns).
+
+    Keys are those of results/metrics/waves.json; a refused fit gives ``None`` and a reason.
+    """
+    case_path, consistent = cfg["case"], dict(cfg["consistent"])
+    stated = pulse_run(case_path, extra, "stated")[0]
+    cons = pulse_run(case_path, {**consistent, **extra}, "consistent")[0]
+    cf = pulse_run(case_path, {**extra, **SPLIT_COUNTERFACTUAL}, "stated_cf")[0]  # the counterfactual's choice wins
+    m = {"pulse_speed_stated": stated["speed"], "pulse_speed_consistent": cons["speed"],
+         "amp_asymmetry_stated_cf": cf["amp_asymmetry"],
+         "c_infinite_drag_consistent": cons["c_infinite_drag"],
+         "amp_asymmetry_stated": stated["amp_asymmetry"], "amp_asymmetry_consistent": cons["amp_asymmetry"],
+         "relative_velocity_max_stated": stated["relative_velocity_max"],
+         "relative_velocity_max_consistent": cons["relative_velocity_max"]}
+    if h_sweep:
+        h_rows = h_rows_for(case_path, consistent, cfg["h_factors"], cons, extra)
+        m.update({k: v for k, v in h_spread(h_rows, cons).items() if k != "h_sim_vs_sph_linear_max_rel"})
+        _refuse(m, ("h_spread_max_rel",), _refusals(h_rows + [cons]))
+    _refuse(m, ("pulse_speed_stated", "amp_asymmetry_stated"), _refusals([stated]))
+    _refuse(m, ("pulse_speed_consistent", "amp_asymmetry_consistent"), _refusals([cons]))
+    return m
+
+
+# Claim waves-pulse-splits: the stated run again with the one choice that makes the sweeps symmetric on average
+SPLIT_COUNTERFACTUAL = {"drag.order": "random"}
+
+
+def _refuse(m: dict, keys, reason: str) -> None:
+    """Turn the non-finite values among ``keys`` into null with ``reason`` (the fit's refusal)."""
+    for key in keys:
+        if key in m and reason and not (isinstance(m[key], float) and np.isfinite(m[key])):
+            base.unmeasured(m, key, reason)
 
 
 def fig3_rows(label, case, frames, times_wanted, v_sph) -> list[dict]:
@@ -128,6 +218,7 @@ def run_pulse(config: dict, out: Path) -> dict:
 
     stated_row, stated = pulse_run(case_path, {}, "stated", keep_profiles=True)
     rows.append(stated_row)
+    split_cf = pulse_run(case_path, SPLIT_COUNTERFACTUAL, "stated_random_order")[0]
     fig3 += fig3_rows("stated", stated["case"], stated["frames"], cfg["fig3_times"]["stated"], stated["v_sph"])
     cons_row, cons = pulse_run(case_path, consistent, "consistent", keep_profiles=True)
     rows.append(cons_row)
@@ -145,14 +236,7 @@ def run_pulse(config: dict, out: Path) -> dict:
         order_rows.append(r)
     rows += order_rows
 
-    h_rows = []
-    for hf in cfg["h_factors"]:
-        if hf == stated["case"]["kernel.h_factor"]:
-            r = dict(cons_row)
-        else:
-            r = pulse_run(case_path, {**consistent, "kernel.h_factor": hf}, f"consistent_h{hf:g}")[0]
-        r["label"] = f"consistent_h{hf:g}"
-        h_rows.append(r)
+    h_rows = h_rows_for(case_path, consistent, cfg["h_factors"], cons_row, {})
     rows += [r for r in h_rows if r["h_over_dx"] != cons_row["h_over_dx"]]
 
     L_rows = []
@@ -167,7 +251,7 @@ def run_pulse(config: dict, out: Path) -> dict:
         L_rows.append(r)
     rows += [r for r in L_rows if r["box_length"] != L0]
 
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).drop(columns=["unmeasured"])
     base.write_csv(out / "tables" / "waves_pulse.csv", table)
     summary = table[["label", "theta_g", "h_over_dx", "box_length", "amplitude", "h_over_c_ts", "c_infinite_drag",
                      "speed_linear_theory", "speed_sph_linear", "speed", "speed_right", "speed_left"]]
@@ -191,7 +275,6 @@ def run_pulse(config: dict, out: Path) -> dict:
     hs = np.array([r["h_over_dx"] for r in h_rows])
     c_h = np.array([r["speed"] for r in h_rows])
     c_h_sph = np.array([r["speed_sph_linear"] for r in h_rows])
-    ref = cons_row["speed"]
     ratio = np.array([lin.lattice_sound_speed_ratio(h) for h in hs])
     metrics = {
         "paper_theory_speed": paper["reported"]["theory_speed"],
@@ -267,9 +350,13 @@ def run_pulse(config: dict, out: Path) -> dict:
         "h_factors": hs.tolist(),
         "pulse_speed_h": c_h.tolist(),
         "pulse_speed_h_sph_linear": c_h_sph.tolist(),
-        "h_spread_max_rel": float(np.max(np.abs(c_h / ref - 1.0))),
-        "h_spread_sph_linear_max_rel": float(np.max(np.abs(c_h_sph / cons_row["speed_sph_linear"] - 1.0))),
-        "h_sim_vs_sph_linear_max_rel": float(np.max(np.abs(c_h / c_h_sph - 1.0))),
+        **h_spread(h_rows, cons_row),
+        # Fig. 3: two equal disturbances, gas and dust moving together
+        "amp_asymmetry_stated": stated_row["amp_asymmetry"],
+        "amp_asymmetry_stated_cf": split_cf["amp_asymmetry"],
+        "amp_asymmetry_consistent": cons_row["amp_asymmetry"],
+        "relative_velocity_max_stated": stated_row["relative_velocity_max"],
+        "relative_velocity_max_consistent": cons_row["relative_velocity_max"],
         "h_lattice_sound_speed_ratio": ratio.tolist(),
         "lattice_sound_speed_ratio_h1p3": lin.lattice_sound_speed_ratio(1.3),
         "lattice_ripple_h1p3": lin.lattice_ripple(1.3),
@@ -287,17 +374,23 @@ def run_pulse(config: dict, out: Path) -> dict:
     resolved = [r for r in L_rows if r["h_over_c_ts"] < 1.0]
     if resolved:
         best = min(resolved, key=lambda r: r["h_over_c_ts"])
-        metrics.update({
-            "resolved_box_length": best["box_length"],
-            "resolved_h_over_c_ts": best["h_over_c_ts"],
-            "resolved_pulse_speed": best["speed"],
-            "resolved_speed_linear_theory": best["speed_linear_theory"],
-            "resolved_speed_sph_linear": best["speed_sph_linear"],
-            "resolved_rel_error_vs_linear_theory": best["rel_error_vs_linear_theory"],
-            "resolved_rel_error_vs_sph_linear": best["rel_error_vs_sph_linear"],
-        })
-    base.write_json(out / "metrics" / "waves.json", metrics)
+        metrics.update({f"resolved_{k}": best[v] for k, v in RESOLVED.items()})
+    else:
+        for k in RESOLVED:
+            base.unmeasured(metrics, f"resolved_{k}", "no box length of the configuration resolves h < c t_s")
+    _refuse(metrics, [k for k in metrics if "stated" in k], _refusals([stated_row]))
+    _refuse(metrics, [k for k in metrics if "consistent" in k], _refusals([cons_row] + rows[2:4]))
+    _refuse(metrics, [k for k in metrics if k.startswith(("h_", "pulse_speed_h"))], _refusals(h_rows))
+    _refuse(metrics, [k for k in metrics if k.startswith("box_")], _refusals(L_rows))
+    _refuse(metrics, [k for k in metrics if k.startswith("drag_variant")], _refusals(order_rows))
+    base.write_metrics(out, "waves", metrics, declared_metrics(None)["waves"])
     return metrics
+
+
+RESOLVED = {"box_length": "box_length", "h_over_c_ts": "h_over_c_ts", "pulse_speed": "speed",
+            "speed_linear_theory": "speed_linear_theory", "speed_sph_linear": "speed_sph_linear",
+            "rel_error_vs_linear_theory": "rel_error_vs_linear_theory",
+            "rel_error_vs_sph_linear": "rel_error_vs_sph_linear"}
 
 
 # ------------------------------------------------------------------ the dispersion relation
@@ -316,11 +409,12 @@ def dispersion_run(case_path, K: float, extra: dict) -> dict:
     fom = case.scene.metrics(case, setup, result.frames)
     for key in ("phase_speed", "phase_speed_exact", "damping_rate", "damping_rate_exact", "h_over_c_ts",
                 "stopping_time", "max_error_v_gas"):
-        row[key] = fom[key]
-    grew = fom["damping_rate"] < 0.0 and fom["damping_rate_exact"] > 0.0
+        row[key] = _nan(fom[key])
+    row["damping_unmeasured"] = fom["damping_rate_unmeasured"]
+    grew = fom["damping_rate_exact"] > 0.0 and fom["mode_amplitude_abs"][-1] > 2.0 * fom["mode_amplitude_abs"][0]
+    fom = {**fom, "damping_rate": row["damping_rate"]}
     row.update({
-        "stable": bool(not result.diverged and not (grew and fom["mode_amplitude_abs"][-1]
-                                                     > 2.0 * fom["mode_amplitude_abs"][0])),
+        "stable": bool(not result.diverged and not grew),
         "phase_speed_sph_linear": sph["phase_speed"],
         "damping_rate_sph_linear": sph["damping_rate"],
         "phase_speed_smoothed": smooth["phase_speed"],
@@ -411,7 +505,7 @@ def run_dispersion(config: dict, out: Path) -> dict:
             f"max_abs_phase_rel_error_resolved_{lab}": float(resolved.phase_rel_error.abs().max()),
             f"max_abs_damping_rel_error_resolved_{lab}": float(resolved.damping_rel_error.abs().max()),
             f"K_max_resolved_{lab}": float(resolved.K.max()),
-            f"K_of_max_damping_error_resolved_{lab}": float(resolved.K.iloc[int(np.argmax(
+            f"K_of_max_damping_error_resolved_{lab}": float(resolved.K.iloc[int(np.nanargmax(
                 resolved.damping_rel_error.abs().to_numpy()))]),
             f"max_abs_damping_rel_error_sph_linear_resolved_{lab}": float(resolved.damping_rel_error_sph_linear.abs().max()),
             f"max_abs_damping_rel_error_smoothed_resolved_{lab}": float(resolved.damping_rel_error_smoothed.abs().max()),
@@ -441,14 +535,22 @@ def run_dispersion(config: dict, out: Path) -> dict:
         # where the measured damping error first exceeds the bar, and where the smoothed drag predicts it
         d = drag.sort_values("h_over_c_ts")
         over = d[(d.damping_rel_error.abs() > bar) & (d.h_over_c_ts > 1e-2)]
-        metrics[f"h_over_c_ts_first_over_bar_{lab}"] = float(over.h_over_c_ts.iloc[0]) if len(over) else float("nan")
+        if len(over):
+            metrics[f"h_over_c_ts_first_over_bar_{lab}"] = float(over.h_over_c_ts.iloc[0])
+        else:
+            base.unmeasured(metrics, f"h_over_c_ts_first_over_bar_{lab}", "no run's damping error exceeds the bar")
+        refused = sub[sub.damping_unmeasured.astype(bool) & (sub.K > 0)]
+        metrics[f"damping_refused_K_{lab}"] = refused.K.tolist()
     # predicted threshold: the h / (c t_s) at which the drag-smoothed damping first exceeds the exact by the bar
     ref = cfg["reference_resolution"]
     ratio = np.array(th[f"damping_rate_smoothed_{ref}"]) / np.array(th["damping_rate_exact"]) - 1.0
     hct = np.array(th[f"h_over_c_ts_{ref}"])
     above = np.flatnonzero(ratio > bar)
     metrics["reference_resolution"] = ref
-    metrics["predicted_h_over_c_ts_at_bar"] = float(hct[above[0]]) if above.size else float("nan")
+    if above.size:
+        metrics["predicted_h_over_c_ts_at_bar"] = float(hct[above[0]])
+    else:
+        base.unmeasured(metrics, "predicted_h_over_c_ts_at_bar", "the drag-smoothed damping never exceeds the bar")
     metrics.update({
         "dt_check_K": float(dtc["K"]),
         "dt_check_resolution": dtc["resolution"],
@@ -474,12 +576,44 @@ def run_dispersion(config: dict, out: Path) -> dict:
     metrics.update({"stability_K": float(stc["K"]), "stability_t_end": float(stc["t_end"]),
                     "stability_resolution": stc["resolution"], "stability_schemes": list(stc["schemes"])})
     share = metrics["dt_check_time_stepping_share"]
-    metrics["dt_check_order"] = float(np.log2(abs(share[0] / share[1]))) if share[1] else float("nan")
+    if share[1] and np.isfinite(share[0] / share[1]):
+        metrics["dt_check_order"] = float(np.log2(abs(share[0] / share[1])))
+    else:
+        base.unmeasured(metrics, "dt_check_order", "the time-stepping share does not change between the finest levels")
     st = base.paper("waves")["stated_parameters"]
     band = theory.overdamped_band(theory.WaveMedium(st["c0"], st["theta_g"], st["rho_g"], st["rho_d"]))
     metrics["overdamped_band_stated"] = list(band or [])
-    base.write_json(out / "metrics" / "waves_dispersion.json", metrics)
+    base.write_metrics(out, "waves_dispersion", metrics, declared_metrics({"waves": config})["waves_dispersion"])
     return metrics
+
+
+def dispersion_claim_metrics(cfg: dict, extra: dict) -> dict:
+    """The dusty-wave metrics the claims judge (64 per wavelength, h = dx, no drag and the strongest
+    resolved K), every run with the overrides ``extra`` (robustness reruns)."""
+    res = next(r for r in cfg["resolutions"] if r["label"] == CLAIM_RESOLUTION)
+    base_over = {"gas.n": res["n"], "dust.n": res["n"], "kernel.h_factor": res["h_over_dx"], "time.t_end": cfg["t_end"]}
+    K_strong = strongest_resolved_K(cfg, res)
+    zero = dispersion_run(cfg["case"], 0.0, {**base_over, **extra})
+    strong = dispersion_run(cfg["case"], K_strong, {**base_over, **extra})
+    case = base.load(cfg["case"], _overrides({**base_over, **extra}))
+    medium = case.scene.medium(case)
+    lab = CLAIM_RESOLUTION
+    return {f"zero_drag_phase_speed_{lab}": zero["phase_speed"], "c_no_drag": float(medium.c_no_drag),
+            f"strong_resolved_phase_speed_{lab}": strong["phase_speed"],
+            "c_infinite_drag": float(medium.c_infinite_drag)}
+
+
+CLAIM_RESOLUTION = "n64_h1"  # the resolution of claims waves-zero-drag and waves-large-drag
+
+
+def strongest_resolved_K(cfg: dict, res: dict) -> float:
+    """The largest K of the configuration with h < c t_s at a resolution (computed, no run)."""
+    case = base.load(cfg["case"], {"gas.n": res["n"], "dust.n": res["n"], "kernel.h_factor": res["h_over_dx"]})
+    m0 = case.scene.medium(case)
+    h = res["h_over_dx"] * (case["domain.xmax"] - case["domain.xmin"]) / res["n"]
+    ok = [float(K) for K in cfg["K"]
+          if h / (m0.c_no_drag * theory.WaveMedium(m0.c0, m0.theta_g, m0.rho_g, m0.rho_d, K).stopping_time) < 1.0]
+    return max(ok)
 
 
 # ------------------------------------------------------------------ figures
@@ -596,22 +730,76 @@ def figures(out: Path) -> None:
     base.save_figure(fig, out / "figures" / "waves_overdamping.png")
 
 
+PULSE_METRICS = (
+    "K", "abs_rel_error_consistent_vs_7_2", "amp_ratio_consistent_to_linear_theory", "amp_ratio_stated_to_linear_theory",
+    "amp_right_end_consistent", "amp_right_end_consistent_linear_theory", "amp_right_end_consistent_sph_linear",
+    "amplitude", "box_amp_ratio_to_linear_theory", "box_h_over_c_ts", "box_length", "box_lengths", "box_pulse_speed",
+    "box_pulse_speed_linear_theory", "box_pulse_speed_sph_linear", "box_rel_error_vs_linear_theory",
+    "box_rel_error_vs_sph_linear", "c0", "c_infinite_drag_consistent", "c_infinite_drag_dilute_mass_ratio_1",
+    "c_infinite_drag_stated", "c_no_drag_consistent", "c_no_drag_stated", "courant", "drag_variant_asymmetry",
+    "drag_variant_speed", "drag_variant_speed_spread", "drag_variants", "dx", "fit_from_widths", "h_factors",
+    "h_lattice_sound_speed_ratio", "h_over_c_ts_consistent", "h_over_c_ts_stated", "h_over_dx",
+    "h_sim_vs_sph_linear_max_rel", "h_spread_max_rel", "h_spread_sph_linear_max_rel", "half_pulse_asymmetry_consistent",
+    "half_pulse_asymmetry_small_amplitude", "lattice_ripple_h1", "lattice_ripple_h1p3", "lattice_sound_speed_ratio_h1p3",
+    "mass_ratio_consistent", "mass_ratio_stated", "n_particles_per_phase", "paper_h_variation", "paper_sph_speed",
+    "paper_theory_speed", "pulse_speed_consistent", "pulse_speed_consistent_left", "pulse_speed_consistent_linear_theory",
+    "pulse_speed_consistent_right", "pulse_speed_consistent_small_amplitude", "pulse_speed_consistent_sph_linear",
+    "pulse_speed_consistent_zero_drag", "pulse_speed_h", "pulse_speed_h_sph_linear", "pulse_speed_stated",
+    "pulse_speed_stated_left", "pulse_speed_stated_linear_theory", "pulse_speed_stated_right",
+    "pulse_speed_stated_sph_linear", "rel_error_consistent_vs_7_2", "rel_error_consistent_vs_paper_sph",
+    "rel_error_consistent_vs_sph_linear", "rel_error_stated_vs_7_2", "rel_error_zero_drag_vs_7_1",
+    "rel_error_zero_drag_vs_sph_linear", "rho_d", "rho_g", "small_amplitude", "stopping_time_stated",
+    "t_end_consistent", "t_fit_first_consistent", "t_fit_last_consistent", "theta_g_consistent", "theta_g_stated",
+    "width_in_dx", "width_over_h", "amp_asymmetry_stated", "amp_asymmetry_stated_cf", "amp_asymmetry_consistent", "relative_velocity_max_stated",
+    "relative_velocity_max_consistent",
+) + tuple(f"resolved_{k}" for k in RESOLVED)
+DISPERSION_PER_RESOLUTION = (
+    "K_max_resolved", "K_of_max_damping_error_resolved", "damping_rate", "example_K_damping_ratio",
+    "example_K_damping_ratio_smoothed", "example_K_damping_ratio_sph_linear", "example_K_h_over_c_ts", "h_over_c_ts",
+    "h_over_c_ts_first_over_bar", "h_over_dx", "largest_K_damping_ratio", "largest_K_phase_speed",
+    "largest_K_smoothed_damping_ratio", "max_abs_damping_rel_error_resolved", "max_abs_damping_rel_error_smoothed_resolved",
+    "max_abs_damping_rel_error_sph_linear_resolved", "max_abs_phase_rel_error_resolved", "meets_bar", "n", "n_unstable",
+    "phase_speed", "stable", "strong_resolved_K", "strong_resolved_phase_speed", "strong_resolved_phase_speed_exact",
+    "strong_resolved_rel_error_vs_7_2", "strong_resolved_rel_error_vs_exact", "zero_drag_phase_speed",
+    "zero_drag_rel_error_sph_linear", "zero_drag_rel_error_vs_7_1", "damping_refused_K",
+)
+DISPERSION_METRICS = (
+    "K", "amplitude", "box_length", "c0", "c_infinite_drag", "c_no_drag", "dt_check_K", "dt_check_courant",
+    "dt_check_damping_rel_error", "dt_check_damping_rel_error_exact_drag", "dt_check_damping_rel_error_sph_linear",
+    "dt_check_dt_over_ts", "dt_check_order", "dt_check_resolution", "dt_check_time_stepping_share",
+    "dt_check_time_stepping_share_exact_drag", "example_K", "overdamped_band_stated", "predicted_h_over_c_ts_at_bar",
+    "quality_bar_rel", "reference_resolution", "resolutions", "rho_d", "stability_K", "stability_resolution",
+    "stability_schemes", "stability_t_end", "t_end", "theta_g", "wavelengths", "wavenumber",
+)
+
+
+def declared_metrics(config: dict | None) -> dict[str, set[str]]:
+    """The names this module writes, per metrics file; the dispersion's depend on config["waves"]."""
+    out = {"waves": set(PULSE_METRICS)}
+    if config is not None:
+        d = config["waves"]["dispersion"]
+        out["waves_dispersion"] = (set(DISPERSION_METRICS)
+                                   | base.declare("{f}_{r}", f=DISPERSION_PER_RESOLUTION,
+                                                  r=[r["label"] for r in d["resolutions"]])
+                                   | base.declare("stability_growth_{s}", "stability_dt_over_ts_{s}",
+                                                  s=d["stability_check"]["schemes"]))
+    return out
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("command", choices=["pulse", "dispersion", "figures"])
-    p.add_argument("--config", default="workflow/config/waves.yaml")
+    p.add_argument("--config", default="workflow/config/waves.yaml",
+                   help="JSON {'waves': ...} as the workflow passes it, or a YAML file holding it")
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
     out = Path(a.out)
     if a.command == "figures":
-        figures(out)
-        return 0
-    config = yaml.safe_load(Path(a.config).read_text())["waves"]
+        return base.study_main("waves_figures", out, lambda: figures(out))
+    config = base.load_config(a.config)["waves"]
     if a.command == "pulse":
-        run_pulse(config, out)
-    else:
-        run_dispersion(config, out)
-    return 0
+        return base.study_main("waves_pulse", out, lambda: run_pulse(config, out))
+    return base.study_main("waves_dispersion", out, lambda: run_dispersion(config, out))
 
 
 if __name__ == "__main__":

@@ -31,7 +31,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from .. import drag
 from . import base, frozen
@@ -193,8 +192,45 @@ def drag_study(cfg: dict, out: Path) -> dict:
     base.write_csv(out / "tables" / "work_precision.csv", frame)
     base.write_csv(out / "tables" / "work_precision_cheapest.csv", cheap)
     base.write_csv(out / "tables" / "work_precision_orders.csv", orders)
-    base.write_json(out / "metrics" / "work_precision.json", m)
+    _reasons(m)
+    base.write_metrics(out, "work_precision", m, declared_metrics({"performance": {"work_precision": cfg}})["work_precision"])
     return m
+
+
+def _reasons(m: dict) -> None:
+    """Say why a metric is null: no run of the ladder reaches the error, or no order could be fitted."""
+    for key, value in list(m.items()):
+        if value is None or (isinstance(value, float) and not np.isfinite(value)):
+            if "_cheapest_" in key:
+                base.unmeasured(m, key, "no run of the dt ladder reaches this error")
+            elif "_order" in key:
+                base.unmeasured(m, key, f"fewer than {ORDER_FIT_POINTS} dt above the round-off floor where "
+                                        f"lambda_max dt <= {ASYMPTOTIC_B}: no order fitted")
+            elif key.endswith("paper_dt"):
+                base.unmeasured(m, key, "the run diverged at the paper's dt")
+
+
+def _slug(label: str) -> str:
+    return label.replace(" ", "_").replace("-", "_")
+
+
+def declared_metrics(config: dict) -> dict[str, set[str]]:
+    """The names this module writes, per metrics file, for the workflow config."""
+    cfg = config["performance"]["work_precision"]
+    scenes = [s["name"] for s in cfg["scenes"]]
+    tags = [tag(t) for t in cfg["tolerances"]]
+    slugs = [_slug(label) for label, _, _ in methods()]
+    names = base.declare("{s}_cheapest_{t}_by_{b}_{f}", s=scenes, t=tags, b=("updates", "time"),
+                         f=("method", "dt", "pair_updates", "seconds"))
+    names |= base.declare("{s}_{m}_order_{k}", s=scenes, m=slugs, k=("total", "time", "split"))
+    names |= base.declare("{s}_{m}_error_{k}paper_dt", s=scenes, m=slugs, k=("", "time_", "split_"))
+    names |= {"n_runs", "n_diverged", "seconds_total", "max_split_error_explicit", "max_split_error_exact_be"}
+    w = cfg["wave"]
+    wave_slugs = [_slug(f"{'BE' if sc == 'backward_euler' else sc.replace('_', '-')} x{n}") for sc, n in w["methods"]]
+    wave = base.declare("cheapest_dt_{t}_method", "cheapest_dt_{t}_courant", t=tags)
+    wave |= base.declare("{m}_order_dt", "{m}_diverged_at_courant", m=wave_slugs)
+    return {"work_precision": names,
+            "work_precision_wave": wave | {"scene", "n_runs", "K", "error_floor_linear_theory"}}
 
 
 # ------------------------------------------------------------------ the wave
@@ -255,19 +291,26 @@ def wave_study(cfg: dict, out: Path) -> dict:
         m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
         m[f"{slug}_diverged_at_courant"] = [float(c) for c in g.loc[g["diverged"], "courant"]]
     base.write_csv(out / "tables" / "work_precision_wave.csv", frame)
-    base.write_json(out / "metrics" / "work_precision_wave.json", m)
+    for key, value in list(m.items()):
+        if value is None and key.startswith("cheapest_"):
+            base.unmeasured(m, key, "no run of the dt ladder reaches this error")
+        elif isinstance(value, float) and not np.isfinite(value):
+            base.unmeasured(m, key, "fewer than two stable runs: no order fitted")
+    base.write_metrics(out, "work_precision_wave", m,
+                       declared_metrics({"performance": {"work_precision": cfg}})["work_precision_wave"])
     return m
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.work_precision")
     p.add_argument("what", choices=["drag", "wave"])
-    p.add_argument("--config", required=True)
+    p.add_argument("--config", required=True,
+                   help="JSON {'performance': {'work_precision': ...}} or a YAML file holding it")
     p.add_argument("--out", default="results")
     a = p.parse_args(argv)
-    cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["work_precision"]
-    (drag_study if a.what == "drag" else wave_study)(cfg, Path(a.out))
-    return 0
+    cfg = base.load_config(a.config)["performance"]["work_precision"]
+    study = drag_study if a.what == "drag" else wave_study
+    return base.study_main(f"work_precision_{a.what}", Path(a.out), lambda: study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":

@@ -31,11 +31,9 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: Three printed decimals; BE with dt/2 per sweep is deterministic to 1e-4.
-  explanation:
-    statement: Column B is reproduced when each of the two sweeps uses the full dt instead of dt/2.
-    metric: table1.be_full_dt_per_sweep_k0p1_step3
-    expect: 0.192
-    atol: 0.0015
+  counterfactual:
+    choice: each of the two sweeps uses the full dt instead of dt/2
+    ours: table1.be_full_dt_per_sweep_k0p1_step3
   checked_in: tests/test_drag.py::test_table1_backward_euler
 
 - id: waves-speed-stated
@@ -59,11 +57,9 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: The paper's own ±1 % spread with h/Δx.
-  explanation:
-    statement: The solver gives 0.711 with θ_g = 0.5 and ρ_d = 1, the parameters for which (7.2) is 0.707.
-    metric: waves.c_measured_paper_parameters
-    expect: 0.712
-    atol: 0.004
+  counterfactual:
+    choice: θ_g = 0.5 and ρ_d = 1, the parameters for which (7.2) is 0.707
+    ours: waves.c_measured_paper_parameters
   checked_in: tests/test_waves.py::test_wave_speed_paper_parameters
 
 - id: layer-relative-velocity

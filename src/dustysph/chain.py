@@ -1,0 +1,188 @@
+"""The chain of evidence from the solver's source to the verdicts: digests, and their check.
+
+Every link records the SHA-256 of what it rests on, and :func:`verify` checks
+every recorded digest against the files as they are now:
+
+* a run's ``summary.json`` records ``source_sha256`` (:func:`source_digest`,
+  the solver's source) and ``particles_sha256`` (its ``particles.csv``);
+* each study writes a sidecar ``results/digests/<study>.json``
+  (:func:`write_sidecar`) with the digests of the run outputs it read, of the
+  files it wrote (metrics, tables, figures) and of the solver source;
+* the claims, provenance and report steps call :func:`verify` first, which
+  fails with one line naming the file when a metrics file was hand-edited, a
+  ``particles.csv`` was truncated, a run output changed after a study read it,
+  or a result was made with another solver source (a stale result).
+
+The Snakefile makes the same solver source (:func:`solver_sources`) an input
+of every rule that runs the solver, so an edit of the solver replans the runs,
+the studies, the claims and the report; :func:`verify` catches whatever a
+rerun did not (a hand edit, ``--touch``, a copied results directory).
+
+CLI::
+
+    python -m dustysph.chain verify results     # one 'error:' line and exit 2 on a broken link
+    python -m dustysph.chain sources            # the solver source files, one per line
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parent
+# Not the solver: the studies (each study rule lists its own module), the verdict and report
+# machinery, the schema documentation, the benchmark (rule perf_scaling lists bench.py) and the
+# Snakefile's helpers.
+NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py")
+DIGESTS = "digests"  # results/digests/<study>.json
+
+
+class ChainError(ValueError):
+    """A link of the chain that does not match (one line, naming the file)."""
+
+
+def solver_sources(package: Path = PACKAGE) -> list[Path]:
+    """The solver's source files: every ``.py`` of the package except :data:`NOT_SOLVER`, sorted."""
+    files = []
+    for p in sorted(package.rglob("*.py")):
+        rel = p.relative_to(package)
+        if "__pycache__" in rel.parts or rel.parts[0] in NOT_SOLVER:
+            continue
+        files.append(p)
+    return files
+
+
+def sha256_bytes(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def sha256_file(path: str | Path) -> str:
+    return sha256_bytes(Path(path).read_bytes())
+
+
+@functools.lru_cache(maxsize=None)
+def source_digest(package: Path = PACKAGE) -> str:
+    """SHA-256 over the solver's source files (relative path and content of each, in order)."""
+    h = hashlib.sha256()
+    for p in solver_sources(package):
+        h.update(p.relative_to(package).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+# ---------------------------------------------------------------- sidecars
+
+def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dict[str, str]) -> Path:
+    """Write ``results/digests/<name>.json``: the digests a study read and wrote, and the solver source.
+
+    ``inputs`` and ``outputs`` map paths relative to ``results`` to SHA-256 digests.
+    """
+    from .io import atomic_write_text, git_commit
+
+    doc = {"study": name, "git_commit": git_commit(), "source_sha256": source_digest(),
+           "inputs": dict(sorted(inputs.items())), "outputs": dict(sorted(outputs.items()))}
+    path = Path(results) / DIGESTS / f"{name}.json"
+    atomic_write_text(path, json.dumps(doc, indent=1, sort_keys=True) + "\n")
+    return path
+
+
+def _load(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise ChainError(f"{path}: unreadable ({e})") from None
+    if not isinstance(data, dict):
+        raise ChainError(f"{path}: must hold one JSON object")
+    return data
+
+
+def check_run(run_dir: Path, source: str | None = None) -> dict:
+    """A finished run: its summary, whose ``particles_sha256`` is that of its ``particles.csv``."""
+    summary_path = run_dir / "summary.json"
+    summ = _load(summary_path)
+    particles = run_dir / "particles.csv"
+    try:
+        digest = sha256_file(particles)
+    except OSError:
+        raise ChainError(f"{particles}: missing; remove {run_dir} and rerun the workflow") from None
+    if summ.get("particles_sha256") != digest:
+        raise ChainError(f"{particles}: does not match the particles_sha256 of its summary.json "
+                         f"(truncated or edited); remove {run_dir} and rerun the workflow")
+    if source is not None and summ.get("source_sha256") != source:
+        raise ChainError(f"{summary_path}: made with solver source {_short(summ.get('source_sha256'))}, "
+                         f"the solver is now {_short(source)}: a stale result; rerun the workflow")
+    return summ
+
+
+def _short(digest) -> str:
+    return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
+
+
+def verify(results: str | Path, source: str | None = None) -> dict:
+    """Check every link under ``results``; return {'runs': {...}, 'studies': {...}} as recorded.
+
+    The runs checked are those a study recorded reading (a run directory no rule
+    reads any more is not part of the results).
+
+    ``source`` is the solver source digest results must have been made with
+    (default: :func:`source_digest` of the installed package).  Raises
+    :class:`ChainError` at the first link that does not match.
+    """
+    results = Path(results)
+    source = source_digest() if source is None else source
+    runs, studies, covered = {}, {}, set()
+    for sidecar in sorted((results / DIGESTS).glob("*.json")):
+        doc = _load(sidecar)
+        if doc.get("source_sha256") != source:
+            raise ChainError(f"{sidecar}: study made with solver source {_short(doc.get('source_sha256'))}, "
+                             f"the solver is now {_short(source)}: a stale result; rerun the workflow")
+        for rel in doc.get("inputs", {}):
+            parts = Path(rel).parts
+            if len(parts) == 4 and parts[0] == "runs" and f"{parts[1]}/{parts[2]}" not in runs:
+                runs[f"{parts[1]}/{parts[2]}"] = check_run(results / parts[0] / parts[1] / parts[2], source)
+        for kind, verb in (("inputs", "changed since the study read it"),
+                           ("outputs", "differs from what the study wrote (hand-edited?)")):
+            for rel, digest in doc.get(kind, {}).items():
+                path = results / rel
+                try:
+                    now = sha256_file(path)
+                except OSError:
+                    raise ChainError(f"{path}: missing, recorded in {sidecar}; rerun the workflow") from None
+                if now != digest:
+                    raise ChainError(f"{path}: {verb} (recorded in {sidecar}); rerun the study "
+                                     f"that writes it (snakemake --forcerun)")
+        covered |= set(doc.get("outputs", {}))
+        studies[sidecar.stem] = doc
+    for metrics in sorted(results.glob("metrics/*.json")):
+        rel = metrics.relative_to(results).as_posix()
+        if rel not in covered:
+            raise ChainError(f"{metrics}: no study recorded writing it (no entry in {results / DIGESTS}); "
+                             "rerun the workflow")
+    return {"runs": runs, "studies": studies}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dustysph.chain", description=__doc__.split("\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    v = sub.add_parser("verify", help="check every digest under a results directory")
+    v.add_argument("results", type=Path)
+    sub.add_parser("sources", help="list the solver source files")
+    a = p.parse_args(argv)
+    if a.command == "sources":
+        print("\n".join(str(s) for s in solver_sources()))
+        return 0
+    try:
+        found = verify(a.results)
+    except ChainError as e:
+        print("error: " + " ".join(str(e).split()), file=sys.stderr)
+        return 2
+    print(f"chain verified: {len(found['runs'])} runs, {len(found['studies'])} studies, "
+          f"solver source sha256:{source_digest()[:12]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,83 @@
+# Robustness of the verdicts: each claim's measurement rerun under the choices the paper leaves
+# open and under refinement (rules robustness_* in workflow/rules/robustness.smk).  Each group
+# names the case its measurements run and, per variation, the --set overrides applied on top of
+# every run of the measurement.  A claim lists the variations it is judged under in its
+# `robustness:` entry (report/claims/*.yaml); labels are how a variation is shown.
+robustness:
+  labels:
+    order_dust_major: "order=dust-major"
+    order_distance: "order=distance"
+    order_random: "order=random"
+    h_minus: "h/Δx−0.1"
+    h_plus: "h/Δx+0.1"
+    h_paper: "h/Δx=1.3 (the paper's)"
+    placement_lattice: "gas placement=lattice"
+    placement_equal_mass: "gas lattice=equal masses"
+    viscosity_off: "viscosity off"
+    dt_half: "dt/2"
+    dt_quarter: "dt/4"
+    n_half: "N/2"
+    n_double: "2N"
+    n_quadruple: "4N"
+    start_710: "equilibrium start with the (7.10) gas velocity"
+  drag:
+    table1:                         # cases/single_dust.yaml; compared at the paper's times t = n 0.003
+      order_dust_major: {drag.order: dust_major}
+      order_distance: {drag.order: distance}
+      order_random: {drag.order: random}
+      placement_lattice: {layout.gas_placement: lattice}
+      h_minus: {kernel.h_factor: 1.4}
+      h_plus: {kernel.h_factor: 1.6}
+      dt_half: {time.dt: 0.0015, time.steps: 30}
+      n_double: {gas.n: 100}
+    two_streams:                    # cases/two_streams.yaml, K = 10 and 1000
+      order_dust_major: {drag.order: dust_major}
+      order_distance: {drag.order: distance}
+      order_random: {drag.order: random}
+      h_minus: {kernel.h_factor: 1.4}
+      h_plus: {kernel.h_factor: 1.6}
+      dt_half: {time.dt: 0.0015, time.steps: 30}
+      n_double: {gas.n: 100, dust.n: 100}
+  waves:
+    pulse:                          # cases/waves.yaml, stated and consistent parameters
+      order_dust_major: {drag.order: dust_major}
+      order_distance: {drag.order: distance}
+      order_random: {drag.order: random}
+      h_minus: {kernel.h_factor: 1.2}
+      h_plus: {kernel.h_factor: 1.4}
+      placement_lattice: {layout.gas_placement: lattice}
+      dt_half: {time.courant: 0.15}
+      dt_quarter: {time.courant: 0.075}
+      n_double: {gas.n: 200, dust.n: 200, scene.width: 20}
+      n_quadruple: {gas.n: 400, dust.n: 400, scene.width: 40}
+    h_sweep: [order_distance, order_random, placement_lattice, dt_half, dt_quarter, n_double, n_quadruple]
+    dispersion:                     # cases/dustywave.yaml at 64 per wavelength, h = dx (the claims' resolution)
+      order_dust_major: {drag.order: dust_major}
+      order_distance: {drag.order: distance}
+      order_random: {drag.order: random}
+      h_minus: {kernel.h_factor: 0.9}
+      h_plus: {kernel.h_factor: 1.1}
+      h_paper: {kernel.h_factor: 1.3}
+      dt_half: {time.courant: 0.15}
+      dt_quarter: {time.courant: 0.075}
+      n_double: {gas.n: 128, dust.n: 128}
+      n_quadruple: {gas.n: 256, dust.n: 256}
+  sedimentation:
+    layer:                          # cases/sedimentation.yaml; every run of the layer claims
+      order_dust_major: {drag.order: dust_major}
+      order_distance: {drag.order: distance}
+      order_random: {drag.order: random}
+      h_minus: {kernel.h_factor: 1.9}
+      h_plus: {kernel.h_factor: 2.1}
+      placement_equal_mass: {scene.gas_lattice: equal_mass}
+      viscosity_off: {physics.viscosity: false}
+      dt_half: {time.dt: 0.0005}
+      dt_quarter: {time.dt: 0.00025}
+      n_double: {gas.n: 200, dust.n: 50, time.dt: 0.0005}       # c dt/h kept at 0.5
+      n_quadruple: {gas.n: 400, dust.n: 100, time.dt: 0.00025}
+      start_710: {scene.equilibrium_gas_velocity: incompressible}
+    runs:                           # the layer runs a variation reruns, where not every claim needs it
+      dt_quarter: [rest, equilibrium, equilibrium_quasi_static]     # convergence: the claims' own runs only
+      n_quadruple: [rest, equilibrium, equilibrium_quasi_static]
+      start_710: [equilibrium_quasi_static]
+    walls: [h_minus, h_plus, placement_equal_mass, dt_half, dt_quarter, n_double, n_quadruple]

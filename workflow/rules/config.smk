@@ -1,0 +1,25 @@
+# The configuration: workflow/config/*.yaml (loaded by the Snakefile) merged with any --config or
+# --configfile, checked here when the Snakefile is parsed, so a bad value fails `snakemake -n`
+# with one line and no job starts: first the schema (snakemake.utils.validate), then every case
+# the variants run (dustysph.config.load_case, the same validation as `dustysph run`).
+import sys
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from dustysph import workflow as wf
+
+CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
+
+config.update(wf.typed(dict(config)))
+try:
+    validate(config, "../schemas/config.schema.yaml")
+except WorkflowError as e:
+    # Snakemake's message is several lines; name the first failing key in one
+    _problem = wf.config_error(dict(config), CONFIG_SCHEMA) or " ".join(str(e).split())
+    print(f"error: {_problem}", file=sys.stderr)
+    sys.exit(2)
+_problem = wf.check_cases(config)
+if _problem:
+    print(f"error: {_problem}", file=sys.stderr)
+    sys.exit(2)

@@ -1,0 +1,93 @@
+# Robustness of the verdicts (issue 9): each claim's measurement rerun under the choices the paper
+# leaves open and under refinement, by the topic's own measurement code with the variation's --set
+# overrides (workflow/config/robustness.yaml).  One rule per topic, so that they run in parallel.
+# Also the placeholder study of the 2D/3D claim (replaced by issue 11).
+
+
+ROBUSTNESS_CODE = {
+    "drag": ["src/dustysph/studies/table1.py", "src/dustysph/studies/two_streams.py"],
+    "waves": WAVES_CODE,
+    "sedimentation": SED_CODE,
+}
+ROBUSTNESS_CASES = {
+    "drag": [config["drag"]["table1"]["case"], config["drag"]["two_streams"]["case"]],
+    "waves": [config["waves"]["pulse"]["case"], config["waves"]["dispersion"]["case"]],
+    "sedimentation": [config["sedimentation"]["case"]],
+}
+
+REPORT_INPUTS += expand("results/metrics/robustness_{topic}.json", topic=ROBUSTNESS_CODE) + [
+    "results/metrics/dimensions.json",
+]
+
+
+rule robustness_part:
+    """Reruns of one topic's claim measurements under the variations of one part (choices, refinement)."""
+    input:
+        SOLVER,
+        lambda wc: ROBUSTNESS_CODE[wc.topic],
+        lambda wc: ROBUSTNESS_CASES[wc.topic],
+        code="src/dustysph/studies/robustness.py",
+    output:
+        part="results/robustness/{topic}_{part}.json",
+        digest="results/digests/robustness_{topic}_{part}.json",
+    wildcard_constraints:
+        topic="drag|waves|sedimentation",
+        part="choices|refinement",
+    params:
+        config=lambda wc: wf.robustness_config(config, wc.topic),
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/robustness_{topic}_{part}.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        " python -m dustysph.studies.robustness run {wildcards.topic} --part {wildcards.part}"
+        " --config {params.config:q} --out results > {log} 2>&1"
+
+
+rule robustness:
+    """One topic's robustness metrics: its parts joined, checked against the declaration."""
+    input:
+        expand("results/robustness/{{topic}}_{part}.json", part=("choices", "refinement")),
+        code="src/dustysph/studies/robustness.py",
+    output:
+        metrics="results/metrics/robustness_{topic}.json",
+        digest="results/digests/robustness_{topic}.json",
+    wildcard_constraints:
+        topic="drag|waves|sedimentation",
+    params:
+        config=lambda wc: wf.robustness_config(config, wc.topic),
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/robustness_{topic}.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    shell:
+        "python -m dustysph.studies.robustness merge {wildcards.topic} --config {params.config:q} --out results"
+        " > {log} 2>&1"
+
+
+rule dimensions:
+    """The 2D/3D claim: not measured until the suite runs in 2D and 3D (issue 11)."""
+    input:
+        code="src/dustysph/studies/dimensions.py",
+    output:
+        metrics="results/metrics/dimensions.json",
+        digest="results/digests/dimensions.json",
+    conda:
+        "../envs/dustysph.yaml"
+    log:
+        "results/logs/dimensions.log",
+    threads: 1
+    resources:
+        mem_mb=300,
+        runtime=2,
+    shell:
+        "python -m dustysph.studies.dimensions --out results > {log} 2>&1"

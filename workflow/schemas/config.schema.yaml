@@ -1,0 +1,242 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >-
+  The workflow's configuration (workflow/config/*.yaml, merged with any --config/--configfile),
+  checked by snakemake.utils.validate when the Snakefile is parsed.  The cases the variants run
+  are validated separately, one by one (workflow/rules/common.smk).
+type: object
+additionalProperties: false
+required: [drag, waves, sedimentation, performance, robustness]
+
+$defs:
+  case: {type: string, pattern: "^cases/[A-Za-z0-9_]+\\.yaml$"}
+  positive: {type: number, exclusiveMinimum: 0}
+  count: {type: integer, minimum: 1}
+  overrides:
+    description: "--set overrides: dotted case key -> scalar (null: back to the default)"
+    type: object
+    propertyNames: {pattern: "^[a-z_]+\\.[A-Za-z0-9_]+$"}
+    additionalProperties: {type: [number, string, boolean, "null"]}
+  slug: {type: string, pattern: "^[a-z0-9]+(?:[-_][a-z0-9]+)*$"}
+  variations:
+    type: object
+    propertyNames: {$ref: "#/$defs/slug"}
+    additionalProperties: {$ref: "#/$defs/overrides"}
+  name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+  scene:
+    type: object
+    required: [name, case, set]
+    properties:
+      name: {$ref: "#/$defs/name"}
+      label: {type: string}
+      case: {$ref: "#/$defs/case"}
+      set: {$ref: "#/$defs/overrides"}
+
+properties:
+  drag:
+    type: object
+    additionalProperties: false
+    required: [table1, two_streams]
+    properties:
+      table1:
+        type: object
+        additionalProperties: false
+        required: [case]
+        properties: {case: {$ref: "#/$defs/case"}}
+      two_streams:
+        type: object
+        additionalProperties: false
+        required: [case, K, schemes, explicit, figures, counterfactual]
+        properties:
+          case: {$ref: "#/$defs/case"}
+          counterfactual: {$ref: "#/$defs/overrides"}
+          K:
+            type: array
+            items: {$ref: "#/$defs/positive"}
+            uniqueItems: true
+            allOf: [{contains: {const: 10}}, {contains: {const: 1000}}]   # Figs 1 and 2, the claims
+          schemes:
+            type: array
+            items: {enum: [backward_euler, two_stage, exact]}
+            allOf: [{contains: {const: backward_euler}}, {contains: {const: two_stage}},
+                    {contains: {const: exact}}]
+          explicit:
+            type: object
+            additionalProperties: false
+            required: [K]
+            properties:
+              K: {type: array, items: {$ref: "#/$defs/positive"}, contains: {const: 1000}}
+          figures:
+            type: array
+            items: {enum: [10, 1000]}
+  waves:
+    type: object
+    additionalProperties: false
+    required: [pulse, dispersion]
+    properties:
+      pulse:
+        type: object
+        additionalProperties: false
+        required: [case, consistent, fig3_times, small_amplitude, zero_drag, drag_variants, h_factors, box_lengths]
+        properties:
+          case: {$ref: "#/$defs/case"}
+          consistent: {$ref: "#/$defs/overrides"}
+          fig3_times:
+            type: object
+            additionalProperties: false
+            required: [stated, consistent]
+            properties:
+              stated: {type: array, items: {type: number, minimum: 0}}
+              consistent: {type: array, items: {type: number, minimum: 0}}
+          small_amplitude: {$ref: "#/$defs/overrides"}
+          zero_drag: {$ref: "#/$defs/overrides"}
+          drag_variants: {type: array, items: {$ref: "#/$defs/overrides"}}
+          h_factors: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, contains: {const: 1.3}}
+          box_lengths: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 3}
+      dispersion:
+        type: object
+        additionalProperties: false
+        required: [case, K, K_line, t_end, quality_bar_rel, stability_check, K_overdamping_example,
+                   reference_resolution, dt_check, resolutions]
+        properties:
+          case: {$ref: "#/$defs/case"}
+          K: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2}
+          K_line: {type: array, prefixItems: [{$ref: "#/$defs/positive"}, {$ref: "#/$defs/positive"},
+                                               {$ref: "#/$defs/count"}], minItems: 3, maxItems: 3}
+          t_end: {$ref: "#/$defs/positive"}
+          quality_bar_rel: {$ref: "#/$defs/positive"}
+          stability_check:
+            type: object
+            required: [K, resolution, t_end, schemes]
+            properties:
+              K: {$ref: "#/$defs/positive"}
+              resolution: {type: string}
+              t_end: {$ref: "#/$defs/positive"}
+              schemes: {type: array, items: {type: string}}
+          K_overdamping_example: {$ref: "#/$defs/positive"}
+          reference_resolution: {type: string}
+          dt_check:
+            type: object
+            required: [K, resolution, courant]
+            properties:
+              K: {$ref: "#/$defs/positive"}
+              resolution: {type: string}
+              courant: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2}
+          resolutions:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [label, n, h_over_dx]
+              properties:
+                label: {$ref: "#/$defs/slug"}
+                n: {$ref: "#/$defs/count"}
+                h_over_dx: {$ref: "#/$defs/positive"}
+  sedimentation:
+    type: object
+    additionalProperties: false
+    required: [case, times, eta2_small, h_factor_alt, godunov_cells, velocity_offset]
+    properties:
+      case: {$ref: "#/$defs/case"}
+      times: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+      eta2_small: {type: number, minimum: 0}
+      h_factor_alt: {$ref: "#/$defs/positive"}
+      godunov_cells: {$ref: "#/$defs/count"}
+      velocity_offset: {type: number}
+  performance:
+    type: object
+    additionalProperties: false
+    required: [work_precision, stability, sweeps, scaling, economy]
+    properties:
+      work_precision:
+        type: object
+        required: [t_end, steps, scenes, wave]
+        properties:
+          t_end: {$ref: "#/$defs/positive"}
+          steps: {type: array, items: {$ref: "#/$defs/count"}, minItems: 2}
+          exact_be_max_steps: {$ref: "#/$defs/count"}
+          tolerances: {type: array, items: {$ref: "#/$defs/positive"}}
+          paper_steps: {$ref: "#/$defs/count"}
+          scenes: {type: array, items: {$ref: "#/$defs/scene"}}
+          wave: {$ref: "#/$defs/scene"}
+      stability:
+        type: object
+        required: [explicit, two_stage, same_dt, courant]
+        properties:
+          explicit:
+            type: object
+            required: [cases, steps, bisections]
+            properties:
+              cases: {type: array, items: {$ref: "#/$defs/scene"}}
+              steps: {$ref: "#/$defs/count"}
+              bisections: {$ref: "#/$defs/count"}
+          two_stage:
+            type: object
+            required: [case, set, b]
+            properties:
+              case: {$ref: "#/$defs/case"}
+              set: {$ref: "#/$defs/overrides"}
+              b: {type: array, items: {$ref: "#/$defs/positive"}}
+          same_dt:
+            type: object
+            required: [case, set, runs]
+            properties:
+              case: {$ref: "#/$defs/case"}
+              set: {$ref: "#/$defs/overrides"}
+          courant:
+            type: object
+            required: [case, set, K]
+            properties:
+              case: {$ref: "#/$defs/case"}
+              set: {$ref: "#/$defs/overrides"}
+              K: {type: array, items: {$ref: "#/$defs/positive"}}
+      sweeps:
+        type: object
+        required: [case, set, couplings, orders, sweeps, satisfactory_scenes]
+        properties:
+          case: {$ref: "#/$defs/case"}
+          set: {$ref: "#/$defs/overrides"}
+          orders: {type: array, items: {enum: [gas_major, dust_major, distance, random, colour]}}
+          sweeps: {type: array, items: {$ref: "#/$defs/count"}}
+          satisfactory_scenes: {type: array, items: {$ref: "#/$defs/scene"}}
+      scaling:
+        type: object
+        required: [n, scheme, sweeps, K]
+        properties:
+          n: {type: array, items: {$ref: "#/$defs/count"}}
+          K: {$ref: "#/$defs/positive"}
+      economy:
+        type: object
+        required: [claims_dir, cases]
+        properties:
+          claims_dir: {type: string}
+          cases: {type: array, items: {$ref: "#/$defs/scene"}}
+  robustness:
+    type: object
+    additionalProperties: false
+    required: [labels, drag, waves, sedimentation]
+    properties:
+      labels: {type: object, propertyNames: {$ref: "#/$defs/slug"}, additionalProperties: {type: string}}
+      drag:
+        type: object
+        additionalProperties: false
+        required: [table1, two_streams]
+        properties:
+          table1: {$ref: "#/$defs/variations"}
+          two_streams: {$ref: "#/$defs/variations"}
+      waves:
+        type: object
+        additionalProperties: false
+        required: [pulse, h_sweep, dispersion]
+        properties:
+          pulse: {$ref: "#/$defs/variations"}
+          h_sweep: {type: array, items: {$ref: "#/$defs/slug"}}
+          dispersion: {$ref: "#/$defs/variations"}
+      sedimentation:
+        type: object
+        additionalProperties: false
+        required: [layer, runs, walls]
+        properties:
+          layer: {$ref: "#/$defs/variations"}
+          runs: {type: object, additionalProperties: {type: array, items: {$ref: "#/$defs/slug"}}}
+          walls: {type: array, items: {$ref: "#/$defs/slug"}}
