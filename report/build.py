@@ -25,7 +25,6 @@ import base64
 import csv
 import io
 import json
-import math
 import re
 import sys
 from dataclasses import dataclass, field
@@ -37,6 +36,7 @@ from markupsafe import Markup, escape
 
 from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate, load_claims,
                              load_metrics, load_yaml, validate, write_atomic)
+from dustysph.claims import fmt as claims_fmt
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -72,20 +72,12 @@ class BuildError(Exception):
 
 # ---------------------------------------------------------------- numbers in text
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
 def fmt(x, sig: int = 3) -> str:
-    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶."""
+    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶ (``dustysph.claims.fmt``,
+    which the claims' notes use too)."""
     if isinstance(x, jinja2.Undefined):
         x._fail_with_undefined_error()
-    if isinstance(x, bool) or not isinstance(x, (int, float)):
-        raise TypeError(f"fmt needs a number, got {x!r}")
-    if not math.isfinite(x):
-        return str(x)
-    mantissa, _, exponent = f"{x:#.{sig}g}".partition("e")
-    mantissa = mantissa.rstrip(".")
-    return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
+    return claims_fmt(x, sig)
 
 
 def num(x, sig: int = 4) -> str:

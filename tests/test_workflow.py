@@ -30,3 +30,27 @@ def test_lint_is_clean():
     findings = [l for l in text.splitlines() if l.strip().startswith("*") and "conda" not in l.lower()
                 and "container" not in l.lower() and "Specify" not in l]
     assert not findings, text[-3000:]
+
+
+def test_a_bad_config_value_fails_the_dry_run_with_one_line():
+    r = snakemake("-n", "--config", "drag={two_streams: {K: [ten]}}")
+    assert r.returncode == 2
+    errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
+    assert errors == ["error: config drag.two_streams.K[0]: 'ten' is not of type 'number'"]
+    assert "Traceback" not in r.stderr
+
+
+def test_a_bad_value_in_a_variants_case_fails_the_dry_run_with_one_line():
+    r = snakemake("-n", "--config", "robustness={waves: {pulse: {h_minus: {kernel.h_factor: big}}}}")
+    assert r.returncode == 2
+    errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
+    assert errors == ["error: config robustness.waves.pulse.h_minus: cases/waves.yaml: kernel.h_factor: "
+                      "must be of type number, got 'big'"]
+
+
+def test_a_config_override_reaches_the_runs_and_the_study():
+    r = snakemake("-n", "--forceall", "--printshellcmds", "--config", "drag={two_streams: {K: [10, 100, 1000]}}")
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = r.stdout + r.stderr
+    assert "results/runs/two_streams/drag.K=100,drag.scheme=two_stage" in out
+    assert '"K":[10,100,1000]' in out  # the JSON the two-streams study gets as --config

@@ -39,6 +39,8 @@ PACKAGE = Path(__file__).resolve().parent
 # Snakefile's helpers.
 NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py")
 DIGESTS = "digests"  # results/digests/<study>.json
+# Snakemake does not regenerate a file whose dependants look up to date, so say how to force it.
+REGENERATE = "regenerate it with `snakemake --cores 2 --force {path}`, then rerun the workflow"
 
 
 class ChainError(ValueError):
@@ -107,10 +109,10 @@ def check_run(run_dir: Path, source: str | None = None) -> dict:
     try:
         digest = sha256_file(particles)
     except OSError:
-        raise ChainError(f"{particles}: missing; remove {run_dir} and rerun the workflow") from None
+        raise ChainError(f"{particles}: missing; {REGENERATE.format(path=particles)}") from None
     if summ.get("particles_sha256") != digest:
         raise ChainError(f"{particles}: does not match the particles_sha256 of its summary.json "
-                         f"(truncated or edited); remove {run_dir} and rerun the workflow")
+                         f"(truncated or edited); {REGENERATE.format(path=particles)}")
     if source is not None and summ.get("source_sha256") != source:
         raise ChainError(f"{summary_path}: made with solver source {_short(summ.get('source_sha256'))}, "
                          f"the solver is now {_short(source)}: a stale result; rerun the workflow")
@@ -152,8 +154,7 @@ def verify(results: str | Path, source: str | None = None) -> dict:
                 except OSError:
                     raise ChainError(f"{path}: missing, recorded in {sidecar}; rerun the workflow") from None
                 if now != digest:
-                    raise ChainError(f"{path}: {verb} (recorded in {sidecar}); rerun the study "
-                                     f"that writes it (snakemake --forcerun)")
+                    raise ChainError(f"{path}: {verb} (recorded in {sidecar}); {REGENERATE.format(path=path)}")
         covered |= set(doc.get("outputs", {}))
         studies[sidecar.stem] = doc
     for metrics in sorted(results.glob("metrics/*.json")):

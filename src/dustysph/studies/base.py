@@ -30,7 +30,7 @@ import yaml
 
 from .. import chain
 from ..config import apply_override, read_case_file, validate
-from ..io import atomic_write_bytes, atomic_write_text
+from ..io import atomic_write_bytes
 from ..layout import PAPER_DATA
 from ..runner import simulate
 

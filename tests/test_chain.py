@@ -1,0 +1,123 @@
+"""The chain of digests (dustysph.chain): a stale, hand-edited or truncated result fails with one line."""
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from dustysph import chain, claims, runner
+from dustysph.config import load_case
+from dustysph.studies import base, provenance
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_solver_source_is_what_runs():
+    names = {p.relative_to(chain.PACKAGE).as_posix() for p in chain.solver_sources()}
+    for module in ("drag.py", "kernel.py", "integrators.py", "pairs.py", "model.py", "pressure.py",
+                   "runner.py", "scenes/two_streams.py", "theory/drag.py"):
+        assert module in names
+    assert not any(n.startswith("studies/") for n in names)
+    assert "claims.py" not in names and "workflow.py" not in names
+
+
+def test_the_source_digest_follows_every_solver_file(tmp_path):
+    pkg = tmp_path / "dustysph"
+    shutil.copytree(chain.PACKAGE, pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    before = chain.source_digest(pkg)
+    assert before == chain.source_digest(chain.PACKAGE)
+    (pkg / "studies" / "table1.py").write_text("# a study is not the solver\n")
+    assert chain.source_digest.__wrapped__(pkg) == before
+    drag = pkg / "drag.py"
+    drag.write_text(drag.read_text() + "\n# an edit\n")
+    assert chain.source_digest.__wrapped__(pkg) != before
+
+
+@pytest.fixture
+def results(tmp_path):
+    """A results directory: one run (rule run_case) and one study that read it and wrote metrics."""
+    base._READ.clear()
+    base._WROTE.clear()
+    res = tmp_path / "results"
+    run_dir = res / "runs" / "two_streams" / "default"
+    case = load_case(ROOT / "cases" / "two_streams.yaml", {"time.steps": 3})
+    setup, result = runner.simulate(case, progress=False)
+    runner.write_outputs(run_dir, case, setup, result)
+    summ = base.read_summary(run_dir)
+    base.read_particles(run_dir)
+    base.write_metrics(res, "toy", {"drift": summ["figures_of_merit"]["momentum_drift"]}, {"drift"})
+    base.seal(res, "toy")
+    base._READ.clear()
+    base._WROTE.clear()
+    return res
+
+
+def test_a_sealed_study_verifies_and_records_its_inputs(results):
+    found = chain.verify(results)
+    assert set(found["runs"]) == {"two_streams/default"}
+    side = json.loads((results / "digests" / "toy.json").read_text())
+    assert set(side["inputs"]) == {"runs/two_streams/default/summary.json", "runs/two_streams/default/particles.csv"}
+    assert set(side["outputs"]) == {"metrics/toy.json"} and side["source_sha256"] == chain.source_digest()
+    summary = json.loads((results / "runs" / "two_streams" / "default" / "summary.json").read_text())
+    assert summary["source_sha256"] == chain.source_digest()
+
+
+def test_a_hand_edited_metric_fails_naming_the_file(results):
+    path = results / "metrics" / "toy.json"
+    path.write_text(path.read_text().replace("}", ', "x": 1}'))
+    with pytest.raises(chain.ChainError, match=r"metrics/toy.json: differs from what the study wrote") as e:
+        chain.verify(results)
+    assert "\n" not in str(e.value)
+
+
+def test_a_truncated_particles_csv_fails_naming_the_file(results):
+    path = results / "runs" / "two_streams" / "default" / "particles.csv"
+    path.write_bytes(path.read_bytes()[:500])
+    with pytest.raises(chain.ChainError, match=r"particles.csv: does not match the particles_sha256"):
+        chain.verify(results)
+    with pytest.raises(chain.ChainError, match=r"particles.csv: does not match"):
+        base.read_particles(path.parent)  # a figure rule reading it fails the same way
+
+
+def test_a_metrics_file_no_study_wrote_fails(results):
+    (results / "metrics" / "stray.json").write_text("{}\n")
+    with pytest.raises(chain.ChainError, match="stray.json: no study recorded writing it"):
+        chain.verify(results)
+
+
+def test_a_result_of_another_solver_source_is_stale(results):
+    with pytest.raises(chain.ChainError, match="a stale result"):
+        chain.verify(results, source="0" * 64)
+
+
+def test_the_claims_step_verifies_first(results, tmp_path, capsys):
+    rows = [{"id": "toy", "section": "s", "statement": "x", "paper": {"value": None, "text": "x"},
+             "reference": "zero", "ours": "toy.drift", "compare": "abs", "tolerance": 0.001,
+             "tolerance_why": "x", "checked_in": "x"}]
+    claims_file = tmp_path / "claims.yaml"
+    claims_file.write_text(json.dumps(rows))
+    argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(tmp_path / "c.csv"),
+            "--verify", str(results)]
+    assert claims.main(argv) == 0
+    capsys.readouterr()
+    (tmp_path / "c.csv").unlink()
+    (results / "metrics" / "toy.json").write_text('{"drift": 0.0}\n')
+    assert claims.main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and err.count("\n") == 1 and "toy.json" in err
+    assert not (tmp_path / "c.csv").exists()  # nothing half-written
+
+
+def test_provenance_lists_every_run_and_warns_of_another_commit(results, monkeypatch, capsys):
+    record = provenance.collect(results)
+    assert set(record["runs"]) == {"two_streams/default"} and set(record["studies"]) == {"toy"}
+    assert record["warnings"] == [] and record["source_sha256"].startswith("sha256:")
+    monkeypatch.setattr(provenance, "provenance", lambda: {"git_commit": "f" * 40, "dustysph": "x"})
+    record = provenance.collect(results)
+    assert len(record["warnings"]) == 1 and "not stale" in record["warnings"][0]
+    monkeypatch.setattr(chain, "source_digest", lambda package=chain.PACKAGE: "1" * 64)
+    assert provenance.main(["--results", str(results), "--out", str(results / "provenance.json")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "stale" in err and err.count("\n") == 1
+    assert not (results / "provenance.json").exists()
