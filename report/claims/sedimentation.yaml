@@ -1,8 +1,8 @@
 # Claims of the falling dust layer (Monaghan 1997, section 7, Figs 4-7), checked by rules
 # sedimentation_layer and sedimentation_walls (workflow/rules/sedimentation.smk) and, for robustness
 # and convergence, rule robustness (sedimentation): every layer run rerun in each pair order, at
-# h/dx -+ 0.1, with equal gas masses, without the viscosity, at dt/2, dt/4, and with 2N, 4N particles
-# (c dt/h kept at 0.5).
+# h/dx -+ 0.1, with equal gas masses, without the viscosity, at dt/2, dt/4, and with 2N particles
+# (c dt/h kept at 0.5); the N levels of the convergence order are N/2, N and 2N, all at dt/2.
 - id: sed-walls-at-rest
   section: sedimentation-walls
   statement: "With no dust, the isothermal atmosphere (7.8) set up at rest between the rigid walls stays at rest until t = 0.433 (largest gas speed)."
@@ -15,7 +15,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [h_minus, h_plus, placement_equal_mass, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_walls; tests/test_sedimentation_walls.py"
 
 - id: sed-momentum-budget
@@ -27,6 +27,7 @@
   compare: abs
   tolerance: 1.0e-12
   tolerance_why: "Every force except gravity and the ghosts' is a pair force, and the wall impulse is summed from the same midpoint forces that move the particles; only round-off on ~1000 steps of sums of order 10 remains (1e-15 per step)."
+  # no convergence order: the residual is round-off at every dt and N
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
@@ -49,7 +50,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py::test_terminal_relative_velocity_against_7_6"
 
 - id: sed-bar-delta-v
@@ -70,7 +71,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gas-velocity
@@ -94,7 +95,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gas-velocity-equilibrium
@@ -118,7 +119,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double, start_710]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py"
 
 - id: sed-moves-as-unit
@@ -133,6 +134,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-rear-kink
@@ -147,6 +149,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-theory-continuity
@@ -163,7 +166,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-theory-summation
@@ -184,6 +187,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-inside
@@ -204,7 +208,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-outside
@@ -220,7 +224,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"
 
 - id: sed-gradient-paper-value
@@ -235,5 +239,5 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
   checked_in: "rule sedimentation_layer"

@@ -1,7 +1,8 @@
 # Claims of the wave test (Monaghan 1997, section 7, Fig. 3) and of the dusty-wave dispersion study,
 # checked by rules waves_pulse and waves_dispersion and, for robustness and convergence, by rule
 # robustness (waves).  The pulse runs are rerun in each pair order, at h/dx -+ 0.1, with the gas on
-# the lattice, at dt/2, dt/4 and with 2N, 4N particles (the pulse width kept in length units).
+# the lattice, at 2dt and dt/2 and with 2N, 4N particles (the pulse width kept in length units; N/2
+# cannot resolve it); the dusty wave at 2dt, dt/2, N/2, 2N.
 - id: waves-theory-speed
   section: waves
   statement: For the wave test's parameters the infinite-drag theory (7.2) gives a wave speed of 0.707.
@@ -32,7 +33,7 @@
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-sph-matches-theory
@@ -57,7 +58,7 @@
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-h-variation
@@ -84,7 +85,7 @@
   robustness:
     from: robustness_waves
     variations: [order_distance, order_random, placement_lattice, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
   checked_in: tests/test_waves_pulse.py::test_speed_changes_with_h_over_dx_as_the_linearised_sph_predicts
 
 - id: waves-pulse-splits
@@ -103,7 +104,7 @@
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
   checked_in: "rule waves_pulse"
 
 - id: waves-phases-together
@@ -121,7 +122,7 @@
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
   checked_in: "rule waves_pulse"
 
 - id: waves-zero-drag
@@ -137,7 +138,7 @@
   robustness:
     from: robustness_waves
     variations: [h_minus, h_plus, h_paper, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
   checked_in: tests/test_waves_dustywave.py::test_linearised_sph_converges_to_7_1_at_second_order_with_h_equal_dx
 
 - id: waves-large-drag
@@ -156,5 +157,5 @@
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, h_paper, dt_half, n_double]
-    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}
+    convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
   checked_in: tests/test_waves_dustywave.py::test_exact_dispersion_limits_are_7_1_and_7_2_for_the_case_medium

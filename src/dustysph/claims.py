@@ -542,14 +542,15 @@ def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
         robustness = "; ".join(parts)
         orders = []
         for axis, levels in rob.get("convergence", {}).items():
-            vals = []
+            vals, missing = [], []
             for level in levels:
                 ref = row["ours"] if level == "base" else _variant_ref(row["ours"], rob["from"], level)
                 try:
                     vals.append(_number(metrics, ref, cid, f"convergence {axis}"))
-                except Unmeasured:
+                except Unmeasured as u:
                     vals.append(None)
-            orders.append(f"{axis}: {_order(vals)}")
+                    missing.append(f"{_label(metrics, rob['from'], level)}: {u.reason}")
+            orders.append(f"{axis}: {_order(vals)}" + (f" ({'; '.join(missing)})" if missing else ""))
         convergence = "; ".join(orders)
     paper_value = row["paper"]["value"]
     return ClaimResult(

@@ -15,8 +15,10 @@ robustness:
     placement_equal_mass: "gas lattice=equal masses"
     viscosity_off: "viscosity off"
     dt_half: "dt/2"
+    dt_double: "2dt"
     dt_quarter: "dt/4"
     n_half: "N/2"
+    n_half_dt_half: "N/2 at dt/2"
     n_double: "2N"
     n_quadruple: "4N"
     start_710: "equilibrium start with the (7.10) gas velocity"
@@ -46,11 +48,12 @@ robustness:
       h_minus: {kernel.h_factor: 1.2}
       h_plus: {kernel.h_factor: 1.4}
       placement_lattice: {layout.gas_placement: lattice}
+      dt_double: {time.courant: 0.6}
       dt_half: {time.courant: 0.15}
-      dt_quarter: {time.courant: 0.075}
       n_double: {gas.n: 200, dust.n: 200, scene.width: 20}
-      n_quadruple: {gas.n: 400, dust.n: 400, scene.width: 40}
-    h_sweep: [order_distance, order_random, placement_lattice, dt_half, dt_quarter, n_double, n_quadruple]
+      n_quadruple: {gas.n: 400, dust.n: 400, scene.width: 40}   # N/2 cannot resolve the pulse (d = 5 dx)
+    h_sweep: [order_distance, order_random, placement_lattice, dt_double, dt_half, n_double, n_quadruple]
+    convergence_only: [n_quadruple]   # only the claims' own runs (stated, consistent, the h sweep)
     dispersion:                     # cases/dustywave.yaml at 64 per wavelength, h = dx (the claims' resolution)
       order_dust_major: {drag.order: dust_major}
       order_distance: {drag.order: distance}
@@ -58,10 +61,10 @@ robustness:
       h_minus: {kernel.h_factor: 0.9}
       h_plus: {kernel.h_factor: 1.1}
       h_paper: {kernel.h_factor: 1.3}
+      dt_double: {time.courant: 0.6}
       dt_half: {time.courant: 0.15}
-      dt_quarter: {time.courant: 0.075}
+      n_half: {gas.n: 32, dust.n: 32}
       n_double: {gas.n: 128, dust.n: 128}
-      n_quadruple: {gas.n: 256, dust.n: 256}
   sedimentation:
     layer:                          # cases/sedimentation.yaml; every run of the layer claims
       order_dust_major: {drag.order: dust_major}
@@ -74,10 +77,11 @@ robustness:
       dt_half: {time.dt: 0.0005}
       dt_quarter: {time.dt: 0.00025}
       n_double: {gas.n: 200, dust.n: 50, time.dt: 0.0005}       # c dt/h kept at 0.5
-      n_quadruple: {gas.n: 400, dust.n: 100, time.dt: 0.00025}
+      # the N levels at one dt (dt/2): N/2 (12 dust particles, 12.5 would be half), N (= dt_half), 2N
+      n_half_dt_half: {gas.n: 50, dust.n: 12, time.dt: 0.0005}
       start_710: {scene.equilibrium_gas_velocity: incompressible}
     runs:                           # the layer runs a variation reruns, where not every claim needs it
-      dt_quarter: [rest, equilibrium, equilibrium_quasi_static]     # convergence: the claims' own runs only
-      n_quadruple: [rest, equilibrium, equilibrium_quasi_static]
+      dt_quarter: [rest, equilibrium, equilibrium_quasi_static, rest_summation]   # convergence: the claims' own runs
+      n_half_dt_half: [rest, equilibrium, equilibrium_quasi_static, rest_summation]
       start_710: [equilibrium_quasi_static]
-    walls: [h_minus, h_plus, placement_equal_mass, dt_half, dt_quarter, n_double, n_quadruple]
+    walls: [h_minus, h_plus, placement_equal_mass, dt_half, dt_quarter, n_double, n_half_dt_half]

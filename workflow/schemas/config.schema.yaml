@@ -227,10 +227,11 @@ properties:
       waves:
         type: object
         additionalProperties: false
-        required: [pulse, h_sweep, dispersion]
+        required: [pulse, h_sweep, convergence_only, dispersion]
         properties:
           pulse: {$ref: "#/$defs/variations"}
           h_sweep: {type: array, items: {$ref: "#/$defs/slug"}}
+          convergence_only: {type: array, items: {$ref: "#/$defs/slug"}}
           dispersion: {$ref: "#/$defs/variations"}
       sedimentation:
         type: object

@@ -20,10 +20,12 @@ it.  The value of metric ``study.key`` under variation ``v`` is written as
 claims (``robustness:`` of report/claims/*.yaml) find it; a run that
 diverges under a variation makes its metrics unmeasured, with the reason.
 
-Cheaper reruns where they still test the dependence: the h/dx sweep of the
-wave test is rerun only under the variations listed in ``h_sweep``; the
-layer's counterfactual runs (eta^2 = 1e-6 h^2, summation) only under the
-variations that do not refine (``runs`` lists the runs of the others); the
+Cheaper reruns where they still test the dependence: Table I only with the
+stated gas placement (the lattice is a variation of its own); the h/dx
+sweep of the wave test only under the variations listed in ``h_sweep``, and
+under ``convergence_only`` (4N) only the claims' own runs, no
+counterfactual; the layer's counterfactual runs (eta^2 = 1e-6 h^2,
+summation) only under the variations that ``runs`` does not restrict; the
 walls' dust-free atmosphere only under ``walls``.
 """
 
@@ -96,11 +98,14 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
 
     out = {}
     if "drag" in config:
-        drag = labels | under("table1", table1.declared_metrics()["table1"], r["drag"]["table1"])
+        drag = labels | under("table1", table1.declared_metrics(placements=TABLE1_PLACEMENTS)["table1"],
+                              r["drag"]["table1"])
         drag |= under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
         out["robustness_drag"] = drag
     if "waves" in config:
-        wv = labels | under("waves", PULSE_KEYS, r["waves"]["pulse"])
+        only = set(r["waves"]["convergence_only"])
+        wv = labels | under("waves", PULSE_KEYS, [v for v in r["waves"]["pulse"] if v not in only])
+        wv |= under("waves", PULSE_OWN_KEYS, [v for v in r["waves"]["pulse"] if v in only])
         wv |= under("waves", H_SWEEP_KEYS, r["waves"]["h_sweep"])
         out["robustness_waves"] = wv | under("waves_dispersion", DISPERSION_KEYS, r["waves"]["dispersion"])
     if "sedimentation" in config:
@@ -113,9 +118,11 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     return out
 
 
-PULSE_KEYS = ("pulse_speed_stated", "pulse_speed_consistent", "c_infinite_drag_consistent", "amp_asymmetry_stated",
-              "amp_asymmetry_stated_cf",
-              "amp_asymmetry_consistent", "relative_velocity_max_stated", "relative_velocity_max_consistent")
+# Table I reruns: the claims use the stated gas placement only (the other is a variation of its own).
+TABLE1_PLACEMENTS = ("cell_centred",)
+PULSE_OWN_KEYS = ("pulse_speed_stated", "pulse_speed_consistent", "c_infinite_drag_consistent", "amp_asymmetry_stated",
+                  "amp_asymmetry_consistent", "relative_velocity_max_stated", "relative_velocity_max_consistent")
+PULSE_KEYS = PULSE_OWN_KEYS + ("amp_asymmetry_stated_cf",)  # with the counterfactual run
 H_SWEEP_KEYS = ("h_spread_max_rel", "h_spread_sph_linear_max_rel")
 DISPERSION_KEYS = (f"zero_drag_phase_speed_{waves.CLAIM_RESOLUTION}", "c_no_drag",
                    f"strong_resolved_phase_speed_{waves.CLAIM_RESOLUTION}", "c_infinite_drag")
@@ -125,10 +132,11 @@ DISPERSION_KEYS = (f"zero_drag_phase_speed_{waves.CLAIM_RESOLUTION}", "c_no_drag
 
 def run_drag(config: dict, part: str) -> dict:
     r, out = config["robustness"]["drag"], {}
-    t1_keys = table1.declared_metrics()["table1"]
+    t1_keys = table1.declared_metrics(placements=TABLE1_PLACEMENTS)["table1"]
     for v, over in _in(part, r["table1"]).items():
         print(f"robustness: table1 under {v}", flush=True)
-        _put(out, "table1", table1.compute(Path(config["drag"]["table1"]["case"]), over)[2], v, t1_keys)
+        m = table1.compute(Path(config["drag"]["table1"]["case"]), over, placements=TABLE1_PLACEMENTS)[2]
+        _put(out, "table1", m, v, t1_keys)
     ts_cfg, ts_keys = config["drag"]["two_streams"], two_streams.declared_metrics(config)["two_streams"]
     for v, over in _in(part, r["two_streams"]).items():
         print(f"robustness: two streams under {v}", flush=True)
@@ -141,10 +149,10 @@ def run_waves(config: dict, part: str) -> dict:
     pulse = config["waves"]["pulse"]
     for v, over in _in(part, r["pulse"]).items():
         print(f"robustness: pulse under {v}", flush=True)
-        h_sweep = v in r["h_sweep"]
-        keys = PULSE_KEYS + (H_SWEEP_KEYS if h_sweep else ())
+        h_sweep, own = v in r["h_sweep"], v in r["convergence_only"]
+        keys = (PULSE_OWN_KEYS if own else PULSE_KEYS) + (H_SWEEP_KEYS if h_sweep else ())
         try:
-            _put(out, "waves", waves.pulse_claim_metrics(pulse, over, h_sweep=h_sweep), v, keys)
+            _put(out, "waves", waves.pulse_claim_metrics(pulse, over, h_sweep=h_sweep, counterfactuals=not own), v, keys)
         except RuntimeError as e:
             _refused(out, "waves", keys, v, str(e))
     for v, over in _in(part, r["dispersion"]).items():

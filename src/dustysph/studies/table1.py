@@ -50,14 +50,15 @@ def ktag(k: str) -> str:
     return "K" + k.replace(".", "p")
 
 
-def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
-    """The names this module writes (Table I is the paper's table: nothing depends on the config)."""
-    names = base.declare("summed_rate_{p}", p=PLACEMENTS)
+def declared_metrics(config: dict | None = None, placements=PLACEMENTS) -> dict[str, set[str]]:
+    """The names this module writes (Table I is the paper's table: nothing depends on the config);
+    ``placements`` as given to :func:`compute`."""
+    names = base.declare("summed_rate_{p}", p=placements)
     names |= base.declare("{c}_{k}", c=("A", "B", "exact_sph", "exact_continuum", "A_eta0", "B_full",
                                          "A_intrinsic", "B_full_eta0"), k=[ktag(k) for k in KS])
-    names |= base.declare("rms_Exact_{c}_{p}", c=EXACT_CANDIDATES, p=PLACEMENTS)
-    names |= base.declare("rms_{col}_{s}_{p}_{d}", col=("A",), s=("two_stage",), p=PLACEMENTS, d=SWEEP_DT)
-    names |= base.declare("rms_{col}_{s}_{p}_{d}", col=("B",), s=("backward_euler",), p=PLACEMENTS, d=SWEEP_DT)
+    names |= base.declare("rms_Exact_{c}_{p}", c=EXACT_CANDIDATES, p=placements)
+    names |= base.declare("rms_{col}_{s}_{p}_{d}", col=("A",), s=("two_stage",), p=placements, d=SWEEP_DT)
+    names |= base.declare("rms_{col}_{s}_{p}_{d}", col=("B",), s=("backward_euler",), p=placements, d=SWEEP_DT)
     names |= base.declare("best_{col}_{f}", col=("Exact", "A", "B"), f=("candidate", "placement", "sweep_dt", "rms"))
     names |= base.declare("column_{col}_{f}", col=("Exact", "A", "B", "A_eta0", "B_full"),
                           f=("max_dev", "max_dev_where", "rms_dev"))
@@ -114,8 +115,10 @@ def score_column(table: pd.DataFrame, ours: str, paper_col: str) -> dict:
             "max_dev_where": f"K = {table.loc[i, 'K']:g}, t/dt = {int(table.loc[i, 't/dt'])}"}
 
 
-def compute(case_path: Path, extra: dict | None = None) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """Every Table I run, each with the overrides ``extra`` on top of its own."""
+def compute(case_path: Path, extra: dict | None = None,
+            placements=PLACEMENTS) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Every Table I run, each with the overrides ``extra`` on top of its own; the gas placements
+    ``placements`` (the first is the stated one, the default of every other choice)."""
     extra = dict(extra or {})
     paper = base.paper("drag")["table1"]
     steps = paper["steps"]
@@ -126,7 +129,7 @@ def compute(case_path: Path, extra: dict | None = None) -> tuple[pd.DataFrame, p
         case, setup, result = base.run(case_path, {**over, **extra})
         return case, setup, case.scene.metrics(case, setup, result.frames)
 
-    for k, placement, sweep_dt, (col, scheme) in itertools.product(KS, PLACEMENTS, SWEEP_DT, COLUMNS.items()):
+    for k, placement, sweep_dt, (col, scheme) in itertools.product(KS, placements, SWEEP_DT, COLUMNS.items()):
         case, setup, fom = run({"drag.K": k, "drag.scheme": scheme, "layout.gas_placement": placement,
                                 "drag.sweep_dt": sweep_dt})
         runs[k, placement, sweep_dt, col] = _at_paper_times(fom, "v_dust", case, steps)
@@ -136,7 +139,7 @@ def compute(case_path: Path, extra: dict | None = None) -> tuple[pd.DataFrame, p
         if (k, placement, sweep_dt, col) == (KS[0], "cell_centred", "split", "A"):
             metrics["summed_rate_max_over_offsets"] = summed_rate_max_over_offsets(case, setup)
         metrics["max_gas_speed"] = max(metrics.get("max_gas_speed", 0.0), fom["max_gas_speed"])
-    for k, placement in itertools.product(KS, PLACEMENTS):
+    for k, placement in itertools.product(KS, placements):
         # The reference: the same moving configuration with each step's frozen drag solved exactly.
         case, setup, fom = run({"drag.K": k, "drag.scheme": "exact", "layout.gas_placement": placement})
         runs[k, placement, "exact_stepped"] = _at_paper_times(fom, "v_dust", case, steps)
@@ -168,7 +171,7 @@ def compute(case_path: Path, extra: dict | None = None) -> tuple[pd.DataFrame, p
                 "B": runs[k, d["placement"], d["sweep_dt"], "B"][i],
             })
         # candidates for each paper column
-        for placement in PLACEMENTS:
+        for placement in placements:
             for name in EXACT_CANDIDATES:
                 mx, rms = _dev(runs[k, placement, name], p["exact"])
                 hyp.append({"column": "Exact", "K": float(k), "placement": placement, "sweep_dt": "",

@@ -155,7 +155,7 @@ def _refusals(rows: list[dict]) -> str:
     return "; ".join(f"{r['label']}: {r['unmeasured']}" for r in rows if r["unmeasured"])
 
 
-def pulse_claim_metrics(cfg: dict, extra: dict, h_sweep: bool = True) -> dict:
+def pulse_claim_metrics(cfg: dict, extra: dict, h_sweep: bool = True, counterfactuals: bool = True) -> dict:
     """The pulse metrics the claims judge, every run with the overrides ``extra`` (robustness reruns).
 
     Keys are those of results/metrics/waves.json; a refused fit gives ``None`` and a reason.
@@ -163,13 +163,13 @@ def pulse_claim_metrics(cfg: dict, extra: dict, h_sweep: bool = True) -> dict:
     case_path, consistent = cfg["case"], dict(cfg["consistent"])
     stated = pulse_run(case_path, extra, "stated")[0]
     cons = pulse_run(case_path, {**consistent, **extra}, "consistent")[0]
-    cf = pulse_run(case_path, {**extra, **SPLIT_COUNTERFACTUAL}, "stated_cf")[0]  # the counterfactual's choice wins
     m = {"pulse_speed_stated": stated["speed"], "pulse_speed_consistent": cons["speed"],
-         "amp_asymmetry_stated_cf": cf["amp_asymmetry"],
          "c_infinite_drag_consistent": cons["c_infinite_drag"],
          "amp_asymmetry_stated": stated["amp_asymmetry"], "amp_asymmetry_consistent": cons["amp_asymmetry"],
          "relative_velocity_max_stated": stated["relative_velocity_max"],
          "relative_velocity_max_consistent": cons["relative_velocity_max"]}
+    if counterfactuals:  # the counterfactual's own choice wins over the variation's
+        m["amp_asymmetry_stated_cf"] = pulse_run(case_path, {**extra, **SPLIT_COUNTERFACTUAL}, "stated_cf")[0]["amp_asymmetry"]
     if h_sweep:
         h_rows = h_rows_for(case_path, consistent, cfg["h_factors"], cons, extra)
         m.update({k: v for k, v in h_spread(h_rows, cons).items() if k != "h_sim_vs_sph_linear_max_rel"})
