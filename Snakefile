@@ -2,7 +2,7 @@
 #
 #   snakemake --cores all          everything, then report/dustysph.html and report/dustysph.pdf
 #   snakemake -n                   dry run
-#   snakemake --report             Snakemake's own provenance report
+#   snakemake --report             Snakemake's own report: every figure and table, captioned
 #
 # Simulation and study rules write data under results/; separate figure and
 # table rules read it, so restyling a plot never reruns a simulation.  Each
@@ -16,6 +16,9 @@
 # (results/digests/, dustysph.chain); the claims, provenance and report steps
 # verify them, so a stale, hand-edited or truncated result fails the build with
 # one line naming the file.
+
+# What `snakemake --report` says about the workflow; each marked result has its own caption.
+report: "workflow/report/workflow.rst"
 
 configfile: "workflow/config/drag.yaml"
 configfile: "workflow/config/waves.yaml"
@@ -32,6 +35,10 @@ include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"
 include: "workflow/rules/robustness.smk"
 include: "workflow/rules/report.smk"
+
+
+localrules:
+    all,
 
 
 rule all:

@@ -187,7 +187,7 @@
   ours: table1.cm_limit_rel_dev_max
   compare: abs
   tolerance: 1.0e-12
-  tolerance_why: "The residual relative velocity is 1/(1 + β) of the initial one with β ~ K dt M s r² ≈ 1e16 (two-stage: 1/β), plus round-off of the velocities (1e-16): 1e-12 leaves four orders of margin and would still catch the catastrophic cancellation of the literal 0.6x̃ + 0.4x⁰ (1e-4 at this β)."
+  tolerance_why: "The residual relative velocity is 1/(1 + β) of the initial one with β ~ K dt M s r² ≈ 1e16 (two-stage: 1/β), plus round-off of the velocities (1e-16): 1e-12 leaves four orders of margin and would still catch the catastrophic cancellation of the literal two-stage update (4.8) at this β."
   checked_in: "rule table1; tests/test_drag_schemes.py"
 
 - id: two-streams-k10

@@ -65,7 +65,7 @@
       below its Exact. At infinite drag (K = 1e16, one gas–dust pair, one sweep) both schemes leave the pair at
       its centre-of-mass velocity (3.10) to {{ m.table1.cm_limit_rel_dev_max | fmt(2) }} of the initial relative velocity.
   figures:
-    - path: results/figures/table1.png
+    - path: results/figures/table1.svg
       caption: "Table I: dust velocity against step, ours (lines) and the paper's (symbols), for K = 0.01, 0.1, 1."
   tables:
     - path: results/tables/table1.csv
@@ -111,9 +111,9 @@
       ({{ m.two_streams.K1000_explicit_reason }}). Total momentum is conserved to a relative
       {{ m.two_streams.momentum_drift_max | fmt(2) }} over every run.
   figures:
-    - path: results/figures/two_streams_K10.png
+    - path: results/figures/two_streams_K10.svg
       caption: "Fig. 1 regenerated: K = 10, velocities against x after steps 1, 3, 7, 15, BE (top) and two-stage (bottom)."
-    - path: results/figures/two_streams_K1000.png
+    - path: results/figures/two_streams_K1000.svg
       caption: "Fig. 2 regenerated: K = 1000, as Fig. 1."
   tables:
     - path: results/tables/two_streams_K.csv

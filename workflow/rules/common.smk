@@ -5,6 +5,8 @@ import os
 from dustysph.chain import solver_sources
 from dustysph.layout import set_args
 
+include: "report_marks.smk"
+
 # Every rule that runs the solver lists its source (the package's .py files except the studies,
 # the verdict machinery and the docs; dustysph.chain.solver_sources), so editing drag.py,
 # kernel.py, integrators.py, ... replans the runs, the studies, the claims and the report.
@@ -27,6 +29,8 @@ rule run_case:
         out=lambda wc: f"results/runs/{wc.case}/{wc.variant}",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"  # seconds each; on a cluster one job with the drag studies (the drag tests are its only users)
     log:
         "results/logs/run/{case}/{variant}.log",
     threads: 1

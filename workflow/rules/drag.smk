@@ -3,10 +3,10 @@
 TS = config["drag"]["two_streams"]
 two_stream_run = wf.two_stream_run
 
-
 TWO_STREAM_RUNS = [two_stream_run(K, s) for K in TS["K"] for s in TS["schemes"]] + [
     two_stream_run(K, "explicit", explicit=True) for K in TS["explicit"]["K"]
 ] + [two_stream_run(K, s, extra=TS["counterfactual"]) for K in TS["K"] for s in ("backward_euler", "two_stage")]
+TWO_STREAM_FIGURES = [f"two_streams_K{K}" for K in TS["figures"]]
 TWO_STREAM_FIGURE_RUNS = [two_stream_run(K, s).replace("summary.json", "particles.csv")
                           for K in TS["figures"] for s in ("backward_euler", "two_stage")]
 
@@ -14,10 +14,14 @@ REPORT_INPUTS += [
     "results/metrics/table1.json",
     "results/tables/table1.csv",
     "results/tables/table1_hypotheses.csv",
-    "results/figures/table1.png",
     "results/metrics/two_streams.json",
     "results/tables/two_streams_K.csv",
-] + [f"results/figures/two_streams_K{K}.png" for K in TS["figures"]]
+] + figure_inputs(["table1"] + TWO_STREAM_FIGURES)
+
+# Figures are drawn from tables in a second or two: on a cluster, on the submitting node.
+localrules:
+    table1_figure,
+    two_streams_figures,
 
 
 rule table1:
@@ -28,12 +32,14 @@ rule table1:
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/table1.py",
     output:
-        table="results/tables/table1.csv",
-        hypotheses="results/tables/table1_hypotheses.csv",
+        table=report_table("results/tables/table1.csv", "table1", "Drag only"),
+        hypotheses=report_table("results/tables/table1_hypotheses.csv", "table1", "Drag only"),
         metrics="results/metrics/table1.json",
         digest="results/digests/table1_run.json",
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"
     log:
         "results/logs/table1.log",
     threads: 1
@@ -49,7 +55,7 @@ rule table1_figure:
         "results/tables/table1.csv",
         code="src/dustysph/studies/table1.py",
     output:
-        "results/figures/table1.png",
+        figure_outputs(["table1"], "table1", "Drag only"),
         digest="results/digests/table1_figure.json",
     conda:
         "../envs/dustysph.yaml"
@@ -72,12 +78,14 @@ rule two_streams_metrics:
         code="src/dustysph/studies/two_streams.py",
     output:
         metrics="results/metrics/two_streams.json",
-        table="results/tables/two_streams_K.csv",
+        table=report_table("results/tables/two_streams_K.csv", "two_streams", "Drag only"),
         digest="results/digests/two_streams_metrics.json",
     params:
         config=wf.study_config(config, "drag", "two_streams"),
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "drag"
     log:
         "results/logs/two_streams_metrics.log",
     threads: 1
@@ -94,7 +102,7 @@ rule two_streams_figures:
         TWO_STREAM_FIGURE_RUNS,
         code="src/dustysph/studies/two_streams.py",
     output:
-        [f"results/figures/two_streams_K{K}.png" for K in TS["figures"]],
+        figure_outputs(TWO_STREAM_FIGURES, "two_streams", "Drag only"),
         digest="results/digests/two_streams_figure.json",
     params:
         config=wf.study_config(config, "drag", "two_streams"),

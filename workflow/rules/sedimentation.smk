@@ -12,15 +12,17 @@ SED_TABLES = [
     for name in ("runs", "summary", "frames", "series", "kynch", "profiles", "gradient")
 ]
 SED_FIGURES = [
-    f"results/figures/sedimentation_{name}.png"
-    for name in ("fig4", "fig5", "fig6", "fig7", "kynch", "gradient", "walls")
+    f"sedimentation_{name}" for name in ("fig4", "fig5", "fig6", "fig7", "kynch", "gradient", "walls")
 ]
 
 REPORT_INPUTS += [
     "results/metrics/sedimentation.json",
     "results/metrics/sedimentation_walls.json",
     "results/tables/sedimentation_summary.csv",
-] + SED_FIGURES
+] + figure_inputs(SED_FIGURES)
+
+localrules:
+    sedimentation_figures,
 
 
 rule sedimentation_layer:
@@ -31,13 +33,15 @@ rule sedimentation_layer:
         case=config["sedimentation"]["case"],
         paper="src/dustysph/data/paper_sedimentation.yaml",
     output:
-        SED_TABLES,
+        [report_table(t, "sedimentation_layer", "Dust layer") if t.endswith("_summary.csv") else t for t in SED_TABLES],
         metrics="results/metrics/sedimentation.json",
         digest="results/digests/sedimentation_layer.json",
     params:
         config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "sedimentation"
     log:
         "results/logs/sedimentation_layer.log",
     threads: 1
@@ -62,6 +66,8 @@ rule sedimentation_walls:
         config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
+    group:
+        "sedimentation"
     log:
         "results/logs/sedimentation_walls.log",
     threads: 1
@@ -79,7 +85,7 @@ rule sedimentation_figures:
         "results/tables/sedimentation_walls.csv",
         code="src/dustysph/studies/sedimentation.py",
     output:
-        SED_FIGURES,
+        figure_outputs(SED_FIGURES, "sedimentation_figures", "Dust layer"),
         digest="results/digests/sedimentation_figure.json",
     params:
         config=wf.study_config(config, "sedimentation"),
