@@ -153,7 +153,7 @@
   tolerance_why: >-
     At the largest K with h < c t_s (64 per wavelength, h = Δx) the exact root still sits a few tenths of a per cent
     above (7.2) (k c t_s is not small there), plus the O((kh)²) kernel error, (kh)² = 0.0096.
-  note: "At the paper's h = 1.3Δx the strongest resolved drag is K = {{ m.waves_dispersion.strong_resolved_K_n64_h1p3 | fmt }}, whose speed is {{ (100 * m.waves_dispersion.strong_resolved_rel_error_vs_7_2_n64_h1p3) | fmt(2) }} % from (7.2)."
+  note: "At the paper's h = 1.3Δx the strongest resolved drag is K = {{ m.waves_dispersion.strong_resolved_K_n64_h1p3 | int }}, whose speed is {{ (100 * m.waves_dispersion.strong_resolved_rel_error_vs_7_2_n64_h1p3) | fmt(2) }} % from (7.2)."
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, h_paper, dt_half, n_double]
