@@ -509,12 +509,14 @@ def run_walls(cfg: dict, out: Path) -> dict:
 
 
 def compute_walls(cfg: dict, names=None, extra: dict | None = None):
-    """The dust-free atmosphere in each wall variant ``names`` (default: all), with the overrides ``extra``."""
+    """The dust-free atmosphere in each wall variant ``names`` (default: all), with the overrides ``extra``
+    under the variant's own (dust.n = 0 stays: a refinement of the layer's particle counts must not put
+    dust into the walls' test)."""
     M, series = {}, []
     for name, ov in _wall_variants(cfg).items():
         if names is not None and name not in names:
             continue
-        case, setup, result = base.run(cfg["case"], {**ov, **(extra or {})})
+        case, setup, result = base.run(cfg["case"], {**(extra or {}), **ov})
         s0 = setup.state
         rates = setup.model.explicit_rates(s0)
         a = rates.a_g[:, 0] + setup.model.gravity[0]
