@@ -49,6 +49,7 @@ from markupsafe import Markup, escape
 
 from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate, load_claims,
                              load_metrics, load_yaml, validate, write_atomic)
+from dustysph.claims import fmt as claims_fmt
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -64,16 +65,11 @@ _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def fmt(x, sig: int = 3) -> str:
-    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶."""
+    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶ (``dustysph.claims.fmt``,
+    which the claims' notes use too)."""
     if isinstance(x, jinja2.Undefined):
         x._fail_with_undefined_error()
-    if isinstance(x, bool) or not isinstance(x, (int, float)):
-        raise TypeError(f"fmt needs a number, got {x!r}")
-    if not math.isfinite(x):
-        return str(x)
-    mantissa, _, exponent = f"{x:#.{sig}g}".partition("e")
-    mantissa = mantissa.rstrip(".")
-    return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
+    return claims_fmt(x, sig)
 
 
 def num(x, sig: int = 4) -> str:
@@ -141,11 +137,13 @@ BOLD = 1.10               # headers are bold (measured 1.09-1.10 times wider)
 LONG_TABLE_ROWS = 15      # a table with more rows goes to the appendix (unless its layout says)
 WRAP_AFTER = re.compile(r"([_+/,;=&])")  # where a long word in a text cell may wrap
 
-VERDICT_MEANING = {
+VERDICT_MEANING = {  # the ladder of dustysph.claims
     "reproduced": "error within tolerance",
-    "explained": "not within tolerance, but a second measured check accounts for the difference",
-    "refuted": "a measurement contradicts what the paper states or how it explains it",
-    "not reproduced": "outside tolerance, and no measured check accounts for it",
+    "explained": "not within tolerance, but the same measurement with one named choice changed (the "
+                 "counterfactual) is, against the same reference and tolerance",
+    "refuted": "not within tolerance, and an independent model computed by the suite predicts our value "
+               "while contradicting the paper's number or stated cause",
+    "not reproduced": "none of these, or a measurement that could not be made cleanly",
 }
 # Claims read first in the summary: the ones not reproduced, then the fragile ones.
 _READ_FIRST = {"not reproduced": 0, "refuted": 1}

@@ -247,7 +247,9 @@ def test_summary_is_strict_json_with_reasons(tmp_path, cli_main, monkeypatch):
                            "--set", "time.t_end=", "--set", "time.steps=2"])
     assert rc == 0, err
     fom = strict((tmp_path / "out" / "summary.json").read_text())["figures_of_merit"]
-    assert fom["pulse_speed"] is None and fom["pulse_speed__unmeasured"] == "not finite (nan)"
+    assert fom["pulse_speed"] is None  # the fit refuses (scenes.waves.fit_refusal) and says why
+    assert fom["pulse_speed__unmeasured"].startswith("only 0 frames with both half-pulses inside the fit window")
+    assert fom["rel_error_vs_infinite_drag"] is None and fom["rel_error_vs_infinite_drag__unmeasured"]
 
 
 def test_json_safe():

@@ -43,6 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from . import drag
+from .chain import source_digest
 from .config import Case, CaseError, Limits
 from .integrators import STEPPERS
 from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
@@ -407,6 +408,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "pair_updates": result.counters.get("pair_updates", 0),
         "figures_of_merit": fom,
         "provenance": provenance(),
+        "source_sha256": source_digest(),  # the solver source the run was made with (dustysph.chain)
     }))
 
 

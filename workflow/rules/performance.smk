@@ -1,12 +1,10 @@
 # Speed against accuracy (issue 6): work-precision, stability where methods fail, sweeps and
 # pair order, scaling against a compiled C loop, and the cheapest configuration of every case.
-# Parameters: workflow/config/performance.yaml.  Studies write data; rule perf_figures
-# (cheap, kept local on a cluster) draws it.  Timings are of the machine that runs the rule.
+# Parameters: config["performance"] (workflow/config/performance.yaml, or --config); each study gets
+# its own section as JSON.  Studies write data; rule perf_figures (cheap, kept local on a cluster)
+# draws it.  Timings are of the machine that runs the rule.
 # The rules whose timings are published take every core (threads: workflow.cores), so that
 # Snakemake runs nothing beside them, and record their own cost (benchmark:, results/benchmarks/).
-configfile: "workflow/config/performance.yaml"
-
-PERF_CONFIG = "workflow/config/performance.yaml"
 PERF_WP = config["performance"]["work_precision"]
 PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
 PERF_FIGURES = [f"work_precision_{scene}" for scene in PERF_WP_SCENES] + [
@@ -40,13 +38,16 @@ rule perf_work_precision_drag:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
         "results/metrics/work_precision.json",
         "results/tables/work_precision.csv",
         report_table("results/tables/work_precision_cheapest.csv", "perf_work_precision_drag", "Performance"),
         report_table("results/tables/work_precision_orders.csv", "perf_work_precision_drag", "Performance"),
+        digest="results/digests/work_precision_drag.json",
+    params:
+        config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -60,18 +61,21 @@ rule perf_work_precision_drag:
         runtime=10,
     shell:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS=1"
-        " python -m dustysph.studies.work_precision drag --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.work_precision drag --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_work_precision_wave:
     """The dusty wave, every term on, over a ladder of dt."""
     input:
         "cases/dustywave.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
         "results/metrics/work_precision_wave.json",
         "results/tables/work_precision_wave.csv",
+        digest="results/digests/work_precision_wave.json",
+    params:
+        config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -85,7 +89,7 @@ rule perf_work_precision_wave:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.work_precision wave --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.work_precision wave --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_stability_drag:
@@ -93,7 +97,7 @@ rule perf_stability_drag:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
         "results/metrics/stability.json",
@@ -101,6 +105,9 @@ rule perf_stability_drag:
         "results/tables/stability_two_stage_one_pair.csv",
         "results/tables/stability_two_stage_oscillation.csv",
         report_table("results/tables/stability_same_dt_K1000.csv", "perf_stability", "Performance"),
+        digest="results/digests/stability_drag.json",
+    params:
+        config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -112,18 +119,21 @@ rule perf_stability_drag:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.stability drag --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.stability drag --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_stability_courant:
     """The Courant limit of the predictor-corrector on the wave, drag implicit and explicit."""
     input:
         "cases/dustywave.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
         "results/metrics/stability_courant.json",
         report_table("results/tables/stability_courant.csv", "perf_stability", "Performance"),
+        digest="results/digests/stability_courant.json",
+    params:
+        config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -135,7 +145,7 @@ rule perf_stability_courant:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.stability courant --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.stability courant --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_sweeps:
@@ -143,12 +153,15 @@ rule perf_sweeps:
     input:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/sweeps.py",
     output:
         "results/metrics/sweeps.json",
         "results/tables/sweeps_infinite_drag.csv",
         report_table("results/tables/sweeps_satisfactory.csv", "perf_sweeps", "Performance"),
+        digest="results/digests/sweeps.json",
+    params:
+        config=wf.study_config(config, "performance", "sweeps"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -160,7 +173,7 @@ rule perf_sweeps:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.sweeps run --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.sweeps run --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_scaling:
@@ -168,11 +181,14 @@ rule perf_scaling:
     input:
         "cases/two_streams.yaml",
         "src/dustysph/bench.py",
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/performance.py",
     output:
         "results/metrics/performance.json",
         report_table("results/tables/scaling.csv", "perf_scaling", "Performance"),
+        digest="results/digests/performance_scaling.json",
+    params:
+        config=wf.study_config(config, "performance", "scaling"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -186,7 +202,7 @@ rule perf_scaling:
         runtime=10,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS={threads}"
-        " python -m dustysph.studies.performance scaling --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.performance scaling --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_economy:
@@ -194,13 +210,16 @@ rule perf_economy:
     input:
         expand("cases/{name}.yaml", name=glob_wildcards("cases/{name}.yaml").name),
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
-        config=PERF_CONFIG,
+        SOLVER,
         code="src/dustysph/studies/economy.py",
     output:
         "results/metrics/economy.json",
         report_table("results/tables/economy_cases.csv", "perf_economy", "Performance"),
         "results/tables/economy_trials.csv",
         report_table("results/tables/economy_cheapest.csv", "perf_economy", "Performance"),
+        digest="results/digests/economy.json",
+    params:
+        config=wf.study_config(config, "performance", "economy"),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -214,7 +233,7 @@ rule perf_economy:
     shell:
         # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-        " python -m dustysph.studies.economy run --config {input.config} --out results > {log} 2>&1"
+        " python -m dustysph.studies.economy run --config {params.config:q} --out results > {log} 2>&1"
 
 
 rule perf_figures:
@@ -233,6 +252,7 @@ rule perf_figures:
         code="src/dustysph/studies/performance_figures.py",
     output:
         figure_outputs(PERF_FIGURES, "perf_figures", "Performance"),
+        digest="results/digests/performance_figures_all.json",
     conda:
         "../envs/dustysph.yaml"
     log:

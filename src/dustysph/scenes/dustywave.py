@@ -204,9 +204,15 @@ def measure(case, frames) -> dict:
     a = ys @ l / (l @ e)
     lam_fit = fit_growth(t, a)
     mode = theory.wave_mode(m, k)
+    # An exponential fit to a modulus that goes up and down measures nothing: refuse the rate.
+    d = np.diff(np.abs(a))
+    monotone = bool(np.all(d < 0.0) or np.all(d > 0.0))
     return {
         "t": t, "mode_amplitude": a, "lambda": lam_fit,
-        "phase_speed": -lam_fit.imag / k, "damping_rate": -lam_fit.real,
+        "phase_speed": -lam_fit.imag / k, "damping_rate": -lam_fit.real if monotone else float("nan"),
+        "damping_rate__unmeasured": "" if monotone else
+        f"the mode amplitude is not monotone ({int((d > 0).sum())} rises, {int((d < 0).sum())} falls): "
+        "no exponential to fit",
         "phase_speed_exact": float(mode.phase_speed), "damping_rate_exact": float(mode.damping_rate),
     }
 
@@ -264,4 +270,7 @@ def metrics(case, setup, frames) -> dict:
         "mode_amplitude_abs": np.abs(meas["mode_amplitude"]).tolist(),
     }
     out.update(field_errors(case, frames))
+    if meas["damping_rate__unmeasured"]:
+        for key in ("damping_rate", "damping_rate_rel_error", "damping_rate_error_over_omega"):
+            out[f"{key}__unmeasured"] = meas["damping_rate__unmeasured"]
     return out

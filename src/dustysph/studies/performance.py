@@ -31,7 +31,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from .. import bench
 from . import base
@@ -117,9 +116,6 @@ def scaling_study(cfg: dict, out: Path) -> dict:
                   "colour_seconds_per_step": float(c["seconds_per_step_median"]),
                   "colour_ordering_seconds": float(c["ordering_seconds"]),
                   "load_average_threads": c["load_average"]})
-    else:
-        m["thread_speedup"] = None
-        m["thread_speedup__unmeasured"] = f"one thread only here (bench.max_threads() = {bench.max_threads()})"
     if big.get("ratio_to_reference_c") is not None and np.isfinite(big["ratio_to_reference_c"]):
         m["reference_c_pair_updates_per_s"] = float(big["reference_c_pair_updates_per_s"])
         m["ratio_to_reference_c"] = float(big["ratio_to_reference_c"])
@@ -142,22 +138,59 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         m["goal_3d_step_ok"] = int(m["step_over_sweeps_max_n_3d"] <= goals["step_over_sweeps_3d"])
         if m["slope_seconds_per_step_3d"] is not None:
             m["goal_slope_3d_ok"] = int(abs(m["slope_seconds_per_step_3d"] - 1.0) <= goals["slope_tolerance"])
-    if m["thread_speedup"] is not None:
+    if "thread_speedup" in m:
         m["goal_thread_speedup_ok"] = int(m["thread_speedup"] >= goals["thread_speedup"])
+    reasons = [(REFERENCE_C, f"no reference C loop ({m['reference_c_status']})"),
+               (COLOURED, "the coloured sweep was not measured at the largest N"),
+               (THREE_D, "no 3D row (performance.scaling.three_d.n)"),
+               (THREADS, f"one thread only here (numba's pool: {bench.max_threads()})"),
+               (LOADS, "no load average on this system")]
+    if "n_max_3d" in m and m["slope_seconds_per_step_3d"] is None:
+        base.unmeasured(m, "slope_seconds_per_step_3d", "one 3D size only: no slope")
+    for keys, reason in reasons:
+        for key in keys:
+            if m.get(key) is None and key + "__unmeasured" not in m:
+                base.unmeasured(m, key, reason)
     base.write_csv(out / "tables" / "scaling.csv", frame)
-    base.write_json(out / "metrics" / "performance.json", m)
+    base.write_metrics(out, "performance", m, declared_metrics(None)["performance"])
     return m
+
+
+REFERENCE_C = ("reference_c_pair_updates_per_s", "ratio_to_reference_c", "reference_c_max_abs_difference",
+               "ratios_to_reference_c")
+COLOURED = ("coloured_pair_updates_per_s", "coloured_over_reference_c", "colouring_seconds_max_n", "colours",
+            "max_degree", "coloured_max_abs_difference")
+HEADLINE = ("n_max", "n_pairs_max", "seconds_per_step_max_n", "sweeps_seconds_max_n", "pair_finding_seconds_max_n",
+            "step_over_sweeps_max_n", "pair_finding_over_sweeps_max_n", "seconds_per_step_spread_max_n",
+            "load_average_max_n", "n_values", "seconds_per_step", "slope_seconds_per_step")
+THREE_D = tuple(f"{k}_3d" for k in HEADLINE) + ("pairs_per_particle_3d", "goal_3d_pair_finding_ok", "goal_3d_step_ok",
+                                                "goal_slope_3d_ok")
+THREADS = ("threads", "n_threads_row", "colour_sweeps_seconds_threads", "colour_sweeps_seconds_one_thread",
+           "thread_speedup", "threads_max_abs_difference", "colour_seconds_per_step", "colour_ordering_seconds",
+           "load_average_threads", "goal_thread_speedup_ok")
+LOADS = ("load_average_max_n", "load_average_max_n_3d", "load_average_threads")
+
+
+def declared_metrics(config) -> dict[str, set[str]]:
+    """The names this module writes (results/metrics/performance.json)."""
+    return {"performance": {
+        "machine", *HEADLINE, "slope_sweeps", "pair_updates_per_s", "sweeps_seconds_spread_max_n", "repeat_max_n",
+        "coefficients_seconds_max_n", "ordering_seconds_max_n", "overhead_seconds_per_step_max_n",
+        "overhead_in_sweeps_max_n", "pair_finding_in_sweeps_max_n", "pair_storage_bytes_max_n",
+        "pair_list_bytes_max_n", "reference_c_status", "compiled_sweep", "quality_rate_ratio_ok", "quality_slope_ok",
+        "goal_step_over_sweeps_ok", *REFERENCE_C, *COLOURED, *THREE_D, *THREADS}}
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.performance")
     p.add_argument("what", choices=["scaling"])
-    p.add_argument("--config", required=True)
+    p.add_argument("--config", required=True,
+                   help="JSON {'performance': {'scaling': ...}} or a YAML file holding it")
     p.add_argument("--out", default="results")
     p.add_argument("--n-3d", type=float, nargs="+", metavar="N",
                    help="the 3D particle counts instead of the config's, e.g. 1e3 1e4 1e5 1e6 (1e6: ~7 GB, ~2 min)")
     a = p.parse_args(argv)
-    cfg = yaml.safe_load(Path(a.config).read_text())["performance"]["scaling"]
+    cfg = base.load_config(a.config)["performance"]["scaling"]
     for section in (cfg, cfg["three_d"]):
         section["repeat"] = {int(k): int(v) for k, v in section["repeat"].items()}
         section["steps_per_sample"] = {int(k): int(v) for k, v in section["steps_per_sample"].items()}
@@ -167,8 +200,7 @@ def main(argv=None) -> int:
         for n in c3["n"]:  # counts beyond the config's: as its largest
             c3["repeat"].setdefault(n, c3["repeat"][max(c3["repeat"])])
             c3["steps_per_sample"].setdefault(n, 1)
-    scaling_study(cfg, Path(a.out))
-    return 0
+    return base.study_main("performance_scaling", Path(a.out), lambda: scaling_study(cfg, Path(a.out)))
 
 
 if __name__ == "__main__":
