@@ -215,7 +215,7 @@
       with the same velocities (largest difference {{ m.performance.threads_max_abs_difference | fmt(2) }}); its colouring
       costs {{ m.performance.colour_ordering_seconds | fmt(2) }} s a step. Its accuracy, a different sweep order from
       gas-major, is on the work–precision charts (open markers).{% else %}The colour-group sweep on threads was not
-      measured: {{ m.performance.thread_speedup__unmeasured }}.{% endif %}
+      measured: the machine that ran the workflow offered one thread.{% endif %}
   figures:
     - {path: results/figures/scaling.svg, caption: "Time per step and its pieces against N (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
   tables:
