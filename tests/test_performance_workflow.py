@@ -38,10 +38,11 @@ def test_the_workflow_dry_runs_with_the_slurm_profile():
 def test_performance_rules_dry_run_with_resources_and_local_figures(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm")
     snakefile = tmp_path / "Snakefile"
+    configs = "".join(f'configfile: "{p}"\n' for p in sorted((ROOT / "workflow" / "config").glob("*.yaml")))
     snakefile.write_text(
-        f'include: "{ROOT / "workflow" / "rules" / "common.smk"}"\n'
-        f'include: "{ROOT / "workflow" / "rules" / "performance.smk"}"\n\n'
-        "rule all:\n    default_target: True\n    input: REPORT_INPUTS\n")
+        configs + "".join(f'include: "{ROOT / "workflow" / "rules" / name}.smk"\n'
+                          for name in ("config", "common", "performance"))
+        + "\nrule all:\n    default_target: True\n    input: REPORT_INPUTS\n")
     res = dry_run("-s", str(snakefile), "--directory", str(ROOT), "--forceall",
                   "--profile", str(PROFILE.relative_to(ROOT)))
     assert res.returncode == 0, res.stderr[-2000:]

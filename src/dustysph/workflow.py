@@ -8,7 +8,8 @@ the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no run
 * :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for, so the
   Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
-* :func:`two_stream_run` is the run directory of one two-stream variant.
+* :func:`two_stream_run` is the run directory of one two-stream variant;
+* :func:`every_core` is the thread count of a rule that must run alone (the timing rules).
 """
 
 from __future__ import annotations
@@ -162,3 +163,14 @@ def check_cases(config: dict) -> str:
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     return ""
+
+
+def every_core(workflow) -> int:
+    """All the cores Snakemake was given: a rule asking for them runs with nothing beside it.
+
+    Without --cores (``snakemake --report``, which runs nothing) Snakemake has no total: 1.
+    """
+    try:
+        return int(workflow.cores)
+    except Exception:  # snakemake's WorkflowError: no --cores given
+        return 1

@@ -3,7 +3,7 @@
 # Parameters: config["performance"] (workflow/config/performance.yaml, or --config); each study gets
 # its own section as JSON.  Studies write data; rule perf_figures (cheap, kept local on a cluster)
 # draws it.  Timings are of the machine that runs the rule.
-# The rules whose timings are published take every core (threads: workflow.cores), so that
+# The rules whose timings are published take every core (threads: wf.every_core), so that
 # Snakemake runs nothing beside them, and record their own cost (benchmark:, results/benchmarks/).
 PERF_WP = config["performance"]["work_precision"]
 PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
@@ -55,7 +55,7 @@ rule perf_work_precision_drag:
     benchmark:
         "results/benchmarks/perf_work_precision_drag.tsv"
     # its CPU times are the x axis of the work-precision charts: run alone (every core), single-threaded
-    threads: workflow.cores
+    threads: wf.every_core(workflow)
     resources:
         mem_mb=800,
         runtime=10,
@@ -196,7 +196,7 @@ rule perf_scaling:
     benchmark:
         "results/benchmarks/perf_scaling.tsv"
     # the published timings: run alone (every core); the colour-group sweep may use them all
-    threads: workflow.cores
+    threads: wf.every_core(workflow)
     resources:
         mem_mb=3000,
         runtime=10,
