@@ -597,6 +597,19 @@ def _fast(fast: bool, dim: int) -> bool:
     return fast and HAVE_NUMBA and dim in (1, 2, 3)
 
 
+def _search(xa, xb, radius, box, upper, fast, pool) -> PairList:
+    dim = xa.shape[1]
+    if not radius > 0.0:
+        return _empty(dim)
+    if _fast(fast, dim):
+        return (_pairs_1d_fast if dim == 1 else _pairs_cells_fast)(xa, xb, radius, box, upper, pool)
+    ia, jb = _candidates(xa, xb, radius, box)
+    if upper:
+        keep = ia < jb
+        ia, jb = ia[keep], jb[keep]
+    return _finish(xa, xb, ia, jb, radius, box)
+
+
 def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
                 fast: bool = True, pool: ArrayPool | None = None) -> PairList:
     """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim].
@@ -604,28 +617,13 @@ def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None =
     ``fast`` uses the compiled search when numba is present; both paths give
     identical pair lists.  ``pool``: storage to reuse (``storage.ArrayPool``).
     """
-    dim = xa.shape[1]
-    if not radius > 0.0:
-        return _empty(dim)
-    if _fast(fast, dim):
-        search = _pairs_1d_fast if dim == 1 else _pairs_cells_fast
-        return search(xa, xb, radius, box, False, pool)
-    ia, jb = _candidates(xa, xb, radius, box)
-    return _finish(xa, xb, ia, jb, radius, box)
+    return _search(xa, xb, radius, box, False, fast, pool)
 
 
 def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True,
                pool: ArrayPool | None = None) -> PairList:
     """Unordered pairs (i < j) within one set closer than ``radius``."""
-    dim = x.shape[1]
-    if not radius > 0.0:
-        return _empty(dim)
-    if _fast(fast, dim):
-        search = _pairs_1d_fast if dim == 1 else _pairs_cells_fast
-        return search(x, x, radius, box, True, pool)
-    ia, jb = _candidates(x, x, radius, box)
-    keep = ia < jb
-    return _finish(x, x, ia[keep], jb[keep], radius, box)
+    return _search(x, x, radius, box, True, fast, pool)
 
 
 def brute_force_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None) -> PairList:
