@@ -266,9 +266,10 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     if model.box is not None and model.box.periodic:
         xg_mid = model.box.lo + np.mod(xg_mid - model.box.lo, model.box.length)
         xd_mid = model.box.lo + np.mod(xd_mid - model.box.lo, model.box.length)
-    raw = cross_pairs(xg_mid, xd_mid, model.radius, model.box)
-    pairs, bounds = _ordered(raw, order)
-    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+    raw = cross_pairs(xg_mid, xd_mid, model.radius, model.box, pool=outputs)
+    pairs, bounds = _ordered(raw, order, outputs)
+    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
+                            out=outputs.take(len(pairs)))
     sweep_args = (pairs, bounds, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
     sweep(*sweep_args)  # warm-up: loads the compiled code
     one_thread = _sweeper(order, 1, outputs) if threads > 1 else None
@@ -411,10 +412,9 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
                     "reference_c_max_abs_difference"):
             out[key] = None
     if coloured:
-        tcol, colour = _timed(colouring.edge_colouring, pairs.i, pairs.j)
-        tgrp, (corder, cbounds) = _timed(colouring.colour_groups, colour)
-        cp = pairs.take(corder)
-        cs = s[corder]
+        tcol, colour = _timed(colouring.edge_colouring, pairs.i, pairs.j, True, outputs)
+        tgrp, (cp, cbounds) = _timed(colouring.group_by_colour, pairs, colour, outputs)
+        cs = drag.s_coefficients(cp, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
         args = (cp.i, cp.j, cp.dx, cs, cbounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
         tcs, vc = _timed(colouring.coloured_sweeps, *args)
         seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, cs, g.m, d.m, g.v, d.v, dt, sweeps, code)

@@ -256,9 +256,13 @@ def colour_order(pairs, pool=None):
     of the reordered list (the compiled path writes into it; the numpy path
     is ``colour_groups`` and ``PairList.take``).
     """
+    return group_by_colour(pairs, edge_colouring(pairs.i, pairs.j, compiled=HAVE_NUMBA, pool=pool), pool)
+
+
+def group_by_colour(pairs, colour, pool=None):
+    """The pairs regrouped colour by colour, their order kept within a colour, and the group bounds."""
     from .pairs import PairList
 
-    colour = edge_colouring(pairs.i, pairs.j, compiled=HAVE_NUMBA, pool=pool)
     if not HAVE_NUMBA or not colour.size:
         order, bounds = colour_groups(colour)
         return pairs.take(order), bounds

@@ -25,6 +25,32 @@ import numpy as np
 
 MIN_BYTES = 1 << 16  # smaller arrays come from numpy directly: malloc serves them without page faults
 
+try:  # numpy asks the kernel for transparent huge pages on large arrays (madvise); see _fresh
+    from numpy._core.multiarray import _set_madvise_hugepage
+except ImportError:  # pragma: no cover - numpy < 2
+    try:
+        from numpy.core.multiarray import _set_madvise_hugepage
+    except ImportError:
+        _set_madvise_hugepage = None
+
+
+def _fresh(n: int, dtype) -> np.ndarray:
+    """np.empty for the pool, without numpy's madvise(MADV_HUGEPAGE).
+
+    Where the kernel compacts memory to serve madvised huge pages (THP
+    defrag=madvise, as here), first touching a fresh 192 MB pair list took
+    0.55 s (measured, N = 1e6 per phase, 1D), against 0.08 s in small pages;
+    the steps that reuse the array run at the same speed either way (the
+    sweeps 0.092 s with and without).  Arrays outside the pool are left to numpy.
+    """
+    if _set_madvise_hugepage is None:
+        return np.empty(n, dtype)
+    previous = _set_madvise_hugepage(False)
+    try:
+        return np.empty(n, dtype)
+    finally:
+        _set_madvise_hugepage(previous)
+
 
 class ArrayPool:
     """Large arrays kept for reuse; see the module docstring."""
@@ -57,7 +83,7 @@ class ArrayPool:
                 small = k
         if best >= 0:
             return self._pool[best][:n]
-        buf = np.empty(n + n // 16, dtype)  # a little room, so that a slowly growing count still fits
+        buf = _fresh(n + n // 16, dtype)  # a little room, so that a slowly growing count still fits
         if small >= 0:
             self._pool[small] = buf  # the idle array that was too small is dropped
         else:
