@@ -269,8 +269,8 @@ def apply_override(doc: dict, assignment: str) -> None:
     if not key or any(not p.strip() for p in parts):
         raise CaseError("--set", f"empty key in {_short(assignment)}")
     value = parse_yaml(text, what=key) if text.strip() else None
-    if isinstance(value, (dict, list)):
-        raise CaseError(key, "--set takes a scalar value")
+    if isinstance(value, dict) or (isinstance(value, list) and any(isinstance(v, (dict, list)) for v in value)):
+        raise CaseError(key, "--set takes a scalar value or a flat list of them (e.g. dust.v0=[1, 0, 0])")
     node = doc
     for i, part in enumerate(parts[:-1]):
         nxt = node.get(part)
@@ -417,10 +417,19 @@ def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) 
     _check_finite(doc)
     resolved = _merge(schema_mod.defaults(full), doc)
     _check_common(resolved)
+    dims = getattr(module, "DIMS", (1,))
+    if resolved["domain"]["dim"] not in dims:
+        raise CaseError("domain.dim", f"the {name} scene runs in {', '.join(f'{d}D' for d in dims)}, "
+                                      f"got {resolved['domain']['dim']}")
     module.check(resolved)
     if limits is not None:
         limits.check_document(resolved)
     return Case(resolved, module, source)
+
+
+def per_axis(value, dim: int) -> list:
+    """A scalar-or-list case value (``domain.xmin``, ``gas.v0``, ...) as a list of ``dim`` values."""
+    return list(value) if isinstance(value, list) else [value] * dim
 
 
 def _check_common(doc: dict) -> None:
@@ -428,10 +437,22 @@ def _check_common(doc: dict) -> None:
     if abs(tg + td - 1.0) > 1e-12:
         raise CaseError("dust.theta", f"gas.theta + dust.theta must be 1, got {tg} + {td} = {tg + td}")
     dom = doc["domain"]
-    if not dom["xmax"] > dom["xmin"]:
-        raise CaseError("domain.xmax", "must be greater than domain.xmin")
-    if not math.isfinite(dom["xmax"] - dom["xmin"]):
-        raise CaseError("domain.xmax", "domain.xmax - domain.xmin must be a finite length")
+    dim = dom["dim"]
+    for key in ("domain.xmin", "domain.xmax", "domain.periodic", "gas.v0", "dust.v0", "layout.offset"):
+        value = get(doc, key)
+        if isinstance(value, list) and len(value) != dim:
+            raise CaseError(key, f"has {len(value)} components but domain.dim is {dim}: give a single value or a "
+                                 f"list of {dim}")
+        if isinstance(value, list) and dim == 1:  # 1D: one component is the number itself
+            section, name = key.split(".")
+            doc[section][name] = value[0]
+    lo, hi = per_axis(dom["xmin"], dim), per_axis(dom["xmax"], dim)
+    for axis, (a, b) in enumerate(zip(lo, hi)):
+        where = "" if dim == 1 else f" (axis {axis})"
+        if not b > a:
+            raise CaseError("domain.xmax", f"must be greater than domain.xmin{where}")
+        if not math.isfinite(b - a):
+            raise CaseError("domain.xmax", f"domain.xmax - domain.xmin must be a finite length{where}")
     t = doc["time"]
     if (t["dt"] is None) == (t["courant"] is None):
         raise CaseError("time.dt", "give exactly one of time.dt and time.courant")
@@ -514,8 +535,13 @@ class Limits:
                                  f"{self.seconds} s (raise it with {self.FLAGS['seconds']} or {self.ENV['seconds']})")
 
     def check_document(self, doc: dict) -> None:
-        """The counts a resolved document states (scenes size their phases by gas.n and dust.n)."""
-        n_g, n_d = doc["gas"]["n"], doc["dust"]["n"]
+        """The counts a resolved document states (scenes size their phases by gas.n and dust.n).
+
+        In 2D and 3D gas.n and dust.n count particles per side (of the longest side), so a phase has at
+        most n^dim particles: that bound is checked before anything is allocated.
+        """
+        dim = doc["domain"]["dim"]
+        n_g, n_d = doc["gas"]["n"] ** dim, doc["dust"]["n"] ** dim
         t = doc["time"]
         key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
         steps = t["steps"]

@@ -110,7 +110,9 @@ def case_reference_markdown() -> str:
     ]
     lines += [_row(k, s) for k, s in schema_mod.walk(schema_mod.BASE)]
     for name, module in sorted(SCENES.items()):
-        lines += ["", f"## Scene `{name}`", "", (module.__doc__ or "").strip().splitlines()[0], ""]
+        dims = ", ".join(f"{d}D" for d in getattr(module, "DIMS", (1,)))
+        lines += ["", f"## Scene `{name}`", "", (module.__doc__ or "").strip().splitlines()[0], "",
+                  f"Runs in: {dims} (`domain.dim`).", ""]
         if module.PARAMS:
             lines += [head] + [_row(f"scene.{k}", s) for k, s in module.PARAMS.items()]
         else:

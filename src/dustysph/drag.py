@@ -55,8 +55,13 @@ class DragError(ArithmeticError):
 
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
                    rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float,
-                   fast: bool = True) -> np.ndarray:
+                   fast: bool = True, kernel_name: str = "paper") -> np.ndarray:
     """s_aj of eq. (3.3) for every gas-dust pair; eta^2 = eta2_factor h^2 (2.16).
+
+    ``kernel_name = "double_hump"`` replaces W_aj / (r_aj^2 + eta^2) by
+    D_aj / r_aj^2 with the drag kernel D of ``kernel.double_hump`` (Laibe &
+    Price 2012a): s_aj = s K D_aj / (rhohat_a rhohat_j r_aj^2), finite at
+    r = 0, no eta (eta2_factor is ignored).  Evaluated by numpy on both paths.
 
     ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
     compiled pass when numba is present (the same M4 spline as ``kernel.W``,
@@ -65,6 +70,8 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
     gets s = inf (nan if K = 0) on both paths, never an exception: the callers refuse it
     (``runner.check_setup`` before a run, ``Model.implicit_drag`` during one).
     """
+    if kernel_name == "double_hump":
+        return dim * K * kernel.double_hump_over_r2(pairs.r, h, dim) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
     eta2 = eta2_factor * h * h
     if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
         out = np.empty(pairs.r.size)  # allocated by numpy (huge pages), filled by the compiled pass

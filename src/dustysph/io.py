@@ -30,7 +30,15 @@ import numpy as np
 
 from . import __version__
 
-PARTICLE_COLUMNS = ("step", "t", "phase", "id", "m", "x", "v", "rhohat", "theta")
+PARTICLE_COLUMNS = ("step", "t", "phase", "id", "m", "x", "v", "rhohat", "theta")  # 1D
+AXES = ("x", "y", "z")
+
+
+def particle_columns(dim: int) -> tuple[str, ...]:
+    """The columns of particles.csv: 1D keeps x, v; 2D and 3D have x, y[, z] and vx, vy[, vz]."""
+    if dim == 1:
+        return PARTICLE_COLUMNS
+    return ("step", "t", "phase", "id", "m", *AXES[:dim], *(f"v{a}" for a in AXES[:dim]), "rhohat", "theta")
 
 
 def _umask() -> int:
@@ -275,13 +283,15 @@ def _fmt(a: np.ndarray) -> list[str]:
 def particle_rows(frames) -> str:
     """The particle table as CSV text: one row per particle per output frame."""
     out = _io.StringIO()
-    out.write(",".join(PARTICLE_COLUMNS) + "\n")
+    dim = frames[0][2].dim if frames else 1
+    out.write(",".join(particle_columns(dim)) + "\n")
     for step, t, state in frames:
         ts = format(float(t), ".17g")
         for name, p in (("gas", state.gas), ("dust", state.dust)):
-            cols = [_fmt(p.m), _fmt(p.x[:, 0]), _fmt(p.v[:, 0]), _fmt(p.rhohat), _fmt(p.theta)]
+            cols = [_fmt(p.m), *(_fmt(p.x[:, a]) for a in range(dim)), *(_fmt(p.v[:, a]) for a in range(dim)),
+                    _fmt(p.rhohat), _fmt(p.theta)]
             for i in range(p.n):
-                out.write(f"{step},{ts},{name},{i},{cols[0][i]},{cols[1][i]},{cols[2][i]},{cols[3][i]},{cols[4][i]}\n")
+                out.write(f"{step},{ts},{name},{i}," + ",".join(c[i] for c in cols) + "\n")
     return out.getvalue()
 
 

@@ -10,6 +10,12 @@ M4 spline (Monaghan 1992, ARA&A 30, 543):
 
 with sigma_1 = 2/3, sigma_2 = 10/(7 pi), sigma_3 = 1/pi.  The support radius
 is 2h.  grad_a W_ab = r_ab F_ab with F = W'(r)/r <= 0 (2.8).
+
+The drag kernel of Laibe & Price (2012a), the "double hump"
+D(r, h) = tau_D h^-D q^2 f(q), normalised so that int D dV = 1:
+tau_1 = 2, tau_2 = 70/(31 pi), tau_3 = 10/(9 pi) (from int_0^2 q^(D+1) f dq
+= 1/4, 31/140, 9/40).  It vanishes at r = 0, so a drag term D (v.r) r / r^2
+needs no eta clipping.
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ import numpy as np
 SUPPORT = 2.0  # kernel support in units of h
 
 SIGMA = {1: 2.0 / 3.0, 2: 10.0 / (7.0 * np.pi), 3: 1.0 / np.pi}
+SIGMA_DOUBLE_HUMP = {1: 2.0, 2: 70.0 / (31.0 * np.pi), 3: 10.0 / (9.0 * np.pi)}
 
 
 def _sigma(dim: int) -> float:
@@ -57,3 +64,21 @@ def F(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
         outer = -0.75 * (2.0 - q) ** 2 / q
     f_over_q = np.where(q < 1.0, -3.0 + 2.25 * q, np.where(q < 2.0, outer, 0.0))
     return _sigma(dim) * f_over_q / np.power(h, dim + 2)
+
+
+def _f(q: np.ndarray) -> np.ndarray:
+    return np.where(q < 1.0, 1.0 - 1.5 * q**2 + 0.75 * q**3, np.where(q < 2.0, 0.25 * (2.0 - q) ** 3, 0.0))
+
+
+def double_hump(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
+    """The drag kernel D(r, h) = tau_D h^-D q^2 f(q) of Laibe & Price (2012a), int D dV = 1."""
+    _sigma(dim)
+    q = np.asarray(r, dtype=float) / h
+    return SIGMA_DOUBLE_HUMP[dim] * q**2 * _f(q) / np.power(h, dim)
+
+
+def double_hump_over_r2(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
+    """D(r, h) / r^2 = tau_D h^-(D+2) f(q), finite at r = 0 (the drag pair term of the double hump)."""
+    _sigma(dim)
+    q = np.asarray(r, dtype=float) / h
+    return SIGMA_DOUBLE_HUMP[dim] * _f(q) / np.power(h, dim + 2)

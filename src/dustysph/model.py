@@ -34,6 +34,7 @@ class DragModel:
     sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
                'full' (each sweep advances dt: a hypothesis for Table I, B)
     fast     : use the compiled sweep when available
+    kernel   : 'paper' (W and the eta clipping of (2.16) in (3.3)) or 'double_hump' (``drag.s_coefficients``)
     """
 
     K: float
@@ -44,6 +45,7 @@ class DragModel:
     eta2: float = 0.001
     sweep_dt: str = "split"
     fast: bool = True
+    kernel: str = "paper"
 
 
 @dataclass(frozen=True)
@@ -216,7 +218,8 @@ class Model:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
         pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
-        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast)
+        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
+                                kernel_name=d.kernel)
         bad = np.flatnonzero(~np.isfinite(s))
         if bad.size:
             p = bad[0]

@@ -46,6 +46,7 @@ from . import drag
 from .chain import source_digest
 from .config import Case, CaseError, Limits
 from .integrators import STEPPERS
+from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
 
 # The rate form (2.11) of the gas void fraction does not keep theta_g <= 1 exactly where dust leaves a
@@ -163,28 +164,35 @@ def advance(setup, state, factor: float, energy_rtol: float, vref: float | None 
 
 
 def _spacing(x: np.ndarray) -> float:
-    """The smallest distance between distinct sorted positions of one phase (inf for fewer than two)."""
-    xs = np.unique(x[:, 0]) if x.size else x[:, 0]
-    return float(np.diff(xs).min()) if xs.size > 1 else math.inf
+    """The smallest distance between distinct positions of one phase (inf for fewer than two)."""
+    if x.shape[1] == 1 or x.shape[0] < 2:
+        xs = np.unique(x[:, 0]) if x.size else x[:, 0]
+        return float(np.diff(xs).min()) if xs.size > 1 else math.inf
+    from scipy.spatial import cKDTree
+
+    xs = np.unique(x, axis=0)
+    if xs.shape[0] < 2:
+        return math.inf
+    return float(cKDTree(xs).query(xs, k=2)[0][:, 1].min())
 
 
 def _check_geometry(case: Case, setup) -> None:
     model, state = setup.model, setup.state
-    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
-    length = xmax - xmin
-    box = model.box
-    if box is not None and box.periodic:
-        if np.any(2.0 * model.radius >= box.length):
-            raise CaseError("kernel.h_factor", f"the kernel support 2h = {model.radius:.6g} must be less than "
-                                               f"half the periodic box, {float(np.min(box.length)):.6g}/2")
-    elif model.radius >= length:
+    dom = lattice_domain(case.doc)
+    length = dom.length
+    periodic = dom.periodic
+    if np.any(periodic & (2.0 * model.radius >= length)):
+        raise CaseError("kernel.h_factor", f"the kernel support 2h = {model.radius:.6g} must be less than "
+                                           f"half the periodic box, {float(np.min(length[periodic])):.6g}/2")
+    if np.any(~periodic & (model.radius >= length)):
         raise CaseError("kernel.h_factor", f"the kernel support 2h = {model.radius:.6g} is wider than the domain, "
-                                           f"xmax - xmin = {length:.6g}")
-    far = max(abs(xmin), abs(xmax))
+                                           f"xmax - xmin = {float(np.min(length[~periodic])):.6g}")
+    xmin, xmax = float(np.max(np.abs(dom.lo))), float(np.max(np.abs(dom.hi)))
+    far = max(xmin, xmax)
     step = float(np.spacing(far))
     spacing = min(setup.dp, _spacing(state.dust.x), model.h)
     if step > POSITION_RESOLUTION * spacing:
-        key = "domain.xmin" if abs(xmin) >= abs(xmax) else "domain.xmax"
+        key = "domain.xmin" if xmin >= xmax else "domain.xmax"
         raise CaseError(key, f"at |x| = {far:.6g} floats are {step:.3g} apart, more than {POSITION_RESOLUTION:g} of "
                              f"the particle spacing {spacing:.6g}: the positions would lose their precision; "
                              "move the domain towards 0")
@@ -213,13 +221,14 @@ def _check_interactions(setup) -> int:
         if not len(pairs):
             raise CaseError("kernel.h_factor", f"no gas-dust pair lies within the kernel support 2h = "
                                                f"{model.radius:.6g}, so the drag would do nothing")
-        if d.eta2 == 0.0 and np.any(pairs.r == 0.0):
+        if d.kernel == "paper" and d.eta2 == 0.0 and np.any(pairs.r == 0.0):
             p = int(np.flatnonzero(pairs.r == 0.0)[0])
+            where = ", ".join(f"{c:.6g}" for c in state.gas.x[pairs.i[p]])
             raise CaseError("drag.eta2", f"is 0 while gas particle {pairs.i[p]} and dust particle {pairs.j[p]} "
-                                         f"coincide (x = {state.gas.x[pairs.i[p], 0]:.6g}), so (3.3) divides by zero;"
+                                         f"coincide (x = {where}), so (3.3) divides by zero;"
                                          " use drag.eta2 > 0 (or layout.interleave: staggered)")
         s = drag.s_coefficients(pairs, d.K, state.gas.rhohat, state.dust.rhohat, model.h, model.dim, d.eta2,
-                                fast=d.fast)
+                                fast=d.fast, kernel_name=d.kernel)
         with np.errstate(all="ignore"):
             beta = setup.dt * (state.gas.m[pairs.i] + state.dust.m[pairs.j]) * s * pairs.r**2
         if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):

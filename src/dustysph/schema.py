@@ -45,6 +45,21 @@ def choice(desc, values, default):
     return {"type": "string", "enum": list(values), "description": desc, "default": default}
 
 
+def number_or_list(desc, default, units="", max_items=3, nullable=False):
+    """A number, or a list of 1 to ``max_items`` numbers (one per axis; the length is checked against domain.dim)."""
+    s = {"type": ["number", "array", "null"] if nullable else ["number", "array"], "items": {"type": "number"},
+         "minItems": 1, "maxItems": max_items, "description": desc, "default": default}
+    if units:
+        s["units"] = units
+    return s
+
+
+def boolean_or_list(desc, default, max_items=3):
+    """A switch, or a list of 1 to ``max_items`` switches (one per axis)."""
+    return {"type": ["boolean", "array"], "items": {"type": "boolean"}, "minItems": 1, "maxItems": max_items,
+            "description": desc, "default": default}
+
+
 def section(desc, properties, required=()):
     return {"type": "object", "description": desc, "additionalProperties": False,
             "properties": properties, "required": list(required), "default": {}}
@@ -67,10 +82,11 @@ BASE = {
             "drag": boolean("Gas-dust drag (2.17), integrated by `drag.scheme`.", True),
             "pressure": boolean("Pressure terms of (2.18), (2.19) with P = c^2 rho_g.", False),
             "viscosity": boolean("Monaghan artificial viscosity Pi_ab in (2.18).", False),
-            "gravity": boolean("Constant gravity `gravity.g` towards -x.", False),
+            "gravity": boolean("Constant gravity `gravity.g` along the last axis, towards -x (1D), -y (2D), -z (3D).",
+                               False),
             "continuity": boolean("Evolve densities and the gas void fraction (2.5), (2.6), (2.11); "
                                   "off: held fixed (section 5).", False),
-            "walls": boolean("Rigid walls at the domain ends (mirror ghost particles).", False),
+            "walls": boolean("Rigid walls at both ends of every non-periodic axis (mirror ghost particles).", False),
         }),
         "integrator": choice("Time stepper: `drag_only` (section 5), `predictor_corrector` (section 6), "
                              "or `auto` (drag_only when only drag is on).",
@@ -79,29 +95,45 @@ BASE = {
             "rho": num("Intrinsic gas density rho_g (uniform initial value).", 1.0, "mass/length^dim",
                        exclusive_minimum=0.0),
             "theta": num("Gas volume fraction theta_g; theta_g + theta_d = 1 is validated.", 0.9, "", **FRACTION),
-            "v0": num("Initial gas velocity.", 0.0, "length/time"),
+            "v0": number_or_list("Initial gas velocity: a number (along x) or a list of domain.dim components.", 0.0,
+                                 "length/time"),
             "c": num("Isothermal sound speed c (P = c^2 rho_g).", 1.0, "length/time", exclusive_minimum=0.0),
-            "n": integer("Number of gas particles.", 50, minimum=1),
+            "n": integer("Number of gas particles; in 2D and 3D the number per side (along the longest side of "
+                         "the box: every side is a whole number of spacings).", 50, minimum=1),
         }),
         "dust": section("The dust phase.", {
             "rho": num("Intrinsic dust density rho_d (a constant).", 1.0, "mass/length^dim", exclusive_minimum=0.0),
             "theta": num("Dust volume fraction theta_d.", 0.1, "", **FRACTION),
-            "v0": num("Initial dust velocity.", 0.0, "length/time"),
-            "n": integer("Number of dust particles.", 50, minimum=0),
+            "v0": number_or_list("Initial dust velocity: a number (along x) or a list of domain.dim components.", 0.0,
+                                 "length/time"),
+            "n": integer("Number of dust particles; in 2D and 3D the number per side, as gas.n.", 50, minimum=0),
             "density": choice("How rhohat_d evolves: continuity (2.6), as in the paper, or summation.",
                               ["continuity", "summation"], "continuity"),
         }),
-        "domain": section("The 1D domain [xmin, xmax].", {
-            "xmin": num("Left end of the domain.", -1.0, "length"),
-            "xmax": num("Right end of the domain.", 1.0, "length"),
-            "periodic": boolean("Periodic boundaries.", False),
+        "domain": section("The domain: the box [xmin, xmax]^dim, or per-axis bounds given as lists.", {
+            "dim": integer("Number of dimensions s (1, 2 or 3); the scene says which it supports.", 1, minimum=1,
+                           maximum=3),
+            "xmin": number_or_list("Lower end of the domain: a number (every axis) or a list of domain.dim numbers.",
+                                   -1.0, "length"),
+            "xmax": number_or_list("Upper end of the domain: a number (every axis) or a list of domain.dim numbers.",
+                                   1.0, "length"),
+            "periodic": boolean_or_list("Periodic boundaries: a switch (every axis) or a list of domain.dim switches.",
+                                        False),
         }),
         "layout": section("Particle placement: choices the paper leaves open.", {
             "gas_placement": choice("Gas lattice: `cell_centred` (x = xmin + (i + 1/2) dp) or `lattice` "
                                     "(x = xmin + i dp, a particle on x = xmin).",
                                     ["cell_centred", "lattice"], "cell_centred"),
-            "interleave": choice("Dust relative to gas: `staggered` (dust half a spacing from the gas) or "
-                                 "`coincident` (dust on the gas sites).", ["staggered", "coincident"], "staggered"),
+            "interleave": choice("Dust relative to gas: `staggered` (dust half a spacing from the gas, along every "
+                                 "axis: the centre of the gas cell) or `coincident` (dust on the gas sites).",
+                                 ["staggered", "coincident"], "staggered"),
+            "offset": number_or_list("Dust lattice offset from the gas lattice in units of the spacing: a number "
+                                     "(along x) or a list per axis; given, it replaces `interleave` (scenes with "
+                                     "both phases on lattices).", None, "dp", nullable=True),
+            "jitter": num("Random displacement of every particle, uniform in [-jitter/2, jitter/2] spacings along "
+                          "each axis (0: lattices). Scenes with both phases on lattices.", 0.0, "dp", minimum=0.0,
+                          maximum=1.0),
+            "seed": integer("Seed of the jitter (deterministic).", 0, minimum=0, maximum=2**63 - 1),
         }),
         "kernel": section("The cubic-spline kernel.", {
             "h_factor": num("Smoothing length in units of the gas spacing, h = h_factor dp (at most 10: "
@@ -109,6 +141,10 @@ BASE = {
                             1.5, "", exclusive_minimum=0.0, maximum=10.0),
         }),
         "drag": section("Drag with a constant coefficient K.", {
+            "kernel": choice("Kernel of the drag terms: `paper`, W with the eta clipping r^2/(r^2 + eta^2) of (2.16) "
+                             "in (3.3), or `double_hump`, D(q) = sigma' q^2 f(q) with int D dV = 1 (Laibe & Price "
+                             "2012a), s_aj = s K D_aj / (rhohat_a rhohat_j r_aj^2), no eta.",
+                             ["paper", "double_hump"], "paper"),
             "K": num("Drag coefficient K (2.12)-(2.13).", 1.0, "mass/(length^dim time)", minimum=0.0),
             "scheme": choice("Drag integrator: forward Euler, pairwise backward Euler (3.7)-(3.9), pairwise "
                              "two-stage (4.7)-(4.10), the coupled backward Euler (3.3)/(3.4) by sparse LU, or "
@@ -129,7 +165,8 @@ BASE = {
             "eta2": num("eta^2 in mu_ab, in units of h^2.", 0.01, "h^2", exclusive_minimum=0.0),
         }),
         "gravity": section("Constant gravity (used when physics.gravity).", {
-            "g": num("Magnitude of the gravitational acceleration, directed towards -x.", 10.0, "length/time^2",
+            "g": num("Magnitude of the gravitational acceleration, along the last axis towards its lower end.", 10.0,
+                     "length/time^2",
                      minimum=0.0),
         }),
         "density": section("Density and void-fraction options (used when physics.continuity).", {

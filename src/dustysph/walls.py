@@ -1,4 +1,4 @@
-"""Rigid walls at the ends of a 1D domain: hydrostatic mirror ghosts.
+"""Rigid walls at the ends of a non-periodic axis: hydrostatic mirror ghosts.
 
 Monaghan (1997), section 7, puts the gas of the falling-layer test between
 rigid walls at x = 0 and x = 1 but does not say how they are made.  This
@@ -31,6 +31,14 @@ Why mirror ghosts, and why the hydrostatic factor:
   against gravity and the atmosphere would start to move; the hydrostatic
   factor removes that error (the tests measure both).
 
+In 2D and 3D a wall is a plane normal to one axis (``MirrorWalls.axis``);
+ghosts are mirrored along that axis and keep the other coordinates (a
+periodic axis along the wall wraps them like real particles).  Walls on
+several axes (:class:`Walls`) are applied one axis after the other, so the
+ghosts of the first axis get ghosts at the second (the corner images).  The
+hydrostatic factor belongs to the axis of gravity (the last axis); walls
+normal to the other axes are plain mirrors.
+
 Notes: only the gas gets ghosts (the model's pressure and continuity sums
 between gas particles); dust within 2h of a wall sees no image.  The falling
 layer never comes that close in the paper's test.  Particles that cross a
@@ -49,23 +57,26 @@ from .state import Phase
 
 @dataclass(frozen=True)
 class MirrorWalls:
-    """Rigid walls at x = lo and x = hi (axis 0) made of hydrostatic mirror ghosts.
+    """Rigid walls at x_axis = lo and x_axis = hi made of hydrostatic mirror ghosts.
 
     lo, hi : wall positions
     radius : kernel support 2h; real particles closer than this to a wall get a ghost
     lam    : g/c^2, the hydrostatic extrapolation factor (0 for a plain mirror)
+    axis   : the axis the walls are normal to (0 in 1D)
     """
 
     lo: float
     hi: float
     radius: float
     lam: float = 0.0
+    axis: int = 0
     counters: dict = field(default_factory=lambda: {"reflection_impulse": 0.0, "reflections": 0},
                            compare=False)
 
     def ghosts(self, gas: Phase) -> Phase:
         """The ghost particles of ``gas`` (lower wall first), as a Phase."""
-        x = gas.x[:, 0]
+        ax = self.axis
+        x = gas.x[:, ax]
         d_lo, d_hi = x - self.lo, self.hi - x
         near_lo = np.flatnonzero(d_lo < self.radius)
         near_hi = np.flatnonzero(d_hi < self.radius)
@@ -73,9 +84,9 @@ class MirrorWalls:
         x_ghost = np.concatenate([self.lo - d_lo[near_lo], self.hi + d_hi[near_hi]])
         factor = np.exp(2.0 * self.lam * np.concatenate([d_lo[near_lo], -d_hi[near_hi]]))
         pos = gas.x[idx].copy()
-        pos[:, 0] = x_ghost
+        pos[:, ax] = x_ghost
         vel = gas.v[idx].copy()
-        vel[:, 0] = -vel[:, 0]
+        vel[:, ax] = -vel[:, ax]
         return Phase(x=pos, v=vel, m=gas.m[idx] * factor, rhohat=gas.rhohat[idx] * factor,
                      theta=gas.theta[idx].copy())
 
@@ -89,13 +100,48 @@ class MirrorWalls:
 
     def enforce(self, p: Phase) -> Phase:
         """Reflect particles that crossed a wall (position mirrored, normal velocity reversed)."""
-        x = p.x[:, 0]
+        ax = self.axis
+        x = p.x[:, ax]
         out = (x < self.lo) | (x > self.hi)
         if not out.any():
             return p
         pos, vel = p.x.copy(), p.v.copy()
-        pos[:, 0] = np.where(x < self.lo, 2.0 * self.lo - x, np.where(x > self.hi, 2.0 * self.hi - x, x))
-        vel[out, 0] = -vel[out, 0]
-        self.counters["reflection_impulse"] += float((p.m[out] * (vel[out, 0] - p.v[out, 0])).sum())
+        pos[:, ax] = np.where(x < self.lo, 2.0 * self.lo - x, np.where(x > self.hi, 2.0 * self.hi - x, x))
+        vel[out, ax] = -vel[out, ax]
+        self.counters["reflection_impulse"] += float((p.m[out] * (vel[out, ax] - p.v[out, ax])).sum())
         self.counters["reflections"] += int(out.sum())
         return p.with_(x=pos, v=vel)
+
+
+@dataclass(frozen=True)
+class Walls:
+    """Walls on several axes: ``MirrorWalls`` applied one axis after the other (ghosts of ghosts at corners)."""
+
+    walls: tuple
+
+    def extend(self, gas: Phase) -> tuple[Phase, int]:
+        full = gas
+        for w in self.walls:
+            full, _ = w.extend(full)
+        return full, gas.n
+
+    def enforce(self, p: Phase) -> Phase:
+        for w in self.walls:
+            p = w.enforce(p)
+        return p
+
+    @property
+    def counters(self) -> dict:
+        """Reflections summed over the axes; reflection_impulse is per axis ([dim] along the walls' axes)."""
+        return {"reflections": sum(w.counters["reflections"] for w in self.walls),
+                "reflection_impulse": {w.axis: w.counters["reflection_impulse"] for w in self.walls}}
+
+
+def walls_for(lo, hi, axes, radius: float, lam: float = 0.0, gravity_axis: int | None = None):
+    """The walls of a domain [lo, hi] on the given axes: one ``MirrorWalls``, or ``Walls`` for several.
+
+    ``lam`` (the hydrostatic factor) applies to the walls normal to ``gravity_axis`` only.
+    """
+    walls = tuple(MirrorWalls(float(lo[a]), float(hi[a]), radius, lam if a == gravity_axis else 0.0, axis=a)
+                  for a in axes)
+    return walls[0] if len(walls) == 1 else Walls(walls)

@@ -6,9 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import lattice as lattice_mod
 from ..config import Case, step_count
+from ..kernel import SUPPORT
 from ..model import DragModel, Model, ViscosityModel
-from ..pairs import Box
 from ..state import Phase, State
 
 
@@ -25,17 +26,25 @@ class Setup:
 
 
 def lattice(xmin: float, xmax: float, n: int, placement: str) -> tuple[np.ndarray, float]:
-    """n sites with spacing (xmax - xmin)/n: cell centres, or starting on xmin."""
+    """n sites with spacing (xmax - xmin)/n on a line: cell centres, or starting on xmin (1D scenes)."""
     dp = (xmax - xmin) / n
     offset = 0.5 if placement == "cell_centred" else 0.0
     return xmin + (np.arange(n) + offset) * dp, dp
 
 
 def phase(x: np.ndarray, v: np.ndarray | float, m: np.ndarray | float, rhohat, theta) -> Phase:
-    n = x.size
+    """A Phase from positions [n] (1D) or [n, dim], velocities [n], [n, dim], [dim] or a number (along x)."""
+    x = np.asarray(x, dtype=float)
+    x = x.reshape(x.shape[0], 1) if x.ndim == 1 else x
+    n, dim = x.shape
+    v = np.asarray(v, dtype=float)
+    if v.ndim == 0:
+        v = lattice_mod.vector(float(v), dim)  # a number is along x
+    elif v.ndim == 1 and dim == 1:
+        v = v[:, None] if v.shape[0] == n else v
     return Phase(
-        x=x.reshape(n, 1).astype(float),
-        v=np.broadcast_to(np.asarray(v, dtype=float), (n,)).reshape(n, 1).copy(),
+        x=x.copy(),
+        v=np.broadcast_to(v, (n, dim)).astype(float).copy(),
         m=np.broadcast_to(np.asarray(m, dtype=float), (n,)).copy(),
         rhohat=np.broadcast_to(np.asarray(rhohat, dtype=float), (n,)).copy(),
         theta=np.broadcast_to(np.asarray(theta, dtype=float), (n,)).copy(),
@@ -43,38 +52,47 @@ def phase(x: np.ndarray, v: np.ndarray | float, m: np.ndarray | float, rhohat, t
 
 
 def uniform_phases(case: Case, x_g: np.ndarray, x_d: np.ndarray, dp_g: float, dp_d: float) -> State:
-    """Both phases uniform with the case's densities, fractions and velocities; m = rhohat dp."""
+    """Both phases uniform with the case's densities, fractions and velocities; m = rhohat dp^dim."""
+    dim = case["domain.dim"]
     rh_g = case["gas.rho"] * case["gas.theta"]
     rh_d = case["dust.rho"] * case["dust.theta"]
-    gas = phase(x_g, case["gas.v0"], rh_g * dp_g, rh_g, case["gas.theta"])
-    dust = phase(x_d, case["dust.v0"], rh_d * dp_d, rh_d, case["dust.theta"])
+    v_g, v_d = lattice_mod.vector(case["gas.v0"], dim), lattice_mod.vector(case["dust.v0"], dim)
+    gas = phase(x_g, v_g, rh_g * dp_g**dim, rh_g, case["gas.theta"])
+    dust = phase(x_d, v_d, rh_d * dp_d**dim, rh_d, case["dust.theta"])
     return State(gas, dust)
+
+
+def gravity_vector(case: Case) -> np.ndarray:
+    """Gravity along the last axis, towards its lower end: -g x (1D), -g y (2D), -g z (3D)."""
+    g = np.zeros(case["domain.dim"])
+    g[-1] = -case["gravity.g"]
+    return g
 
 
 def build_model(case: Case, dp: float, boundary=None) -> Model:
     """The model the case's ``physics`` section switches on."""
     ph = case["physics"]
-    dom = case["domain"]
-    box = Box(np.array([dom["xmin"]]), np.array([dom["xmax"]]), periodic=dom["periodic"])
+    h = case["kernel.h_factor"] * dp
+    dom = lattice_mod.domain(case.doc)
     drag = None
     if ph["drag"]:
         d = case["drag"]
         drag = DragModel(K=d["K"], scheme=d["scheme"], sweeps=d["sweeps"], order=d["order"], seed=d["seed"],
-                         eta2=d["eta2"], sweep_dt=d["sweep_dt"], fast=case["run.fast"])
+                         eta2=d["eta2"], sweep_dt=d["sweep_dt"], fast=case["run.fast"], kernel=d["kernel"])
     visc = None
     if ph["viscosity"]:
         v = case["viscosity"]
         visc = ViscosityModel(alpha=v["alpha"], beta=v["beta"], eta2=v["eta2"])
     return Model(
-        dim=1,
-        h=case["kernel.h_factor"] * dp,
+        dim=dom.dim,
+        h=h,
         rho_d=case["dust.rho"],
-        box=box if dom["periodic"] else None,
+        box=dom.pair_box(SUPPORT * h),
         drag=drag,
         pressure=ph["pressure"],
         c=case["gas.c"],
         viscosity=visc,
-        gravity=np.array([-case["gravity.g"]]) if ph["gravity"] else None,
+        gravity=gravity_vector(case) if ph["gravity"] else None,
         continuity=ph["continuity"],
         void_fraction=case["density.void_fraction"],
         dust_density=case["dust.density"],

@@ -49,7 +49,7 @@ def frozen_matrix(setup, state):
     m = setup.model
     pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
     s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2,
-                            fast=m.drag.fast)
+                            fast=m.drag.fast, kernel_name=m.drag.kernel)
     return drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
 
 

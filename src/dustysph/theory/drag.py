@@ -20,23 +20,71 @@ def single_particle_velocity(t, K, rhohat_d, v0=1.0):
     return v0 * np.exp(-np.asarray(t, dtype=float) * K / rhohat_d)
 
 
-def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, box_length=None):
-    """SPH-summed decay rate of one dust particle in gas held at rest.
+def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, box_length=None,
+                     direction=None, kernel_name="paper"):
+    """SPH-summed decay rate of one dust particle in gas held at rest, along a direction e.
 
-    From (3.2) with v_a = 0: dv_j/dt = -lambda v_j (1D) with
-    lambda = (s K / rhohat_j) sum_a (m_a / rhohat_a) W_aj r^2/(r^2 + eta^2).
-    It equals K/rhohat_j only where the SPH sum of the kernel is exactly one.
-    ``box_length``: the period of a periodic domain, whose separations are
-    taken by the minimum image (the kernel support 2h is less than half the
-    box, so each gas particle is seen once, as in the run's pair search).
+    From (3.2) with v_a = 0: the component of dv_j/dt along e is -lambda v_j.e for v_j along e, with
+    lambda = (s K / rhohat_j) sum_a (m_a / rhohat_a) W_aj (r_aj.e)^2 / (r_aj^2 + eta^2)   (``paper``),
+    lambda = (s K / rhohat_j) sum_a (m_a / rhohat_a) D_aj (r_aj.e)^2 / r_aj^2              (``double_hump``).
+    In 1D (r.e)^2 = r^2; in s dimensions the angular average of (r.e)^2 / r^2 is 1/s, which the factor s
+    of (3.3) undoes: lambda equals K/rhohat_j where the SPH sum of the kernel is one and the
+    neighbourhood is isotropic.  ``x_dust`` [dim] (or a number in 1D), ``x_gas`` [n, dim] (or [n]);
+    ``direction`` [dim], default x.  ``box_length``: the period of a periodic domain (a number or
+    [dim]), whose separations are taken by the minimum image (the kernel support 2h is less than half
+    the box, so each gas particle is seen once, as in the run's pair search).
     """
-    dx = np.asarray(x_gas, dtype=float) - float(x_dust)
+    x_gas = np.asarray(x_gas, dtype=float)
+    x_gas = x_gas.reshape(-1, 1) if x_gas.ndim == 1 else x_gas
+    dx = x_gas - np.asarray(x_dust, dtype=float).reshape(1, -1)
     if box_length is not None:
-        dx = dx - box_length * np.round(dx / box_length)
-    r2 = dx**2
-    w = kernel.W(np.abs(dx), h, dim)
-    eta2 = eta2_factor * h * h
-    return dim * K / rhohat_d * np.sum(m_g / rhohat_g * w * r2 / (r2 + eta2))
+        L = np.broadcast_to(np.asarray(box_length, dtype=float), (dx.shape[1],))
+        dx = dx - L * np.round(dx / L)
+    e = np.zeros(dx.shape[1]) if direction is None else np.asarray(direction, dtype=float)
+    if direction is None:
+        e[0] = 1.0
+    e = e / np.linalg.norm(e)
+    r2 = np.einsum("nd,nd->n", dx, dx)
+    along2 = (dx @ e) ** 2
+    if kernel_name == "double_hump":
+        w = kernel.double_hump_over_r2(np.sqrt(r2), h, dim) * along2
+    else:
+        w = kernel.W(np.sqrt(r2), h, dim) * along2 / (r2 + eta2_factor * h * h)
+    return dim * K / rhohat_d * np.sum(m_g / rhohat_g * w)
+
+
+def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_dust, direction=None,
+                      kernel_name="paper"):
+    """``summed_drag_rate`` of every dust particle at once, from the gas-dust pair list of the run
+    (``pairs.i`` gas, ``pairs.j`` dust, minimum-image separations): [n_dust]."""
+    e = np.eye(dim)[0] if direction is None else np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    along2 = (pairs.dx @ e) ** 2
+    r = pairs.r
+    if kernel_name == "double_hump":
+        w = kernel.double_hump_over_r2(r, h, dim) * along2
+    else:
+        w = kernel.W(r, h, dim) * along2 / (r * r + eta2_factor * h * h)
+    out = np.zeros(n_dust)
+    np.add.at(out, pairs.j, m_g[pairs.i] / rhohat_g[pairs.i] * w)
+    return dim * K / np.asarray(rhohat_d, dtype=float) * out
+
+
+def lattice_summed_rate(offset, h_over_dp, dim, kernel_name="paper", eta2_factor=0.001, direction=None):
+    """The summed rate lambda rhohat_j / K of ``summed_drag_rate`` for one dust particle in an infinite
+    cubic gas lattice of unit spacing and unit volumes (m_a / rhohat_a = dp^dim = 1), the dust offset by
+    ``offset`` spacings ([dim] or a number along x) from a gas site.  1 is the continuum; 1/s of it is
+    what (3.3) would give without its factor s (``with_s = False`` of the studies)."""
+    reach = int(np.ceil(2.0 * h_over_dp)) + 1
+    axes = [np.arange(-reach, reach + 1, dtype=float)] * dim
+    grid = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
+    off = np.zeros(dim)
+    if np.ndim(offset):
+        off[:] = offset
+    else:
+        off[0] = offset
+    n = grid.shape[0]
+    return summed_drag_rate(off, grid, np.ones(n), np.ones(n), 1.0, 1.0, h_over_dp, dim, eta2_factor,
+                            direction=direction, kernel_name=kernel_name)
 
 
 def two_fluid_relative_decay_rate(K, rhohat_g, rhohat_d):
