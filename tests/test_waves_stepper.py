@@ -4,7 +4,7 @@ measured order against the exact solution of the linearised SPH equations (studi
 import numpy as np
 
 from dustysph.integrators import STEPPERS, predictor_corrector_step
-from dustysph.scenes.waves import propagate
+from dustysph.theory.waves import propagate
 from dustysph.state import State
 from dustysph.studies import base, waves_linear as wl
 

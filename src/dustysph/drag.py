@@ -208,47 +208,22 @@ def check_expm_cost(A, t: float, what: str = "expm_multiply") -> None:
                         "its cost grows with ||A t||_1")
 
 
-def frozen_modes(A, mass: np.ndarray):
-    """The modes of A = M^-1 L (``drag_matrix``), ``mass`` the diagonal of M: (lam, V, root_m).
-
-    B = M^(1/2) A M^(-1/2) is symmetric, so exp(-A t) = M^(-1/2) V exp(-Lambda t) V^T M^(1/2)
-    with (Lambda, V) the eigendecomposition of B: exact at any stiffness, for
-    the cost of one dense eigendecomposition, about (n dim)^3.
-    """
-    root_m = np.sqrt(mass)
-    B = (root_m[:, None] * A.toarray()) / root_m[None, :]
-    lam, V = np.linalg.eigh(0.5 * (B + B.T))
-    # The eigenvalues carry round-off of about k eps max(lam): below that a mode is a conserved one (the
-    # centre-of-mass velocity of each connected group of pairs, lam = 0), and is kept exactly, at any K.
-    floor = lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
-    return np.where(lam > floor, lam, 0.0), V, root_m
-
-
-def frozen_propagate(modes, v0: np.ndarray, dt: float) -> np.ndarray:
-    """exp(-A dt) v0 from ``frozen_modes`` (exp(-inf) = 0 where lam dt overflows)."""
-    lam, V, root_m = modes
-    with np.errstate(over="ignore", under="ignore"):
-        w = V @ (np.exp(-lam * dt) * (V.T @ (root_m * v0)))
-    return w / root_m
-
-
 def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
     """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference).
 
-    Up to DENSE_EXACT_MAX unknowns by the symmetric eigendecomposition
-    (``frozen_modes``): exact and cheap for small systems at any stiffness.
-    Larger systems use scipy's expm_multiply, whose cost grows with
-    ||A dt||_1; beyond EXPM_NORM_MAX it raises TooCostly (``runner.check_setup``
-    refuses such a case before it runs).
+    The exact solution itself lives in ``theory.drag.frozen_trajectory``:
+    up to DENSE_EXACT_MAX unknowns by a symmetric eigendecomposition, exact
+    and cheap for small systems at any stiffness; larger systems by scipy's
+    expm_multiply, whose cost grows with ||A dt||_1, refused with TooCostly
+    beyond EXPM_NORM_MAX (``runner.check_setup`` refuses such a case before
+    it runs).
     """
+    from .theory.drag import frozen_trajectory  # theory builds on this module
+
     ng, dim = v_g.shape
     A = drag_matrix(pairs, s, m_g, m_d)
-    v0 = _stack(v_g, v_d)
-    if A.shape[0] > DENSE_EXACT_MAX:
-        check_expm_cost(A, dt, "drag.scheme exact")
-        return _unstack(spla.expm_multiply(-dt * A, v0), ng, dim)
-    modes = frozen_modes(A, np.repeat(np.concatenate([m_g, m_d]), dim))
-    return _unstack(frozen_propagate(modes, v0, dt), ng, dim)
+    mass = np.repeat(np.concatenate([m_g, m_d]), dim)
+    return _unstack(frozen_trajectory(A, mass, _stack(v_g, v_d), [dt], what="drag.scheme exact")[0], ng, dim)
 
 
 def _two_stage_kick(x0: float, beta: float) -> float:

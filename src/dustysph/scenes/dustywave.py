@@ -52,7 +52,6 @@ from ..schema import choice, integer, num
 from ..state import State
 from ..theory import waves as theory
 from .common import lattice, make_setup, phase
-from .waves import propagate
 
 NAME = "dustywave"
 PARAMS = {
@@ -227,7 +226,7 @@ def field_errors(case, frames) -> dict:
     m, k = medium(case), wavenumber(case)
     y0 = initial_amplitudes(case)
     t = np.array([f[1] for f in frames])
-    y = propagate(theory.linear_operator(m, k)[None], y0[None], t)[0]  # expm(M t) y0, [nt, 4]
+    y = theory.exact_linear_solution(m, k, y0, t)  # expm(M t) y0, [nt, 4]
     amp = np.abs(y0)
     scale = {0: amp[:2].max(), 1: amp[:2].max(), 2: amp[2:].max(), 3: amp[2:].max()}
     out = {}

@@ -29,7 +29,6 @@ the same fit, so that the theory speed carries the same method bias.
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import expm
 
 from ..config import CaseError
 from ..schema import choice, num
@@ -173,36 +172,6 @@ def fit_refusal(t: np.ndarray, X: np.ndarray, dx: float) -> str:
     return ""
 
 
-def propagate(M, y0, t):
-    """expm(M t) y0 for a stack of operators: M [nk, m, m], y0 [nk, m], t [nt] -> [nk, nt, m].
-
-    Marches through the sorted times with expm(M (t_{i+1} - t_i)), one matrix
-    exponential per distinct increment (output times are usually equally
-    spaced), which stays exact where M is defective (K = 0) and stiff (large K).
-
-    ``scipy.linalg.expm`` takes the whole stack and scales each matrix by its own
-    norm. Measured on every stack the wave studies exponentiate (93 calls, 7544
-    matrices of 4x4 and 7x7): 0.11 s against 0.06 s for the hand-written Taylor
-    scaling-and-squaring it replaced, agreeing to 3e-12 relative; the 0.05 s is
-    no reason to keep our own exponential.
-    """
-    t = np.asarray(t, dtype=float)
-    nk, m = M.shape[0], M.shape[-1]
-    out = np.empty((nk, t.size, m), dtype=complex)
-    y = np.array(y0, dtype=complex)
-    now, cache = 0.0, {}
-    for i in np.argsort(t, kind="stable"):
-        step = t[i] - now
-        if step != 0.0:
-            key = float(f"{step:.12g}")  # equal increments up to the rounding of t
-            if key not in cache:
-                cache[key] = expm(M * step)  # scipy: a stack [nk, m, m], each scaled for itself
-            y = np.einsum("kij,kj->ki", cache[key], y)
-            now = t[i]
-        out[:, i] = y
-    return out
-
-
 def linear_pulse(case, times, n_grid: int = 400):
     """Exact linear evolution of the case's initial pulse at its finite K: (x [n_grid], v_gas [nt, n_grid]).
 
@@ -224,7 +193,7 @@ def linear_pulse(case, times, n_grid: int = 400):
     y0 = np.zeros((keep.size, 4), dtype=complex)
     y0[:, 2], y0[:, 3] = Vg[keep], Vd[keep]
     out = np.zeros((t.size, k.size), dtype=complex)
-    out[:, keep] = propagate(theory.linear_operator(m, k[keep]), y0, t)[..., 2].T  # the gas velocity
+    out[:, keep] = theory.propagate(theory.linear_operator(m, k[keep]), y0, t)[..., 2].T  # the gas velocity
     lam = float(m.relaxation_rate)
     vcm = (m.rhohat_g * Vg[0] + m.rhohat_d * Vd[0]) / (m.rhohat_g + m.rhohat_d)
     out[:, 0] = vcm + (Vg[0] - vcm) * np.exp(-lam * t)

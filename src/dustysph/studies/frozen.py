@@ -31,7 +31,6 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from .. import drag
 from ..config import apply_override, read_case_file, validate
@@ -83,17 +82,18 @@ class FrozenSystem:
         v = v.reshape(-1, self.dim)
         return v[: self.ng], v[self.ng:]
 
+    @property
+    def modes(self) -> theory.FrozenModes:
+        return theory.FrozenModes(self.lam, self.phi, self.mass)
+
     def modal(self, v) -> np.ndarray:
         """Mode amplitudes c = Phi^T M v."""
-        return self.phi.T @ (self.mass * v)
+        return self.modes.modal(v)
 
     def exact(self, t) -> np.ndarray:
-        """v(t) stacked, for one time or [n_t] times (then [n_t, n])."""
-        scalar = np.ndim(t) == 0
-        c0 = self.modal(self.stack(self.v_g0, self.v_d0))
-        t = np.atleast_1d(np.asarray(t, dtype=float))
-        out = (np.exp(-np.outer(t, self.lam)) * c0) @ self.phi.T
-        return out[0] if scalar else out
+        """v(t) stacked (``theory.drag.FrozenModes.evolve``), for one time or [n_t] times (then [n_t, n])."""
+        out = self.modes.evolve(self.stack(self.v_g0, self.v_d0), t)
+        return out[0] if np.ndim(t) == 0 else out
 
     def coupled(self, scheme: str, dt: float, steps: int, substeps: int) -> np.ndarray:
         """The coupled scheme, ``substeps`` of dt/substeps per step: [steps + 1, n] velocities."""
@@ -126,15 +126,12 @@ def freeze(setup, order: str = "gas_major", seed: int = 0) -> FrozenSystem:
     model, st = setup.model, setup.state
     g, d = st.gas, st.dust
     pairs = order_pairs(model.gas_dust_pairs(g.x, d.x), order, seed=seed)
-    s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
-    A = drag.drag_matrix(pairs, s, g.m, d.m).toarray()
-    dim = model.dim
-    mass = np.repeat(np.concatenate([g.m, d.m]), dim)
-    L = mass[:, None] * A
-    L = 0.5 * (L + L.T)  # symmetric in exact arithmetic; remove the round-off
-    lam, phi = scipy.linalg.eigh(L, np.diag(mass))
-    lam = np.clip(lam, 0.0, None)  # the zero modes (momentum) come out at +-1e-16
-    return FrozenSystem(pairs, s, g.m, d.m, g.v.copy(), d.v.copy(), lam, phi, mass)
+    s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
+                            kernel_name=model.drag.kernel)
+    A = drag.drag_matrix(pairs, s, g.m, d.m)
+    mass = np.repeat(np.concatenate([g.m, d.m]), model.dim)
+    modes = theory.FrozenModes.of(A, mass)
+    return FrozenSystem(pairs, s, g.m, d.m, g.v.copy(), d.v.copy(), modes.lam, modes.phi, mass)
 
 
 def velocity_scale(system: FrozenSystem) -> float:

@@ -262,8 +262,6 @@ def sph_linear_evolution(setup, v_gas0: np.ndarray, v_dust0: np.ndarray, times, 
     Every Fourier mode of the cell index is advanced by expm(B(k) t) (by its
     eigen-expansion, or ``scipy.linalg.expm`` where B is defective).
     """
-    from ..scenes.waves import propagate
-
     J = cell_response(setup) if J is None else J
     n, dp = J.shape[0], setup.dp
     k = 2.0 * np.pi * np.fft.fftfreq(n, d=dp)
@@ -272,7 +270,7 @@ def sph_linear_evolution(setup, v_gas0: np.ndarray, v_dust0: np.ndarray, times, 
     y0 = np.zeros((n, 7), dtype=complex)
     y0[:, 1], y0[:, 5] = Vg, Vd
     t = np.asarray(times, dtype=float)
-    y = propagate(B, y0, t)                         # [nk, nt, 7]
+    y = theory.propagate(B, y0, t)                         # [nk, nt, 7]
     return np.fft.ifft(y[:, :, 1].T * n, axis=1).real
 
 

@@ -9,6 +9,8 @@ time-stepping error from SPH interpolation error.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import scipy.sparse.linalg as spla
 
@@ -131,40 +133,71 @@ def amplification_explicit_euler(b):
     return 1.0 - np.asarray(b, dtype=float)
 
 
-def frozen_exact(A, v0, t):
-    """Exact solution v(t) = exp(-A t) v0 of the frozen linear drag system dv/dt = -A v, by expm_multiply.
+@dataclass(frozen=True)
+class FrozenModes:
+    """The modes of A = M^-1 L (``drag.drag_matrix``), L symmetric positive semi-definite, M = diag(mass).
 
-    Its cost grows with ||A t||_1: beyond ``drag.EXPM_NORM_MAX`` (for systems
-    of more than ``drag.DENSE_EXACT_MAX`` unknowns) it raises
-    ``drag.TooCostly`` rather than run for hours; small systems are always
-    evaluated (independently of the eigendecomposition of ``frozen_trajectory``).
+    B = M^(1/2) A M^(-1/2) is symmetric, B = V Lambda V^T, so the M-orthonormal modes are
+    Phi = M^(-1/2) V and exp(-A t) = Phi exp(-Lambda t) Phi^T M: exact at any stiffness, for the cost
+    of one dense eigendecomposition, about (n dim)^3.
+
+    lam [k] the eigenvalues (>= 0; the conserved ones, the centre-of-mass velocity of each connected
+    group of pairs, exactly 0), phi [k, k] the modes (columns), mass [k].
     """
-    if A.shape[0] > drag.DENSE_EXACT_MAX:
-        drag.check_expm_cost(A, float(t), "the frozen exact solution")
-    return spla.expm_multiply(-float(t) * A, v0)
+
+    lam: np.ndarray
+    phi: np.ndarray
+    mass: np.ndarray
+
+    @classmethod
+    def of(cls, A, mass: np.ndarray) -> "FrozenModes":
+        root_m = np.sqrt(mass)
+        dense = A.toarray() if hasattr(A, "toarray") else np.asarray(A)
+        B = (root_m[:, None] * dense) / root_m[None, :]
+        lam, V = np.linalg.eigh(0.5 * (B + B.T))
+        # The eigenvalues carry round-off of about k eps max(lam): below that a mode is a conserved one,
+        # and is kept exactly, at any K.
+        floor = lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
+        return cls(np.where(lam > floor, lam, 0.0), V / root_m[:, None], np.asarray(mass, dtype=float))
+
+    def modal(self, v: np.ndarray) -> np.ndarray:
+        """Mode amplitudes c = Phi^T M v."""
+        return self.phi.T @ (self.mass * v)
+
+    def evolve(self, v0: np.ndarray, times) -> np.ndarray:
+        """exp(-A t) v0 for each t of ``times``: [n_t, k] (exp(-inf) = 0 where lam t overflows)."""
+        c0 = self.modal(np.asarray(v0, dtype=float))
+        t = np.atleast_1d(np.asarray(times, dtype=float))
+        with np.errstate(over="ignore", under="ignore"):
+            return (np.exp(-np.outer(t, self.lam)) * c0) @ self.phi.T
 
 
-def frozen_trajectory(A, mass, v0, times):
+def frozen_trajectory(A, mass, v0, times, what: str = "the frozen exact solution", method: str = "auto"):
     """exp(-A t) v0 for each of ``times``: [n_t, n]; ``mass`` is the diagonal of M in A = M^-1 L.
 
-    The method is chosen by size, so the cost is bounded at any stiffness:
-    up to ``drag.DENSE_EXACT_MAX`` unknowns one symmetric eigendecomposition
-    (``drag.frozen_modes``) serves every time, exact whatever K t; larger
-    systems march through the sorted times by expm_multiply, refused with
-    ``drag.TooCostly`` when ||A t_max||_1 exceeds ``drag.EXPM_NORM_MAX``.
+    The one implementation of the exact solution of the frozen linear SPH drag system dv/dt = -A v
+    (the ``exact`` drag scheme, the scenes' exact solutions and the studies' references all call it).
+    The method is chosen by size (``method = "auto"``), so the cost is bounded at any stiffness: up to
+    ``drag.DENSE_EXACT_MAX`` unknowns one symmetric eigendecomposition (:class:`FrozenModes`) serves
+    every time, exact whatever K t; larger systems march through the sorted times by expm_multiply,
+    refused with ``drag.TooCostly`` when ||A t_max||_1 exceeds ``drag.EXPM_NORM_MAX``.
+    ``method = "expm_multiply"`` takes that path at any size (an independent evaluation, for tests).
     """
     times = np.asarray(times, dtype=float)
     v0 = np.asarray(v0, dtype=float)
+    if method == "auto" and A.shape[0] <= drag.DENSE_EXACT_MAX:
+        return FrozenModes.of(A, mass).evolve(v0, times)
+    if A.shape[0] > drag.DENSE_EXACT_MAX:
+        drag.check_expm_cost(A, float(times.max(initial=0.0)), what)
     out = np.empty((times.size, v0.size))
-    if A.shape[0] <= drag.DENSE_EXACT_MAX:
-        modes = drag.frozen_modes(A, mass)
-        for k, t in enumerate(times):
-            out[k] = drag.frozen_propagate(modes, v0, t)
-        return out
-    drag.check_expm_cost(A, float(times.max(initial=0.0)), "the frozen exact solution")
     v, now = v0, 0.0
     for k in np.argsort(times, kind="stable"):
         if times[k] != now:
             v, now = spla.expm_multiply(-(times[k] - now) * A, v), times[k]
         out[k] = v
     return out
+
+
+def frozen_exact(A, v0, t):
+    """exp(-A t) v0 at one time by expm_multiply (``frozen_trajectory``'s independent path)."""
+    return frozen_trajectory(A, None, v0, [float(t)], method="expm_multiply")[0]
