@@ -34,6 +34,7 @@ include: "workflow/rules/waves.smk"
 include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"
 include: "workflow/rules/robustness.smk"
+include: "workflow/rules/studies.smk"
 include: "workflow/rules/report.smk"
 
 

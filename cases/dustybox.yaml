@@ -2,7 +2,7 @@
 # rest, drag only. Not a test of Monaghan (1997) itself: the check of its vector form (3.3) in 1, 2 and
 # 3 dimensions (`--set domain.dim=3`), against the continuum decay 1/t_s = K (1/rhohat_g + 1/rhohat_d),
 # the SPH-summed drag rate and the exact solution of the SPH drag system (theory.drag).
-description: Dust streaming through gas at rest in a periodic box; the relative velocity decays at 1/t_s = 4.
+description: Dust streaming through gas at rest in a periodic box; the relative velocity decays at 1/t_s = 1.
 scene:
   name: dustybox
 physics:
@@ -18,10 +18,10 @@ layout:
 kernel: {h_factor: 1.2}  # h = 1.2 dx, the issue-11 table's
 drag:
   kernel: paper          # W with the eta clipping (2.16); double_hump: Laibe & Price (2012a)
-  K: 1.0                 # 1/t_s = K (1/0.5 + 1/0.5) = 4, t_s = 0.25
+  K: 0.25                # 1/t_s = K (1/0.5 + 1/0.5) = 1, t_s = 1
   scheme: two_stage      # section 4: two-stage, two sweeps
   sweeps: 2
   order: gas_major
   eta2: 0.001
-time: {dt: 0.025, t_end: 1.0}   # dt = t_s / 10; four stopping times. Dust streams 4 spacings per t_s at v0 = 1
-output: {every: 4}
+time: {dt: 0.025, t_end: 3.0}   # dt = t_s / 40, three stopping times; at v0 = 1 the dust streams t_s v0 = 16 spacings
+output: {every: 10}

@@ -381,7 +381,10 @@ def expand_includes(manifest, manifest_path: Path):
     """Replace each ``{include: FILE}`` entry of ``sections`` by the list of sections in FILE.
 
     Each topic keeps its sections in report/sections/<topic>.yaml; the
-    manifest only orders them.
+    manifest only orders them.  A ``{declared: FOLDER}`` entry is replaced by
+    the ``report`` sections of every study declaration in FOLDER
+    (``workflow/studies/*.yaml``), in name order, so a declared study brings
+    its own section.
     """
     if not isinstance(manifest, dict) or not isinstance(manifest.get("sections"), list):
         return manifest
@@ -393,6 +396,12 @@ def expand_includes(manifest, manifest_path: Path):
             if not isinstance(included, list):
                 raise BuildError(f"{path}: must hold a list of sections")
             out.extend(included)
+        elif isinstance(entry, dict) and set(entry) == {"declared"}:
+            for path in sorted((manifest_path.parent / str(entry["declared"])).glob("*.yaml")):
+                declaration = load_yaml(path)
+                if not isinstance(declaration, dict) or not isinstance(declaration.get("report"), list):
+                    raise BuildError(f"{path}: a study declaration needs a list of sections under 'report'")
+                out.extend(declaration["report"])
         else:
             out.append(entry)
     return {**manifest, "sections": out}

@@ -26,4 +26,4 @@ sections:
   - include: sections/waves.yaml
   - include: sections/sedimentation.yaml
   - include: sections/performance.yaml
-  - include: sections/generalisation.yaml
+  - declared: ../workflow/studies   # the report sections of the declared studies (workflow/studies/*.yaml)

@@ -9,7 +9,7 @@ import types
 import pytest
 
 from dustysph import cli, config
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 
 
 def run(argv, capsys):

@@ -11,7 +11,7 @@ import warnings
 import pytest
 
 import dustysph
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 
 
 def test_version(cli_main):

@@ -95,7 +95,11 @@ def report_texts():
     for i, text in enumerate(manifest["introduction"]):
         yield f"introduction {i + 1}", text
     for entry in manifest["sections"]:
-        sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
+        if "declared" in entry:
+            sections = [s for p in sorted((ROOT / "report" / entry["declared"]).glob("*.yaml"))
+                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]
+        else:
+            sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
         for s in sections:
             for i, text in enumerate(s.get("paragraphs", [])):
                 yield f"section '{s['id']}' paragraph {i + 1}", text

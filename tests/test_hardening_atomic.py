@@ -29,7 +29,7 @@ import pytest
 
 from dustysph import cli, io, runner
 from dustysph.config import case_hash, load_case
-from dustysph.layout import CASES, ROOT
+from dustysph.paths import CASES, ROOT
 
 # A run long enough to be killed in the middle (about a second of stepping),
 # with few output frames so that writing is quick.  The paths are those the

@@ -16,7 +16,7 @@ import scipy.sparse.linalg as spla
 
 from dustysph import drag, runner
 from dustysph.config import Limits, load_case
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 from dustysph.theory import drag as theory
 
 STREAMS = CASES / "two_streams.yaml"

@@ -37,7 +37,7 @@ from hypothesis import strategies as st
 
 from dustysph import cli, drag
 from dustysph.config import load_case
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 from dustysph.pairs import ORDERS, order_pairs
 from dustysph.runner import advance, prepare, simulate
 from test_hardening_invariants import EPS, SETTINGS, abs_momentum, configs

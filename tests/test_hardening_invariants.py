@@ -356,7 +356,7 @@ def test_the_fast_path_is_really_compiled():
 def test_whole_run_fast_and_reference_agree(scheme):
     """The two-stream case for every scheme with run.fast true and false (15 steps, stable K dt = 0.03)."""
     from dustysph.config import load_case
-    from dustysph.layout import CASES
+    from dustysph.paths import CASES
     from dustysph.runner import simulate
 
     finals = []

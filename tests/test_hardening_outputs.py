@@ -18,7 +18,7 @@ import time
 import pytest
 
 from dustysph import io, runner
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 
 from test_hardening_atomic import LONG_OUT, long_argv, project_with_cases
 

@@ -16,7 +16,7 @@ import pytest
 
 from dustysph import drag, runner
 from dustysph.config import load_case
-from dustysph.layout import CASES
+from dustysph.paths import CASES
 from dustysph.state import State
 
 EXPLICIT_PC = {"drag.scheme": "explicit", "drag.K": 1000, "drag.sweeps": 1, "time.steps": 2,

@@ -16,7 +16,7 @@ import scipy.linalg
 import yaml
 
 from dustysph import drag
-from dustysph.layout import ROOT
+from dustysph.paths import ROOT
 from dustysph.studies import economy, frozen, stability, sweeps, work_precision
 from dustysph.theory import drag as theory
 

@@ -12,7 +12,7 @@ import subprocess
 import pytest
 import yaml
 
-from dustysph.layout import ROOT
+from dustysph.paths import ROOT
 
 PROFILE = ROOT / "workflow" / "profiles" / "slurm"
 SNAKEMAKE = shutil.which("snakemake")

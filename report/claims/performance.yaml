@@ -93,12 +93,13 @@
   checked_in: "rule perf_stability_drag; tests/test_performance_studies.py"
 
 - id: generalisation-2d-3d
-  section: generalisation
+  section: dimensions
   statement: "The generalisation to multiphase problems in two and three dimensions is straightforward because all the SPH equations are in vector form."
   paper: {value: null, text: "Section 9: 'generalisation to multiphase problems in two and three dimensions is straightforward'"}
   reference: zero
   ours: dimensions.generalisation_2d3d
   compare: abs
   tolerance: 0
-  tolerance_why: "Placeholder until the 2D/3D tests exist (issue 11), which will replace the metric and its tolerance."
-  checked_in: "rule dimensions (issue 11 adds the tests)"
+  tolerance_why: "A count: every 1D check repeated in 2D and 3D (the dustybox at rest against the continuum and against the exact SPH solution, momentum, the dusty wave's phase and damping below h = c t_s and its over-damping past it) must give its 1D verdict."
+  note: "{{ m.dimensions.generalisation_2d3d }} of {{ m.dimensions.generalisation_checks }} checks differ from 1D: {{ m.dimensions.generalisation_mismatches }} (table: the 1D checks repeated in 2D and 3D)."
+  checked_in: "rule study_dimensions; tests/test_scenes.py"

@@ -50,7 +50,7 @@ import numpy as np
 from . import colouring, drag
 from .config import load_case
 from .integrators import drag_only_step
-from .layout import CASES
+from .paths import CASES
 from .pairs import cross_pairs, order_pairs
 
 BENCH_SCHEMES = ("two_stage", "backward_euler")

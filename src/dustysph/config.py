@@ -304,10 +304,19 @@ def schema_for(scene_name: str) -> dict:
 
 
 def _path(error: jsonschema.ValidationError) -> str:
-    return ".".join(str(p) for p in error.absolute_path)
+    """The dotted key of an error (a component of a per-axis list is named by its key)."""
+    return ".".join(str(p) for p in error.absolute_path if not isinstance(p, int))
 
 
 def _format(error: jsonschema.ValidationError) -> CaseError:
+    found = _format_key(error)
+    index = [p for p in error.absolute_path if isinstance(p, int)]
+    if index:
+        return CaseError(found.key, f"component {index[-1] + 1}: {found.problem}")
+    return found
+
+
+def _format_key(error: jsonschema.ValidationError) -> CaseError:
     path = _path(error)
     if error.validator == "additionalProperties":
         allowed = set(error.schema.get("properties", {}))
@@ -339,6 +348,9 @@ def _check_finite(node, prefix=""):
     if isinstance(node, dict):
         for k, v in node.items():
             _check_finite(v, f"{prefix}{k}.")
+    elif isinstance(node, list):  # a per-axis value: the error names the key
+        for v in node:
+            _check_finite(v, prefix)
     elif isinstance(node, float) and not math.isfinite(node):
         raise CaseError(prefix[:-1], f"must be finite, got {node}")
     elif isinstance(node, int) and not isinstance(node, bool):

@@ -8,17 +8,22 @@ the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no run
 * :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for, so the
   Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
-* :func:`two_stream_run` is the run directory of one two-stream variant.
+* :func:`two_stream_run` is the run directory of one two-stream variant;
+* :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
+  declared study runs, the files it writes, and the report sections it brings.  The rules of
+  ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
 """
 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import jsonschema
 import yaml
 
-from .layout import variant_name
+from . import paths
+from .paths import variant_name
 
 
 def typed(node):
@@ -139,6 +144,9 @@ def cases_to_check(config: dict):
     for case, base, variations, where in groups:
         for name, over in variations.items():
             yield case, {**base, **over}, f"{where}.{name}"
+    for name, decl in declarations().items():
+        for run, over in decl.get("runs", {}).items():
+            yield decl["case"], over, f"study {name}.runs.{run}"
 
 
 def undefined_variations(config: dict) -> list[str]:
@@ -156,9 +164,92 @@ def check_cases(config: dict) -> str:
     missing = undefined_variations(config)
     if missing:
         return f"config robustness: variation '{missing[0]}' is not defined"
+    try:
+        declarations()
+    except ValueError as e:  # a study declaration that does not parse
+        return f"study declaration {' '.join(str(e).split())}"
     for case, over, where in cases_to_check(config):
         try:
             load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     return ""
+
+
+# -- study declarations -----------------------------------------------------------------------------
+
+_NAME = {"type": "string", "pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}
+_SETS = {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean", "null", "array"]}}
+DECLARATION_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["description", "report"],
+    "properties": {
+        "description": {"type": "string", "minLength": 1},
+        "module": {"type": "string", "pattern": r"^dustysph\.studies\.[a-z0-9_]+$"},
+        "case": {"type": "string"},
+        "inputs": {"type": "array", "items": {"type": "string"}},
+        "runs": {"type": "object", "minProperties": 1, "additionalProperties": _SETS,
+                 "propertyNames": {"pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}},
+        "metrics": {"type": "array", "items": _NAME, "minItems": 1},
+        "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
+        "figures": {"type": "object", "additionalProperties": {
+            "type": "object", "additionalProperties": False, "required": ["runs", "series", "ylabel"],
+            "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
+                           "series": {"type": "array", "items": _NAME, "minItems": 1},
+                           "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
+                           "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
+        "config": {"type": "object"},
+        "outputs": {"type": "object", "additionalProperties": False,
+                    "properties": {"metrics": {"type": "array", "items": _NAME},
+                                   "tables": {"type": "array", "items": _NAME},
+                                   "figures": {"type": "array", "items": _NAME}}},
+        "report": {"type": "array", "minItems": 1, "items": {"type": "object", "required": ["id", "title"]}},
+    },
+}
+SCENE_STUDY = "dustysph.studies.scene"
+
+
+def load_declaration(path) -> dict:
+    """One study declaration, validated, with its outputs filled in; a problem is a one-line ValueError."""
+    from .config import CaseError, parse_yaml
+
+    path = Path(path)
+    try:
+        doc = parse_yaml(path.read_text(encoding="utf-8"), what=str(path))
+    except CaseError as e:
+        raise ValueError(f"{path}: {e}") from None
+    errors = sorted(jsonschema.Draft202012Validator(DECLARATION_SCHEMA).iter_errors(doc),
+                    key=lambda e: list(map(str, e.absolute_path)))
+    if errors:
+        where = ".".join(map(str, errors[0].absolute_path)) or "(top level)"
+        raise ValueError(f"{path}: {where}: {errors[0].message}")
+    doc = dict(doc, name=path.stem, path=paths.rel(path))
+    doc.setdefault("module", SCENE_STUDY)
+    doc.setdefault("inputs", [])
+    out = dict(doc.get("outputs", {}))
+    if doc["module"] == SCENE_STUDY:
+        for key in ("case", "runs", "metrics"):
+            if key not in doc:
+                raise ValueError(f"{path}: the scene study needs '{key}'")
+        out = {"metrics": [path.stem], "tables": [f"{path.stem}_runs"] if "table" in doc else [],
+               "figures": sorted(doc.get("figures", {}))}
+    out.setdefault("metrics", [path.stem])
+    out.setdefault("tables", [])
+    out.setdefault("figures", [])
+    doc["outputs"] = out
+    return doc
+
+
+def declarations(folder=None) -> dict[str, dict]:
+    """Every study declaration (``workflow/studies/*.yaml``), by name, in name order."""
+    folder = paths.STUDY_DECLARATIONS if folder is None else Path(folder)
+    return {p.stem: load_declaration(p) for p in sorted(Path(folder).glob("*.yaml"))}
+
+
+def declared_files(decl: dict) -> dict[str, list[str]]:
+    """The files a declared study writes, as the rules name them: metrics, tables, figures (.svg and .csv)."""
+    out = decl["outputs"]
+    return {"metrics": [paths.rel(paths.metrics_file(m)) for m in out["metrics"]],
+            "tables": [paths.rel(paths.table_file(t)) for t in out["tables"]],
+            "figures": [paths.rel(paths.figure_file(f, ext=e)) for f in out["figures"] for e in ("svg", "csv")]}

@@ -3,7 +3,7 @@
 import os
 
 from dustysph.chain import solver_sources
-from dustysph.layout import set_args
+from dustysph.paths import set_args
 
 include: "report_marks.smk"
 

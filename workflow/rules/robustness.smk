@@ -1,7 +1,6 @@
 # Robustness of the verdicts (issue 9): each claim's measurement rerun under the choices the paper
 # leaves open and under refinement, by the topic's own measurement code with the variation's --set
 # overrides (workflow/config/robustness.yaml).  One rule per topic, so that they run in parallel.
-# Also the placeholder study of the 2D/3D claim (replaced by issue 11).
 
 
 ROBUSTNESS_CODE = {
@@ -15,9 +14,7 @@ ROBUSTNESS_CASES = {
     "sedimentation": [config["sedimentation"]["case"]],
 }
 
-REPORT_INPUTS += expand("results/metrics/robustness_{topic}.json", topic=ROBUSTNESS_CODE) + [
-    "results/metrics/dimensions.json",
-]
+REPORT_INPUTS += expand("results/metrics/robustness_{topic}.json", topic=ROBUSTNESS_CODE)
 
 
 rule robustness_part:
@@ -72,22 +69,3 @@ rule robustness:
     shell:
         "python -m dustysph.studies.robustness merge {wildcards.topic} --config {params.config:q} --out results"
         " > {log} 2>&1"
-
-
-rule dimensions:
-    """The 2D/3D claim: not measured until the suite runs in 2D and 3D (issue 11)."""
-    input:
-        code="src/dustysph/studies/dimensions.py",
-    output:
-        metrics="results/metrics/dimensions.json",
-        digest="results/digests/dimensions.json",
-    conda:
-        "../envs/dustysph.yaml"
-    log:
-        "results/logs/dimensions.log",
-    threads: 1
-    resources:
-        mem_mb=300,
-        runtime=2,
-    shell:
-        "python -m dustysph.studies.dimensions --out results > {log} 2>&1"

@@ -51,7 +51,7 @@ DIMS = (1, 2, 3)
 PARAMS = {}
 # Overrides that make cases/dustybox.yaml a run of a fraction of a second in every dimension
 # (the registry test, tests/test_scenes.py).
-QUICK = {"gas.n": 6, "dust.n": 6, "time.steps": 4, "kernel.h_factor": 1.2}
+QUICK = {"gas.n": 4, "dust.n": 4, "time.steps": 4, "time.t_end": None, "kernel.h_factor": 0.9}
 
 
 def check(doc: dict) -> None:

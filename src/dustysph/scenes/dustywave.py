@@ -6,11 +6,18 @@ the whole range of K against the exact linear theory of the same two-fluid
 model (``theory.waves``: the cubic dispersion relation and expm(M t) y0).
 
 Initial conditions.  Both phases on periodic lattices of the same spacing
-dp in [xmin, xmax) (dust staggered or coincident, ``layout.interleave``),
-masses m = rhohat dp.  One Fourier mode of wavenumber k = 2 pi n / L
-(n = ``scene.wavelengths``) perturbs all four fields of the linear theory,
-y = [d rhohat_g, d rhohat_d, v_g, v_d], as Re[y e^{ikq}] at the lattice
-site q of each particle:
+dp in the box [xmin, xmax)^dim, n particles per side (dust staggered or
+coincident, ``layout.interleave``), masses m = rhohat dp^dim.  One Fourier
+mode of wave vector k perturbs all four fields of the linear theory,
+y = [d rhohat_g, d rhohat_d, v_g, v_d], as Re[y e^{ik.q}] at the lattice
+site q of each particle, the velocities along k (a longitudinal wave).
+k = 2 pi n / L along x (``scene.direction: axis``), or 2 pi n / L along
+every axis, i.e. along the lattice diagonal (``diagonal``, in 2D and 3D:
+|k| = 2 pi n sqrt(dim) / L, and the box still holds whole wavelengths along
+every axis); n = ``scene.wavelengths``.  The same particles per wavelength
+along k either way (the lattice planes normal to the diagonal are
+dp / sqrt(dim) apart).  The linear theory is the 1D one along k: the exact
+dispersion relation does not depend on the dimension.
 
 * ``scene.mode = travelling``: y is the right-moving eigenmode of M (the
   exact solution is then one damped travelling wave);
@@ -18,7 +25,7 @@ site q of each particle:
   of M are excited; the exact solution still is expm(M t) y0).
 
 A density perturbation is carried both by the particle positions and by
-rhohat: each particle is displaced by xi = Re[i d rhohat / (k rhohat) e^{ikq}]
+rhohat: each particle is displaced along k by xi = Re[i d rhohat / (|k| rhohat) e^{ik.q}]
 (the Lagrangian displacement of continuity, d rhohat = -rhohat dxi/dx).  With
 ``scene.density_init = summation`` (the default) rhohat of both phases and
 theta_g are then set by summation over the displaced particles ((2.10) for
@@ -28,8 +35,8 @@ between the two would excite static modes (lambda = 0) beside the wave and
 bias the measured damping.  With ``analytic`` they are the exact fields at
 the sites.  The dust theta is rhohat_d / rho_d (2.3).
 
-Measurement (``metrics``).  At every output time each field is projected
-onto e^{ikx} over the particles of its phase (a discrete Fourier
+Measurement (``metrics``).  At every output time each field (the velocities'
+components along k) is projected onto e^{ik.x} over the particles of its phase (a discrete Fourier
 coefficient at the current positions), giving a complex 4-vector y_sim(t).
 Its component along the right-moving eigenmode is a(t) = l . y_sim / l . e,
 with l, e the left and right eigenvectors of M for that root; the other
@@ -46,12 +53,12 @@ from dataclasses import replace
 import numpy as np
 import scipy.linalg
 
-from .. import continuity
+from .. import continuity, lattice
 from ..config import CaseError
 from ..schema import choice, integer, num
 from ..state import State
 from ..theory import waves as theory
-from .common import lattice, make_setup, phase
+from .common import make_setup, phase
 
 NAME = "dustywave"
 PARAMS = {
@@ -63,12 +70,23 @@ PARAMS = {
                            ["summation", "analytic"], "summation"),
     "mode": choice("`travelling`: the right-moving eigenmode of the linear operator (all four fields); "
                    "`velocity`: v_g = v_d = A cos(kx) only.", ["travelling", "velocity"], "travelling"),
+    "direction": choice("Wave vector along x (`axis`) or along the lattice diagonal (`diagonal`, 2D and 3D: "
+                        "k = 2 pi n / L on every axis).", ["axis", "diagonal"], "axis"),
 }
+DIMS = (1, 2, 3)
+# Overrides that make cases/dustywave.yaml a run of a fraction of a second in every dimension
+# (the registry test, tests/test_scenes.py).
+QUICK = {"gas.n": 8, "dust.n": 8, "time.t_end": 0.05}
 
 
 def check(doc: dict) -> None:
-    if not doc["domain"]["periodic"]:
+    dom = lattice.domain(doc)
+    if not dom.periodic.all():
         raise CaseError("domain.periodic", "the dustywave scene needs a periodic domain")
+    if np.ptp(dom.length) > 0.0:
+        raise CaseError("domain.xmax", "the dustywave scene needs a cubic box (the same length on every axis)")
+    if doc["scene"]["direction"] == "diagonal" and dom.dim == 1:
+        raise CaseError("scene.direction", "a diagonal wave needs domain.dim 2 or 3")
     if doc["dust"]["n"] != doc["gas"]["n"]:
         raise CaseError("dust.n", f"dustywave puts the phases on lattices of one spacing: dust.n must equal "
                                   f"gas.n = {doc['gas']['n']}")
@@ -78,8 +96,7 @@ def check(doc: dict) -> None:
         raise CaseError("scene.wavelengths", "fewer than 8 particles per wavelength")
     if doc["scene"]["mode"] == "travelling":
         m = medium_from_doc(doc)
-        L = doc["domain"]["xmax"] - doc["domain"]["xmin"]
-        if not theory.wave_mode(m, 2 * np.pi * doc["scene"]["wavelengths"] / L).propagating:
+        if not theory.wave_mode(m, float(np.linalg.norm(wave_vector_of(doc)))).propagating:
             raise CaseError("drag.K", "no propagating wave at this K and wavelength (the overdamped band); "
                                       "use scene.mode = velocity")
 
@@ -95,8 +112,25 @@ def medium(case) -> theory.WaveMedium:
     return medium_from_doc(case.doc)
 
 
+def wave_vector_of(doc: dict) -> np.ndarray:
+    """k [dim]: 2 pi n / L along x, or on every axis (``scene.direction: diagonal``)."""
+    dom = lattice.domain(doc)
+    k = np.zeros(dom.dim)
+    kk = 2.0 * np.pi * doc["scene"]["wavelengths"] / float(dom.length[0])
+    if doc["scene"]["direction"] == "diagonal":
+        k[:] = kk
+    else:
+        k[0] = kk
+    return k
+
+
+def wave_vector(case) -> np.ndarray:
+    return wave_vector_of(case.doc)
+
+
 def wavenumber(case) -> float:
-    return 2.0 * np.pi * case["scene.wavelengths"] / (case["domain.xmax"] - case["domain.xmin"])
+    """|k|, the wavenumber of the 1D linear theory along k."""
+    return float(np.linalg.norm(wave_vector(case)))
 
 
 def initial_amplitudes(case) -> np.ndarray:
@@ -109,28 +143,32 @@ def initial_amplitudes(case) -> np.ndarray:
 
 
 def build(case):
-    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
-    L = xmax - xmin
+    dom = lattice.domain(case.doc)
     n = case["gas.n"]
-    q_g, dp = lattice(xmin, xmax, n, case["layout.gas_placement"])
-    q_d = q_g + (0.5 * dp if case["layout.interleave"] == "staggered" else 0.0)
-    m, k = medium(case), wavenumber(case)
+    dp, counts = lattice.spacing(dom, n, "gas.n")
+    q_g = lattice.sites(dom, dp, counts, case["layout.gas_placement"])
+    q_d = lattice.sites(dom, dp, counts, case["layout.gas_placement"], lattice.dust_offset(case.doc))
+    m = medium(case)
+    kv = wave_vector(case)
+    k = float(np.linalg.norm(kv))
+    khat = kv / k
     y0 = initial_amplitudes(case)
     Rg, Rd = m.rhohat_g, m.rhohat_d
 
     def field(amp, q):
-        return (amp * np.exp(1j * k * q)).real
+        return (amp * np.exp(1j * (q @ kv))).real
 
     def place(q, d_rhohat, R):
-        x = q + field(1j * d_rhohat / (k * R), q)  # Lagrangian displacement of continuity
-        return xmin + np.mod(x - xmin, L)
+        xi = field(1j * d_rhohat / (k * R), q)  # Lagrangian displacement of continuity, along k
+        return dom.wrap(q + xi[:, None] * khat)
 
     x_g, x_d = place(q_g, y0[0], Rg), place(q_d, y0[1], Rd)
     rh_g = Rg + field(y0[0], q_g)
     rh_d = Rd + field(y0[1], q_d)
     theta_g = 1.0 - (Rd + field(y0[1], q_g)) / m.rho_d  # (2.4) with the exact dust field at the gas
-    gas = phase(x_g, field(y0[2], q_g), Rg * dp, rh_g, theta_g)
-    dust = phase(x_d, field(y0[3], q_d), Rd * dp, rh_d, rh_d / m.rho_d)
+    vol = dp ** dom.dim
+    gas = phase(x_g, field(y0[2], q_g)[:, None] * khat, Rg * vol, rh_g, theta_g)
+    dust = phase(x_d, field(y0[3], q_d)[:, None] * khat, Rd * vol, rh_d, rh_d / m.rho_d)
     setup = make_setup(case, State(gas, dust), dp)
     if case["scene.density_init"] == "summation":
         gas, dust = consistent_fields(setup.model, gas, dust, q_g, q_d, m)
@@ -155,26 +193,24 @@ def consistent_fields(model, gas, dust, q_g, q_d, m):
         return rg, rd, tg
 
     rg, rd, tg = summed(gas.x, dust.x)
-    rg0, rd0, tg0 = summed(q_g[:, None], _wrapped(q_d, model)[:, None])
+    rg0, rd0, tg0 = summed(q_g, q_d)
     rh_g, rh_d = m.rhohat_g * rg / rg0, m.rhohat_d * rd / rd0
     theta_g = 1.0 - m.theta_d * (1.0 - tg) / (1.0 - tg0)
     return gas.with_(rhohat=rh_g, theta=theta_g), dust.with_(rhohat=rh_d, theta=rh_d / m.rho_d)
 
 
-def _wrapped(q, model):
-    box = model.box
-    return box.lo[0] + np.mod(q - box.lo[0], box.length[0])
-
-
 # ------------------------------------------------------------------ measurement
 
-def fourier_amplitudes(state: State, base: theory.WaveMedium, k: float) -> np.ndarray:
-    """y_sim = [d rhohat_g, d rhohat_d, v_g, v_d]: each field's coefficient of e^{ikx} over its phase."""
+def fourier_amplitudes(state: State, base: theory.WaveMedium, kv) -> np.ndarray:
+    """y_sim = [d rhohat_g, d rhohat_d, v_g, v_d]: each field's coefficient of e^{ik.x} over its phase
+    (the velocities' components along k); ``kv`` the wave vector [dim] (or a number in 1D)."""
+    kv = np.atleast_1d(np.asarray(kv, dtype=float))
+    khat = kv / np.linalg.norm(kv)
     out = np.empty(4, dtype=complex)
     for n, (p, R) in enumerate(((state.gas, base.rhohat_g), (state.dust, base.rhohat_d))):
-        e = np.exp(-1j * k * p.x[:, 0])
+        e = np.exp(-1j * (p.x @ kv))
         out[n] = 2.0 * np.mean((p.rhohat - R) * e)
-        out[n + 2] = 2.0 * np.mean(p.v[:, 0] * e)
+        out[n + 2] = 2.0 * np.mean((p.v @ khat) * e)
     return out
 
 
@@ -198,7 +234,7 @@ def measure(case, frames) -> dict:
     """Measured and exact phase speed and damping rate of the right-moving wave."""
     m, k = medium(case), wavenumber(case)
     t = np.array([f[1] for f in frames])
-    ys = np.array([fourier_amplitudes(f[2], m, k) for f in frames])
+    ys = np.array([fourier_amplitudes(f[2], m, wave_vector(case)) for f in frames])
     lam, e, l = right_mode(m, k)
     a = ys @ l / (l @ e)
     lam_fit = fit_growth(t, a)
@@ -230,8 +266,10 @@ def field_errors(case, frames) -> dict:
     amp = np.abs(y0)
     scale = {0: amp[:2].max(), 1: amp[:2].max(), 2: amp[2:].max(), 3: amp[2:].max()}
     out = {}
-    for name, idx, get in (("v_gas", 2, lambda s: (s.gas.x, s.gas.v[:, 0], 0.0)),
-                           ("v_dust", 3, lambda s: (s.dust.x, s.dust.v[:, 0], 0.0)),
+    kv = wave_vector(case)
+    khat = kv / k
+    for name, idx, get in (("v_gas", 2, lambda s: (s.gas.x, s.gas.v @ khat, 0.0)),
+                           ("v_dust", 3, lambda s: (s.dust.x, s.dust.v @ khat, 0.0)),
                            ("rhohat_gas", 0, lambda s: (s.gas.x, s.gas.rhohat, m.rhohat_g)),
                            ("rhohat_dust", 1, lambda s: (s.dust.x, s.dust.rhohat, m.rhohat_d))):
         if amp[idx] == 0.0:
@@ -239,7 +277,7 @@ def field_errors(case, frames) -> dict:
         worst = 0.0
         for n, (_, _, s) in enumerate(frames):
             x, f, base = get(s)
-            exact = (y[n, idx] * np.exp(1j * k * x[:, 0])).real
+            exact = (y[n, idx] * np.exp(1j * (x @ kv))).real
             worst = max(worst, float(np.abs(f - base - exact).max()))
         out[f"max_error_{name}"] = worst / scale[idx]
     return out

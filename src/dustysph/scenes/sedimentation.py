@@ -56,6 +56,10 @@ from ..walls import MirrorWalls
 from .common import make_setup
 
 NAME = "sedimentation"
+DIMS = (1,)
+# Overrides that make cases/sedimentation.yaml a run of a fraction of a second (the registry test,
+# tests/test_scenes.py).
+QUICK = {"time.t_end": 0.003, "scene.grid": 1001}
 PARAMS = {
     "layer_bottom": num("Lower edge of the initial dust layer.", 0.6, "length"),
     "layer_top": num("Upper edge of the initial dust layer.", 0.8, "length"),

@@ -21,6 +21,10 @@ from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
 
 NAME = "single_dust"
+DIMS = (1,)
+# Overrides that make cases/single_dust.yaml a run of a fraction of a second (the registry test,
+# tests/test_scenes.py).
+QUICK = {"time.steps": 2}
 PARAMS = {
     "x0": num("Initial position of the dust particle.", 0.0, "length"),
     "dust_mass": choice("Dust particle mass: `bulk` m = rhohat_d dp (section 5's rule) or `intrinsic` "

@@ -19,6 +19,10 @@ from .common import lattice, make_setup, uniform_phases
 from .single_dust import frozen_velocities, metrics_seconds  # noqa: F401 (the scene's cost hook)
 
 NAME = "two_streams"
+DIMS = (1,)
+# Overrides that make cases/two_streams.yaml a run of a fraction of a second (the registry test,
+# tests/test_scenes.py).
+QUICK = {"gas.n": 10, "dust.n": 10, "time.steps": 2}
 PARAMS = {}
 
 

@@ -37,6 +37,10 @@ from ..theory import waves as theory
 from .common import lattice, make_setup, phase
 
 NAME = "waves"
+DIMS = (1,)
+# Overrides that make cases/waves.yaml a run of a fraction of a second (the registry test,
+# tests/test_scenes.py).
+QUICK = {"time.t_end": 0.03}
 PARAMS = {
     "amplitude": num("Pulse amplitude A in units of gas.c, (7.3).", 0.05, "gas.c", exclusive_minimum=0.0),
     "width": num("Pulse width d in units of the particle spacing, (7.3).", 10.0, "dp", exclusive_minimum=0.0),

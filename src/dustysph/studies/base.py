@@ -33,7 +33,7 @@ import yaml
 from .. import chain
 from ..config import apply_override, read_case_file, validate
 from ..io import atomic_write_bytes
-from ..layout import PAPER_DATA
+from ..paths import PAPER_DATA
 from ..runner import simulate
 
 UNMEASURED = "__unmeasured"
@@ -47,7 +47,7 @@ def load(case_path, overrides: dict | None = None):
     """A validated case with ``--set``-style overrides given as a dict."""
     doc = read_case_file(case_path)
     for key, value in (overrides or {}).items():
-        apply_override(doc, f"{key}={value}")
+        apply_override(doc, f"{key}={'' if value is None else value}")  # None: back to the default
     return validate(doc, source=str(case_path))
 
 

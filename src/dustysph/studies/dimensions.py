@@ -1,11 +1,22 @@
-"""The claim that the method generalises to two and three dimensions (Monaghan 1997, section 9).
+"""Two and three dimensions (issue 11): the factor s, the drag kernels, angular momentum, and whether
+the 1D verdicts hold in 2D and 3D.
 
-    python -m dustysph.studies.dimensions --out results
+    python -m dustysph.studies.dimensions --declaration workflow/studies/dimensions.yaml --out results
 
-The suite's tests run in 1D only; until the 2D/3D tests exist (issue 11) the
-metric is written as unmeasured, with that reason, so the claim's row stands
-in the report as ``not reproduced`` and says why.  Issue 11 replaces this
-module's measurement.
+Reads the metrics of the declared dimensional studies (``workflow/studies/dustybox.yaml``,
+``dustywave_dims.yaml``) and computes by theory code (``theory.drag.lattice_summed_rate``):
+
+* the SPH-summed drag rate of one dust particle in a cubic gas lattice against the dust's offset
+  along x (the transverse offsets at half a spacing, the staggered lattices of the runs), for each
+  drag kernel and dimension, with and without the factor s of (3.3);
+* its average over the offsets, the rate streaming phases see as the dust slides along x: a model
+  of the streaming dustybox's decay rate;
+* the checks of the 1D claims in each dimension (``config.checks``): each a quantity, its tolerance
+  and the runs it is measured on; ``generalisation_2d3d`` counts the 2D and 3D checks whose verdict
+  differs from the 1D one.
+
+Writes ``results/metrics/dimensions.json``, ``results/tables/dimensions_summed_rate.csv``,
+``results/tables/dimensions_checks.csv`` and the figure ``results/figures/dimensions_summed_rate.svg``.
 """
 
 from __future__ import annotations
@@ -13,27 +24,155 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..theory import drag as theory
+from ..workflow import load_declaration
 from . import base
 
-REASON = "not yet measured: the suite runs 1D only"
+KERNELS = ("paper", "double_hump")
+DIMS = (1, 2, 3)
+H_OVER_DX = 1.2      # the dustybox's h
+OFFSETS = 51         # points of the offset curve over [0, 1/2] spacing
+AVERAGE_POINTS = 64  # offsets over one spacing in the streaming average
+
+
+def _declaration(path="workflow/studies/dimensions.yaml") -> dict:
+    return load_declaration(paths.ROOT / path)
 
 
 def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
-    return {"dimensions": {"generalisation_2d3d"}}
+    checks = _declaration()["config"]["checks"]
+    names = base.declare("summed_rate_{k}_{d}d_{w}", k=KERNELS, d=DIMS, w=("coincident", "half", "diagonal"))
+    names |= base.declare("summed_rate_{k}_{d}d_spread", k=KERNELS, d=DIMS)
+    names |= base.declare("streaming_model_{k}_{d}d", k=KERNELS, d=DIMS)
+    names |= base.declare("streaming_rate_{k}_{d}d", k=KERNELS, d=DIMS)
+    names |= base.declare("streaming_rate_worst_{k}", k=KERNELS)
+    names |= base.declare("streaming_model_error_max_{k}", k=KERNELS)
+    names |= base.declare("summed_rate_lattice_{d}d", d=DIMS)
+    names |= base.declare("summed_rate_without_s_{d}d", d=DIMS)
+    names |= base.declare("check_{c}_{d}d", c=list(checks), d=DIMS)
+    names |= {"angular_momentum_drift_max", "angular_momentum_drift_max_where", "generalisation_2d3d",
+              "generalisation_checks", "generalisation_mismatches", "h_over_dx"}
+    return {"dimensions": names}
 
 
-def compute() -> dict:
+def offset_curve(dim: int, kernel_name: str, offsets: np.ndarray) -> np.ndarray:
+    """The lattice summed rate at dust offsets (x, 1/2, 1/2, ...) spacings, h = H_OVER_DX dx."""
+    return np.array([theory.lattice_summed_rate([x] + [0.5] * (dim - 1), H_OVER_DX, dim, kernel_name)
+                     for x in offsets])
+
+
+def theory_part(m: dict) -> pd.DataFrame:
+    rows = []
+    x = np.linspace(0.0, 0.5, OFFSETS)
+    ring = np.arange(AVERAGE_POINTS) / AVERAGE_POINTS
+    for k in KERNELS:
+        for d in DIMS:
+            rate = offset_curve(d, k, x)
+            rows += [{"dim": d, "kernel": k, "offset_x": float(o), "summed_rate": float(r),
+                      "summed_rate_without_s": float(r) / d} for o, r in zip(x, rate)]
+            m[f"summed_rate_{k}_{d}d_coincident"] = float(theory.lattice_summed_rate(0.0, H_OVER_DX, d, k))
+            m[f"summed_rate_{k}_{d}d_half"] = float(theory.lattice_summed_rate(0.5, H_OVER_DX, d, k))
+            m[f"summed_rate_{k}_{d}d_diagonal"] = float(theory.lattice_summed_rate([0.5] * d, H_OVER_DX, d, k))
+            m[f"summed_rate_{k}_{d}d_spread"] = float(rate.max() - rate.min())
+            m[f"streaming_model_{k}_{d}d"] = float(offset_curve(d, k, ring).mean())
+    m["h_over_dx"] = H_OVER_DX
+    return pd.DataFrame(rows)
+
+
+def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
+    """Each check in each dimension: value, tolerance, pass; and the count of 2D/3D verdicts unlike 1D's."""
+    rows, m, mismatches = [], {}, []
+    for name, check in cfg["checks"].items():
+        verdict_1d = None
+        for d in DIMS:
+            runs = check["runs"][f"{d}d"]
+            values = [metrics[check["study"]][f"{r}__{check['metric']}"] for r in runs]
+            if any(v is None for v in values):
+                value = None
+            else:  # the worst run: farthest from the target (within), closest to it (beyond)
+                dev = [abs(v - check.get("target", 0.0)) for v in values]
+                value = float(max(dev) if check["expect"] == "within" else min(dev))
+            passed = None if value is None else (value <= check["tolerance"]) == (check["expect"] == "within")
+            m[f"check_{name}_{d}d"] = value
+            if value is None:
+                m[f"check_{name}_{d}d__unmeasured"] = "a run of the check was not measured"
+            rows.append({"check": name, "dim": d, "quantity": check["what"], "runs": " ".join(runs),
+                         "value": value, "tolerance": check["tolerance"], "expect": check["expect"],
+                         "holds": passed})
+            if d == 1:
+                verdict_1d = passed
+            elif passed != verdict_1d:
+                mismatches.append(f"{name} {d}D")
+    m["generalisation_2d3d"] = len(mismatches)
+    m["generalisation_checks"] = 2 * len(cfg["checks"])
+    m["generalisation_mismatches"] = "; ".join(mismatches) if mismatches else "none"
+    return pd.DataFrame(rows), m
+
+
+def compute(decl: dict, out: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    cfg = decl["config"]
+    metrics = {s: base.read_json(paths.metrics_file(s, out)) for s in cfg["reads"]}
+    box = metrics["dustybox"]
     m = {}
-    base.unmeasured(m, "generalisation_2d3d", REASON)
-    return m
+    curve = theory_part(m)
+    for k, tag in (("paper", "paper"), ("double_hump", "dh")):
+        worst, model_err = 0.0, 0.0
+        for d in DIMS:
+            lattice = box[f"d{d}_lattice_stream_{tag}__decay_rate_over_continuum"]
+            jitter = box[f"d{d}_jitter_stream_{tag}__decay_rate_over_continuum"]
+            m[f"streaming_rate_{k}_{d}d"] = lattice
+            worst = max(worst, abs(lattice - 1.0), abs(jitter - 1.0))
+            model_err = max(model_err, abs(lattice - m[f"streaming_model_{k}_{d}d"]))
+        # the rate farthest from the continuum's, as a ratio (1 - worst when slower)
+        slow = min(box[f"d{d}_{p}_stream_{tag}__decay_rate_over_continuum"] for d in DIMS for p in ("lattice", "jitter"))
+        fast = max(box[f"d{d}_{p}_stream_{tag}__decay_rate_over_continuum"] for d in DIMS for p in ("lattice", "jitter"))
+        m[f"streaming_rate_worst_{k}"] = slow if 1.0 - slow >= fast - 1.0 else fast
+        m[f"streaming_model_error_max_{k}"] = model_err
+    for d in DIMS:
+        m[f"summed_rate_lattice_{d}d"] = box[f"d{d}_lattice_rest_paper__summed_rate"]
+        m[f"summed_rate_without_s_{d}d"] = box[f"d{d}_lattice_rest_paper__summed_rate_without_s"]
+    drifts = {k.split("__")[0]: v for k, v in box.items() if k.startswith("am_") and k.endswith("__angular_momentum_drift")}
+    where = max(drifts, key=lambda k: drifts[k])
+    m["angular_momentum_drift_max"], m["angular_momentum_drift_max_where"] = drifts[where], where
+    checks, cm = check_rows(cfg, metrics)
+    m.update(cm)
+    return m, curve, checks
+
+
+def figure(curve: pd.DataFrame, out: Path) -> None:
+    plt = base.mpl()
+    fig, axes = plt.subplots(1, 3, figsize=base.WIDE, sharey=True)
+    for ax, d in zip(axes, DIMS):
+        for k, style in (("paper", "-"), ("double_hump", "--")):
+            c = curve[(curve["dim"] == d) & (curve["kernel"] == k)]
+            ax.plot(c["offset_x"], c["summed_rate"], style, label=f"{k.replace('_', ' ')} kernel")
+        ax.axhline(1.0, color="0.4", linewidth=0.6, label="continuum")
+        ax.set_title(f"{d}D, h = {H_OVER_DX:g} Δx")
+        ax.set_xlabel("dust offset along x [Δx]")
+    axes[0].set_ylabel("summed drag rate / continuum")
+    base.figure_legend(fig, axes, ncol=3)
+    base.save_figure(fig, paths.figure_file("dimensions_summed_rate", out))
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.dimensions")
+    p.add_argument("--declaration", default="workflow/studies/dimensions.yaml", type=Path)
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
-    return base.study_main("dimensions", a.out, lambda: base.write_metrics(
-        a.out, "dimensions", compute(), declared_metrics()["dimensions"]))
+    decl = load_declaration(a.declaration)
+
+    def action():
+        m, curve, checks = compute(decl, a.out)
+        base.write_metrics(a.out, "dimensions", m, declared_metrics()["dimensions"])
+        base.write_csv(paths.table_file("dimensions_summed_rate", a.out), curve)
+        base.write_csv(paths.table_file("dimensions_checks", a.out), checks)
+        figure(curve, a.out)
+
+    return base.study_main("dimensions", a.out, action)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,7 @@ import pandas as pd
 import yaml
 
 from ..claims import load_claims
-from ..layout import CASES
+from ..paths import CASES
 from ..runner import simulate
 from . import base, frozen
 

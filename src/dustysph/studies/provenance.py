@@ -34,7 +34,7 @@ from pathlib import Path
 
 from .. import chain
 from ..io import provenance
-from ..layout import CASES
+from ..paths import CASES
 from . import base
 
 WORKFLOW_TOOLS = ("snakemake", "matplotlib", "typst")

@@ -28,7 +28,7 @@ import pandas as pd
 import scipy.sparse.linalg as spla
 
 from .. import drag
-from ..layout import variant_name
+from ..paths import variant_name
 from ..pairs import cross_pairs
 from ..runner import summary
 from . import base

@@ -69,3 +69,29 @@
 - {key: drag.scheme, set: ["drag.scheme=exact", "gas.n=2000", "dust.n=2000", "drag.K=1e5"], class: cost, why: "expm_multiply at ||A dt|| > 1000 every step"}
 - {key: drag.scheme, set: ["time.steps=900000", "output.every=900000", "drag.scheme=exact", "gas.n=100", "dust.n=100"], class: cost, why: "the dense exact scheme dominates 17 minutes of computing"}
 - {key: time.steps, set: ["time.steps=900000", "output.every=900000", "gas.n=10000", "dust.n=10000"], class: cost, why: "900000 steps of 20000 particles: half an hour"}
+# -- issue 11: dimension as data (domain.dim, per-axis bounds, vectors, lattices per side, jitter, kernels)
+- {key: domain.dim, set: ["domain.dim=4"], class: dimension, why: "four dimensions"}
+- {key: domain.dim, set: ["domain.dim=0"], class: dimension, why: "no dimension"}
+- {key: domain.dim, set: ["domain.dim=2.0"], class: dimension, why: "a dimension written as a float"}
+- {key: domain.dim, set: ["domain.dim=2"], class: dimension, why: "the two streams run in 1D only"}
+- {key: domain.dim, set: ["scene.name=single_dust", "domain.dim=3"], class: dimension, why: "Table I runs in 1D only"}
+- {key: domain.xmin, set: ["scene.name=dustybox", "domain.dim=2", "domain.xmin=[0, 0, 0]"], class: dimension, why: "three bounds in 2D"}
+- {key: domain.xmax, set: ["scene.name=dustybox", "domain.dim=2", "domain.xmax=[1, -2]"], class: dimension, why: "an axis whose upper bound is below its lower one"}
+- {key: domain.xmax, set: ["scene.name=dustybox", "domain.dim=3", "domain.xmax=[1, 1, 1e308]", "domain.xmin=[-1, -1, -1e308]"], class: dimension, why: "an axis of infinite length"}
+- {key: dust.v0, set: ["scene.name=dustybox", "domain.dim=3", "dust.v0=[1, 0]"], class: dimension, why: "two velocity components in 3D"}
+- {key: gas.v0, set: ["scene.name=dustybox", "domain.dim=2", "gas.v0=[1, .nan]"], class: dimension, why: "a NaN component of a vector"}
+- {key: dust.v0, set: ["scene.name=dustybox", "domain.dim=2", "dust.v0=[1, .inf]"], class: dimension, why: "an infinite component"}
+- {key: dust.v0, set: ["scene.name=dustybox", "domain.dim=2", "dust.v0=[]"], class: dimension, why: "an empty vector"}
+- {key: dust.v0, set: ["scene.name=dustybox", "domain.dim=2", "dust.v0=[[1, 0]]"], class: dimension, why: "a nested list"}
+- {key: domain.periodic, set: ["scene.name=dustybox", "domain.dim=2", "domain.periodic=[true]"], class: dimension, why: "one switch of two"}
+- {key: domain.periodic, set: ["scene.name=dustybox", "domain.dim=2", "domain.periodic=[true, 1]"], class: dimension, why: "a number for a switch"}
+- {key: gas.n, set: ["scene.name=dustybox", "domain.dim=3", "domain.periodic=true", "gas.n=2000", "dust.n=2000"], class: dimension, why: "2000 per side in 3D: 8e9 particles, refused before anything is allocated"}
+- {key: gas.n, set: ["scene.name=dustybox", "domain.dim=2", "domain.periodic=true", "domain.xmax=[1, 0.55]"], class: dimension, why: "a side that is not a whole number of spacings"}
+- {key: kernel.h_factor, set: ["scene.name=dustybox", "domain.dim=3", "domain.periodic=true", "gas.n=4", "dust.n=4"], class: dimension, why: "in 3D the kernel wider than half the periodic box"}
+- {key: layout.jitter, set: ["scene.name=dustybox", "layout.jitter=1.5"], class: dimension, why: "a jitter larger than the spacing"}
+- {key: layout.jitter, set: ["scene.name=dustybox", "layout.jitter=-0.1"], class: dimension, why: "a negative jitter"}
+- {key: layout.seed, set: ["scene.name=dustybox", "layout.seed=-3"], class: dimension, why: "a negative seed"}
+- {key: layout.offset, set: ["scene.name=dustybox", "domain.dim=2", "layout.offset=[0.5, 0.5, 0.5]"], class: dimension, why: "three offsets in 2D"}
+- {key: physics.pressure, set: ["scene.name=dustybox", "physics.pressure=true", "time.courant=", "time.dt=0.003"], class: dimension, why: "the dustybox is drag only"}
+- {key: drag.kernel, set: ["drag.kernel=gaussian"], class: dimension, why: "an unknown drag kernel"}
+- {key: domain.dim, set: ["domain.dim=[2]"], class: dimension, why: "a list for the dimension"}

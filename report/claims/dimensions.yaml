@@ -1,0 +1,155 @@
+# Claims of the 2D/3D tests (issue 11): the dustybox, the factor s of (3.3), angular momentum, the drag
+# rate of streaming phases for each drag kernel, and the dusty wave in 2D and 3D. Checked by the
+# declared studies (workflow/studies/dustybox.yaml, dustywave_dims.yaml, dimensions.yaml). These are
+# the suite's own checks of the paper's vector form; the paper states only that the generalisation to
+# 2D and 3D is straightforward and that the pair forces conserve linear and angular momentum.
+- id: dustybox-continuum-rest
+  section: dustybox
+  statement: "In a dustybox on staggered lattices with the phases nearly at rest relative to each other, the SPH drag (3.3) relaxes the relative velocity at the continuum rate K (1/ρ̂_g + 1/ρ̂_d), in 3D."
+  paper: {value: null, text: "Section 3: (3.3) with the factor s makes the pair sum the continuum drag; not tested in 2D or 3D"}
+  reference: threshold
+  threshold: 1.0
+  ours: dustybox.d3_lattice_rest_paper__decay_rate_over_continuum
+  compare: rel
+  tolerance: 0.01
+  tolerance_why: "On the staggered lattice at h = 1.2 Δx the summed rate of (3.3) is within 0.7 % of 1 (SPEC, Laibe & Price); the two-stage steps add 1e-5 (the exact-solution claim). 1 % holds both with room for neither to hide a factor."
+  note: "1D: {{ m.dustybox.d1_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }}, 2D: {{ m.dustybox.d2_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }} of the continuum rate; the lattice summed rate predicts {{ m.dimensions.summed_rate_lattice_3d | fmt(4) }} in 3D."
+  checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_at_rest_decays_at_the_summed_rate"
+
+- id: dustybox-exact-sph
+  section: dustybox
+  statement: "With the phases nearly at rest the dustybox follows the exact solution of its frozen SPH drag system exp(−A t) v₀, on lattices and jittered particles, for both drag kernels, in 3D."
+  paper: {value: null, text: "Sections 3–4: the implicit pair updates solve the SPH drag system; tested by the paper in 1D only (Table I)"}
+  reference: zero
+  ours: dimensions.check_exact_sph_3d
+  compare: abs
+  tolerance: 1.0e-4
+  tolerance_why: "The two-stage amplification (4.4) is 0.01 b² per step away from the exact one, b = dt/t_s = 0.025: over 120 steps about 1e-4 of Δv₀ at most, before the decay e^(−3) shrinks it."
+  note: "Largest deviation from the frozen exact solution in units of Δv₀: 1D {{ m.dimensions.check_exact_sph_1d | fmt(2) }}, 2D {{ m.dimensions.check_exact_sph_2d | fmt(2) }}, 3D {{ m.dimensions.check_exact_sph_3d | fmt(2) }}."
+  checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_follows_its_exact_sph_solution"
+
+- id: factor-s-2d
+  section: dimensions
+  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in two dimensions (the angular average of (r̂·v) r̂ is v/s)."
+  paper: {value: null, text: "Section 3: s_aj = s K W/(ρ̂_a ρ̂_j (r² + η²)), 's is the number of dimensions'"}
+  reference: threshold
+  threshold: 1.0
+  ours: dimensions.summed_rate_lattice_2d
+  compare: rel
+  tolerance: 0.01
+  tolerance_why: "On cubic lattices with the dust at the half diagonal the summed rate is within 0.7 % of 1 for h/Δx between 1 and 2 (SPEC); 1 % tells s from 1 (a factor 2) by far."
+  counterfactual:
+    choice: "(3.3) without the factor s"
+    ours: dimensions.summed_rate_without_s_2d
+  checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
+
+- id: factor-s-3d
+  section: dimensions
+  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in three dimensions."
+  paper: {value: null, text: "Section 3: s_aj = s K W/(ρ̂_a ρ̂_j (r² + η²)), 's is the number of dimensions'"}
+  reference: threshold
+  threshold: 1.0
+  ours: dimensions.summed_rate_lattice_3d
+  compare: rel
+  tolerance: 0.01
+  tolerance_why: "As in 2D: within 0.7 % of 1 on the staggered lattice (SPEC); without s the rate is a third."
+  counterfactual:
+    choice: "(3.3) without the factor s"
+    ours: dimensions.summed_rate_without_s_3d
+  checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
+
+- id: angular-momentum
+  section: dimensions
+  statement: "The drag forces act along the line of centres, so they conserve angular momentum: a jittered, non-periodic cloud under drag keeps Σ m r × v for every drag scheme, in 2D and 3D."
+  paper: {value: null, text: "Section 2: the drag terms act along the line of centres, so 'linear and angular momentum are conserved'"}
+  reference: zero
+  ours: dimensions.angular_momentum_drift_max
+  compare: abs
+  tolerance: 1.0e-13
+  tolerance_why: "Round-off: the change of Σ m r × v over Σ m |r||v| after 10 steps of about 50 pair updates per particle in double precision (ε = 2.2e-16) is a few hundred ε at most; a torque of any pair update would show at the size of the velocity change, 1e-2."
+  note: "Largest drift {{ m.dimensions.angular_momentum_drift_max | fmt(2) }} in run {{ m.dimensions.angular_momentum_drift_max_where }} (explicit, backward Euler, two-stage, exact_be and exact, in 2D and 3D)."
+  checked_in: "rule study_dustybox; tests/test_dimensions.py::test_every_scheme_keeps_the_angular_momentum_of_a_jittered_cloud"
+
+- id: streaming-drag-paper-kernel
+  section: dimensions
+  statement: "The SPH drag (3.3) relaxes streaming phases at the continuum rate K (1/ρ̂_g + 1/ρ̂_d) (the phases stream many particle spacings through each other), with the paper's kernel W and η clipping."
+  paper: {value: null, text: "Sections 2–3: the SPH drag terms (2.17) are the discretisation of (2.12)–(2.13); the paper's tests stream in 1D only"}
+  reference: threshold
+  threshold: 1.0
+  ours: dimensions.streaming_rate_worst_paper
+  compare: rel
+  tolerance: 0.02
+  tolerance_why: "At rest the same lattices relax within 0.6 % of the continuum in every dimension; 2 % adds the jittered runs' spread of the fitted rate."
+  counterfactual:
+    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+    ours: dimensions.streaming_rate_worst_double_hump
+  model:
+    name: "the lattice summed rate averaged over the dust's offsets along the flow"
+    statement: "Streaming phases sample every relative arrangement; the average over offsets of the lattice summed rate of (3.3) predicts the slower decay."
+    predicts: dimensions.streaming_model_paper_2d
+    compare: rel
+    tolerance: 0.02
+    tolerance_why: "The average is taken with the transverse offsets held at half a spacing, as on the staggered lattices; the runs' fitted rate has a 1 % spread."
+  note: "The slowest decay is 2D's; over the continuum rate: 1D {{ m.dimensions.streaming_rate_paper_1d | fmt(3) }}, 2D {{ m.dimensions.streaming_rate_paper_2d | fmt(3) }}, 3D {{ m.dimensions.streaming_rate_paper_3d | fmt(3) }} on lattices; the offset-averaged summed rate gives {{ m.dimensions.streaming_model_paper_1d | fmt(3) }}, {{ m.dimensions.streaming_model_paper_2d | fmt(3) }}, {{ m.dimensions.streaming_model_paper_3d | fmt(3) }}."
+  checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_double_hump_kernel_keeps_the_summed_rate_near_one"
+
+- id: streaming-drag-double-hump
+  section: dimensions
+  statement: "With the double-hump drag kernel the SPH drag relaxes streaming phases at the continuum rate in 1D, 2D and 3D (the suite's own claim: beyond the paper)."
+  paper: {value: null, text: "Not in the paper: Laibe & Price (2012a), D(q) ∝ q² f(q), ∫ D dV = 1"}
+  reference: threshold
+  threshold: 1.0
+  ours: dimensions.streaming_rate_worst_double_hump
+  compare: rel
+  tolerance: 0.02
+  tolerance_why: "As for the paper's kernel: the same runs, the same bar."
+  note: "Over the continuum rate on lattices: 1D {{ m.dimensions.streaming_rate_double_hump_1d | fmt(4) }}, 2D {{ m.dimensions.streaming_rate_double_hump_2d | fmt(4) }}, 3D {{ m.dimensions.streaming_rate_double_hump_3d | fmt(4) }}."
+  checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_double_hump_kernel_keeps_the_summed_rate_near_one"
+
+- id: dustywave-2d
+  section: dustywave-dims
+  statement: "In 2D the dusty wave moves at the exact finite-drag phase speed where h < c t_s, along an axis and along the lattice diagonal (the 1D bar of 2 %)."
+  paper: {value: null, text: "Not in the paper (1D only); the suite's 1D dispersion claim at 32 per wavelength"}
+  reference: zero
+  ours: dimensions.check_wave_phase_2d
+  compare: abs
+  tolerance: 0.02
+  tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  checked_in: "rule study_dustywave_dims; rule study_dimensions"
+
+- id: dustywave-3d
+  section: dustywave-dims
+  statement: "In 3D the dusty wave moves at the exact finite-drag phase speed where h < c t_s, along an axis and along the lattice diagonal (the 1D bar of 2 %)."
+  paper: {value: null, text: "Not in the paper (1D only); the suite's 1D dispersion claim at 32 per wavelength"}
+  reference: zero
+  ours: dimensions.check_wave_phase_3d
+  compare: abs
+  tolerance: 0.02
+  tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is √3 shorter, so it has √3 fewer kernel widths per wavelength."
+  checked_in: "rule study_dustywave_dims; rule study_dimensions"
+
+- id: dustywave-damping-2d-3d
+  section: dustywave-dims
+  statement: "In 2D and 3D the dusty wave is damped at the exact rate where h < c t_s (the 1D bar of 2 %)."
+  paper: {value: null, text: "Not in the paper (1D only)"}
+  reference: zero
+  ours: dimensions.check_wave_damping_3d
+  compare: abs
+  tolerance: 0.02
+  tolerance_why: "The 1D dispersion study's bar where h < c t_s."
+  note: "Worst run in 2D {{ m.dimensions.check_wave_damping_2d | fmt(2) }}, in 3D {{ m.dimensions.check_wave_damping_3d | fmt(2) }}."
+  checked_in: "rule study_dustywave_dims; rule study_dimensions"
+
+- id: resolution-criterion-2d-3d
+  section: dustywave-dims
+  statement: "Past the resolution criterion h = c t_s the two-fluid SPH wave is over-damped, in 2D and 3D as in 1D (Laibe & Price 2012a)."
+  paper: {value: null, text: "Not in the paper; the suite's 1D over-damping finding"}
+  reference: threshold
+  threshold: 0.02
+  ours: dimensions.check_overdamping_3d
+  compare: at_least
+  tolerance: 0
+  tolerance_why: "Over-damped means a damping error beyond the 2 % bar that holds where h < c t_s; the least over-damped run counts."
+  note: "At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D) the damping rate is {{ m.dimensions.check_overdamping_2d | fmt(3) }} (2D) and {{ m.dimensions.check_overdamping_3d | fmt(3) }} (3D) too high, relative."
+  checked_in: "rule study_dustywave_dims; rule study_dimensions"

@@ -1,0 +1,40 @@
+# Declared studies: one rule per study declaration, workflow/studies/<name>.yaml (read by
+# dustysph.workflow.declarations).  A declaration names the module that runs it (the generic
+# scene study by default), the case and runs, the files it writes and the report sections it
+# brings, so a new study - a new scene's - adds a declaration and changes no rule.
+
+from dustysph import paths
+
+DECLARED = wf.declarations()
+
+for _name, _decl in DECLARED.items():
+    _files = wf.declared_files(_decl)
+    REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
+
+    rule:
+        name:
+            f"study_{_name}"
+        input:
+            SOLVER,
+            _decl["inputs"],
+            [_decl["case"]] if "case" in _decl else [],
+            declaration=_decl["path"],
+            code="src/" + _decl["module"].replace(".", "/") + ".py",
+        output:
+            _files["metrics"],
+            [report_table(t, "study", "Declared studies") for t in _files["tables"]],
+            figure_outputs(_decl["outputs"]["figures"], "study", "Declared studies"),
+            digest=paths.rel(paths.digest_file(_name)),
+        params:
+            module=_decl["module"],
+        conda:
+            "../envs/dustysph.yaml"
+        log:
+            paths.rel(paths.log_file(f"study_{_name}")),
+        threads: 1
+        resources:
+            mem_mb=800,
+            runtime=10,
+        shell:
+            "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+            " python -m {params.module} --declaration {input.declaration} --out results > {log} 2>&1"
