@@ -30,7 +30,7 @@
 
 - id: factor-s-2d
   section: dimensions
-  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in two dimensions (the angular average of (r̂·v) r̂ is v/s)."
+  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in two dimensions (the angular average of (v·r) r/r² is v/s)."
   paper: {value: null, text: "Section 3: s_aj = s K W/(ρ̂_a ρ̂_j (r² + η²)), 's is the number of dimensions'"}
   reference: threshold
   threshold: 1.0
@@ -134,7 +134,7 @@
   statement: "In 2D and 3D the dusty wave is damped at the exact rate where h < c t_s (the 1D bar of 2 %)."
   paper: {value: null, text: "Not in the paper (1D only)"}
   reference: zero
-  ours: dimensions.check_wave_damping_3d
+  ours: dimensions.check_wave_damping_2d3d
   compare: abs
   tolerance: 0.02
   tolerance_why: "The 1D dispersion study's bar where h < c t_s."
@@ -147,7 +147,7 @@
   paper: {value: null, text: "Not in the paper; the suite's 1D over-damping finding"}
   reference: threshold
   threshold: 0.02
-  ours: dimensions.check_overdamping_3d
+  ours: dimensions.check_overdamping_2d3d
   compare: at_least
   tolerance: 0
   tolerance_why: "Over-damped means a damping error beyond the 2 % bar that holds where h < c t_s; the least over-damped run counts."

@@ -197,6 +197,7 @@ DECLARATION_SCHEMA = {
             "type": "object", "additionalProperties": False, "required": ["runs", "series", "ylabel"],
             "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
                            "series": {"type": "array", "items": _NAME, "minItems": 1},
+                           "once": {"type": "array", "items": _NAME},
                            "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
                            "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
         "config": {"type": "object"},
@@ -252,4 +253,7 @@ def declared_files(decl: dict) -> dict[str, list[str]]:
     out = decl["outputs"]
     return {"metrics": [paths.rel(paths.metrics_file(m)) for m in out["metrics"]],
             "tables": [paths.rel(paths.table_file(t)) for t in out["tables"]],
-            "figures": [paths.rel(paths.figure_file(f, ext=e)) for f in out["figures"] for e in ("svg", "csv")]}
+            "figures": [paths.rel(paths.figure_file(f, ext=e)) for f in out["figures"] for e in ("svg", "csv")],
+            "code": [paths.rel(Path("src", *decl["module"].split(".")).with_suffix(".py"))],
+            "digest": [paths.rel(paths.digest_file(decl["name"]))],
+            "log": [paths.rel(paths.log_file(f"study_{decl['name']}"))]}

@@ -1,10 +1,34 @@
+angular-momentum:
+  robust: true
+  verdict: reproduced
 centre-of-mass-limit:
+  robust: true
+  verdict: reproduced
+dustybox-continuum-rest:
+  robust: true
+  verdict: reproduced
+dustybox-exact-sph:
+  robust: true
+  verdict: reproduced
+dustywave-2d:
+  robust: true
+  verdict: reproduced
+dustywave-3d:
+  robust: true
+  verdict: not reproduced
+dustywave-damping-2d-3d:
   robust: true
   verdict: reproduced
 explicit-diverges:
   robust: true
   verdict: reproduced
 explicit-dt-ratio:
+  robust: true
+  verdict: reproduced
+factor-s-2d:
+  robust: true
+  verdict: reproduced
+factor-s-3d:
   robust: true
   verdict: reproduced
 generalisation-2d-3d:
@@ -31,6 +55,9 @@ perf-two-sweeps-tenfold-nn:
 perf-two-sweeps-tenfold-real:
   robust: false
   verdict: explained
+resolution-criterion-2d-3d:
+  robust: true
+  verdict: reproduced
 sed-bar-delta-v:
   robust: false
   verdict: explained
@@ -70,6 +97,12 @@ sed-theory-summation:
 sed-walls-at-rest:
   robust: false
   verdict: reproduced
+streaming-drag-double-hump:
+  robust: true
+  verdict: reproduced
+streaming-drag-paper-kernel:
+  robust: true
+  verdict: explained
 table1-anomaly-k0p1-t15:
   robust: true
   verdict: not reproduced

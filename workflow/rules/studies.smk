@@ -3,9 +3,8 @@
 # scene study by default), the case and runs, the files it writes and the report sections it
 # brings, so a new study - a new scene's - adds a declaration and changes no rule.
 
-from dustysph import paths
-
 DECLARED = wf.declarations()
+REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's section
 
 for _name, _decl in DECLARED.items():
     _files = wf.declared_files(_decl)
@@ -19,18 +18,18 @@ for _name, _decl in DECLARED.items():
             _decl["inputs"],
             [_decl["case"]] if "case" in _decl else [],
             declaration=_decl["path"],
-            code="src/" + _decl["module"].replace(".", "/") + ".py",
+            code=_files["code"],
         output:
             _files["metrics"],
             [report_table(t, "study", "Declared studies") for t in _files["tables"]],
             figure_outputs(_decl["outputs"]["figures"], "study", "Declared studies"),
-            digest=paths.rel(paths.digest_file(_name)),
+            digest=_files["digest"],
         params:
             module=_decl["module"],
         conda:
             "../envs/dustysph.yaml"
         log:
-            paths.rel(paths.log_file(f"study_{_name}")),
+            _files["log"],
         threads: 1
         resources:
             mem_mb=800,

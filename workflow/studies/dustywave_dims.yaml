@@ -30,7 +30,31 @@ report:
     title: "The dusty wave in 2D and 3D"
     paragraphs:
       - >-
-        Placeholder.
+        The periodic dusty wave of the dispersion study (θ_g = 0.99, ρ_d = 100, one wavelength in the box [0, 1]^s, the right-moving
+        eigenmode of the linear theory, velocities along the wave vector) is run in 2D and 3D with the wave vector along x and along
+        the lattice diagonal (k = 2π (1, 1[, 1]), a wavelength √s shorter), against the same exact dispersion relation: the linear
+        theory along k does not depend on the dimension. 2D uses 32 particles per side, 3D 12, both with h = 2Δx: at non-integer
+        h/Δx the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D
+        (at 32 per side, h/Δx = 1, 1.2, 1.5 give phase errors of a few to 13 %), and h = Δx has too few neighbours in 2D and 3D.
+        1D is run at the dispersion study's 32 per wavelength with h = Δx.
+      - >-
+        Where h < c t_s (K = 1, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},
+        {{ m.dustywave_dims.d2_axis_k1__h_over_c_ts | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k1__h_over_c_ts | fmt(2) }} in 1D, 2D,
+        3D) the phase speed is off by {{ m.dustywave_dims.d1_axis_k1__phase_speed_rel_error | fmt(2) }} (1D),
+        {{ m.dustywave_dims.d2_axis_k1__phase_speed_rel_error | fmt(2) }} and {{ m.dustywave_dims.d2_diagonal_k1__phase_speed_rel_error | fmt(2) }}
+        (2D, axis and diagonal), {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }} and
+        {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }} (3D), relative, and the damping rate by
+        {{ m.dustywave_dims.d1_axis_k1__damping_rate_rel_error | fmt(2) }}, {{ m.dustywave_dims.d2_axis_k1__damping_rate_rel_error | fmt(2) }},
+        {{ m.dustywave_dims.d2_diagonal_k1__damping_rate_rel_error | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k1__damping_rate_rel_error | fmt(2) }},
+        {{ m.dustywave_dims.d3_diagonal_k1__damping_rate_rel_error | fmt(2) }}. The 3D diagonal wave has √3 fewer kernel widths per
+        wavelength than the axis wave on the same 12³ lattice; it is the one run outside the 1D bar of 2 %.
+      - >-
+        Past the resolution criterion (K = 30, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k30__h_over_c_ts | fmt(2) }},
+        {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(2) }}) the wave is
+        over-damped in every dimension, as in 1D: the damping rate is {{ m.dustywave_dims.d1_axis_k30__damping_rate_rel_error | fmt(2) }},
+        {{ m.dustywave_dims.d2_axis_k30__damping_rate_rel_error | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k30__damping_rate_rel_error | fmt(2) }}
+        too high (relative; 2D diagonal {{ m.dustywave_dims.d2_diagonal_k30__damping_rate_rel_error | fmt(2) }}): the drag couples
+        velocities a kernel width apart, an effective viscosity that grows with h² K.
     tables:
       - path: results/tables/dustywave_dims_runs.csv
         caption: "The dusty wave in each dimension, along an axis and along the lattice diagonal: phase speed and damping rate against the exact dispersion relation, below (K = 1) and past (K = 30) the resolution criterion h = c t_s."

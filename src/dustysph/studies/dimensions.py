@@ -54,14 +54,15 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     names |= base.declare("summed_rate_lattice_{d}d", d=DIMS)
     names |= base.declare("summed_rate_without_s_{d}d", d=DIMS)
     names |= base.declare("check_{c}_{d}d", c=list(checks), d=DIMS)
+    names |= base.declare("check_{c}_2d3d", c=list(checks))
     names |= {"angular_momentum_drift_max", "angular_momentum_drift_max_where", "generalisation_2d3d",
               "generalisation_checks", "generalisation_mismatches", "h_over_dx"}
     return {"dimensions": names}
 
 
-def offset_curve(dim: int, kernel_name: str, offsets: np.ndarray) -> np.ndarray:
-    """The lattice summed rate at dust offsets (x, 1/2, 1/2, ...) spacings, h = H_OVER_DX dx."""
-    return np.array([theory.lattice_summed_rate([x] + [0.5] * (dim - 1), H_OVER_DX, dim, kernel_name)
+def offset_curve(dim: int, kernel_name: str, offsets: np.ndarray, transverse: float = 0.5) -> np.ndarray:
+    """The lattice summed rate at dust offsets (x, t, t, ...) spacings, t = ``transverse``, h = H_OVER_DX dx."""
+    return np.array([theory.lattice_summed_rate([x] + [transverse] * (dim - 1), H_OVER_DX, dim, kernel_name)
                      for x in offsets])
 
 
@@ -72,8 +73,12 @@ def theory_part(m: dict) -> pd.DataFrame:
     for k in KERNELS:
         for d in DIMS:
             rate = offset_curve(d, k, x)
-            rows += [{"dim": d, "kernel": k, "offset_x": float(o), "summed_rate": float(r),
-                      "summed_rate_without_s": float(r) / d} for o, r in zip(x, rate)]
+            for t in (0.5, 0.0) if d > 1 else (0.5,):
+                curve = rate if t == 0.5 else offset_curve(d, k, x, t)
+                rows += [{"dim": d, "kernel": k, "offset_transverse": t if d > 1 else None, "offset_x": float(o),
+                          "summed_rate": float(r), "summed_rate_without_s": float(r) / d} for o, r in zip(x, curve)]
+                if t == 0.0:
+                    rate = np.concatenate([rate, curve])  # the spread over both families of offsets
             m[f"summed_rate_{k}_{d}d_coincident"] = float(theory.lattice_summed_rate(0.0, H_OVER_DX, d, k))
             m[f"summed_rate_{k}_{d}d_half"] = float(theory.lattice_summed_rate(0.5, H_OVER_DX, d, k))
             m[f"summed_rate_{k}_{d}d_diagonal"] = float(theory.lattice_summed_rate([0.5] * d, H_OVER_DX, d, k))
@@ -107,6 +112,10 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
                 verdict_1d = passed
             elif passed != verdict_1d:
                 mismatches.append(f"{name} {d}D")
+        multi = [m[f"check_{name}_{d}d"] for d in (2, 3)]  # the worse of 2D and 3D
+        m[f"check_{name}_2d3d"] = None if None in multi else (max(multi) if check["expect"] == "within" else min(multi))
+        if None in multi:
+            m[f"check_{name}_2d3d__unmeasured"] = "a run of the check was not measured"
     m["generalisation_2d3d"] = len(mismatches)
     m["generalisation_checks"] = 2 * len(cfg["checks"])
     m["generalisation_mismatches"] = "; ".join(mismatches) if mismatches else "none"
@@ -147,14 +156,19 @@ def figure(curve: pd.DataFrame, out: Path) -> None:
     plt = base.mpl()
     fig, axes = plt.subplots(1, 3, figsize=base.WIDE, sharey=True)
     for ax, d in zip(axes, DIMS):
-        for k, style in (("paper", "-"), ("double_hump", "--")):
-            c = curve[(curve["dim"] == d) & (curve["kernel"] == k)]
-            ax.plot(c["offset_x"], c["summed_rate"], style, label=f"{k.replace('_', ' ')} kernel")
+        for k, color in (("paper", "C0"), ("double_hump", "C1")):
+            for t, style in ((0.5, "-"), (0.0, ":")):
+                c = curve[(curve["dim"] == d) & (curve["kernel"] == k)
+                          & ((curve["offset_transverse"] == t) if d > 1 else True)]
+                if c.empty or (d == 1 and t == 0.0):
+                    continue
+                ax.plot(c["offset_x"], c["summed_rate"], style, color=color,
+                        label=f"{k.replace('_', ' ')} kernel" + ("" if t == 0.5 else ", transverse offset 0"))
         ax.axhline(1.0, color="0.4", linewidth=0.6, label="continuum")
         ax.set_title(f"{d}D, h = {H_OVER_DX:g} Δx")
         ax.set_xlabel("dust offset along x [Δx]")
     axes[0].set_ylabel("summed drag rate / continuum")
-    base.figure_legend(fig, axes, ncol=3)
+    base.figure_legend(fig, axes, ncol=3)  # solid: the transverse offsets at 1/2 (the runs' lattices)
     base.save_figure(fig, paths.figure_file("dimensions_summed_rate", out))
 
 

@@ -84,12 +84,15 @@ def figure(decl: dict, name: str, measured: dict, out: Path) -> None:
     plt = base.mpl()
     fig, ax = plt.subplots(figsize=base.SINGLE)
     x_key = spec.get("x", "t")
-    for run in spec["runs"]:
+    for n, run in enumerate(spec["runs"]):
         fom = measured[run]
+        x = np.asarray(fom[x_key], dtype=float)
         for series in spec["series"]:
             y = np.array([np.nan if v is None else v for v in fom[series]], dtype=float)
-            ax.plot(np.asarray(fom[x_key], dtype=float), y, marker="." if series == spec["series"][0] else None,
-                    linestyle="-" if series == spec["series"][0] else "--", label=f"{run}: {series}")
+            ax.plot(x, y, marker=".", label=f"{run}: {series}")
+        for series in spec.get("once", []) if n == 0 else ():  # the same for every run (a theory curve)
+            y = np.array([np.nan if v is None else v for v in fom[series]], dtype=float)
+            ax.plot(x, y, linestyle="--", color="0.3", label=series)
     ax.set_xlabel(spec.get("xlabel", x_key))
     ax.set_ylabel(spec["ylabel"])
     ax.set_yscale(spec.get("yscale", "linear"))
