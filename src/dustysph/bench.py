@@ -71,9 +71,9 @@ import numpy as np
 from . import colouring, drag
 from .config import load_case
 from .integrators import drag_only_step
-from .layout import CASES
 from .model import DragModel, Model
 from .pairs import Box, cross_pairs, order_pairs
+from .paths import CASES
 from .state import Phase, State
 from .storage import ArrayPool, empty
 

@@ -38,6 +38,7 @@ class DragModel:
     fast     : use the compiled sweep when available
     threads  : threads of the colour-group sweep (order 'colour'); the result
                does not depend on it
+    kernel   : 'paper' (W and the eta clipping of (2.16) in (3.3)) or 'double_hump' (``drag.s_coefficients``)
     """
 
     K: float
@@ -49,6 +50,7 @@ class DragModel:
     sweep_dt: str = "split"
     fast: bool = True
     threads: int = 1
+    kernel: str = "paper"
 
 
 @dataclass(frozen=True)
@@ -259,7 +261,7 @@ class Model:
         else:
             pairs = order_pairs(pairs, d.order)
         s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
-                                out=self.pool.take(len(pairs)))
+                                kernel_name=d.kernel, out=self.pool.take(len(pairs)))
         if not np.isfinite(np.sum(s)):  # (a sum, not a mask: nothing as long as the pairs per step)
             bad = np.flatnonzero(~np.isfinite(s))
             if bad.size:
