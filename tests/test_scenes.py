@@ -22,7 +22,8 @@ RUNS = [(name, dim) for name, module in sorted(SCENES.items()) for dim in module
 
 def quick_case(name: str, dim: int):
     module = SCENES[name]
-    return load_case(CASES / f"{name}.yaml", {**module.QUICK, "domain.dim": dim})
+    extra = getattr(module, "QUICK_BY_DIM", {}).get(dim, {})  # e.g. the periodic axes of a 2D layer
+    return load_case(CASES / f"{name}.yaml", {**module.QUICK, **extra, "domain.dim": dim})
 
 
 def test_every_scene_follows_the_protocol():

@@ -153,3 +153,44 @@
   tolerance_why: "Over-damped means a damping error beyond the 2 % bar that holds where h < c t_s; the least over-damped run counts."
   note: "At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D) the damping rate is {{ m.dimensions.check_overdamping_2d | fmt(3) }} (2D) and {{ m.dimensions.check_overdamping_3d | fmt(3) }} (3D) too high, relative."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
+
+- id: layer-2d-delta-v
+  section: layer-2d
+  statement: "In 2D (a periodic x, walls in y) the relative velocity in the falling layer at t = 0.433 is that of (7.6) within 1 % (the 1D quality bar)."
+  paper: {value: null, text: "Section 7: ΔV = g (ρ_d − ρ_g) θ_g θ_d / K (7.6), 'close to 1.0' at t = 0.433 (1D)"}
+  reference: zero
+  ours: layer_2d.d2__delta_v_rel_error
+  compare: abs
+  tolerance: 0.01
+  tolerance_why: "The 1D claim's bar (sed-bar-delta-v): the layer's relative velocity is a mean over its interior, resolved to far better than 1 %."
+  note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the η clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %: the clipping's bias on the summed rate depends on the dimension."
+  checked_in: "rule study_layer_2d; tests/test_scenes.py"
+
+- id: layer-2d-gradient
+  section: layer-2d
+  statement: "In 2D the gas density gradient inside the falling layer at t = 0.161 is that of the pressure gradient (7.7) within 5 % (the 1D quality bar)."
+  paper: {value: 0.22, text: "Fig. 7: the gradient inside the layer is 0.22 against 0.20 from (7.7) (1D)"}
+  reference: zero
+  ours: layer_2d.d2__grad_inside_rel_error
+  compare: abs
+  tolerance: 0.05
+  tolerance_why: "The 1D claim's bar (sed-gradient-inside): a least-squares slope over the gas inside the layer."
+  note: "1D: {{ (100 * m.layer_2d.d1__grad_inside_rel_error) | fmt(2) }} %; 2D: {{ (100 * m.layer_2d.d2__grad_inside_rel_error) | fmt(2) }} %."
+  checked_in: "rule study_layer_2d"
+
+- id: two-streams-kernel
+  section: two-streams-kernels
+  statement: "The streaming phases of Fig. 1 relax at the rate the same drag gives phases nearly at rest (the same scheme, dt and lattices), with the paper's kernel."
+  paper: {value: null, text: "Section 5, Fig. 1: the streams relax to the common velocity; the paper does not compare the rate with the continuum's"}
+  reference: theory
+  theory: two_streams_kernels.rest_paper__decay_rate_over_continuum
+  ours: two_streams_kernels.stream_paper__decay_rate_over_continuum
+  compare: rel
+  tolerance: 0.02
+  tolerance_why: "Both runs share backward Euler's time error (2 % at b = 0.12): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
+  counterfactual:
+    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+    ours: two_streams_kernels.stream_dh__decay_rate_over_continuum
+    theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
+  note: "The 1D finding of the issue: after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
+  checked_in: "rule study_two_streams_kernels; tests/test_dimensions.py::test_streaming_phases_decay_more_slowly_with_the_papers_kernel"

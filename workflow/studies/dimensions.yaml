@@ -1,15 +1,15 @@
 # Two and three dimensions (issue 11): the factor s, the drag kernels, angular momentum, and the 1D
 # verdicts checked in 2D and 3D (dustysph.studies.dimensions). It reads the declared dimensional
-# studies (dustybox, dustywave_dims) and computes the lattice summed rates by theory code.
+# studies (dustybox, dustywave_dims, layer_2d) and computes the lattice summed rates by theory code.
 description: "The factor s of (3.3), the drag kernels' summed rates, angular momentum, and the 1D checks repeated in 2D and 3D."
 module: dustysph.studies.dimensions
-inputs: [results/metrics/dustybox.json, results/metrics/dustywave_dims.json]
+inputs: [results/metrics/dustybox.json, results/metrics/dustywave_dims.json, results/metrics/layer_2d.json]
 outputs:
   metrics: [dimensions]
   tables: [dimensions_summed_rate, dimensions_checks]
   figures: [dimensions_summed_rate]
 config:
-  reads: [dustybox, dustywave_dims]
+  reads: [dustybox, dustywave_dims, layer_2d]
   # Each check: a quantity measured in 1D, 2D and 3D with the tolerance of its 1D claim. "within": holds
   # when the worst run is within the tolerance of the target; "beyond": when every run is beyond it.
   checks:
@@ -56,6 +56,20 @@ config:
       tolerance: 0.02
       expect: beyond
       runs: {1d: [d1_axis_k30], 2d: [d2_axis_k30, d2_diagonal_k30], 3d: [d3_axis_k30]}
+    layer_delta_v:
+      what: "falling layer at t = 0.433: relative velocity in the layer against (7.6) (claim sed-bar-delta-v in 1D, bar 1 %)"
+      study: layer_2d
+      metric: delta_v_rel_error
+      tolerance: 0.01
+      expect: within
+      runs: {1d: [d1], 2d: [d2]}
+    layer_gradient:
+      what: "falling layer at t = 0.161: gas density gradient inside the layer against (7.7) (claim sed-gradient-inside in 1D, bar 5 %)"
+      study: layer_2d
+      metric: grad_inside_rel_error
+      tolerance: 0.05
+      expect: within
+      runs: {1d: [d1], 2d: [d2]}
 report:
   - id: dimensions
     title: "Two and three dimensions: the factor s, the drag kernels, angular momentum"
@@ -87,7 +101,8 @@ report:
       - >-
         *The 1D verdicts in 2D and 3D.* Each 1D check that has a counterpart in more dimensions is repeated there with the same
         tolerance (table): the dustybox at rest against the continuum and against its exact SPH solution, momentum, and the
-        dusty wave's phase speed and damping where h < c t_s and its over-damping past h = c t_s.
+        dusty wave's phase speed and damping where h < c t_s and its over-damping past h = c t_s, and the falling layer against
+        (7.6) and (7.7) (in 2D).
         {{ m.dimensions.generalisation_2d3d }} of the {{ m.dimensions.generalisation_checks }} 2D and 3D checks differ from
         1D ({{ m.dimensions.generalisation_mismatches }}). Nothing else in the solver changed for 2D and 3D: the dimension is
         data (`domain.dim`) from the case file to particles.csv.

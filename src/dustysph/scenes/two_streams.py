@@ -70,16 +70,27 @@ def metrics(case, setup, frames) -> dict:
     # Figures that cannot be measured are NaN in memory (what the studies test against) with the reason
     # beside them; summary.json writes them as null (io.json_safe).
     nan = np.full(t.size, np.nan)
-    interior_keys = ("v_gas_interior", "v_dust_interior", "v_gas_frozen", "v_dust_frozen", "relative_velocity_final")
+    interior_keys = ("v_gas_interior", "v_dust_interior", "v_gas_frozen", "v_dust_frozen", "relative_velocity_final",
+                     "decay_rate_over_continuum")
     if not (ig0.any() and id0.any()):
         why = f"no gas or no dust particle lies more than 2 kernel supports ({margin:.3g}) from both free ends"
-        out.update({k: (nan.tolist() if k != "relative_velocity_final" else float("nan")) for k in interior_keys})
+        out.update({k: (nan.tolist() if k not in ("relative_velocity_final", "decay_rate_over_continuum")
+                        else float("nan")) for k in interior_keys})
         out.update({f"{k}__unmeasured": why for k in interior_keys})
         return out
     vg = np.array([f[2].gas.v[ig0, 0].mean() for f in frames])
     vd = np.array([f[2].dust.v[id0, 0].mean() for f in frames])
     out.update({"v_gas_interior": vg.tolist(), "v_dust_interior": vd.tolist(),
                 "relative_velocity_final": float(vg[-1] - vd[-1])})
+    # The interior's mean decay rate over the run against the continuum's: log(dv/dv0) over -K(1/rhohat_g + 1/rhohat_d) t
+    dv0, dv1 = vg[0] - vd[0], vg[-1] - vd[-1]
+    if dv0 != 0.0 and dv1 / dv0 > 0.0 and t[-1] > 0.0:
+        out["decay_rate_over_continuum"] = float(-np.log(dv1 / dv0) / t[-1]
+                                                 / theory.two_fluid_relative_decay_rate(K, rh_g, rh_d))
+    else:
+        out["decay_rate_over_continuum"] = float("nan")
+        out["decay_rate_over_continuum__unmeasured"] = ("the interior relative velocity changed sign or vanished: "
+                                                        "no exponential decay to measure")
     ng = s0.gas.n
     frozen, why = frozen_velocities(setup, s0, t)
     if frozen is None:

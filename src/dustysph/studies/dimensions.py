@@ -53,7 +53,8 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     names |= base.declare("streaming_model_error_max_{k}", k=KERNELS)
     names |= base.declare("summed_rate_lattice_{d}d", d=DIMS)
     names |= base.declare("summed_rate_without_s_{d}d", d=DIMS)
-    names |= base.declare("check_{c}_{d}d", c=list(checks), d=DIMS)
+    for c, check in checks.items():
+        names |= {f"check_{c}_{d}" for d in check["runs"]}
     names |= base.declare("check_{c}_2d3d", c=list(checks))
     names |= {"angular_momentum_drift_max", "angular_momentum_drift_max_where", "generalisation_2d3d",
               "generalisation_checks", "generalisation_mismatches", "h_over_dx"}
@@ -90,10 +91,12 @@ def theory_part(m: dict) -> pd.DataFrame:
 
 def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
     """Each check in each dimension: value, tolerance, pass; and the count of 2D/3D verdicts unlike 1D's."""
-    rows, m, mismatches = [], {}, []
+    rows, m, mismatches, counted = [], {}, [], 0
     for name, check in cfg["checks"].items():
         verdict_1d = None
-        for d in DIMS:
+        dims = sorted(int(key[0]) for key in check["runs"])  # the dimensions the check has runs in
+        counted += len(dims) - 1
+        for d in dims:
             runs = check["runs"][f"{d}d"]
             values = [metrics[check["study"]][f"{r}__{check['metric']}"] for r in runs]
             if any(v is None for v in values):
@@ -112,12 +115,12 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
                 verdict_1d = passed
             elif passed != verdict_1d:
                 mismatches.append(f"{name} {d}D")
-        multi = [m[f"check_{name}_{d}d"] for d in (2, 3)]  # the worse of 2D and 3D
+        multi = [m[f"check_{name}_{d}d"] for d in dims if d > 1]  # the worse of 2D and 3D
         m[f"check_{name}_2d3d"] = None if None in multi else (max(multi) if check["expect"] == "within" else min(multi))
         if None in multi:
             m[f"check_{name}_2d3d__unmeasured"] = "a run of the check was not measured"
     m["generalisation_2d3d"] = len(mismatches)
-    m["generalisation_checks"] = 2 * len(cfg["checks"])
+    m["generalisation_checks"] = counted
     m["generalisation_mismatches"] = "; ".join(mismatches) if mismatches else "none"
     return pd.DataFrame(rows), m
 

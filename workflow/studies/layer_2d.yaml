@@ -1,0 +1,35 @@
+# The falling dust layer in 2D (issue 11, item 5): cases/sedimentation.yaml with a periodic x and the
+# walls in y, against (7.6) and (7.7), beside the same measurement in 1D (dustysph.scenes.sedimentation
+# through the generic scene study). The 2D strip keeps the paper's vertical resolution (100 gas
+# particles per column, 25 dust across the layer, h = 2 dp, dt = 0.001) so that it differs from the 1D
+# column only by the dimension; 0.12 wide (12 gas and 15 dust columns) is the narrowest periodic box
+# the kernel allows (its support 2h = 0.04 under half the width). The gradient is measured at the
+# paper's t = 0.161 (Fig. 7), the relative velocity at t = 0.433 (Fig. 5).
+description: "The falling dust layer in 1D and in a 2D strip (periodic x, walls in y) against (7.6) and (7.7)."
+case: cases/sedimentation.yaml
+runs:
+  d1: {output.every: 161, scene.gradient_time: 0.161}
+  d2: {domain.dim: 2, domain.xmin: "[0.0, 0.0]", domain.xmax: "[0.12, 1.0]", domain.periodic: "[true, false]",
+       output.every: 161, scene.gradient_time: 0.161}
+metrics: [delta_v_rel_error, delta_v_interior, delta_v_theory_interior, grad_inside, grad_inside_theory,
+          grad_inside_rel_error, grad_time, momentum_budget_rel, v_gas_layer, v_gas_theory_layer]
+table: [domain.dim, delta_v_interior, delta_v_theory_interior, delta_v_rel_error, grad_time, grad_inside,
+        grad_inside_theory, grad_inside_rel_error, momentum_budget_rel]
+report:
+  - id: layer-2d
+    title: "The falling dust layer in 2D"
+    paragraphs:
+      - >-
+        The layer test of section 7 in two dimensions: the same column (100 gas particles on cell centres, 25 dust particles across
+        0.6 ≤ y ≤ 0.8, h = 2 dp, c = 10, K = 10, g = 10 towards −y, rigid walls at y = 0 and 1 made of hydrostatic mirror ghosts)
+        repeated across a periodic x of width 0.12, started at rest. At t = 0.433 the relative velocity in the layer is
+        {{ m.layer_2d.d2__delta_v_interior | fmt(4) }} against {{ m.layer_2d.d2__delta_v_theory_interior | fmt(4) }} from (7.6),
+        {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} % (1D: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %,
+        which the η clipping of (2.16) explains there; the clipping's bias depends on the dimension). At t =
+        {{ m.layer_2d.d2__grad_time | fmt(3) }} the gas density gradient inside the layer is {{ m.layer_2d.d2__grad_inside | fmt(3) }}
+        against {{ m.layer_2d.d2__grad_inside_theory | fmt(3) }} from (7.7), {{ (100 * m.layer_2d.d2__grad_inside_rel_error) | fmt(2) }} %
+        (1D: {{ (100 * m.layer_2d.d1__grad_inside_rel_error) | fmt(2) }} %; the rest start is not yet in its terminal state). The
+        momentum budget along y (gravity and the walls' impulse) closes to {{ m.layer_2d.d2__momentum_budget_rel | fmt(2) }}.
+    tables:
+      - path: results/tables/layer_2d_runs.csv
+        caption: "The falling layer in 1D and in the 2D strip: the relative velocity at t = 0.433 against (7.6) and the gas density gradient inside the layer at t = 0.161 against (7.7)."

@@ -1,0 +1,30 @@
+# The two streams of Fig. 1 (K = 10, backward Euler, cases/two_streams.yaml) with both drag kernels,
+# streaming (the paper's Δv₀ = 1) and nearly at rest (Δv₀ = 2e-4, the same centre-of-mass velocity),
+# measured by the scene's own metrics (dustysph.scenes.two_streams) through the generic scene study.
+description: "The two streams of Fig. 1 with the paper's drag kernel and the double hump, streaming and nearly at rest."
+case: cases/two_streams.yaml
+runs:
+  stream_paper: {drag.kernel: paper}
+  stream_dh: {drag.kernel: double_hump}
+  rest_paper: {drag.kernel: paper, gas.v0: 1.0001, dust.v0: 0.9999}
+  rest_dh: {drag.kernel: double_hump, gas.v0: 1.0001, dust.v0: 0.9999}
+metrics: [decay_rate_over_continuum, relative_velocity_final, relative_velocity_continuum_final, momentum_drift]
+table: [drag.kernel, gas.v0, dust.v0, relative_velocity_final, relative_velocity_continuum_final, decay_rate_over_continuum,
+        momentum_drift]
+report:
+  - id: two-streams-kernels
+    title: "The two streams with both drag kernels"
+    paragraphs:
+      - >-
+        In the two streams of Fig. 1 (K = 10, backward Euler, 50 particles of each phase, the dust staggered half a spacing) the
+        interior's relative velocity after 15 steps is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }}
+        (from 1) where the continuum leaves {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }}:
+        over the run it decays at {{ m.two_streams_kernels.stream_paper__decay_rate_over_continuum | fmt(3) }}
+        of the continuum rate with the paper's kernel, {{ m.two_streams_kernels.stream_dh__decay_rate_over_continuum | fmt(3) }} with the
+        double hump. Nearly at rest (Δv₀ = 2×10⁻⁴) the two kernels give {{ m.two_streams_kernels.rest_paper__decay_rate_over_continuum | fmt(3) }}
+        and {{ m.two_streams_kernels.rest_dh__decay_rate_over_continuum | fmt(3) }}: the paper's kernel is right for phases at rest on
+        staggered lattices and slow for phases that slide through each other, as the dustybox shows in every dimension (at rest the
+        2 % deficit of both is backward Euler's, b = dt/t_s = 0.12 per step).
+    tables:
+      - path: results/tables/two_streams_kernels_runs.csv
+        caption: "The two streams of Fig. 1 with both drag kernels, streaming and nearly at rest: the interior relative velocity after 15 steps against the continuum, and the decay rate over the continuum's."
