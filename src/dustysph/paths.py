@@ -25,16 +25,24 @@ STUDY_DECLARATIONS = ROOT / "workflow" / "studies"  # <study>.yaml: what a decla
 PAPER_DATA = Path(__file__).resolve().parent / "data"  # the paper's reported numbers, labelled as such
 
 
+def tables_dir(results="results") -> Path:
+    return Path(results) / "tables"
+
+
+def figures_dir(results="results") -> Path:
+    return Path(results) / "figures"
+
+
 def metrics_file(stem: str, results="results") -> Path:
     return Path(results) / "metrics" / f"{stem}.json"
 
 
 def table_file(name: str, results="results") -> Path:
-    return Path(results) / "tables" / f"{name}.csv"
+    return tables_dir(results) / f"{name}.csv"
 
 
 def figure_file(name: str, results="results", ext: str = "svg") -> Path:
-    return Path(results) / "figures" / f"{name}.{ext}"
+    return figures_dir(results) / f"{name}.{ext}"
 
 
 def digest_file(name: str, results="results") -> Path:
@@ -47,6 +55,19 @@ def log_file(name: str, results="results") -> Path:
 
 def run_dir(case: str, variant: str, results="results") -> Path:
     return Path(results) / "runs" / case / variant
+
+
+def robustness_part(topic: str, part: str, results="results") -> Path:
+    """One part of a topic's robustness reruns, before ``merge`` joins them."""
+    return Path(results) / "robustness" / f"{topic}_{part}.json"
+
+
+def claims_file(results="results") -> Path:
+    return Path(results) / "claims.csv"
+
+
+def provenance_file(results="results") -> Path:
+    return Path(results) / "provenance.json"
 
 
 def rel(path) -> str:

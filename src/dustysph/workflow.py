@@ -90,7 +90,7 @@ def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None)
     over = {"drag.K": fmt_value(K), "drag.scheme": scheme, **{k: fmt_value(v) for k, v in (extra or {}).items()}}
     if explicit:
         over["drag.sweeps"] = "1"
-    return f"results/runs/two_streams/{variant_name(over)}/summary.json"
+    return str(paths.run_dir("two_streams", variant_name(over)) / "summary.json")
 
 
 def cases_to_check(config: dict):

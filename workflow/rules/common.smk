@@ -2,6 +2,7 @@
 # (Included on its own by tests/test_hardening_atomic.py: it needs no configuration.)
 import os
 
+from dustysph import paths
 from dustysph.chain import solver_sources
 from dustysph.paths import set_args
 
@@ -22,17 +23,17 @@ rule run_case:
         SOLVER,
         case="cases/{case}.yaml",
     output:
-        particles="results/runs/{case}/{variant}/particles.csv",
-        summary="results/runs/{case}/{variant}/summary.json",
+        particles=str(paths.run_dir("{case}", "{variant}") / "particles.csv"),
+        summary=str(paths.run_dir("{case}", "{variant}") / "summary.json"),
     params:
         sets=lambda wc: set_args(wc.variant),
-        out=lambda wc: f"results/runs/{wc.case}/{wc.variant}",
+        out=lambda wc: str(paths.run_dir(wc.case, wc.variant)),
     conda:
         "../envs/dustysph.yaml"
     group:
         "drag"  # seconds each; on a cluster one job with the drag studies (the drag tests are its only users)
     log:
-        "results/logs/run/{case}/{variant}.log",
+        str(paths.log_file("run/{case}/{variant}")),
     threads: 1
     resources:
         mem_mb=500,

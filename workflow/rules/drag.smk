@@ -11,11 +11,11 @@ TWO_STREAM_FIGURE_RUNS = [two_stream_run(K, s).replace("summary.json", "particle
                           for K in TS["figures"] for s in ("backward_euler", "two_stage")]
 
 REPORT_INPUTS += [
-    "results/metrics/table1.json",
-    "results/tables/table1.csv",
-    "results/tables/table1_hypotheses.csv",
-    "results/metrics/two_streams.json",
-    "results/tables/two_streams_K.csv",
+    str(paths.metrics_file("table1")),
+    str(paths.table_file("table1")),
+    str(paths.table_file("table1_hypotheses")),
+    str(paths.metrics_file("two_streams")),
+    str(paths.table_file("two_streams_K")),
 ] + figure_inputs(["table1"] + TWO_STREAM_FIGURES)
 
 # Figures are drawn from tables in a second or two: on a cluster, on the submitting node.
@@ -32,16 +32,16 @@ rule table1:
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/table1.py",
     output:
-        table=report_table("results/tables/table1.csv", "table1", "Drag only"),
-        hypotheses=report_table("results/tables/table1_hypotheses.csv", "table1", "Drag only"),
-        metrics="results/metrics/table1.json",
-        digest="results/digests/table1_run.json",
+        table=report_table(str(paths.table_file("table1")), "table1", "Drag only"),
+        hypotheses=report_table(str(paths.table_file("table1_hypotheses")), "table1", "Drag only"),
+        metrics=str(paths.metrics_file("table1")),
+        digest=str(paths.digest_file("table1_run")),
     conda:
         "../envs/dustysph.yaml"
     group:
         "drag"
     log:
-        "results/logs/table1.log",
+        str(paths.log_file("table1")),
     threads: 1
     resources:
         mem_mb=500,
@@ -52,15 +52,15 @@ rule table1:
 
 rule table1_figure:
     input:
-        "results/tables/table1.csv",
+        str(paths.table_file("table1")),
         code="src/dustysph/studies/table1.py",
     output:
         figure_outputs(["table1"], "table1", "Drag only"),
-        digest="results/digests/table1_figure.json",
+        digest=str(paths.digest_file("table1_figure")),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/table1_figure.log",
+        str(paths.log_file("table1_figure")),
     threads: 1
     resources:
         mem_mb=500,
@@ -77,9 +77,9 @@ rule two_streams_metrics:
         paper="src/dustysph/data/paper_drag.yaml",
         code="src/dustysph/studies/two_streams.py",
     output:
-        metrics="results/metrics/two_streams.json",
-        table=report_table("results/tables/two_streams_K.csv", "two_streams", "Drag only"),
-        digest="results/digests/two_streams_metrics.json",
+        metrics=str(paths.metrics_file("two_streams")),
+        table=report_table(str(paths.table_file("two_streams_K")), "two_streams", "Drag only"),
+        digest=str(paths.digest_file("two_streams_metrics")),
     params:
         config=wf.study_config(config, "drag", "two_streams"),
     conda:
@@ -87,7 +87,7 @@ rule two_streams_metrics:
     group:
         "drag"
     log:
-        "results/logs/two_streams_metrics.log",
+        str(paths.log_file("two_streams_metrics")),
     threads: 1
     resources:
         mem_mb=500,
@@ -103,13 +103,13 @@ rule two_streams_figures:
         code="src/dustysph/studies/two_streams.py",
     output:
         figure_outputs(TWO_STREAM_FIGURES, "two_streams", "Drag only"),
-        digest="results/digests/two_streams_figure.json",
+        digest=str(paths.digest_file("two_streams_figure")),
     params:
         config=wf.study_config(config, "drag", "two_streams"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/two_streams_figures.log",
+        str(paths.log_file("two_streams_figures")),
     threads: 1
     resources:
         mem_mb=500,

@@ -15,11 +15,11 @@ rule provenance:
         SOLVER,
         code="src/dustysph/studies/provenance.py",
     output:
-        "results/provenance.json",
+        str(paths.provenance_file()),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/provenance.log",
+        str(paths.log_file("provenance")),
     threads: 1
     resources:
         mem_mb=300,
@@ -36,11 +36,11 @@ rule claims:
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
         code="src/dustysph/claims.py",
     output:
-        report("results/claims.csv", caption="../report/claims.rst", category="Report"),
+        report(str(paths.claims_file()), caption="../report/claims.rst", category="Report"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/claims.log",
+        str(paths.log_file("claims")),
     threads: 1
     resources:
         mem_mb=300,
@@ -54,8 +54,8 @@ rule report:
     """Both reports from the same generated data: Jinja2 HTML and Typst PDF."""
     input:
         REPORT_INPUTS,
-        "results/claims.csv",
-        "results/provenance.json",
+        str(paths.claims_file()),
+        str(paths.provenance_file()),
         "report/report.yaml",
         "report/tables.yaml",
         "report/build.py",
@@ -69,7 +69,7 @@ rule report:
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/report.log",
+        str(paths.log_file("report")),
     threads: 1
     resources:
         mem_mb=1000,

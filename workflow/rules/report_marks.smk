@@ -1,5 +1,7 @@
 # How results are marked for `snakemake --report`: figures with the CSV of what they draw,
-# and the tables the report shows.  Captions: workflow/report/<caption>.rst.
+# and the tables the report shows.  Captions: workflow/report/<caption>.rst.  Paths: dustysph.paths.
+
+from dustysph import paths
 
 
 def figure_outputs(names, caption, category):
@@ -7,15 +9,15 @@ def figure_outputs(names, caption, category):
     workflow/report/, the figure's name as label), and the CSV of what it draws."""
     files = []
     for name in names:
-        files.append(report(f"results/figures/{name}.svg", caption=f"../report/{caption}.rst",
+        files.append(report(str(paths.figure_file(name)), caption=f"../report/{caption}.rst",
                             category=category, labels={"figure": name}))
-        files.append(f"results/figures/{name}.csv")
+        files.append(str(paths.figure_file(name, ext="csv")))
     return files
 
 
 def figure_inputs(names):
     """What the report reads of each figure: the SVG and its data CSV."""
-    return [f"results/figures/{name}.{ext}" for name in names for ext in ("svg", "csv")]
+    return [str(paths.figure_file(name, ext=ext)) for name in names for ext in ("svg", "csv")]
 
 
 def report_table(path, caption, category):

@@ -14,7 +14,7 @@ ROBUSTNESS_CASES = {
     "sedimentation": [config["sedimentation"]["case"]],
 }
 
-REPORT_INPUTS += expand("results/metrics/robustness_{topic}.json", topic=ROBUSTNESS_CODE)
+REPORT_INPUTS += expand(str(paths.metrics_file("robustness_{topic}")), topic=ROBUSTNESS_CODE)
 
 
 rule robustness_part:
@@ -25,8 +25,8 @@ rule robustness_part:
         lambda wc: ROBUSTNESS_CASES[wc.topic],
         code="src/dustysph/studies/robustness.py",
     output:
-        part="results/robustness/{topic}_{part}.json",
-        digest="results/digests/robustness_{topic}_{part}.json",
+        part=str(paths.robustness_part("{topic}", "{part}")),
+        digest=str(paths.digest_file("robustness_{topic}_{part}")),
     wildcard_constraints:
         topic="drag|waves|sedimentation",
         part="choices|refinement",
@@ -35,7 +35,7 @@ rule robustness_part:
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/robustness_{topic}_{part}.log",
+        str(paths.log_file("robustness_{topic}_{part}")),
     threads: 1
     resources:
         mem_mb=800,
@@ -49,11 +49,11 @@ rule robustness_part:
 rule robustness:
     """One topic's robustness metrics: its parts joined, checked against the declaration."""
     input:
-        expand("results/robustness/{{topic}}_{part}.json", part=("choices", "refinement")),
+        expand(str(paths.robustness_part("{{topic}}", "{part}")), part=("choices", "refinement")),
         code="src/dustysph/studies/robustness.py",
     output:
-        metrics="results/metrics/robustness_{topic}.json",
-        digest="results/digests/robustness_{topic}.json",
+        metrics=str(paths.metrics_file("robustness_{topic}")),
+        digest=str(paths.digest_file("robustness_{topic}")),
     wildcard_constraints:
         topic="drag|waves|sedimentation",
     params:
@@ -61,7 +61,7 @@ rule robustness:
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/robustness_{topic}.log",
+        str(paths.log_file("robustness_{topic}")),
     threads: 1
     resources:
         mem_mb=500,

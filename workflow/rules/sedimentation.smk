@@ -8,7 +8,7 @@ SED_CODE = [
     "src/dustysph/walls.py",
 ]
 SED_TABLES = [
-    f"results/tables/sedimentation_{name}.csv"
+    str(paths.table_file(f"sedimentation_{name}"))
     for name in ("runs", "summary", "frames", "series", "kynch", "profiles", "gradient")
 ]
 SED_FIGURES = [
@@ -16,9 +16,9 @@ SED_FIGURES = [
 ]
 
 REPORT_INPUTS += [
-    "results/metrics/sedimentation.json",
-    "results/metrics/sedimentation_walls.json",
-    "results/tables/sedimentation_summary.csv",
+    str(paths.metrics_file("sedimentation")),
+    str(paths.metrics_file("sedimentation_walls")),
+    str(paths.table_file("sedimentation_summary")),
 ] + figure_inputs(SED_FIGURES)
 
 localrules:
@@ -34,8 +34,8 @@ rule sedimentation_layer:
         paper="src/dustysph/data/paper_sedimentation.yaml",
     output:
         [report_table(t, "sedimentation_layer", "Dust layer") if t.endswith("_summary.csv") else t for t in SED_TABLES],
-        metrics="results/metrics/sedimentation.json",
-        digest="results/digests/sedimentation_layer.json",
+        metrics=str(paths.metrics_file("sedimentation")),
+        digest=str(paths.digest_file("sedimentation_layer")),
     params:
         config=wf.study_config(config, "sedimentation"),
     conda:
@@ -43,7 +43,7 @@ rule sedimentation_layer:
     group:
         "sedimentation"
     log:
-        "results/logs/sedimentation_layer.log",
+        str(paths.log_file("sedimentation_layer")),
     threads: 1
     resources:
         mem_mb=800,
@@ -59,9 +59,9 @@ rule sedimentation_walls:
         SOLVER,
         case=config["sedimentation"]["case"],
     output:
-        table="results/tables/sedimentation_walls.csv",
-        metrics="results/metrics/sedimentation_walls.json",
-        digest="results/digests/sedimentation_walls.json",
+        table=str(paths.table_file("sedimentation_walls")),
+        metrics=str(paths.metrics_file("sedimentation_walls")),
+        digest=str(paths.digest_file("sedimentation_walls")),
     params:
         config=wf.study_config(config, "sedimentation"),
     conda:
@@ -69,7 +69,7 @@ rule sedimentation_walls:
     group:
         "sedimentation"
     log:
-        "results/logs/sedimentation_walls.log",
+        str(paths.log_file("sedimentation_walls")),
     threads: 1
     resources:
         mem_mb=500,
@@ -82,17 +82,17 @@ rule sedimentation_figures:
     """Figs 4-7, the kinematic comparison, the gradient and the walls, from the tables only."""
     input:
         SED_TABLES,
-        "results/tables/sedimentation_walls.csv",
+        str(paths.table_file("sedimentation_walls")),
         code="src/dustysph/studies/sedimentation.py",
     output:
         figure_outputs(SED_FIGURES, "sedimentation_figures", "Dust layer"),
-        digest="results/digests/sedimentation_figure.json",
+        digest=str(paths.digest_file("sedimentation_figure")),
     params:
         config=wf.study_config(config, "sedimentation"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/sedimentation_figures.log",
+        str(paths.log_file("sedimentation_figures")),
     threads: 1
     resources:
         mem_mb=800,

@@ -12,10 +12,10 @@ WAVES_CODE = [
 WAVES_FIGURES = ["waves_fig3", "waves_pulse_speed", "waves_dispersion", "waves_overdamping"]
 
 REPORT_INPUTS += [
-    "results/metrics/waves.json",
-    "results/metrics/waves_dispersion.json",
-    "results/tables/waves_pulse_summary.csv",
-    "results/tables/waves_dispersion_summary.csv",
+    str(paths.metrics_file("waves")),
+    str(paths.metrics_file("waves_dispersion")),
+    str(paths.table_file("waves_pulse_summary")),
+    str(paths.table_file("waves_dispersion_summary")),
 ] + figure_inputs(WAVES_FIGURES)
 
 localrules:
@@ -30,11 +30,11 @@ rule waves_pulse:
         case=config["waves"]["pulse"]["case"],
         paper="src/dustysph/data/paper_waves.yaml",
     output:
-        metrics="results/metrics/waves.json",
-        table="results/tables/waves_pulse.csv",
-        summary=report_table("results/tables/waves_pulse_summary.csv", "waves_pulse", "Waves"),
-        profiles="results/tables/waves_fig3.csv",
-        digest="results/digests/waves_pulse.json",
+        metrics=str(paths.metrics_file("waves")),
+        table=str(paths.table_file("waves_pulse")),
+        summary=report_table(str(paths.table_file("waves_pulse_summary")), "waves_pulse", "Waves"),
+        profiles=str(paths.table_file("waves_fig3")),
+        digest=str(paths.digest_file("waves_pulse")),
     params:
         config=wf.study_config(config, "waves"),
     conda:
@@ -42,7 +42,7 @@ rule waves_pulse:
     group:
         "waves"
     log:
-        "results/logs/waves_pulse.log",
+        str(paths.log_file("waves_pulse")),
     threads: 1
     resources:
         mem_mb=600,
@@ -58,11 +58,11 @@ rule waves_dispersion:
         SOLVER,
         case=config["waves"]["dispersion"]["case"],
     output:
-        metrics="results/metrics/waves_dispersion.json",
-        table="results/tables/waves_dispersion.csv",
-        summary=report_table("results/tables/waves_dispersion_summary.csv", "waves_dispersion", "Waves"),
-        theory="results/tables/waves_dispersion_theory.csv",
-        digest="results/digests/waves_dispersion.json",
+        metrics=str(paths.metrics_file("waves_dispersion")),
+        table=str(paths.table_file("waves_dispersion")),
+        summary=report_table(str(paths.table_file("waves_dispersion_summary")), "waves_dispersion", "Waves"),
+        theory=str(paths.table_file("waves_dispersion_theory")),
+        digest=str(paths.digest_file("waves_dispersion")),
     params:
         config=wf.study_config(config, "waves"),
     conda:
@@ -70,7 +70,7 @@ rule waves_dispersion:
     group:
         "waves"
     log:
-        "results/logs/waves_dispersion.log",
+        str(paths.log_file("waves_dispersion")),
     threads: 1
     resources:
         mem_mb=600,
@@ -82,19 +82,19 @@ rule waves_dispersion:
 rule waves_figures:
     """The wave figures, drawn from the tables alone (restyling reruns no simulation)."""
     input:
-        "results/tables/waves_pulse.csv",
-        "results/tables/waves_fig3.csv",
-        "results/tables/waves_dispersion.csv",
-        "results/tables/waves_dispersion_theory.csv",
+        str(paths.table_file("waves_pulse")),
+        str(paths.table_file("waves_fig3")),
+        str(paths.table_file("waves_dispersion")),
+        str(paths.table_file("waves_dispersion_theory")),
         paper="src/dustysph/data/paper_waves.yaml",
         code="src/dustysph/studies/waves.py",
     output:
         figure_outputs(WAVES_FIGURES, "waves_figures", "Waves"),
-        digest="results/digests/waves_figures.json",
+        digest=str(paths.digest_file("waves_figures")),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/waves_figures.log",
+        str(paths.log_file("waves_figures")),
     threads: 1
     resources:
         mem_mb=600,

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .. import chain
+from .. import chain, paths
 from ..config import apply_override, read_case_file, validate
 from ..io import atomic_write_bytes
 from ..paths import PAPER_DATA
@@ -326,7 +326,7 @@ def write_metrics(out, stem: str, metrics: dict, declared: set[str]) -> None:
     if nulls - reasons or reasons - names:
         raise RuntimeError(f"metrics '{stem}': a null needs a reason and a reason a name "
                            f"({sorted(nulls - reasons)[:5]}, {sorted(reasons - names)[:5]})")
-    write_json(Path(out) / "metrics" / f"{stem}.json", m)
+    write_json(paths.metrics_file(stem, out), m)
 
 
 # ---------------------------------------------------------------- run outputs and digests

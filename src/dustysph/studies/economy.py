@@ -30,6 +30,7 @@ import pandas as pd
 import yaml
 
 from ..claims import load_claims
+from .. import paths
 from ..paths import CASES
 from ..runner import simulate
 from . import base, frozen
@@ -166,9 +167,9 @@ def run_study(cfg: dict, out: Path) -> dict:
                            **({k: cheapest[k] for k in ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust",
                                                           "steps", "dt", "wall_seconds")} if cheapest
                               else {"resolution": "none passes"})})
-    base.write_csv(out / "tables" / "economy_cases.csv", pd.DataFrame(listing))
-    base.write_csv(out / "tables" / "economy_trials.csv", pd.DataFrame(trials))
-    base.write_csv(out / "tables" / "economy_cheapest.csv", pd.DataFrame(cheap_rows))
+    base.write_csv(paths.table_file("economy_cases", out), pd.DataFrame(listing))
+    base.write_csv(paths.table_file("economy_trials", out), pd.DataFrame(trials))
+    base.write_csv(paths.table_file("economy_cheapest", out), pd.DataFrame(cheap_rows))
     m["cases"] = [r["case"] for r in listing]
     m["wall_seconds_all_cases"] = float(sum(r["wall_seconds"] for r in listing))
     for entry in cfg["cases"]:

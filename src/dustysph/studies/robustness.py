@@ -34,6 +34,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .. import paths
 from . import base, sedimentation, table1, two_streams, waves
 
 TOPICS = ("drag", "waves", "sedimentation")
@@ -180,7 +181,7 @@ def run_sedimentation(config: dict, part: str) -> dict:
 
 
 def part_path(out: Path, topic: str, part: str) -> Path:
-    return Path(out) / "robustness" / f"{topic}_{part}.json"
+    return paths.robustness_part(topic, part, out)
 
 
 def main(argv=None) -> int:

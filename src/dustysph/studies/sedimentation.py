@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import kernel
+from .. import kernel, paths
 from ..scenes import sedimentation as scene
 from ..theory import sedimentation as theory
 from . import base
@@ -287,20 +287,20 @@ def run_layer(cfg: dict, out: Path) -> dict:
     L = compute_layer(cfg)
     M, rows, case0, kyn = L["metrics"], L["rows"], L["case0"], L["kyn"]
     base.write_metrics(out, "sedimentation", M, declared_metrics({"sedimentation": cfg})["sedimentation"])
-    base.write_csv(out / "tables" / "sedimentation_runs.csv", pd.DataFrame(rows))
+    base.write_csv(paths.table_file("sedimentation_runs", out), pd.DataFrame(rows))
     summary = pd.DataFrame(rows)[SUMMARY_COLUMNS]
     numeric = summary.select_dtypes("number").columns
     summary[numeric] = summary[numeric].apply(lambda col: [float(f"{v:.4g}") for v in col])
-    base.write_csv(out / "tables" / "sedimentation_summary.csv", summary)
-    base.write_csv(out / "tables" / "sedimentation_frames.csv", pd.concat(L["frames_rows"], ignore_index=True))
-    base.write_csv(out / "tables" / "sedimentation_series.csv", pd.DataFrame(L["series_rows"]))
-    base.write_csv(out / "tables" / "sedimentation_kynch.csv", L["kyn_table"])
+    base.write_csv(paths.table_file("sedimentation_summary", out), summary)
+    base.write_csv(paths.table_file("sedimentation_frames", out), pd.concat(L["frames_rows"], ignore_index=True))
+    base.write_csv(paths.table_file("sedimentation_series", out), pd.DataFrame(L["series_rows"]))
+    base.write_csv(paths.table_file("sedimentation_kynch", out), L["kyn_table"])
     t_prof, th_dv, th_k = kyn["profile"]
     th = case0["dust.theta"]
-    base.write_csv(out / "tables" / "sedimentation_profiles.csv",
+    base.write_csv(paths.table_file("sedimentation_profiles", out),
                    pd.DataFrame({"x": kyn["x"], "t_kinematic": t_prof, "constant_dv": th_dv / th,
                                  "constant_k": th_k / th}))
-    base.write_csv(out / "tables" / "sedimentation_gradient.csv", pd.concat(L["grad_rows"], ignore_index=True))
+    base.write_csv(paths.table_file("sedimentation_gradient", out), pd.concat(L["grad_rows"], ignore_index=True))
     return M
 
 
@@ -504,7 +504,7 @@ def run_walls(cfg: dict, out: Path) -> dict:
     M, series = compute_walls(cfg)
     base.write_metrics(out, "sedimentation_walls", M,
                        declared_metrics({"sedimentation": cfg})["sedimentation_walls"])
-    base.write_csv(out / "tables" / "sedimentation_walls.csv", pd.concat(series, ignore_index=True))
+    base.write_csv(paths.table_file("sedimentation_walls", out), pd.concat(series, ignore_index=True))
     return M
 
 
@@ -540,7 +540,7 @@ def compute_walls(cfg: dict, names=None, extra: dict | None = None):
 
 def figures(cfg: dict, out: Path) -> None:
     plt = base.mpl()
-    tables, figs = out / "tables", out / "figures"
+    tables, figs = paths.tables_dir(out), paths.figures_dir(out)
     fr = pd.read_csv(tables / "sedimentation_frames.csv")
     se = pd.read_csv(tables / "sedimentation_series.csv")
     ky = pd.read_csv(tables / "sedimentation_kynch.csv")

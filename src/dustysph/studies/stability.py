@@ -37,7 +37,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from .. import drag
+from .. import drag, paths
 from ..pairs import order_pairs
 from ..runner import simulate
 from ..theory import drag as theory
@@ -204,10 +204,10 @@ def drag_study(cfg: dict, out: Path) -> dict:
     m3, same = same_dt(cfg["same_dt"])
     m = {**m1, **m2, **{f"same_dt_{k}": v for k, v in m3.items()}}
     m.update(robustness(cfg))
-    base.write_csv(out / "tables" / "stability_explicit_bisection.csv", boundary)
-    base.write_csv(out / "tables" / "stability_two_stage_one_pair.csv", amp)
-    base.write_csv(out / "tables" / "stability_two_stage_oscillation.csv", osc)
-    base.write_csv(out / "tables" / "stability_same_dt_K1000.csv", same)
+    base.write_csv(paths.table_file("stability_explicit_bisection", out), boundary)
+    base.write_csv(paths.table_file("stability_two_stage_one_pair", out), amp)
+    base.write_csv(paths.table_file("stability_two_stage_oscillation", out), osc)
+    base.write_csv(paths.table_file("stability_same_dt_K1000", out), same)
     for key in [k for k, v in m.items() if isinstance(v, float) and not np.isfinite(v)]:
         if key.startswith("same_dt_") and key.endswith("_error"):
             base.unmeasured(m, key, "the run diverged: no error against the exact solution")
@@ -244,7 +244,7 @@ def courant_study(cfg: dict, out: Path) -> dict:
                                                     / min(m[f"K{K:g}_implicit_courant_limit"],
                                                           m[f"K{K:g}_drag_limit_courant"]))
     m["bisection_resolution"] = c["courant_hi"] / 2 ** c["bisections"]
-    base.write_csv(out / "tables" / "stability_courant.csv", pd.DataFrame(rows))
+    base.write_csv(paths.table_file("stability_courant", out), pd.DataFrame(rows))
     base.write_metrics(out, "stability_courant", m,
                        declared_metrics({"performance": {"stability": cfg}})["stability_courant"])
     return m

@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import drag
+from .. import drag, paths
 from ..theory import drag as theory
 from . import base, frozen
 
@@ -254,8 +254,8 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
 def run_study(cfg: dict, out: Path) -> dict:
     m1, inf = infinite_drag(cfg)
     m2, sat = satisfactory(cfg)
-    base.write_csv(out / "tables" / "sweeps_infinite_drag.csv", inf)
-    base.write_csv(out / "tables" / "sweeps_satisfactory.csv", sat)
+    base.write_csv(paths.table_file("sweeps_infinite_drag", out), inf)
+    base.write_csv(paths.table_file("sweeps_satisfactory", out), sat)
     m = {**m1, **m2}
     m.update(robustness(cfg, m))
     for key, value in list(m.items()):

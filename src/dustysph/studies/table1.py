@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .. import paths
 from ..config import CaseError
 from . import base
 
@@ -297,7 +298,7 @@ def centre_of_mass_limit(case_path, extra: dict) -> dict:
 
 def figure(out: Path) -> None:
     plt = base.mpl()
-    table = pd.read_csv(out / "tables" / "table1.csv")
+    table = pd.read_csv(paths.table_file("table1", out))
     fig, axes = plt.subplots(1, 3, figsize=(base.TEXT_WIDTH, 2.75))
     for ax, (k, sub) in zip(axes, table.groupby("K")):
         n = sub["t/dt"]
@@ -322,7 +323,7 @@ def figure(out: Path) -> None:
                         label="paper 0.000, drawn at 5e-4" if col == "paper_exact" else None)
     axes[0].set_ylabel("dust velocity v_j (v_j(0) = 1)")
     base.figure_legend(fig, axes, ncol=4)
-    base.save_figure(fig, out / "figures" / "table1.svg")
+    base.save_figure(fig, paths.figure_file("table1", out))
 
 
 def main(argv=None) -> int:
@@ -334,8 +335,8 @@ def main(argv=None) -> int:
 
     def run():
         table, hyps, metrics = compute(Path(a.case))
-        base.write_csv(a.out / "tables" / "table1.csv", table)
-        base.write_csv(a.out / "tables" / "table1_hypotheses.csv", hyps)
+        base.write_csv(paths.table_file("table1", a.out), table)
+        base.write_csv(paths.table_file("table1_hypotheses", a.out), hyps)
         base.write_metrics(a.out, "table1", metrics, declared_metrics()["table1"])
 
     if a.action == "run":

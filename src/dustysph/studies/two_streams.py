@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 import scipy.sparse.linalg as spla
 
-from .. import drag
+from .. import drag, paths
 from ..paths import variant_name
 from ..pairs import cross_pairs
 from ..runner import summary
@@ -235,7 +235,7 @@ def figure(runs: Path, out: Path, config: dict) -> None:
                     ax.set_xlabel("x")
             axes[row][0].set_ylabel("velocity v")
         fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
-        base.save_figure(fig, out / "figures" / f"two_streams_K{K}.svg")
+        base.save_figure(fig, paths.figure_file(f"two_streams_K{K}", out))
 
 
 def main(argv=None) -> int:
@@ -252,7 +252,7 @@ def main(argv=None) -> int:
     def metrics():
         m = compute(*_read(a.runs, cfg), cfg)
         base.write_metrics(a.out, "two_streams", m, declared_metrics(full)["two_streams"])
-        base.write_csv(a.out / "tables" / "two_streams_K.csv", table(m, cfg))
+        base.write_csv(paths.table_file("two_streams_K", a.out), table(m, cfg))
 
     if a.action == "metrics":
         return base.study_main("two_streams_metrics", a.out, metrics)

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .. import paths
 from ..theory import waves as theory
 from . import base
 from . import waves_linear as lin
@@ -252,15 +253,15 @@ def run_pulse(config: dict, out: Path) -> dict:
     rows += [r for r in L_rows if r["box_length"] != L0]
 
     table = pd.DataFrame(rows).drop(columns=["unmeasured"])
-    base.write_csv(out / "tables" / "waves_pulse.csv", table)
+    base.write_csv(paths.table_file("waves_pulse", out), table)
     summary = table[["label", "theta_g", "h_over_dx", "box_length", "amplitude", "h_over_c_ts", "c_infinite_drag",
                      "speed_linear_theory", "speed_sph_linear", "speed", "speed_right", "speed_left"]]
-    base.write_csv(out / "tables" / "waves_pulse_summary.csv", summary.rename(columns={
+    base.write_csv(paths.table_file("waves_pulse_summary", out), summary.rename(columns={
         "label": "run", "theta_g": "θ_g", "h_over_dx": "h/Δx", "box_length": "L", "amplitude": "A/c0",
         "h_over_c_ts": "h/(c t_s)", "c_infinite_drag": "(7.2)", "speed_linear_theory": "exact linear",
         "speed_sph_linear": "linearised SPH", "speed": "SPH run", "speed_right": "right half",
         "speed_left": "left half"}))
-    base.write_csv(out / "tables" / "waves_fig3.csv", pd.DataFrame(fig3))
+    base.write_csv(paths.table_file("waves_fig3", out), pd.DataFrame(fig3))
 
     # The open question: which parameters give the paper's numbers?
     st = paper["stated_parameters"]
@@ -443,10 +444,10 @@ def run_dispersion(config: dict, out: Path) -> dict:
             r["label"] = res["label"]
             rows.append(r)
     table = pd.DataFrame(rows)
-    base.write_csv(out / "tables" / "waves_dispersion.csv", table)
+    base.write_csv(paths.table_file("waves_dispersion", out), table)
     summary = table[["label", "K", "h_over_c_ts", "phase_speed_exact", "phase_speed_sph_linear", "phase_speed",
                      "damping_rate_exact", "damping_rate_sph_linear", "damping_rate", "damping_rel_error"]]
-    base.write_csv(out / "tables" / "waves_dispersion_summary.csv", summary.rename(columns={
+    base.write_csv(paths.table_file("waves_dispersion_summary", out), summary.rename(columns={
         "label": "resolution", "h_over_c_ts": "h/(c t_s)", "phase_speed_exact": "c exact",
         "phase_speed_sph_linear": "c linearised SPH", "phase_speed": "c SPH run", "damping_rate_exact": "γ exact",
         "damping_rate_sph_linear": "γ linearised SPH", "damping_rate": "γ SPH run",
@@ -477,7 +478,7 @@ def run_dispersion(config: dict, out: Path) -> dict:
         sm = [lin.drag_smoothed_wave(theory.WaveMedium(m0.c0, m0.theta_g, m0.rho_g, m0.rho_d, K), k, h) for K in Kg]
         th[f"phase_speed_smoothed_{res['label']}"] = [s["phase_speed"] for s in sm]
         th[f"damping_rate_smoothed_{res['label']}"] = [s["damping_rate"] for s in sm]
-    base.write_csv(out / "tables" / "waves_dispersion_theory.csv", pd.DataFrame(th))
+    base.write_csv(paths.table_file("waves_dispersion_theory", out), pd.DataFrame(th))
 
     bar = cfg["quality_bar_rel"]
     metrics = {"K": [float(K) for K in cfg["K"]], "wavenumber": k, "t_end": cfg["t_end"],
@@ -621,10 +622,10 @@ def strongest_resolved_K(cfg: dict, res: dict) -> float:
 
 def figures(out: Path) -> None:
     plt = base.mpl()
-    pulse = pd.read_csv(out / "tables" / "waves_pulse.csv")
-    fig3 = pd.read_csv(out / "tables" / "waves_fig3.csv")
-    disp = pd.read_csv(out / "tables" / "waves_dispersion.csv")
-    th = pd.read_csv(out / "tables" / "waves_dispersion_theory.csv")
+    pulse = pd.read_csv(paths.table_file("waves_pulse", out))
+    fig3 = pd.read_csv(paths.table_file("waves_fig3", out))
+    disp = pd.read_csv(paths.table_file("waves_dispersion", out))
+    th = pd.read_csv(paths.table_file("waves_dispersion_theory", out))
 
     # Fig. 3 regenerated
     fig, axes = plt.subplots(2, 1, figsize=(base.TEXT_WIDTH, 4.4), sharex=True)
@@ -648,7 +649,7 @@ def figures(out: Path) -> None:
     axes[1].set_xlabel("x")
     axes[0].text(0.01, 0.95, "dots: gas, x: dust, dashed: exact linear theory", transform=axes[0].transAxes,
                  fontsize=7, va="top")
-    base.save_figure(fig, out / "figures" / "waves_fig3.svg")
+    base.save_figure(fig, paths.figure_file("waves_fig3", out))
 
     # pulse speed against h/dx and against h / (c t_s)
     cons = pulse[pulse.label.str.startswith("consistent_h") | (pulse.label == "consistent")]
@@ -677,7 +678,7 @@ def figures(out: Path) -> None:
     a2.set_ylabel("pulse speed / c0")
     a2.set_title(f"h = {first['consistent'].h_over_dx:g} Δx")
     a2.legend()
-    base.save_figure(fig, out / "figures" / "waves_pulse_speed.svg")
+    base.save_figure(fig, paths.figure_file("waves_pulse_speed", out))
 
     # dispersion curves
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(base.TEXT_WIDTH, 5.2), sharex=True)
@@ -704,7 +705,7 @@ def figures(out: Path) -> None:
     a2.set_ylabel("damping rate γ (1/time)")
     a2.set_xlabel("drag coefficient K")
     base.figure_legend(fig, (a1, a2), ncol=2)
-    base.save_figure(fig, out / "figures" / "waves_dispersion.svg")
+    base.save_figure(fig, paths.figure_file("waves_dispersion", out))
 
     # over-damping: relative damping error against h / (c t_s)
     fig, ax = plt.subplots(figsize=(base.TEXT_WIDTH, 3.3))
@@ -722,7 +723,7 @@ def figures(out: Path) -> None:
     ax.set_ylabel("|γ_SPH / γ_exact − 1|")
     ax.set_title("dotted: linearised SPH operator (no time stepping); dashed: drag-smoothed theory")
     ax.legend()
-    base.save_figure(fig, out / "figures" / "waves_overdamping.svg")
+    base.save_figure(fig, paths.figure_file("waves_overdamping", out))
 
 
 PULSE_METRICS = (
