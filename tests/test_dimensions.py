@@ -241,3 +241,24 @@ def test_box_of_the_pair_search_is_none_without_periodic_axes():
     assert isinstance(full, Box) and np.allclose(full.length, 1.0)
     brute = brute_force_pairs(np.zeros((1, 2)), np.array([[0.95, 0.0]]), 0.1, full)
     assert len(brute) == 1
+
+
+# -- the falling layer in 2D --------------------------------------------------------------------------------
+
+def test_the_2d_layer_is_the_same_in_every_column():
+    """A periodic x, walls in y: every gas column starts as every other (the SPH sums (2.10) see the same dust),
+    and the horizontal average of the dust field integrates to the layer's mass per unit width."""
+    from dustysph.scenes import sedimentation as scene
+
+    case = load_case(CASES / "sedimentation.yaml", {"domain.dim": 2, "domain.xmin": "[0.0, 0.0]",
+                                                    "domain.xmax": "[0.2, 1.0]", "domain.periodic": "[true, false]",
+                                                    "gas.n": 50, "time.t_end": 0.0})
+    setup = case.scene.build(case)
+    g = setup.state.gas
+    cols = g.theta.reshape(10, 50)  # axis 0 (x) slowest
+    assert np.abs(cols - cols[0]).max() < 1e-12 and cols.min() < 1.0
+    assert setup.model.box is not None and setup.model.boundary.axis == 1
+    X = np.linspace(0.3, 1.0, 7001)
+    y_d = 0.6 + (np.arange(25) + 0.5) * 0.008
+    prof = scene.layer_profile(X, y_d, np.full(25, 0.001 * 1000.0 * 0.008), 0.04, 2)
+    assert abs(np.trapezoid(prof, X) - 0.2 * 0.001 * 1000.0) < 1e-9  # theta_d rho_d times the layer's thickness

@@ -51,6 +51,8 @@ g M_d V / c^2 (M_d the layer's mass per unit area, V its speed).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
@@ -191,15 +193,27 @@ def dust_theta_field(x, dust: Phase, h, rho_d, box=None):
 
 
 def projected_kernel(y, h, dim):
-    """The kernel integrated over the dim - 1 horizontal axes, a function of the vertical offset y:
-    W itself in 1D; int W(sqrt(x^2 + y^2)) dx in 2D (the field of a uniform row of particles,
-    per unit mass and length).  By quadrature on 4001 points over the support."""
+    """The kernel integrated over the horizontal axes, a function of the vertical offset y: W itself in
+    1D; int W(sqrt(x^2 + y^2)) dx in 2D (the field of a uniform row of particles, per unit mass and
+    length).  From a table of q = |y|/h over the support (``_projected_table``), linearly interpolated."""
     y = np.asarray(y, dtype=float)
     if dim == 1:
         return kernel.W(np.abs(y), h, 1)
-    u = np.linspace(-kernel.SUPPORT * h, kernel.SUPPORT * h, 4001)
-    r = np.sqrt(u[None, :] ** 2 + y.reshape(-1, 1) ** 2)
-    return np.trapezoid(kernel.W(r, h, dim), u, axis=1).reshape(y.shape)
+    q, table = _projected_table(dim)
+    return np.interp(np.abs(y) / h, q, table, right=0.0) * kernel.SIGMA[dim] / h
+
+
+@functools.lru_cache(maxsize=None)
+def _projected_table(dim: int, points: int = 2001):
+    """(q, F(q)) with F(q) = int f(sqrt(u^2 + q^2)) du over the support, f the M4 spline (2D: W = sigma f / h^2,
+    so the row's field is sigma F(|y|/h) / h).  Trapezoidal rule on 4001 points in u."""
+    if dim != 2:
+        raise ValueError("the projected kernel is tabulated for 2D layers")
+    q = np.linspace(0.0, kernel.SUPPORT, points)
+    u = np.linspace(-kernel.SUPPORT, kernel.SUPPORT, 4001)
+    r = np.sqrt(u[None, :] ** 2 + q[:, None] ** 2)
+    f = kernel.W(r, 1.0, 2) / kernel.SIGMA[2]
+    return q, np.trapezoid(f, u, axis=1)
 
 
 def layer_profile(X, y_d, m_d_per_area, h, dim):
