@@ -397,11 +397,14 @@ def expand_includes(manifest, manifest_path: Path):
                 raise BuildError(f"{path}: must hold a list of sections")
             out.extend(included)
         elif isinstance(entry, dict) and set(entry) == {"declared"}:
+            found = []
             for path in sorted((manifest_path.parent / str(entry["declared"])).glob("*.yaml")):
                 declaration = load_yaml(path)
                 if not isinstance(declaration, dict) or not isinstance(declaration.get("report"), list):
                     raise BuildError(f"{path}: a study declaration needs a list of sections under 'report'")
-                out.extend(declaration["report"])
+                found.append((declaration.get("order", 0), path.stem, declaration["report"]))
+            for _, _, sections in sorted(found, key=lambda f: (f[0], f[1])):  # by 'order', then name
+                out.extend(sections)
         else:
             out.append(entry)
     return {**manifest, "sections": out}

@@ -97,7 +97,7 @@ def report_texts():
     for entry in manifest["sections"]:
         if "declared" in entry:
             sections = [s for p in sorted((ROOT / "report" / entry["declared"]).glob("*.yaml"))
-                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]
+                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]  # any order will do
         else:
             sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
         for s in sections:

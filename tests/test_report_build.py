@@ -278,3 +278,15 @@ def test_fragile_and_refuted_claims_are_read_first():
     assert claims[4].extras == [("Robustness", "h: not reproduced"), ("Convergence", "dt: 1.02")]
     old = build.Report("t", [], [build.Section(1, "s", "S", [], claims=[_claim("x", "reproduced")])], [], [], [])
     assert not old.robustness_known and old.claims[0].extras == [] and not old.claims[0].fragile
+
+
+def test_declared_studies_bring_their_sections_in_order(tmp_path):
+    """A manifest entry {declared: FOLDER} takes the report sections of every study declaration there,
+    by their 'order', then by name (docs/adding-a-scene.md)."""
+    (tmp_path / "studies").mkdir()
+    for name, order in (("b_study", 1), ("a_study", 2), ("c_study", 1)):
+        (tmp_path / "studies" / f"{name}.yaml").write_text(
+            f"order: {order}\ndescription: x\nreport:\n  - {{id: {name}, title: {name}}}\n", encoding="utf-8")
+    manifest = {"title": "t", "introduction": [], "sections": [{"id": "first", "title": "f"}, {"declared": "studies"}]}
+    out = build.expand_includes(manifest, tmp_path / "report.yaml")
+    assert [s["id"] for s in out["sections"]] == ["first", "b_study", "c_study", "a_study"]

@@ -186,6 +186,7 @@ DECLARATION_SCHEMA = {
     "required": ["description", "report"],
     "properties": {
         "description": {"type": "string", "minLength": 1},
+        "order": {"type": "integer", "description": "where its report sections go among the declared ones (then by name)"},
         "module": {"type": "string", "pattern": r"^dustysph\.studies\.[a-z0-9_]+$"},
         "case": {"type": "string"},
         "inputs": {"type": "array", "items": {"type": "string"}},

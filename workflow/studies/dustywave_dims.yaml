@@ -9,6 +9,7 @@
 # kernel support 2h = 4 dx is under half the box. Larger resolutions: `snakemake --config` cannot
 # change a declaration; edit gas.n/dust.n below (e.g. 64 in 2D, 24 in 3D), which only costs time.
 # t_end = 0.4 (0.4 of a period): the phase and the decay are fitted over 21 frames (2D) and 9 (3D).
+order: 2                 # its report section's place among the declared studies
 description: "The dusty wave in 1D, 2D and 3D, along an axis and obliquely, below and past the resolution criterion h = c t_s."
 case: cases/dustywave.yaml
 runs:
