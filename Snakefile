@@ -25,6 +25,7 @@ configfile: "workflow/config/waves.yaml"
 configfile: "workflow/config/sedimentation.yaml"
 configfile: "workflow/config/performance.yaml"
 configfile: "workflow/config/robustness.yaml"
+configfile: "workflow/config/studies.yaml"
 
 
 include: "workflow/rules/config.smk"

@@ -145,8 +145,9 @@ def cases_to_check(config: dict):
         for name, over in variations.items():
             yield case, {**base, **over}, f"{where}.{name}"
     for name, decl in declarations().items():
-        for run, over in decl.get("runs", {}).items():
-            yield decl["case"], over, f"study {name}.runs.{run}"
+        for key in ("runs", "large_runs"):
+            for run, over in decl.get(key, {}).items():
+                yield decl["case"], over, f"study {name}.{key}.{run}"
 
 
 def undefined_variations(config: dict) -> list[str]:
@@ -192,6 +193,7 @@ DECLARATION_SCHEMA = {
         "inputs": {"type": "array", "items": {"type": "string"}},
         "runs": {"type": "object", "minProperties": 1, "additionalProperties": _SETS,
                  "propertyNames": {"pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}},
+        "large_runs": {"type": "object", "additionalProperties": _SETS},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
         "figures": {"type": "object", "additionalProperties": {
@@ -212,8 +214,12 @@ DECLARATION_SCHEMA = {
 SCENE_STUDY = "dustysph.studies.scene"
 
 
-def load_declaration(path) -> dict:
-    """One study declaration, validated, with its outputs filled in; a problem is a one-line ValueError."""
+def load_declaration(path, large: bool = False) -> dict:
+    """One study declaration, validated, with its outputs filled in; a problem is a one-line ValueError.
+
+    ``large``: the runs of ``large_runs`` (larger resolutions, the workflow's ``--config
+    'studies={large: true}'``) replace the runs of the same label, so every metric keeps its name.
+    """
     from .config import CaseError, parse_yaml
 
     path = Path(path)
@@ -226,7 +232,12 @@ def load_declaration(path) -> dict:
     if errors:
         where = ".".join(map(str, errors[0].absolute_path)) or "(top level)"
         raise ValueError(f"{path}: {where}: {errors[0].message}")
+    extra = sorted(set(doc.get("large_runs", {})) - set(doc.get("runs", {})))
+    if extra:
+        raise ValueError(f"{path}: large_runs: '{extra[0]}' replaces no run of the same label")
     doc = dict(doc, name=path.stem, path=paths.rel(path))
+    if large:
+        doc["runs"] = {run: doc.get("large_runs", {}).get(run, over) for run, over in doc.get("runs", {}).items()}
     doc.setdefault("module", SCENE_STUDY)
     doc.setdefault("inputs", [])
     out = dict(doc.get("outputs", {}))

@@ -2,6 +2,8 @@
 # dustysph.workflow.declarations).  A declaration names the module that runs it (the generic
 # scene study by default), the case and runs, the files it writes and the report sections it
 # brings, so a new study - a new scene's - adds a declaration and changes no rule.
+# `snakemake --config 'studies={large: true}'` runs each declaration's large_runs (larger resolutions)
+# in place of the runs of the same label (workflow/config/studies.yaml).
 
 DECLARED = wf.declarations()
 REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's section
@@ -26,6 +28,7 @@ for _name, _decl in DECLARED.items():
             digest=_files["digest"],
         params:
             module=_decl["module"],
+            large="--large" if config["studies"]["large"] else "",
         conda:
             "../envs/dustysph.yaml"
         log:
@@ -36,4 +39,4 @@ for _name, _decl in DECLARED.items():
             runtime=10,
         shell:
             "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-            " python -m {params.module} --declaration {input.declaration} --out results > {log} 2>&1"
+            " python -m {params.module} --declaration {input.declaration} {params.large} --out results > {log} 2>&1"

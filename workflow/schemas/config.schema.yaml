@@ -5,7 +5,7 @@ description: >-
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
 additionalProperties: false
-required: [drag, waves, sedimentation, performance, robustness]
+required: [drag, waves, sedimentation, performance, robustness, studies]
 
 $defs:
   case: {type: string, pattern: "^cases/[A-Za-z0-9_]+\\.yaml$"}
@@ -241,3 +241,10 @@ properties:
           layer: {$ref: "#/$defs/variations"}
           runs: {type: object, additionalProperties: {type: array, items: {$ref: "#/$defs/slug"}}}
           walls: {type: array, items: {$ref: "#/$defs/slug"}}
+  studies:
+    description: "The declared studies (workflow/studies/*.yaml): large runs each one's large_runs in place of its runs."
+    type: object
+    additionalProperties: false
+    required: [large]
+    properties:
+      large: {type: boolean}

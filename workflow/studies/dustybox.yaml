@@ -5,7 +5,8 @@
 # in 3D (8 per side), and the same number of particles per kernel volume in 1D and 2D (32 and 16 per
 # side keep the runs at about a second each). Larger lattices do not change what is measured: on a
 # perfect lattice every particle sees the same neighbourhood at any size, and the jittered runs
-# measure the spread of the summed rate, which is a property of the jitter, not of the box.
+# measure the spread of the summed rate, which is a property of the jitter, not of the box. The issue's
+# 32^2 and 12^3 lattices: large_runs, run with `snakemake --cores 2 --config 'studies={large: true}'`.
 # "rest": the dust moves at 1e-4 (its displacement over the run is 1e-4 of a spacing: the particles'
 # arrangement is frozen); "stream": at 1 (the dust streams 8 to 30 spacings through the gas: the drag
 # averages over the arrangements). The angular-momentum runs (am_*) are free jittered clouds
@@ -48,6 +49,23 @@ runs:
   am_d3_two_stage: {domain.dim: 3, gas.n: 5, dust.n: 5, domain.periodic: false, layout.jitter: 0.3, dust.v0: [1.0, 0.5, 0.25], drag.scheme: two_stage, time.steps: 10, time.t_end: null}
   am_d3_exact_be: {domain.dim: 3, gas.n: 5, dust.n: 5, domain.periodic: false, layout.jitter: 0.3, dust.v0: [1.0, 0.5, 0.25], drag.scheme: exact_be, time.steps: 10, time.t_end: null}
   am_d3_exact: {domain.dim: 3, gas.n: 5, dust.n: 5, domain.periodic: false, layout.jitter: 0.3, dust.v0: [1.0, 0.5, 0.25], drag.scheme: exact, time.steps: 10, time.t_end: null}
+large_runs:
+  d2_jitter_rest_dh: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0e-4, drag.kernel: double_hump, layout.jitter: 0.3}
+  d2_jitter_rest_paper: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0e-4, drag.kernel: paper, layout.jitter: 0.3}
+  d2_jitter_stream_dh: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.kernel: double_hump, layout.jitter: 0.3}
+  d2_jitter_stream_paper: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.kernel: paper, layout.jitter: 0.3}
+  d2_lattice_rest_dh: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0e-4, drag.kernel: double_hump}
+  d2_lattice_rest_paper: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0e-4, drag.kernel: paper}
+  d2_lattice_stream_dh: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.kernel: double_hump}
+  d2_lattice_stream_paper: {domain.dim: 2, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.kernel: paper}
+  d3_jitter_rest_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0e-4, drag.kernel: double_hump, layout.jitter: 0.3}
+  d3_jitter_rest_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0e-4, drag.kernel: paper, layout.jitter: 0.3}
+  d3_jitter_stream_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: double_hump, layout.jitter: 0.3}
+  d3_jitter_stream_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: paper, layout.jitter: 0.3}
+  d3_lattice_rest_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0e-4, drag.kernel: double_hump}
+  d3_lattice_rest_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0e-4, drag.kernel: paper}
+  d3_lattice_stream_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: double_hump}
+  d3_lattice_stream_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: paper}
 metrics: [decay_rate_over_continuum, summed_rate, summed_rate_without_s, summed_rate_spread, frozen_max_deviation,
           relative_displacement, momentum_drift, angular_momentum_drift]
 table: [domain.dim, layout.jitter, dust.v0, drag.kernel, drag.scheme, decay_rate_over_continuum, summed_rate,

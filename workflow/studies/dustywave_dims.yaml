@@ -6,8 +6,9 @@
 # exact); 2D at 32 per wavelength and 3D at 12, both with h = 2 dx, the one kernel width at which the
 # staggered lattices do not couple the phases (measured in 2D at 32 per wavelength: h/dx = 1.0, 1.2,
 # 1.5, 2.0 give phase errors of -2.9, +7.4, -13, -0.25 %). 12 per side is the smallest 3D lattice whose
-# kernel support 2h = 4 dx is under half the box. Larger resolutions: `snakemake --config` cannot
-# change a declaration; edit gas.n/dust.n below (e.g. 64 in 2D, 24 in 3D), which only costs time.
+# kernel support 2h = 4 dx is under half the box. Larger resolutions (64 per side in 2D, 24 in 3D: the
+# diagonal 3D wave at the 2D resolution per wavelength, about 15 minutes): large_runs, run with
+# `snakemake --cores 2 --config 'studies={large: true}'`.
 # t_end = 0.4 (0.4 of a period): the phase and the decay are fitted over 21 frames (2D) and 9 (3D).
 order: 2                 # its report section's place among the declared studies
 description: "The dusty wave in 1D, 2D and 3D, along an axis and obliquely, below and past the resolution criterion h = c t_s."
@@ -22,6 +23,11 @@ runs:
   d3_axis_k1: {domain.dim: 3, gas.n: 12, dust.n: 12, kernel.h_factor: 2.0, drag.K: 1, time.t_end: 0.4, output.every: 2}
   d3_diagonal_k1: {domain.dim: 3, gas.n: 12, dust.n: 12, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 2}
   d3_axis_k30: {domain.dim: 3, gas.n: 12, dust.n: 12, kernel.h_factor: 2.0, drag.K: 30, time.t_end: 0.4, output.every: 2}
+large_runs:
+  d2_axis_k1: {domain.dim: 2, gas.n: 64, dust.n: 64, kernel.h_factor: 2.0, drag.K: 1, time.t_end: 0.4, output.every: 4}
+  d2_diagonal_k1: {domain.dim: 2, gas.n: 64, dust.n: 64, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 4}
+  d3_axis_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, time.t_end: 0.4, output.every: 2}
+  d3_diagonal_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 2}
 metrics: [phase_speed_rel_error, damping_rate_rel_error, h_over_c_ts, phase_speed, phase_speed_exact, damping_rate,
           damping_rate_exact, max_error_v_gas]
 table: [domain.dim, scene.direction, gas.n, kernel.h_factor, drag.K, h_over_c_ts, phase_speed, phase_speed_exact,

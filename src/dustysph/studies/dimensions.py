@@ -179,6 +179,7 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.dimensions")
     p.add_argument("--declaration", default="workflow/studies/dimensions.yaml", type=Path)
     p.add_argument("--out", default="results", type=Path)
+    p.add_argument("--large", action="store_true", help="accepted for the workflow's rule; no runs here")
     a = p.parse_args(argv)
     decl = load_declaration(a.declaration)
 

@@ -116,8 +116,9 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies.scene")
     p.add_argument("--declaration", required=True, type=Path)
     p.add_argument("--out", default="results", type=Path)
+    p.add_argument("--large", action="store_true", help="the declaration's large_runs in place of its runs")
     a = p.parse_args(argv)
-    decl = load_declaration(a.declaration)
+    decl = load_declaration(a.declaration, large=a.large)
     return base.study_main(decl["name"], a.out, lambda: run_study(decl, a.out))
 
 
