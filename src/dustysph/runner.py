@@ -254,8 +254,8 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
 
     A cost model, not a measurement: seconds per step measured on the
     development machine (2 shared cores, numba present), within a factor of
-    about 2 of the runs it was fitted to: drag_only 1e-4 + 3e-8 n + 1e-8 u,
-    predictor_corrector 8e-4 + 6e-7 n + 1e-8 u (n particles, u pair updates
+    about 2 of the runs it was fitted to: drag_only 1e-4 + 3e-8 n + 1e-8 u + 2.5e-7 p,
+    predictor_corrector 8e-4 + 6e-7 n + 1e-8 u + 1.5e-6 p (n particles, p gas-dust pairs, u pair updates
     per step: two_streams 0.10 ms at n = 100, 9.1 ms at 1e5; waves 0.75 ms at
     200, 7.3 ms at 1e4); the explicit scheme 2.5e-8 per pair and substep;
     exact_be 4e-7 per unknown and (1 + substeps); exact ``drag.exact_seconds``
@@ -268,9 +268,12 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     sweeps = d.sweeps if d is not None else 0
     updates = sweeps * n_pairs
     if setup.stepper == "drag_only":
-        per_step = 1e-4 + 3e-8 * n + 1e-8 * updates
+        # + the pair search and the coefficients, about 2.5e-7 s per gas-dust pair (the dustybox in 3D)
+        per_step = 1e-4 + 3e-8 * n + 1e-8 * updates + 2.5e-7 * n_pairs
     else:
-        per_step = 8e-4 + 6e-7 * n + 1e-8 * updates
+        # + the pressure, viscosity and continuity sums over the pair lists, about 1.5e-6 s per gas-dust pair
+        # and step (measured on the dusty wave in 2D and 3D, where h = 2 dx gives 50 and 270 neighbours)
+        per_step = 8e-4 + 6e-7 * n + 1e-8 * updates + 1.5e-6 * n_pairs
     scheme = 0.0
     if d is not None and n_pairs:
         k = n * model.dim

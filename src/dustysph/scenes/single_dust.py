@@ -60,8 +60,14 @@ def frozen_matrix(setup, state):
 def metrics_seconds(case, setup) -> float:
     """Estimated seconds of the frozen exact solution in ``metrics`` (for ``runner.estimate_seconds``)."""
     st, m = setup.state, setup.model
-    pairs = m.gas_dust_pairs(st.gas.x, st.dust.x) if st.gas.n and st.dust.n else ()
-    return drag.exact_seconds((st.gas.n + st.dust.n) * m.dim, 4 * len(pairs) * m.dim**2)
+    if not (st.gas.n and st.dust.n and m.drag is not None):
+        return 0.0
+    unknowns = (st.gas.n + st.dust.n) * m.dim
+    if unknowns <= drag.DENSE_EXACT_MAX:
+        return drag.exact_seconds(unknowns, 0)
+    # expm_multiply: its cost grows with ||A t||_1 over the run, from the initial pairs
+    A = frozen_matrix(setup, st)
+    return drag.exact_seconds(unknowns, A.nnz, drag.expm_cost(A, setup.dt * setup.steps))
 
 
 def frozen_velocities(setup, state, times):

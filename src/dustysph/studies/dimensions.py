@@ -114,7 +114,8 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
             if d == 1:
                 verdict_1d = passed
             elif passed != verdict_1d:
-                mismatches.append(f"{name} {d}D")
+                say = {True: "holds", False: "fails", None: "unmeasured"}
+                mismatches.append(f"{name} {d}D (1D {say[verdict_1d]}, {d}D {say[passed]})")
         multi = [m[f"check_{name}_{d}d"] for d in dims if d > 1]  # the worse of 2D and 3D
         m[f"check_{name}_2d3d"] = None if None in multi else (max(multi) if check["expect"] == "within" else min(multi))
         if None in multi:
