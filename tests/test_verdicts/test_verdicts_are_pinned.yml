@@ -34,6 +34,12 @@ factor-s-3d:
 generalisation-2d-3d:
   robust: true
   verdict: not reproduced
+layer-2d-delta-v:
+  robust: true
+  verdict: not reproduced
+layer-2d-gradient:
+  robust: true
+  verdict: reproduced
 momentum-conservation:
   robust: true
   verdict: reproduced
@@ -142,6 +148,9 @@ two-streams-k10:
 two-streams-k1000:
   robust: true
   verdict: reproduced
+two-streams-kernel:
+  robust: true
+  verdict: explained
 two-streams-two-stage:
   robust: false
   verdict: explained
