@@ -156,7 +156,7 @@ def one_pair(seed: int, beta: float, sweeps: int) -> Config:
 # e^-beta (exact), but their solves round with the condition number ~ beta:
 # the error is about n/beta + beta eps, so they are tested at beta = 1e6
 # (exact_be) and 60 (exact, e^-60 ~ 1e-26; expm_multiply's cost grows with beta).
-INFINITE = {"backward_euler": 1e12, "two_stage": 1e12, "exact_be": 1e6, "exact": 60.0}
+INFINITE = {"backward_euler": 1e12, "two_stage": 1e12, "exponential": 1e12, "exact_be": 1e6, "exact": 60.0}
 
 
 @pytest.mark.parametrize("scheme", [s for s in drag.SCHEMES if s != "explicit"])
@@ -369,3 +369,74 @@ def test_whole_run_fast_and_reference_agree(scheme):
         finals.append(np.concatenate([state.gas.v.ravel(), state.dust.v.ravel()]))
     updates = setup.steps * case["drag.sweeps"] * 8  # steps x sweeps x (pairs of one particle, at most 8 here)
     np.testing.assert_allclose(finals[0], finals[1], rtol=0, atol=8 * EPS * updates * 1.5)
+
+
+# -- the remedies beyond the paper (issue 14) -----------------------------------------------------
+# Reconstruction offsets chi (the pair's relative velocity is x - chi), alternating sweeps (the order
+# ``symmetric``) and the drag law (2.14) change how large each pair's impulse is, never its form:
+# equal, opposite, along r.  So linear momentum, and in 2D and 3D angular momentum about the origin
+# (r_aj x r_aj = 0), are conserved to round-off whatever the offsets, the order or the law.
+
+
+def angular_momentum(cfg, v_g, v_d) -> np.ndarray:
+    def L(x, m, v):
+        if x.shape[1] == 2:
+            return np.array([(m * (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0])).sum()])
+        return (m[:, None] * np.cross(x, v)).sum(0)
+    return L(cfg.x_g, cfg.m_g, v_g) + L(cfg.x_d, cfg.m_d, v_d)
+
+
+def _assert_conserved(cfg, v_g, v_d, work):
+    p0, p1 = momentum(cfg.m_g, cfg.v_g, cfg.m_d, cfg.v_d), momentum(cfg.m_g, v_g, cfg.m_d, v_d)
+    scale = max(abs_momentum(cfg.m_g, cfg.v_g, cfg.m_d, cfg.v_d), abs_momentum(cfg.m_g, v_g, cfg.m_d, v_d))
+    assert np.all(np.isfinite(v_g)) and np.all(np.isfinite(v_d))
+    assert np.abs(p1 - p0).max() <= 8 * EPS * work * scale
+    if cfg.dim > 1:  # sum m |r| |v|, the scale of r x v (positions within 1.5 h of the origin)
+        size = 1.5 * H * np.sqrt(cfg.dim)
+        l0, l1 = angular_momentum(cfg, cfg.v_g, cfg.v_d), angular_momentum(cfg, v_g, v_d)
+        assert np.abs(l1 - l0).max() <= 8 * EPS * work * size * scale
+
+
+@pytest.mark.parametrize("scheme", PAIRWISE)
+@SETTINGS
+@given(cfg=configs(), seed=st.integers(0, 2**32 - 1), alternate=st.booleans())
+def test_reconstruction_and_symmetric_sweeps_conserve_momentum(scheme, cfg, seed, alternate):
+    """Any offsets chi (here random, of the size of the pairs' x itself), forward or alternating sweeps."""
+    x = np.einsum("pd,pd->p", cfg.v_g[cfg.pairs.i] - cfg.v_d[cfg.pairs.j], cfg.pairs.dx)
+    chi = np.random.default_rng(seed).normal(size=x.size) * (np.abs(x).max() + 1e-300)
+    v_g, v_d = drag.implicit_drag(scheme, cfg.pairs, cfg.s(), cfg.m_g, cfg.m_d, cfg.v_g, cfg.v_d, cfg.dt,
+                                  cfg.sweeps, chi=chi, alternate=alternate)
+    _assert_conserved(cfg, v_g, v_d, cfg.work(scheme))
+
+
+@pytest.mark.parametrize("scheme", drag.LAW_SCHEMES["quadratic"])
+@SETTINGS
+@given(cfg=configs(max_kdt=4.0), alternate=st.booleans())
+def test_the_quadratic_law_conserves_momentum(scheme, cfg, alternate):
+    """(2.14): s holds the coefficient at |dv| = 1 (any positive number will do for the invariant)."""
+    assume(scheme == "backward_euler" or cfg.K * cfg.dt < 1.0)  # explicit Euler: within its stability
+    v_g, v_d = drag.implicit_drag(scheme, cfg.pairs, cfg.s(), cfg.m_g, cfg.m_d, cfg.v_g, cfg.v_d, cfg.dt,
+                                  cfg.sweeps, alternate=alternate and scheme != "explicit", law="quadratic")
+    _assert_conserved(cfg, v_g, v_d, cfg.work(scheme))
+
+
+@pytest.mark.parametrize("scheme", [*PAIRWISE, "quadratic"])
+@SETTINGS
+@given(cfg=configs(max_kdt=6.0), seed=st.integers(0, 2**32 - 1), alternate=st.booleans())
+def test_compiled_remedies_agree_with_the_python_loop(scheme, cfg, seed, alternate):
+    """Offsets, alternating sweeps and the law (2.14) by the compiled loop and by the oracle."""
+    code = drag.QUADRATIC_BE if scheme == "quadratic" else drag.PAIRWISE[scheme]
+    x = np.einsum("pd,pd->p", cfg.v_g[cfg.pairs.i] - cfg.v_d[cfg.pairs.j], cfg.pairs.dx)
+    chi = np.random.default_rng(seed).normal(size=x.size) * np.abs(x).max()
+    args = (cfg.pairs.i, cfg.pairs.j, cfg.pairs.dx, cfg.s(), cfg.m_g, cfg.m_d, cfg.v_g, cfg.v_d, cfg.dt,
+            cfg.sweeps, code)
+    fast = drag.pairwise_sweeps(*args, fast=True, chi=chi, alternate=alternate)
+    ref = drag.pairwise_sweeps_python(*args, chi, alternate)
+    # offsets kick the pairs apart as well as together: the velocities' scale is that of the result too
+    scale = max(np.abs(cfg.v_g).max(), np.abs(cfg.v_d).max(), np.abs(ref[0]).max(), np.abs(ref[1]).max())
+    degree = max(np.bincount(cfg.pairs.i).max(), np.bincount(cfg.pairs.j).max())
+    tol = 8 * EPS * cfg.sweeps * degree * scale
+    if cfg.dim == 1:  # the same arithmetic in the same order: bit for bit
+        assert np.array_equal(fast[0], ref[0]) and np.array_equal(fast[1], ref[1])
+    np.testing.assert_allclose(fast[0], ref[0], rtol=0, atol=tol)
+    np.testing.assert_allclose(fast[1], ref[1], rtol=0, atol=tol)

@@ -146,7 +146,8 @@ def is_proper(i: np.ndarray, j: np.ndarray, colour: np.ndarray) -> bool:
 
 
 def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
-    """n sweeps of (3.7)-(3.9) (scheme 0) or (4.7)-(4.10) (scheme 1), one colour group at a time.
+    """n sweeps of (3.7)-(3.9) (scheme 0), (4.7)-(4.10) (scheme 1) or the exact pair update (scheme 2,
+    ``drag.exponential_factor``), one colour group at a time.
 
     The pairs (i, j, dx, s) must be in colour order with group boundaries
     ``bounds`` (see :func:`colour_groups`).  Within a group no particle
@@ -157,6 +158,8 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
     association order, so the arithmetic is the same).  Pure numpy.
     Returns new arrays.
     """
+    from . import drag
+
     dim = dx.shape[1]
     flat = dim == 1  # 1D: flat arrays, no broadcasting over a length-1 axis
     v_g = np.array(v_g, dtype=float)
@@ -176,6 +179,10 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
         if scheme == 0:
             beta = h * (ma + mj) * sp * r2
             groups.append((a, b, r, 1.0 + beta, h * mj * sp, h * ma * sp))
+        elif scheme == 2:  # the exact pair update (drag.exponential_factor)
+            beta = h * (ma + mj) * sp * r2
+            phi = np.array([drag.exponential_factor(b_) for b_ in beta])
+            groups.append((a, b, r, h * sp * phi, mj, ma))
         else:
             beta = D * (ma + mj) * sp * r2
             q = 1.0 / (1.0 + 0.6 * beta)
@@ -194,6 +201,11 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
                 x1 = x0 / den
                 vg[a] = va - along(ca * x1, r)
                 vd[b] = vj + along(cj * x1, r)
+            elif scheme == 2:
+                hsphi, mj, ma = g[3:]
+                kick = hsphi * x0
+                vg[a] = va - along(mj * kick, r)
+                vd[b] = vj + along(ma * kick, r)
             else:  # the kick form of drag._two_stage_kick
                 num, q, Ds, mj, ma = g[3:]
                 xt = x0 * num * q
@@ -231,7 +243,7 @@ if HAVE_NUMBA:
             bounds[c] = bounds[c - 1]
         bounds[0] = 0
 
-    from .drag import _pair_update
+    from .drag import NO_CHI, _pair_update
 
     @numba.njit(cache=True, parallel=True)
     def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
@@ -246,7 +258,7 @@ if HAVE_NUMBA:
         for _ in range(n):
             for c in range(bounds.size - 1):
                 for p in numba.prange(bounds[c], bounds[c + 1]):
-                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme)
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, NO_CHI)
 
 
 def colour_order(pairs, pool=None):

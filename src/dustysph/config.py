@@ -433,6 +433,10 @@ def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) 
     if resolved["domain"]["dim"] not in dims:
         raise CaseError("domain.dim", f"the {name} scene runs in {', '.join(f'{d}D' for d in dims)}, "
                                       f"got {resolved['domain']['dim']}")
+    laws = getattr(module, "LAWS", ("constant",))
+    if resolved["drag"]["law"] not in laws:
+        raise CaseError("drag.law", f"the {name} scene's exact solution needs drag.law {' or '.join(laws)}, "
+                                    f"got {resolved['drag']['law']}")
     module.check(resolved)
     if limits is not None:
         limits.check_document(resolved)
@@ -482,6 +486,25 @@ def _check_common(doc: dict) -> None:
     others = [k for k in ("pressure", "viscosity", "gravity", "continuity", "walls") if ph[k]]
     if doc["integrator"] == "drag_only" and others:
         raise CaseError("integrator", f"drag_only integrates drag alone, but physics.{others[0]} is on")
+    _check_drag(doc["drag"])
+
+
+def _check_drag(d: dict) -> None:
+    """The drag options that go together (the remedies beyond the paper are options of the pair sweeps)."""
+    from .drag import LAW_SCHEMES, PAIRWISE
+
+    if d["scheme"] not in LAW_SCHEMES[d["law"]]:
+        raise CaseError("drag.scheme", f"drag.law {d['law']} is solved by {' or '.join(LAW_SCHEMES[d['law']])}, "
+                                       f"got {d['scheme']}")
+    if d["reconstruction"] != "none" and d["scheme"] not in (*PAIRWISE, "explicit"):
+        raise CaseError("drag.reconstruction", f"acts inside the pair updates: it needs a pairwise scheme "
+                                               f"({', '.join(PAIRWISE)}) or explicit, got {d['scheme']}")
+    if d["order"] == "colour" and (d["reconstruction"] != "none" or d["law"] != "constant"):
+        key = "drag.reconstruction" if d["reconstruction"] != "none" else "drag.law"
+        raise CaseError(key, "the colour-group sweep (drag.order colour) runs the paper's pair updates only")
+    if d["order"] == "symmetric" and d["sweeps"] % 2:
+        raise CaseError("drag.sweeps", f"drag.order symmetric sweeps forward then backward: it needs an even "
+                                       f"number of sweeps, got {d['sweeps']}")
 
 
 # -- resource limits --------------------------------------------------------------------

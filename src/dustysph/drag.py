@@ -27,9 +27,27 @@ coupled backward-Euler system (3.3)/(3.4) directly instead, as the reference
 that separates splitting error from time-stepping error, and ``exact``
 applies the matrix exponential of the system frozen over the step, the
 reference free of both.
+
+Beyond the paper (issue 14; the paper's scheme stays the default everywhere):
+
+* ``exponential``: the exact solution of one isolated pair, x1 = x0 exp(-beta),
+  beta = dt M s r^2 (the pair update is exact; the sweep is still a pairwise
+  splitting);
+* reconstruction (``chi``): the relative velocity of each pair is taken at the
+  pair's midpoint, x0 - chi_p with chi_p = r^T G r from slope-limited velocity
+  gradients (``reconstruction``, after Price & Laibe 2020); the impulses stay
+  equal, opposite and along r, so momentum is conserved exactly;
+* alternating sweeps (``alternate``, the order ``symmetric``): every second sweep
+  visits the same pairs backward, so two sweeps are a symmetric Gauss-Seidel step;
+* the drag law (2.14), K = rho_g theta_d C_D |v_g - v_d| / r_d (``law = quadratic``,
+  backward Euler only): s holds s_aj at K = rho_g theta_d C_D / r_d, and the pair
+  update solves x1 (1 + c |dv1|) = x0, c = dt M s r^2, exactly for the pair
+  (``quadratic_relative``; in 1D a quadratic in x1).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import scipy.sparse as sp
@@ -38,8 +56,12 @@ import scipy.sparse.linalg as spla
 from . import kernel
 from .pairs import PairList
 
-SCHEMES = ("explicit", "backward_euler", "two_stage", "exact_be", "exact")
-PAIRWISE = {"backward_euler": 0, "two_stage": 1}
+SCHEMES = ("explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact")
+PAIRWISE = {"backward_euler": 0, "two_stage": 1, "exponential": 2}
+LAWS = ("constant", "quadratic")
+QUADRATIC_BE = 3  # the code of backward Euler with the drag law (2.14) in the pair sweeps
+LAW_SCHEMES = {"constant": SCHEMES, "quadratic": ("explicit", "backward_euler")}  # the schemes each law supports
+NO_CHI = np.zeros(0)  # "no reconstruction" for the compiled sweeps (an empty array: one compiled signature)
 
 try:  # the compiled sweep is an optional extra; the Python loop is the oracle
     import numba
@@ -123,9 +145,19 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
-                      v_g: np.ndarray, v_d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Explicit drag accelerations (2.17): the drag terms D_a of (2.18), D_j of (2.19)."""
-    x = np.einsum("pd,pd->p", v_g[pairs.i] - v_d[pairs.j], pairs.dx)
+                      v_g: np.ndarray, v_d: np.ndarray, chi: np.ndarray | None = None,
+                      law: str = "constant") -> tuple[np.ndarray, np.ndarray]:
+    """Explicit drag accelerations (2.17): the drag terms D_a of (2.18), D_j of (2.19).
+
+    ``chi``: the reconstruction offsets (the pair's relative velocity is x - chi); ``law =
+    quadratic``: s holds s_aj at K = rho_g theta_d C_D / r_d and is multiplied by |v_a - v_j| (2.14).
+    """
+    dv = v_g[pairs.i] - v_d[pairs.j]
+    x = np.einsum("pd,pd->p", dv, pairs.dx)
+    if chi is not None:
+        x = x - chi
+    if law == "quadratic":
+        s = s * np.sqrt(np.einsum("pd,pd->p", dv, dv))
     f = (s * x)[:, None] * pairs.dx
     a_g = np.zeros_like(v_g)
     a_d = np.zeros_like(v_d)
@@ -168,10 +200,10 @@ def _unstack(v, ng, dim):
     return v[:ng].copy(), v[ng:].copy()
 
 
-def explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
-    """Forward Euler on (3.1)/(3.2), n substeps of dt/n at fixed positions."""
+def explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n, chi=None, law="constant"):
+    """Forward Euler on (3.1)/(3.2), n substeps of dt/n at fixed positions (``drag_acceleration``)."""
     for _ in range(n):
-        a_g, a_d = drag_acceleration(pairs, s, m_g, m_d, v_g, v_d)
+        a_g, a_d = drag_acceleration(pairs, s, m_g, m_d, v_g, v_d, chi, law)
         v_g = v_g + (dt / n) * a_g
         v_d = v_d + (dt / n) * a_d
     return v_g, v_d
@@ -256,29 +288,89 @@ def _two_stage_kick(x0: float, beta: float) -> float:
     return 1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q
 
 
-def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):
-    """n Gauss-Seidel sweeps of (3.7)-(3.9) or (4.7)-(4.10) in the given pair order.
+def exponential_factor(beta: float) -> float:
+    """(1 - exp(-beta)) / beta (1 at beta = 0): the exact pair update as a kick.
+
+    One isolated pair under (3.1)/(3.2) has dx/dt = -M s r^2 x, so x1 = x0 exp(-beta), beta = h M s r^2,
+    and v_a -= h m_j s x0 phi(beta) r, v_j += h m_a s x0 phi(beta) r, phi = (1 - exp(-beta)) / beta
+    (finite at beta = 0, unlike (x0 - x1) / (M r^2) for coincident particles).
+    """
+    return -math.expm1(-beta) / beta if beta > 0.0 else 1.0
+
+
+MAX_NEWTON = 200  # iterations of quadratic_relative; monotone Newton stops on its own long before
+
+
+def quadratic_relative(x0: float, r2: float, w2: float, c: float) -> float:
+    """x1 with x1 (1 + c sqrt(x1^2 / r2 + w2)) = x0: the backward-Euler pair update of the law (2.14).
+
+    x = dv . r (dv = v_a - v_j), w2 = |dv|^2 - x^2 / r2 the squared relative speed across r (which
+    the pair update does not change), c = h M s r^2 with s = s_aj at K = rho_g theta_d C_D / r_d, so
+    that beta = c |dv1| is backward Euler's (3.7) with K taken at the new relative speed.  The root
+    has the sign of x0 and |x1| <= |x0|.  With w2 = 0 (always in 1D) it is the quadratic
+    x1 + (c / r) x1 |x1| = x0: |x1| = 2 |x0| / (1 + sqrt(1 + 4 c |x0| / r)).  Otherwise Newton on
+    f(y) = y (1 + c sqrt(y^2/r2 + w2)) - |x0|, convex and increasing for y >= 0, from that value
+    (an upper bound of the root, since w2 > 0 only makes f larger): the iterates decrease
+    monotonically to the root, and the loop stops when they stop decreasing (round-off).
+    One pure function for the Python loop and, compiled, for the sweeps.
+    """
+    X = abs(x0)
+    if X == 0.0 or c == 0.0:
+        return x0
+    y = 2.0 * X / (1.0 + math.sqrt(1.0 + 4.0 * c * X / math.sqrt(r2)))
+    if w2 > 0.0:
+        for _ in range(MAX_NEWTON):
+            q = math.sqrt(y * y / r2 + w2)
+            f = y * (1.0 + c * q) - X
+            fp = 1.0 + c * q + c * y * y / (r2 * q)
+            y_new = y - f / fp
+            if not y_new < y:  # no further decrease: the root to round-off
+                break
+            y = y_new
+    return math.copysign(y, x0)
+
+
+def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi=None, alternate=False):
+    """n Gauss-Seidel sweeps of (3.7)-(3.9), (4.7)-(4.10), the exact pair update or the law (2.14)
+    in the given pair order (every second sweep backward when ``alternate``); the pair's relative
+    velocity is x0 - chi_p with reconstruction offsets ``chi``.
 
     The plain loop: the oracle for the compiled path.  Returns new arrays.
     """
     v_g = np.array(v_g, dtype=float)
     v_d = np.array(v_d, dtype=float)
     h = dt / n
-    for _ in range(n):
-        for p in range(i.size):
+    for sweep in range(n):
+        for p in (range(i.size - 1, -1, -1) if alternate and sweep % 2 else range(i.size)):
             a, b = i[p], j[p]
             r = dx[p]
-            x0 = float(np.dot(v_g[a] - v_d[b], r))
+            dv = v_g[a] - v_d[b]
+            x0 = float(np.dot(dv, r))
+            if scheme == QUADRATIC_BE:  # the transverse relative speed (none in 1D, as the compiled 1D loop)
+                r2 = float(np.dot(r, r))
+                w2 = max(float(np.dot(dv, dv)) - x0 * x0 / r2, 0.0) if r2 > 0.0 and r.size > 1 else 0.0
+            if chi is not None:
+                x0 = x0 - chi[p]
             ma, mj = m_g[a], m_d[b]
             if scheme == 0:  # backward Euler (3.7)-(3.9)
                 beta = h * (ma + mj) * s[p] * float(np.dot(r, r))
                 x1 = x0 / (1.0 + beta)
                 v_g[a] = v_g[a] - h * mj * s[p] * x1 * r
                 v_d[b] = v_d[b] + h * ma * s[p] * x1 * r
-            else:  # two-stage (4.7)-(4.10) with Delta = h/2, see _two_stage_kick
+            elif scheme == 1:  # two-stage (4.7)-(4.10) with Delta = h/2, see _two_stage_kick
                 D = 0.5 * h
                 beta = D * (ma + mj) * s[p] * float(np.dot(r, r))
                 kick = D * s[p] * _two_stage_kick(x0, beta)
+                v_g[a] = v_g[a] - mj * kick * r
+                v_d[b] = v_d[b] + ma * kick * r
+            elif scheme == 2:  # the exact pair update, see exponential_factor
+                beta = h * (ma + mj) * s[p] * float(np.dot(r, r))
+                kick = h * s[p] * exponential_factor(beta) * x0
+                v_g[a] = v_g[a] - mj * kick * r
+                v_d[b] = v_d[b] + ma * kick * r
+            else:  # backward Euler with the law (2.14), see quadratic_relative
+                x1 = quadratic_relative(x0, r2, w2, h * (ma + mj) * s[p] * r2) if r2 > 0.0 else x0
+                kick = h * s[p] * math.sqrt(x1 * x1 / r2 + w2) * x1 if r2 > 0.0 else 0.0
                 v_g[a] = v_g[a] - mj * kick * r
                 v_d[b] = v_d[b] + ma * kick * r
     return v_g, v_d
@@ -347,61 +439,101 @@ if HAVE_NUMBA:
         e0_d, e1_d = _scaled_energies(m_d, v_d0, v_d1, scale)
         return scale, e0_g + e0_d, e1_g + e1_d
 
+    _exponential_factor = numba.njit(cache=True, inline="always")(exponential_factor)
+    _quadratic_relative = numba.njit(cache=True, inline="always")(quadratic_relative)
+
     @numba.njit(cache=True, inline="always")
-    def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
+    def _pair_coefficients(x0, r2, w2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
         """One pair update of the compiled sweeps: v_a -= ca r_aj, v_j += cj r_aj.
 
-        Backward Euler (3.7)-(3.9), or the two-stage scheme in the kick form of
-        ``_two_stage_kick``; the products are taken in the Python oracle's order,
-        so both paths agree bit for bit.
+        Backward Euler (3.7)-(3.9), the two-stage scheme in the kick form of
+        ``_two_stage_kick``, the exact pair update (``exponential_factor``) or backward Euler
+        with the law (2.14) (``quadratic_relative``, w2 its transverse relative speed squared);
+        the products are taken in the Python oracle's order, so both paths agree bit for bit.
         """
         if scheme == 0:
             beta = h * (ma + mj) * sp_ * r2
             x1 = x0 / (1.0 + beta)
             return h * mj * sp_ * x1, h * ma * sp_ * x1
-        D = 0.5 * h
-        beta = D * (ma + mj) * sp_ * r2
-        q = 1.0 / (1.0 + 0.6 * beta)
-        xt = x0 * (1.0 - 0.4 * beta) * q
-        kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
-        return mj * kick, ma * kick
-
-    @numba.njit(cache=True)
-    def _sweeps_compiled_1d(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
-        """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order."""
-        h = dt / n
-        for _ in range(n):
-            for p in range(i.size):
-                a = i[p]
-                b = j[p]
-                r = dx[p]
-                x0 = (v_g[a] - v_d[b]) * r
-                r2 = r * r
-                ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
-                v_g[a] -= ca * r
-                v_d[b] += cj * r
+        if scheme == 1:
+            D = 0.5 * h
+            beta = D * (ma + mj) * sp_ * r2
+            q = 1.0 / (1.0 + 0.6 * beta)
+            xt = x0 * (1.0 - 0.4 * beta) * q
+            kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
+            return mj * kick, ma * kick
+        if scheme == 2:
+            beta = h * (ma + mj) * sp_ * r2
+            kick = h * sp_ * _exponential_factor(beta) * x0
+            return mj * kick, ma * kick
+        if r2 > 0.0:
+            x1 = _quadratic_relative(x0, r2, w2, h * (ma + mj) * sp_ * r2)
+            kick = h * sp_ * math.sqrt(x1 * x1 / r2 + w2) * x1
+            return mj * kick, ma * kick
+        return 0.0, 0.0
 
     @numba.njit(cache=True, inline="always")
-    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover - compiled
-        """Update pair p in place, any dimension: the dot products summed in axis order."""
+    def _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi):  # pragma: no cover - compiled
+        """Update pair p in place on flat 1D arrays (|dv| = |x| / |r|: no transverse speed)."""
+        a = i[p]
+        b = j[p]
+        r = dx[p]
+        x0 = (v_g[a] - v_d[b]) * r
+        if chi.size:
+            x0 -= chi[p]
+        ca, cj = _pair_coefficients(x0, r * r, 0.0, m_g[a], m_d[b], s[p], h, scheme)
+        v_g[a] -= ca * r
+        v_d[b] += cj * r
+
+    @numba.njit(cache=True)
+    def _sweeps_compiled_1d(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi, alternate):  # pragma: no cover
+        """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order."""
+        h = dt / n
+        for sweep in range(n):
+            if alternate and sweep % 2 == 1:  # the same pairs backward
+                for p in range(i.size - 1, -1, -1):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+            else:
+                for p in range(i.size):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+
+    @numba.njit(cache=True, inline="always")
+    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi):  # pragma: no cover - compiled
+        """Update pair p in place, any dimension: the dot products summed in axis order.
+
+        ``chi``: the reconstruction offsets, or an empty array (none).
+        """
         a = i[p]
         b = j[p]
         x0 = 0.0
         r2 = 0.0
+        vv = 0.0
         for d in range(dx.shape[1]):
-            x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+            dvd = v_g[a, d] - v_d[b, d]
+            x0 += dvd * dx[p, d]
             r2 += dx[p, d] * dx[p, d]
-        ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+            if scheme == 3:
+                vv += dvd * dvd
+        w2 = 0.0
+        if scheme == 3 and r2 > 0.0:
+            w2 = max(vv - x0 * x0 / r2, 0.0)
+        if chi.size:
+            x0 -= chi[p]
+        ca, cj = _pair_coefficients(x0, r2, w2, m_g[a], m_d[b], s[p], h, scheme)
         for d in range(dx.shape[1]):
             v_g[a, d] -= ca * dx[p, d]
             v_d[b, d] += cj * dx[p, d]
 
     @numba.njit(cache=True)
-    def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
+    def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi, alternate):  # pragma: no cover
         h = dt / n
-        for _ in range(n):
-            for p in range(i.size):
-                _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme)
+        for sweep in range(n):
+            if alternate and sweep % 2 == 1:  # the same pairs backward
+                for p in range(i.size - 1, -1, -1):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+            else:
+                for p in range(i.size):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
 
 
 def _outputs(v_g, v_d, out):
@@ -413,14 +545,18 @@ def _outputs(v_g, v_d, out):
     return out
 
 
-def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, out=None):
+def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, out=None, chi=None,
+                    alternate=False):
     """n pairwise sweeps; the compiled loop when numba is present, else the Python loop.
 
     Both visit the pairs in exactly the given order, so they agree to round-off.
     ``out``: two C-contiguous float arrays shaped like v_g and v_d to hold
-    the result (a model passes reused storage); else new arrays.
+    the result (a model passes reused storage); else new arrays.  ``scheme``: a code of
+    ``PAIRWISE`` or QUADRATIC_BE; ``chi``: reconstruction offsets [n_pairs] (or None);
+    ``alternate``: every second sweep backward (see ``pairwise_sweeps_python``).
     """
     if fast and HAVE_NUMBA:
+        extra = (NO_CHI if chi is None else np.ascontiguousarray(chi, dtype=float), bool(alternate))
         v_g, v_d = _outputs(v_g, v_d, out)
         dx = np.ascontiguousarray(dx, dtype=float)
         args = (np.ascontiguousarray(s, dtype=float), np.ascontiguousarray(m_g, dtype=float),
@@ -430,32 +566,37 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, o
         if dx.shape[1] == 1:  # flat arrays: the inner loop over dimensions costs a third here
             # reshape(-1) of a C-contiguous [n, 1] array is a contiguous view (typed as such by numba)
             _sweeps_compiled_1d(i, j, dx.reshape(-1), *args, v_g.reshape(-1), v_d.reshape(-1), float(dt), int(n),
-                                int(scheme))
+                                int(scheme), *extra)
         else:
-            _sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), int(scheme))
+            _sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), int(scheme), *extra)
         return v_g, v_d
-    v_g, v_d = pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+    v_g, v_d = pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi, alternate)
     return (v_g, v_d) if out is None else _outputs(v_g, v_d, out)
 
 
 def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
-                  fast: bool = True, out=None):
+                  fast: bool = True, out=None, chi=None, alternate: bool = False, law: str = "constant"):
     """Advance the velocities by dt under drag alone with the named scheme.
 
     ``pairs`` must already be in the chosen sweep order.  ``sweeps`` is the
     number of sweeps (pairwise schemes) or substeps (explicit, exact_be), each
     of dt/sweeps.  ``out``: storage for the result of the pairwise schemes
-    (see ``pairwise_sweeps``); the others return new arrays.
+    (see ``pairwise_sweeps``); the others return new arrays.  ``chi``
+    (reconstruction offsets), ``alternate`` (the symmetric order) and ``law``
+    (``quadratic``: the law (2.14), s at K = rho_g theta_d C_D / r_d) are for the
+    pairwise schemes and explicit Euler (``LAW_SCHEMES``); the matrix schemes refuse them.
     """
+    if scheme not in LAW_SCHEMES.get(law, ()):
+        raise ValueError(f"drag: the {law} law has no scheme {scheme!r}; expected one of {LAW_SCHEMES.get(law)}")
+    if chi is not None and scheme in ("exact_be", "exact"):
+        raise ValueError(f"drag: {scheme} solves the frozen linear system: no reconstruction")
     if scheme == "explicit":
-        return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
+        return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps, chi, law)
     if scheme == "exact_be":
         return exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
     if scheme == "exact":
         return exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt)
-    try:
-        code = PAIRWISE[scheme]
-    except KeyError:
-        raise ValueError(f"drag: unknown scheme {scheme!r}; expected one of {SCHEMES}") from None
-    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast, out=out)
+    code = QUADRATIC_BE if law == "quadratic" else PAIRWISE[scheme]
+    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast, out=out,
+                           chi=chi, alternate=alternate)
 

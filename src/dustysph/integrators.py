@@ -11,6 +11,13 @@
   and the gas void fraction.  (The extracted text reads rhohat1 = rhohat0 +
   dt/2 R1; the paper's words "trapezoidal rule" decide that it is
   rhohat0 + dt/2 (R0 + R1), see SPEC.md.)
+* ``strang``              - beyond the paper (issue 14): Strang splitting of drag
+  and the rest, half a step of drag at t0, the section-6 step without drag, half a
+  step of drag at t1.  Second order in time when both pieces are: the
+  predictor-corrector is, and so is a drag half-step whose sweeps are symmetric
+  (``drag.order: symmetric``: forward then backward) with a second-order pair update
+  (``exponential`` exactly, ``two_stage`` up to its local error 0.01 b^2 of (4.4)).
+  Gas-major sweeps alone are a first-order splitting of the pairs.
 """
 
 from __future__ import annotations
@@ -68,8 +75,8 @@ def _advance_fields(model: Model, p: Phase, R, dt_rate, T=None, dust=False) -> P
     return p.with_(rhohat=rhohat, theta=theta)
 
 
-def predictor_corrector_step(model: Model, state: State, dt: float) -> State:
-    """One step of section 6."""
+def predictor_corrector_step(model: Model, state: State, dt: float, drag: bool = True) -> State:
+    """One step of section 6 (``drag=False``: without its implicit drag, the middle of ``strang_step``)."""
     g0, d0 = state.gas, state.dust
     grav = 0.0 if model.gravity is None else model.gravity
     r0 = model.explicit_rates(state)
@@ -87,7 +94,8 @@ def predictor_corrector_step(model: Model, state: State, dt: float) -> State:
     v_d = d0.v + dt * (r_half.a_d + grav)
 
     # Step 2: implicit drag from the midpoint state, then the trapezoidal end.
-    v_g, v_d = model.implicit_drag(g_half, d_half, v_g, v_d, dt, state.step)
+    if drag:
+        v_g, v_d = model.implicit_drag(g_half, d_half, v_g, v_d, dt, state.step)
     g1 = g0.with_(x=_wrap(model, g0.x + 0.5 * dt * (g0.v + v_g)), v=v_g)
     d1 = d0.with_(x=_wrap(model, d0.x + 0.5 * dt * (d0.v + v_d)), v=v_d)
     if model.continuity:
@@ -102,4 +110,16 @@ def predictor_corrector_step(model: Model, state: State, dt: float) -> State:
     return State(g1, d1, state.t + dt, state.step + 1)
 
 
-STEPPERS = {"drag_only": drag_only_step, "predictor_corrector": predictor_corrector_step}
+def strang_step(model: Model, state: State, dt: float) -> State:
+    """One Strang step: drag over dt/2 at the state of t0, the section-6 step without drag, drag over
+    dt/2 at the state of t1 (each drag half-step with the case's sweeps, each of dt / (2 sweeps))."""
+    g0, d0 = state.gas, state.dust
+    v_g, v_d = model.implicit_drag(g0, d0, g0.v, d0.v, 0.5 * dt, 2 * state.step)
+    mid = predictor_corrector_step(model, State(g0.with_(v=v_g), d0.with_(v=v_d), state.t, state.step), dt,
+                                   drag=False)
+    g1, d1 = mid.gas, mid.dust
+    v_g, v_d = model.implicit_drag(g1, d1, g1.v, d1.v, 0.5 * dt, 2 * state.step + 1)
+    return State(g1.with_(v=v_g), d1.with_(v=v_d), mid.t, mid.step)
+
+
+STEPPERS = {"drag_only": drag_only_step, "predictor_corrector": predictor_corrector_step, "strang": strang_step}

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import continuity, drag, kernel, pressure, viscosity
+from . import continuity, drag, kernel, pressure, reconstruction, viscosity
 from .colouring import colour_order, coloured_drag
 from .kernel import SUPPORT
 from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
@@ -26,11 +26,12 @@ from .storage import ArrayPool, empty
 
 @dataclass(frozen=True)
 class DragModel:
-    """Drag with a constant coefficient K (every test in the paper uses one).
+    """Drag with a constant coefficient K (every test in the paper uses one), or the law (2.14).
 
     scheme   : one of ``drag.SCHEMES``
     sweeps   : sweeps (pairwise) or substeps (explicit, exact_be), each dt/sweeps
-    order    : pair order of a sweep, one of ``pairs.ORDERS``
+    order    : pair order of a sweep, one of ``pairs.ORDERS`` ('symmetric': gas-major, every
+               second sweep backward)
     seed     : seed of the random order (drawn anew each step from (seed, step))
     eta2     : eta^2 / h^2, the clipping constant of (2.16)
     sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
@@ -39,6 +40,10 @@ class DragModel:
     threads  : threads of the colour-group sweep (order 'colour'); the result
                does not depend on it
     kernel   : 'paper' (W and the eta clipping of (2.16) in (3.3)) or 'double_hump' (``drag.s_coefficients``)
+    reconstruction : 'none' (the paper) or 'limited': the pair's relative velocity at its midpoint
+               (``reconstruction``, after Price & Laibe 2020)
+    law      : 'constant' (K) or 'quadratic', (2.14): K_aj = rho_g theta_d cd |v_a - v_j| / grain_radius,
+               rho_g = rhohat_a / theta_a of the gas particle, theta_d = theta_j of the dust particle
     """
 
     K: float
@@ -51,6 +56,10 @@ class DragModel:
     fast: bool = True
     threads: int = 1
     kernel: str = "paper"
+    reconstruction: str = "none"
+    law: str = "constant"
+    cd: float = 1.0
+    grain_radius: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -248,10 +257,36 @@ class Model:
         return gas, dust
 
     # -- implicit part ---------------------------------------------------------
+    def reconstruction_offsets(self, gas: Phase, dust: Phase, v_g, v_d, pairs: PairList,
+                               limiter: str = "mc") -> np.ndarray:
+        """chi of ``reconstruction.midpoint_offsets`` for the gas-dust pairs, from the velocities v_g, v_d.
+
+        The gradients use the same-phase pair lists the explicit rates use (gas with its wall
+        ghosts, whose velocities mirror v_g), so a step searches no extra pairs where those are needed anyway.
+        """
+        full, n_real = self._gas_with_ghosts(gas.with_(v=v_g))
+        gg = self.same_phase_pairs(full.x)
+        G_g = reconstruction.velocity_gradient(gg, full.m, full.rhohat, full.v, self.kernel_F(gg), full.n)[:n_real]
+        dd = self.same_phase_pairs(dust.x, "dust")
+        G_d = reconstruction.velocity_gradient(dd, dust.m, dust.rhohat, v_d, self.kernel_F(dd), dust.n)
+        return reconstruction.midpoint_offsets(pairs, G_g, G_d, limiter)
+
+    def drag_coefficients(self, gas: Phase, dust: Phase, pairs: PairList) -> np.ndarray:
+        """s_aj of (3.3) for the pairs: with the constant K, or for the law (2.14) at |dv| = 1
+        (K_aj = rho_g theta_d cd / grain_radius; the sweeps multiply by the relative speed)."""
+        d = self.drag
+        if d.law == "quadratic":
+            s = drag.s_coefficients(pairs, 1.0, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
+                                    kernel_name=d.kernel, out=self.pool.take(len(pairs)))
+            s *= (gas.rhohat / gas.theta)[pairs.i] * dust.theta[pairs.j] * (d.cd / d.grain_radius)
+            return s
+        return drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
+                                   kernel_name=d.kernel, out=self.pool.take(len(pairs)))
+
     def implicit_drag(self, gas: Phase, dust: Phase, v_g, v_d, dt: float, step: int = 0):
         """Velocities after drag alone over dt, with coefficients from (gas, dust) (3.3)."""
         d = self.drag
-        if d is None or d.K == 0.0 or not dust.n or not gas.n:
+        if d is None or (d.K == 0.0 and d.law == "constant") or not dust.n or not gas.n:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
         if d.order == "colour":  # colour groups: the sweep in that order, on d.threads threads
@@ -260,14 +295,14 @@ class Model:
             pairs = order_pairs(pairs, d.order, seed=int(np.random.SeedSequence([d.seed, step]).generate_state(1)[0]))
         else:
             pairs = order_pairs(pairs, d.order)
-        s = drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
-                                kernel_name=d.kernel, out=self.pool.take(len(pairs)))
+        s = self.drag_coefficients(gas, dust, pairs)
         if not np.isfinite(np.sum(s)):  # (a sum, not a mask: nothing as long as the pairs per step)
             bad = np.flatnonzero(~np.isfinite(s))
             if bad.size:
                 p = bad[0]
                 raise drag.DragError(f"the drag coefficient (3.3) of gas particle {pairs.i[p]} and dust particle "
                                      f"{pairs.j[p]} is {s[p]} (r = {pairs.r[p]:.3g}, eta^2 = {d.eta2:g} h^2)")
+        chi = self.reconstruction_offsets(gas, dust, v_g, v_d, pairs) if d.reconstruction == "limited" else None
         dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
         self.counters["pair_updates"] += d.sweeps * len(pairs)
         out = empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)
@@ -276,7 +311,8 @@ class Model:
                                        threads=d.threads, fast=d.fast, out=out)
         else:
             v1_g, v1_d = drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
-                                            fast=d.fast, out=out)
+                                            fast=d.fast, out=out, chi=chi, alternate=d.order == "symmetric",
+                                            law=d.law)
         # drag must dissipate: the largest gain since the runner last looked (runner.divergence)
         gain = drag.energy_gain(gas.m, dust.m, v_g, v_d, v1_g, v1_d)
         self.counters["drag_energy_gain"] = max(self.counters.get("drag_energy_gain", gain), gain)

@@ -39,7 +39,7 @@ try:  # the compiled searches are an optional extra; the numpy path is the oracl
 except ImportError:  # pragma: no cover - exercised on machines without numba
     HAVE_NUMBA = False
 
-ORDERS = ("gas_major", "dust_major", "distance", "random", "colour")
+ORDERS = ("gas_major", "dust_major", "distance", "random", "colour", "symmetric")
 
 # Cells are made this much wider than the search radius, so that rounding in the
 # cell index of a point (a relative 1e-16 of up to ~1e7 cells) can never put two
@@ -640,10 +640,11 @@ def order_pairs(pairs: PairList, order: str, seed: int = 0) -> PairList:
     distance  : by increasing separation (ties by gas, then dust index);
     random    : a permutation drawn from ``seed`` (deterministic);
     colour    : grouped by an edge colouring (pairs of one colour share no
-                particle), colours in increasing order, canonical order within.
+                particle), colours in increasing order, canonical order within;
+    symmetric : gas-major (the sweeps visit it forward and backward in turn, ``drag.pairwise_sweeps``).
     """
     n = len(pairs)
-    if order == "gas_major":
+    if order in ("gas_major", "symmetric"):
         return pairs
     if order == "dust_major":
         idx = np.lexsort((pairs.i, pairs.j))

@@ -89,8 +89,10 @@ BASE = {
             "walls": boolean("Rigid walls at both ends of every non-periodic axis (mirror ghost particles).", False),
         }),
         "integrator": choice("Time stepper: `drag_only` (section 5), `predictor_corrector` (section 6), "
-                             "or `auto` (drag_only when only drag is on).",
-                             ["auto", "drag_only", "predictor_corrector"], "auto"),
+                             "or `auto` (drag_only when only drag is on); beyond the paper, `strang`: half a "
+                             "drag step, the section-6 step without drag, half a drag step (second order with "
+                             "`drag.order: symmetric`).",
+                             ["auto", "drag_only", "predictor_corrector", "strang"], "auto"),
         "gas": section("The gas phase.", {
             "rho": num("Intrinsic gas density rho_g (uniform initial value).", 1.0, "mass/length^dim",
                        exclusive_minimum=0.0),
@@ -140,20 +142,37 @@ BASE = {
                             "about 40 neighbours, far beyond the paper's 1.3-1.5, and it bounds the pair count).",
                             1.5, "", exclusive_minimum=0.0, maximum=10.0),
         }),
-        "drag": section("Drag with a constant coefficient K.", {
+        "drag": section("Drag: a constant coefficient K (every test of the paper), or the law (2.14). The options "
+                        "marked 'beyond the paper' are the suite's remedies; their defaults are the paper's scheme.", {
             "kernel": choice("Kernel of the drag terms: `paper`, W with the eta clipping r^2/(r^2 + eta^2) of (2.16) "
                              "in (3.3), or `double_hump`, D(q) = sigma' q^2 f(q) with int D dV = 1 (Laibe & Price "
                              "2012a), s_aj = s K D_aj / (rhohat_a rhohat_j r_aj^2), no eta.",
                              ["paper", "double_hump"], "paper"),
-            "K": num("Drag coefficient K (2.12)-(2.13).", 1.0, "mass/(length^dim time)", minimum=0.0),
+            "K": num("Drag coefficient K (2.12)-(2.13) (drag.law constant).", 1.0, "mass/(length^dim time)",
+                     minimum=0.0),
+            "law": choice("Drag coefficient: `constant` (K), or beyond the paper `quadratic`, (2.14): K = rho_g "
+                          "theta_d C_D |v_g - v_d| / r_d per pair (drag.cd, drag.grain_radius; schemes "
+                          "backward_euler, solved exactly for the pair, and explicit).",
+                          ["constant", "quadratic"], "constant"),
+            "cd": num("Drag coefficient C_D of (2.14) (drag.law quadratic).", 1.0, "", exclusive_minimum=0.0),
+            "grain_radius": num("Grain radius r_d of (2.14) (drag.law quadratic).", 1.0, "length",
+                                exclusive_minimum=0.0),
             "scheme": choice("Drag integrator: forward Euler, pairwise backward Euler (3.7)-(3.9), pairwise "
-                             "two-stage (4.7)-(4.10), the coupled backward Euler (3.3)/(3.4) by sparse LU, or "
+                             "two-stage (4.7)-(4.10), beyond the paper `exponential` (the exact update of each "
+                             "pair, x1 = x0 exp(-beta)), the coupled backward Euler (3.3)/(3.4) by sparse LU, or "
                              "`exact` = exp(-A dt) of the system frozen over the step (a reference).",
-                             ["explicit", "backward_euler", "two_stage", "exact_be", "exact"], "two_stage"),
+                             ["explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact"],
+                             "two_stage"),
             "sweeps": integer("Sweeps per step (pairwise schemes) or substeps (explicit, exact_be), each dt/sweeps.",
                               2, minimum=1, maximum=1000),
-            "order": choice("Pair order of a sweep.", ["gas_major", "dust_major", "distance", "random", "colour"],
-                            "gas_major"),
+            "order": choice("Pair order of a sweep; beyond the paper `symmetric`: gas-major, every second sweep "
+                            "backward (an even drag.sweeps).",
+                            ["gas_major", "dust_major", "distance", "random", "colour", "symmetric"], "gas_major"),
+            "reconstruction": choice("Relative velocity of a pair: `none` (the particles' velocities, the paper) "
+                                     "or, beyond the paper, `limited`: both reconstructed to the pair's midpoint "
+                                     "with MC-limited velocity gradients (after Price & Laibe 2020), the remedy "
+                                     "of over-damping where h > c t_s (pairwise schemes and explicit).",
+                                     ["none", "limited"], "none"),
             "seed": integer("Seed of the random pair order.", 0, minimum=0, maximum=2**63 - 1),
             "eta2": num("Clipping constant eta^2 in units of h^2 (2.16).", 0.001, "h^2", minimum=0.0),
             "sweep_dt": choice("Time advanced by each sweep: `split` = dt/sweeps (the paper's rule) or "

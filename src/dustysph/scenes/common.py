@@ -78,7 +78,8 @@ def build_model(case: Case, dp: float, boundary=None) -> Model:
     if ph["drag"]:
         d = case["drag"]
         drag = DragModel(K=d["K"], scheme=d["scheme"], sweeps=d["sweeps"], order=d["order"], seed=d["seed"],
-                         eta2=d["eta2"], sweep_dt=d["sweep_dt"], fast=case["run.fast"], kernel=d["kernel"])
+                         eta2=d["eta2"], sweep_dt=d["sweep_dt"], fast=case["run.fast"], kernel=d["kernel"],
+                         reconstruction=d["reconstruction"], law=d["law"], cd=d["cd"], grain_radius=d["grain_radius"])
     visc = None
     if ph["viscosity"]:
         v = case["viscosity"]

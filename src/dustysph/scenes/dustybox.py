@@ -28,9 +28,15 @@ Exact solutions (``theory.drag``).
   run is a small fraction of a spacing); streaming phases leave it, since the
   drag rate depends on how the particles sit (the issue-11 table).
 
+With the drag law (2.14) (``drag.law: quadratic``, beyond the paper) the
+continuum relative velocity decays as Delta v0 / (1 + a |Delta v0| t)
+(``theory.drag.quadratic_relative_velocity``) and the system has no frozen
+linear solution.
+
 Measurement (``metrics``).  The relative velocity Delta v(t) = <v_d> - <v_g>
 (mass-weighted means) along its initial direction, over Delta v0; its decay
-rate by a least-squares fit of log Delta v against t, over the continuum
+rate by a least-squares fit of log Delta v against t (under the law (2.14):
+of Delta v0 / Delta v - 1 against t, whose slope is a |Delta v0|), over the continuum
 rate; the largest deviation from the frozen exact solution; the linear and
 angular momentum drifts (angular momentum only for a free cloud: in a
 periodic box r x v is not defined by the positions).
@@ -48,6 +54,7 @@ from .single_dust import frozen_velocities, metrics_seconds  # noqa: F401 (the s
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)
+LAWS = ("constant", "quadratic")  # drag.law values whose exact solution the scene has
 PARAMS = {}
 # Overrides that make cases/dustybox.yaml a run of a fraction of a second in every dimension
 # (the registry test, tests/test_scenes.py).
@@ -96,12 +103,25 @@ def angular_momentum(state) -> np.ndarray:
     return out[0] + out[1]
 
 
-def decay_rate(t: np.ndarray, ratio: np.ndarray) -> float:
-    """-slope of a least-squares line through log(ratio) against t (ratio > 0), or NaN."""
+def decay_rate(t: np.ndarray, ratio: np.ndarray, law: str = "constant") -> float:
+    """-slope of a least-squares line through log(ratio) against t (ratio > 0), or NaN; for the
+    law (2.14) the slope of 1/ratio - 1 against t (a |Delta v0| of ``quadratic_relative_velocity``)."""
     ok = ratio > 0.0
     if ok.sum() < 2:
         return float("nan")
+    if law == "quadratic":
+        return float(np.polyfit(t[ok], 1.0 / ratio[ok] - 1.0, 1)[0])
     return float(-np.polyfit(t[ok], np.log(ratio[ok]), 1)[0])
+
+
+def continuum(case, t: np.ndarray, rhohat_g: float, rhohat_d: float, speed0: float):
+    """(decay rate, Delta v / Delta v0 of the continuum at t): exp(-t/t_s), or the law (2.14)."""
+    if case["drag.law"] == "quadratic":
+        a = theory.quadratic_rate_coefficient(case["gas.rho"], case["dust.theta"], case["drag.cd"],
+                                              case["drag.grain_radius"], rhohat_g, rhohat_d)
+        return a * speed0, theory.quadratic_relative_velocity(t, speed0, a) / speed0
+    rate = theory.two_fluid_relative_decay_rate(case["drag.K"], rhohat_g, rhohat_d)
+    return rate, np.exp(-rate * t)
 
 
 def metrics(case, setup, frames) -> dict:
@@ -112,11 +132,12 @@ def metrics(case, setup, frames) -> dict:
     v_rel0 = lattice.vector(case["dust.v0"], dim) - lattice.vector(case["gas.v0"], dim)
     speed0 = float(np.linalg.norm(v_rel0))
     e = v_rel0 / speed0 if speed0 > 0 else np.eye(dim)[0]
-    rh_g, rh_d, K = s0.gas.rhohat[0], s0.dust.rhohat[0], case["drag.K"]
-    rate_c = theory.two_fluid_relative_decay_rate(K, rh_g, rh_d)
+    rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
+    K = case["drag.K"] if case["drag.law"] == "constant" else 1.0  # (the summed rate over K does not depend on K)
+    rate_c, continuum_ratio = continuum(case, t, rh_g, rh_d, speed0)
     dv = np.array([relative_velocity(f[2], e) for f in frames])
     ratio = dv / dv[0] if dv[0] != 0.0 else np.full(t.size, np.nan)
-    rate = decay_rate(t, ratio)
+    rate = decay_rate(t, ratio, case["drag.law"])
     box = model.box
     pairs = model.gas_dust_pairs(s0.gas.x, s0.dust.x)
     summed = theory.summed_drag_rates(pairs, s0.gas.m, s0.gas.rhohat, s0.dust.rhohat, K, model.h, dim,
@@ -138,7 +159,7 @@ def metrics(case, setup, frames) -> dict:
         "dim": dim,
         "t": t.tolist(),
         "relative_velocity": ratio.tolist(),
-        "relative_velocity_continuum": np.exp(-rate_c * t).tolist(),
+        "relative_velocity_continuum": continuum_ratio.tolist(),
         "relative_velocity_frozen": frozen_ratio.tolist(),
         "decay_rate": rate,
         "decay_rate_continuum": float(rate_c),

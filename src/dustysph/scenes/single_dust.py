@@ -57,10 +57,13 @@ def frozen_matrix(setup, state):
     return drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
 
 
+NONLINEAR = "the drag law (2.14) is nonlinear: the SPH drag system has no frozen linear solution exp(-A t) v0"
+
+
 def metrics_seconds(case, setup) -> float:
     """Estimated seconds of the frozen exact solution in ``metrics`` (for ``runner.estimate_seconds``)."""
     st, m = setup.state, setup.model
-    if not (st.gas.n and st.dust.n and m.drag is not None):
+    if not (st.gas.n and st.dust.n and m.drag is not None) or m.drag.law != "constant":
         return 0.0
     unknowns = (st.gas.n + st.dust.n) * m.dim
     if unknowns <= drag.DENSE_EXACT_MAX:
@@ -74,8 +77,11 @@ def frozen_velocities(setup, state, times):
     """The exact solution of the SPH drag system frozen at ``state``: ([n_t, n] stacked velocities, reason).
 
     The velocities are None, with the reason, when the exact solution would
-    cost more than ``drag.TooCostly`` allows (a large, very stiff system).
+    cost more than ``drag.TooCostly`` allows (a large, very stiff system), or when
+    the drag law is not linear (``drag.law: quadratic``).
     """
+    if setup.model.drag is not None and setup.model.drag.law != "constant":
+        return None, NONLINEAR
     A = frozen_matrix(setup, state)
     mass = np.repeat(np.concatenate([state.gas.m, state.dust.m]), state.dim)
     v0 = np.concatenate([state.gas.v, state.dust.v]).ravel()

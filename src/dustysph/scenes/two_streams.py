@@ -5,7 +5,10 @@ staggered by half a spacing (``layout.interleave``); masses m = rhohat dp.
 The ends are free, so particles near them see a truncated kernel sum.
 Theory (``theory.drag``): the continuum relaxation of the relative velocity,
 exp(-K (1/rhohat_g + 1/rhohat_d) t), to the centre-of-mass velocity; and the
-frozen linear SPH system exp(-A t) v0.
+frozen linear SPH system exp(-A t) v0.  With the drag law (2.14) (``drag.law:
+quadratic``, beyond the paper) the continuum relative velocity is
+dv0 / (1 + a |dv0| t) and there is no frozen linear system; the decay rate over
+the continuum's is then that of 1/dv (a |dv0| in the continuum).
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from .single_dust import frozen_velocities, metrics_seconds  # noqa: F401 (the s
 
 NAME = "two_streams"
 DIMS = (1,)
+LAWS = ("constant", "quadratic")  # drag.law values whose exact solution the scene has
 # Overrides that make cases/two_streams.yaml a run of a fraction of a second (the registry test,
 # tests/test_scenes.py).
 QUICK = {"gas.n": 10, "dust.n": 10, "time.steps": 2}
@@ -54,7 +58,13 @@ def metrics(case, setup, frames) -> dict:
     id0 = interior(s0.dust.x[:, 0], xmin, xmax, margin)
     rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
     K = case["drag.K"]
-    vg_th, vd_th = theory.two_streams_velocity(t, K, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
+    quadratic = case["drag.law"] == "quadratic"
+    if quadratic:
+        a = theory.quadratic_rate_coefficient(case["gas.rho"], case["dust.theta"], case["drag.cd"],
+                                              case["drag.grain_radius"], rh_g, rh_d)
+        vg_th, vd_th = theory.quadratic_two_streams_velocity(t, a, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
+    else:
+        vg_th, vd_th = theory.two_streams_velocity(t, K, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
     p = np.array([f[2].momentum()[0] for f in frames])
     scale = float((s0.gas.m * np.abs(s0.gas.v[:, 0])).sum() + (s0.dust.m * np.abs(s0.dust.v[:, 0])).sum())
     drift = float(np.abs(p - p[0]).max())
@@ -84,7 +94,9 @@ def metrics(case, setup, frames) -> dict:
                 "relative_velocity_final": float(vg[-1] - vd[-1])})
     # The interior's mean decay rate over the run against the continuum's: log(dv/dv0) over -K(1/rhohat_g + 1/rhohat_d) t
     dv0, dv1 = vg[0] - vd[0], vg[-1] - vd[-1]
-    if dv0 != 0.0 and dv1 / dv0 > 0.0 and t[-1] > 0.0:
+    if dv0 != 0.0 and dv1 / dv0 > 0.0 and t[-1] > 0.0 and quadratic:  # the slope of 1/dv over a |dv0|
+        out["decay_rate_over_continuum"] = float((dv0 / dv1 - 1.0) / t[-1] / (a * abs(dv0)))
+    elif dv0 != 0.0 and dv1 / dv0 > 0.0 and t[-1] > 0.0:
         out["decay_rate_over_continuum"] = float(-np.log(dv1 / dv0) / t[-1]
                                                  / theory.two_fluid_relative_decay_rate(K, rh_g, rh_d))
     else:

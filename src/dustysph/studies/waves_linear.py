@@ -7,7 +7,8 @@ before any time stepping.  The semi-discrete system dy/dt = f(y), with
 y = (x, v, rhohat, theta) of every gas particle and (x, v, rhohat) of every
 dust particle and the drag written explicitly (2.17), is linearised about
 the lattice at rest by central differences of the model's own rate
-functions.  The lattice is invariant under a shift by one spacing (one gas
+functions (with ``drag.reconstruction`` the drag's midpoint reconstruction in its
+unlimited, linear form).  The lattice is invariant under a shift by one spacing (one gas
 and one dust particle per cell), so a Fourier mode e^{ik x_l} of the cell
 index l obeys dy/dt = B(k) y with the 7 x 7 Bloch matrix
 
@@ -50,7 +51,10 @@ def _rates(model, state: State) -> np.ndarray:
         pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
         s = drag_mod.s_coefficients(pairs, model.drag.K, state.gas.rhohat, state.dust.rhohat, model.h,
                                     model.dim, model.drag.eta2)
-        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v)
+        chi = None
+        if model.drag.reconstruction != "none":  # unlimited: the MC limiter is not linear (reconstruction)
+            chi = model.reconstruction_offsets(state.gas, state.dust, state.gas.v, state.dust.v, pairs, "mean")
+        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v, chi)
         a_g += dg[:, 0]
         a_d += dd[:, 0]
     n = state.gas.n

@@ -4,7 +4,8 @@ Monaghan (1997), sections 3-5: the decay of one dust particle (5.1), the
 two-fluid relaxation of two streams, the amplification factors of the
 implicit schemes (4.4)-(4.6), and the exact solution of the frozen linear
 SPH drag system dv/dt = -A v (a matrix exponential), which separates
-time-stepping error from SPH interpolation error.
+time-stepping error from SPH interpolation error.  Beyond the paper's tests:
+the dustybox and the two streams under the drag law (2.14).
 """
 
 from __future__ import annotations
@@ -104,6 +105,29 @@ def two_streams_velocity(t, K, rhohat_g, rhohat_d, v_g0, v_d0):
     M = rhohat_g + rhohat_d
     v_cm = (rhohat_g * v_g0 + rhohat_d * v_d0) / M
     dv = (v_g0 - v_d0) * np.exp(-two_fluid_relative_decay_rate(K, rhohat_g, rhohat_d) * t)
+    return v_cm + rhohat_d / M * dv, v_cm - rhohat_g / M * dv
+
+
+def quadratic_rate_coefficient(rho_g, theta_d, cd, grain_radius, rhohat_g, rhohat_d):
+    """a = (rho_g theta_d C_D / r_d)(1/rhohat_g + 1/rhohat_d) of the law (2.14).
+
+    With K = rho_g theta_d C_D |v_g - v_d| / r_d in (2.12)-(2.13) and no pressure gradient the
+    relative velocity obeys d(dv)/dt = -a |dv| dv (SPEC, "Dustybox").
+    """
+    return rho_g * theta_d * cd / grain_radius * (1.0 / rhohat_g + 1.0 / rhohat_d)
+
+
+def quadratic_relative_velocity(t, dv0, a):
+    """dv(t) = dv0 / (1 + a |dv0| t): the exact dustybox under the law (2.14) (a: ``quadratic_rate_coefficient``)."""
+    return dv0 / (1.0 + a * abs(dv0) * np.asarray(t, dtype=float))
+
+
+def quadratic_two_streams_velocity(t, a, rhohat_g, rhohat_d, v_g0, v_d0):
+    """``two_streams_velocity`` under the law (2.14): the centre-of-mass velocity constant, v_g - v_d
+    decaying as ``quadratic_relative_velocity``."""
+    M = rhohat_g + rhohat_d
+    v_cm = (rhohat_g * v_g0 + rhohat_d * v_d0) / M
+    dv = quadratic_relative_velocity(t, v_g0 - v_d0, a)
     return v_cm + rhohat_d / M * dv, v_cm - rhohat_g / M * dv
 
 
