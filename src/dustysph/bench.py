@@ -82,14 +82,17 @@ BENCH_SCHEMES = ("two_stage", "backward_euler")
 C_SOURCE = r"""
 #include <stdint.h>
 /* n Gauss-Seidel sweeps of Monaghan (1997) (3.7)-(3.9) (scheme 0) or (4.7)-(4.10)
-   (scheme 1) over the pairs in the given order, 1D: the reference loop. */
+   (scheme 1) over the pairs in the given order (every second sweep backward when
+   alternate: the order symmetric), 1D: the reference loop. */
 void sweeps_1d(int64_t np_, const int64_t *restrict I, const int64_t *restrict J,
                const double *restrict dx, const double *restrict s,
                const double *restrict mg, const double *restrict md,
-               double *restrict vg, double *restrict vd, double dt, int64_t n, int scheme) {
+               double *restrict vg, double *restrict vd, double dt, int64_t n, int scheme, int alternate) {
   double h = dt / n;
   for (int64_t k = 0; k < n; k++) {
-    for (int64_t p = 0; p < np_; p++) {
+    int backward = alternate && (k % 2 == 1);
+    for (int64_t q = 0; q < np_; q++) {
+      int64_t p = backward ? np_ - 1 - q : q;
       int64_t a = I[p], b = J[p];
       double r = dx[p], sp = s[p], ma = mg[a], mj = md[b];
       double x0 = (vg[a] - vd[b]) * r;
@@ -130,10 +133,10 @@ class ReferenceLoop:
         self._lib = ctypes.CDLL(str(lib))
         D, L = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
         self._lib.sweeps_1d.argtypes = [ctypes.c_int64, L, L, D, D, D, D, D, D, ctypes.c_double, ctypes.c_int64,
-                                        ctypes.c_int]
+                                        ctypes.c_int, ctypes.c_int]
         self._lib.sweeps_1d.restype = None
 
-    def sweeps(self, i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, out=None):
+    def sweeps(self, i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, out=None, alternate=False):
         """Same signature and result as ``drag.pairwise_sweeps`` (1D): new arrays, or written into ``out``."""
         D, L = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
         v_g, v_d = drag._outputs(v_g, v_d, out)
@@ -142,7 +145,7 @@ class ReferenceLoop:
                 np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float)]
         ptrs = [a.ctypes.data_as(L if a.dtype == np.int64 else D) for a in keep]
         self._lib.sweeps_1d(keep[0].size, *ptrs, v_g.ctypes.data_as(D), v_d.ctypes.data_as(D),
-                            float(dt), int(n), int(scheme))
+                            float(dt), int(n), int(scheme), int(bool(alternate)))
         return v_g, v_d
 
     def close(self):
@@ -230,7 +233,8 @@ def _sweeper(order: str, threads: int, pool: ArrayPool):
         if order == "colour":
             scheme = next(k for k, v in drag.PAIRWISE.items() if v == code)
             return colouring.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
-        return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out)
+        return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out,
+                                    alternate=order == "symmetric")
     return sweep
 
 
@@ -304,7 +308,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
                 outs.append(v)
         if ref is not None:
             t, v = _timed(ref.sweeps, pairs.i, pairs.j, pairs.dx, s, g.m, d.m, g.v, d.v, dt, sweeps, code,
-                          out=(empty(outputs, g.v.shape), empty(outputs, d.v.shape)))
+                          out=(empty(outputs, g.v.shape), empty(outputs, d.v.shape)), alternate=order == "symmetric")
             times.append(t)
             outs.append(v)
         return st, times, outs

@@ -243,7 +243,7 @@ if HAVE_NUMBA:
             bounds[c] = bounds[c - 1]
         bounds[0] = 0
 
-    from .drag import NO_CHI, _pair_update
+    from .drag import _pair_update
 
     @numba.njit(cache=True, parallel=True)
     def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
@@ -258,7 +258,7 @@ if HAVE_NUMBA:
         for _ in range(n):
             for c in range(bounds.size - 1):
                 for p in numba.prange(bounds[c], bounds[c + 1]):
-                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, NO_CHI)
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
 
 
 def colour_order(pairs, pool=None):

@@ -443,13 +443,12 @@ if HAVE_NUMBA:
     _quadratic_relative = numba.njit(cache=True, inline="always")(quadratic_relative)
 
     @numba.njit(cache=True, inline="always")
-    def _pair_coefficients(x0, r2, w2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
+    def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
         """One pair update of the compiled sweeps: v_a -= ca r_aj, v_j += cj r_aj.
 
         Backward Euler (3.7)-(3.9), the two-stage scheme in the kick form of
-        ``_two_stage_kick``, the exact pair update (``exponential_factor``) or backward Euler
-        with the law (2.14) (``quadratic_relative``, w2 its transverse relative speed squared);
-        the products are taken in the Python oracle's order, so both paths agree bit for bit.
+        ``_two_stage_kick``, or the exact pair update (``exponential_factor``); the
+        products are taken in the Python oracle's order, so both paths agree bit for bit.
         """
         if scheme == 0:
             beta = h * (ma + mj) * sp_ * r2
@@ -462,47 +461,67 @@ if HAVE_NUMBA:
             xt = x0 * (1.0 - 0.4 * beta) * q
             kick = D * sp_ * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
             return mj * kick, ma * kick
-        if scheme == 2:
-            beta = h * (ma + mj) * sp_ * r2
-            kick = h * sp_ * _exponential_factor(beta) * x0
-            return mj * kick, ma * kick
-        if r2 > 0.0:
-            x1 = _quadratic_relative(x0, r2, w2, h * (ma + mj) * sp_ * r2)
-            kick = h * sp_ * math.sqrt(x1 * x1 / r2 + w2) * x1
-            return mj * kick, ma * kick
-        return 0.0, 0.0
+        beta = h * (ma + mj) * sp_ * r2
+        kick = h * sp_ * _exponential_factor(beta) * x0
+        return mj * kick, ma * kick
 
     @numba.njit(cache=True, inline="always")
-    def _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi):  # pragma: no cover - compiled
-        """Update pair p in place on flat 1D arrays (|dv| = |x| / |r|: no transverse speed)."""
+    def _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, offset):  # pragma: no cover - compiled
+        """Update pair p in place on flat 1D arrays (|dv| = |x| / |r|: no transverse speed);
+        ``offset``: chi_p, or 0.0 (x0 - 0.0 is x0 exactly)."""
         a = i[p]
         b = j[p]
         r = dx[p]
-        x0 = (v_g[a] - v_d[b]) * r
-        if chi.size:
-            x0 -= chi[p]
-        ca, cj = _pair_coefficients(x0, r * r, 0.0, m_g[a], m_d[b], s[p], h, scheme)
+        x0 = (v_g[a] - v_d[b]) * r - offset
+        ca, cj = _pair_coefficients(x0, r * r, m_g[a], m_d[b], s[p], h, scheme)
         v_g[a] -= ca * r
         v_d[b] += cj * r
 
     @numba.njit(cache=True)
     def _sweeps_compiled_1d(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi, alternate):  # pragma: no cover
-        """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order."""
+        """The loop below for dim = 1 on flat arrays: the same arithmetic in the same order.
+
+        Each of the four loops (forward or backward, with or without offsets) is written out, so
+        that no test is made per pair (one made per pair slowed the sweep tenfold).
+        """
         h = dt / n
+        P = i.size
         for sweep in range(n):
-            if alternate and sweep % 2 == 1:  # the same pairs backward
-                for p in range(i.size - 1, -1, -1):
-                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+            back = alternate and sweep % 2 == 1
+            if chi.size and back:
+                for p in range(P - 1, -1, -1):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi[p])
+            elif chi.size:
+                for p in range(P):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi[p])
+            elif back:
+                for p in range(P - 1, -1, -1):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
             else:
-                for p in range(i.size):
-                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+                for p in range(P):
+                    _pair_update_1d(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
 
     @numba.njit(cache=True, inline="always")
-    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi):  # pragma: no cover - compiled
+    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, offset):  # pragma: no cover - compiled
         """Update pair p in place, any dimension: the dot products summed in axis order.
 
-        ``chi``: the reconstruction offsets, or an empty array (none).
+        ``offset``: the reconstruction offset chi_p, or 0.0.
         """
+        a = i[p]
+        b = j[p]
+        x0 = 0.0
+        r2 = 0.0
+        for d in range(dx.shape[1]):
+            x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+            r2 += dx[p, d] * dx[p, d]
+        ca, cj = _pair_coefficients(x0 - offset, r2, m_g[a], m_d[b], s[p], h, scheme)
+        for d in range(dx.shape[1]):
+            v_g[a, d] -= ca * dx[p, d]
+            v_d[b, d] += cj * dx[p, d]
+
+    @numba.njit(cache=True, inline="always")
+    def _quadratic_pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, offset):  # pragma: no cover - compiled
+        """Backward Euler with the law (2.14) for pair p (``quadratic_relative``), any dimension."""
         a = i[p]
         b = j[p]
         x0 = 0.0
@@ -512,28 +531,46 @@ if HAVE_NUMBA:
             dvd = v_g[a, d] - v_d[b, d]
             x0 += dvd * dx[p, d]
             r2 += dx[p, d] * dx[p, d]
-            if scheme == 3:
-                vv += dvd * dvd
-        w2 = 0.0
-        if scheme == 3 and r2 > 0.0:
-            w2 = max(vv - x0 * x0 / r2, 0.0)
-        if chi.size:
-            x0 -= chi[p]
-        ca, cj = _pair_coefficients(x0, r2, w2, m_g[a], m_d[b], s[p], h, scheme)
-        for d in range(dx.shape[1]):
-            v_g[a, d] -= ca * dx[p, d]
-            v_d[b, d] += cj * dx[p, d]
+            vv += dvd * dvd
+        if r2 > 0.0:
+            w2 = max(vv - x0 * x0 / r2, 0.0) if dx.shape[1] > 1 else 0.0
+            x0 -= offset
+            x1 = _quadratic_relative(x0, r2, w2, h * (m_g[a] + m_d[b]) * s[p] * r2)
+            kick = h * s[p] * math.sqrt(x1 * x1 / r2 + w2) * x1
+            for d in range(dx.shape[1]):
+                v_g[a, d] -= m_d[b] * kick * dx[p, d]
+                v_d[b, d] += m_g[a] * kick * dx[p, d]
+
+    @numba.njit(cache=True)
+    def _quadratic_sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, chi, alternate):  # pragma: no cover
+        """n sweeps of ``_quadratic_pair_update``, any dimension (the order and offsets as below)."""
+        h = dt / n
+        P = i.size
+        for sweep in range(n):
+            back = alternate and sweep % 2 == 1
+            for q in range(P):
+                p = P - 1 - q if back else q
+                _quadratic_pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, chi[p] if chi.size else 0.0)
 
     @numba.njit(cache=True)
     def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi, alternate):  # pragma: no cover
+        """Any dimension; the four loops written out as in ``_sweeps_compiled_1d``."""
         h = dt / n
+        P = i.size
         for sweep in range(n):
-            if alternate and sweep % 2 == 1:  # the same pairs backward
-                for p in range(i.size - 1, -1, -1):
-                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+            back = alternate and sweep % 2 == 1
+            if chi.size and back:
+                for p in range(P - 1, -1, -1):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi[p])
+            elif chi.size:
+                for p in range(P):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi[p])
+            elif back:
+                for p in range(P - 1, -1, -1):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
             else:
-                for p in range(i.size):
-                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, chi)
+                for p in range(P):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
 
 
 def _outputs(v_g, v_d, out):
@@ -563,7 +600,9 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, o
                 np.ascontiguousarray(m_d, dtype=float))
         i = np.ascontiguousarray(i, dtype=np.int64)
         j = np.ascontiguousarray(j, dtype=np.int64)
-        if dx.shape[1] == 1:  # flat arrays: the inner loop over dimensions costs a third here
+        if scheme == QUADRATIC_BE:
+            _quadratic_sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), *extra)
+        elif dx.shape[1] == 1:  # flat arrays: the inner loop over dimensions costs a third here
             # reshape(-1) of a C-contiguous [n, 1] array is a contiguous view (typed as such by numba)
             _sweeps_compiled_1d(i, j, dx.reshape(-1), *args, v_g.reshape(-1), v_d.reshape(-1), float(dt), int(n),
                                 int(scheme), *extra)
