@@ -150,3 +150,40 @@ tables:
       checks: "checks passed"
       resolution: "resolution × default"
       dt_factor: "dt × default"
+      remedy: "remedy (beyond the paper)"
+
+  results/tables/remedies_damping.csv:
+    headers:
+      configuration: "configuration"
+      h_over_c_ts: "h/(c t_s)"
+      b: "b = dt/t_s"
+      damping_rel_error: "γ / γ_exact − 1"
+      phase_rel_error: "c / c_exact − 1"
+    note: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3 (dt/2 where named); the linearised SPH operators have no time step."
+
+  results/tables/remedies_order.csv:
+    headers:
+      configuration: "configuration"
+      courant: "dt c/h"
+      difference_to_next: "max |v(dt) − v(dt/2)| / amplitude"
+      order_to_next: "order to the next level"
+
+  results/tables/remedies_quadratic.csv:
+    show: [run, scene, dim, kernel, dv0, decay_over_continuum, summed_rate, deviation, relative_velocity_final, relative_velocity_continuum_final]
+    headers:
+      dv0: "Δv₀ [length/time]"
+      decay_over_continuum: "decay / continuum's"
+      summed_rate: "lattice summed rate"
+      deviation: "largest |Δv/Δv₀ − exact|"
+      relative_velocity_final: "final Δv [length/time]"
+      relative_velocity_continuum_final: "continuum final Δv [length/time]"
+
+  results/tables/remedies_dims.csv:
+    headers:
+      n_per_side: "per side"
+      h_over_dx: "h/Δx"
+      h_over_c_ts: "h/(c t_s)"
+      courant: "dt c/h"
+      damping_rel_error_paper: "γ/γ_exact − 1, paper"
+      damping_rel_error_remedies: "γ/γ_exact − 1, remedies"
+      phase_rel_error_remedies: "c/c_exact − 1, remedies"

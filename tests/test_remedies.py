@@ -108,7 +108,7 @@ def test_the_quadratic_theory_solves_its_ode_and_keeps_the_barycentre():
 
 
 def test_the_quadratic_dustybox_decays_as_the_exact_solution():
-    """1D lattice, the phases nearly at rest (a |dv0| t_end = 3, the dust moves 1e-4 of a spacing):
+    """1D lattice, the phases nearly at rest (a |dv0| t_end = 3, the dust moves 0.005 of a spacing):
     the fitted coefficient of 1/dv is the continuum's times the lattice's summed rate (0.994),
     within backward Euler's first-order error (b = dt a |dv| <= 0.025: at most 1.3 %)."""
     case = load_case(CASES / "dustybox.yaml", {"gas.n": 32, "dust.n": 32, "dust.v0": 1e-4, "drag.law": "quadratic",
@@ -237,3 +237,23 @@ def test_a_scene_without_the_law_refuses_it():
     with pytest.raises(CaseError) as err:
         load_case(CASES / "dustywave.yaml", {"drag.law": "quadratic", "drag.scheme": "backward_euler"})
     assert err.value.key == "drag.law"
+
+
+def test_every_run_of_the_remedies_study_is_a_valid_case():
+    """The study's configuration is not in cases_to_check (it has no declared runs): validate it here."""
+    from dustysph.studies import remedies
+    from dustysph.workflow import load_declaration
+
+    cfg = remedies._declaration()["config"]
+    runs = [(cfg["damping"]["case"], {**cfg["damping"]["set"], **extra, "drag.K": K})
+            for K in cfg["damping"]["K"] for extra in cfg["damping"]["configurations"].values()]
+    runs += [(cfg["order"]["case"], {**cfg["order"]["set"], **extra, "time.courant": c})
+             for c in cfg["order"]["courant"] for extra in cfg["order"]["configurations"].values()]
+    runs += [(cfg["pulse"]["case"], {**cfg["pulse"]["set"], **extra}) for extra in cfg["pulse"]["configurations"].values()]
+    for group in ("dustybox", "two_streams"):
+        g = cfg["quadratic"][group]
+        runs += [(g["case"], {**g["set"], **extra}) for extra in g["runs"].values()]
+    dims = load_declaration(remedies.paths.ROOT / cfg["dims"]["declaration"])
+    runs += [(dims["case"], {**dims["runs"][spec["run"]], **spec["set"]}) for spec in cfg["dims"]["runs"].values()]
+    for case, over in runs:
+        load_case(remedies.paths.ROOT / case, {k: ("null" if v is None else v) for k, v in over.items()})

@@ -57,6 +57,23 @@
       with two {{ m.work_precision_wave.two_stage_x2_order_dt | fmt(2) }}. An error of 1e-2 against the
       fine-dt run is reached most cheaply by {{ m.work_precision_wave.cheapest_dt_err1e2_method }} at
       dt c/h = {{ m.work_precision_wave.cheapest_dt_err1e2_courant | fmt(2) }}.
+    - >-
+      Beyond the paper, the remedies of the section "Beyond the paper" are on the same charts (issue 14): on the
+      frozen drag scenes the symmetric order (open markers) and the exact pair update (`exponential`); on the wave
+      the Strang coupling and the midpoint reconstruction (a method with the reconstruction is measured against
+      itself at the fine dt, since it changes the SPH equations). At two-stage ×2 the symmetric order's error at the
+      paper's dt is {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_error_paper_dt | fmt(2) }} on the two
+      streams at K = 10 ({{ m.work_precision.two_streams_K10_two_stage_x2_error_paper_dt | fmt(2) }} gas-major), its
+      pair-splitting error converging at order {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_order_split | fmt(3) }}
+      ({{ m.work_precision.two_streams_K10_two_stage_x2_order_split | fmt(3) }}); the exact pair update with symmetric
+      sweeps has no time-stepping error of its own and splits at order
+      {{ m.work_precision.two_streams_K10_exponential_x2_symmetric_order_split | fmt(3) }}. On the wave the Strang
+      coupling converges at order {{ m.work_precision_wave.two_stage_x2_strang_symmetric_order_dt | fmt(2) }}
+      ({{ m.work_precision_wave.exponential_x2_strang_symmetric_order_dt | fmt(2) }} with the exact pair update),
+      and the whole error against the linear theory, the SPH discretisation included, is at best
+      {{ m.work_precision_wave.two_stage_x2_error_linear_theory_min | fmt(2) }} for the paper's scheme,
+      {{ m.work_precision_wave.two_stage_x2_reconstruction_error_linear_theory_min | fmt(2) }} with the reconstruction and
+      {{ m.work_precision_wave.two_stage_x2_strang_symmetric_reconstruction_error_linear_theory_min | fmt(2) }} with both.
   figures:
     - {path: results/figures/work_precision_single_dust_K0p1.svg, caption: "Work–precision, one dust particle (Table I, K = 0.1): error against time and against pair updates, every scheme over dt = t_end/2 … t_end/1024."}
     - {path: results/figures/work_precision_two_streams_K10.svg, caption: "Work–precision, two streams at K = 10 (Fig. 1)."}
@@ -238,6 +255,12 @@
       {{ m.economy.dustywave_cheapest_sweeps }} sweep ({{ (m.economy.dustywave_cheapest_work_fraction * 100) | fmt(2) }} %);
       the dust layer needs its full dt (doubling it diverges) but {{ m.economy.sedimentation_cheapest_sweeps }} sweep
       is enough. Checks use the tolerances of the claims they stand for, read from the claims files.
+      Beyond the paper, the remedies are knobs too where a scene fails without them (issue 14): the over-damped
+      dusty wave at K = 100 (damping within 3 % of the exact mode) is first passed by
+      "{{ m.economy.dustywave_k100_cheapest_remedy }}" at resolution × {{ m.economy.dustywave_k100_cheapest_resolution | fmt(2) }}
+      and dt × {{ m.economy.dustywave_k100_cheapest_dt_factor | fmt(2) }} after {{ m.economy.dustywave_k100_configurations_tried }}
+      configurations (the work counts particles × steps; a remedy's extra cost per step is in the wall time,
+      {{ m.economy.dustywave_k100_cheapest_wall_seconds | fmt(2) }} s).
   tables:
     - {path: results/tables/economy_cases.csv, caption: "Every case: physics on, particle counts, steps, pair updates, wall time."}
     - {path: results/tables/economy_cheapest.csv, caption: "The cheapest configuration passing each case's checks."}

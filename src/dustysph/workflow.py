@@ -129,6 +129,10 @@ def cases_to_check(config: dict):
     for steps in wave["steps"]:
         yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / steps}, \
             f"performance.work_precision.wave (steps {steps})"
+    for i, entry in enumerate(wave["methods"]):  # [scheme, sweeps] or [scheme, sweeps, {overrides}]
+        yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / wave["steps"][0],
+                             "drag.scheme": entry[0], "drag.sweeps": entry[1], **(entry[2] if len(entry) > 2 else {})}, \
+            f"performance.work_precision.wave.methods[{i}]"
     for sc in st["explicit"]["cases"]:
         yield sc["case"], sc["set"], f"performance.stability.explicit ({sc['name']})"
     for key in ("two_stage", "same_dt", "courant"):

@@ -27,7 +27,12 @@ performance:
       set: {drag.K: 100, gas.n: 32, dust.n: 32, time.t_end: 0.5, time.courant: null, output.every: 1}
       steps: [8, 16, 32, 64]           # dt = t_end / steps (dt c / h from 1.5 to 0.19)
       reference_steps: 128             # the same particles, exact frozen drag, dt / 2 of the finest
-      methods: [[explicit, 1], [backward_euler, 2], [two_stage, 1], [two_stage, 2], [two_stage, 8], [exact, 1]]
+      methods: [[explicit, 1], [backward_euler, 2], [two_stage, 1], [two_stage, 2], [two_stage, 8], [exact, 1],
+                # beyond the paper (issue 14): the remedies, [scheme, sweeps, {their overrides}]
+                [two_stage, 2, {drag.reconstruction: limited}],
+                [two_stage, 2, {integrator: strang, drag.order: symmetric}],
+                [exponential, 2, {integrator: strang, drag.order: symmetric}],
+                [two_stage, 2, {integrator: strang, drag.order: symmetric, drag.reconstruction: limited}]]
 
   stability:
     explicit:
@@ -100,6 +105,9 @@ performance:
       n: [1000, 10000, 100000]    # 1e6 per phase (58M pairs, ~7 GB) only by the CLI: dustysph bench drag --dim 3 --n 1e6
       repeat: {1000: 7, 10000: 5, 100000: 3}
       steps_per_sample: {1000: 20, 10000: 2, 100000: 1}
+    symmetric:                    # --order symmetric (issue 14: forward, then the same pairs backward) against
+      n: 100000                   # gas-major, the same step one after the other (a few hundredths of a second each)
+      repeat: 7
     colour_threads:               # --order colour --threads T against one thread, at the largest 1D N
       n: 1000000
       threads: 2
@@ -145,6 +153,18 @@ performance:
         checks:
           - {kind: rel_diff, a: phase_speed, reference: default, tolerance: 0.01,
              why: "the phase speed to 1 %, the precision the paper gives its wave speed (0.712 against 0.707)"}
+      - name: dustywave_k100
+        # beyond the paper (issue 14): the over-damped wave (h / (c t_s) = 3.1 at 64 per wavelength), its damping
+        # against the exact mode; the remedies are knobs beside resolution and dt (t_end 0.6 as the dispersion study)
+        case: cases/dustywave.yaml
+        set: {drag.K: 100, time.t_end: 0.6}
+        knobs: {resolution: [0.5, 1.0, 2.0], dt: [1.0, 0.5], sweeps: [2],
+                remedies: {paper: {}, reconstruction: {drag.reconstruction: limited},
+                           strang: {integrator: strang, drag.order: symmetric},
+                           both: {integrator: strang, drag.order: symmetric, drag.reconstruction: limited}}}
+        checks:
+          - {claim: remedy-damping-k100, kind: rel_diff, a: damping_rate, reference: damping_rate_exact, tolerance: 0.03,
+             why: "the damping rate within 3 % of the exact mode, the over-damping remedy's goal"}
       - name: sedimentation
         case: cases/sedimentation.yaml
         set: {}

@@ -201,7 +201,7 @@ properties:
           satisfactory_scenes: {type: array, items: {$ref: "#/$defs/scene"}}
       scaling:
         type: object
-        required: [n, scheme, sweeps, K, three_d, colour_threads, goals]
+        required: [n, scheme, sweeps, K, three_d, colour_threads, symmetric, goals]
         properties:
           n: {type: array, items: {$ref: "#/$defs/count"}}
           K: {$ref: "#/$defs/positive"}
@@ -210,6 +210,12 @@ properties:
             required: [n, repeat, steps_per_sample]
             properties:
               n: {type: array, items: {$ref: "#/$defs/count"}}
+          symmetric:
+            type: object
+            required: [n, repeat]
+            properties:
+              n: {$ref: "#/$defs/count"}
+              repeat: {$ref: "#/$defs/count"}
           colour_threads:
             type: object
             required: [n, threads, repeat]

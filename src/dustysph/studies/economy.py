@@ -7,9 +7,11 @@ Every case file in ``cases/`` is run once as it stands, in process: the
 physics it switches on, the particle counts, the steps, the pair updates of
 the drag and the wall time.  For the cases listed in the configuration the
 knobs -- resolution (particle counts times a factor), dt (times a factor, at
-the same end time) and sweeps -- are tried from the least work up
-(particles x steps, then sweeps), and the first configuration whose checks
-all pass is the cheapest that still does the job.  A check compares a
+the same end time), sweeps and, beyond the paper (issue 14), the remedies
+(named sets of case keys, the paper's scheme first) -- are tried from the
+least work up (particles x steps, then sweeps, then the remedies in order),
+and the first configuration whose checks all pass is the cheapest that still
+does the job.  A check compares a
 figure of merit of the scene (``scene.metrics``) with theory (another
 figure of merit), with the same configuration run with the exact frozen
 drag (scheme ``exact``), or with the value the case gives as it stands, within the
@@ -30,6 +32,7 @@ import pandas as pd
 import yaml
 
 from ..claims import load_claims
+from ..config import CaseError
 from .. import paths
 from ..paths import CASES
 from ..runner import simulate
@@ -105,26 +108,40 @@ def evaluate(check: dict, fom: dict, default_fom: dict, exact_fom: dict | None, 
     return err, bool(err <= tolerance)
 
 
+PAPER = {"paper": {}}  # the remedies knob when a case names none: the paper's scheme only
+
+
 def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
+    """The configurations of the knobs from the least work up (particles x steps, then sweeps, then the
+    remedies in their listed order, the paper's scheme first); the first that passes is the cheapest.
+
+    ``knobs.remedies`` (beyond the paper, issue 14): named sets of overrides; a combination the case
+    schema refuses (e.g. the symmetric order with one sweep) is not a configuration.  Work counts
+    particles x steps only: a remedy's extra cost per step shows in the table's wall time.
+    """
     sets = entry.get("set") or {}
     case0, setup0, res0, fom0 = run_case(entry["case"], sets)
+    remedies = entry["knobs"].get("remedies", PAPER)
     configs = []
-    for res, dtf, sw in itertools.product(entry["knobs"]["resolution"], entry["knobs"]["dt"],
-                                          entry["knobs"]["sweeps"]):
-        over = {**sets, **knob_overrides(case0, res, dtf, sw)}
-        case = frozen.load(entry["case"], over)
+    for res, dtf, sw, (rank, remedy) in itertools.product(entry["knobs"]["resolution"], entry["knobs"]["dt"],
+                                                           entry["knobs"]["sweeps"], enumerate(remedies)):
+        over = {**sets, **knob_overrides(case0, res, dtf, sw), **remedies[remedy]}
+        try:
+            case = frozen.load(entry["case"], over)
+        except CaseError:
+            continue
         setup = case.scene.build(case)
         work = (setup.state.gas.n + setup.state.dust.n) * setup.steps
-        configs.append((work, sw, res, dtf, over))
-    configs.sort(key=lambda c: (c[0], c[1], -c[2], -c[3]))
+        configs.append((work, sw, rank, res, dtf, remedy, over))
+    configs.sort(key=lambda c: (c[0], c[1], c[2], -c[3], -c[4]))
     rows, cheapest = [], None
-    for work, sw, res, dtf, over in configs:  # from the least work up; stop at the first that passes
+    for work, sw, _, res, dtf, remedy, over in configs:  # from the least work up; stop at the first that passes
         case, setup, result, fom = run_case(entry["case"], over)
         exact_fom = None
         if any(c.get("reference") == "exact_scheme" for c in entry["checks"]):
             exact_fom = run_case(entry["case"], {**over, "drag.scheme": "exact", "drag.sweeps": 1})[3]
-        row = {"case": entry["name"], "resolution": res, "dt_factor": dtf, "sweeps": sw, "work": work,
-               **describe(case, setup, result)}
+        row = {"case": entry["name"], "resolution": res, "dt_factor": dtf, "sweeps": sw, "remedy": remedy,
+               "work": work, **describe(case, setup, result)}
         ok = True
         for n, check in enumerate(entry["checks"]):
             tol = tolerances.get(check.get("claim"), check["tolerance"])
@@ -157,15 +174,16 @@ def run_study(cfg: dict, out: Path) -> dict:
         m[f"{n}_configurations_tried"] = len(rows)
         m[f"{n}_cheapest_found"] = int(cheapest is not None)
         if cheapest is not None:
-            for key in ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust", "steps", "dt", "wall_seconds"):
+            for key in ("resolution", "dt_factor", "sweeps", "remedy", "n_gas", "n_dust", "steps", "dt",
+                        "wall_seconds"):
                 m[f"{n}_cheapest_{key}"] = cheapest[key]
             case0, setup0, res0, _ = run_case(entry["case"], entry.get("set") or {})
             m[f"{n}_cheapest_work_fraction"] = cheapest["work"] / ((setup0.state.gas.n + setup0.state.dust.n)
                                                                    * setup0.steps)
             m[f"{n}_cheapest_wall_fraction"] = cheapest["wall_seconds"] / res0.wall_time
         cheap_rows.append({"case": n, "checks": "; ".join(c["why"] for c in entry["checks"]),
-                           **({k: cheapest[k] for k in ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust",
-                                                          "steps", "dt", "wall_seconds")} if cheapest
+                           **({k: cheapest[k] for k in ("resolution", "dt_factor", "sweeps", "remedy", "n_gas",
+                                                          "n_dust", "steps", "dt", "wall_seconds")} if cheapest
                               else {"resolution": "none passes"})})
     base.write_csv(paths.table_file("economy_cases", out), pd.DataFrame(listing))
     base.write_csv(paths.table_file("economy_trials", out), pd.DataFrame(trials))
@@ -180,8 +198,8 @@ def run_study(cfg: dict, out: Path) -> dict:
     return m
 
 
-CHEAPEST = ("resolution", "dt_factor", "sweeps", "n_gas", "n_dust", "steps", "dt", "wall_seconds", "work_fraction",
-            "wall_fraction")
+CHEAPEST = ("resolution", "dt_factor", "sweeps", "remedy", "n_gas", "n_dust", "steps", "dt", "wall_seconds",
+            "work_fraction", "wall_fraction")
 
 
 def declared_metrics(config: dict) -> dict[str, set[str]]:

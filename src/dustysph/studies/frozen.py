@@ -41,6 +41,7 @@ COUPLED = {
     "explicit": theory.amplification_explicit_euler,
     "backward_euler": theory.amplification_backward_euler,
     "two_stage": theory.amplification_two_stage,
+    "exponential": theory.amplification_exact,  # the exact pair update's coupled scheme is the exact solution
 }
 
 

@@ -13,6 +13,7 @@ Runs the drag benchmark (``dustysph.bench``, the same code as
 * 3D (``--dim 3``), the periodic two-stream lattices, N up to ``n_3d``;
 * the colour-group sweep at the largest 1D N on ``threads`` threads against
   one thread (``--order colour --threads T``), when the machine has them;
+* the symmetric order (issue 14) against gas-major at one N (``--order symmetric``);
 
 with the log-log slopes of time per step against N and the goals of the
 speed issue as 0/1 flags (``goal_*``): a whole 1D step at most 2x its sweeps
@@ -83,6 +84,7 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         rows.append(_row(bench.run_drag_bench(ct["n"], cfg["scheme"], cfg["sweeps"], "colour", cfg["K"], ct["repeat"],
                                               reference=False, coloured=False, threads=threads)))
     frame = pd.DataFrame(rows)
+    sym = symmetric_cost(cfg)
     one = frame[(frame["dim"] == 1) & (frame["order"] == "gas_major")]
     three = frame[frame["dim"] == 3]
     big = one.iloc[-1]
@@ -128,6 +130,7 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         m["colours"] = int(big["colours"])
         m["max_degree"] = int(big["max_degree"])
         m["coloured_max_abs_difference"] = float(big["coloured_max_abs_difference"])
+    m.update(sym)
     goals = cfg["goals"]
     m["quality_rate_ratio_ok"] = int(m.get("ratio_to_reference_c", 0.0) >= goals["rate_ratio_to_c"])
     m["quality_slope_ok"] = int(abs(m["slope_seconds_per_step"] - 1.0) <= goals["slope_tolerance"])
@@ -144,7 +147,7 @@ def scaling_study(cfg: dict, out: Path) -> dict:
                (COLOURED, "the coloured sweep was not measured at the largest N"),
                (THREE_D, "no 3D row (performance.scaling.three_d.n)"),
                (THREADS, f"one thread only here (numba's pool: {bench.max_threads()})"),
-               (LOADS, "no load average on this system")]
+               (LOADS + ("symmetric_load_average",), "no load average on this system")]
     if "n_max_3d" in m and m["slope_seconds_per_step_3d"] is None:
         base.unmeasured(m, "slope_seconds_per_step_3d", "one 3D size only: no slope")
     for keys, reason in reasons:
@@ -156,6 +159,26 @@ def scaling_study(cfg: dict, out: Path) -> dict:
     return m
 
 
+def symmetric_cost(cfg: dict) -> dict:
+    """The symmetric order (issue 14: a forward sweep, then the same pairs backward) against two
+    gas-major sweeps, by the benchmark at one N: the same steps, one after the other, each
+    ``repeat`` samples; ratios of the medians (the sweeps alone, and the whole step)."""
+    c = cfg["symmetric"]
+    runs = {order: bench.run_drag_bench(c["n"], cfg["scheme"], cfg["sweeps"], order, cfg["K"], c["repeat"],
+                                        reference=False, coloured=False) for order in ("gas_major", "symmetric")}
+    gm, sy = runs["gas_major"], runs["symmetric"]
+    return {"symmetric_n": int(sy["n_per_phase"]), "symmetric_pair_updates": int(sy["n_pairs"] * sy["sweeps"]),
+            "gas_major_pair_updates": int(gm["n_pairs"] * gm["sweeps"]),
+            "symmetric_sweeps_seconds": float(sy["sweeps_seconds_median"]),
+            "symmetric_gas_major_sweeps_seconds": float(gm["sweeps_seconds_median"]),
+            "symmetric_sweeps_over_gas_major": float(sy["sweeps_seconds_median"] / gm["sweeps_seconds_median"]),
+            "symmetric_step_over_gas_major": float(sy["seconds_per_step_median"] / gm["seconds_per_step_median"]),
+            "symmetric_load_average": sy["load_average"]}
+
+
+SYMMETRIC = ("symmetric_n", "symmetric_pair_updates", "gas_major_pair_updates", "symmetric_sweeps_seconds",
+             "symmetric_gas_major_sweeps_seconds", "symmetric_sweeps_over_gas_major", "symmetric_step_over_gas_major",
+             "symmetric_load_average")
 REFERENCE_C = ("reference_c_pair_updates_per_s", "ratio_to_reference_c", "reference_c_max_abs_difference",
                "ratios_to_reference_c")
 COLOURED = ("coloured_pair_updates_per_s", "coloured_over_reference_c", "colouring_seconds_max_n", "colours",
@@ -178,7 +201,7 @@ def declared_metrics(config) -> dict[str, set[str]]:
         "coefficients_seconds_max_n", "ordering_seconds_max_n", "overhead_seconds_per_step_max_n",
         "overhead_in_sweeps_max_n", "pair_finding_in_sweeps_max_n", "pair_storage_bytes_max_n",
         "pair_list_bytes_max_n", "reference_c_status", "compiled_sweep", "quality_rate_ratio_ok", "quality_slope_ok",
-        "goal_step_over_sweeps_ok", *REFERENCE_C, *COLOURED, *THREE_D, *THREADS}}
+        "goal_step_over_sweeps_ok", *REFERENCE_C, *COLOURED, *THREE_D, *THREADS, *SYMMETRIC}}
 
 
 def main(argv=None) -> int:

@@ -19,16 +19,25 @@ import pandas as pd
 from . import base
 
 STYLE = {"explicit": ("k", "o"), "BE": ("C3", "s"), "two-stage": ("C0", "^"), "exact_be": ("C2", "D"),
-         "exact": ("C2", "D")}
+         "exact": ("C2", "D"), "exponential": ("C4", "v")}
 DASH = {1: ":", 2: "-", 4: "--", 8: "-."}
+# the remedies beyond the paper (issue 14) in a label's words: their own colours (the Strang stepper,
+# the reconstruction, both), marker "*" with the reconstruction
+REMEDY_COLOURS = {"strang": "C5", "reconstruction": "C1", "strang reconstruction": "C6"}
 
 
 def _style(method: str):
-    """(colour, marker, line style, marker face) of a method label "family xN[ colour]"."""
+    """(colour, marker, line style, marker face) of a method label "family xN[ words]"; words are an
+    order (colour, symmetric: open markers) and the remedies (strang, reconstruction)."""
     family, _, n = method.partition(" x")
-    n, _, order = n.partition(" ")
+    n, _, words = n.partition(" ")
+    words = words.split()
     colour, marker = STYLE.get(family, ("C7", "."))
-    face = "none" if order == "colour" else colour  # the colour-group order: open markers
+    remedy = " ".join(w for w in ("strang", "reconstruction") if w in words)
+    if remedy:
+        colour = REMEDY_COLOURS[remedy]
+        marker = "*" if "reconstruction" in words else marker
+    face = "none" if ("colour" in words or "symmetric" in words) else colour  # other orders: open markers
     return colour, marker, DASH.get(int(n) if n.isdigit() else 1, "-"), face
 
 
@@ -56,7 +65,7 @@ def work_precision(out: Path) -> None:
         axes[0].set_ylabel("max error / initial velocity spread")
         n_div = int(f["diverged"].sum())
         axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
-        axes[1].set_title("against pair updates (open: colour order)", loc="right")
+        axes[1].set_title("against pair updates (open: colour or symmetric order)", loc="right")
         fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
         base.save_figure(fig, out / "figures" / f"work_precision_{scene}.svg")
 

@@ -22,6 +22,12 @@ reaches each error tolerance, and the convergence orders.
 against the exact linear solution; its error includes the SPH
 discretisation error, which no dt removes.
 
+Beyond the paper (issue 14), the remedies are on the same charts: the
+symmetric order and the exact pair update on the frozen drag scenes, and on the
+wave the Strang stepper and the midpoint reconstruction (methods with their
+overrides in the configuration; a method with the reconstruction is measured
+against itself at the fine dt, since it changes the SPH equations).
+
 CPU times are of this machine; everything else is deterministic.
 """
 
@@ -46,6 +52,12 @@ ASYMPTOTIC_B = 0.5  # orders are fitted where lambda_max dt <= 0.5, where the er
 
 
 COLOUR_SWEEPS = (1, 2, 4)  # the colour-group order (colouring.py), beside gas-major
+# Beyond the paper (issue 14): the symmetric order (a forward sweep, then the same pairs backward) and the
+# exact pair update, beside the paper's schemes.
+REMEDY_METHODS = (("BE x2 symmetric", "backward_euler", 2, "symmetric"),
+                  ("two-stage x2 symmetric", "two_stage", 2, "symmetric"),
+                  ("exponential x2", "exponential", 2, "gas_major"),
+                  ("exponential x2 symmetric", "exponential", 2, "symmetric"))
 
 
 def methods() -> list[tuple[str, str, int, str]]:
@@ -60,7 +72,7 @@ def methods() -> list[tuple[str, str, int, str]]:
     for s in COLOUR_SWEEPS:
         out.append((f"two-stage x{s} colour", "two_stage", s, "colour"))
     out.append(("exact_be", "exact_be", 1, "gas_major"))
-    return out
+    return out + list(REMEDY_METHODS)
 
 
 TIMED_STEPS = 16  # whole steps timed per run: a frozen step costs the same at every step
@@ -92,7 +104,8 @@ def step_frozen(system: frozen.FrozenSystem, setup, scheme: str, sweeps: int, or
     states = [(v_g, v_d)]
     with np.errstate(all="ignore"):
         for _ in range(steps):
-            v_g, v_d = drag.implicit_drag(scheme, pairs, s, system.m_g, system.m_d, v_g, v_d, dt, sweeps)
+            v_g, v_d = drag.implicit_drag(scheme, pairs, s, system.m_g, system.m_d, v_g, v_d, dt, sweeps,
+                                          alternate=order == "symmetric")
             states.append((v_g, v_d))
         timed = min(steps, TIMED_STEPS)
         per_step = np.empty(timed)
@@ -259,21 +272,35 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     names |= base.declare("{s}_{m}_error_{k}paper_dt", s=scenes, m=slugs, k=("", "time_", "split_"))
     names |= {"n_runs", "n_diverged", "seconds_total", "max_split_error_explicit", "max_split_error_exact_be"}
     w = cfg["wave"]
-    wave_slugs = [_slug(f"{'BE' if sc == 'backward_euler' else sc.replace('_', '-')} x{n}") for sc, n in w["methods"]]
+    wave_slugs = [_slug(wave_method(entry)[0]) for entry in w["methods"]]
     wave = base.declare("cheapest_dt_{t}_method", "cheapest_dt_{t}_courant", t=tags)
-    wave |= base.declare("{m}_order_dt", "{m}_diverged_at_courant", m=wave_slugs)
+    wave |= base.declare("{m}_order_dt", "{m}_diverged_at_courant", "{m}_error_linear_theory_min", m=wave_slugs)
     return {"work_precision": names,
             "work_precision_wave": wave | {"scene", "n_runs", "K", "error_floor_linear_theory"}}
 
 
 # ------------------------------------------------------------------ the wave
 
-def _wave_run(w: dict, steps: int, scheme: str, sweeps: int):
+def _wave_run(w: dict, steps: int, scheme: str, sweeps: int, extra: dict | None = None):
     dt = w["set"]["time.t_end"] / steps
-    case = frozen.load(w["case"], {**w["set"], "time.dt": dt, "drag.scheme": scheme, "drag.sweeps": sweeps})
+    case = frozen.load(w["case"], {**w["set"], "time.dt": dt, "drag.scheme": scheme, "drag.sweeps": sweeps,
+                                   **(extra or {})})
     setup = case.scene.build(case)
     setup, result = base.simulate(case, setup, progress=False)
     return case, setup, result
+
+
+# How the remedies' overrides (issue 14) name a method of the wave chart: "two-stage x2 strang symmetric".
+REMEDY_WORDS = {("integrator", "strang"): "strang", ("drag.order", "symmetric"): "symmetric",
+                ("drag.reconstruction", "limited"): "reconstruction"}
+
+
+def wave_method(entry) -> tuple[str, str, int, dict]:
+    """(label, scheme, sweeps, extra overrides) of a wave method [scheme, sweeps] or [scheme, sweeps, {overrides}]."""
+    scheme, sweeps, extra = entry[0], int(entry[1]), dict(entry[2]) if len(entry) > 2 else {}
+    label = f"{'BE' if scheme == 'backward_euler' else scheme.replace('_', '-')} x{sweeps}"
+    words = [REMEDY_WORDS[(k, v)] for k, v in extra.items()]
+    return " ".join([label, *words]), scheme, sweeps, extra
 
 
 def wave_study(cfg: dict, out: Path) -> dict:
@@ -287,11 +314,17 @@ def wave_study(cfg: dict, out: Path) -> dict:
     """
     w = cfg["wave"]
     _, _, ref = _wave_run(w, w["reference_steps"], "exact", 1)
-    ref_state = ref.frames[-1][2]
+    references = {}  # the reconstruction changes the SPH equations: its reference is the same method at the fine dt
+    for entry in w["methods"]:
+        label, scheme, sweeps, extra = wave_method(entry)
+        if extra.get("drag.reconstruction", "none") != "none":
+            references[label] = _wave_run(w, w["reference_steps"], scheme, sweeps, extra)[2].frames[-1][2]
     rows = []
     for steps in w["steps"]:
-        for scheme, sweeps in w["methods"]:
-            case, setup, result = _wave_run(w, steps, scheme, sweeps)
+        for entry in w["methods"]:
+            label, scheme, sweeps, extra = wave_method(entry)
+            ref_state = references.get(label, ref.frames[-1][2])
+            case, setup, result = _wave_run(w, steps, scheme, sweeps, extra)
             diverged = result.diverged
             fom = {} if diverged else case.scene.metrics(case, setup, result.frames)
             err = max(fom["max_error_v_gas"], fom["max_error_v_dust"]) if fom else float("inf")
@@ -302,8 +335,8 @@ def wave_study(cfg: dict, out: Path) -> dict:
                 s = result.frames[-1][2]
                 err_dt = max(np.abs(s.gas.v - ref_state.gas.v).max() / y0[2],
                              np.abs(s.dust.v - ref_state.dust.v).max() / y0[3])
-            label = f"{'BE' if scheme == 'backward_euler' else scheme.replace('_', '-')} x{sweeps}"
             rows.append({"scene": w["name"], "method": label, "scheme": scheme, "sweeps": sweeps,
+                         "reference": "the same method" if label in references else "exact drag",
                          "dt": setup.dt, "courant": setup.dt * case["gas.c"] / setup.model.h, "steps": setup.steps,
                          "dt_K": setup.dt * case["drag.K"],
                          "pair_updates": result.counters.get("pair_updates", 0),
@@ -322,6 +355,8 @@ def wave_study(cfg: dict, out: Path) -> dict:
     for label, g in frame.groupby("method", sort=False):
         slug = label.replace(" ", "_").replace("-", "_")
         m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
+        ok = g.loc[~g["diverged"], "error"]  # the whole error, SPH discretisation included (its floor)
+        m[f"{slug}_error_linear_theory_min"] = float(ok.min()) if len(ok) else float("nan")
         m[f"{slug}_diverged_at_courant"] = [float(c) for c in g.loc[g["diverged"], "courant"]]
     base.write_csv(out / "tables" / "work_precision_wave.csv", frame)
     for key, value in list(m.items()):

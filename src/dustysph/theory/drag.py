@@ -131,6 +131,31 @@ def quadratic_two_streams_velocity(t, a, rhohat_g, rhohat_d, v_g0, v_d0):
     return v_cm + rhohat_d / M * dv, v_cm - rhohat_g / M * dv
 
 
+def lie_drift_factor(b):
+    """b / (e^b - 1): the mean relative drift of a first-order split step over the exact one, b = dt / t_s.
+
+    A stiff relaxation du/dt = -u / t_s + f, f constant, drifts at u = f t_s.  A step that kicks
+    by dt f and then relaxes exactly over dt (the drag after the explicit forces, Monaghan 1997,
+    section 6) settles at u = dt f / (e^b - 1) after every drag update; its trapezoidal position
+    update uses those post-drag velocities at both ends, so the drift it carries is
+    f t_s b / (e^b - 1) = f t_s (1 - b/2 + b^2/12 - ...): first order in dt.  The damping of a
+    strongly coupled dusty wave is proportional to this drift (``studies.remedies``).
+    """
+    b = np.asarray(b, dtype=float)
+    return b / np.expm1(b)
+
+
+def strang_drift_factor(b):
+    """(b/2) coth(b/2): the same for the Strang split, relax dt/2, kick dt f, relax dt/2 (``integrators.strang_step``).
+
+    Its steady state after a step is u = dt f e^(-b/2) / (1 - e^(-b)); the middle step moves the
+    positions with the mean of the velocities entering and leaving the kick,
+    u e^(-b/2) + dt f / 2 = f t_s (b/2) coth(b/2) = f t_s (1 + b^2/12 - ...): second order in dt.
+    """
+    half = 0.5 * np.asarray(b, dtype=float)
+    return half / np.tanh(half)
+
+
 def centre_of_mass_velocity(m_a, v_a, m_j, v_j):
     """Pair velocity under infinite drag in 1D: (m_j v_j + m_a v_a)/(m_j + m_a), eq. (3.10)."""
     return (m_j * v_j + m_a * v_a) / (m_j + m_a)

@@ -1,0 +1,326 @@
+"""Beyond the paper (issue 14): each remedy on the test where the paper's scheme fails.
+
+    python -m dustysph.studies.remedies --declaration workflow/studies/remedies.yaml --out results
+
+What is run is the declaration's ``config`` (every run a case file and ``--set`` overrides):
+
+* ``damping`` -- the over-damping remedy.  The dusty wave (``cases/dustywave.yaml``) at 64
+  particles per wavelength, h = dx, the paper's dt (dt c / h = 0.3), for each K and each
+  configuration (the paper's scheme, ``drag.reconstruction: limited``, ``integrator: strang``
+  with symmetric sweeps, both, both at dt/2): the damping and phase errors against the exact
+  mode (``scenes.dustywave``), beside the linearised SPH operator with and without the
+  reconstruction (``studies.waves_linear``: no time stepping), and the drift model of the time
+  splitting (``theory.drag.strang_drift_factor``, ``lie_drift_factor``, b = dt / t_s).
+* ``order`` -- the second-order coupling.  The dusty wave at K = 10 over four step sizes for
+  each configuration; self-convergence: e_k = max |v(dt_k) - v(dt_{k+1})| over both phases at
+  t_end, over the wave's velocity amplitude, and the orders p_k = log2(e_k / e_{k+1}); the
+  measured order is the smaller of the two p_k (and the slope of log e against log dt beside it).
+* ``pulse`` -- the symmetric sweep.  The Gaussian pulse of Fig. 3 at the consistent parameters
+  in gas-major and in symmetric order: (right - left) / speed of the two half-pulses
+  (``scenes.waves.pulse_track``) and the pair updates of each (the cost itself: the benchmark,
+  ``studies.performance``).
+* ``quadratic`` -- the drag law (2.14).  Dustyboxes in 1D and 3D, nearly at rest and streaming,
+  with both drag kernels, and the two streams of Fig. 1, against the exact solution
+  dv0 / (1 + a |dv0| t) (``theory.drag.quadratic_relative_velocity``): the fitted decay over the
+  continuum's (``decay_rate_over_continuum`` of the scenes) and the largest deviation of
+  dv / dv0 from the exact solution.
+* ``dims`` -- the remedies in 2D and 3D: runs of ``workflow/studies/dustywave_dims.yaml`` (their
+  overrides read from it) with the remedies added, beside that study's own numbers for the
+  paper's scheme (read from its metrics).
+
+Writes results/metrics/remedies.json, the tables remedies_damping, remedies_order,
+remedies_quadratic and remedies_dims, and the figures remedies_damping, remedies_order and
+remedies_quadratic.  Wall times are not measured here.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..theory import drag as theory
+from ..theory import waves as wave_theory
+from ..workflow import load_declaration
+from . import base
+from . import waves_linear as lin
+
+DECLARATION = "workflow/studies/remedies.yaml"
+
+
+def _declaration(path=DECLARATION) -> dict:
+    return load_declaration(paths.ROOT / path)
+
+
+def _k(K) -> str:
+    return f"k{float(K):g}".replace(".", "p")
+
+
+# ------------------------------------------------------------------ damping
+
+
+def damping_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
+    m, rows = {}, []
+    for K in cfg["K"]:
+        k = _k(K)
+        for name, extra in cfg["configurations"].items():
+            over = {**cfg["set"], **extra, "drag.K": K}
+            case, setup, result = base.run(cfg["case"], over)
+            if result.diverged:
+                raise RuntimeError(f"remedies: damping run {name} at K = {K} diverged: {result.reason}")
+            fom = case.scene.metrics(case, setup, result.frames)
+            medium = case.scene.medium(case)
+            b = setup.dt / float(medium.stopping_time)
+            m[f"damping_{name}_{k}"] = fom["damping_rate_rel_error"]
+            m[f"phase_{name}_{k}"] = fom["phase_speed_rel_error"]
+            m[f"b_{name}_{k}"] = b
+            rows.append({"K": K, "configuration": name, "h_over_c_ts": fom["h_over_c_ts"], "b": b,
+                         "damping_rel_error": fom["damping_rate_rel_error"], "phase_rel_error": fom["phase_speed_rel_error"]})
+        # the linearised SPH operator (no time stepping), with and without the reconstruction
+        for name, extra in (("paper", {}), ("reconstruction", {"drag.reconstruction": "limited"})):
+            case = base.load(cfg["case"], {**cfg["set"], **extra, "drag.K": K})
+            setup = case.scene.build(case)
+            medium, kk = case.scene.medium(case), case.scene.wavenumber(case)
+            sph = lin.sph_wave(setup, medium, kk)
+            exact = wave_theory.wave_mode(medium, kk)
+            m[f"operator_{name}_{k}"] = float(sph["damping_rate"] / exact.damping_rate - 1.0)
+            rows.append({"K": K, "configuration": f"linearised SPH operator, {name}", "h_over_c_ts": None, "b": None,
+                         "damping_rel_error": m[f"operator_{name}_{k}"],
+                         "phase_rel_error": float(sph["phase_speed"] / exact.phase_speed - 1.0)})
+        b = m[f"b_paper_{k}"]
+        m[f"drift_lie_{k}"] = float(theory.lie_drift_factor(b) - 1.0)
+        m[f"drift_strang_{k}"] = float(theory.strang_drift_factor(b) - 1.0)
+        m[f"drift_strang_dt_half_{k}"] = float(theory.strang_drift_factor(m[f"b_remedies_dt_half_{k}"]) - 1.0)
+        op = m[f"operator_reconstruction_{k}"]  # the drift model times the reconstructed operator's damping
+        m[f"model_reconstruction_{k}"] = (1.0 + op) * theory.lie_drift_factor(b) - 1.0
+        m[f"model_remedies_{k}"] = (1.0 + op) * theory.strang_drift_factor(b) - 1.0
+        m[f"model_remedies_dt_half_{k}"] = (1.0 + op) * theory.strang_drift_factor(m[f"b_remedies_dt_half_{k}"]) - 1.0
+    k1 = _k(cfg["K_unchanged"])
+    for name in ("reconstruction", "remedies"):
+        m[f"{k1}_change_{name}"] = m[f"damping_{name}_{k1}"] - m[f"damping_paper_{k1}"]
+    return m, pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------ order
+
+
+def order_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
+    m, rows = {"order_courant": [float(c) for c in cfg["courant"]]}, []
+    for name, extra in cfg["configurations"].items():
+        finals, dts = [], []
+        for c in cfg["courant"]:
+            case, setup, result = base.run(cfg["case"], {**cfg["set"], **extra, "time.courant": c})
+            if result.diverged:
+                raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
+            s = result.frames[-1][2]
+            finals.append(np.concatenate([s.gas.v.ravel(), s.dust.v.ravel()]))
+            dts.append(setup.dt)
+        amplitude = case["scene.amplitude"] * case["gas.c"]
+        diffs = np.array([np.abs(finals[n] - finals[n + 1]).max() / amplitude for n in range(len(finals) - 1)])
+        ratios = np.log2(diffs[:-1] / diffs[1:])
+        m[f"order_{name}"] = float(ratios.min())
+        m[f"order_{name}_fit"] = float(np.polyfit(np.log(dts[:-1]), np.log(diffs), 1)[0])
+        m[f"order_{name}_ratios"] = ratios.tolist()
+        m[f"order_{name}_differences"] = diffs.tolist()
+        rows += [{"configuration": name, "courant": c, "dt": dt, "difference_to_next": d,
+                  "order_to_next": (float(ratios[n]) if n < ratios.size else None)}
+                 for n, (c, dt, d) in enumerate(zip(cfg["courant"], dts, diffs))]
+    m["order_dt"] = [float(x) for x in dts]
+    return m, pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------ pulse
+
+
+def pulse_part(cfg: dict) -> dict:
+    m = {}
+    for name, extra in cfg["configurations"].items():
+        case, setup, result = base.run(cfg["case"], {**cfg["set"], **extra})
+        fom = case.scene.metrics(case, setup, result.frames)
+        right, left, speed = fom["pulse_speed_right"], fom["pulse_speed_left"], fom["pulse_speed"]
+        m[f"pulse_asymmetry_{name}"] = (right - left) / speed
+        m[f"pulse_speed_{name}"], m[f"pulse_speed_right_{name}"], m[f"pulse_speed_left_{name}"] = speed, right, left
+        m[f"pulse_pair_updates_{name}"] = int(result.counters.get("pair_updates", 0))
+        if fom.get("pulse_speed__unmeasured"):
+            for key in ("pulse_asymmetry", "pulse_speed", "pulse_speed_right", "pulse_speed_left"):
+                base.unmeasured(m, f"{key}_{name}", fom["pulse_speed__unmeasured"])
+    return m
+
+
+# ------------------------------------------------------------------ the drag law (2.14)
+
+
+def quadratic_part(cfg: dict) -> tuple[dict, pd.DataFrame, dict]:
+    m, rows, curves = {}, [], {}
+    for group in ("dustybox", "two_streams"):
+        g = cfg[group]
+        for run, extra in g["runs"].items():
+            case, setup, result = base.run(g["case"], {**g["set"], **extra})
+            if result.diverged:
+                raise RuntimeError(f"remedies: quadratic run {run} diverged: {result.reason}")
+            fom = case.scene.metrics(case, setup, result.frames)
+            key = f"quad_{run}"
+            m[f"{key}_decay_over_continuum"] = fom["decay_rate_over_continuum"]
+            m[f"{key}_momentum_drift"] = fom["momentum_drift"]
+            row = {"run": run, "scene": case.scene.NAME, "dim": case["domain.dim"], "kernel": case["drag.kernel"],
+                   "dv0": float(abs(np.subtract(case["dust.v0"], case["gas.v0"]))),
+                   "decay_over_continuum": fom["decay_rate_over_continuum"], "momentum_drift": fom["momentum_drift"]}
+            if group == "dustybox":
+                ratio, exact = np.array(fom["relative_velocity"]), np.array(fom["relative_velocity_continuum"])
+                m[f"{key}_deviation"] = float(np.abs(ratio - exact).max())
+                m[f"{key}_summed_rate"] = fom["summed_rate"]
+                m[f"{key}_relative_displacement"] = fom["relative_displacement"]
+                row.update(summed_rate=fom["summed_rate"], deviation=m[f"{key}_deviation"],
+                           relative_displacement=fom["relative_displacement"])
+                curves[run] = (np.array(fom["t"]), ratio, exact)
+            else:
+                m[f"{key}_relative_velocity_final"] = fom["relative_velocity_final"]
+                m[f"{key}_relative_velocity_continuum_final"] = fom["relative_velocity_continuum_final"]
+                row.update(relative_velocity_final=fom["relative_velocity_final"],
+                           relative_velocity_continuum_final=fom["relative_velocity_continuum_final"])
+            rows.append(row)
+    return m, pd.DataFrame(rows), curves
+
+
+# ------------------------------------------------------------------ 2D and 3D
+
+
+def dims_part(cfg: dict, out: Path) -> tuple[dict, pd.DataFrame]:
+    decl = load_declaration(paths.ROOT / cfg["declaration"])
+    paper = base.read_json(paths.metrics_file(decl["name"], out))
+    m, rows = {}, []
+    for label, spec in cfg["runs"].items():
+        run, extra = spec["run"], spec["set"]
+        case, setup, result = base.run(decl["case"], {**decl["runs"][run], **extra})
+        if result.diverged:
+            raise RuntimeError(f"remedies: 2D/3D run {label} diverged: {result.reason}")
+        fom = case.scene.metrics(case, setup, result.frames)
+        m[f"dims_{label}_damping"] = fom["damping_rate_rel_error"]
+        m[f"dims_{label}_phase"] = fom["phase_speed_rel_error"]
+        m[f"dims_{label}_damping_paper"] = paper[f"{run}__damping_rate_rel_error"]
+        m[f"dims_{label}_h_over_c_ts"] = fom["h_over_c_ts"]
+        rows.append({"run": label, "dim": case["domain.dim"], "direction": case["scene.direction"],
+                     "n_per_side": case["gas.n"], "h_over_dx": case["kernel.h_factor"], "K": case["drag.K"],
+                     "h_over_c_ts": fom["h_over_c_ts"], "courant": case["time.courant"],
+                     "damping_rel_error_paper": m[f"dims_{label}_damping_paper"],
+                     "damping_rel_error_remedies": fom["damping_rate_rel_error"],
+                     "phase_rel_error_remedies": fom["phase_speed_rel_error"]})
+    return m, pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------ figures
+
+
+LABELS = {"paper": "the paper's scheme", "reconstruction": "reconstruction", "strang": "Strang, symmetric sweeps",
+          "remedies": "reconstruction + Strang", "remedies_dt_half": "reconstruction + Strang, dt/2",
+          "strang_exponential": "Strang, symmetric, exact pair update", "strang_gas_major": "Strang, gas-major sweeps"}
+
+
+def figures(m: dict, damping: pd.DataFrame, order: pd.DataFrame, curves: dict, cfg: dict, out: Path) -> None:
+    plt = base.mpl()
+    fig, ax = plt.subplots(figsize=base.SINGLE)
+    for n, name in enumerate(cfg["damping"]["configurations"]):
+        d = damping[damping["configuration"] == name].sort_values("K")
+        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), "o-", color=f"C{n}", ms=3.5, label=LABELS.get(name, name))
+    for name, style in (("paper", "k--"), ("reconstruction", "k:")):
+        d = damping[damping["configuration"] == f"linearised SPH operator, {name}"].sort_values("K")
+        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), style, lw=0.9, label=f"linearised SPH, {LABELS[name]}")
+    ax.axhline(cfg["damping"]["bar"], color="r", lw=0.7, label=f"{100 * cfg['damping']['bar']:g} % bar")
+    ax.set_xlabel("drag coefficient K")
+    ax.set_ylabel("|γ / γ_exact − 1|")
+    ax.set_title("dusty wave, 64 per wavelength, h = Δx, dt c/h = 0.3")
+    ax.legend(ncol=1)
+    base.save_figure(fig, paths.figure_file("remedies_damping", out))
+
+    fig, ax = plt.subplots(figsize=base.SINGLE)
+    for n, name in enumerate(cfg["order"]["configurations"]):
+        d = order[order["configuration"] == name]
+        ax.loglog(d["dt"], d["difference_to_next"], "o-", color=f"C{n}", ms=3.5,
+                  label=f"{LABELS.get(name, name)}: order {m[f'order_{name}']:.2f}")
+    dt = np.array([order["dt"].min(), order["dt"].max()])
+    first = order[order["dt"] == order["dt"].max()]["difference_to_next"]
+    ax.loglog(dt, 0.4 * first.max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")  # guides below the lines
+    ax.loglog(dt, 0.4 * first.min() * (dt / dt.max()) ** 2, "k--", lw=0.8, label="slope 2")
+    ax.set_xlabel("dt [time]")
+    ax.set_ylabel("max |v(dt) − v(dt/2)| / amplitude")
+    ax.set_title(f"dusty wave, K = {cfg['order']['set']['drag.K']:g}: self-convergence")
+    base.figure_legend(fig, [ax], ncol=2)
+    base.save_figure(fig, paths.figure_file("remedies_order", out))
+
+    fig, axes = plt.subplots(1, 2, figsize=base.WIDE, sharey=True)
+    names = {"rest": "nearly at rest", "stream_paper": "streaming, paper kernel", "stream_dh": "streaming, double hump"}
+    for ax, dim in zip(axes, (1, 3)):
+        runs = [r for r in curves if r.startswith(f"d{dim}_")]
+        t, _, exact = curves[runs[0]]  # the same a |dv0| in every run
+        ax.plot(t, exact, "k-", lw=0.8, label="exact, Δv₀ / (1 + a |Δv₀| t)")
+        for n, run in enumerate(runs):
+            t, ratio, _ = curves[run]
+            ax.plot(t, ratio, "osx"[n % 3], color=f"C{n}", ms=3.5, mfc="none", label=names.get(run[3:], run))
+        ax.set_title(f"{dim}D dustybox under the drag law (2.14)")
+        ax.set_xlabel("t [time]")
+    axes[0].set_ylabel("Δv / Δv₀")
+    base.figure_legend(fig, axes, ncol=3)
+    base.save_figure(fig, paths.figure_file("remedies_quadratic", out))
+
+
+# ------------------------------------------------------------------ declared metrics, main
+
+
+def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
+    cfg = _declaration()["config"]
+    d, o, p, q = cfg["damping"], cfg["order"], cfg["pulse"], cfg["quadratic"]
+    ks = [_k(K) for K in d["K"]]
+    names = base.declare("damping_{c}_{k}", "phase_{c}_{k}", "b_{c}_{k}", c=list(d["configurations"]), k=ks)
+    names |= base.declare("operator_{c}_{k}", c=("paper", "reconstruction"), k=ks)
+    names |= base.declare("drift_lie_{k}", "drift_strang_{k}", "drift_strang_dt_half_{k}", "model_reconstruction_{k}",
+                          "model_remedies_{k}", "model_remedies_dt_half_{k}", k=ks)
+    names |= base.declare("{k}_change_{c}", k=[_k(d["K_unchanged"])], c=("reconstruction", "remedies"))
+    names |= base.declare("order_{c}", "order_{c}_fit", "order_{c}_ratios", "order_{c}_differences",
+                          c=list(o["configurations"]))
+    names |= {"order_courant", "order_dt"}
+    names |= base.declare("pulse_{k}_{c}", k=("asymmetry", "speed", "speed_right", "speed_left", "pair_updates"),
+                          c=list(p["configurations"]))
+    names |= base.declare("quad_{r}_{k}", r=list(q["dustybox"]["runs"]),
+                          k=("decay_over_continuum", "momentum_drift", "deviation", "summed_rate",
+                             "relative_displacement"))
+    names |= base.declare("quad_{r}_{k}", r=list(q["two_streams"]["runs"]),
+                          k=("decay_over_continuum", "momentum_drift", "relative_velocity_final",
+                             "relative_velocity_continuum_final"))
+    names |= base.declare("dims_{r}_{k}", r=list(cfg["dims"]["runs"]), k=("damping", "phase", "damping_paper",
+                                                                           "h_over_c_ts"))
+    return {"remedies": names}
+
+
+def run_study(decl: dict, out: Path) -> None:
+    cfg = decl["config"]
+    m, damping = damping_part(cfg["damping"])
+    mo, order = order_part(cfg["order"])
+    mq, quadratic, curves = quadratic_part(cfg["quadratic"])
+    md, dims = dims_part(cfg["dims"], out)
+    m.update(mo)
+    m.update(pulse_part(cfg["pulse"]))
+    m.update(mq)
+    m.update(md)
+    base.write_metrics(out, "remedies", m, declared_metrics()["remedies"])
+    base.write_csv(paths.table_file("remedies_damping", out), damping)
+    base.write_csv(paths.table_file("remedies_order", out), order)
+    base.write_csv(paths.table_file("remedies_quadratic", out), quadratic)
+    base.write_csv(paths.table_file("remedies_dims", out), dims)
+    figures(m, damping, order, curves, cfg, out)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dustysph.studies.remedies")
+    p.add_argument("--declaration", default=DECLARATION, type=Path)
+    p.add_argument("--out", default="results", type=Path)
+    p.add_argument("--large", action="store_true", help="accepted for the workflow's rule; the runs are the config's")
+    a = p.parse_args(argv)
+    decl = load_declaration(a.declaration)
+    return base.study_main("remedies", a.out, lambda: run_study(decl, a.out))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

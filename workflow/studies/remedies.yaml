@@ -1,0 +1,176 @@
+# Beyond the paper (issue 14): a remedy for each failure the suite found, measured on the test where
+# the paper's scheme fails (dustysph.studies.remedies). The paper's scheme stays the default
+# everywhere; every remedy is a case key. Resolutions: the 1D runs are those of the failures
+# themselves (the dispersion study's 64 per wavelength with h = dx, the pulse at the consistent
+# parameters); the 3D dustybox is the dustybox study's 8^3 lattice; the 2D/3D waves are the
+# dustywave_dims runs. About 25 s on one core.
+order: 6                 # its report section's place among the declared studies
+description: "The remedies beyond the paper: midpoint reconstruction, Strang coupling, the symmetric sweep and the drag law (2.14), each on the test where the paper's scheme fails."
+module: dustysph.studies.remedies
+inputs: [results/metrics/dustywave_dims.json]
+outputs:
+  metrics: [remedies]
+  tables: [remedies_damping, remedies_order, remedies_quadratic, remedies_dims]
+  figures: [remedies_damping, remedies_order, remedies_quadratic]
+config:
+  damping:
+    # The over-damping at 64 per wavelength, h = dx (h / (c t_s) = 0.03, 0.94, 3.1 at K = 1, 30, 100),
+    # at the paper's dt c/h = 0.3; t_end = 0.6 as the dispersion study (0.6 to 0.85 of a period).
+    case: cases/dustywave.yaml
+    set: {gas.n: 64, dust.n: 64, kernel.h_factor: 1.0, time.t_end: 0.6}
+    K: [1, 30, 100]
+    K_unchanged: 1          # "K = 1 unchanged": the reconstruction's change of the damping there
+    bar: 0.03               # the issue's goal: damping within 3 % of the exact mode
+    configurations:
+      paper: {}
+      reconstruction: {drag.reconstruction: limited}
+      strang: {integrator: strang, drag.order: symmetric}
+      remedies: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}
+      remedies_dt_half: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric, time.courant: 0.15}
+  order:
+    # Self-convergence at K = 10 (dt / t_s = 0.25 at the largest dt), 32 per wavelength: dt c/h = 0.4 to 0.05.
+    case: cases/dustywave.yaml
+    set: {gas.n: 32, dust.n: 32, kernel.h_factor: 1.0, drag.K: 10, time.t_end: 0.5, output.every: 100000}
+    courant: [0.4, 0.2, 0.1, 0.05]
+    configurations:
+      paper: {}
+      strang_gas_major: {integrator: strang}
+      strang: {integrator: strang, drag.order: symmetric}
+      strang_exponential: {integrator: strang, drag.order: symmetric, drag.scheme: exponential}
+      remedies: {integrator: strang, drag.order: symmetric, drag.reconstruction: limited}
+  pulse:
+    # Fig. 3 at the consistent parameters (theta_g = 0.99), where the gas-major pulse is lopsided.
+    case: cases/waves.yaml
+    set: {gas.theta: 0.99, dust.theta: 0.01, time.t_end: 1.1}
+    configurations:
+      gas_major: {}
+      symmetric: {drag.order: symmetric}
+  quadratic:
+    # The law (2.14), K = rho_g theta_d C_D |dv| / r_d, by backward Euler solved exactly per pair.
+    # rest: dv0 = 1e-4 with C_D / r_d = 5000, so a |dv0| = 1 (a = 4 rho_g theta_d C_D / r_d here):
+    # the dust moves 0.005 (1D) and 0.001 (3D) of a spacing, the lattice's arrangement is frozen; stream: dv0 = 1 with
+    # C_D / r_d = 0.5, the same a |dv0| = 1, the dust streaming 44 (1D) and 11 (3D) spacings.
+    dustybox:
+      case: cases/dustybox.yaml
+      set: {drag.law: quadratic, drag.scheme: backward_euler, drag.cd: 1.0}
+      runs:
+        d1_rest: {domain.dim: 1, gas.n: 32, dust.n: 32, dust.v0: 1.0e-4, drag.grain_radius: 2.0e-4}
+        d3_rest: {domain.dim: 3, gas.n: 8, dust.n: 8, dust.v0: 1.0e-4, drag.grain_radius: 2.0e-4}
+        d1_stream_paper: {domain.dim: 1, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.grain_radius: 2.0}
+        d1_stream_dh: {domain.dim: 1, gas.n: 32, dust.n: 32, dust.v0: 1.0, drag.grain_radius: 2.0, drag.kernel: double_hump}
+        d3_stream_paper: {domain.dim: 3, gas.n: 8, dust.n: 8, dust.v0: 1.0, drag.grain_radius: 2.0}
+        d3_stream_dh: {domain.dim: 3, gas.n: 8, dust.n: 8, dust.v0: 1.0, drag.grain_radius: 2.0, drag.kernel: double_hump}
+    two_streams:
+      # Fig. 1 with (2.14): rho_g theta_d C_D / r_d = 10, the paper's K = 10 at the initial dv0 = 1.
+      case: cases/two_streams.yaml
+      set: {drag.law: quadratic, drag.cd: 1.0, drag.grain_radius: 0.05}
+      runs:
+        two_streams_paper: {}
+        two_streams_dh: {drag.kernel: double_hump}
+  dims:
+    # The K = 30 waves of the 2D/3D study with both remedies (its own runs' overrides, read from it).
+    declaration: workflow/studies/dustywave_dims.yaml
+    runs:
+      d1_axis_k30: {run: d1_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}
+      d2_axis_k30: {run: d2_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}
+      d2_axis_k30_dt_half: {run: d2_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric, time.courant: 0.15}}
+      d2_diagonal_k30: {run: d2_diagonal_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}
+      d3_axis_k30: {run: d3_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}
+report:
+  - id: remedies
+    title: "Beyond the paper: remedies for the failures, on the same tests"
+    paragraphs:
+      - >-
+        Every remedy below is a case key whose default is the paper's scheme, and every claim in this section is the suite's
+        own, beyond the paper: the paper proposes none of them. They answer the four failures found above: the over-damping of
+        strongly coupled waves where h > c t_s, the first-order coupling of pressure and drag in the section-6 step, the
+        lopsided pulse of the gas-major sweep, and the velocity-dependent drag (2.14) that no test of the paper uses.
+      - >-
+        *Over-damping.* The pair drag acts on (v_a − v_j)·r_aj, the velocities of particles a distance r apart; where the
+        velocity varies, that difference holds the change of the field across the pair, which the drag damps as if the phases
+        slipped. `drag.reconstruction: limited` takes both velocities at the pair's midpoint, v_a − G_a r/2 and v_j + G_j r/2,
+        with the gradients of each phase (linearly exact SPH gradients) and the MC limiter of van Leer applied to the two
+        slopes along r, after Price & Laibe (2020); the pair update is unchanged otherwise, so momentum stays exact. On the
+        linearised SPH equations (no time stepping) of the dusty wave at 64 per wavelength with h = Δx it removes the
+        over-damping: the damping error is {{ m.remedies.operator_paper_k30 | fmt(3) }} and {{ m.remedies.operator_paper_k100 | fmt(3) }}
+        at K = 30 and 100 without it, {{ m.remedies.operator_reconstruction_k30 | fmt(2) }} and
+        {{ m.remedies.operator_reconstruction_k100 | fmt(2) }} with it. In the runs at the paper's dt the picture is different:
+        with the paper's section-6 step the reconstruction gives {{ m.remedies.damping_reconstruction_k30 | fmt(3) }} and
+        {{ m.remedies.damping_reconstruction_k100 | fmt(3) }}, under-damped, where the paper's scheme gave
+        {{ m.remedies.damping_paper_k30 | fmt(3) }} and {{ m.remedies.damping_paper_k100 | fmt(3) }}. The paper's scheme at
+        K = 30 is close only because two errors cancel: the spatial over-damping and the first-order time splitting, which at
+        b = dt/t_s = {{ m.remedies.b_paper_k30 | fmt(2) }} and {{ m.remedies.b_paper_k100 | fmt(2) }} carries the phases'
+        relative drift at b/(e^b − 1) of the exact (a split step's steady drift, `theory.drag.lie_drift_factor`):
+        {{ m.remedies.drift_lie_k30 | fmt(3) }} and {{ m.remedies.drift_lie_k100 | fmt(3) }}, which with the reconstructed
+        operator predicts {{ m.remedies.model_reconstruction_k30 | fmt(3) }} and {{ m.remedies.model_reconstruction_k100 | fmt(3) }}.
+      - >-
+        *Second-order coupling.* `integrator: strang` is half a drag step at the start state, the section-6 step without its drag,
+        and half a drag step at the end state; with `drag.order: symmetric` each drag half-step is itself symmetric (a forward
+        sweep, then the same pairs backward). The Strang split was chosen over a pairwise exponential update carrying the other
+        forces (Lorén-Aguilar & Bate 2014) because it composes the paper's own pieces unchanged (its predictor–corrector and
+        any drag scheme, with the drag's implicit sweeps intact), and because such an exponential update drives each pair to
+        its own terminal velocity, set by that pair's share of the drag, while in a Gauss–Seidel sweep over many pairs per
+        particle the right terminal velocity is the collective one. On the dusty wave at K = 10 (self-convergence over
+        dt c/h = 0.4, 0.2, 0.1, 0.05) the measured order is {{ m.remedies.order_paper | fmt(3) }} for the paper's step,
+        {{ m.remedies.order_strang_gas_major | fmt(3) }} for Strang with gas-major sweeps (a one-directional sweep is a
+        first-order splitting of the pairs), {{ m.remedies.order_strang | fmt(3) }} with symmetric sweeps of the paper's
+        two-stage update (its local error 0.01 b² of (4.4) is first order, with a constant too small to show here),
+        {{ m.remedies.order_strang_exponential | fmt(3) }} with the exact pair update (`drag.scheme: exponential`) and
+        {{ m.remedies.order_remedies | fmt(3) }} with the reconstruction added. Strang's steady drift is (b/2) coth(b/2) of
+        the exact (`theory.drag.strang_drift_factor`), second order but still {{ m.remedies.drift_strang_k100 | fmt(2) }} at
+        b = {{ m.remedies.b_paper_k100 | fmt(2) }}.
+      - >-
+        *Both together* (reconstruction, Strang, symmetric sweeps) at the paper's dt the damping error is
+        {{ m.remedies.damping_remedies_k1 | fmt(2) }}, {{ m.remedies.damping_remedies_k30 | fmt(2) }} and
+        {{ m.remedies.damping_remedies_k100 | fmt(2) }} at K = 1, 30 and 100 (paper: {{ m.remedies.damping_paper_k1 | fmt(2) }},
+        {{ m.remedies.damping_paper_k30 | fmt(3) }}, {{ m.remedies.damping_paper_k100 | fmt(3) }}); the drift model with the
+        reconstructed operator predicts {{ m.remedies.model_remedies_k30 | fmt(2) }} and {{ m.remedies.model_remedies_k100 | fmt(2) }}.
+        At dt/2 the K = 100 error is {{ m.remedies.damping_remedies_dt_half_k100 | fmt(2) }} (predicted
+        {{ m.remedies.model_remedies_dt_half_k100 | fmt(2) }}). At K = 1, where h ≪ c t_s, the reconstruction changes the damping
+        error by {{ m.remedies.k1_change_reconstruction | fmt(2) }}. In 2D and 3D (the K = 30 waves of the 2D/3D section) the
+        remedies take the damping error from {{ m.remedies.dims_d2_axis_k30_damping_paper | fmt(3) }} to
+        {{ m.remedies.dims_d2_axis_k30_damping | fmt(2) }} (2D, along x; {{ m.remedies.dims_d2_axis_k30_dt_half_damping | fmt(2) }}
+        at dt/2), from {{ m.remedies.dims_d2_diagonal_k30_damping_paper | fmt(3) }} to {{ m.remedies.dims_d2_diagonal_k30_damping | fmt(2) }}
+        (2D, diagonal) and from {{ m.remedies.dims_d3_axis_k30_damping_paper | fmt(3) }} to {{ m.remedies.dims_d3_axis_k30_damping | fmt(3) }}
+        (3D): at 32 per side with h = 2Δx (k h = 0.39) the reconstruction's second-order residual is larger than at 64 per
+        wavelength with h = Δx, and the 3D lattice of 12 per side (k h = 1.05) resolves the wave with neither scheme.
+      - >-
+        *The symmetric sweep.* At the consistent parameters the gas-major pulse's two halves move at
+        {{ m.remedies.pulse_speed_right_gas_major | fmt(4) }} and {{ m.remedies.pulse_speed_left_gas_major | fmt(4) }}, an asymmetry of
+        {{ m.remedies.pulse_asymmetry_gas_major | fmt(2) }}; with `drag.order: symmetric` they move at
+        {{ m.remedies.pulse_speed_right_symmetric | fmt(4) }} and {{ m.remedies.pulse_speed_left_symmetric | fmt(4) }}
+        ({{ m.remedies.pulse_asymmetry_symmetric | fmt(2) }}), with the same pair updates
+        ({{ m.remedies.pulse_pair_updates_symmetric }} against {{ m.remedies.pulse_pair_updates_gas_major }}). The benchmark at
+        {{ m.performance.symmetric_n }} particles per phase times its two sweeps at {{ m.performance.symmetric_sweeps_over_gas_major | fmt(3) }}
+        of two gas-major sweeps (medians; the backward sweep walks the pair list downwards).
+      - >-
+        *The drag law (2.14).* `drag.law: quadratic` sets K_aj = ρ_g θ_d C_D |v_a − v_j| / r_d for each pair (the full relative
+        speed, of which the pair update changes only the part along r); backward Euler then solves x₁ (1 + c |Δv₁|) = x₀ exactly
+        for the pair (a quadratic in 1D, Newton's method, monotone from an upper bound, otherwise). In a dustybox nearly at rest
+        it follows Δv = Δv₀/(1 + a|Δv₀| t): the fitted decay over the continuum's is
+        {{ m.remedies.quad_d1_rest_decay_over_continuum | fmt(4) }} in 1D and {{ m.remedies.quad_d3_rest_decay_over_continuum | fmt(4) }}
+        in 3D (the lattices' summed rates {{ m.remedies.quad_d1_rest_summed_rate | fmt(4) }} and {{ m.remedies.quad_d3_rest_summed_rate | fmt(4) }}),
+        largest deviation of Δv/Δv₀ from the exact solution {{ m.remedies.quad_d1_rest_deviation | fmt(2) }} and
+        {{ m.remedies.quad_d3_rest_deviation | fmt(2) }}. Streaming, the paper's kernel decays at {{ m.remedies.quad_d1_stream_paper_decay_over_continuum | fmt(3) }}
+        (1D) and {{ m.remedies.quad_d3_stream_paper_decay_over_continuum | fmt(3) }} (3D) of the continuum's, as the constant-K
+        dustybox does (the drag averages over the particles' arrangements), the double hump at
+        {{ m.remedies.quad_d1_stream_dh_decay_over_continuum | fmt(4) }} and {{ m.remedies.quad_d3_stream_dh_decay_over_continuum | fmt(4) }}.
+        The two streams of Fig. 1 under (2.14) (K = 10 at the initial Δv₀ = 1) end with Δv = {{ m.remedies.quad_two_streams_paper_relative_velocity_final | fmt(3) }}
+        against the continuum's {{ m.remedies.quad_two_streams_paper_relative_velocity_continuum_final | fmt(3) }}
+        (double hump: {{ m.remedies.quad_two_streams_dh_relative_velocity_final | fmt(3) }}).
+    figures:
+      - path: results/figures/remedies_damping.svg
+        caption: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3: |damping error| against K for the paper's scheme and each remedy, with the linearised SPH operators (no time stepping) with and without the reconstruction."
+      - path: results/figures/remedies_order.svg
+        caption: "Self-convergence on the dusty wave at K = 10: the change of the velocities at t_end when dt is halved, against dt, for the paper's step and the Strang splits."
+      - path: results/figures/remedies_quadratic.svg
+        caption: "The dustybox under the drag law (2.14) in 1D and 3D, nearly at rest and streaming, with both drag kernels, against the exact Δv₀/(1 + a|Δv₀| t) (lines)."
+    tables:
+      - path: results/tables/remedies_damping.csv
+        caption: "The dusty wave at 64 per wavelength: damping and phase errors of the paper's scheme and of each remedy, and of the linearised SPH operators."
+      - path: results/tables/remedies_order.csv
+        caption: "Self-convergence at K = 10: the change of the velocities when dt is halved, and the order to the next level."
+      - path: results/tables/remedies_quadratic.csv
+        caption: "The drag law (2.14): dustyboxes and the two streams against the exact solution."
+      - path: results/tables/remedies_dims.csv
+        caption: "The remedies in the K = 30 waves of the 2D/3D study, beside the paper's scheme."
