@@ -60,14 +60,23 @@
     - >-
       Beyond the paper, the remedies of the section "Beyond the paper" are on the same charts (issue 14): on the
       frozen drag scenes the symmetric order (open markers) and the exact pair update (`exponential`); on the wave
-      the Strang coupling and the midpoint reconstruction (a method with the reconstruction is measured against
-      itself at the fine dt, since it changes the SPH equations). At two-stage ×2 the symmetric order's error at the
+      the Strang coupling and the midpoint reconstruction, each measured against itself at the fine dt (the
+      reconstruction changes the SPH equations, and the Strang coupling converges to a limit the section-6 step
+      reaches only at first order). The Strang coupling is less stable there: its error exceeds the wave at
+      dt c/h = {{ m.work_precision_wave.two_stage_x2_strang_symmetric_diverged_at_courant | join(", ") }}, the paper's
+      step only at {{ m.work_precision_wave.two_stage_x2_diverged_at_courant | join(", ") }}. Its middle step moves the
+      gas under the pressure alone, undamped by the drag, over the whole dt, so its limit is that of weak drag: the
+      section-6 step is stable to dt c/h = {{ m.stability_courant.K1_implicit_courant_limit | fmt(3) }} at K = 1 and to
+      {{ m.stability_courant.K100_implicit_courant_limit | fmt(3) }} at K = 100 (the Courant limits of the stability study), where its
+      positions move with the velocities after the drag, which has locked the phases together. At two-stage ×2 the symmetric order's error at the
       paper's dt is {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_error_paper_dt | fmt(2) }} on the two
       streams at K = 10 ({{ m.work_precision.two_streams_K10_two_stage_x2_error_paper_dt | fmt(2) }} gas-major), its
       pair-splitting error converging at order {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_order_split | fmt(3) }}
-      ({{ m.work_precision.two_streams_K10_two_stage_x2_order_split | fmt(3) }}); the exact pair update with symmetric
-      sweeps has no time-stepping error of its own and splits at order
-      {{ m.work_precision.two_streams_K10_exponential_x2_symmetric_order_split | fmt(3) }}. On the wave the Strang
+      ({{ m.work_precision.two_streams_K10_two_stage_x2_order_split | fmt(3) }} gas-major), with a far smaller constant: a
+      forward-then-backward sweep is second order only when each pair update is itself symmetric in time, as the exact
+      one is, whose symmetric sweeps split at order
+      {{ m.work_precision.two_streams_K10_exponential_x2_symmetric_order_split | fmt(3) }} (gas-major:
+      {{ m.work_precision.two_streams_K10_exponential_x2_order_split | fmt(3) }}). On the wave the Strang
       coupling converges at order {{ m.work_precision_wave.two_stage_x2_strang_symmetric_order_dt | fmt(2) }}
       ({{ m.work_precision_wave.exponential_x2_strang_symmetric_order_dt | fmt(2) }} with the exact pair update),
       and the whole error against the linear theory, the SPH discretisation included, is at best

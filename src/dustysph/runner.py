@@ -257,7 +257,9 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     about 2 of the runs it was fitted to: drag_only 1e-4 + 3e-8 n + 1e-8 u + 2.5e-7 p,
     predictor_corrector 8e-4 + 6e-7 n + 1e-8 u + 1.5e-6 p (n particles, p gas-dust pairs, u pair updates
     per step: two_streams 0.10 ms at n = 100, 9.1 ms at 1e5; waves 0.75 ms at
-    200, 7.3 ms at 1e4); the explicit scheme 2.5e-8 per pair and substep;
+    200, 7.3 ms at 1e4); the ``strang`` stepper solves the drag twice a step, and
+    ``drag.reconstruction`` adds its gradient sums, about 1.5e-6 per pair and drag
+    solve (as the pressure's); the explicit scheme 2.5e-8 per pair and substep;
     exact_be 4e-7 per unknown and (1 + substeps); exact ``drag.exact_seconds``
     per step; plus the scene's post-processing (``metrics_seconds`` of the
     scene, if it has one).
@@ -266,7 +268,8 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     n = state.gas.n + state.dust.n
     d = model.drag
     sweeps = d.sweeps if d is not None else 0
-    updates = sweeps * n_pairs
+    drags = 2 if setup.stepper == "strang" else 1  # the Strang stepper solves the drag twice a step
+    updates = drags * sweeps * n_pairs
     if setup.stepper == "drag_only":
         # + the pair search and the coefficients, about 2.5e-7 s per gas-dust pair (the dustybox in 3D)
         per_step = 1e-4 + 3e-8 * n + 1e-8 * updates + 2.5e-7 * n_pairs
@@ -274,15 +277,17 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
         # + the pressure, viscosity and continuity sums over the pair lists, about 1.5e-6 s per gas-dust pair
         # and step (measured on the dusty wave in 2D and 3D, where h = 2 dx gives 50 and 270 neighbours)
         per_step = 8e-4 + 6e-7 * n + 1e-8 * updates + 1.5e-6 * n_pairs
+    if d is not None and d.reconstruction != "none":  # the velocity gradients: sums over pairs like the pressure's
+        per_step += drags * 1.5e-6 * n_pairs
     scheme = 0.0
     if d is not None and n_pairs:
         k = n * model.dim
         if d.scheme == "explicit":
-            scheme = 2.5e-8 * n_pairs * sweeps
+            scheme = 2.5e-8 * n_pairs * sweeps * drags
         elif d.scheme == "exact_be":
-            scheme = 4e-7 * k * (1 + sweeps)
+            scheme = 4e-7 * k * (1 + sweeps) * drags
         elif d.scheme == "exact":
-            scheme = drag.exact_seconds(k, 4 * n_pairs * model.dim**2)
+            scheme = drag.exact_seconds(k, 4 * n_pairs * model.dim**2) * drags
     post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
     total = setup.steps * (per_step + scheme) + post
     key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")

@@ -100,7 +100,7 @@ def work_precision(out: Path) -> None:
         axes[0].set_ylabel("max velocity error / wave amplitude")
         axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
         axes[1].set_title("error against drag pair updates")
-        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
+        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=3)  # not over the data
         base.save_figure(fig, out / "figures" / f"work_precision_{w['scene'].iloc[0]}.svg")
 
 

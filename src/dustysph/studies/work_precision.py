@@ -299,7 +299,10 @@ def wave_method(entry) -> tuple[str, str, int, dict]:
     """(label, scheme, sweeps, extra overrides) of a wave method [scheme, sweeps] or [scheme, sweeps, {overrides}]."""
     scheme, sweeps, extra = entry[0], int(entry[1]), dict(entry[2]) if len(entry) > 2 else {}
     label = f"{'BE' if scheme == 'backward_euler' else scheme.replace('_', '-')} x{sweeps}"
-    words = [REMEDY_WORDS[(k, v)] for k, v in extra.items()]
+    unknown = [k for k in extra.items() if k not in REMEDY_WORDS]
+    if unknown:
+        raise ValueError(f"work_precision: the wave method {entry!r} sets {unknown[0]}, which names no remedy")
+    words = [word for key, word in REMEDY_WORDS.items() if key in extra.items()]  # in REMEDY_WORDS's order
     return " ".join([label, *words]), scheme, sweeps, extra
 
 
@@ -310,14 +313,18 @@ def wave_study(cfg: dict, out: Path) -> dict:
     SPH discretisation error included: a floor no dt removes); ``error_dt``:
     against the same particles stepped with the exact frozen drag at a finer
     dt (``reference_steps``), i.e. the time-stepping and drag-splitting error
-    alone.  Both in units of the wave's velocity amplitudes, at t_end.
+    alone; for the remedies (methods with overrides) against the same method at
+    that dt (column ``reference``).  Both in units of the wave's velocity
+    amplitudes, at t_end.
     """
     w = cfg["wave"]
     _, _, ref = _wave_run(w, w["reference_steps"], "exact", 1)
-    references = {}  # the reconstruction changes the SPH equations: its reference is the same method at the fine dt
+    # A remedy's reference is the same method at the fine dt: the reconstruction changes the SPH equations,
+    # and the Strang coupling converges at second order to a limit the section-6 step reaches only at first.
+    references = {}
     for entry in w["methods"]:
         label, scheme, sweeps, extra = wave_method(entry)
-        if extra.get("drag.reconstruction", "none") != "none":
+        if extra:
             references[label] = _wave_run(w, w["reference_steps"], scheme, sweeps, extra)[2].frames[-1][2]
     rows = []
     for steps in w["steps"]:

@@ -95,3 +95,12 @@
 - {key: physics.pressure, set: ["scene.name=dustybox", "physics.pressure=true", "time.courant=", "time.dt=0.003"], class: dimension, why: "the dustybox is drag only"}
 - {key: drag.kernel, set: ["drag.kernel=gaussian"], class: dimension, why: "an unknown drag kernel"}
 - {key: domain.dim, set: ["domain.dim=[2]"], class: dimension, why: "a list for the dimension"}
+# the remedies beyond the paper (issue 14): options of the pair sweeps that do not go together
+- {key: drag.scheme, set: ["drag.law=quadratic", "drag.scheme=two_stage"], class: remedy, why: "the law (2.14) with the two-stage scheme: only backward Euler and explicit solve it"}
+- {key: drag.reconstruction, set: ["drag.reconstruction=limited", "drag.scheme=exact_be"], class: remedy, why: "the reconstruction has no place in the coupled matrix solve"}
+- {key: drag.reconstruction, set: ["drag.reconstruction=limited", "drag.order=colour"], class: remedy, why: "the colour-group sweep runs the paper's pair updates only"}
+- {key: drag.sweeps, set: ["drag.order=symmetric", "drag.sweeps=3"], class: remedy, why: "a symmetric sweep with an odd number of sweeps"}
+- {key: drag.reconstruction, set: ["drag.reconstruction=unlimited"], class: remedy, why: "an unknown reconstruction"}
+- {key: drag.grain_radius, set: ["drag.grain_radius=0"], class: remedy, why: "a grain of zero radius (2.14) divides by zero"}
+- {key: drag.cd, set: ["drag.cd=-1"], class: remedy, why: "a negative drag coefficient C_D"}
+- {key: integrator, set: ["integrator=leapfrog"], class: remedy, why: "an unknown stepper"}
