@@ -163,7 +163,7 @@
   compare: abs
   tolerance: 0.01
   tolerance_why: "The 1D claim's bar (sed-bar-delta-v): the layer's relative velocity is a mean over its interior, resolved to far better than 1 %."
-  note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the η clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %: the clipping's bias on the summed rate depends on the dimension."
+  note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the η clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %, with the layer no longer one column: a horizontal gas flow of rms {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} has grown across it (section: the falling dust layer in 2D)."
   checked_in: "rule study_layer_2d; tests/test_scenes.py"
 
 - id: layer-2d-gradient

@@ -429,5 +429,13 @@ def metrics(case, setup, frames) -> dict:
         out["grad_time"] = float(frames[-1][1])
     v = frames[-1][2].dim - 1
     out["v_gas_max_abs_run"] = float(max(np.abs(f[2].gas.v[:, v]).max() for f in frames))
+    last = frames[-1][2]
+    if v:  # across the layer: a 1D column has none; in 2D the columns stay alike only while nothing breaks the symmetry
+        out["v_gas_horizontal_rms"] = float(np.sqrt(np.mean(last.gas.v[:, :v] ** 2)))
+    else:
+        out["v_gas_horizontal_rms"] = float("nan")
+        out["v_gas_horizontal_rms__unmeasured"] = "a 1D column has no horizontal velocity"
+    if last.dust.n:
+        out["layer_thickness"] = float(last.dust.x[:, v].max() - last.dust.x[:, v].min())
     out.update(momentum_budget(setup, frames))
     return out
