@@ -14,7 +14,7 @@ runs:
        output.every: 161, scene.gradient_time: 0.161}
 metrics: [delta_v_rel_error, delta_v_interior, delta_v_theory_interior, grad_inside, grad_inside_theory,
           grad_inside_rel_error, grad_time, momentum_budget_rel, v_gas_layer, v_gas_theory_layer, v_gas_horizontal_rms,
-          layer_thickness]
+          v_gas_horizontal_rms_at_gradient_time, theta_gas_column_spread, layer_thickness]
 table: [domain.dim, delta_v_interior, delta_v_theory_interior, delta_v_rel_error, grad_time, grad_inside,
         grad_inside_theory, grad_inside_rel_error, v_gas_layer, v_gas_horizontal_rms, layer_thickness, momentum_budget_rel]
 report:
@@ -33,17 +33,16 @@ report:
         (1D: {{ (100 * m.layer_2d.d1__grad_inside_rel_error) | fmt(2) }} %; the rest start is not yet in its terminal state). The
         momentum budget along y (gravity and the walls' impulse) closes to {{ m.layer_2d.d2__momentum_budget_rel | fmt(2) }}.
       - >-
-        The 2D layer does not stay a set of identical columns. The 12 gas and 15 dust columns sit at different offsets, so
-        each gas column sees a slightly different dust sum (2.10) (its void fraction differs across the columns by 1.5×10⁻⁷);
-        from that seed a horizontal gas velocity grows about tenfold every 0.04 time units from t ≈ 0.04 and saturates after
-        t ≈ 0.2, the same with the coupled backward Euler (exact_be) as with the pairwise sweeps, so the pair order is not
-        what drives it: at t = 0.433 its rms is {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }}, the
-        layer is {{ m.layer_2d.d2__layer_thickness | fmt(3) }} thick (1D: {{ m.layer_2d.d1__layer_thickness | fmt(3) }}, from 0.2)
-        and the gas in it moves at {{ m.layer_2d.d2__v_gas_layer | fmt(2) }} (1D: {{ m.layer_2d.d1__v_gas_layer | fmt(2) }}).
-        A heavy dusty layer over lighter gas is Rayleigh–Taylor unstable, fastest at the shortest wavelengths the strip holds;
-        the 1D test cannot show it, and the suite has not separated the physical instability from a numerical one (that would
-        take wider strips and a resolution study of the growth rate). The gradient at t = 0.161 is measured before it matters
-        (rms horizontal velocity below 0.01 there).
+        The 2D layer does not stay a set of identical columns. The 12 gas and 15 dust columns sit at different offsets, so each
+        gas column sees a slightly different dust sum (2.10): its void fraction differs from the row's mean by up to
+        {{ m.layer_2d.d2__theta_gas_column_spread | fmt(2) }} at the start. From that seed a horizontal gas flow grows: its rms is
+        {{ m.layer_2d.d2__v_gas_horizontal_rms_at_gradient_time | fmt(2) }} at t = {{ m.layer_2d.d2__grad_time | fmt(3) }} and
+        {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} at t = 0.433, when the layer is {{ m.layer_2d.d2__layer_thickness | fmt(3) }}
+        thick (1D: {{ m.layer_2d.d1__layer_thickness | fmt(3) }}, from 0.2) and the gas in it moves at
+        {{ m.layer_2d.d2__v_gas_layer | fmt(2) }} (1D: {{ m.layer_2d.d1__v_gas_layer | fmt(2) }}). A heavy dusty layer over lighter
+        gas is Rayleigh–Taylor unstable, fastest at the shortest wavelengths the strip holds; the 1D test cannot show it, and the
+        suite has not separated the physical instability from a numerical one (that would take wider strips and a resolution
+        study of the growth rate). The gradient is measured before the flow matters.
     tables:
       - path: results/tables/layer_2d_runs.csv
         caption: "The falling layer in 1D and in the 2D strip: the relative velocity at t = 0.433 against (7.6) and the gas density gradient inside the layer at t = 0.161 against (7.7)."

@@ -432,9 +432,18 @@ def metrics(case, setup, frames) -> dict:
     last = frames[-1][2]
     if v:  # across the layer: a 1D column has none; in 2D the columns stay alike only while nothing breaks the symmetry
         out["v_gas_horizontal_rms"] = float(np.sqrt(np.mean(last.gas.v[:, :v] ** 2)))
+        at = frames[-1][2] if case["scene.gradient_time"] is None else \
+            min(frames, key=lambda f: abs(f[1] - case["scene.gradient_time"]))[2]
+        out["v_gas_horizontal_rms_at_gradient_time"] = float(np.sqrt(np.mean(at.gas.v[:, :v] ** 2)))
+        s0 = frames[0][2]  # how far the gas columns differ at the start: theta_g against its mean over each row
+        _, row = np.unique(s0.gas.x[:, v], return_inverse=True)  # the rows of the initial lattice
+        mean = np.bincount(row, weights=s0.gas.theta) / np.bincount(row)
+        out["theta_gas_column_spread"] = float(np.abs(s0.gas.theta - mean[row]).max())
     else:
-        out["v_gas_horizontal_rms"] = float("nan")
-        out["v_gas_horizontal_rms__unmeasured"] = "a 1D column has no horizontal velocity"
+        why = "a 1D column has no horizontal velocity"
+        for key in ("v_gas_horizontal_rms", "v_gas_horizontal_rms_at_gradient_time", "theta_gas_column_spread"):
+            out[key] = float("nan")
+            out[f"{key}__unmeasured"] = why
     if last.dust.n:
         out["layer_thickness"] = float(last.dust.x[:, v].max() - last.dust.x[:, v].min())
     out.update(momentum_budget(setup, frames))
