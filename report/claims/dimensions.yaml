@@ -187,7 +187,7 @@
   ours: two_streams_kernels.stream_paper__decay_rate_over_continuum
   compare: rel
   tolerance: 0.02
-  tolerance_why: "Both runs share backward Euler's time error (2 % at b = 0.12): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
+  tolerance_why: "Both runs share backward Euler's time error (two sweeps of b/2, b = 0.12, relax a coupled mode at 2 ln(1 + b/2)/b = 0.97 of the exact rate): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
   counterfactual:
     choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
     ours: two_streams_kernels.stream_dh__decay_rate_over_continuum

@@ -41,8 +41,8 @@ report:
         eigenmode of the linear theory, velocities along the wave vector) is run in 2D and 3D with the wave vector along x and along
         the lattice diagonal (k = 2π (1, 1[, 1]), a wavelength √s shorter), against the same exact dispersion relation: the linear
         theory along k does not depend on the dimension. 2D uses 32 particles per side, 3D 12, both with h = 2Δx: at non-integer
-        h/Δx the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D
-        (at 32 per side, h/Δx = 1, 1.2, 1.5 give phase errors of a few to 13 %), and h = Δx has too few neighbours in 2D and 3D.
+        h/Δx the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D,
+        and h = Δx leaves too few neighbours in 2D and 3D (the declaration's comment gives the exploratory runs).
         1D is run at the dispersion study's 32 per wavelength with h = Δx.
       - >-
         Where h < c t_s (K = 1, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},

@@ -24,8 +24,7 @@ report:
         of the continuum rate with the paper's kernel, {{ m.two_streams_kernels.stream_dh__decay_rate_over_continuum | fmt(3) }} with the
         double hump. Nearly at rest (Δv₀ = 2×10⁻⁴) the two kernels give {{ m.two_streams_kernels.rest_paper__decay_rate_over_continuum | fmt(3) }}
         and {{ m.two_streams_kernels.rest_dh__decay_rate_over_continuum | fmt(3) }}: the paper's kernel is right for phases at rest on
-        staggered lattices and slow for phases that slide through each other, as the dustybox shows in every dimension (at rest the
-        2 % deficit of both is backward Euler's, b = dt/t_s = 0.12 per step).
+        staggered lattices and slow for phases that slide through each other, as the dustybox shows in every 
     tables:
       - path: results/tables/two_streams_kernels_runs.csv
         caption: "The two streams of Fig. 1 with both drag kernels, streaming and nearly at rest: the interior relative velocity after 15 steps against the continuum, and the decay rate over the continuum's."
