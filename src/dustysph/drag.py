@@ -55,7 +55,7 @@ class DragError(ArithmeticError):
 
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
                    rhohat_d: np.ndarray, h: float, dim: int, eta2_factor: float,
-                   fast: bool = True, kernel_name: str = "paper") -> np.ndarray:
+                   fast: bool = True, kernel_name: str = "paper", out: np.ndarray | None = None) -> np.ndarray:
     """s_aj of eq. (3.3) for every gas-dust pair; eta^2 = eta2_factor h^2 (2.16).
 
     ``kernel_name = "double_hump"`` replaces W_aj / (r_aj^2 + eta^2) by
@@ -69,19 +69,28 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
     oracle.  A pair with r^2 + eta^2 = 0 (coincident particles and eta2 = 0)
     gets s = inf (nan if K = 0) on both paths, never an exception: the callers refuse it
     (``runner.check_setup`` before a run, ``Model.implicit_drag`` during one).
+    ``out``: an array of len(pairs) to write the result into (a model passes
+    reused storage, see ``storage``).
     """
     if kernel_name == "double_hump":
-        return dim * K * kernel.double_hump_over_r2(pairs.r, h, dim) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
+        s = dim * K * kernel.double_hump_over_r2(pairs.r, h, dim) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
+        return s if out is None else _into(out, s)
     eta2 = eta2_factor * h * h
     if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
-        out = np.empty(pairs.r.size)  # allocated by numpy (huge pages), filled by the compiled pass
+        out = np.empty(pairs.r.size) if out is None else out
         _s_compiled(pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
                     np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim],
                     float(eta2), out)
         return out
     Wp = kernel.W(pairs.r, h, dim)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+        s = dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
+    return s if out is None else _into(out, s)
+
+
+def _into(out: np.ndarray, values: np.ndarray) -> np.ndarray:
+    out[...] = values
+    return out
 
 
 def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
@@ -93,7 +102,11 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
     (E0 = 0) drag can create no motion: the gain is inf if anything moves
     afterwards, else 0.
     """
-    scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
+    if HAVE_NUMBA:  # the same sums compiled, without arrays as long as v (this runs every step)
+        arrays = [np.ascontiguousarray(a, dtype=float) for a in (m_g, m_d, v_g0, v_d0, v_g1, v_d1)]
+        scale, e0, e1 = _energies(*arrays)
+    else:
+        scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
     with np.errstate(all="ignore"):
         if scale == 0.0:
             moved = np.any(v_g1 != 0.0) or np.any(v_d1 != 0.0)
@@ -103,8 +116,10 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
             w = (v / scale).reshape(-1)
             return float(np.dot(m if v.shape[1] == 1 else np.repeat(m, v.shape[1]), w * w))
 
-        gain = (energy(m_g, v_g1) + energy(m_d, v_d1)) / (energy(m_g, v_g0) + energy(m_d, v_d0)) - 1.0
-    return gain if np.isfinite(gain) else float("inf")
+        if not HAVE_NUMBA:
+            e0, e1 = energy(m_g, v_g0) + energy(m_d, v_d0), energy(m_g, v_g1) + energy(m_d, v_d1)
+        gain = np.float64(e1) / np.float64(e0) - 1.0  # (numpy floats: a nan or 0/0 gives inf below, no exception)
+    return float(gain) if np.isfinite(gain) else float("inf")
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
@@ -287,6 +302,51 @@ if HAVE_NUMBA:
             f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
             out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
 
+    @numba.njit(cache=True)
+    def _max_abs(v):  # pragma: no cover - compiled
+        """max |v| (0 when empty), nan when v holds a nan, as np.abs(v).max(initial=0.0)."""
+        top = 0.0
+        for x in v.ravel():
+            a = abs(x)
+            if a > top:
+                top = a
+            elif a != a:
+                return a
+        return top
+
+    @numba.njit(cache=True)
+    def _scaled_energies(m, v0, v1, scale):  # pragma: no cover - compiled
+        """sum_i m_i |v0_i / scale|^2 and the same of v1, in one pass.
+
+        Times 1/scale where that is finite (a normal scale): within an ulp
+        of the quotient, without a division per element.
+        """
+        inv = 1.0 / scale
+        exact = not inv < np.inf  # a subnormal scale: 1/scale overflows, divide
+        e0 = 0.0
+        e1 = 0.0
+        for i in range(v0.shape[0]):
+            for d in range(v0.shape[1]):
+                if exact:
+                    a = v0[i, d] / scale
+                    b = v1[i, d] / scale
+                else:
+                    a = v0[i, d] * inv
+                    b = v1[i, d] * inv
+                e0 += m[i] * (a * a)
+                e1 += m[i] * (b * b)
+        return e0, e1
+
+    @numba.njit(cache=True)
+    def _energies(m_g, m_d, v_g0, v_d0, v_g1, v_d1):  # pragma: no cover - compiled
+        """(scale, E0, E1) of ``energy_gain``: the largest initial |v|, and sum m |v / scale|^2 before, after."""
+        scale = max(_max_abs(v_g0), _max_abs(v_d0))
+        if scale == 0.0 or scale != scale:
+            return scale, 0.0, 0.0
+        e0_g, e1_g = _scaled_energies(m_g, v_g0, v_g1, scale)
+        e0_d, e1_d = _scaled_energies(m_d, v_d0, v_d1, scale)
+        return scale, e0_g + e0_d, e1_g + e1_d
+
     @numba.njit(cache=True, inline="always")
     def _pair_coefficients(x0, r2, ma, mj, sp_, h, scheme):  # pragma: no cover - compiled
         """One pair update of the compiled sweeps: v_a -= ca r_aj, v_j += cj r_aj.
@@ -321,33 +381,47 @@ if HAVE_NUMBA:
                 v_g[a] -= ca * r
                 v_d[b] += cj * r
 
+    @numba.njit(cache=True, inline="always")
+    def _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover - compiled
+        """Update pair p in place, any dimension: the dot products summed in axis order."""
+        a = i[p]
+        b = j[p]
+        x0 = 0.0
+        r2 = 0.0
+        for d in range(dx.shape[1]):
+            x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
+            r2 += dx[p, d] * dx[p, d]
+        ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+        for d in range(dx.shape[1]):
+            v_g[a, d] -= ca * dx[p, d]
+            v_d[b, d] += cj * dx[p, d]
+
     @numba.njit(cache=True)
     def _sweeps_compiled(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover - compiled
-        dim = dx.shape[1]
         h = dt / n
         for _ in range(n):
             for p in range(i.size):
-                a = i[p]
-                b = j[p]
-                x0 = 0.0
-                r2 = 0.0
-                for d in range(dim):
-                    x0 += (v_g[a, d] - v_d[b, d]) * dx[p, d]
-                    r2 += dx[p, d] * dx[p, d]
-                ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
-                for d in range(dim):
-                    v_g[a, d] -= ca * dx[p, d]
-                    v_d[b, d] += cj * dx[p, d]
+                _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme)
 
 
-def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
+def _outputs(v_g, v_d, out):
+    """Copies of v_g, v_d to update in place: new arrays, or written into ``out`` = (for v_g, for v_d)."""
+    if out is None:
+        return np.array(v_g, dtype=float, order="C"), np.array(v_d, dtype=float, order="C")
+    np.copyto(out[0], v_g)
+    np.copyto(out[1], v_d)
+    return out
+
+
+def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, out=None):
     """n pairwise sweeps; the compiled loop when numba is present, else the Python loop.
 
     Both visit the pairs in exactly the given order, so they agree to round-off.
+    ``out``: two C-contiguous float arrays shaped like v_g and v_d to hold
+    the result (a model passes reused storage); else new arrays.
     """
     if fast and HAVE_NUMBA:
-        v_g = np.array(v_g, dtype=float, order="C")
-        v_d = np.array(v_d, dtype=float, order="C")
+        v_g, v_d = _outputs(v_g, v_d, out)
         dx = np.ascontiguousarray(dx, dtype=float)
         args = (np.ascontiguousarray(s, dtype=float), np.ascontiguousarray(m_g, dtype=float),
                 np.ascontiguousarray(m_d, dtype=float))
@@ -360,16 +434,18 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True):
         else:
             _sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), int(scheme))
         return v_g, v_d
-    return pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+    v_g, v_d = pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme)
+    return (v_g, v_d) if out is None else _outputs(v_g, v_d, out)
 
 
 def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
-                  fast: bool = True):
+                  fast: bool = True, out=None):
     """Advance the velocities by dt under drag alone with the named scheme.
 
     ``pairs`` must already be in the chosen sweep order.  ``sweeps`` is the
     number of sweeps (pairwise schemes) or substeps (explicit, exact_be), each
-    of dt/sweeps.
+    of dt/sweeps.  ``out``: storage for the result of the pairwise schemes
+    (see ``pairwise_sweeps``); the others return new arrays.
     """
     if scheme == "explicit":
         return explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, sweeps)
@@ -381,5 +457,5 @@ def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float
         code = PAIRWISE[scheme]
     except KeyError:
         raise ValueError(f"drag: unknown scheme {scheme!r}; expected one of {SCHEMES}") from None
-    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast)
+    return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast, out=out)
 

@@ -12,6 +12,7 @@ the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no run
 * :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
   declared study runs, the files it writes, and the report sections it brings.  The rules of
   ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
+* :func:`every_core` is the thread count of a rule that must run alone (the timing rules).
 """
 
 from __future__ import annotations
@@ -269,3 +270,14 @@ def declared_files(decl: dict) -> dict[str, list[str]]:
             "code": [paths.rel(Path("src", *decl["module"].split(".")).with_suffix(".py"))],
             "digest": [paths.rel(paths.digest_file(decl["name"]))],
             "log": [paths.rel(paths.log_file(f"study_{decl['name']}"))]}
+
+
+def every_core(workflow) -> int:
+    """All the cores Snakemake was given: a rule asking for them runs with nothing beside it.
+
+    Without --cores (``snakemake --report``, which runs nothing) Snakemake has no total: 1.
+    """
+    try:
+        return int(workflow.cores)
+    except Exception:  # snakemake's WorkflowError: no --cores given
+        return 1

@@ -3,6 +3,8 @@
 # Parameters: config["performance"] (workflow/config/performance.yaml, or --config); each study gets
 # its own section as JSON.  Studies write data; rule perf_figures (cheap, kept local on a cluster)
 # draws it.  Timings are of the machine that runs the rule.
+# The rules whose timings are published take every core (threads: wf.every_core), so that
+# Snakemake runs nothing beside them, and record their own cost (benchmark:, results/benchmarks/).
 PERF_WP = config["performance"]["work_precision"]
 PERF_WP_SCENES = [s["name"] for s in PERF_WP["scenes"]] + [PERF_WP["wave"]["name"]]
 PERF_FIGURES = [f"work_precision_{scene}" for scene in PERF_WP_SCENES] + [
@@ -50,13 +52,15 @@ rule perf_work_precision_drag:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_work_precision_drag.log",
-    threads: 1
+    benchmark:
+        "results/benchmarks/perf_work_precision_drag.tsv"
+    # its CPU times are the x axis of the work-precision charts: run alone (every core), single-threaded
+    threads: wf.every_core(workflow)
     resources:
         mem_mb=800,
         runtime=10,
     shell:
-        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS=1"
         " python -m dustysph.studies.work_precision drag --config {params.config:q} --out results > {log} 2>&1"
 
 
@@ -76,6 +80,8 @@ rule perf_work_precision_wave:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_work_precision_wave.log",
+    benchmark:
+        "results/benchmarks/perf_work_precision_wave.tsv"
     threads: 1
     resources:
         mem_mb=800,
@@ -171,7 +177,7 @@ rule perf_sweeps:
 
 
 rule perf_scaling:
-    """Time per step against N = 1e3 ... 1e6 and the C reference loop (dustysph bench drag)."""
+    """Time per step against N (1D to 1e6, 3D to 1e5 per phase), threads, the C loop (dustysph bench drag)."""
     input:
         "cases/two_streams.yaml",
         "src/dustysph/bench.py",
@@ -187,13 +193,15 @@ rule perf_scaling:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_scaling.log",
-    threads: 1
+    benchmark:
+        "results/benchmarks/perf_scaling.tsv"
+    # the published timings: run alone (every core); the colour-group sweep may use them all
+    threads: wf.every_core(workflow)
     resources:
         mem_mb=3000,
         runtime=10,
     shell:
-        # one BLAS thread per job (threads: 1); the dense eigen-solves here are small
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS={threads}"
         " python -m dustysph.studies.performance scaling --config {params.config:q} --out results > {log} 2>&1"
 
 
@@ -216,6 +224,8 @@ rule perf_economy:
         "../envs/dustysph.yaml"
     log:
         "results/logs/perf_economy.log",
+    benchmark:
+        "results/benchmarks/perf_economy.tsv"
     threads: 1
     resources:
         mem_mb=800,

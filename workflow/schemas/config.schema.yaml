@@ -201,10 +201,23 @@ properties:
           satisfactory_scenes: {type: array, items: {$ref: "#/$defs/scene"}}
       scaling:
         type: object
-        required: [n, scheme, sweeps, K]
+        required: [n, scheme, sweeps, K, three_d, colour_threads, goals]
         properties:
           n: {type: array, items: {$ref: "#/$defs/count"}}
           K: {$ref: "#/$defs/positive"}
+          three_d:
+            type: object
+            required: [n, repeat, steps_per_sample]
+            properties:
+              n: {type: array, items: {$ref: "#/$defs/count"}}
+          colour_threads:
+            type: object
+            required: [n, threads, repeat]
+            properties:
+              n: {$ref: "#/$defs/count"}
+              threads: {$ref: "#/$defs/count"}
+              repeat: {$ref: "#/$defs/count"}
+          goals: {type: object, additionalProperties: {$ref: "#/$defs/positive"}}
       economy:
         type: object
         required: [claims_dir, cases]
