@@ -37,7 +37,7 @@ PACKAGE = Path(__file__).resolve().parent
 # Not the solver: the studies (each study rule lists its own module), the verdict and report
 # machinery, the schema documentation, the benchmark (rule perf_scaling lists bench.py) and the
 # Snakefile's helpers.
-NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py", "paths.py", "layout.py")
+NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py", "paths.py")
 DIGESTS = "digests"  # results/digests/<study>.json
 # Snakemake does not regenerate a file whose dependants look up to date, so say how to force it.
 REGENERATE = "regenerate it with `snakemake --cores 2 --force {path}`, then rerun the workflow"

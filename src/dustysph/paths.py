@@ -53,6 +53,11 @@ def log_file(name: str, results="results") -> Path:
     return Path(results) / "logs" / f"{name}.log"
 
 
+def benchmark_file(name: str, results="results") -> Path:
+    """Snakemake's ``benchmark:`` record of a timing rule."""
+    return Path(results) / "benchmarks" / f"{name}.tsv"
+
+
 def run_dir(case: str, variant: str, results="results") -> Path:
     return Path(results) / "runs" / case / variant
 

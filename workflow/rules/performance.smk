@@ -12,21 +12,21 @@ PERF_FIGURES = [f"work_precision_{scene}" for scene in PERF_WP_SCENES] + [
 ]
 
 REPORT_INPUTS += [
-    "results/metrics/work_precision.json",
-    "results/metrics/work_precision_wave.json",
-    "results/metrics/stability.json",
-    "results/metrics/stability_courant.json",
-    "results/metrics/sweeps.json",
-    "results/metrics/performance.json",
-    "results/metrics/economy.json",
-    "results/tables/work_precision_cheapest.csv",
-    "results/tables/work_precision_orders.csv",
-    "results/tables/stability_same_dt_K1000.csv",
-    "results/tables/stability_courant.csv",
-    "results/tables/sweeps_satisfactory.csv",
-    "results/tables/scaling.csv",
-    "results/tables/economy_cases.csv",
-    "results/tables/economy_cheapest.csv",
+    str(paths.metrics_file("work_precision")),
+    str(paths.metrics_file("work_precision_wave")),
+    str(paths.metrics_file("stability")),
+    str(paths.metrics_file("stability_courant")),
+    str(paths.metrics_file("sweeps")),
+    str(paths.metrics_file("performance")),
+    str(paths.metrics_file("economy")),
+    str(paths.table_file("work_precision_cheapest")),
+    str(paths.table_file("work_precision_orders")),
+    str(paths.table_file("stability_same_dt_K1000")),
+    str(paths.table_file("stability_courant")),
+    str(paths.table_file("sweeps_satisfactory")),
+    str(paths.table_file("scaling")),
+    str(paths.table_file("economy_cases")),
+    str(paths.table_file("economy_cheapest")),
 ] + figure_inputs(PERF_FIGURES)
 
 localrules:
@@ -41,19 +41,19 @@ rule perf_work_precision_drag:
         SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
-        "results/metrics/work_precision.json",
-        "results/tables/work_precision.csv",
-        report_table("results/tables/work_precision_cheapest.csv", "perf_work_precision_drag", "Performance"),
-        report_table("results/tables/work_precision_orders.csv", "perf_work_precision_drag", "Performance"),
-        digest="results/digests/work_precision_drag.json",
+        str(paths.metrics_file("work_precision")),
+        str(paths.table_file("work_precision")),
+        report_table(str(paths.table_file("work_precision_cheapest")), "perf_work_precision_drag", "Performance"),
+        report_table(str(paths.table_file("work_precision_orders")), "perf_work_precision_drag", "Performance"),
+        digest=str(paths.digest_file("work_precision_drag")),
     params:
         config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_work_precision_drag.log",
+        str(paths.log_file("perf_work_precision_drag")),
     benchmark:
-        "results/benchmarks/perf_work_precision_drag.tsv"
+        str(paths.benchmark_file("perf_work_precision_drag"))
     # its CPU times are the x axis of the work-precision charts: run alone (every core), single-threaded
     threads: wf.every_core(workflow)
     resources:
@@ -71,17 +71,17 @@ rule perf_work_precision_wave:
         SOLVER,
         code="src/dustysph/studies/work_precision.py",
     output:
-        "results/metrics/work_precision_wave.json",
-        "results/tables/work_precision_wave.csv",
-        digest="results/digests/work_precision_wave.json",
+        str(paths.metrics_file("work_precision_wave")),
+        str(paths.table_file("work_precision_wave")),
+        digest=str(paths.digest_file("work_precision_wave")),
     params:
         config=wf.study_config(config, "performance", "work_precision"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_work_precision_wave.log",
+        str(paths.log_file("perf_work_precision_wave")),
     benchmark:
-        "results/benchmarks/perf_work_precision_wave.tsv"
+        str(paths.benchmark_file("perf_work_precision_wave"))
     threads: 1
     resources:
         mem_mb=800,
@@ -100,18 +100,18 @@ rule perf_stability_drag:
         SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
-        "results/metrics/stability.json",
-        "results/tables/stability_explicit_bisection.csv",
-        "results/tables/stability_two_stage_one_pair.csv",
-        "results/tables/stability_two_stage_oscillation.csv",
-        report_table("results/tables/stability_same_dt_K1000.csv", "perf_stability", "Performance"),
-        digest="results/digests/stability_drag.json",
+        str(paths.metrics_file("stability")),
+        str(paths.table_file("stability_explicit_bisection")),
+        str(paths.table_file("stability_two_stage_one_pair")),
+        str(paths.table_file("stability_two_stage_oscillation")),
+        report_table(str(paths.table_file("stability_same_dt_K1000")), "perf_stability", "Performance"),
+        digest=str(paths.digest_file("stability_drag")),
     params:
         config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_stability_drag.log",
+        str(paths.log_file("perf_stability_drag")),
     threads: 1
     resources:
         mem_mb=800,
@@ -129,15 +129,15 @@ rule perf_stability_courant:
         SOLVER,
         code="src/dustysph/studies/stability.py",
     output:
-        "results/metrics/stability_courant.json",
-        report_table("results/tables/stability_courant.csv", "perf_stability", "Performance"),
-        digest="results/digests/stability_courant.json",
+        str(paths.metrics_file("stability_courant")),
+        report_table(str(paths.table_file("stability_courant")), "perf_stability", "Performance"),
+        digest=str(paths.digest_file("stability_courant")),
     params:
         config=wf.study_config(config, "performance", "stability"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_stability_courant.log",
+        str(paths.log_file("perf_stability_courant")),
     threads: 1
     resources:
         mem_mb=800,
@@ -156,16 +156,16 @@ rule perf_sweeps:
         SOLVER,
         code="src/dustysph/studies/sweeps.py",
     output:
-        "results/metrics/sweeps.json",
-        "results/tables/sweeps_infinite_drag.csv",
-        report_table("results/tables/sweeps_satisfactory.csv", "perf_sweeps", "Performance"),
-        digest="results/digests/sweeps.json",
+        str(paths.metrics_file("sweeps")),
+        str(paths.table_file("sweeps_infinite_drag")),
+        report_table(str(paths.table_file("sweeps_satisfactory")), "perf_sweeps", "Performance"),
+        digest=str(paths.digest_file("sweeps")),
     params:
         config=wf.study_config(config, "performance", "sweeps"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_sweeps.log",
+        str(paths.log_file("perf_sweeps")),
     threads: 1
     resources:
         mem_mb=800,
@@ -184,17 +184,17 @@ rule perf_scaling:
         SOLVER,
         code="src/dustysph/studies/performance.py",
     output:
-        "results/metrics/performance.json",
-        report_table("results/tables/scaling.csv", "perf_scaling", "Performance"),
-        digest="results/digests/performance_scaling.json",
+        str(paths.metrics_file("performance")),
+        report_table(str(paths.table_file("scaling")), "perf_scaling", "Performance"),
+        digest=str(paths.digest_file("performance_scaling")),
     params:
         config=wf.study_config(config, "performance", "scaling"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_scaling.log",
+        str(paths.log_file("perf_scaling")),
     benchmark:
-        "results/benchmarks/perf_scaling.tsv"
+        str(paths.benchmark_file("perf_scaling"))
     # the published timings: run alone (every core); the colour-group sweep may use them all
     threads: wf.every_core(workflow)
     resources:
@@ -213,19 +213,19 @@ rule perf_economy:
         SOLVER,
         code="src/dustysph/studies/economy.py",
     output:
-        "results/metrics/economy.json",
-        report_table("results/tables/economy_cases.csv", "perf_economy", "Performance"),
-        "results/tables/economy_trials.csv",
-        report_table("results/tables/economy_cheapest.csv", "perf_economy", "Performance"),
-        digest="results/digests/economy.json",
+        str(paths.metrics_file("economy")),
+        report_table(str(paths.table_file("economy_cases")), "perf_economy", "Performance"),
+        str(paths.table_file("economy_trials")),
+        report_table(str(paths.table_file("economy_cheapest")), "perf_economy", "Performance"),
+        digest=str(paths.digest_file("economy")),
     params:
         config=wf.study_config(config, "performance", "economy"),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_economy.log",
+        str(paths.log_file("perf_economy")),
     benchmark:
-        "results/benchmarks/perf_economy.tsv"
+        str(paths.benchmark_file("perf_economy"))
     threads: 1
     resources:
         mem_mb=800,
@@ -239,24 +239,24 @@ rule perf_economy:
 rule perf_figures:
     """Every figure of the performance studies, from their tables (cheap: one process, kept local)."""
     input:
-        "results/tables/work_precision.csv",
-        "results/tables/work_precision_wave.csv",
-        "results/metrics/stability.json",
-        "results/tables/stability_explicit_bisection.csv",
-        "results/tables/stability_two_stage_one_pair.csv",
-        "results/tables/stability_two_stage_oscillation.csv",
-        "results/metrics/sweeps.json",
-        "results/tables/sweeps_infinite_drag.csv",
-        "results/metrics/performance.json",
-        "results/tables/scaling.csv",
+        str(paths.table_file("work_precision")),
+        str(paths.table_file("work_precision_wave")),
+        str(paths.metrics_file("stability")),
+        str(paths.table_file("stability_explicit_bisection")),
+        str(paths.table_file("stability_two_stage_one_pair")),
+        str(paths.table_file("stability_two_stage_oscillation")),
+        str(paths.metrics_file("sweeps")),
+        str(paths.table_file("sweeps_infinite_drag")),
+        str(paths.metrics_file("performance")),
+        str(paths.table_file("scaling")),
         code="src/dustysph/studies/performance_figures.py",
     output:
         figure_outputs(PERF_FIGURES, "perf_figures", "Performance"),
-        digest="results/digests/performance_figures_all.json",
+        digest=str(paths.digest_file("performance_figures_all")),
     conda:
         "../envs/dustysph.yaml"
     log:
-        "results/logs/perf_figures.log",
+        str(paths.log_file("perf_figures")),
     threads: 1
     resources:
         mem_mb=500,

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import bench
+from .. import bench, paths
 from . import base
 
 SAMPLE_KEYS = ("seconds_per_step_samples", "sweeps_seconds_samples")  # lists: kept out of the table
@@ -151,7 +151,7 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         for key in keys:
             if m.get(key) is None and key + "__unmeasured" not in m:
                 base.unmeasured(m, key, reason)
-    base.write_csv(out / "tables" / "scaling.csv", frame)
+    base.write_csv(paths.table_file("scaling", out), frame)
     base.write_metrics(out, "performance", m, declared_metrics(None)["performance"])
     return m
 

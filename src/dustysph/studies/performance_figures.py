@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .. import paths
 from . import base
 
 STYLE = {"explicit": ("k", "o"), "BE": ("C3", "s"), "two-stage": ("C0", "^"), "exact_be": ("C2", "D"),
@@ -48,7 +49,7 @@ def _work_precision_axes(axes, frame, err_col, x_cols, x_labels):
 
 def work_precision(out: Path) -> None:
     plt = base.mpl()
-    frame = pd.read_csv(out / "tables" / "work_precision.csv")
+    frame = pd.read_csv(paths.table_file("work_precision", out))
     for scene, f in frame.groupby("scene", sort=False):
         fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.3), sharey=True)
         _work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
@@ -58,7 +59,7 @@ def work_precision(out: Path) -> None:
         axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
         axes[1].set_title("against pair updates (open: colour order)", loc="right")
         fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
-        base.save_figure(fig, out / "figures" / f"work_precision_{scene}.svg")
+        base.save_figure(fig, paths.figure_file(f"work_precision_{scene}", out))
 
     # time-stepping against pair-splitting error
     scenes = list(dict.fromkeys(frame["scene"]))
@@ -76,9 +77,9 @@ def work_precision(out: Path) -> None:
         ax.set_xlabel("dt")
     np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
     fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
-    base.save_figure(fig, out / "figures" / "work_precision_split.svg")
+    base.save_figure(fig, paths.figure_file("work_precision_split", out))
 
-    wave_path = out / "tables" / "work_precision_wave.csv"
+    wave_path = paths.table_file("work_precision_wave", out)
     if wave_path.exists():
         w = pd.read_csv(wave_path)
         fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.3), sharey=True)
@@ -92,13 +93,13 @@ def work_precision(out: Path) -> None:
         axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
         axes[1].set_title("error against drag pair updates")
         fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
-        base.save_figure(fig, out / "figures" / f"work_precision_{w['scene'].iloc[0]}.svg")
+        base.save_figure(fig, paths.figure_file(f"work_precision_{w['scene'].iloc[0]}", out))
 
 
 def stability(out: Path) -> None:
     plt = base.mpl()
-    amp = pd.read_csv(out / "tables" / "stability_two_stage_one_pair.csv")
-    osc = pd.read_csv(out / "tables" / "stability_two_stage_oscillation.csv")
+    amp = pd.read_csv(paths.table_file("stability_two_stage_one_pair", out))
+    osc = pd.read_csv(paths.table_file("stability_two_stage_oscillation", out))
     fig, axes = plt.subplots(1, 2, figsize=(base.TEXT_WIDTH, 3.0))
     b = np.linspace(0.0, amp["b"].max(), 400)
     ax = axes[0]
@@ -125,10 +126,10 @@ def stability(out: Path) -> None:
     ax.set_ylabel("|relative velocity| / initial")
     ax.set_title("b = 4 for several steps: the sign flips every step")
     ax.legend(loc="lower left")
-    base.save_figure(fig, out / "figures" / "stability_two_stage.svg")
+    base.save_figure(fig, paths.figure_file("stability_two_stage", out))
 
-    bis = pd.read_csv(out / "tables" / "stability_explicit_bisection.csv")
-    m = json.loads((out / "metrics" / "stability.json").read_text())
+    bis = pd.read_csv(paths.table_file("stability_explicit_bisection", out))
+    m = json.loads((paths.metrics_file("stability", out)).read_text())
     fig, ax = plt.subplots(figsize=(base.TEXT_WIDTH, 2.6))
     cases = list(dict.fromkeys(bis["case"]))
     for k, case in enumerate(cases):
@@ -146,13 +147,13 @@ def stability(out: Path) -> None:
     ax.set_xlabel("dt / (2/λ_max), λ_max the largest eigenvalue of the SPH drag matrix")
     ax.set_title("explicit Euler: bisection on dt in real runs (positions moving)")
     ax.legend(loc="upper left")
-    base.save_figure(fig, out / "figures" / "stability_explicit.svg")
+    base.save_figure(fig, paths.figure_file("stability_explicit", out))
 
 
 def sweeps(out: Path) -> None:
     plt = base.mpl()
-    f = pd.read_csv(out / "tables" / "sweeps_infinite_drag.csv")
-    m = json.loads((out / "metrics" / "sweeps.json").read_text())
+    f = pd.read_csv(paths.table_file("sweeps_infinite_drag", out))
+    m = json.loads((paths.metrics_file("sweeps", out)).read_text())
     couplings = list(dict.fromkeys(f["coupling"]))
     fig, axes = plt.subplots(1, len(couplings), figsize=(base.TEXT_WIDTH, 3.1), sharey=True)
     floor = 1e-13
@@ -173,13 +174,13 @@ def sweeps(out: Path) -> None:
         ax.set_xlabel("sweeps n")
     np.atleast_1d(axes)[0].set_ylabel("|Δv after n sweeps| / |Δv before|\n(infinite drag)")
     fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=6)
-    base.save_figure(fig, out / "figures" / "sweeps_orders.svg")
+    base.save_figure(fig, paths.figure_file("sweeps_orders", out))
 
 
 def scaling(out: Path) -> None:
     plt = base.mpl()
-    frame = pd.read_csv(out / "tables" / "scaling.csv")
-    m = json.loads((out / "metrics" / "performance.json").read_text())
+    frame = pd.read_csv(paths.table_file("scaling", out))
+    m = json.loads((paths.metrics_file("performance", out)).read_text())
     f = frame[(frame["dim"] == 1) & (frame["order"] == "gas_major")]
     f3 = frame[frame["dim"] == 3]
     n = f["n_per_phase"]
@@ -222,7 +223,7 @@ def scaling(out: Path) -> None:
     ax.set_ylim(bottom=0)
     ax.set_title("sweep rate (timings of this machine)")
     base.figure_legend(fig, axes, ncol=3)
-    base.save_figure(fig, out / "figures" / "scaling.svg")
+    base.save_figure(fig, paths.figure_file("scaling", out))
 
 
 FIGURES = {"work_precision": work_precision, "stability": stability, "sweeps": sweeps, "scaling": scaling}

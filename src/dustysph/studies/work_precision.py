@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import drag
+from .. import drag, paths
 from ..pairs import order_pairs
 from . import base, frozen
 
@@ -222,9 +222,9 @@ def drag_study(cfg: dict, out: Path) -> dict:
     # checks of the split itself: explicit has no pairwise splitting, exact_be is the coupled BE
     m["max_split_error_explicit"] = float(ok.loc[ok["scheme"] == "explicit", "error_split"].max())
     m["max_split_error_exact_be"] = float(ok.loc[ok["scheme"] == "exact_be", "error_split"].max())
-    base.write_csv(out / "tables" / "work_precision.csv", frame)
-    base.write_csv(out / "tables" / "work_precision_cheapest.csv", cheap)
-    base.write_csv(out / "tables" / "work_precision_orders.csv", orders)
+    base.write_csv(paths.table_file("work_precision", out), frame)
+    base.write_csv(paths.table_file("work_precision_cheapest", out), cheap)
+    base.write_csv(paths.table_file("work_precision_orders", out), orders)
     _reasons(m)
     base.write_metrics(out, "work_precision", m, declared_metrics({"performance": {"work_precision": cfg}})["work_precision"])
     return m
@@ -323,7 +323,7 @@ def wave_study(cfg: dict, out: Path) -> dict:
         slug = label.replace(" ", "_").replace("-", "_")
         m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
         m[f"{slug}_diverged_at_courant"] = [float(c) for c in g.loc[g["diverged"], "courant"]]
-    base.write_csv(out / "tables" / "work_precision_wave.csv", frame)
+    base.write_csv(paths.table_file("work_precision_wave", out), frame)
     for key, value in list(m.items()):
         if value is None and key.startswith("cheapest_"):
             base.unmeasured(m, key, "no run of the dt ladder reaches this error")
