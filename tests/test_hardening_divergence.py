@@ -49,6 +49,7 @@ UNSTABLE = {
     "explicit": ("two_streams", {"drag.K": 1000}, "kinetic energy grew"),
     "backward_euler": BEYOND_COURANT,
     "two_stage": BEYOND_COURANT,
+    "exponential": BEYOND_COURANT,
     "exact_be": BEYOND_COURANT,
     "exact": BEYOND_COURANT,
 }
@@ -113,7 +114,7 @@ def test_the_same_run_within_the_courant_limit_stays_bounded(scheme):
     assert not result.diverged, result.reason
 
 
-@pytest.mark.parametrize("scheme", ["backward_euler", "two_stage", "exact_be", "exact"])
+@pytest.mark.parametrize("scheme", [s for s in drag.SCHEMES if s != "explicit"])
 @SETTINGS
 @given(cfg=configs(max_kdt=6.0), order=st.sampled_from(ORDERS))
 def test_implicit_drag_never_adds_kinetic_energy(scheme, cfg, order):

@@ -120,7 +120,8 @@ def test_work_precision_steps_the_colour_order_and_times_the_whole_step(system, 
     import dustysph.model as model_module
     from dustysph.pairs import order_pairs
 
-    assert {order for *_, order in work_precision.methods()} == {"gas_major", "colour"}
+    # the paper's gas-major order, the colour order (issue 13) and the symmetric remedy (issue 14)
+    assert {order for *_, order in work_precision.methods()} == {"gas_major", "colour", "symmetric"}
     case = frozen.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
     setup = case.scene.build(case)
     searches = []

@@ -61,6 +61,42 @@ perf-two-sweeps-tenfold-nn:
 perf-two-sweeps-tenfold-real:
   robust: false
   verdict: explained
+remedy-damping-2d:
+  robust: true
+  verdict: not reproduced
+remedy-damping-k100:
+  robust: true
+  verdict: explained
+remedy-damping-k30:
+  robust: true
+  verdict: reproduced
+remedy-k1-unchanged:
+  robust: true
+  verdict: reproduced
+remedy-quadratic-1d:
+  robust: true
+  verdict: reproduced
+remedy-quadratic-3d:
+  robust: true
+  verdict: reproduced
+remedy-quadratic-streaming:
+  robust: true
+  verdict: explained
+remedy-quadratic-two-streams:
+  robust: true
+  verdict: explained
+remedy-reconstruction-operator:
+  robust: true
+  verdict: reproduced
+remedy-strang-order:
+  robust: true
+  verdict: reproduced
+remedy-symmetric-asymmetry:
+  robust: true
+  verdict: reproduced
+remedy-symmetric-cost:
+  robust: true
+  verdict: reproduced
 resolution-criterion-2d-3d:
   robust: true
   verdict: reproduced
