@@ -327,6 +327,11 @@ class Report:
         return sum(c.fragile for c in self.claims)
 
     @property
+    def n_not_applicable(self) -> int:
+        """Claims no choice or refinement enters (a closed form, an identity of one pair): robust ``n/a``."""
+        return sum(str(getattr(c.result, "robust", "")).strip().lower() == "n/a" for c in self.claims)
+
+    @property
     def appendix(self) -> list[Table]:
         return [t for s in self.sections for t in s.tables if t.appendix]
 

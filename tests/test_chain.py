@@ -94,7 +94,7 @@ def test_a_result_of_another_solver_source_is_stale(results):
 def test_the_claims_step_verifies_first(results, tmp_path, capsys):
     rows = [{"id": "toy", "section": "s", "statement": "x", "paper": {"value": None, "text": "x"},
              "reference": "zero", "ours": "toy.drift", "compare": "abs", "tolerance": 0.001,
-             "tolerance_why": "x", "checked_in": "x"}]
+             "tolerance_why": "x", "checked_in": "x", "robustness": {"none": "x"}}]
     claims_file = tmp_path / "claims.yaml"
     claims_file.write_text(json.dumps(rows))
     argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(tmp_path / "c.csv"),

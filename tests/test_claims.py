@@ -1,6 +1,7 @@
 """Claims file: schema, verdict logic, metric references, CSV and CLI."""
 
 import copy
+import csv
 import json
 import math
 from pathlib import Path
@@ -24,6 +25,7 @@ ROW = {
     "tolerance": 0.01,
     "tolerance_why": "Finite K and h/dx give about 1 %.",
     "checked_in": "tests/test_waves.py::test_speed",
+    "robustness": {"none": "a closed form"},
 }
 
 
@@ -166,8 +168,8 @@ MODEL = {"name": "linear model", "statement": "The model predicts ours.", "predi
 ])
 def test_verdict_without_evidence(compare, tolerance, ours, verdict):
     r = judge(METRICS, compare=compare, tolerance=tolerance, ours=ours)
-    assert r.verdict == verdict and r.note == "" and r.counterfactual == r.model == r.robustness == ""
-    assert r.robust is True
+    assert r.verdict == verdict and r.note == "" and r.counterfactual == r.model == ""
+    assert r.robustness == "not applicable: a closed form" and r.robust is None and r.convergence == ""
 
 
 def test_rel_error_divides_by_the_reference():
@@ -257,6 +259,38 @@ def test_observed_convergence_order_from_three_levels():
     assert r.convergence.startswith("dt: ") and "differences change sign" in r.convergence
     assert cl._order([1.0, 0.5, 0.25]) == "1.00" and cl._order([1.0, 0.25, 0.0625]) == "2.00"
     assert cl._order([1.0, None, 0.5]) == "unmeasured"
+
+
+def test_fixed_references_are_taken_as_they_are_under_a_variation():
+    """A closed-form theory value the variations do not change is listed in ``fixed``: read unvaried."""
+    metrics = {**METRICS, "robust": {k: v for k, v in ROBUST.items() if "c_theory" not in k}}
+    with pytest.raises(cl.MetricError, match="c_theory@order_random"):
+        judge(metrics, robustness={"from": "robust", "variations": ["order_random"]})
+    r = judge(metrics, robustness={"from": "robust", "variations": ["order_random"], "fixed": ["theory"]})
+    assert r.robustness == "order=random: reproduced" and r.robust is True
+
+
+def test_two_levels_give_the_change_on_refining():
+    assert cl._order([1.0, 1.0]) == "no change on refining"
+    assert cl._order([2.0, 2.01]) == "change 0.0100 on refining, 0.005 relative"
+    assert cl._order([0.0, 0.5]) == "change 0.500 on refining" and cl._order([None, 0.5]) == "unmeasured"
+    metrics = {**METRICS, "robust": ROBUST}
+    r = judge(metrics, robustness={"from": "robust", "variations": ["dt_half"], "convergence": {"N": ["base", "dt_half"]}})
+    assert r.convergence == "N: change 0.0120 on refining, 0.012 relative"  # ours 1.008, then 1.02
+
+
+def test_every_row_states_its_robustness(tmp_path):
+    """A row without ``robustness`` is refused: a verdict must say how robust it is, or why nothing varies."""
+    row = {k: v for k, v in ROW.items() if k != "robustness"}
+    with pytest.raises(cl.ClaimsError, match="claim 'wave-speed': missing key 'robustness'"):
+        cl.load_claims(write_claims(tmp_path, [row]))
+    with pytest.raises(cl.ClaimsError, match="wave-speed"):  # neither form: variations and a reason at once
+        cl.load_claims(write_claims(tmp_path, [{**row, "robustness": {"none": "x", "from": "r", "variations": ["a"]}}]))
+    results = cl.evaluate(cl.load_claims(write_claims(tmp_path, [ROW])), {"waves": {"c_theory": 1.0, "c_ours": 1.0}})
+    out = tmp_path / "claims.csv"
+    cl.write_claims_csv(results, out)
+    row_out = next(csv.DictReader(out.open(encoding="utf-8")))
+    assert row_out["robust"] == "n/a" and row_out["robustness"] == "not applicable: a closed form"
 
 
 def test_a_variation_metric_that_is_missing_is_an_error():

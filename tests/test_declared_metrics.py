@@ -78,8 +78,8 @@ def test_every_claim_resolves_against_the_declarations(declared, row):
         check_ref(declared, row["where"], f"claim '{row['id']}' (where)")
     for ref in metric_refs(row.get("note", "")):
         check_ref(declared, ref, f"claim '{row['id']}' (note)")
-    rob = row.get("robustness")
-    if rob:
+    rob = row["robustness"]  # every row states its robustness (claims.CLAIM_SCHEMA)
+    if "none" not in rob:
         for v in rob["variations"]:
             for what, ref in cl._refs(row, v).items():
                 check_ref(declared, ref, f"claim '{row['id']}' ({what} under {v})")

@@ -19,5 +19,6 @@ CLAIMS_CSV = Path(__file__).resolve().parents[1] / "results" / "claims.csv"
 def test_verdicts_are_pinned(data_regression):
     rows = list(csv.DictReader(CLAIMS_CSV.open(encoding="utf-8")))
     assert rows and all(r["verdict"] in VERDICTS for r in rows)
-    assert all(r["robust"] in ("true", "false") for r in rows)
-    data_regression.check({r["id"]: {"verdict": r["verdict"], "robust": r["robust"] == "true"} for r in rows})
+    assert all(r["robust"] in ("true", "false", "n/a") for r in rows)  # n/a: robustness {none: why}
+    data_regression.check({r["id"]: {"verdict": r["verdict"], "robust": {"true": True, "false": False}.get(r["robust"], "n/a")}
+                           for r in rows})

@@ -15,6 +15,10 @@
   tolerance_why: "On the staggered lattice at h = 1.2 Δx the summed rate of (3.3) is within 0.7 % of 1 (SPEC, Laibe & Price); the two-stage steps add 1e-5 (the exact-solution claim). 1 % holds both with room for neither to hide a factor."
   note: "1D: {{ m.dustybox.d1_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }}, 2D: {{ m.dustybox.d2_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }} of the continuum rate; the lattice summed rate predicts {{ m.dimensions.summed_rate_lattice_3d | fmt(4) }} in 3D."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_at_rest_decays_at_the_summed_rate"
+  robustness:
+    from: robustness_dustybox
+    variations: [order_random, h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: dustybox-exact-sph
   section: dustybox
@@ -27,6 +31,10 @@
   tolerance_why: "The two-stage amplification (4.4) is 0.01 b² per step away from the exact one, b = dt/t_s = 0.025: over 120 steps about 1e-4 of Δv₀ at most, before the decay e^(−3) shrinks it."
   note: "Largest deviation from the frozen exact solution in units of Δv₀: 1D {{ m.dimensions.check_exact_sph_1d | fmt(2) }}, 2D {{ m.dimensions.check_exact_sph_2d | fmt(2) }}, 3D {{ m.dimensions.check_exact_sph_3d | fmt(2) }}."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_follows_its_exact_sph_solution"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, h_plus, dt_half]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: factor-s-2d
   section: dimensions
@@ -42,6 +50,10 @@
     choice: "(3.3) without the factor s"
     ours: dimensions.summed_rate_without_s_2d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: factor-s-3d
   section: dimensions
@@ -57,6 +69,10 @@
     choice: "(3.3) without the factor s"
     ours: dimensions.summed_rate_without_s_3d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: angular-momentum
   section: dimensions
@@ -69,6 +85,10 @@
   tolerance_why: "Round-off: the change of Σ m r × v over Σ m |r||v| after 10 steps of about 50 pair updates per particle in double precision (ε = 2.2e-16) is a few hundred ε at most; a torque of any pair update would show at the size of the velocity change, 1e-2."
   note: "Largest drift {{ m.dimensions.angular_momentum_drift_max | fmt(2) }} in run {{ m.dimensions.angular_momentum_drift_max_where }} (explicit, backward Euler, two-stage, exact_be and exact, in 2D and 3D)."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_every_scheme_keeps_the_angular_momentum_of_a_jittered_cloud"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, h_plus, dt_half]
+    convergence: {dt: [base, dt_half]}
 
 - id: streaming-drag-paper-kernel
   section: dimensions
@@ -92,6 +112,10 @@
     tolerance_why: "The average is taken with the transverse offsets held at half a spacing, as on the staggered lattices; the runs' fitted rate has a 1 % spread."
   note: "The slowest decay is 2D's; over the continuum rate: 1D {{ m.dimensions.streaming_rate_paper_1d | fmt(3) }}, 2D {{ m.dimensions.streaming_rate_paper_2d | fmt(3) }}, 3D {{ m.dimensions.streaming_rate_paper_3d | fmt(3) }} on lattices; the offset-averaged summed rate gives {{ m.dimensions.streaming_model_paper_1d | fmt(3) }}, {{ m.dimensions.streaming_model_paper_2d | fmt(3) }}, {{ m.dimensions.streaming_model_paper_3d | fmt(3) }}."
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_double_hump_kernel_keeps_the_summed_rate_near_one"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, dt_half]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: streaming-drag-double-hump
   section: dimensions
@@ -105,6 +129,10 @@
   tolerance_why: "As for the paper's kernel: the same runs, the same bar."
   note: "Over the continuum rate on lattices: 1D {{ m.dimensions.streaming_rate_double_hump_1d | fmt(4) }}, 2D {{ m.dimensions.streaming_rate_double_hump_2d | fmt(4) }}, 3D {{ m.dimensions.streaming_rate_double_hump_3d | fmt(4) }}."
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_double_hump_kernel_keeps_the_summed_rate_near_one"
+  robustness:
+    from: robustness_dimensions
+    variations: [order_random, dt_half]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: dustywave-2d
   section: dustywave-dims
@@ -116,6 +144,10 @@
   tolerance: 0.02
   tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
+  robustness:
+    from: robustness_dimensions
+    variations: [h_plus, dt_double, n_double]
+    convergence: {dt: [dt_double, base], N: [base, n_double]}
 
 - id: dustywave-3d
   section: dustywave-dims
@@ -128,6 +160,10 @@
   tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
   note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is √3 shorter, so it has √3 fewer kernel widths per wavelength."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
+  robustness:
+    from: robustness_dimensions
+    variations: [h_plus, dt_double]
+    convergence: {dt: [dt_double, base], N: [base, n_double_all]}
 
 - id: dustywave-damping-2d-3d
   section: dustywave-dims
@@ -140,6 +176,10 @@
   tolerance_why: "The 1D dispersion study's bar where h < c t_s."
   note: "Worst run in 2D {{ m.dimensions.check_wave_damping_2d | fmt(2) }}, in 3D {{ m.dimensions.check_wave_damping_3d | fmt(2) }}."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
+  robustness:
+    from: robustness_dimensions
+    variations: [h_plus, dt_double]
+    convergence: {dt: [dt_double, base], N: [base, n_double_all]}
 
 - id: resolution-criterion-2d-3d
   section: dustywave-dims
@@ -153,6 +193,10 @@
   tolerance_why: "Over-damped means a damping error beyond the 2 % bar that holds where h < c t_s; the least over-damped run counts."
   note: "At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D) the damping rate is {{ m.dimensions.check_overdamping_2d | fmt(3) }} (2D) and {{ m.dimensions.check_overdamping_3d | fmt(3) }} (3D) too high, relative."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
+  robustness:
+    from: robustness_dimensions
+    variations: [h_plus, dt_double]
+    convergence: {dt: [dt_double, base], N: [base, n_double_all]}
 
 - id: layer-2d-delta-v
   section: layer-2d
@@ -165,6 +209,10 @@
   tolerance_why: "The 1D claim's bar (sed-bar-delta-v): the layer's relative velocity is a mean over its interior, resolved to far better than 1 %."
   note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the η clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %, with the layer no longer one column: a horizontal gas flow of rms {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} has grown across it (section: the falling dust layer in 2D)."
   checked_in: "rule study_layer_2d; tests/test_scenes.py"
+  robustness:
+    from: robustness_layer_2d
+    variations: [h_plus]   # dt/2 and 2N: convergence, rerun only under studies={large: true}
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: layer-2d-gradient
   section: layer-2d
@@ -177,6 +225,10 @@
   tolerance_why: "The 1D claim's bar (sed-gradient-inside): a least-squares slope over the gas inside the layer."
   note: "1D: {{ (100 * m.layer_2d.d1__grad_inside_rel_error) | fmt(2) }} %; 2D: {{ (100 * m.layer_2d.d2__grad_inside_rel_error) | fmt(2) }} %."
   checked_in: "rule study_layer_2d"
+  robustness:
+    from: robustness_layer_2d
+    variations: [h_plus]   # dt/2 and 2N: convergence, rerun only under studies={large: true}
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: two-streams-kernel
   section: two-streams-kernels
@@ -194,3 +246,7 @@
     theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
   note: "The 1D finding of the issue: after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
   checked_in: "rule study_two_streams_kernels; tests/test_dimensions.py::test_streaming_phases_decay_more_slowly_with_the_papers_kernel"
+  robustness:
+    from: robustness_two_streams_kernels
+    variations: [order_dust_major, order_random, h_minus, h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half, dt_quarter], N: [base, n_double, n_quadruple]}

@@ -14,6 +14,7 @@
   tolerance_why: "(5.1) is evaluated exactly; the paper prints three decimals (±0.0005), and a further 0.001 allows for its own rounding of t."
   note: "The paper's Exact column decays at {{ m.table1.paper_exact_implied_rate | fmt(4) }} K/ρ̂_d (fitted to its own entries); (5.1) decays at 1 K/ρ̂_d and the SPH-summed rate of the gas lattice never exceeds {{ m.table1.summed_rate_max_over_offsets | fmt(4) }} K/ρ̂_d at any offset, so neither gives it; we did not find what does."
   checked_in: "rule table1; tests/test_drag_regression.py::test_table1"
+  robustness: {none: "a closed form, (5.1) at the table's K and times: no discretisation and no unstated choice enters"}
 
 - id: table1-column-exact
   section: table1
@@ -26,6 +27,7 @@
   tolerance_why: "The same 0.0015 as for one entry (three decimals plus 0.001), for every entry."
   where: table1.column_Exact_max_dev_where
   checked_in: "rule table1"
+  robustness: {none: "a closed form, (5.1) against the paper's printed column: no discretisation and no unstated choice enters"}
 
 - id: table1-two-stage
   section: table1
@@ -189,6 +191,7 @@
   tolerance: 1.0e-12
   tolerance_why: "The residual relative velocity is 1/(1 + β) of the initial one with β ~ K dt M s r² ≈ 1e16 (two-stage: 1/β), plus round-off of the velocities (1e-16): 1e-12 leaves four orders of margin and would still catch the catastrophic cancellation of the literal two-stage update (4.8) at this β."
   checked_in: "rule table1; tests/test_drag_schemes.py"
+  robustness: {none: "an identity of one pair update (3.10) at K = 1e16: one pair and one sweep, so neither the pair order nor h, dt or N enters (the update depends on them only through b, which is infinite here)"}
 
 - id: two-streams-k10
   section: two-streams

@@ -91,6 +91,7 @@
   tolerance: 1.0e-5
   tolerance_why: "The bisection on b runs 20 halvings of [2, 3] (1e-6); the pair update is (4.4) exactly, so only the bisection limits the agreement."
   checked_in: "rule perf_stability_drag; tests/test_performance_studies.py"
+  robustness: {none: "a property of the one-pair amplification factor (4.4): one pair and one sweep, so it depends on dt, K and h only through b, the quantity bisected"}
 
 - id: generalisation-2d-3d
   section: dimensions
@@ -103,3 +104,6 @@
   tolerance_why: "A count: every 1D check repeated in 2D and 3D (the dustybox at rest against the continuum and against the exact SPH solution, momentum, the dusty wave's phase and damping below h = c t_s and its over-damping past it) must give its 1D verdict."
   note: "{{ m.dimensions.generalisation_2d3d }} of {{ m.dimensions.generalisation_checks }} checks differ from 1D: {{ m.dimensions.generalisation_mismatches }} (table: the 1D checks repeated in 2D and 3D)."
   checked_in: "rule study_dimensions; tests/test_scenes.py"
+  robustness:
+    from: robustness_dimensions
+    variations: [h_plus]

@@ -13,6 +13,10 @@
   tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode. The reconstruction is exact for linear fields, so what it leaves is O((k h)²) ≈ 1 % at 64 per wavelength; the paper's operator is off by a factor of 2.7."
   note: "The paper's operator: {{ m.remedies.operator_paper_k30 | fmt(3) }} at K = 30 and {{ m.remedies.operator_paper_k100 | fmt(3) }} at K = 100; with the reconstruction {{ m.remedies.operator_reconstruction_k30 | fmt(2) }} and {{ m.remedies.operator_reconstruction_k100 | fmt(2) }} (no time stepping: studies.waves_linear)."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_reconstructed_drag_leaves_a_common_linear_field_alone"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus, n_double]
+    convergence: {N: [base, n_double]}
 
 - id: remedy-damping-k30
   section: remedies
@@ -32,6 +36,10 @@
     tolerance_why: "The drift model is exact for one stiff pair with a constant force; the wave's force varies over a period, so a few tenths of a percent."
   note: "The paper's scheme {{ m.remedies.damping_paper_k30 | fmt(3) }} (its spatial over-damping {{ m.remedies.operator_paper_k30 | fmt(3) }} and its first-order coupling {{ m.remedies.drift_lie_k30 | fmt(3) }} cancel); the reconstruction alone {{ m.remedies.damping_reconstruction_k30 | fmt(3) }}; Strang alone {{ m.remedies.damping_strang_k30 | fmt(3) }}."
   checked_in: "rule study_remedies"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: remedy-damping-k100
   section: remedies
@@ -54,6 +62,10 @@
     tolerance_why: "The drift model is exact for one stiff pair with a constant force; the wave's force varies over a period, so a few tenths of a percent."
   note: "The paper's scheme {{ m.remedies.damping_paper_k100 | fmt(3) }}; the reconstruction alone {{ m.remedies.damping_reconstruction_k100 | fmt(3) }} (the paper's first-order coupling drifts at {{ m.remedies.drift_lie_k100 | fmt(3) }}); at dt/2 the drift model predicts {{ m.remedies.model_remedies_dt_half_k100 | fmt(3) }}."
   checked_in: "rule study_remedies; rule perf_economy (case dustywave_k100)"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: remedy-k1-unchanged
   section: remedies
@@ -66,6 +78,10 @@
   tolerance_why: "A tenth of the 2 % bar of the resolved dusty wave (waves-dispersion): a change the dispersion table would not show. The reconstruction acts only where both phases' slopes agree, and then removes only the part of the relative velocity the field's gradient makes across the pair."
   note: "Damping error at K = 1: {{ m.remedies.damping_paper_k1 | fmt(3) }} with the paper's scheme, {{ m.remedies.damping_reconstruction_k1 | fmt(3) }} with the reconstruction ({{ m.remedies.damping_remedies_k1 | fmt(3) }} with the Strang coupling too, whose own time error differs from the section-6 step's)."
   checked_in: "rule study_remedies"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus, dt_half, n_double]
+    convergence: {dt: [base, dt_half], N: [base, n_double]}
 
 - id: remedy-strang-order
   section: remedies
@@ -79,6 +95,9 @@
   tolerance_why: "The issue's goal, 1.8, is itself the allowance below 2 for a measured order; the smaller of the two successive ratios is taken."
   note: "Orders (the smaller of the two ratios over dt c/h = 0.4 … 0.05): the paper's step {{ m.remedies.order_paper | fmt(3) }}, Strang with gas-major sweeps {{ m.remedies.order_strang_gas_major | fmt(3) }}, with symmetric sweeps {{ m.remedies.order_strang | fmt(3) }}, with the exact pair update {{ m.remedies.order_strang_exponential | fmt(3) }}, with the reconstruction too {{ m.remedies.order_remedies | fmt(3) }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_strang_with_symmetric_exact_pair_updates_is_second_order"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus]
 
 - id: remedy-symmetric-asymmetry
   section: remedies
@@ -91,6 +110,10 @@
   tolerance_why: "The issue's goal: the asymmetry below 0.5 %, a fifth of the gas-major sweep's."
   note: "Gas-major: right {{ m.remedies.pulse_speed_right_gas_major | fmt(4) }}, left {{ m.remedies.pulse_speed_left_gas_major | fmt(4) }} ({{ m.remedies.pulse_asymmetry_gas_major | fmt(2) }}); symmetric: {{ m.remedies.pulse_speed_right_symmetric | fmt(4) }} and {{ m.remedies.pulse_speed_left_symmetric | fmt(4) }}, with {{ m.remedies.pulse_pair_updates_symmetric }} pair updates against {{ m.remedies.pulse_pair_updates_gas_major }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_the_symmetric_order_sweeps_the_same_pairs_backward"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus, dt_half]
+    convergence: {dt: [base, dt_half]}
 
 - id: remedy-symmetric-cost
   section: remedies
@@ -104,6 +127,7 @@
   tolerance_why: "The same pair updates (counted equal); 10 % is what separates the medians of two benchmark runs of the same sweep on a shared machine (their spread is up to 20 %, the speed issue's goal)."
   note: "At {{ m.performance.symmetric_n }} particles per phase: {{ m.performance.symmetric_sweeps_seconds | fmt(3) }} s against {{ m.performance.symmetric_gas_major_sweeps_seconds | fmt(3) }} s (medians); the whole step {{ m.performance.symmetric_step_over_gas_major | fmt(3) }} times; pair updates {{ m.performance.symmetric_pair_updates }} and {{ m.performance.gas_major_pair_updates }}."
   checked_in: "rule perf_scaling"
+  robustness: {none: "a cost ratio from the benchmark (performance.symmetric_*), not a discretised quantity: both orders make the same pair updates, counted in the note, and the timing's spread is the benchmark's (medians of its repeats)"}
 
 - id: remedy-quadratic-1d
   section: remedies
@@ -117,6 +141,10 @@
   tolerance_why: "The constant-K dustybox's bar (dustybox-continuum-rest): the lattice's summed rate (0.994 in 1D at h = 1.2 Δx) and backward Euler's first-order error (b = dt a|Δv| ≤ 0.025, about half a percent over the decay)."
   note: "Fitted coefficient of 1/Δv over the continuum's a|Δv₀|; the lattice's summed rate {{ m.remedies.quad_d1_rest_summed_rate | fmt(4) }}; largest deviation of Δv/Δv₀ from the exact solution {{ m.remedies.quad_d1_rest_deviation | fmt(2) }}; momentum drift {{ m.remedies.quad_d1_rest_momentum_drift | fmt(2) }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_the_quadratic_dustybox_decays_as_the_exact_solution"
+  robustness:
+    from: robustness_remedies
+    variations: [order_random, h_plus, dt_half]
+    convergence: {dt: [base, dt_half]}
 
 - id: remedy-quadratic-3d
   section: remedies
@@ -130,6 +158,10 @@
   tolerance_why: "As in 1D: the staggered lattice's summed rate (within 0.7 % of 1) and backward Euler's first-order error."
   note: "The lattice's summed rate {{ m.remedies.quad_d3_rest_summed_rate | fmt(4) }}; largest deviation of Δv/Δv₀ from the exact solution {{ m.remedies.quad_d3_rest_deviation | fmt(2) }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_quadratic_pair_update_solves_its_implicit_equation"
+  robustness:
+    from: robustness_remedies
+    variations: [order_random, h_plus, dt_half]
+    convergence: {dt: [base, dt_half]}
 
 - id: remedy-quadratic-streaming
   section: remedies
@@ -153,6 +185,11 @@
     tolerance_why: "As for the constant-K streaming claim: the average is taken with the transverse offsets at half a spacing."
   note: "1D: {{ m.remedies.quad_d1_stream_paper_decay_over_continuum | fmt(3) }} (double hump {{ m.remedies.quad_d1_stream_dh_decay_over_continuum | fmt(4) }}); the constant-K streaming dustybox: {{ m.dimensions.streaming_rate_paper_3d | fmt(3) }} in 3D."
   checked_in: "rule study_remedies"
+  robustness:
+    from: robustness_remedies
+    variations: [order_random, dt_half]
+    fixed: [model]   # the offset-averaged summed rate at h = 1.2 dx: a closed form (studies.dimensions)
+    convergence: {dt: [base, dt_half]}
 
 - id: remedy-quadratic-two-streams
   section: remedies
@@ -169,6 +206,10 @@
     ours: remedies.quad_two_streams_dh_decay_over_continuum
   note: "After 15 steps Δv = {{ m.remedies.quad_two_streams_paper_relative_velocity_final | fmt(3) }} against the continuum's {{ m.remedies.quad_two_streams_paper_relative_velocity_continuum_final | fmt(3) }} (double hump {{ m.remedies.quad_two_streams_dh_relative_velocity_final | fmt(3) }}); momentum drift {{ m.remedies.quad_two_streams_paper_momentum_drift | fmt(2) }}."
   checked_in: "rule study_remedies"
+  robustness:
+    from: robustness_remedies
+    variations: [order_random, h_plus, dt_half]
+    convergence: {dt: [base, dt_half]}
 
 - id: remedy-damping-2d
   section: remedies
@@ -184,3 +225,6 @@
     ours: remedies.dims_d2_axis_k30_dt_half_damping
   note: "The paper's scheme {{ m.remedies.dims_d2_axis_k30_damping_paper | fmt(3) }}; the diagonal wave {{ m.remedies.dims_d2_diagonal_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d2_diagonal_k30_damping | fmt(2) }}; 3D (12 per side) {{ m.remedies.dims_d3_axis_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d3_axis_k30_damping | fmt(3) }}; 1D at 32 per wavelength {{ m.remedies.dims_d1_axis_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d1_axis_k30_damping | fmt(2) }}. At k h = 0.39 the reconstruction's second-order residual stays."
   checked_in: "rule study_remedies"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus]

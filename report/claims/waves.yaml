@@ -17,6 +17,7 @@
     ours: waves.c_infinite_drag_dilute_mass_ratio_1
   note: "For the stated θ_g = {{ m.waves.theta_g_stated }} (mass ratio {{ m.waves.mass_ratio_stated | fmt(3) }}) (7.2) gives less than half of 0.707."
   checked_in: tests/test_waves_pulse.py::test_stated_parameters_cannot_give_the_papers_speed
+  robustness: {none: "a closed form, (7.2) at the stated parameters: no discretisation and no unstated choice enters"}
 
 - id: waves-sph-speed
   section: waves

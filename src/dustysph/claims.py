@@ -28,14 +28,18 @@ theory metric, error |ours|; ``reference: threshold`` is a number the claim
 itself sets for a qualitative statement ("seriously in error"), justified in
 ``tolerance_why``.
 
-Robustness: a row's ``robustness`` names a metrics file (``from``) and the
-variations (unstated choices, refinement) under which the measurement was
-rerun; the value of ``study.key`` under variation ``v`` is
+Robustness (every row has one): a row's ``robustness`` names a metrics file
+(``from``) and the variations (unstated choices, refinement) under which the
+measurement was rerun; the value of ``study.key`` under variation ``v`` is
 ``<from>.study.key@v``, and likewise for the theory, counterfactual and model
-metrics of the row. Each variation is judged with the same ladder; the row is
+metrics of the row (except those the row lists in ``fixed``: closed forms that
+the variations do not change, taken as they are). Each variation is judged with the same ladder; the row is
 ``robust`` when every variation gives the row's verdict. ``convergence``
 names three levels (coarse to fine, refinement ratio 2) in dt and in N; the
-observed order is log2(|q1 - q2|/|q2 - q3|).
+observed order is log2(|q1 - q2|/|q2 - q3|); two levels give the change on
+refining (where a third level costs too much, or the value should not move).
+``robustness: {none: why}`` is for a value no choice or refinement enters (a
+closed form, an identity of one pair update): ``robust`` is then ``n/a``.
 
 A row's ``note`` is a Jinja2 template over the metrics (``{{ m.study.key | fmt(3) }}``), so the
 numbers it quotes are read from the files like every other number of the report.
@@ -81,13 +85,13 @@ _PATTERN_NAMES = {SLUG: "a slug (lower-case words joined by - or _)",
 _TEXT = {"type": "string", "minLength": 1}
 _REF = {"type": "string", "pattern": _METRIC_REF.pattern}
 _NUMBER = {"type": "number"}
-_LEVELS = {"type": "array", "minItems": 3, "maxItems": 3, "items": {"type": "string", "pattern": SLUG}}
+_LEVELS = {"type": "array", "minItems": 2, "maxItems": 3, "items": {"type": "string", "pattern": SLUG}}
 
 CLAIM_SCHEMA = {
     "type": "object",
     "additionalProperties": False,
     "required": ["id", "section", "statement", "paper", "reference", "ours",
-                 "compare", "tolerance", "tolerance_why", "checked_in"],
+                 "compare", "tolerance", "tolerance_why", "checked_in", "robustness"],
     "properties": {
         "id": {"type": "string", "pattern": SLUG},
         "section": {"type": "string", "pattern": SLUG},
@@ -123,18 +127,28 @@ CLAIM_SCHEMA = {
             },
             "dependentRequired": {"tolerance": ["tolerance_why"], "compare": ["tolerance"]},
         },
-        "robustness": {
-            "type": "object",
-            "additionalProperties": False,
-            "required": ["from", "variations"],
-            "properties": {
-                "from": {"type": "string", "pattern": r"^[A-Za-z0-9_-]+$"},
-                "variations": {"type": "array", "minItems": 1, "uniqueItems": True,
-                               "items": {"type": "string", "pattern": SLUG}},
-                "convergence": {"type": "object", "additionalProperties": False, "minProperties": 1,
-                                "properties": {"dt": _LEVELS, "N": _LEVELS}},
+        "robustness": {"oneOf": [
+            {
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["from", "variations"],
+                "properties": {
+                    "from": {"type": "string", "pattern": r"^[A-Za-z0-9_-]+$"},
+                    "variations": {"type": "array", "minItems": 1, "uniqueItems": True,
+                                   "items": {"type": "string", "pattern": SLUG}},
+                    "convergence": {"type": "object", "additionalProperties": False, "minProperties": 1,
+                                    "properties": {"dt": _LEVELS, "N": _LEVELS}},
+                    # the row's references that are closed forms the variations do not change (taken as they are)
+                    "fixed": {"type": "array", "uniqueItems": True, "items": {"enum": ["theory", "model", "cf_theory"]}},
+                },
             },
-        },
+            {   # a value no unstated choice or refinement enters (a closed form, an identity of one pair)
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["none"],
+                "properties": {"none": _TEXT},
+            },
+        ]},
         "note": _TEXT,
         "where": _REF,
         "checked_in": _TEXT,
@@ -180,7 +194,7 @@ class ClaimResult:
     counterfactual: str = ""
     model: str = ""
     robustness: str = ""
-    robust: bool = True
+    robust: bool | None = True  # None: no variation applies (robustness ``none``), written "n/a"
     convergence: str = ""
     target: float | None = None  # the reference of a zero or threshold claim (no theory value is computed)
 
@@ -462,9 +476,9 @@ def _refs(row: dict, variation: str | None = None) -> dict:
             refs["cf_theory"] = cf["theory"]
     if (model := row.get("model")) is not None:
         refs["model"] = model["predicts"]
-    if variation is not None:
-        source = row["robustness"]["from"]
-        refs = {k: _variant_ref(v, source, variation) for k, v in refs.items()}
+    if variation is not None:  # the refs named in ``fixed`` are closed forms no variation changes
+        source, fixed = row["robustness"]["from"], row["robustness"].get("fixed", [])
+        refs = {k: v if k in fixed else _variant_ref(v, source, variation) for k, v in refs.items()}
     return refs
 
 
@@ -478,9 +492,15 @@ def _label(metrics, source: str, variation: str) -> str:
 
 
 def _order(values: list) -> str:
-    """Observed order log2(|q1 - q2| / |q2 - q3|) of three levels, coarse to fine."""
+    """Observed order log2(|q1 - q2| / |q2 - q3|) of three levels, coarse to fine; of two, the change."""
     if any(v is None for v in values):
         return "unmeasured"
+    if len(values) == 2:  # no order from two levels: how much the finer one moves the value
+        d = values[1] - values[0]
+        if d == 0.0:
+            return "no change on refining"
+        rel = f", {abs(d / values[0]):.2g} relative" if values[0] else ""
+        return f"change {fmt(d)} on refining{rel}"
     d1, d2 = values[0] - values[1], values[1] - values[2]
     if d2 == 0.0:
         return "no change between the finest levels" if d1 else "no change"
@@ -532,7 +552,9 @@ def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
     if j.error is not None and not math.isfinite(j.error):
         notes.append("error is not finite")
     robustness, robust, convergence = "", True, ""
-    if (rob := row.get("robustness")) is not None:
+    if (rob := row.get("robustness")) is not None and "none" in rob:
+        robustness, robust = "not applicable: " + " ".join(rob["none"].split()), None
+    elif rob is not None:
         parts = []
         for v in rob["variations"]:
             vj = _judge(row, metrics, _refs(row, v))
@@ -577,8 +599,11 @@ def write_claims_csv(results: list[ClaimResult], path: str | os.PathLike) -> Non
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow([f.name for f in fields(ClaimResult)])
     for r in results:
-        writer.writerow(["" if v is None else str(v).lower() if isinstance(v, bool)
-                         else repr(v) if isinstance(v, float) else v for v in astuple(r)])
+        row = ["" if v is None else str(v).lower() if isinstance(v, bool)
+               else repr(v) if isinstance(v, float) else v for v in astuple(r)]
+        if r.robust is None:
+            row[[f.name for f in fields(ClaimResult)].index("robust")] = "n/a"
+        writer.writerow(row)
     write_atomic(path, buf.getvalue())
 
 

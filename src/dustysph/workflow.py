@@ -153,6 +153,10 @@ def cases_to_check(config: dict):
         for key in ("runs", "large_runs"):
             for run, over in decl.get(key, {}).items():
                 yield decl["case"], over, f"study {name}.{key}.{run}"
+        variations = decl.get("robustness", {}).get("variations") if decl["module"] == SCENE_STUDY else None
+        for label, change in (variations.items() if isinstance(variations, dict) else ()):
+            for run in decl["robustness"].get("runs", {}).get(label, list(decl["runs"])):
+                yield decl["case"], {**decl["runs"][run], "__vary__": change}, f"study {name}.robustness.{label}.{run}"
 
 
 def undefined_variations(config: dict) -> list[str]:
@@ -176,6 +180,13 @@ def check_cases(config: dict) -> str:
         return f"study declaration {' '.join(str(e).split())}"
     for case, over, where in cases_to_check(config):
         try:
+            if "__vary__" in over:  # a declared robustness variation, resolved against the run
+                from .studies.variations import VariationError, apply
+
+                try:
+                    over = apply(case, {k: v for k, v in over.items() if k != "__vary__"}, over["__vary__"])
+                except VariationError as e:
+                    return f"{where}: {e}"
             load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
@@ -186,6 +197,29 @@ def check_cases(config: dict) -> str:
 
 _NAME = {"type": "string", "pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}
 _SETS = {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean", "null", "array"]}}
+_VARY = {"oneOf": [  # a value, or a change of the run's resolved value
+    {"type": ["number", "string", "boolean", "null", "array"]},
+    {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
+     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"}}},
+]}
+_ROBUSTNESS = {  # see dustysph.studies.variations
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["variations"],
+    "properties": {
+        "variations": {"oneOf": [
+            {"type": "object", "minProperties": 1, "propertyNames": _NAME,
+             "additionalProperties": {"type": "object", "minProperties": 1, "additionalProperties": _VARY}},
+            {"type": "array", "minItems": 1, "uniqueItems": True, "items": _NAME},
+        ]},
+        "labels": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "string", "minLength": 1}},
+        "runs": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "array", "items": _NAME}},
+        "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "inputs": {"type": "array", "items": {"type": "string"}},
+        "split": {"type": "boolean", "description": "one job per variation (default), or one for all (cheap studies)"},
+        "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
+    },
+}
 DECLARATION_SCHEMA = {
     "type": "object",
     "additionalProperties": False,
@@ -209,11 +243,13 @@ DECLARATION_SCHEMA = {
                            "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
                            "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
         "config": {"type": "object"},
+        "priority": {"type": "integer", "description": "Snakemake priority of the study's job (long chains first)"},
         "outputs": {"type": "object", "additionalProperties": False,
                     "properties": {"metrics": {"type": "array", "items": _NAME},
                                    "tables": {"type": "array", "items": _NAME},
                                    "figures": {"type": "array", "items": _NAME}}},
         "report": {"type": "array", "minItems": 1, "items": {"type": "object", "required": ["id", "title"]}},
+        "robustness": _ROBUSTNESS,
     },
 }
 SCENE_STUDY = "dustysph.studies.scene"
@@ -240,6 +276,21 @@ def load_declaration(path, large: bool = False) -> dict:
     extra = sorted(set(doc.get("large_runs", {})) - set(doc.get("runs", {})))
     if extra:
         raise ValueError(f"{path}: large_runs: '{extra[0]}' replaces no run of the same label")
+    if (rob := doc.get("robustness")) is not None:
+        labels = set(rob["variations"])
+        for key in ("labels", "runs", "large_only"):
+            unknown = sorted(set(rob.get(key, [])) - labels)
+            if unknown:
+                raise ValueError(f"{path}: robustness.{key}: '{unknown[0]}' is not one of its variations")
+        for variation, runs in rob.get("runs", {}).items():  # a scene study's runs (another module's: its own)
+            if doc.get("module", SCENE_STUDY) != SCENE_STUDY:
+                continue
+            unknown = sorted(set(runs) - set(doc.get("runs", {})))
+            if unknown:
+                raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' is not one of its runs")
+        if isinstance(rob["variations"], list) and doc.get("module", SCENE_STUDY) == SCENE_STUDY:
+            raise ValueError(f"{path}: robustness.variations: the scene study reruns its runs: give the "
+                             "overrides of each variation (a list of labels is for a study derived from others)")
     doc = dict(doc, name=path.stem, path=paths.rel(path))
     if large:
         doc["runs"] = {run: doc.get("large_runs", {}).get(run, over) for run, over in doc.get("runs", {}).items()}

@@ -2,7 +2,7 @@ angular-momentum:
   robust: true
   verdict: reproduced
 centre-of-mass-limit:
-  robust: true
+  robust: n/a
   verdict: reproduced
 dustybox-continuum-rest:
   robust: true
@@ -17,7 +17,7 @@ dustywave-3d:
   robust: true
   verdict: not reproduced
 dustywave-damping-2d-3d:
-  robust: true
+  robust: false
   verdict: reproduced
 explicit-diverges:
   robust: true
@@ -35,10 +35,10 @@ generalisation-2d-3d:
   robust: true
   verdict: not reproduced
 layer-2d-delta-v:
-  robust: true
+  robust: false
   verdict: not reproduced
 layer-2d-gradient:
-  robust: true
+  robust: false
   verdict: reproduced
 momentum-conservation:
   robust: true
@@ -50,7 +50,7 @@ perf-explicit-limit-sph:
   robust: true
   verdict: reproduced
 perf-two-stage-negative:
-  robust: true
+  robust: n/a
   verdict: reproduced
 perf-two-sweeps-satisfactory:
   robust: true
@@ -65,16 +65,16 @@ remedy-damping-2d:
   robust: true
   verdict: not reproduced
 remedy-damping-k100:
-  robust: true
+  robust: false
   verdict: explained
 remedy-damping-k30:
-  robust: true
+  robust: false
   verdict: reproduced
 remedy-k1-unchanged:
   robust: true
   verdict: reproduced
 remedy-quadratic-1d:
-  robust: true
+  robust: false
   verdict: reproduced
 remedy-quadratic-3d:
   robust: true
@@ -86,16 +86,16 @@ remedy-quadratic-two-streams:
   robust: true
   verdict: explained
 remedy-reconstruction-operator:
-  robust: true
+  robust: false
   verdict: reproduced
 remedy-strang-order:
-  robust: true
+  robust: false
   verdict: reproduced
 remedy-symmetric-asymmetry:
   robust: true
   verdict: reproduced
 remedy-symmetric-cost:
-  robust: true
+  robust: n/a
   verdict: reproduced
 resolution-criterion-2d-3d:
   robust: true
@@ -161,10 +161,10 @@ table1-column-b:
   robust: true
   verdict: not reproduced
 table1-column-exact:
-  robust: true
+  robust: n/a
   verdict: not reproduced
 table1-exact:
-  robust: true
+  robust: n/a
   verdict: not reproduced
 table1-k1-floor:
   robust: true
@@ -209,7 +209,7 @@ waves-sph-speed:
   robust: false
   verdict: explained
 waves-theory-speed:
-  robust: true
+  robust: n/a
   verdict: explained
 waves-zero-drag:
   robust: false

@@ -29,6 +29,7 @@ for _name, _decl in DECLARED.items():
         params:
             module=_decl["module"],
             large="--large" if config["studies"]["large"] else "",
+        priority: _decl.get("priority", 0)
         conda:
             "../envs/dustysph.yaml"
         log:
@@ -40,3 +41,69 @@ for _name, _decl in DECLARED.items():
         shell:
             "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
             " python -m {params.module} --declaration {input.declaration} {params.large} --out results > {log} 2>&1"
+
+    # The study's robustness (its `robustness:` block, dustysph.studies.variations): its measurement
+    # rerun under each variation, one job per variation so that the cores share them, then joined
+    # into results/metrics/robustness_<name>.json for the claims' robustness and convergence columns.
+    if "robustness" in _decl:
+        _variations = list(_decl["robustness"]["variations"])
+        _rob_code = _files["code"] + ["src/dustysph/studies/variations.py"]
+        REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
+
+        _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
+
+        rule:
+            name:
+                f"robustness_{_name}_variation"
+            input:
+                SOLVER,
+                _decl["robustness"].get("inputs", []),
+                [_decl["case"]] if "case" in _decl else [],
+                declaration=_decl["path"],
+                code=_rob_code,
+            output:
+                part=str(paths.robustness_part(_name, "{variation}")) if _split
+                else [str(paths.robustness_part(_name, v)) for v in _variations],
+                digest=str(paths.digest_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
+            wildcard_constraints:
+                variation="|".join(_variations),
+            params:
+                large="--large" if config["studies"]["large"] else "",
+                variation=(lambda wc: wc.variation) if _split else "all",
+            priority: _decl["robustness"].get("priority", 0)
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
+            threads: 1
+            resources:
+                mem_mb=800,
+                runtime=10,
+            shell:
+                "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
+                " python -m dustysph.studies.variations run --declaration {input.declaration}"
+                " --variation {params.variation} {params.large} --out results > {log} 2>&1"
+
+        rule:
+            name:
+                f"robustness_{_name}"
+            input:
+                [str(paths.robustness_part(_name, v)) for v in _variations],
+                declaration=_decl["path"],
+                code=_rob_code,
+            output:
+                metrics=str(paths.metrics_file(f"robustness_{_name}")),
+                digest=str(paths.digest_file(f"robustness_{_name}")),
+            params:
+                large="--large" if config["studies"]["large"] else "",
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                str(paths.log_file(f"robustness_{_name}")),
+            threads: 1
+            resources:
+                mem_mb=500,
+                runtime=2,
+            shell:
+                "python -m dustysph.studies.variations merge --declaration {input.declaration} {params.large}"
+                " --out results > {log} 2>&1"

@@ -66,6 +66,25 @@ large_runs:
   d3_lattice_rest_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0e-4, drag.kernel: paper}
   d3_lattice_stream_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: double_hump}
   d3_lattice_stream_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: paper}
+robustness:
+  # The runs rerun under the choices the case leaves open (the pair order, h/dx) and refined in dt and
+  # N (dustysph.studies.variations), about 10 s a variation on one core. 2N per side: a perfect lattice
+  # sees the same neighbourhood at any size, so the at-rest rates should not move; in 3D only the two
+  # lattice runs of the claims are refined (8x the particles; the frozen exact solution is past its
+  # size limit at 16^3 and is unmeasured there), and the free clouds are not (their exact scheme's
+  # matrix grows as N^2).
+  variations:
+    order_random: {drag.order: random}
+    h_plus: {kernel.h_factor: {add: 0.1}}
+    dt_half: {time.dt: {scale: 0.5}, time.steps: {scale: 2}}
+    n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+  runs:
+    n_double: [d1_lattice_rest_paper, d1_lattice_rest_dh, d1_lattice_stream_paper, d1_lattice_stream_dh,
+               d1_jitter_rest_paper, d1_jitter_rest_dh, d1_jitter_stream_paper, d1_jitter_stream_dh,
+               d2_lattice_rest_paper, d2_lattice_rest_dh, d2_lattice_stream_paper, d2_lattice_stream_dh,
+               d2_jitter_rest_paper, d2_jitter_rest_dh, d2_jitter_stream_paper, d2_jitter_stream_dh,
+               d3_lattice_rest_paper, d3_lattice_stream_paper]
+  labels: {order_random: "order=random", h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N per side"}
 metrics: [decay_rate_over_continuum, summed_rate, summed_rate_without_s, summed_rate_spread, frozen_max_deviation,
           relative_displacement, momentum_drift, angular_momentum_drift]
 table: [domain.dim, layout.jitter, dust.v0, drag.kernel, drag.scheme, decay_rate_over_continuum, summed_rate,

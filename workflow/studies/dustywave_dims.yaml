@@ -11,6 +11,7 @@
 # `snakemake --cores 2 --config 'studies={large: true}'`.
 # t_end = 0.4 (0.4 of a period): the phase and the decay are fitted over 21 frames (2D) and 9 (3D).
 order: 2                 # its report section's place among the declared studies
+priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The dusty wave in 1D, 2D and 3D, along an axis and obliquely, below and past the resolution criterion h = c t_s."
 case: cases/dustywave.yaml
 runs:
@@ -28,6 +29,21 @@ large_runs:
   d2_diagonal_k1: {domain.dim: 2, gas.n: 64, dust.n: 64, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 4}
   d3_axis_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, time.t_end: 0.4, output.every: 2}
   d3_diagonal_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 2}
+robustness:
+  # The runs rerun at h = 2.1 dx (the lattice coupling of non-integer h/dx, see the report) and at twice
+  # the step (dt c/h = 0.6); at 2N per side the K = 1 runs of 1D and 2D (64^2), and every run only under
+  # --config 'studies={large: true}' (3D at 24^3, about 40 s a run). About 45 s in all on one core.
+  # First among the ready jobs: the remedies' 2D/3D part waits for it.
+  priority: 10
+  variations:
+    h_plus: {kernel.h_factor: {add: 0.1}}
+    dt_double: {time.courant: {scale: 2}}
+    n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+    n_double_all: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+  runs:
+    n_double: [d1_axis_k1, d1_axis_k30, d2_axis_k1, d2_diagonal_k1]
+  large_only: [n_double_all]
+  labels: {h_plus: "h/Δx+0.1", dt_double: "2dt", n_double: "2N per side (1D, 2D)", n_double_all: "2N per side"}
 metrics: [phase_speed_rel_error, damping_rate_rel_error, h_over_c_ts, phase_speed, phase_speed_exact, damping_rate,
           damping_rate_exact, max_error_v_gas]
 table: [domain.dim, scene.direction, gas.n, kernel.h_factor, drag.K, h_over_c_ts, phase_speed, phase_speed_exact,

@@ -6,12 +6,24 @@
 # the kernel allows (its support 2h = 0.04 under half the width). The gradient is measured at the
 # paper's t = 0.161 (Fig. 7), the relative velocity at t = 0.433 (Fig. 5).
 order: 3                 # its report section's place among the declared studies
+priority: 5              # the Snakemake priority of its job: long chains start first
 description: "The falling dust layer in 1D and in a 2D strip (periodic x, walls in y) against (7.6) and (7.7)."
 case: cases/sedimentation.yaml
 runs:
   d1: {output.every: 161, scene.gradient_time: 0.161}
   d2: {domain.dim: 2, domain.xmin: "[0.0, 0.0]", domain.xmax: "[0.12, 1.0]", domain.periodic: "[true, false]",
        output.every: 161, scene.gradient_time: 0.161}
+robustness:
+  # Both runs rerun at h/dp + 0.1 (as the 1D layer's robustness; the pair order is varied there); at
+  # dt/2 (30 s) and at 2N with dt/2 (c dt/h kept; 8x the cost of the 2D run, about 2 minutes) only
+  # under --config 'studies={large: true}', to keep the workflow within its time. About 15 s on one core.
+  priority: 5
+  variations:
+    h_plus: {kernel.h_factor: {add: 0.1}}
+    dt_half: {time.dt: {scale: 0.5}}
+    n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}, time.dt: {scale: 0.5}}
+  large_only: [dt_half, n_double]
+  labels: {h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N at dt/2"}
 metrics: [delta_v_rel_error, delta_v_interior, delta_v_theory_interior, grad_inside, grad_inside_theory,
           grad_inside_rel_error, grad_time, momentum_budget_rel, v_gas_layer, v_gas_theory_layer, v_gas_horizontal_rms,
           v_gas_horizontal_rms_at_gradient_time, theta_gas_column_spread, layer_thickness]

@@ -5,6 +5,7 @@
 # parameters); the 3D dustybox is the dustybox study's 8^3 lattice; the 2D/3D waves are the
 # dustywave_dims runs. About 25 s on one core.
 order: 6                 # its report section's place among the declared studies
+priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The remedies beyond the paper: midpoint reconstruction, Strang coupling, the symmetric sweep and the drag law (2.14), each on the test where the paper's scheme fails."
 module: dustysph.studies.remedies
 inputs: [results/metrics/dustywave_dims.json]
@@ -12,6 +13,23 @@ outputs:
   metrics: [remedies]
   tables: [remedies_damping, remedies_order, remedies_quadratic, remedies_dims]
   figures: [remedies_damping, remedies_order, remedies_quadratic]
+robustness:
+  # Each part rerun with the variation on top of every run it makes (runs: the parts a variation
+  # reruns). The pair order is varied only in the drag law's runs: elsewhere the order is the remedy.
+  # The self-convergence (order) is itself a study in dt. About 50 s in all on one core.
+  priority: 10               # the end of the longest chain (dustywave_dims, its robustness, this)
+  variations:
+    h_plus: {kernel.h_factor: {add: 0.1}}
+    dt_half: {time.dt: {scale: 0.5}, time.courant: {scale: 0.5}, time.steps: {scale: 2}}
+    n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+    order_random: {drag.order: random}
+  runs:
+    h_plus: [damping, order, pulse, quadratic, dims]
+    dt_half: [damping, pulse, quadratic]
+    n_double: [damping]
+    order_random: [quadratic]
+  inputs: [results/metrics/robustness_dustywave_dims.json]
+  labels: {h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N", order_random: "order=random"}
 config:
   damping:
     # The over-damping at 64 per wavelength, h = dx (h / (c t_s) = 0.03, 0.94, 3.1 at K = 1, 30, 100),
@@ -158,6 +176,20 @@ report:
         The two streams of Fig. 1 under (2.14) (K = 10 at the initial Δv₀ = 1) end with Δv = {{ m.remedies.quad_two_streams_paper_relative_velocity_final | fmt(3) }}
         against the continuum's {{ m.remedies.quad_two_streams_paper_relative_velocity_continuum_final | fmt(3) }}
         (double hump: {{ m.remedies.quad_two_streams_dh_relative_velocity_final | fmt(3) }}).
+      - >-
+        *How far the remedies hold.* Rerun at h = 1.1 Δx (the robustness variation h/Δx + 0.1, a non-integer ratio at which the
+        two staggered lattices couple through the kernel sums, as in the pulse and layer studies), the over-damping remedy loses
+        most of what it gains at h = Δx: the reconstructed operator damps the K = 30 and K = 100 modes by
+        {{ m.robustness_remedies["remedies.operator_reconstruction_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.operator_reconstruction_k100@h_plus"] | fmt(2) }}
+        (the paper's operator: {{ m.robustness_remedies["remedies.operator_paper_k100@h_plus"] | fmt(3) }} at K = 100), the runs with both remedies by
+        {{ m.robustness_remedies["remedies.damping_remedies_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@h_plus"] | fmt(2) }};
+        and the Strang coupling's measured order drops to {{ m.robustness_remedies["remedies.order_strang@h_plus"] | fmt(3) }}
+        ({{ m.robustness_remedies["remedies.order_strang_exponential@h_plus"] | fmt(3) }} with the exact pair update; the paper's step
+        {{ m.robustness_remedies["remedies.order_paper@h_plus"] | fmt(3) }}), so at that h a first-order error the splitting does not remove dominates
+        over these step sizes. Refined to 128 per wavelength (2N, h = Δx) the remedies improve:
+        {{ m.robustness_remedies["remedies.damping_remedies_k30@n_double"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@n_double"] | fmt(2) }}.
+        The claims of this section carry these reruns in their robustness column; the suite has not yet separated the lattice
+        coupling from the remedies' own error at non-integer h/Δx, nor found the first-order term of the Strang step there.
     figures:
       - path: results/figures/remedies_damping.svg
         caption: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3: |damping error| against K for the paper's scheme and each remedy, with the linearised SPH operators (no time stepping) with and without the reconstruction."

@@ -9,6 +9,21 @@ runs:
   stream_dh: {drag.kernel: double_hump}
   rest_paper: {drag.kernel: paper, gas.v0: 1.0001, dust.v0: 0.9999}
   rest_dh: {drag.kernel: double_hump, gas.v0: 1.0001, dust.v0: 0.9999}
+robustness:
+  # As the two streams' own robustness (workflow/config/robustness.yaml): the pair order, h/dx -+ 0.1,
+  # and refinement in dt and N to three levels. Under a second in all: one job.
+  split: false
+  variations:
+    order_dust_major: {drag.order: dust_major}
+    order_random: {drag.order: random}
+    h_minus: {kernel.h_factor: {add: -0.1}}
+    h_plus: {kernel.h_factor: {add: 0.1}}
+    dt_half: {time.dt: {scale: 0.5}, time.steps: {scale: 2}}
+    dt_quarter: {time.dt: {scale: 0.25}, time.steps: {scale: 4}}
+    n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+    n_quadruple: {gas.n: {scale: 4}, dust.n: {scale: 4}}
+  labels: {order_dust_major: "order=dust-major", order_random: "order=random", h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1",
+           dt_half: "dt/2", dt_quarter: "dt/4", n_double: "2N", n_quadruple: "4N"}
 metrics: [decay_rate_over_continuum, relative_velocity_final, relative_velocity_continuum_final, momentum_drift]
 table: [drag.kernel, gas.v0, dust.v0, relative_velocity_final, relative_velocity_continuum_final, decay_rate_over_continuum,
         momentum_drift]

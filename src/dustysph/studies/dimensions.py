@@ -123,34 +123,75 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
     m["generalisation_2d3d"] = len(mismatches)
     m["generalisation_checks"] = counted
     m["generalisation_mismatches"] = "; ".join(mismatches) if mismatches else "none"
+    if any(v is None for k, v in m.items() if k.startswith("check_")):
+        for k in ("generalisation_2d3d", "generalisation_mismatches"):
+            base.unmeasured(m, k, "a check is unmeasured")
     return pd.DataFrame(rows), m
 
 
 def compute(decl: dict, out: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    metrics = {s: base.read_json(paths.metrics_file(s, out)) for s in decl["config"]["reads"]}
+    return compute_from(decl, metrics)
+
+
+def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
+    """The metrics recomputed from the reads' reruns under ``variation`` (their robustness_<study>.json)."""
+    reads = decl["config"]["reads"]
+    rerun = {s: base.read_json(paths.metrics_file(f"robustness_{s}", out)) for s in reads}
+    metrics, m = {}, {}
+    for s in reads:
+        tail = f"@{variation}"
+        metrics[s] = {k[len(s) + 1:].replace(tail, "", 1): v for k, v in rerun[s].items()
+                      if k.startswith(s + ".") and k.endswith((tail, tail + base.UNMEASURED))}
+    from . import scene
+
+    for s in reads:  # a study not rerun under this variation: its metrics unmeasured, and what they enter
+        if not metrics[s]:
+            metrics[s] = {k: None for k in scene.declared_metrics()[s]}
+    m, _, _ = compute_from(decl, metrics)
+    return m
+
+
+def _stream_part(m: dict, box: dict) -> None:
+    """The streaming dustyboxes' decay rates against the continuum and the offset-averaged model.
+
+    A run unmeasured (not rerun under a robustness variation) leaves the values it enters null."""
+    for k, tag in (("paper", "paper"), ("double_hump", "dh")):
+        rates = {(d, p): box[f"d{d}_{p}_stream_{tag}__decay_rate_over_continuum"] for d in DIMS
+                 for p in ("lattice", "jitter")}
+        for d in DIMS:
+            m[f"streaming_rate_{k}_{d}d"] = rates[d, "lattice"]
+        if any(v is None for v in rates.values()):
+            for name in (f"streaming_rate_worst_{k}", f"streaming_model_error_max_{k}"):
+                base.unmeasured(m, name, "a streaming run is unmeasured")
+            for d in DIMS:
+                if rates[d, "lattice"] is None:
+                    base.unmeasured(m, f"streaming_rate_{k}_{d}d", "the streaming run is unmeasured")
+            continue
+        # the rate farthest from the continuum's, as a ratio (1 - worst when slower)
+        slow, fast = min(rates.values()), max(rates.values())
+        m[f"streaming_rate_worst_{k}"] = slow if 1.0 - slow >= fast - 1.0 else fast
+        m[f"streaming_model_error_max_{k}"] = max(abs(rates[d, "lattice"] - m[f"streaming_model_{k}_{d}d"])
+                                                  for d in DIMS)
+
+
+def compute_from(decl: dict, metrics: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    """The metrics, the summed-rate curves and the check rows from the reads' metrics."""
     cfg = decl["config"]
-    metrics = {s: base.read_json(paths.metrics_file(s, out)) for s in cfg["reads"]}
     box = metrics["dustybox"]
     m = {}
     curve = theory_part(m)
-    for k, tag in (("paper", "paper"), ("double_hump", "dh")):
-        worst, model_err = 0.0, 0.0
-        for d in DIMS:
-            lattice = box[f"d{d}_lattice_stream_{tag}__decay_rate_over_continuum"]
-            jitter = box[f"d{d}_jitter_stream_{tag}__decay_rate_over_continuum"]
-            m[f"streaming_rate_{k}_{d}d"] = lattice
-            worst = max(worst, abs(lattice - 1.0), abs(jitter - 1.0))
-            model_err = max(model_err, abs(lattice - m[f"streaming_model_{k}_{d}d"]))
-        # the rate farthest from the continuum's, as a ratio (1 - worst when slower)
-        slow = min(box[f"d{d}_{p}_stream_{tag}__decay_rate_over_continuum"] for d in DIMS for p in ("lattice", "jitter"))
-        fast = max(box[f"d{d}_{p}_stream_{tag}__decay_rate_over_continuum"] for d in DIMS for p in ("lattice", "jitter"))
-        m[f"streaming_rate_worst_{k}"] = slow if 1.0 - slow >= fast - 1.0 else fast
-        m[f"streaming_model_error_max_{k}"] = model_err
+    _stream_part(m, box)
     for d in DIMS:
         m[f"summed_rate_lattice_{d}d"] = box[f"d{d}_lattice_rest_paper__summed_rate"]
         m[f"summed_rate_without_s_{d}d"] = box[f"d{d}_lattice_rest_paper__summed_rate_without_s"]
     drifts = {k.split("__")[0]: v for k, v in box.items() if k.startswith("am_") and k.endswith("__angular_momentum_drift")}
-    where = max(drifts, key=lambda k: drifts[k])
-    m["angular_momentum_drift_max"], m["angular_momentum_drift_max_where"] = drifts[where], where
+    if None in drifts.values():
+        base.unmeasured(m, "angular_momentum_drift_max", "a free-cloud run is unmeasured")
+        base.unmeasured(m, "angular_momentum_drift_max_where", "a free-cloud run is unmeasured")
+    else:
+        where = max(drifts, key=lambda k: drifts[k])
+        m["angular_momentum_drift_max"], m["angular_momentum_drift_max_where"] = drifts[where], where
     checks, cm = check_rows(cfg, metrics)
     m.update(cm)
     return m, curve, checks

@@ -55,6 +55,13 @@ def _declaration(path=DECLARATION) -> dict:
     return load_declaration(paths.ROOT / path)
 
 
+def _vary(case, over: dict, vary: dict | None) -> dict:
+    """A run's overrides with a robustness variation on top (``studies.variations``); none: as they are."""
+    from . import variations
+
+    return over if not vary else variations.apply(case, over, vary)
+
+
 def _k(K) -> str:
     return f"k{float(K):g}".replace(".", "p")
 
@@ -62,12 +69,12 @@ def _k(K) -> str:
 # ------------------------------------------------------------------ damping
 
 
-def damping_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def damping_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]:
     m, rows = {}, []
     for K in cfg["K"]:
         k = _k(K)
         for name, extra in cfg["configurations"].items():
-            over = {**cfg["set"], **extra, "drag.K": K}
+            over = _vary(cfg["case"], {**cfg["set"], **extra, "drag.K": K}, vary)
             case, setup, result = base.run(cfg["case"], over)
             if result.diverged:
                 raise RuntimeError(f"remedies: damping run {name} at K = {K} diverged: {result.reason}")
@@ -81,7 +88,7 @@ def damping_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
                          "damping_rel_error": fom["damping_rate_rel_error"], "phase_rel_error": fom["phase_speed_rel_error"]})
         # the linearised SPH operator (no time stepping), with and without the reconstruction
         for name, extra in (("paper", {}), ("reconstruction", {"drag.reconstruction": "limited"})):
-            case = base.load(cfg["case"], {**cfg["set"], **extra, "drag.K": K})
+            case = base.load(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra, "drag.K": K}, vary))
             setup = case.scene.build(case)
             medium, kk = case.scene.medium(case), case.scene.wavenumber(case)
             sph = lin.sph_wave(setup, medium, kk)
@@ -107,12 +114,12 @@ def damping_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
 # ------------------------------------------------------------------ order
 
 
-def order_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def order_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]:
     m, rows = {"order_courant": [float(c) for c in cfg["courant"]]}, []
     for name, extra in cfg["configurations"].items():
         finals, dts = [], []
         for c in cfg["courant"]:
-            case, setup, result = base.run(cfg["case"], {**cfg["set"], **extra, "time.courant": c})
+            case, setup, result = base.run(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra, "time.courant": c}, vary))
             if result.diverged:
                 raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
             s = result.frames[-1][2]
@@ -135,10 +142,10 @@ def order_part(cfg: dict) -> tuple[dict, pd.DataFrame]:
 # ------------------------------------------------------------------ pulse
 
 
-def pulse_part(cfg: dict) -> dict:
+def pulse_part(cfg: dict, vary: dict | None = None) -> dict:
     m = {}
     for name, extra in cfg["configurations"].items():
-        case, setup, result = base.run(cfg["case"], {**cfg["set"], **extra})
+        case, setup, result = base.run(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra}, vary))
         fom = case.scene.metrics(case, setup, result.frames)
         right, left, speed = fom["pulse_speed_right"], fom["pulse_speed_left"], fom["pulse_speed"]
         m[f"pulse_asymmetry_{name}"] = (right - left) / speed
@@ -153,12 +160,12 @@ def pulse_part(cfg: dict) -> dict:
 # ------------------------------------------------------------------ the drag law (2.14)
 
 
-def quadratic_part(cfg: dict) -> tuple[dict, pd.DataFrame, dict]:
+def quadratic_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame, dict]:
     m, rows, curves = {}, [], {}
     for group in ("dustybox", "two_streams"):
         g = cfg[group]
         for run, extra in g["runs"].items():
-            case, setup, result = base.run(g["case"], {**g["set"], **extra})
+            case, setup, result = base.run(g["case"], _vary(g["case"], {**g["set"], **extra}, vary))
             if result.diverged:
                 raise RuntimeError(f"remedies: quadratic run {run} diverged: {result.reason}")
             fom = case.scene.metrics(case, setup, result.frames)
@@ -188,13 +195,18 @@ def quadratic_part(cfg: dict) -> tuple[dict, pd.DataFrame, dict]:
 # ------------------------------------------------------------------ 2D and 3D
 
 
-def dims_part(cfg: dict, out: Path) -> tuple[dict, pd.DataFrame]:
+def dims_part(cfg: dict, out: Path, vary: dict | None = None, variation: str = "") -> tuple[dict, pd.DataFrame]:
+    """The remedies in 2D and 3D; under a robustness variation the paper's numbers are that study's own
+    reruns under it (``results/metrics/robustness_dustywave_dims.json``)."""
     decl = load_declaration(paths.ROOT / cfg["declaration"])
     paper = base.read_json(paths.metrics_file(decl["name"], out))
+    if vary:
+        rerun = base.read_json(paths.metrics_file(f"robustness_{decl['name']}", out))
+        paper = {k: rerun.get(f"{decl['name']}.{k}@{variation}") for k in paper}
     m, rows = {}, []
     for label, spec in cfg["runs"].items():
         run, extra = spec["run"], spec["set"]
-        case, setup, result = base.run(decl["case"], {**decl["runs"][run], **extra})
+        case, setup, result = base.run(decl["case"], _vary(decl["case"], {**decl["runs"][run], **extra}, vary))
         if result.diverged:
             raise RuntimeError(f"remedies: 2D/3D run {label} diverged: {result.reason}")
         fom = case.scene.metrics(case, setup, result.frames)
@@ -292,6 +304,30 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     names |= base.declare("dims_{r}_{k}", r=list(cfg["dims"]["runs"]), k=("damping", "phase", "damping_paper",
                                                                            "h_over_c_ts"))
     return {"remedies": names}
+
+
+PARTS = ("damping", "order", "pulse", "quadratic", "dims")
+
+
+def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
+    """The metrics of the parts a variation reruns (``robustness.runs`` names the parts; default all),
+    each run with the variation on top of its overrides; the other parts' metrics unmeasured."""
+    from . import variations
+
+    rob = variations.spec(decl)
+    cfg, vary = decl["config"], rob["variations"][variation]
+    parts = rob.get("runs", {}).get(variation, list(PARTS))
+    m = {}
+    for part in parts:
+        if part == "dims":
+            m.update(dims_part(cfg["dims"], out, vary, variation)[0])
+        elif part == "pulse":
+            m.update(pulse_part(cfg["pulse"], vary))
+        else:
+            m.update(globals()[f"{part}_part"](cfg[part], vary)[0])
+    for name in declared_metrics()["remedies"] - set(m):
+        base.unmeasured(m, name, f"not rerun under {variation} (the parts it reruns: {', '.join(parts)})")
+    return m
 
 
 def run_study(decl: dict, out: Path) -> None:

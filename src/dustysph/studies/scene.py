@@ -32,10 +32,14 @@ def metric_name(run: str, metric: str) -> str:
     return f"{run}__{metric}"
 
 
+def metric_names(decl: dict) -> set[str]:
+    """The names one declaration's metrics file holds: each run's declared metrics."""
+    return {metric_name(r, m) for r in decl["runs"] for m in decl["metrics"]}
+
+
 def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     """The names every declaration served by this module writes."""
-    return {name: {metric_name(r, m) for r in d["runs"] for m in d["metrics"]}
-            for name, d in declarations().items() if d["module"] == SCENE_STUDY}
+    return {name: metric_names(d) for name, d in declarations().items() if d["module"] == SCENE_STUDY}
 
 
 def measure(decl: dict) -> tuple[dict[str, dict], dict[str, dict]]:
@@ -100,6 +104,29 @@ def figure(decl: dict, name: str, measured: dict, out: Path) -> None:
         ax.set_title(spec["title"])
     ax.legend(ncol=1)
     base.save_figure(fig, paths.figure_file(name, out))
+
+
+def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
+    """The declared metrics of every run under one variation of the declaration's ``robustness``
+    (``dustysph.studies.variations``): each run rerun with the variation on top of its overrides."""
+    from . import variations
+
+    rob = variations.spec(decl)
+    rerun = rob.get("runs", {}).get(variation, list(decl["runs"]))
+    m = {}
+    for run, over in decl["runs"].items():
+        names = [metric_name(run, key) for key in decl["metrics"]]
+        if run not in rerun:
+            for name in names:
+                base.unmeasured(m, name, f"run {run} is not rerun under {variation} (robustness.runs)")
+            continue
+        case, setup, result = base.run(decl["case"], variations.apply(decl["case"], over, rob["variations"][variation]))
+        if result.diverged:
+            for name in names:
+                base.unmeasured(m, name, f"run {run} diverged under {variation}: {result.reason}")
+            continue
+        m.update(metrics_of(decl, {run: case.scene.metrics(case, setup, result.frames)}))
+    return m
 
 
 def run_study(decl: dict, out: Path) -> None:

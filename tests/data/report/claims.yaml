@@ -9,6 +9,7 @@
   tolerance: 0.0015
   tolerance_why: The paper prints three decimals (±0.0005); the pair order may move the fourth.
   checked_in: tests/test_drag.py::test_table1_two_stage
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: table1-two-stage-vs-exact
   section: drag-one-particle
@@ -21,6 +22,7 @@
   tolerance: 0.02
   tolerance_why: Three steps with b = K dt/ρ̂_j = 0.3 each give 3 × 0.01 b² ≈ 0.3 % (4.4); gas motion adds about 1 %.
   checked_in: tests/test_drag.py::test_two_stage_exact_decay
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: table1-backward-euler-k0p1
   section: drag-one-particle
@@ -35,6 +37,7 @@
     choice: each of the two sweeps uses the full dt instead of dt/2
     ours: table1.be_full_dt_per_sweep_k0p1_step3
   checked_in: tests/test_drag.py::test_table1_backward_euler
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: waves-speed-stated
   section: waves
@@ -47,6 +50,7 @@
   tolerance: 0.02
   tolerance_why: The paper quotes ±1 % with h/Δx; K = 500 is finite, so allow 2 %.
   checked_in: tests/test_waves.py::test_wave_speed_limit
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: waves-speed-paper
   section: waves
@@ -61,6 +65,7 @@
     choice: θ_g = 0.5 and ρ_d = 1, the parameters for which (7.2) is 0.707
     ours: waves.c_measured_paper_parameters
   checked_in: tests/test_waves.py::test_wave_speed_paper_parameters
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: layer-relative-velocity
   section: dust-layer
@@ -73,6 +78,7 @@
   tolerance: 0.02
   tolerance_why: Terminal velocity is reached after a few τ = ρ̂_d/K; the layer edges bias the mean by about 1 %.
   checked_in: tests/test_layer.py::test_relative_velocity
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
 - id: layer-rear-kink
   section: dust-layer
@@ -84,3 +90,4 @@
   tolerance: 0.01
   tolerance_why: Read off a figure; one percentage point.
   checked_in: tests/test_layer.py::test_rear_kink
+  robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}

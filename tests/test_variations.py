@@ -1,0 +1,132 @@
+"""The robustness of the declared studies (dustysph.studies.variations): a variation is the study's own
+measurement with one choice changed, resolved against each run's case; what is not rerun says why."""
+
+import json
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from dustysph import paths
+from dustysph.paths import CASES
+from dustysph.studies import base, scene, variations
+from dustysph.workflow import check_cases, declarations, load_declaration
+
+DUSTYBOX = str(CASES / "dustybox.yaml")
+WAVE = str(CASES / "dustywave.yaml")
+
+
+def test_scale_and_add_act_on_the_runs_resolved_value():
+    over = variations.apply(DUSTYBOX, {"gas.n": 8, "domain.dim": 2},
+                            {"gas.n": {"scale": 2}, "kernel.h_factor": {"add": 0.1}, "drag.order": "random"})
+    assert over == {"gas.n": 16, "domain.dim": 2, "kernel.h_factor": pytest.approx(1.3), "drag.order": "random"}
+    assert isinstance(over["gas.n"], int)
+    # the case's own value when the run does not set it (dust.n = 16 in the case file)
+    assert variations.apply(DUSTYBOX, {}, {"dust.n": {"scale": 0.5}})["dust.n"] == 8
+
+
+def test_a_null_stays_null_so_one_dt_variation_serves_both_ways_of_setting_dt():
+    dt_half = {"time.dt": {"scale": 0.5}, "time.courant": {"scale": 0.5}, "time.steps": {"scale": 2}}
+    box = variations.apply(DUSTYBOX, {}, dt_half)    # time.dt = 0.025, t_end given
+    assert box["time.dt"] == pytest.approx(0.0125) and box["time.courant"] is None and box["time.steps"] is None
+    wave = variations.apply(WAVE, {}, dt_half)       # time.courant = 0.3
+    assert wave["time.courant"] == pytest.approx(0.15) and wave["time.dt"] is None
+    assert base.load(WAVE, wave).doc["time"]["courant"] == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"gas.n": {"scale": 1.3}}, "gas.n: scale 1.3 of 16 is not a whole number"),
+    ({"drag.order": {"scale": 2}}, "drag.order: cannot vary 'gas_major', not a number"),
+    ({"drag.nonsense": {"add": 1}}, "drag.nonsense: not a key of"),
+])
+def test_a_variation_that_cannot_apply_is_one_line_naming_the_key(change, message):
+    with pytest.raises(variations.VariationError, match=message):
+        variations.apply(DUSTYBOX, {}, change)
+
+
+def _declaration(tmp_path, robustness: str):
+    """A toy declaration, named relative to tmp_path (the working directory of these tests)."""
+    path = Path("toy.yaml")
+    path.write_text(textwrap.dedent(f"""\
+        description: "a toy"
+        case: {DUSTYBOX}
+        runs:
+          a: {{gas.n: 8, dust.n: 8, time.t_end: 0.1}}
+          b: {{gas.n: 8, dust.n: 8, time.t_end: 0.1, drag.kernel: double_hump}}
+        metrics: [decay_rate_over_continuum, summed_rate]
+        report: [{{id: toy, title: Toy}}]
+        """) + textwrap.dedent(robustness), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("robustness, message", [
+    ("robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, runs: {h: [c]}}",
+     "robustness.runs.h: 'c' is not one of its runs"),
+    ("robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, large_only: [g]}",
+     "robustness.large_only: 'g' is not one of its variations"),
+    ("robustness: {variations: [h]}", "the scene study reruns its runs"),
+    ("robustness: {variations: {h: {kernel.h_factor: {times: 2}}}}", "robustness.variations"),
+])
+def test_a_bad_robustness_block_is_refused_with_one_line(tmp_path, monkeypatch, robustness, message):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError, match=message):
+        load_declaration(_declaration(tmp_path, robustness))
+
+
+def test_the_scene_study_reruns_each_run_and_says_why_where_it_does_not(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    decl = load_declaration(_declaration(tmp_path, """\
+        robustness:
+          variations:
+            h_plus: {kernel.h_factor: {add: 0.1}}
+            n_big: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+          runs: {h_plus: [a]}
+          large_only: [n_big]
+        """))
+    measured, _ = scene.measure(decl)
+    m = scene.robustness_metrics(decl, "h_plus", tmp_path)
+    # run a: the same measurement at h = 1.3 dx (the summed rate depends on h: it moved)
+    again = variations.apply(DUSTYBOX, decl["runs"]["a"], {"kernel.h_factor": {"add": 0.1}})
+    case, setup, result = base.run(DUSTYBOX, again)
+    assert m["a__summed_rate"] == case.scene.metrics(case, setup, result.frames)["summed_rate"]
+    assert m["a__summed_rate"] != measured["a"]["summed_rate"]
+    # run b is not rerun under h_plus: unmeasured, with the reason
+    assert m["b__summed_rate"] is None and "not rerun under h_plus" in m["b__summed_rate__unmeasured"]
+    part = variations.run_variation(decl, "n_big", tmp_path, large=False)
+    assert part["toy.a__summed_rate@n_big"] is None
+    assert "studies={large: true}" in part["toy.a__summed_rate@n_big__unmeasured"]
+
+
+def test_every_declared_variation_resolves_for_every_run_it_reruns():
+    """What `snakemake -n` checks (workflow.check_cases): each variation applied to each of its runs is a valid case."""
+    assert check_cases(_workflow_config()) == ""
+    with_robustness = [n for n, d in declarations().items() if "robustness" in d]
+    assert {"dustybox", "dustywave_dims", "layer_2d", "two_streams_kernels", "dimensions", "remedies"} <= set(with_robustness)
+
+
+def _workflow_config():
+    import yaml
+
+    config = {}
+    for p in sorted((paths.ROOT / "workflow" / "config").glob("*.yaml")):
+        config.update(yaml.safe_load(p.read_text(encoding="utf-8")))
+    return config
+
+
+def test_merge_writes_every_declared_name_and_the_labels(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    decl = load_declaration(_declaration(tmp_path, """\
+        robustness:
+          variations: {h_plus: {kernel.h_factor: {add: 0.1}}}
+          runs: {h_plus: [a]}
+          labels: {h_plus: "h/Δx+0.1"}
+        """))
+    out = tmp_path / "results"
+    base.write_json(paths.robustness_part("toy", "h_plus", out), variations.run_variation(decl, "h_plus", out, large=False))
+    variations.merge(decl, out)
+    m = json.loads(paths.metrics_file("robustness_toy", out).read_text(encoding="utf-8"))
+    names = {f"toy.{r}__{k}@h_plus" for r in ("a", "b") for k in decl["metrics"]}
+    assert {k for k in m if not k.endswith("__unmeasured")} == names | {"variation_labels"}
+    assert m["variation_labels"] == {"h_plus": "h/Δx+0.1"}
+    assert m["toy.a__summed_rate@h_plus"] > 0 and m["toy.b__summed_rate@h_plus"] is None
+    assert "not rerun under h_plus" in m["toy.b__summed_rate@h_plus__unmeasured"]
