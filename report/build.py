@@ -329,7 +329,8 @@ class Report:
     @property
     def n_not_applicable(self) -> int:
         """Claims no choice or refinement enters (a closed form, an identity of one pair): robust ``n/a``."""
-        return sum(str(getattr(c.result, "robust", "")).strip().lower() == "n/a" for c in self.claims)
+        robust = [getattr(c.result, "robust", "") for c in self.claims]
+        return sum(r is None or str(r).strip().lower() == "n/a" for r in robust)
 
     @property
     def appendix(self) -> list[Table]:
@@ -648,10 +649,14 @@ def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".")
 # ---------------------------------------------------------------- HTML
 
 _EMPHASIS = re.compile(r"\*([^*\n]+?)\*")
+_CODE = re.compile(r"`([^`\n]+)`")
 
 
-def _inline(text: str, escape, emph) -> str:
-    """Escape plain text for a target, turning *word* into emphasis."""
+def _inline(text: str, escape, emph, code=None) -> str:
+    """Escape plain text for a target, turning *word* into emphasis and `key: value` into code."""
+    if code is not None:
+        pieces = _CODE.split(text)  # even indices text, odd code (emphasis is not looked for inside code)
+        return "".join(code(p) if i % 2 else _inline(p, escape, emph) for i, p in enumerate(pieces))
     parts = _EMPHASIS.split(text)  # even indices plain, odd emphasised
     return "".join(emph(escape(p)) if i % 2 else escape(p) for i, p in enumerate(parts))
 
@@ -666,7 +671,8 @@ def render_html(report: Report, link_prefix: str = "") -> str:
                              undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
     _common_filters(env)
     env.filters.update(
-        inline=lambda t: Markup(_inline(t, lambda s: str(escape(s)), lambda s: f"<em>{s}</em>")),
+        inline=lambda t: Markup(_inline(t, lambda s: str(escape(s)), lambda s: f"<em>{s}</em>",
+                                        lambda s: f"<code>{escape(s)}</code>")),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
         breakable=lambda t: Markup(WRAP_AFTER.sub(r"\1<wbr>", str(escape(t)))),
     )
@@ -721,7 +727,8 @@ def render_typst(report: Report, link_prefix: str = "") -> str:
     env.filters.update(
         num=lambda x, sig=4: TypstMarkup(typst_escape(num(x, sig))),
         given=lambda x: TypstMarkup(typst_escape(given(x))),
-        inline=lambda t: TypstMarkup(_inline(t, typst_escape, lambda s: f"#emph[{s}];")),
+        inline=lambda t: TypstMarkup(_inline(t, typst_escape, lambda s: f"#emph[{s}];",
+                                             lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});")),
         tstr=typst_string, breakable=typst_breakable, header=typst_header,
         pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
         markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it

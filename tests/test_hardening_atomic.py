@@ -35,7 +35,9 @@ from dustysph.paths import CASES, ROOT
 # with few output frames so that writing is quick.  The paths are those the
 # workflow's generic rule run_case uses, so one reference serves the CLI and
 # the workflow test.
-LONG = {"output.every": 1000, "time.steps": 3000}
+# About 1.2 s of stepping on this machine (3000 steps were 0.3 s after issue 13, too short to be
+# killed reliably 0.3 s in: the test then raced the run's end).
+LONG = {"output.every": 4000, "time.steps": 12000}
 LONG_VARIANT = ",".join(f"{k}={v}" for k, v in sorted(LONG.items()))
 LONG_OUT = f"results/runs/long/{LONG_VARIANT}"
 # A variant that diverges at step 1 (explicit drag at K dt = 3, see test_hardening_divergence).
@@ -201,7 +203,7 @@ def test_kill_a_run_midway_then_rerun(tmp_path, reference):
     while (out / "summary.json").exists() and time.monotonic() < t_end:  # the run has validated and started
         assert proc.poll() is None
         time.sleep(0.005)
-    time.sleep(0.3)  # well inside the stepping (about a second)
+    time.sleep(0.2)  # well inside the stepping (about a second)
     assert proc.poll() is None, "the run finished before it could be killed"
     kill_tree(proc)
     assert proc.returncode == -signal.SIGKILL

@@ -280,6 +280,20 @@ def test_fragile_and_refuted_claims_are_read_first():
     assert not old.robustness_known and old.claims[0].extras == [] and not old.claims[0].fragile
 
 
+def test_a_claim_nothing_varies_is_counted_not_fragile():
+    claims = [_claim("a", "reproduced", robust=None, robustness="not applicable: a closed form"),
+              _claim("b", "reproduced", robust="n/a"), _claim("c", "reproduced", robust=True)]
+    report = build.Report("t", [], [build.Section(1, "s", "S", [], claims=claims)], [], [], [])
+    assert report.n_not_applicable == 2 and report.n_fragile == 0 and report.robustness_known
+
+
+def test_backticks_are_code_in_both_targets():
+    html = build._inline("set `drag.order: symmetric` *here*", str, lambda s: f"<em>{s}</em>", lambda s: f"<code>{s}</code>")
+    assert html == "set <code>drag.order: symmetric</code> <em>here</em>"
+    typ = build._inline("a `x_1 *y*` b", build.typst_escape, lambda s: f"#emph[{s}];", lambda s: f"#raw({s!r});")
+    assert typ == "a #raw('x_1 *y*'); b"  # no escaping or emphasis inside code
+
+
 def test_declared_studies_bring_their_sections_in_order(tmp_path):
     """A manifest entry {declared: FOLDER} takes the report sections of every study declaration there,
     by their 'order', then by name (docs/adding-a-scene.md)."""
