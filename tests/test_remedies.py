@@ -257,3 +257,28 @@ def test_every_run_of_the_remedies_study_is_a_valid_case():
     runs += [(dims["case"], {**dims["runs"][spec["run"]], **spec["set"]}) for spec in cfg["dims"]["runs"].values()]
     for case, over in runs:
         load_case(remedies.paths.ROOT / case, {k: ("null" if v is None else v) for k, v in over.items()})
+
+
+def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
+    """Where dt does not divide t_end (h = 1.1 dx here) each level run to its nearest step would end up
+    to dt/2 apart, a first-order difference of the measurement; the levels share the coarsest end time."""
+    import copy
+
+    from dustysph.studies import remedies
+
+    cfg = copy.deepcopy(remedies._declaration()["config"]["order"])
+    cfg["set"] = {**cfg["set"], "kernel.h_factor": 1.1, "drag.K": 1.0e-3}
+    cfg["configurations"] = {"strang": {"integrator": "strang", "drag.order": "symmetric"}}
+    cfg["courant"] = cfg["courant"][:3]
+    finals = []
+    run = remedies.base.run
+
+    def spy(case, over):
+        out = run(case, over)
+        finals.append(out[2].frames[-1][1])  # (step, t, state): the time of the last frame
+        return out
+
+    monkeypatch.setattr(remedies.base, "run", spy)
+    m, _ = remedies.order_part(cfg)
+    assert max(finals) - min(finals) < 1e-12 * max(finals)
+    assert m["order_strang"] > 1.8  # the pressure step with Strang and no drag: second order

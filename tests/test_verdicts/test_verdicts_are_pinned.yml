@@ -89,7 +89,7 @@ remedy-reconstruction-operator:
   robust: false
   verdict: reproduced
 remedy-strang-order:
-  robust: false
+  robust: true
   verdict: reproduced
 remedy-symmetric-asymmetry:
   robust: true

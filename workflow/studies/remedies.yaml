@@ -182,14 +182,16 @@ report:
         most of what it gains at h = Δx: the reconstructed operator damps the K = 30 and K = 100 modes by
         {{ m.robustness_remedies["remedies.operator_reconstruction_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.operator_reconstruction_k100@h_plus"] | fmt(2) }}
         (the paper's operator: {{ m.robustness_remedies["remedies.operator_paper_k100@h_plus"] | fmt(3) }} at K = 100), the runs with both remedies by
-        {{ m.robustness_remedies["remedies.damping_remedies_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@h_plus"] | fmt(2) }};
-        and the Strang coupling's measured order drops to {{ m.robustness_remedies["remedies.order_strang@h_plus"] | fmt(3) }}
+        {{ m.robustness_remedies["remedies.damping_remedies_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@h_plus"] | fmt(2) }}.
+        The time order of the Strang coupling holds there: {{ m.robustness_remedies["remedies.order_strang@h_plus"] | fmt(3) }}
         ({{ m.robustness_remedies["remedies.order_strang_exponential@h_plus"] | fmt(3) }} with the exact pair update; the paper's step
-        {{ m.robustness_remedies["remedies.order_paper@h_plus"] | fmt(3) }}), so at that h a first-order error the splitting does not remove dominates
-        over these step sizes. Refined to 128 per wavelength (2N, h = Δx) the remedies improve:
-        {{ m.robustness_remedies["remedies.damping_remedies_k30@n_double"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@n_double"] | fmt(2) }}.
-        The claims of this section carry these reruns in their robustness column; the suite has not yet separated the lattice
-        coupling from the remedies' own error at non-integer h/Δx, nor found the first-order term of the Strang step there.
+        {{ m.robustness_remedies["remedies.order_paper@h_plus"] | fmt(3) }}). (Every level of the self-convergence ends at the same time, the coarsest
+        level's: run each to the step nearest t_end and, where dt does not divide t_end, the levels end up to dt/2 apart, a
+        first-order difference of the measurement that hides the scheme's order at non-integer h/Δx.) Refined to 128 per wavelength
+        (2N, h = Δx) the remedies improve: {{ m.robustness_remedies["remedies.damping_remedies_k30@n_double"] | fmt(2) }} and
+        {{ m.robustness_remedies["remedies.damping_remedies_k100@n_double"] | fmt(2) }}. The claims of this section carry these reruns in their
+        robustness column; the suite has not yet separated the lattice coupling from the reconstruction's own error at
+        non-integer h/Δx.
     figures:
       - path: results/figures/remedies_damping.svg
         caption: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3: |damping error| against K for the paper's scheme and each remedy, with the linearised SPH operators (no time stepping) with and without the reconstruction."

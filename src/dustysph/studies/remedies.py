@@ -13,7 +13,8 @@ What is run is the declaration's ``config`` (every run a case file and ``--set``
   splitting (``theory.drag.strang_drift_factor``, ``lie_drift_factor``, b = dt / t_s).
 * ``order`` -- the second-order coupling.  The dusty wave at K = 10 over four step sizes for
   each configuration; self-convergence: e_k = max |v(dt_k) - v(dt_{k+1})| over both phases at
-  t_end, over the wave's velocity amplitude, and the orders p_k = log2(e_k / e_{k+1}); the
+  the end (every level at the same time: the coarsest level's step count for t_end, doubled per
+  level), over the wave's velocity amplitude, and the orders p_k = log2(e_k / e_{k+1}); the
   measured order is the smaller of the two p_k (and the slope of log e against log dt beside it).
 * ``pulse`` -- the symmetric sweep.  The Gaussian pulse of Fig. 3 at the consistent parameters
   in gas-major and in symmetric order: (right - left) / speed of the two half-pulses
@@ -115,13 +116,23 @@ def damping_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFram
 
 
 def order_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]:
-    m, rows = {"order_courant": [float(c) for c in cfg["courant"]]}, []
+    courant = [float(c) for c in cfg["courant"]]
+    if any(not np.isclose(a / b, 2.0) for a, b in zip(courant, courant[1:])):
+        raise ValueError(f"remedies: order.courant {courant} must halve from level to level")
+    m, rows = {"order_courant": courant}, []
     for name, extra in cfg["configurations"].items():
-        finals, dts = [], []
-        for c in cfg["courant"]:
-            case, setup, result = base.run(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra, "time.courant": c}, vary))
+        finals, dts, steps = [], [], None
+        for level, c in enumerate(courant):
+            # Every level ends at the same time: the coarsest level's steps (t_end / dt rounded), doubled
+            # per level. With t_end for each, a dt that does not divide it ends the levels up to dt/2
+            # apart, a first-order difference that is not the scheme's (it showed at h/dx = 1.1, 1.2, 1.5).
+            over = {**cfg["set"], **extra, "time.courant": c}
+            if steps is not None:
+                over.update({"time.steps": steps * 2**level, "time.t_end": None})
+            case, setup, result = base.run(cfg["case"], _vary(cfg["case"], over, vary))
             if result.diverged:
                 raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
+            steps = setup.steps if steps is None else steps
             s = result.frames[-1][2]
             finals.append(np.concatenate([s.gas.v.ravel(), s.dust.v.ravel()]))
             dts.append(setup.dt)
