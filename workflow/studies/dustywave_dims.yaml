@@ -32,7 +32,8 @@ large_runs:
 robustness:
   # The runs rerun at h = 2.1 dx (the lattice coupling of non-integer h/dx, see the report) and at twice
   # the step (dt c/h = 0.6); at 2N per side the K = 1 runs of 1D and 2D (64^2), and every run only under
-  # --config 'studies={large: true}' (3D at 24^3, about 40 s a run). About 45 s in all on one core.
+  # --config 'studies={large: true}' (whose base runs are the large_runs: 2N is then 128^2 and 48^3,
+  # far longer than the default workflow's five minutes). About 45 s in all on one core.
   # First among the ready jobs: the remedies' 2D/3D part waits for it.
   priority: 10
   variations:
