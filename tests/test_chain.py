@@ -121,3 +121,17 @@ def test_provenance_lists_every_run_and_warns_of_another_commit(results, monkeyp
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "stale" in err and err.count("\n") == 1
     assert not (results / "provenance.json").exists()
+
+
+def test_a_study_rule_lists_every_helper_its_module_imports():
+    """An edit to a shared study helper makes every result that ran it stale (workflow.study_code)."""
+    from dustysph.workflow import study_code
+
+    code = study_code("src/dustysph/studies/remedies.py")
+    for helper in ("studies/base.py", "studies/waves_linear.py", "studies/variations.py", "workflow.py", "paths.py",
+                   "drag.py", "reconstruction.py"):
+        assert f"src/dustysph/{helper}" in code, helper
+    assert "src/dustysph/studies/table1.py" not in code  # what it does not import is not its code
+    assert "src/dustysph/studies/frozen.py" in study_code("src/dustysph/studies/stability.py")
+    rules = "\n".join(p.read_text(encoding="utf-8") for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    assert 'code="' not in rules  # every rule's code is the closure, none a single file

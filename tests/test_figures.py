@@ -73,3 +73,19 @@ def test_short_log_axes_get_plain_labels_that_do_not_collide(plt, tmp_path):
     labels = [t.get_text() for t in ax.xaxis.get_majorticklabels()
               if ax.get_xlim()[0] <= t.get_position()[0] <= ax.get_xlim()[1]]
     assert labels == ["0.02", "0.05", "0.1", "0.2"]
+
+
+def test_text_cut_off_at_the_figure_edge_is_refused(plt, tmp_path):
+    """A legend too wide for its figure prints cut off (the remedies' order legend in two columns did)."""
+    fig, ax = plt.subplots(figsize=(3.0, 2.5), layout="constrained")
+    for n in range(4):
+        ax.plot([0, 1], [n, n + 1], label=f"a rather long series label number {n}: order 1.82")
+    base.figure_legend(fig, [ax], ncol=2)
+    with pytest.raises(ValueError, match="pt past the figure's edge"):
+        base.save_figure(fig, tmp_path / "wide.svg")
+    assert not (tmp_path / "wide.svg").exists() and not (tmp_path / "wide.csv").exists()
+    fig, ax = plt.subplots(figsize=(3.0, 2.5), layout="constrained")
+    for n in range(4):
+        ax.plot([0, 1], [n, n + 1], label=f"series {n}")
+    base.figure_legend(fig, [ax], ncol=2)
+    base.save_figure(fig, tmp_path / "fits.svg")

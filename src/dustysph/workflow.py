@@ -17,6 +17,7 @@ the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no run
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -336,3 +337,56 @@ def every_core(workflow) -> int:
         return int(workflow.cores)
     except Exception:  # snakemake's WorkflowError: no --cores given
         return 1
+
+
+# -- the code a rule runs ---------------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=None)
+def _imported_files(path: Path) -> frozenset[Path]:
+    """The dustysph modules one file imports (at the top or inside functions), as files."""
+    import ast
+
+    package_root = paths.ROOT / "src"
+    here = path.resolve().relative_to(package_root).with_suffix("").parts  # ("dustysph", "studies", "x")
+    found = set()
+
+    def add(dotted: tuple[str, ...]) -> None:
+        for candidate in (package_root.joinpath(*dotted).with_suffix(".py"), package_root.joinpath(*dotted, "__init__.py")):
+            if candidate.is_file():
+                found.add(candidate)
+                return
+
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.split(".")[0] == "dustysph":
+                    add(tuple(alias.name.split(".")))
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                module = here[:-node.level] + (tuple(node.module.split(".")) if node.module else ())
+            elif node.module and node.module.split(".")[0] == "dustysph":
+                module = tuple(node.module.split("."))
+            else:
+                continue
+            add(module)
+            for alias in node.names:  # `from . import base`: the names may be modules too
+                add(module + (alias.name,))
+    return frozenset(found)
+
+
+def study_code(*files) -> list[str]:
+    """The given files and every dustysph module they import, transitively, as the rules name them.
+
+    A study rule lists this as its code, so that an edit to a shared helper (``studies/base.py``,
+    ``studies/frozen.py``, ``workflow.py``...) makes every result that ran it stale; the solver's own
+    modules are in every rule already (``SOLVER``) and come along here too.
+    """
+    todo = [(paths.ROOT / f).resolve() for f in files]
+    seen: set[Path] = set()
+    while todo:
+        path = todo.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        todo += sorted(_imported_files(path) - seen)
+    return sorted(paths.rel(p) for p in seen)

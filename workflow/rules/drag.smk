@@ -30,7 +30,7 @@ rule table1:
         SOLVER,
         case=config["drag"]["table1"]["case"],
         paper="src/dustysph/data/paper_drag.yaml",
-        code="src/dustysph/studies/table1.py",
+        code=wf.study_code("src/dustysph/studies/table1.py"),
     output:
         table=report_table(str(paths.table_file("table1")), "table1", "Drag only"),
         hypotheses=report_table(str(paths.table_file("table1_hypotheses")), "table1", "Drag only"),
@@ -53,7 +53,7 @@ rule table1:
 rule table1_figure:
     input:
         str(paths.table_file("table1")),
-        code="src/dustysph/studies/table1.py",
+        code=wf.study_code("src/dustysph/studies/table1.py"),
     output:
         figure_outputs(["table1"], "table1", "Drag only"),
         digest=str(paths.digest_file("table1_figure")),
@@ -75,7 +75,7 @@ rule two_streams_metrics:
         SOLVER,
         case=TS["case"],
         paper="src/dustysph/data/paper_drag.yaml",
-        code="src/dustysph/studies/two_streams.py",
+        code=wf.study_code("src/dustysph/studies/two_streams.py"),
     output:
         metrics=str(paths.metrics_file("two_streams")),
         table=report_table(str(paths.table_file("two_streams_K")), "two_streams", "Drag only"),
@@ -100,7 +100,7 @@ rule two_streams_metrics:
 rule two_streams_figures:
     input:
         TWO_STREAM_FIGURE_RUNS,
-        code="src/dustysph/studies/two_streams.py",
+        code=wf.study_code("src/dustysph/studies/two_streams.py"),
     output:
         figure_outputs(TWO_STREAM_FIGURES, "two_streams", "Drag only"),
         digest=str(paths.digest_file("two_streams_figure")),

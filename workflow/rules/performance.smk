@@ -39,7 +39,7 @@ rule perf_work_precision_drag:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
         SOLVER,
-        code="src/dustysph/studies/work_precision.py",
+        code=wf.study_code("src/dustysph/studies/work_precision.py"),
     output:
         str(paths.metrics_file("work_precision")),
         str(paths.table_file("work_precision")),
@@ -69,7 +69,7 @@ rule perf_work_precision_wave:
     input:
         "cases/dustywave.yaml",
         SOLVER,
-        code="src/dustysph/studies/work_precision.py",
+        code=wf.study_code("src/dustysph/studies/work_precision.py"),
     output:
         str(paths.metrics_file("work_precision_wave")),
         str(paths.table_file("work_precision_wave")),
@@ -98,7 +98,7 @@ rule perf_stability_drag:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
         SOLVER,
-        code="src/dustysph/studies/stability.py",
+        code=wf.study_code("src/dustysph/studies/stability.py"),
     output:
         str(paths.metrics_file("stability")),
         str(paths.table_file("stability_explicit_bisection")),
@@ -127,7 +127,7 @@ rule perf_stability_courant:
     input:
         "cases/dustywave.yaml",
         SOLVER,
-        code="src/dustysph/studies/stability.py",
+        code=wf.study_code("src/dustysph/studies/stability.py"),
     output:
         str(paths.metrics_file("stability_courant")),
         report_table(str(paths.table_file("stability_courant")), "perf_stability", "Performance"),
@@ -154,7 +154,7 @@ rule perf_sweeps:
         "cases/single_dust.yaml",
         "cases/two_streams.yaml",
         SOLVER,
-        code="src/dustysph/studies/sweeps.py",
+        code=wf.study_code("src/dustysph/studies/sweeps.py"),
     output:
         str(paths.metrics_file("sweeps")),
         str(paths.table_file("sweeps_infinite_drag")),
@@ -182,7 +182,7 @@ rule perf_scaling:
         "cases/two_streams.yaml",
         "src/dustysph/bench.py",
         SOLVER,
-        code="src/dustysph/studies/performance.py",
+        code=wf.study_code("src/dustysph/studies/performance.py"),
     output:
         str(paths.metrics_file("performance")),
         report_table(str(paths.table_file("scaling")), "perf_scaling", "Performance"),
@@ -211,7 +211,7 @@ rule perf_economy:
         expand("cases/{name}.yaml", name=glob_wildcards("cases/{name}.yaml").name),
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
         SOLVER,
-        code="src/dustysph/studies/economy.py",
+        code=wf.study_code("src/dustysph/studies/economy.py"),
     output:
         str(paths.metrics_file("economy")),
         report_table(str(paths.table_file("economy_cases")), "perf_economy", "Performance"),
@@ -249,7 +249,7 @@ rule perf_figures:
         str(paths.table_file("sweeps_infinite_drag")),
         str(paths.metrics_file("performance")),
         str(paths.table_file("scaling")),
-        code="src/dustysph/studies/performance_figures.py",
+        code=wf.study_code("src/dustysph/studies/performance_figures.py"),
     output:
         figure_outputs(PERF_FIGURES, "perf_figures", "Performance"),
         digest=str(paths.digest_file("performance_figures_all")),

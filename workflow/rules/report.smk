@@ -13,7 +13,7 @@ rule provenance:
     input:
         REPORT_INPUTS,
         SOLVER,
-        code="src/dustysph/studies/provenance.py",
+        code=wf.study_code("src/dustysph/studies/provenance.py"),
     output:
         str(paths.provenance_file()),
     conda:
@@ -34,7 +34,7 @@ rule claims:
         REPORT_INPUTS,
         SOLVER,
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
-        code="src/dustysph/claims.py",
+        code=wf.study_code("src/dustysph/claims.py"),
     output:
         report(str(paths.claims_file()), caption="../report/claims.rst", category="Report"),
     conda:

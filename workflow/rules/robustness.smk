@@ -23,7 +23,7 @@ rule robustness_part:
         SOLVER,
         lambda wc: ROBUSTNESS_CODE[wc.topic],
         lambda wc: ROBUSTNESS_CASES[wc.topic],
-        code="src/dustysph/studies/robustness.py",
+        code=wf.study_code("src/dustysph/studies/robustness.py"),
     output:
         part=str(paths.robustness_part("{topic}", "{part}")),
         digest=str(paths.digest_file("robustness_{topic}_{part}")),
@@ -50,7 +50,7 @@ rule robustness:
     """One topic's robustness metrics: its parts joined, checked against the declaration."""
     input:
         expand(str(paths.robustness_part("{{topic}}", "{part}")), part=("choices", "refinement")),
-        code="src/dustysph/studies/robustness.py",
+        code=wf.study_code("src/dustysph/studies/robustness.py"),
     output:
         metrics=str(paths.metrics_file("robustness_{topic}")),
         digest=str(paths.digest_file("robustness_{topic}")),

@@ -83,7 +83,7 @@ rule sedimentation_figures:
     input:
         SED_TABLES,
         str(paths.table_file("sedimentation_walls")),
-        code="src/dustysph/studies/sedimentation.py",
+        code=wf.study_code("src/dustysph/studies/sedimentation.py"),
     output:
         figure_outputs(SED_FIGURES, "sedimentation_figures", "Dust layer"),
         digest=str(paths.digest_file("sedimentation_figure")),

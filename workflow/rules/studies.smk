@@ -20,7 +20,7 @@ for _name, _decl in DECLARED.items():
             _decl["inputs"],
             [_decl["case"]] if "case" in _decl else [],
             declaration=_decl["path"],
-            code=_files["code"],
+            code=wf.study_code(*_files["code"]),
         output:
             _files["metrics"],
             [report_table(t, "study", "Declared studies") for t in _files["tables"]],
@@ -47,7 +47,7 @@ for _name, _decl in DECLARED.items():
     # into results/metrics/robustness_<name>.json for the claims' robustness and convergence columns.
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
-        _rob_code = _files["code"] + ["src/dustysph/studies/variations.py"]
+        _rob_code = wf.study_code(*_files["code"], "src/dustysph/studies/variations.py")
         REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
 
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all

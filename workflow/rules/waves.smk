@@ -87,7 +87,7 @@ rule waves_figures:
         str(paths.table_file("waves_dispersion")),
         str(paths.table_file("waves_dispersion_theory")),
         paper="src/dustysph/data/paper_waves.yaml",
-        code="src/dustysph/studies/waves.py",
+        code=wf.study_code("src/dustysph/studies/waves.py"),
     output:
         figure_outputs(WAVES_FIGURES, "waves_figures", "Waves"),
         digest=str(paths.digest_file("waves_figures")),

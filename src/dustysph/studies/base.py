@@ -149,8 +149,8 @@ def _tidy_log_axes(fig) -> None:
 
 
 def check_print_size(fig, drawn: bool = False) -> None:
-    """Refuse a figure wider than the text, with text under MIN_FONT_PT, or with tick labels
-    closer than MIN_TICK_GAP_PT (or overlapping)."""
+    """Refuse a figure wider than the text, with text under MIN_FONT_PT or cut off at the figure's
+    edge, or with tick labels closer than MIN_TICK_GAP_PT (or overlapping)."""
     from matplotlib.text import Text
 
     width, _ = fig.get_size_inches()
@@ -159,9 +159,26 @@ def check_print_size(fig, drawn: bool = False) -> None:
     renderer = fig.canvas.get_renderer()
     if not drawn:  # lay the figure out (save_figure checks after saving, which drew it)
         fig.draw_without_rendering()
+    edge = fig.bbox.padded(1.0)  # a pixel of slack for antialiasing
+    undrawn = set()  # tick labels outside the axis limits: matplotlib keeps them but does not draw them
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            lo, hi = sorted(axis.get_view_interval())
+            span = (hi - lo) * 1e-9
+            undrawn |= {id(label) for tick in axis.get_major_ticks() + axis.get_minor_ticks()
+                        if not lo - span <= tick.get_loc() <= hi + span for label in (tick.label1, tick.label2)}
     for text in fig.findobj(Text):
-        if text.get_visible() and text.get_text().strip() and text.get_fontsize() < MIN_FONT_PT - 1e-9:
+        if not (text.get_visible() and text.get_text().strip()):
+            continue
+        if text.get_fontsize() < MIN_FONT_PT - 1e-9:
             raise ValueError(f"text {text.get_text()!r} is {text.get_fontsize():g} pt; at least {MIN_FONT_PT} pt")
+        if id(text) in undrawn:
+            continue
+        box = text.get_window_extent(renderer)
+        over = max(edge.x0 - box.x0, box.x1 - edge.x1, edge.y0 - box.y0, box.y1 - edge.y1)
+        if over > 0:
+            raise ValueError(f"text {text.get_text()!r} runs {over * 72 / fig.dpi:.1f} pt past the figure's "
+                             "edge (cut off in print)")
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
             lo, hi = sorted(axis.get_view_interval())

@@ -133,7 +133,7 @@ def stability(out: Path) -> None:
     ax.semilogy(osc["step"], osc["exact"], "k:", label="exact")
     ax.set_xlabel("step")
     ax.set_ylabel("|relative velocity| / initial")
-    ax.set_title("b = 4 for several steps: the sign flips every step")
+    ax.set_title("b = 4: the sign flips every step")  # the longer title ran past the right edge
     ax.legend(loc="lower left")
     base.save_figure(fig, paths.figure_file("stability_two_stage", out))
 
@@ -181,7 +181,8 @@ def sweeps(out: Path) -> None:
         ax.axhline(0.1, color="0.5", lw=0.7, ls="--")
         ax.set_title(f"{c}: {m[f'{c}_pairs_per_particle']:.0f} pairs per particle")
         ax.set_xlabel("sweeps n")
-    np.atleast_1d(axes)[0].set_ylabel("|Δv after n sweeps| / |Δv before|\n(infinite drag)")
+    # one line (two ran past the left edge): Δv_n after n sweeps over Δv_0 before, at infinite drag
+    np.atleast_1d(axes)[0].set_ylabel("|Δv_n| / |Δv_0| at infinite drag")
     fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=6)
     base.save_figure(fig, paths.figure_file("sweeps_orders", out))
 

@@ -258,7 +258,7 @@ def figures(m: dict, damping: pd.DataFrame, order: pd.DataFrame, curves: dict, c
     ax.legend(ncol=1)
     base.save_figure(fig, paths.figure_file("remedies_damping", out))
 
-    fig, ax = plt.subplots(figsize=base.SINGLE)
+    fig, ax = plt.subplots(figsize=(base.SINGLE[0], base.SINGLE[1] + 1.2))  # taller: the legend's seven rows below
     for n, name in enumerate(cfg["order"]["configurations"]):
         d = order[order["configuration"] == name]
         ax.loglog(d["dt"], d["difference_to_next"], "o-", color=f"C{n}", ms=3.5,
@@ -270,7 +270,7 @@ def figures(m: dict, damping: pd.DataFrame, order: pd.DataFrame, curves: dict, c
     ax.set_xlabel("dt [time]")
     ax.set_ylabel("max |v(dt) − v(dt/2)| / amplitude")
     ax.set_title(f"dusty wave, K = {cfg['order']['set']['drag.K']:g}: self-convergence")
-    base.figure_legend(fig, [ax], ncol=2)
+    base.figure_legend(fig, [ax], ncol=1)  # seven labels with their orders: two columns ran past the edge
     base.save_figure(fig, paths.figure_file("remedies_order", out))
 
     fig, axes = plt.subplots(1, 2, figsize=base.WIDE, sharey=True)

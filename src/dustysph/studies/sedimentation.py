@@ -583,8 +583,8 @@ def figures(cfg: dict, out: Path) -> None:
         bottom.plot(d.x, d.v + offset, "o", color="C1", ms=3, label=f"dust v_d + {offset:g}")
         bottom.set_xlabel("x (length)")
         top.set_title(f"{title}, t = {g.t.iloc[0]:.3f}")
-    axes[0][0].set_ylabel(f"gas v_g + {offset:g}\n(length/time)")
-    axes[1][0].set_ylabel(f"dust v_d + {offset:g}\n(length/time)")
+    axes[0][0].set_ylabel(f"gas v_g + {offset:g} (length/time)")  # one line: two ran past the left edge
+    axes[1][0].set_ylabel(f"dust v_d + {offset:g} (length/time)")
     axes[0][0].legend(loc="lower center")
     axes[1][0].legend(loc="lower right")
     base.save_figure(fig, figs / "sedimentation_fig5.svg")
