@@ -130,3 +130,14 @@ def test_merge_writes_every_declared_name_and_the_labels(tmp_path, monkeypatch):
     assert m["variation_labels"] == {"h_plus": "h/Δx+0.1"}
     assert m["toy.a__summed_rate@h_plus"] > 0 and m["toy.b__summed_rate@h_plus"] is None
     assert "not rerun under h_plus" in m["toy.b__summed_rate@h_plus__unmeasured"]
+
+
+def test_a_variation_naming_no_key_fails_the_dry_run_check(tmp_path, monkeypatch):
+    """What `snakemake -n` prints for a misspelt key in a declaration's robustness block: one line."""
+    import dustysph.workflow as wf
+
+    monkeypatch.chdir(tmp_path)
+    decl = load_declaration(_declaration(tmp_path, "robustness: {variations: {h: {kernel.h_factr: {add: 0.1}}}}"))
+    monkeypatch.setattr(wf, "declarations", lambda folder=None: {"toy": decl})
+    monkeypatch.chdir(paths.ROOT)  # the workflow's own cases are named relative to the project
+    assert check_cases(_workflow_config()) == f"study toy.robustness.h.a: kernel.h_factr: not a key of {DUSTYBOX}"

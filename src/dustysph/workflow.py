@@ -1,24 +1,28 @@
 """Helpers of the Snakefile (workflow/rules/*.smk): the configuration and the variants it asks for.
 
 Kept out of the .smk files so that each of those holds rules only (snakemake --lint), and out of
-the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no run.
+the solver's source (``dustysph.chain.NOT_SOLVER``): editing them replans no simulation run (the
+studies that import them list them as their code, :func:`study_code`).
 
 * :func:`typed` reads the strings of ``--config`` as YAML scalars, so numbers are numbers;
 * :func:`config_error` names the first key a config breaks the schema at, in one line;
 * :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for, so the
   Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
+  :func:`variations_to_check` does the same for the declared studies' robustness variations;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
 * :func:`two_stream_run` is the run directory of one two-stream variant;
 * :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
   declared study runs, the files it writes, and the report sections it brings.  The rules of
   ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
-* :func:`every_core` is the thread count of a rule that must run alone (the timing rules).
+* :func:`every_core` is the thread count of a rule that must run alone (the timing rules);
+* :func:`study_code` is a rule's code: its module and every dustysph module it imports.
 """
 
 from __future__ import annotations
 
 import functools
 import json
+from collections.abc import Iterator
 from pathlib import Path
 
 import jsonschema
@@ -154,10 +158,16 @@ def cases_to_check(config: dict):
         for key in ("runs", "large_runs"):
             for run, over in decl.get(key, {}).items():
                 yield decl["case"], over, f"study {name}.{key}.{run}"
+
+
+def variations_to_check() -> Iterator[tuple[str, dict, dict, str]]:
+    """(case, a run's overrides, a robustness variation, where) for every run a scene study's
+    ``robustness`` block reruns (``studies.variations``)."""
+    for name, decl in declarations().items():
         variations = decl.get("robustness", {}).get("variations") if decl["module"] == SCENE_STUDY else None
         for label, change in (variations.items() if isinstance(variations, dict) else ()):
             for run in decl["robustness"].get("runs", {}).get(label, list(decl["runs"])):
-                yield decl["case"], {**decl["runs"][run], "__vary__": change}, f"study {name}.robustness.{label}.{run}"
+                yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
 def undefined_variations(config: dict) -> list[str]:
@@ -181,14 +191,16 @@ def check_cases(config: dict) -> str:
         return f"study declaration {' '.join(str(e).split())}"
     for case, over, where in cases_to_check(config):
         try:
-            if "__vary__" in over:  # a declared robustness variation, resolved against the run
-                from .studies.variations import VariationError, apply
-
-                try:
-                    over = apply(case, {k: v for k, v in over.items() if k != "__vary__"}, over["__vary__"])
-                except VariationError as e:
-                    return f"{where}: {e}"
             load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
+        except (CaseError, OSError) as e:
+            return f"config {where}: {case}: {' '.join(str(e).split())}"
+    from .studies.variations import VariationError, apply
+
+    for case, over, change, where in variations_to_check():  # resolved against the run, then validated
+        try:
+            load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in apply(case, over, change).items()})
+        except VariationError as e:
+            return f"{where}: {e}"
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     return ""
