@@ -282,3 +282,17 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
     m, _ = remedies.order_part(cfg)
     assert max(finals) - min(finals) < 1e-12 * max(finals)
     assert m["order_strang"] > 1.8  # the pressure step with Strang and no drag: second order
+
+
+def test_the_pre_run_checks_use_the_law_the_run_uses(tmp_path, monkeypatch, capsys):
+    """The law (2.14) acts whatever drag.K says: its overflowing coefficients are refused up front (exit 2),
+    named by its own key, as the constant K's are (they were skipped when drag.K was 0)."""
+    from dustysph import cli
+
+    monkeypatch.chdir(tmp_path)
+    sets = ["drag.law=quadratic", "drag.scheme=backward_euler", "drag.K=0", "drag.cd=1e300", "drag.grain_radius=1e-10"]
+    argv = ["run", str(CASES / "dustybox.yaml"), "--out", "out", "--no-progress"]
+    rc = cli.main(argv + [a for s in sets for a in ("--set", s)])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.startswith("error: drag.cd: = 1e+300 makes the drag coefficients (3.3) overflow")
+    assert err.count("\n") == 1 and not (tmp_path / "out").exists()

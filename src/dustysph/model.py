@@ -61,6 +61,11 @@ class DragModel:
     cd: float = 1.0
     grain_radius: float = 1.0
 
+    @property
+    def active(self) -> bool:
+        """Whether the drag acts at all: a constant K of 0 does nothing; the law (2.14) always acts."""
+        return not (self.K == 0.0 and self.law == "constant")
+
 
 @dataclass(frozen=True)
 class ViscosityModel:
@@ -275,18 +280,16 @@ class Model:
         """s_aj of (3.3) for the pairs: with the constant K, or for the law (2.14) at |dv| = 1
         (K_aj = rho_g theta_d cd / grain_radius; the sweeps multiply by the relative speed)."""
         d = self.drag
+        s = drag.s_coefficients(pairs, 1.0 if d.law == "quadratic" else d.K, gas.rhohat, dust.rhohat, self.h,
+                                self.dim, d.eta2, fast=d.fast, kernel_name=d.kernel, out=self.pool.take(len(pairs)))
         if d.law == "quadratic":
-            s = drag.s_coefficients(pairs, 1.0, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
-                                    kernel_name=d.kernel, out=self.pool.take(len(pairs)))
             s *= (gas.rhohat / gas.theta)[pairs.i] * dust.theta[pairs.j] * (d.cd / d.grain_radius)
-            return s
-        return drag.s_coefficients(pairs, d.K, gas.rhohat, dust.rhohat, self.h, self.dim, d.eta2, fast=d.fast,
-                                   kernel_name=d.kernel, out=self.pool.take(len(pairs)))
+        return s
 
     def implicit_drag(self, gas: Phase, dust: Phase, v_g, v_d, dt: float, step: int = 0):
         """Velocities after drag alone over dt, with coefficients from (gas, dust) (3.3)."""
         d = self.drag
-        if d is None or (d.K == 0.0 and d.law == "constant") or not dust.n or not gas.n:
+        if d is None or not d.active or not dust.n or not gas.n:
             return v_g, v_d
         pairs = self.gas_dust_pairs(gas.x, dust.x)
         if d.order == "colour":  # colour groups: the sweep in that order, on d.threads threads

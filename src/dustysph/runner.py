@@ -216,7 +216,7 @@ def _check_interactions(setup) -> int:
     model, state = setup.model, setup.state
     d = model.drag
     n_pairs = 0
-    if d is not None and d.K > 0.0 and state.gas.n and state.dust.n:
+    if d is not None and d.active and state.gas.n and state.dust.n:
         pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
         if not len(pairs):
             raise CaseError("kernel.h_factor", f"no gas-dust pair lies within the kernel support 2h = "
@@ -227,13 +227,13 @@ def _check_interactions(setup) -> int:
             raise CaseError("drag.eta2", f"is 0 while gas particle {pairs.i[p]} and dust particle {pairs.j[p]} "
                                          f"coincide (x = {where}), so (3.3) divides by zero;"
                                          " use drag.eta2 > 0 (or layout.interleave: staggered)")
-        s = drag.s_coefficients(pairs, d.K, state.gas.rhohat, state.dust.rhohat, model.h, model.dim, d.eta2,
-                                fast=d.fast, kernel_name=d.kernel)
-        with np.errstate(all="ignore"):
+        with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
+            s = model.drag_coefficients(state.gas, state.dust, pairs)
             beta = setup.dt * (state.gas.m[pairs.i] + state.dust.m[pairs.j]) * s * pairs.r**2
         if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):
-            raise CaseError("drag.K", f"= {d.K:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
-                                      f"{np.nanmax(s):.3g}, dt (m_a + m_j) s_aj r^2 = {np.nanmax(beta):.3g})")
+            key, value = ("drag.K", d.K) if d.law == "constant" else ("drag.cd", d.cd)
+            raise CaseError(key, f"= {value:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
+                                 f"{np.nanmax(s):.3g}, dt (m_a + m_j) s_aj r^2 = {np.nanmax(beta):.3g})")
         n_pairs = len(pairs)
         unknowns = (state.gas.n + state.dust.n) * model.dim
         if d.scheme == "exact" and unknowns > drag.DENSE_EXACT_MAX:
