@@ -58,7 +58,6 @@ from .pairs import PairList
 
 SCHEMES = ("explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact")
 PAIRWISE = {"backward_euler": 0, "two_stage": 1, "exponential": 2}
-LAWS = ("constant", "quadratic")
 QUADRATIC_BE = 3  # the code of backward Euler with the drag law (2.14) in the pair sweeps
 LAW_SCHEMES = {"constant": SCHEMES, "quadratic": ("explicit", "backward_euler")}  # the schemes each law supports
 NO_CHI = np.zeros(0)  # "no reconstruction" for the compiled sweeps (an empty array: one compiled signature)

@@ -50,11 +50,6 @@ class Domain:
     def length(self) -> np.ndarray:
         return self.hi - self.lo
 
-    @property
-    def wall_axes(self) -> list[int]:
-        """The axes that are not periodic (the axes walls act on, when a case has walls)."""
-        return [int(a) for a in np.flatnonzero(~self.periodic)]
-
     def pair_box(self, radius: float) -> Box | None:
         """The box of the pair search (``pairs.Box``), or None when no axis is periodic.
 
