@@ -210,7 +210,7 @@ def summarise(frame: pd.DataFrame, cfg: dict) -> tuple[dict, pd.DataFrame, pd.Da
                                    **({k: row[k] for k in ("method", "dt", "steps", "pair_updates",
                                                            "seconds", "error")} if row else {"method": "none"})})
         for label, g in f.groupby("method", sort=False):
-            slug = label.replace(" ", "_").replace("-", "_")
+            slug = _slug(label)
             orders = {kind: fitted_order(g["dt"].to_numpy(), g[col].to_numpy(), g["b_max"].to_numpy())
                       for kind, col in (("total", "error"), ("time", "error_time"), ("split", "error_split"))}
             for kind, value in orders.items():
@@ -257,6 +257,7 @@ def _reasons(m: dict) -> None:
 
 
 def _slug(label: str) -> str:
+    """A method's label as it stands in metric names ("two-stage x2 colour" -> two_stage_x2_colour)."""
     return label.replace(" ", "_").replace("-", "_")
 
 
@@ -360,7 +361,7 @@ def wave_study(cfg: dict, out: Path) -> dict:
         m[f"cheapest_dt_{tag(tol)}_courant"] = row["courant"] if row else None
     m["error_floor_linear_theory"] = float(frame.loc[~frame["diverged"], "error"].min())
     for label, g in frame.groupby("method", sort=False):
-        slug = label.replace(" ", "_").replace("-", "_")
+        slug = _slug(label)
         m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
         ok = g.loc[~g["diverged"], "error"]  # the whole error, SPH discretisation included (its floor)
         m[f"{slug}_error_linear_theory_min"] = float(ok.min()) if len(ok) else float("nan")
