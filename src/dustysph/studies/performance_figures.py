@@ -67,7 +67,7 @@ def work_precision(out: Path) -> None:
         n_div = int(f["diverged"].sum())
         axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
         axes[1].set_title("against pair updates (open: colour or symmetric order)", loc="right")
-        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=5)  # not over the data
+        base.figure_legend(fig, axes[1], ncol=5)  # not over the data
         base.save_figure(fig, paths.figure_file(f"work_precision_{scene}", out))
 
     # time-stepping against pair-splitting error
@@ -85,7 +85,7 @@ def work_precision(out: Path) -> None:
         ax.set_title(scene)
         ax.set_xlabel("dt")
     np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
-    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
+    base.figure_legend(fig, np.atleast_1d(axes)[0], ncol=3)
     base.save_figure(fig, paths.figure_file("work_precision_split", out))
 
     wave_path = paths.table_file("work_precision_wave", out)
@@ -101,7 +101,7 @@ def work_precision(out: Path) -> None:
         axes[0].set_ylabel("max velocity error / wave amplitude")
         axes[0].set_title(f"{w['scene'].iloc[0]}: against a fine-dt run (faint: against linear theory)")
         axes[1].set_title("error against drag pair updates")
-        fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncol=3)  # not over the data
+        base.figure_legend(fig, axes[1], ncol=3)  # not over the data
         base.save_figure(fig, paths.figure_file(f"work_precision_{w['scene'].iloc[0]}", out))
 
 
@@ -183,7 +183,7 @@ def sweeps(out: Path) -> None:
         ax.set_xlabel("sweeps n")
     # one line (two ran past the left edge): Δv_n after n sweeps over Δv_0 before, at infinite drag
     np.atleast_1d(axes)[0].set_ylabel("|Δv_n| / |Δv_0| at infinite drag")
-    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center", ncol=6)
+    base.figure_legend(fig, np.atleast_1d(axes)[0], ncol=6)
     base.save_figure(fig, paths.figure_file("sweeps_orders", out))
 
 

@@ -649,7 +649,7 @@ def figures(cfg: dict, out: Path) -> None:
     ax.set_xlabel("x (length)")
     ax.set_ylabel("−dρ_g/dx (mass/length²)")
     ax.set_title(f"Gas density gradient at t = {d.t.iloc[0]:.3f}")
-    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=1)
+    base.figure_legend(fig, ax, ncol=1)
     base.save_figure(fig, figs / "sedimentation_gradient.svg")
 
     # The walls: largest gas speed of the dust-free atmosphere.

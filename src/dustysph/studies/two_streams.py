@@ -234,7 +234,7 @@ def figure(runs: Path, out: Path, config: dict) -> None:
                 if row == 1:
                     ax.set_xlabel("x")
             axes[row][0].set_ylabel("velocity v")
-        fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
+        base.figure_legend(fig, axes[0][0], ncol=3)
         base.save_figure(fig, paths.figure_file(f"two_streams_K{K}", out))
 
 
