@@ -66,8 +66,8 @@ def metrics_of(decl: dict, measured: dict) -> dict:
                 raise KeyError(f"{decl['name']}: the scene's metrics of run {run} have no '{key}'")
             name = metric_name(run, key)
             m[name] = fom[key]
-            if f"{key}__unmeasured" in fom:
-                base.unmeasured(m, name, fom[f"{key}__unmeasured"])
+            if key + base.UNMEASURED in fom:
+                base.unmeasured(m, name, fom[key + base.UNMEASURED])
     return m
 
 
@@ -131,8 +131,7 @@ def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
 
 def run_study(decl: dict, out: Path) -> None:
     measured, cases = measure(decl)
-    names = {metric_name(r, m) for r in decl["runs"] for m in decl["metrics"]}
-    base.write_metrics(out, decl["name"], metrics_of(decl, measured), names)
+    base.write_metrics(out, decl["name"], metrics_of(decl, measured), metric_names(decl))
     if "table" in decl:
         base.write_csv(paths.table_file(f"{decl['name']}_runs", out), table_of(decl, measured, cases))
     for name in sorted(decl.get("figures", {})):
