@@ -136,18 +136,15 @@ def compute(decl: dict, out: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
 
 def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
     """The metrics recomputed from the reads' reruns under ``variation`` (their robustness_<study>.json)."""
-    reads = decl["config"]["reads"]
-    rerun = {s: base.read_json(paths.metrics_file(f"robustness_{s}", out)) for s in reads}
-    metrics, m = {}, {}
-    for s in reads:
-        tail = f"@{variation}"
-        metrics[s] = {k[len(s) + 1:].replace(tail, "", 1): v for k, v in rerun[s].items()
-                      if k.startswith(s + ".") and k.endswith((tail, tail + base.UNMEASURED))}
-    from . import scene
+    from . import scene, variations
 
+    reads = decl["config"]["reads"]
+    metrics = {s: variations.under(s, base.read_json(paths.metrics_file(f"robustness_{s}", out)), variation)
+               for s in reads}
+    names = scene.declared_metrics()
     for s in reads:  # a study not rerun under this variation: its metrics unmeasured, and what they enter
         if not metrics[s]:
-            metrics[s] = {k: None for k in scene.declared_metrics()[s]}
+            metrics[s] = {k: None for k in names[s]}
     m, _, _ = compute_from(decl, metrics)
     return m
 

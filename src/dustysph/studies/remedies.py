@@ -212,8 +212,10 @@ def dims_part(cfg: dict, out: Path, vary: dict | None = None, variation: str = "
     decl = load_declaration(paths.ROOT / cfg["declaration"])
     paper = base.read_json(paths.metrics_file(decl["name"], out))
     if vary:
-        rerun = base.read_json(paths.metrics_file(f"robustness_{decl['name']}", out))
-        paper = {k: rerun.get(f"{decl['name']}.{k}@{variation}") for k in paper}
+        from . import variations
+
+        paper = variations.under(decl["name"], base.read_json(paths.metrics_file(f"robustness_{decl['name']}", out)),
+                                 variation)
     m, rows = {}, []
     for label, spec in cfg["runs"].items():
         run, extra = spec["run"], spec["set"]
@@ -223,7 +225,7 @@ def dims_part(cfg: dict, out: Path, vary: dict | None = None, variation: str = "
         fom = case.scene.metrics(case, setup, result.frames)
         m[f"dims_{label}_damping"] = fom["damping_rate_rel_error"]
         m[f"dims_{label}_phase"] = fom["phase_speed_rel_error"]
-        m[f"dims_{label}_damping_paper"] = paper[f"{run}__damping_rate_rel_error"]
+        m[f"dims_{label}_damping_paper"] = paper.get(f"{run}__damping_rate_rel_error")  # None: not rerun
         m[f"dims_{label}_h_over_c_ts"] = fom["h_over_c_ts"]
         rows.append({"run": label, "dim": case["domain.dim"], "direction": case["scene.direction"],
                      "n_per_side": case["gas.n"], "h_over_dx": case["kernel.h_factor"], "K": case["drag.K"],
@@ -293,7 +295,12 @@ def figures(m: dict, damping: pd.DataFrame, order: pd.DataFrame, curves: dict, c
 
 
 def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
-    cfg = _declaration()["config"]
+    return {"remedies": metric_names(_declaration())}
+
+
+def metric_names(decl: dict) -> set[str]:
+    """The names the declaration's metrics file holds (its config: the runs of each part)."""
+    cfg = decl["config"]
     d, o, p, q = cfg["damping"], cfg["order"], cfg["pulse"], cfg["quadratic"]
     ks = [_k(K) for K in d["K"]]
     names = base.declare("damping_{c}_{k}", "phase_{c}_{k}", "b_{c}_{k}", c=list(d["configurations"]), k=ks)
@@ -314,7 +321,7 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
                              "relative_velocity_continuum_final"))
     names |= base.declare("dims_{r}_{k}", r=list(cfg["dims"]["runs"]), k=("damping", "phase", "damping_paper",
                                                                            "h_over_c_ts"))
-    return {"remedies": names}
+    return names
 
 
 PARTS = ("damping", "order", "pulse", "quadratic", "dims")
@@ -336,7 +343,7 @@ def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
             m.update(pulse_part(cfg["pulse"], vary))
         else:
             m.update(globals()[f"{part}_part"](cfg[part], vary)[0])
-    for name in declared_metrics()["remedies"] - set(m):
+    for name in metric_names(decl) - set(m):
         base.unmeasured(m, name, f"not rerun under {variation} (the parts it reruns: {', '.join(parts)})")
     return m
 
@@ -351,7 +358,7 @@ def run_study(decl: dict, out: Path) -> None:
     m.update(pulse_part(cfg["pulse"]))
     m.update(mq)
     m.update(md)
-    base.write_metrics(out, "remedies", m, declared_metrics()["remedies"])
+    base.write_metrics(out, "remedies", m, metric_names(decl))
     base.write_csv(paths.table_file("remedies_damping", out), damping)
     base.write_csv(paths.table_file("remedies_order", out), order)
     base.write_csv(paths.table_file("remedies_quadratic", out), quadratic)

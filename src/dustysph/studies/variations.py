@@ -119,6 +119,14 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     return {f"robustness_{name}": names(d, config) for name, d in declarations().items() if "robustness" in d}
 
 
+def under(study: str, rerun: dict, variation: str) -> dict:
+    """A study's own metrics (and their ``__unmeasured`` reasons) under one variation, from the
+    ``robustness_<study>.json`` it wrote (``rerun``): ``<study>.<key>@<variation>`` as ``<key>``."""
+    tail = f"@{variation}"
+    return {k[len(study) + 1:].replace(tail, "", 1): v for k, v in rerun.items()
+            if k.startswith(study + ".") and k.endswith((tail, tail + base.UNMEASURED))}
+
+
 def run_variation(decl: dict, variation: str, out: Path, large: bool) -> dict:
     """One variation's part: ``<name>.<key>@<variation>`` for every metric of the study."""
     rob = spec(decl)
