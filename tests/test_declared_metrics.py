@@ -80,7 +80,7 @@ def test_every_claim_resolves_against_the_declarations(declared, row):
         check_ref(declared, ref, f"claim '{row['id']}' (note)")
     rob = row["robustness"]  # every row states its robustness (claims.CLAIM_SCHEMA)
     if "none" not in rob:
-        for v in rob["variations"]:
+        for v in cl.row_variations(row):  # the robustness variations and the scanned values
             for what, ref in cl._refs(row, v).items():
                 check_ref(declared, ref, f"claim '{row['id']}' ({what} under {v})")
         for axis, levels in rob.get("convergence", {}).items():

@@ -46,9 +46,10 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: "On cubic lattices with the dust at the half diagonal the summed rate is within 0.7 % of 1 for h/Δx between 1 and 2 (SPEC); 1 % tells s from 1 (a factor 2) by far."
-  counterfactual:
-    choice: "(3.3) without the factor s"
-    ours: dimensions.summed_rate_without_s_2d
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: factor_s
+      choice: "(3.3) without the factor s"
+      ours: dimensions.summed_rate_without_s_2d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
   robustness:
     from: robustness_dimensions
@@ -65,9 +66,10 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: "As in 2D: within 0.7 % of 1 on the staggered lattice (SPEC); without s the rate is a third."
-  counterfactual:
-    choice: "(3.3) without the factor s"
-    ours: dimensions.summed_rate_without_s_3d
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: factor_s
+      choice: "(3.3) without the factor s"
+      ours: dimensions.summed_rate_without_s_3d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
   robustness:
     from: robustness_dimensions
@@ -100,11 +102,13 @@
   compare: rel
   tolerance: 0.02
   tolerance_why: "At rest the same lattices relax within 0.6 % of the continuum in every dimension; 2 % adds the jittered runs' spread of the fitted rate."
-  counterfactual:
-    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
-    ours: dimensions.streaming_rate_worst_double_hump
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.kernel
+      choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+      ours: dimensions.streaming_rate_worst_double_hump
   model:
     name: "the lattice summed rate averaged over the dust's offsets along the flow"
+    inputs: computed
     statement: "Streaming phases sample every relative arrangement; the average over offsets of the lattice summed rate of (3.3) predicts the slower decay."
     predicts: dimensions.streaming_model_paper_2d
     compare: rel
@@ -234,16 +238,17 @@
   section: two-streams-kernels
   statement: "The streaming phases of Fig. 1 relax at the rate the same drag gives phases nearly at rest (the same scheme, dt and lattices), with the paper's kernel."
   paper: {value: null, text: "Section 5, Fig. 1: the streams relax to the common velocity; the paper does not compare the rate with the continuum's"}
-  reference: theory
-  theory: two_streams_kernels.rest_paper__decay_rate_over_continuum
+  reference: run   # was theory: the value is another of our runs (phases at rest), not a theory
+  run: two_streams_kernels.rest_paper__decay_rate_over_continuum
   ours: two_streams_kernels.stream_paper__decay_rate_over_continuum
   compare: rel
   tolerance: 0.02
   tolerance_why: "Both runs share backward Euler's time error (two sweeps of b/2, b = 0.12, relax a coupled mode at 2 ln(1 + b/2)/b = 0.97 of the exact rate): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
-  counterfactual:
-    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
-    ours: two_streams_kernels.stream_dh__decay_rate_over_continuum
-    theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.kernel
+      choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+      ours: two_streams_kernels.stream_dh__decay_rate_over_continuum
+      theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
   note: "The 1D finding of the issue: after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
   checked_in: "rule study_two_streams_kernels; tests/test_dimensions.py::test_streaming_phases_decay_more_slowly_with_the_papers_kernel"
   robustness:

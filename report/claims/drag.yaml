@@ -38,9 +38,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "Three printed decimals (±0.0005) plus 0.001 for the unstated set-up (lattice ends, dust mass)."
-  counterfactual:
-    choice: "η = 0 (no r²/(r² + η²) clipping of the drag)"
-    ours: table1.A_eta0_K0p1[1]
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.eta2
+      choice: "η = 0 (no r²/(r² + η²) clipping of the drag)"
+      ours: table1.A_eta0_K0p1[1]
   note: "Our A follows our exact SPH solution to {{ m.table1.A_vs_exact_sph_max_small_K | fmt(2) }} for K ≤ 0.1 (claim table1-two-stage-accuracy), so the difference from the paper is that of the exact solutions (table1-exact). η = 0, the one cause that can be tested, moves A from {{ m.table1.A_K0p1[1] | fmt(4) }} to {{ m.table1.A_eta0_K0p1[1] | fmt(4) }}, less than half the way to the paper's value."
   robustness:
     from: robustness_drag
@@ -56,9 +57,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "The same 0.0015 as for one entry, for every entry."
-  counterfactual:
-    choice: "η = 0"
-    ours: table1.column_A_eta0_max_dev
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.eta2
+      choice: "η = 0"
+      ours: table1.column_A_eta0_max_dev
   where: table1.column_A_max_dev_where
   robustness:
     from: robustness_drag
@@ -74,9 +76,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "Three printed decimals (±0.0005) plus 0.001 for the unstated set-up."
-  counterfactual:
-    choice: "each of the two sweeps advances the full dt (drag.sweep_dt = full)"
-    ours: table1.B_full_K0p1[1]
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.sweep_dt
+      choice: "each of the two sweeps advances the full dt (drag.sweep_dt = full)"
+      ours: table1.B_full_K0p1[1]
   note: "Each sweep advancing the full dt brings B from {{ m.table1.B_K0p1[1] | fmt(3) }} to {{ m.table1.B_full_K0p1[1] | fmt(3) }}, within {{ m.table1.column_B_full_max_dev | fmt(2) }} of every entry of the paper's column, but not within the table's precision."
   robustness:
     from: robustness_drag
@@ -92,9 +95,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "The same 0.0015 as for one entry, for every entry."
-  counterfactual:
-    choice: "each of the two sweeps advances the full dt"
-    ours: table1.column_B_full_max_dev
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.sweep_dt
+      choice: "each of the two sweeps advances the full dt"
+      ours: table1.column_B_full_max_dev
   where: table1.column_B_max_dev_where
   robustness:
     from: robustness_drag
@@ -110,9 +114,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "Three printed decimals plus 0.001, as for every entry."
-  counterfactual:
-    choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
-    ours: table1.A_intrinsic_K0p1[4]
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: scene.dust_mass
+      choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
+      ours: table1.A_intrinsic_K0p1[4]
   robustness:
     from: robustness_drag
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
@@ -127,9 +132,10 @@
   compare: abs
   tolerance: 0.0015
   tolerance_why: "Three printed decimals plus 0.001, as for every entry."
-  counterfactual:
-    choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
-    ours: table1.A_intrinsic_K1[2]
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: scene.dust_mass
+      choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
+      ours: table1.A_intrinsic_K1[2]
   robustness:
     from: robustness_drag
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
@@ -155,6 +161,7 @@
   paper: {value: 50, text: "an error which is a factor 50 smaller than the BE scheme"}
   reference: theory
   theory: table1.theory_error_ratio_K0p01
+  theory_from: {formula: "the amplification factors (4.4) and (4.6) of two sweeps of b/2 against e^(−b), at b = K dt/ρ̂_d"}
   ours: table1.error_ratio_K0p01
   compare: rel
   tolerance: 0.05
@@ -232,6 +239,8 @@
   tolerance: 0
   tolerance_why: "'Much higher accuracy' is read as at most half BE's error, at every K; (4.4) against (4.6) give a factor 50 for one isolated pair at small b."
   counterfactual:
+    kind: unstated
+    changes: drag.order
     choice: "pairs taken nearest first (drag.order = distance)"
     ours: two_streams.ts_over_be_error_max_cf
   note: "In the gas-major order the two-stage error at K = 1000 is {{ m.two_streams.K1000_ts_over_be_error | fmt(3) }} times BE's. The cause is the pair splitting, not (4.4) turning negative: the largest pair b of one sweep is {{ m.two_streams.K1000_pair_b_max_per_sweep | fmt(3) }}, below 2.5; taking the pairs nearest first the ratio is {{ m.two_streams.K1000_ts_over_be_error_cf | fmt(2) }}."

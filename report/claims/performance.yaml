@@ -20,6 +20,7 @@
   paper: {value: null, text: "(not in the paper) forward Euler on dv/dt = −A v is stable iff dt λ ≤ 2 for every eigenvalue λ of A"}
   reference: theory
   theory: stability.two_streams_K1000_dtK_theory_sph
+  theory_from: {computed: "2/λ_max of the SPH drag matrix at the initial positions, in units of 1/K (no time stepping)"}
   ours: stability.two_streams_K1000_dtK_measured
   compare: rel
   tolerance: 0.003
@@ -35,6 +36,7 @@
   paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference between the dust and gas fluids is reduced by a factor close to 10"}
   reference: theory
   theory: sweeps.nn_theory_reduction_two_sweeps
+  theory_from: {formula: "the nearest-neighbour chain's reduction after two sweeps, 1/f² with f the one-sweep factor of the particles' masses"}
   ours: sweeps.nearest_gas_major_sweeps2_reduction
   compare: rel
   tolerance: 1.0e-6
@@ -50,10 +52,12 @@
   paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference ... is reduced by a factor close to 10"}
   reference: paper
   ours: sweeps.real_gas_major_sweeps2_reduction
-  compare: at_least
+  compare: abs
   tolerance: 1.5
-  tolerance_why: "'Close to 10' as 'sufficiently rapid convergence': at least 8.5, which the nearest-neighbour chain's exact 9 meets; more is better, not a failure."
+  tolerance_why: "'Close to 10': within 1.5 of it, which the nearest-neighbour chain's exact 9 meets. (Was at_least 8.5, 'more is better'; a one-sided compare cannot judge the paper's 'close to 10', so it is two-sided until the row is regraded.)"
   counterfactual:
+    kind: unstated
+    changes: drag.order
     choice: "pairs taken nearest first (drag.order = distance)"
     ours: sweeps.real_distance_sweeps2_reduction
   note: "In gas-major (and dust-major) order each particle meets its far neighbours on one side last and passes the difference along the chain."
@@ -72,6 +76,8 @@
   tolerance: 0.01
   tolerance_why: "'Satisfactory' is read as invisible in the paper's velocity plots: 1 % of the velocity range is about the width of a plotted symbol."
   counterfactual:
+    kind: unstated
+    changes: drag.order
     choice: "pairs taken nearest first (drag.order = distance)"
     ours: sweeps.two_stage_two_sweeps_error_max_over_scenes_cf
   note: "The largest error is the first step at K = 1000 (λ_max dt ≈ 12) in the {{ m.sweeps.two_stage_two_sweeps_worst_scene }} scene; by the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}, but the criterion is every step."
@@ -86,6 +92,7 @@
   paper: {value: null, text: "(4.4): y1 = y0 (1 − 0.4b)/(1 + 0.3b)², stated for small b; the paper does not discuss b > 2.5"}
   reference: theory
   theory: stability.two_stage_sign_change_b_theory
+  theory_from: {formula: "the root b = 2.5 of the numerator 1 − 0.4b of (4.4)"}
   ours: stability.two_stage_sign_change_b_measured
   compare: rel
   tolerance: 1.0e-5

@@ -29,6 +29,7 @@
   tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode."
   model:
     name: "the reconstructed operator's damping times Strang's drift (b/2) coth(b/2)"
+    inputs: computed
     statement: "A split step carries the phases' relative drift at (b/2) coth(b/2) of the exact one (theory.drag.strang_drift_factor, b = dt/t_s); the damping of the strongly coupled wave is proportional to it."
     predicts: remedies.model_remedies_k30
     compare: abs
@@ -50,11 +51,13 @@
   compare: abs
   tolerance: 0.03
   tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode."
-  counterfactual:
-    choice: "dt/2 (dt c/h = 0.15)"
-    ours: remedies.damping_remedies_dt_half_k100
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: time.courant
+      choice: "dt/2 (dt c/h = 0.15)"
+      ours: remedies.damping_remedies_dt_half_k100
   model:
     name: "the reconstructed operator's damping times Strang's drift (b/2) coth(b/2)"
+    inputs: computed
     statement: "At b = dt/t_s = 0.94 the Strang split carries the relative drift at (b/2) coth(b/2) = 1.07 of the exact one: a time-step error, second order, that the reconstruction does not touch."
     predicts: remedies.model_remedies_k100
     compare: abs
@@ -173,11 +176,13 @@
   compare: rel
   tolerance: 0.02
   tolerance_why: "The constant-K streaming claim's bar (streaming-drag-paper-kernel): 0.6 % at rest plus the spread of the fitted rate."
-  counterfactual:
-    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
-    ours: remedies.quad_d3_stream_dh_decay_over_continuum
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.kernel
+      choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+      ours: remedies.quad_d3_stream_dh_decay_over_continuum
   model:
     name: "the lattice summed rate averaged over the dust's offsets along the flow"
+    inputs: computed
     statement: "Streaming phases sample every arrangement of the particles, with (2.14) as with a constant K: the offset-averaged summed rate of (3.3) predicts the slower decay."
     predicts: dimensions.streaming_model_paper_3d
     compare: rel
@@ -201,9 +206,10 @@
   compare: rel
   tolerance: 0.02
   tolerance_why: "As for the constant-K two streams (two-streams-kernel): backward Euler's error at b ≤ 0.12 shared with the continuum comparison, 2 % for how the pair sums change as the particles slide."
-  counterfactual:
-    choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
-    ours: remedies.quad_two_streams_dh_decay_over_continuum
+  evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.kernel
+      choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
+      ours: remedies.quad_two_streams_dh_decay_over_continuum
   note: "After 15 steps Δv = {{ m.remedies.quad_two_streams_paper_relative_velocity_final | fmt(3) }} against the continuum's {{ m.remedies.quad_two_streams_paper_relative_velocity_continuum_final | fmt(3) }} (double hump {{ m.remedies.quad_two_streams_dh_relative_velocity_final | fmt(3) }}); momentum drift {{ m.remedies.quad_two_streams_paper_momentum_drift | fmt(2) }}."
   checked_in: "rule study_remedies"
   robustness:
@@ -220,9 +226,10 @@
   compare: abs
   tolerance: 0.03
   tolerance_why: "The 1D goal of the over-damping remedy, carried to 2D."
-  counterfactual:
-    choice: "dt/2 (dt c/h = 0.15)"
-    ours: remedies.dims_d2_axis_k30_dt_half_damping
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: time.courant
+      choice: "dt/2 (dt c/h = 0.15)"
+      ours: remedies.dims_d2_axis_k30_dt_half_damping
   note: "The paper's scheme {{ m.remedies.dims_d2_axis_k30_damping_paper | fmt(3) }}; the diagonal wave {{ m.remedies.dims_d2_diagonal_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d2_diagonal_k30_damping | fmt(2) }}; 3D (12 per side) {{ m.remedies.dims_d3_axis_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d3_axis_k30_damping | fmt(3) }}; 1D at 32 per wavelength {{ m.remedies.dims_d1_axis_k30_damping_paper | fmt(3) }} → {{ m.remedies.dims_d1_axis_k30_damping | fmt(2) }}. At k h = 0.39 the reconstruction's second-order residual stays."
   checked_in: "rule study_remedies"
   robustness:

@@ -39,13 +39,15 @@
   paper: {value: 1.0, text: "The relative velocity is close to the theoretical value of 1.0"}
   reference: theory
   theory: sedimentation.kynch_delta_v
+  theory_from: {formula: "(7.6) with the layer's θ̂_d and ρ_g of (7.8) at its centre"}
   ours: sedimentation.rest_delta_v
   compare: rel
   tolerance: 0.02
   tolerance_why: "From rest the relative velocity relaxes as 1 − e^(−t/τ), τ = ρ̂_d/K = 0.1, which still leaves 1.3 % at t = 0.433; 'close to' is read as that plus 0.7 % for the particle scatter."
-  counterfactual:
-    choice: "η² = 1e-6 h² instead of 0.001 h² (the r²/(r² + η²) clipping of (2.17) nearly removed)"
-    ours: sedimentation.rest_eta_small_delta_v
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.eta2
+      choice: "η² = 1e-6 h² instead of 0.001 h² (the r²/(r² + η²) clipping of (2.17) nearly removed)"
+      ours: sedimentation.rest_eta_small_delta_v
   note: "The excess is the η clipping (the mean drag sum of a dust particle passing the gas lattice is 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K); with η² = 1e-6 h² ΔV is {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} % from (7.6), the relaxation deficit plus the thinning of the layer, just outside the 2 %."
   robustness:
     from: robustness_sedimentation
@@ -59,14 +61,16 @@
   paper: {value: null, text: "the issue's target; the paper says 'close to 1.0'"}
   reference: theory
   theory: sedimentation.equilibrium_delta_v_76_late
+  theory_from: {measured: "(7.6) with the run's θ_d and SPH ρ_g at the dust particles, mean over t > 0.22"}
   ours: sedimentation.equilibrium_delta_v_late
   compare: rel
   tolerance: 0.01
   tolerance_why: "The target set for the suite: the drag balance (7.6) is what the terminal state solves, so a consistent discretisation should meet it to the particle scatter."
-  counterfactual:
-    choice: "η² = 1e-6 h²"
-    ours: sedimentation.equilibrium_eta_small_delta_v_late
-    theory: sedimentation.equilibrium_eta_small_delta_v_76_late
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: drag.eta2
+      choice: "η² = 1e-6 h²"
+      ours: sedimentation.equilibrium_eta_small_delta_v_late
+      theory: sedimentation.equilibrium_eta_small_delta_v_76_late
   note: "Missed by the η clipping of (2.17): bias 1/<S> = {{ m.sedimentation.eta_bias_sph | fmt(4) }}, computed from the gas lattice."
   robustness:
     from: robustness_sedimentation
@@ -80,12 +84,14 @@
   paper: {value: null, text: "the gas velocity ... is close to zero; although small, larger than predicted by a few percentages"}
   reference: theory
   theory: sedimentation.rest_v_gas_710
+  theory_from: {measured: "(7.10) with the run's θ_d and ρ_g at the gas particles in the layer"}
   ours: sedimentation.rest_v_gas_layer
   compare: abs
   tolerance: 0.001
   tolerance_why: "(7.10) itself is 0.001: 'predicted' is read as within its own size; anything larger is an order of magnitude the formula does not contain."
   model:
     name: "quasi-static compressible gas column (scenes.sedimentation.quasi_static_gas_flux)"
+    inputs: measured
     statement: "Keeping every gas column in the balance (7.7) as the layer falls gives the gas flux of a compressible gas; (7.10) neglects the compressibility."
     predicts: sedimentation.rest_v_gas_quasi_static
     compare: abs
@@ -104,12 +110,14 @@
   paper: {value: null, text: "this is due to the initial state not being in exact equilibrium"}
   reference: theory
   theory: sedimentation.equilibrium_quasi_static_v_gas_710
+  theory_from: {measured: "(7.10) with the run's θ_d and ρ_g at the gas particles in the layer"}
   ours: sedimentation.equilibrium_quasi_static_v_gas_layer
   compare: abs
   tolerance: 0.001
   tolerance_why: "As for sed-gas-velocity: within the size of (7.10) itself."
   model:
     name: "quasi-static compressible gas column"
+    inputs: measured
     statement: "The compressible column predicts the gas velocity of the equilibrium start, so the excess is not a start-up effect: the paper's stated cause is contradicted."
     predicts: sedimentation.equilibrium_quasi_static_v_gas_quasi_static
     compare: abs
@@ -158,6 +166,7 @@
   paper: {value: null, text: "in agreement with the approximate theory: front fan of width 2ΔVθ̂t, rear kinematic shock"}
   reference: theory
   theory: sedimentation.rest_rear_constant_dv
+  theory_from: {formula: "(7.12) with constant ΔV (7.6) for the top-hat layer, its rear at the run's kinematic time"}
   ours: sedimentation.rest_rear
   compare: abs
   tolerance: 0.03
@@ -175,12 +184,14 @@
   paper: {value: null, text: "(the paper ran continuity; this is the same claim for the other density option)"}
   reference: theory
   theory: sedimentation.rest_summation_rear_constant_dv
+  theory_from: {formula: "(7.12) with constant ΔV (7.6) for the top-hat layer, its rear at the run's kinematic time"}
   ours: sedimentation.rest_summation_rear
   compare: abs
   tolerance: 0.03
   tolerance_why: "As for continuity: an eighth of the separation of the two theories' rears."
   model:
     name: "constant-K Kynch theory (front shock, rear fan; Godunov)"
+    inputs: computed
     statement: "With summation the edge particles start with partial kernel sums, so intermediate θ_d exist, and with constant K (ΔV ∝ θ_d) the dilute rear opens into a fan."
     predicts: sedimentation.rest_summation_rear_constant_k
   note: "The summation layer's rear is nearer the constant-K rear, but its top particle keeps a quarter of θ̂_d and does not reach the fan's edge."
@@ -196,14 +207,16 @@
   paper: {value: 0.22, text: "the gradient changes ... to 0.22, compared with the theoretical value of 0.20 deduced from (7.7)"}
   reference: theory
   theory: sedimentation.rest_grad_inside_theory_magnitude
+  theory_from: {measured: "(7.7), −g (ρ̂_g + ρ̂_d)/c², with the run's ρ̂_g and SPH ρ̂_d at the gas inside the layer at t = 0.161"}
   ours: sedimentation.rest_grad_inside_magnitude
   compare: rel
   tolerance: 0.05
   tolerance_why: "The issue's target (the paper itself was 10 % off): the SPH gradient of a smooth density on 12 particles is exact to far better than 1 %, so 5 % leaves room for the layer's own scatter."
-  counterfactual:
-    choice: "start in the terminal state (scene.start = equilibrium, quasi-static gas velocity)"
-    ours: sedimentation.equilibrium_quasi_static_grad_inside_magnitude
-    theory: sedimentation.equilibrium_quasi_static_grad_inside_theory_magnitude
+  evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: scene.start
+      choice: "start in the terminal state (scene.start = equilibrium, quasi-static gas velocity)"
+      ours: sedimentation.equilibrium_quasi_static_grad_inside_magnitude
+      theory: sedimentation.equilibrium_quasi_static_grad_inside_theory_magnitude
   note: "At t = 0.161 the rest start is not in its terminal state: the mixture's momentum balance with the measured accelerations gives the SPH gradient to {{ (100 * m.sedimentation.rest_grad_inside_vs_dynamic) | fmt(2) }} %."
   robustness:
     from: robustness_sedimentation
@@ -217,6 +230,7 @@
   paper: {value: 0.1, text: "the isothermal atmosphere value of 0.1"}
   reference: theory
   theory: sedimentation.rest_grad_outside_theory_magnitude
+  theory_from: {measured: "−g ρ̂_g/c² with the run's ρ̂_g outside the layer at t = 0.161"}
   ours: sedimentation.rest_grad_outside_magnitude
   compare: rel
   tolerance: 0.05

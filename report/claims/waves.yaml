@@ -12,9 +12,10 @@
   compare: rel
   tolerance: 0.001
   tolerance_why: A computed formula against a value printed to three figures (±0.0005 of 0.707).
-  counterfactual:
-    choice: "dust-to-gas mass ratio 1 in the dilute limit θ_d → 0 (the formula c0/√(1 + f))"
-    ours: waves.c_infinite_drag_dilute_mass_ratio_1
+  evidence:   # was the counterfactual: it changes parameters the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: [dust.theta, dust.rho]
+      choice: "dust-to-gas mass ratio 1 in the dilute limit θ_d → 0 (the formula c0/√(1 + f))"
+      ours: waves.c_infinite_drag_dilute_mass_ratio_1
   note: "For the stated θ_g = {{ m.waves.theta_g_stated }} (mass ratio {{ m.waves.mass_ratio_stated | fmt(3) }}) (7.2) gives less than half of 0.707."
   checked_in: tests/test_waves_pulse.py::test_stated_parameters_cannot_give_the_papers_speed
   robustness: {none: "a closed form, (7.2) at the stated parameters: no discretisation and no unstated choice enters"}
@@ -28,9 +29,10 @@
   compare: rel
   tolerance: 0.01
   tolerance_why: The paper's own spread with h/Δx (±1 %).
-  counterfactual:
-    choice: "θ_g = 0.99 (θ_d = 0.01), for which (7.2) rounds to 0.712"
-    ours: waves.pulse_speed_consistent
+  evidence:   # was the counterfactual: it changes a parameter the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: gas.theta
+      choice: "θ_g = 0.99 (θ_d = 0.01), for which (7.2) rounds to 0.712"
+      ours: waves.pulse_speed_consistent
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
@@ -45,6 +47,7 @@
   paper: {value: 0.712, text: "Section 7: SPH 0.712 against theory 0.707, 'K is effectively infinite'"}
   reference: theory
   theory: waves.c_infinite_drag_consistent
+  theory_from: {formula: "(7.2) at θ_g = 0.99, ρ_g = 1, ρ_d = 100"}
   ours: waves.pulse_speed_consistent
   compare: rel
   tolerance: 0.005
@@ -73,6 +76,7 @@
   tolerance_why: The largest relative change of the speed over h/Δx = 1 to 2 against the paper's 1 %, to half a point.
   model:
     name: "linearised SPH equations on the same lattice (no time stepping)"
+    inputs: computed
     statement: >-
       The exact solution of the linearised SPH operator, measured the same way, predicts the spread we measure:
       the M4 lattice error (exact only at h/Δx = 1 and 2) and the over-damping of an unresolved stopping length
@@ -99,6 +103,8 @@
   tolerance: 0.01
   tolerance_why: "The initial state and both lattices are mirror-symmetric about the pulse centre, so the equations give two equal disturbances; 1 % of the amplitude is what Fig. 3 can show."
   counterfactual:
+    kind: unstated
+    changes: drag.order
     choice: "pairs in random order (drag.order = random) instead of gas-major"
     ours: waves.amp_asymmetry_stated_cf
   note: "A Gauss–Seidel sweep in gas-major order treats left and right differently; the speeds of the two halves also differ (consistent parameters: {{ (100 * m.waves.half_pulse_asymmetry_consistent) | fmt(2) }} %)."
@@ -117,9 +123,10 @@
   compare: abs
   tolerance: 0.01
   tolerance_why: "'Together' to the precision of the figure, 1 % of the amplitude; the continuum relative velocity at K = 500 is of order ω t_s ≈ 0.4 % of it."
-  counterfactual:
-    choice: "θ_g = 0.99 (θ_d = 0.01), the parameters of the paper's 0.712"
-    ours: waves.relative_velocity_max_consistent
+  evidence:   # was the counterfactual: it changes a parameter the paper states (src/dustysph/data/choices.yaml), so it cannot explain
+    - changes: gas.theta
+      choice: "θ_g = 0.99 (θ_d = 0.01), the parameters of the paper's 0.712"
+      ours: waves.relative_velocity_max_consistent
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
@@ -132,6 +139,7 @@
   paper: {value: null, text: "Section 7, (7.1): c² = c0² (1 + θ_d ρ_g/(θ_g ρ_d)) when the drag is zero"}
   reference: theory
   theory: waves_dispersion.c_no_drag
+  theory_from: {formula: "(7.1) at the dusty wave's θ_g, ρ_g, ρ_d"}
   ours: waves_dispersion.zero_drag_phase_speed_n64_h1
   compare: rel
   tolerance: 0.01
@@ -148,6 +156,7 @@
   paper: {value: null, text: "Section 7, (7.2): c² = c0²/(θ_g (θ_g + θ_d ρ_d/ρ_g)) when the drag is infinite"}
   reference: theory
   theory: waves_dispersion.c_infinite_drag
+  theory_from: {formula: "(7.2) at the dusty wave's θ_g, ρ_g, ρ_d"}
   ours: waves_dispersion.strong_resolved_phase_speed_n64_h1
   compare: rel
   tolerance: 0.01

@@ -2,44 +2,101 @@
 
 A claims file (``report/claims/*.yaml``) is a YAML list of rows; each row states
 one thing Monaghan (1997) reports, the value our run is judged against (a
-computed theory value, the paper's own number, or zero), the metric we
-measured, and a tolerance with the reason for it. Metrics are flat JSON
-objects written by the studies to ``<metrics_dir>/<study>.json``; a metric
-reference ``"study.key"`` (or ``"study.key[i]"`` for a list) names one entry.
+computed theory value, the paper's own number, zero, a threshold, or another of
+our runs), the metric we measured, and a tolerance with the reason for it.
+Metrics are flat JSON objects written by the studies to
+``<metrics_dir>/<study>.json``; a metric reference ``"study.key"`` (or
+``"study.key[i]"`` for a list) names one entry.
 
 The verdict ladder (first that applies):
 
 - ``reproduced``     ours is within the tolerance of the reference;
+- ``refuted``        it is not, but the row's ``model`` predicts ours within the
+                     model's tolerance while the model's own prediction fails the
+                     claim: the model contradicts the paper's number or cause.
+                     Only an independent model can refute (``inputs: computed``,
+                     computed by the suite without the measured values of the run
+                     it judges); a model fed with measured values of the same run
+                     (``inputs: measured``) is shown and supports nothing;
 - ``explained``      it is not, but the row's ``counterfactual`` (the same
-                     measurement with one named choice changed) is, judged
-                     against the same reference with the same tolerance;
-- ``refuted``        it is not, but the row's ``model`` (an independent model
-                     computed by the suite) predicts ours within the model's
-                     tolerance, while the model's own prediction fails the
-                     claim: the model contradicts the paper's number or cause;
+                     measurement with one choice the paper leaves open changed,
+                     nothing else) is, judged against the same reference with the
+                     same compare and tolerance;
 - ``not reproduced`` everything else, including a metric that could not be
                      measured cleanly (``null``, with its reason under
                      ``<name>__unmeasured``), which is never a pass.
+
+Refuted is judged before explained, so a counterfactual never hides a model that
+refutes; the counterfactual, the model and the row's ``evidence`` are shown
+whenever they exist.
 
 ``compare`` is ``abs`` or ``rel`` (|ours - reference|, over |reference| for
 ``rel``), or ``at_least`` / ``at_most`` (the shortfall below / excess above
 the reference) for one-sided claims. ``reference: zero`` is a zero target: no
 theory metric, error |ours|; ``reference: threshold`` is a number the claim
 itself sets for a qualitative statement ("seriously in error"), justified in
-``tolerance_why``.
+``tolerance_why``. One-sided compares go only with ``zero`` and ``threshold``:
+the paper's number, a theory value or a run is a value to be met from both
+sides, so "≈ 10" is never met by 729. ``reference: theory`` names its source in
+``theory_from`` (one of ``formula``: a closed form at the claim's parameters;
+``computed``: computed by the suite without running the solver, e.g. an
+operator's eigenvalue; ``measured``: a formula evaluated on the run's own
+measured state; each with a text saying what). The theory column is never one of
+our own runs: ``theory_from: {run: ...}`` is refused, and a row that compares two
+of our runs says ``reference: run`` with the other run under ``run``. Where a
+study's metrics file lists ``computed_without_solver`` (its declaration's metrics
+computed without the solver), a ``formula`` or ``computed`` theory must be among
+them.
+
+Counterfactuals and evidence. ``src/dustysph/data/choices.yaml`` is our reading
+of the paper: each choice a run makes is ``unstated`` (the paper leaves it
+open), ``stated`` (a rule or parameter the paper gives) or ``method`` (the
+scheme under test), with the section or equation it rests on. A
+``counterfactual`` says ``kind: unstated`` and ``changes: <choice>``; the loader
+refuses one that changes a stated rule, a method key, a choice the file does not
+list, or a condition the claim's own statement gives (the row's ``conditions:``).
+Reruns that change anything else are the row's ``evidence:`` (a list, each with
+``changes``, ``choice``, ``ours`` and optionally ``theory``): shown with their
+error, never on the ladder.
 
 Robustness (every row has one): a row's ``robustness`` names a metrics file
-(``from``) and the variations (unstated choices, refinement) under which the
+(``from``) and the ``variations`` (unstated choices, refinement) under which the
 measurement was rerun; the value of ``study.key`` under variation ``v`` is
 ``<from>.study.key@v``, and likewise for the theory, counterfactual and model
 metrics of the row (except those the row lists in ``fixed``: closed forms that
-the variations do not change, taken as they are). Each variation is judged with the same ladder; the row is
-``robust`` when every variation gives the row's verdict. ``convergence``
-names three levels (coarse to fine, refinement ratio 2) in dt and in N; the
-observed order is log2(|q1 - q2|/|q2 - q3|); two levels give the change on
-refining (where a third level costs too much, or the value should not move).
-``robustness: {none: why}`` is for a value no choice or refinement enters (a
-closed form, an identity of one pair update): ``robust`` is then ``n/a``.
+the variations do not change, taken as they are). Each variation is judged with
+the same ladder. A variation that leaves ours, and the reference where it is
+varied, bit-identical to the base values "does not enter" the claim and is shown
+so; ``robust`` is true when every variation that enters gives the row's verdict,
+false when one does not, and ``n/a`` when none enters (said in the robustness
+column) or when the row says ``robustness: {none: why}`` (a closed form, an
+identity of one pair update).
+
+Scans and where a verdict holds. ``robustness.scans`` maps a choice (a key of
+the choices file, whose ``symbol`` names it) to the variations that set it to
+each value scanned and the row's own ``base``, e.g.
+``scans: {kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, base: 1.3, h1p5: 1.5,
+h2p0: 2.0}, paper: 1.3}}`` (variation: value, since claims files have string
+keys only; ``paper`` is the paper's value of the choice, where the row states
+it). Each value is judged with the ladder; ``holds_for`` is derived from them:
+empty when the verdict is the same at every value scanned, else the values where
+it holds, e.g. "h/Δx ∈ {1, 2}". A scan's values are conditions, not
+perturbations: a variation is in ``variations`` or in a scan, never both. A row
+reproduced at its own value of a scan and at none of the others rests on that
+choice (such as errors that cancel there): its note says so, and the summary
+counts it as conditional, not robust.
+
+Convergence (the one definition, quoted by the report). ``convergence`` names,
+for dt and for N, the levels q_1 … q_k of the value, coarse to fine, each
+refining by 2. From k ≥ 3 levels the column gives the observed orders
+p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), i = 1 … k − 2, as
+"dt: p = 2.01, 1.99, 2.00 (5 levels)"; an order is asymptotic only over at least
+5 levels, and a claimed order holds only if the last two observed orders meet it
+(``order_holds``); fewer levels are marked "too few for an asymptotic order", and
+differences that change sign are named. ∞ is a finer difference of zero, 0/0 two
+zero differences. For a value that should not move (or where a third level costs
+too much) two levels give the change on refining, "N: Δ = 3.29×10⁻⁶,
+3.3×10⁻⁶ relative (2 levels)".
 
 A row's ``note`` is a Jinja2 template over the metrics (``{{ m.study.key | fmt(3) }}``), so the
 numbers it quotes are read from the files like every other number of the report.
@@ -53,6 +110,9 @@ CLI::
 
 ``--claims`` may also be a directory; its ``*.yaml`` files are read in name
 order. ``--verify`` first checks the chain of digests (``dustysph.chain``).
+The summary line counts the verdicts, and the reproduced claims by
+``reproduced_groups``: robust, fragile, conditional (``holds_for`` not empty),
+and robust n/a.
 """
 
 from __future__ import annotations
@@ -66,6 +126,7 @@ import os
 import re
 import sys
 from dataclasses import astuple, dataclass, fields
+from functools import lru_cache
 from pathlib import Path
 
 import jsonschema
@@ -73,8 +134,14 @@ import jsonschema
 from .config import CaseError, parse_yaml
 from .io import atomic_write_bytes
 
-VERDICTS = ("reproduced", "explained", "refuted", "not reproduced")
+VERDICTS = ("reproduced", "explained", "refuted", "not reproduced")  # the order the report counts them in
+LADDER = ("reproduced", "refuted", "explained", "not reproduced")    # the order they are judged in
 UNMEASURED = "__unmeasured"
+SOLVER_FREE = "computed_without_solver"  # a study's list of its metrics computed without running the solver
+CHOICES_FILE = Path(__file__).resolve().parent / "data" / "choices.yaml"
+CHOICE_KINDS = ("unstated", "stated", "method")
+THEORY_SOURCES = ("formula", "computed", "measured", "run")
+ONE_SIDED = ("at_least", "at_most")
 
 SLUG = r"^[a-z0-9]+(?:[-_][a-z0-9]+)*$"
 _METRIC_REF = re.compile(r"^(?P<study>[A-Za-z0-9_-]+)\.(?P<key>[A-Za-z0-9_.@-]+?)(?P<index>(?:\[-?\d+\])*)$")
@@ -85,7 +152,9 @@ _PATTERN_NAMES = {SLUG: "a slug (lower-case words joined by - or _)",
 _TEXT = {"type": "string", "minLength": 1}
 _REF = {"type": "string", "pattern": _METRIC_REF.pattern}
 _NUMBER = {"type": "number"}
-_LEVELS = {"type": "array", "minItems": 2, "maxItems": 3, "items": {"type": "string", "pattern": SLUG}}
+_VARIATION = {"type": "string", "pattern": SLUG}
+_LEVELS = {"type": "array", "minItems": 2, "maxItems": 12, "items": _VARIATION}
+_CHOICE = _TEXT  # a key of the choices file (checked against it after the schema)
 
 CLAIM_SCHEMA = {
     "type": "object",
@@ -96,14 +165,19 @@ CLAIM_SCHEMA = {
         "id": {"type": "string", "pattern": SLUG},
         "section": {"type": "string", "pattern": SLUG},
         "statement": _TEXT,
+        # the choices the statement itself fixes: no counterfactual may change them
+        "conditions": {"type": "array", "minItems": 1, "uniqueItems": True, "items": _CHOICE},
         "paper": {
             "type": "object",
             "additionalProperties": False,
             "required": ["value", "text"],
             "properties": {"value": {"type": ["number", "null"]}, "text": _TEXT},
         },
-        "reference": {"enum": ["theory", "paper", "zero", "threshold"]},
+        "reference": {"enum": ["theory", "paper", "zero", "threshold", "run"]},
         "theory": _REF,
+        "theory_from": {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
+                        "properties": {k: _TEXT for k in THEORY_SOURCES}},
+        "run": _REF,
         "threshold": _NUMBER,
         "ours": _REF,
         "compare": {"enum": ["abs", "rel", "at_least", "at_most"]},
@@ -112,15 +186,31 @@ CLAIM_SCHEMA = {
         "counterfactual": {
             "type": "object",
             "additionalProperties": False,
-            "required": ["choice", "ours"],
-            "properties": {"choice": _TEXT, "ours": _REF, "theory": _REF},
+            "required": ["kind", "changes", "choice", "ours"],
+            "properties": {"kind": _TEXT, "changes": _CHOICE, "choice": _TEXT, "ours": _REF, "theory": _REF},
+        },
+        "evidence": {
+            "type": "array",
+            "minItems": 1,
+            "items": {
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["changes", "choice", "ours"],
+                "properties": {
+                    "changes": {"oneOf": [_CHOICE, {"type": "array", "minItems": 1, "uniqueItems": True,
+                                                    "items": _CHOICE}]},
+                    "choice": _TEXT, "ours": _REF, "theory": _REF,
+                },
+            },
         },
         "model": {
             "type": "object",
             "additionalProperties": False,
-            "required": ["name", "statement", "predicts"],
+            "required": ["name", "statement", "predicts", "inputs"],
             "properties": {
                 "name": _TEXT, "statement": _TEXT, "predicts": _REF,
+                # computed: by the suite, without the measured values of the run it judges; measured: fed with them
+                "inputs": {"enum": ["computed", "measured"]},
                 "compare": {"enum": ["abs", "rel"]},
                 "tolerance": {"type": "number", "minimum": 0},
                 "tolerance_why": _TEXT,
@@ -131,15 +221,26 @@ CLAIM_SCHEMA = {
             {
                 "type": "object",
                 "additionalProperties": False,
-                "required": ["from", "variations"],
+                "required": ["from"],
                 "properties": {
                     "from": {"type": "string", "pattern": r"^[A-Za-z0-9_-]+$"},
-                    "variations": {"type": "array", "minItems": 1, "uniqueItems": True,
-                                   "items": {"type": "string", "pattern": SLUG}},
+                    "variations": {"type": "array", "minItems": 1, "uniqueItems": True, "items": _VARIATION},
+                    "scans": {"type": "object", "minProperties": 1, "additionalProperties": {
+                        "type": "object",
+                        "additionalProperties": False,
+                        "required": ["at"],
+                        "properties": {
+                            # variation -> the value of the choice it sets ('base': the row's own)
+                            "at": {"type": "object", "minProperties": 2,
+                                   "additionalProperties": {"type": ["number", "string"]}},
+                            "paper": {"type": ["number", "string"]},
+                        },
+                    }},
                     "convergence": {"type": "object", "additionalProperties": False, "minProperties": 1,
                                     "properties": {"dt": _LEVELS, "N": _LEVELS}},
                     # the row's references that are closed forms the variations do not change (taken as they are)
-                    "fixed": {"type": "array", "uniqueItems": True, "items": {"enum": ["theory", "model", "cf_theory"]}},
+                    "fixed": {"type": "array", "uniqueItems": True,
+                              "items": {"enum": ["theory", "run", "model", "cf_theory"]}},
                 },
             },
             {   # a value no unstated choice or refinement enters (a closed form, an identity of one pair)
@@ -153,6 +254,21 @@ CLAIM_SCHEMA = {
         "where": _REF,
         "checked_in": _TEXT,
     },
+}
+
+_CHOICE_ENTRY = {
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["what", "paper"],
+    "properties": {"what": _TEXT, "paper": _TEXT, "symbol": _TEXT,
+                   "keys": {"type": "array", "uniqueItems": True, "items": _TEXT}},
+}
+CHOICES_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["source", *CHOICE_KINDS],
+    "properties": {"source": _TEXT, **{k: {"type": "object", "minProperties": 1,
+                                           "additionalProperties": _CHOICE_ENTRY} for k in CHOICE_KINDS}},
 }
 
 
@@ -169,11 +285,16 @@ class ClaimResult:
     """One claim judged. ``error`` is |ours - reference| (or that over |reference|, or a shortfall).
 
     ``ours`` and ``error`` are None when the metric could not be measured
-    (the reason is in ``note``). The last five fields are the evidence columns
-    of ``results/claims.csv``: ``counterfactual`` ("choice: result"), ``model``
-    ("name: prediction"), ``robustness`` ("variation: verdict; ..."),
-    ``robust`` (every variation gives ``verdict``) and ``convergence``
-    ("dt: p; N: p", observed orders).
+    (the reason is in ``note``). From ``counterfactual`` on, the fields are the
+    evidence columns of ``results/claims.csv``: ``counterfactual`` ("choice:
+    result"), ``model`` ("name: prediction"), ``robustness`` ("variation:
+    verdict; ..." or "does not enter"), ``robust`` (every variation that enters
+    gives ``verdict``; None written "n/a"), ``convergence`` (module docstring),
+    ``target`` (the reference of a zero, threshold or run claim), ``evidence``
+    (reruns that change a stated rule or the method: shown, never on the
+    ladder), ``scans`` (the verdict at each value scanned), ``holds_for`` (where
+    the verdict holds, derived from the scans; empty: at every value scanned) and
+    ``theory_from`` (where the theory value comes from).
     """
 
     id: str
@@ -194,9 +315,13 @@ class ClaimResult:
     counterfactual: str = ""
     model: str = ""
     robustness: str = ""
-    robust: bool | None = True  # None: no variation applies (robustness ``none``), written "n/a"
+    robust: bool | None = True  # None: no variation enters, or robustness ``none``; written "n/a"
     convergence: str = ""
-    target: float | None = None  # the reference of a zero or threshold claim (no theory value is computed)
+    target: float | None = None  # the reference of a zero, threshold or run claim (no theory value is computed)
+    evidence: str = ""
+    scans: str = ""
+    holds_for: str = ""
+    theory_from: str = ""
 
 
 # ---------------------------------------------------------------- files
@@ -264,9 +389,121 @@ def _where(data, path: list, row_name: str) -> tuple[str, str]:
     return row, key
 
 
-def load_claims(path: str | os.PathLike) -> list[dict]:
-    """Read and validate a claims file, or every ``*.yaml`` in a directory (sorted)."""
+# ---------------------------------------------------------------- the paper's choices
+
+@dataclass(frozen=True)
+class Choices:
+    """Our reading of the paper (``data/choices.yaml``): each choice a run makes, by kind."""
+
+    entries: dict  # key -> (kind, entry)
+
+    def kind(self, key: str) -> str | None:
+        """'unstated', 'stated' or 'method'; None for a key the file does not list."""
+        return self.entries[key][0] if key in self.entries else None
+
+    def what(self, key: str) -> str:
+        return self.entries[key][1]["what"]
+
+    def symbol(self, key: str) -> str:
+        """How a scan over the choice is written (its ``symbol``, else the key)."""
+        return self.entries.get(key, (None, {}))[1].get("symbol", key)
+
+
+@lru_cache(maxsize=8)
+def _load_choices(path: str) -> Choices:
+    data = load_yaml(path)
+    validate(data, CHOICES_SCHEMA, path, "choice")
+    entries = {}
+    for kind in CHOICE_KINDS:
+        for key, entry in data[kind].items():
+            if key in entries:
+                raise ClaimsError(f"{path}: choice '{key}' is both {entries[key][0]} and {kind}")
+            entries[key] = (kind, entry)
+    return Choices(entries)
+
+
+def load_choices(path: str | os.PathLike | None = None) -> Choices:
+    """The choices file (default ``data/choices.yaml``), validated; read once per path."""
+    return _load_choices(str(Path(path) if path is not None else CHOICES_FILE))
+
+
+_WHY_NOT = {"stated": "a rule the paper states", "method": "a method key (the scheme under test)"}
+
+
+def _check_row(row: dict, choices: Choices, where: str) -> None:
+    """The rules a row must meet beyond its schema; one line naming the claim and key."""
+    def fail(key, problem):
+        raise ClaimsError(f"{where}: key '{key}': {problem}" if key else f"{where}: {problem}")
+
+    def known(key, at):
+        if choices.kind(key) is None:
+            fail(at, f"'{key}' is not a choice of the paper's choices file ({CHOICES_FILE.name}): "
+                     "add it there, with the section or equation it rests on")
+
+    ref = row["reference"]
+    needed = (("theory", "theory"), ("theory_from", "theory"), ("run", "run"), ("threshold", "threshold"))
+    for key, needs in needed:
+        if ref == needs and key not in row:
+            fail("", f"reference '{ref}' needs key '{key}'")
+    for key, needs in needed:
+        if ref != needs and key in row:
+            fail("", f"key '{key}' needs reference '{needs}'")
+    if ref == "paper" and row["paper"]["value"] is None:
+        fail("", "reference 'paper' needs a number in 'paper.value'")
+    if "theory_from" in row and "run" in row["theory_from"]:
+        fail("theory_from", "the theory column may not be one of our own runs: compare two runs with "
+                            "'reference: run' and key 'run'")
+    if row["compare"] in ONE_SIDED and ref not in ("zero", "threshold"):
+        fail("compare", f"'{row['compare']}' is one-sided, which only a bound the claim sets can be (reference "
+                        f"zero or threshold); the {ref} value is met from both sides: use abs or rel")
+    conditions = row.get("conditions", [])
+    for i, key in enumerate(conditions):
+        known(key, f"conditions[{i}]")
+    if (cf := row.get("counterfactual")) is not None:
+        if cf["kind"] != "unstated":
+            fail("counterfactual.kind", f"'{cf['kind']}': a counterfactual changes a choice the paper leaves open "
+                                        "(kind: unstated); show any other rerun under 'evidence'")
+        key = cf["changes"]
+        known(key, "counterfactual.changes")
+        if choices.kind(key) != "unstated":
+            fail("counterfactual.changes", f"'{key}' is {_WHY_NOT[choices.kind(key)]} ({choices.what(key)}), "
+                                           "not a choice the paper leaves open: show it under 'evidence'")
+        if key in conditions:
+            fail("counterfactual.changes", f"'{key}' is a condition of the claim's own statement (conditions): "
+                                           "show it under 'evidence'")
+    for i, ev in enumerate(row.get("evidence", [])):
+        for key in [ev["changes"]] if isinstance(ev["changes"], str) else ev["changes"]:
+            known(key, f"evidence[{i}].changes")
+    for what, item in (("counterfactual", row.get("counterfactual")), *(
+            (f"evidence[{i}]", ev) for i, ev in enumerate(row.get("evidence", [])))):
+        if item is not None and "theory" in item and ref not in ("theory", "run"):
+            fail(f"{what}.theory", "needs reference 'theory' or 'run'")
+    rob = row["robustness"]
+    if "none" in rob:
+        return
+    if "variations" not in rob and "scans" not in rob:
+        fail("robustness", "needs 'variations' or 'scans' (or 'none' with the reason nothing varies)")
+    varied = set(rob.get("variations", []))
+    for key, scan in rob.get("scans", {}).items():
+        known(key, f"robustness.scans.{key}")
+        at = scan["at"]
+        if "base" not in at:
+            fail(f"robustness.scans.{key}.at", "needs 'base': the row's own value of the choice")
+        for v in at:
+            if not re.match(SLUG, v):
+                fail(f"robustness.scans.{key}.at", f"{v!r} is not {_PATTERN_NAMES[SLUG]}")
+            if v in varied:
+                fail(f"robustness.scans.{key}.at", f"variation '{v}' is also in robustness.variations: a scanned "
+                                                   "value is a condition, not a perturbation")
+        if len({json.dumps(x) for x in at.values()}) != len(at):
+            fail(f"robustness.scans.{key}.at", "two variations give the same value")
+
+
+def load_claims(path: str | os.PathLike, choices: str | os.PathLike | Choices | None = None) -> list[dict]:
+    """Read and validate a claims file, or every ``*.yaml`` in a directory (sorted), against the
+    schema and the paper's choices (``choices``: a file or a loaded :class:`Choices`; default the package's)."""
     path = Path(path)
+    choices = choices if isinstance(choices, Choices) else load_choices(choices)
     files = sorted(path.glob("*.yaml")) if path.is_dir() else [path]
     if not files:
         raise ClaimsError(f"{path}: no claims files (*.yaml) in directory")
@@ -279,16 +516,7 @@ def load_claims(path: str | os.PathLike) -> list[dict]:
             if cid in seen:
                 raise ClaimsError(f"{file}: claim '{cid}': duplicate id (also in {seen[cid]})")
             seen[cid] = file
-            if row["reference"] == "theory" and "theory" not in row:
-                raise ClaimsError(f"{file}: claim '{cid}': reference 'theory' needs key 'theory'")
-            if row["reference"] == "paper" and row["paper"]["value"] is None:
-                raise ClaimsError(f"{file}: claim '{cid}': reference 'paper' needs a number in 'paper.value'")
-            if (row["reference"] == "threshold") != ("threshold" in row):
-                raise ClaimsError(f"{file}: claim '{cid}': reference 'threshold' and key 'threshold' go together")
-            if row["reference"] != "theory" and "theory" in row:
-                raise ClaimsError(f"{file}: claim '{cid}': key 'theory' needs reference 'theory'")
-            if row["reference"] != "theory" and "theory" in row.get("counterfactual", {}):
-                raise ClaimsError(f"{file}: claim '{cid}': key 'counterfactual.theory' needs reference 'theory'")
+            _check_row(row, choices, f"{file}: claim '{cid}'")
         rows += file_rows
     return rows
 
@@ -392,6 +620,11 @@ def _g(x: float) -> str:
     return f"{x:.4g}"
 
 
+def _same(a: float | None, b: float | None) -> bool:
+    """Bit-identical measured values (an unmeasured one is never the same as anything)."""
+    return a is not None and b is not None and float(a).hex() == float(b).hex()
+
+
 def _variant_ref(ref: str, source: str, variation: str) -> str:
     """``study.key[i]`` under a variation: ``<source>.study.key@<variation>[i]``."""
     m = _METRIC_REF.match(ref)
@@ -406,13 +639,21 @@ class _Judged:
     error: float | None
     counterfactual: str
     model: str
+    evidence: str
     reasons: list
 
 
-def _judge(row: dict, metrics, refs: dict) -> _Judged:
-    """The ladder for one configuration; ``refs`` maps 'ours', 'theory', 'cf_ours', 'cf_theory',
-    'model' to the metric references of that configuration."""
-    cid, compare, tol = row["id"], row["compare"], float(row["tolerance"])
+def _changes_text(changes, choices: Choices) -> str:
+    """'drag.eta2, stated by the paper': what an evidence rerun changes, and which kind of choice it is."""
+    keys = [changes] if isinstance(changes, str) else changes
+    kinds = {"unstated": "left open by the paper", "stated": "stated by the paper", "method": "the method"}
+    return "; ".join(f"{k}, {kinds[choices.kind(k)]}" for k in keys)
+
+
+def _judge(row: dict, metrics, refs: dict, choices: Choices) -> _Judged:
+    """The ladder for one configuration; ``refs`` maps 'ours', 'theory' or 'run', 'cf_ours', 'cf_theory',
+    'model' (and, for the base configuration, 'evidence[i]', 'evidence[i].theory') to metric references."""
+    cid, compare, tol, kind = row["id"], row["compare"], float(row["tolerance"]), row["reference"]
     reasons = []
 
     def number(what):
@@ -422,64 +663,105 @@ def _judge(row: dict, metrics, refs: dict) -> _Judged:
             reasons.append(f"{u.ref} unmeasured: {u.reason}")
             return None
 
-    def reference_for(theory_key):
-        if row["reference"] == "zero":
+    def reference(what):
+        if kind == "zero":
             return 0.0
-        if row["reference"] == "threshold":
+        if kind == "threshold":
             return float(row["threshold"])
-        if row["reference"] == "paper":
+        if kind == "paper":
             return float(row["paper"]["value"])
-        return number(theory_key)
+        return number(what)
 
-    ours, ref = number("ours"), reference_for("theory")
-    verdict, error = "not reproduced", None
+    def rerun(item, ours_key, theory_key, label):
+        """(text, within) for a rerun judged like the claim: same reference, compare and tolerance."""
+        value = number(ours_key)
+        ref_value = reference(theory_key) if theory_key in refs else ref
+        if value is None or ref_value is None:
+            return f"{label}: unmeasured", False
+        ok, err = _within(value, ref_value, compare, tol)
+        return f"{label}: {_g(value)} (error {_g(err)}, {'within' if ok else 'outside'} {_g(tol)})", ok
+
+    ours, ref = number("ours"), reference(kind)
+    error, reproduced = None, False
     if ours is not None and ref is not None:
-        ok, error = _within(ours, ref, compare, tol)
-        if ok:
-            verdict = "reproduced"
-    cf_text = model_text = ""
+        reproduced, error = _within(ours, ref, compare, tol)
+    cf_text, cf_recovers = "", False
     if (cf := row.get("counterfactual")) is not None:
-        cf_ours = number("cf_ours")
-        cf_ref = reference_for("cf_theory") if "theory" in cf else ref
-        if cf_ours is None or cf_ref is None:
-            cf_text = f"{cf['choice']}: unmeasured"
-        else:
-            ok, cf_err = _within(cf_ours, cf_ref, compare, tol)
-            cf_text = (f"{cf['choice']}: {_g(cf_ours)} (error {_g(cf_err)}, "
-                       f"{'within' if ok else 'outside'} {_g(tol)})")
-            if ok and verdict == "not reproduced":
-                verdict = "explained"
+        cf_text, cf_recovers = rerun(cf, "cf_ours", "cf_theory", cf["choice"])
+    model_text, model_refutes = "", False
     if (model := row.get("model")) is not None:
-        pred = number("model")
+        pred, independent = number("model"), model["inputs"] == "computed"
         if pred is None or ours is None:
             model_text = f"{model['name']}: unmeasured"
         else:
-            m_cmp, m_tol = model.get("compare", compare if compare in ("abs", "rel") else "abs"), \
-                float(model.get("tolerance", tol))
-            ok, m_err = _within(ours, pred, m_cmp, m_tol)
+            m_cmp = model.get("compare", compare if compare in ("abs", "rel") else "abs")
+            m_tol = float(model.get("tolerance", tol))
+            predicts, _ = _within(ours, pred, m_cmp, m_tol)
             contradicts = ref is not None and not _within(pred, ref, compare, tol)[0]
             model_text = (f"{model['name']}: {_g(pred)} (ours {_g(ours)}, "
-                          f"{'within' if ok else 'outside'} {_g(m_tol)} {m_cmp}"
-                          f"{'' if contradicts else '; does not contradict the reference'})")
-            if ok and contradicts and verdict == "not reproduced":
-                verdict = "refuted"
-    return _Judged(verdict, ours, ref, error, cf_text, model_text, reasons)
+                          f"{'within' if predicts else 'outside'} {_g(m_tol)} {m_cmp}"
+                          f"{'' if contradicts else '; does not contradict the reference'}"
+                          f"{'' if independent else '; fed with measured values of this run: cannot refute'})")
+            model_refutes = predicts and contradicts and independent
+    evidence = []
+    for i, ev in enumerate(row.get("evidence", [])):
+        if f"evidence[{i}]" in refs:  # the base configuration only: evidence is not rerun under the variations
+            text, _ = rerun(ev, f"evidence[{i}]", f"evidence[{i}].theory",
+                            f"{ev['choice']} [{_changes_text(ev['changes'], choices)}: evidence, cannot explain]")
+            evidence.append(text)
+    if reproduced:
+        verdict = "reproduced"
+    elif model_refutes:      # judged before the counterfactual: a counterfactual never hides a refutation
+        verdict = "refuted"
+    elif cf_recovers and ours is not None:
+        verdict = "explained"
+    else:
+        verdict = "not reproduced"
+    return _Judged(verdict, ours, ref, error, cf_text, model_text, "; ".join(evidence), reasons)
 
 
 def _refs(row: dict, variation: str | None = None) -> dict:
+    """The metric references of a row ({what: ref}); under a variation, those of its rerun (the row's
+    ``fixed`` references as they are; the evidence only in the base configuration)."""
     refs = {"ours": row["ours"]}
-    if "theory" in row:
-        refs["theory"] = row["theory"]
+    for key in ("theory", "run"):
+        if key in row:
+            refs[key] = row[key]
     if (cf := row.get("counterfactual")) is not None:
         refs["cf_ours"] = cf["ours"]
         if "theory" in cf:
             refs["cf_theory"] = cf["theory"]
     if (model := row.get("model")) is not None:
         refs["model"] = model["predicts"]
-    if variation is not None:  # the refs named in ``fixed`` are closed forms no variation changes
-        source, fixed = row["robustness"]["from"], row["robustness"].get("fixed", [])
-        refs = {k: v if k in fixed else _variant_ref(v, source, variation) for k, v in refs.items()}
-    return refs
+    if variation is None:
+        for i, ev in enumerate(row.get("evidence", [])):
+            refs[f"evidence[{i}]"] = ev["ours"]
+            if "theory" in ev:
+                refs[f"evidence[{i}].theory"] = ev["theory"]
+        return refs
+    source, fixed = row["robustness"]["from"], row["robustness"].get("fixed", [])
+    return {k: v if k in fixed else _variant_ref(v, source, variation) for k, v in refs.items()}
+
+
+def row_variations(row: dict) -> list[str]:
+    """Every variation a row reads (robustness variations, then scanned values), without 'base'."""
+    rob = row["robustness"]
+    if "none" in rob:
+        return []
+    out = list(rob.get("variations", []))
+    for scan in rob.get("scans", {}).values():
+        out += [v for v in scan["at"] if v != "base" and v not in out]
+    return out
+
+
+def _enters(row: dict, base: _Judged, varied: _Judged) -> bool:
+    """False when the variation leaves ours, and the reference where it is varied, bit-identical."""
+    if not _same(base.ours, varied.ours):
+        return True
+    kind = row["reference"]
+    if kind in ("theory", "run") and kind not in row["robustness"].get("fixed", []):
+        return not _same(base.reference, varied.reference)
+    return False
 
 
 def _label(metrics, source: str, variation: str) -> str:
@@ -491,23 +773,60 @@ def _label(metrics, source: str, variation: str) -> str:
     return variation
 
 
-def _order(values: list) -> str:
-    """Observed order log2(|q1 - q2| / |q2 - q3|) of three levels, coarse to fine; of two, the change."""
-    if any(v is None for v in values):
-        return "unmeasured"
-    if len(values) == 2:  # no order from two levels: how much the finer one moves the value
+# ---------------------------------------------------------------- convergence
+
+MIN_ORDER_LEVELS = 5  # an observed order is asymptotic only over at least this many levels
+
+
+def observed_orders(values: list[float]) -> list[float]:
+    """p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|) of levels q_1 … q_k, coarse to fine (ratio 2).
+
+    ∞ where the finer difference is zero, −∞ where the coarser one is, nan where both are.
+    """
+    d = [a - b for a, b in zip(values, values[1:])]
+    orders = []
+    for coarse, fine in zip(d, d[1:]):
+        if fine == 0.0:
+            orders.append(math.nan if coarse == 0.0 else math.inf)
+        elif coarse == 0.0:
+            orders.append(-math.inf)
+        else:
+            orders.append(math.log2(abs(coarse / fine)))
+    return orders
+
+
+def order_holds(values: list[float], order: float) -> bool:
+    """A claimed order holds only if the last two observed orders meet it: at least
+    ``MIN_ORDER_LEVELS`` levels, coarse to fine at ratio 2, whose last three differences keep one sign."""
+    if len(values) < MIN_ORDER_LEVELS:
+        return False
+    d = [a - b for a, b in zip(values, values[1:])][-3:]
+    if any(x * y < 0 for x, y in zip(d, d[1:])):
+        return False
+    return all(p >= order for p in observed_orders(values)[-2:])  # nan (no change at all) meets nothing
+
+
+def _p(x: float) -> str:
+    return "0/0" if math.isnan(x) else "∞" if x == math.inf else "−∞" if x == -math.inf else f"{x:.2f}"
+
+
+def convergence_text(axis: str, values: list[float]) -> str:
+    """One axis of the convergence column (module docstring): observed orders, or the change of two levels."""
+    k = len(values)
+    if k == 2:
         d = values[1] - values[0]
         if d == 0.0:
-            return "no change on refining"
-        rel = f", {abs(d / values[0]):.2g} relative" if values[0] else ""
-        return f"change {fmt(d)} on refining{rel}"
-    d1, d2 = values[0] - values[1], values[1] - values[2]
-    if d2 == 0.0:
-        return "no change between the finest levels" if d1 else "no change"
-    if d1 == 0.0:
-        return "no change between the coarsest levels"
-    p = math.log2(abs(d1 / d2))
-    return f"{p:.2f}" + ("" if d1 * d2 > 0 else " (differences change sign)")
+            return f"{axis}: Δ = 0 (2 levels)"
+        rel = f", {fmt(abs(d / values[0]), 2)} relative" if values[0] else ""
+        return f"{axis}: Δ = {fmt(d)}{rel} (2 levels)"
+    d = [a - b for a, b in zip(values, values[1:])]
+    notes = [f"{k} levels"]
+    if k < MIN_ORDER_LEVELS:
+        notes.append("too few for an asymptotic order")
+    flips = [i + 1 for i, (x, y) in enumerate(zip(d, d[1:])) if x * y < 0]
+    if flips:
+        notes.append("differences change sign at " + ", ".join(f"p_{i}" for i in flips))
+    return f"{axis}: p = {', '.join(_p(p) for p in observed_orders(values))} ({'; '.join(notes)})"
 
 
 def fmt(x, sig: int = 3) -> str:
@@ -535,10 +854,67 @@ def render_note(text: str, metrics: dict, claim_id: str) -> str:
     return " ".join(out.split())
 
 
-def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
+# ---------------------------------------------------------------- one claim
+
+def _check_theory_source(row: dict, metrics: dict) -> None:
+    """A formula or computed theory must be among the metrics its study computes without the solver,
+    where the study lists them (``computed_without_solver``)."""
+    kind = next(iter(row["theory_from"]))
+    m = _METRIC_REF.match(row["theory"])
+    listed = metrics.get(m["study"], {}).get(SOLVER_FREE) if m else None
+    if kind in ("formula", "computed") and isinstance(listed, list) and m["key"] not in listed:
+        raise MetricError(f"claim '{row['id']}' (theory): theory_from says {kind}, but study '{m['study']}' "
+                          f"does not list '{m['key']}' among its metrics computed without the solver ({SOLVER_FREE})")
+
+
+def _value_text(x) -> str:
+    return f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else str(x)
+
+
+def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, str, list]:
+    """(scans column, holds_for, notes) from the row's scans; each value judged with the ladder."""
+    texts, holds, notes = [], [], []
+    for key, scan in row["robustness"].get("scans", {}).items():
+        symbol, paper = choices.symbol(key), scan.get("paper")
+        judged = []
+        for v, value in scan["at"].items():
+            vj = base if v == "base" else _judge(row, metrics, _refs(row, v), choices)
+            enters = v == "base" or _enters(row, base, vj)
+            judged.append((value, v == "base", vj, enters))
+        if all(isinstance(x[0], (int, float)) for x in judged):
+            judged.sort(key=lambda x: x[0])
+        parts = []
+        for value, own, vj, enters in judged:
+            tags = (["this row's"] if own else []) + (["the paper's"] if paper is not None and value == paper else [])
+            shown = _value_text(value) + (f" ({', '.join(tags)})" if tags else "")
+            result = "does not enter" if not enters else vj.verdict + (
+                f" (error {_g(vj.error)})" if vj.error is not None else "")
+            parts.append(f"{shown}: {result}")
+        paper_note = ("" if paper is None or any(x[0] == paper for x in judged)
+                      else f"; the paper's {symbol} = {_value_text(paper)} is not scanned")
+        texts.append(f"{symbol}: " + "; ".join(parts) + paper_note)
+        same = [x for x in judged if x[2].verdict == base.verdict]
+        if len(same) < len(judged):
+            holds.append(f"{symbol} ∈ {{{', '.join(_value_text(x[0]) for x in same)}}}")
+            if base.verdict == "reproduced":
+                own_value = next(x[0] for x in judged if x[1])
+                others = ", ".join(_value_text(x[0]) for x in judged if x not in same)
+                if len(same) == 1:
+                    whose = " (the paper's)" if paper is not None and own_value == paper else ""
+                    notes.append(f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, not at "
+                                 f"{others}: the agreement rests on that choice (such as errors that cancel there)")
+                else:
+                    notes.append(f"reproduced only at {holds[-1]} of the {symbol} scanned, not at {others}")
+    return " | ".join(texts), "; ".join(holds), notes
+
+
+def evaluate_claim(row: dict, metrics: dict[str, dict], choices: Choices | None = None) -> ClaimResult:
     """Judge one validated claims row against the measured metrics."""
+    choices = choices or load_choices()
     cid = row["id"]
-    j = _judge(row, metrics, _refs(row))
+    if row["reference"] == "theory":
+        _check_theory_source(row, metrics)
+    j = _judge(row, metrics, _refs(row), choices)
     notes = ([render_note(row["note"], metrics, cid)] if "note" in row else []) + j.reasons
     if j.verdict == "refuted":
         notes.append(row["model"]["statement"].strip())
@@ -551,16 +927,26 @@ def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
             notes.append(f"largest at {where}")
     if j.error is not None and not math.isfinite(j.error):
         notes.append("error is not finite")
-    robustness, robust, convergence = "", True, ""
-    if (rob := row.get("robustness")) is not None and "none" in rob:
+    robustness, robust, convergence, scans, holds_for = "", True, "", "", ""
+    rob = row["robustness"]
+    if "none" in rob:
         robustness, robust = "not applicable: " + " ".join(rob["none"].split()), None
-    elif rob is not None:
-        parts = []
-        for v in rob["variations"]:
-            vj = _judge(row, metrics, _refs(row, v))
-            parts.append(f"{_label(metrics, rob['from'], v)}: {vj.verdict}")
-            robust = robust and vj.verdict == j.verdict
+    else:
+        parts, entering = [], []
+        for v in rob.get("variations", []):
+            vj = _judge(row, metrics, _refs(row, v), choices)
+            enters = _enters(row, j, vj)
+            parts.append(f"{_label(metrics, rob['from'], v)}: {vj.verdict if enters else 'does not enter'}")
+            if enters:
+                entering.append(vj.verdict == j.verdict)
+        if not entering:
+            robust = None
+            parts.append("robust n/a: no variation enters" if parts else "robust n/a: no variations, only scans")
+        else:
+            robust = all(entering)
         robustness = "; ".join(parts)
+        scans, holds_for, scan_notes = _scans(row, metrics, j, choices)
+        notes += scan_notes
         orders = []
         for axis, levels in rob.get("convergence", {}).items():
             vals, missing = [], []
@@ -569,11 +955,11 @@ def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
                 try:
                     vals.append(_number(metrics, ref, cid, f"convergence {axis}"))
                 except Unmeasured as u:
-                    vals.append(None)
                     missing.append(f"{_label(metrics, rob['from'], level)}: {u.reason}")
-            orders.append(f"{axis}: {_order(vals)}" + (f" ({'; '.join(missing)})" if missing else ""))
+            orders.append(f"{axis}: unmeasured ({'; '.join(missing)})" if missing else convergence_text(axis, vals))
         convergence = "; ".join(orders)
     paper_value = row["paper"]["value"]
+    theory_from = "; ".join(f"{k}: {' '.join(v.split())}" for k, v in row.get("theory_from", {}).items())
     return ClaimResult(
         id=cid, section=row["section"], statement=row["statement"],
         paper_value=None if paper_value is None else float(paper_value),
@@ -583,26 +969,59 @@ def evaluate_claim(row: dict, metrics: dict[str, dict]) -> ClaimResult:
         tolerance_why=row["tolerance_why"], checked_in=row["checked_in"],
         counterfactual=j.counterfactual, model=j.model, robustness=robustness, robust=robust,
         convergence=convergence,
-        target=j.reference if row["reference"] in ("zero", "threshold") else None,
+        target=j.reference if row["reference"] in ("zero", "threshold", "run") else None,
+        evidence=j.evidence, scans=scans, holds_for=holds_for, theory_from=theory_from,
     )
 
 
-def evaluate(claims: list[dict], metrics_dir: str | os.PathLike | dict) -> list[ClaimResult]:
+def evaluate(claims: list[dict], metrics_dir: str | os.PathLike | dict,
+             choices: Choices | None = None) -> list[ClaimResult]:
     """Judge every claim; ``metrics_dir`` is a directory or an already loaded dict."""
     metrics = metrics_dir if isinstance(metrics_dir, dict) else load_metrics(metrics_dir)
-    return [evaluate_claim(row, metrics) for row in claims]
+    choices = choices or load_choices()
+    return [evaluate_claim(row, metrics, choices) for row in claims]
+
+
+def _robust_flag(robust) -> bool | None:
+    """A ClaimResult's robust field, or the CSV's 'true' / 'false' / 'n/a'."""
+    if robust is None or isinstance(robust, bool):
+        return robust
+    return {"true": True, "false": False}.get(str(robust).strip().lower())
+
+
+def reproduced_groups(results) -> dict[str, int]:
+    """The reproduced claims in groups: conditional (``holds_for`` not empty), else robust, fragile
+    (``robust`` false) or robust n/a. ``results``: ClaimResults, or rows read from claims.csv."""
+    groups = {"robust": 0, "fragile": 0, "conditional": 0, "robust n/a": 0}
+    for r in results:
+        get = r.get if isinstance(r, dict) else lambda k, r=r: getattr(r, k, None)
+        if get("verdict") != "reproduced":
+            continue
+        robust = _robust_flag(get("robust"))
+        group = ("conditional" if get("holds_for") else "robust n/a" if robust is None
+                 else "robust" if robust else "fragile")
+        groups[group] += 1
+    return groups
+
+
+def summary_line(results) -> str:
+    """The CLI's summary: every verdict, and the reproduced ones by ``reproduced_groups``."""
+    counts = {v: sum(r.verdict == v for r in results) for v in VERDICTS}
+    groups = ", ".join(f"{n} {g}" for g, n in reproduced_groups(results).items())
+    return ", ".join(f"{n} {v}" + (f" ({groups})" if v == "reproduced" else "") for v, n in counts.items())
 
 
 def write_claims_csv(results: list[ClaimResult], path: str | os.PathLike) -> None:
     """One row per claim, columns as the :class:`ClaimResult` fields; floats as repr."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow([f.name for f in fields(ClaimResult)])
+    names = [f.name for f in fields(ClaimResult)]
+    writer.writerow(names)
     for r in results:
         row = ["" if v is None else str(v).lower() if isinstance(v, bool)
                else repr(v) if isinstance(v, float) else v for v in astuple(r)]
         if r.robust is None:
-            row[[f.name for f in fields(ClaimResult)].index("robust")] = "n/a"
+            row[names.index("robust")] = "n/a"
         writer.writerow(row)
     write_atomic(path, buf.getvalue())
 
@@ -627,8 +1046,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ClaimsError, OSError) as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2
-    counts = {v: sum(r.verdict == v for r in results) for v in VERDICTS}
-    print(", ".join(f"{n} {v}" for v, n in counts.items()))
+    print(summary_line(results))
     return 0
 
 

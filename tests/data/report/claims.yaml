@@ -1,4 +1,5 @@
-# Fixture claims file: the same format as report/claims.yaml.
+# Fixture claims file: the same format as report/claims/*.yaml. Its metrics (metrics/*.json) are invented
+# for the tests; they are no result of the suite.
 - id: table1-two-stage-k0p1
   section: drag-one-particle
   statement: The two-stage implicit drag reproduces Table I column A for K = 0.1 at t/dt = 3.
@@ -17,6 +18,7 @@
   paper: {value: 0.399, text: "Table I, K = 0.1, t/dt = 3, Exact column: 0.399"}
   reference: theory
   theory: table1.exact_k0p1_step3
+  theory_from: {formula: "(5.1) at t = 3 dt"}
   ours: table1.two_stage_k0p1[1]
   compare: rel
   tolerance: 0.02
@@ -34,8 +36,14 @@
   tolerance: 0.0015
   tolerance_why: Three printed decimals; BE with dt/2 per sweep is deterministic to 1e-4.
   counterfactual:
-    choice: each of the two sweeps uses the full dt instead of dt/2
-    ours: table1.be_full_dt_per_sweep_k0p1_step3
+    kind: unstated
+    changes: layout.gas_placement
+    choice: a gas particle on x = 0 (layout.gas_placement = lattice)
+    ours: table1.be_lattice_k0p1_step3
+  evidence:
+    - changes: drag.sweep_dt
+      choice: each of the two sweeps uses the full dt instead of dt/2
+      ours: table1.be_full_dt_per_sweep_k0p1_step3
   checked_in: tests/test_drag.py::test_table1_backward_euler
   robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
@@ -45,6 +53,7 @@
   paper: {value: 0.707, text: "Sect. 7: theory 0.707, SPH 0.712"}
   reference: theory
   theory: waves.c_theory_infinite_drag_stated
+  theory_from: {formula: "(7.2) at the stated θ_g, ρ_g, ρ_d"}
   ours: waves.c_measured_stated
   compare: rel
   tolerance: 0.02
@@ -62,8 +71,14 @@
   tolerance: 0.01
   tolerance_why: The paper's own ±1 % spread with h/Δx.
   counterfactual:
-    choice: θ_g = 0.5 and ρ_d = 1, the parameters for which (7.2) is 0.707
-    ours: waves.c_measured_paper_parameters
+    kind: unstated
+    changes: layout.interleave
+    choice: the dust on the gas sites (layout.interleave = coincident)
+    ours: waves.c_measured_coincident
+  evidence:
+    - changes: [gas.theta, dust.rho]
+      choice: θ_g = 0.5 and ρ_d = 1, the parameters for which (7.2) is 0.707
+      ours: waves.c_measured_paper_parameters
   checked_in: tests/test_waves.py::test_wave_speed_paper_parameters
   robustness: {none: "a fixture row (the variations are tested in tests/test_claims.py)"}
 
@@ -73,6 +88,7 @@
   paper: {value: 1.0, text: "Fig. 5: relative velocity close to 1.0 at t = 0.433"}
   reference: theory
   theory: layer.delta_v_theory
+  theory_from: {formula: "(7.6) at the layer's parameters"}
   ours: layer.delta_v_t0433
   compare: rel
   tolerance: 0.02
