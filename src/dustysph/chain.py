@@ -77,15 +77,29 @@ def source_digest(package: Path = PACKAGE) -> str:
 
 # ---------------------------------------------------------------- sidecars
 
-def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dict[str, str]) -> Path:
-    """Write ``results/digests/<name>.json``: the digests a study read and wrote, and the solver source.
+def code_digests(files) -> dict[str, str]:
+    """{repository-relative file: SHA-256} of the code a step ran."""
+    from .paths import ROOT
 
-    ``inputs`` and ``outputs`` map paths relative to ``results`` to SHA-256 digests.
+    return {f: sha256_file(ROOT / f) for f in sorted(files)}
+
+
+def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dict[str, str],
+                  code: list[str] | None = None) -> Path:
+    """Write ``results/digests/<name>.json``: the digests a step read and wrote, and of the code it ran.
+
+    ``inputs`` and ``outputs`` map paths relative to ``results`` to SHA-256 digests; ``code`` lists the
+    repository-relative source files the step ran (``dustysph.codebase``; without it, the whole solver
+    source is recorded as one digest).
     """
     from .io import atomic_write_text, git_commit
 
-    doc = {"study": name, "git_commit": git_commit(), "source_sha256": source_digest(),
+    doc = {"study": name, "git_commit": git_commit(),
            "inputs": dict(sorted(inputs.items())), "outputs": dict(sorted(outputs.items()))}
+    if code is None:
+        doc["source_sha256"] = source_digest()
+    else:
+        doc["code"] = code_digests(code)
     path = Path(results) / DIGESTS / f"{name}.json"
     atomic_write_text(path, json.dumps(doc, indent=1, sort_keys=True) + "\n")
     return path
@@ -119,6 +133,22 @@ def check_run(run_dir: Path, source: str | None = None) -> dict:
     return summ
 
 
+def _check_code(sidecar: Path, code) -> None:
+    """Every source file a step ran must be as it is now: else its result is stale."""
+    from .paths import ROOT
+
+    if not isinstance(code, dict):
+        raise ChainError(f"{sidecar}: 'code' must map source files to digests")
+    for rel, digest in code.items():
+        try:
+            now = sha256_file(ROOT / rel)
+        except OSError:
+            now = None
+        if now != digest:
+            raise ChainError(f"{sidecar}: made with another {rel} ({'missing now' if now is None else 'edited since'}): "
+                             "a stale result; rerun the workflow")
+
+
 def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
@@ -138,7 +168,9 @@ def verify(results: str | Path, source: str | None = None) -> dict:
     runs, studies, covered = {}, {}, set()
     for sidecar in sorted((results / DIGESTS).glob("*.json")):
         doc = _load(sidecar)
-        if doc.get("source_sha256") != source:
+        if "code" in doc:
+            _check_code(sidecar, doc["code"])
+        elif doc.get("source_sha256") != source:
             raise ChainError(f"{sidecar}: study made with solver source {_short(doc.get('source_sha256'))}, "
                              f"the solver is now {_short(source)}: a stale result; rerun the workflow")
         for rel in doc.get("inputs", {}):

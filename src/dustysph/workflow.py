@@ -20,15 +20,14 @@ studies that import them list them as their code, :func:`study_code`).
 
 from __future__ import annotations
 
-import functools
 import json
 from collections.abc import Iterator
-from pathlib import Path
 
 import jsonschema
 import yaml
 
 from . import paths
+from .codebase import measure_code, plot_code, study_code  # noqa: F401 (the rules name them here)
 from .paths import variant_name
 
 
@@ -154,20 +153,20 @@ def cases_to_check(config: dict):
     for case, base, variations, where in groups:
         for name, over in variations.items():
             yield case, {**base, **over}, f"{where}.{name}"
-    for name, decl in declarations().items():
-        for key in ("runs", "large_runs"):
-            for run, over in decl.get(key, {}).items():
-                yield decl["case"], over, f"study {name}.{key}.{run}"
+    for name, decl in declarations(config).items():
+        for run, over in decl["runs"].items():
+            yield decl["case"], over, f"study {name}.runs.{run}"
 
 
-def variations_to_check() -> Iterator[tuple[str, dict, dict, str]]:
-    """(case, a run's overrides, a robustness variation, where) for every run a scene study's
+def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict, dict, str]]:
+    """(case, a run's overrides, a robustness variation, where) for every declared run a study's
     ``robustness`` block reruns (``studies.variations``)."""
-    for name, decl in declarations().items():
-        variations = decl.get("robustness", {}).get("variations") if decl["module"] == SCENE_STUDY else None
+    for name, decl in declarations(config).items():
+        variations = decl.get("robustness", {}).get("variations")
         for label, change in (variations.items() if isinstance(variations, dict) else ()):
             for run in decl["robustness"].get("runs", {}).get(label, list(decl["runs"])):
-                yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
+                if run in decl["runs"]:  # a module's part is not a run
+                    yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
 def undefined_variations(config: dict) -> list[str]:
@@ -186,7 +185,7 @@ def check_cases(config: dict) -> str:
     if missing:
         return f"config robustness: variation '{missing[0]}' is not defined"
     try:
-        declarations()
+        declarations(config)
     except ValueError as e:  # a study declaration that does not parse
         return f"study declaration {' '.join(str(e).split())}"
     for case, over, where in cases_to_check(config):
@@ -196,7 +195,7 @@ def check_cases(config: dict) -> str:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     from .studies.variations import VariationError, apply
 
-    for case, over, change, where in variations_to_check():  # resolved against the run, then validated
+    for case, over, change, where in variations_to_check(config):  # resolved against the run, then validated
         try:
             load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in apply(case, over, change).items()})
         except VariationError as e:
@@ -208,136 +207,52 @@ def check_cases(config: dict) -> str:
 
 # -- study declarations -----------------------------------------------------------------------------
 
-_NAME = {"type": "string", "pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}
-_SETS = {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean", "null", "array"]}}
-_VARY = {"oneOf": [  # a value, or a change of the run's resolved value
-    {"type": ["number", "string", "boolean", "null", "array"]},
-    {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
-     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"}}},
-]}
-_ROBUSTNESS = {  # see dustysph.studies.variations
-    "type": "object",
-    "additionalProperties": False,
-    "required": ["variations"],
-    "properties": {
-        "variations": {"oneOf": [
-            {"type": "object", "minProperties": 1, "propertyNames": _NAME,
-             "additionalProperties": {"type": "object", "minProperties": 1, "additionalProperties": _VARY}},
-            {"type": "array", "minItems": 1, "uniqueItems": True, "items": _NAME},
-        ]},
-        "labels": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "string", "minLength": 1}},
-        "runs": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "array", "items": _NAME}},
-        "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "inputs": {"type": "array", "items": {"type": "string"}},
-        "split": {"type": "boolean", "description": "one job per variation (default), or one for all (cheap studies)"},
-        "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
-    },
-}
-DECLARATION_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "required": ["description", "report"],
-    "properties": {
-        "description": {"type": "string", "minLength": 1},
-        "order": {"type": "integer", "description": "where its report sections go among the declared ones (then by name)"},
-        "module": {"type": "string", "pattern": r"^dustysph\.studies\.[a-z0-9_]+$"},
-        "case": {"type": "string"},
-        "inputs": {"type": "array", "items": {"type": "string"}},
-        "runs": {"type": "object", "minProperties": 1, "additionalProperties": _SETS,
-                 "propertyNames": {"pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}},
-        "large_runs": {"type": "object", "additionalProperties": _SETS},
-        "metrics": {"type": "array", "items": _NAME, "minItems": 1},
-        "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
-        "figures": {"type": "object", "additionalProperties": {
-            "type": "object", "additionalProperties": False, "required": ["runs", "series", "ylabel"],
-            "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
-                           "series": {"type": "array", "items": _NAME, "minItems": 1},
-                           "once": {"type": "array", "items": _NAME},
-                           "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
-                           "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
-        "config": {"type": "object"},
-        "priority": {"type": "integer", "description": "Snakemake priority of the study's job (long chains first)"},
-        "outputs": {"type": "object", "additionalProperties": False,
-                    "properties": {"metrics": {"type": "array", "items": _NAME},
-                                   "tables": {"type": "array", "items": _NAME},
-                                   "figures": {"type": "array", "items": _NAME}}},
-        "report": {"type": "array", "minItems": 1, "items": {"type": "object", "required": ["id", "title"]}},
-        "robustness": _ROBUSTNESS,
-    },
-}
 SCENE_STUDY = "dustysph.studies.scene"
+TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
 
 
-def load_declaration(path, large: bool = False) -> dict:
-    """One study declaration, validated, with its outputs filled in; a problem is a one-line ValueError.
-
-    ``large``: the runs of ``large_runs`` (larger resolutions, the workflow's ``--config
-    'studies={large: true}'``) replace the runs of the same label, so every metric keeps its name.
-    """
-    from .config import CaseError, parse_yaml
-
-    path = Path(path)
-    try:
-        doc = parse_yaml(path.read_text(encoding="utf-8"), what=str(path))
-    except CaseError as e:
-        raise ValueError(f"{path}: {e}") from None
-    errors = sorted(jsonschema.Draft202012Validator(DECLARATION_SCHEMA).iter_errors(doc),
-                    key=lambda e: list(map(str, e.absolute_path)))
-    if errors:
-        where = ".".join(map(str, errors[0].absolute_path)) or "(top level)"
-        raise ValueError(f"{path}: {where}: {errors[0].message}")
-    extra = sorted(set(doc.get("large_runs", {})) - set(doc.get("runs", {})))
-    if extra:
-        raise ValueError(f"{path}: large_runs: '{extra[0]}' replaces no run of the same label")
-    if (rob := doc.get("robustness")) is not None:
-        labels = set(rob["variations"])
-        for key in ("labels", "runs", "large_only"):
-            unknown = sorted(set(rob.get(key, [])) - labels)
-            if unknown:
-                raise ValueError(f"{path}: robustness.{key}: '{unknown[0]}' is not one of its variations")
-        for variation, runs in rob.get("runs", {}).items():  # a scene study's runs (another module's: its own)
-            if doc.get("module", SCENE_STUDY) != SCENE_STUDY:
-                continue
-            unknown = sorted(set(runs) - set(doc.get("runs", {})))
-            if unknown:
-                raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' is not one of its runs")
-        if isinstance(rob["variations"], list) and doc.get("module", SCENE_STUDY) == SCENE_STUDY:
-            raise ValueError(f"{path}: robustness.variations: the scene study reruns its runs: give the "
-                             "overrides of each variation (a list of labels is for a study derived from others)")
-    doc = dict(doc, name=path.stem, path=paths.rel(path))
-    if large:
-        doc["runs"] = {run: doc.get("large_runs", {}).get(run, over) for run, over in doc.get("runs", {}).items()}
-    doc.setdefault("module", SCENE_STUDY)
-    doc.setdefault("inputs", [])
-    out = dict(doc.get("outputs", {}))
-    if doc["module"] == SCENE_STUDY:
-        for key in ("case", "runs", "metrics"):
-            if key not in doc:
-                raise ValueError(f"{path}: the scene study needs '{key}'")
-        out = {"metrics": [path.stem], "tables": [f"{path.stem}_runs"] if "table" in doc else [],
-               "figures": sorted(doc.get("figures", {}))}
-    out.setdefault("metrics", [path.stem])
-    out.setdefault("tables", [])
-    out.setdefault("figures", [])
-    doc["outputs"] = out
-    return doc
+def study_overrides(config: dict) -> dict[str, dict]:
+    """{study: its --config overrides}: every top-level config key that names a study."""
+    return {k: v for k, v in (config or {}).items() if k not in TOP_LEVEL and isinstance(v, dict)}
 
 
-def declarations(folder=None) -> dict[str, dict]:
-    """Every study declaration (``workflow/studies/*.yaml``), by name, in name order."""
-    folder = paths.STUDY_DECLARATIONS if folder is None else Path(folder)
-    return {p.stem: load_declaration(p) for p in sorted(Path(folder).glob("*.yaml"))}
+def declarations(config: dict | None = None, folder=None) -> dict[str, dict]:
+    """Every study declaration (``workflow/studies/*.yaml``), by name, with the config's overrides and
+    its ``studies.large`` switch."""
+    from .studies import declaration
+
+    config = config or {}
+    large = bool(config.get("studies", {}).get("large", False))
+    return declaration.declarations(folder, large, study_overrides(config))
+
+
+def load_declaration(path, large: bool = False, config: dict | None = None) -> dict:
+    from .studies import declaration
+
+    return declaration.load(path, large, config)
+
+
+def case_files(decl: dict) -> list[str]:
+    from .studies.declaration import case_files as files
+
+    return files(decl)
+
+
+def study_params(config: dict, name: str) -> str:
+    """A study's --config overrides as the JSON its steps take (``{}`` for none)."""
+    return json.dumps(study_overrides(config).get(name, {}), sort_keys=True, separators=(",", ":"))
 
 
 def declared_files(decl: dict) -> dict[str, list[str]]:
-    """The files a declared study writes, as the rules name them: metrics, tables, figures (.svg and .csv)."""
-    out = decl["outputs"]
-    return {"metrics": [paths.rel(paths.metrics_file(m)) for m in out["metrics"]],
-            "tables": [paths.rel(paths.table_file(t)) for t in out["tables"]],
-            "figures": [paths.rel(paths.figure_file(f, ext=e)) for f in out["figures"] for e in ("svg", "csv")],
-            "code": [paths.rel(Path("src", *decl["module"].split(".")).with_suffix(".py"))],
-            "digest": [paths.rel(paths.digest_file(decl["name"]))],
-            "log": [paths.rel(paths.log_file(f"study_{decl['name']}"))]}
+    """The files a study writes, as the rules name them: metrics, tables, figures (.svg and .csv),
+    its digest, log and benchmark record."""
+    name = decl["name"]
+    return {"metrics": [paths.rel(paths.metrics_file(name))],
+            "tables": [paths.rel(paths.table_file(t)) for t in decl["tables"]],
+            "figures": [paths.rel(paths.figure_file(f, ext=e)) for f in sorted(decl["figures"]) for e in ("svg", "csv")],
+            "digest": paths.rel(paths.digest_file(f"study_{name}")),
+            "log": paths.rel(paths.log_file(f"study_{name}")),
+            "benchmark": paths.rel(paths.benchmark_file(f"study_{name}"))}
 
 
 def every_core(workflow) -> int:
@@ -350,55 +265,3 @@ def every_core(workflow) -> int:
     except Exception:  # snakemake's WorkflowError: no --cores given
         return 1
 
-
-# -- the code a rule runs ---------------------------------------------------------------------------
-
-@functools.lru_cache(maxsize=None)
-def _imported_files(path: Path) -> frozenset[Path]:
-    """The dustysph modules one file imports (at the top or inside functions), as files."""
-    import ast
-
-    package_root = paths.ROOT / "src"
-    here = path.resolve().relative_to(package_root).with_suffix("").parts  # ("dustysph", "studies", "x")
-    found = set()
-
-    def add(dotted: tuple[str, ...]) -> None:
-        for candidate in (package_root.joinpath(*dotted).with_suffix(".py"), package_root.joinpath(*dotted, "__init__.py")):
-            if candidate.is_file():
-                found.add(candidate)
-                return
-
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Import):
-            for alias in node.names:
-                if alias.name.split(".")[0] == "dustysph":
-                    add(tuple(alias.name.split(".")))
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                module = here[:-node.level] + (tuple(node.module.split(".")) if node.module else ())
-            elif node.module and node.module.split(".")[0] == "dustysph":
-                module = tuple(node.module.split("."))
-            else:
-                continue
-            add(module)
-            for alias in node.names:  # `from . import base`: the names may be modules too
-                add(module + (alias.name,))
-    return frozenset(found)
-
-
-def study_code(*files) -> list[str]:
-    """The given files and every dustysph module they import, transitively, as the rules name them.
-
-    A study rule lists this as its code, so that an edit to a shared helper (``studies/base.py``,
-    ``studies/frozen.py``, ``workflow.py``...) makes every result that ran it stale; the solver's own
-    modules are in every rule already (``SOLVER``) and come along here too.
-    """
-    todo = [(paths.ROOT / f).resolve() for f in files]
-    seen: set[Path] = set()
-    while todo:
-        path = todo.pop()
-        if path in seen:
-            continue
-        seen.add(path)
-        todo += sorted(_imported_files(path) - seen)
-    return sorted(paths.rel(p) for p in seen)

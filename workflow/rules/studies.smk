@@ -1,66 +1,105 @@
-# Declared studies: one rule per study declaration, workflow/studies/<name>.yaml (read by
-# dustysph.workflow.declarations).  A declaration names the module that runs it (the generic
-# scene study by default), the case and runs, the files it writes and the report sections it
-# brings, so a new study - a new scene's - adds a declaration and changes no rule.
-# `snakemake --config 'studies={large: true}'` runs each declaration's large_runs (larger resolutions)
-# in place of the runs of the same label (workflow/config/studies.yaml).
+# Every study is a declaration (workflow/studies/<name>.yaml, dustysph.studies.declaration); its rules
+# are generated here, the same four for every study:
+#
+#   study_<name>              its measurement: results/metrics/<name>.json and its tables
+#   robustness_<name>_<v>     the same measurement under one robustness variation (or all, for cheap studies)
+#   robustness_<name>         the variations joined: results/metrics/robustness_<name>.json
+#   figures_<name>            its figures, from its metrics and tables alone (dustysph.plots)
+#
+# A rule's code is the code it runs (dustysph.codebase): the measurement rules list the engine, the
+# study's measurement module and the scenes of its cases with what they import; the figure rules list
+# the plotting modules.  So an edit replans what it can change and nothing else.
+# `snakemake --config 'studies={large: true}'` runs each declaration's large_runs (larger resolutions);
+# `--config '<name>={...}'` overrides a study's parameters (its `config:`).
 
-DECLARED = wf.declarations()
-REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's section
+DECLARED = wf.declarations(config)
+LARGE = "--large" if config["studies"]["large"] else ""
+REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's sections
 
 for _name, _decl in DECLARED.items():
     _files = wf.declared_files(_decl)
+    _params = wf.study_params(config, _name)
+    _code = wf.measure_code(_decl)
+    _cases = wf.case_files(_decl)
+    _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
+    _res = _decl.get("resources", {})
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
 
     rule:
         name:
             f"study_{_name}"
         input:
-            SOLVER,
-            _decl["inputs"],
-            [_decl["case"]] if "case" in _decl else [],
+            _cases,
+            _inputs,
             declaration=_decl["path"],
-            code=wf.study_code(*_files["code"]),
+            code=_code,
         output:
             _files["metrics"],
-            [report_table(t, "study", "Declared studies") for t in _files["tables"]],
-            figure_outputs(_decl["outputs"]["figures"], "study", "Declared studies"),
+            [report_table(t, "study", _decl["description"][:60]) for t in _files["tables"]],
             digest=_files["digest"],
         params:
-            module=_decl["module"],
-            large="--large" if config["studies"]["large"] else "",
+            config=_params,
+            large=LARGE,
         priority: _decl.get("priority", 0)
         conda:
             "../envs/dustysph.yaml"
         log:
             _files["log"],
-        threads: 1
+        benchmark:
+            _files["benchmark"]
+        threads: wf.every_core(workflow) if _res.get("exclusive") else 1
         resources:
-            mem_mb=800,
-            runtime=10,
+            mem_mb=_res.get("mem_mb", 800),
+            runtime=_res.get("runtime", 10),
         shell:
-            "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-            " python -m {params.module} --declaration {input.declaration} {params.large} --out results > {log} 2>&1"
+            "python -m dustysph.studies measure --declaration {input.declaration} --config {params.config:q}"
+            " {params.large} --out results > {log} 2>&1"
 
-    # The study's robustness (its `robustness:` block, dustysph.studies.variations): its measurement
-    # rerun under each variation, one job per variation so that the cores share them, then joined
-    # into results/metrics/robustness_<name>.json for the claims' robustness and convergence columns.
+    if _decl["figures"]:
+
+        rule:
+            name:
+                f"figures_{_name}"
+            input:
+                _files["metrics"],
+                _files["tables"],
+                declaration=_decl["path"],
+                code=wf.plot_code(_decl),
+            output:
+                figure_outputs(sorted(_decl["figures"]), "study", _decl["description"][:60]),
+                digest=str(paths.digest_file(f"figures_{_name}")),
+            params:
+                config=_params,
+                large=LARGE,
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                str(paths.log_file(f"figures_{_name}")),
+            threads: 1
+            resources:
+                mem_mb=500,
+                runtime=5,
+            shell:
+                "python -m dustysph.plots --declaration {input.declaration} --config {params.config:q}"
+                " {params.large} --out results > {log} 2>&1"
+
+    # Its robustness (its `robustness:` block, dustysph.studies.variations): the measurement rerun under
+    # each variation, one job per variation so that the cores share them, then joined.
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
-        _rob_code = wf.study_code(*_files["code"], "src/dustysph/studies/variations.py")
-        REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
-
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
+        _rob_inputs = [str(paths.metrics_file(f"robustness_{i}")) for i in _decl["inputs"]] + \
+            [DECLARED[i]["path"] for i in _decl["inputs"]]
+        REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
 
         rule:
             name:
                 f"robustness_{_name}_variation"
             input:
-                SOLVER,
-                _decl["robustness"].get("inputs", []),
-                [_decl["case"]] if "case" in _decl else [],
+                _cases,
+                _rob_inputs,
                 declaration=_decl["path"],
-                code=_rob_code,
+                code=_code,
             output:
                 part=str(paths.robustness_part(_name, "{variation}")) if _split
                 else [str(paths.robustness_part(_name, v)) for v in _variations],
@@ -68,7 +107,8 @@ for _name, _decl in DECLARED.items():
             wildcard_constraints:
                 variation="|".join(_variations),
             params:
-                large="--large" if config["studies"]["large"] else "",
+                config=_params,
+                large=LARGE,
                 variation=(lambda wc: wc.variation) if _split else "all",
             priority: _decl["robustness"].get("priority", 0)
             conda:
@@ -77,12 +117,11 @@ for _name, _decl in DECLARED.items():
                 str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
             threads: 1
             resources:
-                mem_mb=800,
-                runtime=10,
+                mem_mb=_res.get("mem_mb", 800),
+                runtime=_res.get("runtime", 10),
             shell:
-                "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads}"
-                " python -m dustysph.studies.variations run --declaration {input.declaration}"
-                " --variation {params.variation} {params.large} --out results > {log} 2>&1"
+                "python -m dustysph.studies vary --declaration {input.declaration} --variation {params.variation}"
+                " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         rule:
             name:
@@ -90,12 +129,13 @@ for _name, _decl in DECLARED.items():
             input:
                 [str(paths.robustness_part(_name, v)) for v in _variations],
                 declaration=_decl["path"],
-                code=_rob_code,
+                code=_code,
             output:
                 metrics=str(paths.metrics_file(f"robustness_{_name}")),
                 digest=str(paths.digest_file(f"robustness_{_name}")),
             params:
-                large="--large" if config["studies"]["large"] else "",
+                config=_params,
+                large=LARGE,
             conda:
                 "../envs/dustysph.yaml"
             log:
@@ -105,5 +145,5 @@ for _name, _decl in DECLARED.items():
                 mem_mb=500,
                 runtime=2,
             shell:
-                "python -m dustysph.studies.variations merge --declaration {input.declaration} {params.large}"
-                " --out results > {log} 2>&1"
+                "python -m dustysph.studies merge --declaration {input.declaration} --config {params.config:q}"
+                " {params.large} --out results > {log} 2>&1"

@@ -4,7 +4,7 @@ description: >-
   checked by snakemake.utils.validate when the Snakefile is parsed.  The cases the variants run
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
-additionalProperties: false
+additionalProperties: {type: object, description: "a study's parameters (its declaration's config:), checked against the declaration"}
 required: [drag, waves, sedimentation, performance, robustness, studies]
 
 $defs:

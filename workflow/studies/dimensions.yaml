@@ -3,23 +3,20 @@
 # studies (dustybox, dustywave_dims, layer_2d) and computes the lattice summed rates by theory code.
 order: 5                 # its report section's place among the declared studies
 description: "The factor s of (3.3), the drag kernels' summed rates, angular momentum, and the 1D checks repeated in 2D and 3D."
-module: dustysph.studies.dimensions
-inputs: [results/metrics/dustybox.json, results/metrics/dustywave_dims.json, results/metrics/layer_2d.json]
-outputs:
-  metrics: [dimensions]
-  tables: [dimensions_summed_rate, dimensions_checks]
-  figures: [dimensions_summed_rate]
+measure: dustysph.studies.dimensions
+plots: dustysph.plots.dimensions
+inputs: [dustybox, dustywave_dims, layer_2d]
+tables: [dimensions_summed_rate, dimensions_checks]
+figures:
+  dimensions_summed_rate: {}
 robustness:
   # Recomputed from the reruns of the studies it reads (their robustness blocks); a study that does not
   # define a variation leaves what it enters unmeasured under it. A second in all: one job.
   split: false
   variations: [order_random, h_plus, dt_half, dt_double, n_double, n_double_all]
-  inputs: [results/metrics/robustness_dustybox.json, results/metrics/robustness_dustywave_dims.json,
-           results/metrics/robustness_layer_2d.json]
   labels: {order_random: "order=random", h_plus: "h/Δx+0.1", dt_half: "dt/2", dt_double: "2dt", n_double: "2N per side",
            n_double_all: "2N per side (every run)"}
 config:
-  reads: [dustybox, dustywave_dims, layer_2d]
   # Each check: a quantity measured in 1D, 2D and 3D with the tolerance of its 1D claim. "within": holds
   # when the worst run is within the tolerance of the target; "beyond": when every run is beyond it.
   checks:

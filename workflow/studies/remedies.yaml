@@ -7,12 +7,12 @@
 order: 6                 # its report section's place among the declared studies
 priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The remedies beyond the paper: midpoint reconstruction, Strang coupling, the symmetric sweep and the drag law (2.14), each on the test where the paper's scheme fails."
-module: dustysph.studies.remedies
-inputs: [results/metrics/dustywave_dims.json]
-outputs:
-  metrics: [remedies]
-  tables: [remedies_damping, remedies_order, remedies_quadratic, remedies_dims]
-  figures: [remedies_damping, remedies_order, remedies_quadratic]
+measure: dustysph.studies.remedies
+plots: dustysph.plots.remedies
+cases: [cases/dustywave.yaml, cases/waves.yaml, cases/dustybox.yaml, cases/two_streams.yaml]
+inputs: [dustywave_dims]
+tables: [remedies_damping, remedies_order, remedies_quadratic, remedies_quadratic_curves, remedies_dims]
+figures: {remedies_damping: {}, remedies_order: {}, remedies_quadratic: {}}
 robustness:
   # Each part rerun with the variation on top of every run it makes (runs: the parts a variation
   # reruns). The pair order is varied only in the drag law's runs: elsewhere the order is the remedy.
@@ -28,7 +28,6 @@ robustness:
     dt_half: [damping, pulse, quadratic]
     n_double: [damping]
     order_random: [quadratic]
-  inputs: [results/metrics/robustness_dustywave_dims.json]
   labels: {h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N", order_random: "order=random"}
 config:
   damping:
@@ -87,7 +86,7 @@ config:
         two_streams_dh: {drag.kernel: double_hump}
   dims:
     # The K = 30 waves of the 2D/3D study with both remedies (its own runs' overrides, read from it).
-    declaration: workflow/studies/dustywave_dims.yaml
+    study: dustywave_dims
     runs:
       d1_axis_k30: {run: d1_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}
       d2_axis_k30: {run: d2_axis_k30, set: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}}

@@ -1,46 +1,23 @@
-"""Shared plumbing of the studies: in-process runs, atomic outputs, figures at print size, declared
-metrics, digests.
+"""Shared plumbing of the studies: in-process runs, and (from ``dustysph.records``) what they read and
+write, each recorded for the chain of digests.
 
-Every file a study writes through :func:`write_metrics`, :func:`write_csv`
-or :func:`save_figure`, and every run output it reads through
-:func:`read_summary` or :func:`read_particles`, is recorded with its
-SHA-256; :func:`seal` then writes the study's sidecar
-``results/digests/<name>.json`` (``dustysph.chain``), which the claims and
-report steps verify.
-
-Metrics files hold flat JSON objects.  A value that could not be measured
-cleanly is ``null``, with its reason as a string under ``<name>__unmeasured``
-(:func:`unmeasured`); never NaN or Infinity.  Each study declares the names it
-writes (``declared_metrics(config)`` in its module); :func:`write_metrics`
-refuses a file whose names differ from the declaration, so a renamed metric
-fails the study that renamed it, and ``tests/test_declared_metrics.py``
-resolves every claim and every number in the report's text against the
-declarations without running anything.
+The runs: :func:`load` a case with overrides, :func:`run` it in memory.  The rest
+(:func:`write_metrics`, :func:`read_json`, :func:`seal`, ...) is ``dustysph.records``, re-exported
+here for the studies.
 """
 
 from __future__ import annotations
 
-import csv
-import io
-import itertools
 import json
-import math
 from pathlib import Path
 
-import numpy as np
 import yaml
 
-from .. import chain, paths
 from ..config import apply_override, read_case_file, validate
-from ..io import atomic_write_bytes
-from ..paths import PAPER_DATA
+from ..records import (UNMEASURED, declare, paper, read_bytes, read_json, read_particles,  # noqa: F401 (re-exported)
+                       read_summary, seal, study_main, unmeasured, write_bytes, write_csv, write_json,
+                       write_metrics)
 from ..runner import simulate
-
-UNMEASURED = "__unmeasured"
-
-# What this process read and wrote: {path: sha256}, recorded for the study's sidecar.
-_READ: dict[Path, str] = {}
-_WROTE: dict[Path, str] = {}
 
 
 def load(case_path, overrides: dict | None = None):
@@ -58,218 +35,33 @@ def run(case_path, overrides: dict | None = None):
     return case, setup, result
 
 
-def paper(topic: str) -> dict:
-    """The paper's reported numbers for a topic (src/dustysph/data/paper_<topic>.yaml)."""
-    return yaml.safe_load((PAPER_DATA / f"paper_{topic}.yaml").read_text())
-
-
-def _clean(x):
-    if isinstance(x, dict):
-        return {str(k): _clean(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_clean(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _clean(x.tolist())
-    if isinstance(x, np.bool_):
-        return bool(x)
-    if isinstance(x, np.integer):
-        return int(x)
-    if isinstance(x, np.floating):
-        return float(x)
-    return x
-
-
-def _write(path, data: bytes) -> None:
-    atomic_write_bytes(path, data)
-    _WROTE[Path(path).resolve()] = chain.sha256_bytes(data)
-
-
-def write_json(path, obj) -> None:
-    """Strict JSON (NaN or Infinity raise ValueError), sorted keys, written atomically."""
-    _write(path, (json.dumps(_clean(obj), indent=2, sort_keys=True, allow_nan=False) + "\n").encode("utf-8"))
-
-
-def write_csv(path, frame) -> None:
-    _write(path, frame.to_csv(index=False, float_format="%.6g", lineterminator="\n").encode("utf-8"))
-
-
 # ---------------------------------------------------------------- figures
 #
-# Every figure is drawn at the size the report prints it (at 100 %, never scaled):
-# at most TEXT_WIDTH wide, the A4 text column of report/templates/report.typ.j2
-# (210 mm less two 20 mm margins = 6.69 in, less a little), with every text at
-# least MIN_FONT_PT at that size. save_figure checks both, and that no two tick
-# labels of an axis collide, so a figure that would print unreadably fails to be
-# written at all.
-
-TEXT_WIDTH = 6.5      # inches: a full-width figure
-WIDE = (TEXT_WIDTH, 2.7)   # the usual row of two panels
-SINGLE = (4.6, 3.0)   # one panel
-MIN_FONT_PT = 7.0
-MIN_TICK_GAP_PT = 2.0  # between neighbouring tick labels
-
-_RC = {
-    "figure.figsize": SINGLE, "figure.constrained_layout.use": True,
-    "font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "figure.titlesize": 8,
-    "xtick.labelsize": 7, "ytick.labelsize": 7, "legend.fontsize": 7, "legend.title_fontsize": 7,
-    "legend.framealpha": 0.85, "legend.borderaxespad": 0.3, "legend.handlelength": 1.8,
-    "legend.labelspacing": 0.3, "axes.grid": True, "grid.alpha": 0.3, "grid.linewidth": 0.5,
-    "axes.linewidth": 0.6, "lines.linewidth": 1.0, "lines.markersize": 3.5,
-    "xtick.major.width": 0.6, "ytick.major.width": 0.6,
-    # Deterministic vector output: text as paths (no font needed to view it), ids
-    # from a fixed salt instead of random ones, and (save_figure) no date.
-    "svg.fonttype": "path", "svg.hashsalt": "dustysph", "savefig.dpi": 200,
-}
+# Figures are drawn by the plotting modules (dustysph.plots) from what the studies wrote. The names
+# below forward there for the studies not yet split into a measurement and a plotting module.
 
 
 def mpl():
-    """matplotlib.pyplot, headless, with the report's print-size style."""
-    import matplotlib
+    from ..plots import style
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    plt.rcParams.update(_RC)
-    return plt
-
-
-def _tidy_log_axes(fig) -> None:
-    """A log axis spanning under two decades gets plain labels at 1, 2, 5 × 10^k, and
-    no minor labels: matplotlib's default labels every minor tick there, and they collide."""
-    from matplotlib import ticker
-
-    for ax in fig.axes:
-        for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
-            if axis.get_scale() != "log" or min(lo, hi) <= 0 or abs(np.log10(hi / lo)) >= 2:
-                continue
-            axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
-            axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
-            axis.set_minor_locator(ticker.LogLocator(base=10, subs=np.arange(2, 10) * 1.0))
-            axis.set_minor_formatter(ticker.NullFormatter())
-
-
-def check_print_size(fig, drawn: bool = False) -> None:
-    """Refuse a figure wider than the text, with text under MIN_FONT_PT or cut off at the figure's
-    edge, or with tick labels closer than MIN_TICK_GAP_PT (or overlapping)."""
-    from matplotlib.text import Text
-
-    width, _ = fig.get_size_inches()
-    if width > TEXT_WIDTH + 1e-9:
-        raise ValueError(f"figure is {width:g} in wide; the report prints at most {TEXT_WIDTH} in")
-    renderer = fig.canvas.get_renderer()
-    if not drawn:  # lay the figure out (save_figure checks after saving, which drew it)
-        fig.draw_without_rendering()
-    edge = fig.bbox.padded(1.0)  # a pixel of slack for antialiasing
-    undrawn = set()  # tick labels outside the axis limits: matplotlib keeps them but does not draw them
-    for ax in fig.axes:
-        for axis in (ax.xaxis, ax.yaxis):
-            lo, hi = sorted(axis.get_view_interval())
-            span = (hi - lo) * 1e-9
-            undrawn |= {id(label) for tick in axis.get_major_ticks() + axis.get_minor_ticks()
-                        if not lo - span <= tick.get_loc() <= hi + span for label in (tick.label1, tick.label2)}
-    for text in fig.findobj(Text):
-        if not (text.get_visible() and text.get_text().strip()):
-            continue
-        if text.get_fontsize() < MIN_FONT_PT - 1e-9:
-            raise ValueError(f"text {text.get_text()!r} is {text.get_fontsize():g} pt; at least {MIN_FONT_PT} pt")
-        if id(text) in undrawn:
-            continue
-        box = text.get_window_extent(renderer)
-        over = max(edge.x0 - box.x0, box.x1 - edge.x1, edge.y0 - box.y0, box.y1 - edge.y1)
-        if over > 0:
-            raise ValueError(f"text {text.get_text()!r} runs {over * 72 / fig.dpi:.1f} pt past the figure's "
-                             "edge (cut off in print)")
-    for ax in fig.axes:
-        for axis in (ax.xaxis, ax.yaxis):
-            lo, hi = sorted(axis.get_view_interval())
-            span = (hi - lo) * 1e-9
-            labels = [tick.label1 for tick in axis.get_major_ticks() + axis.get_minor_ticks()
-                      if tick.label1.get_visible() and tick.label1.get_text() and lo - span <= tick.get_loc() <= hi + span]
-            gap = fig.dpi / 72 * MIN_TICK_GAP_PT / 2  # display units (pixels) per side
-            boxes = [t.get_window_extent(renderer).padded(gap) for t in labels]
-            for i in range(len(boxes)):
-                for j in range(i + 1, len(boxes)):
-                    if boxes[i].overlaps(boxes[j]):
-                        raise ValueError(f"tick labels {labels[i].get_text()!r} and {labels[j].get_text()!r} "
-                                         f"are closer than {MIN_TICK_GAP_PT} pt")
-
-
-def figure_legend(fig, axes, ncol: int) -> None:
-    """One legend below the panels, every label of ``axes`` once (inside, legends cover data)."""
-    handles, labels = [], []
-    for ax in np.atleast_1d(axes).ravel():
-        for handle, label in zip(*ax.get_legend_handles_labels()):
-            if label not in labels:
-                handles.append(handle)
-                labels.append(label)
-    fig.legend(handles, labels, loc="outside lower center", ncol=ncol)
-
-
-def _data_rows(fig) -> list[list]:
-    """Every line, point set and shaded area of the figure, in data coordinates, as drawn."""
-    from matplotlib.collections import PolyCollection
-
-    rows = []
-    for number, ax in enumerate(fig.axes, start=1):
-        panel = f"{number}: {ax.get_title()}" if ax.get_title() else str(number)
-        head = [" ".join(t.split()) for t in (panel, ax.get_xlabel(), ax.get_ylabel())]
-        to_data = ax.transData.inverted()
-
-        def as_drawn(artist, xy):
-            if artist.get_transform() == ax.transData:
-                return np.asarray(xy, dtype=float)
-            return to_data.transform(artist.get_transform().transform(xy))  # e.g. axhline: x spans the axes
-
-        def label(artist, kind):
-            name = artist.get_label()
-            return kind if not name or name.startswith("_") else name
-
-        for line in ax.get_lines():
-            xy = np.column_stack([np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)])
-            rows += [head + [label(line, "line"), "line", x, y] for x, y in as_drawn(line, xy)]
-        for coll in ax.collections:
-            if isinstance(coll, PolyCollection):  # fill_between bands
-                for path in coll.get_paths():
-                    rows += [head + [label(coll, "area"), "area", x, y] for x, y in as_drawn(coll, path.vertices)]
-            else:  # scatter
-                rows += [head + [label(coll, "points"), "points", x, y] for x, y in np.asarray(coll.get_offsets())]
-        for patch in ax.patches:
-            xy = patch.get_patch_transform().transform(patch.get_path().vertices)
-            rows += [head + [label(patch, "area"), "area", x, y] for x, y in as_drawn(patch, xy)]
-    return rows
-
-
-def figure_data_csv(fig) -> str:
-    """The CSV of what a figure draws: one row per point, tagged with its panel and series."""
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(["panel", "x_axis", "y_axis", "series", "kind", "x", "y"])
-    for row in _data_rows(fig):
-        writer.writerow(row[:5] + ["" if not np.isfinite(v) else f"{v:.10g}" for v in row[5:]])
-    return buf.getvalue()
+    return style.mpl()
 
 
 def save_figure(fig, path) -> None:
-    """The figure at print size, and beside it (same name, .csv) the data it draws.
+    from ..plots import style
 
-    ``.svg`` (vector; the default of the report's figures) or ``.png``; the
-    bytes are deterministic: no date, no software stamp, fixed SVG ids.
-    """
-    import matplotlib.pyplot as plt
+    style.save_figure(fig, path)
 
-    path = Path(path)
-    if path.suffix not in (".svg", ".png"):
-        raise ValueError(f"{path}: a figure is .svg or .png")
-    _tidy_log_axes(fig)
-    buf = io.BytesIO()
-    if path.suffix == ".svg":
-        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
-    else:
-        fig.savefig(buf, format="png", metadata={"Software": None})
-    check_print_size(fig, drawn=True)  # on the layout just saved; nothing is written if it fails
-    _write(path.with_suffix(".csv"), figure_data_csv(fig).encode("utf-8"))
-    _write(path, buf.getvalue())
-    plt.close(fig)
+
+def figure_legend(fig, axes, ncol: int) -> None:
+    from ..plots import style
+
+    style.figure_legend(fig, axes, ncol)
+
+
+TEXT_WIDTH = 6.5      # inches: a full-width figure (dustysph.plots.style)
+WIDE = (TEXT_WIDTH, 2.7)
+SINGLE = (4.6, 3.0)
 
 
 def out_path(p) -> Path:
@@ -288,116 +80,3 @@ def load_config(value: str) -> dict:
     return yaml.safe_load(Path(value).read_text(encoding="utf-8"))
 
 
-# ---------------------------------------------------------------- measurements that refuse
-
-def unmeasured(metrics: dict, name: str, reason: str) -> None:
-    """Record that ``name`` could not be measured cleanly: ``null`` and ``<name>__unmeasured``."""
-    metrics[name] = None
-    metrics[name + UNMEASURED] = reason
-
-
-def _finite(x) -> bool:
-    if isinstance(x, (list, tuple)):
-        return all(_finite(v) for v in x)
-    return not (isinstance(x, float) and not math.isfinite(x))
-
-
-# ---------------------------------------------------------------- declared metrics
-
-def declare(*patterns: str, **sets) -> set[str]:
-    """Metric names from patterns: ``declare("K{K}_lambda_max", K=[10, 1000])``.
-
-    Each pattern is expanded over the product of the sets its placeholders name.
-    """
-    names = set()
-    for pattern in patterns:
-        keys = [k for k in sets if "{" + k + "}" in pattern]
-        for combo in itertools.product(*(sets[k] for k in keys)):
-            names.add(pattern.format(**dict(zip(keys, combo))))
-    return names
-
-
-def write_metrics(out, stem: str, metrics: dict, declared: set[str]) -> None:
-    """``<out>/metrics/<stem>.json``, after checking it against the study's declaration.
-
-    A non-finite number becomes ``null`` with a reason (``__unmeasured``) unless the study
-    gave one; every ``null`` must carry a reason; the names written must be exactly
-    ``declared``.
-    """
-    m = dict(_clean(metrics))
-    for key, value in list(m.items()):
-        if not key.endswith(UNMEASURED) and not _finite(value):
-            if isinstance(value, list):
-                m[key] = [v if _finite(v) else None for v in value]
-                m.setdefault(key + UNMEASURED, "some entries are not finite numbers (null)")
-            else:
-                m[key] = None
-                m.setdefault(key + UNMEASURED, f"the computation gave {value!r}, not a finite number")
-    names = {k for k in m if not k.endswith(UNMEASURED)}
-    reasons = {k[: -len(UNMEASURED)] for k in m if k.endswith(UNMEASURED)}
-    missing, extra = sorted(set(declared) - names), sorted(names - set(declared))
-    if missing or extra:
-        raise RuntimeError(f"metrics '{stem}': written names differ from the declaration "
-                           f"(missing {missing[:5]}, undeclared {extra[:5]})")
-    nulls = {k for k, v in m.items() if v is None}
-    if nulls - reasons or reasons - names:
-        raise RuntimeError(f"metrics '{stem}': a null needs a reason and a reason a name "
-                           f"({sorted(nulls - reasons)[:5]}, {sorted(reasons - names)[:5]})")
-    write_json(paths.metrics_file(stem, out), m)
-
-
-# ---------------------------------------------------------------- run outputs and digests
-
-def read_summary(run_dir) -> dict:
-    """A run's summary.json (recorded as read)."""
-    path = Path(run_dir) / "summary.json"
-    data = path.read_bytes()
-    _READ[path.resolve()] = chain.sha256_bytes(data)
-    return json.loads(data)
-
-
-def read_json(path) -> dict:
-    """A JSON file another step of the workflow wrote (recorded as read)."""
-    path = Path(path)
-    data = path.read_bytes()
-    _READ[path.resolve()] = chain.sha256_bytes(data)
-    return json.loads(data)
-
-
-def read_particles(run_dir):
-    """A run's particles.csv as a DataFrame, after checking it against its summary's particles_sha256.
-
-    A truncated or edited file raises ``chain.ChainError`` naming it (one line).
-    """
-    import pandas as pd
-
-    run_dir = Path(run_dir)
-    chain.check_run(run_dir)
-    read_summary(run_dir)
-    path = run_dir / "particles.csv"
-    data = path.read_bytes()
-    _READ[path.resolve()] = chain.sha256_bytes(data)
-    return pd.read_csv(io.BytesIO(data))
-
-
-def seal(out, name: str) -> Path:
-    """Write the sidecar ``<out>/digests/<name>.json`` of everything this process read and wrote under ``out``."""
-    root = Path(out).resolve()
-
-    def rel(d):
-        return {p.relative_to(root).as_posix(): h for p, h in d.items() if p.is_relative_to(root)}
-
-    return chain.write_sidecar(Path(out), name, rel(_READ), rel(_WROTE))
-
-
-def study_main(name: str, out, action) -> int:
-    """Run ``action()`` and seal the study; a broken link becomes one ``error:`` line, exit 2."""
-    import sys
-
-    try:
-        action()
-    except chain.ChainError as e:
-        print("error: " + " ".join(str(e).split()), file=sys.stderr)
-        return 2
-    seal(out, name)
-    return 0

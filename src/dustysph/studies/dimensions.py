@@ -1,8 +1,6 @@
 """Two and three dimensions (issue 11): the factor s, the drag kernels, angular momentum, and whether
 the 1D verdicts hold in 2D and 3D.
 
-    python -m dustysph.studies.dimensions --declaration workflow/studies/dimensions.yaml --out results
-
 Reads the metrics of the declared dimensional studies (``workflow/studies/dustybox.yaml``,
 ``dustywave_dims.yaml``) and computes by theory code (``theory.drag.lattice_summed_rate``):
 
@@ -15,21 +13,17 @@ Reads the metrics of the declared dimensional studies (``workflow/studies/dustyb
   and the runs it is measured on; ``generalisation_2d3d`` counts the 2D and 3D checks whose verdict
   differs from the 1D one.
 
-Writes ``results/metrics/dimensions.json``, ``results/tables/dimensions_summed_rate.csv``,
-``results/tables/dimensions_checks.csv`` and the figure ``results/figures/dimensions_summed_rate.svg``.
+Writes ``results/metrics/dimensions.json``, ``results/tables/dimensions_summed_rate.csv`` and
+``results/tables/dimensions_checks.csv`` (its figure: ``dustysph.plots.dimensions``).  Under a
+robustness variation it is recomputed from its inputs' metrics under the same variation.
 """
 
 from __future__ import annotations
 
-import argparse
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 
-from .. import paths
 from ..theory import drag as theory
-from ..workflow import load_declaration
 from . import base
 
 KERNELS = ("paper", "double_hump")
@@ -39,12 +33,8 @@ OFFSETS = 51         # points of the offset curve over [0, 1/2] spacing
 AVERAGE_POINTS = 64  # offsets over one spacing in the streaming average
 
 
-def _declaration(path="workflow/studies/dimensions.yaml") -> dict:
-    return load_declaration(paths.ROOT / path)
-
-
-def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
-    checks = _declaration()["config"]["checks"]
+def metric_names(decl: dict) -> set[str]:
+    checks = decl["config"]["checks"]
     names = base.declare("summed_rate_{k}_{d}d_{w}", k=KERNELS, d=DIMS, w=("coincident", "half", "diagonal"))
     names |= base.declare("summed_rate_{k}_{d}d_spread", k=KERNELS, d=DIMS)
     names |= base.declare("streaming_model_{k}_{d}d", k=KERNELS, d=DIMS)
@@ -58,7 +48,7 @@ def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
     names |= base.declare("check_{c}_2d3d", c=list(checks))
     names |= {"angular_momentum_drift_max", "angular_momentum_drift_max_where", "generalisation_2d3d",
               "generalisation_checks", "generalisation_mismatches", "h_over_dx"}
-    return {"dimensions": names}
+    return names
 
 
 def offset_curve(dim: int, kernel_name: str, offsets: np.ndarray, transverse: float = 0.5) -> np.ndarray:
@@ -129,23 +119,28 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
     return pd.DataFrame(rows), m
 
 
-def compute(decl: dict, out: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
-    metrics = {s: base.read_json(paths.metrics_file(s, out)) for s in decl["config"]["reads"]}
-    return compute_from(decl, metrics)
+def _inputs(study) -> dict:
+    """The metrics of the studies it reads; under a variation that one of them does not define, that
+    study's metrics are all unmeasured (and so is what they enter)."""
+    metrics = {}
+    for name in study.decl["inputs"]:
+        metrics[name] = study.metrics_of(name)
+        if study.variation is not None and not metrics[name]:
+            metrics[name] = dict.fromkeys(_input_names(study.decl, name))
+    return metrics
 
 
-def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
-    """The metrics recomputed from the reads' reruns under ``variation`` (their robustness_<study>.json)."""
-    from . import scene, variations
+def _input_names(decl: dict, name: str) -> set[str]:
+    from ..paths import STUDY_DECLARATIONS
+    from . import declaration, engine
 
-    reads = decl["config"]["reads"]
-    metrics = {s: variations.under(s, base.read_json(paths.metrics_file(f"robustness_{s}", out)), variation)
-               for s in reads}
-    names = scene.declared_metrics()
-    for s in reads:  # a study not rerun under this variation: its metrics unmeasured, and what they enter
-        if not metrics[s]:
-            metrics[s] = {k: None for k in names[s]}
-    m, _, _ = compute_from(decl, metrics)
+    return engine.metric_names(declaration.load(STUDY_DECLARATIONS / f"{name}.yaml", decl["large"]))
+
+
+def measure(study) -> dict:
+    m, curve, checks = compute_from(study.decl, _inputs(study))
+    study.table("dimensions_summed_rate", curve)
+    study.table("dimensions_checks", checks)
     return m
 
 
@@ -192,45 +187,3 @@ def compute_from(decl: dict, metrics: dict) -> tuple[dict, pd.DataFrame, pd.Data
     checks, cm = check_rows(cfg, metrics)
     m.update(cm)
     return m, curve, checks
-
-
-def figure(curve: pd.DataFrame, out: Path) -> None:
-    plt = base.mpl()
-    fig, axes = plt.subplots(1, 3, figsize=base.WIDE, sharey=True)
-    for ax, d in zip(axes, DIMS):
-        for k, color in (("paper", "C0"), ("double_hump", "C1")):
-            for t, style in ((0.5, "-"), (0.0, ":")):
-                c = curve[(curve["dim"] == d) & (curve["kernel"] == k)
-                          & ((curve["offset_transverse"] == t) if d > 1 else True)]
-                if c.empty or (d == 1 and t == 0.0):
-                    continue
-                ax.plot(c["offset_x"], c["summed_rate"], style, color=color,
-                        label=f"{k.replace('_', ' ')} kernel" + ("" if t == 0.5 else ", transverse offset 0"))
-        ax.axhline(1.0, color="0.4", linewidth=0.6, label="continuum")
-        ax.set_title(f"{d}D, h = {H_OVER_DX:g} Δx")
-        ax.set_xlabel("dust offset along x [Δx]")
-    axes[0].set_ylabel("summed drag rate / continuum")
-    base.figure_legend(fig, axes, ncol=3)  # solid: the transverse offsets at 1/2 (the runs' lattices)
-    base.save_figure(fig, paths.figure_file("dimensions_summed_rate", out))
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.dimensions")
-    p.add_argument("--declaration", default="workflow/studies/dimensions.yaml", type=Path)
-    p.add_argument("--out", default="results", type=Path)
-    p.add_argument("--large", action="store_true", help="accepted for the workflow's rule; no runs here")
-    a = p.parse_args(argv)
-    decl = load_declaration(a.declaration)
-
-    def action():
-        m, curve, checks = compute(decl, a.out)
-        base.write_metrics(a.out, "dimensions", m, declared_metrics()["dimensions"])
-        base.write_csv(paths.table_file("dimensions_summed_rate", a.out), curve)
-        base.write_csv(paths.table_file("dimensions_checks", a.out), checks)
-        figure(curve, a.out)
-
-    return base.study_main("dimensions", a.out, action)
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,7 +1,5 @@
 """Beyond the paper (issue 14): each remedy on the test where the paper's scheme fails.
 
-    python -m dustysph.studies.remedies --declaration workflow/studies/remedies.yaml --out results
-
 What is run is the declaration's ``config`` (every run a case file and ``--set`` overrides):
 
 * ``damping`` -- the over-damping remedy.  The dusty wave (``cases/dustywave.yaml``) at 64
@@ -29,39 +27,23 @@ What is run is the declaration's ``config`` (every run a case file and ``--set``
   overrides read from it) with the remedies added, beside that study's own numbers for the
   paper's scheme (read from its metrics).
 
-Writes results/metrics/remedies.json, the tables remedies_damping, remedies_order,
-remedies_quadratic and remedies_dims, and the figures remedies_damping, remedies_order and
-remedies_quadratic.  Wall times are not measured here.
+Writes results/metrics/remedies.json and the tables remedies_damping, remedies_order,
+remedies_quadratic, remedies_quadratic_curves and remedies_dims (its figures:
+``dustysph.plots.remedies``).  Under a robustness variation each part it reruns
+(``robustness.runs`` names the parts) makes every run with the variation on top.  Wall times are
+not measured here.
 """
 
 from __future__ import annotations
 
-import argparse
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 
-from .. import paths
+from ..paths import STUDY_DECLARATIONS
 from ..theory import drag as theory
 from ..theory import waves as wave_theory
-from ..workflow import load_declaration
-from . import base
+from . import base, declaration
 from . import waves_linear as lin
-
-DECLARATION = "workflow/studies/remedies.yaml"
-
-
-def _declaration(path=DECLARATION) -> dict:
-    return load_declaration(paths.ROOT / path)
-
-
-def _vary(case, over: dict, vary: dict | None) -> dict:
-    """A run's overrides with a robustness variation on top (``studies.variations``); none: as they are."""
-    from . import variations
-
-    return over if not vary else variations.apply(case, over, vary)
-
 
 def _k(K) -> str:
     return f"k{float(K):g}".replace(".", "p")
@@ -70,13 +52,13 @@ def _k(K) -> str:
 # ------------------------------------------------------------------ damping
 
 
-def damping_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]:
+def damping_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
     m, rows = {}, []
     for K in cfg["K"]:
         k = _k(K)
         for name, extra in cfg["configurations"].items():
-            over = _vary(cfg["case"], {**cfg["set"], **extra, "drag.K": K}, vary)
-            case, setup, result = base.run(cfg["case"], over)
+            run = study.run(cfg["case"], {**cfg["set"], **extra, "drag.K": K})
+            case, setup, result = run.case, run.setup, run.result
             if result.diverged:
                 raise RuntimeError(f"remedies: damping run {name} at K = {K} diverged: {result.reason}")
             fom = case.scene.metrics(case, setup, result.frames)
@@ -89,7 +71,7 @@ def damping_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFram
                          "damping_rel_error": fom["damping_rate_rel_error"], "phase_rel_error": fom["phase_speed_rel_error"]})
         # the linearised SPH operator (no time stepping), with and without the reconstruction
         for name, extra in (("paper", {}), ("reconstruction", {"drag.reconstruction": "limited"})):
-            case = base.load(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra, "drag.K": K}, vary))
+            case = study.load(cfg["case"], {**cfg["set"], **extra, "drag.K": K})
             setup = case.scene.build(case)
             medium, kk = case.scene.medium(case), case.scene.wavenumber(case)
             sph = lin.sph_wave(setup, medium, kk)
@@ -115,7 +97,7 @@ def damping_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFram
 # ------------------------------------------------------------------ order
 
 
-def order_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]:
+def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
     courant = [float(c) for c in cfg["courant"]]
     if any(not np.isclose(a / b, 2.0) for a, b in zip(courant, courant[1:])):
         raise ValueError(f"remedies: order.courant {courant} must halve from level to level")
@@ -129,7 +111,8 @@ def order_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]
             over = {**cfg["set"], **extra, "time.courant": c}
             if steps is not None:
                 over.update({"time.steps": steps * 2**level, "time.t_end": None})
-            case, setup, result = base.run(cfg["case"], _vary(cfg["case"], over, vary))
+            run = study.run(cfg["case"], over)
+            case, setup, result = run.case, run.setup, run.result
             if result.diverged:
                 raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
             steps = setup.steps if steps is None else steps
@@ -153,11 +136,11 @@ def order_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame]
 # ------------------------------------------------------------------ pulse
 
 
-def pulse_part(cfg: dict, vary: dict | None = None) -> dict:
+def pulse_part(study, cfg: dict) -> dict:
     m = {}
     for name, extra in cfg["configurations"].items():
-        case, setup, result = base.run(cfg["case"], _vary(cfg["case"], {**cfg["set"], **extra}, vary))
-        fom = case.scene.metrics(case, setup, result.frames)
+        run = study.run(cfg["case"], {**cfg["set"], **extra})
+        fom, result = run.metrics, run.result
         right, left, speed = fom["pulse_speed_right"], fom["pulse_speed_left"], fom["pulse_speed"]
         m[f"pulse_asymmetry_{name}"] = (right - left) / speed
         m[f"pulse_speed_{name}"], m[f"pulse_speed_right_{name}"], m[f"pulse_speed_left_{name}"] = speed, right, left
@@ -171,15 +154,16 @@ def pulse_part(cfg: dict, vary: dict | None = None) -> dict:
 # ------------------------------------------------------------------ the drag law (2.14)
 
 
-def quadratic_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFrame, dict]:
-    m, rows, curves = {}, [], {}
+def quadratic_part(study, cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    m, rows, curves = {}, [], []
     for group in ("dustybox", "two_streams"):
         g = cfg[group]
         for run, extra in g["runs"].items():
-            case, setup, result = base.run(g["case"], _vary(g["case"], {**g["set"], **extra}, vary))
+            made = study.run(g["case"], {**g["set"], **extra})
+            case, result = made.case, made.result
             if result.diverged:
                 raise RuntimeError(f"remedies: quadratic run {run} diverged: {result.reason}")
-            fom = case.scene.metrics(case, setup, result.frames)
+            fom = made.metrics
             key = f"quad_{run}"
             m[f"{key}_decay_over_continuum"] = fom["decay_rate_over_continuum"]
             m[f"{key}_momentum_drift"] = fom["momentum_drift"]
@@ -193,36 +177,33 @@ def quadratic_part(cfg: dict, vary: dict | None = None) -> tuple[dict, pd.DataFr
                 m[f"{key}_relative_displacement"] = fom["relative_displacement"]
                 row.update(summed_rate=fom["summed_rate"], deviation=m[f"{key}_deviation"],
                            relative_displacement=fom["relative_displacement"])
-                curves[run] = (np.array(fom["t"]), ratio, exact)
+                curves += [{"run": run, "dim": case["domain.dim"], "t": t, "ratio": r, "exact": e}
+                           for t, r, e in zip(fom["t"], ratio, exact)]
             else:
                 m[f"{key}_relative_velocity_final"] = fom["relative_velocity_final"]
                 m[f"{key}_relative_velocity_continuum_final"] = fom["relative_velocity_continuum_final"]
                 row.update(relative_velocity_final=fom["relative_velocity_final"],
                            relative_velocity_continuum_final=fom["relative_velocity_continuum_final"])
             rows.append(row)
-    return m, pd.DataFrame(rows), curves
+    return m, pd.DataFrame(rows), pd.DataFrame(curves, columns=["run", "dim", "t", "ratio", "exact"])
 
 
 # ------------------------------------------------------------------ 2D and 3D
 
 
-def dims_part(cfg: dict, out: Path, vary: dict | None = None, variation: str = "") -> tuple[dict, pd.DataFrame]:
-    """The remedies in 2D and 3D; under a robustness variation the paper's numbers are that study's own
-    reruns under it (``results/metrics/robustness_dustywave_dims.json``)."""
-    decl = load_declaration(paths.ROOT / cfg["declaration"])
-    paper = base.read_json(paths.metrics_file(decl["name"], out))
-    if vary:
-        from . import variations
-
-        paper = variations.under(decl["name"], base.read_json(paths.metrics_file(f"robustness_{decl['name']}", out)),
-                                 variation)
+def dims_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
+    """The remedies in 2D and 3D beside the paper's scheme in the same runs (the dustywave_dims study's
+    own numbers; under a robustness variation its reruns under the same variation)."""
+    decl = declaration.load(STUDY_DECLARATIONS / f"{cfg['study']}.yaml", study.decl["large"])
+    paper = study.metrics_of(cfg["study"])
     m, rows = {}, []
     for label, spec in cfg["runs"].items():
         run, extra = spec["run"], spec["set"]
-        case, setup, result = base.run(decl["case"], _vary(decl["case"], {**decl["runs"][run], **extra}, vary))
+        made = study.run(decl["case"], {**decl["runs"][run], **extra})
+        case, result = made.case, made.result
         if result.diverged:
             raise RuntimeError(f"remedies: 2D/3D run {label} diverged: {result.reason}")
-        fom = case.scene.metrics(case, setup, result.frames)
+        fom = made.metrics
         m[f"dims_{label}_damping"] = fom["damping_rate_rel_error"]
         m[f"dims_{label}_phase"] = fom["phase_speed_rel_error"]
         m[f"dims_{label}_damping_paper"] = paper.get(f"{run}__damping_rate_rel_error")  # None: not rerun
@@ -236,66 +217,7 @@ def dims_part(cfg: dict, out: Path, vary: dict | None = None, variation: str = "
     return m, pd.DataFrame(rows)
 
 
-# ------------------------------------------------------------------ figures
-
-
-LABELS = {"paper": "the paper's scheme", "reconstruction": "reconstruction", "strang": "Strang, symmetric sweeps",
-          "remedies": "reconstruction + Strang", "remedies_dt_half": "reconstruction + Strang, dt/2",
-          "strang_exponential": "Strang, symmetric, exact pair update", "strang_gas_major": "Strang, gas-major sweeps"}
-
-
-def figures(m: dict, damping: pd.DataFrame, order: pd.DataFrame, curves: dict, cfg: dict, out: Path) -> None:
-    plt = base.mpl()
-    fig, ax = plt.subplots(figsize=base.SINGLE)
-    for n, name in enumerate(cfg["damping"]["configurations"]):
-        d = damping[damping["configuration"] == name].sort_values("K")
-        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), "o-", color=f"C{n}", ms=3.5, label=LABELS.get(name, name))
-    for name, style in (("paper", "k--"), ("reconstruction", "k:")):
-        d = damping[damping["configuration"] == f"linearised SPH operator, {name}"].sort_values("K")
-        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), style, lw=0.9, label=f"linearised SPH, {LABELS[name]}")
-    ax.axhline(cfg["damping"]["bar"], color="r", lw=0.7, label=f"{100 * cfg['damping']['bar']:g} % bar")
-    ax.set_xlabel("drag coefficient K")
-    ax.set_ylabel("|γ / γ_exact − 1|")
-    ax.set_title("dusty wave, 64 per wavelength, h = Δx, dt c/h = 0.3")
-    ax.legend(ncol=1)
-    base.save_figure(fig, paths.figure_file("remedies_damping", out))
-
-    fig, ax = plt.subplots(figsize=(base.SINGLE[0], base.SINGLE[1] + 1.2))  # taller: the legend's seven rows below
-    for n, name in enumerate(cfg["order"]["configurations"]):
-        d = order[order["configuration"] == name]
-        ax.loglog(d["dt"], d["difference_to_next"], "o-", color=f"C{n}", ms=3.5,
-                  label=f"{LABELS.get(name, name)}: order {m[f'order_{name}']:.2f}")
-    dt = np.array([order["dt"].min(), order["dt"].max()])
-    first = order[order["dt"] == order["dt"].max()]["difference_to_next"]
-    ax.loglog(dt, 0.4 * first.max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")  # guides below the lines
-    ax.loglog(dt, 0.4 * first.min() * (dt / dt.max()) ** 2, "k--", lw=0.8, label="slope 2")
-    ax.set_xlabel("dt [time]")
-    ax.set_ylabel("max |v(dt) − v(dt/2)| / amplitude")
-    ax.set_title(f"dusty wave, K = {cfg['order']['set']['drag.K']:g}: self-convergence")
-    base.figure_legend(fig, [ax], ncol=1)  # seven labels with their orders: two columns ran past the edge
-    base.save_figure(fig, paths.figure_file("remedies_order", out))
-
-    fig, axes = plt.subplots(1, 2, figsize=base.WIDE, sharey=True)
-    names = {"rest": "nearly at rest", "stream_paper": "streaming, paper kernel", "stream_dh": "streaming, double hump"}
-    for ax, dim in zip(axes, (1, 3)):
-        runs = [r for r in curves if r.startswith(f"d{dim}_")]
-        t, _, exact = curves[runs[0]]  # the same a |dv0| in every run
-        ax.plot(t, exact, "k-", lw=0.8, label="exact, Δv₀ / (1 + a |Δv₀| t)")
-        for n, run in enumerate(runs):
-            t, ratio, _ = curves[run]
-            ax.plot(t, ratio, "osx"[n % 3], color=f"C{n}", ms=3.5, mfc="none", label=names.get(run[3:], run))
-        ax.set_title(f"{dim}D dustybox under the drag law (2.14)")
-        ax.set_xlabel("t [time]")
-    axes[0].set_ylabel("Δv / Δv₀")
-    base.figure_legend(fig, axes, ncol=3)
-    base.save_figure(fig, paths.figure_file("remedies_quadratic", out))
-
-
-# ------------------------------------------------------------------ declared metrics, main
-
-
-def declared_metrics(config: dict | None = None) -> dict[str, set[str]]:
-    return {"remedies": metric_names(_declaration())}
+# ------------------------------------------------------------------ declared metrics
 
 
 def metric_names(decl: dict) -> set[str]:
@@ -324,57 +246,29 @@ def metric_names(decl: dict) -> set[str]:
     return names
 
 
-PARTS = ("damping", "order", "pulse", "quadratic", "dims")
+PARTS = ("damping", "order", "pulse", "quadratic", "dims")  # robustness.runs names these
 
 
-def robustness_metrics(decl: dict, variation: str, out: Path) -> dict:
-    """The metrics of the parts a variation reruns (``robustness.runs`` names the parts; default all),
-    each run with the variation on top of its overrides; the other parts' metrics unmeasured."""
-    from . import variations
-
-    rob = variations.spec(decl)
-    cfg, vary = decl["config"], rob["variations"][variation]
-    parts = rob.get("runs", {}).get(variation, list(PARTS))
-    m = {}
-    for part in parts:
-        if part == "dims":
-            m.update(dims_part(cfg["dims"], out, vary, variation)[0])
-        elif part == "pulse":
-            m.update(pulse_part(cfg["pulse"], vary))
-        else:
-            m.update(globals()[f"{part}_part"](cfg[part], vary)[0])
-    for name in metric_names(decl) - set(m):
-        base.unmeasured(m, name, f"not rerun under {variation} (the parts it reruns: {', '.join(parts)})")
+def measure(study) -> dict:
+    """Every part the measurement includes (under a variation: those ``robustness.runs`` names)."""
+    cfg, m = study.config, {}
+    if study.wants("damping"):
+        md, damping = damping_part(study, cfg["damping"])
+        m.update(md)
+        study.table("remedies_damping", damping)
+    if study.wants("order"):
+        mo, order = order_part(study, cfg["order"])
+        m.update(mo)
+        study.table("remedies_order", order)
+    if study.wants("pulse"):
+        m.update(pulse_part(study, cfg["pulse"]))
+    if study.wants("quadratic"):
+        mq, quadratic, curves = quadratic_part(study, cfg["quadratic"])
+        m.update(mq)
+        study.table("remedies_quadratic", quadratic)
+        study.table("remedies_quadratic_curves", curves)
+    if study.wants("dims"):
+        mdims, dims = dims_part(study, cfg["dims"])
+        m.update(mdims)
+        study.table("remedies_dims", dims)
     return m
-
-
-def run_study(decl: dict, out: Path) -> None:
-    cfg = decl["config"]
-    m, damping = damping_part(cfg["damping"])
-    mo, order = order_part(cfg["order"])
-    mq, quadratic, curves = quadratic_part(cfg["quadratic"])
-    md, dims = dims_part(cfg["dims"], out)
-    m.update(mo)
-    m.update(pulse_part(cfg["pulse"]))
-    m.update(mq)
-    m.update(md)
-    base.write_metrics(out, "remedies", m, metric_names(decl))
-    base.write_csv(paths.table_file("remedies_damping", out), damping)
-    base.write_csv(paths.table_file("remedies_order", out), order)
-    base.write_csv(paths.table_file("remedies_quadratic", out), quadratic)
-    base.write_csv(paths.table_file("remedies_dims", out), dims)
-    figures(m, damping, order, curves, cfg, out)
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.remedies")
-    p.add_argument("--declaration", default=DECLARATION, type=Path)
-    p.add_argument("--out", default="results", type=Path)
-    p.add_argument("--large", action="store_true", help="accepted for the workflow's rule; the runs are the config's")
-    a = p.parse_args(argv)
-    decl = load_declaration(a.declaration)
-    return base.study_main("remedies", a.out, lambda: run_study(decl, a.out))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

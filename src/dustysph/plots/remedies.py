@@ -1,0 +1,77 @@
+"""The figures of the remedies study: damping against K, the self-convergence in dt, the drag law (2.14)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import style
+
+LABELS = {"paper": "the paper's scheme", "reconstruction": "reconstruction", "strang": "Strang, symmetric sweeps",
+          "remedies": "reconstruction + Strang", "remedies_dt_half": "reconstruction + Strang, dt/2",
+          "strang_exponential": "Strang, symmetric, exact pair update", "strang_gas_major": "Strang, gas-major sweeps"}
+
+
+def damping(inputs: style.Inputs):
+    cfg = inputs.config["damping"]
+    table = inputs.table("remedies_damping")
+    plt = style.mpl()
+    fig, ax = plt.subplots(figsize=style.SINGLE)
+    for n, name in enumerate(cfg["configurations"]):
+        d = table[table["configuration"] == name].sort_values("K")
+        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), "o-", color=f"C{n}", ms=3.5, label=LABELS.get(name, name))
+    for name, line in (("paper", "k--"), ("reconstruction", "k:")):
+        d = table[table["configuration"] == f"linearised SPH operator, {name}"].sort_values("K")
+        ax.loglog(d["K"], np.abs(d["damping_rel_error"]), line, lw=0.9, label=f"linearised SPH, {LABELS[name]}")
+    ax.axhline(cfg["bar"], color="r", lw=0.7, label=f"{100 * cfg['bar']:g} % bar")
+    ax.set_xlabel("drag coefficient K")
+    ax.set_ylabel("|γ / γ_exact − 1|")
+    ax.set_title("dusty wave, 64 per wavelength, h = Δx, dt c/h = 0.3")
+    ax.legend(ncol=1)
+    return fig
+
+
+def order(inputs: style.Inputs):
+    cfg = inputs.config["order"]
+    m = inputs.metrics()
+    table = inputs.table("remedies_order")
+    plt = style.mpl()
+    fig, ax = plt.subplots(figsize=(style.SINGLE[0], style.SINGLE[1] + 1.2))  # taller: the legend's rows below
+    for n, name in enumerate(cfg["configurations"]):
+        d = table[table["configuration"] == name]
+        ax.loglog(d["dt"], d["difference_to_next"], "o-", color=f"C{n}", ms=3.5,
+                  label=f"{LABELS.get(name, name)}: order {m[f'order_{name}']:.2f}")
+    dt = np.array([table["dt"].min(), table["dt"].max()])
+    first = table[table["dt"] == table["dt"].max()]["difference_to_next"]
+    ax.loglog(dt, 0.4 * first.max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")  # guides below the lines
+    ax.loglog(dt, 0.4 * first.min() * (dt / dt.max()) ** 2, "k--", lw=0.8, label="slope 2")
+    ax.set_xlabel("dt [time]")
+    ax.set_ylabel("max |v(dt) − v(dt/2)| / amplitude")
+    ax.set_title(f"dusty wave, K = {cfg['set']['drag.K']:g}: self-convergence")
+    style.figure_legend(fig, [ax], ncol=1)  # the labels carry their orders: two columns ran past the edge
+    return fig
+
+
+def quadratic(inputs: style.Inputs):
+    curves = inputs.table("remedies_quadratic_curves")
+    plt = style.mpl()
+    fig, axes = plt.subplots(1, 2, figsize=style.WIDE, sharey=True)
+    names = {"rest": "nearly at rest", "stream_paper": "streaming, paper kernel", "stream_dh": "streaming, double hump"}
+    for ax, dim in zip(axes, (1, 3)):
+        runs = list(dict.fromkeys(curves[curves["dim"] == dim]["run"]))
+        first = curves[curves["run"] == runs[0]]  # the same a |dv0| in every run
+        ax.plot(first["t"], first["exact"], "k-", lw=0.8, label="exact, Δv₀ / (1 + a |Δv₀| t)")
+        for n, run in enumerate(runs):
+            c = curves[curves["run"] == run]
+            ax.plot(c["t"], c["ratio"], "osx"[n % 3], color=f"C{n}", ms=3.5, mfc="none", label=names.get(run[3:], run))
+        ax.set_title(f"{dim}D dustybox under the drag law (2.14)")
+        ax.set_xlabel("t [time]")
+    axes[0].set_ylabel("Δv / Δv₀")
+    style.figure_legend(fig, axes, ncol=3)
+    return fig
+
+
+FIGURES = {"remedies_damping": damping, "remedies_order": order, "remedies_quadratic": quadratic}
+
+
+def figure(name: str, inputs: style.Inputs):
+    return FIGURES[name](inputs)

@@ -1,0 +1,301 @@
+"""Study declarations: what a study runs, measures, varies, writes and shows (``workflow/studies/<name>.yaml``).
+
+Every study of the suite is one declaration, served by one engine (``dustysph.studies.engine``) and by
+rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A declaration says:
+
+``description``, ``order``
+    what the study is, and where its report sections go among the others;
+``measure``
+    the module that measures (default ``dustysph.studies.scene``, the generic study of a scene): its
+    ``measure(study)`` takes the study's runs (``study.runs``) and returns the declared metrics, its
+    ``metric_names(decl)`` the names it writes;
+``plots``
+    the module that draws its figures from the metrics and tables it wrote (default: none; plots live
+    apart from measurements, so restyling a figure reruns no run);
+``case``, ``runs``, ``grids``, ``large_runs``
+    the runs: each a label and the ``--set`` overrides of a case file.  ``runs`` lists them by label;
+    a grid is the product of named axes, each axis setting one key (``key:``, its values a list or a
+    mapping label -> value, ``null`` for the case's own value, or ``{config: name}`` for a list of the
+    study's config) or several (``values:`` a mapping label -> overrides); the label of a grid run is its
+    template (``label: "K{K}_{scheme}"``) filled with the axes' labels.  Under ``--config
+    'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
+``cases``
+    case files the measurement reads besides the runs' (their scenes are part of the study's code);
+``inputs``
+    the studies whose metrics it reads (a study derived from others);
+``config``, ``config_schema``
+    the study's parameters, overridden by ``--config '<name>={...}'`` (merged key by key), and the JSON
+    schema they are validated against;
+``metrics``, ``table``, ``figures``
+    for the scene study: the scene's figures of merit to keep per run, the columns of its table, and its
+    figures (runs and series); ``tables`` and ``figures`` name what another module writes;
+``robustness``
+    the variations its measurement is rerun under (``dustysph.studies.variations``);
+``report``
+    its report sections.
+
+:func:`load` validates one file (one-line ``ValueError`` naming the key) and expands its runs;
+:func:`declarations` reads them all.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import string
+from pathlib import Path
+
+import jsonschema
+
+from .. import paths
+
+SCENE_STUDY = "dustysph.studies.scene"
+
+_NAME = {"type": "string", "pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}
+_MODULE = {"type": "string", "pattern": r"^dustysph\.(?:studies|plots)\.[a-z0-9_]+$"}
+_VALUE = {"type": ["number", "string", "boolean", "null", "array"]}
+_SETS = {"type": "object", "additionalProperties": _VALUE}
+_VARY = {"oneOf": [  # a value, or a change of the run's resolved value
+    _VALUE,
+    {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
+     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"}}},
+]}
+_AXIS = {
+    "type": "object", "additionalProperties": False,
+    "properties": {
+        "key": {"type": "string", "minLength": 1},
+        "values": {"oneOf": [
+            {"type": "array", "minItems": 1, "items": _VALUE},
+            {"type": "object", "minProperties": 1, "propertyNames": _NAME},
+            {"type": "object", "additionalProperties": False, "required": ["config"],
+             "properties": {"config": {"type": "string"}}},
+        ]},
+    },
+    "required": ["values"],
+}
+_GRID = {
+    "type": "object", "additionalProperties": False, "required": ["label", "axes"],
+    "properties": {
+        "label": {"type": "string", "minLength": 1},
+        "set": _SETS,
+        "axes": {"type": "object", "minProperties": 1, "propertyNames": _NAME, "additionalProperties": _AXIS},
+    },
+}
+ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["variations"],
+    "properties": {
+        "variations": {"oneOf": [
+            {"type": "object", "minProperties": 1, "propertyNames": _NAME,
+             "additionalProperties": {"type": "object", "minProperties": 1, "additionalProperties": _VARY}},
+            {"type": "array", "minItems": 1, "uniqueItems": True, "items": _NAME},
+        ]},
+        "labels": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "string", "minLength": 1}},
+        "runs": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "array", "items": _NAME}},
+        "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "split": {"type": "boolean", "description": "one job per variation (default), or one for all (cheap studies)"},
+        "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
+    },
+}
+SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["description", "report"],
+    "properties": {
+        "description": {"type": "string", "minLength": 1},
+        "order": {"type": "integer", "description": "where its report sections go among the others (then by name)"},
+        "measure": _MODULE,
+        "plots": _MODULE,
+        "case": {"type": "string"},
+        "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+        "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _NAME},
+        "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
+        "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _NAME},
+        "metrics": {"type": "array", "items": _NAME, "minItems": 1},
+        "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
+        "tables": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "figures": {"type": "object", "propertyNames": _NAME, "additionalProperties": {
+            "type": "object", "additionalProperties": False,
+            "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
+                           "series": {"type": "array", "items": _NAME, "minItems": 1},
+                           "once": {"type": "array", "items": _NAME},
+                           "labels": {"type": "object", "additionalProperties": {"type": "string"}},
+                           "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
+                           "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
+        "config": {"type": "object"},
+        "config_schema": {"type": "object"},
+        "priority": {"type": "integer", "description": "Snakemake priority of the study's job (long chains first)"},
+        "resources": {"type": "object", "additionalProperties": False,
+                      "properties": {"mem_mb": {"type": "integer", "minimum": 1},
+                                     "runtime": {"type": "integer", "minimum": 1},
+                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"}}},
+        "report": {"type": "array", "minItems": 1, "items": {"type": "object", "required": ["id", "title"]}},
+        "robustness": ROBUSTNESS_SCHEMA,
+    },
+}
+
+
+def slug(value) -> str:
+    """A value as a label shows it: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, True -> true."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, float):
+        value = f"{value:g}"
+    return str(value).replace("+", "").replace(".", "p").replace("-", "m")
+
+
+def _axis_values(path, grid: str, axis: str, spec: dict, config: dict) -> dict[str, dict]:
+    """{label: overrides} of one grid axis."""
+    values = spec["values"]
+    key = spec.get("key")
+    if isinstance(values, dict) and set(values) == {"config"} and isinstance(values["config"], str):
+        name = values["config"]
+        if name not in config or not isinstance(config[name], list) or not config[name]:
+            raise ValueError(f"{path}: grids.{grid}.axes.{axis}: config '{name}' is not a non-empty list")
+        values = config[name]
+    if isinstance(values, list):
+        if key is None:
+            raise ValueError(f"{path}: grids.{grid}.axes.{axis}: a list of values needs a 'key'")
+        labelled = {slug(v): v for v in values}
+        if len(labelled) != len(values):
+            raise ValueError(f"{path}: grids.{grid}.axes.{axis}: two values share the label of one")
+        return {label: ({} if v is None else {key: v}) for label, v in labelled.items()}
+    if key is not None:
+        return {label: ({} if v is None else {key: v}) for label, v in values.items()}
+    for label, over in values.items():
+        if not isinstance(over, dict):
+            raise ValueError(f"{path}: grids.{grid}.axes.{axis}.values.{label}: without a 'key', each value "
+                             "is a mapping of overrides")
+    return {label: dict(over) for label, over in values.items()}
+
+
+def expand_grid(path, name: str, grid: dict, config: dict) -> dict[str, dict]:
+    """The runs of one grid: {label: overrides}, in the order of the product of its axes."""
+    axes = {axis: _axis_values(path, name, axis, spec, config) for axis, spec in grid["axes"].items()}
+    fields = {f for _, f, _, _ in string.Formatter().parse(grid["label"]) if f}
+    if fields != set(axes):
+        raise ValueError(f"{path}: grids.{name}.label: its fields {sorted(fields)} must be its axes {sorted(axes)}")
+    out = {}
+    for combo in itertools.product(*(axes[a].items() for a in axes)):
+        labels = {a: lab for a, (lab, _) in zip(axes, combo)}
+        over = dict(grid.get("set", {}))
+        for _, o in combo:
+            over.update(o)
+        out[grid["label"].format(**labels)] = over
+    return out
+
+
+def merge(base: dict, over: dict) -> dict:
+    """``over`` merged into a copy of ``base`` key by key (mappings recursively; anything else replaced)."""
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def _error(path, errors) -> ValueError:
+    e = errors[0]
+    where = ".".join(map(str, e.absolute_path)) or "(top level)"
+    return ValueError(f"{path}: {where}: {e.message}")
+
+
+def load(path, large: bool = False, config: dict | None = None) -> dict:
+    """One study declaration, validated, with its runs expanded and its config merged with ``config``
+    (the workflow's ``--config '<name>={...}'``); a problem is a one-line ValueError naming the key.
+
+    ``large``: the runs of ``large_runs`` (larger resolutions) replace the runs of the same label, so
+    every metric keeps its name.
+    """
+    from ..config import CaseError, parse_yaml
+
+    path = Path(path)
+    try:
+        doc = parse_yaml(path.read_text(encoding="utf-8"), what=str(path))
+    except CaseError as e:
+        raise ValueError(f"{path}: {e}") from None
+    except OSError as e:
+        raise ValueError(f"{path}: {e.strerror or e}") from None
+    errors = sorted(jsonschema.Draft202012Validator(SCHEMA).iter_errors(doc),
+                    key=lambda e: list(map(str, e.absolute_path)))
+    if errors:
+        raise _error(path, errors)
+    name = path.stem
+    cfg = merge(doc.get("config", {}), config or {})
+    if "config_schema" in doc:
+        errors = sorted(jsonschema.Draft202012Validator(doc["config_schema"]).iter_errors(cfg),
+                        key=lambda e: list(map(str, e.absolute_path)))
+        if errors:
+            e = errors[0]
+            where = ".".join([name] + list(map(str, e.absolute_path)))
+            raise ValueError(f"config {where}: {e.message}")
+    elif config:
+        unknown = sorted(set(config) - set(doc.get("config", {})))
+        if unknown:
+            raise ValueError(f"config {name}.{unknown[0]}: not a parameter of the study "
+                             f"(its parameters: {', '.join(sorted(doc.get('config', {}))) or 'none'})")
+    runs = dict(doc.get("runs", {}))
+    for grid_name, grid in doc.get("grids", {}).items():
+        for label, over in expand_grid(path, grid_name, grid, cfg).items():
+            if label in runs:
+                raise ValueError(f"{path}: grids.{grid_name}: run '{label}' is declared twice")
+            runs[label] = over
+    if (runs or "grids" in doc) and "case" not in doc:
+        raise ValueError(f"{path}: runs need a 'case'")
+    extra = sorted(set(doc.get("large_runs", {})) - set(runs))
+    if extra:
+        raise ValueError(f"{path}: large_runs: '{extra[0]}' replaces no run of the same label")
+    measure = doc.get("measure", SCENE_STUDY)
+    if measure == SCENE_STUDY:
+        for key in ("case", "metrics"):
+            if key not in doc:
+                raise ValueError(f"{path}: the scene study needs '{key}'")
+        if not runs:
+            raise ValueError(f"{path}: the scene study needs 'runs' or 'grids'")
+    if (rob := doc.get("robustness")) is not None:
+        labels = set(rob["variations"])
+        for key in ("labels", "runs", "large_only"):
+            unknown = sorted(set(rob.get(key, [])) - labels)
+            if unknown:
+                raise ValueError(f"{path}: robustness.{key}: '{unknown[0]}' is not one of its variations")
+        if isinstance(rob["variations"], list) and not doc.get("inputs"):
+            raise ValueError(f"{path}: robustness.variations: a list of labels is for a study derived from "
+                             "others (inputs); give the overrides of each variation")
+        if measure == SCENE_STUDY:
+            for variation, listed in rob.get("runs", {}).items():
+                unknown = sorted(set(listed) - set(runs))
+                if unknown:
+                    raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' is not one of its runs")
+    if large:
+        runs = {run: doc.get("large_runs", {}).get(run, over) for run, over in runs.items()}
+    figures = doc.get("figures", {})
+    decl = dict(doc, name=name, path=paths.rel(path), measure=measure, config=cfg, runs=runs, large=large)
+    decl.setdefault("inputs", [])
+    decl.setdefault("cases", [])
+    decl["figures"] = figures
+    decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
+        ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
+    if figures and "plots" not in doc:
+        decl["plots"] = "dustysph.plots.scene" if measure == SCENE_STUDY else None
+        if decl["plots"] is None:
+            raise ValueError(f"{path}: figures need a 'plots' module")
+    return decl
+
+
+def declarations(folder=None, large: bool = False, config: dict | None = None) -> dict[str, dict]:
+    """Every study declaration of ``folder`` (``workflow/studies``), by name, in name order; ``config``
+    maps a study's name to its ``--config`` overrides."""
+    folder = paths.STUDY_DECLARATIONS if folder is None else Path(folder)
+    config = config or {}
+    out = {p.stem: load(p, large, config.get(p.stem)) for p in sorted(Path(folder).glob("*.yaml"))}
+    for name, decl in out.items():
+        missing = sorted(set(decl["inputs"]) - set(out))
+        if missing:
+            raise ValueError(f"{decl['path']}: inputs: '{missing[0]}' is not a study")
+    return out
+
+
+def case_files(decl: dict) -> list[str]:
+    """Every case file a study reads: its runs' and its ``cases``."""
+    return sorted(set(([decl["case"]] if "case" in decl else []) + list(decl["cases"])))
