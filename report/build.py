@@ -406,9 +406,9 @@ def expand_includes(manifest, manifest_path: Path):
             found = []
             for path in sorted((manifest_path.parent / str(entry["declared"])).glob("*.yaml")):
                 declaration = load_yaml(path)
-                if not isinstance(declaration, dict) or not isinstance(declaration.get("report"), list):
-                    raise BuildError(f"{path}: a study declaration needs a list of sections under 'report'")
-                found.append((declaration.get("order", 0), path.stem, declaration["report"]))
+                if not isinstance(declaration, dict) or not isinstance(declaration.get("report", []), list):
+                    raise BuildError(f"{path}: a study declaration's 'report' is a list of sections")
+                found.append((declaration.get("order", 0), path.stem, declaration.get("report", [])))
             for _, _, sections in sorted(found, key=lambda f: (f[0], f[1])):  # by 'order', then name
                 out.extend(sections)
         else:

@@ -13,7 +13,7 @@
   tolerance: 0.0015
   tolerance_why: "(5.1) is evaluated exactly; the paper prints three decimals (±0.0005), and a further 0.001 allows for its own rounding of t."
   note: "The paper's Exact column decays at {{ m.table1.paper_exact_implied_rate | fmt(4) }} K/ρ̂_d (fitted to its own entries); (5.1) decays at 1 K/ρ̂_d and the SPH-summed rate of the gas lattice never exceeds {{ m.table1.summed_rate_max_over_offsets | fmt(4) }} K/ρ̂_d at any offset, so neither gives it; we did not find what does."
-  checked_in: "rule table1; tests/test_drag_regression.py::test_table1"
+  checked_in: "study table1; tests/test_drag_regression.py::test_table1"
   robustness: {none: "a closed form, (5.1) at the table's K and times: no discretisation and no unstated choice enters"}
 
 - id: table1-column-exact
@@ -26,7 +26,7 @@
   tolerance: 0.0015
   tolerance_why: "The same 0.0015 as for one entry (three decimals plus 0.001), for every entry."
   where: table1.column_Exact_max_dev_where
-  checked_in: "rule table1"
+  checked_in: "study table1"
   robustness: {none: "a closed form, (5.1) against the paper's printed column: no discretisation and no unstated choice enters"}
 
 - id: table1-two-stage
@@ -43,9 +43,9 @@
     ours: table1.A_eta0_K0p1[1]
   note: "Our A follows our exact SPH solution to {{ m.table1.A_vs_exact_sph_max_small_K | fmt(2) }} for K ≤ 0.1 (claim table1-two-stage-accuracy), so the difference from the paper is that of the exact solutions (table1-exact). η = 0, the one cause that can be tested, moves A from {{ m.table1.A_K0p1[1] | fmt(4) }} to {{ m.table1.A_eta0_K0p1[1] | fmt(4) }}, less than half the way to the paper's value."
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1; tests/test_drag_regression.py::test_table1"
+  checked_in: "study table1; tests/test_drag_regression.py::test_table1"
 
 - id: table1-column-a
   section: table1
@@ -61,9 +61,9 @@
     ours: table1.column_A_eta0_max_dev
   where: table1.column_A_max_dev_where
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-backward-euler
   section: table1
@@ -79,9 +79,9 @@
     ours: table1.B_full_K0p1[1]
   note: "Each sweep advancing the full dt brings B from {{ m.table1.B_K0p1[1] | fmt(3) }} to {{ m.table1.B_full_K0p1[1] | fmt(3) }}, within {{ m.table1.column_B_full_max_dev | fmt(2) }} of every entry of the paper's column, but not within the table's precision."
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1; tests/test_drag_regression.py::test_table1"
+  checked_in: "study table1; tests/test_drag_regression.py::test_table1"
 
 - id: table1-column-b
   section: table1
@@ -97,9 +97,9 @@
     ours: table1.column_B_full_max_dev
   where: table1.column_B_max_dev_where
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-anomaly-k0p1-t15
   section: table1
@@ -114,9 +114,9 @@
     choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
     ours: table1.A_intrinsic_K0p1[4]
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-k1-floor
   section: table1
@@ -131,9 +131,9 @@
     choice: "dust mass from the intrinsic density, m_j = ρ_j Δp"
     ours: table1.A_intrinsic_K1[2]
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-two-stage-accuracy
   section: table1
@@ -145,9 +145,9 @@
   tolerance: 0.0015
   tolerance_why: "The table's precision: three decimals (±0.0005) plus 0.001. (4.4) predicts a step error 0.01 b² v, below 1e-3 for b = K dt/ρ̂_j ≤ 0.3."
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-two-stage-vs-be
   section: table1
@@ -161,9 +161,9 @@
   tolerance_why: "The formulas describe one isolated pair with the gas at rest; the dust's two to three gas neighbours and the momentum they pick up (the gas reaches a few 1e-4) change both errors by a few per cent."
   note: "At K = 0.1 (b = 0.3) the measured ratio is {{ m.table1.error_ratio_K0p1 | fmt(3) }} against {{ m.table1.theory_error_ratio_K0p1 | fmt(3) }} from the same formulas: there the pair splitting, common to both schemes, dominates the two-stage error."
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: table1-be-serious-k1
   section: table1
@@ -177,9 +177,9 @@
   tolerance_why: "'Seriously in error' is read as a relative error of at least 50 % after one step."
   note: "The paper's own B is {{ (100 * m.table1.paper_B_K1_rel_error_step1) | fmt(2) }} % off its Exact there (too fast); ours is too slow, and with the full dt per sweep {{ (100 * m.table1.B_full_K1_rel_error_step1) | fmt(2) }} % off. Not rerun at dt/2: the claim is about the paper's dt being too large for K = 1."
   robustness:
-    from: robustness_drag
+    from: robustness_table1
     variations: [order_dust_major, order_distance, order_random, placement_lattice, h_minus, h_plus, n_double]
-  checked_in: "rule table1"
+  checked_in: "study table1"
 
 - id: centre-of-mass-limit
   section: table1
@@ -190,7 +190,7 @@
   compare: abs
   tolerance: 1.0e-12
   tolerance_why: "The residual relative velocity is 1/(1 + β) of the initial one with β ~ K dt M s r² ≈ 1e16 (two-stage: 1/β), plus round-off of the velocities (1e-16): 1e-12 leaves four orders of margin and would still catch the catastrophic cancellation of the literal two-stage update (4.8) at this β."
-  checked_in: "rule table1; tests/test_drag_schemes.py"
+  checked_in: "study table1; tests/test_drag_schemes.py"
   robustness: {none: "an identity of one pair update (3.10) at K = 1e16: one pair and one sweep, so neither the pair order nor h, dt or N enters (the update depends on them only through b, which is infinite here)"}
 
 - id: two-streams-k10

@@ -102,7 +102,6 @@ def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
     d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
     ts = d["two_streams"]
-    yield d["table1"]["case"], {}, "drag.table1"
     for K in ts["K"]:
         for scheme in ts["schemes"]:
             yield ts["case"], {"drag.K": K, "drag.scheme": scheme}, f"drag.two_streams (K = {fmt_value(K)})"
@@ -144,8 +143,7 @@ def cases_to_check(config: dict):
     yield sw["case"], sw["set"], "performance.sweeps"
     for sc in sw["satisfactory_scenes"] + ec["cases"]:
         yield sc["case"], sc["set"], f"performance ({sc['name']})"
-    groups = [(d["table1"]["case"], {}, r["drag"]["table1"], "robustness.drag.table1"),
-              (ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
+    groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
               (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
               (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
               (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion"),
@@ -164,7 +162,9 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
     for name, decl in declarations(config).items():
         variations = decl.get("robustness", {}).get("variations")
         for label, change in (variations.items() if isinstance(variations, dict) else ()):
-            for run in decl["robustness"].get("runs", {}).get(label, list(decl["runs"])):
+            from .studies.declaration import rerun
+
+            for run in rerun(decl, label) or list(decl["runs"]):
                 if run in decl["runs"]:  # a module's part is not a run
                     yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 

@@ -2,8 +2,6 @@
 # (validated by workflow/schemas/config.schema.yaml); override on the command line, e.g.
 #   snakemake --cores 2 --config 'drag={two_streams: {K: [10, 100, 1000]}}'
 drag:
-  table1:
-    case: cases/single_dust.yaml        # Table I: K = 0.01, 0.1, 1 are the paper's table, not variants
   two_streams:
     case: cases/two_streams.yaml
     K: [10, 1000]                       # Fig. 1 and Fig. 2 (both required); add any other K > 0

@@ -23,15 +23,6 @@ robustness:
     n_quadruple: "4N"
     start_710: "equilibrium start with the (7.10) gas velocity"
   drag:
-    table1:                         # cases/single_dust.yaml; compared at the paper's times t = n 0.003
-      order_dust_major: {drag.order: dust_major}
-      order_distance: {drag.order: distance}
-      order_random: {drag.order: random}
-      placement_lattice: {layout.gas_placement: lattice}
-      h_minus: {kernel.h_factor: 1.4}
-      h_plus: {kernel.h_factor: 1.6}
-      dt_half: {time.dt: 0.0015, time.steps: 30}
-      n_double: {gas.n: 100}
     two_streams:                    # cases/two_streams.yaml, K = 10 and 1000
       order_dust_major: {drag.order: dust_major}
       order_distance: {drag.order: distance}

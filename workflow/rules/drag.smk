@@ -1,4 +1,4 @@
-# Drag-only tests: Table I (one dust particle) and the two streams (Figs 1, 2).
+# Drag-only tests: the two streams (Figs 1, 2); Table I is a declared study (workflow/studies/table1.yaml).
 # Parameters: config["drag"] (workflow/config/drag.yaml, or --config).
 TS = config["drag"]["two_streams"]
 two_stream_run = wf.two_stream_run
@@ -11,62 +11,13 @@ TWO_STREAM_FIGURE_RUNS = [two_stream_run(K, s).replace("summary.json", "particle
                           for K in TS["figures"] for s in ("backward_euler", "two_stage")]
 
 REPORT_INPUTS += [
-    str(paths.metrics_file("table1")),
-    str(paths.table_file("table1")),
-    str(paths.table_file("table1_hypotheses")),
     str(paths.metrics_file("two_streams")),
     str(paths.table_file("two_streams_K")),
-] + figure_inputs(["table1"] + TWO_STREAM_FIGURES)
+] + figure_inputs(TWO_STREAM_FIGURES)
 
 # Figures are drawn from tables in a second or two: on a cluster, on the submitting node.
 localrules:
-    table1_figure,
     two_streams_figures,
-
-
-rule table1:
-    """Table I: every variant of the one-particle test, in one process (tiny runs)."""
-    input:
-        SOLVER,
-        case=config["drag"]["table1"]["case"],
-        paper="src/dustysph/data/paper_drag.yaml",
-        code=wf.study_code("src/dustysph/studies/table1.py"),
-    output:
-        table=report_table(str(paths.table_file("table1")), "table1", "Drag only"),
-        hypotheses=report_table(str(paths.table_file("table1_hypotheses")), "table1", "Drag only"),
-        metrics=str(paths.metrics_file("table1")),
-        digest=str(paths.digest_file("table1_run")),
-    conda:
-        "../envs/dustysph.yaml"
-    group:
-        "drag"
-    log:
-        str(paths.log_file("table1")),
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    shell:
-        "python -m dustysph.studies.table1 run --case {input.case} --out results > {log} 2>&1"
-
-
-rule table1_figure:
-    input:
-        str(paths.table_file("table1")),
-        code=wf.study_code("src/dustysph/studies/table1.py"),
-    output:
-        figure_outputs(["table1"], "table1", "Drag only"),
-        digest=str(paths.digest_file("table1_figure")),
-    conda:
-        "../envs/dustysph.yaml"
-    log:
-        str(paths.log_file("table1_figure")),
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    shell:
-        "python -m dustysph.studies.table1 figure --out results > {log} 2>&1"
 
 
 rule two_streams_metrics:

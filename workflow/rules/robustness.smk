@@ -4,12 +4,12 @@
 
 
 ROBUSTNESS_CODE = {
-    "drag": ["src/dustysph/studies/table1.py", "src/dustysph/studies/two_streams.py"],
+    "drag": ["src/dustysph/studies/two_streams.py"],
     "waves": WAVES_CODE,
     "sedimentation": SED_CODE,
 }
 ROBUSTNESS_CASES = {
-    "drag": [config["drag"]["table1"]["case"], config["drag"]["two_streams"]["case"]],
+    "drag": [config["drag"]["two_streams"]["case"]],
     "waves": [config["waves"]["pulse"]["case"], config["waves"]["dispersion"]["case"]],
     "sedimentation": [config["sedimentation"]["case"]],
 }

@@ -23,6 +23,7 @@ for _name, _decl in DECLARED.items():
     _cases = wf.case_files(_decl)
     _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
     _res = _decl.get("resources", {})
+    _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
 
     rule:
@@ -35,7 +36,7 @@ for _name, _decl in DECLARED.items():
             code=_code,
         output:
             _files["metrics"],
-            [report_table(t, "study", _decl["description"][:60]) for t in _files["tables"]],
+            [report_table(t, "study", _category) for t in _files["tables"]],
             digest=_files["digest"],
         params:
             config=_params,
@@ -66,7 +67,7 @@ for _name, _decl in DECLARED.items():
                 declaration=_decl["path"],
                 code=wf.plot_code(_decl),
             output:
-                figure_outputs(sorted(_decl["figures"]), "study", _decl["description"][:60]),
+                figure_outputs(sorted(_decl["figures"]), "study", _category),
                 digest=str(paths.digest_file(f"figures_{_name}")),
             params:
                 config=_params,

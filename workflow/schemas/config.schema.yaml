@@ -35,13 +35,8 @@ properties:
   drag:
     type: object
     additionalProperties: false
-    required: [table1, two_streams]
+    required: [two_streams]
     properties:
-      table1:
-        type: object
-        additionalProperties: false
-        required: [case]
-        properties: {case: {$ref: "#/$defs/case"}}
       two_streams:
         type: object
         additionalProperties: false
@@ -239,9 +234,8 @@ properties:
       drag:
         type: object
         additionalProperties: false
-        required: [table1, two_streams]
+        required: [two_streams]
         properties:
-          table1: {$ref: "#/$defs/variations"}
           two_streams: {$ref: "#/$defs/variations"}
       waves:
         type: object

@@ -1,7 +1,7 @@
 # Two and three dimensions (issue 11): the factor s, the drag kernels, angular momentum, and the 1D
 # verdicts checked in 2D and 3D (dustysph.studies.dimensions). It reads the declared dimensional
 # studies (dustybox, dustywave_dims, layer_2d) and computes the lattice summed rates by theory code.
-order: 5                 # its report section's place among the declared studies
+order: 150               # its report section's place among the declared studies
 description: "The factor s of (3.3), the drag kernels' summed rates, angular momentum, and the 1D checks repeated in 2D and 3D."
 measure: dustysph.studies.dimensions
 plots: dustysph.plots.dimensions

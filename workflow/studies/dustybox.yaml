@@ -11,7 +11,7 @@
 # arrangement is frozen); "stream": at 1 (the dust streams 8 to 30 spacings through the gas: the drag
 # averages over the arrangements). The angular-momentum runs (am_*) are free jittered clouds
 # (domain.periodic: false), one per drag scheme.
-order: 1                 # its report section's place among the declared studies
+order: 110               # its report section's place among the declared studies
 description: "The dustybox in 1D, 2D and 3D: lattices and jittered particles, at rest and streaming, both drag kernels; free clouds for angular momentum."
 case: cases/dustybox.yaml
 runs:

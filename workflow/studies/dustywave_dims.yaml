@@ -10,7 +10,7 @@
 # diagonal 3D wave at the 2D resolution per wavelength, about 15 minutes): large_runs, run with
 # `snakemake --cores 2 --config 'studies={large: true}'`.
 # t_end = 0.4 (0.4 of a period): the phase and the decay are fitted over 21 frames (2D) and 9 (3D).
-order: 2                 # its report section's place among the declared studies
+order: 120               # its report section's place among the declared studies
 priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The dusty wave in 1D, 2D and 3D, along an axis and obliquely, below and past the resolution criterion h = c t_s."
 case: cases/dustywave.yaml

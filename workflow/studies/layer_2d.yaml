@@ -5,7 +5,7 @@
 # column only by the dimension; 0.12 wide (12 gas and 15 dust columns) is the narrowest periodic box
 # the kernel allows (its support 2h = 0.04 under half the width). The gradient is measured at the
 # paper's t = 0.161 (Fig. 7), the relative velocity at t = 0.433 (Fig. 5).
-order: 3                 # its report section's place among the declared studies
+order: 130               # its report section's place among the declared studies
 priority: 5              # the Snakemake priority of its job: long chains start first
 description: "The falling dust layer in 1D and in a 2D strip (periodic x, walls in y) against (7.6) and (7.7)."
 case: cases/sedimentation.yaml

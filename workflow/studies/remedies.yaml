@@ -4,7 +4,7 @@
 # themselves (the dispersion study's 64 per wavelength with h = dx, the pulse at the consistent
 # parameters); the 3D dustybox is the dustybox study's 8^3 lattice; the 2D/3D waves are the
 # dustywave_dims runs. About 25 s on one core.
-order: 6                 # its report section's place among the declared studies
+order: 160               # its report section's place among the declared studies
 priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The remedies beyond the paper: midpoint reconstruction, Strang coupling, the symmetric sweep and the drag law (2.14), each on the test where the paper's scheme fails."
 measure: dustysph.studies.remedies

@@ -1,7 +1,7 @@
 # The two streams of Fig. 1 (K = 10, backward Euler, cases/two_streams.yaml) with both drag kernels,
 # streaming (the paper's Δv₀ = 1) and nearly at rest (Δv₀ = 2e-4, the same centre-of-mass velocity),
 # measured by the scene's own metrics (dustysph.scenes.two_streams) through the generic scene study.
-order: 4                 # its report section's place among the declared studies
+order: 140               # its report section's place among the declared studies
 description: "The two streams of Fig. 1 with the paper's drag kernel and the double hump, streaming and nearly at rest."
 case: cases/two_streams.yaml
 runs:

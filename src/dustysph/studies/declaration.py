@@ -41,6 +41,7 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
 from __future__ import annotations
 
 import copy
+import fnmatch
 import itertools
 import string
 from pathlib import Path
@@ -52,6 +53,7 @@ from .. import paths
 SCENE_STUDY = "dustysph.studies.scene"
 
 _NAME = {"type": "string", "pattern": r"^[a-z0-9]+(?:_[a-z0-9]+)*$"}
+_LABEL = {"type": "string", "pattern": r"^[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*$"}  # a run's, an axis's or a value's
 _MODULE = {"type": "string", "pattern": r"^dustysph\.(?:studies|plots)\.[a-z0-9_]+$"}
 _VALUE = {"type": ["number", "string", "boolean", "null", "array"]}
 _SETS = {"type": "object", "additionalProperties": _VALUE}
@@ -66,7 +68,7 @@ _AXIS = {
         "key": {"type": "string", "minLength": 1},
         "values": {"oneOf": [
             {"type": "array", "minItems": 1, "items": _VALUE},
-            {"type": "object", "minProperties": 1, "propertyNames": _NAME},
+            {"type": "object", "minProperties": 1, "propertyNames": _LABEL},
             {"type": "object", "additionalProperties": False, "required": ["config"],
              "properties": {"config": {"type": "string"}}},
         ]},
@@ -78,7 +80,7 @@ _GRID = {
     "properties": {
         "label": {"type": "string", "minLength": 1},
         "set": _SETS,
-        "axes": {"type": "object", "minProperties": 1, "propertyNames": _NAME, "additionalProperties": _AXIS},
+        "axes": {"type": "object", "minProperties": 1, "propertyNames": _LABEL, "additionalProperties": _AXIS},
     },
 }
 ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
@@ -92,7 +94,8 @@ ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
             {"type": "array", "minItems": 1, "uniqueItems": True, "items": _NAME},
         ]},
         "labels": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "string", "minLength": 1}},
-        "runs": {"type": "object", "propertyNames": _NAME, "additionalProperties": {"type": "array", "items": _NAME}},
+        "runs": {"type": "object", "propertyNames": _NAME,
+                 "additionalProperties": {"type": "array", "items": {"type": "string", "pattern": r"^[A-Za-z0-9_*?]+$"}}},
         "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
         "split": {"type": "boolean", "description": "one job per variation (default), or one for all (cheap studies)"},
         "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
@@ -101,7 +104,7 @@ ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
 SCHEMA = {
     "type": "object",
     "additionalProperties": False,
-    "required": ["description", "report"],
+    "required": ["description"],
     "properties": {
         "description": {"type": "string", "minLength": 1},
         "order": {"type": "integer", "description": "where its report sections go among the others (then by name)"},
@@ -110,9 +113,9 @@ SCHEMA = {
         "case": {"type": "string"},
         "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _NAME},
+        "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
-        "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _NAME},
+        "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
         "tables": {"type": "array", "items": _NAME, "uniqueItems": True},
@@ -131,7 +134,7 @@ SCHEMA = {
                       "properties": {"mem_mb": {"type": "integer", "minimum": 1},
                                      "runtime": {"type": "integer", "minimum": 1},
                                      "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"}}},
-        "report": {"type": "array", "minItems": 1, "items": {"type": "object", "required": ["id", "title"]}},
+        "report": {"type": "array", "items": {"type": "object", "required": ["id", "title"]}},
         "robustness": ROBUSTNESS_SCHEMA,
     },
 }
@@ -256,17 +259,16 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     if (rob := doc.get("robustness")) is not None:
         labels = set(rob["variations"])
         for key in ("labels", "runs", "large_only"):
-            unknown = sorted(set(rob.get(key, [])) - labels)
+            unknown = sorted(set(rob.get(key, [])) - labels - ({"default"} if key == "runs" else set()))
             if unknown:
                 raise ValueError(f"{path}: robustness.{key}: '{unknown[0]}' is not one of its variations")
         if isinstance(rob["variations"], list) and not doc.get("inputs"):
             raise ValueError(f"{path}: robustness.variations: a list of labels is for a study derived from "
                              "others (inputs); give the overrides of each variation")
-        if measure == SCENE_STUDY:
-            for variation, listed in rob.get("runs", {}).items():
-                unknown = sorted(set(listed) - set(runs))
-                if unknown:
-                    raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' is not one of its runs")
+        for variation, listed in rob.get("runs", {}).items():
+            unknown = [p for p in listed if not fnmatch.filter(runs, p)]
+            if unknown and (measure == SCENE_STUDY or any(c in unknown[0] for c in "*?")):
+                raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' matches none of its runs")
     if large:
         runs = {run: doc.get("large_runs", {}).get(run, over) for run, over in runs.items()}
     figures = doc.get("figures", {})
@@ -293,6 +295,20 @@ def declarations(folder=None, large: bool = False, config: dict | None = None) -
         missing = sorted(set(decl["inputs"]) - set(out))
         if missing:
             raise ValueError(f"{decl['path']}: inputs: '{missing[0]}' is not a study")
+    return out
+
+
+def rerun(decl: dict, variation: str) -> list[str] | None:
+    """The runs (or the module's parts) a variation reruns: ``robustness.runs`` of the variation (else
+    its ``default``), each entry a label or a pattern (``*_cell_centred_*``); None: every run."""
+    listed = decl["robustness"].get("runs", {})
+    listed = listed.get(variation, listed.get("default"))
+    if listed is None:
+        return None
+    out = []
+    for entry in listed:
+        matched = fnmatch.filter(decl["runs"], entry) if any(c in entry for c in "*?") else [entry]
+        out += [m for m in matched if m not in out]
     return out
 
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import paths
-from . import base, variations
+from . import base, declaration, variations
 
 
 class NotRerun(KeyError):
@@ -113,7 +113,7 @@ class Study:
         if variation is not None and variation not in rob["variations"]:
             raise ValueError(f"{decl['path']}: robustness: no variation '{variation}'")
         self.change = rob["variations"][variation] if rob is not None else None
-        self._rerun = None if rob is None else rob.get("runs", {}).get(variation)
+        self._rerun = None if rob is None else declaration.rerun(decl, variation)
         self._tables: dict[str, object] = {}
         self.runs = Runs(self)
 

@@ -35,7 +35,7 @@ import argparse
 from pathlib import Path
 
 from .. import paths
-from . import base, sedimentation, table1, two_streams, waves
+from . import base, sedimentation, two_streams, waves
 
 TOPICS = ("drag", "waves", "sedimentation")
 PARTS = ("choices", "refinement")
@@ -99,9 +99,7 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
 
     out = {}
     if "drag" in config:
-        drag = labels | under("table1", table1.declared_metrics(placements=TABLE1_PLACEMENTS)["table1"],
-                              r["drag"]["table1"])
-        drag |= under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
+        drag = labels | under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
         out["robustness_drag"] = drag
     if "waves" in config:
         only = set(r["waves"]["convergence_only"])
@@ -119,8 +117,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     return out
 
 
-# Table I reruns: the claims use the stated gas placement only (the other is a variation of its own).
-TABLE1_PLACEMENTS = ("cell_centred",)
 PULSE_OWN_KEYS = ("pulse_speed_stated", "pulse_speed_consistent", "c_infinite_drag_consistent", "amp_asymmetry_stated",
                   "amp_asymmetry_consistent", "relative_velocity_max_stated", "relative_velocity_max_consistent")
 PULSE_KEYS = PULSE_OWN_KEYS + ("amp_asymmetry_stated_cf",)  # with the counterfactual run
@@ -133,11 +129,6 @@ DISPERSION_KEYS = (f"zero_drag_phase_speed_{waves.CLAIM_RESOLUTION}", "c_no_drag
 
 def run_drag(config: dict, part: str) -> dict:
     r, out = config["robustness"]["drag"], {}
-    t1_keys = table1.declared_metrics(placements=TABLE1_PLACEMENTS)["table1"]
-    for v, over in _in(part, r["table1"]).items():
-        print(f"robustness: table1 under {v}", flush=True)
-        m = table1.compute(Path(config["drag"]["table1"]["case"]), over, placements=TABLE1_PLACEMENTS)[2]
-        _put(out, "table1", m, v, t1_keys)
     ts_cfg, ts_keys = config["drag"]["two_streams"], two_streams.declared_metrics(config)["two_streams"]
     for v, over in _in(part, r["two_streams"]).items():
         print(f"robustness: two streams under {v}", flush=True)

@@ -1,37 +1,31 @@
 """Table I: one dust particle, and what reproduces each of the paper's columns.
 
-    python -m dustysph.studies.table1 run    --case cases/single_dust.yaml --out results
-    python -m dustysph.studies.table1 figure --out results
-
-``run`` reruns the test for K = 0.01, 0.1, 1 with the two-stage scheme (A) and
-backward Euler (B) under every combination of the choices the paper leaves
-open (gas placement; the time advanced by each sweep), computes the
-candidate "exact" solutions and the counterfactuals the claims name (η = 0;
-each sweep advancing the full dt; the intrinsic dust mass), scores each of
-the paper's columns over all of its printed entries, measures the
-centre-of-mass limit (3.10) on one gas-dust pair, and writes
+The runs are the declaration's (``workflow/studies/table1.yaml``): for K = 0.01, 0.1, 1 the
+two-stage scheme (A) and backward Euler (B) under every combination of the choices the paper leaves
+open (gas placement; the time advanced by each sweep), the reference (each step's frozen drag solved
+exactly on the same moving configuration), the counterfactuals the claims name (eta = 0; each sweep
+advancing the full dt; the intrinsic dust mass), and the centre-of-mass limit (3.10) on one gas-dust
+pair.  :func:`measure` computes the candidate "exact" solutions, scores each of the paper's columns
+over all of its printed entries, and writes
 
 * results/tables/table1.csv             our Exact, A, B beside the paper's
 * results/tables/table1_hypotheses.csv  each candidate's deviation from each paper column
 * results/metrics/table1.json           the numbers the report and claims quote.
 
-Our default configuration is the paper's stated one: two sweeps, each of
-dt/2 (``drag.sweep_dt = split``), gas on cell centres, gas-major pair order.
-Values are compared at the paper's times t = n 0.003, whatever dt a run uses
-(the robustness reruns halve it).  :func:`compute` takes overrides applied to
-every run, for those reruns (``studies.robustness``).
+Our default configuration is the paper's stated one: two sweeps, each of dt/2
+(``drag.sweep_dt = split``), gas on cell centres, gas-major pair order.  Values are compared at the
+paper's times t = n 0.003, whatever dt a run uses (the robustness reruns halve it).  Under a
+robustness variation only the stated gas placement is rerun (``robustness.runs``): the metrics of
+the on-lattice runs are then unmeasured.
 """
 
 from __future__ import annotations
 
-import argparse
 import itertools
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .. import paths
 from ..config import CaseError
 from . import base
 
@@ -42,19 +36,15 @@ COLUMNS = {"A": "two_stage", "B": "backward_euler"}
 DEFAULT = {"placement": "cell_centred", "sweep_dt": "split"}
 PAPER_DT = 0.003  # Table I's time step: entries are at t = n PAPER_DT
 EXACT_CANDIDATES = ("exact_continuum", "exact_summed", "exact_stepped")
-# The centre-of-mass limit (3.10): the dust particle at x0 = 0.01 with h = 0.3 dp sees exactly one gas
-# particle (at 0.02); at K = 1e16 one sweep of either scheme must leave both at the pair's
-# centre-of-mass velocity.
-CM_PAIR = {"kernel.h_factor": 0.3, "scene.x0": 0.01, "drag.sweeps": 1, "time.steps": 1, "drag.K": 1.0e16}
+COUNTERFACTUALS = ("A_eta0", "A_intrinsic", "B_full_eta0")
 
 
 def ktag(k: str) -> str:
     return "K" + k.replace(".", "p")
 
 
-def declared_metrics(config: dict | None = None, placements=PLACEMENTS) -> dict[str, set[str]]:
-    """The names this module writes (Table I is the paper's table: nothing depends on the config);
-    ``placements`` as given to :func:`compute`."""
+def metric_names(decl: dict | None = None, placements=PLACEMENTS) -> set[str]:
+    """The names this module writes (Table I is the paper's table: nothing depends on the config)."""
     names = base.declare("summed_rate_{p}", p=placements)
     names |= base.declare("{c}_{k}", c=("A", "B", "exact_sph", "exact_continuum", "A_eta0", "B_full",
                                          "A_intrinsic", "B_full_eta0"), k=[ktag(k) for k in KS])
@@ -74,7 +64,7 @@ def declared_metrics(config: dict | None = None, placements=PLACEMENTS) -> dict[
         "B_K1_rel_error_step1", "B_full_K1_rel_error_step1", "paper_B_K1_rel_error_step1",
         "cm_limit_rel_dev_backward_euler", "cm_limit_rel_dev_two_stage", "cm_limit_rel_dev_max",
     }
-    return {"table1": names}
+    return names
 
 
 def _dev(ours, paper_col):
@@ -117,47 +107,54 @@ def score_column(table: pd.DataFrame, ours: str, paper_col: str) -> dict:
             "max_dev_where": f"K = {table.loc[i, 'K']:g}, t/dt = {int(table.loc[i, 't/dt'])}"}
 
 
-def compute(case_path: Path, extra: dict | None = None,
-            placements=PLACEMENTS) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """Every Table I run, each with the overrides ``extra`` on top of its own; the gas placements
-    ``placements`` (the first is the stated one, the default of every other choice)."""
-    extra = dict(extra or {})
+def measure(study) -> dict:
+    """The Table I metrics from the declaration's runs; the tables ``table1`` and ``table1_hypotheses``."""
+    table, hyps, metrics = compute(study.runs)
+    study.table("table1", table)
+    study.table("table1_hypotheses", hyps)
+    return metrics
+
+
+def compute(runs_by_label) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Every Table I quantity from the runs (``engine.Runs``: label -> run).  The placements measured
+    are those whose runs are all present (the stated one first: the default of every other choice)."""
     paper = base.paper("drag")["table1"]
     steps = paper["steps"]
-    rows, hyp, metrics = [], [], {}
+    placements = [p for p in PLACEMENTS if all(f"{c}_{ktag(k)}_{p}_{d}" in runs_by_label
+                                               for c in COLUMNS for k in KS for d in SWEEP_DT)]
+    hyp, rows, metrics = [], [], {}
     runs = {}
 
-    def run(over):
-        case, setup, result = base.run(case_path, {**over, **extra})
-        return case, setup, case.scene.metrics(case, setup, result.frames)
-
-    for k, placement, sweep_dt, (col, scheme) in itertools.product(KS, placements, SWEEP_DT, COLUMNS.items()):
-        case, setup, fom = run({"drag.K": k, "drag.scheme": scheme, "layout.gas_placement": placement,
-                                "drag.sweep_dt": sweep_dt})
+    for k, placement, sweep_dt, col in itertools.product(KS, placements, SWEEP_DT, COLUMNS):
+        run = runs_by_label[f"{col}_{ktag(k)}_{placement}_{sweep_dt}"]
+        case, fom = run.case, run.metrics
         runs[k, placement, sweep_dt, col] = _at_paper_times(fom, "v_dust", case, steps)
         runs[k, placement, "exact_continuum"] = _at_paper_times(fom, "exact_continuum", case, steps)
         runs[k, placement, "exact_summed"] = _at_paper_times(fom, "exact_summed", case, steps)
         metrics[f"summed_rate_{placement}"] = fom["summed_rate_over_continuum"]
         if (k, placement, sweep_dt, col) == (KS[0], "cell_centred", "split", "A"):
-            metrics["summed_rate_max_over_offsets"] = summed_rate_max_over_offsets(case, setup)
+            metrics["summed_rate_max_over_offsets"] = summed_rate_max_over_offsets(case, run.setup)
         metrics["max_gas_speed"] = max(metrics.get("max_gas_speed", 0.0), fom["max_gas_speed"])
     for k, placement in itertools.product(KS, placements):
         # The reference: the same moving configuration with each step's frozen drag solved exactly.
-        case, setup, fom = run({"drag.K": k, "drag.scheme": "exact", "layout.gas_placement": placement})
-        runs[k, placement, "exact_stepped"] = _at_paper_times(fom, "v_dust", case, steps)
+        run = runs_by_label[f"exact_{ktag(k)}_{placement}"]
+        runs[k, placement, "exact_stepped"] = _at_paper_times(run.metrics, "v_dust", run.case, steps)
     # The counterfactuals the claims name, each one choice away from the stated configuration.
     failed = {}
     for k in KS:
-        for name, over in (("A_eta0", {"drag.scheme": "two_stage", "drag.eta2": 0.0}),
-                           ("A_intrinsic", {"drag.scheme": "two_stage", "scene.dust_mass": "intrinsic"}),
-                           ("B_full_eta0", {"drag.scheme": "backward_euler", "drag.sweep_dt": "full",
-                                            "drag.eta2": 0.0})):
+        for name in COUNTERFACTUALS:
+            label = f"{name}_{ktag(k)}"
             try:
-                case, setup, fom = run({"drag.K": k, **over})
-                runs[k, name] = _at_paper_times(fom, "v_dust", case, steps)
+                run = runs_by_label[label] if label in runs_by_label else None
             except CaseError as e:  # eta = 0 with a gas particle on the dust particle: (3.3) is 0/0 for that pair
                 failed[name] = f"this counterfactual cannot run here: {e}"
                 runs[k, name] = np.full(len(steps), np.nan)
+                continue
+            if run is None:
+                failed[name] = "this counterfactual is not rerun here"
+                runs[k, name] = np.full(len(steps), np.nan)
+            else:
+                runs[k, name] = _at_paper_times(run.metrics, "v_dust", run.case, steps)
 
     d = DEFAULT
     for k in KS:
@@ -258,7 +255,7 @@ def compute(case_path: Path, extra: dict | None = None,
         metrics[f"B_full_{ktag(k)}"] = runs[k, "cell_centred", "full", "B"].tolist()
         for name in ("A_eta0", "A_intrinsic", "B_full_eta0"):
             metrics[f"{name}_{ktag(k)}"] = runs[k, name].tolist()
-    metrics.update(centre_of_mass_limit(case_path, extra))
+    metrics.update(centre_of_mass_limit(runs_by_label))
     for name, reason in failed.items():
         for key in [key for key in metrics if key.startswith((f"{name}_K", f"column_{name}_"))]:
             base.unmeasured(metrics, key, reason)
@@ -278,14 +275,14 @@ def summed_rate_max_over_offsets(case, setup, samples: int = 2001) -> float:
     return float(max(rates) * rh_d / K)
 
 
-def centre_of_mass_limit(case_path, extra: dict) -> dict:
+def centre_of_mass_limit(runs) -> dict:
     """(3.10): one gas-dust pair at K = 1e16, one sweep: both particles at the pair's centre-of-mass velocity.
 
     Deviation of each particle from v_cm, over the initial relative velocity, largest of the two.
     """
     out = {}
     for scheme in COLUMNS.values():
-        case, setup, result = base.run(case_path, {**extra, **CM_PAIR, "drag.scheme": scheme})
+        result = runs[f"cm_{scheme}"].result
         s0, s1 = result.frames[0][2], result.frames[-1][2]
         a = int(np.argmin(np.abs(s0.gas.x[:, 0] - s0.dust.x[0, 0])))  # the one gas neighbour
         m_a, m_j = s0.gas.m[a], s0.dust.m[0]
@@ -294,55 +291,3 @@ def centre_of_mass_limit(case_path, extra: dict) -> dict:
         out[f"cm_limit_rel_dev_{scheme}"] = float(max(abs(s1.gas.v[a, 0] - v_cm), abs(s1.dust.v[0, 0] - v_cm)) / dv0)
     out["cm_limit_rel_dev_max"] = max(out.values())
     return out
-
-
-def figure(out: Path) -> None:
-    plt = base.mpl()
-    table = pd.read_csv(paths.table_file("table1", out))
-    fig, axes = plt.subplots(1, 3, figsize=(base.TEXT_WIDTH, 2.75))
-    for ax, (k, sub) in zip(axes, table.groupby("K")):
-        n = sub["t/dt"]
-        ax.plot(n, sub["exact_sph"], "k-", label="exact (SPH system)")
-        ax.plot(n, sub["exact_continuum"], "k:", label="exp(−Kt/ρ̂_d)")
-        ax.plot(n, sub["A"], "o-", color="C0", ms=3, label="A two-stage (ours)")
-        ax.plot(n, sub["B"], "s-", color="C3", ms=3, label="B backward Euler (ours)")
-        ax.plot(n, sub["paper_A"], "x", color="C0", ms=6, label="A (paper)")
-        ax.plot(n, sub["paper_B"], "+", color="C3", ms=7, label="B (paper)")
-        ax.plot(n, sub["paper_exact"], "*", color="k", ms=5, label="Exact (paper)")
-        ax.set_title(f"K = {k:g}")
-        ax.set_xlabel("step t/dt (dt = 0.003)")
-        if k >= 1:
-            # Log scale, limited to the data: the continuum exp(-Kt/ρ̂_d) falls to 1e-20 and
-            # leaves the panel. The paper prints 0.000 (below 0.0005) where ours is ~3e-4.
-            ours = sub[["exact_sph", "A", "B"]].to_numpy().ravel()
-            ax.set_yscale("log")
-            ax.set_ylim(0.3 * ours[ours > 0].min(), 2.0 * sub[["exact_sph", "A", "B"]].to_numpy().max())
-            for col, colour in (("paper_A", "C0"), ("paper_B", "C3"), ("paper_exact", "k")):
-                zero = sub[col] == 0
-                ax.plot(n[zero], np.full(zero.sum(), 5e-4), "v", color=colour, mfc="none", ms=4,
-                        label="paper 0.000, drawn at 5e-4" if col == "paper_exact" else None)
-    axes[0].set_ylabel("dust velocity v_j (v_j(0) = 1)")
-    base.figure_legend(fig, axes, ncol=4)
-    base.save_figure(fig, paths.figure_file("table1", out))
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.table1")
-    p.add_argument("action", choices=["run", "figure"])
-    p.add_argument("--case", default="cases/single_dust.yaml")
-    p.add_argument("--out", default="results", type=Path)
-    a = p.parse_args(argv)
-
-    def run():
-        table, hyps, metrics = compute(Path(a.case))
-        base.write_csv(paths.table_file("table1", a.out), table)
-        base.write_csv(paths.table_file("table1_hypotheses", a.out), hyps)
-        base.write_metrics(a.out, "table1", metrics, declared_metrics()["table1"])
-
-    if a.action == "run":
-        return base.study_main("table1_run", a.out, run)
-    return base.study_main("table1_figure", a.out, lambda: figure(a.out))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -9,7 +9,8 @@ A declaration's ``robustness`` block (``workflow/studies/*.yaml``)::
         dt_half: {time.dt: {scale: 0.5}, time.courant: {scale: 0.5}, time.steps: {scale: 2}}
         n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
       labels: {h_minus: "h/Δx−0.1"}  # how the report shows a variation (else the workflow's labels)
-      runs: {n_double: [d1_axis_k1]} # the runs (or the module's parts) a variation reruns (default: all)
+      runs: {n_double: [d1_axis_k1], # the runs (or the module's parts) a variation reruns (default: all),
+             default: ["*_stated"]}  # labels or patterns; `default` for the variations not named
       large_only: [n_quadruple]      # rerun only under --config 'studies={large: true}' (costly)
       split: false                   # one job for every variation (default: one job each)
       priority: 5                    # the jobs' Snakemake priority (long chains first)
