@@ -31,27 +31,62 @@ from .codebase import measure_code, plot_code, study_code  # noqa: F401 (the rul
 from .paths import variant_name
 
 
-def typed(node):
-    """--config values arrive as strings ('10'); read each string leaf as a YAML scalar so numbers are
-    numbers (a word such as 'ten' stays a string, and the schema rejects it)."""
+# The largest --config a workflow takes: a list of more values than this, or more scalars in all, is
+# refused when the Snakefile is parsed (2,002 K values took over 2 GB and 10 minutes to plan).
+MAX_CONFIG_LIST = 64
+MAX_CONFIG_SCALARS = 2000
+
+
+class ConfigValueError(ValueError):
+    """A --config value that cannot be read (one line, naming the key)."""
+
+
+def typed(node, where: str = ""):
+    """--config values arrive as strings ('10': Snakemake reads them with YAML's BaseLoader); read each
+    string leaf as a YAML 1.2 scalar, as case files and --set values are (``config.parse_yaml``): numbers
+    are numbers, '010' is refused (YAML 1.1 would read 8), '1:30' and 'on' stay text (the schema then
+    refuses a word where a number belongs)."""
+    from .config import CaseError, parse_yaml
+
     if isinstance(node, dict):
-        return {k: typed(v) for k, v in node.items()}
+        return {k: typed(v, f"{where}.{k}" if where else str(k)) for k, v in node.items()}
     if isinstance(node, list):
-        return [typed(v) for v in node]
+        return [typed(v, f"{where}[{i}]") for i, v in enumerate(node)]
     if isinstance(node, str) and node.strip():
         try:
-            value = yaml.safe_load(node)
-        except yaml.YAMLError:
-            return node
-        if isinstance(value, bool) or value is None:
-            return value if node.strip().lower() in ("true", "false", "null") else node
-        if isinstance(value, (int, float)):
-            return value
-        try:  # YAML 1.1 reads 1e-6 as a string; float() does not (nan and inf the schema refuses)
-            return float(node)
-        except ValueError:
-            return node
+            value = parse_yaml(node, what=where)
+        except CaseError as e:
+            raise ConfigValueError(f"config {where}: {e.problem}") from None
+        return value if isinstance(value, (bool, int, float)) or value is None else node
     return node
+
+
+def config_size_problem(config: dict) -> str:
+    """Why a configuration is too large to plan ('' if it is not): a list longer than MAX_CONFIG_LIST
+    or more than MAX_CONFIG_SCALARS scalars in all."""
+    count = 0
+
+    def walk(node, where):
+        nonlocal count
+        if isinstance(node, dict):
+            for k, v in node.items():
+                problem = walk(v, f"{where}.{k}" if where else str(k))
+                if problem:
+                    return problem
+        elif isinstance(node, list):
+            if len(node) > MAX_CONFIG_LIST:
+                return f"config {where}: a list of {len(node)} values; at most {MAX_CONFIG_LIST}"
+            for i, v in enumerate(node):
+                problem = walk(v, f"{where}[{i}]")
+                if problem:
+                    return problem
+        else:
+            count += 1
+            if count > MAX_CONFIG_SCALARS:
+                return f"config: more than {MAX_CONFIG_SCALARS} values in all"
+        return ""
+
+    return walk(config, "")
 
 
 def config_error(config: dict, schema_path) -> str:

@@ -11,7 +11,15 @@ from dustysph import workflow as wf
 
 CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
 
-config.update(wf.typed(dict(config)))
+_problem = wf.config_size_problem(dict(config))
+if _problem:
+    print(f"error: {_problem}", file=sys.stderr)
+    sys.exit(2)
+try:
+    config.update(wf.typed(dict(config)))
+except wf.ConfigValueError as e:
+    print(f"error: {e}", file=sys.stderr)
+    sys.exit(2)
 try:
     validate(config, "../schemas/config.schema.yaml")
 except WorkflowError as e:

@@ -141,11 +141,12 @@ SCHEMA = {
 
 
 def slug(value) -> str:
-    """A value as a label shows it: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, True -> true."""
+    """A value as a label shows it, every digit kept: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, 10.0 -> 10,
+    100.00001 -> 100p00001, True -> true (two values never share a label)."""
     if isinstance(value, bool):
         return str(value).lower()
     if isinstance(value, float):
-        value = f"{value:g}"
+        value = repr(int(value)) if value.is_integer() and abs(value) < 1e16 else repr(value)
     return str(value).replace("+", "").replace(".", "p").replace("-", "m")
 
 
