@@ -4,7 +4,7 @@ description: >-
   checked by snakemake.utils.validate when the Snakefile is parsed.  The cases the variants run
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
-additionalProperties: false
+additionalProperties: {type: object, description: "a study's parameters (its declaration's config:), checked against the declaration"}
 required: [drag, waves, sedimentation, performance, robustness, studies]
 
 $defs:
@@ -35,13 +35,8 @@ properties:
   drag:
     type: object
     additionalProperties: false
-    required: [table1, two_streams]
+    required: [two_streams]
     properties:
-      table1:
-        type: object
-        additionalProperties: false
-        required: [case]
-        properties: {case: {$ref: "#/$defs/case"}}
       two_streams:
         type: object
         additionalProperties: false
@@ -239,9 +234,8 @@ properties:
       drag:
         type: object
         additionalProperties: false
-        required: [table1, two_streams]
+        required: [two_streams]
         properties:
-          table1: {$ref: "#/$defs/variations"}
           two_streams: {$ref: "#/$defs/variations"}
       waves:
         type: object
