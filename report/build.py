@@ -137,18 +137,19 @@ BOLD = 1.10               # headers are bold (measured 1.09-1.10 times wider)
 LONG_TABLE_ROWS = 15      # a table with more rows goes to the appendix (unless its layout says)
 WRAP_AFTER = re.compile(r"([_+/,;=&])")  # where a long word in a text cell may wrap
 
-VERDICT_MEANING = {  # the ladder of dustysph.claims
+VERDICT_MEANING = {  # the ladder of dustysph.claims (judged in the order of claims.LADDER: refuted before explained)
     "reproduced": "error within tolerance",
-    "explained": "not within tolerance, but the same measurement with one named choice changed (the "
-                 "counterfactual) is, against the same reference and tolerance",
+    "explained": "not within tolerance and not refuted, but the same measurement with one choice the paper "
+                 "leaves open changed (the counterfactual) is, against the same reference and tolerance",
     "refuted": "not within tolerance, and an independent model computed by the suite predicts our value "
                "while contradicting the paper's number or stated cause",
     "not reproduced": "none of these, or a measurement that could not be made cleanly",
 }
 # Claims read first in the summary: the ones not reproduced, then the fragile ones.
 _READ_FIRST = {"not reproduced": 0, "refuted": 1}
-_EXTRA_CLAIM_FIELDS = (("robustness", "Robustness"), ("convergence", "Convergence"),
-                       ("counterfactual", "Counterfactual"), ("model", "Model"))
+_EXTRA_CLAIM_FIELDS = (("robustness", "Robustness"), ("holds_for", "Holds for"), ("scans", "Scans"),
+                       ("convergence", "Convergence"), ("counterfactual", "Counterfactual"), ("model", "Model"),
+                       ("evidence", "Evidence"))
 
 _CAPTIONED = {
     "type": "object", "additionalProperties": False, "required": ["path", "caption"],

@@ -127,6 +127,7 @@ import re
 import sys
 from dataclasses import astuple, dataclass, fields
 from functools import lru_cache
+from itertools import pairwise
 from pathlib import Path
 
 import jsonschema
@@ -778,14 +779,18 @@ def _label(metrics, source: str, variation: str) -> str:
 MIN_ORDER_LEVELS = 5  # an observed order is asymptotic only over at least this many levels
 
 
+def _differences(values: list[float]) -> list[float]:
+    """q_i − q_{i+1} of successive levels."""
+    return [a - b for a, b in pairwise(values)]
+
+
 def observed_orders(values: list[float]) -> list[float]:
     """p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|) of levels q_1 … q_k, coarse to fine (ratio 2).
 
     ∞ where the finer difference is zero, −∞ where the coarser one is, nan where both are.
     """
-    d = [a - b for a, b in zip(values, values[1:])]
     orders = []
-    for coarse, fine in zip(d, d[1:]):
+    for coarse, fine in pairwise(_differences(values)):
         if fine == 0.0:
             orders.append(math.nan if coarse == 0.0 else math.inf)
         elif coarse == 0.0:
@@ -800,8 +805,7 @@ def order_holds(values: list[float], order: float) -> bool:
     ``MIN_ORDER_LEVELS`` levels, coarse to fine at ratio 2, whose last three differences keep one sign."""
     if len(values) < MIN_ORDER_LEVELS:
         return False
-    d = [a - b for a, b in zip(values, values[1:])][-3:]
-    if any(x * y < 0 for x, y in zip(d, d[1:])):
+    if any(x * y < 0 for x, y in pairwise(_differences(values)[-3:])):
         return False
     return all(p >= order for p in observed_orders(values)[-2:])  # nan (no change at all) meets nothing
 
@@ -819,11 +823,10 @@ def convergence_text(axis: str, values: list[float]) -> str:
             return f"{axis}: Δ = 0 (2 levels)"
         rel = f", {fmt(abs(d / values[0]), 2)} relative" if values[0] else ""
         return f"{axis}: Δ = {fmt(d)}{rel} (2 levels)"
-    d = [a - b for a, b in zip(values, values[1:])]
     notes = [f"{k} levels"]
     if k < MIN_ORDER_LEVELS:
         notes.append("too few for an asymptotic order")
-    flips = [i + 1 for i, (x, y) in enumerate(zip(d, d[1:])) if x * y < 0]
+    flips = [i + 1 for i, (x, y) in enumerate(pairwise(_differences(values))) if x * y < 0]
     if flips:
         notes.append("differences change sign at " + ", ".join(f"p_{i}" for i in flips))
     return f"{axis}: p = {', '.join(_p(p) for p in observed_orders(values))} ({'; '.join(notes)})"
