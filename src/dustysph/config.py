@@ -229,8 +229,29 @@ def parse_yaml(text: str, what: str = "case"):
 
 def read_case_file(path: str | Path) -> dict:
     """The raw case document of a file: a regular ``.yaml``/``.yml`` file of at
-    most MAX_CASE_BYTES bytes of UTF-8 holding a mapping."""
+    most MAX_CASE_BYTES bytes of UTF-8 holding a mapping.
+
+    Each file is parsed once per process while it is unchanged (the Snakefile
+    validates hundreds of runs of a few case files); every call gets its own copy.
+    """
     path = Path(path)
+    try:
+        st = path.resolve().stat()
+        key = (str(path.resolve()), st.st_mtime_ns, st.st_size, st.st_ino)
+    except (OSError, RuntimeError):
+        key = None
+    if key is not None and key in _CASE_FILES:
+        return copy.deepcopy(_CASE_FILES[key])
+    doc = _read_case_file(path)
+    if key is not None:
+        _CASE_FILES[key] = copy.deepcopy(doc)
+    return doc
+
+
+_CASE_FILES: dict[tuple, dict] = {}
+
+
+def _read_case_file(path: Path) -> dict:
     if path.suffix not in CASE_SUFFIXES:  # the name given, not a link's target (which may be any name)
         raise CaseError("case", f"a case file must end in .yaml or .yml: {path}")
     try:
@@ -259,6 +280,22 @@ def read_case_file(path: str | Path) -> dict:
     return doc
 
 
+_OVERRIDE_VALUES: dict[str, object] = {}
+
+
+def _override_value(text: str, key: str):
+    """A --set value read as YAML (each distinct text parsed once per process; a copy each call)."""
+    if text not in _OVERRIDE_VALUES:
+        try:
+            _OVERRIDE_VALUES[text] = ("ok", parse_yaml(text, what="value"))
+        except CaseError as exc:
+            _OVERRIDE_VALUES[text] = ("error", exc.problem)
+    kind, value = _OVERRIDE_VALUES[text]
+    if kind == "error":
+        raise CaseError(key, value)
+    return copy.deepcopy(value)
+
+
 def apply_override(doc: dict, assignment: str) -> None:
     """Apply one ``--set KEY=VALUE``; VALUE is read as a YAML scalar."""
     if not isinstance(assignment, str) or "=" not in assignment:
@@ -268,7 +305,7 @@ def apply_override(doc: dict, assignment: str) -> None:
     parts = key.split(".")
     if not key or any(not p.strip() for p in parts):
         raise CaseError("--set", f"empty key in {_short(assignment)}")
-    value = parse_yaml(text, what=key) if text.strip() else None
+    value = _override_value(text, key) if text.strip() else None
     if isinstance(value, dict) or (isinstance(value, list) and any(isinstance(v, (dict, list)) for v in value)):
         raise CaseError(key, "--set takes a scalar value or a flat list of them (e.g. dust.v0=[1, 0, 0])")
     node = doc
@@ -399,6 +436,19 @@ def case_hash(doc: dict) -> str:
     return hashlib.sha256(json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
+_SCENE_SCHEMAS: dict[str, tuple] = {}
+
+
+def _scene_schema(name: str) -> tuple:
+    """(schema, validator, default document) of a scene's cases, built once per process."""
+    from . import scenes
+
+    if name not in _SCENE_SCHEMAS:
+        full = schema_mod.build_schema(scenes.SCENES[name].PARAMS)
+        _SCENE_SCHEMAS[name] = (full, _Validator(full), schema_mod.defaults(full))
+    return _SCENE_SCHEMAS[name]
+
+
 def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) -> Case:
     """Validate a raw case document against its scene's schema and the cross-key rules.
 
@@ -421,13 +471,12 @@ def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) 
         raise CaseError("scene.name", f"unknown scene {_short(name)}; "
                                       f"expected one of {', '.join(sorted(scenes.SCENES))}")
     module = scenes.SCENES[name]
-    full = schema_mod.build_schema(module.PARAMS)
-    validator = _Validator(full)
+    full, validator, defaults = _scene_schema(name)
     errors = sorted(validator.iter_errors(doc), key=lambda e: (len(e.absolute_path), _path(e), str(e.validator)))
     if errors:
         raise _format(errors[0])
     _check_finite(doc)
-    resolved = _merge(schema_mod.defaults(full), doc)
+    resolved = _merge(copy.deepcopy(defaults), doc)
     _check_common(resolved)
     dims = getattr(module, "DIMS", (1,))
     if resolved["domain"]["dim"] not in dims:

@@ -223,21 +223,34 @@ def check_cases(config: dict) -> str:
         declarations(config)
     except ValueError as e:  # a study declaration that does not parse
         return f"study declaration {' '.join(str(e).split())}"
+    checked = set()  # the same run is asked for by several studies and variations: validated once
+
+    def check(case, over):
+        key = (str(case), json.dumps(over, sort_keys=True, default=str))
+        if key not in checked:
+            load_case(case, {k: ("null" if v is None else _set_text(v)) for k, v in over.items()})
+            checked.add(key)
+
     for case, over, where in cases_to_check(config):
         try:
-            load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
+            check(case, over)
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     from .studies.variations import VariationError, apply
 
     for case, over, change, where in variations_to_check(config):  # resolved against the run, then validated
         try:
-            load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in apply(case, over, change).items()})
+            check(case, apply(case, over, change))
         except VariationError as e:
             return f"{where}: {e}"
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     return ""
+
+
+def _set_text(v) -> str:
+    """A value as --set text, every digit kept (repr of a float), so that it reads back as the same value."""
+    return repr(v) if isinstance(v, float) else str(v)
 
 
 # -- study declarations -----------------------------------------------------------------------------

@@ -205,6 +205,32 @@ def _error(path, errors) -> ValueError:
     return ValueError(f"{path}: {where}: {e.message}")
 
 
+_PARSED: dict[tuple, dict] = {}
+
+
+def _parsed(path: Path) -> dict:
+    """A declaration file parsed and checked against :data:`SCHEMA`, once per process while unchanged."""
+    from ..config import CaseError, parse_yaml
+
+    try:
+        st = path.stat()
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ValueError(f"{path}: {e.strerror or e}") from None
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _PARSED:
+        try:
+            doc = parse_yaml(text, what=str(path))
+        except CaseError as e:
+            raise ValueError(f"{path}: {e}") from None
+        errors = sorted(jsonschema.Draft202012Validator(SCHEMA).iter_errors(doc),
+                        key=lambda e: list(map(str, e.absolute_path)))
+        if errors:
+            raise _error(path, errors)
+        _PARSED[key] = doc
+    return copy.deepcopy(_PARSED[key])
+
+
 def load(path, large: bool = False, config: dict | None = None) -> dict:
     """One study declaration, validated, with its runs expanded and its config merged with ``config``
     (the workflow's ``--config '<name>={...}'``); a problem is a one-line ValueError naming the key.
@@ -212,19 +238,8 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     ``large``: the runs of ``large_runs`` (larger resolutions) replace the runs of the same label, so
     every metric keeps its name.
     """
-    from ..config import CaseError, parse_yaml
-
     path = Path(path)
-    try:
-        doc = parse_yaml(path.read_text(encoding="utf-8"), what=str(path))
-    except CaseError as e:
-        raise ValueError(f"{path}: {e}") from None
-    except OSError as e:
-        raise ValueError(f"{path}: {e.strerror or e}") from None
-    errors = sorted(jsonschema.Draft202012Validator(SCHEMA).iter_errors(doc),
-                    key=lambda e: list(map(str, e.absolute_path)))
-    if errors:
-        raise _error(path, errors)
+    doc = _parsed(path)
     name = path.stem
     cfg = merge(doc.get("config", {}), config or {})
     if "config_schema" in doc:

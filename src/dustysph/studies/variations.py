@@ -33,6 +33,7 @@ reason, never a silent gap.
 
 from __future__ import annotations
 
+import json
 import math
 
 from ..config import get
@@ -69,10 +70,20 @@ def _varied(key: str, value, rule):
     return float(new)
 
 
+_RESOLVED: dict[tuple, dict] = {}  # (case, overrides) -> the resolved document, per process
+
+
+def _resolved(case_path, overrides: dict) -> dict:
+    key = (str(case_path), json.dumps(overrides, sort_keys=True, default=repr))
+    if key not in _RESOLVED:
+        _RESOLVED[key] = base.load(case_path, overrides).doc
+    return _RESOLVED[key]
+
+
 def apply(case_path, overrides: dict, variation: dict) -> dict:
     """The run's overrides with the variation on top: relative changes resolved against the run's
     case, values only where the run does not set the key itself."""
-    doc = base.load(case_path, overrides).doc
+    doc = _resolved(case_path, overrides)
     out = dict(overrides)
     for key, rule in variation.items():
         try:
