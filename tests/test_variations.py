@@ -141,3 +141,21 @@ def test_a_variation_naming_no_key_fails_the_dry_run_check(tmp_path, monkeypatch
     monkeypatch.setattr(wf, "declarations", lambda folder=None: {"toy": decl})
     monkeypatch.chdir(paths.ROOT)  # the workflow's own cases are named relative to the project
     assert check_cases(_workflow_config()) == f"study toy.robustness.h.a: kernel.h_factr: not a key of {DUSTYBOX}"
+
+
+def test_a_non_finite_number_under_a_variation_is_null_with_a_reason(tmp_path, monkeypatch):
+    """As in the study's own metrics file (records.write_metrics): a variation's part holds JSON, so a
+    NaN becomes null with the reason, and a list's NaN entries null (a fit the variation refuses)."""
+    from types import SimpleNamespace
+
+    from dustysph.studies import engine
+
+    decl = {"name": "toy", "path": "toy.yaml", "case": WAVE, "runs": {}, "config": {}, "large": False,
+            "measure": "toy", "inputs": [], "robustness": {"variations": {"v": {"drag.order": "random"}}}}
+    toy = SimpleNamespace(metric_names=lambda d: {"a", "b", "c"},
+                          measure=lambda study: {"a": float("nan"), "b": [1.0, float("nan")], "c": 2.0})
+    monkeypatch.setattr(engine, "module", lambda d, role="measure": toy)
+    part = engine.measure_under(decl, "v", tmp_path)
+    assert part["toy.a@v"] is None and "nan" in part["toy.a@v__unmeasured"]
+    assert part["toy.b@v"] == [1.0, None] and part["toy.c@v"] == 2.0
+    base.write_json(tmp_path / "part.json", part)  # strict JSON: it would raise on a NaN

@@ -105,13 +105,9 @@ def declare(*patterns: str, **sets) -> set[str]:
     return names
 
 
-def write_metrics(out, stem: str, metrics: dict, declared: set[str]) -> None:
-    """``<out>/metrics/<stem>.json``, after checking it against the study's declaration.
-
-    A non-finite number becomes ``null`` with a reason (``__unmeasured``) unless the study
-    gave one; every ``null`` must carry a reason; the names written must be exactly
-    ``declared``.
-    """
+def finite(metrics: dict) -> dict:
+    """The metrics as JSON holds them: a non-finite number becomes ``null`` with a reason
+    (``__unmeasured``) unless the study gave one, a list's non-finite entries ``null``."""
     m = dict(_clean(metrics))
     for key, value in list(m.items()):
         if not key.endswith(UNMEASURED) and not _finite(value):
@@ -121,6 +117,17 @@ def write_metrics(out, stem: str, metrics: dict, declared: set[str]) -> None:
             else:
                 m[key] = None
                 m.setdefault(key + UNMEASURED, f"the computation gave {value!r}, not a finite number")
+    return m
+
+
+def write_metrics(out, stem: str, metrics: dict, declared: set[str]) -> None:
+    """``<out>/metrics/<stem>.json``, after checking it against the study's declaration.
+
+    A non-finite number becomes ``null`` with a reason (``__unmeasured``) unless the study
+    gave one; every ``null`` must carry a reason; the names written must be exactly
+    ``declared``.
+    """
+    m = finite(metrics)
     names = {k for k in m if not k.endswith(UNMEASURED)}
     reasons = {k[: -len(UNMEASURED)] for k in m if k.endswith(UNMEASURED)}
     missing, extra = sorted(set(declared) - names), sorted(names - set(declared))

@@ -68,7 +68,8 @@ _AXIS = {
         "key": {"type": "string", "minLength": 1},
         "values": {"oneOf": [
             {"type": "array", "minItems": 1, "items": _VALUE},
-            {"type": "object", "minProperties": 1, "propertyNames": _LABEL},
+            {"type": "object", "minProperties": 1, "propertyNames": _LABEL,
+             "not": {"required": ["config"], "maxProperties": 1}},  # {config: name} is the next form
             {"type": "object", "additionalProperties": False, "required": ["config"],
              "properties": {"config": {"type": "string"}}},
         ]},

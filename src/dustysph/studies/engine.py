@@ -28,7 +28,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import paths
+from .. import paths, records
 from . import base, declaration, variations
 
 
@@ -211,7 +211,8 @@ def measure_under(decl: dict, variation: str, out: Path) -> dict:
         for k in names:
             base.unmeasured(m, k, "rerun only with --config 'studies={large: true}' (costly)")
     else:
-        m = _checked(decl, module(decl).measure(Study(decl, out, variation)), names, variation)
+        # non-finite numbers as the study's own metrics file holds them (null with the reason)
+        m = _checked(decl, records.finite(module(decl).measure(Study(decl, out, variation))), names, variation)
     part = {}
     for k in sorted(names):
         key = f"{decl['name']}.{k}@{variation}"
