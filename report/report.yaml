@@ -23,7 +23,6 @@ introduction:
     say which choice was made and measure its effect where it matters.
 sections:
   - include: sections/drag.yaml
-  - include: sections/waves.yaml
   - include: sections/sedimentation.yaml
   - include: sections/performance.yaml
   - declared: ../workflow/studies   # the report sections of the declared studies (workflow/studies/*.yaml)

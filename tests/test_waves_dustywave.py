@@ -160,3 +160,43 @@ def test_kernel_transform_is_the_fourier_transform_of_the_m4_kernel():
     for k in (0.3, 2.0, 7.0):
         ft = np.trapezoid(kernel.W(np.abs(x), h, 1) * np.cos(k * x), x)
         assert wl.kernel_transform(k, h) == pytest.approx(ft, abs=1e-10)
+
+
+# ------------------------------------------------------------------ the study's declaration
+
+
+DISPERSION = "workflow/studies/waves_dispersion.yaml"
+
+
+def test_every_variation_reruns_the_claims_own_runs():
+    # Claims waves-zero-drag and waves-large-drag: 64 per wavelength, h = dx, no drag and the largest
+    # K of the config with h < c t_s (K = 30: h / (c t_s) = 0.94; K = 100 gives 3.1). Each variation
+    # reruns exactly those two runs; a config whose strongest resolved K is not rerun would leave the
+    # claim unmeasured under every variation, so it fails here.
+    from dustysph.studies import declaration, engine
+    from dustysph.studies import waves_dispersion as study
+
+    decl = declaration.load(DISPERSION)
+    assert study.strongest_resolved_K(decl, "n64_h1") == 30
+    for v in decl["robustness"]["variations"]:
+        plan = engine.Study(decl, "results", v).plan()
+        assert sorted(plan) == ["n64_h1_K0", "n64_h1_K30"], v
+        assert not {"gas.n", "kernel.h_factor"} & set(plan["n64_h1_K30"])  # the variation's N and h apply
+
+
+def test_under_a_variation_the_claims_metrics_are_measured_and_the_rest_is_not(tmp_path):
+    # N/2 (32 per wavelength): the two claim runs at n = 32 are the n32_h1 runs of the study itself
+    # (the case's n64 halved, h = dx, t_end 0.6, the case's dt), so the rerun's values equal those the
+    # study's own measurement gives there: the same runs, measured by the same function.
+    from dustysph.studies import declaration, engine
+    from dustysph.studies import waves_dispersion as study
+
+    decl = declaration.load(DISPERSION)
+    part = engine.measure_under(decl, "n_half", tmp_path)
+    own = engine.Study(decl, tmp_path).runs
+    zero, strong = study.dispersion_row(own["n32_h1_K0"], 0.0), study.dispersion_row(own["n32_h1_K30"], 30.0)
+    assert part["waves_dispersion.zero_drag_phase_speed_n64_h1@n_half"] == zero["phase_speed"]
+    assert part["waves_dispersion.strong_resolved_phase_speed_n64_h1@n_half"] == strong["phase_speed"]
+    assert part["waves_dispersion.c_no_drag@n_half"] == float(dustywave.medium(load()).c_no_drag)
+    assert part["waves_dispersion.phase_speed_n32_h1@n_half"] is None
+    assert part["waves_dispersion.phase_speed_n32_h1@n_half__unmeasured"] == "not rerun under n_half"

@@ -92,14 +92,51 @@ def test_consistent_parameters_give_a_speed_near_the_papers(runs):
     assert s["pulse_speed"] == pytest.approx(s["c_infinite_drag"], rel=0.02)
 
 
-def test_speed_changes_with_h_over_dx_as_the_linearised_sph_predicts():
+def test_speed_changes_with_h_over_dx_as_the_linearised_sph_predicts(tmp_path):
     # theta_g = 0.99, K = 500: at h = 1.0 dx and 1.5 dx the speeds differ by far more than the
     # paper's 1 % (the M4 lattice error plus the over-damping), and each run is within 3 % of the
     # linearised SPH equations measured the same way (the rest is the first-order pressure/drag
-    # splitting at dt/t_s ~ 8, which the linear operator does not contain).
+    # splitting at dt/t_s ~ 8, which the linear operator does not contain). The runs are the
+    # study's own, from its declaration (grid h_sweep).
+    from dustysph.studies import declaration, engine
     from dustysph.studies import waves as study
 
-    rows = [study.pulse_run(CASE, {**CONSISTENT, "kernel.h_factor": h}, f"h{h}")[0] for h in (1.0, 1.5)]
+    runs = engine.Study(declaration.load("workflow/studies/waves.yaml"), tmp_path).runs
+    rows = [study.pulse_row(runs[label], label)[0] for label in ("consistent_h1", "consistent_h1p5")]
+    assert [r["h_over_dx"] for r in rows] == [1.0, 1.5] and all(r["theta_g"] == 0.99 for r in rows)
     assert abs(rows[0]["speed"] / rows[1]["speed"] - 1.0) > 0.05
     for r in rows:
         assert abs(r["rel_error_vs_sph_linear"]) < 0.03, r
+
+
+def test_each_variation_reruns_the_runs_of_the_claims_it_judges():
+    # The claims' runs (stated, its random-order counterfactual, consistent) under every variation;
+    # the h/dx sweep (claim waves-h-variation) only under those that leave h alone; under 4N only the
+    # claims' own runs, no counterfactual. Read from the declaration as the engine plans it.
+    from dustysph.studies import declaration, engine
+
+    decl = declaration.load("workflow/studies/waves.yaml")
+    claims = {"stated", "stated_random_order", "consistent"}
+    sweep = {"consistent_h1", "consistent_h1p2", "consistent_h1p5", "consistent_h2"}
+    for v in decl["robustness"]["variations"]:
+        plan = set(engine.Study(decl, "results", v).plan())
+        if v in ("order_dust_major", "h_minus", "h_plus"):
+            assert plan == claims, v
+        elif v == "n_quadruple":
+            assert plan == (claims - {"stated_random_order"}) | sweep, v
+        else:
+            assert plan == claims | sweep, v
+
+
+def test_the_h_sweep_is_the_consistent_run_at_each_h_and_refuses_its_own_h():
+    # The sweep's h = 1.3 dx is the consistent run itself (the case's h): a config that lists it
+    # again would measure one h twice, and fails with one line naming the key.
+    from dustysph.studies import declaration
+
+    decl = declaration.load("workflow/studies/waves.yaml")
+    for h in decl["config"]["h_factors"]:
+        label = f"consistent_h{declaration.slug(h)}"
+        assert decl["runs"][label] == {**decl["runs"]["consistent"], "kernel.h_factor": h}
+    assert base.load(CASE)["kernel.h_factor"] == 1.3
+    with pytest.raises(ValueError, match="^config waves.h_factors: "):
+        declaration.load("workflow/studies/waves.yaml", config={"h_factors": [1, 1.3]})

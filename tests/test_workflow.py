@@ -41,10 +41,10 @@ def test_a_bad_config_value_fails_the_dry_run_with_one_line():
 
 
 def test_a_bad_value_in_a_variants_case_fails_the_dry_run_with_one_line():
-    r = snakemake("-n", "--config", "robustness={waves: {pulse: {h_minus: {kernel.h_factor: big}}}}")
+    r = snakemake("-n", "--config", "robustness={drag: {two_streams: {h_minus: {kernel.h_factor: big}}}}")
     assert r.returncode == 2
     errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
-    assert errors == ["error: config robustness.waves.pulse.h_minus: cases/waves.yaml: kernel.h_factor: "
+    assert errors == ["error: config robustness.drag.two_streams.h_minus: cases/two_streams.yaml: kernel.h_factor: "
                       "must be of type number, got 'big'"]
 
 

@@ -1,8 +1,9 @@
 # Claims of the wave test (Monaghan 1997, section 7, Fig. 3) and of the dusty-wave dispersion study,
-# checked by rules waves_pulse and waves_dispersion and, for robustness and convergence, by rule
-# robustness (waves).  The pulse runs are rerun in each pair order, at h/dx -+ 0.1, with the gas on
-# the lattice, at 2dt and dt/2 and with 2N, 4N particles (the pulse width kept in length units; N/2
-# cannot resolve it); the dusty wave at 2dt, dt/2, N/2, 2N.
+# checked by studies waves and waves_dispersion (workflow/studies/waves.yaml, waves_dispersion.yaml),
+# each with its robustness and convergence (robustness_waves, robustness_waves_dispersion).  The pulse
+# runs are rerun in each pair order, at h/dx -+ 0.1, with the gas on the lattice, at 2dt and dt/2 and
+# with 2N, 4N particles (the pulse width kept in length units; N/2 cannot resolve it); the dusty wave
+# at 2dt, dt/2, N/2, 2N.
 - id: waves-theory-speed
   section: waves
   statement: For the wave test's parameters the infinite-drag theory (7.2) gives a wave speed of 0.707.
@@ -106,7 +107,7 @@
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
-  checked_in: "rule waves_pulse"
+  checked_in: "study waves"
 
 - id: waves-phases-together
   section: waves
@@ -124,7 +125,7 @@
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
-  checked_in: "rule waves_pulse"
+  checked_in: "study waves"
 
 - id: waves-zero-drag
   section: waves-dispersion
@@ -137,7 +138,7 @@
   tolerance: 0.01
   tolerance_why: The O((kh)²) kernel error at 64 particles per wavelength, (kh)² = 0.0096, with h = Δx.
   robustness:
-    from: robustness_waves
+    from: robustness_waves_dispersion
     variations: [h_minus, h_plus, h_paper, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
   checked_in: tests/test_waves_dustywave.py::test_linearised_sph_converges_to_7_1_at_second_order_with_h_equal_dx
@@ -156,7 +157,7 @@
     above (7.2) (k c t_s is not small there), plus the O((kh)²) kernel error, (kh)² = 0.0096.
   note: "At the paper's h = 1.3Δx the strongest resolved drag is K = {{ m.waves_dispersion.strong_resolved_K_n64_h1p3 | int }}, whose speed is {{ (100 * m.waves_dispersion.strong_resolved_rel_error_vs_7_2_n64_h1p3) | fmt(2) }} % from (7.2)."
   robustness:
-    from: robustness_waves
+    from: robustness_waves_dispersion
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, h_paper, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
   checked_in: tests/test_waves_dustywave.py::test_exact_dispersion_limits_are_7_1_and_7_2_for_the_case_medium

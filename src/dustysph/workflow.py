@@ -100,7 +100,7 @@ def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None)
 
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
+    d, s, p, r = (config[k] for k in ("drag", "sedimentation", "performance", "robustness"))
     ts = d["two_streams"]
     for K in ts["K"]:
         for scheme in ts["schemes"]:
@@ -108,21 +108,6 @@ def cases_to_check(config: dict):
     for K in ts["explicit"]["K"]:
         yield ts["case"], {"drag.K": K, "drag.scheme": "explicit", "drag.sweeps": 1}, "drag.two_streams.explicit"
     yield ts["case"], ts["counterfactual"], "drag.two_streams.counterfactual"
-    pu = w["pulse"]
-    cons = pu["consistent"]
-    for where, over in [("consistent", cons), ("small_amplitude", {**cons, **pu["small_amplitude"]}),
-                        ("zero_drag", {**cons, **pu["zero_drag"]})]:
-        yield pu["case"], over, f"waves.pulse.{where}"
-    for i, extra in enumerate(pu["drag_variants"]):
-        yield pu["case"], {**cons, **extra}, f"waves.pulse.drag_variants[{i}]"
-    for hf in pu["h_factors"]:
-        yield pu["case"], {**cons, "kernel.h_factor": hf}, "waves.pulse.h_factors"
-    di = w["dispersion"]
-    for res in di["resolutions"]:
-        yield di["case"], {"gas.n": res["n"], "dust.n": res["n"], "kernel.h_factor": res["h_over_dx"],
-                           "time.t_end": di["t_end"]}, f"waves.dispersion.resolutions ({res['label']})"
-    for K in di["K"]:
-        yield di["case"], {"drag.K": K}, "waves.dispersion.K"
     yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
     yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
     wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
@@ -144,9 +129,6 @@ def cases_to_check(config: dict):
     for sc in sw["satisfactory_scenes"] + ec["cases"]:
         yield sc["case"], sc["set"], f"performance ({sc['name']})"
     groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
-              (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
-              (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
-              (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion"),
               (s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
     for case, base, variations, where in groups:
         for name, over in variations.items():
@@ -172,8 +154,7 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
 def undefined_variations(config: dict) -> list[str]:
     """Variations named in a robustness list that no group defines."""
     r = config["robustness"]
-    return [v for v in r["waves"]["h_sweep"] if v not in r["waves"]["pulse"]] + \
-        [v for v in r["sedimentation"]["walls"] if v not in r["sedimentation"]["layer"]] + \
+    return [v for v in r["sedimentation"]["walls"] if v not in r["sedimentation"]["layer"]] + \
         [v for runs in (r["sedimentation"]["runs"],) for v in runs if v not in r["sedimentation"]["layer"]]
 
 
@@ -208,7 +189,7 @@ def check_cases(config: dict) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "drag", "sedimentation", "performance", "robustness")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:

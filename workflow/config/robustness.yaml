@@ -31,31 +31,6 @@ robustness:
       h_plus: {kernel.h_factor: 1.6}
       dt_half: {time.dt: 0.0015, time.steps: 30}
       n_double: {gas.n: 100, dust.n: 100}
-  waves:
-    pulse:                          # cases/waves.yaml, stated and consistent parameters
-      order_dust_major: {drag.order: dust_major}
-      order_distance: {drag.order: distance}
-      order_random: {drag.order: random}
-      h_minus: {kernel.h_factor: 1.2}
-      h_plus: {kernel.h_factor: 1.4}
-      placement_lattice: {layout.gas_placement: lattice}
-      dt_double: {time.courant: 0.6}
-      dt_half: {time.courant: 0.15}
-      n_double: {gas.n: 200, dust.n: 200, scene.width: 20}
-      n_quadruple: {gas.n: 400, dust.n: 400, scene.width: 40}   # N/2 cannot resolve the pulse (d = 5 dx)
-    h_sweep: [order_distance, order_random, placement_lattice, dt_double, dt_half, n_double, n_quadruple]
-    convergence_only: [n_quadruple]   # only the claims' own runs (stated, consistent, the h sweep)
-    dispersion:                     # cases/dustywave.yaml at 64 per wavelength, h = dx (the claims' resolution)
-      order_dust_major: {drag.order: dust_major}
-      order_distance: {drag.order: distance}
-      order_random: {drag.order: random}
-      h_minus: {kernel.h_factor: 0.9}
-      h_plus: {kernel.h_factor: 1.1}
-      h_paper: {kernel.h_factor: 1.3}
-      dt_double: {time.courant: 0.6}
-      dt_half: {time.courant: 0.15}
-      n_half: {gas.n: 32, dust.n: 32}
-      n_double: {gas.n: 128, dust.n: 128}
   sedimentation:
     layer:                          # cases/sedimentation.yaml; every run of the layer claims
       order_dust_major: {drag.order: dust_major}

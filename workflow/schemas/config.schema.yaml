@@ -5,7 +5,7 @@ description: >-
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
 additionalProperties: {type: object, description: "a study's parameters (its declaration's config:), checked against the declaration"}
-required: [drag, waves, sedimentation, performance, robustness, studies]
+required: [drag, sedimentation, performance, robustness, studies]
 
 $defs:
   case: {type: string, pattern: "^cases/[A-Za-z0-9_]+\\.yaml$"}
@@ -63,70 +63,6 @@ properties:
           figures:
             type: array
             items: {enum: [10, 1000]}
-  waves:
-    type: object
-    additionalProperties: false
-    required: [pulse, dispersion]
-    properties:
-      pulse:
-        type: object
-        additionalProperties: false
-        required: [case, consistent, fig3_times, small_amplitude, zero_drag, drag_variants, h_factors, box_lengths]
-        properties:
-          case: {$ref: "#/$defs/case"}
-          consistent: {$ref: "#/$defs/overrides"}
-          fig3_times:
-            type: object
-            additionalProperties: false
-            required: [stated, consistent]
-            properties:
-              stated: {type: array, items: {type: number, minimum: 0}}
-              consistent: {type: array, items: {type: number, minimum: 0}}
-          small_amplitude: {$ref: "#/$defs/overrides"}
-          zero_drag: {$ref: "#/$defs/overrides"}
-          drag_variants: {type: array, items: {$ref: "#/$defs/overrides"}}
-          h_factors: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, contains: {const: 1.3}}
-          box_lengths: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 3}
-      dispersion:
-        type: object
-        additionalProperties: false
-        required: [case, K, K_line, t_end, quality_bar_rel, stability_check, K_overdamping_example,
-                   reference_resolution, dt_check, resolutions]
-        properties:
-          case: {$ref: "#/$defs/case"}
-          K: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2}
-          K_line: {type: array, prefixItems: [{$ref: "#/$defs/positive"}, {$ref: "#/$defs/positive"},
-                                               {$ref: "#/$defs/count"}], minItems: 3, maxItems: 3}
-          t_end: {$ref: "#/$defs/positive"}
-          quality_bar_rel: {$ref: "#/$defs/positive"}
-          stability_check:
-            type: object
-            required: [K, resolution, t_end, schemes]
-            properties:
-              K: {$ref: "#/$defs/positive"}
-              resolution: {type: string}
-              t_end: {$ref: "#/$defs/positive"}
-              schemes: {type: array, items: {type: string}}
-          K_overdamping_example: {$ref: "#/$defs/positive"}
-          reference_resolution: {type: string}
-          dt_check:
-            type: object
-            required: [K, resolution, courant]
-            properties:
-              K: {$ref: "#/$defs/positive"}
-              resolution: {type: string}
-              courant: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2}
-          resolutions:
-            type: array
-            minItems: 1
-            items:
-              type: object
-              additionalProperties: false
-              required: [label, n, h_over_dx]
-              properties:
-                label: {$ref: "#/$defs/slug"}
-                n: {$ref: "#/$defs/count"}
-                h_over_dx: {$ref: "#/$defs/positive"}
   sedimentation:
     type: object
     additionalProperties: false
@@ -228,7 +164,7 @@ properties:
   robustness:
     type: object
     additionalProperties: false
-    required: [labels, drag, waves, sedimentation]
+    required: [labels, drag, sedimentation]
     properties:
       labels: {type: object, propertyNames: {$ref: "#/$defs/slug"}, additionalProperties: {type: string}}
       drag:
@@ -237,15 +173,6 @@ properties:
         required: [two_streams]
         properties:
           two_streams: {$ref: "#/$defs/variations"}
-      waves:
-        type: object
-        additionalProperties: false
-        required: [pulse, h_sweep, convergence_only, dispersion]
-        properties:
-          pulse: {$ref: "#/$defs/variations"}
-          h_sweep: {type: array, items: {$ref: "#/$defs/slug"}}
-          convergence_only: {type: array, items: {$ref: "#/$defs/slug"}}
-          dispersion: {$ref: "#/$defs/variations"}
       sedimentation:
         type: object
         additionalProperties: false

@@ -3,7 +3,7 @@
     python -m dustysph.studies.robustness run   drag --part choices --config CFG --out results
     python -m dustysph.studies.robustness merge drag --config CFG --out results
 
-(topics drag, waves, sedimentation; parts ``choices`` (pair order, h/dx,
+(topics drag, sedimentation; parts ``choices`` (pair order, h/dx,
 placement, viscosity, start) and ``refinement`` (dt and N), run as separate
 jobs so that the two cores share them; ``merge`` joins a topic's parts.)
 
@@ -11,22 +11,18 @@ CFG is the workflow's config as JSON (``{"robustness": ..., "drag": ..., ...}``)
 or a YAML file.  For each group of ``config["robustness"]`` (the variations
 are data: --set overrides per variation), the topic's own measurement
 function is called with the variation's overrides applied on top of every
-run it makes: ``table1.compute``, ``two_streams.measure``,
-``waves.pulse_claim_metrics`` and ``waves.dispersion_claim_metrics``,
-``sedimentation.compute_layer`` and ``sedimentation.compute_walls``.  So a
-variation is the same measurement with one choice changed, never a copy of
-it.  The value of metric ``study.key`` under variation ``v`` is written as
-``"study.key@v"`` in results/metrics/robustness_<topic>.json, where the
-claims (``robustness:`` of report/claims/*.yaml) find it; a run that
-diverges under a variation makes its metrics unmeasured, with the reason.
+run it makes: ``two_streams.measure``, ``sedimentation.compute_layer`` and
+``sedimentation.compute_walls``.  So a variation is the same measurement with
+one choice changed, never a copy of it.  The value of metric ``study.key``
+under variation ``v`` is written as ``"study.key@v"`` in
+results/metrics/robustness_<topic>.json, where the claims (``robustness:`` of
+report/claims/*.yaml) find it; a run that diverges under a variation makes its
+metrics unmeasured, with the reason.
 
-Cheaper reruns where they still test the dependence: Table I only with the
-stated gas placement (the lattice is a variation of its own); the h/dx
-sweep of the wave test only under the variations listed in ``h_sweep``, and
-under ``convergence_only`` (4N) only the claims' own runs, no
-counterfactual; the layer's counterfactual runs (eta^2 = 1e-6 h^2,
-summation) only under the variations that ``runs`` does not restrict; the
-walls' dust-free atmosphere only under ``walls``.
+Cheaper reruns where they still test the dependence: the layer's
+counterfactual runs (eta^2 = 1e-6 h^2, summation) only under the variations
+that ``runs`` does not restrict; the walls' dust-free atmosphere only under
+``walls``.
 """
 
 from __future__ import annotations
@@ -35,9 +31,9 @@ import argparse
 from pathlib import Path
 
 from .. import paths
-from . import base, sedimentation, two_streams, waves
+from . import base, sedimentation, two_streams
 
-TOPICS = ("drag", "waves", "sedimentation")
+TOPICS = ("drag", "sedimentation")
 PARTS = ("choices", "refinement")
 
 
@@ -101,12 +97,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     if "drag" in config:
         drag = labels | under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
         out["robustness_drag"] = drag
-    if "waves" in config:
-        only = set(r["waves"]["convergence_only"])
-        wv = labels | under("waves", PULSE_KEYS, [v for v in r["waves"]["pulse"] if v not in only])
-        wv |= under("waves", PULSE_OWN_KEYS, [v for v in r["waves"]["pulse"] if v in only])
-        wv |= under("waves", H_SWEEP_KEYS, r["waves"]["h_sweep"])
-        out["robustness_waves"] = wv | under("waves_dispersion", DISPERSION_KEYS, r["waves"]["dispersion"])
     if "sedimentation" in config:
         sed = set(labels)
         for v in r["sedimentation"]["layer"]:
@@ -117,14 +107,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     return out
 
 
-PULSE_OWN_KEYS = ("pulse_speed_stated", "pulse_speed_consistent", "c_infinite_drag_consistent", "amp_asymmetry_stated",
-                  "amp_asymmetry_consistent", "relative_velocity_max_stated", "relative_velocity_max_consistent")
-PULSE_KEYS = PULSE_OWN_KEYS + ("amp_asymmetry_stated_cf",)  # with the counterfactual run
-H_SWEEP_KEYS = ("h_spread_max_rel", "h_spread_sph_linear_max_rel")
-DISPERSION_KEYS = (f"zero_drag_phase_speed_{waves.CLAIM_RESOLUTION}", "c_no_drag",
-                   f"strong_resolved_phase_speed_{waves.CLAIM_RESOLUTION}", "c_infinite_drag")
-
-
 # ---------------------------------------------------------------- the reruns
 
 def run_drag(config: dict, part: str) -> dict:
@@ -133,24 +115,6 @@ def run_drag(config: dict, part: str) -> dict:
     for v, over in _in(part, r["two_streams"]).items():
         print(f"robustness: two streams under {v}", flush=True)
         _put(out, "two_streams", two_streams.measure(ts_cfg, over), v, ts_keys)
-    return out
-
-
-def run_waves(config: dict, part: str) -> dict:
-    r, out = config["robustness"]["waves"], {}
-    pulse = config["waves"]["pulse"]
-    for v, over in _in(part, r["pulse"]).items():
-        print(f"robustness: pulse under {v}", flush=True)
-        h_sweep, own = v in r["h_sweep"], v in r["convergence_only"]
-        keys = (PULSE_OWN_KEYS if own else PULSE_KEYS) + (H_SWEEP_KEYS if h_sweep else ())
-        try:
-            _put(out, "waves", waves.pulse_claim_metrics(pulse, over, h_sweep=h_sweep, counterfactuals=not own), v, keys)
-        except RuntimeError as e:
-            _refused(out, "waves", keys, v, str(e))
-    for v, over in _in(part, r["dispersion"]).items():
-        print(f"robustness: dusty wave under {v}", flush=True)
-        _put(out, "waves_dispersion", waves.dispersion_claim_metrics(config["waves"]["dispersion"], over), v,
-             DISPERSION_KEYS)
     return out
 
 
@@ -184,7 +148,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
     config = base.load_config(a.config)
-    run = {"drag": run_drag, "waves": run_waves, "sedimentation": run_sedimentation}[a.topic]
+    run = {"drag": run_drag, "sedimentation": run_sedimentation}[a.topic]
     stem = f"robustness_{a.topic}"
 
     def write(m):
