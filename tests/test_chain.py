@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from dustysph import chain, claims, runner
+from dustysph import chain, claims, records, runner
 from dustysph.config import load_case
 from dustysph.studies import base, provenance
 
@@ -37,8 +37,8 @@ def test_the_source_digest_follows_every_solver_file(tmp_path):
 @pytest.fixture
 def results(tmp_path):
     """A results directory: one run (rule run_case) and one study that read it and wrote metrics."""
-    base._READ.clear()
-    base._WROTE.clear()
+    records._READ.clear()
+    records._WROTE.clear()
     res = tmp_path / "results"
     run_dir = res / "runs" / "two_streams" / "default"
     case = load_case(ROOT / "cases" / "two_streams.yaml", {"time.steps": 3})
@@ -48,8 +48,8 @@ def results(tmp_path):
     base.read_particles(run_dir)
     base.write_metrics(res, "toy", {"drift": summ["figures_of_merit"]["momentum_drift"]}, {"drift"})
     base.seal(res, "toy")
-    base._READ.clear()
-    base._WROTE.clear()
+    records._READ.clear()
+    records._WROTE.clear()
     return res
 
 
@@ -128,7 +128,7 @@ def test_a_study_rule_lists_every_helper_its_module_imports():
     from dustysph.workflow import study_code
 
     code = study_code("src/dustysph/studies/remedies.py")
-    for helper in ("studies/base.py", "studies/waves_linear.py", "studies/variations.py", "workflow.py", "paths.py",
+    for helper in ("studies/base.py", "studies/waves_linear.py", "studies/declaration.py", "records.py", "paths.py",
                    "drag.py", "reconstruction.py"):
         assert f"src/dustysph/{helper}" in code, helper
     assert "src/dustysph/studies/table1.py" not in code  # what it does not import is not its code

@@ -1,4 +1,4 @@
-"""Figures at print size (studies/base.py): refused when they would print unreadably,
+"""Figures at print size (dustysph.plots.style): refused when they would print unreadably,
 deterministic SVG, and the CSV of what they draw beside them."""
 
 import csv
@@ -7,7 +7,7 @@ import io
 import numpy as np
 import pytest
 
-from dustysph.studies import base
+from dustysph.plots import style as base
 
 
 @pytest.fixture

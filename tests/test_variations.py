@@ -9,7 +9,7 @@ import pytest
 
 from dustysph import paths
 from dustysph.paths import CASES
-from dustysph.studies import base, scene, variations
+from dustysph.studies import base, engine, scene, variations
 from dustysph.workflow import check_cases, declarations, load_declaration
 
 DUSTYBOX = str(CASES / "dustybox.yaml")
@@ -44,6 +44,15 @@ def test_a_variation_that_cannot_apply_is_one_line_naming_the_key(change, messag
         variations.apply(DUSTYBOX, {}, change)
 
 
+def test_a_variations_value_does_not_replace_a_value_the_run_sets_itself():
+    """A run that fixes a choice (a counterfactual's pair order, the one-pair test's h) keeps it under a
+    variation of that choice; relative changes still act on it."""
+    over = variations.apply(DUSTYBOX, {"drag.order": "distance", "kernel.h_factor": 0.3},
+                            {"drag.order": "random", "kernel.h_factor": {"add": 0.1}})
+    assert over["drag.order"] == "distance" and over["kernel.h_factor"] == pytest.approx(0.4)
+    assert variations.apply(DUSTYBOX, {}, {"drag.order": "random"})["drag.order"] == "random"
+
+
 def _declaration(tmp_path, robustness: str):
     """A toy declaration, named relative to tmp_path (the working directory of these tests)."""
     path = Path("toy.yaml")
@@ -61,10 +70,12 @@ def _declaration(tmp_path, robustness: str):
 
 @pytest.mark.parametrize("robustness, message", [
     ("robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, runs: {h: [c]}}",
-     "robustness.runs.h: 'c' is not one of its runs"),
+     "robustness.runs.h: 'c' matches none of its runs"),
+    ("robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, runs: {h: ['x*']}}",
+     "robustness.runs.h: 'x\\*' matches none of its runs"),
     ("robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, large_only: [g]}",
      "robustness.large_only: 'g' is not one of its variations"),
-    ("robustness: {variations: [h]}", "the scene study reruns its runs"),
+    ("robustness: {variations: [h]}", "a list of labels is for a study derived from others"),
     ("robustness: {variations: {h: {kernel.h_factor: {times: 2}}}}", "robustness.variations"),
 ])
 def test_a_bad_robustness_block_is_refused_with_one_line(tmp_path, monkeypatch, robustness, message):
@@ -83,16 +94,17 @@ def test_the_scene_study_reruns_each_run_and_says_why_where_it_does_not(tmp_path
           runs: {h_plus: [a]}
           large_only: [n_big]
         """))
-    measured, _ = scene.measure(decl)
-    m = scene.robustness_metrics(decl, "h_plus", tmp_path)
+    measured = scene.measure(engine.Study(decl, tmp_path))
+    part = engine.measure_under(decl, "h_plus", tmp_path)
     # run a: the same measurement at h = 1.3 dx (the summed rate depends on h: it moved)
     again = variations.apply(DUSTYBOX, decl["runs"]["a"], {"kernel.h_factor": {"add": 0.1}})
     case, setup, result = base.run(DUSTYBOX, again)
-    assert m["a__summed_rate"] == case.scene.metrics(case, setup, result.frames)["summed_rate"]
-    assert m["a__summed_rate"] != measured["a"]["summed_rate"]
+    assert part["toy.a__summed_rate@h_plus"] == case.scene.metrics(case, setup, result.frames)["summed_rate"]
+    assert part["toy.a__summed_rate@h_plus"] != measured["a__summed_rate"]
     # run b is not rerun under h_plus: unmeasured, with the reason
-    assert m["b__summed_rate"] is None and "not rerun under h_plus" in m["b__summed_rate__unmeasured"]
-    part = variations.run_variation(decl, "n_big", tmp_path, large=False)
+    assert part["toy.b__summed_rate@h_plus"] is None
+    assert "not rerun under h_plus" in part["toy.b__summed_rate@h_plus__unmeasured"]
+    part = engine.measure_under(decl, "n_big", tmp_path)
     assert part["toy.a__summed_rate@n_big"] is None
     assert "studies={large: true}" in part["toy.a__summed_rate@n_big__unmeasured"]
 
@@ -122,8 +134,8 @@ def test_merge_writes_every_declared_name_and_the_labels(tmp_path, monkeypatch):
           labels: {h_plus: "h/Δx+0.1"}
         """))
     out = tmp_path / "results"
-    base.write_json(paths.robustness_part("toy", "h_plus", out), variations.run_variation(decl, "h_plus", out, large=False))
-    variations.merge(decl, out)
+    base.write_json(paths.robustness_part("toy", "h_plus", out), engine.measure_under(decl, "h_plus", out))
+    engine.merge(decl, out)
     m = json.loads(paths.metrics_file("robustness_toy", out).read_text(encoding="utf-8"))
     names = {f"toy.{r}__{k}@h_plus" for r in ("a", "b") for k in decl["metrics"]}
     assert {k for k in m if not k.endswith("__unmeasured")} == names | {"variation_labels"}
@@ -138,7 +150,7 @@ def test_a_variation_naming_no_key_fails_the_dry_run_check(tmp_path, monkeypatch
 
     monkeypatch.chdir(tmp_path)
     decl = load_declaration(_declaration(tmp_path, "robustness: {variations: {h: {kernel.h_factr: {add: 0.1}}}}"))
-    monkeypatch.setattr(wf, "declarations", lambda folder=None: {"toy": decl})
+    monkeypatch.setattr(wf, "declarations", lambda config=None, folder=None: {"toy": decl})
     monkeypatch.chdir(paths.ROOT)  # the workflow's own cases are named relative to the project
     assert check_cases(_workflow_config()) == f"study toy.robustness.h.a: kernel.h_factr: not a key of {DUSTYBOX}"
 
