@@ -66,7 +66,7 @@ _AXIS = {
     "type": "object", "additionalProperties": False,
     "properties": {
         "key": {"type": "string", "minLength": 1},
-        "values": {"oneOf": [
+        "values": {"anyOf": [  # {config: name} is also a mapping of one label: read as the config's list
             {"type": "array", "minItems": 1, "items": _VALUE},
             {"type": "object", "minProperties": 1, "propertyNames": _LABEL},
             {"type": "object", "additionalProperties": False, "required": ["config"],
@@ -118,8 +118,8 @@ SCHEMA = {
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
-        "tables": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "figures": {"type": "object", "propertyNames": _NAME, "additionalProperties": {
+        "tables": {"type": "array", "items": _LABEL, "uniqueItems": True},  # file stems: two_streams_K
+        "figures": {"type": "object", "propertyNames": _LABEL, "additionalProperties": {
             "type": "object", "additionalProperties": False,
             "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
                            "series": {"type": "array", "items": _NAME, "minItems": 1},
@@ -204,6 +204,17 @@ def _error(path, errors) -> ValueError:
     return ValueError(f"{path}: {where}: {e.message}")
 
 
+def _config_error(name: str, errors) -> ValueError:
+    """The most specific error of a study's config (the deepest key: ``K[0]`` is not a number, rather
+    than ``K`` lacks 10), a failed ``contains: {const: x}`` said as 'must contain x'."""
+    e = min(errors, key=lambda x: (-len(x.absolute_path), list(map(str, x.absolute_path))))
+    where = name + "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in e.absolute_path)
+    message = e.message
+    if e.validator == "contains" and isinstance(e.validator_value, dict) and "const" in e.validator_value:
+        message = f"{e.instance!r} must contain {e.validator_value['const']!r}"  # the values the claims need
+    return ValueError(f"config {where}: {message}")
+
+
 def load(path, large: bool = False, config: dict | None = None) -> dict:
     """One study declaration, validated, with its runs expanded and its config merged with ``config``
     (the workflow's ``--config '<name>={...}'``); a problem is a one-line ValueError naming the key.
@@ -227,12 +238,9 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     name = path.stem
     cfg = merge(doc.get("config", {}), config or {})
     if "config_schema" in doc:
-        errors = sorted(jsonschema.Draft202012Validator(doc["config_schema"]).iter_errors(cfg),
-                        key=lambda e: list(map(str, e.absolute_path)))
+        errors = list(jsonschema.Draft202012Validator(doc["config_schema"]).iter_errors(cfg))
         if errors:
-            e = errors[0]
-            where = ".".join([name] + list(map(str, e.absolute_path)))
-            raise ValueError(f"config {where}: {e.message}")
+            raise _config_error(name, errors)
     elif config:
         unknown = sorted(set(config) - set(doc.get("config", {})))
         if unknown:
@@ -291,6 +299,9 @@ def declarations(folder=None, large: bool = False, config: dict | None = None) -
     folder = paths.STUDY_DECLARATIONS if folder is None else Path(folder)
     config = config or {}
     out = {p.stem: load(p, large, config.get(p.stem)) for p in sorted(Path(folder).glob("*.yaml"))}
+    unknown = sorted(set(config) - set(out))
+    if unknown:  # e.g. a study's parameters under a name it no longer has: never ignored in silence
+        raise ValueError(f"config {unknown[0]}: not a study (the studies: {', '.join(out)})")
     for name, decl in out.items():
         missing = sorted(set(decl["inputs"]) - set(out))
         if missing:
