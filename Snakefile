@@ -20,7 +20,6 @@
 # What `snakemake --report` says about the workflow; each marked result has its own caption.
 report: "workflow/report/workflow.rst"
 
-configfile: "workflow/config/drag.yaml"
 configfile: "workflow/config/waves.yaml"
 configfile: "workflow/config/sedimentation.yaml"
 configfile: "workflow/config/performance.yaml"
@@ -30,7 +29,6 @@ configfile: "workflow/config/studies.yaml"
 
 include: "workflow/rules/config.smk"
 include: "workflow/rules/common.smk"
-include: "workflow/rules/drag.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"

@@ -22,7 +22,6 @@ introduction:
     η, boundaries, the viscosity), the case files in cases/ name the choice, and the sections below
     say which choice was made and measure its effect where it matters.
 sections:
-  - include: sections/drag.yaml
   - include: sections/waves.yaml
   - include: sections/sedimentation.yaml
   - include: sections/performance.yaml

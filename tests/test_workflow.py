@@ -18,7 +18,8 @@ def test_dry_run_plans_the_report():
     r = snakemake("-n", "--forceall", "--quiet", "rules")
     assert r.returncode == 0, r.stderr[-2000:]
     out = r.stdout + r.stderr
-    for rule in ("run_case", "table1", "two_streams_figures", "claims", "report"):
+    for rule in ("study_table1", "study_two_streams", "figures_two_streams", "robustness_two_streams", "claims",
+                 "report"):
         assert rule in out
 
 
@@ -33,10 +34,10 @@ def test_lint_is_clean():
 
 
 def test_a_bad_config_value_fails_the_dry_run_with_one_line():
-    r = snakemake("-n", "--config", "drag={two_streams: {K: [ten]}}")
+    r = snakemake("-n", "--config", "two_streams={K: [ten]}")
     assert r.returncode == 2
     errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
-    assert errors == ["error: config drag.two_streams.K[0]: 'ten' is not of type 'number'"]
+    assert errors == ["error: config two_streams.K[0]: 'ten' is not of type 'number'"]
     assert "Traceback" not in r.stderr
 
 
@@ -48,9 +49,12 @@ def test_a_bad_value_in_a_variants_case_fails_the_dry_run_with_one_line():
                       "must be of type number, got 'big'"]
 
 
-def test_a_config_override_reaches_the_runs_and_the_study():
-    r = snakemake("-n", "--forceall", "--printshellcmds", "--config", "drag={two_streams: {K: [10, 100, 1000]}}")
+def test_a_config_override_reaches_the_study():
+    r = snakemake("-n", "--forceall", "--printshellcmds", "--config", "two_streams={K: [10, 100, 1000]}")
     assert r.returncode == 0, r.stderr[-2000:]
     out = r.stdout + r.stderr
-    assert "results/runs/two_streams/drag.K=100,drag.scheme=two_stage" in out
-    assert '"K":[10,100,1000]' in out  # the JSON the two-streams study gets as --config
+    # the JSON the two-streams study's measure, vary and figures steps get as --config (its runs at
+    # K = 100 follow from it: tests/test_two_streams.py)
+    assert "python -m dustysph.studies measure --declaration workflow/studies/two_streams.yaml" \
+        " --config '{\"K\":[10,100,1000]}'" in out
+

@@ -1,5 +1,5 @@
-# Claims of the drag-only tests (Monaghan 1997, section 5), checked by rules table1 and
-# two_streams_metrics (workflow/rules/drag.smk) and, for robustness, robustness (drag).
+# Claims of the drag-only tests (Monaghan 1997, section 5), checked by the studies table1 and
+# two_streams (workflow/studies/*.yaml), each with its robustness (robustness_table1, robustness_two_streams).
 # Table I entries are judged at 0.0015: the paper prints three decimals (±0.0005), and 0.001 more
 # covers what the paper leaves unstated about the set-up (the ends of the gas lattice, the dust mass
 # rule); the pair order does not matter for one dust particle (robustness column).
@@ -203,9 +203,9 @@
   tolerance: 0.005
   tolerance_why: "BE's step error 0.5 b² Δv with b = λ dt = 0.12 and Δv ≤ 1 is 0.007 per step relative to the relaxing part; over the decay it accumulates to below 0.005 in the interior mean."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule two_streams_metrics"
+  checked_in: "study two_streams"
 
 - id: two-streams-k1000
   section: two-streams
@@ -217,9 +217,9 @@
   tolerance: 0.05
   tolerance_why: "λ dt = 12 at K = 1000: exact relaxation leaves e^(−12) ≈ 6e-6; 'rapid' is read as 95 % of the way in one step."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule two_streams_metrics"
+  checked_in: "study two_streams"
 
 - id: two-streams-two-stage
   section: two-streams
@@ -236,9 +236,9 @@
     ours: two_streams.ts_over_be_error_max_cf
   note: "In the gas-major order the two-stage error at K = 1000 is {{ m.two_streams.K1000_ts_over_be_error | fmt(3) }} times BE's. The cause is the pair splitting, not (4.4) turning negative: the largest pair b of one sweep is {{ m.two_streams.K1000_pair_b_max_per_sweep | fmt(3) }}, below 2.5; taking the pairs nearest first the ratio is {{ m.two_streams.K1000_ts_over_be_error_cf | fmt(2) }}."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule two_streams_metrics"
+  checked_in: "study two_streams"
 
 - id: explicit-dt-ratio
   section: two-streams
@@ -250,9 +250,9 @@
   tolerance: 0.05
   tolerance_why: "0.5/K is the continuum limit; the SPH matrix's λ_max differs from K(1/ρ̂_g + 1/ρ̂_d) by the kernel sum (within a few %)."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [h_minus, h_plus, n_double]
-  checked_in: "rule two_streams_metrics; tests/test_drag_schemes.py"
+  checked_in: "study two_streams; tests/test_drag_schemes.py"
 
 - id: explicit-diverges
   section: two-streams
@@ -264,9 +264,9 @@
   tolerance: 0
   tolerance_why: "A yes/no outcome."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule run_case (exit 3 is data)"
+  checked_in: "study two_streams (a diverged run is data)"
 
 - id: momentum-conservation
   section: two-streams
@@ -278,6 +278,6 @@
   tolerance: 1.0e-13
   tolerance_why: "Round-off: 15 steps × 2 sweeps × ~150 pair updates in double precision, each exact in exact arithmetic, accumulate ~100 ε ≈ 2e-14."
   robustness:
-    from: robustness_drag
+    from: robustness_two_streams
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, dt_half, n_double]
-  checked_in: "rule two_streams_metrics; tests/test_drag_schemes.py (hypothesis)"
+  checked_in: "study two_streams; tests/test_drag_schemes.py (hypothesis)"

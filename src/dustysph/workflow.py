@@ -10,7 +10,6 @@ studies that import them list them as their code, :func:`study_code`).
   Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
   :func:`variations_to_check` does the same for the declared studies' robustness variations;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
-* :func:`two_stream_run` is the run directory of one two-stream variant;
 * :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
   declared study runs, the files it writes, and the report sections it brings.  The rules of
   ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
@@ -28,7 +27,6 @@ import yaml
 
 from . import paths
 from .codebase import measure_code, plot_code, study_code  # noqa: F401 (the rules name them here)
-from .paths import variant_name
 
 
 def typed(node):
@@ -90,24 +88,9 @@ def robustness_config(config: dict, topic: str) -> str:
                       separators=(",", ":"))
 
 
-def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None) -> str:
-    """The summary.json of one two-stream run of rule run_case."""
-    over = {"drag.K": fmt_value(K), "drag.scheme": scheme, **{k: fmt_value(v) for k, v in (extra or {}).items()}}
-    if explicit:
-        over["drag.sweeps"] = "1"
-    return str(paths.run_dir("two_streams", variant_name(over)) / "summary.json")
-
-
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
-    ts = d["two_streams"]
-    for K in ts["K"]:
-        for scheme in ts["schemes"]:
-            yield ts["case"], {"drag.K": K, "drag.scheme": scheme}, f"drag.two_streams (K = {fmt_value(K)})"
-    for K in ts["explicit"]["K"]:
-        yield ts["case"], {"drag.K": K, "drag.scheme": "explicit", "drag.sweeps": 1}, "drag.two_streams.explicit"
-    yield ts["case"], ts["counterfactual"], "drag.two_streams.counterfactual"
+    w, s, p, r = (config[k] for k in ("waves", "sedimentation", "performance", "robustness"))
     pu = w["pulse"]
     cons = pu["consistent"]
     for where, over in [("consistent", cons), ("small_amplitude", {**cons, **pu["small_amplitude"]}),
@@ -143,8 +126,7 @@ def cases_to_check(config: dict):
     yield sw["case"], sw["set"], "performance.sweeps"
     for sc in sw["satisfactory_scenes"] + ec["cases"]:
         yield sc["case"], sc["set"], f"performance ({sc['name']})"
-    groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
-              (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
+    groups = [(pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
               (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
               (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion"),
               (s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
@@ -186,8 +168,9 @@ def check_cases(config: dict) -> str:
         return f"config robustness: variation '{missing[0]}' is not defined"
     try:
         declarations(config)
-    except ValueError as e:  # a study declaration that does not parse
-        return f"study declaration {' '.join(str(e).split())}"
+    except ValueError as e:  # a study declaration that does not parse, or a study's config that does not validate
+        problem = " ".join(str(e).split())
+        return problem if problem.startswith("config ") else f"study declaration {problem}"
     for case, over, where in cases_to_check(config):
         try:
             load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
@@ -208,7 +191,7 @@ def check_cases(config: dict) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:

@@ -22,15 +22,6 @@ robustness:
     n_double: "2N"
     n_quadruple: "4N"
     start_710: "equilibrium start with the (7.10) gas velocity"
-  drag:
-    two_streams:                    # cases/two_streams.yaml, K = 10 and 1000
-      order_dust_major: {drag.order: dust_major}
-      order_distance: {drag.order: distance}
-      order_random: {drag.order: random}
-      h_minus: {kernel.h_factor: 1.4}
-      h_plus: {kernel.h_factor: 1.6}
-      dt_half: {time.dt: 0.0015, time.steps: 30}
-      n_double: {gas.n: 100, dust.n: 100}
   waves:
     pulse:                          # cases/waves.yaml, stated and consistent parameters
       order_dust_major: {drag.order: dust_major}

@@ -5,7 +5,7 @@ description: >-
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
 additionalProperties: {type: object, description: "a study's parameters (its declaration's config:), checked against the declaration"}
-required: [drag, waves, sedimentation, performance, robustness, studies]
+required: [waves, sedimentation, performance, robustness, studies]
 
 $defs:
   case: {type: string, pattern: "^cases/[A-Za-z0-9_]+\\.yaml$"}
@@ -32,37 +32,6 @@ $defs:
       set: {$ref: "#/$defs/overrides"}
 
 properties:
-  drag:
-    type: object
-    additionalProperties: false
-    required: [two_streams]
-    properties:
-      two_streams:
-        type: object
-        additionalProperties: false
-        required: [case, K, schemes, explicit, figures, counterfactual]
-        properties:
-          case: {$ref: "#/$defs/case"}
-          counterfactual: {$ref: "#/$defs/overrides"}
-          K:
-            type: array
-            items: {$ref: "#/$defs/positive"}
-            uniqueItems: true
-            allOf: [{contains: {const: 10}}, {contains: {const: 1000}}]   # Figs 1 and 2, the claims
-          schemes:
-            type: array
-            items: {enum: [backward_euler, two_stage, exact]}
-            allOf: [{contains: {const: backward_euler}}, {contains: {const: two_stage}},
-                    {contains: {const: exact}}]
-          explicit:
-            type: object
-            additionalProperties: false
-            required: [K]
-            properties:
-              K: {type: array, items: {$ref: "#/$defs/positive"}, contains: {const: 1000}}
-          figures:
-            type: array
-            items: {enum: [10, 1000]}
   waves:
     type: object
     additionalProperties: false
@@ -228,15 +197,9 @@ properties:
   robustness:
     type: object
     additionalProperties: false
-    required: [labels, drag, waves, sedimentation]
+    required: [labels, waves, sedimentation]
     properties:
       labels: {type: object, propertyNames: {$ref: "#/$defs/slug"}, additionalProperties: {type: string}}
-      drag:
-        type: object
-        additionalProperties: false
-        required: [two_streams]
-        properties:
-          two_streams: {$ref: "#/$defs/variations"}
       waves:
         type: object
         additionalProperties: false

@@ -1,18 +1,18 @@
 """Robustness of the verdicts: every claim's measurement rerun under the unstated choices and refinement.
 
-    python -m dustysph.studies.robustness run   drag --part choices --config CFG --out results
-    python -m dustysph.studies.robustness merge drag --config CFG --out results
+    python -m dustysph.studies.robustness run   waves --part choices --config CFG --out results
+    python -m dustysph.studies.robustness merge waves --config CFG --out results
 
-(topics drag, waves, sedimentation; parts ``choices`` (pair order, h/dx,
+(topics waves, sedimentation (Table I and the two streams are declared studies, varied by the
+engine: workflow/studies/*.yaml); parts ``choices`` (pair order, h/dx,
 placement, viscosity, start) and ``refinement`` (dt and N), run as separate
 jobs so that the two cores share them; ``merge`` joins a topic's parts.)
 
-CFG is the workflow's config as JSON (``{"robustness": ..., "drag": ..., ...}``)
+CFG is the workflow's config as JSON (``{"robustness": ..., "waves": ..., ...}``)
 or a YAML file.  For each group of ``config["robustness"]`` (the variations
 are data: --set overrides per variation), the topic's own measurement
 function is called with the variation's overrides applied on top of every
-run it makes: ``table1.compute``, ``two_streams.measure``,
-``waves.pulse_claim_metrics`` and ``waves.dispersion_claim_metrics``,
+run it makes: ``waves.pulse_claim_metrics`` and ``waves.dispersion_claim_metrics``,
 ``sedimentation.compute_layer`` and ``sedimentation.compute_walls``.  So a
 variation is the same measurement with one choice changed, never a copy of
 it.  The value of metric ``study.key`` under variation ``v`` is written as
@@ -20,8 +20,7 @@ it.  The value of metric ``study.key`` under variation ``v`` is written as
 claims (``robustness:`` of report/claims/*.yaml) find it; a run that
 diverges under a variation makes its metrics unmeasured, with the reason.
 
-Cheaper reruns where they still test the dependence: Table I only with the
-stated gas placement (the lattice is a variation of its own); the h/dx
+Cheaper reruns where they still test the dependence: the h/dx
 sweep of the wave test only under the variations listed in ``h_sweep``, and
 under ``convergence_only`` (4N) only the claims' own runs, no
 counterfactual; the layer's counterfactual runs (eta^2 = 1e-6 h^2,
@@ -35,9 +34,9 @@ import argparse
 from pathlib import Path
 
 from .. import paths
-from . import base, sedimentation, two_streams, waves
+from . import base, sedimentation, waves
 
-TOPICS = ("drag", "waves", "sedimentation")
+TOPICS = ("waves", "sedimentation")
 PARTS = ("choices", "refinement")
 
 
@@ -98,9 +97,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
         return names
 
     out = {}
-    if "drag" in config:
-        drag = labels | under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
-        out["robustness_drag"] = drag
     if "waves" in config:
         only = set(r["waves"]["convergence_only"])
         wv = labels | under("waves", PULSE_KEYS, [v for v in r["waves"]["pulse"] if v not in only])
@@ -126,15 +122,6 @@ DISPERSION_KEYS = (f"zero_drag_phase_speed_{waves.CLAIM_RESOLUTION}", "c_no_drag
 
 
 # ---------------------------------------------------------------- the reruns
-
-def run_drag(config: dict, part: str) -> dict:
-    r, out = config["robustness"]["drag"], {}
-    ts_cfg, ts_keys = config["drag"]["two_streams"], two_streams.declared_metrics(config)["two_streams"]
-    for v, over in _in(part, r["two_streams"]).items():
-        print(f"robustness: two streams under {v}", flush=True)
-        _put(out, "two_streams", two_streams.measure(ts_cfg, over), v, ts_keys)
-    return out
-
 
 def run_waves(config: dict, part: str) -> dict:
     r, out = config["robustness"]["waves"], {}
@@ -184,7 +171,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
     config = base.load_config(a.config)
-    run = {"drag": run_drag, "waves": run_waves, "sedimentation": run_sedimentation}[a.topic]
+    run = {"waves": run_waves, "sedimentation": run_sedimentation}[a.topic]
     stem = f"robustness_{a.topic}"
 
     def write(m):
