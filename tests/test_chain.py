@@ -36,7 +36,7 @@ def test_the_source_digest_follows_every_solver_file(tmp_path):
 
 @pytest.fixture
 def results(tmp_path):
-    """A results directory: one run (rule run_case) and one study that read it and wrote metrics."""
+    """A results directory: one run (as `dustysph run` writes it) and one study that read it and wrote metrics."""
     base._READ.clear()
     base._WROTE.clear()
     res = tmp_path / "results"

@@ -33,7 +33,7 @@ from dustysph.paths import CASES, ROOT
 
 # A run long enough to be killed in the middle (about a second of stepping),
 # with few output frames so that writing is quick.  The paths are those the
-# workflow's generic rule run_case uses, so one reference serves the CLI and
+# tiny workflow's rule (RUN_RULE) writes, so one reference serves the CLI and
 # the workflow test.
 # About 1.2 s of stepping on this machine (3000 steps were 0.3 s after issue 13, too short to be
 # killed reliably 0.3 s in: the test then raced the run's end).
@@ -42,6 +42,28 @@ LONG_VARIANT = ",".join(f"{k}={v}" for k, v in sorted(LONG.items()))
 LONG_OUT = f"results/runs/long/{LONG_VARIANT}"
 # A variant that diverges at step 1 (explicit drag at K dt = 3, see test_hardening_divergence).
 DIVERGING = "drag.K=1000,drag.scheme=explicit,time.steps=4"
+
+
+# The rule of a workflow that runs `dustysph run` jobs, as a user's Snakefile would: one run per
+# case and variant (the --set overrides, spelt as the directory name), a diverged run (exit 3) kept
+# as data.  The suite's own workflow has no such rule since its studies became declarations run in
+# process (dustysph.studies.engine); this is the CLI's contract under a workflow manager.
+RUN_RULE = """
+from dustysph import paths
+from dustysph.paths import set_args
+
+rule run_case:
+    input:
+        case="cases/{case}.yaml",
+    output:
+        particles=str(paths.run_dir("{case}", "{variant}") / "particles.csv"),
+        summary=str(paths.run_dir("{case}", "{variant}") / "summary.json"),
+    params:
+        sets=lambda wc: set_args(wc.variant),
+        out=lambda wc: str(paths.run_dir(wc.case, wc.variant)),
+    shell:
+        "dustysph run {input.case} --out {params.out} {params.sets} --no-progress || [ $? -eq 3 ]"
+"""
 
 
 def project_with_cases(directory: Path) -> Path:
@@ -218,15 +240,12 @@ def test_kill_a_run_midway_then_rerun(tmp_path, reference):
 
 @pytest.mark.skipif(shutil.which("snakemake") is None, reason="needs snakemake")
 def test_kill_a_workflow_midway_then_rerun(tmp_path, reference):
-    """A tiny workflow: the real generic rule run_case (workflow/rules/common.smk) asked for the
-    long run and for a diverging variant.  SIGKILL snakemake and its job during the long run,
-    rerun, compare with the uninterrupted run; the diverged run (exit 3) is kept as data."""
+    """A tiny workflow: a rule of `dustysph run` jobs (RUN_RULE) asked for the long run and for a
+    diverging variant.  SIGKILL snakemake and its job during the long run, rerun, compare with the
+    uninterrupted run; the diverged run (exit 3) is kept as data."""
     proj = project_with_cases(tmp_path / "wf")
     targets = [f"{LONG_OUT}/summary.json", f"results/runs/two_streams/{DIVERGING}/summary.json"]
-    (proj / "Snakefile").write_text(
-        f'include: "{ROOT / "workflow" / "rules" / "common.smk"}"\n\n'
-        f"rule all:\n    input: {targets!r}\n"
-    )
+    (proj / "Snakefile").write_text(f"rule all:\n    input: {targets!r}\n" + RUN_RULE)
     snakemake = [sys.executable, "-m", "snakemake", "--quiet"]
     proc = subprocess.Popen(snakemake + ["--cores", "1"], cwd=proj, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)

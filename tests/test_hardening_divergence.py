@@ -22,8 +22,9 @@ How each scheme is driven past its limit:
   still diverge - a difference worth knowing, not a way to drive a scheme
   past its limit.
 
-A diverged run is data: exit 3, and the workflow's rule run_case keeps it
-(tested in test_hardening_atomic.py::test_kill_a_workflow_midway_then_rerun).
+A diverged run is data: exit 3 with its outputs written, so a workflow's rule that accepts exit 3
+keeps it (tested in test_hardening_atomic.py::test_kill_a_workflow_midway_then_rerun); the suite's
+studies, which run in process, record it as a metric (tests/test_two_streams.py).
 """
 
 from __future__ import annotations
@@ -142,6 +143,6 @@ def test_explicit_drag_adds_kinetic_energy_beyond_its_limit():
     assert ke[-1] > 10 * ke[0]
 
 
-# The workflow keeping a diverged run (the generic rule run_case accepts exit 3) is tested in
+# A workflow keeping a diverged run (a rule that accepts exit 3) is tested in
 # test_hardening_atomic.py::test_kill_a_workflow_midway_then_rerun, whose tiny workflow asks
-# run_case for a diverging variant beside the long run it kills.
+# its rule run_case for a diverging variant beside the long run it kills.
