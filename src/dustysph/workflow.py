@@ -10,7 +10,6 @@ studies that import them list them as their code, :func:`study_code`).
   Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
   :func:`variations_to_check` does the same for the declared studies' robustness variations;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
-* :func:`two_stream_run` is the run directory of one two-stream variant;
 * :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
   declared study runs, the files it writes, and the report sections it brings.  The rules of
   ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
@@ -28,7 +27,6 @@ import yaml
 
 from . import paths
 from .codebase import measure_code, plot_code, study_code  # noqa: F401 (the rules name them here)
-from .paths import variant_name
 
 
 # The largest --config a workflow takes: a list of more values than this, or more scalars in all, is
@@ -125,24 +123,9 @@ def robustness_config(config: dict, topic: str) -> str:
                       separators=(",", ":"))
 
 
-def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None) -> str:
-    """The summary.json of one two-stream run of rule run_case."""
-    over = {"drag.K": fmt_value(K), "drag.scheme": scheme, **{k: fmt_value(v) for k, v in (extra or {}).items()}}
-    if explicit:
-        over["drag.sweeps"] = "1"
-    return str(paths.run_dir("two_streams", variant_name(over)) / "summary.json")
-
-
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, s, p, r = (config[k] for k in ("drag", "sedimentation", "performance", "robustness"))
-    ts = d["two_streams"]
-    for K in ts["K"]:
-        for scheme in ts["schemes"]:
-            yield ts["case"], {"drag.K": K, "drag.scheme": scheme}, f"drag.two_streams (K = {fmt_value(K)})"
-    for K in ts["explicit"]["K"]:
-        yield ts["case"], {"drag.K": K, "drag.scheme": "explicit", "drag.sweeps": 1}, "drag.two_streams.explicit"
-    yield ts["case"], ts["counterfactual"], "drag.two_streams.counterfactual"
+    s, p, r = (config[k] for k in ("sedimentation", "performance", "robustness"))
     yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
     yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
     wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
@@ -163,8 +146,7 @@ def cases_to_check(config: dict):
     yield sw["case"], sw["set"], "performance.sweeps"
     for sc in sw["satisfactory_scenes"] + ec["cases"]:
         yield sc["case"], sc["set"], f"performance ({sc['name']})"
-    groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
-              (s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
+    groups = [(s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
     for case, base, variations, where in groups:
         for name, over in variations.items():
             yield case, {**base, **over}, f"{where}.{name}"
@@ -202,8 +184,9 @@ def check_cases(config: dict) -> str:
         return f"config robustness: variation '{missing[0]}' is not defined"
     try:
         declarations(config)
-    except ValueError as e:  # a study declaration that does not parse
-        return f"study declaration {' '.join(str(e).split())}"
+    except ValueError as e:  # a study declaration that does not parse, or a study's config that does not validate
+        problem = " ".join(str(e).split())
+        return problem if problem.startswith("config ") else f"study declaration {problem}"
     checked = set()  # the same run is asked for by several studies and variations: validated once
 
     def check(case, over):
@@ -237,7 +220,7 @@ def _set_text(v) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "sedimentation", "performance", "robustness")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:

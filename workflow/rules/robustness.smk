@@ -4,11 +4,9 @@
 
 
 ROBUSTNESS_CODE = {
-    "drag": ["src/dustysph/studies/two_streams.py"],
     "sedimentation": SED_CODE,
 }
 ROBUSTNESS_CASES = {
-    "drag": [config["drag"]["two_streams"]["case"]],
     "sedimentation": [config["sedimentation"]["case"]],
 }
 
@@ -26,7 +24,7 @@ rule robustness_part:
         part=str(paths.robustness_part("{topic}", "{part}")),
         digest=str(paths.digest_file("robustness_{topic}_{part}")),
     wildcard_constraints:
-        topic="drag|sedimentation",
+        topic="sedimentation",
         part="choices|refinement",
     params:
         config=lambda wc: wf.robustness_config(config, wc.topic),
@@ -53,7 +51,7 @@ rule robustness:
         metrics=str(paths.metrics_file("robustness_{topic}")),
         digest=str(paths.digest_file("robustness_{topic}")),
     wildcard_constraints:
-        topic="drag|sedimentation",
+        topic="sedimentation",
     params:
         config=lambda wc: wf.robustness_config(config, wc.topic),
     conda:

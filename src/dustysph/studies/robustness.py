@@ -1,18 +1,18 @@
 """Robustness of the verdicts: every claim's measurement rerun under the unstated choices and refinement.
 
-    python -m dustysph.studies.robustness run   drag --part choices --config CFG --out results
-    python -m dustysph.studies.robustness merge drag --config CFG --out results
+    python -m dustysph.studies.robustness run   waves --part choices --config CFG --out results
+    python -m dustysph.studies.robustness merge waves --config CFG --out results
 
-(topics drag, sedimentation; parts ``choices`` (pair order, h/dx,
+(topics sedimentation (Table I, the two streams and the waves are declared studies, varied
+by the engine: workflow/studies/*.yaml); parts ``choices`` (pair order, h/dx,
 placement, viscosity, start) and ``refinement`` (dt and N), run as separate
 jobs so that the two cores share them; ``merge`` joins a topic's parts.)
 
-CFG is the workflow's config as JSON (``{"robustness": ..., "drag": ..., ...}``)
+CFG is the workflow's config as JSON (``{"robustness": ..., "waves": ..., ...}``)
 or a YAML file.  For each group of ``config["robustness"]`` (the variations
 are data: --set overrides per variation), the topic's own measurement
 function is called with the variation's overrides applied on top of every
-run it makes: ``two_streams.measure``, ``sedimentation.compute_layer`` and
-``sedimentation.compute_walls``.  So a variation is the same measurement with
+run it makes: ``sedimentation.compute_layer`` and ``sedimentation.compute_walls``.  So a variation is the same measurement with
 one choice changed, never a copy of it.  The value of metric ``study.key``
 under variation ``v`` is written as ``"study.key@v"`` in
 results/metrics/robustness_<topic>.json, where the claims (``robustness:`` of
@@ -31,9 +31,9 @@ import argparse
 from pathlib import Path
 
 from .. import paths
-from . import base, sedimentation, two_streams
+from . import base, sedimentation
 
-TOPICS = ("drag", "sedimentation")
+TOPICS = ("sedimentation",)
 PARTS = ("choices", "refinement")
 
 
@@ -94,9 +94,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
         return names
 
     out = {}
-    if "drag" in config:
-        drag = labels | under("two_streams", two_streams.declared_metrics(config)["two_streams"], r["drag"]["two_streams"])
-        out["robustness_drag"] = drag
     if "sedimentation" in config:
         sed = set(labels)
         for v in r["sedimentation"]["layer"]:
@@ -109,12 +106,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
 
 # ---------------------------------------------------------------- the reruns
 
-def run_drag(config: dict, part: str) -> dict:
-    r, out = config["robustness"]["drag"], {}
-    ts_cfg, ts_keys = config["drag"]["two_streams"], two_streams.declared_metrics(config)["two_streams"]
-    for v, over in _in(part, r["two_streams"]).items():
-        print(f"robustness: two streams under {v}", flush=True)
-        _put(out, "two_streams", two_streams.measure(ts_cfg, over), v, ts_keys)
     return out
 
 
@@ -148,7 +139,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
     config = base.load_config(a.config)
-    run = {"drag": run_drag, "sedimentation": run_sedimentation}[a.topic]
+    run = {"sedimentation": run_sedimentation}[a.topic]
     stem = f"robustness_{a.topic}"
 
     def write(m):
