@@ -35,7 +35,7 @@ def test_the_source_digest_follows_every_solver_file(tmp_path):
 
 
 @pytest.fixture
-def results(tmp_path):
+def results(tmp_path, monkeypatch):
     """A results directory: one run (as `dustysph run` writes it) and one study that read it and wrote metrics."""
     records._READ.clear()
     records._WROTE.clear()
@@ -50,6 +50,7 @@ def results(tmp_path):
     base.seal(res, "toy")
     records._READ.clear()
     records._WROTE.clear()
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy"])  # the workflow of this results folder
     return res
 
 
@@ -82,8 +83,23 @@ def test_a_truncated_particles_csv_fails_naming_the_file(results):
 
 def test_a_metrics_file_no_study_wrote_fails(results):
     (results / "metrics" / "stray.json").write_text("{}\n")
-    with pytest.raises(chain.ChainError, match="stray.json: no study recorded writing it"):
+    with pytest.raises(chain.ChainError, match="stray.json: no step of the workflow recorded writing it"):
         chain.verify(results)
+
+
+def test_a_step_of_the_workflow_that_has_not_run_fails_and_a_left_over_one_is_ignored(results, monkeypatch):
+    (results / "digests" / "gone.json").write_text('{"study": "gone", "source_sha256": "0"}\n')  # a step no longer in it
+    chain.verify(results)
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy", "other"])
+    with pytest.raises(chain.ChainError, match="other.json: missing"):
+        chain.verify(results)
+
+
+def test_the_workflows_steps_are_every_declared_studys():
+    steps = chain.expected_steps()
+    for step in ("study_table1", "figures_table1", "robustness_table1", "robustness_table1_all",
+                 "study_dustybox", "robustness_dustybox_h_plus"):
+        assert step in steps
 
 
 def test_a_result_of_another_solver_source_is_stale(results):

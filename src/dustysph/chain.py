@@ -153,20 +153,51 @@ def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
 
-def verify(results: str | Path, source: str | None = None) -> dict:
+# The steps of the workflow that are not yet declared studies (their sidecar names).
+LEGACY_STEPS = ("sedimentation_layer", "sedimentation_walls", "sedimentation_figure", "robustness_sedimentation",
+                "robustness_sedimentation_choices", "robustness_sedimentation_refinement", "work_precision_drag",
+                "work_precision_wave", "stability_drag", "stability_courant", "sweeps", "performance_scaling",
+                "economy", "performance_figures_all")
+
+
+def expected_steps(config: dict | None = None) -> list[str]:
+    """The sidecar names the workflow's steps write: for every declared study (``workflow/studies``)
+    ``study_<name>``, ``figures_<name>`` when it has figures, and its robustness steps."""
+    from .studies import declaration
+
+    steps = list(LEGACY_STEPS)
+    for name, decl in declaration.declarations(config=config).items():
+        steps.append(f"study_{name}")
+        if decl["figures"]:
+            steps.append(f"figures_{name}")
+        if "robustness" in decl:
+            variations = list(decl["robustness"]["variations"])
+            split = decl["robustness"].get("split", True)
+            steps += [f"robustness_{name}"] + ([f"robustness_{name}_{v}" for v in variations] if split
+                                               else [f"robustness_{name}_all"])
+    return sorted(steps)
+
+
+def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
     """Check every link under ``results``; return {'runs': {...}, 'studies': {...}} as recorded.
 
-    The runs checked are those a study recorded reading (a run directory no rule
-    reads any more is not part of the results).
+    The sidecars checked are those of the workflow's steps (``steps``, default :func:`expected_steps`):
+    each must be there, and what it recorded reading and writing must be as it is now; a sidecar of a
+    step the workflow no longer has is not part of the results, but every metrics file must have been
+    written by one of its steps.  The runs checked are those a step recorded reading.
 
-    ``source`` is the solver source digest results must have been made with
-    (default: :func:`source_digest` of the installed package).  Raises
-    :class:`ChainError` at the first link that does not match.
+    ``source`` is the solver source digest that a sidecar without its own code digests must have been
+    made with (default: :func:`source_digest` of the installed package).  Raises :class:`ChainError` at
+    the first link that does not match.
     """
     results = Path(results)
     source = source_digest() if source is None else source
     runs, studies, covered = {}, {}, set()
-    for sidecar in sorted((results / DIGESTS).glob("*.json")):
+    steps = expected_steps() if steps is None else list(steps)
+    for step in sorted(steps):
+        sidecar = results / DIGESTS / f"{step}.json"
+        if not sidecar.is_file():
+            raise ChainError(f"{sidecar}: missing (the step {step} has not run); rerun the workflow")
         doc = _load(sidecar)
         if "code" in doc:
             _check_code(sidecar, doc["code"])
@@ -192,8 +223,8 @@ def verify(results: str | Path, source: str | None = None) -> dict:
     for metrics in sorted(results.glob("metrics/*.json")):
         rel = metrics.relative_to(results).as_posix()
         if rel not in covered:
-            raise ChainError(f"{metrics}: no study recorded writing it (no entry in {results / DIGESTS}); "
-                             "rerun the workflow")
+            raise ChainError(f"{metrics}: no step of the workflow recorded writing it (a left-over of another "
+                             f"version? no entry in {results / DIGESTS}); delete it or rerun the workflow")
     return {"runs": runs, "studies": studies}
 
 
