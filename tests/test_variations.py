@@ -34,6 +34,18 @@ def test_a_null_stays_null_so_one_dt_variation_serves_both_ways_of_setting_dt():
     assert base.load(WAVE, wave).doc["time"]["courant"] == pytest.approx(0.15)
 
 
+def test_a_run_keeps_its_own_choice_unless_the_variation_replaces_it():
+    """A value leaves a key the run sets itself (its counterfactual) alone; ``{replace:}`` changes it
+    (the falling layer's quasi-static start under start_710), and sets it where the run does not."""
+    run = {"scene.start": "equilibrium", "scene.equilibrium_gas_velocity": "quasi_static"}
+    layer = str(CASES / "sedimentation.yaml")
+    kept = variations.apply(layer, run, {"scene.equilibrium_gas_velocity": "incompressible"})
+    assert kept == run
+    replaced = variations.apply(layer, run, {"scene.equilibrium_gas_velocity": {"replace": "incompressible"}})
+    assert replaced == {"scene.start": "equilibrium", "scene.equilibrium_gas_velocity": "incompressible"}
+    assert variations.apply(layer, {}, {"drag.order": {"replace": "random"}}) == {"drag.order": "random"}
+
+
 @pytest.mark.parametrize("change, message", [
     ({"gas.n": {"scale": 1.3}}, "gas.n: scale 1.3 of 16 is not a whole number"),
     ({"drag.order": {"scale": 2}}, "drag.order: cannot vary 'gas_major', not a number"),

@@ -57,10 +57,11 @@ _LABEL = {"type": "string", "pattern": r"^[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*$"}  # a
 _MODULE = {"type": "string", "pattern": r"^dustysph\.(?:studies|plots)\.[a-z0-9_]+$"}
 _VALUE = {"type": ["number", "string", "boolean", "null", "array"]}
 _SETS = {"type": "object", "additionalProperties": _VALUE}
-_VARY = {"oneOf": [  # a value, or a change of the run's resolved value
+_VARY = {"oneOf": [  # a value, a change of the run's resolved value, or a value even where the run sets the key
     _VALUE,
     {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
-     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"}}},
+     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"},
+                    "replace": _VALUE}},
 ]}
 _AXIS = {
     "type": "object", "additionalProperties": False,

@@ -8,6 +8,7 @@ A declaration's ``robustness`` block (``workflow/studies/*.yaml``)::
         h_minus: {kernel.h_factor: {add: -0.1}}            # relative to the run's resolved value
         dt_half: {time.dt: {scale: 0.5}, time.courant: {scale: 0.5}, time.steps: {scale: 2}}
         n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+        start_710: {scene.equilibrium_gas_velocity: {replace: incompressible}}  # even where a run sets it
       labels: {h_minus: "h/Δx−0.1"}  # how the report shows a variation (else the workflow's labels)
       runs: {n_double: [d1_axis_k1], # the runs (or the module's parts) a variation reruns (default: all),
              default: ["*_stated"]}  # labels or patterns; `default` for the variations not named
@@ -21,7 +22,10 @@ How a variation changes a run (:func:`apply`):
   to it; a key whose resolved value is null stays null (so one ``dt_half`` serves cases stepped by
   ``time.dt`` and by ``time.courant``, with a fixed ``time.steps`` or a ``time.t_end``);
 * a value replaces the case's, but not a value the run sets itself: a run that fixes a choice (a
-  counterfactual's pair order, the one-pair test's h) keeps it under every variation of that choice.
+  counterfactual's pair order, the one-pair test's h) keeps it under every variation of that choice;
+* ``{replace: v}`` sets v even where the run sets the key itself: a variation of the very choice a run
+  is made to show (the falling layer's equilibrium start with the (7.10) gas velocity in place of the
+  quasi-static one its run sets), applied only to the runs ``runs`` names for it.
 
 A study derived from others' metrics (``inputs``) lists its variations as labels: under each it is
 recomputed from its inputs' metrics under the same variation (:func:`under`).
@@ -79,7 +83,9 @@ def apply(case_path, overrides: dict, variation: dict) -> dict:
             value = get(doc, key)
         except (KeyError, TypeError):
             raise VariationError(f"{key}: not a key of {case_path}") from None
-        if isinstance(rule, dict):
+        if isinstance(rule, dict) and "replace" in rule:
+            out[key] = rule["replace"]
+        elif isinstance(rule, dict):
             out[key] = _varied(key, value, rule)
         elif key not in overrides:
             out[key] = rule
