@@ -1,8 +1,9 @@
 """Every claim and every number of the report's text resolves against the metrics the studies declare.
 
-Nothing is run: each study module declares the names it writes (``declared_metrics(config)``,
-checked against what it actually writes by ``studies.base.write_metrics``), so a renamed or
-removed metric fails here, not in the middle of the workflow.
+Nothing is run: each study module declares the names it writes (``declared_metrics(config)``, or for
+a declared study ``metric_names(decl)``, checked against what it actually writes by
+``records.write_metrics``), so a renamed or removed metric fails here, not in the middle of the
+workflow.
 """
 
 import importlib
@@ -29,10 +30,21 @@ def workflow_config() -> dict:
 
 @pytest.fixture(scope="module")
 def declared() -> dict[str, set[str]]:
+    """Every metrics file's names: the topic studies' (``declared_metrics``) and the declared studies'
+    (``workflow/studies/*.yaml``: ``metric_names`` of their module, and their robustness file's)."""
+    from dustysph.studies import declaration, engine
+
     config, out = workflow_config(), {}
     for name in STUDIES:
         module = importlib.import_module(f"dustysph.studies.{name}")
         for stem, names in module.declared_metrics(config).items():
+            assert stem not in out, f"metrics file {stem} declared twice"
+            out[stem] = set(names)
+    for name, decl in declaration.declarations().items():
+        files = {name: engine.metric_names(decl)}
+        if "robustness" in decl:
+            files[f"robustness_{name}"] = engine.robustness_names(decl)
+        for stem, names in files.items():
             assert stem not in out, f"metrics file {stem} declared twice"
             out[stem] = set(names)
     return out
@@ -97,7 +109,7 @@ def report_texts():
     for entry in manifest["sections"]:
         if "declared" in entry:
             sections = [s for p in sorted((ROOT / "report" / entry["declared"]).glob("*.yaml"))
-                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]  # any order will do
+                        for s in yaml.safe_load(p.read_text(encoding="utf-8")).get("report", [])]  # any order will do
         else:
             sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
         for s in sections:
