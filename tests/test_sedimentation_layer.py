@@ -127,3 +127,73 @@ def test_terminal_relative_velocity_against_7_6(default_run):
     m = scene.layer_state(case, setup, result.frames[-1][2])
     expected = m["delta_v_theory_interior"] * (1.0 - np.exp(-0.433 / 0.1)) * 1.068
     assert m["delta_v_interior"] == pytest.approx(expected, rel=0.03)
+
+
+# -- the layer study (dustysph.studies.sedimentation) through the engine -------------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+SHORT = {"time.t_end": 0.02, "scene.gradient_time": 0.01}  # 20 steps: the study's plumbing, not its physics
+
+
+def short_layer(runs=("rest", "rest_eta_small", "equilibrium", "equilibrium_eta_small", "equilibrium_quasi_static")):
+    """The layer's declaration with its runs cut to t = 0.02 (the figures' snapshots inside it)."""
+    from dustysph.studies import declaration
+
+    decl = declaration.load(ROOT / "workflow" / "studies" / "sedimentation.yaml")
+    return {**decl, "config": {**decl["config"], "times": [0.01, 0.015, 0.02]},
+            "runs": {k: {**decl["runs"][k], **SHORT} for k in runs}}
+
+
+def test_the_layer_study_sets_the_scene_s_figures_of_merit_side_by_side(tmp_path):
+    """Each run's numbers are the scene's figures of merit of that run (under the study's names), the
+    kinematic theories' table starts from the top hat, and every declared name is written."""
+    import json
+
+    from dustysph.studies import engine
+
+    decl = short_layer()
+    engine.measure(decl, tmp_path)  # checks the names written against metric_names(decl)
+    m = json.loads((tmp_path / "metrics" / "sedimentation.json").read_text())
+    case = load(**{**decl["runs"]["rest_eta_small"]})
+    setup, result = simulate(case, progress=False)
+    ls = scene.layer_state(case, setup, result.frames[-1][2])
+    assert m["rest_eta_small_delta_v"] == ls["delta_v_interior"]
+    assert m["rest_eta_small_v_gas_710"] == ls["v_gas_theory_layer"]
+    assert m["rest_eta_small_rear"] == result.frames[-1][2].dust.x[:, 0].max()
+    assert m["rest_eta_small_eta2"] == 1e-6 and m["rest_eta2"] == 0.001
+    assert m["eta_bias_sph_small"] == scene.eta_bias(case, setup)
+    assert m["rest_eta_small_grad_time"] == pytest.approx(0.01, abs=1e-12)
+    # at t = 0 both theories are the top hat: one mass quantile per dust particle, the first at
+    # 0.6 + 0.2 * 0.5/25 (the edges 0.6 and 0.8 fall on cell boundaries, so the cell averages are exact)
+    kynch = np.genfromtxt(tmp_path / "tables" / "sedimentation_kynch.csv", delimiter=",", names=True)
+    assert kynch["t_kinematic"][0] == 0.0
+    assert kynch["front_constant_dv"][0] == pytest.approx(0.604, abs=1e-12)
+    assert kynch["front_constant_k"][0] == pytest.approx(0.604, abs=1e-12)
+    assert kynch["rear_constant_k"][0] == pytest.approx(0.796, abs=1e-12)
+
+
+def test_the_figures_snapshot_must_be_the_time_the_gradient_is_measured_at(tmp_path):
+    """Fig. 7 draws the snapshot at config times[0] with the slopes measured at scene.gradient_time."""
+    from dustysph.studies import engine
+    from dustysph.studies import sedimentation as study
+
+    decl = short_layer(("rest",))
+    decl["runs"]["rest"]["scene.gradient_time"] = 0.012
+    with pytest.raises(ValueError, match=r"config times\[0\] = 0.01 is Fig. 7's snapshot, but run rest"):
+        study.measure(engine.Study(decl, tmp_path))
+
+
+def test_start_710_replaces_the_quasi_static_run_s_gas_velocity(tmp_path):
+    """Under start_710 the quasi-static run starts with the (7.10) gas velocity instead (``{replace:}``): it is
+    then the equilibrium run; the runs it does not rerun are unmeasured, with the reason."""
+    from dustysph.studies import engine
+
+    decl = short_layer()
+    part = engine.measure_under(decl, "start_710", tmp_path)
+    own = engine.Study(decl, tmp_path)
+    equilibrium = own.runs["equilibrium"].metrics
+    assert part["sedimentation.equilibrium_quasi_static_v_gas_layer@start_710"] == equilibrium["v_gas_layer"]
+    assert part["sedimentation.equilibrium_quasi_static_delta_v@start_710"] == equilibrium["delta_v_interior"]
+    assert own.runs["equilibrium_quasi_static"].metrics["v_gas_layer"] != equilibrium["v_gas_layer"]
+    assert part["sedimentation.rest_delta_v@start_710"] is None
+    assert "not rerun under start_710" in part["sedimentation.rest_delta_v@start_710__unmeasured"]

@@ -105,3 +105,25 @@ def test_bad_setups_name_the_key(key, value):
     with pytest.raises(CaseError) as err:
         load(**{key: value})
     assert err.value.key.split(".")[0] in (key.split(".")[0], "scene", "physics")
+
+
+def test_the_walls_study_reads_each_run_s_figures_of_merit(tmp_path):
+    """The walls' study (dustysph.studies.sedimentation_walls) through the engine, its runs cut to 20 steps:
+    the residual acceleration it reports is the hydrostatic walls' kernel-smoothing bias, the plain mirror's
+    an unbalanced pull, and the largest speed is the scene's, over c."""
+    import json
+
+    from dustysph.studies import declaration, engine
+
+    decl = declaration.load(Path(__file__).resolve().parents[1] / "workflow" / "studies" / "sedimentation_walls.yaml")
+    decl = {**decl, "runs": {k: {**decl["runs"][k], "time.t_end": 0.02} for k in ("hydrostatic", "mirror")}}
+    engine.measure(decl, tmp_path)
+    m = json.loads((tmp_path / "metrics" / "sedimentation_walls.json").read_text())
+    case = load(**decl["runs"]["hydrostatic"])
+    res, setup = residual_acceleration(case)
+    assert m["hydrostatic_residual_acceleration_max"] == float(np.abs(res).max())
+    bias = kernel_smoothing_bias(case["gravity.g"], case["gas.c"], setup.model.h)
+    assert abs(m["hydrostatic_residual_acceleration_max"] - bias) < 1e-9
+    assert m["mirror_residual_acceleration_max"] > 1.0
+    assert m["v_max_over_c"] == m["hydrostatic_v_max"] / case["gas.c"] and m["hydrostatic_diverged"] == 0
+    assert m["t_end"] == pytest.approx(0.02)

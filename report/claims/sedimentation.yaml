@@ -1,8 +1,8 @@
-# Claims of the falling dust layer (Monaghan 1997, section 7, Figs 4-7), checked by rules
-# sedimentation_layer and sedimentation_walls (workflow/rules/sedimentation.smk) and, for robustness
-# and convergence, rule robustness (sedimentation): every layer run rerun in each pair order, at
-# h/dx -+ 0.1, with equal gas masses, without the viscosity, at dt/2, dt/4, and with 2N particles
-# (c dt/h kept at 0.5); the N levels of the convergence order are N/2, N and 2N, all at dt/2.
+# Claims of the falling dust layer (Monaghan 1997, section 7, Figs 4-7), checked by the studies
+# sedimentation and sedimentation_walls (workflow/studies/sedimentation.yaml, sedimentation_walls.yaml)
+# and, for robustness and convergence, by their robustness blocks: every layer run rerun in each pair
+# order, at h/dx -+ 0.1, with equal gas masses, without the viscosity, at dt/2, dt/4, and with 2N
+# particles (c dt/h kept at 0.5); the N levels of the convergence order are N/2, N and 2N, all at dt/2.
 - id: sed-walls-at-rest
   section: sedimentation-walls
   statement: "With no dust, the isothermal atmosphere (7.8) set up at rest between the rigid walls stays at rest until t = 0.433 (largest gas speed)."
@@ -13,10 +13,10 @@
   tolerance: 1.0e-5
   tolerance_why: "The only force left on the atmosphere is the kernel-smoothing bias g((sinh u/u)^4 − 1) = 6.7e-6, u = gh/(2c²) (tested to 1e-9); it can drive at most 6.7e-6 × 0.433 = 2.9e-6. 1e-5 leaves a factor three."
   robustness:
-    from: robustness_sedimentation
+    from: robustness_sedimentation_walls
     variations: [h_minus, h_plus, placement_equal_mass, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_walls; tests/test_sedimentation_walls.py"
+  checked_in: "study sedimentation_walls; tests/test_sedimentation_walls.py"
 
 - id: sed-momentum-budget
   section: sedimentation-walls
@@ -31,7 +31,7 @@
   robustness:
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
-  checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py::test_momentum_budget_closes"
+  checked_in: "study sedimentation; tests/test_sedimentation_layer.py::test_momentum_budget_closes"
 
 - id: sed-relative-velocity
   section: sedimentation-velocity
@@ -51,7 +51,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py::test_terminal_relative_velocity_against_7_6"
+  checked_in: "study sedimentation; tests/test_sedimentation_layer.py::test_terminal_relative_velocity_against_7_6"
 
 - id: sed-bar-delta-v
   section: sedimentation-velocity
@@ -72,7 +72,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-gas-velocity
   section: sedimentation-velocity
@@ -96,7 +96,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-gas-velocity-equilibrium
   section: sedimentation-velocity
@@ -120,7 +120,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double, start_710]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer; tests/test_sedimentation_layer.py"
+  checked_in: "study sedimentation; tests/test_sedimentation_layer.py"
 
 - id: sed-moves-as-unit
   section: sedimentation-layer
@@ -135,7 +135,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-rear-kink
   section: sedimentation-layer
@@ -150,7 +150,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-theory-continuity
   section: sedimentation-kynch
@@ -167,7 +167,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-theory-summation
   section: sedimentation-kynch
@@ -188,7 +188,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-gradient-inside
   section: sedimentation-gradient
@@ -209,7 +209,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-gradient-outside
   section: sedimentation-gradient
@@ -225,7 +225,7 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"
 
 - id: sed-gradient-paper-value
   section: sedimentation-gradient
@@ -240,4 +240,4 @@
     from: robustness_sedimentation
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_equal_mass, viscosity_off, dt_half, n_double]
     convergence: {dt: [base, dt_half, dt_quarter], N: [n_half_dt_half, dt_half, n_double]}
-  checked_in: "rule sedimentation_layer"
+  checked_in: "study sedimentation"

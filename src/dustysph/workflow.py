@@ -135,7 +135,7 @@ def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None)
 
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
+    d, w, p, r = (config[k] for k in ("drag", "waves", "performance", "robustness"))
     ts = d["two_streams"]
     for K in ts["K"]:
         for scheme in ts["schemes"]:
@@ -158,8 +158,6 @@ def cases_to_check(config: dict):
                            "time.t_end": di["t_end"]}, f"waves.dispersion.resolutions ({res['label']})"
     for K in di["K"]:
         yield di["case"], {"drag.K": K}, "waves.dispersion.K"
-    yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
-    yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
     wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
     for sc in wp["scenes"]:
         yield sc["case"], sc["set"], f"performance.work_precision ({sc['name']})"
@@ -181,8 +179,7 @@ def cases_to_check(config: dict):
     groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
               (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
               (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
-              (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion"),
-              (s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
+              (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion")]
     for case, base, variations, where in groups:
         for name, over in variations.items():
             yield case, {**base, **over}, f"{where}.{name}"
@@ -207,9 +204,7 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
 def undefined_variations(config: dict) -> list[str]:
     """Variations named in a robustness list that no group defines."""
     r = config["robustness"]
-    return [v for v in r["waves"]["h_sweep"] if v not in r["waves"]["pulse"]] + \
-        [v for v in r["sedimentation"]["walls"] if v not in r["sedimentation"]["layer"]] + \
-        [v for runs in (r["sedimentation"]["runs"],) for v in runs if v not in r["sedimentation"]["layer"]]
+    return [v for v in r["waves"]["h_sweep"] if v not in r["waves"]["pulse"]]
 
 
 def check_cases(config: dict) -> str:
@@ -243,7 +238,7 @@ def check_cases(config: dict) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "drag", "waves", "performance", "robustness")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:

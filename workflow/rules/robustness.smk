@@ -6,12 +6,10 @@
 ROBUSTNESS_CODE = {
     "drag": ["src/dustysph/studies/two_streams.py"],
     "waves": WAVES_CODE,
-    "sedimentation": SED_CODE,
 }
 ROBUSTNESS_CASES = {
     "drag": [config["drag"]["two_streams"]["case"]],
     "waves": [config["waves"]["pulse"]["case"], config["waves"]["dispersion"]["case"]],
-    "sedimentation": [config["sedimentation"]["case"]],
 }
 
 REPORT_INPUTS += expand(str(paths.metrics_file("robustness_{topic}")), topic=ROBUSTNESS_CODE)
@@ -28,7 +26,7 @@ rule robustness_part:
         part=str(paths.robustness_part("{topic}", "{part}")),
         digest=str(paths.digest_file("robustness_{topic}_{part}")),
     wildcard_constraints:
-        topic="drag|waves|sedimentation",
+        topic="drag|waves",
         part="choices|refinement",
     params:
         config=lambda wc: wf.robustness_config(config, wc.topic),
@@ -55,7 +53,7 @@ rule robustness:
         metrics=str(paths.metrics_file("robustness_{topic}")),
         digest=str(paths.digest_file("robustness_{topic}")),
     wildcard_constraints:
-        topic="drag|waves|sedimentation",
+        topic="drag|waves",
     params:
         config=lambda wc: wf.robustness_config(config, wc.topic),
     conda:

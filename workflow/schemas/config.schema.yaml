@@ -5,7 +5,7 @@ description: >-
   are validated separately, one by one (workflow/rules/common.smk).
 type: object
 additionalProperties: {type: object, description: "a study's parameters (its declaration's config:), checked against the declaration"}
-required: [drag, waves, sedimentation, performance, robustness, studies]
+required: [drag, waves, performance, robustness, studies]
 
 $defs:
   case: {type: string, pattern: "^cases/[A-Za-z0-9_]+\\.yaml$"}
@@ -127,17 +127,6 @@ properties:
                 label: {$ref: "#/$defs/slug"}
                 n: {$ref: "#/$defs/count"}
                 h_over_dx: {$ref: "#/$defs/positive"}
-  sedimentation:
-    type: object
-    additionalProperties: false
-    required: [case, times, eta2_small, h_factor_alt, godunov_cells, velocity_offset]
-    properties:
-      case: {$ref: "#/$defs/case"}
-      times: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
-      eta2_small: {type: number, minimum: 0}
-      h_factor_alt: {$ref: "#/$defs/positive"}
-      godunov_cells: {$ref: "#/$defs/count"}
-      velocity_offset: {type: number}
   performance:
     type: object
     additionalProperties: false
@@ -228,7 +217,7 @@ properties:
   robustness:
     type: object
     additionalProperties: false
-    required: [labels, drag, waves, sedimentation]
+    required: [labels, drag, waves]
     properties:
       labels: {type: object, propertyNames: {$ref: "#/$defs/slug"}, additionalProperties: {type: string}}
       drag:
@@ -246,14 +235,6 @@ properties:
           h_sweep: {type: array, items: {$ref: "#/$defs/slug"}}
           convergence_only: {type: array, items: {$ref: "#/$defs/slug"}}
           dispersion: {$ref: "#/$defs/variations"}
-      sedimentation:
-        type: object
-        additionalProperties: false
-        required: [layer, runs, walls]
-        properties:
-          layer: {$ref: "#/$defs/variations"}
-          runs: {type: object, additionalProperties: {type: array, items: {$ref: "#/$defs/slug"}}}
-          walls: {type: array, items: {$ref: "#/$defs/slug"}}
   studies:
     description: "The declared studies (workflow/studies/*.yaml): large runs each one's large_runs in place of its runs."
     type: object

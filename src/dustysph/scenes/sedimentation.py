@@ -47,6 +47,21 @@ reduces to F = -(rho_g/rho_d) J_d, i.e. v_g = theta_d DeltaV (7.10); at
 finite c the layer's weight, which must be handed from gas below the layer to
 gas above it as the layer falls, drives an extra gas flow of order
 g M_d V / c^2 (M_d the layer's mass per unit area, V its speed).
+
+Measurement
+-----------
+:func:`metrics` holds every figure of merit of one run (the studies
+``sedimentation``, ``sedimentation_walls`` and ``layer_2d`` set runs side by
+side and add nothing per run): ΔV, the dust and gas velocities in the layer's
+interior against (7.6), (7.11), (7.10); the gas density gradient inside and
+outside it against (7.7), (7.8) and the mixture's momentum balance
+(:func:`gas_gradient`); the momentum budget; the gas's initial residual
+acceleration and largest speed (the walls' test). In 1D also
+(:func:`column_metrics`) the layer's edges against both kinematic (Kynch)
+theories of its top hat (:func:`kynch_theories`: constant ΔV, the paper's
+(7.12), and constant K, the drag law it runs, by a Godunov reference), its
+thickness, edge spreads and rear kink, ΔV late in the run, the gas velocity
+against the quasi-static column above, and the η bias of the drag sum.
 """
 
 from __future__ import annotations
@@ -93,6 +108,9 @@ PARAMS = {
     "gradient_time": num("Time of the output frame at which the gas density gradient inside the layer is measured "
                          "against (7.7) (the frame nearest to it; null: the last frame). Fig. 7: 0.161.", None, "time",
                          minimum=0.0, nullable=True),
+    "kynch_cells": integer("Cells of the Godunov reference solution of the constant-K kinematic (Kynch) equation "
+                           "the 1D layer's edges are compared with (not physics; its cost grows as the square).",
+                           4000, minimum=100, maximum=100_000),
 }
 
 
@@ -245,6 +263,17 @@ def equal_mass_positions(x, rhohat, n):
 # ---------------------------------------------------------------------------
 
 
+def _unmeasured(out: dict, key: str, why: str) -> None:
+    """A figure that cannot be measured: NaN (null in JSON) with its reason."""
+    out[key] = float("nan")
+    out[f"{key}__unmeasured"] = why
+
+
+def _ratio(a, b) -> float:
+    """a / b, NaN where b = 0 (a theory that vanishes without gravity or drag)."""
+    return a / b if b != 0.0 else float("nan")
+
+
 def _lam(case) -> float:
     return case["gravity.g"] / case["gas.c"] ** 2 if case["physics.gravity"] else 0.0
 
@@ -377,22 +406,30 @@ def layer_state(case, setup, state: State) -> dict:
 def gradient_inside(case, setup, state: State) -> dict:
     """The gas density gradient inside the layer against (7.7): a least-squares slope of rho_g = rhohat/theta
     against the height over the gas particles more than 2h inside the outermost dust, and the mean of
-    -g (rhohat_g + rhohat_d) / c^2 over them (rhohat_d the SPH dust field at the gas, (2.10))."""
+    -g (rhohat_g + rhohat_d) / c^2 over them (rhohat_d the SPH dust field at the gas, (2.10)).
+
+    A slope needs two such particles (with two it is their finite difference: the 1D layer at N/2 has two
+    gas particles inside at t = 0.161); the mean of (7.7), one."""
     h, box = setup.model.h, setup.model.box
     v = state.dim - 1
     gas, dust = state.gas, state.dust
     y, y_d = gas.x[:, v], dust.x[:, v]
     inside = (y > y_d.min() + kernel.SUPPORT * h) & (y < y_d.max() - kernel.SUPPORT * h)
-    if inside.sum() < 3:
-        why = "fewer than 3 gas particles lie more than 2h inside the layer"
-        return {"grad_inside": float("nan"), "grad_inside_theory": float("nan"), "grad_inside_rel_error": float("nan"),
-                "grad_inside__unmeasured": why, "grad_inside_theory__unmeasured": why,
-                "grad_inside_rel_error__unmeasured": why}
+    out = {}
+    if not inside.any():
+        for key in ("grad_inside", "grad_inside_theory", "grad_inside_rel_error"):
+            _unmeasured(out, key, "no gas particle lies more than 2h inside the layer")
+        return out
     rho = gas.rhohat / gas.theta
     rhohat_d = smoothed(gas.x[inside], dust.x, dust.m, h, box)
-    grad = float(np.polyfit(y[inside], rho[inside], 1)[0])
-    theory_grad = float(np.mean(-case["gravity.g"] * (gas.rhohat[inside] + rhohat_d) / case["gas.c"] ** 2))
-    return {"grad_inside": grad, "grad_inside_theory": theory_grad, "grad_inside_rel_error": grad / theory_grad - 1.0}
+    out["grad_inside_theory"] = float(np.mean(-case["gravity.g"] * (gas.rhohat[inside] + rhohat_d) / case["gas.c"] ** 2))
+    if inside.sum() < 2:
+        for key in ("grad_inside", "grad_inside_rel_error"):
+            _unmeasured(out, key, "one gas particle lies more than 2h inside the layer: no slope")
+        return out
+    out["grad_inside"] = float(np.polyfit(y[inside], rho[inside], 1)[0])
+    out["grad_inside_rel_error"] = _ratio(out["grad_inside"], out["grad_inside_theory"]) - 1.0
+    return out
 
 
 def momentum_budget(setup, frames) -> dict:
@@ -416,25 +453,430 @@ def momentum_budget(setup, frames) -> dict:
     }
 
 
-def metrics(case, setup, frames) -> dict:
-    out = layer_state(case, setup, frames[-1][2])
-    at = case["scene.gradient_time"]
-    if at is not None:  # the gradient at the frame nearest the asked time (Fig. 7: 0.161), not the last one
-        frame = min(frames, key=lambda f: abs(f[1] - at))[2]
-        for key in ("grad_inside", "grad_inside_theory", "grad_inside_rel_error"):
-            out.pop(f"{key}__unmeasured", None)
-        out.update(gradient_inside(case, setup, frame))
-        out["grad_time"] = float(frame.t)
+# The figures of :func:`gas_gradient` (each null with its reason where the run has no layer).
+GRADIENT_KEYS = ("grad_inside", "grad_inside_theory", "grad_inside_rel_error", "grad_inside_dynamic",
+                 "grad_inside_vs_dynamic", "grad_inside_magnitude", "grad_inside_theory_magnitude", "grad_outside",
+                 "grad_outside_theory", "grad_outside_dynamic", "grad_outside_rel_error", "grad_outside_magnitude",
+                 "grad_outside_theory_magnitude", "n_inside")
+
+
+def gas_gradient(case, setup, frames, i: int) -> dict:
+    """The gas density gradient at frame ``i``, inside and outside the layer, against (7.7) and (7.8).
+
+    Inside (:func:`gradient_inside`): the gas particles more than 2h inside the outermost dust.
+    Outside: the gas more than 2h from the layer and from the walls, below and above it, one common
+    least-squares slope (an offset each side).  rho_g = rhohat/theta is the intrinsic density
+    (P = c^2 rho_g).  Theories averaged over the same particles: (7.7) inside; -g rhohat_g/c^2 outside;
+    and the momentum balance of the mixture when it is not in its terminal state,
+    c^2 d rho_g/dx = -g (rhohat_g + rhohat_d) - rhohat_g a_g - rhohat_d a_d (drag cancels between the
+    phases), with the accelerations a_g, a_d measured from the frames two steps either side (the
+    ``_dynamic`` figures).  Along the vertical (the last axis).
+    """
+    state = frames[i][2]
+    out = {"grad_time": float(state.t)}
+    gas, dust = state.gas, state.dust
+    if not dust.n:
+        for key in GRADIENT_KEYS:
+            _unmeasured(out, key, "no dust: there is no layer to measure the gradient in")
+        return out
+    out.update(gradient_inside(case, setup, state))
+    g, c = case["gravity.g"], case["gas.c"]
+    h, box = setup.model.h, setup.model.box
+    v = state.dim - 1
+    h2 = kernel.SUPPORT * h
+    dom = lattice.domain(case.doc)
+    y = gas.x[:, v]
+    rho = gas.rhohat / gas.theta
+    lo, hi = dust.x[:, v].min(), dust.x[:, v].max()
+    inside = (y > lo + h2) & (y < hi - h2)
+    outside = ((y > dom.lo[v] + h2) & (y < lo - h2)) | ((y > hi + h2) & (y < dom.hi[v] - h2))
+    before, after = frames[max(i - 2, 0)], frames[min(i + 2, len(frames) - 1)]
+    dt = after[1] - before[1]
+    out["n_inside"] = int(inside.sum())
+    accelerations = dt > 0.0
+    if accelerations:
+        rhohat_d = smoothed(gas.x, dust.x, dust.m, h, box)
+        a_g = (after[2].gas.v[:, v] - before[2].gas.v[:, v]) / dt
+        a_d = (after[2].dust.v[:, v] - before[2].dust.v[:, v]) / dt
+        rhohat_d_a_d = smoothed(gas.x, dust.x, dust.m * a_d, h, box)
+        dyn = -(g * (gas.rhohat + rhohat_d) + gas.rhohat * a_g + rhohat_d_a_d) / c**2
+    no_accelerations = "a single frame: no acceleration to measure"
+    if not accelerations:
+        _unmeasured(out, "grad_inside_dynamic", no_accelerations)
+    elif not inside.any():
+        _unmeasured(out, "grad_inside_dynamic", "no gas particle lies more than 2h inside the layer")
     else:
-        out["grad_time"] = float(frames[-1][1])
-    v = frames[-1][2].dim - 1
+        out["grad_inside_dynamic"] = float(np.mean(dyn[inside]))
+    for key, of in (("grad_inside_magnitude", "grad_inside"), ("grad_inside_theory_magnitude", "grad_inside_theory")):
+        if f"{of}__unmeasured" in out:
+            _unmeasured(out, key, out[f"{of}__unmeasured"])
+        else:
+            out[key] = abs(out[of])
+    why = out.get("grad_inside__unmeasured") or out.get("grad_inside_dynamic__unmeasured")
+    if why:
+        _unmeasured(out, "grad_inside_vs_dynamic", why)
+    else:
+        out["grad_inside_vs_dynamic"] = _ratio(out["grad_inside"], out["grad_inside_dynamic"]) - 1.0
+    if outside.sum() >= 3:
+        below, above = outside & (y < lo), outside & (y > hi)
+        Xo = np.column_stack([y[outside], below[outside].astype(float), above[outside].astype(float)])
+        out["grad_outside"] = float(np.linalg.lstsq(Xo, rho[outside], rcond=None)[0][0])
+        out["grad_outside_theory"] = float(np.mean(-g * gas.rhohat[outside] / c**2))
+        out["grad_outside_rel_error"] = _ratio(out["grad_outside"], out["grad_outside_theory"]) - 1.0
+        out["grad_outside_magnitude"] = abs(out["grad_outside"])
+        out["grad_outside_theory_magnitude"] = abs(out["grad_outside_theory"])
+        if not accelerations:
+            _unmeasured(out, "grad_outside_dynamic", no_accelerations)
+        else:
+            out["grad_outside_dynamic"] = float(np.mean(dyn[outside]))
+    else:
+        for key in ("grad_outside", "grad_outside_theory", "grad_outside_rel_error", "grad_outside_magnitude",
+                    "grad_outside_theory_magnitude", "grad_outside_dynamic"):
+            _unmeasured(out, key, "fewer than 3 gas particles lie more than 2h from the layer and the walls")
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The 1D column: the layer's shape, its kinematic theories, the quasi-static gas
+# ---------------------------------------------------------------------------
+
+SAMPLE_EVERY = 5  # the sampled series (ΔV late in the run, the edges against time): every 5th output frame
+# "Moves as a unit with sharp front and rear": thickness within 5 % of the initial one (a rear fan
+# spreading at 2 DeltaV t would double it by t = 0.1) and the five outermost particles at each edge no
+# more than 1.5 interior spacings apart on average (a shock is one spacing; a fan spreads them).
+UNIT_THICKNESS = 0.05
+UNIT_SPREAD = 1.5
+EDGE_PARTICLES = 4  # edge_spread: the 4 + 1 outermost particles at each edge
+KINK_PARTICLES = 5  # rear_kink and the interior scatter: the 5 rearmost particles, the interior without 5 each end
+QUASI_STATIC_GRID = 4001  # points of the grid the quasi-static gas flux is solved on
+
+
+def effective_time(t, start, tau):
+    """Kinematic time: the distance a particle from rest has fallen over its terminal speed.
+
+    From rest, v = -V (1 - e^{-t/tau}) with tau = rhohat_d/K, so x = -V (t - tau (1 - e^{-t/tau})).
+    The kinematic theories assume the terminal speed from t = 0; comparing them at this time removes
+    the acceleration phase.  For an equilibrium start it is t.
+    """
+    t = np.asarray(t, dtype=float)
+    return t if start == "equilibrium" else t - tau * (1.0 - np.exp(-t / tau))
+
+
+def mass_quantiles(x_edges, theta, q):
+    """Positions below which a fraction q of the dust volume lies (theta cell averages on x_edges)."""
+    C = np.concatenate([[0.0], np.cumsum(theta * np.diff(x_edges))])
+    return np.interp(np.asarray(q) * C[-1], C, x_edges)
+
+
+def stopping_time(case) -> float:
+    """tau = rhohat_d / K of the layer's nominal dust (theta_d rho_d / K)."""
+    return case["dust.theta"] * case["dust.rho"] / case["drag.K"]
+
+
+def kynch_grid(case, frame_times):
+    """The times and quantiles the kinematic theories are solved at for a run with output times
+    ``frame_times``: those times and their kinematic times (:func:`effective_time` of a rest start),
+    one mass quantile per dust particle, and the profile time (the kinematic time of time.t_end)."""
+    tau = stopping_time(case)
+    t_out = np.asarray(frame_times, dtype=float)
+    t_kin = np.unique(np.concatenate([t_out, effective_time(t_out, "rest", tau)]))
+    q = (np.arange(case["dust.n"]) + 0.5) / case["dust.n"]
+    t_end = case["time.t_end"] if case["time.t_end"] is not None else float(t_out[-1])
+    return t_kin, q, float(effective_time(t_end, "rest", tau))
+
+
+def kynch_theories(case, t_grid, q, t_profile):
+    """Quantile positions [len(t_grid), len(q)] of the constant-DeltaV (analytic) and constant-K (Godunov)
+    solutions for the case's top-hat layer, and both profiles theta_d(x) at the grid time nearest t_profile.
+
+    Parameters from (7.6) with theta_hat = dust.theta and rho_g (7.8) at the layer's centre; the Godunov
+    reference on ``scene.kynch_cells`` cells, stepped from grid time to grid time.  Computed once per set
+    of the parameters it reads (the runs of a study, and their robustness reruns, share them).
+    """
+    key = (tuple(case[k] for k in ("gravity.g", "gas.c", "drag.K", "dust.rho", "scene.layer_bottom",
+                                    "scene.layer_top", "dust.theta", "domain.xmin", "domain.xmax", "gas.rho")),
+           case["scene.kynch_cells"], tuple(np.round(t_grid, 12)), tuple(q), round(t_profile, 12))
+    if key not in _KYNCH:
+        _KYNCH[key] = _kynch_theories(case, t_grid, q, t_profile)
+    return _KYNCH[key]
+
+
+_KYNCH: dict = {}
+
+
+def _kynch_theories(case, t_grid, q, t_profile):
+    g, c, K, rho_d = case["gravity.g"], case["gas.c"], case["drag.K"], case["dust.rho"]
+    lo, hi, th = case["scene.layer_bottom"], case["scene.layer_top"], case["dust.theta"]
+    xmin, xmax = case["domain.xmin"], case["domain.xmax"]
+    rho_g = float(theory.hydrostatic_gas_density(0.5 * (lo + hi), g, c, case["gas.rho"]))
+    dv = float(theory.terminal_relative_velocity(th, g, rho_d, rho_g, K))
+    A = float(theory.drag_velocity_scale(g, rho_d, rho_g, K))
+    n = case["scene.kynch_cells"]
+    edges = np.linspace(xmin, xmax, n + 1)
+    xc = 0.5 * (edges[1:] + edges[:-1])
+    # constant DeltaV: exact, averaged over 8 sub-points per cell
+    sub = (np.arange(n * 8) + 0.5) / (n * 8) * (xmax - xmin) + xmin
+    layer_dv = theory.top_hat_constant_dv(th, dv, lo, hi)
+    q_dv, q_k = [], []
+    theta = theory.top_hat_cell_averages(n, th, lo, hi, xmin, xmax)
+    t_prev, profile = 0.0, None
+    flux = lambda s: theory.kynch_flux_constant_k(s, A)  # noqa: E731
+    speed = lambda s: theory.kynch_speed_constant_k(s, A)  # noqa: E731
+    for t in t_grid:
+        th_dv = layer_dv.theta(sub, t).reshape(n, 8).mean(1) if t > 0 else theory.top_hat_cell_averages(
+            n, th, lo, hi, xmin, xmax)
+        q_dv.append(mass_quantiles(edges, th_dv, q))
+        if t > t_prev:
+            theta = theory.solve_godunov(theta, t - t_prev, flux, speed, x_min=xmin, x_max=xmax).theta
+            t_prev = t
+        q_k.append(mass_quantiles(edges, theta, q))
+        if profile is None or abs(t - t_profile) < abs(profile[0] - t_profile):
+            profile = (t, th_dv.copy(), theta.copy())
+    layer_k = theory.top_hat_constant_k(th, A, lo, hi)
+    return {"q_dv": np.array(q_dv), "q_k": np.array(q_k), "x": xc, "profile": profile,
+            "delta_v": dv, "A": A, "t_interaction_k": layer_k.t_interaction, "layer_k": layer_k, "edges": edges}
+
+
+def edge_spread(x_sorted, k=EDGE_PARTICLES):
+    """Distance spanned by the k + 1 outermost particles at each end over k interior-median spacings.
+
+    1 for an edge as sharp as the particles allow; larger where the edge spreads into a fan.
+    Returns (front, rear).
+    """
+    dx = np.diff(x_sorted)
+    ref = np.median(dx[k:-k]) if dx.size > 2 * k + 2 else np.median(dx)
+    return float((x_sorted[k] - x_sorted[0]) / (k * ref)), float((x_sorted[-1] - x_sorted[-1 - k]) / (k * ref))
+
+
+def rear_kink(state, k=KINK_PARTICLES):
+    """Largest relative excess of rhohat_d among the k rearmost dust particles over the interior median."""
+    order = np.argsort(state.dust.x[:, 0])
+    rh = state.dust.rhohat[order]
+    return float(rh[-k:].max() / np.median(rh[k:-k]) - 1.0)
+
+
+def quasi_static_velocity(case, setup, state, X):
+    """The quasi-static compressible gas velocity (:func:`quasi_static_gas_flux`) for the dust as it is in
+    ``state``, at the gas particles (1D; X the fine grid the flux is solved on)."""
+    h, rho_d = setup.model.h, case["dust.rho"]
+    gas, dust = state.gas, state.dust
+    xd = dust.x[:, 0]
+    rhohat_dX = smoothed(X, xd, dust.m, h)
+    J = smoothed(X, xd, dust.m * dust.v[:, 0], h)
+    rho_gX = shepard(X, gas, gas.rhohat / gas.theta, h)
+    lam = case["gravity.g"] / case["gas.c"] ** 2
+    F, _ = quasi_static_gas_flux(X, 1.0 - rhohat_dX / rho_d, rho_gX, J, rho_d, lam)
+    return np.interp(gas.x[:, 0], X, F) / gas.rhohat
+
+
+def local_gradient(case, setup, state) -> dict:
+    """Finite-difference d rho_g/dx between neighbouring gas particles, and (7.7) and the dust-free (7.8)
+    at their midpoints (1D): the profile of Fig. 7's gradient."""
+    g, c = case["gravity.g"], case["gas.c"]
+    gas, dust = state.gas, state.dust
+    x = gas.x[:, 0]
+    rho = gas.rhohat / gas.theta
+    xm = 0.5 * (x[1:] + x[:-1])
+    rhohat_d = smoothed(xm, dust.x[:, 0], dust.m, setup.model.h)
+    rhohat_g = np.interp(xm, x, gas.rhohat)
+    return {"gradient_profile_x": xm.tolist(), "gradient_profile": (np.diff(rho) / np.diff(x)).tolist(),
+            "gradient_profile_theory": (-g * (rhohat_g + rhohat_d) / c**2).tolist(),
+            "gradient_profile_theory_no_dust": (-g * rhohat_g / c**2).tolist()}
+
+
+def eta_bias(case, setup) -> float:
+    """1/<S>: the factor by which the r^2/(r^2 + eta^2) clipping of (2.17) raises the terminal DeltaV.
+
+    S(x) = sum_a (m_a/rhohat_a) W_aj r^2/(r^2 + eta^2) is the SPH drag sum of a dust particle at x
+    (``theory.drag.summed_drag_rate`` times rhohat_d/K); a particle moving through the gas lattice
+    faster than it relaxes (the gas spacing is crossed in 0.01, tau = 0.1) feels its mean <S> over
+    one lattice spacing of the initial gas at the layer's centre, so its terminal DeltaV is (7.6)/<S>.
+    """
+    from ..theory.drag import summed_drag_rate
+
+    gas = setup.state.gas
+    x = gas.x[:, 0]
+    i = int(np.argmin(np.abs(x - 0.5 * (case["scene.layer_bottom"] + case["scene.layer_top"]))))
+    phases = np.linspace(x[i], x[i + 1], 2001)[:-1]
+    S = [summed_drag_rate(p, x, gas.m, gas.rhohat, 1.0, 1.0, setup.model.h, 1, case["drag.eta2"]) for p in phases]
+    return float(1.0 / np.mean(S))
+
+
+# The figures of merit of the 1D column (:func:`column_metrics`); in 2D, or without dust, each is null
+# with its reason.
+COLUMN_KEYS = (
+    "delta_v_ratio", "delta_v_late", "delta_v_theory_late", "delta_v_late_ratio", "v_gas_quasi_static",
+    "v_gas_rms_vs_quasi_static", "v_gas_quasi_static_profile", "front_constant_dv", "rear_constant_dv",
+    "front_constant_k", "rear_constant_k", "rms_vs_constant_dv", "rms_vs_constant_k", "follows",
+    "follows_constant_dv", "follows_constant_k", "rear_minus_constant_dv", "rear_minus_constant_k",
+    "thickness_ratio", "front_spread", "rear_spread", "moves_as_unit", "rear_kink", "interior_scatter",
+    "rear_kink_clean", "eta_bias", "series_t", "series_t_kinematic", "series_front", "series_rear",
+    "series_delta_v", "series_delta_v_theory", "series_v_gas_layer", "series_v_gas_max", "gradient_profile_x",
+    "gradient_profile", "gradient_profile_theory", "gradient_profile_theory_no_dust",
+)
+
+
+def column_metrics(case, setup, frames, final_state: dict, i_gradient: int) -> dict:
+    """The 1D column's figures of merit: the layer's shape, its edges against both kinematic theories,
+    ΔV late in the run, the quasi-static gas velocity, the η bias, and the sampled series and the gradient
+    profile its figures draw.
+
+    ``final_state`` is :func:`layer_state` of the last frame, ``i_gradient`` the frame the gradient is
+    measured at.  Each figure that the run cannot give is NaN with its reason (a piled-up layer, too few
+    dust particles, no drag).
+    """
+    out = {}
+    final = frames[-1][2]
+    ls = final_state
+    n_d = final.dust.n
+    t_end = case["time.t_end"] if case["time.t_end"] is not None else frames[-1][1]
+    kinematic = case["physics.drag"] and case["physics.gravity"] and case["drag.K"] > 0.0
+    tau = stopping_time(case) if kinematic else None
+    start = case["scene.start"]
+    no_kinematics = "the kinematic theories need drag (K > 0) and gravity"
+
+    def refuse(keys, why):
+        for key in keys:
+            _unmeasured(out, key, why)
+
+    # ΔV against (7.6) at the end and averaged over the second half of the run (the particles' noise
+    # averaged out), from the states sampled every SAMPLE_EVERY frames (and the last).
+    out["delta_v_ratio"] = _ratio(ls["delta_v_interior"], ls["delta_v_theory_interior"])
+    if "delta_v_interior__unmeasured" in ls:
+        out["delta_v_ratio__unmeasured"] = ls["delta_v_interior__unmeasured"]
+    sampled = frames[::SAMPLE_EVERY] + ([frames[-1]] if (len(frames) - 1) % SAMPLE_EVERY else [])
+    states = [(t, s, layer_state(case, setup, s)) for _, t, s in sampled]
+    late = [st for t, _, st in states if t >= 0.5 * t_end]
+    dv = [st["delta_v_interior"] for st in late]
+    dv_th = [st["delta_v_theory_interior"] for st in late]
+    if late and np.all(np.isfinite(dv)):
+        out["delta_v_late"] = np.mean(dv)
+        out["delta_v_theory_late"] = np.mean(dv_th)
+        out["delta_v_late_ratio"] = _ratio(out["delta_v_late"], out["delta_v_theory_late"])
+    else:
+        refuse(("delta_v_late", "delta_v_theory_late", "delta_v_late_ratio"),
+               "ΔV is not measured at every sampled state of the second half of the run (a layer with no "
+               "interior, or no such state)")
+    out["series_t"] = [t for t, _, _ in states]
+    out["series_t_kinematic"] = ([float(effective_time(t, start, tau)) for t, _, _ in states] if kinematic
+                                 else [float("nan")] * len(states))
+    out["series_front"] = [float(s.dust.x[:, 0].min()) for _, s, _ in states]
+    out["series_rear"] = [float(s.dust.x[:, 0].max()) for _, s, _ in states]
+    out["series_delta_v"] = [st["delta_v_interior"] for _, _, st in states]
+    out["series_delta_v_theory"] = [st["delta_v_theory_interior"] for _, _, st in states]
+    out["series_v_gas_layer"] = [st["v_gas_layer"] for _, _, st in states]
+    out["series_v_gas_max"] = [st["v_gas_max_abs"] for _, _, st in states]
+
+    # The edges against both kinematic theories at the run's kinematic time: which theory the rear
+    # (where they differ: shock against fan) follows.
+    xs = np.sort(final.dust.x[:, 0])
+    x0 = np.sort(frames[0][2].dust.x[:, 0])
+    kynch_keys = ("front_constant_dv", "rear_constant_dv", "front_constant_k", "rear_constant_k", "rms_vs_constant_dv",
+                  "rms_vs_constant_k", "follows", "follows_constant_dv", "follows_constant_k", "rear_minus_constant_dv",
+                  "rear_minus_constant_k")
+    if kinematic:
+        t_kin, q, t_profile = kynch_grid(case, [f[1] for f in frames])
+        kyn = kynch_theories(case, t_kin, q, t_profile)
+        t_eff = float(effective_time(final.t, start, tau))
+        q_dv = np.array([np.interp(t_eff, t_kin, kyn["q_dv"][:, k]) for k in range(q.size)])
+        q_k = np.array([np.interp(t_eff, t_kin, kyn["q_k"][:, k]) for k in range(q.size)])
+        rear_half = slice(q.size // 2, None)  # the rear half of the layer, where the two theories differ
+        out["front_constant_dv"], out["rear_constant_dv"] = float(q_dv[0]), float(q_dv[-1])
+        out["front_constant_k"], out["rear_constant_k"] = float(q_k[0]), float(q_k[-1])
+        out["rms_vs_constant_dv"] = float(np.sqrt(np.mean((xs - q_dv)[rear_half] ** 2)))
+        out["rms_vs_constant_k"] = float(np.sqrt(np.mean((xs - q_k)[rear_half] ** 2)))
+        out["follows"] = "constant_dv" if abs(xs[-1] - q_dv[-1]) < abs(xs[-1] - q_k[-1]) else "constant_k"
+        out["follows_constant_dv"] = int(out["follows"] == "constant_dv")
+        out["follows_constant_k"] = int(out["follows"] == "constant_k")
+        out["rear_minus_constant_dv"] = ls["dust_top"] - out["rear_constant_dv"]
+        out["rear_minus_constant_k"] = ls["dust_top"] - out["rear_constant_k"]
+    else:
+        refuse(kynch_keys, no_kinematics)
+
+    # The layer's shape at the end: thickness, how sharp its edges are, the rear kink against the
+    # scatter of the interior densities.
+    if n_d >= 2 and x0[-1] > x0[0]:
+        out["thickness_ratio"] = float((xs[-1] - xs[0]) / (x0[-1] - x0[0]))
+    else:
+        refuse(("thickness_ratio",), "a layer of one dust particle has no thickness")
+    if n_d > 2 * EDGE_PARTICLES + 1:
+        out["front_spread"], out["rear_spread"] = edge_spread(xs)
+    else:
+        refuse(("front_spread", "rear_spread"), f"an edge spread needs more than {2 * EDGE_PARTICLES + 1} dust particles")
+    if "thickness_ratio__unmeasured" in out or "front_spread__unmeasured" in out:
+        refuse(("moves_as_unit",), "the thickness or the edge spreads are not measured")
+    else:
+        out["moves_as_unit"] = int(abs(out["thickness_ratio"] - 1.0) < UNIT_THICKNESS
+                                   and max(out["front_spread"], out["rear_spread"]) < UNIT_SPREAD)
+    if n_d > 2 * KINK_PARTICLES:
+        rh_int = final.dust.rhohat[np.argsort(final.dust.x[:, 0])][KINK_PARTICLES:-KINK_PARTICLES]
+        out["rear_kink"] = rear_kink(final)
+        out["interior_scatter"] = float(np.abs(rh_int / np.median(rh_int) - 1.0).max())
+        # A kink the interior scatter could make is no measured kink: refuse it rather than quote the noise.
+        kink, scatter = out["rear_kink"], out["interior_scatter"]
+        if abs(kink) > scatter:
+            out["rear_kink_clean"] = kink
+        else:
+            _unmeasured(out, "rear_kink_clean",
+                            f"the rear excess {100 * kink:.3g} % lies within the {100 * scatter:.3g} % scatter of "
+                            "the interior densities: no kink can be told from the noise")
+    else:
+        refuse(("rear_kink", "interior_scatter", "rear_kink_clean"),
+               f"the rear kink needs more than {2 * KINK_PARTICLES} dust particles")
+
+    # The gas velocity at the end against the quasi-static compressible column.
+    X = np.linspace(case["domain.xmin"], case["domain.xmax"], QUASI_STATIC_GRID)
+    v_qs = quasi_static_velocity(case, setup, final, X)
+    x_g = final.gas.x[:, 0]
+    h2 = kernel.SUPPORT * setup.model.h
+    in_layer = (x_g > xs[0] + h2) & (x_g < xs[-1] - h2)
+    if in_layer.any():
+        out["v_gas_quasi_static"] = float(v_qs[in_layer].mean())
+    else:
+        refuse(("v_gas_quasi_static",), "no gas particle lies more than 2h inside the layer")
+    out["v_gas_rms_vs_quasi_static"] = float(np.sqrt(np.mean((final.gas.v[:, 0] - v_qs) ** 2)))
+    out["v_gas_quasi_static_profile"] = v_qs.tolist()
+
+    # The η bias of the initial gas lattice, and the gradient profile where the gradient is measured.
+    x_g0 = setup.state.gas.x[:, 0]
+    centre = int(np.argmin(np.abs(x_g0 - 0.5 * (case["scene.layer_bottom"] + case["scene.layer_top"]))))
+    if case["physics.drag"] and centre + 1 < x_g0.size:
+        out["eta_bias"] = eta_bias(case, setup)
+    else:
+        refuse(("eta_bias",), "no drag, or no gas spacing above the layer's centre")
+    out.update(local_gradient(case, setup, frames[i_gradient][2]))
+    return out
+
+
+def metrics_seconds(case, setup) -> float:
+    """Estimated seconds of ``metrics`` (for ``runner.estimate_seconds``): in 1D the Godunov reference of the
+    kinematic theories, 0.8 s for 4000 cells to t = 0.433 (its steps grow with the cells, and each step's
+    cost too), and 0.2 s for the rest (the η bias, the sampled states); measured on the paper's layer."""
+    if case["domain.dim"] != 1 or not case["dust.n"]:
+        return 0.0
+    t_end = setup.dt * setup.steps
+    return 0.8 * (case["scene.kynch_cells"] / 4000.0) ** 2 * t_end / 0.433 + 0.2
+
+
+def metrics(case, setup, frames) -> dict:
+    """The figures of merit of one run: the layer at the end against (7.6), (7.10), (7.11); the gas density
+    gradient at ``scene.gradient_time`` (else the end) against (7.7); the momentum budget; the gas's
+    initial residual acceleration and its largest speed (the walls' test, without dust); in 2D the
+    horizontal flow; in 1D the column's figures (:func:`column_metrics`)."""
+    final = frames[-1][2]
+    out = layer_state(case, setup, final)
+    at = case["scene.gradient_time"]
+    # the gradient at the frame nearest the asked time (Fig. 7: 0.161), else at the last one
+    i = len(frames) - 1 if at is None else min(range(len(frames)), key=lambda k: abs(frames[k][1] - at))
+    for key in ("grad_inside", "grad_inside_theory", "grad_inside_rel_error"):
+        out.pop(f"{key}__unmeasured", None)
+    out.update(gas_gradient(case, setup, frames, i))
+    v = final.dim - 1
     out["v_gas_max_abs_run"] = float(max(np.abs(f[2].gas.v[:, v]).max() for f in frames))
-    last = frames[-1][2]
+    last = final
     if v:  # across the layer: a 1D column has none; in 2D the columns stay alike only while nothing breaks the symmetry
         out["v_gas_horizontal_rms"] = float(np.sqrt(np.mean(last.gas.v[:, :v] ** 2)))
-        at = frames[-1][2] if case["scene.gradient_time"] is None else \
-            min(frames, key=lambda f: abs(f[1] - case["scene.gradient_time"]))[2]
-        out["v_gas_horizontal_rms_at_gradient_time"] = float(np.sqrt(np.mean(at.gas.v[:, :v] ** 2)))
+        out["v_gas_horizontal_rms_at_gradient_time"] = float(np.sqrt(np.mean(frames[i][2].gas.v[:, :v] ** 2)))
         s0 = frames[0][2]  # how far the gas columns differ at the start: theta_g against its mean over each row
         _, row = np.unique(s0.gas.x[:, v], return_inverse=True)  # the rows of the initial lattice
         mean = np.bincount(row, weights=s0.gas.theta) / np.bincount(row)
@@ -447,4 +889,16 @@ def metrics(case, setup, frames) -> dict:
     if last.dust.n:
         out["layer_thickness"] = float(last.dust.x[:, v].max() - last.dust.x[:, v].min())
     out.update(momentum_budget(setup, frames))
+    # The gas's acceleration at the start beside gravity (zero for a column in hydrostatic balance) and its
+    # largest speed at every frame: the walls' test.
+    gravity = 0.0 if setup.model.gravity is None else setup.model.gravity[v]
+    out["residual_acceleration_max"] = float(np.abs(setup.model.explicit_rates(setup.state).a_g[:, v] + gravity).max())
+    out["frames_t"] = [f[1] for f in frames]
+    out["frames_v_gas_max"] = [float(np.abs(f[2].gas.v[:, v]).max()) for f in frames]
+    if v or not last.dust.n:
+        why = "a 2D layer: the column's figures need one dust particle per height" if v else "no dust"
+        for key in COLUMN_KEYS:
+            _unmeasured(out, key, why)
+    else:
+        out.update(column_metrics(case, setup, frames, out, i))
     return out

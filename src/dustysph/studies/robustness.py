@@ -3,7 +3,7 @@
     python -m dustysph.studies.robustness run   drag --part choices --config CFG --out results
     python -m dustysph.studies.robustness merge drag --config CFG --out results
 
-(topics drag, waves, sedimentation; parts ``choices`` (pair order, h/dx,
+(topics drag, waves; parts ``choices`` (pair order, h/dx,
 placement, viscosity, start) and ``refinement`` (dt and N), run as separate
 jobs so that the two cores share them; ``merge`` joins a topic's parts.)
 
@@ -12,8 +12,7 @@ or a YAML file.  For each group of ``config["robustness"]`` (the variations
 are data: --set overrides per variation), the topic's own measurement
 function is called with the variation's overrides applied on top of every
 run it makes: ``table1.compute``, ``two_streams.measure``,
-``waves.pulse_claim_metrics`` and ``waves.dispersion_claim_metrics``,
-``sedimentation.compute_layer`` and ``sedimentation.compute_walls``.  So a
+``waves.pulse_claim_metrics`` and ``waves.dispersion_claim_metrics``.  So a
 variation is the same measurement with one choice changed, never a copy of
 it.  The value of metric ``study.key`` under variation ``v`` is written as
 ``"study.key@v"`` in results/metrics/robustness_<topic>.json, where the
@@ -24,9 +23,7 @@ Cheaper reruns where they still test the dependence: Table I only with the
 stated gas placement (the lattice is a variation of its own); the h/dx
 sweep of the wave test only under the variations listed in ``h_sweep``, and
 under ``convergence_only`` (4N) only the claims' own runs, no
-counterfactual; the layer's counterfactual runs (eta^2 = 1e-6 h^2,
-summation) only under the variations that ``runs`` does not restrict; the
-walls' dust-free atmosphere only under ``walls``.
+counterfactual.
 """
 
 from __future__ import annotations
@@ -35,9 +32,9 @@ import argparse
 from pathlib import Path
 
 from .. import paths
-from . import base, sedimentation, two_streams, waves
+from . import base, two_streams, waves
 
-TOPICS = ("drag", "waves", "sedimentation")
+TOPICS = ("drag", "waves")
 PARTS = ("choices", "refinement")
 
 
@@ -70,21 +67,6 @@ def _refused(out: dict, study: str, keys, variation: str, reason: str) -> None:
 
 # ---------------------------------------------------------------- what each group writes
 
-def _layer_runs(cfg: dict, variation: str) -> list[str]:
-    runs = cfg["robustness"]["sedimentation"]["runs"]
-    return runs.get(variation, LAYER_RUNS)
-
-
-LAYER_RUNS = ["rest", "rest_eta_small", "equilibrium", "equilibrium_eta_small", "equilibrium_quasi_static",
-              "rest_summation"]
-
-
-def _layer_keys(names) -> list[str]:
-    keys = [f"{r}_{k}" for r in names for k in sedimentation.ROW_KEYS + sedimentation.PER_RUN_DERIVED]
-    keys += [f"{r}_{k}" for r in names if r in sedimentation.GRADIENT_RUNS for k in sedimentation.GRADIENT_DERIVED]
-    return keys + ["kynch_delta_v", "momentum_budget_rel_max"]
-
-
 def declared_metrics(config: dict) -> dict[str, set[str]]:
     """The names each robustness file holds: the topic's keys under each variation of its groups
     (for the topics whose section ``config`` holds beside config["robustness"])."""
@@ -107,13 +89,6 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
         wv |= under("waves", PULSE_OWN_KEYS, [v for v in r["waves"]["pulse"] if v in only])
         wv |= under("waves", H_SWEEP_KEYS, r["waves"]["h_sweep"])
         out["robustness_waves"] = wv | under("waves_dispersion", DISPERSION_KEYS, r["waves"]["dispersion"])
-    if "sedimentation" in config:
-        sed = set(labels)
-        for v in r["sedimentation"]["layer"]:
-            sed |= {f"sedimentation.{k}@{v}" for k in _layer_keys(_layer_runs(config, v))}
-        sed |= under("sedimentation_walls", [f"hydrostatic_{k}" for k in sedimentation.WALL_PER_RUN],
-                     r["sedimentation"]["walls"])
-        out["robustness_sedimentation"] = sed
     return out
 
 
@@ -154,23 +129,6 @@ def run_waves(config: dict, part: str) -> dict:
     return out
 
 
-def run_sedimentation(config: dict, part: str) -> dict:
-    r, out = config["robustness"]["sedimentation"], {}
-    cfg = config["sedimentation"]
-    for v, over in _in(part, r["layer"]).items():
-        names = _layer_runs(config, v)
-        print(f"robustness: layer under {v} ({', '.join(names)})", flush=True)
-        keys = _layer_keys(names)
-        try:
-            _put(out, "sedimentation", sedimentation.compute_layer(cfg, names, over)["metrics"], v, keys)
-        except RuntimeError as e:
-            _refused(out, "sedimentation", keys, v, str(e))
-    for v in _in(part, r["walls"]):
-        M, _ = sedimentation.compute_walls(cfg, ["hydrostatic"], r["layer"][v])
-        _put(out, "sedimentation_walls", M, v, [f"hydrostatic_{k}" for k in sedimentation.WALL_PER_RUN])
-    return out
-
-
 def part_path(out: Path, topic: str, part: str) -> Path:
     return paths.robustness_part(topic, part, out)
 
@@ -184,7 +142,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
     config = base.load_config(a.config)
-    run = {"drag": run_drag, "waves": run_waves, "sedimentation": run_sedimentation}[a.topic]
+    run = {"drag": run_drag, "waves": run_waves}[a.topic]
     stem = f"robustness_{a.topic}"
 
     def write(m):

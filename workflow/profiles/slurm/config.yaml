@@ -11,7 +11,7 @@
 #   `localrules:` in their .smk files and run on the submitting node; they read tables and
 #   take a second or two each.
 # * grouped: the small simulations and studies take seconds each, so each topic's are one
-#   SLURM job: the `group:` of the rules (drag, waves, sedimentation), with every connected
+#   SLURM job: the `group:` of the rules (drag, waves), with every connected
 #   component of a group merged by `group-components` below.  A group job asks for the sum of
 #   the threads and memory of the jobs it runs side by side and the sum of the runtimes of
 #   those it runs in turn.
@@ -30,7 +30,6 @@ printshellcmds: true
 group-components:
   - drag=100
   - waves=100
-  - sedimentation=100
 default-resources:
   mem_mb: 1000
   runtime: 10
