@@ -20,17 +20,13 @@
 # What `snakemake --report` says about the workflow; each marked result has its own caption.
 report: "workflow/report/workflow.rst"
 
-configfile: "workflow/config/sedimentation.yaml"
 configfile: "workflow/config/performance.yaml"
-configfile: "workflow/config/robustness.yaml"
 configfile: "workflow/config/studies.yaml"
 
 
 include: "workflow/rules/config.smk"
 include: "workflow/rules/common.smk"
-include: "workflow/rules/sedimentation.smk"
 include: "workflow/rules/performance.smk"
-include: "workflow/rules/robustness.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/report.smk"
 

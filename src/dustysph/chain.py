@@ -154,9 +154,7 @@ def _short(digest) -> str:
 
 
 # The steps of the workflow that are not yet declared studies (their sidecar names).
-LEGACY_STEPS = ("sedimentation_layer", "sedimentation_walls", "sedimentation_figure", "robustness_sedimentation",
-                "robustness_sedimentation_choices", "robustness_sedimentation_refinement", "work_precision_drag",
-                "work_precision_wave", "stability_drag", "stability_courant", "sweeps", "performance_scaling",
+LEGACY_STEPS = ("work_precision_drag", "work_precision_wave", "stability_drag", "stability_courant", "sweeps", "performance_scaling",
                 "economy", "performance_figures_all")
 
 

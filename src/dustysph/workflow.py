@@ -117,17 +117,9 @@ def study_config(config: dict, *path: str) -> str:
     return json.dumps(node, sort_keys=True, separators=(",", ":"))
 
 
-def robustness_config(config: dict, topic: str) -> str:
-    """The JSON of one robustness topic: the robustness section and the topic's own."""
-    return json.dumps({"robustness": config["robustness"], topic: config[topic]}, sort_keys=True,
-                      separators=(",", ":"))
-
-
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    s, p, r = (config[k] for k in ("sedimentation", "performance", "robustness"))
-    yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
-    yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
+    p = config["performance"]
     wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
     for sc in wp["scenes"]:
         yield sc["case"], sc["set"], f"performance.work_precision ({sc['name']})"
@@ -146,10 +138,6 @@ def cases_to_check(config: dict):
     yield sw["case"], sw["set"], "performance.sweeps"
     for sc in sw["satisfactory_scenes"] + ec["cases"]:
         yield sc["case"], sc["set"], f"performance ({sc['name']})"
-    groups = [(s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
-    for case, base, variations, where in groups:
-        for name, over in variations.items():
-            yield case, {**base, **over}, f"{where}.{name}"
     for name, decl in declarations(config).items():
         for run, over in decl["runs"].items():
             yield decl["case"], over, f"study {name}.runs.{run}"
@@ -168,20 +156,10 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
                     yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
-def undefined_variations(config: dict) -> list[str]:
-    """Variations named in a robustness list that no group defines."""
-    r = config["robustness"]
-    return [v for v in r["sedimentation"]["walls"] if v not in r["sedimentation"]["layer"]] + \
-        [v for runs in (r["sedimentation"]["runs"],) for v in runs if v not in r["sedimentation"]["layer"]]
-
-
 def check_cases(config: dict) -> str:
     """Validate every case the configuration runs; one line for the first that fails ('' if none)."""
     from .config import CaseError, load_case
 
-    missing = undefined_variations(config)
-    if missing:
-        return f"config robustness: variation '{missing[0]}' is not defined"
     try:
         declarations(config)
     except ValueError as e:  # a study declaration that does not parse, or a study's config that does not validate
@@ -220,7 +198,7 @@ def _set_text(v) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "performance")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:
