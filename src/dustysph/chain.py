@@ -85,12 +85,13 @@ def code_digests(files) -> dict[str, str]:
 
 
 def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dict[str, str],
-                  code: list[str] | None = None) -> Path:
+                  code: list[str] | None = None, sources: dict[str, str] | None = None) -> Path:
     """Write ``results/digests/<name>.json``: the digests a step read and wrote, and of the code it ran.
 
     ``inputs`` and ``outputs`` map paths relative to ``results`` to SHA-256 digests; ``code`` lists the
     repository-relative source files the step ran (``dustysph.codebase``; without it, the whole solver
-    source is recorded as one digest).
+    source is recorded as one digest); ``sources`` maps the other project files it read (case files,
+    declarations, the paper's data) to their digests.
     """
     from .io import atomic_write_text, git_commit
 
@@ -100,6 +101,8 @@ def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dic
         doc["source_sha256"] = source_digest()
     else:
         doc["code"] = code_digests(code)
+    if sources is not None:
+        doc["sources"] = dict(sorted(sources.items()))
     path = Path(results) / DIGESTS / f"{name}.json"
     atomic_write_text(path, json.dumps(doc, indent=1, sort_keys=True) + "\n")
     return path
@@ -199,6 +202,8 @@ def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
         doc = _load(sidecar)
         if "code" in doc:
             _check_code(sidecar, doc["code"])
+        if "sources" in doc:
+            _check_code(sidecar, doc["sources"])
         elif doc.get("source_sha256") != source:
             raise ChainError(f"{sidecar}: study made with solver source {_short(doc.get('source_sha256'))}, "
                              f"the solver is now {_short(source)}: a stale result; rerun the workflow")

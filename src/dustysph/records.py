@@ -24,6 +24,8 @@ import io
 import itertools
 import json
 import math
+import os
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -188,17 +190,82 @@ def seal(out, name: str, code: list[str] | None = None) -> Path:
     def rel(d):
         return {p.relative_to(root).as_posix(): h for p, h in d.items() if p.is_relative_to(root)}
 
-    return chain.write_sidecar(Path(out), name, rel(_READ), rel(_WROTE), code)
+    return chain.write_sidecar(Path(out), name, rel(_READ), rel(_WROTE), code,
+                               sources(out) if _TRACING else None)
+
+
+# Every project file a step opens for reading, found by an audit hook (``sys.addaudithook``): the case
+# files, declarations and data it reads without going through this module are recorded too, so the
+# sidecar names every file the step's result rests on (and a test can check each is an input of its rule).
+_OPENED: set[Path] = set()
+_TRACING = False
+
+
+def _trace_opens(event: str, args) -> None:
+    if not _TRACING or event != "open":
+        return
+    path, mode, flags = (tuple(args) + (None, None))[:3]
+    if isinstance(path, int) or path is None:
+        return
+    if isinstance(mode, str) and any(c in mode for c in "wax+"):
+        return
+    if mode is None and isinstance(flags, int) and flags & (os.O_WRONLY | os.O_RDWR | os.O_CREAT):
+        return
+    try:
+        _OPENED.add(Path(os.fsdecode(path)).absolute())
+    except (TypeError, ValueError):
+        pass
+
+
+def start_tracing() -> None:
+    """Record every file this process opens for reading from now on (once per process)."""
+    global _TRACING
+    if not _TRACING:
+        sys.addaudithook(_trace_opens)
+        _TRACING = True
+
+
+def sources(out) -> dict[str, str]:
+    """{repository-relative file: SHA-256} of the project files this process opened for reading, outside
+    the results folder ``out`` and the package's code (which ``seal`` records as ``code``)."""
+    root, results = paths.ROOT.resolve(), Path(out).resolve()
+    found = {}
+    for p in sorted(_OPENED):
+        try:
+            real = p.resolve()
+        except OSError:
+            continue
+        if not real.is_file() or not real.is_relative_to(root) or real.is_relative_to(results):
+            continue
+        rel = real.relative_to(root)
+        if rel.parts[0] in (".snakemake", ".git") or "__pycache__" in rel.parts or real.suffix in (".py", ".pyc"):
+            continue
+        found[rel.as_posix()] = chain.sha256_file(real)
+    return found
+
+
+def _results_reads(out) -> None:
+    """Files of the results folder this process opened without ``read_*`` (a plain ``pd.read_csv``):
+    recorded as read, like the others, unless it wrote them itself."""
+    results = Path(out).resolve()
+    for p in sorted(_OPENED):
+        try:
+            real = p.resolve()
+        except OSError:
+            continue
+        if real.is_file() and real.is_relative_to(results) and real not in _WROTE and real not in _READ:
+            if real.relative_to(results).parts[0] != chain.DIGESTS:
+                _READ[real] = chain.sha256_file(real)
 
 
 def study_main(name: str, out, action, code: list[str] | None = None) -> int:
     """Run ``action()`` and seal the study; a broken link becomes one ``error:`` line, exit 2."""
-    import sys
-
+    start_tracing()
     try:
         action()
     except chain.ChainError as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2
+    _results_reads(out)
     seal(out, name, code)
     return 0

@@ -223,9 +223,10 @@ def load_declaration(path, large: bool = False, config: dict | None = None) -> d
 
 
 def case_files(decl: dict) -> list[str]:
+    """The case files a study reads, and the paper's data it reads: inputs of each of its rules."""
     from .studies.declaration import case_files as files
 
-    return files(decl)
+    return files(decl) + [paths.rel(paths.PAPER_DATA / f"paper_{t}.yaml") for t in decl["paper"]]
 
 
 def study_params(config: dict, name: str) -> str:

@@ -64,6 +64,7 @@ for _name, _decl in DECLARED.items():
             input:
                 _files["metrics"],
                 _files["tables"],
+                [str(paths.PAPER_DATA.relative_to(paths.ROOT) / f"paper_{t}.yaml") for t in _decl["paper"]],
                 declaration=_decl["path"],
                 code=wf.plot_code(_decl),
             output:

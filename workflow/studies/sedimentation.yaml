@@ -18,6 +18,7 @@ description: "The falling dust layer (Figs 4-7): every variant of the start, the
 measure: dustysph.studies.sedimentation
 plots: dustysph.plots.sedimentation
 case: cases/sedimentation.yaml
+paper: [sedimentation]                # the paper's reported numbers it reads (src/dustysph/data/)
 tables: [sedimentation_runs, sedimentation_summary, sedimentation_frames, sedimentation_series, sedimentation_kynch,
          sedimentation_profiles, sedimentation_gradient]
 figures: {sedimentation_fig4: {}, sedimentation_fig5: {}, sedimentation_fig6: {}, sedimentation_fig7: {},

@@ -12,6 +12,7 @@ description: "Table I: one dust particle, the two-stage scheme and backward Eule
 measure: dustysph.studies.table1
 plots: dustysph.plots.table1
 case: cases/single_dust.yaml
+paper: [drag]                # the paper's reported numbers it reads (src/dustysph/data/)
 tables: [table1, table1_hypotheses]
 figures: {table1: {}}
 grids:

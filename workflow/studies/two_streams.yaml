@@ -11,6 +11,7 @@ description: "The two streams (Figs 1 and 2): BE and the two-stage scheme agains
 measure: dustysph.studies.two_streams
 plots: dustysph.plots.two_streams
 case: cases/two_streams.yaml
+paper: [drag]                # the paper's reported numbers it reads (src/dustysph/data/)
 tables: [two_streams_K, two_streams_frames]   # the table of every K; the particle snapshots the figures draw
 figures: {two_streams_K10: {}, two_streams_K1000: {}}   # Fig. 1 and Fig. 2 regenerated (K = 10, 1000)
 config:

@@ -6,11 +6,12 @@
 # zero drag ((7.1)), the pair order the paper leaves open and an exact drag solve, h/dx (the paper:
 # "variations of 1% depending on h / dx") and the box length (100 dx each: h / (c t_s) = 26, 2.6,
 # 0.26). About 11 s in all on one core.
-order: 20                # its report section's place among the declared studies
+order: 30                # its report section's place among the declared studies
 description: "The wave test (Fig. 3): the Gaussian pulse with the stated and the consistent parameters, over h/dx and the box length, against (7.1), (7.2), the exact linear solution and the linearised SPH operator."
 measure: dustysph.studies.waves
 plots: dustysph.plots.waves
 case: cases/waves.yaml   # the parameters as stated: theta_g = 0.9, rho_d = 100, K = 500
+paper: [waves]                # the paper's reported numbers it reads (src/dustysph/data/)
 tables: [waves_pulse, waves_pulse_summary, waves_fig3]
 figures: {waves_fig3: {}, waves_pulse_speed: {}}
 runs:

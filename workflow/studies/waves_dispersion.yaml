@@ -5,11 +5,12 @@
 # the time stepping's share of the error (K = 10 over dt) and a long run at the strongest drag (its
 # stability). Every run to t = 0.6 (0.6 to 0.85 of a period at c = 1 to 0.71) but the stability runs.
 # About 9 s in all on one core.
-order: 30                # its report sections' place among the declared studies
+order: 35                # its report sections' place among the declared studies
 description: "The dusty wave at every drag strength: phase speed and damping against K at three resolutions, against the exact dispersion relation, the linearised SPH operator and the drag-smoothed continuum."
 measure: dustysph.studies.waves_dispersion
 plots: dustysph.plots.waves
 case: cases/dustywave.yaml
+paper: [waves]                # the paper's reported numbers it reads (src/dustysph/data/)
 tables: [waves_dispersion, waves_dispersion_summary, waves_dispersion_theory]
 figures: {waves_dispersion: {}, waves_overdamping: {}}
 grids:

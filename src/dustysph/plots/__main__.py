@@ -35,6 +35,7 @@ def main(argv=None) -> int:
     p.add_argument("--config", default="{}", help="the study's parameters' overrides, as JSON")
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
+    base.start_tracing()  # every project file this step reads is recorded in its sidecar (dustysph.chain)
     try:
         decl = declaration.load(a.declaration, large=a.large, config=json.loads(a.config))
     except (ValueError, json.JSONDecodeError) as e:

@@ -16,6 +16,7 @@ import json
 import sys
 from pathlib import Path
 
+from .. import records
 from . import declaration, engine
 
 
@@ -28,6 +29,7 @@ def main(argv=None) -> int:
     p.add_argument("--config", default="{}", help="the study's parameters' overrides, as JSON")
     p.add_argument("--out", default="results", type=Path)
     a = p.parse_args(argv)
+    records.start_tracing()  # every project file this step reads is recorded in its sidecar (dustysph.chain)
     if a.verb == "vary" and not a.variation:
         p.error("vary needs --variation")
     try:

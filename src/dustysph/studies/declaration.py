@@ -23,6 +23,8 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     case files the measurement reads besides the runs' (their scenes are part of the study's code);
 ``inputs``
     the studies whose metrics it reads (a study derived from others);
+``paper``
+    the topics of the paper's reported numbers it (or its figures) reads (``data/paper_<topic>.yaml``);
 ``config``, ``config_schema``
     the study's parameters, overridden by ``--config '<name>={...}'`` (merged key by key), and the JSON
     schema they are validated against;
@@ -115,6 +117,8 @@ SCHEMA = {
         "case": {"type": "string"},
         "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "paper": {"type": "array", "items": {"enum": ["drag", "waves", "sedimentation"]}, "uniqueItems": True,
+                  "description": "the paper's reported numbers it reads (src/dustysph/data/paper_<topic>.yaml)"},
         "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
@@ -301,6 +305,7 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     decl = dict(doc, name=name, path=paths.rel(path), measure=measure, config=cfg, runs=runs, large=large)
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
+    decl.setdefault("paper", [])
     decl["figures"] = figures
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
         ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
