@@ -11,6 +11,8 @@
 # the plotting modules.  So an edit replans what it can change and nothing else.
 # `snakemake --config 'studies={large: true}'` runs each declaration's large_runs (larger resolutions);
 # `--config '<name>={...}'` overrides a study's parameters (its `config:`).
+# A declaration's `resources: {threads_env: {...}}` sets the thread counts the libraries start with
+# (OMP, OpenBLAS, numba) in its measure and vary steps: its timings depend on them.
 
 DECLARED = wf.declarations(config)
 LARGE = "--large" if config["studies"]["large"] else ""
@@ -24,6 +26,7 @@ for _name, _decl in DECLARED.items():
     _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
     _res = _decl.get("resources", {})
     _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
+    _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
 
     rule:
@@ -31,6 +34,7 @@ for _name, _decl in DECLARED.items():
             f"study_{_name}"
         input:
             _cases,
+            _decl["files"],
             _inputs,
             declaration=_decl["path"],
             code=_code,
@@ -53,10 +57,12 @@ for _name, _decl in DECLARED.items():
             mem_mb=_res.get("mem_mb", 800),
             runtime=_res.get("runtime", 10),
         shell:
-            "python -m dustysph.studies measure --declaration {input.declaration} --config {params.config:q}"
+            f"{_env}python -m dustysph.studies measure --declaration {{input.declaration}} --config {{params.config:q}}"
             " {params.large} --out results > {log} 2>&1"
 
     if _decl["figures"]:
+        # seconds, reading only the study's files: on a cluster, on the submitting node (localrules)
+        workflow.localrules(f"figures_{_name}")
 
         rule:
             name:
@@ -98,6 +104,7 @@ for _name, _decl in DECLARED.items():
                 f"robustness_{_name}_variation"
             input:
                 _cases,
+                _decl["files"],
                 _rob_inputs,
                 declaration=_decl["path"],
                 code=_code,
@@ -121,7 +128,7 @@ for _name, _decl in DECLARED.items():
                 mem_mb=_res.get("mem_mb", 800),
                 runtime=_res.get("runtime", 10),
             shell:
-                "python -m dustysph.studies vary --declaration {input.declaration} --variation {params.variation}"
+                f"{_env}python -m dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
                 " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         rule:

@@ -8,6 +8,7 @@ here for the studies.
 
 from __future__ import annotations
 
+import copy
 import json
 from pathlib import Path
 
@@ -20,9 +21,28 @@ from ..records import (UNMEASURED, declare, paper, read_bytes, read_json, read_p
 from ..runner import simulate
 
 
+_DOCUMENTS: dict[tuple, dict] = {}  # (name, resolved path, mtime, size) -> the parsed case file
+
+
 def load(case_path, overrides: dict | None = None):
-    """A validated case with ``--set``-style overrides given as a dict."""
-    doc = read_case_file(case_path)
+    """A validated case with ``--set``-style overrides given as a dict.
+
+    The file is read and parsed once per process while it is unchanged (the strict YAML reader is
+    the slow part: a study that loads one case a few hundred times spent most of its time there)."""
+    try:
+        st = Path(case_path).stat()
+        key = (str(case_path), str(Path(case_path).resolve()), st.st_mtime_ns, st.st_size)
+    except OSError:  # read_case_file says what is wrong with it
+        key = None
+    if key is None or key not in _DOCUMENTS:
+        doc = read_case_file(case_path)
+        if key is None:
+            return _validated(doc, case_path, overrides)
+        _DOCUMENTS[key] = doc
+    return _validated(copy.deepcopy(_DOCUMENTS[key]), case_path, overrides)
+
+
+def _validated(doc: dict, case_path, overrides: dict | None):
     for key, value in (overrides or {}).items():
         apply_override(doc, f"{key}={'' if value is None else value}")  # None: back to the default
     return validate(doc, source=str(case_path))

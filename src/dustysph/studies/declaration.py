@@ -21,6 +21,9 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
 ``cases``
     case files the measurement reads besides the runs' (their scenes are part of the study's code);
+``files``
+    other files it reads that are neither cases nor results (the claims an economy check takes its
+    tolerance from): inputs of its rules, so that an edit to one replans it;
 ``inputs``
     the studies whose metrics it reads (a study derived from others);
 ``config``, ``config_schema``
@@ -29,6 +32,11 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
 ``metrics``, ``table``, ``figures``
     for the scene study: the scene's figures of merit to keep per run, the columns of its table, and its
     figures (runs and series); ``tables`` and ``figures`` name what another module writes;
+``resources``
+    what its jobs ask for: ``mem_mb``, ``runtime``; ``exclusive`` for a study whose timings are
+    published (it runs alone, with every core); ``threads_env``, the environment its measure and vary
+    steps run in (``{OMP_NUM_THREADS: 1}``; ``threads`` for the job's thread count), for a study whose
+    timings depend on the threads the libraries start;
 ``robustness``
     the variations its measurement is rerun under (``dustysph.studies.variations``);
 ``report``
@@ -112,14 +120,15 @@ SCHEMA = {
         "plots": _MODULE,
         "case": {"type": "string"},
         "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+        "files": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
         "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
-        "tables": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "figures": {"type": "object", "propertyNames": _NAME, "additionalProperties": {
+        "tables": {"type": "array", "items": _LABEL, "uniqueItems": True},  # file names: K1000 as the paper's K
+        "figures": {"type": "object", "propertyNames": _LABEL, "additionalProperties": {
             "type": "object", "additionalProperties": False,
             "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
                            "series": {"type": "array", "items": _NAME, "minItems": 1},
@@ -133,7 +142,13 @@ SCHEMA = {
         "resources": {"type": "object", "additionalProperties": False,
                       "properties": {"mem_mb": {"type": "integer", "minimum": 1},
                                      "runtime": {"type": "integer", "minimum": 1},
-                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"}}},
+                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"},
+                                     "threads_env": {
+                                         "type": "object", "propertyNames": {"pattern": "^[A-Z][A-Z0-9_]*$"},
+                                         "additionalProperties": {"oneOf": [{"type": "integer", "minimum": 1},
+                                                                            {"const": "threads"}]},
+                                         "description": "environment of its measure and vary steps: a thread "
+                                                        "count, or 'threads' (the job's)"}}},
         "report": {"type": "array", "items": {"type": "object", "required": ["id", "title"]}},
         "robustness": ROBUSTNESS_SCHEMA,
     },
@@ -275,6 +290,7 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     decl = dict(doc, name=name, path=paths.rel(path), measure=measure, config=cfg, runs=runs, large=large)
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
+    decl.setdefault("files", [])
     decl["figures"] = figures
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
         ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
