@@ -25,5 +25,4 @@ sections:
   - include: sections/drag.yaml
   - include: sections/waves.yaml
   - include: sections/sedimentation.yaml
-  - include: sections/performance.yaml
   - declared: ../workflow/studies   # the report sections of the declared studies (workflow/studies/*.yaml)

@@ -1,8 +1,9 @@
 """Every claim and every number of the report's text resolves against the metrics the studies declare.
 
-Nothing is run: each study module declares the names it writes (``declared_metrics(config)``,
-checked against what it actually writes by ``studies.base.write_metrics``), so a renamed or
-removed metric fails here, not in the middle of the workflow.
+Nothing is run: each study module declares the names it writes (``declared_metrics(config)``, or
+for a declared study ``metric_names(decl)`` and its robustness file's names), checked against what
+it actually writes by ``studies.base.write_metrics``, so a renamed or removed metric fails here, not
+in the middle of the workflow.
 """
 
 import importlib
@@ -14,7 +15,8 @@ import yaml
 from jinja2 import nodes
 
 from dustysph import claims as cl
-from dustysph.studies import STUDIES
+from dustysph.studies import STUDIES, engine
+from dustysph.workflow import declarations
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -33,6 +35,14 @@ def declared() -> dict[str, set[str]]:
     for name in STUDIES:
         module = importlib.import_module(f"dustysph.studies.{name}")
         for stem, names in module.declared_metrics(config).items():
+            assert stem not in out, f"metrics file {stem} declared twice"
+            out[stem] = set(names)
+    # the declared studies (workflow/studies/*.yaml): their metrics and their robustness files
+    for name, decl in declarations(config).items():
+        files = {name: engine.metric_names(decl)}
+        if "robustness" in decl:
+            files[f"robustness_{name}"] = engine.robustness_names(decl)
+        for stem, names in files.items():
             assert stem not in out, f"metrics file {stem} declared twice"
             out[stem] = set(names)
     return out
@@ -97,7 +107,7 @@ def report_texts():
     for entry in manifest["sections"]:
         if "declared" in entry:
             sections = [s for p in sorted((ROOT / "report" / entry["declared"]).glob("*.yaml"))
-                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]  # any order will do
+                        for s in yaml.safe_load(p.read_text(encoding="utf-8")).get("report", [])]  # any order will do
         else:
             sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
         for s in sections:

@@ -6,27 +6,40 @@
 * the nearest-neighbour sweep factor against the library's sweep;
 * the one-pair run against (4.4) and (4.6);
 * order fitting, the economy knobs;
-* a regression baseline of the infinite-drag reductions (headline numbers of the sweeps study).
+* a regression baseline of the infinite-drag reductions (headline numbers of the sweeps study);
+* the declarations: every case a study's config names is declared, the economy runs every case
+  file, and the robustness variations reach what the old wing varied (the pair order the sweeps in
+  the case's own order take, the h/dx of the K = 1000 explicit boundary).
 """
 
+
+import re
 
 import numpy as np
 import pytest
 import scipy.linalg
-import yaml
 
 from dustysph import drag
-from dustysph.paths import ROOT
-from dustysph.studies import economy, frozen, stability, sweeps, work_precision
+from dustysph.paths import CASES, ROOT, rel
+from dustysph.studies import base, declaration, economy, engine, frozen, stability, sweeps, work_precision
 from dustysph.theory import drag as theory
 
-CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "performance.yaml").read_text())["performance"]
+STUDIES = ("work_precision", "work_precision_wave", "stability", "stability_courant", "sweeps", "performance",
+           "economy")
+DECLARATIONS = {name: declaration.load(ROOT / "workflow" / "studies" / f"{name}.yaml") for name in STUDIES}
 STREAMS = ROOT / "cases" / "two_streams.yaml"
+
+
+def study(name: str, tmp_path, variation: str | None = None, config: dict | None = None) -> engine.Study:
+    """What a measurement of the declared study ``name`` sees (nothing is run until it asks)."""
+    decl = DECLARATIONS[name] if config is None else declaration.load(ROOT / "workflow" / "studies" / f"{name}.yaml",
+                                                                      config=config)
+    return engine.Study(decl, tmp_path, variation)
 
 
 @pytest.fixture(scope="module")
 def system():
-    case = frozen.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
+    case = base.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
     return frozen.freeze(case.scene.build(case))
 
 
@@ -64,8 +77,8 @@ def test_nearest_neighbour_factor_equal_masses():
 
 
 def test_nearest_neighbour_factor_against_the_library_sweep_with_unequal_masses():
-    cfg = CONFIG["sweeps"]
-    case = frozen.load(cfg["case"], {**cfg["set"], "kernel.h_factor": 0.5, "dust.rho": 3.0, "drag.sweeps": 1,
+    cfg = DECLARATIONS["sweeps"]["config"]
+    case = base.load(cfg["case"], {**cfg["set"], "kernel.h_factor": 0.5, "dust.rho": 3.0, "drag.sweeps": 1,
                                      "drag.order": "gas_major"})
     setup = case.scene.build(case)
     g, d = setup.state.gas, setup.state.dust
@@ -77,8 +90,9 @@ def test_nearest_neighbour_factor_against_the_library_sweep_with_unequal_masses(
 
 @pytest.mark.parametrize("b", [0.5, 2.0, 4.0, 10.0])
 @pytest.mark.parametrize("scheme", ["two_stage", "backward_euler"])
-def test_one_pair_run_follows_the_amplification_factor(b, scheme):
-    rel, b_run, _ = stability.one_pair_ratio(CONFIG["stability"]["two_stage"], b, scheme)
+def test_one_pair_run_follows_the_amplification_factor(b, scheme, tmp_path):
+    s = study("stability", tmp_path)
+    rel, b_run, _ = stability.one_pair_ratio(s, s.config["two_stage"], b, scheme)
     assert b_run == pytest.approx(b, rel=1e-12)
     g = theory.amplification_two_stage(b) if scheme == "two_stage" else theory.amplification_backward_euler(b)
     assert rel[1] / rel[0] == pytest.approx(float(g), abs=1e-13)
@@ -92,7 +106,7 @@ def test_fitted_order_recovers_a_power_law_and_skips_the_preasymptotic_range():
 
 
 def test_economy_knobs_keep_the_end_time():
-    case = frozen.load(STREAMS)
+    case = base.load(STREAMS)
     over = economy.knob_overrides(case, 0.5, 4.0, 1)
     assert over["gas.n"] == case["gas.n"] // 2 and over["dust.n"] == case["dust.n"] // 2
     assert over["time.dt"] == 4.0 * case["time.dt"]
@@ -106,9 +120,9 @@ def test_economy_check_fails_on_a_missing_run_and_on_nan():
     assert economy.evaluate(check, {"x": 1.05}, {"x": 1.0}, None, 0.1)[1] is True
 
 
-def test_infinite_drag_reductions_regression(num_regression):
-    cfg = {**CONFIG["sweeps"], "sweeps": [1, 2], "random_seeds": [0, 1]}
-    _, frame = sweeps.infinite_drag(cfg)
+def test_infinite_drag_reductions_regression(num_regression, tmp_path):
+    s = study("sweeps", tmp_path, config={"sweeps": [1, 2], "random_seeds": [0, 1]})
+    _, frame = sweeps.infinite_drag(s, s.config)
     frame = frame.sort_values(["coupling", "order", "seed", "sweeps"]).reset_index(drop=True)
     # residuals of a pure sweep: reproducible to round-off; K = 1e16 leaves < 1e-10 per pair
     num_regression.check({"residual_middle": frame["residual_middle"].to_numpy(),
@@ -122,7 +136,7 @@ def test_work_precision_steps_the_colour_order_and_times_the_whole_step(system, 
 
     # the paper's gas-major order, the colour order (issue 13) and the symmetric remedy (issue 14)
     assert {order for *_, order in work_precision.methods()} == {"gas_major", "colour", "symmetric"}
-    case = frozen.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
+    case = base.load(STREAMS, {"gas.n": 20, "dust.n": 20, "drag.K": 30.0, "gas.v0": 1.3, "dust.v0": 0.2})
     setup = case.scene.build(case)
     searches = []
     search = model_module.cross_pairs
@@ -140,3 +154,66 @@ def test_work_precision_steps_the_colour_order_and_times_the_whole_step(system, 
         np.testing.assert_allclose(traj[k + 1], system.stack(v_g, v_d), rtol=1e-13, atol=1e-14)
     gas_major, _ = work_precision.step_frozen(system, setup, "two_stage", 2, "gas_major", dt, steps)
     assert np.abs(gas_major - traj).max() > 1e-6  # a different sweep order: a different answer
+
+
+def _cases_named(node):
+    """Every case file a config names (``case:`` anywhere in it)."""
+    if isinstance(node, dict):
+        own = [node["case"]] if isinstance(node.get("case"), str) else []
+        return own + [c for v in node.values() for c in _cases_named(v)]
+    if isinstance(node, list):
+        return [c for v in node for c in _cases_named(v)]
+    return []
+
+
+@pytest.mark.parametrize("name", STUDIES)
+def test_every_case_a_study_computes_on_is_declared(name):
+    decl = DECLARATIONS[name]  # the cases its rules list as inputs, and whose scenes are its code
+    assert set(_cases_named(decl["config"])) <= set(declaration.case_files(decl))
+
+
+def test_the_economy_runs_every_case_file():
+    assert sorted(DECLARATIONS["economy"]["cases"]) == sorted(rel(p) for p in CASES.glob("*.yaml"))
+
+
+def test_the_economy_refuses_a_check_whose_claim_it_does_not_read(tmp_path):
+    s = study("economy", tmp_path)
+    s.decl = {**s.decl, "files": ["report/claims/drag.yaml"]}  # not remedy-damping-k100's file
+    with pytest.raises(ValueError, match="remedy-damping-k100"):
+        economy.measure(s)
+
+
+def test_a_pair_order_variation_reaches_the_sweeps_in_the_case_order_only(tmp_path):
+    """Under order_random the sweeps labelled gas_major (the case's own order, not set) take the random
+    order once per seed, as the random order's own sweeps; the orders a computation sets keep theirs."""
+    config = {"sweeps": [2], "random_seeds": [0, 1], "couplings": [{"name": "real", "h_factor": 1.5}]}
+    own_study = study("sweeps", tmp_path, config=config)
+    _, own = sweeps.infinite_drag(own_study, own_study.config)
+    varied_study = study("sweeps", tmp_path, "order_random", config=config)
+    _, varied = sweeps.infinite_drag(varied_study, varied_study.config)
+    by_order = {o: g["residual_middle"].to_numpy() for o, g in own.groupby("order")}
+    varied_by_order = {o: g["residual_middle"].to_numpy() for o, g in varied.groupby("order")}
+    np.testing.assert_array_equal(varied_by_order["gas_major"], by_order["random"])
+    assert not np.array_equal(by_order["gas_major"], by_order["random"])  # the variation changed something
+    for order in ("dust_major", "distance", "random", "colour"):
+        np.testing.assert_array_equal(varied_by_order[order], by_order[order])
+
+
+def test_an_h_variation_reruns_the_k1000_explicit_boundary_only(tmp_path):
+    for variation, h in (("h_minus", 1.4), ("h_plus", 1.6)):
+        s = study("stability", tmp_path, variation)
+        assert s.wants("explicit_two_streams_K1000") and not s.wants("explicit_two_streams_K10")
+        assert not s.wants("two_stage") and len(s.runs) == 0
+        assert s.load(STREAMS, {"drag.K": 1000})["kernel.h_factor"] == h  # h/dx -+ 0.1 of the case's 1.5
+
+
+@pytest.mark.parametrize("env, where", [("{OMP_NUM_THREADS: 0}", "resources.threads_env.OMP_NUM_THREADS"),
+                                        ("{OMP_NUM_THREADS: all}", "resources.threads_env.OMP_NUM_THREADS"),
+                                        ("{omp: 1}", "resources.threads_env")])
+def test_a_bad_thread_environment_is_refused_with_one_line(tmp_path, env, where):
+    path = tmp_path / "timed.yaml"
+    path.write_text(f"description: a timed study\nmeasure: dustysph.studies.performance\n"
+                    f"resources: {{threads_env: {env}}}\n")
+    with pytest.raises(ValueError, match=rf"^{re.escape(str(path))}: {where}: ") as e:
+        declaration.load(path)
+    assert "\n" not in str(e.value)

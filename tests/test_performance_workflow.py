@@ -1,8 +1,12 @@
-"""The performance rules and the SLURM profile, by dry runs (nothing is executed).
+"""The performance studies' rules (generated from their declarations) and the SLURM profile, by dry
+runs (nothing is executed).
 
 * the whole workflow dry-runs with the shipped SLURM profile (no cluster needed for -n);
-* the performance rules, included into a minimal Snakefile, dry-run with the profile, and
-  every one of their jobs asks for mem_mb and runtime; the figure rule is a localrule.
+* the declared studies' rules, included into a minimal Snakefile, dry-run with the profile, every
+  job asks for mem_mb and runtime, and the figure rules are localrules (on the submitting node);
+* the timing studies take every core, record a benchmark, and run with the thread counts their
+  declarations set (``resources: threads_env``): one thread for the work-precision CPU times, numba's
+  threads for the benchmark's colour-group sweep.
 """
 
 import re
@@ -17,6 +21,8 @@ from dustysph.paths import ROOT
 PROFILE = ROOT / "workflow" / "profiles" / "slurm"
 SNAKEMAKE = shutil.which("snakemake")
 pytestmark = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake is not installed")
+PERFORMANCE = ("work_precision", "work_precision_wave", "stability", "stability_courant", "sweeps", "performance",
+               "economy")
 
 
 def dry_run(*args, cwd=ROOT):
@@ -41,34 +47,56 @@ def test_performance_rules_dry_run_with_resources_and_local_figures(tmp_path):
     configs = "".join(f'configfile: "{p}"\n' for p in sorted((ROOT / "workflow" / "config").glob("*.yaml")))
     snakefile.write_text(
         configs + "".join(f'include: "{ROOT / "workflow" / "rules" / name}.smk"\n'
-                          for name in ("config", "common", "performance"))
+                          for name in ("config", "common", "studies"))
         + "\nrule all:\n    default_target: True\n    input: REPORT_INPUTS\n")
     res = dry_run("-s", str(snakefile), "--directory", str(ROOT), "--forceall",
                   "--profile", str(PROFILE.relative_to(ROOT)))
     assert res.returncode == 0, res.stderr[-2000:]
-    jobs = re.findall(r"^(local)?rule (perf_\w+):\n(.*?)(?=\n\n|\n\[|\Z)", res.stdout, flags=re.S | re.M)
+    jobs = re.findall(r"^(local)?rule ((?:study|figures|robustness)_\w+):\n(.*?)(?=\n\n|\n\[|\Z)", res.stdout,
+                      flags=re.S | re.M)
     names = {name for _, name, _ in jobs}
-    assert {"perf_work_precision_drag", "perf_stability_drag", "perf_sweeps", "perf_scaling", "perf_economy",
-            "perf_figures"} <= names
+    assert {f"study_{s}" for s in PERFORMANCE} <= names
+    assert {"figures_work_precision", "figures_work_precision_wave", "figures_stability", "figures_sweeps",
+            "figures_performance", "robustness_stability", "robustness_sweeps"} <= names
     for _, name, body in jobs:
         assert "mem_mb=" in body and "runtime=" in body, name
-    # the cheap rule runs on the submitting node: it is in the localrules of the .smk
-    smk = (ROOT / "workflow" / "rules" / "performance.smk").read_text()
-    local = re.search(r"^localrules:\n((?:    \w+,\n)+)", smk, flags=re.M)
-    assert local and re.findall(r"\w+", local.group(1)) == ["perf_figures"]
+    # the cheap figure rules run on the submitting node: studies.smk makes each a localrule (the dry run
+    # does not say which jobs are local)
+    smk = (ROOT / "workflow" / "rules" / "studies.smk").read_text()
+    assert re.search(r'^    if _decl\["figures"\]:\n(?:        #.*\n)*        workflow\.localrules\(f"figures_\{_name\}"\)$',
+                     smk, flags=re.M)
 
 
-TIMING_RULES = {"perf_scaling": "results/metrics/performance.json",
-                "perf_work_precision_drag": "results/metrics/work_precision.json"}
+TIMING_RULES = {"study_performance": "results/metrics/performance.json",
+                "study_work_precision": "results/metrics/work_precision.json"}
+# The old rules' shell lines: the work-precision CPU times single-threaded, the benchmark's numba threads
+# (its colour-group sweep) and OpenMP on every core, OpenBLAS on one.
+THREADS_ENV = {"study_performance": "OMP_NUM_THREADS={n} OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS={n}",
+               "study_work_precision": "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 NUMBA_NUM_THREADS=1"}
 
 
 @pytest.mark.parametrize("cores", [1, 2])
 def test_timing_rules_take_every_core_and_record_a_benchmark(cores):
     # threads = workflow.cores: Snakemake runs nothing beside them, so their published timings are clean
-    res = dry_run("--cores", str(cores), "--forceall", *TIMING_RULES.values())
+    res = dry_run("--cores", str(cores), "--forceall", "--printshellcmds", *TIMING_RULES.values())
     assert res.returncode == 0, res.stderr[-2000:]
     for name in TIMING_RULES:
         body = re.search(rf"^rule {name}:\n(.*?)(?=\n\n|\n\[|\Z)", res.stdout, flags=re.S | re.M).group(1)
         assert f"benchmark: results/benchmarks/{name}.tsv" in body, body
         threads = re.search(r"^\s+threads: (\d+)$", body, flags=re.M)
         assert (int(threads.group(1)) if threads else 1) == cores, body  # (Snakemake does not print 1)
+        study = name.removeprefix("study_")
+        shell = THREADS_ENV[name].format(n=cores) + f" python -m dustysph.studies measure --declaration " \
+                                                    f"workflow/studies/{study}.yaml"
+        assert shell in res.stdout, res.stdout[-3000:]
+
+
+def test_a_bad_value_in_a_studys_config_case_fails_the_dry_run_with_one_line():
+    # the cases the computations load (here the infinite-drag lattice) are validated when the Snakefile is parsed
+    r = subprocess.run([SNAKEMAKE, "-n", "--config", "sweeps={set: {gas.n: big}}"], cwd=ROOT, capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 2
+    errors = [line for line in (r.stdout + r.stderr).splitlines() if "error" in line.lower()]
+    assert errors == ["error: config study sweeps.config: cases/two_streams.yaml: gas.n: must be of type integer, "
+                      "got 'big'"], errors
+    assert "Traceback" not in r.stderr

@@ -21,7 +21,8 @@ def test_snakemake_report_carries_every_figure_and_table_of_the_report(tmp_path)
     res = subprocess.run(["snakemake", "--report", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr[-2000:]
     added = set(re.findall(r"^Adding (\S+) \(", res.stdout + res.stderr, flags=re.M))
-    sections = "\n".join(p.read_text(encoding="utf-8") for p in sorted((ROOT / "report" / "sections").glob("*.yaml")))
+    sections = "\n".join(p.read_text(encoding="utf-8") for p in sorted((ROOT / "report" / "sections").glob("*.yaml"))
+                         + sorted((ROOT / "workflow" / "studies").glob("*.yaml")))  # the declared studies' sections
     shown = set(re.findall(r"path: results/(?:figures|tables)/([\w.-]+\.(?:svg|png|csv))", sections))
     assert shown and shown <= added, sorted(shown - added)
     assert {"dustysph.html", "dustysph.pdf", "claims.csv"} <= added

@@ -1,5 +1,5 @@
 # Claims on speed, stability and sweep convergence (Monaghan 1997, sections 3-5), checked by the
-# rules of workflow/rules/performance.smk.
+# declared studies stability and sweeps (workflow/studies/stability.yaml, sweeps.yaml).
 - id: perf-explicit-limit-paper
   section: performance-stability
   statement: "Explicit Euler on the two streams is stable only for dt < 0.5/K: the boundary measured by bisection on dt in real runs (K = 1000), in units of 1/K."
@@ -10,9 +10,9 @@
   tolerance: 0.02
   tolerance_why: "0.5/K is the continuum limit 2/(K(1/ρ̂_g + 1/ρ̂_d)); the SPH drag matrix replaces the continuum rate by kernel sums over the lattice, which for h = 1.5 dp are 1 to within 2 %."
   robustness:
-    from: stability
+    from: robustness_stability
     variations: [h_minus, h_plus]
-  checked_in: "rule perf_stability_drag"
+  checked_in: "study stability"
 
 - id: perf-explicit-limit-sph
   section: performance-stability
@@ -25,9 +25,9 @@
   tolerance: 0.003
   tolerance_why: "The bisection brackets the boundary to 2⁻¹⁰ of [0, 4/λ_max], i.e. 0.2 % of 2/λ_max; the two streams reach their common velocity within a few steps, after which the lattice moves almost rigidly, so A hardly changes over the 200 steps."
   robustness:
-    from: stability
+    from: robustness_stability
     variations: [h_minus, h_plus]
-  checked_in: "rule perf_stability_drag"
+  checked_in: "study stability"
 
 - id: perf-two-sweeps-tenfold-nn
   section: performance-sweeps
@@ -40,9 +40,9 @@
   tolerance: 1.0e-6
   tolerance_why: "The chain calculation gives exactly (1 − w + w²)²/(w(1 − w))² = 9 for equal masses; K = 1e16 leaves each pair a relative velocity below 1e-10 of its start, and the middle half of a 64-particle periodic lattice is the infinite chain."
   robustness:
-    from: sweeps
+    from: robustness_sweeps
     variations: [order_dust_major, order_distance, order_random]
-  checked_in: "rule perf_sweeps; tests/test_performance_studies.py"
+  checked_in: "study sweeps; tests/test_performance_studies.py"
 
 - id: perf-two-sweeps-tenfold-real
   section: performance-sweeps
@@ -58,9 +58,9 @@
     ours: sweeps.real_distance_sweeps2_reduction
   note: "In gas-major (and dust-major) order each particle meets its far neighbours on one side last and passes the difference along the chain."
   robustness:
-    from: sweeps
+    from: robustness_sweeps
     variations: [order_dust_major, order_distance, order_random]
-  checked_in: "rule perf_sweeps"
+  checked_in: "study sweeps"
 
 - id: perf-two-sweeps-satisfactory
   section: performance-sweeps
@@ -76,9 +76,9 @@
     ours: sweeps.two_stage_two_sweeps_error_max_over_scenes_cf
   note: "The largest error is the first step at K = 1000 (λ_max dt ≈ 12) in the {{ m.sweeps.two_stage_two_sweeps_worst_scene }} scene; by the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}, but the criterion is every step."
   robustness:
-    from: sweeps
+    from: robustness_sweeps
     variations: [order_dust_major, order_distance, order_random]
-  checked_in: "rule perf_sweeps"
+  checked_in: "study sweeps"
 
 - id: perf-two-stage-negative
   section: performance-stability
@@ -90,7 +90,7 @@
   compare: rel
   tolerance: 1.0e-5
   tolerance_why: "The bisection on b runs 20 halvings of [2, 3] (1e-6); the pair update is (4.4) exactly, so only the bisection limits the agreement."
-  checked_in: "rule perf_stability_drag; tests/test_performance_studies.py"
+  checked_in: "study stability; tests/test_performance_studies.py"
   robustness: {none: "a property of the one-pair amplification factor (4.4): one pair and one sweep, so it depends on dt, K and h only through b, the quantity bisected"}
 
 - id: generalisation-2d-3d

@@ -61,7 +61,7 @@
     tolerance: 0.005
     tolerance_why: "The drift model is exact for one stiff pair with a constant force; the wave's force varies over a period, so a few tenths of a percent."
   note: "The paper's scheme {{ m.remedies.damping_paper_k100 | fmt(3) }}; the reconstruction alone {{ m.remedies.damping_reconstruction_k100 | fmt(3) }} (the paper's first-order coupling drifts at {{ m.remedies.drift_lie_k100 | fmt(3) }}); at dt/2 the drift model predicts {{ m.remedies.model_remedies_dt_half_k100 | fmt(3) }}."
-  checked_in: "rule study_remedies; rule perf_economy (case dustywave_k100)"
+  checked_in: "rule study_remedies; study economy (case dustywave_k100)"
   robustness:
     from: robustness_remedies
     variations: [h_plus, dt_half, n_double]
@@ -126,7 +126,7 @@
   tolerance: 0.1
   tolerance_why: "The same pair updates (counted equal); 10 % is what separates the medians of two benchmark runs of the same sweep on a shared machine (their spread is up to 20 %, the speed issue's goal)."
   note: "At {{ m.performance.symmetric_n }} particles per phase: {{ m.performance.symmetric_sweeps_seconds | fmt(3) }} s against {{ m.performance.symmetric_gas_major_sweeps_seconds | fmt(3) }} s (medians); the whole step {{ m.performance.symmetric_step_over_gas_major | fmt(3) }} times; pair updates {{ m.performance.symmetric_pair_updates }} and {{ m.performance.gas_major_pair_updates }}."
-  checked_in: "rule perf_scaling"
+  checked_in: "study performance"
   robustness: {none: "a cost ratio from the benchmark (performance.symmetric_*), not a discretised quantity: both orders make the same pair updates, counted in the note, and the timing's spread is the benchmark's (medians of its repeats)"}
 
 - id: remedy-quadratic-1d

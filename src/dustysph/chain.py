@@ -35,7 +35,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
 # Not the solver: the studies (each study rule lists its own module), the verdict and report
-# machinery, the schema documentation, the benchmark (rule perf_scaling lists bench.py) and the
+# machinery, the schema documentation, the benchmark (the performance study's code lists bench.py) and the
 # Snakefile's helpers.
 NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py", "paths.py")
 DIGESTS = "digests"  # results/digests/<study>.json

@@ -6,8 +6,9 @@ studies that import them list them as their code, :func:`study_code`).
 
 * :func:`typed` reads the strings of ``--config`` as YAML scalars, so numbers are numbers;
 * :func:`config_error` names the first key a config breaks the schema at, in one line;
-* :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for, so the
-  Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
+* :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for (and every
+  case a declared study's config names, :func:`config_cases`), so the Snakefile validates each when it
+  is parsed and a bad value fails ``snakemake -n`` with one line;
   :func:`variations_to_check` does the same for the declared studies' robustness variations;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
 * :func:`two_stream_run` is the run directory of one two-stream variant;
@@ -100,7 +101,7 @@ def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None)
 
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
+    d, w, s, r = (config[k] for k in ("drag", "waves", "sedimentation", "robustness"))
     ts = d["two_streams"]
     for K in ts["K"]:
         for scheme in ts["schemes"]:
@@ -125,24 +126,6 @@ def cases_to_check(config: dict):
         yield di["case"], {"drag.K": K}, "waves.dispersion.K"
     yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
     yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
-    wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
-    for sc in wp["scenes"]:
-        yield sc["case"], sc["set"], f"performance.work_precision ({sc['name']})"
-    wave = wp["wave"]  # the study sets dt = t_end / steps for each rung of its ladder
-    for steps in wave["steps"]:
-        yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / steps}, \
-            f"performance.work_precision.wave (steps {steps})"
-    for i, entry in enumerate(wave["methods"]):  # [scheme, sweeps] or [scheme, sweeps, {overrides}]
-        yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / wave["steps"][0],
-                             "drag.scheme": entry[0], "drag.sweeps": entry[1], **(entry[2] if len(entry) > 2 else {})}, \
-            f"performance.work_precision.wave.methods[{i}]"
-    for sc in st["explicit"]["cases"]:
-        yield sc["case"], sc["set"], f"performance.stability.explicit ({sc['name']})"
-    for key in ("two_stage", "same_dt", "courant"):
-        yield st[key]["case"], st[key]["set"], f"performance.stability.{key}"
-    yield sw["case"], sw["set"], "performance.sweeps"
-    for sc in sw["satisfactory_scenes"] + ec["cases"]:
-        yield sc["case"], sc["set"], f"performance ({sc['name']})"
     groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
               (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
               (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
@@ -154,6 +137,20 @@ def cases_to_check(config: dict):
     for name, decl in declarations(config).items():
         for run, over in decl["runs"].items():
             yield decl["case"], over, f"study {name}.runs.{run}"
+        yield from config_cases(decl["config"], f"study {name}.config")
+
+
+def config_cases(node, where: str):
+    """(case file, overrides, where) of every ``{case: ..., set: {...}}`` of a study's config: the cases
+    its computations (bisections, frozen systems, searches) load beside its declared runs."""
+    if isinstance(node, dict):
+        if isinstance(node.get("case"), str) and isinstance(node.get("set", {}), dict):
+            yield node["case"], node.get("set") or {}, where
+        for key, value in node.items():
+            yield from config_cases(value, f"{where}.{key}")
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            yield from config_cases(value, f"{where}[{i}]")
 
 
 def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict, dict, str]]:
@@ -208,7 +205,7 @@ def check_cases(config: dict) -> str:
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "robustness")  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:

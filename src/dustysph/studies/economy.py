@@ -1,9 +1,8 @@
 """Model no more than a scene needs: what each case switches on, what it costs, and the
 cheapest configuration that still passes its checks.
 
-    python -m dustysph.studies.economy run --config workflow/config/performance.yaml --out results
-
-Every case file in ``cases/`` is run once as it stands, in process: the
+The declaration is ``workflow/studies/economy.yaml``.  Every case file it declares (``cases:``,
+every file of ``cases/``) is run once as it stands, in process, through the study: the
 physics it switches on, the particle counts, the steps, the pair updates of
 the drag and the wall time.  For the cases listed in the configuration the
 knobs -- resolution (particle counts times a factor), dt (times a factor, at
@@ -15,14 +14,14 @@ does the job.  A check compares a
 figure of merit of the scene (``scene.metrics``) with theory (another
 figure of merit), with the same configuration run with the exact frozen
 drag (scheme ``exact``), or with the value the case gives as it stands, within the
-tolerance of the claim it stands for; when that claim is in
-``report/claims/*.yaml`` its tolerance is read from there, so the two
-cannot drift apart.  Wall times are of this machine.
+tolerance of the claim it stands for, read from the claims files the declaration
+names (``files:``), so the two cannot drift apart (a check naming a claim none of
+them holds is an error).  Writes results/metrics/economy.json and the tables
+economy_cases, economy_trials and economy_cheapest.  Wall times are of this machine.
 """
 
 from __future__ import annotations
 
-import argparse
 import itertools
 import warnings
 from pathlib import Path
@@ -32,30 +31,31 @@ import pandas as pd
 
 from ..claims import load_claims
 from ..config import CaseError
-from .. import paths
-from ..paths import CASES
-from ..runner import simulate
-from . import base, frozen
+from . import base
 
 
-def claim_tolerances(claims_dir: Path) -> dict:
-    return {row["id"]: float(row["tolerance"]) for row in load_claims(claims_dir)}  # strict reader
+def claim_tolerances(files) -> dict:
+    """{claim id: tolerance} of every claim of the claims files (strict reader)."""
+    return {row["id"]: float(row["tolerance"]) for path in files for row in load_claims(path)}
 
 
-_RUNS: dict = {}
+class CaseRuns:
+    """Each distinct run of the study made once: (case, setup, result, figures of merit)."""
 
+    def __init__(self, study):
+        self.study = study
+        self._made: dict = {}
 
-def run_case(case_path, overrides):
-    """Run a case with overrides (each distinct run once): (case, setup, result, figures of merit)."""
-    key = (str(Path(case_path).resolve()), tuple(sorted((k, str(v)) for k, v in overrides.items())))
-    if key not in _RUNS:
-        case = frozen.load(case_path, overrides)
-        setup, result = simulate(case, progress=False)
-        with np.errstate(all="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # e.g. a coarse lattice with no interior: NaN, a failed check
-            fom = case.scene.metrics(case, setup, result.frames) if not result.diverged else {}
-        _RUNS[key] = (case, setup, result, fom)
-    return _RUNS[key]
+    def __call__(self, case_path, overrides: dict):
+        key = (str(Path(case_path).resolve()), tuple(sorted((k, str(v)) for k, v in overrides.items())))
+        if key not in self._made:
+            run = self.study.run(case_path, overrides)
+            case, setup, result = run.case, run.setup, run.result
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # e.g. a coarse lattice with no interior: NaN, a failed check
+                fom = case.scene.metrics(case, setup, result.frames) if not result.diverged else {}
+            self._made[key] = (case, setup, result, fom)
+        return self._made[key]
 
 
 def describe(case, setup, result) -> dict:
@@ -110,7 +110,7 @@ def evaluate(check: dict, fom: dict, default_fom: dict, exact_fom: dict | None, 
 PAPER = {"paper": {}}  # the remedies knob when a case names none: the paper's scheme only
 
 
-def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
+def search(study, run_case: CaseRuns, entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
     """The configurations of the knobs from the least work up (particles x steps, then sweeps, then the
     remedies in their listed order, the paper's scheme first); the first that passes is the cheapest.
 
@@ -126,7 +126,7 @@ def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
                                                            entry["knobs"]["sweeps"], enumerate(remedies)):
         over = {**sets, **knob_overrides(case0, res, dtf, sw), **remedies[remedy]}
         try:
-            case = frozen.load(entry["case"], over)
+            case = study.load(entry["case"], over)
         except CaseError:
             continue
         setup = case.scene.build(case)
@@ -143,7 +143,7 @@ def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
                "work": work, **describe(case, setup, result)}
         ok = True
         for n, check in enumerate(entry["checks"]):
-            tol = tolerances.get(check.get("claim"), check["tolerance"])
+            tol = tolerances[check["claim"]] if "claim" in check else check["tolerance"]
             err, passed = evaluate(check, fom, fom0, exact_fom, tol)
             row[f"check{n}_error"] = err
             row[f"check{n}_tolerance"] = tol
@@ -156,18 +156,26 @@ def search(entry: dict, tolerances: dict) -> tuple[list[dict], dict]:
     return rows, cheapest
 
 
-def run_study(cfg: dict, out: Path) -> dict:
+def measure(study) -> dict:
+    """Every declared case as it stands, and the cheapest configuration of each searched case; the
+    tables economy_cases, economy_trials and economy_cheapest."""
+    cfg, run_case = study.config, CaseRuns(study)
+    tolerances = claim_tolerances(study.decl["files"])
+    for entry in cfg["cases"]:
+        unknown = [c["claim"] for c in entry["checks"] if "claim" in c and c["claim"] not in tolerances]
+        if unknown:
+            raise ValueError(f"{study.decl['path']}: a check of {entry['name']} names claim '{unknown[0]}', "
+                             f"which none of its files holds ({', '.join(study.decl['files'])})")
     m, listing = {}, []
-    for path in sorted(CASES.glob("*.yaml")):
+    for path in sorted(map(Path, study.decl["cases"])):
         case, setup, result, _ = run_case(path, {})
         row = {"case": path.stem, **describe(case, setup, result)}
         listing.append(row)
         for key in ("physics", "n_gas", "n_dust", "steps", "wall_seconds", "pair_updates"):
             m[f"{path.stem}_{key}"] = row[key]
-    tolerances = claim_tolerances(cfg["claims_dir"])
     trials, cheap_rows = [], []
     for entry in cfg["cases"]:
-        rows, cheapest = search(entry, tolerances)
+        rows, cheapest = search(study, run_case, entry, tolerances)
         trials += rows
         n = entry["name"]
         m[f"{n}_configurations_tried"] = len(rows)
@@ -184,16 +192,15 @@ def run_study(cfg: dict, out: Path) -> dict:
                            **({k: cheapest[k] for k in ("resolution", "dt_factor", "sweeps", "remedy", "n_gas",
                                                           "n_dust", "steps", "dt", "wall_seconds")} if cheapest
                               else {"resolution": "none passes"})})
-    base.write_csv(paths.table_file("economy_cases", out), pd.DataFrame(listing))
-    base.write_csv(paths.table_file("economy_trials", out), pd.DataFrame(trials))
-    base.write_csv(paths.table_file("economy_cheapest", out), pd.DataFrame(cheap_rows))
+    study.table("economy_cases", pd.DataFrame(listing))
+    study.table("economy_trials", pd.DataFrame(trials))
+    study.table("economy_cheapest", pd.DataFrame(cheap_rows))
     m["cases"] = [r["case"] for r in listing]
     m["wall_seconds_all_cases"] = float(sum(r["wall_seconds"] for r in listing))
     for entry in cfg["cases"]:
         if not m[f"{entry['name']}_cheapest_found"]:
             for key in CHEAPEST:
                 base.unmeasured(m, f"{entry['name']}_cheapest_{key}", "no configuration of the knobs passes every check")
-    base.write_metrics(out, "economy", m, declared_metrics({"performance": {"economy": cfg}})["economy"])
     return m
 
 
@@ -201,25 +208,11 @@ CHEAPEST = ("resolution", "dt_factor", "sweeps", "remedy", "n_gas", "n_dust", "s
             "work_fraction", "wall_fraction")
 
 
-def declared_metrics(config: dict) -> dict[str, set[str]]:
-    """The names this module writes: every case file of cases/, and every case the configuration searches."""
-    cfg = config["performance"]["economy"]
-    names = base.declare("{c}_{k}", c=[p.stem for p in sorted(CASES.glob("*.yaml"))],
+def metric_names(decl: dict) -> set[str]:
+    """The names this module writes: every declared case file, and every case the config searches."""
+    searched = [e["name"] for e in decl["config"]["cases"]]
+    names = base.declare("{c}_{k}", c=[Path(p).stem for p in decl["cases"]],
                          k=("physics", "n_gas", "n_dust", "steps", "wall_seconds", "pair_updates"))
-    names |= base.declare("{n}_cheapest_{k}", n=[e["name"] for e in cfg["cases"]], k=CHEAPEST)
-    names |= base.declare("{n}_configurations_tried", "{n}_cheapest_found", n=[e["name"] for e in cfg["cases"]])
-    return {"economy": names | {"cases", "wall_seconds_all_cases"}}
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.economy")
-    p.add_argument("what", choices=["run"])
-    p.add_argument("--config", required=True)
-    p.add_argument("--out", default="results")
-    a = p.parse_args(argv)
-    cfg = base.load_config(a.config)["performance"]["economy"]
-    return base.study_main("economy", Path(a.out), lambda: run_study(cfg, Path(a.out)))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    names |= base.declare("{n}_cheapest_{k}", n=searched, k=CHEAPEST)
+    names |= base.declare("{n}_configurations_tried", "{n}_cheapest_found", n=searched)
+    return names | {"cases", "wall_seconds_all_cases"}

@@ -26,14 +26,11 @@ exact solution, the time-stepping error.
 
 from __future__ import annotations
 
-import copy
-import functools
 from dataclasses import dataclass
 
 import numpy as np
 
 from .. import drag
-from ..config import apply_override, read_case_file, validate
 from ..pairs import PairList, order_pairs
 from ..theory import drag as theory
 
@@ -103,23 +100,6 @@ class FrozenSystem:
         powers = np.ones((steps + 1, g.size))
         powers[1:] = g
         return (np.cumprod(powers, axis=0) * c0) @ self.phi.T
-
-
-@functools.lru_cache(maxsize=None)
-def _case_document(case_path: str) -> dict:
-    return read_case_file(case_path)
-
-
-def load(case_path, overrides: dict | None = None):
-    """A validated case with overrides, like ``base.load``, for studies that load one case many times.
-
-    The file is read and parsed once (the strict YAML reader is the slow
-    part); None becomes YAML null (``base.load`` would write 'None').
-    """
-    doc = copy.deepcopy(_case_document(str(case_path)))
-    for key, value in (overrides or {}).items():
-        apply_override(doc, f"{key}={'null' if value is None else value}")
-    return validate(doc, source=str(case_path))
 
 
 def freeze(setup, order: str = "gas_major", seed: int = 0) -> FrozenSystem:

@@ -1,8 +1,12 @@
 """Scaling of the drag step with N in 1D and 3D, the threaded colour sweep, against a compiled C loop.
 
-    python -m dustysph.studies.performance scaling --config workflow/config/performance.yaml --out results
-    python -m dustysph.studies.performance scaling --config workflow/config/performance.yaml --out DIR \
-        --n-3d 1e3 1e4 1e5 1e6      (the 3D slope up to 1e6 per phase: ~7 GB, a few minutes)
+The declaration is ``workflow/studies/performance.yaml`` (the benchmark's parameters under
+``config:``); the 3D slope up to 1e6 per phase (~7 GB, a few minutes) is
+
+    python -m dustysph.studies measure --declaration workflow/studies/performance.yaml --out DIR \
+        --config '{"three_d": {"n": [1000, 10000, 100000, 1000000]}}'
+
+(a count the config gives no ``repeat`` for takes its largest count's, one step per sample).
 
 Runs the drag benchmark (``dustysph.bench``, the same code as
 ``dustysph bench drag``):
@@ -21,19 +25,22 @@ with a spread under 20 %, in 3D at 1e5 per phase pair finding at most 3x and
 the step at most 5x the sweeps, at least 1.5x from two threads, slopes within
 1 +- 0.05.  Every number here is a timing of this machine at this moment (the
 1-minute load average is recorded beside each row), so the goals are judged
-on a quiet machine; the rule runs alone for that reason.
+on a quiet machine; the study runs alone for that reason (``resources: exclusive``),
+its threads set by its declaration (``threads_env``).  Not a set of case runs:
+the benchmark builds its lattices itself, the 1D one from ``cases/two_streams.yaml``.
+Writes results/metrics/performance.json and the table scaling (its figure:
+``dustysph.plots.performance``).
 """
 
 from __future__ import annotations
 
-import argparse
+import copy
 import platform
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .. import bench, paths
+from .. import bench
 from . import base
 
 SAMPLE_KEYS = ("seconds_per_step_samples", "sweeps_seconds_samples")  # lists: kept out of the table
@@ -67,7 +74,26 @@ def _headline(row, suffix: str) -> dict:
     return out
 
 
-def scaling_study(cfg: dict, out: Path) -> dict:
+def benchmark_config(config: dict) -> dict:
+    """The study's config with its per-N samples keyed by int (a --config override's JSON keys are
+    strings); a 3D count without its own takes the largest count's repeats and one step per sample."""
+    cfg = copy.deepcopy(config)
+    for section in (cfg, cfg["three_d"]):
+        section["repeat"] = {int(k): int(v) for k, v in section["repeat"].items()}
+        section["steps_per_sample"] = {int(k): int(v) for k, v in section["steps_per_sample"].items()}
+    c3 = cfg["three_d"]
+    for n in c3["n"]:
+        c3["repeat"].setdefault(n, c3["repeat"][max(c3["repeat"])])
+        c3["steps_per_sample"].setdefault(n, 1)
+    missing = [n for n in cfg["n"] if n not in cfg["repeat"] or n not in cfg["steps_per_sample"]]
+    if missing:
+        raise ValueError(f"config performance.repeat: no repeat or steps_per_sample for n = {missing[0]}")
+    return cfg
+
+
+def measure(study) -> dict:
+    """The benchmark at every N, the threads and the symmetric order; the table scaling."""
+    cfg = benchmark_config(study.config)
     rows = []
     for n in cfg["n"]:
         rows.append(_row(bench.run_drag_bench(n, cfg["scheme"], cfg["sweeps"], "gas_major", cfg["K"], cfg["repeat"][n],
@@ -154,8 +180,7 @@ def scaling_study(cfg: dict, out: Path) -> dict:
         for key in keys:
             if m.get(key) is None and key + "__unmeasured" not in m:
                 base.unmeasured(m, key, reason)
-    base.write_csv(paths.table_file("scaling", out), frame)
-    base.write_metrics(out, "performance", m, declared_metrics(None)["performance"])
+    study.table("scaling", frame)
     return m
 
 
@@ -194,37 +219,10 @@ THREADS = ("threads", "n_threads_row", "colour_sweeps_seconds_threads", "colour_
 LOADS = ("load_average_max_n", "load_average_max_n_3d", "load_average_threads")
 
 
-def declared_metrics(config) -> dict[str, set[str]]:
-    """The names this module writes (results/metrics/performance.json)."""
-    return {"performance": {
-        "machine", *HEADLINE, "slope_sweeps", "pair_updates_per_s", "sweeps_seconds_spread_max_n", "repeat_max_n",
-        "coefficients_seconds_max_n", "ordering_seconds_max_n", "overhead_seconds_per_step_max_n",
-        "overhead_in_sweeps_max_n", "pair_finding_in_sweeps_max_n", "pair_storage_bytes_max_n",
-        "pair_list_bytes_max_n", "reference_c_status", "compiled_sweep", "quality_rate_ratio_ok", "quality_slope_ok",
-        "goal_step_over_sweeps_ok", *REFERENCE_C, *COLOURED, *THREE_D, *THREADS, *SYMMETRIC}}
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.performance")
-    p.add_argument("what", choices=["scaling"])
-    p.add_argument("--config", required=True,
-                   help="JSON {'performance': {'scaling': ...}} or a YAML file holding it")
-    p.add_argument("--out", default="results")
-    p.add_argument("--n-3d", type=float, nargs="+", metavar="N",
-                   help="the 3D particle counts instead of the config's, e.g. 1e3 1e4 1e5 1e6 (1e6: ~7 GB, ~2 min)")
-    a = p.parse_args(argv)
-    cfg = base.load_config(a.config)["performance"]["scaling"]
-    for section in (cfg, cfg["three_d"]):
-        section["repeat"] = {int(k): int(v) for k, v in section["repeat"].items()}
-        section["steps_per_sample"] = {int(k): int(v) for k, v in section["steps_per_sample"].items()}
-    if a.n_3d:
-        c3 = cfg["three_d"]
-        c3["n"] = [int(n) for n in a.n_3d]
-        for n in c3["n"]:  # counts beyond the config's: as its largest
-            c3["repeat"].setdefault(n, c3["repeat"][max(c3["repeat"])])
-            c3["steps_per_sample"].setdefault(n, 1)
-    return base.study_main("performance_scaling", Path(a.out), lambda: scaling_study(cfg, Path(a.out)))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+def metric_names(decl: dict) -> set[str]:
+    """The names this module writes (results/metrics/performance.json): the same for every config."""
+    return {"machine", *HEADLINE, "slope_sweeps", "pair_updates_per_s", "sweeps_seconds_spread_max_n", "repeat_max_n",
+            "coefficients_seconds_max_n", "ordering_seconds_max_n", "overhead_seconds_per_step_max_n",
+            "overhead_in_sweeps_max_n", "pair_finding_in_sweeps_max_n", "pair_storage_bytes_max_n",
+            "pair_list_bytes_max_n", "reference_c_status", "compiled_sweep", "quality_rate_ratio_ok", "quality_slope_ok",
+            "goal_step_over_sweeps_ok", *REFERENCE_C, *COLOURED, *THREE_D, *THREADS, *SYMMETRIC}

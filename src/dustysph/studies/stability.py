@@ -1,59 +1,45 @@
 """Stability where methods fail, measured in real runs and set beside theory.
 
-    python -m dustysph.studies.stability drag    --config workflow/config/performance.yaml --out results
-    python -m dustysph.studies.stability courant --config workflow/config/performance.yaml --out results
+The declaration is ``workflow/studies/stability.yaml``; the Courant limit on the wave is
+``stability_courant`` (``studies.stability_courant``).  Drag-only runs, positions moving
+(``runner.simulate``, every one made through the study, so a variation reaches it):
 
-``drag`` (drag-only runs, positions moving, ``runner.simulate``):
+* the explicit Euler boundary (config ``explicit``): bisection on dt of runs of ``steps`` steps
+  (a run is stable when the runner records no divergence: no non-finite value, no runaway speed,
+  no growth of the kinetic energy, which drag alone must dissipate), given as dt K and set beside
+  the paper's 0.5 (two streams, section 5) and the exact 2 K / lambda_max of the SPH drag matrix A
+  at the initial positions (forward Euler on dv/dt = -A v is stable iff dt lambda <= 2 for every
+  eigenvalue); each case is a part ``explicit_<name>`` of the measurement;
+* the two-stage amplification (4.4) (config ``two_stage``, part ``two_stage``), negative for
+  b > 2.5, shown in runs of one gas-dust pair (the single-dust case with h so small that the dust
+  particle sees one gas particle): the measured ratio of the pair's relative velocity over one step
+  against (4.4) and against backward Euler (4.6), the b at which the measured ratio changes sign,
+  and a longer run in which the relative velocity flips sign every step;
+* explicit against implicit at the paper's dt on two streams at K = 1000 (the declaration's runs,
+  labelled as their metrics: ``<scheme>_x<sweeps>_dt<dt>``): every run's outcome, divergence
+  included, as data.
 
-* the explicit Euler boundary: bisection on dt of runs of ``steps`` steps
-  (a run is stable when the runner records no divergence: no non-finite
-  value, no runaway speed, no growth of the kinetic energy, which drag alone
-  must dissipate), given as dt K and set beside the paper's 0.5 (two
-  streams, section 5) and the exact 2 K / lambda_max of the SPH drag matrix
-  A at the initial positions (forward Euler on dv/dt = -A v is stable iff
-  dt lambda <= 2 for every eigenvalue);
-* the two-stage amplification (4.4), negative for b > 2.5, shown in runs of
-  one gas-dust pair (the single-dust case with h so small that the dust
-  particle sees one gas particle): the measured ratio of the pair's relative
-  velocity over one step against (4.4) and against backward Euler (4.6), the
-  b at which the measured ratio changes sign, and a longer run in which the
-  relative velocity flips sign every step;
-* explicit against implicit at the paper's dt on two streams at K = 1000:
-  every run's outcome, divergence included, as data.
-
-``courant`` (the dusty wave, every term on, predictor-corrector of section
-6): the largest dt c / h for which the wave survives ``t_end`` (no divergence
-and no growth of the largest speed beyond 10 x its initial value), with the
-drag implicit (two-stage, two sweeps) and explicit, beside the explicit drag
-limit 2 / lambda_max in the same units.
+Under a robustness variation only the parts ``robustness.runs`` names are measured (the K = 1000
+explicit boundary under h/dx -+ 0.1).  Writes results/metrics/stability.json and the tables
+stability_explicit_bisection, stability_two_stage_one_pair, stability_two_stage_oscillation and
+stability_same_dt_K1000 (its figures: ``dustysph.plots.stability``).
 """
 
 from __future__ import annotations
-
-import argparse
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from .. import drag, paths
+from .. import drag
 from ..pairs import order_pairs
-from ..runner import simulate
 from ..theory import drag as theory
 from . import base, frozen
 
-GROWTH_LIMIT = 10.0  # a wave whose largest speed grows 10-fold has gone unstable (the physical wave decays)
 
-
-def run(case_path, overrides):
-    case = frozen.load(case_path, overrides)
-    setup, result = simulate(case, progress=False)
-    return case, setup, result
-
-
-def lambda_max_of(case_path, overrides) -> float:
-    case = frozen.load(case_path, overrides)
+def lambda_max_of(study, case_path, overrides) -> float:
+    """The largest eigenvalue of the SPH drag matrix A of a case at its initial positions."""
+    case = study.load(case_path, overrides)
     return frozen.freeze(case.scene.build(case)).lambda_max
 
 
@@ -70,17 +56,20 @@ def bisect(stable, lo: float, hi: float, n: int) -> tuple[float, float]:
 
 # ------------------------------------------------------------------ explicit Euler boundary
 
-def explicit_boundary(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def explicit_boundary(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
+    """The explicit Euler boundary of each case the measurement includes (part ``explicit_<name>``)."""
     m, rows = {}, []
     for c in cfg["cases"]:
+        if not study.wants(f"explicit_{c['name']}"):
+            continue
         sets = dict(c["set"])
         K = float(sets["drag.K"])
-        lam = lambda_max_of(c["case"], sets)
+        lam = lambda_max_of(study, c["case"], sets)
         dt_theory = 2.0 / lam
 
         def stable(dt):
-            _, _, res = run(c["case"], {**sets, "drag.scheme": "explicit", "drag.sweeps": 1, "time.dt": dt,
-                                        "time.steps": cfg["steps"], "output.every": cfg["steps"]})
+            res = study.run(c["case"], {**sets, "drag.scheme": "explicit", "drag.sweeps": 1, "time.dt": dt,
+                                        "time.steps": cfg["steps"], "output.every": cfg["steps"]}).result
             rows.append({"case": c["name"], "dt": dt, "dt_K": dt * K, "dt_lambda_max": dt * lam,
                          "diverged": res.diverged, "diverged_step": res.diverged_step, "reason": res.reason})
             return not res.diverged
@@ -113,24 +102,26 @@ def one_pair_b(setup) -> tuple[float, object]:
     return float(dt * (st.gas.m[a] + st.dust.m[j]) * s[0] * pairs.r[0] ** 2), pairs
 
 
-def one_pair_ratio(cfg: dict, b: float, scheme: str, steps: int = 1):
-    """Run the one-pair case at the K giving b; the pair's relative velocity ratio per step."""
+def one_pair_ratio(study, cfg: dict, b: float, scheme: str, steps: int = 1):
+    """Run the one-pair case at the K giving b: the pair's relative velocity at every step, the b of
+    the run and its K."""
     sets = dict(cfg["set"])
-    case = frozen.load(cfg["case"], {**sets, "drag.K": 1.0})
+    case = study.load(cfg["case"], {**sets, "drag.K": 1.0})
     b1, pairs = one_pair_b(case.scene.build(case))
     K = b / b1  # s_aj, hence b, is proportional to K
-    _, setup, res = run(cfg["case"], {**sets, "drag.K": K, "drag.scheme": scheme, "time.steps": steps})
+    run = study.run(cfg["case"], {**sets, "drag.K": K, "drag.scheme": scheme, "time.steps": steps})
+    setup, res = run.setup, run.result
     a, j = pairs.i[0], pairs.j[0]
     rel = np.array([f[2].gas.v[a, 0] - f[2].dust.v[j, 0] for f in res.frames])
     b_run, _ = one_pair_b(setup)
     return rel, b_run, K
 
 
-def two_stage_amplification(cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+def two_stage_amplification(study, cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
     rows = []
     for b in cfg["b"]:
         for scheme in ("two_stage", "backward_euler"):
-            rel, b_run, K = one_pair_ratio(cfg, b, scheme)
+            rel, b_run, K = one_pair_ratio(study, cfg, b, scheme)
             ratio = rel[1] / rel[0]
             theory_ratio = (theory.amplification_two_stage(b_run) if scheme == "two_stage"
                             else theory.amplification_backward_euler(b_run))
@@ -152,7 +143,7 @@ def two_stage_amplification(cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame
 
     # the b where the measured ratio changes sign, by bisection on runs
     def positive(b):
-        rel, _, _ = one_pair_ratio(cfg, b, "two_stage")
+        rel, _, _ = one_pair_ratio(study, cfg, b, "two_stage")
         return rel[1] / rel[0] > 0
 
     lo, hi = bisect(positive, 2.0, 3.0, 20)
@@ -160,8 +151,8 @@ def two_stage_amplification(cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame
     m["two_stage_sign_change_b_theory"] = 2.5
     # a longer run: the sign flips every step
     b = cfg["oscillation_b"]
-    rel, b_run, K = one_pair_ratio(cfg, b, "two_stage", cfg["oscillation_steps"])
-    rel_be, _, _ = one_pair_ratio(cfg, b, "backward_euler", cfg["oscillation_steps"])
+    rel, b_run, K = one_pair_ratio(study, cfg, b, "two_stage", cfg["oscillation_steps"])
+    rel_be, _, _ = one_pair_ratio(study, cfg, b, "backward_euler", cfg["oscillation_steps"])
     osc = pd.DataFrame({"step": np.arange(rel.size), "two_stage": rel / rel[0], "backward_euler": rel_be / rel_be[0],
                         "exact": np.exp(-b_run * np.arange(rel.size))})
     signs = np.sign(rel[1:] / rel[:-1])
@@ -173,109 +164,58 @@ def two_stage_amplification(cfg: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame
 
 # ------------------------------------------------------------------ explicit against implicit, same dt
 
-def same_dt(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def same_dt_key(case) -> str:
+    """A same-dt run's name, as its metrics and its label say it: explicit_x6_dt0p003."""
+    return f"{case['drag.scheme']}_x{case['drag.sweeps']}_dt{case['time.dt']:g}".replace(".", "p").replace("-", "m")
+
+
+def same_dt(study) -> tuple[dict, pd.DataFrame]:
+    """Every declared run (two streams at K = 1000, each scheme at its dt, to the same end time): its
+    outcome and its error against the exact solution of the frozen system (interior means, last frame)."""
     rows, m = [], {}
-    t_end = None
-    for r in cfg["runs"]:
-        sets = {**cfg["set"], "drag.scheme": r["scheme"], "drag.sweeps": r["sweeps"], "time.dt": r["dt"]}
-        case0 = frozen.load(cfg["case"], cfg["set"])
-        t_end = case0["time.steps"] * case0["time.dt"] if t_end is None else t_end
-        sets.update({"time.steps": None, "time.t_end": t_end, "output.every": 10**6})  # first and last frames
-        case, setup, res = run(cfg["case"], sets)
-        fom = case.scene.metrics(case, setup, res.frames) if not res.diverged else {}
+    for label in study.runs:
+        run = study.runs[label]
+        case, setup, res = run.case, run.setup, run.result
+        if label != same_dt_key(case):  # the metric names are the declared labels'
+            raise ValueError(f"{study.decl['path']}: run '{label}' is {same_dt_key(case)}: label it so")
+        fom = run.metrics if not res.diverged else {}
         err = (max(np.abs(np.subtract(fom["v_gas_interior"], fom["v_gas_frozen"])).max(),
                    np.abs(np.subtract(fom["v_dust_interior"], fom["v_dust_frozen"])).max()) if fom else float("inf"))
-        sub = r["dt"] / r["sweeps"]
-        rows.append({"scheme": r["scheme"], "sweeps": r["sweeps"], "dt": r["dt"], "dt_sub_K": sub * case["drag.K"],
+        sub = case["time.dt"] / case["drag.sweeps"]
+        rows.append({"scheme": case["drag.scheme"], "sweeps": case["drag.sweeps"], "dt": case["time.dt"],
+                     "dt_sub_K": sub * case["drag.K"],
                      "steps": setup.steps, "pair_updates": res.counters.get("pair_updates", 0),
                      "seconds": res.wall_time, "diverged": res.diverged, "diverged_step": res.diverged_step,
                      "reason": res.reason, "dv_final": fom.get("relative_velocity_final", float("nan")),
                      "error_vs_exact_interior": err})
-        key = _same_dt_key(r)
-        m[f"{key}_diverged"] = int(res.diverged)
-        m[f"{key}_diverged_step"] = res.diverged_step if res.diverged else -1
-        m[f"{key}_error"] = err
+        m[f"{label}_diverged"] = int(res.diverged)
+        m[f"{label}_diverged_step"] = res.diverged_step if res.diverged else -1
+        m[f"{label}_error"] = err
     return m, pd.DataFrame(rows)
 
 
-def drag_study(cfg: dict, out: Path) -> dict:
-    m1, boundary = explicit_boundary(cfg["explicit"])
-    m2, amp, osc = two_stage_amplification(cfg["two_stage"])
-    m3, same = same_dt(cfg["same_dt"])
-    m = {**m1, **m2, **{f"same_dt_{k}": v for k, v in m3.items()}}
-    m.update(robustness(cfg))
-    base.write_csv(paths.table_file("stability_explicit_bisection", out), boundary)
-    base.write_csv(paths.table_file("stability_two_stage_one_pair", out), amp)
-    base.write_csv(paths.table_file("stability_two_stage_oscillation", out), osc)
-    base.write_csv(paths.table_file("stability_same_dt_K1000", out), same)
+def measure(study) -> dict:
+    """The stability metrics of the parts this measurement includes; the four tables."""
+    cfg = study.config
+    m, boundary = explicit_boundary(study, cfg["explicit"])
+    if study.wants("two_stage"):
+        m2, amp, osc = two_stage_amplification(study, cfg["two_stage"])
+        m.update(m2)
+        study.table("stability_two_stage_one_pair", amp)
+        study.table("stability_two_stage_oscillation", osc)
+    m3, same = same_dt(study)
+    m.update({f"same_dt_{k}": v for k, v in m3.items()})
+    study.table("stability_explicit_bisection", boundary)
+    study.table("stability_same_dt_K1000", same)
     for key in [k for k, v in m.items() if isinstance(v, float) and not np.isfinite(v)]:
         if key.startswith("same_dt_") and key.endswith("_error"):
             base.unmeasured(m, key, "the run diverged: no error against the exact solution")
-    base.write_metrics(out, "stability", m, declared_metrics({"performance": {"stability": cfg}})["stability"])
     return m
 
 
-# ------------------------------------------------------------------ Courant limit on the wave
-
-def courant_study(cfg: dict, out: Path) -> dict:
-    c = cfg["courant"]
-    rows, m = [], {}
-    for K in c["K"]:
-        sets = {**c["set"], "drag.K": K}
-        case = frozen.load(c["case"], sets)
-        setup = case.scene.build(case)
-        lam = frozen.freeze(setup).lambda_max
-        h, cs = setup.model.h, case["gas.c"]
-        m[f"K{K:g}_drag_limit_courant"] = 2.0 / lam * cs / h  # explicit drag alone: dt < 2 / lambda_max
-        v0 = setup.state.max_speed()
-        for label, scheme, sweeps in (("implicit", "two_stage", 2), ("explicit", "explicit", 1)):
-            def stable(courant):
-                _, _, res = run(c["case"], {**sets, "time.courant": courant, "drag.scheme": scheme,
-                                            "drag.sweeps": sweeps})
-                grown = res.frames[-1][2].max_speed() > GROWTH_LIMIT * v0
-                rows.append({"K": K, "drag": label, "courant": courant, "steps": res.frames[-1][0],
-                             "diverged": res.diverged, "grown": bool(grown)})
-                return not (res.diverged or grown)
-
-            lo, hi = bisect(stable, 0.0, c["courant_hi"], c["bisections"])
-            m[f"K{K:g}_{label}_courant_limit"] = lo
-            m[f"K{K:g}_{label}_courant_limit_upper"] = hi
-        m[f"K{K:g}_explicit_over_min_of_limits"] = (m[f"K{K:g}_explicit_courant_limit"]
-                                                    / min(m[f"K{K:g}_implicit_courant_limit"],
-                                                          m[f"K{K:g}_drag_limit_courant"]))
-    m["bisection_resolution"] = c["courant_hi"] / 2 ** c["bisections"]
-    base.write_csv(paths.table_file("stability_courant", out), pd.DataFrame(rows))
-    base.write_metrics(out, "stability_courant", m,
-                       declared_metrics({"performance": {"stability": cfg}})["stability_courant"])
-    return m
-
-
-# Robustness of the explicit-limit claims: the boundary depends on h/dx through the kernel sums of A.
-ROBUST_H = {"h_minus": -0.1, "h_plus": 0.1}
-ROBUST_CASE = "two_streams_K1000"
-ROBUST_KEYS = ("dtK_measured", "dtK_theory_sph")
-
-
-def robustness(cfg: dict) -> dict:
-    """The K = 1000 explicit boundary rerun at h/dx -+ 0.1: "stability.<key>@h_minus" and "@h_plus"."""
-    entry = next(c for c in cfg["explicit"]["cases"] if c["name"] == ROBUST_CASE)
-    r = {"variation_labels": {"h_minus": "h/Δx−0.1", "h_plus": "h/Δx+0.1"}}
-    for v, dh in ROBUST_H.items():
-        h = frozen.load(entry["case"], entry["set"])["kernel.h_factor"] + dh
-        sub = {**cfg["explicit"], "cases": [{**entry, "set": {**entry["set"], "kernel.h_factor": round(h, 12)}}]}
-        mv, _ = explicit_boundary(sub)
-        for key in ROBUST_KEYS:
-            r[f"stability.{ROBUST_CASE}_{key}@{v}"] = mv[f"{ROBUST_CASE}_{key}"]
-    return r
-
-
-def _same_dt_key(r: dict) -> str:
-    return f"{r['scheme']}_x{r['sweeps']}_dt{r['dt']:g}".replace(".", "p").replace("-", "m")
-
-
-def declared_metrics(config: dict) -> dict[str, set[str]]:
-    """The names this module writes, per metrics file, for the workflow config."""
-    cfg = config["performance"]["stability"]
+def metric_names(decl: dict) -> set[str]:
+    """The names this module writes, for the declaration's config and runs."""
+    cfg = decl["config"]
     names = base.declare("{n}_{f}", n=[c["name"] for c in cfg["explicit"]["cases"]],
                          f=("lambda_max", "dtK_measured", "dtK_measured_upper", "dtK_theory_sph", "dtK_paper",
                             "measured_over_theory", "paper_over_theory", "paper_dt_over_measured_limit"))
@@ -283,27 +223,4 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
               "two_stage_negative_for_b_above_2p5", "two_stage_sign_change_b_measured", "two_stage_sign_change_b_theory",
               "two_stage_min_ratio", "two_stage_min_ratio_b", "two_stage_min_ratio_theory", "oscillation_b",
               "oscillation_sign_flips", "oscillation_steps"}
-    names |= base.declare("same_dt_{k}_{f}", k=[_same_dt_key(r) for r in cfg["same_dt"]["runs"]],
-                          f=("diverged", "diverged_step", "error"))
-    names |= base.declare("stability.{c}_{k}@{v}", c=[ROBUST_CASE], k=ROBUST_KEYS, v=list(ROBUST_H))
-    names.add("variation_labels")
-    courant = base.declare("K{K}_{f}", K=[f"{K:g}" for K in cfg["courant"]["K"]],
-                           f=("drag_limit_courant", "implicit_courant_limit", "implicit_courant_limit_upper",
-                              "explicit_courant_limit", "explicit_courant_limit_upper", "explicit_over_min_of_limits"))
-    return {"stability": names, "stability_courant": courant | {"bisection_resolution"}}
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.stability")
-    p.add_argument("what", choices=["drag", "courant"])
-    p.add_argument("--config", required=True,
-                   help="JSON {'performance': {'stability': ...}} or a YAML file holding it")
-    p.add_argument("--out", default="results")
-    a = p.parse_args(argv)
-    cfg = base.load_config(a.config)["performance"]["stability"]
-    study = drag_study if a.what == "drag" else courant_study
-    return base.study_main(f"stability_{a.what}", Path(a.out), lambda: study(cfg, Path(a.out)))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    return names | base.declare("same_dt_{k}_{f}", k=list(decl["runs"]), f=("diverged", "diverged_step", "error"))

@@ -1,7 +1,5 @@
 """Sweeps and pair order: the paper's "two sweeps cut the velocity difference ten-fold".
 
-    python -m dustysph.studies.sweeps run --config workflow/config/performance.yaml --out results
-
 Monaghan (1997), section 3: "Direct analytical calculation of the velocity
 with alternate and equi-spaced gas and dust particles shows that, after two
 sweeps with infinite drag, the velocity difference between the dust and gas
@@ -26,17 +24,23 @@ The second part measures "two sweeps are satisfactory" for every drag scene
 at the paper's dt: the error of 1, 2, 4, 8 sweeps against the exact
 solution of the frozen SPH system, split into time-stepping and
 pair-splitting error (``frozen``).
+
+The declaration is ``workflow/studies/sweeps.yaml``: one drag step of a built case and the frozen
+drag systems are computations on cases, not runs, so their parameters are its ``config``; every case
+is loaded through the study (``study.load``), so a variation reaches each computation that does not
+fix the choice itself.  Under a pair-order variation, the sweeps in the case's own order (labelled
+gas_major: the order is not set) and the satisfactory scenes take the varied order (a random order
+with each of ``random_seeds``, as the random order's own sweeps); the other orders and the
+counterfactual (pairs nearest first) keep theirs.  Writes results/metrics/sweeps.json and the tables
+sweeps_infinite_drag and sweeps_satisfactory (its figure: ``dustysph.plots.sweeps``).
 """
 
 from __future__ import annotations
 
-import argparse
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 
-from .. import drag, paths
+from .. import drag
 from ..theory import drag as theory
 from . import base, frozen
 
@@ -64,15 +68,19 @@ def velocity_difference(v_g, v_d, middle: bool) -> float:
     return float(v_g[:, 0].mean() - v_d[:, 0].mean())
 
 
-def infinite_drag(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def infinite_drag(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
+    """One drag step at infinite drag of every coupling, pair order (``orders``: label -> order, null for
+    the case's own) and sweep count; a random order once per seed of ``random_seeds``."""
     rows = []
     for coupling in cfg["couplings"]:
-        for order in cfg["orders"]:
-            seeds = cfg["random_seeds"] if order == "random" else [0]
+        for order, value in cfg["orders"].items():
+            over = {**cfg["set"], "kernel.h_factor": coupling["h_factor"]}
+            if value is not None:
+                over["drag.order"] = value
+            seeds = cfg["random_seeds"] if study.load(cfg["case"], over)["drag.order"] == "random" else [0]
             for seed in seeds:
                 for n in cfg["sweeps"]:
-                    case = frozen.load(cfg["case"], {**cfg["set"], "kernel.h_factor": coupling["h_factor"],
-                                                     "drag.order": order, "drag.sweeps": n, "drag.seed": seed})
+                    case = study.load(cfg["case"], {**over, "drag.sweeps": n, "drag.seed": seed})
                     setup = case.scene.build(case)
                     g, d = setup.state.gas, setup.state.dust
                     v_g, v_d = setup.model.implicit_drag(g, d, g.v, d.v, setup.dt, step=0)
@@ -85,7 +93,7 @@ def infinite_drag(cfg: dict) -> tuple[dict, pd.DataFrame]:
                         row[f"factor_{'middle' if middle else 'all'}"] = dv / dv0
                     rows.append(row)
     frame = pd.DataFrame(rows)
-    case = frozen.load(cfg["case"], cfg["set"])
+    case = study.load(cfg["case"], cfg["set"])
     st = case.scene.build(case).state
     f1 = nearest_neighbour_factor(st.gas.m[0], st.dust.m[0])
     m = {"nn_theory_factor_one_sweep": f1, "nn_theory_reduction_two_sweeps": 1.0 / f1**2,
@@ -120,11 +128,11 @@ def _reduction(residual: float) -> float | None:
     return float(1.0 / residual) if residual > 0 else None
 
 
-def satisfactory(cfg: dict) -> tuple[dict, pd.DataFrame]:
+def satisfactory(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
     """Errors of n sweeps at the paper's dt, every drag scene, against the frozen exact solution."""
     rows, reference_errors = [], []
     for scene in cfg["satisfactory_scenes"]:
-        case = frozen.load(scene["case"], scene["set"])
+        case = study.load(scene["case"], scene["set"])
         setup = case.scene.build(case)
         system = frozen.freeze(setup, case["drag.order"], case["drag.seed"])
         scale = frozen.velocity_scale(system)
@@ -174,17 +182,14 @@ def satisfactory(cfg: dict) -> tuple[dict, pd.DataFrame]:
     return m, frame
 
 
-# Robustness of the sweep claims (report/claims/performance.yaml): the pair orders the paper leaves open,
-# written as "sweeps.<key>@order_<order>" beside the gas-major values they vary.
-ROBUST_ORDERS = ("dust_major", "distance", "random")
 COUNTERFACTUAL_ORDER = "distance"  # "two sweeps are satisfactory" with the pairs taken nearest first
 
 
-def satisfactory_error_max(cfg: dict, order: str) -> float:
+def satisfactory_error_max(study, cfg: dict, order: str) -> float:
     """Largest error over every step and scene of the two-stage scheme with two sweeps, pair order ``order``."""
     worst = 0.0
     for scene in cfg["satisfactory_scenes"]:
-        case = frozen.load(scene["case"], {**scene["set"], "drag.order": order})
+        case = study.load(scene["case"], {**scene["set"], "drag.order": order})
         setup = case.scene.build(case)
         system = frozen.freeze(setup, order, case["drag.seed"])
         scale = frozen.velocity_scale(system)
@@ -199,40 +204,36 @@ def satisfactory_error_max(cfg: dict, order: str) -> float:
     return worst
 
 
-def robustness(cfg: dict, m: dict) -> dict:
-    """The claims' sweep metrics under each pair order, and the counterfactual (pairs nearest first)."""
-    r = {}
-    errors = {o: satisfactory_error_max(cfg, o) for o in ROBUST_ORDERS}
-    r["two_stage_two_sweeps_error_max_over_scenes_cf"] = errors[COUNTERFACTUAL_ORDER]
-    for o in ROBUST_ORDERS:
-        v = f"order_{o}"
-        r[f"sweeps.two_stage_two_sweeps_error_max_over_scenes@{v}"] = errors[o]
-        r[f"sweeps.two_stage_two_sweeps_error_max_over_scenes_cf@{v}"] = errors[COUNTERFACTUAL_ORDER]
-        r[f"sweeps.exact_reference_error@{v}"] = m["exact_reference_error"]
-        for coupling in ("nearest", "real"):
-            key = f"{coupling}_gas_major_sweeps2_reduction"
-            r[f"sweeps.{key}@{v}"] = m[f"{coupling}_{o}_sweeps2_reduction"]
-        r[f"sweeps.nn_theory_reduction_two_sweeps@{v}"] = m["nn_theory_reduction_two_sweeps"]
-        r[f"sweeps.real_distance_sweeps2_reduction@{v}"] = m["real_distance_sweeps2_reduction"]  # the cf's own order
-    r["variation_labels"] = {f"order_{o}": f"order={o.replace('_', '-')}" for o in ROBUST_ORDERS}
-    return r
+def measure(study) -> dict:
+    """The sweep metrics: infinite drag in every order, two sweeps in every drag scene, and the
+    counterfactual; the tables sweeps_infinite_drag and sweeps_satisfactory."""
+    cfg = study.config
+    m1, inf = infinite_drag(study, cfg)
+    m2, sat = satisfactory(study, cfg)
+    study.table("sweeps_infinite_drag", inf)
+    study.table("sweeps_satisfactory", sat)
+    m = {**m1, **m2}
+    m["two_stage_two_sweeps_error_max_over_scenes_cf"] = satisfactory_error_max(study, cfg, COUNTERFACTUAL_ORDER)
+    for key, value in list(m.items()):
+        if value is None and key.endswith(("_reduction", "_reduction_min", "_reduction_max")):
+            m[key + base.UNMEASURED] = "the sweeps converged exactly (residual 0): no finite reduction factor"
+    return m
 
 
-def declared_metrics(config: dict) -> dict[str, set[str]]:
-    """The names this module writes (results/metrics/sweeps.json) for the workflow config."""
-    cfg = config["performance"]["sweeps"]
+def metric_names(decl: dict) -> set[str]:
+    """The names this module writes (results/metrics/sweeps.json), for the declaration's config."""
+    cfg = decl["config"]
     couplings = [c["name"] for c in cfg["couplings"]]
     names = {"nn_theory_factor_one_sweep", "nn_theory_reduction_two_sweeps", "paper_reduction_two_sweeps",
-             "satisfactory_threshold", "exact_reference_error", "variation_labels",
-             "two_stage_two_sweeps_error_max_over_scenes_cf"}
-    names |= base.declare("{c}_{o}_sweeps{n}_{f}", c=couplings, o=cfg["orders"], n=cfg["sweeps"],
+             "satisfactory_threshold", "exact_reference_error", "two_stage_two_sweeps_error_max_over_scenes_cf"}
+    names |= base.declare("{c}_{o}_sweeps{n}_{f}", c=couplings, o=list(cfg["orders"]), n=cfg["sweeps"],
                           f=("residual", "residual_all", "reduction", "overshoots"))
     if "random" in cfg["orders"]:
         names |= base.declare("{c}_random_sweeps{n}_{f}", c=couplings, n=cfg["sweeps"],
                               f=("reduction_min", "reduction_max"))
     names |= base.declare("{c}_pairs_per_particle", "{c}_two_sweeps_reduction_min_over_orders",
                           "{c}_two_sweeps_worst_order", c=couplings)
-    names |= base.declare("{c}_{o}_two_sweeps_at_least_tenfold", c=couplings, o=cfg["orders"])
+    names |= base.declare("{c}_{o}_two_sweeps_at_least_tenfold", c=couplings, o=list(cfg["orders"]))
     scenes = [s["name"] for s in cfg["satisfactory_scenes"]]
     names |= base.declare("{s}_{k}_error_sweeps{n}", s=scenes, k=SCHEMES, n=SATISFACTORY_SWEEPS)
     names |= base.declare("{s}_{k}_{f}", s=scenes, k=SCHEMES,
@@ -241,41 +242,4 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
     names |= base.declare("{k}_{f}", k=SCHEMES, f=("two_sweeps_error_max_over_scenes", "two_sweeps_worst_scene",
                                                    "two_sweeps_error_final_max_over_scenes",
                                                    "two_sweeps_scenes_satisfactory", "scenes"))
-    for o in ROBUST_ORDERS:
-        v = f"order_{o}"
-        names |= {f"sweeps.{k}@{v}" for k in ("two_stage_two_sweeps_error_max_over_scenes",
-                                               "two_stage_two_sweeps_error_max_over_scenes_cf", "exact_reference_error",
-                                               "nearest_gas_major_sweeps2_reduction", "real_gas_major_sweeps2_reduction",
-                                               "nn_theory_reduction_two_sweeps",
-                                               "real_distance_sweeps2_reduction")}
-    return {"sweeps": names}
-
-
-def run_study(cfg: dict, out: Path) -> dict:
-    m1, inf = infinite_drag(cfg)
-    m2, sat = satisfactory(cfg)
-    base.write_csv(paths.table_file("sweeps_infinite_drag", out), inf)
-    base.write_csv(paths.table_file("sweeps_satisfactory", out), sat)
-    m = {**m1, **m2}
-    m.update(robustness(cfg, m))
-    for key, value in list(m.items()):
-        if value is None and key.endswith(("_reduction", "_reduction_min", "_reduction_max")):
-            m[key + base.UNMEASURED] = "the sweeps converged exactly (residual 0): no finite reduction factor"
-        elif value is None and "@" in key:
-            m[key + base.UNMEASURED] = "the sweeps converged exactly (residual 0): no finite reduction factor"
-    base.write_metrics(out, "sweeps", m, declared_metrics({"performance": {"sweeps": cfg}})["sweeps"])
-    return m
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.sweeps")
-    p.add_argument("what", choices=["run"])
-    p.add_argument("--config", required=True, help="JSON {'performance': {'sweeps': ...}} or a YAML file holding it")
-    p.add_argument("--out", default="results")
-    a = p.parse_args(argv)
-    cfg = base.load_config(a.config)["performance"]["sweeps"]
-    return base.study_main("sweeps", Path(a.out), lambda: run_study(cfg, Path(a.out)))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    return names

@@ -1,47 +1,36 @@
 """Work-precision: the error of each drag scheme against the time it costs.
 
-    python -m dustysph.studies.work_precision drag --config workflow/config/performance.yaml --out results
-    python -m dustysph.studies.work_precision wave --config workflow/config/performance.yaml --out results
+The declaration is ``workflow/studies/work_precision.yaml`` (its parameters under ``config:``); the
+dusty wave's chart is ``work_precision_wave`` (``studies.work_precision_wave``).  For each scene
+(Table I's single dust particle, two streams at K = 10 and 1000) the drag system is frozen at the
+initial positions (``frozen``), so the exact solution exp(-A t) v0 is known; each scheme --
+explicit Euler, backward Euler and the two-stage scheme with 1, 2, 4, 8 sweeps in gas-major order,
+both pairwise schemes with 1, 2, 4 sweeps in the colour-group order, and the coupled ``exact_be`` --
+is stepped to t_end with the library's own whole drag step (``Model.implicit_drag``: pair search,
+order, coefficients, sweeps) over a ladder of dt.  Per run: the error (max over particles and steps,
+in units of the initial velocity spread), its split into time-stepping error (the coupled scheme
+with the same substeps against the exact solution) and pair-splitting error (the sweeps against the
+coupled scheme), the CPU time of the whole drag steps (single core, median step x steps) and the
+pair updates.  Then the cheapest run that reaches each error tolerance, and the convergence orders.
 
-``drag``: for each scene (Table I's single dust particle, two streams at
-K = 10 and 1000) the drag system is frozen at the initial positions
-(``frozen``), so the exact solution exp(-A t) v0 is known; each scheme --
-explicit Euler, backward Euler and the two-stage scheme with 1, 2, 4, 8
-sweeps in gas-major order, both pairwise schemes with 1, 2, 4 sweeps in the
-colour-group order, and the coupled ``exact_be`` -- is stepped to t_end with
-the library's own whole drag step (``Model.implicit_drag``: pair search,
-order, coefficients, sweeps) over a ladder of dt.  Per run: the error (max
-over particles and steps, in units of the initial velocity spread), its
-split into time-stepping error (the coupled scheme with the same substeps
-against the exact solution) and pair-splitting error (the sweeps against the
-coupled scheme), the CPU time of the whole drag steps (single core, median
-step x steps) and the pair updates.  Then the cheapest run that
-reaches each error tolerance, and the convergence orders.
+Beyond the paper (issue 14), the remedies are on the same charts: the symmetric order and the exact
+pair update on the frozen drag scenes.
 
-``wave``: the dusty wave with every term on (predictor-corrector, section 6),
-against the exact linear solution; its error includes the SPH
-discretisation error, which no dt removes.
-
-Beyond the paper (issue 14), the remedies are on the same charts: the
-symmetric order and the exact pair update on the frozen drag scenes, and on the
-wave the Strang stepper and the midpoint reconstruction (methods with their
-overrides in the configuration; a method with the reconstruction is measured
-against itself at the fine dt, since it changes the SPH equations).
-
-CPU times are of this machine; everything else is deterministic.
+Every scene's case is loaded through the study (``study.load``), so a variation would reach it.
+Writes results/metrics/work_precision.json and the tables work_precision, work_precision_cheapest
+and work_precision_orders (its figures: ``dustysph.plots.work_precision``).  CPU times are of this
+machine; everything else is deterministic.
 """
 
 from __future__ import annotations
 
-import argparse
 import time
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .. import drag, paths
+from .. import drag
 from ..pairs import order_pairs
 from . import base, frozen
 
@@ -136,8 +125,9 @@ def pair_updates(scheme: str, sweeps: int, n_pairs: int, steps: int) -> int:
     return int(steps * sweeps * n_pairs)
 
 
-def run_scene(scene: dict, cfg: dict) -> pd.DataFrame:
-    case = frozen.load(scene["case"], scene.get("set"))
+def run_scene(study, scene: dict, cfg: dict) -> pd.DataFrame:
+    """Every method over the dt ladder on one frozen scene (its case loaded through ``study``)."""
+    case = study.load(scene["case"], scene.get("set"))
     setup = case.scene.build(case)
     system = frozen.freeze(setup, case["drag.order"], case["drag.seed"])
     scale = frozen.velocity_scale(system)
@@ -225,8 +215,11 @@ def summarise(frame: pd.DataFrame, cfg: dict) -> tuple[dict, pd.DataFrame, pd.Da
     return m, pd.DataFrame(cheap_rows), pd.DataFrame(order_rows)
 
 
-def drag_study(cfg: dict, out: Path) -> dict:
-    frame = pd.concat([run_scene(s, cfg) for s in cfg["scenes"]], ignore_index=True)
+def measure(study) -> dict:
+    """The work-precision metrics of every frozen scene; the tables work_precision, its cheapest runs
+    and its orders."""
+    cfg = study.config
+    frame = pd.concat([run_scene(study, s, cfg) for s in cfg["scenes"]], ignore_index=True)
     m, cheap, orders = summarise(frame, cfg)
     ok = frame[~frame["diverged"]]
     m["n_runs"] = int(len(frame))
@@ -235,11 +228,10 @@ def drag_study(cfg: dict, out: Path) -> dict:
     # checks of the split itself: explicit has no pairwise splitting, exact_be is the coupled BE
     m["max_split_error_explicit"] = float(ok.loc[ok["scheme"] == "explicit", "error_split"].max())
     m["max_split_error_exact_be"] = float(ok.loc[ok["scheme"] == "exact_be", "error_split"].max())
-    base.write_csv(paths.table_file("work_precision", out), frame)
-    base.write_csv(paths.table_file("work_precision_cheapest", out), cheap)
-    base.write_csv(paths.table_file("work_precision_orders", out), orders)
+    study.table("work_precision", frame)
+    study.table("work_precision_cheapest", cheap)
+    study.table("work_precision_orders", orders)
     _reasons(m)
-    base.write_metrics(out, "work_precision", m, declared_metrics({"performance": {"work_precision": cfg}})["work_precision"])
     return m
 
 
@@ -261,9 +253,9 @@ def _slug(label: str) -> str:
     return label.replace(" ", "_").replace("-", "_")
 
 
-def declared_metrics(config: dict) -> dict[str, set[str]]:
-    """The names this module writes, per metrics file, for the workflow config."""
-    cfg = config["performance"]["work_precision"]
+def metric_names(decl: dict) -> set[str]:
+    """The names this module writes, for the declaration's config (its scenes and tolerances)."""
+    cfg = decl["config"]
     scenes = [s["name"] for s in cfg["scenes"]]
     tags = [tag(t) for t in cfg["tolerances"]]
     slugs = [_slug(label) for label, *_ in methods()]
@@ -271,123 +263,4 @@ def declared_metrics(config: dict) -> dict[str, set[str]]:
                          f=("method", "dt", "pair_updates", "seconds"))
     names |= base.declare("{s}_{m}_order_{k}", s=scenes, m=slugs, k=("total", "time", "split"))
     names |= base.declare("{s}_{m}_error_{k}paper_dt", s=scenes, m=slugs, k=("", "time_", "split_"))
-    names |= {"n_runs", "n_diverged", "seconds_total", "max_split_error_explicit", "max_split_error_exact_be"}
-    w = cfg["wave"]
-    wave_slugs = [_slug(wave_method(entry)[0]) for entry in w["methods"]]
-    wave = base.declare("cheapest_dt_{t}_method", "cheapest_dt_{t}_courant", t=tags)
-    wave |= base.declare("{m}_order_dt", "{m}_diverged_at_courant", "{m}_error_linear_theory_min", m=wave_slugs)
-    return {"work_precision": names,
-            "work_precision_wave": wave | {"scene", "n_runs", "K", "error_floor_linear_theory"}}
-
-
-# ------------------------------------------------------------------ the wave
-
-def _wave_run(w: dict, steps: int, scheme: str, sweeps: int, extra: dict | None = None):
-    dt = w["set"]["time.t_end"] / steps
-    case = frozen.load(w["case"], {**w["set"], "time.dt": dt, "drag.scheme": scheme, "drag.sweeps": sweeps,
-                                   **(extra or {})})
-    setup = case.scene.build(case)
-    setup, result = base.simulate(case, setup, progress=False)
-    return case, setup, result
-
-
-# How the remedies' overrides (issue 14) name a method of the wave chart: "two-stage x2 strang symmetric".
-REMEDY_WORDS = {("integrator", "strang"): "strang", ("drag.order", "symmetric"): "symmetric",
-                ("drag.reconstruction", "limited"): "reconstruction"}
-
-
-def wave_method(entry) -> tuple[str, str, int, dict]:
-    """(label, scheme, sweeps, extra overrides) of a wave method [scheme, sweeps] or [scheme, sweeps, {overrides}]."""
-    scheme, sweeps, extra = entry[0], int(entry[1]), dict(entry[2]) if len(entry) > 2 else {}
-    label = f"{'BE' if scheme == 'backward_euler' else scheme.replace('_', '-')} x{sweeps}"
-    unknown = [k for k in extra.items() if k not in REMEDY_WORDS]
-    if unknown:
-        raise ValueError(f"work_precision: the wave method {entry!r} sets {unknown[0]}, which names no remedy")
-    words = [word for key, word in REMEDY_WORDS.items() if key in extra.items()]  # in REMEDY_WORDS's order
-    return " ".join([label, *words]), scheme, sweeps, extra
-
-
-def wave_study(cfg: dict, out: Path) -> dict:
-    """The dusty wave over a ladder of dt, every term on, against two references.
-
-    ``error``: against the exact linear solution of the continuum model (the
-    SPH discretisation error included: a floor no dt removes); ``error_dt``:
-    against the same particles stepped with the exact frozen drag at a finer
-    dt (``reference_steps``), i.e. the time-stepping and drag-splitting error
-    alone; for the remedies (methods with overrides) against the same method at
-    that dt (column ``reference``).  Both in units of the wave's velocity
-    amplitudes, at t_end.
-    """
-    w = cfg["wave"]
-    _, _, ref = _wave_run(w, w["reference_steps"], "exact", 1)
-    # A remedy's reference is the same method at the fine dt: the reconstruction changes the SPH equations,
-    # and the Strang coupling converges at second order to a limit the section-6 step reaches only at first.
-    references = {}
-    for entry in w["methods"]:
-        label, scheme, sweeps, extra = wave_method(entry)
-        if extra:
-            references[label] = _wave_run(w, w["reference_steps"], scheme, sweeps, extra)[2].frames[-1][2]
-    rows = []
-    for steps in w["steps"]:
-        for entry in w["methods"]:
-            label, scheme, sweeps, extra = wave_method(entry)
-            ref_state = references.get(label, ref.frames[-1][2])
-            case, setup, result = _wave_run(w, steps, scheme, sweeps, extra)
-            diverged = result.diverged
-            fom = {} if diverged else case.scene.metrics(case, setup, result.frames)
-            err = max(fom["max_error_v_gas"], fom["max_error_v_dust"]) if fom else float("inf")
-            y0 = np.abs(case.scene.initial_amplitudes(case))
-            if diverged:
-                err_dt = float("inf")
-            else:
-                s = result.frames[-1][2]
-                err_dt = max(np.abs(s.gas.v - ref_state.gas.v).max() / y0[2],
-                             np.abs(s.dust.v - ref_state.dust.v).max() / y0[3])
-            rows.append({"scene": w["name"], "method": label, "scheme": scheme, "sweeps": sweeps,
-                         "reference": "the same method" if label in references else "exact drag",
-                         "dt": setup.dt, "courant": setup.dt * case["gas.c"] / setup.model.h, "steps": setup.steps,
-                         "dt_K": setup.dt * case["drag.K"],
-                         "pair_updates": result.counters.get("pair_updates", 0),
-                         "seconds": result.wall_time if not diverged else float("nan"),
-                         "error": err, "error_dt": float(err_dt),
-                         "phase_speed_rel_error": fom.get("phase_speed_rel_error", float("nan")),
-                         # a run the runner let through but whose error exceeds the wave itself has failed too
-                         "diverged": bool(diverged or not err_dt <= 1.0)})
-    frame = pd.DataFrame(rows)
-    m = {"scene": w["label"], "n_runs": int(len(frame)), "K": float(w["set"]["drag.K"])}
-    for tol in cfg["tolerances"]:
-        row = cheapest(frame.assign(error=frame["error_dt"]), tol, "pair_updates")
-        m[f"cheapest_dt_{tag(tol)}_method"] = row["method"] if row else "none"
-        m[f"cheapest_dt_{tag(tol)}_courant"] = row["courant"] if row else None
-    m["error_floor_linear_theory"] = float(frame.loc[~frame["diverged"], "error"].min())
-    for label, g in frame.groupby("method", sort=False):
-        slug = _slug(label)
-        m[f"{slug}_order_dt"] = fitted_order(g["dt"].to_numpy(), g["error_dt"].to_numpy())
-        ok = g.loc[~g["diverged"], "error"]  # the whole error, SPH discretisation included (its floor)
-        m[f"{slug}_error_linear_theory_min"] = float(ok.min()) if len(ok) else float("nan")
-        m[f"{slug}_diverged_at_courant"] = [float(c) for c in g.loc[g["diverged"], "courant"]]
-    base.write_csv(paths.table_file("work_precision_wave", out), frame)
-    for key, value in list(m.items()):
-        if value is None and key.startswith("cheapest_"):
-            base.unmeasured(m, key, "no run of the dt ladder reaches this error")
-        elif isinstance(value, float) and not np.isfinite(value):
-            base.unmeasured(m, key, "fewer than two stable runs: no order fitted")
-    base.write_metrics(out, "work_precision_wave", m,
-                       declared_metrics({"performance": {"work_precision": cfg}})["work_precision_wave"])
-    return m
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dustysph.studies.work_precision")
-    p.add_argument("what", choices=["drag", "wave"])
-    p.add_argument("--config", required=True,
-                   help="JSON {'performance': {'work_precision': ...}} or a YAML file holding it")
-    p.add_argument("--out", default="results")
-    a = p.parse_args(argv)
-    cfg = base.load_config(a.config)["performance"]["work_precision"]
-    study = drag_study if a.what == "drag" else wave_study
-    return base.study_main(f"work_precision_{a.what}", Path(a.out), lambda: study(cfg, Path(a.out)))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    return names | {"n_runs", "n_diverged", "seconds_total", "max_split_error_explicit", "max_split_error_exact_be"}

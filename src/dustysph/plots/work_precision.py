@@ -1,0 +1,90 @@
+"""The work-precision charts: error against CPU time and against pair updates, one per frozen scene, and
+the error's split into time-stepping and pair-splitting error (from the table work_precision)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import style
+
+STYLE = {"explicit": ("k", "o"), "BE": ("C3", "s"), "two-stage": ("C0", "^"), "exact_be": ("C2", "D"),
+         "exact": ("C2", "D"), "exponential": ("C4", "v")}
+DASH = {1: ":", 2: "-", 4: "--", 8: "-."}
+# the remedies beyond the paper (issue 14) in a label's words: their own colours (the Strang stepper,
+# the reconstruction, both), marker "*" with the reconstruction
+REMEDY_COLOURS = {"strang": "C5", "reconstruction": "C1", "strang reconstruction": "C6"}
+PREFIX = "work_precision_"
+
+
+def method_style(method: str):
+    """(colour, marker, line style, marker face) of a method label "family xN[ words]"; words are an
+    order (colour, symmetric: open markers) and the remedies (strang, reconstruction)."""
+    family, _, n = method.partition(" x")
+    n, _, words = n.partition(" ")
+    words = words.split()
+    colour, marker = STYLE.get(family, ("C7", "."))
+    remedy = " ".join(w for w in ("strang", "reconstruction") if w in words)
+    if remedy:
+        colour = REMEDY_COLOURS[remedy]
+        marker = "*" if "reconstruction" in words else marker
+    face = "none" if ("colour" in words or "symmetric" in words) else colour  # other orders: open markers
+    return colour, marker, DASH.get(int(n) if n.isdigit() else 1, "-"), face
+
+
+def work_precision_axes(axes, frame, err_col, x_cols, x_labels):
+    """Every method's error against each of ``x_cols``, one panel each, with the tolerances' lines."""
+    for method, g in frame.groupby("method", sort=False):
+        g = g[~g["diverged"] & np.isfinite(g[err_col]) & (g[err_col] > 0)]
+        if g.empty:
+            continue
+        colour, marker, dash, face = method_style(method)
+        for ax, x in zip(axes, x_cols):
+            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, mfc=face, ms=3.5, lw=1.1, label=method)
+    for ax, lab in zip(axes, x_labels):
+        ax.set_xlabel(lab)
+        for tol in (1e-2, 1e-4):
+            ax.axhline(tol, color="0.6", lw=0.7, ls=":")
+
+
+def scene_chart(frame, scene: str):
+    plt = style.mpl()
+    f = frame[frame["scene"] == scene]
+    if f.empty:
+        raise ValueError(f"work_precision: no scene '{scene}' in the table")
+    fig, axes = plt.subplots(1, 2, figsize=(style.TEXT_WIDTH, 3.3), sharey=True)
+    work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
+                        ["whole drag steps to t_end, one core [s]", "pair updates to t_end"])
+    axes[0].set_ylabel("max error / initial velocity spread")
+    n_div = int(f["diverged"].sum())
+    axes[0].set_title(f"{scene}: error against time" + (f" ({n_div} diverged runs not shown)" if n_div else ""))
+    axes[1].set_title("against pair updates (open: colour or symmetric order)", loc="right")
+    style.figure_legend(fig, axes[1], ncol=5)  # not over the data
+    return fig
+
+
+def split_chart(frame):
+    """Time-stepping against pair-splitting error of BE and two-stage with two sweeps, every scene."""
+    plt = style.mpl()
+    scenes = list(dict.fromkeys(frame["scene"]))
+    fig, axes = plt.subplots(1, len(scenes), figsize=(style.TEXT_WIDTH, 3.3), sharey=True)
+    for ax, scene in zip(np.atleast_1d(axes), scenes):
+        f = frame[(frame["scene"] == scene) & frame["method"].isin(["BE x2", "two-stage x2"])]
+        for method, g in f.groupby("method", sort=False):
+            colour, marker, _, _ = method_style(method)
+            ax.loglog(g["dt"], g["error_time"], "-", color=colour, marker=marker, ms=3.5, label=f"{method}: time-stepping")
+            ax.loglog(g["dt"], g["error_split"], "--", color=colour, marker=marker, ms=3.5, mfc="none",
+                      label=f"{method}: pair splitting")
+        dt = np.array([f["dt"].min(), f["dt"].max()])
+        ax.loglog(dt, 0.3 * f["error_split"].max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")
+        ax.set_title(scene)
+        ax.set_xlabel("dt")
+    np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
+    style.figure_legend(fig, np.atleast_1d(axes)[0], ncol=3)
+    return fig
+
+
+def figure(name: str, inputs: style.Inputs):
+    frame = inputs.table("work_precision")
+    if name == f"{PREFIX}split":
+        return split_chart(frame)
+    return scene_chart(frame, name[len(PREFIX):])
