@@ -35,7 +35,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
 # Not the solver: the studies (each study rule lists its own module), the verdict and report
-# machinery, the schema documentation, the benchmark (rule perf_scaling lists bench.py) and the
+# machinery, the schema documentation, the benchmark (the performance study's code lists bench.py) and the
 # Snakefile's helpers.
 NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py", "paths.py")
 DIGESTS = "digests"  # results/digests/<study>.json
@@ -156,20 +156,18 @@ def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
 
-# The steps of the workflow that are not yet declared studies (their sidecar names).
-LEGACY_STEPS = ("work_precision_drag", "work_precision_wave", "stability_drag", "stability_courant", "sweeps", "performance_scaling",
-                "economy", "performance_figures_all")
 
 
-def expected_steps(config: dict | None = None) -> list[str]:
+def expected_steps(config: dict | None = None, figures: bool = True) -> list[str]:
     """The sidecar names the workflow's steps write: for every declared study (``workflow/studies``)
-    ``study_<name>``, ``figures_<name>`` when it has figures, and its robustness steps."""
+    ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (and ``figures``:
+    the claims rest on the measurements alone)."""
     from .studies import declaration
 
-    steps = list(LEGACY_STEPS)
+    steps = []
     for name, decl in declaration.declarations(config=config).items():
         steps.append(f"study_{name}")
-        if decl["figures"]:
+        if decl["figures"] and figures:
             steps.append(f"figures_{name}")
         if "robustness" in decl:
             variations = list(decl["robustness"]["variations"])
@@ -236,18 +234,19 @@ def main(argv: list[str] | None = None) -> int:
     sub = p.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="check every digest under a results directory")
     v.add_argument("results", type=Path)
+    v.add_argument("--measurements", action="store_true",
+                   help="only the measurement steps (what the claims rest on), not the figures")
     sub.add_parser("sources", help="list the solver source files")
     a = p.parse_args(argv)
     if a.command == "sources":
         print("\n".join(str(s) for s in solver_sources()))
         return 0
     try:
-        found = verify(a.results)
+        found = verify(a.results, steps=expected_steps(figures=False) if a.measurements else None)
     except ChainError as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2
-    print(f"chain verified: {len(found['runs'])} runs, {len(found['studies'])} studies, "
-          f"solver source sha256:{source_digest()[:12]}")
+    print(f"chain verified: {len(found['studies'])} steps, {len(found['runs'])} run folders read")
     return 0
 
 

@@ -25,7 +25,8 @@ def _imported_files(path: Path) -> frozenset[Path]:
     import ast
 
     package_root = paths.ROOT / "src"
-    here = path.resolve().relative_to(package_root).with_suffix("").parts  # ("dustysph", "studies", "x")
+    inside = path.resolve().is_relative_to(package_root)  # report/build.py is not: no relative imports there
+    here = path.resolve().relative_to(package_root).with_suffix("").parts if inside else ()
     found = set()
 
     def add(dotted: tuple[str, ...]) -> None:

@@ -1,16 +1,11 @@
-# Shared pieces: the solver source every rule that runs the solver depends on, the report inputs.
+# Shared pieces: the report's inputs, which every study's rules append to.
 # (The studies make their runs in process, dustysph.studies.engine: no rule runs `dustysph run`.)
-import os
 
 from dustysph import paths
-from dustysph.chain import solver_sources
 
 include: "report_marks.smk"
 
-# Every rule that runs the solver lists its source (the package's .py files except the studies,
-# the verdict machinery and the docs; dustysph.chain.solver_sources), so editing drag.py,
-# kernel.py, integrators.py, ... replans the runs, the studies, the claims and the report.
-SOLVER = sorted(os.path.relpath(p) for p in solver_sources())
-
-# Every topic appends the metrics, figures and tables its report section reads.
+# Every metrics file the claims read, and everything the report shows (metrics, tables, figures,
+# the declarations whose sections it prints).
+METRICS = []
 REPORT_INPUTS = []

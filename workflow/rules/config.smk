@@ -1,4 +1,4 @@
-# The configuration: workflow/config/*.yaml (loaded by the Snakefile) merged with any --config or
+# The configuration: config/config.yaml (loaded by the Snakefile) merged with any --config or
 # --configfile, checked here when the Snakefile is parsed, so a bad value fails `snakemake -n`
 # with one line and no job starts: first the schema (snakemake.utils.validate), then every case
 # the variants run (dustysph.config.load_case, the same validation as `dustysph run`).

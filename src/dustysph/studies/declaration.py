@@ -21,6 +21,9 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
 ``cases``
     case files the measurement reads besides the runs' (their scenes are part of the study's code);
+``files``
+    other files it reads that are neither cases nor results (the claims an economy check takes its
+    tolerance from): inputs of its rules, so that an edit to one replans it;
 ``inputs``
     the studies whose metrics it reads (a study derived from others);
 ``paper``
@@ -31,6 +34,11 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
 ``metrics``, ``table``, ``figures``
     for the scene study: the scene's figures of merit to keep per run, the columns of its table, and its
     figures (runs and series); ``tables`` and ``figures`` name what another module writes;
+``resources``
+    what its jobs ask for: ``mem_mb``, ``runtime``; ``exclusive`` for a study whose timings are
+    published (it runs alone, with every core); ``threads_env``, the environment its measure and vary
+    steps run in (``{OMP_NUM_THREADS: 1}``; ``threads`` for the job's thread count), for a study whose
+    timings depend on the threads the libraries start;
 ``robustness``
     the variations its measurement is rerun under (``dustysph.studies.variations``);
 ``report``
@@ -116,6 +124,7 @@ SCHEMA = {
         "plots": _MODULE,
         "case": {"type": "string"},
         "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+        "files": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
         "paper": {"type": "array", "items": {"enum": ["drag", "waves", "sedimentation"]}, "uniqueItems": True,
                   "description": "the paper's reported numbers it reads (src/dustysph/data/paper_<topic>.yaml)"},
@@ -139,7 +148,13 @@ SCHEMA = {
         "resources": {"type": "object", "additionalProperties": False,
                       "properties": {"mem_mb": {"type": "integer", "minimum": 1},
                                      "runtime": {"type": "integer", "minimum": 1},
-                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"}}},
+                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"},
+                                     "threads_env": {
+                                         "type": "object", "propertyNames": {"pattern": "^[A-Z][A-Z0-9_]*$"},
+                                         "additionalProperties": {"oneOf": [{"type": "integer", "minimum": 1},
+                                                                            {"const": "threads"}]},
+                                         "description": "environment of its measure and vary steps: a thread "
+                                                        "count, or 'threads' (the job's)"}}},
         "report": {"type": "array", "items": {"type": "object", "required": ["id", "title"]}},
         "robustness": ROBUSTNESS_SCHEMA,
     },
@@ -306,6 +321,7 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
     decl.setdefault("paper", [])
+    decl.setdefault("files", [])
     decl["figures"] = figures
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
         ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
