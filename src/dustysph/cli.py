@@ -3,6 +3,7 @@
     dustysph run CASE.yaml --out DIR [--set KEY=VALUE ...] [--max-particles N] [--max-steps N]
                  [--max-rows N] [--max-seconds N] [--no-progress]
     dustysph check CASE.yaml [--set KEY=VALUE ...] [--max-...]
+    dustysph glass CASE.yaml --out FILE.glass [--set KEY=VALUE ...]
     dustysph schema [--markdown]
     dustysph --version
 
@@ -136,6 +137,36 @@ def _cmd_check(args) -> int:
     return 0
 
 
+def _cmd_glass(args) -> int:
+    """Relax the glass a case asks for (layout.kind glass) and write it to --out (``glass.write_glass``)."""
+    from pathlib import Path
+
+    from . import glass
+
+    out = Path(args.out)
+    if out.suffix != ".glass":
+        raise CaseError("--out", f"a glass file's name ends in .glass, got {out}")
+    if not out.parent.is_dir():
+        raise CaseError("--out", f"no such directory: {out.parent}")
+    case = load_case(args.case, [*(args.set or []), "layout.glass_file="])  # made here, not read
+    if case["layout.kind"] != "glass":
+        raise CaseError("layout.kind", "dustysph glass makes the glass of a case with layout.kind glass "
+                                       "(add --set layout.kind=glass --set layout.interleave=coincident)")
+    try:
+        g = glass.relax(case["gas.n"], case["kernel.h_factor"], case["layout.seed"], case["domain.dim"])
+    except (ValueError, RuntimeError) as exc:
+        raise CaseError("kernel.h_factor", str(exc)) from None
+    try:
+        glass.write_glass(out, g)
+    except OSError as exc:
+        raise CaseError("--out", f"cannot write {out}: {exc.strerror or exc}; nothing was kept") from None
+    m = g.meta
+    print(f"dustysph: glass of {m['n']}^{m['dim']} at h/dx = {m['h_over_dx']:g} (seed {m['seed']}): "
+          f"{m['iterations']} iterations, density uniform to {100 * m['density_rms']:.2g} % rms -> {out}",
+          file=sys.stderr)
+    return 0
+
+
 def _cmd_schema(args) -> int:
     from .docs import case_reference_markdown, full_schema_json
 
@@ -176,6 +207,14 @@ def build_parser() -> argparse.ArgumentParser:
                                      "running it")
     _add_case_arguments(c)
     c.set_defaults(func=_cmd_check)
+
+    g = sub.add_parser("glass", help="relax the glass of a case with layout.kind glass and write it "
+                                     "(to pass back as layout.glass_file)")
+    g.add_argument("case", help="case YAML file (its name must end in .yaml or .yml)")
+    g.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a case key by its dotted path, as for run (default: none)")
+    g.add_argument("--out", required=True, help="the glass file to write, FILE.glass (required)")
+    g.set_defaults(func=_cmd_glass)
 
     s = sub.add_parser("schema", help="print the case schema (JSON) or its reference (--markdown)")
     s.add_argument("--markdown", action="store_true",

@@ -433,6 +433,10 @@ def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) 
     if resolved["domain"]["dim"] not in dims:
         raise CaseError("domain.dim", f"the {name} scene runs in {', '.join(f'{d}D' for d in dims)}, "
                                       f"got {resolved['domain']['dim']}")
+    layouts = getattr(module, "LAYOUTS", ("lattice",))
+    if resolved["layout"]["kind"] not in layouts:
+        raise CaseError("layout.kind", f"the {name} scene builds {' or '.join(layouts)} layouts, "
+                                       f"got {resolved['layout']['kind']}")
     laws = getattr(module, "LAWS", ("constant",))
     if resolved["drag"]["law"] not in laws:
         raise CaseError("drag.law", f"the {name} scene's exact solution needs drag.law {' or '.join(laws)}, "
@@ -469,6 +473,7 @@ def _check_common(doc: dict) -> None:
             raise CaseError("domain.xmax", f"must be greater than domain.xmin{where}")
         if not math.isfinite(b - a):
             raise CaseError("domain.xmax", f"domain.xmax - domain.xmin must be a finite length{where}")
+    _check_layout(doc)
     t = doc["time"]
     if (t["dt"] is None) == (t["courant"] is None):
         raise CaseError("time.dt", "give exactly one of time.dt and time.courant")
@@ -487,6 +492,26 @@ def _check_common(doc: dict) -> None:
     if doc["integrator"] == "drag_only" and others:
         raise CaseError("integrator", f"drag_only integrates drag alone, but physics.{others[0]} is on")
     _check_drag(doc["drag"])
+
+
+def _check_layout(doc: dict) -> None:
+    """The layout options that go together: a glass is 2D or 3D, periodic, and takes no lattice offset or jitter."""
+    lay, dom = doc["layout"], doc["domain"]
+    if lay["kind"] != "glass":
+        if lay["glass_file"] is not None:
+            raise CaseError("layout.glass_file", "a glass file needs layout.kind glass")
+        return
+    if dom["dim"] < 2:
+        raise CaseError("layout.kind", "a glass needs domain.dim 2 or 3 (in 1D relaxed particles are a lattice)")
+    if not all(per_axis(dom["periodic"], dom["dim"])):
+        raise CaseError("layout.kind", "a glass needs a periodic domain on every axis")
+    if lay["offset"] is not None:
+        raise CaseError("layout.offset", "is a lattice offset: it does not apply to layout.kind glass")
+    if lay["jitter"] != 0.0:
+        raise CaseError("layout.jitter", "displaces lattice sites: it does not apply to layout.kind glass")
+    f = lay["glass_file"]
+    if f is not None and (not f.strip() or not f.endswith(".glass")):
+        raise CaseError("layout.glass_file", f"a glass file's name ends in .glass, got {_short(f)}")
 
 
 def _check_drag(d: dict) -> None:

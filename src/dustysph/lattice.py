@@ -15,6 +15,9 @@ every function here returns positions shaped [n, dim].
   every particle may be displaced by a random fraction of the spacing
   (``layout.jitter``, seeded by ``layout.seed``): uniform in
   [-jitter/2, jitter/2] dp along each axis, independently per particle.
+* Or the particles start on a glass (``layout.kind: glass``, :func:`glass_sites`): a relaxed
+  disordered set of n^dim particles per phase (``glass``), read from ``layout.glass_file`` or
+  relaxed when the case is built, scaled from the unit box to the (cubic, periodic) domain.
 """
 
 from __future__ import annotations
@@ -139,3 +142,38 @@ def jittered(x: np.ndarray, dp: float, fraction: float, rng: np.random.Generator
     if fraction == 0.0 or x.size == 0:
         return x
     return x + (rng.uniform(-0.5, 0.5, size=x.shape) * fraction) * dp
+
+
+def glass_of(doc: dict):
+    """The ``glass.Glass`` a resolved case document asks for (``layout.kind: glass``).
+
+    From ``layout.glass_file`` when given, checked against the case (domain.dim, gas.n,
+    kernel.h_factor, layout.seed: CaseError on layout.glass_file naming the first that
+    differs); else relaxed now (``glass.relax``).
+    """
+    from . import glass
+
+    want = {"dim": doc["domain"]["dim"], "n": doc["gas"]["n"], "h_over_dx": float(doc["kernel"]["h_factor"]),
+            "seed": doc["layout"]["seed"]}
+    keys = {"dim": "domain.dim", "n": "gas.n", "h_over_dx": "kernel.h_factor", "seed": "layout.seed"}
+    path = doc["layout"]["glass_file"]
+    if path is None:
+        try:
+            return glass.relax(want["n"], want["h_over_dx"], want["seed"], want["dim"])
+        except (ValueError, RuntimeError) as exc:
+            raise CaseError("layout.kind", f"no glass for this case: {exc}") from None
+    try:
+        g = glass.read_glass(path)
+    except glass.GlassFileError as exc:
+        raise CaseError("layout.glass_file", str(exc)) from None
+    for key, value in want.items():
+        if g.meta.get(key) != value:
+            raise CaseError("layout.glass_file", f"{path} is the glass of {keys[key]} = {g.meta.get(key)!r}, "
+                                                 f"but the case has {value!r}")
+    return g
+
+
+def glass_sites(doc: dict, dom: Domain) -> np.ndarray:
+    """The positions [n^dim, dim] of ``layout.kind: glass``, scaled from the unit box to the (cubic) domain."""
+    g = glass_of(doc)
+    return dom.wrap(dom.lo + g.x * float(dom.length[0]))

@@ -135,7 +135,20 @@ BASE = {
             "jitter": num("Random displacement of every particle, uniform in [-jitter/2, jitter/2] spacings along "
                           "each axis (0: lattices). Scenes with both phases on lattices.", 0.0, "dp", minimum=0.0,
                           maximum=1.0),
-            "seed": integer("Seed of the jitter (deterministic).", 0, minimum=0, maximum=2**63 - 1),
+            "seed": integer("Seed of the jitter and of the glass (deterministic).", 0, minimum=0, maximum=2**63 - 1),
+            "kind": choice("Where the particles start: `lattice` (the sites above, as in the paper) or, beyond the "
+                           "paper, `glass`: a relaxed disordered set of n^dim particles per phase, a minimum of the "
+                           "pair energy sum W_ab (particles pushed apart by a pressure P ~ rho^2 until the density "
+                           "is uniform, ``dustysph.glass``), on which the uniform medium at rest is an equilibrium "
+                           "of (2.18), (2.19) with the dust on the gas's sites (`interleave: coincident`, required). "
+                           "2D and 3D, periodic, scenes that support it (dustywave); `gas_placement` does not apply, "
+                           "`offset` and `jitter` are refused.", ["lattice", "glass"], "lattice"),
+            "glass_file": {"type": ["string", "null"], "default": None,
+                           "description": "A glass file (`dustysph glass CASE --out FILE.glass`) holding the glass "
+                                          "of this case: the same domain.dim, gas.n, kernel.h_factor and "
+                                          "layout.seed, checked when the case is built. null: the glass is relaxed "
+                                          "when the case is built (seconds at 32 per side, a minute or more at "
+                                          "128). Only with layout.kind glass."},
         }),
         "kernel": section("The cubic-spline kernel.", {
             "h_factor": num("Smoothing length in units of the gas spacing, h = h_factor dp (at most 10: "

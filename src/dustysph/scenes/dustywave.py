@@ -74,6 +74,7 @@ PARAMS = {
                         "k = 2 pi n / L on every axis).", ["axis", "diagonal"], "axis"),
 }
 DIMS = (1, 2, 3)
+LAYOUTS = ("lattice", "glass")
 # Overrides that make cases/dustywave.yaml a run of a fraction of a second in every dimension
 # (the registry test, tests/test_scenes.py).
 QUICK = {"gas.n": 8, "dust.n": 8, "time.t_end": 0.05}
@@ -92,6 +93,9 @@ def check(doc: dict) -> None:
                                   f"gas.n = {doc['gas']['n']}")
     if not doc["physics"]["pressure"] or not doc["physics"]["continuity"]:
         raise CaseError("physics.pressure", "a sound wave needs physics.pressure and physics.continuity")
+    if doc["layout"]["kind"] == "glass" and doc["layout"]["interleave"] != "coincident":
+        raise CaseError("layout.interleave", "on a glass the dust sits on the gas's sites, the only uniform "
+                                             "equilibrium of (2.18), (2.19) there (dustysph.glass): set coincident")
     if doc["gas"]["n"] < 8 * doc["scene"]["wavelengths"]:
         raise CaseError("scene.wavelengths", "fewer than 8 particles per wavelength")
     if doc["scene"]["mode"] == "travelling":
@@ -146,8 +150,13 @@ def build(case):
     dom = lattice.domain(case.doc)
     n = case["gas.n"]
     dp, counts = lattice.spacing(dom, n, "gas.n")
-    q_g = lattice.sites(dom, dp, counts, case["layout.gas_placement"])
-    q_d = lattice.sites(dom, dp, counts, case["layout.gas_placement"], lattice.dust_offset(case.doc))
+    glass = case["layout.kind"] == "glass"
+    if glass:  # the dust on the gas's sites: the only equilibrium of (2.18), (2.19) on a glass (``glass``)
+        q_g = lattice.glass_sites(case.doc, dom)
+        q_d = q_g.copy()
+    else:
+        q_g = lattice.sites(dom, dp, counts, case["layout.gas_placement"])
+        q_d = lattice.sites(dom, dp, counts, case["layout.gas_placement"], lattice.dust_offset(case.doc))
     m = medium(case)
     kv = wave_vector(case)
     k = float(np.linalg.norm(kv))
@@ -176,6 +185,15 @@ def build(case):
     return setup
 
 
+def _summations(model, gas, dust, x_g, x_d):
+    """(rhohat_g, rhohat_d, theta_g) by summation at the positions x_g, x_d: sum_b m_b W_ab and (2.10)."""
+    rg = continuity.summation_density(model.same_phase_pairs(x_g), gas.m, model.h, model.dim)
+    rd = continuity.summation_density(model.same_phase_pairs(x_d, "dust"), dust.m, model.h, model.dim)
+    tg = continuity.void_fraction_summation(model.gas_dust_pairs(x_g, x_d), dust.m, model.rho_d, model.h,
+                                            model.dim, gas.n)
+    return rg, rd, tg
+
+
 def consistent_fields(model, gas, dust, q_g, q_d, m):
     """rhohat of both phases and theta_g by summation over the displaced particles, (2.10).
 
@@ -185,15 +203,8 @@ def consistent_fields(model, gas, dust, q_g, q_d, m):
     constant in time, so fields set this way excite none of the static modes
     a mismatch would add (``studies.waves_linear``).
     """
-    def summed(x_g, x_d):
-        rg = continuity.summation_density(model.same_phase_pairs(x_g), gas.m, model.h, model.dim)
-        rd = continuity.summation_density(model.same_phase_pairs(x_d), dust.m, model.h, model.dim)
-        tg = continuity.void_fraction_summation(model.gas_dust_pairs(x_g, x_d), dust.m, m.rho_d, model.h,
-                                                model.dim, gas.n)
-        return rg, rd, tg
-
-    rg, rd, tg = summed(gas.x, dust.x)
-    rg0, rd0, tg0 = summed(q_g, q_d)
+    rg, rd, tg = _summations(model, gas, dust, gas.x, dust.x)
+    rg0, rd0, tg0 = _summations(model, gas, dust, q_g, q_d)
     rh_g, rh_d = m.rhohat_g * rg / rg0, m.rhohat_d * rd / rd0
     theta_g = 1.0 - m.theta_d * (1.0 - tg) / (1.0 - tg0)
     return gas.with_(rhohat=rh_g, theta=theta_g), dust.with_(rhohat=rh_d, theta=rh_d / m.rho_d)

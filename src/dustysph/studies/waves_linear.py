@@ -179,6 +179,103 @@ def sph_wave(setup, medium: theory.WaveMedium, k: float, J=None) -> dict:
     return {"phase_speed": float(-lam.imag / k), "damping_rate": float(-lam.real), "lambda": complex(lam)}
 
 
+# ------------------------------------------------------------------ any dimension: the oracle of theory.lattice
+
+def _rates_nd(model, state: State) -> np.ndarray:
+    """f(y) per particle, [n, 4 dim + 3]: the variables of ``theory.lattice.variables`` (drag explicit)."""
+    r = model.explicit_rates(state)
+    a_g, a_d = r.a_g.copy(), r.a_d.copy()
+    if model.drag is not None and model.drag.K > 0.0:
+        pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
+        s = drag_mod.s_coefficients(pairs, model.drag.K, state.gas.rhohat, state.dust.rhohat, model.h,
+                                    model.dim, model.drag.eta2)
+        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v)
+        a_g += dg
+        a_d += dd
+    n = state.gas.n
+    zero = np.zeros((n, 1))
+    col = lambda a: zero if a is None else a[:, None]  # noqa: E731
+    return np.hstack([state.gas.v, a_g, col(r.R_g), col(r.T_g), state.dust.v, a_d, col(r.R_d)])
+
+
+def rest_lattice(case, setup) -> State:
+    """The setup's particles back on their lattice sites, at rest, with the uniform fields of the medium."""
+    from .. import lattice
+
+    dom = lattice.domain(case.doc)
+    dp, counts = lattice.spacing(dom, case["gas.n"], "gas.n")
+    q_g = lattice.sites(dom, dp, counts, case["layout.gas_placement"])
+    q_d = lattice.sites(dom, dp, counts, case["layout.gas_placement"], lattice.dust_offset(case.doc))
+    m = case.scene.medium(case)
+    s0 = setup.state
+    g = s0.gas.with_(x=q_g, v=np.zeros_like(s0.gas.v), rhohat=np.full(s0.gas.n, m.rhohat_g),
+                     theta=np.full(s0.gas.n, m.theta_g))
+    d = s0.dust.with_(x=q_d, v=np.zeros_like(s0.dust.v), rhohat=np.full(s0.dust.n, m.rhohat_d),
+                      theta=np.full(s0.dust.n, m.theta_d))
+    return State(g, d)
+
+
+def cell_response_nd(case, setup, eps: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """(J, R): J[l, i, j] = d f_i(cell l) / d y_j(cell 0), [n_cells, 4D+3, 4D+3], and R[l] = the
+    cell's lattice vector from cell 0 [n_cells, D] (minimum image), by central differences of
+    the model's own rates about :func:`rest_lattice` (drag explicit, (2.17)).
+
+    The brute-force oracle of ``theory.lattice.bloch_matrix``: every variable of cell 0 (gas
+    particle 0 and dust particle 0, which share the cell) is moved by +-eps in its scale.
+    """
+    from ..theory.lattice import slices
+
+    model = setup.model
+    base_state = rest_lattice(case, setup)
+    g0, d0 = base_state.gas, base_state.dust
+    D = g0.x.shape[1]
+    sl = slices(D)
+    nv = 4 * D + 3
+    c = model.c
+    scale = np.empty(nv)
+    scale[sl["xi_g"]] = scale[sl["xi_d"]] = setup.dp
+    scale[sl["v_g"]] = scale[sl["v_d"]] = c
+    scale[sl["rh_g"]], scale[sl["th_g"]], scale[sl["rh_d"]] = g0.rhohat[0], 1.0, d0.rhohat[0]
+
+    def moved(j, e):
+        g, d = g0, d0
+        if j < 2 * D + 2:
+            if j < D:
+                x = g.x.copy(); x[0, j] += e; g = g.with_(x=x)                       # noqa: E702
+            elif j < 2 * D:
+                v = g.v.copy(); v[0, j - D] += e; g = g.with_(v=v)                   # noqa: E702
+            elif j == sl["rh_g"]:
+                rh = g.rhohat.copy(); rh[0] += e; g = g.with_(rhohat=rh)             # noqa: E702
+            else:
+                th = g.theta.copy(); th[0] += e; g = g.with_(theta=th)               # noqa: E702
+        else:
+            jj = j - (2 * D + 2)
+            if jj < D:
+                x = d.x.copy(); x[0, jj] += e; d = d.with_(x=x)                      # noqa: E702
+            elif jj < 2 * D:
+                v = d.v.copy(); v[0, jj - D] += e; d = d.with_(v=v)                  # noqa: E702
+            else:
+                rh = d.rhohat.copy(); rh[0] += e
+                d = d.with_(rhohat=rh, theta=rh / model.rho_d)
+        return State(g, d)
+
+    J = np.empty((g0.n, nv, nv))
+    for j in range(nv):
+        e = eps * scale[j]
+        J[:, :, j] = (_rates_nd(model, moved(j, e)) - _rates_nd(model, moved(j, -e))) / (2.0 * e)
+    R = g0.x - g0.x[0]
+    box = model.box
+    if box is not None and box.periodic:
+        R = R - box.length * np.round(R / box.length)
+    return J, R
+
+
+def bloch_matrix_nd(J: np.ndarray, R: np.ndarray, kvec) -> np.ndarray:
+    """B(k) = sum_l J[l] exp(-i k.R_l) (the convention of :func:`bloch_matrix`, in any dimension)."""
+    k = np.atleast_1d(np.asarray(kvec, dtype=float))
+    return np.einsum("l,lij->ij", np.exp(-1j * (R @ k)), J)
+
+
 # ------------------------------------------------------------------ closed-form kernel correction
 
 def kernel_transform(k, h):
