@@ -33,9 +33,10 @@ as uniform as the dust.  The price is the coincident layout's: the gas-dust pair
 carries no drag in (2.17) ((v.r) r = 0), so the summed drag rate is short by about dx^D W(0)
 (see ``studies.lattice.glass_drag_sum``).
 
-How it is made (:func:`relax`), deterministic for a seed: one random point per lattice cell
-(``numpy.random.default_rng(seed)``, uniform in the cell: a stratified sample, which has no
-Bragg peaks and no long-wave density fluctuations to relax), then (*) minimised by L-BFGS
+How it is made (:func:`relax`), deterministic for a seed: n^D points uniform at random in the box
+(``numpy.random.default_rng(seed)``: no memory of any lattice; a start with one random point
+per lattice cell relaxes to a glass that keeps weak Bragg peaks there, a structure factor of
+3-12 at 2 pi / dx along the axes against about 1 elsewhere), then (*) minimised by L-BFGS
 (Nocedal 1980, the two-loop recursion with memory ``MEMORY``, Armijo backtracking) until every
 particle's residual |sum_b dx^D grad_a W_ab| is below ``force_tol`` / h (the pressure
 acceleration of the isothermal run is 2 c^2 times it: see ``DEFAULT_FORCE_TOL``).  The density
@@ -282,9 +283,7 @@ def relax(n: int, h_over_dx: float, seed: int = 0, dim: int = 2, force_tol: floa
     h = h_over_dx * dx
     if (kernel.SUPPORT + SKIN) * h >= 0.5:
         raise ValueError(f"glass.relax: the kernel support 2h = {2 * h:g} is not well under half the box")
-    rng = np.random.default_rng(seed)
-    cells = np.stack([g.ravel() for g in np.meshgrid(*[np.arange(n)] * dim, indexing="ij")], axis=1)
-    x0 = (cells + rng.uniform(0.0, 1.0, size=cells.shape)) * dx   # one random point per cell
+    x0 = np.random.default_rng(seed).uniform(0.0, 1.0, size=(n**dim, dim))
     cand = _Candidates(h, dim)
     x, iterations, gmax = _lbfgs(x0, lambda x: energy(x, *cand.pairs(x), h, dx, fast), force_tol / h, max_iter)
     rho = summation_density(x, h, dx)
