@@ -159,3 +159,24 @@ def test_a_lattice_offset_that_is_no_equilibrium_is_refused():
     m = theory.WaveMedium(1.0, 0.99, 1.0, 100.0, 1.0)
     with pytest.raises(ValueError, match="equilibrium"):
         tl.lattice_operator(m, 1, 1.2, 1.0, 0.25)
+
+
+def test_the_predicted_instability_of_the_2d_lattice_grows_in_a_run():
+    # 2D, h = 1.5 dx: B(k) has Re lambda > 0 (the radial M4's transform is negative at some |k|:
+    # the pairing instability), 2.9 c/L at 8 per side.  A run from round-off grows at 2.7: the
+    # predictor-corrector at dt lambda = 0.16 and the mixture of modes in the largest speed take
+    # 8 % off; the bar is 15 %.  (At 32 per side: 13.0 predicted, 11.9 measured.)
+    case = case_of(**{"domain.dim": 2, "gas.n": 8, "dust.n": 8, "kernel.h_factor": 1.5, "drag.K": 1.0,
+                      "scene.amplitude": "1e-14", "time.t_end": 6.0, "output.every": 4})
+    setup, res = simulate(case, progress=False)
+    t = np.array([f[1] for f in res.frames])
+    v = np.array([f[2].max_speed() for f in res.frames])
+    grown = v > 100.0 * v[0]
+    assert grown.sum() >= 5
+    measured = np.polyfit(t[grown], np.log(v[grown]), 1)[0]
+    predicted, _ = tl.max_growth_rate(study.operator_of(case, setup), 8)
+    assert predicted > 1.0
+    assert measured == pytest.approx(predicted, rel=0.15)
+    # and the 1D staggered lattice at h = dx has no growing mode (round-off)
+    m = theory.WaveMedium(1.0, 0.99, 1.0, 100.0, 1.0)
+    assert tl.max_growth_rate(tl.lattice_operator(m, 1, 1.0, 1.0 / 32, 0.5), 32)[0] < 1e-10

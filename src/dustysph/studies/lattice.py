@@ -38,10 +38,14 @@ Per series and h/dx (:func:`series_metrics`): ``<series>_h<H>__levels`` (the N),
 ~ N^-p, about 0 for an error that stalls), ``__<q>_orders`` (successive log2 |e_i / e_i+1| between
 levels), ``__<q>_self_orders`` (the SPEC's self-convergence orders of the measured quantity itself,
 log2 |q_i - q_i+1| / |q_i+1 - q_i+2|), ``__<q>_finest``, ``__<q>_model_slope``, ``__<q>_model_finest``,
-``__<q>_max_residual`` (largest |run - model| over the levels); and the lattice's own numbers:
-``__optical_crossing_n`` (the N per side at which the optical frequency reaches c k: a lattice mode
-crosses the wave there) and ``__gas_sound_speed_error`` (the long-wave sound speed of the gas alone
-on the lattice against c, along k: the error that stays at every N where no optical mode couples).
+``__<q>_max_residual`` (largest |run - model| over the levels), ``__<q>_model_limit`` (the branch's
+error at N = LIMIT_N per side, where it goes as N grows at this h/dx, with
+``__<q>_model_limit_overlap``); and the lattice's own numbers: ``__optical_crossing_n`` (the N per
+side at which the optical frequency reaches c k: a lattice mode crosses the wave there),
+``__gas_sound_speed_error`` (the long-wave sound speed of the gas alone on the lattice against c,
+along k: the error that stays at every N where no optical mode couples), ``__max_growth_rate``
+(the largest Re lambda of B(k) over the box's wave vectors at the finest level: positive, the
+lattice is linearly unstable) and ``__growth_e_folds`` (it times the run's duration).
 """
 
 from __future__ import annotations
@@ -64,9 +68,10 @@ LABEL = re.compile(r"^(?P<series>[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*?)_n(?P<n>[0-9]+)
 FLAT = 1e-6
 PER_RUN = ("seconds", "steps", "frames", "optical_over_ck", "branch_overlap", "branch_weight", "drag_sum")
 PER_QUANTITY_RUN = ("", "_model", "_branch", "_residual", "_effective_drag")
-PER_SERIES = ("levels", "optical_crossing_n", "gas_sound_speed_error")
+PER_SERIES = ("levels", "optical_crossing_n", "gas_sound_speed_error", "max_growth_rate", "growth_e_folds")
 PER_QUANTITY_SERIES = ("_slope", "_orders", "_self_orders", "_finest", "_model_slope", "_model_finest",
-                       "_max_residual")
+                       "_max_residual", "_model_limit", "_model_limit_overlap")
+LIMIT_N = 65536   # the N per side at which the branch's error is taken as its N -> infinity limit
 
 
 def h_slug(h_over_dx: float) -> str:
@@ -314,6 +319,23 @@ def convergence(ns, errors) -> dict:
     return out
 
 
+def _branch_at(case, setup, n: int) -> dict:
+    """The branch's relative errors (and overlap) of the case's wave on its lattice with n per side."""
+    from .. import lattice
+
+    m = case.scene.medium(case)
+    L = float(setup.dp * case["gas.n"])
+    op = tl.lattice_operator(m, case["domain.dim"], case["kernel.h_factor"], L / n, lattice.dust_offset(case.doc),
+                             case["drag.eta2"])
+    kv = case.scene.wave_vector(case)
+    k = float(np.linalg.norm(kv))
+    br = tl.branch(op, kv)
+    mode = theory.wave_mode(m, k)
+    c, g = float(mode.phase_speed), float(mode.damping_rate)
+    return {"phase_speed_rel_error": (tl.speed(br.lam, k) - c) / c, "damping_rate_rel_error": (-br.lam.real - g) / g,
+            "overlap": br.overlap}
+
+
 def gas_sound_speed_error(dim: int, h_over_dx: float, direction) -> float:
     """c_lattice / c - 1 of a gas alone on the lattice at long wavelength along ``direction`` (by
     ``theory.lattice``: a medium of negligible dust, far below the optical crossing)."""
@@ -355,6 +377,13 @@ def series_metrics(runs: dict) -> dict:
                  if lattice_layout else "the lattice operator describes lattices, not a glass")
             _put(out, f"{key}__{q}_model_finest", mod_e[-1],
                  levels.get(f"{members[-1][1]}__{q}_model{UNMEASURED}", ""))
+            if lattice_layout:
+                lim = _branch_at(case, first.setup, LIMIT_N)
+                out[f"{key}__{q}_model_limit"] = lim[q]
+                out[f"{key}__{q}_model_limit_overlap"] = lim["overlap"]
+            else:
+                _put(out, f"{key}__{q}_model_limit", None, "the lattice operator describes lattices, not a glass")
+                _put(out, f"{key}__{q}_model_limit_overlap", None, "the lattice operator describes lattices, not a glass")
             res = [levels[f"{name}__{q}_residual"] for _, name in members]
             finite = [abs(r) for r in res if r is not None]
             _put(out, f"{key}__{q}_max_residual", max(finite) if finite else None,
@@ -371,10 +400,14 @@ def series_metrics(runs: dict) -> dict:
                  "no optical frequency on this lattice (the dust lattice's kernel sum has no curvature at the "
                  "gas, to round-off): no crossing")
             out[f"{key}__gas_sound_speed_error"] = gas_sound_speed_error(case["domain.dim"], h, kv)
+            last = as_run(runs[members[-1][1]])
+            rate, _ = tl.max_growth_rate(operator_of(last.case, last.setup), last.case["gas.n"])
+            out[f"{key}__max_growth_rate"] = rate
+            out[f"{key}__growth_e_folds"] = rate * last.setup.steps * last.setup.dt
         else:
             reason = "the lattice operator describes lattices, not a glass"
-            _put(out, f"{key}__optical_crossing_n", None, reason)
-            _put(out, f"{key}__gas_sound_speed_error", None, reason)
+            for p in ("optical_crossing_n", "gas_sound_speed_error", "max_growth_rate", "growth_e_folds"):
+                _put(out, f"{key}__{p}", None, reason)
     return out
 
 

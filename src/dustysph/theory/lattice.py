@@ -426,3 +426,25 @@ def kernel_sum_curvature_aliased(h_over_dx: float, offset: float = 0.5, n_terms:
 def speed(lam: complex, k: float) -> float:
     """Phase speed -Im lambda / k of a growth rate lambda of a right-moving wave e^{i(kx - omega t)}."""
     return float(-complex(lam).imag / k)
+
+
+def max_growth_rate(op: LatticeOperator, n_cells: int) -> tuple[float, np.ndarray]:
+    """(max Re lambda, the k [D] where it is) over every Bloch wave vector of a periodic box of n_cells per side.
+
+    Positive: the uniform lattice is linearly unstable there (in 2D the M4 transform is negative
+    at some |k|, the pairing instability of Dehnen & Aly 2012; or the optical mode of the two
+    sublattices where the kernel-sum curvature has the wrong sign); the run then grows round-off
+    as exp(max Re lambda t).  Drag and the static modes give Re lambda <= 0 elsewhere.
+    """
+    L = op.dx * n_cells
+    m = np.arange(-(n_cells // 2), n_cells - n_cells // 2)
+    grids = np.meshgrid(*[m] * op.dim, indexing="ij")
+    ks = 2.0 * np.pi / L * np.stack([g.ravel() for g in grids], axis=1)
+    best, where = -np.inf, ks[0]
+    for k in ks:
+        if not np.any(k):
+            continue  # k = 0: the rigid and static modes, and the optical one (seen at the smallest k)
+        lam = np.linalg.eigvals(bloch_matrix(op, k)).real.max()
+        if lam > best:
+            best, where = float(lam), k
+    return best, where
