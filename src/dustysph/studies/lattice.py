@@ -347,13 +347,14 @@ def gas_sound_speed_error(dim: int, h_over_dx: float, direction) -> float:
     return tl.speed(tl.branch(op, kv).lam, float(np.linalg.norm(kv))) / float(m.c_no_drag) - 1.0
 
 
-def series_metrics(runs: dict) -> dict:
-    """The per-series metrics (module docstring) of labelled runs grouped by (series, h/dx)."""
+def series_metrics(runs: dict, levels: dict | None = None) -> dict:
+    """The per-series metrics (module docstring) of labelled runs grouped by (series, h/dx); ``levels``:
+    their :func:`level_metrics` when already computed."""
     groups: dict[tuple[str, float], list[tuple[int, str]]] = {}
     for name in runs:
         series, n, h = parse_label(name)
         groups.setdefault((series, h), []).append((n, name))
-    levels = level_metrics(runs)
+    levels = level_metrics(runs) if levels is None else levels
     out = {}
     for (series, h), members in sorted(groups.items()):
         members.sort()
@@ -414,7 +415,7 @@ def series_metrics(runs: dict) -> dict:
 def lattice_study_metrics(runs: dict) -> dict:
     """Every metric of the lattice study for the labelled runs: :func:`level_metrics` and :func:`series_metrics`."""
     out = level_metrics(runs)
-    out.update(series_metrics(runs))
+    out.update(series_metrics(runs, out))
     return out
 
 
