@@ -90,7 +90,7 @@ def test_a_glass_run_gets_the_drag_sum_instead_of_the_lattice_model(tmp_path):
 def test_the_pulse_through_the_lattice_operator_is_the_solvers_linearisation():
     # The 1D pulse (cases/waves.yaml) evolved by theory.lattice against waves_linear's finite-difference
     # operator of the solver's rates: the same gas velocities to 1e-6 of the pulse amplitude.
-    case = base.load("cases/waves.yaml", {"kernel.h_factor": 1.3, "gas.n": 50, "dust.n": 50})
+    case = base.load("cases/waves.yaml", {"kernel.h_factor": 1.3, "gas.n": 50, "dust.n": 50, "scene.width": 5.0})
     setup = case.scene.build(case)
     times = [0.0, 0.3, 0.6]
     v = study.lattice_linear_pulse(case, setup, times)
