@@ -21,7 +21,8 @@ def case_of(**over):
 
 
 @pytest.mark.parametrize("dim, n, h, direction", [(1, 16, 1.2, "axis"), (1, 16, 1.5, "axis"), (2, 8, 1.2, "axis"),
-                                                  (2, 8, 1.2, "diagonal"), (2, 10, 2.0, "diagonal")])
+                                                  (2, 8, 1.2, "diagonal"), (2, 10, 2.0, "diagonal"),
+                                                  (3, 8, 1.2, "diagonal")])
 def test_bloch_matrix_is_the_solvers_own_linearisation(dim, n, h, direction):
     # Central differences of the model's rates (eps = 1e-6 of each variable's scale) carry a
     # truncation error O(eps^2) where the kernel is smooth and O(eps) times the jump of the third
