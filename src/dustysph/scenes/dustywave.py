@@ -7,7 +7,12 @@ model (``theory.waves``: the cubic dispersion relation and expm(M t) y0).
 
 Initial conditions.  Both phases on periodic lattices of the same spacing
 dp in the box [xmin, xmax)^dim, n particles per side (dust staggered or
-coincident, ``layout.interleave``), masses m = rhohat dp^dim.  One Fourier
+coincident, ``layout.interleave``), masses m = rhohat dp^dim.  Or, in 2D and
+3D, on a glass (``layout.kind: glass``): n^dim gas particles on a relaxed
+disordered set (``glass``) and the dust on the same sites
+(``layout.interleave: coincident``, required), the only placement found on
+which the uniform medium at rest is an equilibrium of (2.18), (2.19) with
+uniform fields; the sites q below are then the glass's.  One Fourier
 mode of wave vector k perturbs all four fields of the linear theory,
 y = [d rhohat_g, d rhohat_d, v_g, v_d], as Re[y e^{ik.q}] at the lattice
 site q of each particle, the velocities along k (a longitudinal wave).

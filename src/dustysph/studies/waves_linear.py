@@ -27,6 +27,10 @@ K (v_g - W^(k) v_d) with W^(k) = sinc^4(kh/2) the kernel's Fourier
 transform; to O(k^2) that is the continuum drag plus a viscosity
 K h^2 / 6 on each phase, the over-damping of strong drag.
 
+``cell_response_nd`` and ``bloch_matrix_nd`` do the same in any dimension, with every
+component of the positions and velocities as a variable (4 dim + 3 per cell): the
+finite-difference oracle of ``theory.lattice``, which writes B(k) out from the equations.
+
     python -m dustysph.studies.waves_linear --case cases/dustywave.yaml [--set K=V ...]
 """
 
