@@ -31,7 +31,16 @@ the minima piles up in them (78 % sharing a minimum at h = 1.2 dx).  The gas's o
 stationary points of every phase's sums at once, and the only set of them as numerous and
 as uniform as the dust.  The price is the coincident layout's: the gas-dust pair at r = 0
 carries no drag in (2.17) ((v.r) r = 0), so the summed drag rate is short by about dx^D W(0)
-(see ``studies.lattice.glass_drag_sum``).
+(0.68 of the continuum's at h = 1.2 dx in 2D, ``studies.lattice.glass_drag_sum``); and a dust
+particle on its gas partner sits near a maximum of the gas's kernel sum, so the relative
+displacement of the phases is unstable, as on the 2D lattices at h = 1.2 dx (staggered or
+coincident: the optical mode of ``theory.lattice``, 0.8, 2.2 and 5.0 c/L at 32, 64 and 128 per
+side coincident): measured on a 64^2 glass from rest, 1.8 c/L.
+
+Which h.  In 2D the M4 kernel's Fourier transform is negative at some |k| (the pairing
+instability, Dehnen & Aly 2012, MNRAS 425, 1068): minimising (*) pairs the particles at
+h/dx >= 1.3 (0.4-0.8 % of them at 1.3, 80 % at 1.4, 94-100 % at 1.5 and 2, on 32^2 and 64^2
+glasses), and :func:`relax` refuses such a glass.  h = 1.2 dx (and below) relaxes without a pair.
 
 How it is made (:func:`relax`), deterministic for a seed: n^D points uniform at random in the box
 (``numpy.random.default_rng(seed)``: no memory of any lattice; a start with one random point
