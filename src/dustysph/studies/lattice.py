@@ -46,6 +46,13 @@ side at which the optical frequency reaches c k: a lattice mode crosses the wave
 along k: the error that stays at every N where no optical mode couples), ``__max_growth_rate``
 (the largest Re lambda of B(k) over the box's wave vectors at the finest level: positive, the
 lattice is linearly unstable) and ``__growth_e_folds`` (it times the run's duration).
+
+The pulse over h/dx (:func:`pulse_metrics`, labels ``<series>_n<N>_h<H>`` of ``cases/waves.yaml``
+runs): the run's pulse speed, the lattice operator's (:func:`lattice_linear_pulse`, tracked by the
+scene's own ``pulse_track``), the continuum's at the run's K and (7.2).
+
+Names: :func:`declared_names` and :func:`pulse_declared_names` give, for a set of labels, exactly
+the names the functions write (their reasons aside), for a study's declaration.
 """
 
 from __future__ import annotations
