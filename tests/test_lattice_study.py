@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 
 from dustysph import glass
-from dustysph.studies import base, lattice as study, lattice_figures, waves_linear as wl
+from dustysph.studies import base, lattice_figures
+from dustysph.studies import lattice as study
+from dustysph.studies import waves_linear as wl
 from dustysph.studies.base import UNMEASURED
 
 CASE = "cases/dustywave.yaml"

@@ -8,8 +8,9 @@ import pytest
 from dustysph import kernel
 from dustysph.runner import simulate
 from dustysph.scenes import dustywave
-from dustysph.studies import base, waves_linear as wl
+from dustysph.studies import base
 from dustysph.studies import lattice as study
+from dustysph.studies import waves_linear as wl
 from dustysph.theory import lattice as tl
 from dustysph.theory import waves as theory
 

@@ -41,7 +41,6 @@ def convergence_figure(metrics: dict, series: str, path, quantities=QUANTITIES, 
     fig, axes = plt.subplots(1, len(quantities), figsize=(base.TEXT_WIDTH, 3.4) if len(quantities) > 1 else base.SINGLE,
                              squeeze=False)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    all_n = sorted({n for v in levels.values() for n, _ in v})
     for ax, q in zip(axes[0], quantities):
         for c, (h, members) in enumerate(levels.items()):
             col = colours[c % len(colours)]

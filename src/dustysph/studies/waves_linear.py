@@ -198,7 +198,10 @@ def _rates_nd(model, state: State) -> np.ndarray:
         a_d += dd
     n = state.gas.n
     zero = np.zeros((n, 1))
-    col = lambda a: zero if a is None else a[:, None]  # noqa: E731
+
+    def col(a):
+        return zero if a is None else a[:, None]
+
     return np.hstack([state.gas.v, a_g, col(r.R_g), col(r.T_g), state.dust.v, a_d, col(r.R_d)])
 
 
@@ -242,24 +245,29 @@ def cell_response_nd(case, setup, eps: float = 1e-6) -> tuple[np.ndarray, np.nda
     scale[sl["rh_g"]], scale[sl["th_g"]], scale[sl["rh_d"]] = g0.rhohat[0], 1.0, d0.rhohat[0]
 
     def moved(j, e):
+        """The rest state with variable j of cell 0 moved by e."""
         g, d = g0, d0
         if j < 2 * D + 2:
-            if j < D:
-                x = g.x.copy(); x[0, j] += e; g = g.with_(x=x)                       # noqa: E702
-            elif j < 2 * D:
-                v = g.v.copy(); v[0, j - D] += e; g = g.with_(v=v)                   # noqa: E702
-            elif j == sl["rh_g"]:
-                rh = g.rhohat.copy(); rh[0] += e; g = g.with_(rhohat=rh)             # noqa: E702
+            if j < 2 * D:
+                field = "x" if j < D else "v"
+                arr = getattr(g, field).copy()
+                arr[0, j % D] += e
+                g = g.with_(**{field: arr})
             else:
-                th = g.theta.copy(); th[0] += e; g = g.with_(theta=th)               # noqa: E702
+                field = "rhohat" if j == sl["rh_g"] else "theta"
+                arr = getattr(g, field).copy()
+                arr[0] += e
+                g = g.with_(**{field: arr})
         else:
             jj = j - (2 * D + 2)
-            if jj < D:
-                x = d.x.copy(); x[0, jj] += e; d = d.with_(x=x)                      # noqa: E702
-            elif jj < 2 * D:
-                v = d.v.copy(); v[0, jj - D] += e; d = d.with_(v=v)                  # noqa: E702
+            if jj < 2 * D:
+                field = "x" if jj < D else "v"
+                arr = getattr(d, field).copy()
+                arr[0, jj % D] += e
+                d = d.with_(**{field: arr})
             else:
-                rh = d.rhohat.copy(); rh[0] += e
+                rh = d.rhohat.copy()
+                rh[0] += e
                 d = d.with_(rhohat=rh, theta=rh / model.rho_d)
         return State(g, d)
 

@@ -386,14 +386,16 @@ def kernel_transform(q, h: float, dim: int = 1):
         out = np.sinc(0.5 * q * h / np.pi) ** 4
     elif dim in (2, 3):
         out = np.empty(q.shape)
-        for n, qq in enumerate(q.ravel()):
+
+        def integrand(r, qq):
             if dim == 2:
-                f = lambda r: 2.0 * np.pi * kernel.W(r, h, 2) * scipy.special.j0(qq * r) * r  # noqa: E731
-            else:
-                f = lambda r: 4.0 * np.pi * kernel.W(r, h, 3) * np.sinc(qq * r / np.pi) * r * r  # noqa: E731
+                return 2.0 * np.pi * kernel.W(r, h, 2) * scipy.special.j0(qq * r) * r
+            return 4.0 * np.pi * kernel.W(r, h, 3) * np.sinc(qq * r / np.pi) * r * r
+
+        for n, qq in enumerate(q.ravel()):
             lim = max(50, int(4 * qq * h))
-            out.flat[n] = sum(scipy.integrate.quad(f, a, b, limit=lim, epsabs=1e-13, epsrel=1e-11)[0]
-                              for a, b in ((0.0, h), (h, 2.0 * h)))
+            out.flat[n] = sum(scipy.integrate.quad(integrand, a, b, args=(qq,), limit=lim, epsabs=1e-13,
+                                                   epsrel=1e-11)[0] for a, b in ((0.0, h), (h, 2.0 * h)))
     else:
         raise ValueError(f"kernel_transform: dim must be 1, 2 or 3, got {dim}")
     return out if np.ndim(q) and out.size > 1 else float(out.ravel()[0])
