@@ -439,7 +439,9 @@ def max_growth_rate(op: LatticeOperator, n_cells: int) -> tuple[float, np.ndarra
     as exp(max Re lambda t).  Drag and the static modes give Re lambda <= 0 elsewhere.
     """
     L = op.dx * n_cells
-    m = np.arange(-(n_cells // 2), n_cells - n_cells // 2)
+    # Re lambda(k) is even in every component of k: B(-k) is the conjugate of B(k), and the lattice with
+    # offsets 0 or 1/2 is symmetric under each axis's mirror; the components >= 0 suffice.
+    m = np.arange(0, n_cells // 2 + 1)
     grids = np.meshgrid(*[m] * op.dim, indexing="ij")
     ks = 2.0 * np.pi / L * np.stack([g.ravel() for g in grids], axis=1)
     best, where = -np.inf, ks[0]
