@@ -5,14 +5,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dustysph.studies import table1
+from dustysph.paths import STUDY_DECLARATIONS
+from dustysph.studies import declaration, engine, table1
 
 CASES = Path(__file__).resolve().parents[1] / "cases"
 
 
 @pytest.fixture(scope="module")
-def table1_results():
-    return table1.compute(CASES / "single_dust.yaml")
+def table1_results(tmp_path_factory):
+    """Table I measured through the engine, from its declaration's runs (workflow/studies/table1.yaml)."""
+    decl = declaration.load(STUDY_DECLARATIONS / "table1.yaml")
+    return table1.compute(engine.Study(decl, tmp_path_factory.mktemp("table1")).runs)
 
 
 def test_table1(table1_results, num_regression):
