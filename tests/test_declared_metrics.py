@@ -1,11 +1,10 @@
 """Every claim and every number of the report's text resolves against the metrics the studies declare.
 
-Nothing is run: each study module declares the names it writes (``declared_metrics(config)``,
-checked against what it actually writes by ``studies.base.write_metrics``), so a renamed or
-removed metric fails here, not in the middle of the workflow.
+Nothing is run: each study declares the names it writes (``metric_names(decl)`` of its module, and its
+robustness file's names), checked against what it actually writes by ``records.write_metrics``, so a
+renamed or removed metric fails here, not in the middle of the workflow.
 """
 
-import importlib
 from pathlib import Path
 
 import jinja2
@@ -14,25 +13,28 @@ import yaml
 from jinja2 import nodes
 
 from dustysph import claims as cl
-from dustysph.studies import STUDIES
+from dustysph.studies import engine
+from dustysph.workflow import declarations
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def workflow_config() -> dict:
     """The workflow's default configuration, as the Snakefile loads it."""
-    config = {}
-    for path in sorted((ROOT / "workflow" / "config").glob("*.yaml")):
-        config.update(yaml.safe_load(path.read_text(encoding="utf-8")))
-    return config
+    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text(encoding="utf-8"))
 
 
 @pytest.fixture(scope="module")
 def declared() -> dict[str, set[str]]:
+    """Every metrics file's names: each study's (``workflow/studies/*.yaml``: ``metric_names`` of its
+    module) and its robustness file's."""
     config, out = workflow_config(), {}
-    for name in STUDIES:
-        module = importlib.import_module(f"dustysph.studies.{name}")
-        for stem, names in module.declared_metrics(config).items():
+    # the declared studies (workflow/studies/*.yaml): their metrics and their robustness files
+    for name, decl in declarations(config).items():
+        files = {name: engine.metric_names(decl)}
+        if "robustness" in decl:
+            files[f"robustness_{name}"] = engine.robustness_names(decl)
+        for stem, names in files.items():
             assert stem not in out, f"metrics file {stem} declared twice"
             out[stem] = set(names)
     return out
@@ -97,7 +99,7 @@ def report_texts():
     for entry in manifest["sections"]:
         if "declared" in entry:
             sections = [s for p in sorted((ROOT / "report" / entry["declared"]).glob("*.yaml"))
-                        for s in yaml.safe_load(p.read_text(encoding="utf-8"))["report"]]  # any order will do
+                        for s in yaml.safe_load(p.read_text(encoding="utf-8")).get("report", [])]  # any order will do
         else:
             sections = yaml.safe_load((ROOT / "report" / entry["include"]).read_text(encoding="utf-8"))
         for s in sections:

@@ -35,7 +35,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
 # Not the solver: the studies (each study rule lists its own module), the verdict and report
-# machinery, the schema documentation, the benchmark (rule perf_scaling lists bench.py) and the
+# machinery, the schema documentation, the benchmark (the performance study's code lists bench.py) and the
 # Snakefile's helpers.
 NOT_SOLVER = ("studies", "claims.py", "chain.py", "docs.py", "bench.py", "workflow.py", "paths.py")
 DIGESTS = "digests"  # results/digests/<study>.json
@@ -85,12 +85,13 @@ def code_digests(files) -> dict[str, str]:
 
 
 def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dict[str, str],
-                  code: list[str] | None = None) -> Path:
+                  code: list[str] | None = None, sources: dict[str, str] | None = None) -> Path:
     """Write ``results/digests/<name>.json``: the digests a step read and wrote, and of the code it ran.
 
     ``inputs`` and ``outputs`` map paths relative to ``results`` to SHA-256 digests; ``code`` lists the
     repository-relative source files the step ran (``dustysph.codebase``; without it, the whole solver
-    source is recorded as one digest).
+    source is recorded as one digest); ``sources`` maps the other project files it read (case files,
+    declarations, the paper's data) to their digests.
     """
     from .io import atomic_write_text, git_commit
 
@@ -100,6 +101,8 @@ def write_sidecar(results: Path, name: str, inputs: dict[str, str], outputs: dic
         doc["source_sha256"] = source_digest()
     else:
         doc["code"] = code_digests(code)
+    if sources is not None:
+        doc["sources"] = dict(sorted(sources.items()))
     path = Path(results) / DIGESTS / f"{name}.json"
     atomic_write_text(path, json.dumps(doc, indent=1, sort_keys=True) + "\n")
     return path
@@ -153,23 +156,52 @@ def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
 
-def verify(results: str | Path, source: str | None = None) -> dict:
+
+
+def expected_steps(config: dict | None = None, figures: bool = True) -> list[str]:
+    """The sidecar names the workflow's steps write: for every declared study (``workflow/studies``)
+    ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (and ``figures``:
+    the claims rest on the measurements alone)."""
+    from .studies import declaration
+
+    steps = []
+    for name, decl in declaration.declarations(config=config).items():
+        steps.append(f"study_{name}")
+        if decl["figures"] and figures:
+            steps.append(f"figures_{name}")
+        if "robustness" in decl:
+            variations = list(decl["robustness"]["variations"])
+            split = decl["robustness"].get("split", True)
+            steps += [f"robustness_{name}"] + ([f"robustness_{name}_{v}" for v in variations] if split
+                                               else [f"robustness_{name}_all"])
+    return sorted(steps)
+
+
+def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
     """Check every link under ``results``; return {'runs': {...}, 'studies': {...}} as recorded.
 
-    The runs checked are those a study recorded reading (a run directory no rule
-    reads any more is not part of the results).
+    The sidecars checked are those of the workflow's steps (``steps``, default :func:`expected_steps`):
+    each must be there, and what it recorded reading and writing must be as it is now; a sidecar of a
+    step the workflow no longer has is not part of the results, but every metrics file must have been
+    written by one of its steps.  The runs checked are those a step recorded reading.
 
-    ``source`` is the solver source digest results must have been made with
-    (default: :func:`source_digest` of the installed package).  Raises
-    :class:`ChainError` at the first link that does not match.
+    ``source`` is the solver source digest that a sidecar without its own code digests must have been
+    made with (default: :func:`source_digest` of the installed package).  Raises :class:`ChainError` at
+    the first link that does not match.
     """
     results = Path(results)
     source = source_digest() if source is None else source
     runs, studies, covered = {}, {}, set()
-    for sidecar in sorted((results / DIGESTS).glob("*.json")):
+    steps = expected_steps() if steps is None else list(steps)
+    for step in sorted(steps):
+        sidecar = results / DIGESTS / f"{step}.json"
+        if not sidecar.is_file():
+            raise ChainError(f"{sidecar}: missing (the step {step} has not run); rerun the workflow")
         doc = _load(sidecar)
         if "code" in doc:
             _check_code(sidecar, doc["code"])
+        if "sources" in doc:
+            _check_code(sidecar, doc["sources"])
         elif doc.get("source_sha256") != source:
             raise ChainError(f"{sidecar}: study made with solver source {_short(doc.get('source_sha256'))}, "
                              f"the solver is now {_short(source)}: a stale result; rerun the workflow")
@@ -192,8 +224,8 @@ def verify(results: str | Path, source: str | None = None) -> dict:
     for metrics in sorted(results.glob("metrics/*.json")):
         rel = metrics.relative_to(results).as_posix()
         if rel not in covered:
-            raise ChainError(f"{metrics}: no study recorded writing it (no entry in {results / DIGESTS}); "
-                             "rerun the workflow")
+            raise ChainError(f"{metrics}: no step of the workflow recorded writing it (a left-over of another "
+                             f"version? no entry in {results / DIGESTS}); delete it or rerun the workflow")
     return {"runs": runs, "studies": studies}
 
 
@@ -202,18 +234,19 @@ def main(argv: list[str] | None = None) -> int:
     sub = p.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="check every digest under a results directory")
     v.add_argument("results", type=Path)
+    v.add_argument("--measurements", action="store_true",
+                   help="only the measurement steps (what the claims rest on), not the figures")
     sub.add_parser("sources", help="list the solver source files")
     a = p.parse_args(argv)
     if a.command == "sources":
         print("\n".join(str(s) for s in solver_sources()))
         return 0
     try:
-        found = verify(a.results)
+        found = verify(a.results, steps=expected_steps(figures=False) if a.measurements else None)
     except ChainError as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2
-    print(f"chain verified: {len(found['runs'])} runs, {len(found['studies'])} studies, "
-          f"solver source sha256:{source_digest()[:12]}")
+    print(f"chain verified: {len(found['studies'])} steps, {len(found['runs'])} run folders read")
     return 0
 
 

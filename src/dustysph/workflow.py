@@ -6,11 +6,11 @@ studies that import them list them as their code, :func:`study_code`).
 
 * :func:`typed` reads the strings of ``--config`` as YAML scalars, so numbers are numbers;
 * :func:`config_error` names the first key a config breaks the schema at, in one line;
-* :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for, so the
-  Snakefile validates each when it is parsed and a bad value fails ``snakemake -n`` with one line;
+* :func:`cases_to_check` lists (case, overrides, where) for every run the config asks for (and every
+  case a declared study's config names, :func:`config_cases`), so the Snakefile validates each when it
+  is parsed and a bad value fails ``snakemake -n`` with one line;
   :func:`variations_to_check` does the same for the declared studies' robustness variations;
 * :func:`study_config` is the JSON a study's ``--config`` takes;
-* :func:`two_stream_run` is the run directory of one two-stream variant;
 * :func:`declarations` reads the study declarations (``workflow/studies/*.yaml``): what each
   declared study runs, the files it writes, and the report sections it brings.  The rules of
   ``workflow/rules/studies.smk`` are made from them, so a new study (a new scene's) changes no rule.
@@ -28,7 +28,6 @@ import yaml
 
 from . import paths
 from .codebase import measure_code, plot_code, study_code  # noqa: F401 (the rules name them here)
-from .paths import variant_name
 
 
 # The largest --config a workflow takes: a list of more values than this, or more scalars in all, is
@@ -119,76 +118,25 @@ def study_config(config: dict, *path: str) -> str:
     return json.dumps(node, sort_keys=True, separators=(",", ":"))
 
 
-def robustness_config(config: dict, topic: str) -> str:
-    """The JSON of one robustness topic: the robustness section and the topic's own."""
-    return json.dumps({"robustness": config["robustness"], topic: config[topic]}, sort_keys=True,
-                      separators=(",", ":"))
-
-
-def two_stream_run(K, scheme, explicit: bool = False, extra: dict | None = None) -> str:
-    """The summary.json of one two-stream run of rule run_case."""
-    over = {"drag.K": fmt_value(K), "drag.scheme": scheme, **{k: fmt_value(v) for k, v in (extra or {}).items()}}
-    if explicit:
-        over["drag.sweeps"] = "1"
-    return str(paths.run_dir("two_streams", variant_name(over)) / "summary.json")
-
-
 def cases_to_check(config: dict):
     """(case file, overrides, where) for every run the configuration asks for."""
-    d, w, s, p, r = (config[k] for k in ("drag", "waves", "sedimentation", "performance", "robustness"))
-    ts = d["two_streams"]
-    for K in ts["K"]:
-        for scheme in ts["schemes"]:
-            yield ts["case"], {"drag.K": K, "drag.scheme": scheme}, f"drag.two_streams (K = {fmt_value(K)})"
-    for K in ts["explicit"]["K"]:
-        yield ts["case"], {"drag.K": K, "drag.scheme": "explicit", "drag.sweeps": 1}, "drag.two_streams.explicit"
-    yield ts["case"], ts["counterfactual"], "drag.two_streams.counterfactual"
-    pu = w["pulse"]
-    cons = pu["consistent"]
-    for where, over in [("consistent", cons), ("small_amplitude", {**cons, **pu["small_amplitude"]}),
-                        ("zero_drag", {**cons, **pu["zero_drag"]})]:
-        yield pu["case"], over, f"waves.pulse.{where}"
-    for i, extra in enumerate(pu["drag_variants"]):
-        yield pu["case"], {**cons, **extra}, f"waves.pulse.drag_variants[{i}]"
-    for hf in pu["h_factors"]:
-        yield pu["case"], {**cons, "kernel.h_factor": hf}, "waves.pulse.h_factors"
-    di = w["dispersion"]
-    for res in di["resolutions"]:
-        yield di["case"], {"gas.n": res["n"], "dust.n": res["n"], "kernel.h_factor": res["h_over_dx"],
-                           "time.t_end": di["t_end"]}, f"waves.dispersion.resolutions ({res['label']})"
-    for K in di["K"]:
-        yield di["case"], {"drag.K": K}, "waves.dispersion.K"
-    yield s["case"], {"drag.eta2": s["eta2_small"]}, "sedimentation.eta2_small"
-    yield s["case"], {"kernel.h_factor": s["h_factor_alt"]}, "sedimentation.h_factor_alt"
-    wp, st, sw, ec = p["work_precision"], p["stability"], p["sweeps"], p["economy"]
-    for sc in wp["scenes"]:
-        yield sc["case"], sc["set"], f"performance.work_precision ({sc['name']})"
-    wave = wp["wave"]  # the study sets dt = t_end / steps for each rung of its ladder
-    for steps in wave["steps"]:
-        yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / steps}, \
-            f"performance.work_precision.wave (steps {steps})"
-    for i, entry in enumerate(wave["methods"]):  # [scheme, sweeps] or [scheme, sweeps, {overrides}]
-        yield wave["case"], {**wave["set"], "time.dt": wave["set"]["time.t_end"] / wave["steps"][0],
-                             "drag.scheme": entry[0], "drag.sweeps": entry[1], **(entry[2] if len(entry) > 2 else {})}, \
-            f"performance.work_precision.wave.methods[{i}]"
-    for sc in st["explicit"]["cases"]:
-        yield sc["case"], sc["set"], f"performance.stability.explicit ({sc['name']})"
-    for key in ("two_stage", "same_dt", "courant"):
-        yield st[key]["case"], st[key]["set"], f"performance.stability.{key}"
-    yield sw["case"], sw["set"], "performance.sweeps"
-    for sc in sw["satisfactory_scenes"] + ec["cases"]:
-        yield sc["case"], sc["set"], f"performance ({sc['name']})"
-    groups = [(ts["case"], {}, r["drag"]["two_streams"], "robustness.drag.two_streams"),
-              (pu["case"], {}, r["waves"]["pulse"], "robustness.waves.pulse"),
-              (pu["case"], cons, r["waves"]["pulse"], "robustness.waves.pulse (consistent)"),
-              (di["case"], {}, r["waves"]["dispersion"], "robustness.waves.dispersion"),
-              (s["case"], {}, r["sedimentation"]["layer"], "robustness.sedimentation.layer")]
-    for case, base, variations, where in groups:
-        for name, over in variations.items():
-            yield case, {**base, **over}, f"{where}.{name}"
     for name, decl in declarations(config).items():
         for run, over in decl["runs"].items():
             yield decl["case"], over, f"study {name}.runs.{run}"
+        yield from config_cases(decl["config"], f"study {name}.config")
+
+
+def config_cases(node, where: str):
+    """(case file, overrides, where) of every ``{case: ..., set: {...}}`` of a study's config: the cases
+    its computations (bisections, frozen systems, searches) load beside its declared runs."""
+    if isinstance(node, dict):
+        if isinstance(node.get("case"), str) and isinstance(node.get("set", {}), dict):
+            yield node["case"], node.get("set") or {}, where
+        for key, value in node.items():
+            yield from config_cases(value, f"{where}.{key}")
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            yield from config_cases(value, f"{where}[{i}]")
 
 
 def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict, dict, str]]:
@@ -204,35 +152,33 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
                     yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
-def undefined_variations(config: dict) -> list[str]:
-    """Variations named in a robustness list that no group defines."""
-    r = config["robustness"]
-    return [v for v in r["waves"]["h_sweep"] if v not in r["waves"]["pulse"]] + \
-        [v for v in r["sedimentation"]["walls"] if v not in r["sedimentation"]["layer"]] + \
-        [v for runs in (r["sedimentation"]["runs"],) for v in runs if v not in r["sedimentation"]["layer"]]
-
-
 def check_cases(config: dict) -> str:
     """Validate every case the configuration runs; one line for the first that fails ('' if none)."""
     from .config import CaseError, load_case
 
-    missing = undefined_variations(config)
-    if missing:
-        return f"config robustness: variation '{missing[0]}' is not defined"
     try:
         declarations(config)
-    except ValueError as e:  # a study declaration that does not parse
-        return f"study declaration {' '.join(str(e).split())}"
+    except ValueError as e:  # a study declaration that does not parse, or a study's config that does not validate
+        problem = " ".join(str(e).split())
+        return problem if problem.startswith("config ") else f"study declaration {problem}"
+    checked = set()  # the same run is asked for by several studies and variations: validated once
+
+    def check(case, over):
+        key = (str(case), json.dumps(over, sort_keys=True, default=str))
+        if key not in checked:
+            load_case(case, {k: ("null" if v is None else _set_text(v)) for k, v in over.items()})
+            checked.add(key)
+
     for case, over, where in cases_to_check(config):
         try:
-            load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in over.items()})
+            check(case, over)
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     from .studies.variations import VariationError, apply
 
     for case, over, change, where in variations_to_check(config):  # resolved against the run, then validated
         try:
-            load_case(case, {k: ("null" if v is None else fmt_value(v)) for k, v in apply(case, over, change).items()})
+            check(case, apply(case, over, change))
         except VariationError as e:
             return f"{where}: {e}"
         except (CaseError, OSError) as e:
@@ -240,10 +186,15 @@ def check_cases(config: dict) -> str:
     return ""
 
 
+def _set_text(v) -> str:
+    """A value as --set text, every digit kept (repr of a float), so that it reads back as the same value."""
+    return repr(v) if isinstance(v, float) else str(v)
+
+
 # -- study declarations -----------------------------------------------------------------------------
 
 SCENE_STUDY = "dustysph.studies.scene"
-TOP_LEVEL = ("studies", "drag", "waves", "sedimentation", "performance", "robustness")  # not a study's parameters
+TOP_LEVEL = ("studies",)  # not a study's parameters
 
 
 def study_overrides(config: dict) -> dict[str, dict]:
@@ -268,9 +219,10 @@ def load_declaration(path, large: bool = False, config: dict | None = None) -> d
 
 
 def case_files(decl: dict) -> list[str]:
+    """The case files a study reads, and the paper's data it reads: inputs of each of its rules."""
     from .studies.declaration import case_files as files
 
-    return files(decl)
+    return files(decl) + [paths.rel(paths.PAPER_DATA / f"paper_{t}.yaml") for t in decl["paper"]]
 
 
 def study_params(config: dict, name: str) -> str:

@@ -12,7 +12,6 @@ rule provenance:
     on (warnings where a commit differs; a different solver source fails: a stale result)."""
     input:
         REPORT_INPUTS,
-        SOLVER,
         code=wf.study_code("src/dustysph/studies/provenance.py"),
     output:
         str(paths.provenance_file()),
@@ -31,10 +30,9 @@ rule provenance:
 rule claims:
     """Every claim judged on the verdict ladder, after verifying the chain of digests (dustysph.chain)."""
     input:
-        REPORT_INPUTS,
-        SOLVER,
+        METRICS,  # the measurements alone: restyling a figure does not rejudge a claim
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
-        code=wf.study_code("src/dustysph/claims.py"),
+        code=wf.study_code("src/dustysph/claims.py", "src/dustysph/chain.py"),
     output:
         report(str(paths.claims_file()), caption="../report/claims.rst", category="Report"),
     conda:
@@ -46,8 +44,8 @@ rule claims:
         mem_mb=300,
         runtime=2,
     shell:
-        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output}"
-        " --verify results > {log} 2>&1"
+        "python -m dustysph.chain verify results --measurements > {log} 2>&1 &&"
+        " python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output} >> {log} 2>&1"
 
 
 rule report:
@@ -61,8 +59,8 @@ rule report:
         "report/build.py",
         "report/templates/report.html.j2",
         "report/templates/report.typ.j2",
-        SOLVER,
-        expand("report/sections/{name}.yaml", name=glob_wildcards("report/sections/{name}.yaml").name),
+        expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
+        code=wf.study_code("src/dustysph/chain.py", "report/build.py"),
     output:
         html=report("report/dustysph.html", caption="../report/report.rst", category="Report"),
         pdf=report("report/dustysph.pdf", caption="../report/report.rst", category="Report"),

@@ -21,14 +21,24 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
 ``cases``
     case files the measurement reads besides the runs' (their scenes are part of the study's code);
+``files``
+    other files it reads that are neither cases nor results (the claims an economy check takes its
+    tolerance from): inputs of its rules, so that an edit to one replans it;
 ``inputs``
     the studies whose metrics it reads (a study derived from others);
+``paper``
+    the topics of the paper's reported numbers it (or its figures) reads (``data/paper_<topic>.yaml``);
 ``config``, ``config_schema``
     the study's parameters, overridden by ``--config '<name>={...}'`` (merged key by key), and the JSON
     schema they are validated against;
 ``metrics``, ``table``, ``figures``
     for the scene study: the scene's figures of merit to keep per run, the columns of its table, and its
     figures (runs and series); ``tables`` and ``figures`` name what another module writes;
+``resources``
+    what its jobs ask for: ``mem_mb``, ``runtime``; ``exclusive`` for a study whose timings are
+    published (it runs alone, with every core); ``threads_env``, the environment its measure and vary
+    steps run in (``{OMP_NUM_THREADS: 1}``; ``threads`` for the job's thread count), for a study whose
+    timings depend on the threads the libraries start;
 ``robustness``
     the variations its measurement is rerun under (``dustysph.studies.variations``);
 ``report``
@@ -57,18 +67,20 @@ _LABEL = {"type": "string", "pattern": r"^[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*$"}  # a
 _MODULE = {"type": "string", "pattern": r"^dustysph\.(?:studies|plots)\.[a-z0-9_]+$"}
 _VALUE = {"type": ["number", "string", "boolean", "null", "array"]}
 _SETS = {"type": "object", "additionalProperties": _VALUE}
-_VARY = {"oneOf": [  # a value, or a change of the run's resolved value
+_VARY = {"oneOf": [  # a value, a change of the run's resolved value, or a value even where the run sets the key
     _VALUE,
     {"type": "object", "additionalProperties": False, "minProperties": 1, "maxProperties": 1,
-     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"}}},
+     "properties": {"scale": {"type": "number", "exclusiveMinimum": 0}, "add": {"type": "number"},
+                    "replace": _VALUE}},
 ]}
 _AXIS = {
     "type": "object", "additionalProperties": False,
     "properties": {
         "key": {"type": "string", "minLength": 1},
-        "values": {"oneOf": [
+        "values": {"anyOf": [  # {config: name} is also a mapping of one label: read as the config's list
             {"type": "array", "minItems": 1, "items": _VALUE},
-            {"type": "object", "minProperties": 1, "propertyNames": _LABEL},
+            {"type": "object", "minProperties": 1, "propertyNames": _LABEL,
+             "not": {"required": ["config"], "maxProperties": 1}},  # {config: name} is the next form
             {"type": "object", "additionalProperties": False, "required": ["config"],
              "properties": {"config": {"type": "string"}}},
         ]},
@@ -112,14 +124,17 @@ SCHEMA = {
         "plots": _MODULE,
         "case": {"type": "string"},
         "cases": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+        "files": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "inputs": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "paper": {"type": "array", "items": {"enum": ["drag", "waves", "sedimentation"]}, "uniqueItems": True,
+                  "description": "the paper's reported numbers it reads (src/dustysph/data/paper_<topic>.yaml)"},
         "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
-        "tables": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "figures": {"type": "object", "propertyNames": _NAME, "additionalProperties": {
+        "tables": {"type": "array", "items": _LABEL, "uniqueItems": True},  # file stems: two_streams_K
+        "figures": {"type": "object", "propertyNames": _LABEL, "additionalProperties": {
             "type": "object", "additionalProperties": False,
             "properties": {"runs": {"type": "array", "items": _NAME, "minItems": 1},
                            "series": {"type": "array", "items": _NAME, "minItems": 1},
@@ -133,7 +148,13 @@ SCHEMA = {
         "resources": {"type": "object", "additionalProperties": False,
                       "properties": {"mem_mb": {"type": "integer", "minimum": 1},
                                      "runtime": {"type": "integer", "minimum": 1},
-                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"}}},
+                                     "exclusive": {"type": "boolean", "description": "run alone (its timings are published)"},
+                                     "threads_env": {
+                                         "type": "object", "propertyNames": {"pattern": "^[A-Z][A-Z0-9_]*$"},
+                                         "additionalProperties": {"oneOf": [{"type": "integer", "minimum": 1},
+                                                                            {"const": "threads"}]},
+                                         "description": "environment of its measure and vary steps: a thread "
+                                                        "count, or 'threads' (the job's)"}}},
         "report": {"type": "array", "items": {"type": "object", "required": ["id", "title"]}},
         "robustness": ROBUSTNESS_SCHEMA,
     },
@@ -205,6 +226,43 @@ def _error(path, errors) -> ValueError:
     return ValueError(f"{path}: {where}: {e.message}")
 
 
+_PARSED: dict[tuple, dict] = {}
+
+
+def _parsed(path: Path) -> dict:
+    """A declaration file parsed and checked against :data:`SCHEMA`, once per process while unchanged."""
+    from ..config import CaseError, parse_yaml
+
+    try:
+        st = path.stat()
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ValueError(f"{path}: {e.strerror or e}") from None
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _PARSED:
+        try:
+            doc = parse_yaml(text, what=str(path))
+        except CaseError as e:
+            raise ValueError(f"{path}: {e}") from None
+        errors = sorted(jsonschema.Draft202012Validator(SCHEMA).iter_errors(doc),
+                        key=lambda e: list(map(str, e.absolute_path)))
+        if errors:
+            raise _error(path, errors)
+        _PARSED[key] = doc
+    return copy.deepcopy(_PARSED[key])
+
+
+def _config_error(name: str, errors) -> ValueError:
+    """The most specific error of a study's config (the deepest key: ``K[0]`` is not a number, rather
+    than ``K`` lacks 10), a failed ``contains: {const: x}`` said as 'must contain x'."""
+    e = min(errors, key=lambda x: (-len(x.absolute_path), list(map(str, x.absolute_path))))
+    where = name + "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in e.absolute_path)
+    message = e.message
+    if e.validator == "contains" and isinstance(e.validator_value, dict) and "const" in e.validator_value:
+        message = f"{e.instance!r} must contain {e.validator_value['const']!r}"  # the values the claims need
+    return ValueError(f"config {where}: {message}")
+
+
 def load(path, large: bool = False, config: dict | None = None) -> dict:
     """One study declaration, validated, with its runs expanded and its config merged with ``config``
     (the workflow's ``--config '<name>={...}'``); a problem is a one-line ValueError naming the key.
@@ -212,28 +270,14 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     ``large``: the runs of ``large_runs`` (larger resolutions) replace the runs of the same label, so
     every metric keeps its name.
     """
-    from ..config import CaseError, parse_yaml
-
     path = Path(path)
-    try:
-        doc = parse_yaml(path.read_text(encoding="utf-8"), what=str(path))
-    except CaseError as e:
-        raise ValueError(f"{path}: {e}") from None
-    except OSError as e:
-        raise ValueError(f"{path}: {e.strerror or e}") from None
-    errors = sorted(jsonschema.Draft202012Validator(SCHEMA).iter_errors(doc),
-                    key=lambda e: list(map(str, e.absolute_path)))
-    if errors:
-        raise _error(path, errors)
+    doc = _parsed(path)
     name = path.stem
     cfg = merge(doc.get("config", {}), config or {})
     if "config_schema" in doc:
-        errors = sorted(jsonschema.Draft202012Validator(doc["config_schema"]).iter_errors(cfg),
-                        key=lambda e: list(map(str, e.absolute_path)))
+        errors = list(jsonschema.Draft202012Validator(doc["config_schema"]).iter_errors(cfg))
         if errors:
-            e = errors[0]
-            where = ".".join([name] + list(map(str, e.absolute_path)))
-            raise ValueError(f"config {where}: {e.message}")
+            raise _config_error(name, errors)
     elif config:
         unknown = sorted(set(config) - set(doc.get("config", {})))
         if unknown:
@@ -276,6 +320,8 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     decl = dict(doc, name=name, path=paths.rel(path), measure=measure, config=cfg, runs=runs, large=large)
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
+    decl.setdefault("paper", [])
+    decl.setdefault("files", [])
     decl["figures"] = figures
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
         ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
@@ -292,6 +338,9 @@ def declarations(folder=None, large: bool = False, config: dict | None = None) -
     folder = paths.STUDY_DECLARATIONS if folder is None else Path(folder)
     config = config or {}
     out = {p.stem: load(p, large, config.get(p.stem)) for p in sorted(Path(folder).glob("*.yaml"))}
+    unknown = sorted(set(config) - set(out))
+    if unknown:  # e.g. a study's parameters under a name it no longer has: never ignored in silence
+        raise ValueError(f"config {unknown[0]}: not a study (the studies: {', '.join(out)})")
     for name, decl in out.items():
         missing = sorted(set(decl["inputs"]) - set(out))
         if missing:

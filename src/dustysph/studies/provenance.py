@@ -67,6 +67,14 @@ def run_date(environ=os.environ) -> str:
     return when.replace(microsecond=0).isoformat()
 
 
+def _code_digest(sidecar: dict) -> str:
+    """One digest of the code a step ran (its sidecar's ``code`` digests, else its solver source)."""
+    code = sidecar.get("code")
+    if code is None:
+        return sidecar.get("source_sha256", "")
+    return hashlib.sha256("".join(f"{k}\0{v}\0" for k, v in sorted(code.items())).encode()).hexdigest()
+
+
 def _short(commit: str) -> str:
     return commit[:12] + ("-dirty" if commit.endswith("-dirty") else "")
 
@@ -80,7 +88,7 @@ def collect(results: Path, environ=os.environ) -> dict:
     source = chain.source_digest()
     runs = {name: {"case": "sha256:" + s["case_hash"][:16], "git_commit": s["provenance"]["git_commit"],
                    "source": "sha256:" + s["source_sha256"][:16]} for name, s in found["runs"].items()}
-    studies = {name: {"git_commit": d["git_commit"], "source": "sha256:" + d["source_sha256"][:16]}
+    studies = {name: {"git_commit": d["git_commit"], "code": "sha256:" + _code_digest(d)[:16]}
                for name, d in found["studies"].items()}
     here = info["git_commit"]
     others: dict[str, list[str]] = {}
@@ -91,7 +99,7 @@ def collect(results: Path, environ=os.environ) -> dict:
     warnings = []
     for commit, what in sorted(others.items()):
         warnings.append(f"{len(what)} of the results this report rests on were made at commit {_short(commit)}, "
-                        f"the report at {_short(here)} (same solver source sha256:{source[:12]}, so not stale): "
+                        f"the report at {_short(here)} (with the same code, which the chain checks, so not stale): "
                         + ", ".join(what[:4]) + (", ..." if len(what) > 4 else ""))
     cases = {p.name: "sha256:" + hashlib.sha256(p.read_bytes()).hexdigest()[:16] for p in sorted(CASES.glob("*.yaml"))}
     return {**info, "source_sha256": "sha256:" + source[:16], "warnings": warnings, "case_files": cases,
