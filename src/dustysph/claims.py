@@ -83,8 +83,8 @@ empty when the verdict is the same at every value scanned, else the values where
 it holds, e.g. "h/Δx ∈ {1, 2}". A scan's values are conditions, not
 perturbations: a variation is in ``variations`` or in a scan, never both. A row
 reproduced at its own value of a scan and at none of the others rests on that
-choice (such as errors that cancel there): its note says so, and the summary
-counts it as conditional, not robust.
+choice (errors that cancel there, or a value at which the method is exact): its
+note says so, and the summary counts it as conditional, not robust.
 
 Convergence (the one definition, quoted by the report). ``convergence`` names,
 for dt and for N, the levels q_1 … q_k of the value, coarse to fine, each
@@ -904,8 +904,9 @@ def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, st
                 others = ", ".join(_value_text(x[0]) for x in judged if x not in same)
                 if len(same) == 1:
                     whose = " (the paper's)" if paper is not None and own_value == paper else ""
-                    notes.append(f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, not at "
-                                 f"{others}: the agreement rests on that choice (such as errors that cancel there)")
+                    notes.append(f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, "
+                                 f"not at {others}: the agreement rests on that choice (errors that cancel there, "
+                                 "or a value at which the method is exact: the row must say which)")
                 else:
                     notes.append(f"reproduced only at {holds[-1]} of the {symbol} scanned, not at {others}")
     return " | ".join(texts), "; ".join(holds), notes

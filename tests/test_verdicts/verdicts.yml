@@ -1,216 +1,288 @@
 angular-momentum:
+  holds_for: ''
   robust: true
   verdict: reproduced
 centre-of-mass-limit:
+  holds_for: ''
   robust: n/a
   verdict: reproduced
 dustybox-continuum-rest:
+  holds_for: ''
   robust: true
   verdict: reproduced
 dustybox-exact-sph:
+  holds_for: ''
   robust: true
   verdict: reproduced
 dustywave-2d:
+  holds_for: ''
   robust: true
   verdict: reproduced
 dustywave-3d:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 dustywave-damping-2d-3d:
+  holds_for: ''
   robust: false
   verdict: reproduced
 explicit-diverges:
-  robust: true
+  holds_for: ''
+  robust: n/a
   verdict: reproduced
 explicit-dt-ratio:
+  holds_for: ''
   robust: true
   verdict: reproduced
 factor-s-2d:
+  holds_for: ''
   robust: true
   verdict: reproduced
 factor-s-3d:
+  holds_for: ''
   robust: true
   verdict: reproduced
 generalisation-2d-3d:
-  robust: true
+  holds_for: ''
+  robust: n/a
   verdict: not reproduced
 layer-2d-delta-v:
+  holds_for: ''
   robust: false
   verdict: not reproduced
 layer-2d-gradient:
+  holds_for: ''
   robust: false
   verdict: reproduced
 momentum-conservation:
+  holds_for: ''
   robust: true
   verdict: reproduced
 perf-explicit-limit-paper:
+  holds_for: ''
   robust: true
   verdict: reproduced
 perf-explicit-limit-sph:
+  holds_for: ''
   robust: true
   verdict: reproduced
 perf-two-stage-negative:
+  holds_for: ''
   robust: n/a
   verdict: reproduced
 perf-two-sweeps-satisfactory:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 perf-two-sweeps-tenfold-nn:
+  holds_for: ''
   robust: false
   verdict: reproduced
 perf-two-sweeps-tenfold-real:
-  robust: false
-  verdict: explained
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
 remedy-damping-2d:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 remedy-damping-k100:
+  holds_for: ''
   robust: false
-  verdict: explained
+  verdict: refuted
 remedy-damping-k30:
+  holds_for: ''
   robust: false
   verdict: reproduced
 remedy-k1-unchanged:
+  holds_for: ''
   robust: true
   verdict: reproduced
 remedy-quadratic-1d:
+  holds_for: ''
   robust: false
   verdict: reproduced
 remedy-quadratic-3d:
+  holds_for: ''
   robust: true
   verdict: reproduced
 remedy-quadratic-streaming:
+  holds_for: ''
   robust: true
-  verdict: explained
+  verdict: refuted
 remedy-quadratic-two-streams:
+  holds_for: ''
   robust: true
-  verdict: explained
+  verdict: not reproduced
 remedy-reconstruction-operator:
+  holds_for: ''
   robust: false
   verdict: reproduced
 remedy-strang-order:
+  holds_for: ''
   robust: true
   verdict: reproduced
 remedy-symmetric-asymmetry:
+  holds_for: ''
   robust: true
   verdict: reproduced
 remedy-symmetric-cost:
+  holds_for: ''
   robust: n/a
-  verdict: reproduced
+  verdict: not reproduced
 resolution-criterion-2d-3d:
+  holds_for: ''
   robust: true
   verdict: reproduced
 sed-bar-delta-v:
-  robust: false
-  verdict: explained
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
 sed-gas-velocity:
-  robust: false
+  holds_for: ''
+  robust: true
   verdict: not reproduced
 sed-gas-velocity-equilibrium:
-  robust: false
-  verdict: refuted
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
 sed-gradient-inside:
-  robust: false
-  verdict: explained
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
 sed-gradient-outside:
+  holds_for: ''
   robust: true
   verdict: reproduced
 sed-gradient-paper-value:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 sed-momentum-budget:
+  holds_for: ''
   robust: true
   verdict: reproduced
 sed-moves-as-unit:
+  holds_for: ''
   robust: false
   verdict: reproduced
 sed-rear-kink:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 sed-relative-velocity:
-  robust: false
+  holds_for: ''
+  robust: true
   verdict: not reproduced
 sed-theory-continuity:
+  holds_for: ''
   robust: true
   verdict: reproduced
 sed-theory-summation:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 sed-walls-at-rest:
+  holds_for: ''
   robust: false
   verdict: reproduced
 streaming-drag-double-hump:
+  holds_for: ''
   robust: true
   verdict: reproduced
 streaming-drag-paper-kernel:
+  holds_for: ''
   robust: true
-  verdict: explained
+  verdict: refuted
 table1-anomaly-k0p1-t15:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 table1-backward-euler:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 table1-be-serious-k1:
+  holds_for: ''
   robust: false
   verdict: reproduced
 table1-column-a:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 table1-column-b:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 table1-column-exact:
+  holds_for: ''
   robust: n/a
   verdict: not reproduced
 table1-exact:
+  holds_for: ''
   robust: n/a
   verdict: not reproduced
 table1-k1-floor:
+  holds_for: ''
   robust: true
-  verdict: explained
+  verdict: not reproduced
 table1-two-stage:
+  holds_for: ''
   robust: true
   verdict: not reproduced
 table1-two-stage-accuracy:
+  holds_for: ''
   robust: true
   verdict: reproduced
 table1-two-stage-vs-be:
+  holds_for: ''
   robust: true
   verdict: reproduced
 two-streams-k10:
+  holds_for: ''
   robust: true
   verdict: reproduced
 two-streams-k1000:
+  holds_for: ''
   robust: true
   verdict: reproduced
 two-streams-kernel:
+  holds_for: ''
   robust: true
-  verdict: explained
+  verdict: not reproduced
 two-streams-two-stage:
+  holds_for: ''
   robust: false
   verdict: explained
 waves-h-variation:
+  holds_for: ''
   robust: false
   verdict: refuted
 waves-large-drag:
+  holds_for: ''
   robust: false
   verdict: reproduced
 waves-phases-together:
+  holds_for: ''
   robust: false
-  verdict: explained
+  verdict: not reproduced
 waves-pulse-splits:
+  holds_for: ''
   robust: false
   verdict: explained
 waves-sph-matches-theory:
+  holds_for: ''
   robust: false
   verdict: reproduced
 waves-sph-speed:
-  robust: false
-  verdict: explained
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
 waves-theory-speed:
+  holds_for: ''
   robust: n/a
-  verdict: explained
+  verdict: not reproduced
 waves-zero-drag:
+  holds_for: ''
   robust: false
   verdict: reproduced
