@@ -438,7 +438,7 @@ def _check_row(row: dict, choices: Choices, where: str) -> None:
 
     def known(key, at):
         if choices.kind(key) is None:
-            fail(at, f"'{key}' is not a choice of the paper's choices file ({CHOICES_FILE.name}): "
+            fail(at, f"'{key}' is not a choice of the paper's choices file (src/dustysph/data/choices.yaml): "
                      "add it there, with the section or equation it rests on")
 
     ref = row["reference"]
