@@ -5,7 +5,10 @@ from importlib import metadata
 from dustysph.studies import provenance
 
 
-def test_the_record_names_the_workflow_tools_the_date_and_the_cpu(tmp_path):
+def test_the_record_names_the_workflow_tools_the_date_and_the_cpu(tmp_path, monkeypatch):
+    from dustysph import chain
+
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, figures=True: [])  # an empty workflow
     info = provenance.collect(tmp_path, environ={"SOURCE_DATE_EPOCH": "1767323045"})
     for tool in ("snakemake", "matplotlib", "typst"):
         assert info[tool] == metadata.version(tool)

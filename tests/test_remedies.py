@@ -240,11 +240,11 @@ def test_a_scene_without_the_law_refuses_it():
 
 
 def test_every_run_of_the_remedies_study_is_a_valid_case():
-    """The study's configuration is not in cases_to_check (it has no declared runs): validate it here."""
-    from dustysph.studies import remedies
+    """The study's runs are made from its configuration (no declared runs): every one is a valid case."""
+    from dustysph.paths import ROOT, STUDY_DECLARATIONS
     from dustysph.workflow import load_declaration
 
-    cfg = remedies._declaration()["config"]
+    cfg = load_declaration(STUDY_DECLARATIONS / "remedies.yaml")["config"]
     runs = [(cfg["damping"]["case"], {**cfg["damping"]["set"], **extra, "drag.K": K})
             for K in cfg["damping"]["K"] for extra in cfg["damping"]["configurations"].values()]
     runs += [(cfg["order"]["case"], {**cfg["order"]["set"], **extra, "time.courant": c})
@@ -253,10 +253,10 @@ def test_every_run_of_the_remedies_study_is_a_valid_case():
     for group in ("dustybox", "two_streams"):
         g = cfg["quadratic"][group]
         runs += [(g["case"], {**g["set"], **extra}) for extra in g["runs"].values()]
-    dims = load_declaration(remedies.paths.ROOT / cfg["dims"]["declaration"])
+    dims = load_declaration(STUDY_DECLARATIONS / f"{cfg['dims']['study']}.yaml")
     runs += [(dims["case"], {**dims["runs"][spec["run"]], **spec["set"]}) for spec in cfg["dims"]["runs"].values()]
     for case, over in runs:
-        load_case(remedies.paths.ROOT / case, {k: ("null" if v is None else v) for k, v in over.items()})
+        load_case(ROOT / case, {k: ("null" if v is None else v) for k, v in over.items()})
 
 
 def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
@@ -264,22 +264,25 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
     to dt/2 apart, a first-order difference of the measurement; the levels share the coarsest end time."""
     import copy
 
-    from dustysph.studies import remedies
+    from dustysph.paths import STUDY_DECLARATIONS
+    from dustysph.studies import engine, remedies
+    from dustysph.workflow import load_declaration
 
-    cfg = copy.deepcopy(remedies._declaration()["config"]["order"])
+    decl = load_declaration(STUDY_DECLARATIONS / "remedies.yaml")
+    cfg = copy.deepcopy(decl["config"]["order"])
     cfg["set"] = {**cfg["set"], "kernel.h_factor": 1.1, "drag.K": 1.0e-3}
     cfg["configurations"] = {"strang": {"integrator": "strang", "drag.order": "symmetric"}}
     cfg["courant"] = cfg["courant"][:3]
     finals = []
-    run = remedies.base.run
+    run = engine.Study.run
 
-    def spy(case, over):
-        out = run(case, over)
-        finals.append(out[2].frames[-1][1])  # (step, t, state): the time of the last frame
+    def spy(self, case, over=None, label=""):
+        out = run(self, case, over, label)
+        finals.append(out.frames[-1][1])  # (step, t, state): the time of the last frame
         return out
 
-    monkeypatch.setattr(remedies.base, "run", spy)
-    m, _ = remedies.order_part(cfg)
+    monkeypatch.setattr(engine.Study, "run", spy)
+    m, _ = remedies.order_part(engine.Study(decl, "results"), cfg)
     assert max(finals) - min(finals) < 1e-12 * max(finals)
     assert m["order_strang"] > 1.8  # the pressure step with Strang and no drag: second order
 

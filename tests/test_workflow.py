@@ -41,12 +41,21 @@ def test_a_bad_config_value_fails_the_dry_run_with_one_line():
     assert "Traceback" not in r.stderr
 
 
-def test_a_bad_value_in_a_variants_case_fails_the_dry_run_with_one_line():
-    r = snakemake("-n", "--config", "robustness={drag: {two_streams: {h_minus: {kernel.h_factor: big}}}}")
+def test_a_bad_value_in_a_planned_runs_case_fails_the_dry_run_with_one_line():
+    """A value the study's config schema takes (a positive h/dx) but that makes one of its runs an invalid
+    case: the run it plans is named, with the case file and the key."""
+    r = snakemake("-n", "--config", "waves={h_factors: [1, 1.2, 11]}")
     assert r.returncode == 2
     errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
-    assert errors == ["error: config robustness.drag.two_streams.h_minus: cases/two_streams.yaml: kernel.h_factor: "
-                      "must be of type number, got 'big'"]
+    assert errors == ["error: config study waves.runs.consistent_h11: cases/waves.yaml: kernel.h_factor: "
+                      "must be <= 10.0, got 11"]
+
+
+def test_a_config_for_no_study_fails_the_dry_run_with_one_line():
+    r = snakemake("-n", "--config", "drag={two_streams: {K: [10, 100, 1000]}}")  # the old form of the override
+    assert r.returncode == 2
+    errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
+    assert len(errors) == 1 and errors[0].startswith("error: config drag: not a study")
 
 
 def test_a_config_override_reaches_the_study():
