@@ -1,11 +1,13 @@
 """The lattice study's measurement functions (studies.lattice) on synthetic errors of known order and on
-short runs, and its figure (studies.lattice_figures)."""
+short runs, and its figure (plots.lattice)."""
 
 import numpy as np
 import pytest
 
 from dustysph import glass
-from dustysph.studies import base, lattice_figures
+from dustysph.plots import lattice as lattice_figures
+from dustysph.plots import style
+from dustysph.studies import base
 from dustysph.studies import lattice as study
 from dustysph.studies import waves_linear as wl
 from dustysph.studies.base import UNMEASURED
@@ -86,7 +88,7 @@ def test_a_glass_run_gets_the_drag_sum_instead_of_the_lattice_model(tmp_path):
     # the coincident partner carries no drag: the sum falls short of 1 by about dx^2 W(0) = 0.32
     # at h = 1.2 dx (the rest of the neighbourhood, disordered, within 10 % of its continuum share)
     assert 0.6 < m["g2_n12_h1p2__drag_sum"] < 0.75
-    assert m["g2_n12_h1p2__seconds"] is None and "wall time" in m["g2_n12_h1p2__seconds" + UNMEASURED]
+    assert not any(k.endswith("__seconds") for k in m)  # a wall time is no metric: the bytes would differ
 
 
 def test_the_pulse_through_the_lattice_operator_is_the_solvers_linearisation():
@@ -104,9 +106,9 @@ def test_the_pulse_through_the_lattice_operator_is_the_solvers_linearisation():
 def test_the_convergence_figure_is_drawn_from_metrics(short_runs, tmp_path):
     m = study.lattice_study_metrics(short_runs)
     path = tmp_path / "lattice_d1.svg"
-    lattice_figures.convergence_figure(m, "d1", path, title="1D")
+    style.save_figure(lattice_figures.convergence_figure(m, "d1", title="1D"), path)
     assert path.exists() and path.with_suffix(".csv").exists()
     csv = path.with_suffix(".csv").read_text()
     assert "slope" in csv  # the legend's series names carry the slopes
     with pytest.raises(ValueError, match="no levels"):
-        lattice_figures.convergence_figure(m, "nothing", tmp_path / "x.svg")
+        lattice_figures.convergence_figure(m, "nothing")

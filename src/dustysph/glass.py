@@ -280,11 +280,13 @@ def paired_fraction(x: np.ndarray, dx: float) -> float:
 
 
 def relax(n: int, h_over_dx: float, seed: int = 0, dim: int = 2, force_tol: float = DEFAULT_FORCE_TOL,
-          max_iter: int = 20000, fast: bool = True) -> Glass:
+          max_iter: int = 20000, fast: bool = True, refuse: bool = True) -> Glass:
     """The glass of n^D particles in the unit box: a minimum of (*) at h = h_over_dx / n (module docstring).
 
-    Raises RuntimeError when (**) is not reached to ``force_tol`` within ``max_iter``
-    iterations, or the summation density is not uniform to DENSITY_RMS_BAR rms.
+    Raises RuntimeError when particles have paired, when (**) is not reached to ``force_tol`` within
+    ``max_iter`` iterations, or the summation density is not uniform to DENSITY_RMS_BAR rms; with
+    ``refuse=False`` it returns the minimum found instead, its statistics in ``meta`` (to measure how
+    far from a glass it is: the pairing study).
     """
     if dim not in (2, 3):
         raise ValueError(f"glass.relax: dim must be 2 or 3, got {dim}")
@@ -301,6 +303,8 @@ def relax(n: int, h_over_dx: float, seed: int = 0, dim: int = 2, force_tol: floa
             "iterations": iterations, "force_residual": gmax * h,
             "density_rms": float(np.sqrt(np.mean(dev * dev))), "density_max": float(np.abs(dev).max()),
             "nearest_min": nearest_neighbour(x).min() / dx, "paired_fraction": paired_fraction(x, dx)}
+    if not refuse:
+        return Glass(x, meta)
     if meta["paired_fraction"] > 0.0:
         raise RuntimeError(f"glass.relax: {100 * meta['paired_fraction']:.3g} % of the particles have paired (a "
                            f"neighbour within {PAIR_BAR} dx; the M4 pairing instability at h/dx = {h_over_dx:g} in "

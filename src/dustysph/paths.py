@@ -67,6 +67,11 @@ def robustness_part(topic: str, part: str, results="results") -> Path:
     return Path(results) / "robustness" / f"{topic}_{part}.json"
 
 
+def glass_file(study: str, name: str, results="results") -> Path:
+    """A relaxed particle set a study's runs start on (made by its own rule, ``dustysph glass``)."""
+    return Path(results) / "glass" / study / f"{name}.glass"
+
+
 def claims_file(results="results") -> Path:
     return Path(results) / "claims.csv"
 

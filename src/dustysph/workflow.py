@@ -225,6 +225,14 @@ def case_files(decl: dict) -> list[str]:
     return files(decl) + [paths.rel(paths.PAPER_DATA / f"paper_{t}.yaml") for t in decl["paper"]]
 
 
+def set_options(overrides: dict) -> str:
+    """``--set key=value`` options of overrides, shell-quoted, every digit of a float kept."""
+    import shlex
+
+    return " ".join(f"--set {shlex.quote(k + '=' + ('' if v is None else _set_text(v)))}"
+                    for k, v in sorted(overrides.items()))
+
+
 def study_params(config: dict, name: str) -> str:
     """A study's --config overrides as the JSON its steps take (``{}`` for none)."""
     return json.dumps(study_overrides(config).get(name, {}), sort_keys=True, separators=(",", ":"))

@@ -24,6 +24,8 @@ for _name, _decl in DECLARED.items():
     _code = wf.measure_code(_decl)
     _cases = wf.case_files(_decl)
     _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
+    _glasses = [str(paths.glass_file(_name, g)) for g in _decl["glasses"]]
+    _inputs += _glasses
     _res = _decl.get("resources", {})
     _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
@@ -98,7 +100,7 @@ for _name, _decl in DECLARED.items():
         _variations = list(_decl["robustness"]["variations"])
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
         _rob_inputs = [str(paths.metrics_file(f"robustness_{i}")) for i in _decl["inputs"]] + \
-            [DECLARED[i]["path"] for i in _decl["inputs"]]
+            [DECLARED[i]["path"] for i in _decl["inputs"]] + _glasses
         REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
         METRICS += [str(paths.metrics_file(f"robustness_{_name}"))]
 

@@ -19,6 +19,11 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     study's config) or several (``values:`` a mapping label -> overrides); the label of a grid run is its
     template (``label: "K{K}_{scheme}"``) filled with the axes' labels.  Under ``--config
     'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
+``glasses``
+    relaxed particle sets (``dustysph.glass``) its runs start on: name -> the ``--set`` overrides of
+    ``case`` that say which (``layout.kind: glass``, n, h/dx, seed); each is made once, by a rule of its
+    own, into ``results/glass/<study>/<name>.glass`` (``paths.glass_file``), and a run names it as its
+    ``layout.glass_file``;
 ``cases``
     case files the measurement reads besides the runs' (their scenes are part of the study's code);
 ``files``
@@ -131,6 +136,8 @@ SCHEMA = {
         "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
+        "glasses": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL,
+                    "description": "relaxed particle sets its runs start on, each made once by a rule of its own"},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
         "table": {"type": "array", "items": {"type": "string"}, "minItems": 1},
         "tables": {"type": "array", "items": _LABEL, "uniqueItems": True},  # file stems: two_streams_K
@@ -321,6 +328,13 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
     decl.setdefault("paper", [])
+    decl.setdefault("glasses", {})
+    made = {paths.rel(paths.glass_file(name, g)) for g in decl["glasses"]}
+    for run, over in runs.items():
+        wanted = over.get("layout.glass_file")
+        if isinstance(wanted, str) and wanted.startswith("results/") and wanted not in made:
+            raise ValueError(f"{path}: runs.{run}: layout.glass_file {wanted} is none of its glasses "
+                             f"({', '.join(sorted(made)) or 'none declared'})")
     decl.setdefault("files", [])
     decl["figures"] = figures
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \

@@ -5,7 +5,7 @@ Pure functions for a study engine.  They take the runs already made, as a mappin
 :class:`Run` (the case, its setup, its frames, the scene's own metrics ``scene.metrics(case, setup,
 frames)`` and, if measured, the run's wall time), and return flat dicts of metrics (floats, lists of
 floats, or None with the reason as a string under ``<name>__unmeasured``, ``base.UNMEASURED``).
-Nothing here runs a simulation or writes a file; the figures (``lattice_figures``) are drawn from the
+Nothing here runs a simulation or writes a file; the figures (``plots.lattice``) are drawn from the
 metrics.
 
 Labels (:func:`label`): ``<series>_n<N>_h<H>``, e.g. ``d1case_n64_h1p2``: a series (a medium, a
@@ -27,7 +27,7 @@ dispersion relation, ``theory.waves``):
 * ``<label>__<q>_residual``: run minus model, the time stepping's share;
 * ``<label>__optical_over_ck``: the lattice's optical frequency (the gas and dust sublattices
   displaced against each other, ``theory.lattice.optical_frequency``) over the wave's c k;
-  ``<label>__seconds``, ``__steps``, ``__frames`` (cost);
+  ``<label>__steps``, ``__frames`` (its size; its wall time is the benchmark's business, not a metric);
 * on a glass (``layout.kind: glass``) the lattice model does not apply (refused, with the reason);
   instead ``<label>__drag_sum`` (the glass's summed drag rate along k, :func:`glass_drag_sum`) and
   ``<label>__<q>_effective_drag``: the continuum's error at K_eff = drag_sum K, i.e. what the
@@ -73,7 +73,7 @@ LABEL = re.compile(r"^(?P<series>[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*?)_n(?P<n>[0-9]+)
 # |omega_opt dx| / c below which the optical frequency is round-off (sqrt of a curvature that vanishes
 # identically for 0.75 < h/dx < 1.25 and at whole h/dx; elsewhere it is 1e-3 and more).
 FLAT = 1e-6
-PER_RUN = ("seconds", "steps", "frames", "optical_over_ck", "branch_overlap", "branch_weight", "drag_sum")
+PER_RUN = ("steps", "frames", "optical_over_ck", "branch_overlap", "branch_weight", "drag_sum")
 PER_QUANTITY_RUN = ("", "_model", "_branch", "_residual", "_effective_drag")
 PER_SERIES = ("levels", "optical_crossing_n", "gas_sound_speed_error", "max_growth_rate", "growth_e_folds")
 PER_QUANTITY_SERIES = ("_slope", "_orders", "_self_orders", "_finest", "_model_slope", "_model_finest",
@@ -240,7 +240,6 @@ def level_metrics(runs: dict) -> dict:
         parse_label(name)
         run = as_run(raw)
         case = run.case
-        _put(out, f"{name}__seconds", None if run.seconds is None else float(run.seconds), "the wall time was not measured")
         out[f"{name}__steps"] = int(run.setup.steps)
         out[f"{name}__frames"] = len(run.frames)
         glass = case["layout.kind"] == "glass"
@@ -444,7 +443,7 @@ def declared_names(labels) -> set[str]:
 # ------------------------------------------------------------------ the pulse over h/dx
 
 PULSE = ("pulse_speed", "pulse_speed_model", "pulse_speed_linear_theory", "c_infinite_drag",
-         "pulse_speed_rel_error_vs_7_2", "pulse_speed_model_rel_error_vs_7_2", "pulse_speed_residual", "seconds")
+         "pulse_speed_rel_error_vs_7_2", "pulse_speed_model_rel_error_vs_7_2", "pulse_speed_residual")
 
 
 def lattice_linear_pulse(case, setup, times) -> np.ndarray:
@@ -490,10 +489,28 @@ def pulse_metrics(runs: dict) -> dict:
              "no model speed")
         _put(out, f"{name}__pulse_speed_residual", None if sp is None or md is None else sp / md - 1.0,
              "the run or the model gives no speed")
-        _put(out, f"{name}__seconds", None if run.seconds is None else float(run.seconds), "the wall time was not measured")
     return out
 
 
 def pulse_declared_names(labels) -> set[str]:
     """The names :func:`pulse_metrics` writes for these labels (the reasons aside)."""
     return {f"{name}__{p}" for name in labels for p in PULSE}
+
+
+# ------------------------------------------------------------------ the study engine's interface
+
+
+def runs_of(study) -> dict:
+    """{label: Run} of the study's runs (``engine.Study.runs``; under a variation the ones it reruns)."""
+    return {label: Run(r.case, r.setup, r.frames, r.metrics) for label, r in
+            ((label, study.runs[label]) for label in study.runs)}
+
+
+def metric_names(decl: dict) -> set[str]:
+    """The lattice study's names for the declaration's runs (``workflow/studies/lattice.yaml``, ``glass.yaml``)."""
+    return declared_names(decl["runs"])
+
+
+def measure(study) -> dict:
+    return lattice_study_metrics(runs_of(study))
+

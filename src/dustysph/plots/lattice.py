@@ -1,4 +1,4 @@
-"""Figures of the lattice study, drawn from its metrics (``studies.lattice``), never from runs.
+"""Figures of the lattice studies, drawn from their metrics (``studies.lattice``), never from runs.
 
 * :func:`convergence_figure`: |error| against N per side, log axes, one line per h/dx (markers: the
   runs; dashed, same colour: what the linearised SPH operator on the lattice predicts), the fitted slope
@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import base
-from .lattice import QUANTITIES, parse_label, series_key
+from ..studies.lattice import QUANTITIES, parse_label, series_key
+from . import style as base
 
 TITLES = {"phase_speed_rel_error": "phase speed", "damping_rate_rel_error": "damping rate"}
 
@@ -32,8 +32,8 @@ def _levels(metrics: dict, series: str) -> dict[float, list[tuple[int, str]]]:
     return {h: sorted(v) for h, v in sorted(out.items())}
 
 
-def convergence_figure(metrics: dict, series: str, path, quantities=QUANTITIES, title: str = "") -> None:
-    """Save |relative error| against N for one series (``studies.lattice`` labels) to ``path`` (.svg/.png)."""
+def convergence_figure(metrics: dict, series: str, quantities=QUANTITIES, title: str = ""):
+    """|relative error| against N for one series (``studies.lattice`` labels)."""
     plt = base.mpl()
     levels = _levels(metrics, series)
     if not levels:
@@ -64,11 +64,11 @@ def convergence_figure(metrics: dict, series: str, path, quantities=QUANTITIES, 
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2)
     if title:
         fig.suptitle(title)
-    base.save_figure(fig, path)
+    return fig
 
 
-def pulse_figure(metrics: dict, series: str, path) -> None:
-    """Save the pulse speed against h/dx of one series (runs, operator, (7.2)) to ``path``."""
+def pulse_figure(metrics: dict, series: str):
+    """The pulse speed against h/dx of one series (runs, operator, (7.2))."""
     plt = base.mpl()
     rows = []
     for key in metrics:
@@ -97,4 +97,16 @@ def pulse_figure(metrics: dict, series: str, path) -> None:
     ax.set_xlabel("h/Δx")
     ax.set_ylabel("pulse speed")
     base.figure_legend(fig, ax, ncol=3)
-    base.save_figure(fig, path)
+    return fig
+
+
+def figure(name: str, inputs: base.Inputs):
+    """A figure of a lattice study's declaration: ``figures: {<name>: {series: [<series>], title: ...}}``;
+    a pulse study's series is drawn as the pulse speed against h/dx."""
+    spec = inputs.decl["figures"][name]
+    metrics = inputs.metrics()
+    (series,) = spec["series"]
+    if inputs.decl["measure"].endswith("lattice_pulse"):
+        return pulse_figure(metrics, series)
+    return convergence_figure(metrics, series, title=spec.get("title", ""))
+
