@@ -763,15 +763,53 @@ def _link_prefix(root: Path, out_dir: Path) -> str:
     return "" if rel == "." else rel.replace(os.sep, "/") + "/"
 
 
-def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=None) -> Report:
-    """Build both outputs; neither is written unless both could be made."""
+def report_inputs(results: Path, root: Path) -> tuple[dict[str, str], dict[str, str]]:
+    """The report's inputs and their digests: ({results-relative: sha256} of the metrics, tables,
+    figures, verdicts and provenance; {root-relative: sha256} of the manifest, layout, templates,
+    claims files and study declarations whose sections it prints)."""
+    from dustysph import chain
+
+    results, root = Path(results).resolve(), Path(root).resolve()
+    made = [p for d in ("metrics", "tables", "figures") for p in sorted((results / d).glob("*")) if p.is_file()]
+    made += [p for p in (results / "claims.csv", results / "provenance.json") if p.is_file()]
+    source = [p for pattern in ("report/*.yaml", "report/templates/*", "report/claims/*.yaml", "workflow/studies/*.yaml")
+              for p in sorted(root.glob(pattern)) if p.is_file()]
+    return ({p.relative_to(results).as_posix(): chain.sha256_file(p) for p in made},
+            {p.relative_to(root).as_posix(): chain.sha256_file(p) for p in source})
+
+
+def inputs_digest(inputs: dict, sources: dict) -> str:
+    """One digest of every input of the report (what it prints, and ``chain verify`` recomputes)."""
+    import hashlib
+
+    text = "".join(f"{k}\0{v}\0" for d in (inputs, sources) for k, v in sorted(d.items()))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=None, seal=None) -> Report:
+    """Build both outputs; neither is written unless both could be made.
+
+    With ``seal`` (the results folder) the report prints the digest of its inputs
+    (:func:`inputs_digest`) and the step's sidecar records them and the two outputs
+    (``dustysph.chain``), so that ``chain verify`` catches a hand-edited report and one built from
+    other inputs."""
     html, pdf = Path(html), Path(pdf)
     report = assemble(manifest, claims, metrics, provenance, root)
+    if seal is not None:
+        inputs, sources = report_inputs(Path(seal), Path(root))
+        report.facts.append(("inputs", "sha256:" + inputs_digest(inputs, sources)[:16]))
     html_text = render_html(report, _link_prefix(Path(root), html.parent))
     pdf_bytes = compile_pdf(render_typst(report, _link_prefix(Path(root), pdf.parent)), report.figures,
                             Path(build_dir) if build_dir else pdf.parent / "build", pdf.stem)
     write_atomic(html, html_text)
     write_atomic(pdf, pdf_bytes)
+    if seal is not None:
+        from dustysph import chain
+        from dustysph.codebase import study_code
+
+        results = Path(seal).resolve()
+        outputs = {os.path.relpath(p.resolve(), results): chain.sha256_file(p) for p in (html, pdf)}
+        chain.write_sidecar(results, chain.REPORT_STEP, inputs, outputs, study_code("report/build.py"), sources)
     return report
 
 
@@ -785,10 +823,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--pdf", required=True, help="PDF file to write")
     parser.add_argument("--root", default=".", help="base of the manifest's figure and table paths (default .)")
     parser.add_argument("--build-dir", help="where the .typ source goes (default: <pdf dir>/build)")
+    parser.add_argument("--seal", metavar="RESULTS", help="print the digest of the report's inputs and record "
+                        "them and the outputs in RESULTS/digests/report.json (dustysph.chain)")
     args = parser.parse_args(argv)
     try:
         report = build(args.manifest, args.claims, args.metrics, args.provenance,
-                       args.html, args.pdf, args.root, args.build_dir)
+                       args.html, args.pdf, args.root, args.build_dir, args.seal)
     except (BuildError, ClaimsError, OSError) as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2

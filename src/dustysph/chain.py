@@ -21,6 +21,7 @@ rerun did not (a hand edit, ``--touch``, a copied results directory).
 CLI::
 
     python -m dustysph.chain verify results     # one 'error:' line and exit 2 on a broken link
+        [--measurements | --before-report]      # only what the claims / the report rest on
     python -m dustysph.chain sources            # the solver source files, one per line
 """
 
@@ -152,19 +153,38 @@ def _check_code(sidecar: Path, code) -> None:
                              "a stale result; rerun the workflow")
 
 
+def _check_report_digest(results: Path, doc: dict) -> None:
+    """The digest the report prints is that of the inputs its sidecar lists (which verify checked)."""
+    import hashlib
+
+    text = "".join(f"{k}\0{v}\0" for d in (doc.get("inputs", {}), doc.get("sources", {})) for k, v in sorted(d.items()))
+    printed = "sha256:" + hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+    for rel in doc.get("outputs", {}):
+        path = results / rel
+        if path.suffix == ".html" and printed not in path.read_text(encoding="utf-8", errors="replace"):
+            raise ChainError(f"{path}: does not print the digest of its inputs ({printed}); "
+                             f"{REGENERATE.format(path=path)}")
+
+
 def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
 
 
 
-def expected_steps(config: dict | None = None, figures: bool = True) -> list[str]:
+# The last steps, each sealed like a study: the verdicts (results/claims.csv) and the built report.
+CLAIMS_STEP, REPORT_STEP = "claims", "report"
+
+
+def expected_steps(config: dict | None = None, figures: bool = True, claims: bool = False,
+                   report: bool = False) -> list[str]:
     """The sidecar names the workflow's steps write: for every declared study (``workflow/studies``)
-    ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (and ``figures``:
-    the claims rest on the measurements alone)."""
+    ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (with ``figures``:
+    the claims rest on the measurements alone); then the claims step and the report's (``claims``,
+    ``report``)."""
     from .studies import declaration
 
-    steps = []
+    steps = [CLAIMS_STEP] * claims + [REPORT_STEP] * report
     for name, decl in declaration.declarations(config=config).items():
         steps.append(f"study_{name}")
         if decl["figures"] and figures:
@@ -221,6 +241,8 @@ def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
                     raise ChainError(f"{path}: {verb} (recorded in {sidecar}); {REGENERATE.format(path=path)}")
         covered |= set(doc.get("outputs", {}))
         studies[sidecar.stem] = doc
+        if step == REPORT_STEP:
+            _check_report_digest(results, doc)
     for metrics in sorted(results.glob("metrics/*.json")):
         rel = metrics.relative_to(results).as_posix()
         if rel not in covered:
@@ -236,13 +258,21 @@ def main(argv: list[str] | None = None) -> int:
     v.add_argument("results", type=Path)
     v.add_argument("--measurements", action="store_true",
                    help="only the measurement steps (what the claims rest on), not the figures")
+    v.add_argument("--before-report", action="store_true",
+                   help="every step the report rests on: the measurements, the figures and the claims")
     sub.add_parser("sources", help="list the solver source files")
     a = p.parse_args(argv)
     if a.command == "sources":
         print("\n".join(str(s) for s in solver_sources()))
         return 0
     try:
-        found = verify(a.results, steps=expected_steps(figures=False) if a.measurements else None)
+        if a.measurements:
+            steps = expected_steps(figures=False)
+        elif a.before_report:
+            steps = expected_steps(claims=True)
+        else:
+            steps = expected_steps(claims=True, report=(a.results / DIGESTS / f"{REPORT_STEP}.json").exists())
+        found = verify(a.results, steps=steps)
     except ChainError as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2

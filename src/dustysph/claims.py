@@ -1030,23 +1030,48 @@ def write_claims_csv(results: list[ClaimResult], path: str | os.PathLike) -> Non
     write_atomic(path, buf.getvalue())
 
 
+def seal(results, claims_path, metrics_dir, out) -> None:
+    """The claims step's sidecar (``dustysph.chain``): every metrics file it read, the claims files and
+    the paper's choices (sources), its code, and the verdicts it wrote, so that ``chain verify`` catches
+    a hand-edited ``claims.csv`` and one judged on other metrics or other claims."""
+    from . import chain
+    from .codebase import study_code
+    from .paths import PAPER_DATA, ROOT
+
+    results = Path(results).resolve()
+
+    def rel(p):
+        return Path(p).resolve().relative_to(results).as_posix()
+
+    inputs = {rel(p): chain.sha256_file(p) for p in sorted(Path(metrics_dir).glob("*.json"))}
+    claims_path = Path(claims_path)
+    files = sorted(claims_path.glob("*.yaml")) if claims_path.is_dir() else [claims_path]
+    sources = {Path(p).resolve().relative_to(ROOT).as_posix(): chain.sha256_file(p)
+               for p in files + [PAPER_DATA / "choices.yaml"]}
+    chain.write_sidecar(results, chain.CLAIMS_STEP, inputs, {rel(out): chain.sha256_file(out)},
+                        study_code("src/dustysph/claims.py"), sources)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m dustysph.claims", description=__doc__.split("\n")[0])
     parser.add_argument("--claims", required=True, help="claims YAML file, or a directory of them")
     parser.add_argument("--metrics", required=True, help="directory of <study>.json metrics")
     parser.add_argument("--out", required=True, help="CSV file to write")
-    parser.add_argument("--verify", metavar="RESULTS", help="first check the chain of digests under RESULTS")
+    parser.add_argument("--verify", metavar="RESULTS", help="first check the chain of digests under RESULTS "
+                        "(the measurement steps the claims rest on), and seal the verdicts in it after")
     args = parser.parse_args(argv)
     try:
         if args.verify:
-            from .chain import ChainError, verify
+            from .chain import ChainError, expected_steps, verify
 
             try:
-                verify(args.verify)
+                verify(args.verify, steps=expected_steps(figures=False))
             except ChainError as e:
                 raise ClaimsError(str(e)) from None
         results = evaluate(load_claims(args.claims), args.metrics)
         write_claims_csv(results, args.out)
+        if args.verify:
+            seal(args.verify, args.claims, args.metrics, args.out)
     except (ClaimsError, OSError) as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         return 2

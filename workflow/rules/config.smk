@@ -31,3 +31,14 @@ _problem = wf.check_cases(config)
 if _problem:
     print(f"error: {_problem}", file=sys.stderr)
     sys.exit(2)
+
+# `snakemake --report` embeds the results as they are: verify their chain first (a truncated figure,
+# a hand-edited metric or report would otherwise be embedded and the command exit 0).
+if any(a == "--report" or a.startswith("--report=") for a in sys.argv[1:]):
+    from dustysph import chain
+
+    try:
+        chain.verify("results", steps=chain.expected_steps(claims=True, report=True))
+    except chain.ChainError as e:
+        print("error: " + " ".join(str(e).split()), file=sys.stderr)
+        sys.exit(2)

@@ -32,9 +32,11 @@ rule claims:
     input:
         METRICS,  # the measurements alone: restyling a figure does not rejudge a claim
         expand("report/claims/{name}.yaml", name=glob_wildcards("report/claims/{name}.yaml").name),
+        "src/dustysph/data/choices.yaml",
         code=wf.study_code("src/dustysph/claims.py", "src/dustysph/chain.py"),
     output:
-        report(str(paths.claims_file()), caption="../report/claims.rst", category="Report"),
+        csv=report(str(paths.claims_file()), caption="../report/claims.rst", category="Report"),
+        digest=str(paths.digest_file("claims")),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -44,8 +46,8 @@ rule claims:
         mem_mb=300,
         runtime=2,
     shell:
-        "python -m dustysph.chain verify results --measurements > {log} 2>&1 &&"
-        " python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output} >> {log} 2>&1"
+        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output.csv}"
+        " --verify results > {log} 2>&1"
 
 
 rule report:
@@ -64,6 +66,7 @@ rule report:
     output:
         html=report("report/dustysph.html", caption="../report/report.rst", category="Report"),
         pdf=report("report/dustysph.pdf", caption="../report/report.rst", category="Report"),
+        digest=str(paths.digest_file("report")),
     conda:
         "../envs/dustysph.yaml"
     log:
@@ -73,7 +76,7 @@ rule report:
         mem_mb=1000,
         runtime=5,
     shell:
-        "python -m dustysph.chain verify results > {log} 2>&1 &&"
+        "python -m dustysph.chain verify results --before-report > {log} 2>&1 &&"
         " python report/build.py --manifest report/report.yaml --claims report/claims"
         " --metrics results/metrics --provenance results/provenance.json"
-        " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build >> {log} 2>&1"
+        " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build --seal results >> {log} 2>&1"

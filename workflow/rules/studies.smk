@@ -63,6 +63,29 @@ for _name, _decl in DECLARED.items():
             f"{_env}python -m dustysph.studies measure --declaration {{input.declaration}} --config {{params.config:q}}"
             " {params.large} --out results > {log} 2>&1"
 
+    for _glass, _over in _decl["glasses"].items():
+
+        rule:
+            name:
+                f"glass_{_name}_{_glass}"
+            input:
+                case=_decl["case"],
+                code=wf.study_code("src/dustysph/cli.py"),
+            output:
+                str(paths.glass_file(_name, _glass)),
+            params:
+                sets=wf.set_options(_over),
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                str(paths.log_file(f"glass_{_name}_{_glass}")),
+            threads: 1
+            resources:
+                mem_mb=500,
+                runtime=10,
+            shell:
+                "mkdir -p $(dirname {output}) && dustysph glass {input.case} {params.sets} --out {output} > {log} 2>&1"
+
     if _decl["figures"]:
         # seconds, reading only the study's files: on a cluster, on the submitting node (localrules)
         workflow.localrules(f"figures_{_name}")
