@@ -20,8 +20,8 @@
     predicts: lattice.d1case_n256_h1p0__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h1p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h1p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h1p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h1p0__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h1p0__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h1p0__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h1p0__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
@@ -44,8 +44,8 @@
     predicts: lattice.d1case_n256_h1p1__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h1p1__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h1p1__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h1p1__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h1p1__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h1p1__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h1p1__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h1p1__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
@@ -68,8 +68,8 @@
     predicts: lattice.d1case_n256_h1p2__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h1p2__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h1p2__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h1p2__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h1p2__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h1p2__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h1p2__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h1p2__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
@@ -92,8 +92,8 @@
     predicts: lattice.d1case_n256_h1p3__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h1p3__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h1p3__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h1p3__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h1p3__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h1p3__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h1p3__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h1p3__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
@@ -116,8 +116,8 @@
     predicts: lattice.d1case_n256_h1p5__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h1p5__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h1p5__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h1p5__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h1p5__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h1p5__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h1p5__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h1p5__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
@@ -140,8 +140,8 @@
     predicts: lattice.d1case_n256_h2p0__phase_speed_rel_error_model
     inputs: computed
     compare: abs
-    tolerance: 0.003
-    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: 0.06 percentage points at 256 per wavelength at h = Δx (measured); 0.3 leaves it five times over."
+    tolerance: 0.005
+    tolerance_why: "The time stepping's share, first order in dt and halving with each doubling of N: at 256 per wavelength 0.06 percentage points at h = Δx and up to 0.44 where the lattice error is large (h = 1.5Δx), measured over the grid; 0.5 leaves the largest a margin."
   note: "Phase error {{ m.lattice.d1case_n32_h2p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n64_h2p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n128_h2p0__phase_speed_rel_error | fmt(3) }}, {{ m.lattice.d1case_n256_h2p0__phase_speed_rel_error | fmt(3) }} at N = 32, 64, 128, 256 (model {{ m.lattice.d1case_n32_h2p0__phase_speed_rel_error_model | fmt(3) }} to {{ m.lattice.d1case_n256_h2p0__phase_speed_rel_error_model | fmt(3) }}); the model's limit as N grows {{ m.lattice.d1case_h2p0__phase_speed_rel_error_model_limit | fmt(3) }}."
   checked_in: "study lattice"
   robustness:
