@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
+from .threads import blas_libraries
 
 PARTICLE_COLUMNS = ("step", "t", "phase", "id", "m", "x", "v", "rhohat", "theta")  # 1D
 AXES = ("x", "y", "z")
@@ -317,8 +318,8 @@ def _version(dist: str):
 
 def provenance() -> dict:
     """What produced a result: the code (version, git commit, '-dirty' if the
-    tracked files differ from it), the interpreter, the numerical libraries and
-    the YAML/schema readers, and the platform."""
+    tracked files differ from it), the interpreter, the numerical libraries (with the BLAS kernels
+    and thread counts) and the YAML/schema readers, and the platform."""
     import scipy
 
     info = {
@@ -337,6 +338,7 @@ def provenance() -> dict:
         info["numba"] = numba.__version__
     except ImportError:
         info["numba"] = None
+    info["blas"] = blas_libraries()  # the kernels and thread counts the bytes depend on (dustysph.threads)
     return info
 
 

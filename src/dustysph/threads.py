@@ -1,0 +1,53 @@
+"""The threads results depend on: BLAS runs on one thread, so the same inputs give the same bytes.
+
+OpenBLAS (and MKL, BLIS) share a large dot product, a matrix product or the steps of an
+eigendecomposition among their threads, and the partial sums they add depend on that split: the
+same ``numpy.linalg.eigh`` gives different last bits on one thread and on two.  Issue 18 found it
+in the two streams' frozen exact solution (``v_dust_frozen[0]`` 0.4999999999999999 on one thread,
+0.49999999999999983 on two), the 3D dustybox's figures of merit and the velocities of the
+``exact`` drag scheme.  So importing dustysph limits every BLAS library of the process to
+``BLAS_THREADS`` = 1 (threadpoolctl), once, before anything is computed: every entry point (the
+``dustysph`` command, ``python -m dustysph.studies...``, the Snakefile, the tests) imports the
+package first, and scipy's own OpenBLAS (its wheels bring one beside numpy's) is loaded here so
+that it is limited too.  The workflow's jobs run on one thread anyway (Snakemake sets
+``OMP_NUM_THREADS`` and ``OPENBLAS_NUM_THREADS`` to a job's ``threads:``), so this costs it
+nothing, and a shell with all cores computes what the workflow computes.
+
+numba's threads need no limit: the one threaded loop, the colour-group sweep
+(``colouring._coloured_sweeps_compiled``), updates pairs that share no particle and reduces
+nothing, so any split among its threads writes the same numbers.  OpenMP is not limited either:
+nothing here uses it but numba's ``omp`` threading layer, which sets its own thread count.
+
+What is not promised: the bytes still depend on the BLAS kernels (OpenBLAS chooses them by CPU,
+``OPENBLAS_CORETYPE``), numpy's SIMD loops and the library versions.  ``blas_libraries`` names the
+libraries, kernels and thread counts, which every run records (``io.provenance``).  A BLAS that
+threadpoolctl cannot control (Apple's Accelerate) keeps its own thread count.
+"""
+
+from __future__ import annotations
+
+import numpy  # noqa: F401  (loads numpy's BLAS, so that threadpoolctl finds it)
+import scipy.linalg  # noqa: F401  (loads scipy's BLAS: its wheels bring their own OpenBLAS)
+from threadpoolctl import threadpool_info, threadpool_limits
+
+BLAS_THREADS = 1
+
+
+def pin_blas() -> None:
+    """Limit every BLAS library loaded in this process to BLAS_THREADS threads (kept until changed)."""
+    threadpool_limits(limits=BLAS_THREADS, user_api="blas")
+
+
+def blas_libraries() -> list[str]:
+    """Each BLAS library loaded: 'openblas 0.3.31 Haswell, 1 thread' (API, version, kernels, threads)."""
+    out = []
+    for lib in threadpool_info():
+        if lib.get("user_api") != "blas":
+            continue
+        kernels = f" {lib['architecture']}" if lib.get("architecture") else ""
+        n = lib.get("num_threads")
+        out.append(f"{lib.get('internal_api')} {lib.get('version')}{kernels}, {n} thread{'' if n == 1 else 's'}")
+    return sorted(out)
+
+
+pin_blas()
