@@ -27,7 +27,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from dustysph import cli, io, runner
+from dustysph import cli, drag, io, runner
 from dustysph.config import case_hash, load_case
 from dustysph.paths import CASES, ROOT
 
@@ -36,8 +36,10 @@ from dustysph.paths import CASES, ROOT
 # workflow's generic rule run_case uses, so one reference serves the CLI and
 # the workflow test.
 # About 1.2 s of stepping on this machine (3000 steps were 0.3 s after issue 13, too short to be
-# killed reliably 0.3 s in: the test then raced the run's end).
-LONG = {"output.every": 4000, "time.steps": 12000}
+# killed reliably 0.3 s in: the test then raced the run's end).  Without numba the pair sweep is
+# the Python loop, about 60 times slower: 240 steps take as long.
+LONG_STEPS = 12000 if drag.HAVE_NUMBA else 240
+LONG = {"output.every": LONG_STEPS // 3, "time.steps": LONG_STEPS}
 LONG_VARIANT = ",".join(f"{k}={v}" for k, v in sorted(LONG.items()))
 LONG_OUT = f"results/runs/long/{LONG_VARIANT}"
 # A variant that diverges at step 1 (explicit drag at K dt = 3, see test_hardening_divergence).

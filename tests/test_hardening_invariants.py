@@ -331,19 +331,17 @@ def test_fast_s_coefficients_agree_with_numpy(cfg):
 @SETTINGS
 @given(cfg=configs(max_kdt=6.0), order=st.sampled_from(ORDERS))
 def test_compiled_sweep_agrees_with_the_python_loop(scheme, cfg, order):
-    """The same pairs in the same order with the same s: the same arithmetic, up to how
-    a dot product is summed; each update is a contraction, so differences do not grow."""
+    """The same pairs in the same order with the same s: the same arithmetic in the same order
+    (the dot products summed in axis order on both), so bit for bit in every dimension (issue 18:
+    the path without numba gives the compiled path's bytes)."""
     pairs = order_pairs(cfg.pairs, order, seed=11)
     s = cfg.s(pairs)
     args = (pairs.i, pairs.j, pairs.dx, s, cfg.m_g, cfg.m_d, cfg.v_g, cfg.v_d, cfg.dt, cfg.sweeps,
             drag.PAIRWISE[scheme])
     fast = drag.pairwise_sweeps(*args, fast=True)
     ref = drag.pairwise_sweeps_python(*args)
-    scale = max(np.abs(cfg.v_g).max(), np.abs(cfg.v_d).max())
-    degree = max(np.bincount(pairs.i).max(), np.bincount(pairs.j).max())
-    tol = 8 * EPS * cfg.sweeps * degree * scale
-    np.testing.assert_allclose(fast[0], ref[0], rtol=0, atol=tol)
-    np.testing.assert_allclose(fast[1], ref[1], rtol=0, atol=tol)
+    np.testing.assert_array_equal(fast[0], ref[0])
+    np.testing.assert_array_equal(fast[1], ref[1])
 
 
 @pytest.mark.skipif(not drag.HAVE_NUMBA, reason="the fast path is the compiled one")
@@ -432,11 +430,6 @@ def test_compiled_remedies_agree_with_the_python_loop(scheme, cfg, seed, alterna
             cfg.sweeps, code)
     fast = drag.pairwise_sweeps(*args, fast=True, chi=chi, alternate=alternate)
     ref = drag.pairwise_sweeps_python(*args, chi, alternate)
-    # offsets kick the pairs apart as well as together: the velocities' scale is that of the result too
-    scale = max(np.abs(cfg.v_g).max(), np.abs(cfg.v_d).max(), np.abs(ref[0]).max(), np.abs(ref[1]).max())
-    degree = max(np.bincount(cfg.pairs.i).max(), np.bincount(cfg.pairs.j).max())
-    tol = 8 * EPS * cfg.sweeps * degree * scale
-    if cfg.dim == 1:  # the same arithmetic in the same order: bit for bit
-        assert np.array_equal(fast[0], ref[0]) and np.array_equal(fast[1], ref[1])
-    np.testing.assert_allclose(fast[0], ref[0], rtol=0, atol=tol)
-    np.testing.assert_allclose(fast[1], ref[1], rtol=0, atol=tol)
+    # the same arithmetic in the same order: bit for bit, in every dimension
+    np.testing.assert_array_equal(fast[0], ref[0])
+    np.testing.assert_array_equal(fast[1], ref[1])

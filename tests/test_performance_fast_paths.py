@@ -110,7 +110,7 @@ def test_is_proper_detects_a_clash():
 
 
 @pytest.mark.parametrize("scheme", sorted(drag.PAIRWISE))
-@pytest.mark.parametrize("dim", [1, 2])
+@pytest.mark.parametrize("dim", [1, 2, 3])
 def test_coloured_numpy_sweep_equals_sequential_sweep_in_colour_order(scheme, dim):
     pairs, h, m_g, m_d, rh_g, rh_d, v_g, v_d = _system(3, dim, 60, 50)
     order, bounds = colouring.colour_groups(colouring.edge_colouring(pairs.i, pairs.j))
@@ -120,9 +120,5 @@ def test_coloured_numpy_sweep_equals_sequential_sweep_in_colour_order(scheme, di
     code = drag.PAIRWISE[scheme]
     got = colouring.coloured_sweeps(cp.i, cp.j, cp.dx, s, bounds, m_g, m_d, v_g, v_d, 0.01, 2, code)
     want = drag.pairwise_sweeps_python(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, code)
-    if dim == 1:
-        np.testing.assert_array_equal(got[0], want[0])
-        np.testing.assert_array_equal(got[1], want[1])
-    else:
-        np.testing.assert_allclose(got[0], want[0], rtol=1e-13, atol=1e-13)
-        np.testing.assert_allclose(got[1], want[1], rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(got[0], want[0])  # the same arithmetic in the same order, in any dimension
+    np.testing.assert_array_equal(got[1], want[1])

@@ -145,6 +145,14 @@ def is_proper(i: np.ndarray, j: np.ndarray, colour: np.ndarray) -> bool:
     return np.unique(key_i).size == i.size and np.unique(key_j).size == j.size
 
 
+def axis_sum(u: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """sum_d u[:, d] w[:, d] added in axis order from 0.0: the dot products of ``drag._pair_update``, bit for bit."""
+    out = np.zeros(u.shape[0])
+    for d in range(u.shape[1]):
+        out += u[:, d] * w[:, d]
+    return out
+
+
 def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
     """n sweeps of (3.7)-(3.9) (scheme 0), (4.7)-(4.10) (scheme 1) or the exact pair update (scheme 2,
     ``drag.exponential_factor``), one colour group at a time.
@@ -153,9 +161,10 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
     ``bounds`` (see :func:`colour_groups`).  Within a group no particle
     repeats, so the vectorised update of the group is the sequential update
     of its pairs in any order: the result equals
-    ``drag.pairwise_sweeps_python`` on the same pair order (the factors that
-    do not depend on the velocities are formed once, in the loop's own
-    association order, so the arithmetic is the same).  Pure numpy.
+    ``drag.pairwise_sweeps_python`` on the same pair order bit for bit (the factors
+    that do not depend on the velocities are formed once, in the loop's own
+    association order, and the dot products are summed in axis order, ``axis_sum``,
+    so the arithmetic is the same).  Pure numpy.
     Returns new arrays.
     """
     from . import drag
@@ -173,7 +182,7 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
         sl = slice(bounds[c], bounds[c + 1])
         a, b, r, sp = i[sl], j[sl], dx[sl], s[sl]
         ma, mj = m_g[a], m_d[b]
-        r2 = np.einsum("pd,pd->p", r, r)
+        r2 = r[:, 0] * r[:, 0] if flat else axis_sum(r, r)
         if flat:
             r = r[:, 0]
         if scheme == 0:
@@ -195,7 +204,7 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
         for g in groups:
             a, b, r = g[0], g[1], g[2]
             va, vj = vg[a], vd[b]
-            x0 = (va - vj) * r if flat else np.einsum("pd,pd->p", va - vj, r)
+            x0 = (va - vj) * r if flat else axis_sum(va - vj, r)
             if scheme == 0:
                 den, ca, cj = g[3:]
                 x1 = x0 / den

@@ -86,8 +86,10 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
 
     ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
     compiled pass when numba is present (the same M4 spline as ``kernel.W``,
-    equal to the numpy expression to round-off); the numpy expression is the
-    oracle.  A pair with r^2 + eta^2 = 0 (coincident particles and eta2 = 0)
+    equal to the numpy expression to round-off), and without numba by
+    ``_s_vectorised``, the same operations in numpy, so the same bits on
+    both paths; the numpy expression of ``kernel.W`` is the oracle of both.
+    A pair with r^2 + eta^2 = 0 (coincident particles and eta2 = 0)
     gets s = inf (nan if K = 0) on both paths, never an exception: the callers refuse it
     (``runner.check_setup`` before a run, ``Model.implicit_drag`` during one).
     ``out``: an array of len(pairs) to write the result into (a model passes
@@ -97,16 +99,30 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
         s = dim * K * kernel.double_hump_over_r2(pairs.r, h, dim) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
         return s if out is None else _into(out, s)
     eta2 = eta2_factor * h * h
-    if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
+    if fast and np.ndim(K) == 0 and pairs.r.size:
         out = np.empty(pairs.r.size) if out is None else out
-        _s_compiled(pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
-                    np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim],
-                    float(eta2), out)
+        (_s_compiled if HAVE_NUMBA else _s_vectorised)(
+            pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
+            np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim], float(eta2), out)
         return out
     Wp = kernel.W(pairs.r, h, dim)
     with np.errstate(divide="ignore", invalid="ignore"):
         s = dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
     return s if out is None else _into(out, s)
+
+
+def _s_vectorised(r, i, j, K, rhohat_g, rhohat_d, h, dim, sigma, eta2, out):
+    """``_s_compiled`` in numpy, the fast path without numba: the same operations in the same order,
+    h^dim by repeated products as numba takes an integer power, q^3 as q q q (numpy's q**3 calls pow),
+    so that both paths give the same bits."""
+    hd = h
+    for _ in range(dim - 1):
+        hd = hd * h
+    q = r / h
+    u = 2.0 - q
+    f = np.where(q < 1.0, 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q), np.where(q < 2.0, 0.25 * (u * u * u), 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        np.divide((dim * K) * ((sigma / hd) * f), rhohat_g[i] * rhohat_d[j] * (r * r + eta2), out=out)
 
 
 def _into(out: np.ndarray, values: np.ndarray) -> np.ndarray:
@@ -240,18 +256,63 @@ def exact_seconds(unknowns: int, nnz: int, norm: float = EXPM_NORM_MAX) -> float
     return (6.0 * min(norm, EXPM_NORM_MAX) + 60.0) * 5e-9 * nnz
 
 
+def matrix_entries(n_pairs: int, dim: int, n_particles: int) -> int:
+    """The entries ``drag_matrix`` stores, at most: 2 dim^2 per pair and a dim x dim diagonal block per particle."""
+    return (2 * n_pairs + n_particles) * dim * dim
+
+
 def expm_cost(A, t: float) -> float:
     """||A t||_1, which sets the cost of expm_multiply: about 6 ||A t||_1 + 60 products with A."""
     return float(abs(A).sum(axis=0).max() * t) if A.shape[0] else 0.0
 
 
-def check_expm_cost(A, t: float, what: str = "expm_multiply") -> None:
-    """Raise TooCostly when expm_multiply of -A t would take more than EXPM_NORM_MAX-worth of products."""
-    norm = expm_cost(A, t)
+NORM_CHUNK = 1 << 18  # pairs per pass of drag_matrix_norm1: its temporaries stay a few MB at any size
+
+
+def drag_matrix_norm1(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray) -> float:
+    """||A||_1 of ``drag_matrix`` (its largest column sum of |A|) from the pairs, without forming A.
+
+    A column (a, e) of gas particle a holds its diagonal block G_a = sum_j m_j s_aj r_aj r_aj^T
+    (summed over a's pairs) and, for each pair, the entries -m_a s_aj r_d r_e of the rows (j, d), so
+        colsum(a, e) = sum_d |G_a[d, e]| + m_a sum_j s_aj |r_e| sum_d |r_d|,
+    and likewise for a dust column with m_a and m_j exchanged (s_aj >= 0, each pair listed once).
+    Memory O(n dim^2), the pairs taken NORM_CHUNK at a time, where A takes O(n_pairs dim^2): the cost
+    checks run before A is built (``runner.check_setup``, the scenes' ``frozen_velocities``).  Equal
+    to ``expm_cost(A, 1)`` to round-off (the sums are taken in another order).
+    """
+    ng, nd, dim = m_g.size, m_d.size, pairs.dx.shape[1]
+    block_g, block_d = np.zeros((dim, dim, ng)), np.zeros((dim, dim, nd))  # G_a[d, e], D_j[d, e]
+    off_g, off_d = np.zeros((dim, ng)), np.zeros((dim, nd))  # sum_j s |r_e| sum_d |r_d| (times m_a, m_j below)
+    for lo in range(0, len(pairs), NORM_CHUNK):
+        sl = slice(lo, lo + NORM_CHUNK)
+        i, j, r, sp = pairs.i[sl], pairs.j[sl], pairs.dx[sl], s[sl]
+        spread = sp * np.abs(r).sum(axis=1)
+        wg, wd = m_d[j] * sp, m_g[i] * sp
+        for e in range(dim):
+            off = spread * np.abs(r[:, e])
+            off_g[e] += np.bincount(i, weights=off, minlength=ng)
+            off_d[e] += np.bincount(j, weights=off, minlength=nd)
+            for d in range(dim):
+                rr = r[:, d] * r[:, e]
+                block_g[d, e] += np.bincount(i, weights=wg * rr, minlength=ng)
+                block_d[d, e] += np.bincount(j, weights=wd * rr, minlength=nd)
+    col_g = np.abs(block_g).sum(axis=0) + m_g * off_g  # [dim, ng]: column (a, e)
+    col_d = np.abs(block_d).sum(axis=0) + m_d * off_d
+    return max(float(col_g.max(initial=0.0)), float(col_d.max(initial=0.0)))
+
+
+def check_expm_norm(norm: float, unknowns: int, what: str = "expm_multiply") -> None:
+    """Raise TooCostly when ||A t||_1 = ``norm`` would make expm_multiply take more than EXPM_NORM_MAX-worth of
+    products (``norm`` from ``expm_cost``, or ``drag_matrix_norm1`` times t before A is built)."""
     if not norm <= EXPM_NORM_MAX:
-        raise TooCostly(f"{what}: ||A t||_1 = {norm:.3g} exceeds {EXPM_NORM_MAX:g} for {A.shape[0]} unknowns "
+        raise TooCostly(f"{what}: ||A t||_1 = {norm:.3g} exceeds {EXPM_NORM_MAX:g} for {unknowns} unknowns "
                         f"(more than {DENSE_EXACT_MAX} unknowns, where the dense eigendecomposition is not used); "
                         "its cost grows with ||A t||_1")
+
+
+def check_expm_cost(A, t: float, what: str = "expm_multiply") -> None:
+    """Raise TooCostly when expm_multiply of -A t would take more than EXPM_NORM_MAX-worth of products."""
+    check_expm_norm(expm_cost(A, t), A.shape[0], what)
 
 
 def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
@@ -334,45 +395,60 @@ def pairwise_sweeps_python(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, chi=N
     in the given pair order (every second sweep backward when ``alternate``); the pair's relative
     velocity is x0 - chi_p with reconstruction offsets ``chi``.
 
-    The plain loop: the oracle for the compiled path.  Returns new arrays.
+    The plain loop, on Python floats: the oracle for the compiled path, and the path without numba.
+    Each pair's arithmetic is that of the compiled sweeps, the dot products summed in axis order
+    (in 2D and 3D from 0.0, as ``_pair_update`` does), so the two agree bit for bit.  Returns new arrays.
     """
     v_g = np.array(v_g, dtype=float)
     v_d = np.array(v_d, dtype=float)
+    dim = v_g.shape[1] if v_g.ndim == 2 else 1
+    vg, vd = v_g.reshape(-1, dim).tolist(), v_d.reshape(-1, dim).tolist()  # rows of Python floats, updated in place
+    I, J, S = np.asarray(i).tolist(), np.asarray(j).tolist(), np.asarray(s, dtype=float).tolist()
+    R = np.asarray(dx, dtype=float).reshape(-1, dim).tolist()
+    MG, MD = np.asarray(m_g, dtype=float).tolist(), np.asarray(m_d, dtype=float).tolist()
+    C = None if chi is None else np.asarray(chi, dtype=float).tolist()
+    axes = range(dim)
     h = dt / n
+    D = 0.5 * h
     for sweep in range(n):
-        for p in (range(i.size - 1, -1, -1) if alternate and sweep % 2 else range(i.size)):
-            a, b = i[p], j[p]
-            r = dx[p]
-            dv = v_g[a] - v_d[b]
-            x0 = float(np.dot(dv, r))
-            if scheme == QUADRATIC_BE:  # the transverse relative speed (none in 1D, as the compiled 1D loop)
-                r2 = float(np.dot(r, r))
-                w2 = max(float(np.dot(dv, dv)) - x0 * x0 / r2, 0.0) if r2 > 0.0 and r.size > 1 else 0.0
-            if chi is not None:
-                x0 = x0 - chi[p]
-            ma, mj = m_g[a], m_d[b]
-            if scheme == 0:  # backward Euler (3.7)-(3.9)
-                beta = h * (ma + mj) * s[p] * float(np.dot(r, r))
-                x1 = x0 / (1.0 + beta)
-                v_g[a] = v_g[a] - h * mj * s[p] * x1 * r
-                v_d[b] = v_d[b] + h * ma * s[p] * x1 * r
-            elif scheme == 1:  # two-stage (4.7)-(4.10) with Delta = h/2, see _two_stage_kick
-                D = 0.5 * h
-                beta = D * (ma + mj) * s[p] * float(np.dot(r, r))
-                kick = D * s[p] * _two_stage_kick(x0, beta)
-                v_g[a] = v_g[a] - mj * kick * r
-                v_d[b] = v_d[b] + ma * kick * r
-            elif scheme == 2:  # the exact pair update, see exponential_factor
-                beta = h * (ma + mj) * s[p] * float(np.dot(r, r))
-                kick = h * s[p] * exponential_factor(beta) * x0
-                v_g[a] = v_g[a] - mj * kick * r
-                v_d[b] = v_d[b] + ma * kick * r
-            else:  # backward Euler with the law (2.14), see quadratic_relative
-                x1 = quadratic_relative(x0, r2, w2, h * (ma + mj) * s[p] * r2) if r2 > 0.0 else x0
-                kick = h * s[p] * math.sqrt(x1 * x1 / r2 + w2) * x1 if r2 > 0.0 else 0.0
-                v_g[a] = v_g[a] - mj * kick * r
-                v_d[b] = v_d[b] + ma * kick * r
-    return v_g, v_d
+        for p in (range(len(I) - 1, -1, -1) if alternate and sweep % 2 else range(len(I))):
+            ga, db, r, sp = vg[I[p]], vd[J[p]], R[p], S[p]
+            ma, mj = MG[I[p]], MD[J[p]]
+            if dim == 1 and scheme != QUADRATIC_BE:  # the compiled 1D loop: one product, no sum
+                x0 = (ga[0] - db[0]) * r[0]
+                r2 = r[0] * r[0]
+            else:
+                x0 = r2 = vv = 0.0
+                for d in axes:
+                    dvd = ga[d] - db[d]
+                    x0 += dvd * r[d]
+                    r2 += r[d] * r[d]
+                    vv += dvd * dvd
+            if scheme == QUADRATIC_BE:  # backward Euler with the law (2.14), see quadratic_relative
+                if not r2 > 0.0:
+                    continue
+                w2 = max(vv - x0 * x0 / r2, 0.0) if dim > 1 else 0.0  # the transverse relative speed
+                if C is not None:
+                    x0 = x0 - C[p]
+                x1 = quadratic_relative(x0, r2, w2, h * (ma + mj) * sp * r2)
+                kick = h * sp * math.sqrt(x1 * x1 / r2 + w2) * x1
+                ca, cj = mj * kick, ma * kick
+            else:
+                if C is not None:
+                    x0 = x0 - C[p]
+                if scheme == 0:  # backward Euler (3.7)-(3.9)
+                    x1 = x0 / (1.0 + h * (ma + mj) * sp * r2)
+                    ca, cj = h * mj * sp * x1, h * ma * sp * x1
+                elif scheme == 1:  # two-stage (4.7)-(4.10) with Delta = h/2, see _two_stage_kick
+                    kick = D * sp * _two_stage_kick(x0, D * (ma + mj) * sp * r2)
+                    ca, cj = mj * kick, ma * kick
+                else:  # the exact pair update, see exponential_factor
+                    kick = h * sp * exponential_factor(h * (ma + mj) * sp * r2) * x0
+                    ca, cj = mj * kick, ma * kick
+            for d in axes:
+                ga[d] -= ca * r[d]
+                db[d] += cj * r[d]
+    return np.array(vg, dtype=float).reshape(v_g.shape), np.array(vd, dtype=float).reshape(v_d.shape)
 
 
 if HAVE_NUMBA:

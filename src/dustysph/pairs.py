@@ -626,6 +626,33 @@ def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool 
     return _search(x, x, radius, box, True, fast, pool)
 
 
+def count_pairs(xa: np.ndarray, xb: np.ndarray | None, radius: float, box: Box | None = None) -> int:
+    """How many pairs ``cross_pairs(xa, xb, ...)`` finds (``self_pairs(xa, ...)`` when xb is None), without
+    listing them: memory O(n), where the list takes 48 bytes a pair in 3D (the memory estimate of
+    ``runner.estimate_bytes``, made before any list is built).
+
+    scipy's kd-tree counts the pairs with r <= the largest float below ``radius``, that is r < radius,
+    from distances it rounds its own way: a pair at r = radius to round-off may be counted differently.
+    """
+    if not radius > 0.0 or xa.shape[0] == 0 or (xb is not None and xb.shape[0] == 0):
+        return 0
+    _check_periodic(radius, box)
+
+    def tree(x):
+        if box is None or not box.periodic:
+            return cKDTree(x)
+        L = np.asarray(box.length, dtype=float)
+        w = np.mod(x - box.lo, L)
+        w = np.where(w >= L, w - L, w)  # np.mod(-tiny, L) rounds to L itself
+        return cKDTree(w, boxsize=L)
+
+    below = float(np.nextafter(radius, 0.0))
+    ta = tree(xa)
+    if xb is None:  # every unordered pair twice, and each point with itself
+        return (int(ta.count_neighbors(ta, below)) - xa.shape[0]) // 2
+    return int(ta.count_neighbors(tree(xb), below))
+
+
 def brute_force_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None) -> PairList:
     """The O(N^2) all-pairs search: the test oracle for :func:`cross_pairs`."""
     ia, jb = np.meshgrid(np.arange(len(xa)), np.arange(len(xb)), indexing="ij")

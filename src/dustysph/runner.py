@@ -229,7 +229,12 @@ def _check_interactions(setup) -> int:
                                          " use drag.eta2 > 0 (or layout.interleave: staggered)")
         with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
             s = model.drag_coefficients(state.gas, state.dust, pairs)
-            beta = setup.dt * (state.gas.m[pairs.i] + state.dust.m[pairs.j]) * s * pairs.r**2
+            # beta = dt (m_a + m_j) s r^2, in place (one temporary as long as the pairs, not five; finite or not
+            # alike in any order of the products)
+            beta = state.gas.m[pairs.i]
+            beta += state.dust.m[pairs.j]
+            for factor in (setup.dt, s, pairs.r, pairs.r):
+                beta *= factor
         if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):
             key, value = ("drag.K", d.K) if d.law == "constant" else ("drag.cd", d.cd)
             raise CaseError(key, f"= {value:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
@@ -237,7 +242,7 @@ def _check_interactions(setup) -> int:
         n_pairs = len(pairs)
         unknowns = (state.gas.n + state.dust.n) * model.dim
         if d.scheme == "exact" and unknowns > drag.DENSE_EXACT_MAX:
-            norm = drag.expm_cost(drag.drag_matrix(pairs, s, state.gas.m, state.dust.m), setup.dt)
+            norm = drag.drag_matrix_norm1(pairs, s, state.gas.m, state.dust.m) * setup.dt  # (A itself not built)
             if not norm <= drag.EXPM_NORM_MAX:
                 raise CaseError("drag.scheme", f"exact on {unknowns} unknowns (more than {drag.DENSE_EXACT_MAX}, the "
                                                f"dense limit) needs expm_multiply with ||A dt||_1 = {norm:.3g} every "

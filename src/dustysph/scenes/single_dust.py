@@ -48,12 +48,18 @@ def build(case):
     return make_setup(case, state, dp)
 
 
-def frozen_matrix(setup, state):
-    """The SPH drag matrix A (dv/dt = -A v) at the given positions."""
+def frozen_system(setup, state):
+    """(pairs, s_aj) of the SPH drag system at the given positions (``frozen_matrix`` builds A from them)."""
     m = setup.model
     pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
     s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2,
                             fast=m.drag.fast, kernel_name=m.drag.kernel)
+    return pairs, s
+
+
+def frozen_matrix(setup, state):
+    """The SPH drag matrix A (dv/dt = -A v) at the given positions."""
+    pairs, s = frozen_system(setup, state)
     return drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
 
 
@@ -61,32 +67,46 @@ NONLINEAR = "the drag law (2.14) is nonlinear: the SPH drag system has no frozen
 
 
 def metrics_seconds(case, setup) -> float:
-    """Estimated seconds of the frozen exact solution in ``metrics`` (for ``runner.estimate_seconds``)."""
+    """Estimated seconds of the frozen exact solution in ``metrics`` (for ``runner.estimate_seconds``).
+
+    Beyond the dense size the cost of expm_multiply grows with ||A t||_1 over the run, taken from the
+    initial pairs without forming A (``drag.drag_matrix_norm1``), so the estimate costs the memory of
+    one pair list.
+    """
     st, m = setup.state, setup.model
     if not (st.gas.n and st.dust.n and m.drag is not None) or m.drag.law != "constant":
         return 0.0
     unknowns = (st.gas.n + st.dust.n) * m.dim
     if unknowns <= drag.DENSE_EXACT_MAX:
         return drag.exact_seconds(unknowns, 0)
-    # expm_multiply: its cost grows with ||A t||_1 over the run, from the initial pairs
-    A = frozen_matrix(setup, st)
-    return drag.exact_seconds(unknowns, A.nnz, drag.expm_cost(A, setup.dt * setup.steps))
+    pairs = m.gas_dust_pairs(st.gas.x, st.dust.x)  # the list the checks before a run hold already
+    s = drag.s_coefficients(pairs, m.drag.K, st.gas.rhohat, st.dust.rhohat, m.h, m.dim, m.drag.eta2,
+                            fast=m.drag.fast, kernel_name=m.drag.kernel)
+    norm = drag.drag_matrix_norm1(pairs, s, st.gas.m, st.dust.m) * setup.dt * setup.steps
+    return drag.exact_seconds(unknowns, drag.matrix_entries(len(pairs), m.dim, st.gas.n + st.dust.n), norm)
 
 
 def frozen_velocities(setup, state, times):
     """The exact solution of the SPH drag system frozen at ``state``: ([n_t, n] stacked velocities, reason).
 
     The velocities are None, with the reason, when the exact solution would
-    cost more than ``drag.TooCostly`` allows (a large, very stiff system), or when
-    the drag law is not linear (``drag.law: quadratic``).
+    cost more than ``drag.TooCostly`` allows (a large, very stiff system: judged
+    from the pairs, before A is built), or when the drag law is not linear
+    (``drag.law: quadratic``).
     """
     if setup.model.drag is not None and setup.model.drag.law != "constant":
         return None, NONLINEAR
-    A = frozen_matrix(setup, state)
+    pairs, s = frozen_system(setup, state)
     mass = np.repeat(np.concatenate([state.gas.m, state.dust.m]), state.dim)
     v0 = np.concatenate([state.gas.v, state.dust.v]).ravel()
+    what = "the frozen exact solution"
     try:
-        return theory.frozen_trajectory(A, mass, v0, times), ""
+        if mass.size > drag.DENSE_EXACT_MAX:
+            t_max = float(np.max(times, initial=0.0))
+            drag.check_expm_norm(drag.drag_matrix_norm1(pairs, s, state.gas.m, state.dust.m) * t_max, mass.size, what)
+        A = drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
+        del pairs, s
+        return theory.frozen_trajectory(A, mass, v0, times, what=what), ""
     except drag.TooCostly as exc:
         return None, str(exc)
 
