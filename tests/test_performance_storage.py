@@ -71,7 +71,9 @@ def _assert_same_states(a, b):
             np.testing.assert_array_equal(p.v, q.v)
 
 
-@pytest.mark.parametrize("dim", [1, 3])
+@pytest.mark.parametrize("dim", [1, pytest.param(3, marks=pytest.mark.skipif(
+    not drag.HAVE_NUMBA, reason="without numba the 3D sweeps of 4096 particles a phase take minutes on the "
+                                "Python loop; the 1D case checks the same pool"))])
 def test_pooled_steps_give_the_bytes_of_fresh_storage_and_keep_what_is_held(dim, monkeypatch):
     model, state, dt = _streams(10_000 if dim == 1 else 4096, dim)  # velocities large enough to be pooled
     pooled = _run(model, state, dt, 6)  # every state is held: nothing of theirs may be reused
