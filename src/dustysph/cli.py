@@ -1,7 +1,7 @@
 """The ``dustysph`` command line.
 
     dustysph run CASE.yaml --out DIR [--set KEY=VALUE ...] [--max-particles N] [--max-steps N]
-                 [--max-rows N] [--max-seconds N] [--no-progress]
+                 [--max-rows N] [--max-seconds N] [--max-memory MB] [--no-progress]
     dustysph check CASE.yaml [--set KEY=VALUE ...] [--max-...]
     dustysph schema [--markdown]
     dustysph --version
@@ -124,15 +124,17 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_check(args) -> int:
-    from .runner import check_setup, prepare
+    from .memory import megabytes
+    from .runner import build, check_setup, count_pairs, estimate_bytes
 
     limits = _limits(args)
     case = load_case(args.case, args.set or [], limits=limits)
-    setup = prepare(case, limits)
-    seconds = check_setup(case, setup)
+    setup = build(case)
+    seconds = check_setup(case, setup, limits)
+    peak, _ = estimate_bytes(case, setup, count_pairs(setup))
     print(f"ok: {args.case}: scene {case.scene.NAME}, {setup.state.gas.n} gas + {setup.state.dust.n} dust "
-          f"particles, {setup.steps} steps of dt = {setup.dt:.6g}, about {seconds:.2g} s of computing, "
-          f"case sha256 {case.hash[:16]}")
+          f"particles, {setup.steps} steps of dt = {setup.dt:.6g}, about {seconds:.2g} s of computing and "
+          f"{megabytes(peak)} of memory, case sha256 {case.hash[:16]}")
     return 0
 
 
@@ -148,9 +150,12 @@ def _add_case_arguments(p) -> None:
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a case key by its dotted path; VALUE is read as YAML 1.2 (default: none)")
     for name, flag in Limits.FLAGS.items():
+        default = getattr(Limits, name)
+        if name in Limits.DEFAULT_TEXT:
+            default = f"{Limits.DEFAULT_TEXT[name]}, here {default}".replace("%", "%%")  # (argparse formats help with %)
         p.add_argument(flag, type=int, default=None, metavar="N", dest=f"max_{name}",
                        help=f"refuse a case needing more {Limits.WHAT[name]} than N "
-                            f"(default: ${Limits.ENV[name]}, else {getattr(Limits, name)})")
+                            f"(default: ${Limits.ENV[name]}, else {default})")
 
 
 def build_parser() -> argparse.ArgumentParser:

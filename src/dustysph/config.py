@@ -510,31 +510,57 @@ def _check_drag(d: dict) -> None:
 # -- resource limits --------------------------------------------------------------------
 
 
+def machine_memory_mb() -> int:
+    """The memory this process may use, in MB (10^6 bytes): the physical memory, or less where a cgroup
+    (a container, a CI runner, a batch job) limits it."""
+    try:
+        total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):  # no sysconf (not POSIX): assume a small machine
+        total = 4_000_000_000
+    for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
+        try:
+            text = Path(path).read_text().strip()
+        except OSError:
+            continue
+        if text.isdigit():
+            total = min(total, int(text))
+    return max(1, total // 1_000_000)
+
+
+MEMORY_FRACTION = 0.5  # of the machine's memory by default: room for the system and a second job
+
+
 @dataclass(frozen=True)
 class Limits:
     """What one run may ask for: particles, steps, rows of particles.csv
-    (particles x output frames, which is also what the run keeps in memory),
-    and estimated computing time, which bounds time as the others bound memory
-    (the ``exact`` scheme at 3000 unknowns takes seconds per step).
+    (particles x output frames), estimated computing time, which bounds time
+    (the ``exact`` scheme at 3000 unknowns takes seconds per step), and estimated
+    peak memory (``runner.estimate_bytes``: pair lists, frames, the exact
+    solutions' matrices), checked before anything large is allocated.
 
     Set by whoever runs the case: ``dustysph run --max-particles N --max-steps N
-    --max-rows N --max-seconds N``, or the environment variables in ``ENV``;
-    never by the case.  The defaults are far above every test of the paper (at
-    most a few hundred particles, a few thousand steps, a few seconds) and far
-    below what exhausts a laptop or an afternoon.
+    --max-rows N --max-seconds N --max-memory N``, or the environment variables in
+    ``ENV``; never by the case.  The defaults are far above every test of the paper
+    (at most a few hundred particles, a few thousand steps, a few seconds) and far
+    below what exhausts a laptop or an afternoon; memory defaults to MEMORY_FRACTION
+    of this machine's (``machine_memory_mb``).
     """
 
     particles: int = 200_000
     steps: int = 1_000_000
     rows: int = 2_000_000
     seconds: int = 600
+    memory: int = max(1, int(MEMORY_FRACTION * machine_memory_mb()))  # MB
 
     ENV = {"particles": "DUSTYSPH_MAX_PARTICLES", "steps": "DUSTYSPH_MAX_STEPS", "rows": "DUSTYSPH_MAX_ROWS",
-           "seconds": "DUSTYSPH_MAX_SECONDS"}
+           "seconds": "DUSTYSPH_MAX_SECONDS", "memory": "DUSTYSPH_MAX_MEMORY"}
     FLAGS = {"particles": "--max-particles", "steps": "--max-steps", "rows": "--max-rows",
-             "seconds": "--max-seconds"}
+             "seconds": "--max-seconds", "memory": "--max-memory"}
     WHAT = {"particles": "particles", "steps": "steps", "rows": "rows of particles.csv (particles x frames)",
-            "seconds": "estimated seconds of computing (runner.estimate_seconds)"}
+            "seconds": "estimated seconds of computing (runner.estimate_seconds)",
+            "memory": "estimated megabytes of memory at the peak (runner.estimate_bytes)"}
+    # how the documentation states a default that depends on the machine
+    DEFAULT_TEXT = {"memory": f"{MEMORY_FRACTION:.0%} of the machine's memory"}
 
     @classmethod
     def from_env(cls, environ=None, **given) -> "Limits":
@@ -569,12 +595,24 @@ class Limits:
             raise CaseError(key, f"asks for about {seconds:.3g} s of computing (estimated), more than the limit "
                                  f"{self.seconds} s (raise it with {self.FLAGS['seconds']} or {self.ENV['seconds']})")
 
+    def check_memory(self, n_bytes: float, key: str) -> None:
+        """Refuse a run whose estimated peak memory is beyond the limit; ``key`` is what dominates it."""
+        from .memory import megabytes
+
+        if n_bytes > self.memory * 1e6:
+            raise CaseError(key, f"asks for about {megabytes(n_bytes)} of memory (estimated peak), more than the "
+                                 f"limit {self.memory} MB (raise it with {self.FLAGS['memory']} or {self.ENV['memory']})")
+
     def check_document(self, doc: dict) -> None:
         """The counts a resolved document states (scenes size their phases by gas.n and dust.n).
 
         In 2D and 3D gas.n and dust.n count particles per side (of the longest side), so a phase has at
-        most n^dim particles: that bound is checked before anything is allocated.
+        most n^dim particles: that bound is checked before anything is allocated, and so is the memory
+        the output frames alone need (``memory.output_bytes``: the particles themselves are built only
+        after it; ``runner.check_setup`` then checks the whole estimate before any pair list).
         """
+        from . import memory
+
         dim = doc["domain"]["dim"]
         n_g, n_d = doc["gas"]["n"] ** dim, doc["dust"]["n"] ** dim
         t = doc["time"]
@@ -582,8 +620,11 @@ class Limits:
         steps = t["steps"]
         if steps is None and t["dt"] is not None:
             steps = step_count(t["t_end"], t["dt"])
-        self.check(n_g + n_d, steps or 0, doc["output"]["every"],
-                   key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
+        key_n = "gas.n" if n_g >= n_d else "dust.n"
+        self.check(n_g + n_d, steps or 0, doc["output"]["every"], key_n=key_n, key_steps=key_steps)
+        rows = (n_g + n_d) * ((steps or 0) // doc["output"]["every"] + 2)
+        self.check_memory(memory.BASE_BYTES[False] + memory.output_bytes(rows, dim),
+                          "output.every" if rows > 2 * (n_g + n_d) else key_n)
 
 
 def step_count(t_end: float, dt: float) -> int:

@@ -32,8 +32,8 @@ def _limits_and_paths() -> list[str]:
     from .config import CASE_SUFFIXES, MAX_CASE_BYTES, MAX_INT_DIGITS, Limits
     from .io import ALLOWED_UNDER_SYSTEM, MAX_NEW_DIRS, SYSTEM_DIRS
 
-    rows = [f"| {Limits.WHAT[name]} | `{Limits.FLAGS[name]}` | `{Limits.ENV[name]}` | {getattr(Limits, name):,} |"
-            for name in Limits.ENV]
+    rows = [f"| {Limits.WHAT[name]} | `{Limits.FLAGS[name]}` | `{Limits.ENV[name]}` | "
+            f"{Limits.DEFAULT_TEXT.get(name) or format(getattr(Limits, name), ',')} |" for name in Limits.ENV]
     return [
         "## Numbers",
         "",
@@ -51,7 +51,9 @@ def _limits_and_paths() -> list[str]:
         "whoever runs the case, never to the case: a command-line flag, else an environment variable, else the",
         "default. Output rows are particles x output frames (the size of particles.csv, and what the run keeps",
         "in memory); the computing time is estimated from the particle, pair and step counts and the drag",
-        "scheme (`runner.estimate_seconds`), so that `check` refuses what would run for hours.",
+        "scheme (`runner.estimate_seconds`, for the compiled path and for the Python loop without numba), so",
+        "that `check` refuses what would run for hours; the peak memory (in MB) from the same counts, the pairs",
+        "counted without listing them (`runner.estimate_bytes`), before anything large is allocated.",
         "",
         "| limit | flag | environment | default |",
         "|---|---|---|---|",

@@ -256,6 +256,45 @@ def exact_seconds(unknowns: int, nnz: int, norm: float = EXPM_NORM_MAX) -> float
     return (6.0 * min(norm, EXPM_NORM_MAX) + 60.0) * 5e-9 * nnz
 
 
+def exact_bytes(unknowns: int, entries: int, n_times: int = 1) -> float:
+    """Estimated peak bytes of one exact solution exp(-A t) v at ``n_times`` times (``memory``).
+
+    Measured on the development machine: the dense path holds about 6 copies of a k x k matrix
+    (A, B, its symmetric part, the modes; 4.2 measured at k = 3000, rounded up to 7); expm_multiply
+    about 110 bytes per stored entry of A (its assembly from 4 dim^2 triplets per pair, the CSR
+    matrix, the scaled and shifted copies expm_multiply makes; 107 measured in 3D, 126 in 2D),
+    and both the [n_times, k] trajectory.
+    """
+    trajectory = 32.0 * unknowns * n_times
+    if unknowns <= DENSE_EXACT_MAX:
+        return 56.0 * unknowns**2 + trajectory
+    return 110.0 * entries + trajectory
+
+
+# The sparse LU of exact_be, (I + dt/n A) by scipy's splu, per dimension: (k0, stored entries of L + U at k0,
+# their growth exponent, seconds of one factorization at k0, its growth exponent), fitted to k = 1296..10368
+# unknowns in 3D, 1600..14400 in 2D, 4000..40000 in 1D (a 3D dustybox of 10368 unknowns: 36 million entries,
+# 125 s).  The fill grows faster than k in 2D and 3D, so a step costs far more than the solves.
+LU_FIT = {1: (40000, 321684, 1.0, 0.38, 1.0), 2: (1600, 670949, 1.5, 0.29, 1.8), 3: (1296, 977190, 1.73, 0.59, 2.6)}
+
+
+def lu_entries(unknowns: int, dim: int) -> float:
+    """Estimated stored entries of the sparse LU factors of exact_be's matrix (``LU_FIT``)."""
+    k0, entries, p, _, _ = LU_FIT[dim]
+    return entries * (unknowns / k0) ** p
+
+
+def lu_seconds(unknowns: int, dim: int) -> float:
+    """Estimated seconds of one sparse LU factorization of exact_be's matrix (``LU_FIT``)."""
+    k0, _, _, seconds, q = LU_FIT[dim]
+    return seconds * (unknowns / k0) ** q
+
+
+def lu_bytes(unknowns: int, dim: int, entries: int) -> float:
+    """Estimated peak bytes of exact_be's factorization: the LU factors (12 bytes an entry) and A (``exact_bytes``)."""
+    return 12.0 * lu_entries(unknowns, dim) + 110.0 * entries
+
+
 def matrix_entries(n_pairs: int, dim: int, n_particles: int) -> int:
     """The entries ``drag_matrix`` stores, at most: 2 dim^2 per pair and a dim x dim diagonal block per particle."""
     return (2 * n_pairs + n_particles) * dim * dim

@@ -42,12 +42,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import drag
+from . import drag, memory
 from .chain import source_digest
 from .config import Case, CaseError, Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
+from .pairs import count_pairs as pair_count
 
 # The rate form (2.11) of the gas void fraction does not keep theta_g <= 1 exactly where dust leaves a
 # region: the paper's falling layer overshoots 1 by 2e-8.  A thousandth of the volume is far beyond that
@@ -254,6 +255,11 @@ def _check_interactions(setup) -> int:
     return n_pairs
 
 
+def _compiled(model) -> tuple[bool, bool]:
+    """(compiled pair search, compiled pair sweeps): numba present, and ``run.fast`` for the sweeps."""
+    return drag.HAVE_NUMBA, drag.HAVE_NUMBA and (model.drag is None or model.drag.fast)
+
+
 def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     """Estimated computing time of a run, and the key that dominates it.
 
@@ -265,9 +271,16 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     200, 7.3 ms at 1e4); the ``strang`` stepper solves the drag twice a step, and
     ``drag.reconstruction`` adds its gradient sums, about 1.5e-6 per pair and drag
     solve (as the pressure's); the explicit scheme 2.5e-8 per pair and substep;
-    exact_be 4e-7 per unknown and (1 + substeps); exact ``drag.exact_seconds``
-    per step; plus the scene's post-processing (``metrics_seconds`` of the
-    scene, if it has one).
+    exact_be 4e-7 per unknown and (1 + substeps) for the solves and one sparse LU
+    factorization a drag solve (``drag.lu_seconds``, which grows as k^2.6 in 3D); exact
+    ``drag.exact_seconds`` per step; plus the scene's post-processing
+    (``metrics_seconds`` of the scene, if it has one).
+
+    Without numba (or with ``run.fast: false``) the sweeps are the Python loop:
+    1.5e-6 (1 + dim) s per pair update more (measured 2.7, 4.1 and 4.1 us in 1D, 2D and
+    3D on the loaded machine, where the compiled sweep takes 0.01 us), the colour
+    order's colouring 4e-6 s per pair and drag solve (its groups are swept by numpy),
+    and the pair search 1e-6 s per pair more; the rest is numpy on both paths.
     """
     model, state = setup.model, setup.state
     n = state.gas.n + state.dust.n
@@ -284,27 +297,101 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
         per_step = 8e-4 + 6e-7 * n + 1e-8 * updates + 1.5e-6 * n_pairs
     if d is not None and d.reconstruction != "none":  # the velocity gradients: sums over pairs like the pressure's
         per_step += drags * 1.5e-6 * n_pairs
+    search_compiled, sweeps_compiled = _compiled(model)
+    if not search_compiled:
+        per_step += 1e-6 * n_pairs
     scheme = 0.0
     if d is not None and n_pairs:
         k = n * model.dim
         if d.scheme == "explicit":
             scheme = 2.5e-8 * n_pairs * sweeps * drags
         elif d.scheme == "exact_be":
-            scheme = 4e-7 * k * (1 + sweeps) * drags
+            scheme = (4e-7 * k * (1 + sweeps) + drag.lu_seconds(k, model.dim)) * drags
         elif d.scheme == "exact":
             scheme = drag.exact_seconds(k, 4 * n_pairs * model.dim**2) * drags
+        elif d.order == "colour" and not sweeps_compiled:
+            per_step += 4e-6 * n_pairs * drags
+        elif not sweeps_compiled:
+            per_step += 1.5e-6 * (1 + model.dim) * updates
     post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
     total = setup.steps * (per_step + scheme) + post
     key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")
     return total, key
 
 
+@dataclass(frozen=True)
+class PairCounts:
+    """The pairs a run lists, counted before any list is built (``count_pairs``)."""
+
+    gas_dust: int = 0
+    gas_gas: int = 0
+    dust_dust: int = 0
+
+
+def count_pairs(setup) -> PairCounts:
+    """How many pairs of each kind the model will list at the initial positions (``pairs.count_pairs``:
+    memory proportional to the particles, not to the pairs): gas-dust for drag or pressure, gas-gas
+    for pressure or continuity, dust-dust for the dust density (continuity).  Wall ghosts are not
+    counted (a layer of particles a wall)."""
+    model, st = setup.model, setup.state
+    d = model.drag
+
+    def count(xa, xb=None):
+        return pair_count(xa, xb, model.radius, model.box)
+
+    drag_on = d is not None and d.active
+    gd = count(st.gas.x, st.dust.x) if st.gas.n and st.dust.n and (drag_on or model.pressure or model.continuity) else 0
+    gg = count(st.gas.x) if model.pressure or model.continuity else 0
+    dd = count(st.dust.x) if model.continuity and st.dust.n else 0
+    return PairCounts(gd, gg, dd)
+
+
+def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
+    """Estimated peak memory of a run in bytes, and the key that dominates it (the model of ``memory``).
+
+    peak = base + frames + pair lists + the largest transient: particles.csv as it is written, the
+    exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's LU factors), the
+    scene's exact solution (``metrics_bytes`` of the scene), the Python loop's lists without numba.
+    """
+    model, st = setup.model, setup.state
+    n, dim = st.gas.n + st.dust.n, model.dim
+    d = model.drag
+    search_compiled, sweeps_compiled = _compiled(model)
+    rows = n * (setup.steps // case["output.every"] + 2)
+    key_n = "gas.n" if st.gas.n >= st.dust.n else "dust.n"
+    listed = counts.gas_dust + counts.gas_gas + counts.dust_dust
+    if d is not None and d.order == "colour":
+        listed += counts.gas_dust  # the pairs regrouped colour by colour
+    held = {key_n: memory.PAIR_BYTES * listed, "output.every": memory.frame_bytes(rows, dim)}
+    transient = {"output.every": memory.csv_bytes(rows, dim)}
+    if d is not None and d.active and counts.gas_dust:
+        k = n * dim
+        entries = drag.matrix_entries(counts.gas_dust, dim, n)
+        if d.scheme == "exact":
+            transient["drag.scheme"] = drag.exact_bytes(k, entries)
+        elif d.scheme == "exact_be":
+            transient["drag.scheme"] = drag.lu_bytes(k, dim, entries)
+        elif d.scheme in drag.PAIRWISE and not sweeps_compiled and d.order != "colour":
+            transient[key_n] = memory.SWEEP_LIST_BYTES * counts.gas_dust
+    post = getattr(case.scene, "metrics_bytes", None)
+    if post is not None:
+        transient["metrics"] = post(case, setup, counts.gas_dust)
+    top = max(transient, key=transient.get)
+    total = memory.BASE_BYTES[search_compiled] + sum(held.values()) + transient[top]
+    parts = dict(held)
+    parts[top] = parts.get(top, 0.0) + transient[top]
+    key = max(parts, key=parts.get)
+    return total, key_n if key == "metrics" else key
+
+
 def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
     """Refuse a built setup that cannot run, or that asks for more than ``limits``.
 
     These are the checks that need the scene's numbers (the particle spacing,
-    the smoothing length, dt from a Courant number, the pairs).  Returns the
-    estimated computing time in seconds (``estimate_seconds``).
+    the smoothing length, dt from a Courant number, the pairs).  The memory
+    estimate (``estimate_bytes``, from pair counts) is checked before any pair
+    list is built.  Returns the estimated computing time in seconds
+    (``estimate_seconds``).
     """
     t = case["time"]
     dt_key = "time.dt" if t["dt"] is not None else "time.courant"
@@ -315,26 +402,33 @@ def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
         raise CaseError("kernel.h_factor", f"gives the smoothing length h = {h!r}, which must be finite and > 0")
     _check_geometry(case, setup)
     _check_initial_state(setup)
+    key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
+    n_g, n_d = setup.state.gas.n, setup.state.dust.n
+    if limits is not None:
+        limits.check(n_g + n_d, setup.steps, case["output.every"],
+                     key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
+        limits.check_memory(*estimate_bytes(case, setup, count_pairs(setup)))
     n_pairs = _check_interactions(setup)
     seconds, key = estimate_seconds(case, setup, n_pairs)
     if limits is not None:
-        key_steps = "time.steps" if t["steps"] is not None else "time.t_end"
-        n_g, n_d = setup.state.gas.n, setup.state.dust.n
-        limits.check(n_g + n_d, setup.steps, case["output.every"],
-                     key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
         limits.check_seconds(seconds, key)
     return seconds
 
 
-def prepare(case: Case, limits: Limits | None = None):
-    """Build a case's setup and check it (``check_setup``); bad values raise CaseError."""
+def build(case: Case):
+    """Build a case's setup (the particles only: no pair list); a build out of range raises CaseError."""
     try:
-        setup = case.scene.build(case)
+        return case.scene.build(case)
     except (ZeroDivisionError, OverflowError) as exc:
         raise CaseError("time", f"the time step or the step count is out of range ({exc})") from None
     except MemoryError:
         raise CaseError("gas.n", "the initial state does not fit in memory; lower the particle counts "
-                                 "(gas.n, dust.n) or the limits (--max-particles)") from None
+                                 "(gas.n, dust.n) or the limits (--max-particles, --max-memory)") from None
+
+
+def prepare(case: Case, limits: Limits | None = None):
+    """Build a case's setup and check it (``check_setup``); bad values raise CaseError."""
+    setup = build(case)
     check_setup(case, setup, limits)
     return setup
 

@@ -50,7 +50,7 @@ from .. import lattice
 from ..config import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
-from .single_dust import frozen_velocities, metrics_seconds  # noqa: F401 (the scene's cost hook)
+from .single_dust import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)

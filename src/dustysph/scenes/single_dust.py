@@ -86,6 +86,17 @@ def metrics_seconds(case, setup) -> float:
     return drag.exact_seconds(unknowns, drag.matrix_entries(len(pairs), m.dim, st.gas.n + st.dust.n), norm)
 
 
+def metrics_bytes(case, setup, n_pairs: int) -> float:
+    """Estimated peak bytes of the frozen exact solution in ``metrics`` (for ``runner.estimate_bytes``),
+    from the gas-dust pair count: a dense eigendecomposition, or A for expm_multiply (``drag.exact_bytes``)."""
+    st, m = setup.state, setup.model
+    if not (st.gas.n and st.dust.n and m.drag is not None) or m.drag.law != "constant":
+        return 0.0
+    n = st.gas.n + st.dust.n
+    frames = setup.steps // case["output.every"] + 2
+    return drag.exact_bytes(n * m.dim, drag.matrix_entries(n_pairs, m.dim, n), frames)
+
+
 def frozen_velocities(setup, state, times):
     """The exact solution of the SPH drag system frozen at ``state``: ([n_t, n] stacked velocities, reason).
 

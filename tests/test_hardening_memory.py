@@ -1,0 +1,131 @@
+"""Memory is a limit like the others (issue 18, item 5).
+
+A 3D dustybox of 2 x 46^3 = 194,672 particles (under the particle limit) peaked at 10.1 GB, in
+``dustysph check`` as in ``run``: nearly all of it the time estimate, which built the sparse drag
+matrix to take its norm.  Now the norm comes from the pairs (``drag.drag_matrix_norm1``), the pairs
+are counted before any list is built (``pairs.count_pairs``), and the estimated peak
+(``runner.estimate_bytes``) is refused beyond ``--max-memory`` (default half the machine's memory)
+before anything large is allocated.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from dustysph import drag, pairs, runner
+from dustysph.config import Limits, load_case, machine_memory_mb
+from dustysph.paths import CASES, ROOT
+
+AT_THE_LIMIT = ["--set", "domain.dim=3", "--set", "gas.n=46", "--set", "dust.n=46", "--set", "output.every=40"]
+
+
+def child_peak_rss(argv, **kwargs):
+    """(process, peak resident set of the child in bytes): run ``argv`` as the only child of a fresh
+    interpreter, so that RUSAGE_CHILDREN is its own."""
+    code = ("import json, resource, subprocess, sys\n"
+            "p = subprocess.run(json.loads(sys.argv[1]), capture_output=True, text=True)\n"
+            "print(json.dumps([p.returncode, p.stdout, p.stderr, "
+            "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024]))\n")
+    proc = subprocess.run([sys.executable, "-c", code, json.dumps(argv)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=300, **kwargs)
+    assert proc.returncode == 0, proc.stderr
+    rc, out, err, rss = json.loads(proc.stdout)
+    return rc, out, err, rss
+
+
+def test_check_at_the_particle_limit_refuses_what_would_not_fit_before_listing_a_pair():
+    """12 GB estimated (the sparse frozen solution of 5.4 million pairs) against 2000 MB: refused with one
+    line naming the key, the estimate and the flag, from the pair counts alone (the lists would be 0.3 GB)."""
+    cmd = [sys.executable, "-m", "dustysph", "check", str(CASES / "dustybox.yaml"), *AT_THE_LIMIT,
+           "--max-memory", "2000"]
+    rc, out, err, rss = child_peak_rss(cmd)
+    assert rc == 2 and out == "", err
+    assert err.startswith("error: gas.n: asks for about ") and err.count("\n") == 1, err
+    assert "GB of memory (estimated peak), more than the limit 2000 MB (raise it with --max-memory" in err
+    assert 10e9 < float(err.split("about ")[1].split(" GB")[0]) * 1e9 < 15e9
+    assert rss < 300e6  # the particles and a kd-tree; before, the check itself took 10.1 GB
+
+
+def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(tmp_path):
+    """A 3D dustybox of 2 x 14^3 particles, 153,664 pairs, whose frozen solution takes expm_multiply:
+    the estimate must not be below the peak (it would not protect) nor far above it (it would refuse
+    what fits). Measured 1.10 to 1.40 times on 14 runs of 2,000 to 128,000 particles."""
+    sets = {"domain.dim": 3, "gas.n": 14, "dust.n": 14, "time.steps": 3, "time.t_end": None, "output.every": 3}
+    case = load_case(CASES / "dustybox.yaml", sets)
+    setup = runner.build(case)
+    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup))
+    assert key == "gas.n"
+    argv = [a for k, v in sets.items() for a in ("--set", f"{k}={'' if v is None else v}")]
+    python = [sys.executable] if drag.HAVE_NUMBA else [sys.executable, str(ROOT / "tests" / "without_numba.py")]
+    cmd = [*python, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out", str(tmp_path),
+           "--no-progress"]
+    rc, _, err, rss = child_peak_rss(cmd)
+    assert rc == 0, err
+    assert rss <= estimate <= 1.6 * rss, (rss, estimate)
+
+
+def test_the_pair_counts_are_those_of_the_lists():
+    rng = np.random.default_rng(4)
+    for dim in (1, 2, 3):
+        for box in (None, pairs.Box(np.zeros(dim), np.ones(dim), periodic=True)):
+            xa, xb = rng.random((300, dim)), rng.random((250, dim))
+            radius = 0.05 if dim == 1 else 0.2
+            assert pairs.count_pairs(xa, xb, radius, box) == len(pairs.cross_pairs(xa, xb, radius, box))
+            assert pairs.count_pairs(xa, None, radius, box) == len(pairs.self_pairs(xa, radius, box))
+    assert pairs.count_pairs(np.zeros((0, 2)), np.zeros((3, 2)), 1.0) == 0
+
+
+def test_the_count_before_the_run_is_the_run_s_pair_list():
+    case = load_case(CASES / "dustywave.yaml", {"domain.dim": 2, "gas.n": 12, "dust.n": 12})
+    setup = runner.prepare(case)
+    counts = runner.count_pairs(setup)
+    st, m = setup.state, setup.model
+    assert counts.gas_dust == len(m.gas_dust_pairs(st.gas.x, st.dust.x))
+    assert counts.gas_gas == len(m.same_phase_pairs(st.gas.x))
+    assert counts.dust_dust == len(m.same_phase_pairs(st.dust.x, "dust"))
+
+
+def test_the_norm_from_the_pairs_is_the_norm_of_the_matrix():
+    """||A||_1 without A (the cost checks) against abs(A).sum(0).max() of the matrix itself."""
+    rng = np.random.default_rng(5)
+    for dim in (1, 2, 3):
+        xg, xd = rng.random((80, dim)), rng.random((70, dim))
+        p = pairs.cross_pairs(xg, xd, 0.3 if dim > 1 else 0.05)
+        m_g, m_d, s = rng.random(80) + 0.1, rng.random(70) + 0.1, rng.random(len(p)) * 100
+        A = drag.drag_matrix(p, s, m_g, m_d)
+        assert drag.drag_matrix_norm1(p, s, m_g, m_d) == pytest.approx(drag.expm_cost(A, 1.0), rel=1e-13)
+
+
+def test_the_memory_limit_is_a_limit_like_the_others(monkeypatch, cli_main):
+    assert 0 < Limits().memory <= machine_memory_mb()
+    monkeypatch.setenv("DUSTYSPH_MAX_MEMORY", "7")
+    assert Limits.from_env().memory == 7
+    assert Limits.from_env(memory=9).memory == 9
+    monkeypatch.delenv("DUSTYSPH_MAX_MEMORY")
+    # the output frames alone are checked from the document, before the particles are built
+    rc, out, err = cli_main(["check", str(CASES / "two_streams.yaml"), "--set", "time.steps=1000000",
+                             "--set", "output.every=1", "--set", "gas.n=1", "--set", "dust.n=1", "--max-rows",
+                             "100000000", "--max-memory", "100"])
+    assert rc == 2 and err.startswith("error: output.every: asks for about ") and "--max-memory" in err, err
+    rc, out, err = cli_main(["check", str(CASES / "two_streams.yaml")])
+    assert rc == 0 and " MB of memory" in out, err
+
+
+@pytest.mark.skipif(not drag.HAVE_NUMBA, reason="compares the estimate with numba and without")
+def test_without_numba_the_sweep_is_estimated_at_the_python_loop_s_cost(monkeypatch):
+    """A run estimated at 0.54 s took 23.3 s without numba (issue 18): the estimate now models the loop
+    (1.5e-6 (1 + dim) s a pair update; measured 2.7-4.1 us on the loaded machine, 0.01 us compiled)."""
+    case = load_case(CASES / "dustybox.yaml", {"domain.dim": 3, "gas.n": 8, "dust.n": 8})
+    setup = runner.prepare(case)
+    n_pairs = len(setup.model.gas_dust_pairs(setup.state.gas.x, setup.state.dust.x))
+    compiled, _ = runner.estimate_seconds(case, setup, n_pairs)
+    monkeypatch.setattr(drag, "HAVE_NUMBA", False)
+    python, _ = runner.estimate_seconds(case, setup, n_pairs)
+    updates = setup.steps * case["drag.sweeps"] * n_pairs
+    assert python - compiled == pytest.approx(setup.steps * 1e-6 * n_pairs + 1.5e-6 * 4 * updates, rel=1e-9)
+    assert python > 20 * compiled

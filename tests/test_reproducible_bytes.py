@@ -1,0 +1,134 @@
+"""The same bytes on any thread count, and without numba (issue 18).
+
+A shell has all the cores, Snakemake gives each job one thread, and numba may be missing: the
+results must not depend on any of it.  Each configuration runs the cases in a fresh interpreter
+(thread counts are read when the libraries load), and particles.csv and summary.json are
+compared byte for byte:
+
+* BLAS and OpenMP on 1 thread and on 2 (``OPENBLAS_NUM_THREADS``, ``OMP_NUM_THREADS``), numba on
+  1 and on 2 (``NUMBA_NUM_THREADS``; the dusty wave's colour-group sweep runs on numba's whole
+  pool, the only loop numba threads).  Before the fix (``dustysph.threads``) the two-stream
+  frozen solution, the ``exact`` scheme's velocities and the 3D dustybox's figures of merit
+  differed in their last bits between 1 and 2 BLAS threads.
+* numba made unimportable (``tests/without_numba.py``: ``import numba`` fails as on a machine
+  without it, so every module takes its numpy path; ``NUMBA_DISABLE_JIT`` would not):
+  the numpy path does the compiled path's arithmetic in the same order, so the bytes are the
+  same, but for the numba version summary.json records (null).
+
+The cases: the two streams with the frozen exact solution and with ``drag.scheme: exact``, a 3D
+dustybox on jittered particles (its frozen solution by a 1296-unknown eigendecomposition), and a
+dusty wave in the colour order.  About 15 s.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from dustysph import drag
+from dustysph.paths import CASES, ROOT
+
+CASE_SETS = {
+    "two_streams_frozen": ("two_streams.yaml", {"time.steps": 1200, "output.every": 400}),
+    "two_streams_exact": ("two_streams.yaml", {"drag.scheme": "exact", "time.steps": 60, "output.every": 20}),
+    "dustybox_3d_jittered": ("dustybox.yaml", {"domain.dim": 3, "gas.n": 6, "dust.n": 6, "layout.jitter": 0.3,
+                                               "time.t_end": 0.5}),
+    "dustywave_colour": ("dustywave.yaml", {"drag.order": "colour", "time.t_end": 0.5}),
+}
+
+# Run in a fresh interpreter: argv[1] the output root, argv[2] the cases.  Writes each case as `dustysph run`
+# does (runner.simulate, runner.write_outputs); the colour sweep is given numba's whole pool.
+DRIVER = r"""
+import json, sys
+from dataclasses import replace
+from pathlib import Path
+
+from dustysph import colouring, drag, pairs, runner
+from dustysph.config import load_case
+
+compiled = {m.__name__: m.HAVE_NUMBA for m in (drag, pairs, colouring)}
+assert len(set(compiled.values())) == 1, compiled
+threads = 1
+if drag.HAVE_NUMBA:
+    import numba
+    threads = numba.get_num_threads()
+for name, (path, sets) in json.loads(sys.argv[2]).items():
+    case = load_case(path, sets)
+    setup = runner.prepare(case)
+    if case["drag.order"] == "colour":  # the colour-group sweep on every thread of numba's pool
+        setup = replace(setup, model=replace(setup.model, drag=replace(setup.model.drag, threads=threads)))
+    setup, result = runner.simulate(case, setup, progress=False)
+    runner.write_outputs(Path(sys.argv[1]) / name, case, setup, result)
+print(json.dumps({"numba": drag.HAVE_NUMBA, "threads": threads}))
+"""
+WITHOUT_NUMBA = ROOT / "tests" / "without_numba.py"
+
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
+
+
+def run_cases(out, threads: int | None, numba: bool = True) -> dict:
+    """The cases in a fresh interpreter, every thread count set to ``threads`` (None: the machine's defaults);
+    ``numba = False``: with numba unimportable (``tests/without_numba.py``)."""
+    env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
+    if threads is not None:
+        env.update({k: str(threads) for k in THREAD_VARIABLES})
+    cases = json.dumps({name: (str(CASES / path), sets) for name, (path, sets) in CASE_SETS.items()})
+    python = [sys.executable] if numba else [sys.executable, str(WITHOUT_NUMBA)]
+    proc = subprocess.run([*python, "-c", DRIVER, str(out), cases], cwd=ROOT, env=env, capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    info = json.loads(proc.stdout.splitlines()[-1])
+    assert info["numba"] == (numba and drag.HAVE_NUMBA)
+    return info
+
+
+def outputs(out) -> dict:
+    return {(name, f): (out / name / f).read_bytes() for name in CASE_SETS for f in ("particles.csv", "summary.json")}
+
+
+def without_numba_version(summary: bytes) -> dict:
+    doc = json.loads(summary)
+    del doc["provenance"]["numba"]
+    return doc
+
+
+@pytest.fixture(scope="module")
+def one_thread(tmp_path_factory):
+    """The cases on one thread everywhere: what the workflow computes (Snakemake gives a job one thread)."""
+    out = tmp_path_factory.mktemp("one_thread")
+    run_cases(out, 1)
+    return outputs(out)
+
+
+def differing(got: dict, want: dict) -> list:
+    return [k for k in want if got[k] != want[k]]
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="one core: OpenBLAS and numba start no second thread")
+def test_two_threads_give_the_bytes_of_one(one_thread, tmp_path):
+    """BLAS, OpenMP and numba on 2 threads (the colour sweep really on 2 when numba is there)."""
+    info = run_cases(tmp_path, 2)
+    assert info["threads"] == (2 if drag.HAVE_NUMBA else 1)
+    assert differing(outputs(tmp_path), one_thread) == []
+
+
+def test_the_default_thread_counts_give_the_bytes_of_one(one_thread, tmp_path):
+    """The machine's defaults (all its cores, as in a shell): what a user runs by hand."""
+    run_cases(tmp_path, None)
+    assert differing(outputs(tmp_path), one_thread) == []
+
+
+@pytest.mark.skipif(not drag.HAVE_NUMBA, reason="numba is not installed: every run here is the numpy path already")
+def test_without_numba_the_same_bytes(one_thread, tmp_path):
+    """The fallback: particles.csv identical, summary.json identical but for provenance.numba (null)."""
+    run_cases(tmp_path, None, numba=False)
+    got = outputs(tmp_path)
+    for name in CASE_SETS:
+        assert got[name, "particles.csv"] == one_thread[name, "particles.csv"], name
+        assert json.loads(got[name, "summary.json"])["provenance"]["numba"] is None
+        assert without_numba_version(got[name, "summary.json"]) == \
+            without_numba_version(one_thread[name, "summary.json"]), name
