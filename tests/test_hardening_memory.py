@@ -119,7 +119,7 @@ def test_the_memory_limit_is_a_limit_like_the_others(monkeypatch, cli_main):
 @pytest.mark.skipif(not drag.HAVE_NUMBA, reason="compares the estimate with numba and without")
 def test_without_numba_the_sweep_is_estimated_at_the_python_loop_s_cost(monkeypatch):
     """A run estimated at 0.54 s took 23.3 s without numba (issue 18): the estimate now models the loop
-    (1.5e-6 (1 + dim) s a pair update; measured 2.7-4.1 us on the loaded machine, 0.01 us compiled)."""
+    (2e-6 (1 + dim) s a pair update; measured 2.7-9.6 us on the loaded machine, 0.01 us compiled)."""
     case = load_case(CASES / "dustybox.yaml", {"domain.dim": 3, "gas.n": 8, "dust.n": 8})
     setup = runner.prepare(case)
     n_pairs = len(setup.model.gas_dust_pairs(setup.state.gas.x, setup.state.dust.x))
@@ -127,5 +127,5 @@ def test_without_numba_the_sweep_is_estimated_at_the_python_loop_s_cost(monkeypa
     monkeypatch.setattr(drag, "HAVE_NUMBA", False)
     python, _ = runner.estimate_seconds(case, setup, n_pairs)
     updates = setup.steps * case["drag.sweeps"] * n_pairs
-    assert python - compiled == pytest.approx(setup.steps * 1e-6 * n_pairs + 1.5e-6 * 4 * updates, rel=1e-9)
+    assert python - compiled == pytest.approx(setup.steps * 1e-6 * n_pairs + 2e-6 * 4 * updates, rel=1e-9)
     assert python > 20 * compiled

@@ -277,10 +277,11 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     (``metrics_seconds`` of the scene, if it has one).
 
     Without numba (or with ``run.fast: false``) the sweeps are the Python loop:
-    1.5e-6 (1 + dim) s per pair update more (measured 2.7, 4.1 and 4.1 us in 1D, 2D and
-    3D on the loaded machine, where the compiled sweep takes 0.01 us), the colour
-    order's colouring 4e-6 s per pair and drag solve (its groups are swept by numpy),
-    and the pair search 1e-6 s per pair more; the rest is numpy on both paths.
+    2e-6 (1 + dim) s per pair update more (measured on the loaded machine 2.7 us in 1D,
+    4.1 in 2D, 5.6 to 9.6 us in 3D from 30,000 to 240,000 pairs as the lists outgrow the
+    caches, where the compiled sweep takes 0.01 us), the colour order's colouring 4e-6 s
+    per pair and drag solve (its groups are swept by numpy), and the pair search 1e-6 s
+    per pair more; the rest is numpy on both paths.
     """
     model, state = setup.model, setup.state
     n = state.gas.n + state.dust.n
@@ -312,7 +313,7 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
         elif d.order == "colour" and not sweeps_compiled:
             per_step += 4e-6 * n_pairs * drags
         elif not sweeps_compiled:
-            per_step += 1.5e-6 * (1 + model.dim) * updates
+            per_step += 2e-6 * (1 + model.dim) * updates
     post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
     total = setup.steps * (per_step + scheme) + post
     key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")
