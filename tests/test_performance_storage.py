@@ -199,3 +199,16 @@ def test_compiled_energy_gain_equals_the_numpy_sum(monkeypatch):
     compiled = drag.energy_gain(m_g, m_d, *v, *w)
     monkeypatch.setattr(drag, "HAVE_NUMBA", False)
     assert compiled == pytest.approx(drag.energy_gain(m_g, m_d, *v, *w), rel=1e-13)  # summed in another order
+
+
+@numba_only
+def test_the_energy_check_is_the_same_bits_without_numba():
+    """drag.energy_gain decides divergence (run.energy_rtol): its numpy path adds the energies in the
+    compiled loop's order, so a run at the threshold stops at the same step on both paths."""
+    rng = np.random.default_rng(9)
+    for trial in range(60):
+        dim, ng, nd = int(rng.integers(1, 4)), int(rng.integers(0, 40)), int(rng.integers(1, 40))
+        scale = 5e-324 if trial == 0 else 10.0 ** rng.uniform(-300, 300)
+        m_g, m_d = rng.random(ng) + 0.1, rng.random(nd) + 0.1
+        v = [rng.normal(size=(k, dim)) * scale for k in (ng, nd, ng, nd)]
+        assert drag._energies_vectorised(m_g, m_d, *v) == drag._energies(m_g, m_d, *v)

@@ -139,24 +139,35 @@ def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:
     (E0 = 0) drag can create no motion: the gain is inf if anything moves
     afterwards, else 0.
     """
-    if HAVE_NUMBA:  # the same sums compiled, without arrays as long as v (this runs every step)
-        arrays = [np.ascontiguousarray(a, dtype=float) for a in (m_g, m_d, v_g0, v_d0, v_g1, v_d1)]
-        scale, e0, e1 = _energies(*arrays)
-    else:
-        scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
+    arrays = [np.ascontiguousarray(a, dtype=float) for a in (m_g, m_d, v_g0, v_d0, v_g1, v_d1)]
     with np.errstate(all="ignore"):
+        if HAVE_NUMBA:  # compiled, without arrays as long as v (this runs every step)
+            scale, e0, e1 = _energies(*arrays)
+        else:  # the same sums in numpy, in the same order: the same bits
+            scale, e0, e1 = _energies_vectorised(*arrays)
         if scale == 0.0:
             moved = np.any(v_g1 != 0.0) or np.any(v_d1 != 0.0)
             return float("inf") if moved else 0.0
-
-        def energy(m, v):  # 2 sum m (v / scale)^2; not v * (1 / scale), which overflows for a subnormal scale
-            w = (v / scale).reshape(-1)
-            return float(np.dot(m if v.shape[1] == 1 else np.repeat(m, v.shape[1]), w * w))
-
-        if not HAVE_NUMBA:
-            e0, e1 = energy(m_g, v_g0) + energy(m_d, v_d0), energy(m_g, v_g1) + energy(m_d, v_d1)
         gain = np.float64(e1) / np.float64(e0) - 1.0  # (numpy floats: a nan or 0/0 gives inf below, no exception)
     return float(gain) if np.isfinite(gain) else float("inf")
+
+
+def _scaled_energy(m, v, scale) -> float:
+    """sum_i m_i |v_i / scale|^2 as ``_scaled_energies`` adds it, row by row and axis by axis (a cumulative
+    sum, not numpy's pairwise sum), times 1/scale where that is finite: the same bits as the compiled loop."""
+    inv = 1.0 / scale
+    w = v / scale if not inv < np.inf else v * inv
+    terms = (m[:, None] * (w * w)).reshape(-1)
+    return float(np.cumsum(terms)[-1]) if terms.size else 0.0
+
+
+def _energies_vectorised(m_g, m_d, v_g0, v_d0, v_g1, v_d1):
+    """``_energies`` in numpy, the path without numba: (scale, E0, E1), the same bits."""
+    scale = max(float(np.abs(v_g0).max(initial=0.0)), float(np.abs(v_d0).max(initial=0.0)))
+    if scale == 0.0 or scale != scale:
+        return scale, 0.0, 0.0
+    return (scale, _scaled_energy(m_g, v_g0, scale) + _scaled_energy(m_d, v_d0, scale),
+            _scaled_energy(m_g, v_g1, scale) + _scaled_energy(m_d, v_d1, scale))
 
 
 def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray,
