@@ -17,7 +17,7 @@ compared byte for byte:
 
 The cases: the two streams with the frozen exact solution and with ``drag.scheme: exact``, a 3D
 dustybox on jittered particles (its frozen solution by a 1296-unknown eigendecomposition), and a
-dusty wave in the colour order.  About 15 s.
+dusty wave in the colour order.  About 15 s on two cores.
 """
 
 from __future__ import annotations
@@ -77,7 +77,7 @@ def run_cases(out, threads: int | None, numba: bool = True) -> dict:
     if threads is not None:
         env.update({k: str(threads) for k in THREAD_VARIABLES})
     cases = json.dumps({name: (str(CASES / path), sets) for name, (path, sets) in CASE_SETS.items()})
-    python = [sys.executable] if numba else [sys.executable, str(WITHOUT_NUMBA)]
+    python = [sys.executable] if numba and drag.HAVE_NUMBA else [sys.executable, str(WITHOUT_NUMBA)]
     proc = subprocess.run([*python, "-c", DRIVER, str(out), cases], cwd=ROOT, env=env, capture_output=True,
                           text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -116,6 +116,7 @@ def test_two_threads_give_the_bytes_of_one(one_thread, tmp_path):
     assert differing(outputs(tmp_path), one_thread) == []
 
 
+@pytest.mark.skipif(os.cpu_count() == 2, reason="the machine's default is 2 threads here: the test above")
 def test_the_default_thread_counts_give_the_bytes_of_one(one_thread, tmp_path):
     """The machine's defaults (all its cores, as in a shell): what a user runs by hand."""
     run_cases(tmp_path, None)
