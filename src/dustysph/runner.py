@@ -310,8 +310,8 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
             scheme = (4e-7 * k * (1 + sweeps) + drag.lu_seconds(k, model.dim)) * drags
         elif d.scheme == "exact":
             scheme = drag.exact_seconds(k, 4 * n_pairs * model.dim**2) * drags
-        elif d.order == "colour" and not sweeps_compiled:
-            per_step += 4e-6 * n_pairs * drags
+        elif d.order == "colour":  # numpy sweeps its colour groups; the colouring is a Python loop without numba
+            per_step += 0.0 if search_compiled else 4e-6 * n_pairs * drags
         elif not sweeps_compiled:
             per_step += 2e-6 * (1 + model.dim) * updates
     post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
