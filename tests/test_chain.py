@@ -50,7 +50,7 @@ def results(tmp_path, monkeypatch):
     base.seal(res, "toy")
     records._READ.clear()
     records._WROTE.clear()
-    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy"])  # the workflow of this results folder
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, **steps: ["toy"])  # the workflow of this results folder
     return res
 
 
@@ -90,7 +90,7 @@ def test_a_metrics_file_no_study_wrote_fails(results):
 def test_a_step_of_the_workflow_that_has_not_run_fails_and_a_left_over_one_is_ignored(results, monkeypatch):
     (results / "digests" / "gone.json").write_text('{"study": "gone", "source_sha256": "0"}\n')  # a step no longer in it
     chain.verify(results)
-    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy", "other"])
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, **steps: ["toy", "other"])
     with pytest.raises(chain.ChainError, match="other.json: missing"):
         chain.verify(results)
 
@@ -113,16 +113,16 @@ def test_the_claims_step_verifies_first(results, tmp_path, capsys):
              "tolerance_why": "x", "checked_in": "x", "robustness": {"none": "x"}}]
     claims_file = tmp_path / "claims.yaml"
     claims_file.write_text(json.dumps(rows))
-    argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(tmp_path / "c.csv"),
+    argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(results / "claims.csv"),
             "--verify", str(results)]
     assert claims.main(argv) == 0
     capsys.readouterr()
-    (tmp_path / "c.csv").unlink()
+    (results / "claims.csv").unlink()
     (results / "metrics" / "toy.json").write_text('{"drift": 0.0}\n')
     assert claims.main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and err.count("\n") == 1 and "toy.json" in err
-    assert not (tmp_path / "c.csv").exists()  # nothing half-written
+    assert not (results / "claims.csv").exists()  # nothing half-written
 
 
 def test_provenance_lists_every_run_and_warns_of_another_commit(results, monkeypatch, capsys):

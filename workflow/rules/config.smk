@@ -35,10 +35,11 @@ if _problem:
 # `snakemake --report` embeds the results as they are: verify their chain first (a truncated figure,
 # a hand-edited metric or report would otherwise be embedded and the command exit 0).
 if any(a == "--report" or a.startswith("--report=") for a in sys.argv[1:]):
-    from dustysph import chain
+    # (imported under its own name: Snakemake's own code shares this namespace and calls itertools' chain)
+    from dustysph import chain as dustysph_chain
 
     try:
-        chain.verify("results", steps=chain.expected_steps(claims=True, report=True))
-    except chain.ChainError as e:
+        dustysph_chain.verify("results", steps=dustysph_chain.expected_steps(claims=True, report=True))
+    except dustysph_chain.ChainError as e:
         print("error: " + " ".join(str(e).split()), file=sys.stderr)
         sys.exit(2)
