@@ -19,6 +19,8 @@ rule provenance:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("provenance")),
+    benchmark:
+        str(paths.benchmark_file("provenance")),
     threads: 1
     resources:
         mem_mb=300,
@@ -41,6 +43,8 @@ rule claims:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("claims")),
+    benchmark:
+        str(paths.benchmark_file("claims")),
     threads: 1
     resources:
         mem_mb=300,
@@ -71,6 +75,8 @@ rule report:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("report")),
+    benchmark:
+        str(paths.benchmark_file("report")),
     threads: 1
     resources:
         mem_mb=1000,

@@ -79,6 +79,8 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"glass_{_name}_{_glass}")),
+            benchmark:
+                str(paths.benchmark_file(f"glass_{_name}_{_glass}")),
             threads: 1
             resources:
                 mem_mb=500,
@@ -109,6 +111,8 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"figures_{_name}")),
+            benchmark:
+                str(paths.benchmark_file(f"figures_{_name}")),
             threads: 1
             resources:
                 mem_mb=500,
@@ -151,6 +155,8 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
+            benchmark:
+                str(paths.benchmark_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
             threads: 1
             resources:
                 mem_mb=_res.get("mem_mb", 800),
@@ -176,6 +182,8 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"robustness_{_name}")),
+            benchmark:
+                str(paths.benchmark_file(f"robustness_{_name}")),
             threads: 1
             resources:
                 mem_mb=500,
