@@ -8,8 +8,8 @@ in the two streams' frozen exact solution (``v_dust_frozen[0]`` 0.49999999999999
 ``exact`` drag scheme.  So importing dustysph limits every BLAS library of the process to
 ``BLAS_THREADS`` = 1 (threadpoolctl), once, before anything is computed: every entry point (the
 ``dustysph`` command, ``python -m dustysph.studies...``, the Snakefile, the tests) imports the
-package first, and scipy's own OpenBLAS (its wheels bring one beside numpy's) is loaded here so
-that it is limited too.  The workflow's jobs run on one thread anyway (Snakemake sets
+package first; scipy's own OpenBLAS (its wheels bring one beside numpy's) is limited by
+threadpoolctl if it is loaded already, and by ``OPENBLAS_NUM_THREADS=1`` (set here) when it loads later.  The workflow's jobs run on one thread anyway (Snakemake sets
 ``OMP_NUM_THREADS`` and ``OPENBLAS_NUM_THREADS`` to a job's ``threads:``), so this costs it
 nothing, and a shell with all cores computes what the workflow computes.
 
@@ -26,9 +26,16 @@ threadpoolctl cannot control (Apple's Accelerate) keeps its own thread count.
 
 from __future__ import annotations
 
-import numpy  # noqa: F401  (loads numpy's BLAS, so that threadpoolctl finds it)
-import scipy.linalg  # noqa: F401  (loads scipy's BLAS: its wheels bring their own OpenBLAS)
-from threadpoolctl import threadpool_info, threadpool_limits
+import os
+
+# A BLAS library loaded after this point (scipy's, when something first imports scipy.linalg) reads
+# its thread count from the environment as it loads; one already loaded is limited by pin_blas below.
+# Importing scipy.linalg here only to limit it cost every step of the workflow 0.7 s.
+for _var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
+    os.environ[_var] = "1"  # = BLAS_THREADS; also in the processes this one starts
+
+import numpy  # noqa: E402,F401  (loads numpy's BLAS, so that threadpoolctl finds it)
+from threadpoolctl import threadpool_info, threadpool_limits  # noqa: E402
 
 BLAS_THREADS = 1
 

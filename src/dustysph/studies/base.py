@@ -18,7 +18,6 @@ from ..config import apply_override, read_case_file, validate
 from ..records import (UNMEASURED, declare, paper, read_bytes, read_json, read_particles,  # noqa: F401 (re-exported)
                        read_summary, seal, study_main, unmeasured, write_bytes, write_csv, write_json,
                        write_metrics)
-from ..runner import simulate
 
 
 _DOCUMENTS: dict[tuple, dict] = {}  # (name, resolved path, mtime, size) -> the parsed case file
@@ -50,6 +49,8 @@ def _validated(doc: dict, case_path, overrides: dict | None):
 
 def run(case_path, overrides: dict | None = None):
     """Run a case in memory: (case, setup, result)."""
+    from ..runner import simulate  # the solver, imported where a run is made: merging and drawing need none of it
+
     case = load(case_path, overrides)
     setup, result = simulate(case, progress=False)
     return case, setup, result
