@@ -30,3 +30,13 @@ def cli_main(capsys):
         return rc, out, err
 
     return run
+
+
+@pytest.fixture(autouse=True)
+def _fresh_case_check(tmp_path_factory, monkeypatch):
+    """In process, the workflow's case check runs every time (tests change what it reads by
+    monkeypatching, which its digest of files cannot see): its record is kept in a folder that does
+    not exist, so it is never written nor read; a test of the cache sets its own."""
+    from dustysph import workflow
+
+    monkeypatch.setattr(workflow, "CHECKED", str(tmp_path_factory.getbasetemp() / "no-such-folder" / "checked"))

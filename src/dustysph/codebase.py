@@ -15,15 +15,55 @@ with other code is caught even where a rule was not rerun.
 from __future__ import annotations
 
 import functools
+import re
 from pathlib import Path
 
 from . import paths
 
+_IMPORT = re.compile(r"^[ \t]*(?:import[ \t]+(?P<names>[\w., \t]+)|from[ \t]+(?P<module>\.*[\w.]*)[ \t]+import[ \t]+"
+                     r"(?P<what>\((?:[^)#]|#[^\n]*)*\)|[^\n#;]+))", re.MULTILINE)
+
+
+def _import_statements(text: str) -> list[tuple[int, str | None, list[str]]]:
+    """(level, module, names) of every import statement of a module's source, read line by line.
+
+    A statement is found at the start of a line at any indentation, so imports inside functions count;
+    a line of a docstring that reads like an import counts too, which only adds a dependency.  Checked
+    against the syntax tree (:func:`_import_statements_ast`) on every file of the package by the tests:
+    the tree costs 25 ms a file to build and walk, which every step of the workflow paid for its code.
+    """
+    found = []
+    for m in _IMPORT.finditer(text):
+        if m.group("names") is not None:
+            for name in m.group("names").split(","):
+                name = name.split()[0] if name.split() else ""
+                if name:
+                    found.append((0, name, []))
+            continue
+        module = m.group("module")
+        level = len(module) - len(module.lstrip("."))
+        what = re.sub(r"#[^\n]*", "", m.group("what")).strip("() \t\n")
+        names = [n.split()[0] for n in what.split(",") if n.split()]
+        found.append((level, module[level:] or None, names))
+    return found
+
+
+def _import_statements_ast(text: str) -> list[tuple[int, str | None, list[str]]]:
+    """The oracle of :func:`_import_statements`: the same triples from the syntax tree."""
+    import ast
+
+    found = []
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.Import):
+            found += [(0, alias.name, []) for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            found.append((node.level, node.module, [alias.name for alias in node.names]))
+    return found
+
+
 @functools.lru_cache(maxsize=None)
 def _imported_files(path: Path) -> frozenset[Path]:
     """The dustysph modules one file imports (at the top or inside functions), as files."""
-    import ast
-
     package_root = paths.ROOT / "src"
     inside = path.resolve().is_relative_to(package_root)  # report/build.py is not: no relative imports there
     here = path.resolve().relative_to(package_root).with_suffix("").parts if inside else ()
@@ -35,21 +75,22 @@ def _imported_files(path: Path) -> frozenset[Path]:
                 found.add(candidate)
                 return
 
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Import):
-            for alias in node.names:
-                if alias.name.split(".")[0] == "dustysph":
-                    add(tuple(alias.name.split(".")))
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                module = here[:-node.level] + (tuple(node.module.split(".")) if node.module else ())
-            elif node.module and node.module.split(".")[0] == "dustysph":
-                module = tuple(node.module.split("."))
-            else:
+    for level, module, names in _import_statements(path.read_text(encoding="utf-8")):
+        if not names:  # import a.b.c
+            if module.split(".")[0] == "dustysph":
+                add(tuple(module.split(".")))
+            continue
+        if level:
+            if not inside:
                 continue
-            add(module)
-            for alias in node.names:  # `from . import base`: the names may be modules too
-                add(module + (alias.name,))
+            dotted = here[:-level] + (tuple(module.split(".")) if module else ())
+        elif module and module.split(".")[0] == "dustysph":
+            dotted = tuple(module.split("."))
+        else:
+            continue
+        add(dotted)
+        for name in names:  # `from . import base`: the names may be modules too
+            add(dotted + (name,))
     return frozenset(found)
 
 

@@ -33,6 +33,7 @@ from pathlib import Path
 
 import jsonschema
 import yaml
+import yaml.cyaml  # noqa: F401 (libyaml's parser, where PyYAML has it)
 from yaml.nodes import MappingNode, ScalarNode
 
 from . import schema as schema_mod
@@ -91,7 +92,7 @@ class _StrictLoader(yaml.SafeLoader):
 
     def compose_scalar_node(self, anchor):
         node = super().compose_scalar_node(anchor)
-        problem = _number_problem(node.tag, node.value) if node.style is None else ""
+        problem = _number_problem(node.tag, node.value) if node.style in (None, "") else ""  # plain (libyaml: '')
         if problem:
             raise CaseError(self._where(), f"{problem} (line {node.start_mark.line + 1})")
         return node
@@ -210,8 +211,44 @@ def _construct_int(loader, node) -> int:
 _StrictLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 
 
+class _FastStrictLoader(_StrictLoader):
+    """:class:`_StrictLoader` on libyaml's events: its scanning and parsing (in C) were four fifths of
+    reading a file in Python (3 s of a dry run's 11 went to the 28 declarations and cases); composing,
+    resolving (YAML 1.2) and constructing are the strict loader's own."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._events = yaml.cyaml.CParser(stream)
+
+    def check_event(self, *choices):
+        return self._events.check_event(*choices)
+
+    def peek_event(self):
+        return self._events.peek_event()
+
+    def get_event(self):
+        return self._events.get_event()
+
+    def dispose(self):
+        self._events.dispose()
+
+
+if not getattr(yaml, "__with_libyaml__", False):  # pragma: no cover - PyYAML built without libyaml
+    _FastStrictLoader = None
+
+
 def parse_yaml(text: str, what: str = "case"):
-    """Parse YAML text strictly; errors name ``what`` (the file, or a --set key)."""
+    """Parse YAML text strictly; errors name ``what`` (the file, or a --set key).
+
+    Read with libyaml's parser where PyYAML has it, then (for a text that does not parse, so that the
+    message is the same everywhere) with PyYAML's own; the documents are the same (a test reads every
+    YAML file of the project both ways).
+    """
+    if _FastStrictLoader is not None:
+        try:
+            return yaml.load(text, Loader=_FastStrictLoader)
+        except (CaseError, yaml.YAMLError, RecursionError, ValueError):
+            pass  # said below as the Python reader says it
     try:
         return yaml.load(text, Loader=_StrictLoader)
     except CaseError as exc:

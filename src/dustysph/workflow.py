@@ -152,8 +152,45 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
                     yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
+CHECKED = ".snakemake/dustysph-checked"  # the digest of the inputs of the last check that passed
+
+
+def _check_digest(config: dict) -> str:
+    """A digest of everything :func:`check_cases` reads: the configuration, the case files, the study
+    declarations and every file of the package (the validation's code and its data)."""
+    import hashlib
+
+    h = hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode())
+    files = [*sorted((paths.ROOT / "cases").glob("*.yaml")), *sorted(paths.STUDY_DECLARATIONS.glob("*.yaml")),
+             *sorted(p for p in (paths.ROOT / "src" / "dustysph").rglob("*") if p.is_file() and "__pycache__" not in p.parts)]
+    for f in files:
+        h.update(paths.rel(f).encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 def check_cases(config: dict) -> str:
-    """Validate every case the configuration runs; one line for the first that fails ('' if none)."""
+    """Validate every case the configuration runs; one line for the first that fails ('' if none).
+
+    Every run of every study and robustness variation is validated (about a thousand cases, 5 s), so
+    the digest of what it read is kept after a check that passed (``CHECKED``) and the same inputs
+    are not checked again: a dry run of an unchanged project parses in a second or two.
+    """
+    digest = _check_digest(config)
+    marker = paths.ROOT / CHECKED
+    try:
+        if marker.read_text(encoding="utf-8") == digest:
+            return ""
+    except OSError:
+        pass
+    problem = _check_cases(config)
+    if not problem and marker.parent.is_dir():
+        from .io import atomic_write_bytes
+
+        atomic_write_bytes(marker, digest.encode())
+    return problem
+
+
+def _check_cases(config: dict) -> str:
     from .config import CaseError, load_case
 
     try:
