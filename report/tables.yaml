@@ -165,8 +165,14 @@ tables:
     headers:
       configuration: "configuration"
       courant: "dt c/h"
-      difference_to_next: "max |v(dt) − v(dt/2)| / amplitude"
-      order_to_next: "order to the next level"
+      b: "b = dt/t_s"
+      amplitude: "|a(t)/a(0)|"
+      amplitude_difference_to_next: "|a| change on halving dt"
+      amplitude_order: "observed order p_i of |a|"
+      phase: "arg a(t)/a(0)"
+      phase_difference_to_next: "arg change on halving dt"
+      phase_order: "observed order p_i of arg"
+    note: "The right-moving mode a(t) at t_end of the dusty wave at K = 10 (64 per wavelength, h = Δx), each level's dt half the one before; p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), the claims' one definition of an observed order."
 
   results/tables/remedies_quadratic.csv:
     show: [run, scene, dim, kernel, dv0, decay_over_continuum, summed_rate, deviation, relative_velocity_final, relative_velocity_continuum_final]

@@ -7,7 +7,8 @@
 * the midpoint reconstruction: gradients exact for linear fields, the MC limiter, and a drag that
   leaves a common linear velocity field alone (its relative velocity at every pair midpoint is zero);
 * the symmetric order: every second sweep is the same pairs backward;
-* the Strang stepper: second order in dt on the dusty wave (the paper's section-6 step: first).
+* the Strang stepper: second order in dt on the dusty wave with the exact pair update, falling towards
+  first order with the two-stage one (the paper's section-6 step: first), by the claims' order_holds.
 (Momentum and angular momentum under all of them: tests/test_hardening_invariants.py.)
 """
 
@@ -199,23 +200,110 @@ def test_the_symmetric_order_sweeps_the_same_pairs_backward():
     np.testing.assert_array_equal(both[1], back[1])
 
 
-def wave_order(extra: dict) -> float:
-    """Self-convergence order of the dusty wave (16 per wavelength, K = 10) over dt, dt/2, dt/4."""
-    finals = []
-    for c in (0.4, 0.2, 0.1):
-        case = load_case(CASES / "dustywave.yaml", {"gas.n": 16, "dust.n": 16, "drag.K": 10, "time.t_end": 0.3,
-                                                     "time.courant": c, "output.every": 10000, **extra})
-        _, result = simulate(case, progress=False)
-        s = result.frames[-1][2]
-        finals.append(np.concatenate([s.gas.v[:, 0], s.dust.v[:, 0]]))
-    e1, e2 = np.abs(finals[0] - finals[1]).max(), np.abs(finals[1] - finals[2]).max()
-    return float(np.log2(e1 / e2))
+def order_config(t_end: float, configurations: list[str]) -> tuple[dict, dict]:
+    """The study's own order part (its case, its levels, its configurations) made cheap: 32 per wavelength
+    (b = dt/t_s = 0.25 at the coarsest level), its first five levels, 4 to 64 steps at t_end = 0.05."""
+    import copy
+
+    from dustysph.paths import STUDY_DECLARATIONS
+    from dustysph.workflow import load_declaration
+
+    decl = load_declaration(STUDY_DECLARATIONS / "remedies.yaml")
+    cfg = copy.deepcopy(decl["config"]["order"])
+    cfg["set"] = {**cfg["set"], "gas.n": 32, "dust.n": 32, "time.t_end": t_end}
+    cfg["courant"] = cfg["courant"][:5]
+    cfg["configurations"] = {name: cfg["configurations"][name] for name in configurations}
+    return decl, cfg
 
 
-def test_strang_with_symmetric_exact_pair_updates_is_second_order():
-    assert abs(wave_order({"integrator": "strang", "drag.order": "symmetric", "drag.scheme": "exponential"})
-               - 2.0) < 0.1
-    assert abs(wave_order({}) - 1.0) < 0.1  # the paper's section-6 step
+@pytest.fixture(scope="module")
+def small_orders() -> dict:
+    from dustysph.studies import engine, remedies
+
+    decl, cfg = order_config(0.05, ["paper", "strang", "strang_exponential"])
+    m, table = remedies.order_part(engine.Study(decl, "results"), cfg)
+    assert len(table) == 3 * 5 and set(table["configuration"]) == {"paper", "strang", "strang_exponential"}
+    return m
+
+
+def test_strang_with_symmetric_exact_pair_updates_is_second_order(small_orders):
+    """Only Strang's own splitting is left: 2 at every level, decay and phase (within 0.01: Strang's dt^3 term
+    at b = 0.25 on the coarsest level); the claims engine's order_holds says so too."""
+    from dustysph import claims
+
+    for q in ("amplitude", "phase"):
+        orders = small_orders[f"order_strang_exponential_{q}_orders"]
+        assert len(orders) == 3 and all(abs(p - 2.0) < 0.01 for p in orders), (q, orders)
+        assert claims.order_holds(small_orders[f"order_strang_exponential_{q}"], 1.8)
+    assert small_orders["order_strang_exponential"] == pytest.approx(2.0, abs=0.01)
+
+
+def test_the_paper_step_is_first_order(small_orders):
+    """The section-6 step: the orders approach 1 from below, the gap about halving per level (a second-order
+    remainder beside the first-order error), the last within 0.05 of 1."""
+    for q in ("amplitude", "phase"):
+        orders = small_orders[f"order_paper_{q}_orders"]
+        gaps = [1.0 - p for p in orders]
+        assert all(0.0 < g2 < g1 for g1, g2 in zip(gaps, gaps[1:])) and gaps[-1] < 0.05, (q, orders)
+
+
+def test_the_two_stage_update_under_strang_falls_towards_first_order(small_orders):
+    """Strang with symmetric sweeps of the two-stage update (4.7)-(4.10): every observed order below the one
+    before, decay and phase (its local error 0.01 b^2 of (4.4) is a first-order term that grows against
+    Strang's second-order one as dt shrinks), and the decay's as a first-order term B dt beside A dt^2
+    predicts from the first order (two_term_orders). Within 0.01: the model drops the dt^3 term, which in
+    the same runs with the exact pair update moves the decay's orders by less than 0.001, and r fitted to
+    the first order carries it on. (The phase's dt^3 term is larger at this b: there only the fall is checked.)"""
+    for q in ("amplitude", "phase"):
+        orders = small_orders[f"order_strang_{q}_orders"]
+        assert all(b < a for a, b in zip(orders, orders[1:])), (q, orders)
+    np.testing.assert_allclose(small_orders["order_strang_amplitude_two_term"],
+                               small_orders["order_strang_amplitude_orders"], rtol=0, atol=0.01)
+    assert small_orders["order_strang"] < small_orders["order_strang_exponential"] - 0.05
+
+
+def test_the_observed_orders_do_not_depend_on_t_end(small_orders):
+    """The mode's a(t_end)/a(0) = exp(lambda_dt t_end) converges at the order of the step's own amplification
+    of the mode, whatever t_end: the levels at twice the t_end give the same orders, so a short run measures
+    them (within 0.005: at leading order the differences are proportional to t_end, their ratios not)."""
+    from dustysph.studies import engine, remedies
+
+    decl, cfg = order_config(0.1, ["strang"])
+    m, _ = remedies.order_part(engine.Study(decl, "results"), cfg)
+    for q in ("amplitude", "phase"):
+        np.testing.assert_allclose(m[f"order_strang_{q}_orders"], small_orders[f"order_strang_{q}_orders"],
+                                   rtol=0, atol=0.005)
+
+
+def test_asymptotic_order_is_the_claims_engines_order_holds():
+    """ours >= p on asymptotic_order's number is order_holds(levels, p): the smaller of the last two orders; none
+    from 4 levels, from differences that change sign in the last three, or from levels that do not move."""
+    from dustysph import claims
+    from dustysph.studies.remedies import asymptotic_order, two_term_orders
+
+    def ladder(orders, d0=1.0):
+        diffs = [d0]
+        for p in orders:
+            diffs.append(diffs[-1] / 2.0**p)
+        return [sum(diffs[n:]) for n in range(len(diffs))] + [0.0]
+
+    falling = ladder([1.9, 1.8, 1.7, 1.5])
+    assert [round(p, 9) for p in claims.observed_orders(falling)] == [1.9, 1.8, 1.7, 1.5]
+    p, why = asymptotic_order(falling)
+    assert p == pytest.approx(1.5, abs=1e-9) and why == ""
+    for threshold in (1.0, 1.49, 1.5 - 1e-9, 1.5 + 1e-9, 1.8):
+        assert claims.order_holds(falling, threshold) == (p >= threshold)
+    assert asymptotic_order(ladder([2.0, 2.0]))[0] is None                      # 4 levels: too few
+    assert "too few" in asymptotic_order(ladder([2.0, 2.0]))[1]
+    assert asymptotic_order([1.0, 1.5, 1.25, 1.3125, 1.296875])[0] is None      # the last differences change sign
+    assert asymptotic_order([1.0] * 5)[0] is None                               # no change: 0/0
+    # two_term_orders: A dt^2 + B dt with r = B / (A dt) = 0.5 at the first level, computed level by level
+    A, B, dts = 1.0, 0.5 * 0.1, [0.1 / 2**n for n in range(6)]
+    errors = [A * dt**2 + B * dt for dt in dts]
+    orders = claims.observed_orders(errors)
+    np.testing.assert_allclose(two_term_orders(orders[0], len(orders)), orders, rtol=1e-12)
+    with pytest.raises(ValueError):
+        two_term_orders(2.0, 3)
 
 
 # -- the case keys ------------------------------------------------------------------------------------
@@ -272,7 +360,7 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
     cfg = copy.deepcopy(decl["config"]["order"])
     cfg["set"] = {**cfg["set"], "kernel.h_factor": 1.1, "drag.K": 1.0e-3}
     cfg["configurations"] = {"strang": {"integrator": "strang", "drag.order": "symmetric"}}
-    cfg["courant"] = cfg["courant"][:3]
+    cfg["courant"] = cfg["courant"][:3]  # one observed order per ladder: too few levels for an asymptotic one
     finals = []
     run = engine.Study.run
 
@@ -284,7 +372,9 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
     monkeypatch.setattr(engine.Study, "run", spy)
     m, _ = remedies.order_part(engine.Study(decl, "results"), cfg)
     assert max(finals) - min(finals) < 1e-12 * max(finals)
-    assert m["order_strang"] > 1.8  # the pressure step with Strang and no drag: second order
+    # the pressure step with Strang and no drag: second order
+    assert m["order_strang_amplitude_orders"][0] > 1.8 and m["order_strang_phase_orders"][0] > 1.8
+    assert m["order_strang"] is None and "too few" in m["order_strang__unmeasured"]
 
 
 def test_the_pre_run_checks_use_the_law_the_run_uses(tmp_path, monkeypatch, capsys):

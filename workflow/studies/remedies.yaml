@@ -45,10 +45,14 @@ config:
       remedies: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric}
       remedies_dt_half: {drag.reconstruction: limited, integrator: strang, drag.order: symmetric, time.courant: 0.15}
   order:
-    # Self-convergence at K = 10 (dt / t_s = 0.25 at the largest dt), 32 per wavelength: dt c/h = 0.4 to 0.05.
+    # Self-convergence in dt at K = 10, at the damping part's 64 per wavelength with h = dx: six levels,
+    # dt c/h = 0.4 to 0.0125 (10 to 320 steps). What is compared is the mode's a(t_end)/a(0), whose
+    # observed orders are those of the step's own amplification of the mode, not of the run's length
+    # (tests/test_remedies.py::test_the_observed_orders_do_not_depend_on_t_end): a short t_end keeps
+    # the finest levels cheap.
     case: cases/dustywave.yaml
-    set: {gas.n: 32, dust.n: 32, kernel.h_factor: 1.0, drag.K: 10, time.t_end: 0.5, output.every: 100000}
-    courant: [0.4, 0.2, 0.1, 0.05]
+    set: {gas.n: 64, dust.n: 64, kernel.h_factor: 1.0, drag.K: 10, time.t_end: 0.0625, output.every: 100000}
+    courant: [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125]
     configurations:
       paper: {}
       strang_gas_major: {integrator: strang}
@@ -127,13 +131,25 @@ report:
         forces (Lorén-Aguilar & Bate 2014) because it composes the paper's own pieces unchanged (its predictor–corrector and
         any drag scheme, with the drag's implicit sweeps intact), and because such an exponential update drives each pair to
         its own terminal velocity, set by that pair's share of the drag, while in a Gauss–Seidel sweep over many pairs per
-        particle the right terminal velocity is the collective one. On the dusty wave at K = 10 (self-convergence over
-        dt c/h = 0.4, 0.2, 0.1, 0.05) the measured order is {{ m.remedies.order_paper | fmt(3) }} for the paper's step,
-        {{ m.remedies.order_strang_gas_major | fmt(3) }} for Strang with gas-major sweeps (a one-directional sweep is a
-        first-order splitting of the pairs), {{ m.remedies.order_strang | fmt(3) }} with symmetric sweeps of the paper's
-        two-stage update (its local error 0.01 b² of (4.4) is first order, with a constant too small to show here),
-        {{ m.remedies.order_strang_exponential | fmt(3) }} with the exact pair update (`drag.scheme: exponential`) and
-        {{ m.remedies.order_remedies | fmt(3) }} with the reconstruction added. Strang's steady drift is (b/2) coth(b/2) of
+        particle the right terminal velocity is the collective one. Its order is measured by self-convergence in dt on the
+        dusty wave at K = 10, 64 per wavelength with h = Δx: dt c/h from {{ m.remedies.order_courant[0] | fmt(1) }} down to
+        {{ m.remedies.order_courant[-1] | fmt(3) }}, each level's dt half the one before (b = dt/t_s from
+        {{ m.remedies.order_b[0] | fmt(2) }} to {{ m.remedies.order_b[-1] | fmt(2) }}). What converges is the wave: the
+        right-moving mode's decay |a(t)/a(0)| and phase arg a(t)/a(0) at the end of the run, each a ladder of values whose
+        observed orders are the report's one definition of convergence (that of the claims' convergence column: p_i =
+        log₂(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), and a claimed order holds only if the last two meet it). With symmetric
+        sweeps of the paper's two-stage update the decay gives {{ m.remedies.order_strang_amplitude_convergence }} and the
+        phase {{ m.remedies.order_strang_phase_convergence }}: the orders fall from level to level, as a first-order term
+        does beside a second-order one once dt is small enough for it to dominate. That term is the two-stage update's own:
+        its local error 0.01 b² of (4.4) makes it first order in the end, with a constant small enough that the coarse levels
+        show nearly 2. With the exact pair update (`drag.scheme: exponential`) the decay gives
+        {{ m.remedies.order_strang_exponential_amplitude_convergence }} and the phase
+        {{ m.remedies.order_strang_exponential_phase_convergence }}: second order at every level. The paper's step gives
+        {{ m.remedies.order_paper_amplitude_convergence }} (decay), first order; Strang with gas-major sweeps
+        {{ m.remedies.order_strang_gas_major_amplitude_convergence }} (decay) and {{ m.remedies.order_strang_gas_major_phase_convergence }}
+        (phase), its orders falling faster than the symmetric sweep's (a one-directional sweep is a first-order splitting of
+        the pairs); with the reconstruction added to Strang and symmetric two-stage sweeps
+        {{ m.remedies.order_remedies_amplitude_convergence }} (decay). Strang's steady drift is (b/2) coth(b/2) of
         the exact (`theory.drag.strang_drift_factor`), second order but still {{ m.remedies.drift_strang_k100 | fmt(2) }} at
         b = {{ m.remedies.b_paper_k100 | fmt(2) }}.
       - >-
@@ -182,11 +198,12 @@ report:
         {{ m.robustness_remedies["remedies.operator_reconstruction_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.operator_reconstruction_k100@h_plus"] | fmt(2) }}
         (the paper's operator: {{ m.robustness_remedies["remedies.operator_paper_k100@h_plus"] | fmt(3) }} at K = 100), the runs with both remedies by
         {{ m.robustness_remedies["remedies.damping_remedies_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@h_plus"] | fmt(2) }}.
-        The time order of the Strang coupling holds there: {{ m.robustness_remedies["remedies.order_strang@h_plus"] | fmt(3) }}
-        ({{ m.robustness_remedies["remedies.order_strang_exponential@h_plus"] | fmt(3) }} with the exact pair update; the paper's step
-        {{ m.robustness_remedies["remedies.order_paper@h_plus"] | fmt(3) }}). (Every level of the self-convergence ends at the same time, the coarsest
-        level's: run each to the step nearest t_end and, where dt does not divide t_end, the levels end up to dt/2 apart, a
-        first-order difference of the measurement that hides the scheme's order at non-integer h/Δx.) Refined to 128 per wavelength
+        The orders of the Strang coupling there: {{ m.robustness_remedies["remedies.order_strang_amplitude_convergence@h_plus"] }}
+        (decay) with symmetric two-stage sweeps, {{ m.robustness_remedies["remedies.order_strang_exponential_amplitude_convergence@h_plus"] }}
+        with the exact pair update; the paper's step {{ m.robustness_remedies["remedies.order_paper_amplitude_convergence@h_plus"] }}.
+        (Every level of the self-convergence ends at the same time, the coarsest level's: run each to the step nearest t_end
+        and, where dt does not divide t_end, the levels end up to dt/2 apart, a first-order difference of the measurement
+        that hides the scheme's order at non-integer h/Δx.) Refined to 128 per wavelength
         (2N, h = Δx) the remedies improve: {{ m.robustness_remedies["remedies.damping_remedies_k30@n_double"] | fmt(2) }} and
         {{ m.robustness_remedies["remedies.damping_remedies_k100@n_double"] | fmt(2) }}. The claims of this section carry these reruns in their
         robustness column; the suite has not yet separated the lattice coupling from the reconstruction's own error at
@@ -195,14 +212,14 @@ report:
       - path: results/figures/remedies_damping.svg
         caption: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3: |damping error| against K for the paper's scheme and each remedy, with the linearised SPH operators (no time stepping) with and without the reconstruction."
       - path: results/figures/remedies_order.svg
-        caption: "Self-convergence on the dusty wave at K = 10: the change of the velocities at t_end when dt is halved, against dt, for the paper's step and the Strang splits."
+        caption: "Self-convergence in dt on the dusty wave at K = 10 (64 per wavelength, h = Δx): the change of the right-moving mode's decay |a(t)/a(0)| and phase arg a(t)/a(0) at t_end when dt is halved, against dt, for the paper's step and the Strang splits; the legend gives each ladder's last two observed orders, on which an order is judged."
       - path: results/figures/remedies_quadratic.svg
         caption: "The dustybox under the drag law (2.14) in 1D and 3D, nearly at rest and streaming, with both drag kernels, against the exact Δv₀/(1 + a|Δv₀| t) (lines)."
     tables:
       - path: results/tables/remedies_damping.csv
         caption: "The dusty wave at 64 per wavelength: damping and phase errors of the paper's scheme and of each remedy, and of the linearised SPH operators."
       - path: results/tables/remedies_order.csv
-        caption: "Self-convergence at K = 10: the change of the velocities when dt is halved, and the order to the next level."
+        caption: "Self-convergence at K = 10: per level the mode's decay and phase at t_end, their change when dt is halved and the observed order p_i from that level."
       - path: results/tables/remedies_quadratic.csv
         caption: "The drag law (2.14): dustyboxes and the two streams against the exact solution."
       - path: results/tables/remedies_dims.csv

@@ -31,23 +31,33 @@ def damping(inputs: style.Inputs):
 
 
 def order(inputs: style.Inputs):
+    """|q_i - q_{i+1}| against dt_i for the mode's decay |a(t_end)/a(0)| and phase arg a(t_end)/a(0), one line
+    per configuration, labelled with the last two observed orders of each (the ones an order is judged on)."""
     cfg = inputs.config["order"]
     m = inputs.metrics()
     table = inputs.table("remedies_order")
     plt = style.mpl()
-    fig, ax = plt.subplots(figsize=(style.SINGLE[0], style.SINGLE[1] + 1.2))  # taller: the legend's rows below
-    for n, name in enumerate(cfg["configurations"]):
-        d = table[table["configuration"] == name]
-        ax.loglog(d["dt"], d["difference_to_next"], "o-", color=f"C{n}", ms=3.5,
-                  label=f"{LABELS.get(name, name)}: order {m[f'order_{name}']:.2f}")
-    dt = np.array([table["dt"].min(), table["dt"].max()])
-    first = table[table["dt"] == table["dt"].max()]["difference_to_next"]
-    ax.loglog(dt, 0.4 * first.max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")  # guides below the lines
-    ax.loglog(dt, 0.4 * first.min() * (dt / dt.max()) ** 2, "k--", lw=0.8, label="slope 2")
-    ax.set_xlabel("dt [time]")
-    ax.set_ylabel("max |v(dt) − v(dt/2)| / amplitude")
-    ax.set_title(f"dusty wave, K = {cfg['set']['drag.K']:g}: self-convergence")
-    style.figure_legend(fig, [ax], ncol=1)  # the labels carry their orders: two columns ran past the edge
+    fig, axes = plt.subplots(1, 2, figsize=(style.WIDE[0], style.WIDE[1] + 1.5))  # the legend's rows below
+    names = {"amplitude": "decay |a(t)/a(0)|", "phase": "phase arg a(t)/a(0)"}
+
+    def last_two(name, q):
+        return ", ".join(f"{p:.2f}" for p in m[f"order_{name}_{q}_orders"][-2:])
+
+    for ax, q in zip(axes, ("amplitude", "phase")):
+        for n, name in enumerate(cfg["configurations"]):
+            d = table[table["configuration"] == name].dropna(subset=[f"{q}_difference_to_next"])
+            label = f"{LABELS.get(name, name)}: decay {last_two(name, 'amplitude')}; phase {last_two(name, 'phase')}"
+            ax.loglog(d["dt"], d[f"{q}_difference_to_next"], "o-", color=f"C{n}", ms=3.5, label=label)
+        measured = table.dropna(subset=[f"{q}_difference_to_next"])
+        dt = np.array([measured["dt"].min(), measured["dt"].max()])
+        low = measured[measured["dt"] == dt.min()][f"{q}_difference_to_next"].min()
+        ax.loglog(dt, 0.2 * low * dt / dt.min(), "k:", lw=0.8, label="slope 1")  # guides below the lines
+        ax.loglog(dt, 0.2 * low * (dt / dt.min()) ** 2, "k--", lw=0.8, label="slope 2")
+        ax.set_xlabel("dt [time]")
+        ax.set_title(f"{names[q]}: |q(dt) − q(dt/2)|")
+    axes[0].set_ylabel("change on halving dt")
+    fig.suptitle(f"dusty wave, K = {cfg['set']['drag.K']:g}: self-convergence (legend: the last two observed orders)")
+    style.figure_legend(fig, list(axes), ncol=1)  # the labels carry their orders: two columns ran past the edge
     return fig
 
 

@@ -9,11 +9,14 @@ What is run is the declaration's ``config`` (every run a case file and ``--set``
   mode (``scenes.dustywave``), beside the linearised SPH operator with and without the
   reconstruction (``studies.waves_linear``: no time stepping), and the drift model of the time
   splitting (``theory.drag.strang_drift_factor``, ``lie_drift_factor``, b = dt / t_s).
-* ``order`` -- the second-order coupling.  The dusty wave at K = 10 over four step sizes for
-  each configuration; self-convergence: e_k = max |v(dt_k) - v(dt_{k+1})| over both phases at
-  the end (every level at the same time: the coarsest level's step count for t_end, doubled per
-  level), over the wave's velocity amplitude, and the orders p_k = log2(e_k / e_{k+1}); the
-  measured order is the smaller of the two p_k (and the slope of log e against log dt beside it).
+* ``order`` -- the second-order coupling.  The dusty wave at K = 10 over the declared step sizes
+  (ratio 2, at least five for an order) for each configuration, every level ending at the same
+  time (the coarsest level's step count, doubled per level).  What converges is the wave itself:
+  the right-moving mode's a(t_end) / a(0) (``mode_at_end``, the scene's own projection), whose
+  modulus (the decay) and argument (the phase) are each a ladder q_1 ... q_k; their observed
+  orders and whether an order holds are the claims engine's one definition
+  (``claims.observed_orders``, ``claims.order_holds``: the last two orders decide), and a
+  configuration's order is the smaller of the two ladders' (``asymptotic_order``).
 * ``pulse`` -- the symmetric sweep.  The Gaussian pulse of Fig. 3 at the consistent parameters
   in gas-major and in symmetric order: (right - left) / speed of the two half-pulses
   (``scenes.waves.pulse_track``) and the pair updates of each (the cost itself: the benchmark,
@@ -97,13 +100,64 @@ def damping_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
 # ------------------------------------------------------------------ order
 
 
+def asymptotic_order(levels: list[float]) -> tuple[float | None, str]:
+    """The order a self-convergence ladder q_1 ... q_k (coarse to fine, ratio 2) shows, by the claims
+    engine's one definition (``claims.observed_orders``, ``claims.order_holds``): the smaller of its last
+    two observed orders, which is the largest order that holds on it, so that a claim "order >= p" on this
+    number is ``order_holds(levels, p)``; (None, why) where no order holds (too few levels, differences
+    that change sign over the last three, no change at all)."""
+    from .. import claims
+
+    if len(levels) < claims.MIN_ORDER_LEVELS:
+        return None, f"{len(levels)} levels: too few for an asymptotic order (at least {claims.MIN_ORDER_LEVELS})"
+    p = min(claims.observed_orders(levels)[-2:])
+    if not claims.order_holds(levels, p):
+        return None, f"no asymptotic order: {claims.convergence_text('dt', levels)}"
+    return float(p), ""
+
+
+def mode_at_end(case, frames) -> complex:
+    """a(t_end) / a(0): the right-moving mode's component (the scene's measurement, ``scenes.dustywave``:
+    each field's Fourier coefficient at the current positions, along the mode's left eigenvector) at the
+    last frame over the first. Its modulus is the wave's decay over the run, its argument its phase."""
+    sc = case.scene
+    medium, k, kv = sc.medium(case), sc.wavenumber(case), sc.wave_vector(case)
+    _, e, left = sc.right_mode(medium, k)
+    a = [complex(sc.fourier_amplitudes(frames[n][2], medium, kv) @ left / (left @ e)) for n in (0, -1)]
+    return a[1] / a[0]
+
+
+def two_term_orders(p1: float, k: int) -> list[float]:
+    """The observed orders p_1 ... p_k of a ladder whose error is e(dt) = A dt^2 + B dt, from its first.
+
+    With r = B / (A dt) at the first level, q_i - q_{i+1} = (3/4) A dt^2 + (1/2) B dt and the next difference
+    is (3/16) A dt^2 + (1/4) B dt, so p = log2(4 (3 + 2r) / (3 + 4r)), r doubling per level: 2 where B = 0,
+    falling to 1 as the first-order term takes over. p_1 in (1, 2) gives r = 3 (4 - 2^p1) / (4 (2^p1 - 2)).
+    """
+    if not 1.0 < p1 < 2.0:
+        raise ValueError(f"two_term_orders: p1 = {p1} is outside (1, 2), where A dt^2 + B dt (A, B > 0) has none")
+    R = 2.0**p1
+    r = 3.0 * (4.0 - R) / (4.0 * (R - 2.0))
+    return [float(np.log2(4.0 * (3.0 + 2.0 * r * 2**i) / (3.0 + 4.0 * r * 2**i))) for i in range(k)]
+
+
+QUANTITIES = ("amplitude", "phase")  # of a(t_end)/a(0): each a ladder of its own
+
+
 def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
+    """Self-convergence in dt: per configuration and level the mode's a(t_end)/a(0) (``mode_at_end``), its
+    modulus and argument each a ladder judged by ``asymptotic_order``; the configuration's order is the
+    smaller of the two (None where either has none). Beside it, ``two_term_orders``: the orders that a
+    first-order term B dt beside a second-order A dt^2 would give after each ladder's first observed order
+    (a model fed with that measured order, so it can show the cause and cannot refute)."""
+    from .. import claims
+
     courant = [float(c) for c in cfg["courant"]]
     if any(not np.isclose(a / b, 2.0) for a, b in zip(courant, courant[1:])):
         raise ValueError(f"remedies: order.courant {courant} must halve from level to level")
     m, rows = {"order_courant": courant}, []
     for name, extra in cfg["configurations"].items():
-        finals, dts, steps = [], [], None
+        ratios, dts, bs, steps = [], [], [], None
         for level, c in enumerate(courant):
             # Every level ends at the same time: the coarsest level's steps (t_end / dt rounded), doubled
             # per level. With t_end for each, a dt that does not divide it ends the levels up to dt/2
@@ -116,20 +170,46 @@ def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
             if result.diverged:
                 raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
             steps = setup.steps if steps is None else steps
-            s = result.frames[-1][2]
-            finals.append(np.concatenate([s.gas.v.ravel(), s.dust.v.ravel()]))
+            ratios.append(mode_at_end(case, result.frames))
             dts.append(setup.dt)
-        amplitude = case["scene.amplitude"] * case["gas.c"]
-        diffs = np.array([np.abs(finals[n] - finals[n + 1]).max() / amplitude for n in range(len(finals) - 1)])
-        ratios = np.log2(diffs[:-1] / diffs[1:])
-        m[f"order_{name}"] = float(ratios.min())
-        m[f"order_{name}_fit"] = float(np.polyfit(np.log(dts[:-1]), np.log(diffs), 1)[0])
-        m[f"order_{name}_ratios"] = ratios.tolist()
-        m[f"order_{name}_differences"] = diffs.tolist()
-        rows += [{"configuration": name, "courant": c, "dt": dt, "difference_to_next": d,
-                  "order_to_next": (float(ratios[n]) if n < ratios.size else None)}
-                 for n, (c, dt, d) in enumerate(zip(cfg["courant"], dts, diffs))]
+            bs.append(setup.dt / float(case.scene.medium(case).stopping_time))
+        ladders = {"amplitude": [abs(a) for a in ratios], "phase": [float(np.angle(a)) for a in ratios]}
+        found, why, model, model_why = [], [], [], []
+        for q, values in ladders.items():
+            p, reason = asymptotic_order(values)
+            orders = claims.observed_orders(values)
+            m[f"order_{name}_{q}"] = values
+            m[f"order_{name}_{q}_orders"] = orders
+            m[f"order_{name}_{q}_convergence"] = claims.convergence_text("dt", values)
+            found.append(p)
+            why += [f"{q}: {reason}"] if p is None else []
+            # the model A dt^2 + B dt, its r fitted to this ladder's first order: the orders it predicts after it
+            if orders and 1.0 < orders[0] < 2.0:
+                m[f"order_{name}_{q}_two_term"] = two_term_orders(orders[0], len(orders))
+                model.append(min(m[f"order_{name}_{q}_two_term"][-2:]))
+            else:
+                reason = (f"{q}: its first observed order {orders[0]:.4f} is outside (1, 2), where A dt^2 + B dt "
+                          "(A, B > 0) has none" if orders else f"{q}: no observed order (fewer than 3 levels)")
+                base.unmeasured(m, f"order_{name}_{q}_two_term", reason)
+                model_why.append(reason)
+        if why:
+            base.unmeasured(m, f"order_{name}", "; ".join(why))
+        else:
+            m[f"order_{name}"] = min(found)
+        if model_why:
+            base.unmeasured(m, f"order_{name}_two_term", "; ".join(model_why))
+        else:
+            m[f"order_{name}_two_term"] = min(model)
+        for n, (c, dt, b) in enumerate(zip(courant, dts, bs)):
+            row = {"configuration": name, "courant": c, "dt": dt, "b": b}
+            for q, values in ladders.items():
+                orders = m[f"order_{name}_{q}_orders"]
+                row[q] = values[n]
+                row[f"{q}_difference_to_next"] = abs(values[n] - values[n + 1]) if n + 1 < len(values) else None
+                row[f"{q}_order"] = orders[n] if n < len(orders) else None
+            rows.append(row)
     m["order_dt"] = [float(x) for x in dts]
+    m["order_b"] = [float(x) for x in bs]
     return m, pd.DataFrame(rows)
 
 
@@ -230,9 +310,10 @@ def metric_names(decl: dict) -> set[str]:
     names |= base.declare("drift_lie_{k}", "drift_strang_{k}", "drift_strang_dt_half_{k}", "model_reconstruction_{k}",
                           "model_remedies_{k}", "model_remedies_dt_half_{k}", k=ks)
     names |= base.declare("{k}_change_{c}", k=[_k(d["K_unchanged"])], c=("reconstruction", "remedies"))
-    names |= base.declare("order_{c}", "order_{c}_fit", "order_{c}_ratios", "order_{c}_differences",
-                          c=list(o["configurations"]))
-    names |= {"order_courant", "order_dt"}
+    names |= base.declare("order_{c}", "order_{c}_two_term", c=list(o["configurations"]))
+    names |= base.declare("order_{c}_{q}", "order_{c}_{q}_orders", "order_{c}_{q}_convergence",
+                          "order_{c}_{q}_two_term", c=list(o["configurations"]), q=QUANTITIES)
+    names |= {"order_courant", "order_dt", "order_b"}
     names |= base.declare("pulse_{k}_{c}", k=("asymmetry", "speed", "speed_right", "speed_left", "pair_updates"),
                           c=list(p["configurations"]))
     names |= base.declare("quad_{r}_{k}", r=list(q["dustybox"]["runs"]),
