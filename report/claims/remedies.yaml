@@ -88,15 +88,39 @@
 
 - id: remedy-strang-order
   section: remedies
-  statement: "Beyond the paper: the Strang coupling (half a drag step, the section-6 step without drag, half a drag step) with symmetric sweeps of the paper's two-stage update is second order in time: a measured order of at least 1.8 on the dusty wave at K = 10, by self-convergence over four step sizes."
-  paper: {value: null, text: "Section 6 couples pressure and drag to first order (the suite measures 0.99); no second-order coupling is proposed"}
+  statement: "Beyond the paper: the Strang coupling (half a drag step, the section-6 step without drag, half a drag step) with symmetric sweeps of the paper's two-stage update is second order in time: on the dusty wave at K = 10 (64 per wavelength, h = Δx) the mode's decay and phase converge in dt at an observed order of at least 1.8, judged on the last two orders of six levels (dt c/h = 0.4 to 0.0125, ratio 2)."
+  paper: {value: null, text: "Section 6 couples pressure and drag to first order (the suite's observed orders of the paper's step are in the note); no second-order coupling is proposed"}
   reference: threshold
   threshold: 1.8
   ours: remedies.order_strang
   compare: at_least
   tolerance: 0.0
-  tolerance_why: "The issue's goal, 1.8, is itself the allowance below 2 for a measured order; the smaller of the two successive ratios is taken."
-  note: "Orders (the smaller of the two ratios over dt c/h = 0.4 … 0.05): the paper's step {{ m.remedies.order_paper | fmt(3) }}, Strang with gas-major sweeps {{ m.remedies.order_strang_gas_major | fmt(3) }}, with symmetric sweeps {{ m.remedies.order_strang | fmt(3) }}, with the exact pair update {{ m.remedies.order_strang_exponential | fmt(3) }}, with the reconstruction too {{ m.remedies.order_remedies | fmt(3) }}."
+  tolerance_why: "The issue's goal, 1.8, is itself the allowance below 2 for a measured order. Ours is the smaller of the last two observed orders of the mode's decay |a(t)/a(0)| and of its phase (studies.remedies.asymptotic_order), so ours ≥ 1.8 is claims.order_holds on both ladders: the claims' one definition of an asymptotic order (at least 5 levels, the last two orders decide)."
+  model:
+    name: "a first-order term B dt beside Strang's A dt² (r = B/(A dt) from the first observed order)"
+    inputs: measured
+    statement: "The two-stage update's local error 0.01 b² of (4.4) is first order in the end: an error A dt² + B dt has observed orders log₂(4 (3 + 2r)/(3 + 4r)), r = B/(A dt) doubling per level, falling from near 2 towards 1. Fitted to the first observed order of each ladder, it predicts the last two."
+    predicts: remedies.order_strang_two_term
+    compare: abs
+    tolerance: 0.01
+    tolerance_why: "The expansion drops the dt³ term. In the same runs with the exact pair update, where only Strang's own terms remain, that term moves no observed order by more than a fifth of this (remedy-strang-order-exponential, shown in the note)."
+  note: "Observed orders (p_i over dt c/h = 0.4 … 0.0125; the last two decide): decay {{ m.remedies.order_strang_amplitude_convergence }}, phase {{ m.remedies.order_strang_phase_convergence }}; the two-term model, r fitted to the first order, predicts the rest as {{ m.remedies.order_strang_amplitude_two_term[1:] | map('fmt', 3) | join(', ') }} (decay) and {{ m.remedies.order_strang_phase_two_term[1:] | map('fmt', 3) | join(', ') }} (phase). With the exact pair update (remedy-strang-order-exponential): decay {{ m.remedies.order_strang_exponential_amplitude_convergence }}, phase {{ m.remedies.order_strang_exponential_phase_convergence }}. The paper's step: decay {{ m.remedies.order_paper_amplitude_convergence }}; Strang with gas-major sweeps: {{ m.remedies.order_strang_gas_major_amplitude_convergence }}; with the reconstruction too: {{ m.remedies.order_remedies_amplitude_convergence }}."
+  checked_in: "rule study_remedies; tests/test_remedies.py::test_the_two_stage_update_under_strang_falls_towards_first_order"
+  robustness:
+    from: robustness_remedies
+    variations: [h_plus]
+
+- id: remedy-strang-order-exponential
+  section: remedies
+  statement: "Beyond the paper: the Strang coupling with symmetric sweeps of the exact pair update (drag.scheme: exponential) is second order in time: on the dusty wave at K = 10 (64 per wavelength, h = Δx) the mode's decay and phase converge in dt at an observed order of at least 1.8, judged on the last two orders of six levels (dt c/h = 0.4 to 0.0125, ratio 2)."
+  paper: {value: null, text: "Not in the paper: the exact pair update is that of Lorén-Aguilar & Bate (2014); the paper's pair update is the two-stage scheme (4.7)–(4.10)"}
+  reference: threshold
+  threshold: 1.8
+  ours: remedies.order_strang_exponential
+  compare: at_least
+  tolerance: 0.0
+  tolerance_why: "As for the two-stage update (remedy-strang-order): 1.8 is the allowance below 2, and ours ≥ 1.8 is claims.order_holds on the decay's and the phase's ladders."
+  note: "Observed orders: decay {{ m.remedies.order_strang_exponential_amplitude_convergence }}, phase {{ m.remedies.order_strang_exponential_phase_convergence }}; the paper's two-stage update in the same runs: decay {{ m.remedies.order_strang_amplitude_convergence }}, phase {{ m.remedies.order_strang_phase_convergence }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_strang_with_symmetric_exact_pair_updates_is_second_order"
   robustness:
     from: robustness_remedies

@@ -121,6 +121,10 @@ remedy-reconstruction-operator:
 remedy-strang-order:
   holds_for: ''
   robust: true
+  verdict: not reproduced
+remedy-strang-order-exponential:
+  holds_for: ''
+  robust: true
   verdict: reproduced
 remedy-symmetric-asymmetry:
   holds_for: ''
