@@ -138,18 +138,19 @@ report:
         right-moving mode's decay |a(t)/a(0)| and phase arg a(t)/a(0) at the end of the run, each a ladder of values whose
         observed orders are the report's one definition of convergence (that of the claims' convergence column: p_i =
         log₂(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), and a claimed order holds only if the last two meet it). With symmetric
-        sweeps of the paper's two-stage update the decay gives {{ m.remedies.order_strang_amplitude_convergence }} and the
-        phase {{ m.remedies.order_strang_phase_convergence }}: the orders fall from level to level, as a first-order term
-        does beside a second-order one once dt is small enough for it to dominate. That term is the two-stage update's own:
-        its local error 0.01 b² of (4.4) makes it first order in the end, with a constant small enough that the coarse levels
-        show nearly 2. With the exact pair update (`drag.scheme: exponential`) the decay gives
-        {{ m.remedies.order_strang_exponential_amplitude_convergence }} and the phase
-        {{ m.remedies.order_strang_exponential_phase_convergence }}: second order at every level. The paper's step gives
-        {{ m.remedies.order_paper_amplitude_convergence }} (decay), first order; Strang with gas-major sweeps
-        {{ m.remedies.order_strang_gas_major_amplitude_convergence }} (decay) and {{ m.remedies.order_strang_gas_major_phase_convergence }}
-        (phase), its orders falling faster than the symmetric sweep's (a one-directional sweep is a first-order splitting of
-        the pairs); with the reconstruction added to Strang and symmetric two-stage sweeps
-        {{ m.remedies.order_remedies_amplitude_convergence }} (decay). Strang's steady drift is (b/2) coth(b/2) of
+        sweeps of the paper's two-stage update: decay {{ m.remedies.order_strang_amplitude_convergence }}, phase
+        {{ m.remedies.order_strang_phase_convergence }}. The orders fall from level to level, as a first-order term does
+        beside a second-order one once dt is small enough for it to dominate. That term is the two-stage update's own: its
+        local error 0.01 b² of (4.4) makes it first order in the end, with a constant small enough that the coarse levels
+        show nearly 2; an error A dt² + B dt fitted to the first order (`studies.remedies.two_term_orders`) predicts the
+        decay's next orders as {{ m.remedies.order_strang_amplitude_two_term[1:] | map('fmt', 3) | join(', ') }}. With the
+        exact pair update (`drag.scheme: exponential`): decay {{ m.remedies.order_strang_exponential_amplitude_convergence }},
+        phase {{ m.remedies.order_strang_exponential_phase_convergence }}, second order at every level. The paper's step:
+        decay {{ m.remedies.order_paper_amplitude_convergence }}, first order. Strang with gas-major sweeps: decay
+        {{ m.remedies.order_strang_gas_major_amplitude_convergence }}, phase {{ m.remedies.order_strang_gas_major_phase_convergence }},
+        falling faster than with the symmetric sweep (a one-directional sweep is a first-order splitting of the pairs).
+        With the reconstruction added to Strang and symmetric two-stage sweeps: decay
+        {{ m.remedies.order_remedies_amplitude_convergence }}. Strang's steady drift is (b/2) coth(b/2) of
         the exact (`theory.drag.strang_drift_factor`), second order but still {{ m.remedies.drift_strang_k100 | fmt(2) }} at
         b = {{ m.remedies.b_paper_k100 | fmt(2) }}.
       - >-
@@ -198,9 +199,10 @@ report:
         {{ m.robustness_remedies["remedies.operator_reconstruction_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.operator_reconstruction_k100@h_plus"] | fmt(2) }}
         (the paper's operator: {{ m.robustness_remedies["remedies.operator_paper_k100@h_plus"] | fmt(3) }} at K = 100), the runs with both remedies by
         {{ m.robustness_remedies["remedies.damping_remedies_k30@h_plus"] | fmt(2) }} and {{ m.robustness_remedies["remedies.damping_remedies_k100@h_plus"] | fmt(2) }}.
-        The orders of the Strang coupling there: {{ m.robustness_remedies["remedies.order_strang_amplitude_convergence@h_plus"] }}
-        (decay) with symmetric two-stage sweeps, {{ m.robustness_remedies["remedies.order_strang_exponential_amplitude_convergence@h_plus"] }}
-        with the exact pair update; the paper's step {{ m.robustness_remedies["remedies.order_paper_amplitude_convergence@h_plus"] }}.
+        The orders of the mode's decay there: with symmetric two-stage sweeps
+        {{ m.robustness_remedies["remedies.order_strang_amplitude_convergence@h_plus"] }}, with the exact pair update
+        {{ m.robustness_remedies["remedies.order_strang_exponential_amplitude_convergence@h_plus"] }}, the paper's step
+        {{ m.robustness_remedies["remedies.order_paper_amplitude_convergence@h_plus"] }}.
         (Every level of the self-convergence ends at the same time, the coarsest level's: run each to the step nearest t_end
         and, where dt does not divide t_end, the levels end up to dt/2 apart, a first-order difference of the measurement
         that hides the scheme's order at non-integer h/Δx.) Refined to 128 per wavelength
