@@ -8,13 +8,12 @@ here for the studies.
 
 from __future__ import annotations
 
-import copy
 import json
 from pathlib import Path
 
 import yaml
 
-from ..config import apply_override, read_case_file, validate
+from ..config import apply_override, plain_copy, read_case_file, validate
 from ..records import (UNMEASURED, declare, paper, read_bytes, read_json, read_particles,  # noqa: F401 (re-exported)
                        read_summary, seal, study_main, unmeasured, write_bytes, write_csv, write_json,
                        write_metrics)
@@ -38,7 +37,7 @@ def load(case_path, overrides: dict | None = None):
         if key is None:
             return _validated(doc, case_path, overrides)
         _DOCUMENTS[key] = doc
-    return _validated(copy.deepcopy(_DOCUMENTS[key]), case_path, overrides)
+    return _validated(plain_copy(_DOCUMENTS[key]), case_path, overrides)
 
 
 def _validated(doc: dict, case_path, overrides: dict | None):

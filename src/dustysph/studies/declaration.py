@@ -55,7 +55,6 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
 
 from __future__ import annotations
 
-import copy
 import fnmatch
 import itertools
 import string
@@ -221,9 +220,11 @@ def expand_grid(path, name: str, grid: dict, config: dict) -> dict[str, dict]:
 
 def merge(base: dict, over: dict) -> dict:
     """``over`` merged into a copy of ``base`` key by key (mappings recursively; anything else replaced)."""
-    out = copy.deepcopy(base)
+    from ..config import plain_copy
+
+    out = plain_copy(base)
     for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else plain_copy(v)
     return out
 
 
@@ -238,7 +239,7 @@ _PARSED: dict[tuple, dict] = {}
 
 def _parsed(path: Path) -> dict:
     """A declaration file parsed and checked against :data:`SCHEMA`, once per process while unchanged."""
-    from ..config import CaseError, parse_yaml
+    from ..config import CaseError, parse_yaml, plain_copy
 
     try:
         st = path.stat()
@@ -256,7 +257,7 @@ def _parsed(path: Path) -> dict:
         if errors:
             raise _error(path, errors)
         _PARSED[key] = doc
-    return copy.deepcopy(_PARSED[key])
+    return plain_copy(_PARSED[key])
 
 
 def _config_error(name: str, errors) -> ValueError:
