@@ -93,7 +93,7 @@ def test_timing_rules_take_every_core_and_record_a_benchmark(cores):
 
 def test_a_bad_value_in_a_studys_config_case_fails_the_dry_run_with_one_line():
     # the cases the computations load (here the infinite-drag lattice) are validated when the Snakefile is parsed
-    r = subprocess.run([SNAKEMAKE, "-n", "--config", "sweeps={set: {gas.n: big}}"], cwd=ROOT, capture_output=True,
+    r = subprocess.run([SNAKEMAKE, "-n", "--nolock", "--config", "sweeps={set: {gas.n: big}}"], cwd=ROOT, capture_output=True,
                        text=True, timeout=120)
     assert r.returncode == 2
     errors = [line for line in (r.stdout + r.stderr).splitlines() if "error" in line.lower()]

@@ -11,7 +11,9 @@ pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snake
 
 
 def snakemake(*args, cwd=ROOT):
-    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, timeout=120)
+    # --nolock: dry runs only, and the suite runs on several workers at once (pytest-xdist), whose
+    # dry runs in the same project would otherwise find it locked by one another
+    return subprocess.run(["snakemake", "--nolock", *args], cwd=cwd, capture_output=True, text=True, timeout=120)
 
 
 def test_dry_run_plans_the_report():
