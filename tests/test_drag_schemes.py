@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from dustysph import drag
+from dustysph import drag, kernel
 from dustysph.pairs import cross_pairs
+from dustysph.state import Phase
 from dustysph.theory import drag as theory
 
 
@@ -149,3 +150,39 @@ def test_many_sweeps_converge_to_the_exact_solution():
         errs.append(np.abs(v - ref).max())
     order = np.log2(errs[0] / errs[1]), np.log2(errs[1] / errs[2])
     assert min(order) > 0.8  # at least first order
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("kernel_name", ["paper", "double_hump"])
+@pytest.mark.parametrize("fast", [False, True])
+def test_coefficients_follow_the_drag_law_2_14(dim, kernel_name, fast):
+    # drag.coefficients against (3.3) written out pair by pair: with law 'quadratic' K_aj is
+    # rho_g theta_d cd / grain_radius at |v_a - v_j| = 1 (2.14), rho_g = rhohat_a / theta_a of the gas
+    # particle and theta_d = theta_j of the dust particle, different for every pair here, and drag.K (7)
+    # plays no part.  Tolerance: a dozen floating-point operations per pair (the compiled path
+    # multiplies in another order), a few 1e-16 relative; 1e-13 is far below the factors of order 1
+    # that a law ignored, a kernel ignored, or rho_g taken as rhohat would leave.
+    rng = np.random.default_rng(40 + dim)
+    n_g, n_d, h, eta2 = 10, 8, 0.3, 0.001
+    xg, xd = rng.uniform(0, 1, (n_g, dim)), rng.uniform(0, 1, (n_d, dim))
+    gas = Phase(xg, np.zeros((n_g, dim)), np.ones(n_g), rng.uniform(0.5, 2, n_g), rng.uniform(0.3, 0.9, n_g))
+    dust = Phase(xd, np.zeros((n_d, dim)), np.ones(n_d), rng.uniform(0.01, 0.5, n_d), rng.uniform(0.01, 0.2, n_d))
+    pairs = cross_pairs(xg, xd, 2 * h)
+    assert len(pairs) > 5
+    params = drag.DragModel(K=7.0, law="quadratic", cd=0.8, grain_radius=0.05, eta2=eta2, kernel=kernel_name,
+                            fast=fast)
+    s = drag.coefficients(params, pairs, gas, dust, h, dim)
+    expected = []
+    for a, j in zip(pairs.i, pairs.j):
+        r = float(np.linalg.norm(xg[a] - xd[j]))
+        K_aj = gas.rhohat[a] / gas.theta[a] * dust.theta[j] * 0.8 / 0.05
+        if kernel_name == "paper":
+            shape = kernel.W(np.array([r]), h, dim)[0] / (r * r + eta2 * h * h)
+        else:
+            shape = kernel.double_hump(np.array([r]), h, dim)[0] / (r * r)
+        expected.append(dim * K_aj * shape / (gas.rhohat[a] * dust.rhohat[j]))
+    np.testing.assert_allclose(s, expected, rtol=1e-13, atol=0)
+    constant = drag.coefficients(drag.DragModel(K=7.0, eta2=eta2, kernel=kernel_name, fast=fast), pairs, gas, dust,
+                                 h, dim)
+    np.testing.assert_array_equal(constant, drag.s_coefficients(pairs, 7.0, gas.rhohat, dust.rhohat, h, dim, eta2,
+                                                                fast=fast, kernel_name=kernel_name))

@@ -8,6 +8,7 @@ from dustysph.runner import simulate
 from dustysph.scenes import dustywave
 from dustysph.state import State
 from dustysph.studies import base, waves_linear as wl
+from dustysph.theory import drag as theory_drag
 from dustysph.theory import waves as theory
 
 CASE = "cases/dustywave.yaml"
@@ -200,3 +201,28 @@ def test_under_a_variation_the_claims_metrics_are_measured_and_the_rest_is_not(t
     assert part["waves_dispersion.c_no_drag@n_half"] == float(dustywave.medium(load()).c_no_drag)
     assert part["waves_dispersion.phase_speed_n32_h1@n_half"] is None
     assert part["waves_dispersion.phase_speed_n32_h1@n_half__unmeasured"] == "not rerun under n_half"
+
+
+@pytest.mark.parametrize("kernel_name", ["paper", "double_hump"])
+def test_the_linearised_operator_takes_the_case_drag_kernel(kernel_name):
+    # Issue 19: the linearised operator rebuilt s_aj (3.3) with the paper's kernel whatever drag.kernel
+    # said.  Its dust-velocity column is the drag alone (no viscosity; the pressure terms do not depend
+    # on v), so -J[0, 5, 5] is the summed drag rate (3.2) of the dust particle of cell 0, which
+    # theory.drag.summed_drag_rate sums on its own from the kernel of the case.  Central differences
+    # of a term linear in v are exact but for round-off: eps = 1e-6 c against rates of order 10 leaves
+    # a relative 1e-9 at most, the tolerance.  The dust sits on the gas's sites (interleave: coincident):
+    # there the two kernels' summed rates differ by a factor 3 (measured: +200 %; on the wave study's
+    # staggered lattice at h = dx only by 0.4 %), so the wrong kernel fails by nine orders of magnitude.
+    case = load(**{"drag.K": 10.0, "drag.kernel": kernel_name, "gas.n": 16, "dust.n": 16,
+                   "layout.interleave": "coincident"})
+    setup = dustywave.build(case)
+    J = wl.cell_response(setup)
+    g, d, n = setup.state.gas, setup.state.dust, setup.state.gas.n
+    rates = {name: theory_drag.summed_drag_rate(wl.dust_offset(setup), np.arange(n) * setup.dp, g.m,
+                                                np.full(n, np.median(g.rhohat)), np.median(d.rhohat), 10.0,
+                                                setup.model.h, 1, case["drag.eta2"], box_length=n * setup.dp,
+                                                kernel_name=name)
+             for name in ("paper", "double_hump")}
+    assert abs(rates["double_hump"] / rates["paper"] - 1.0) > 1.0
+    np.testing.assert_allclose(-J[0, 5, 5], rates[kernel_name], rtol=1e-9)
+    np.testing.assert_array_equal(J[1:, 5, 5], 0.0)  # one dust particle per cell: only its own velocity

@@ -70,8 +70,9 @@ import numpy as np
 
 from . import colouring, drag
 from .config import load_case
+from .drag import DragModel
 from .integrators import drag_only_step
-from .model import DragModel, Model
+from .model import Model
 from .pairs import Box, cross_pairs, order_pairs
 from .paths import CASES
 from .state import Phase, State
@@ -272,8 +273,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         xd_mid = model.box.lo + np.mod(xd_mid - model.box.lo, model.box.length)
     raw = cross_pairs(xg_mid, xd_mid, model.radius, model.box, pool=outputs)
     pairs, bounds = _ordered(raw, order, outputs)
-    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
-                            out=outputs.take(len(pairs)))
+    s = drag.coefficients(model.drag, pairs, g, d, model.h, model.dim, out=outputs.take(len(pairs)))
     sweep_args = (pairs, bounds, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
     sweep(*sweep_args)  # warm-up: loads the compiled code
     one_thread = _sweeper(order, 1, outputs) if threads > 1 else None
@@ -340,8 +340,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         # the search itself, not Model's cache of recent pair lists
         tp, found = _timed(cross_pairs, xg_mid, xd_mid, model.radius, model.box, pool=pool)
         to, _ = _timed(_ordered, found, order, pool)
-        tc, _ = _timed(drag.s_coefficients, pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
-                       out=pool.take(len(pairs)))
+        tc, _ = _timed(drag.coefficients, model.drag, pairs, g, d, model.h, model.dim, out=pool.take(len(pairs)))
         if k:  # the first fills the storage
             pf_t.append(tp)
             ord_t.append(to)
@@ -418,7 +417,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     if coloured:
         tcol, colour = _timed(colouring.edge_colouring, pairs.i, pairs.j, True, outputs)
         tgrp, (cp, cbounds) = _timed(colouring.group_by_colour, pairs, colour, outputs)
-        cs = drag.s_coefficients(cp, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+        cs = drag.coefficients(model.drag, cp, g, d, model.h, model.dim)
         args = (cp.i, cp.j, cp.dx, cs, cbounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
         tcs, vc = _timed(colouring.coloured_sweeps, *args)
         seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, cs, g.m, d.m, g.v, d.v, dt, sweeps, code)

@@ -48,6 +48,7 @@ Beyond the paper (issue 14; the paper's scheme stays the default everywhere):
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -72,6 +73,49 @@ except ImportError:  # pragma: no cover - exercised on machines without numba
 
 class DragError(ArithmeticError):
     """The drag update cannot be computed from this state (a coefficient of (3.3) is not finite)."""
+
+
+@dataclass(frozen=True)
+class DragModel:
+    """Drag with a constant coefficient K (every test in the paper uses one), or the law (2.14).
+
+    scheme   : one of ``drag.SCHEMES``
+    sweeps   : sweeps (pairwise) or substeps (explicit, exact_be), each dt/sweeps
+    order    : pair order of a sweep, one of ``pairs.ORDERS`` ('symmetric': gas-major, every
+               second sweep backward)
+    seed     : seed of the random order (drawn anew each step from (seed, step))
+    eta2     : eta^2 / h^2, the clipping constant of (2.16)
+    sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
+               'full' (each sweep advances dt: a hypothesis for Table I, B)
+    fast     : use the compiled sweep when available
+    threads  : threads of the colour-group sweep (order 'colour'); the result
+               does not depend on it
+    kernel   : 'paper' (W and the eta clipping of (2.16) in (3.3)) or 'double_hump' (``s_coefficients``)
+    reconstruction : 'none' (the paper) or 'limited': the pair's relative velocity at its midpoint
+               (``reconstruction``, after Price & Laibe 2020)
+    law      : 'constant' (K) or 'quadratic', (2.14): K_aj = rho_g theta_d cd |v_a - v_j| / grain_radius,
+               rho_g = rhohat_a / theta_a of the gas particle, theta_d = theta_j of the dust particle
+    """
+
+    K: float
+    scheme: str = "two_stage"
+    sweeps: int = 2
+    order: str = "gas_major"
+    seed: int = 0
+    eta2: float = 0.001
+    sweep_dt: str = "split"
+    fast: bool = True
+    threads: int = 1
+    kernel: str = "paper"
+    reconstruction: str = "none"
+    law: str = "constant"
+    cd: float = 1.0
+    grain_radius: float = 1.0
+
+    @property
+    def active(self) -> bool:
+        """Whether the drag acts at all: a constant K of 0 does nothing; the law (2.14) always acts."""
+        return not (self.K == 0.0 and self.law == "constant")
 
 
 def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
@@ -128,6 +172,30 @@ def _s_vectorised(r, i, j, K, rhohat_g, rhohat_d, h, dim, sigma, eta2, out):
 def _into(out: np.ndarray, values: np.ndarray) -> np.ndarray:
     out[...] = values
     return out
+
+
+def coefficients(params: DragModel, pairs: PairList, gas, dust, h: float, dim: int,
+                 out: np.ndarray | None = None) -> np.ndarray:
+    """s_aj = s K_aj W_aj / (rhohat_a rhohat_j (r_aj^2 + eta^2)), Monaghan (1997), eq. (3.3), for the pairs.
+
+    The one source of the drag coefficients: the runs (``Model.drag_coefficients``) and every
+    analysis of the drag system (frozen matrices, amplification factors, linearised operators,
+    the benchmark) take them from here, so that they all see the case's ``params.kernel`` (W with
+    eta^2 = ``params.eta2`` h^2 of (2.16), or the double hump), ``params.law`` and ``params.fast``.
+
+    K_aj is ``params.K`` for the constant law; for the law (2.14),
+    K_aj = rho_g theta_d C_D |v_a - v_j| / r_d, it is taken at |v_a - v_j| = 1,
+    K_aj = (rhohat_a / theta_a) theta_j cd / grain_radius (rho_g of the gas particle, theta_d of the
+    dust particle), and the sweeps and ``drag_acceleration`` multiply by the relative speed.
+    ``gas``, ``dust``: ``state.Phase`` (their ``rhohat`` and ``theta`` [n]); ``out``: storage of
+    len(pairs) for the result (``s_coefficients``).
+    """
+    quadratic = params.law == "quadratic"
+    s = s_coefficients(pairs, 1.0 if quadratic else params.K, gas.rhohat, dust.rhohat, h, dim, params.eta2,
+                       fast=params.fast, kernel_name=params.kernel, out=out)
+    if quadratic:
+        s *= (gas.rhohat / gas.theta)[pairs.i] * dust.theta[pairs.j] * (params.cd / params.grain_radius)
+    return s
 
 
 def energy_gain(m_g, m_d, v_g0, v_d0, v_g1, v_d1) -> float:

@@ -18,53 +18,11 @@ import numpy as np
 
 from . import continuity, drag, kernel, pressure, reconstruction, viscosity
 from .colouring import colour_order, coloured_drag
+from .drag import DragModel
 from .kernel import SUPPORT
 from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
 from .state import Phase, State
 from .storage import ArrayPool, empty
-
-
-@dataclass(frozen=True)
-class DragModel:
-    """Drag with a constant coefficient K (every test in the paper uses one), or the law (2.14).
-
-    scheme   : one of ``drag.SCHEMES``
-    sweeps   : sweeps (pairwise) or substeps (explicit, exact_be), each dt/sweeps
-    order    : pair order of a sweep, one of ``pairs.ORDERS`` ('symmetric': gas-major, every
-               second sweep backward)
-    seed     : seed of the random order (drawn anew each step from (seed, step))
-    eta2     : eta^2 / h^2, the clipping constant of (2.16)
-    sweep_dt : 'split' (each sweep advances dt/sweeps, as the paper says) or
-               'full' (each sweep advances dt: a hypothesis for Table I, B)
-    fast     : use the compiled sweep when available
-    threads  : threads of the colour-group sweep (order 'colour'); the result
-               does not depend on it
-    kernel   : 'paper' (W and the eta clipping of (2.16) in (3.3)) or 'double_hump' (``drag.s_coefficients``)
-    reconstruction : 'none' (the paper) or 'limited': the pair's relative velocity at its midpoint
-               (``reconstruction``, after Price & Laibe 2020)
-    law      : 'constant' (K) or 'quadratic', (2.14): K_aj = rho_g theta_d cd |v_a - v_j| / grain_radius,
-               rho_g = rhohat_a / theta_a of the gas particle, theta_d = theta_j of the dust particle
-    """
-
-    K: float
-    scheme: str = "two_stage"
-    sweeps: int = 2
-    order: str = "gas_major"
-    seed: int = 0
-    eta2: float = 0.001
-    sweep_dt: str = "split"
-    fast: bool = True
-    threads: int = 1
-    kernel: str = "paper"
-    reconstruction: str = "none"
-    law: str = "constant"
-    cd: float = 1.0
-    grain_radius: float = 1.0
-
-    @property
-    def active(self) -> bool:
-        """Whether the drag acts at all: a constant K of 0 does nothing; the law (2.14) always acts."""
-        return not (self.K == 0.0 and self.law == "constant")
 
 
 @dataclass(frozen=True)
@@ -277,14 +235,8 @@ class Model:
         return reconstruction.midpoint_offsets(pairs, G_g, G_d, limiter)
 
     def drag_coefficients(self, gas: Phase, dust: Phase, pairs: PairList) -> np.ndarray:
-        """s_aj of (3.3) for the pairs: with the constant K, or for the law (2.14) at |dv| = 1
-        (K_aj = rho_g theta_d cd / grain_radius; the sweeps multiply by the relative speed)."""
-        d = self.drag
-        s = drag.s_coefficients(pairs, 1.0 if d.law == "quadratic" else d.K, gas.rhohat, dust.rhohat, self.h,
-                                self.dim, d.eta2, fast=d.fast, kernel_name=d.kernel, out=self.pool.take(len(pairs)))
-        if d.law == "quadratic":
-            s *= (gas.rhohat / gas.theta)[pairs.i] * dust.theta[pairs.j] * (d.cd / d.grain_radius)
-        return s
+        """s_aj of (3.3) for the pairs (``drag.coefficients``), into the model's reused storage."""
+        return drag.coefficients(self.drag, pairs, gas, dust, self.h, self.dim, out=self.pool.take(len(pairs)))
 
     def implicit_drag(self, gas: Phase, dust: Phase, v_g, v_d, dt: float, step: int = 0):
         """Velocities after drag alone over dt, with coefficients from (gas, dust) (3.3)."""

@@ -8,8 +8,9 @@ import numpy as np
 
 from .. import lattice as lattice_mod
 from ..config import Case, step_count
+from ..drag import DragModel
 from ..kernel import SUPPORT
-from ..model import DragModel, Model, ViscosityModel
+from ..model import Model, ViscosityModel
 from ..state import Phase, State
 
 

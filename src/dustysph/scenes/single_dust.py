@@ -52,9 +52,7 @@ def frozen_system(setup, state):
     """(pairs, s_aj) of the SPH drag system at the given positions (``frozen_matrix`` builds A from them)."""
     m = setup.model
     pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
-    s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2,
-                            fast=m.drag.fast, kernel_name=m.drag.kernel)
-    return pairs, s
+    return pairs, drag.coefficients(m.drag, pairs, state.gas, state.dust, m.h, m.dim)
 
 
 def frozen_matrix(setup, state):
@@ -80,8 +78,7 @@ def metrics_seconds(case, setup) -> float:
     if unknowns <= drag.DENSE_EXACT_MAX:
         return drag.exact_seconds(unknowns, 0)
     pairs = m.gas_dust_pairs(st.gas.x, st.dust.x)  # the list the checks before a run hold already
-    s = drag.s_coefficients(pairs, m.drag.K, st.gas.rhohat, st.dust.rhohat, m.h, m.dim, m.drag.eta2,
-                            fast=m.drag.fast, kernel_name=m.drag.kernel)
+    s = drag.coefficients(m.drag, pairs, st.gas, st.dust, m.h, m.dim)
     norm = drag.drag_matrix_norm1(pairs, s, st.gas.m, st.dust.m) * setup.dt * setup.steps
     return drag.exact_seconds(unknowns, drag.matrix_entries(len(pairs), m.dim, st.gas.n + st.dust.n), norm)
 

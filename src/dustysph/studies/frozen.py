@@ -105,10 +105,11 @@ class FrozenSystem:
 def freeze(setup, order: str = "gas_major", seed: int = 0) -> FrozenSystem:
     """The frozen drag system of a built case (``scene.build(case)``), pairs in ``order``."""
     model, st = setup.model, setup.state
+    if model.drag.law != "constant":
+        raise ValueError("frozen: the drag law (2.14) is nonlinear: the drag system has no frozen matrix A")
     g, d = st.gas, st.dust
     pairs = order_pairs(model.gas_dust_pairs(g.x, d.x), order, seed=seed)
-    s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
-                            kernel_name=model.drag.kernel)
+    s = drag.coefficients(model.drag, pairs, g, d, model.h, model.dim)
     A = drag.drag_matrix(pairs, s, g.m, d.m)
     mass = np.repeat(np.concatenate([g.m, d.m]), model.dim)
     modes = theory.FrozenModes.of(A, mass)

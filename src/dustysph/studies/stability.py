@@ -97,7 +97,7 @@ def one_pair_b(setup) -> tuple[float, object]:
     pairs = order_pairs(model.gas_dust_pairs(x_g, x_d), model.drag.order)
     if len(pairs) != 1:
         raise ValueError(f"stability: the one-pair case has {len(pairs)} pairs; adjust kernel.h_factor or scene.x0")
-    s = drag.s_coefficients(pairs, model.drag.K, st.gas.rhohat, st.dust.rhohat, model.h, model.dim, model.drag.eta2)
+    s = drag.coefficients(model.drag, pairs, st.gas, st.dust, model.h, model.dim)
     a, j = pairs.i[0], pairs.j[0]
     return float(dt * (st.gas.m[a] + st.dust.m[j]) * s[0] * pairs.r[0] ** 2), pairs
 

@@ -84,7 +84,7 @@ def pair_b_max(case) -> float:
     setup = case.scene.build(case)
     m, st = setup.model, setup.state
     pairs = cross_pairs(st.gas.x, st.dust.x, m.radius, m.box)
-    s = drag.s_coefficients(pairs, m.drag.K, st.gas.rhohat, st.dust.rhohat, m.h, m.dim, m.drag.eta2)
+    s = drag.coefficients(m.drag, pairs, st.gas, st.dust, m.h, m.dim)
     M = st.gas.m[pairs.i] + st.dust.m[pairs.j]
     return float((setup.dt / case["drag.sweeps"] * M * s * pairs.r**2).max())
 

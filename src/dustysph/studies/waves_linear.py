@@ -7,7 +7,8 @@ before any time stepping.  The semi-discrete system dy/dt = f(y), with
 y = (x, v, rhohat, theta) of every gas particle and (x, v, rhohat) of every
 dust particle and the drag written explicitly (2.17), is linearised about
 the lattice at rest by central differences of the model's own rate
-functions (with ``drag.reconstruction`` the drag's midpoint reconstruction in its
+functions (the drag coefficients of the case's kernel and law, ``drag.coefficients``;
+with ``drag.reconstruction`` the drag's midpoint reconstruction in its
 unlimited, linear form).  The lattice is invariant under a shift by one spacing (one gas
 and one dust particle per cell), so a Fourier mode e^{ik x_l} of the cell
 index l obeys dy/dt = B(k) y with the 7 x 7 Bloch matrix
@@ -51,14 +52,14 @@ def _rates(model, state: State) -> np.ndarray:
     """f(y) of the semi-discrete system, [7, n]: dx/dt, dv/dt, d rhohat/dt, d theta/dt per variable."""
     r = model.explicit_rates(state)
     a_g, a_d = r.a_g[:, 0].copy(), r.a_d[:, 0].copy()
-    if model.drag is not None and model.drag.K > 0.0:
+    if model.drag is not None and model.drag.active:
         pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
-        s = drag_mod.s_coefficients(pairs, model.drag.K, state.gas.rhohat, state.dust.rhohat, model.h,
-                                    model.dim, model.drag.eta2)
+        s = drag_mod.coefficients(model.drag, pairs, state.gas, state.dust, model.h, model.dim)
         chi = None
         if model.drag.reconstruction != "none":  # unlimited: the MC limiter is not linear (reconstruction)
             chi = model.reconstruction_offsets(state.gas, state.dust, state.gas.v, state.dust.v, pairs, "mean")
-        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v, chi)
+        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v, chi,
+                                            model.drag.law)
         a_g += dg[:, 0]
         a_d += dd[:, 0]
     n = state.gas.n
@@ -189,11 +190,11 @@ def _rates_nd(model, state: State) -> np.ndarray:
     """f(y) per particle, [n, 4 dim + 3]: the variables of ``theory.lattice.variables`` (drag explicit)."""
     r = model.explicit_rates(state)
     a_g, a_d = r.a_g.copy(), r.a_d.copy()
-    if model.drag is not None and model.drag.K > 0.0:
+    if model.drag is not None and model.drag.active:
         pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
-        s = drag_mod.s_coefficients(pairs, model.drag.K, state.gas.rhohat, state.dust.rhohat, model.h,
-                                    model.dim, model.drag.eta2)
-        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v)
+        s = drag_mod.coefficients(model.drag, pairs, state.gas, state.dust, model.h, model.dim)
+        dg, dd = drag_mod.drag_acceleration(pairs, s, state.gas.m, state.dust.m, state.gas.v, state.dust.v,
+                                            law=model.drag.law)
         a_g += dg
         a_d += dd
     n = state.gas.n

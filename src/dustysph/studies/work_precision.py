@@ -88,7 +88,7 @@ def step_frozen(system: frozen.FrozenSystem, setup, scheme: str, sweeps: int, or
     pairs, s = system.pairs, system.s
     if order != "gas_major":
         pairs = order_pairs(pairs, order)
-        s = drag.s_coefficients(pairs, model.drag.K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+        s = drag.coefficients(model.drag, pairs, g, d, model.h, model.dim)
     v_g, v_d = system.v_g0.copy(), system.v_d0.copy()
     states = [(v_g, v_d)]
     with np.errstate(all="ignore"):

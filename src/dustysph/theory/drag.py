@@ -36,6 +36,10 @@ def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_fac
     ``direction`` [dim], default x.  ``box_length``: the period of a periodic domain (a number or
     [dim]), whose separations are taken by the minimum image (the kernel support 2h is less than half
     the box, so each gas particle is seen once, as in the run's pair search).
+
+    Notes: the kernel sums here (and in ``summed_drag_rates``) are written out from (3.2) and (3.3)
+    on purpose, not taken from ``drag.coefficients`` or ``drag.s_coefficients``: this is the oracle
+    the runs' coefficients are checked against, so it shares no code with them but ``kernel``.
     """
     x_gas = np.asarray(x_gas, dtype=float)
     x_gas = x_gas.reshape(-1, 1) if x_gas.ndim == 1 else x_gas
@@ -59,7 +63,8 @@ def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_fac
 def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_dust, direction=None,
                       kernel_name="paper"):
     """``summed_drag_rate`` of every dust particle at once, from the gas-dust pair list of the run
-    (``pairs.i`` gas, ``pairs.j`` dust, minimum-image separations): [n_dust]."""
+    (``pairs.i`` gas, ``pairs.j`` dust, minimum-image separations): [n_dust].  Re-derived from (3.3),
+    independently of ``drag.coefficients`` (see ``summed_drag_rate``)."""
     e = np.eye(dim)[0] if direction is None else np.asarray(direction, dtype=float) / np.linalg.norm(direction)
     along2 = (pairs.dx @ e) ** 2
     r = pairs.r
