@@ -28,7 +28,8 @@ import psutil
 import pytest
 
 from dustysph import cli, drag, io, runner
-from dustysph.config import case_hash, load_case
+from dustysph.case import case_hash
+from dustysph.config import load_case
 from dustysph.paths import CASES, ROOT
 
 # A run long enough to be killed in the middle (about a second of stepping),

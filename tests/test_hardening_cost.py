@@ -17,7 +17,6 @@ import scipy.sparse.linalg as spla
 from dustysph import drag, runner
 from dustysph.config import Limits, load_case
 from dustysph.paths import CASES
-from dustysph.theory import drag as theory
 
 STREAMS = CASES / "two_streams.yaml"
 
@@ -75,7 +74,7 @@ def test_frozen_trajectory_agrees_with_expm_multiply():
     mass = np.concatenate([st.gas.m, st.dust.m])
     v0 = np.concatenate([st.gas.v, st.dust.v]).ravel()
     times = np.array([0.0, 0.003, 0.01, 0.045])
-    traj = theory.frozen_trajectory(A, mass, v0, times)
+    traj = drag.frozen_trajectory(A, mass, v0, times)
     for k, t in enumerate(times):
         np.testing.assert_allclose(traj[k], spla.expm_multiply(-t * A, v0), rtol=0, atol=1e-13)
 
@@ -87,7 +86,7 @@ def test_frozen_exact_refuses_unbounded_cost():
 
     A = frozen_matrix(setup, setup.state)
     with pytest.raises(drag.TooCostly, match="exceeds"):
-        theory.frozen_exact(A, np.ones(A.shape[0]), 0.003)
+        drag.frozen_exact(A, np.ones(A.shape[0]), 0.003)
 
 
 # -- what check and run refuse before computing -----------------------------------------------------

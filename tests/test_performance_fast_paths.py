@@ -118,7 +118,7 @@ def test_coloured_numpy_sweep_equals_sequential_sweep_in_colour_order(scheme, di
     np.testing.assert_array_equal(cp.i, order_pairs(pairs, "colour").i)  # the same order as order_pairs
     s = drag.s_coefficients(cp, 80.0, rh_g, rh_d, h, dim, 0.001, fast=False)
     code = drag.PAIRWISE[scheme]
-    got = colouring.coloured_sweeps(cp.i, cp.j, cp.dx, s, bounds, m_g, m_d, v_g, v_d, 0.01, 2, code)
+    got = drag.coloured_sweeps(cp.i, cp.j, cp.dx, s, bounds, m_g, m_d, v_g, v_d, 0.01, 2, code)
     want = drag.pairwise_sweeps_python(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, code)
     np.testing.assert_array_equal(got[0], want[0])  # the same arithmetic in the same order, in any dimension
     np.testing.assert_array_equal(got[1], want[1])

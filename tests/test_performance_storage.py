@@ -135,8 +135,8 @@ def test_colour_sweep_on_two_threads_equals_one_thread_and_the_sequential_sweep(
     m_g, m_d = rng.uniform(0.5, 2, n) / n, rng.uniform(0.5, 2, n) / n
     v_g, v_d = rng.normal(size=(n, dim)), rng.normal(size=(n, dim))
     args = (cp, bounds, s, m_g, m_d, v_g, v_d, 0.01, 2)
-    one = colouring.coloured_drag(scheme, *args, threads=1)
-    two = colouring.coloured_drag(scheme, *args, threads=2)
+    one = drag.coloured_drag(scheme, *args, threads=1)
+    two = drag.coloured_drag(scheme, *args, threads=2)
     seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, drag.PAIRWISE[scheme])
     oracle = drag.pairwise_sweeps_python(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, drag.PAIRWISE[scheme])
     for k in range(2):

@@ -47,7 +47,7 @@ def test_exact_solution_by_modes_equals_expm_multiply(system):
     A = drag.drag_matrix(system.pairs, system.s, system.m_g, system.m_d)
     v0 = system.stack(system.v_g0, system.v_d0)
     for t in (0.0, 0.003, 0.05):
-        np.testing.assert_allclose(system.exact(t), theory.frozen_exact(A, v0, t), rtol=0, atol=1e-13)
+        np.testing.assert_allclose(system.exact(t), drag.frozen_exact(A, v0, t), rtol=0, atol=1e-13)
 
 
 def test_coupled_backward_euler_by_modes_equals_sparse_lu(system):

@@ -69,6 +69,7 @@ from pathlib import Path
 import numpy as np
 
 from . import colouring, drag
+from .arguments import Parser
 from .config import load_case
 from .drag import DragModel
 from .integrators import drag_only_step
@@ -233,7 +234,7 @@ def _sweeper(order: str, threads: int, pool: ArrayPool):
         out = empty(pool, v_g.shape), empty(pool, v_d.shape)
         if order == "colour":
             scheme = next(k for k, v in drag.PAIRWISE.items() if v == code)
-            return colouring.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
+            return drag.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
         return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out,
                                     alternate=order == "symmetric")
     return sweep
@@ -419,7 +420,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         tgrp, (cp, cbounds) = _timed(colouring.group_by_colour, pairs, colour, outputs)
         cs = drag.coefficients(model.drag, cp, g, d, model.h, model.dim)
         args = (cp.i, cp.j, cp.dx, cs, cbounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
-        tcs, vc = _timed(colouring.coloured_sweeps, *args)
+        tcs, vc = _timed(drag.coloured_sweeps, *args)
         seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, cs, g.m, d.m, g.v, d.v, dt, sweeps, code)
         out.update({
             "colours": int(colour.max()) + 1 if colour.size else 0,
@@ -508,10 +509,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """``python -m dustysph.bench drag ...``: the same as ``dustysph bench drag ...``."""
-    from .cli import _Parser
-
-    parser = _Parser(prog="dustysph bench")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    parser = Parser(prog="dustysph bench")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     add_parser(sub)
     args = parser.parse_args(["bench", *(sys.argv[1:] if argv is None else argv)])
     return args.func(args)

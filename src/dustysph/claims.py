@@ -132,7 +132,8 @@ from pathlib import Path
 
 import jsonschema
 
-from .config import CaseError, parse_yaml
+from .case import CaseError
+from .config import parse_yaml
 from .io import atomic_write_bytes
 
 VERDICTS = ("reproduced", "explained", "refuted", "not reproduced")  # the order the report counts them in

@@ -33,9 +33,10 @@ import signal
 import sys
 
 from . import __version__
-from .config import CaseError, Limits, load_case
+from .arguments import EXIT_BAD_INPUT, Parser
+from .case import CaseError
+from .config import Limits, load_case
 
-EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
 EXIT_INTERRUPTED = 130
 EXIT_TERMINATED = 128 + signal.SIGTERM
@@ -47,31 +48,6 @@ class Terminated(BaseException):
 
 def _on_sigterm(signum, frame):
     raise Terminated
-
-
-class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
-    """Shows every option's default, except where there is none (None, False) or the help says it already."""
-
-    def _get_help_string(self, action):
-        text = action.help or ""
-        if action.default in (None, False, argparse.SUPPRESS) or "default" in text:
-            return text
-        return super()._get_help_string(action)
-
-
-class _Parser(argparse.ArgumentParser):
-    def __init__(self, *args, **kwargs):
-        kwargs.setdefault("formatter_class", _HelpFormatter)
-        super().__init__(*args, **kwargs)
-
-    def _add_action(self, action):  # an option without help still shows its default
-        if action.help is None and action.option_strings and action.default not in (None, False):
-            action.help = "(default: %(default)s)"
-        return super()._add_action(action)
-
-    def error(self, message):  # one line, exit 2, no usage dump
-        print(f"error: {' '.join(str(message).split())}", file=sys.stderr)
-        raise SystemExit(EXIT_BAD_INPUT)
 
 
 def _limits(args) -> Limits:
@@ -192,9 +168,9 @@ def _add_case_arguments(p) -> None:
 def build_parser() -> argparse.ArgumentParser:
     from .io import MAX_NEW_DIRS
 
-    p = _Parser(prog="dustysph", description="Two-fluid SPH with implicit pairwise drag (Monaghan 1997).")
+    p = Parser(prog="dustysph", description="Two-fluid SPH with implicit pairwise drag (Monaghan 1997).")
     p.add_argument("--version", action="version", version=f"dustysph {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=Parser)
 
     r = sub.add_parser("run", help="run one case")
     _add_case_arguments(r)

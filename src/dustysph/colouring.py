@@ -1,4 +1,4 @@
-"""Edge colouring of the bipartite gas-dust pair graph, and the sweep it allows.
+"""Edge colouring of the bipartite gas-dust pair graph: the colour order of a pair list.
 
 A sweep of the pairwise drag (Monaghan 1997, sections 3 and 4) is
 sequential: each pair update reads the velocities the previous updates
@@ -21,10 +21,14 @@ Cost: O(P) per swap path in the worst case; on an SPH lattice the paths are
 a few pairs long, so it is close to linear in the number of pairs P.
 
 The loop is plain Python, compiled by numba when it is installed (the same
-function either way, so both give the same colouring).
+function either way, so both give the same colouring).  The sweep over the
+colour groups, threaded, is the drag's (``drag.coloured_drag``); this module
+knows pair lists only (``pairs.order_pairs`` takes its colour order from here).
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -145,86 +149,7 @@ def is_proper(i: np.ndarray, j: np.ndarray, colour: np.ndarray) -> bool:
     return np.unique(key_i).size == i.size and np.unique(key_j).size == j.size
 
 
-def axis_sum(u: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """sum_d u[:, d] w[:, d] added in axis order from 0.0: the dot products of ``drag._pair_update``, bit for bit."""
-    out = np.zeros(u.shape[0])
-    for d in range(u.shape[1]):
-        out += u[:, d] * w[:, d]
-    return out
-
-
-def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
-    """n sweeps of (3.7)-(3.9) (scheme 0), (4.7)-(4.10) (scheme 1) or the exact pair update (scheme 2,
-    ``drag.exponential_factor``), one colour group at a time.
-
-    The pairs (i, j, dx, s) must be in colour order with group boundaries
-    ``bounds`` (see :func:`colour_groups`).  Within a group no particle
-    repeats, so the vectorised update of the group is the sequential update
-    of its pairs in any order: the result equals
-    ``drag.pairwise_sweeps_python`` on the same pair order bit for bit (the factors
-    that do not depend on the velocities are formed once, in the loop's own
-    association order, and the dot products are summed in axis order, ``axis_sum``,
-    so the arithmetic is the same).  Pure numpy.
-    Returns new arrays.
-    """
-    from . import drag
-
-    dim = dx.shape[1]
-    flat = dim == 1  # 1D: flat arrays, no broadcasting over a length-1 axis
-    v_g = np.array(v_g, dtype=float)
-    v_d = np.array(v_d, dtype=float)
-    vg = v_g[:, 0] if flat else v_g
-    vd = v_d[:, 0] if flat else v_d
-    h = dt / n
-    D = 0.5 * h
-    groups = []
-    for c in range(bounds.size - 1):  # each group's velocity-independent factors, once for all sweeps
-        sl = slice(bounds[c], bounds[c + 1])
-        a, b, r, sp = i[sl], j[sl], dx[sl], s[sl]
-        ma, mj = m_g[a], m_d[b]
-        r2 = r[:, 0] * r[:, 0] if flat else axis_sum(r, r)
-        if flat:
-            r = r[:, 0]
-        if scheme == 0:
-            beta = h * (ma + mj) * sp * r2
-            groups.append((a, b, r, 1.0 + beta, h * mj * sp, h * ma * sp))
-        elif scheme == 2:  # the exact pair update (drag.exponential_factor)
-            beta = h * (ma + mj) * sp * r2
-            phi = np.array([drag.exponential_factor(b_) for b_ in beta])
-            groups.append((a, b, r, h * sp * phi, mj, ma))
-        else:
-            beta = D * (ma + mj) * sp * r2
-            q = 1.0 / (1.0 + 0.6 * beta)
-            groups.append((a, b, r, 1.0 - 0.4 * beta, q, D * sp, mj, ma))
-
-    def along(coef, r):  # coef [P] times the separation r: [P] in 1D, [P, dim] otherwise
-        return coef * r if flat else coef[:, None] * r
-
-    for _ in range(n):
-        for g in groups:
-            a, b, r = g[0], g[1], g[2]
-            va, vj = vg[a], vd[b]
-            x0 = (va - vj) * r if flat else axis_sum(va - vj, r)
-            if scheme == 0:
-                den, ca, cj = g[3:]
-                x1 = x0 / den
-                vg[a] = va - along(ca * x1, r)
-                vd[b] = vj + along(cj * x1, r)
-            elif scheme == 2:
-                hsphi, mj, ma = g[3:]
-                kick = hsphi * x0
-                vg[a] = va - along(mj * kick, r)
-                vd[b] = vj + along(ma * kick, r)
-            else:  # the kick form of drag._two_stage_kick
-                num, q, Ds, mj, ma = g[3:]
-                xt = x0 * num * q
-                kick = Ds * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
-                vg[a] = va - along(mj * kick, r)
-                vd[b] = vj + along(ma * kick, r)
-    return v_g, v_d
-
-
-# -- the colour order of a pair list, and the threaded colour-group sweep ------------------------
+# -- the colour order of a pair list ----------------------------------------------------------------
 
 if HAVE_NUMBA:
 
@@ -252,23 +177,6 @@ if HAVE_NUMBA:
             bounds[c] = bounds[c - 1]
         bounds[0] = 0
 
-    from .drag import _pair_update
-
-    @numba.njit(cache=True, parallel=True)
-    def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
-        """n sweeps, one colour group at a time, the pairs of a group shared among the threads.
-
-        Within a group no particle repeats, so its pair updates are
-        independent: any split among threads gives the same numbers, and each
-        update is ``drag._pair_update``, that of the sequential compiled sweep,
-        so the result equals that sweep in colour order bit for bit.
-        """
-        h = dt / n
-        for _ in range(n):
-            for c in range(bounds.size - 1):
-                for p in numba.prange(bounds[c], bounds[c + 1]):
-                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
-
 
 def colour_order(pairs, pool=None):
     """(pairs in the colour order of ``pairs.order_pairs``, group bounds): colour c is [bounds[c], bounds[c+1]).
@@ -281,9 +189,8 @@ def colour_order(pairs, pool=None):
 
 
 def group_by_colour(pairs, colour, pool=None):
-    """The pairs regrouped colour by colour, their order kept within a colour, and the group bounds."""
-    from .pairs import PairList
-
+    """The pairs regrouped colour by colour, their order kept within a colour, and the group bounds
+    (the same kind of pair list, ``pairs.PairList``, with its arrays regrouped)."""
     if not HAVE_NUMBA or not colour.size:
         order, bounds = colour_groups(colour)
         return pairs.take(order), bounds
@@ -294,37 +201,4 @@ def group_by_colour(pairs, colour, pool=None):
     gdx, gr = empty(pool, (n, dim)), empty(pool, n)
     _group_by_colour(colour, n_colours, pairs.i, pairs.j, np.ascontiguousarray(pairs.dx), pairs.r, bounds,
                      gi, gj, gdx, gr)
-    return PairList(gi, gj, gdx, gr), bounds
-
-
-def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
-                  threads: int = 1, fast: bool = True, out=None):
-    """``drag.implicit_drag`` for pairs in colour order (``colour_order``), the sweeps on ``threads`` threads.
-
-    The pairwise schemes run colour group by colour group: compiled and
-    threaded when numba is present, else the numpy ``coloured_sweeps``; both
-    equal the sequential sweep in this order.  The other schemes do not
-    depend on the order and are ``drag.implicit_drag`` itself.  ``out``:
-    storage for the result, as in ``drag.pairwise_sweeps``.
-    """
-    from . import drag
-
-    if scheme not in drag.PAIRWISE:
-        return drag.implicit_drag(scheme, pairs, s, m_g, m_d, v_g, v_d, dt, sweeps, fast=fast)
-    code = drag.PAIRWISE[scheme]
-    if not (fast and HAVE_NUMBA):
-        v_g, v_d = coloured_sweeps(pairs.i, pairs.j, pairs.dx, s, bounds, m_g, m_d, v_g, v_d, dt, sweeps, code)
-        return (v_g, v_d) if out is None else drag._outputs(v_g, v_d, out)
-    v_g, v_d = drag._outputs(v_g, v_d, out)
-    previous = numba.get_num_threads()
-    numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
-    try:
-        _coloured_sweeps_compiled(np.ascontiguousarray(pairs.i, dtype=np.int64),
-                                  np.ascontiguousarray(pairs.j, dtype=np.int64),
-                                  np.ascontiguousarray(pairs.dx, dtype=float), np.ascontiguousarray(s, dtype=float),
-                                  np.ascontiguousarray(bounds, dtype=np.int64),
-                                  np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),
-                                  v_g, v_d, float(dt), int(sweeps), int(code))
-    finally:
-        numba.set_num_threads(previous)
-    return v_g, v_d
+    return replace(pairs, i=gi, j=gj, dx=gdx, r=gr), bounds

@@ -17,13 +17,14 @@ The same entry point serves the CLI, the studies and the Snakefile:
 
 Resource limits (:class:`Limits`) are set by whoever runs a case (CLI flags
 or environment variables), never by the case itself.
+
+:class:`Case`, :class:`CaseError` and the helpers that read a case's keys live in ``case``, below
+the scenes, which this module reads (each scene's parameters and checks) and which read them.
 """
 
 from __future__ import annotations
 
 import copy
-import hashlib
-import json
 import math
 import os
 import re
@@ -36,6 +37,7 @@ import yaml
 from yaml.nodes import MappingNode, ScalarNode
 
 from . import schema as schema_mod
+from .case import Case, CaseError, get, one_line, per_axis, step_count
 
 MAX_CASE_BYTES = 256 * 1024
 CASE_SUFFIXES = (".yaml", ".yml")
@@ -43,25 +45,8 @@ _STR_TAG = "tag:yaml.org,2002:str"
 _MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
-def _one_line(text: str, limit: int = 300) -> str:
-    """Control characters escaped and length capped, so an error is one readable line."""
-    out = "".join(ch if ch.isprintable() else repr(ch)[1:-1] for ch in str(text))
-    return out if len(out) <= limit else out[: limit - 3] + "..."
-
-
 def _short(value) -> str:
-    return _one_line(repr(value), 80)
-
-
-class CaseError(ValueError):
-    """Bad input: ``key`` is the dotted key (or 'case' for the file as a whole,
-    '--set' / '--out' for a command-line argument)."""
-
-    def __init__(self, key: str, problem: str):
-        key, problem = _one_line(key, 120) or "case", _one_line(problem)
-        super().__init__(f"{key}: {problem}")
-        self.key = key
-        self.problem = problem
+    return one_line(repr(value), 80)
 
 
 # -- the strict YAML reader ---------------------------------------------------------
@@ -407,35 +392,6 @@ def _merge(defaults: dict, doc: dict) -> dict:
     return out
 
 
-def get(doc: dict, key: str):
-    node = doc
-    for part in key.split("."):
-        node = node[part]
-    return node
-
-
-@dataclass(frozen=True)
-class Case:
-    """A validated case: the resolved document (defaults filled in) and its scene."""
-
-    doc: dict
-    scene: object  # the scene module
-    source: str
-
-    def __getitem__(self, key: str):
-        return get(self.doc, key)
-
-    @property
-    def hash(self) -> str:
-        """SHA-256 of the resolved case as canonical JSON."""
-        return case_hash(self.doc)
-
-
-def case_hash(doc: dict) -> str:
-    """SHA-256 of a resolved case document as canonical JSON (sorted keys, no spaces)."""
-    return hashlib.sha256(json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
-
-
 _SCENE_SCHEMAS: dict[str, tuple] = {}
 
 
@@ -494,11 +450,6 @@ def validate(doc: dict, source: str = "<case>", limits: "Limits | None" = None) 
     if limits is not None:
         limits.check_document(resolved)
     return Case(resolved, module, source)
-
-
-def per_axis(value, dim: int) -> list:
-    """A scalar-or-list case value (``domain.xmin``, ``gas.v0``, ...) as a list of ``dim`` values."""
-    return list(value) if isinstance(value, list) else [value] * dim
 
 
 def _check_common(doc: dict) -> None:
@@ -699,16 +650,6 @@ class Limits:
         rows = (n_g + n_d) * ((steps or 0) // doc["output"]["every"] + 2)
         self.check_memory(memory.BASE_BYTES[False] + memory.output_bytes(rows, dim),
                           "output.every" if rows > 2 * (n_g + n_d) else key_n)
-
-
-def step_count(t_end: float, dt: float) -> int:
-    """The number of steps for an end time: t_end / dt to the nearest integer, halves rounded up.
-
-    (Not Python's round(), which rounds halves to even: 2.5 -> 2 but 3.5 -> 4.)
-    The run then ends at steps dt, within dt/2 of t_end; summary.json records it
-    as ``t_final``.
-    """
-    return int(math.floor(t_end / dt + 0.5))
 
 
 def _positive(value, name: str) -> int:

@@ -26,7 +26,9 @@ therefore one step of a pairwise operator splitting; ``exact_be`` solves the
 coupled backward-Euler system (3.3)/(3.4) directly instead, as the reference
 that separates splitting error from time-stepping error, and ``exact``
 applies the matrix exponential of the system frozen over the step, the
-reference free of both.
+reference free of both (``frozen_trajectory``, which the scenes' exact
+solutions call too).  With the pairs in colour order (``colouring``) a sweep
+runs colour group by colour group, on threads (``coloured_drag``), to the same bits.
 
 Beyond the paper (issue 14; the paper's scheme stays the default everywhere):
 
@@ -433,18 +435,85 @@ def check_expm_cost(A, t: float, what: str = "expm_multiply") -> None:
     check_expm_norm(expm_cost(A, t), A.shape[0], what)
 
 
+@dataclass(frozen=True)
+class FrozenModes:
+    """The modes of A = M^-1 L (``drag_matrix``), L symmetric positive semi-definite, M = diag(mass).
+
+    B = M^(1/2) A M^(-1/2) is symmetric, B = V Lambda V^T, so the M-orthonormal modes are
+    Phi = M^(-1/2) V and exp(-A t) = Phi exp(-Lambda t) Phi^T M: exact at any stiffness, for the cost
+    of one dense eigendecomposition, about (n dim)^3.
+
+    lam [k] the eigenvalues (>= 0; the conserved ones, the centre-of-mass velocity of each connected
+    group of pairs, exactly 0), phi [k, k] the modes (columns), mass [k].
+    """
+
+    lam: np.ndarray
+    phi: np.ndarray
+    mass: np.ndarray
+
+    @classmethod
+    def of(cls, A, mass: np.ndarray) -> "FrozenModes":
+        root_m = np.sqrt(mass)
+        dense = A.toarray() if hasattr(A, "toarray") else np.asarray(A)
+        B = (root_m[:, None] * dense) / root_m[None, :]
+        lam, V = np.linalg.eigh(0.5 * (B + B.T))
+        # The eigenvalues carry round-off of about k eps max(lam): below that a mode is a conserved one,
+        # and is kept exactly, at any K.
+        floor = lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
+        return cls(np.where(lam > floor, lam, 0.0), V / root_m[:, None], np.asarray(mass, dtype=float))
+
+    def modal(self, v: np.ndarray) -> np.ndarray:
+        """Mode amplitudes c = Phi^T M v."""
+        return self.phi.T @ (self.mass * v)
+
+    def evolve(self, v0: np.ndarray, times) -> np.ndarray:
+        """exp(-A t) v0 for each t of ``times``: [n_t, k] (exp(-inf) = 0 where lam t overflows)."""
+        c0 = self.modal(np.asarray(v0, dtype=float))
+        t = np.atleast_1d(np.asarray(times, dtype=float))
+        with np.errstate(over="ignore", under="ignore"):
+            return (np.exp(-np.outer(t, self.lam)) * c0) @ self.phi.T
+
+
+def frozen_trajectory(A, mass, v0, times, what: str = "the frozen exact solution", method: str = "auto"):
+    """exp(-A t) v0 for each of ``times``: [n_t, n]; ``mass`` is the diagonal of M in A = M^-1 L.
+
+    The one implementation of the exact solution of the frozen linear SPH drag system dv/dt = -A v
+    (the ``exact`` drag scheme, the scenes' exact solutions and the studies' references all call it).
+    The method is chosen by size (``method = "auto"``), so the cost is bounded at any stiffness: up to
+    ``DENSE_EXACT_MAX`` unknowns one symmetric eigendecomposition (:class:`FrozenModes`) serves
+    every time, exact whatever K t; larger systems march through the sorted times by expm_multiply,
+    refused with ``TooCostly`` when ||A t_max||_1 exceeds ``EXPM_NORM_MAX``.
+    ``method = "expm_multiply"`` takes that path at any size (an independent evaluation, for tests).
+    """
+    times = np.asarray(times, dtype=float)
+    v0 = np.asarray(v0, dtype=float)
+    if method == "auto" and A.shape[0] <= DENSE_EXACT_MAX:
+        return FrozenModes.of(A, mass).evolve(v0, times)
+    if A.shape[0] > DENSE_EXACT_MAX:
+        check_expm_cost(A, float(times.max(initial=0.0)), what)
+    out = np.empty((times.size, v0.size))
+    v, now = v0, 0.0
+    for k in np.argsort(times, kind="stable"):
+        if times[k] != now:
+            v, now = spla.expm_multiply(-(times[k] - now) * A, v), times[k]
+        out[k] = v
+    return out
+
+
+def frozen_exact(A, v0, t):
+    """exp(-A t) v0 at one time by expm_multiply (``frozen_trajectory``'s independent path)."""
+    return frozen_trajectory(A, None, v0, [float(t)], method="expm_multiply")[0]
+
+
 def exact_frozen(pairs, s, m_g, m_d, v_g, v_d, dt):
     """The exact solution exp(-A dt) v0 of the drag system frozen over the step (a reference).
 
-    The exact solution itself lives in ``theory.drag.frozen_trajectory``:
-    up to DENSE_EXACT_MAX unknowns by a symmetric eigendecomposition, exact
-    and cheap for small systems at any stiffness; larger systems by scipy's
-    expm_multiply, whose cost grows with ||A dt||_1, refused with TooCostly
-    beyond EXPM_NORM_MAX (``runner.check_setup`` refuses such a case before
-    it runs).
+    By ``frozen_trajectory``: up to DENSE_EXACT_MAX unknowns by a symmetric
+    eigendecomposition, exact and cheap for small systems at any stiffness;
+    larger systems by scipy's expm_multiply, whose cost grows with ||A dt||_1,
+    refused with TooCostly beyond EXPM_NORM_MAX (``runner.check_setup``
+    refuses such a case before it runs).
     """
-    from .theory.drag import frozen_trajectory  # theory builds on this module
-
     ng, dim = v_g.shape
     A = drag_matrix(pairs, s, m_g, m_d)
     mass = np.repeat(np.concatenate([m_g, m_d]), dim)
@@ -832,3 +901,130 @@ def implicit_drag(scheme: str, pairs: PairList, s, m_g, m_d, v_g, v_d, dt: float
     return pairwise_sweeps(pairs.i, pairs.j, pairs.dx, s, m_g, m_d, v_g, v_d, dt, sweeps, code, fast=fast, out=out,
                            chi=chi, alternate=alternate)
 
+
+# -- the sweep in colour groups (pairs in ``colouring.colour_order``), on threads ------------------------
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True, parallel=True)
+    def _coloured_sweeps_compiled(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):  # pragma: no cover
+        """n sweeps, one colour group at a time, the pairs of a group shared among the threads.
+
+        Within a group no particle repeats, so its pair updates are
+        independent: any split among threads gives the same numbers, and each
+        update is ``_pair_update``, that of the sequential compiled sweep,
+        so the result equals that sweep in colour order bit for bit.
+        """
+        h = dt / n
+        for _ in range(n):
+            for c in range(bounds.size - 1):
+                for p in numba.prange(bounds[c], bounds[c + 1]):
+                    _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
+
+
+def axis_sum(u: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """sum_d u[:, d] w[:, d] added in axis order from 0.0: the dot products of ``_pair_update``, bit for bit."""
+    out = np.zeros(u.shape[0])
+    for d in range(u.shape[1]):
+        out += u[:, d] * w[:, d]
+    return out
+
+
+def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
+    """n sweeps of (3.7)-(3.9) (scheme 0), (4.7)-(4.10) (scheme 1) or the exact pair update (scheme 2,
+    ``exponential_factor``), one colour group at a time.
+
+    The pairs (i, j, dx, s) must be in colour order with group boundaries
+    ``bounds`` (see ``colouring.colour_groups``).  Within a group no particle
+    repeats, so the vectorised update of the group is the sequential update
+    of its pairs in any order: the result equals
+    ``pairwise_sweeps_python`` on the same pair order bit for bit (the factors
+    that do not depend on the velocities are formed once, in the loop's own
+    association order, and the dot products are summed in axis order, ``axis_sum``,
+    so the arithmetic is the same).  Pure numpy.
+    Returns new arrays.
+    """
+    dim = dx.shape[1]
+    flat = dim == 1  # 1D: flat arrays, no broadcasting over a length-1 axis
+    v_g = np.array(v_g, dtype=float)
+    v_d = np.array(v_d, dtype=float)
+    vg = v_g[:, 0] if flat else v_g
+    vd = v_d[:, 0] if flat else v_d
+    h = dt / n
+    D = 0.5 * h
+    groups = []
+    for c in range(bounds.size - 1):  # each group's velocity-independent factors, once for all sweeps
+        sl = slice(bounds[c], bounds[c + 1])
+        a, b, r, sp = i[sl], j[sl], dx[sl], s[sl]
+        ma, mj = m_g[a], m_d[b]
+        r2 = r[:, 0] * r[:, 0] if flat else axis_sum(r, r)
+        if flat:
+            r = r[:, 0]
+        if scheme == 0:
+            beta = h * (ma + mj) * sp * r2
+            groups.append((a, b, r, 1.0 + beta, h * mj * sp, h * ma * sp))
+        elif scheme == 2:  # the exact pair update (exponential_factor)
+            beta = h * (ma + mj) * sp * r2
+            phi = np.array([exponential_factor(b_) for b_ in beta])
+            groups.append((a, b, r, h * sp * phi, mj, ma))
+        else:
+            beta = D * (ma + mj) * sp * r2
+            q = 1.0 / (1.0 + 0.6 * beta)
+            groups.append((a, b, r, 1.0 - 0.4 * beta, q, D * sp, mj, ma))
+
+    def along(coef, r):  # coef [P] times the separation r: [P] in 1D, [P, dim] otherwise
+        return coef * r if flat else coef[:, None] * r
+
+    for _ in range(n):
+        for g in groups:
+            a, b, r = g[0], g[1], g[2]
+            va, vj = vg[a], vd[b]
+            x0 = (va - vj) * r if flat else axis_sum(va - vj, r)
+            if scheme == 0:
+                den, ca, cj = g[3:]
+                x1 = x0 / den
+                vg[a] = va - along(ca * x1, r)
+                vd[b] = vj + along(cj * x1, r)
+            elif scheme == 2:
+                hsphi, mj, ma = g[3:]
+                kick = hsphi * x0
+                vg[a] = va - along(mj * kick, r)
+                vd[b] = vj + along(ma * kick, r)
+            else:  # the kick form of _two_stage_kick
+                num, q, Ds, mj, ma = g[3:]
+                xt = x0 * num * q
+                kick = Ds * (1.4 * x0 * q + 0.6 * (1.4 * xt - 0.4 * x0) * q)
+                vg[a] = va - along(mj * kick, r)
+                vd[b] = vj + along(ma * kick, r)
+    return v_g, v_d
+
+
+def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
+                  threads: int = 1, fast: bool = True, out=None):
+    """``implicit_drag`` for pairs in colour order (``colouring.colour_order``), the sweeps on ``threads`` threads.
+
+    The pairwise schemes run colour group by colour group: compiled and
+    threaded when numba is present, else the numpy ``coloured_sweeps``; both
+    equal the sequential sweep in this order.  The other schemes do not
+    depend on the order and are ``implicit_drag`` itself.  ``out``:
+    storage for the result, as in ``pairwise_sweeps``.
+    """
+    if scheme not in PAIRWISE:
+        return implicit_drag(scheme, pairs, s, m_g, m_d, v_g, v_d, dt, sweeps, fast=fast)
+    code = PAIRWISE[scheme]
+    if not (fast and HAVE_NUMBA):
+        v_g, v_d = coloured_sweeps(pairs.i, pairs.j, pairs.dx, s, bounds, m_g, m_d, v_g, v_d, dt, sweeps, code)
+        return (v_g, v_d) if out is None else _outputs(v_g, v_d, out)
+    v_g, v_d = _outputs(v_g, v_d, out)
+    previous = numba.get_num_threads()
+    numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+    try:
+        _coloured_sweeps_compiled(np.ascontiguousarray(pairs.i, dtype=np.int64),
+                                  np.ascontiguousarray(pairs.j, dtype=np.int64),
+                                  np.ascontiguousarray(pairs.dx, dtype=float), np.ascontiguousarray(s, dtype=float),
+                                  np.ascontiguousarray(bounds, dtype=np.int64),
+                                  np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),
+                                  v_g, v_d, float(dt), int(sweeps), int(code))
+    finally:
+        numba.set_num_threads(previous)
+    return v_g, v_d

@@ -387,7 +387,7 @@ def check_out_dir(out: str | Path, cwd: str | Path | None = None, names=()) -> P
     names longer than the filesystem allows, a path that exists and is not a
     directory, and outputs (``names``) whose names are taken by directories.
     """
-    from .config import CaseError
+    from .case import CaseError
 
     text = str(out)
     if not text.strip():

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import CaseError, per_axis
+from .case import CaseError, per_axis
 from .pairs import Box
 
 # A side is a whole number of spacings when it is within this relative amount of one (round-off of L/dp).

@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import continuity, drag, kernel, pressure, reconstruction, viscosity
-from .colouring import colour_order, coloured_drag
-from .drag import DragModel
+from .colouring import colour_order
+from .drag import DragModel, coloured_drag
 from .kernel import SUPPORT
 from .pairs import Box, PairList, cross_pairs, order_pairs, self_pairs
 from .state import Phase, State

@@ -43,8 +43,9 @@ from pathlib import Path
 import numpy as np
 
 from . import drag, memory
+from .case import Case, CaseError
 from .chain import source_digest
-from .config import Case, CaseError, Limits
+from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance

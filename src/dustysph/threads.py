@@ -14,7 +14,7 @@ that it is limited too.  The workflow's jobs run on one thread anyway (Snakemake
 nothing, and a shell with all cores computes what the workflow computes.
 
 numba's threads need no limit: the one threaded loop, the colour-group sweep
-(``colouring._coloured_sweeps_compiled``), updates pairs that share no particle and reduces
+(``drag._coloured_sweeps_compiled``), updates pairs that share no particle and reduces
 nothing, so any split among its threads writes the same numbers.  OpenMP is not limited either:
 nothing here uses it but numba's ``omp`` threading layer, which sets its own thread count.
 

@@ -45,7 +45,8 @@ def typed(node, where: str = ""):
     string leaf as a YAML 1.2 scalar, as case files and --set values are (``config.parse_yaml``): numbers
     are numbers, '010' is refused (YAML 1.1 would read 8), '1:30' and 'on' stay text (the schema then
     refuses a word where a number belongs)."""
-    from .config import CaseError, parse_yaml
+    from .case import CaseError
+    from .config import parse_yaml
 
     if isinstance(node, dict):
         return {k: typed(v, f"{where}.{k}" if where else str(k)) for k, v in node.items()}
@@ -154,7 +155,8 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
 
 def check_cases(config: dict) -> str:
     """Validate every case the configuration runs; one line for the first that fails ('' if none)."""
-    from .config import CaseError, load_case
+    from .case import CaseError
+    from .config import load_case
 
     try:
         declarations(config)

@@ -3,7 +3,7 @@
 Each scene module provides
     NAME                                 the value of ``scene.name``
     PARAMS                               schema properties of its own ``scene.*`` keys
-    check(doc)                           cross-key validation (raises config.CaseError)
+    check(doc)                           cross-key validation (raises case.CaseError)
     build(case) -> common.Setup          initial state, model, dt and steps
     metrics(case, setup, frames) -> dict figures of merit of a finished run
 and keeps its exact solution beside its initial conditions.

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import lattice as lattice_mod
-from ..config import Case, step_count
+from ..case import Case, step_count
 from ..drag import DragModel
 from ..kernel import SUPPORT
 from ..model import Model, ViscosityModel

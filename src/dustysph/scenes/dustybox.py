@@ -23,7 +23,7 @@ Exact solutions (``theory.drag``).
   while the phases stay nearly at rest relative to each other.  Without the
   factor s of (3.3) that rate would be 1/s of it (``summed_rate_without_s``).
 * The exact solution of the SPH drag system frozen at the initial positions,
-  exp(-A t) v0 (``theory.drag.frozen_trajectory``): the reference of the run
+  exp(-A t) v0 (``drag.frozen_trajectory``): the reference of the run
   while the phases are nearly at rest (their relative displacement over the
   run is a small fraction of a spacing); streaming phases leave it, since the
   drag rate depends on how the particles sit (the issue-11 table).
@@ -47,7 +47,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import lattice
-from ..config import CaseError
+from ..case import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
 from .single_dust import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)

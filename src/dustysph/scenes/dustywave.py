@@ -59,7 +59,7 @@ import numpy as np
 import scipy.linalg
 
 from .. import continuity, lattice
-from ..config import CaseError
+from ..case import CaseError
 from ..schema import choice, integer, num
 from ..state import State
 from ..theory import waves as theory

@@ -72,7 +72,7 @@ import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
 from .. import kernel, lattice
-from ..config import CaseError
+from ..case import CaseError
 from ..pairs import cross_pairs
 from ..schema import choice, integer, num
 from ..state import Phase, State

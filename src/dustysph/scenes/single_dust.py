@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import drag
-from ..config import CaseError
+from ..case import CaseError
 from ..pairs import cross_pairs
 from ..schema import choice, num
 from ..theory import drag as theory
@@ -114,7 +114,7 @@ def frozen_velocities(setup, state, times):
             drag.check_expm_norm(drag.drag_matrix_norm1(pairs, s, state.gas.m, state.dust.m) * t_max, mass.size, what)
         A = drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
         del pairs, s
-        return theory.frozen_trajectory(A, mass, v0, times, what=what), ""
+        return drag.frozen_trajectory(A, mass, v0, times, what=what), ""
     except drag.TooCostly as exc:
         return None, str(exc)
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..config import CaseError
+from ..case import CaseError
 from ..kernel import SUPPORT
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases

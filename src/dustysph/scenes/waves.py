@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..config import CaseError
+from ..case import CaseError
 from ..schema import choice, num
 from ..state import State
 from ..theory import waves as theory

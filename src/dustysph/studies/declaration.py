@@ -238,7 +238,8 @@ _PARSED: dict[tuple, dict] = {}
 
 def _parsed(path: Path) -> dict:
     """A declaration file parsed and checked against :data:`SCHEMA`, once per process while unchanged."""
-    from ..config import CaseError, parse_yaml
+    from ..case import CaseError
+    from ..config import parse_yaml
 
     try:
         st = path.stat()

@@ -29,8 +29,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..case import CaseError
 from ..claims import load_claims
-from ..config import CaseError
 from . import base
 
 

@@ -41,7 +41,7 @@ class Run:
     """One finished run: its validated case, the setup it was built into, and what it produced."""
 
     label: str
-    case: object   # config.Case
+    case: object   # case.Case
     setup: object  # scenes.common.Setup
     result: object  # runner.RunResult
     _metrics: dict | None = field(default=None, repr=False)

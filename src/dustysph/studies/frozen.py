@@ -81,15 +81,15 @@ class FrozenSystem:
         return v[: self.ng], v[self.ng:]
 
     @property
-    def modes(self) -> theory.FrozenModes:
-        return theory.FrozenModes(self.lam, self.phi, self.mass)
+    def modes(self) -> drag.FrozenModes:
+        return drag.FrozenModes(self.lam, self.phi, self.mass)
 
     def modal(self, v) -> np.ndarray:
         """Mode amplitudes c = Phi^T M v."""
         return self.modes.modal(v)
 
     def exact(self, t) -> np.ndarray:
-        """v(t) stacked (``theory.drag.FrozenModes.evolve``), for one time or [n_t] times (then [n_t, n])."""
+        """v(t) stacked (``drag.FrozenModes.evolve``), for one time or [n_t] times (then [n_t, n])."""
         out = self.modes.evolve(self.stack(self.v_g0, self.v_d0), t)
         return out[0] if np.ndim(t) == 0 else out
 
@@ -112,7 +112,7 @@ def freeze(setup, order: str = "gas_major", seed: int = 0) -> FrozenSystem:
     s = drag.coefficients(model.drag, pairs, g, d, model.h, model.dim)
     A = drag.drag_matrix(pairs, s, g.m, d.m)
     mass = np.repeat(np.concatenate([g.m, d.m]), model.dim)
-    modes = theory.FrozenModes.of(A, mass)
+    modes = drag.FrozenModes.of(A, mass)
     return FrozenSystem(pairs, s, g.m, d.m, g.v.copy(), d.v.copy(), modes.lam, modes.phi, mass)
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..config import get
+from ..case import get
 from . import base
 
 

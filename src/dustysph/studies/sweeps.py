@@ -41,7 +41,6 @@ import numpy as np
 import pandas as pd
 
 from .. import drag
-from ..theory import drag as theory
 from . import base, frozen
 
 SCHEMES = ("two_stage", "backward_euler")
@@ -138,10 +137,10 @@ def satisfactory(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
         scale = frozen.velocity_scale(system)
         dt, steps = setup.dt, setup.steps
         exact = system.exact(dt * np.arange(steps + 1))
-        # the reference checked against an independent evaluation, expm_multiply of A (theory.drag)
+        # the reference checked against an independent evaluation, expm_multiply of A (drag.frozen_exact)
         A = drag.drag_matrix(system.pairs, system.s, system.m_g, system.m_d)
         v0 = system.stack(system.v_g0, system.v_d0)
-        reference_errors.append(max(float(np.abs(theory.frozen_exact(A, v0, dt * k) - exact[k]).max()) / scale
+        reference_errors.append(max(float(np.abs(drag.frozen_exact(A, v0, dt * k) - exact[k]).max()) / scale
                                     for k in range(steps + 1)))
         for scheme in SCHEMES:
             for n in SATISFACTORY_SWEEPS:

@@ -26,7 +26,7 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from ..config import CaseError
+from ..case import CaseError
 from . import base
 
 KS = ("0.01", "0.1", "1")

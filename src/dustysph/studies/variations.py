@@ -40,7 +40,7 @@ from __future__ import annotations
 import json
 import math
 
-from ..config import get
+from ..case import get
 from . import base
 
 # How the report shows a variation when its declaration gives no label.

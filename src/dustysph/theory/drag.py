@@ -2,20 +2,20 @@
 
 Monaghan (1997), sections 3-5: the decay of one dust particle (5.1), the
 two-fluid relaxation of two streams, the amplification factors of the
-implicit schemes (4.4)-(4.6), and the exact solution of the frozen linear
-SPH drag system dv/dt = -A v (a matrix exponential), which separates
-time-stepping error from SPH interpolation error.  Beyond the paper's tests:
-the dustybox and the two streams under the drag law (2.14).
+implicit schemes (4.4)-(4.6).  Beyond the paper's tests: the dustybox and
+the two streams under the drag law (2.14).
+
+The exact solution of the frozen linear SPH drag system dv/dt = -A v (a matrix
+exponential), which separates time-stepping error from SPH interpolation
+error, is ``drag.frozen_trajectory``, beside the drag matrix A it solves and
+the ``exact`` scheme that runs it: this module shares no code with ``drag``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
-import scipy.sparse.linalg as spla
 
-from .. import drag, kernel
+from .. import kernel
 
 
 def single_particle_velocity(t, K, rhohat_d, v0=1.0):
@@ -185,73 +185,3 @@ def amplification_backward_euler(b):
 def amplification_explicit_euler(b):
     """Forward Euler: y1/y0 = 1 - b; stable only for b <= 2."""
     return 1.0 - np.asarray(b, dtype=float)
-
-
-@dataclass(frozen=True)
-class FrozenModes:
-    """The modes of A = M^-1 L (``drag.drag_matrix``), L symmetric positive semi-definite, M = diag(mass).
-
-    B = M^(1/2) A M^(-1/2) is symmetric, B = V Lambda V^T, so the M-orthonormal modes are
-    Phi = M^(-1/2) V and exp(-A t) = Phi exp(-Lambda t) Phi^T M: exact at any stiffness, for the cost
-    of one dense eigendecomposition, about (n dim)^3.
-
-    lam [k] the eigenvalues (>= 0; the conserved ones, the centre-of-mass velocity of each connected
-    group of pairs, exactly 0), phi [k, k] the modes (columns), mass [k].
-    """
-
-    lam: np.ndarray
-    phi: np.ndarray
-    mass: np.ndarray
-
-    @classmethod
-    def of(cls, A, mass: np.ndarray) -> "FrozenModes":
-        root_m = np.sqrt(mass)
-        dense = A.toarray() if hasattr(A, "toarray") else np.asarray(A)
-        B = (root_m[:, None] * dense) / root_m[None, :]
-        lam, V = np.linalg.eigh(0.5 * (B + B.T))
-        # The eigenvalues carry round-off of about k eps max(lam): below that a mode is a conserved one,
-        # and is kept exactly, at any K.
-        floor = lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
-        return cls(np.where(lam > floor, lam, 0.0), V / root_m[:, None], np.asarray(mass, dtype=float))
-
-    def modal(self, v: np.ndarray) -> np.ndarray:
-        """Mode amplitudes c = Phi^T M v."""
-        return self.phi.T @ (self.mass * v)
-
-    def evolve(self, v0: np.ndarray, times) -> np.ndarray:
-        """exp(-A t) v0 for each t of ``times``: [n_t, k] (exp(-inf) = 0 where lam t overflows)."""
-        c0 = self.modal(np.asarray(v0, dtype=float))
-        t = np.atleast_1d(np.asarray(times, dtype=float))
-        with np.errstate(over="ignore", under="ignore"):
-            return (np.exp(-np.outer(t, self.lam)) * c0) @ self.phi.T
-
-
-def frozen_trajectory(A, mass, v0, times, what: str = "the frozen exact solution", method: str = "auto"):
-    """exp(-A t) v0 for each of ``times``: [n_t, n]; ``mass`` is the diagonal of M in A = M^-1 L.
-
-    The one implementation of the exact solution of the frozen linear SPH drag system dv/dt = -A v
-    (the ``exact`` drag scheme, the scenes' exact solutions and the studies' references all call it).
-    The method is chosen by size (``method = "auto"``), so the cost is bounded at any stiffness: up to
-    ``drag.DENSE_EXACT_MAX`` unknowns one symmetric eigendecomposition (:class:`FrozenModes`) serves
-    every time, exact whatever K t; larger systems march through the sorted times by expm_multiply,
-    refused with ``drag.TooCostly`` when ||A t_max||_1 exceeds ``drag.EXPM_NORM_MAX``.
-    ``method = "expm_multiply"`` takes that path at any size (an independent evaluation, for tests).
-    """
-    times = np.asarray(times, dtype=float)
-    v0 = np.asarray(v0, dtype=float)
-    if method == "auto" and A.shape[0] <= drag.DENSE_EXACT_MAX:
-        return FrozenModes.of(A, mass).evolve(v0, times)
-    if A.shape[0] > drag.DENSE_EXACT_MAX:
-        drag.check_expm_cost(A, float(times.max(initial=0.0)), what)
-    out = np.empty((times.size, v0.size))
-    v, now = v0, 0.0
-    for k in np.argsort(times, kind="stable"):
-        if times[k] != now:
-            v, now = spla.expm_multiply(-(times[k] - now) * A, v), times[k]
-        out[k] = v
-    return out
-
-
-def frozen_exact(A, v0, t):
-    """exp(-A t) v0 at one time by expm_multiply (``frozen_trajectory``'s independent path)."""
-    return frozen_trajectory(A, None, v0, [float(t)], method="expm_multiply")[0]
