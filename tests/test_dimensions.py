@@ -182,8 +182,8 @@ def test_every_scheme_keeps_the_angular_momentum_of_a_jittered_cloud(dim, scheme
                     layout__seed=seed % 1000, dust__v0=v0, gas__v0=0.0, drag__K=K, drag__scheme=scheme,
                     time__steps=3, time__t_end=None, time__dt=0.01, kernel__h_factor=1.2)
     setup, result = simulate(case, progress=False)
-    L = np.array([angular_momentum(f[2]) for f in result.frames])
-    s0 = result.frames[0][2]
+    L = np.array([angular_momentum(f.state) for f in result.frames])
+    s0 = result.frames[0].state
     scale = sum(float((p.m * np.linalg.norm(p.x, axis=1) * np.linalg.norm(p.v, axis=1)).sum()) for p in (s0.gas, s0.dust))
     assert np.abs(L - L[0]).max() <= 1e-13 * scale
 

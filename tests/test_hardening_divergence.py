@@ -139,7 +139,7 @@ def test_explicit_drag_adds_kinetic_energy_beyond_its_limit():
     case = load_case(CASES / "two_streams.yaml", {"drag.scheme": "explicit", "drag.K": 1000, "time.steps": 1,
                                                   "run.energy_rtol": 1e300})
     _, result = simulate(case, progress=False)
-    ke = [f[2].kinetic_energy() for f in result.frames]
+    ke = [f.state.kinetic_energy() for f in result.frames]
     assert ke[-1] > 10 * ke[0]
 
 

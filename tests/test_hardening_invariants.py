@@ -363,7 +363,7 @@ def test_whole_run_fast_and_reference_agree(scheme):
                                                       "dust.n": 20})
         setup, result = simulate(case, progress=False)
         assert not result.diverged
-        state = result.frames[-1][2]
+        state = result.frames[-1].state
         finals.append(np.concatenate([state.gas.v.ravel(), state.dust.v.ravel()]))
     updates = setup.steps * case["drag.sweeps"] * 8  # steps x sweeps x (pairs of one particle, at most 8 here)
     np.testing.assert_allclose(finals[0], finals[1], rtol=0, atol=8 * EPS * updates * 1.5)

@@ -150,7 +150,7 @@ def test_the_rate_form_overshoots_one_by_far_less_than_the_slack():
     case = load_case(CASES / "sedimentation.yaml")
     _, result = runner.simulate(case, progress=False)
     assert not result.diverged, result.reason
-    top = max(float(f[2].gas.theta.max()) for f in result.frames)
+    top = max(float(f.state.gas.theta.max()) for f in result.frames)
     assert 1.0 < top < 1.0 + 1e-3 * runner.VOID_FRACTION_SLACK
 
 

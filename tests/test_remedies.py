@@ -206,7 +206,7 @@ def wave_order(extra: dict) -> float:
         case = load_case(CASES / "dustywave.yaml", {"gas.n": 16, "dust.n": 16, "drag.K": 10, "time.t_end": 0.3,
                                                      "time.courant": c, "output.every": 10000, **extra})
         _, result = simulate(case, progress=False)
-        s = result.frames[-1][2]
+        s = result.frames[-1].state
         finals.append(np.concatenate([s.gas.v[:, 0], s.dust.v[:, 0]]))
     e1, e2 = np.abs(finals[0] - finals[1]).max(), np.abs(finals[1] - finals[2]).max()
     return float(np.log2(e1 / e2))
@@ -278,7 +278,7 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
 
     def spy(self, case, over=None, label=""):
         out = run(self, case, over, label)
-        finals.append(out.frames[-1][1])  # (step, t, state): the time of the last frame
+        finals.append(out.frames[-1].t)  # the time of the last frame
         return out
 
     monkeypatch.setattr(engine.Study, "run", spy)

@@ -14,7 +14,7 @@ import pytest
 from dustysph.config import CaseError, load_case
 from dustysph.io import particle_columns
 from dustysph.paths import CASES
-from dustysph.runner import reference_speed, simulate, write_outputs
+from dustysph.runner import Frame, reference_speed, simulate, write_outputs
 from dustysph.scenes import SCENES
 
 RUNS = [(name, dim) for name, module in sorted(SCENES.items()) for dim in module.DIMS]
@@ -40,17 +40,20 @@ def test_every_scene_runs_in_every_dimension_it_supports(name, dim, tmp_path):
     case = quick_case(name, dim)
     setup, result = simulate(case, progress=False)
     assert not result.diverged, result.reason
-    last = result.frames[-1][2]
+    # the frames as docs/adding-a-scene.md describes them: runner.Frame(step, t, state), from t = 0 to the last step
+    assert all(isinstance(f, Frame) for f in result.frames)
+    assert (result.frames[0].step, result.frames[0].t, result.frames[-1].step) == (0, 0.0, setup.steps)
+    last = result.frames[-1].state
     assert last.gas.x.shape[1] == dim and last.gas.v.shape[1] == dim and last.dust.x.shape[1] == dim
     assert setup.model.dim == dim
     if setup.model.gravity is None and setup.model.boundary is None:  # nothing but pair forces
         # Momentum is conserved to round-off of its own scale: the largest sum of m|v| over the run, or,
         # for a scene at rest, the total mass times the speed a run of it can reach (c with pressure):
         # a scene at rest holds its momentum to round-off too, not exactly.
-        p = np.array([f[2].momentum() for f in result.frames])
+        p = np.array([f.state.momentum() for f in result.frames])
         moving = max(float((s.gas.m * np.linalg.norm(s.gas.v, axis=1)).sum()
                            + (s.dust.m * np.linalg.norm(s.dust.v, axis=1)).sum()) for _, _, s in result.frames)
-        s0 = result.frames[0][2]
+        s0 = result.frames[0].state
         scale = max(moving, float(s0.gas.m.sum() + s0.dust.m.sum()) * reference_speed(setup))
         assert np.abs(p - p[0]).max() <= 1e-12 * scale
     summ = write_outputs(tmp_path / "a", case, setup, result)

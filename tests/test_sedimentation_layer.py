@@ -109,7 +109,7 @@ def default_run():
 
 def test_terminal_relative_velocity_regression(default_run, num_regression):
     case, setup, result = default_run
-    m = scene.layer_state(case, setup, result.frames[-1][2])
+    m = scene.layer_state(case, setup, result.frames[-1].state)
     # Deterministic run: the tolerances allow for platform round-off only (a chaotic
     # pressureless dust column amplifies it, so not machine precision).
     num_regression.check(
@@ -124,7 +124,7 @@ def test_terminal_relative_velocity_against_7_6(default_run):
     the relaxation 1 - e^{-t/tau} = 0.987 times the r^2/(r^2 + eta^2) bias 1/<S> = 1.068 of the
     paper's eta^2 = 0.001 h^2, i.e. 1.054 (7.6), within the 3 % scatter the dust-density noise gives."""
     case, setup, result = default_run
-    m = scene.layer_state(case, setup, result.frames[-1][2])
+    m = scene.layer_state(case, setup, result.frames[-1].state)
     expected = m["delta_v_theory_interior"] * (1.0 - np.exp(-0.433 / 0.1)) * 1.068
     assert m["delta_v_interior"] == pytest.approx(expected, rel=0.03)
 
@@ -156,10 +156,10 @@ def test_the_layer_study_sets_the_scene_s_figures_of_merit_side_by_side(tmp_path
     m = json.loads((tmp_path / "metrics" / "sedimentation.json").read_text())
     case = load(**{**decl["runs"]["rest_eta_small"]})
     setup, result = simulate(case, progress=False)
-    ls = scene.layer_state(case, setup, result.frames[-1][2])
+    ls = scene.layer_state(case, setup, result.frames[-1].state)
     assert m["rest_eta_small_delta_v"] == ls["delta_v_interior"]
     assert m["rest_eta_small_v_gas_710"] == ls["v_gas_theory_layer"]
-    assert m["rest_eta_small_rear"] == result.frames[-1][2].dust.x[:, 0].max()
+    assert m["rest_eta_small_rear"] == result.frames[-1].state.dust.x[:, 0].max()
     assert m["rest_eta_small_eta2"] == 1e-6 and m["rest_eta2"] == 0.001
     assert m["eta_bias_sph_small"] == scene.eta_bias(case, setup)
     assert m["rest_eta_small_grad_time"] == pytest.approx(0.01, abs=1e-12)

@@ -60,8 +60,8 @@ def test_atmosphere_at_rest_stays_at_rest():
     case = load(**{"dust.n": 0})
     setup, result = simulate(case, progress=False)
     assert not result.diverged
-    vmax = max(np.abs(f[2].gas.v).max() for f in result.frames)
-    t_end = result.frames[-1][1]
+    vmax = max(np.abs(f.state.gas.v).max() for f in result.frames)
+    t_end = result.frames[-1].t
     assert t_end == pytest.approx(0.433)
     # The only force left is the smoothing bias a = 6.7e-6 (test above): it cannot drive more than
     # a t_end = 2.9e-6.  Measured: 3.1e-7.

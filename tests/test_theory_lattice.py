@@ -138,7 +138,7 @@ def test_the_model_predicts_a_short_2d_run_at_a_non_integer_h():
                       "time.t_end": 0.4, "output.every": 2})
     setup, res = simulate(case, progress=False)
     run = dustywave.metrics(case, setup, res.frames)
-    model = study.model_prediction(case, setup, [f[1] for f in res.frames])
+    model = study.model_prediction(case, setup, [f.t for f in res.frames])
     assert run["phase_speed_rel_error"] > 0.05
     assert abs(run["phase_speed_rel_error"] - model["phase_speed_rel_error"]) < 0.01
 
@@ -171,8 +171,8 @@ def test_the_predicted_instability_of_the_2d_lattice_grows_in_a_run():
     case = case_of(**{"domain.dim": 2, "gas.n": 8, "dust.n": 8, "kernel.h_factor": 1.5, "drag.K": 1.0,
                       "scene.amplitude": "1e-14", "time.t_end": 6.0, "output.every": 4})
     setup, res = simulate(case, progress=False)
-    t = np.array([f[1] for f in res.frames])
-    v = np.array([f[2].max_speed() for f in res.frames])
+    t = np.array([f.t for f in res.frames])
+    v = np.array([f.state.max_speed() for f in res.frames])
     grown = v > 100.0 * v[0]
     assert grown.sum() >= 5
     measured = np.polyfit(t[grown], np.log(v[grown]), 1)[0]

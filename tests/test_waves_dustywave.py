@@ -4,7 +4,7 @@ linearised SPH operator (studies.waves_linear) in its limits."""
 import numpy as np
 import pytest
 
-from dustysph.runner import simulate
+from dustysph.runner import Frame, simulate
 from dustysph.scenes import dustywave
 from dustysph.state import State
 from dustysph.studies import base, waves_linear as wl
@@ -48,7 +48,7 @@ def exact_frames(case, times):
 
         g = s0.gas.with_(v=f(2, s0.gas.x)[:, None], rhohat=m.rhohat_g + f(0, s0.gas.x))
         d = s0.dust.with_(v=f(3, s0.dust.x)[:, None], rhohat=m.rhohat_d + f(1, s0.dust.x))
-        frames.append((n, t, State(g, d, t, n)))
+        frames.append(Frame(n, t, State(g, d, t, n)))
     return setup, frames
 
 

@@ -81,7 +81,7 @@ def mode_error(courant, K, scheme="two_stage", t_end=0.25):
     from dustysph.runner import simulate
 
     _, res = simulate(case, setup, progress=False)
-    s0, s1 = setup.state, res.frames[-1][2]
+    s0, s1 = setup.state, res.frames[-1].state
     J = wl.cell_response(setup)
     n, dp = s0.gas.n, setup.dp
     k = 2 * np.pi * np.fft.fftfreq(n, d=dp)
@@ -91,7 +91,7 @@ def mode_error(courant, K, scheme="two_stage", t_end=0.25):
     y0 = np.stack([np.fft.fft(f) / n for f in (xi_g, s0.gas.v[:, 0], s0.gas.rhohat - np.median(s0.gas.rhohat),
                                                  s0.gas.theta - np.median(s0.gas.theta), xi_d, s0.dust.v[:, 0],
                                                  s0.dust.rhohat - np.median(s0.dust.rhohat))], axis=1)
-    y = propagate(B, y0, np.array([res.frames[-1][1]]))[:, 0, :]
+    y = propagate(B, y0, np.array([res.frames[-1].t]))[:, 0, :]
     v_exact = np.fft.ifft(y[:, 1] * n).real
     return np.abs(s1.gas.v[:, 0] - v_exact).max() / np.abs(s0.gas.v).max()
 
@@ -140,7 +140,7 @@ def test_two_stage_sweeps_in_the_predictor_corrector_lose_stability_at_extreme_d
         from dustysph.runner import simulate
 
         _, res = simulate(case, setup, progress=False)
-        v = [max(np.abs(f[2].gas.v).max(), np.abs(f[2].dust.v).max()) for f in res.frames]
+        v = [max(np.abs(f.state.gas.v).max(), np.abs(f.state.dust.v).max()) for f in res.frames]
         growth[scheme] = max(v) / v[0]
     assert growth["two_stage"] > 10.0, growth
     assert growth["exact"] <= 1.0 + 1e-9, growth

@@ -92,7 +92,7 @@ def _cmd_run(args) -> int:
             name = exc.filename or "the outputs"
             raise CaseError("--out", f"cannot write {name} in {out}: {exc.strerror or exc}; nothing was kept") \
                 from None
-    print(f"dustysph: {case.scene.NAME}: {result.frames[-1][0]} of {setup.steps} steps "
+    print(f"dustysph: {case.scene.NAME}: {result.frames[-1].step} of {setup.steps} steps "
           f"in {result.wall_time:.3g} s -> {out}", file=sys.stderr)
     if result.diverged:
         print(f"diverged: {result.reason}", file=sys.stderr)

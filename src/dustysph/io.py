@@ -284,7 +284,7 @@ def _fmt(a: np.ndarray) -> list[str]:
 def particle_rows(frames) -> str:
     """The particle table as CSV text: one row per particle per output frame."""
     out = _io.StringIO()
-    dim = frames[0][2].dim if frames else 1
+    dim = frames[0].state.dim if frames else 1
     out.write(",".join(particle_columns(dim)) + "\n")
     for step, t, state in frames:
         ts = format(float(t), ".17g")

@@ -39,6 +39,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -50,6 +51,7 @@ from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
 from .pairs import count_pairs as pair_count
+from .state import State
 
 # The rate form (2.11) of the gas void fraction does not keep theta_g <= 1 exactly where dust leaves a
 # region: the paper's falling layer overshoots 1 by 2e-8.  A thousandth of the volume is far beyond that
@@ -59,11 +61,19 @@ VOID_FRACTION_SLACK = 1e-3
 POSITION_RESOLUTION = 1e-8
 
 
+class Frame(NamedTuple):
+    """One output of a run: its step number, its time and the state then (``for step, t, state in frames``)."""
+
+    step: int
+    t: float
+    state: State
+
+
 @dataclass
 class RunResult:
-    """What a run produced.  ``frames`` holds (step, t, State) for every output step."""
+    """What a run produced.  ``frames``: a :class:`Frame` for every output step, the first at t = 0."""
 
-    frames: list
+    frames: list[Frame]
     diverged: bool = False
     diverged_step: int | None = None
     reason: str = ""
@@ -450,7 +460,7 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
     if progress is None:
         progress = sys.stderr.isatty()
     state = setup.state
-    frames = [(0, 0.0, state)]
+    frames = [Frame(0, 0.0, state)]
     result = RunResult(frames)
     t0 = time.perf_counter()
     bar = None
@@ -468,14 +478,14 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
                     break
                 state = new
                 if state.step % every == 0 or n == setup.steps - 1:
-                    frames.append((state.step, state.t, state))
+                    frames.append(Frame(state.step, state.t, state))
                 if bar is not None:
                     bar.update(1)
     finally:
         if bar is not None:
             bar.close()
-    if frames[-1][2] is not state:
-        frames.append((state.step, state.t, state))
+    if frames[-1].state is not state:
+        frames.append(Frame(state.step, state.t, state))
     result.wall_time = time.perf_counter() - t0
     result.counters = dict(setup.model.counters)
     return setup, result
@@ -514,8 +524,8 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "physics": {k: v for k, v in case["physics"].items() if v},
         "dt": setup.dt,
         "steps": setup.steps,
-        "steps_done": result.frames[-1][0],
-        "t_final": result.frames[-1][1],
+        "steps_done": result.frames[-1].step,
+        "t_final": result.frames[-1].t,
         "h": setup.model.h,
         "dp": setup.dp,
         "n_gas": setup.state.gas.n,

@@ -125,17 +125,17 @@ def continuum(case, t: np.ndarray, rhohat_g: float, rhohat_d: float, speed0: flo
 
 
 def metrics(case, setup, frames) -> dict:
-    s0 = frames[0][2]
+    s0 = frames[0].state
     model = setup.model
     dim = s0.dim
-    t = np.array([f[1] for f in frames])
+    t = np.array([f.t for f in frames])
     v_rel0 = lattice.vector(case["dust.v0"], dim) - lattice.vector(case["gas.v0"], dim)
     speed0 = float(np.linalg.norm(v_rel0))
     e = v_rel0 / speed0 if speed0 > 0 else np.eye(dim)[0]
     rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
     K = case["drag.K"] if case["drag.law"] == "constant" else 1.0  # (the summed rate over K does not depend on K)
     rate_c, continuum_ratio = continuum(case, t, rh_g, rh_d, speed0)
-    dv = np.array([relative_velocity(f[2], e) for f in frames])
+    dv = np.array([relative_velocity(f.state, e) for f in frames])
     ratio = dv / dv[0] if dv[0] != 0.0 else np.full(t.size, np.nan)
     rate = decay_rate(t, ratio, case["drag.law"])
     box = model.box
@@ -152,7 +152,7 @@ def metrics(case, setup, frames) -> dict:
         frozen_ratio = ((fd - fg) @ e) / dv[0]
     else:
         frozen_ratio = np.full(t.size, np.nan)
-    p = np.array([f[2].momentum() for f in frames])
+    p = np.array([f.state.momentum() for f in frames])
     scale_p = float((s0.gas.m * np.linalg.norm(s0.gas.v, axis=1)).sum()
                     + (s0.dust.m * np.linalg.norm(s0.dust.v, axis=1)).sum()) or 1.0
     out = {
@@ -175,7 +175,7 @@ def metrics(case, setup, frames) -> dict:
         for key in ("relative_velocity_frozen", "frozen_max_deviation"):
             out[f"{key}__unmeasured"] = why
     if box is None and dim > 1:
-        Lz = np.array([angular_momentum(f[2]) for f in frames])
+        Lz = np.array([angular_momentum(f.state) for f in frames])
         scale_l = float(sum((q.m * np.linalg.norm(q.x, axis=1) * np.linalg.norm(q.v, axis=1)).sum()
                             for q in (s0.gas, s0.dust))) or 1.0
         out["angular_momentum_drift"] = float(np.abs(Lz - Lz[0]).max()) / scale_l

@@ -249,8 +249,8 @@ def fit_growth(t: np.ndarray, a: np.ndarray) -> complex:
 def measure(case, frames) -> dict:
     """Measured and exact phase speed and damping rate of the right-moving wave."""
     m, k = medium(case), wavenumber(case)
-    t = np.array([f[1] for f in frames])
-    ys = np.array([fourier_amplitudes(f[2], m, wave_vector(case)) for f in frames])
+    t = np.array([f.t for f in frames])
+    ys = np.array([fourier_amplitudes(f.state, m, wave_vector(case)) for f in frames])
     lam, e, l = right_mode(m, k)
     a = ys @ l / (l @ e)
     lam_fit = fit_growth(t, a)
@@ -277,7 +277,7 @@ def field_errors(case, frames) -> dict:
     """
     m, k = medium(case), wavenumber(case)
     y0 = initial_amplitudes(case)
-    t = np.array([f[1] for f in frames])
+    t = np.array([f.t for f in frames])
     y = theory.exact_linear_solution(m, k, y0, t)  # expm(M t) y0, [nt, 4]
     amp = np.abs(y0)
     scale = {0: amp[:2].max(), 1: amp[:2].max(), 2: amp[2:].max(), 3: amp[2:].max()}

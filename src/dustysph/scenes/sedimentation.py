@@ -434,7 +434,7 @@ def gradient_inside(case, setup, state: State) -> dict:
 
 def momentum_budget(setup, frames) -> dict:
     """Total momentum change along the vertical against the gravity impulse and the walls' impulse, over the run."""
-    s0, s1 = frames[0][2], frames[-1][2]
+    s0, s1 = frames[0].state, frames[-1].state
     model = setup.model
     v = s0.dim - 1
     g = 0.0 if model.gravity is None else float(model.gravity[v])
@@ -472,7 +472,7 @@ def gas_gradient(case, setup, frames, i: int) -> dict:
     phases), with the accelerations a_g, a_d measured from the frames two steps either side (the
     ``_dynamic`` figures).  Along the vertical (the last axis).
     """
-    state = frames[i][2]
+    state = frames[i].state
     out = {"grad_time": float(state.t)}
     gas, dust = state.gas, state.dust
     if not dust.n:
@@ -491,13 +491,13 @@ def gas_gradient(case, setup, frames, i: int) -> dict:
     inside = (y > lo + h2) & (y < hi - h2)
     outside = ((y > dom.lo[v] + h2) & (y < lo - h2)) | ((y > hi + h2) & (y < dom.hi[v] - h2))
     before, after = frames[max(i - 2, 0)], frames[min(i + 2, len(frames) - 1)]
-    dt = after[1] - before[1]
+    dt = after.t - before.t
     out["n_inside"] = int(inside.sum())
     accelerations = dt > 0.0
     if accelerations:
         rhohat_d = smoothed(gas.x, dust.x, dust.m, h, box)
-        a_g = (after[2].gas.v[:, v] - before[2].gas.v[:, v]) / dt
-        a_d = (after[2].dust.v[:, v] - before[2].dust.v[:, v]) / dt
+        a_g = (after.state.gas.v[:, v] - before.state.gas.v[:, v]) / dt
+        a_d = (after.state.dust.v[:, v] - before.state.dust.v[:, v]) / dt
         rhohat_d_a_d = smoothed(gas.x, dust.x, dust.m * a_d, h, box)
         dyn = -(g * (gas.rhohat + rhohat_d) + gas.rhohat * a_g + rhohat_d_a_d) / c**2
     no_accelerations = "a single frame: no acceleration to measure"
@@ -726,10 +726,10 @@ def column_metrics(case, setup, frames, final_state: dict, i_gradient: int) -> d
     dust particles, no drag).
     """
     out = {}
-    final = frames[-1][2]
+    final = frames[-1].state
     ls = final_state
     n_d = final.dust.n
-    t_end = case["time.t_end"] if case["time.t_end"] is not None else frames[-1][1]
+    t_end = case["time.t_end"] if case["time.t_end"] is not None else frames[-1].t
     kinematic = case["physics.drag"] and case["physics.gravity"] and case["drag.K"] > 0.0
     tau = stopping_time(case) if kinematic else None
     start = case["scene.start"]
@@ -770,12 +770,12 @@ def column_metrics(case, setup, frames, final_state: dict, i_gradient: int) -> d
     # The edges against both kinematic theories at the run's kinematic time: which theory the rear
     # (where they differ: shock against fan) follows.
     xs = np.sort(final.dust.x[:, 0])
-    x0 = np.sort(frames[0][2].dust.x[:, 0])
+    x0 = np.sort(frames[0].state.dust.x[:, 0])
     kynch_keys = ("front_constant_dv", "rear_constant_dv", "front_constant_k", "rear_constant_k", "rms_vs_constant_dv",
                   "rms_vs_constant_k", "follows", "follows_constant_dv", "follows_constant_k", "rear_minus_constant_dv",
                   "rear_minus_constant_k")
     if kinematic:
-        t_kin, q, t_profile = kynch_grid(case, [f[1] for f in frames])
+        t_kin, q, t_profile = kynch_grid(case, [f.t for f in frames])
         kyn = kynch_theories(case, t_kin, q, t_profile)
         t_eff = float(effective_time(final.t, start, tau))
         q_dv = np.array([np.interp(t_eff, t_kin, kyn["q_dv"][:, k]) for k in range(q.size)])
@@ -844,7 +844,7 @@ def column_metrics(case, setup, frames, final_state: dict, i_gradient: int) -> d
         out["eta_bias"] = eta_bias(case, setup)
     else:
         refuse(("eta_bias",), "no drag, or no gas spacing above the layer's centre")
-    out.update(local_gradient(case, setup, frames[i_gradient][2]))
+    out.update(local_gradient(case, setup, frames[i_gradient].state))
     return out
 
 
@@ -863,21 +863,21 @@ def metrics(case, setup, frames) -> dict:
     gradient at ``scene.gradient_time`` (else the end) against (7.7); the momentum budget; the gas's
     initial residual acceleration and its largest speed (the walls' test, without dust); in 2D the
     horizontal flow; in 1D the column's figures (:func:`column_metrics`)."""
-    final = frames[-1][2]
+    final = frames[-1].state
     out = layer_state(case, setup, final)
     at = case["scene.gradient_time"]
     # the gradient at the frame nearest the asked time (Fig. 7: 0.161), else at the last one
-    i = len(frames) - 1 if at is None else min(range(len(frames)), key=lambda k: abs(frames[k][1] - at))
+    i = len(frames) - 1 if at is None else min(range(len(frames)), key=lambda k: abs(frames[k].t - at))
     for key in ("grad_inside", "grad_inside_theory", "grad_inside_rel_error"):
         out.pop(f"{key}__unmeasured", None)
     out.update(gas_gradient(case, setup, frames, i))
     v = final.dim - 1
-    out["v_gas_max_abs_run"] = float(max(np.abs(f[2].gas.v[:, v]).max() for f in frames))
+    out["v_gas_max_abs_run"] = float(max(np.abs(f.state.gas.v[:, v]).max() for f in frames))
     last = final
     if v:  # across the layer: a 1D column has none; in 2D the columns stay alike only while nothing breaks the symmetry
         out["v_gas_horizontal_rms"] = float(np.sqrt(np.mean(last.gas.v[:, :v] ** 2)))
-        out["v_gas_horizontal_rms_at_gradient_time"] = float(np.sqrt(np.mean(frames[i][2].gas.v[:, :v] ** 2)))
-        s0 = frames[0][2]  # how far the gas columns differ at the start: theta_g against its mean over each row
+        out["v_gas_horizontal_rms_at_gradient_time"] = float(np.sqrt(np.mean(frames[i].state.gas.v[:, :v] ** 2)))
+        s0 = frames[0].state  # how far the gas columns differ at the start: theta_g against its mean over each row
         _, row = np.unique(s0.gas.x[:, v], return_inverse=True)  # the rows of the initial lattice
         mean = np.bincount(row, weights=s0.gas.theta) / np.bincount(row)
         out["theta_gas_column_spread"] = float(np.abs(s0.gas.theta - mean[row]).max())
@@ -893,8 +893,8 @@ def metrics(case, setup, frames) -> dict:
     # largest speed at every frame: the walls' test.
     gravity = 0.0 if setup.model.gravity is None else setup.model.gravity[v]
     out["residual_acceleration_max"] = float(np.abs(setup.model.explicit_rates(setup.state).a_g[:, v] + gravity).max())
-    out["frames_t"] = [f[1] for f in frames]
-    out["frames_v_gas_max"] = [float(np.abs(f[2].gas.v[:, v]).max()) for f in frames]
+    out["frames_t"] = [f.t for f in frames]
+    out["frames_v_gas_max"] = [float(np.abs(f.state.gas.v[:, v]).max()) for f in frames]
     if v or not last.dust.n:
         why = "a 2D layer: the column's figures need one dust particle per height" if v else "no dust"
         for key in COLUMN_KEYS:

@@ -120,9 +120,9 @@ def frozen_velocities(setup, state, times):
 
 
 def metrics(case, setup, frames) -> dict:
-    s0 = frames[0][2]
-    t = np.array([f[1] for f in frames])
-    v = np.array([f[2].dust.v[0, 0] for f in frames])
+    s0 = frames[0].state
+    t = np.array([f.t for f in frames])
+    v = np.array([f.state.dust.v[0, 0] for f in frames])
     v0 = s0.dust.v[0, 0]
     K, rh_d = case["drag.K"], s0.dust.rhohat[0]
     box = setup.model.box
@@ -137,7 +137,7 @@ def metrics(case, setup, frames) -> dict:
         "exact_summed": (v0 * np.exp(-lam * t)).tolist(),
         "exact_frozen": (np.full(t.size, np.nan) if frozen is None else frozen[:, -1]).tolist(),
         "summed_rate_over_continuum": float(lam * rh_d / K),
-        "max_gas_speed": float(np.abs(frames[-1][2].gas.v).max()),
+        "max_gas_speed": float(np.abs(frames[-1].state.gas.v).max()),
     }
     if frozen is None:
         out["exact_frozen__unmeasured"] = why

@@ -50,8 +50,8 @@ def interior(x, xmin, xmax, margin):
 
 
 def metrics(case, setup, frames) -> dict:
-    s0 = frames[0][2]
-    t = np.array([f[1] for f in frames])
+    s0 = frames[0].state
+    t = np.array([f.t for f in frames])
     margin = 2 * SUPPORT * setup.model.h  # free edges: keep two kernel supports away
     xmin, xmax = case["domain.xmin"], case["domain.xmax"]
     ig0 = interior(s0.gas.x[:, 0], xmin, xmax, margin)
@@ -65,7 +65,7 @@ def metrics(case, setup, frames) -> dict:
         vg_th, vd_th = theory.quadratic_two_streams_velocity(t, a, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
     else:
         vg_th, vd_th = theory.two_streams_velocity(t, K, rh_g, rh_d, case["gas.v0"], case["dust.v0"])
-    p = np.array([f[2].momentum()[0] for f in frames])
+    p = np.array([f.state.momentum()[0] for f in frames])
     scale = float((s0.gas.m * np.abs(s0.gas.v[:, 0])).sum() + (s0.dust.m * np.abs(s0.dust.v[:, 0])).sum())
     drift = float(np.abs(p - p[0]).max())
     out = {
@@ -88,8 +88,8 @@ def metrics(case, setup, frames) -> dict:
                         else float("nan")) for k in interior_keys})
         out.update({f"{k}__unmeasured": why for k in interior_keys})
         return out
-    vg = np.array([f[2].gas.v[ig0, 0].mean() for f in frames])
-    vd = np.array([f[2].dust.v[id0, 0].mean() for f in frames])
+    vg = np.array([f.state.gas.v[ig0, 0].mean() for f in frames])
+    vd = np.array([f.state.dust.v[id0, 0].mean() for f in frames])
     out.update({"v_gas_interior": vg.tolist(), "v_dust_interior": vd.tolist(),
                 "relative_velocity_final": float(vg[-1] - vd[-1])})
     # The interior's mean decay rate over the run against the continuum's: log(dv/dv0) over -K(1/rhohat_g + 1/rhohat_d) t

@@ -206,8 +206,8 @@ def linear_pulse(case, times, n_grid: int = 400):
 
 def metrics(case, setup, frames) -> dict:
     m = medium(case)
-    times = [f[1] for f in frames]
-    track = pulse_track(case, times, [f[2].gas.x[:, 0] for f in frames], [f[2].gas.v[:, 0] for f in frames])
+    times = [f.t for f in frames]
+    track = pulse_track(case, times, [f.state.gas.x[:, 0] for f in frames], [f.state.gas.v[:, 0] for f in frames])
     xg, vlin = linear_pulse(case, times)
     lin = pulse_track(case, times, [xg] * len(times), list(vlin))
     c_inf, c_f = float(m.c_infinite_drag), float(m.c_no_drag)

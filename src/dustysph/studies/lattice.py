@@ -110,7 +110,7 @@ class Run:
     """One run as the study engine made it.
 
     case, setup : the validated case and its built setup (``scenes.common.Setup``)
-    frames      : (step, t, State) per output (``runner.RunResult.frames``)
+    frames      : a ``runner.Frame`` (step, t, state) per output (``runner.RunResult.frames``)
     metrics     : the scene's ``metrics(case, setup, frames)``
     seconds     : its wall time, when measured
     """
@@ -230,7 +230,7 @@ def effective_drag_errors(case, drag_sum: float) -> dict:
 
 
 def _frame_times(run: Run) -> np.ndarray:
-    return np.array([f[1] for f in run.frames], dtype=float)
+    return np.array([f.t for f in run.frames], dtype=float)
 
 
 def level_metrics(runs: dict) -> dict:

@@ -116,7 +116,7 @@ def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
             if result.diverged:
                 raise RuntimeError(f"remedies: order run {name} at dt c/h = {c} diverged: {result.reason}")
             steps = setup.steps if steps is None else steps
-            s = result.frames[-1][2]
+            s = result.frames[-1].state
             finals.append(np.concatenate([s.gas.v.ravel(), s.dust.v.ravel()]))
             dts.append(setup.dt)
         amplitude = case["scene.amplitude"] * case["gas.c"]

@@ -104,7 +104,7 @@ def measure(study) -> dict:
     first = next(iter(runs))
     case0 = runs[first].case
     tau = scene.stopping_time(case0)
-    t_kin, q, _ = scene.kynch_grid(case0, [f[1] for f in runs[first].frames])
+    t_kin, q, _ = scene.kynch_grid(case0, [f.t for f in runs[first].frames])
     kyn = scene.kynch_theories(case0, t_kin, q, float(scene.effective_time(t_end, "rest", tau)))
 
     for name, run in runs.items():
@@ -124,7 +124,7 @@ def measure(study) -> dict:
         # tables for the figures: particles at the four times, the sampled series, the gradient profile
         v_qs = np.asarray(fom["v_gas_quasi_static_profile"])
         for label, t in (("0", 0.0), ("fig7", t_fig7), ("fig4", t_fig4), ("fig5_6", t_end)):
-            s = min(frames, key=lambda f: abs(f[1] - t))[2]
+            s = min(frames, key=lambda f: abs(f.t - t)).state
             for ph, p in (("gas", s.gas), ("dust", s.dust)):
                 frames_rows.append(pd.DataFrame({"run": name, "frame": label, "t": s.t, "phase": ph,
                                                  "x": p.x[:, 0], "v": p.v[:, 0], "rhohat": p.rhohat,

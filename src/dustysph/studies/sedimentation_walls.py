@@ -41,6 +41,6 @@ def measure(study) -> dict:
         last = run
     if "hydrostatic_v_max" in M:
         M["v_max_over_c"] = M["hydrostatic_v_max"] / study.runs["hydrostatic"].case["gas.c"]
-    M["t_end"] = float(last.frames[-1][1])
+    M["t_end"] = float(last.frames[-1].t)
     study.table("sedimentation_walls", pd.concat(series, ignore_index=True))
     return M

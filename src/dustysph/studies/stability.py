@@ -112,7 +112,7 @@ def one_pair_ratio(study, cfg: dict, b: float, scheme: str, steps: int = 1):
     run = study.run(cfg["case"], {**sets, "drag.K": K, "drag.scheme": scheme, "time.steps": steps})
     setup, res = run.setup, run.result
     a, j = pairs.i[0], pairs.j[0]
-    rel = np.array([f[2].gas.v[a, 0] - f[2].dust.v[j, 0] for f in res.frames])
+    rel = np.array([f.state.gas.v[a, 0] - f.state.dust.v[j, 0] for f in res.frames])
     b_run, _ = one_pair_b(setup)
     return rel, b_run, K
 

@@ -34,8 +34,8 @@ def measure(study) -> dict:
             def stable(courant):
                 res = study.run(c["case"], {**sets, "time.courant": courant, "drag.scheme": scheme,
                                             "drag.sweeps": sweeps}).result
-                grown = res.frames[-1][2].max_speed() > GROWTH_LIMIT * v0
-                rows.append({"K": K, "drag": label, "courant": courant, "steps": res.frames[-1][0],
+                grown = res.frames[-1].state.max_speed() > GROWTH_LIMIT * v0
+                rows.append({"K": K, "drag": label, "courant": courant, "steps": res.frames[-1].step,
                              "diverged": res.diverged, "grown": bool(grown)})
                 return not (res.diverged or grown)
 

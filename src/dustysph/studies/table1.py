@@ -283,7 +283,7 @@ def centre_of_mass_limit(runs) -> dict:
     out = {}
     for scheme in COLUMNS.values():
         result = runs[f"cm_{scheme}"].result
-        s0, s1 = result.frames[0][2], result.frames[-1][2]
+        s0, s1 = result.frames[0].state, result.frames[-1].state
         a = int(np.argmin(np.abs(s0.gas.x[:, 0] - s0.dust.x[0, 0])))  # the one gas neighbour
         m_a, m_j = s0.gas.m[a], s0.dust.m[0]
         v_cm = (m_a * s0.gas.v[a, 0] + m_j * s0.dust.v[0, 0]) / (m_a + m_j)

@@ -60,12 +60,12 @@ def pulse_row(run, label: str) -> tuple[dict, np.ndarray]:
     case, setup, frames = run.case, run.setup, run.frames
     scene = case.scene
     fom = run.metrics
-    times = [f[1] for f in frames]
+    times = [f.t for f in frames]
     s0 = setup.state
     v_sph = lin.sph_linear_evolution(setup, s0.gas.v[:, 0], s0.dust.v[:, 0], times)
     sph = scene.pulse_track(case, times, [s0.gas.x[:, 0]] * len(times), list(v_sph))
     m = scene.medium(case)
-    track = scene.pulse_track(case, times, [f[2].gas.x[:, 0] for f in frames], [f[2].gas.v[:, 0] for f in frames])
+    track = scene.pulse_track(case, times, [f.state.gas.x[:, 0] for f in frames], [f.state.gas.v[:, 0] for f in frames])
     w = track["window"]
     speed = _nan(fom["pulse_speed"])
     row = {
@@ -127,17 +127,17 @@ def _refuse(m: dict, keys, reason: str) -> None:
 
 def fig3_rows(label, case, frames, times_wanted, v_sph) -> list[dict]:
     """Profiles of gas and dust velocity at the frames nearest the wanted times, with both linear references."""
-    times = np.array([f[1] for f in frames])
+    times = np.array([f.t for f in frames])
     picks = sorted({int(np.argmin(np.abs(times - t))) for t in times_wanted})
     x_lin, v_lin = case.scene.linear_pulse(case, times[picks])
     rows = []
     for n, i in enumerate(picks):
-        s = frames[i][2]
+        s = frames[i].state
         t = float(times[i])
         for phase, p in (("gas", s.gas), ("dust", s.dust)):
             for x, v in zip(p.x[:, 0], p.v[:, 0]):
                 rows.append({"variant": label, "t": t, "curve": phase, "x": x, "v": v})
-        for x, v in zip(frames[0][2].gas.x[:, 0], v_sph[i]):  # linear: the particles stay on their sites
+        for x, v in zip(frames[0].state.gas.x[:, 0], v_sph[i]):  # linear: the particles stay on their sites
             rows.append({"variant": label, "t": t, "curve": "sph_linear", "x": x, "v": v})
         for x, v in zip(x_lin, v_lin[n]):
             rows.append({"variant": label, "t": t, "curve": "linear_theory", "x": x, "v": v})

@@ -283,7 +283,7 @@ def stability_metrics(study, table: pd.DataFrame) -> dict:
     m = {}
     for run in runs:
         scheme = run.case["drag.scheme"]
-        vmax = [max(np.abs(f[2].gas.v).max(), np.abs(f[2].dust.v).max()) for f in run.frames]
+        vmax = [max(np.abs(f.state.gas.v).max(), np.abs(f.state.dust.v).max()) for f in run.frames]
         m[f"stability_growth_{scheme}"] = float(max(vmax) / vmax[0])
         m[f"stability_dt_over_ts_{scheme}"] = float(run.setup.dt / run.case.scene.medium(run.case).stopping_time)
     m.update({"stability_K": float(runs[0].case["drag.K"]), "stability_t_end": float(runs[0].case["time.t_end"]),

@@ -54,7 +54,7 @@ def measure(study) -> dict:
     references = {}
     for label in [r for r in study.runs if r.startswith(REFERENCE)]:
         run = study.runs[label]
-        references[method_label(run.case)] = run.frames[-1][2]
+        references[method_label(run.case)] = run.frames[-1].state
     rows, K = [], set()
     for label in [r for r in study.runs if not r.startswith(REFERENCE)]:
         run = study.runs[label]
@@ -72,7 +72,7 @@ def measure(study) -> dict:
         if diverged:
             err_dt = float("inf")
         else:
-            s = result.frames[-1][2]
+            s = result.frames[-1].state
             err_dt = max(np.abs(s.gas.v - ref_state.gas.v).max() / y0[2],
                          np.abs(s.dust.v - ref_state.dust.v).max() / y0[3])
         rows.append({"scene": cfg["name"], "method": method, "scheme": case["drag.scheme"],
