@@ -284,7 +284,7 @@ def _fmt(a: np.ndarray) -> list[str]:
 def particle_rows(frames) -> str:
     """The particle table as CSV text: one row per particle per output frame."""
     out = _io.StringIO()
-    dim = frames[0][2].dim if frames else 1
+    dim = frames[0].state.dim if frames else 1
     out.write(",".join(particle_columns(dim)) + "\n")
     for step, t, state in frames:
         ts = format(float(t), ".17g")
@@ -387,7 +387,7 @@ def check_out_dir(out: str | Path, cwd: str | Path | None = None, names=()) -> P
     names longer than the filesystem allows, a path that exists and is not a
     directory, and outputs (``names``) whose names are taken by directories.
     """
-    from .config import CaseError
+    from .case import CaseError
 
     text = str(out)
     if not text.strip():

@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import drag
-from ..config import CaseError
+from ..case import CaseError
 from ..pairs import cross_pairs
 from ..schema import choice, num
 from ..theory import drag as theory
@@ -52,9 +52,7 @@ def frozen_system(setup, state):
     """(pairs, s_aj) of the SPH drag system at the given positions (``frozen_matrix`` builds A from them)."""
     m = setup.model
     pairs = cross_pairs(state.gas.x, state.dust.x, m.radius, m.box)
-    s = drag.s_coefficients(pairs, m.drag.K, state.gas.rhohat, state.dust.rhohat, m.h, m.dim, m.drag.eta2,
-                            fast=m.drag.fast, kernel_name=m.drag.kernel)
-    return pairs, s
+    return pairs, drag.coefficients(m.drag, pairs, state.gas, state.dust, m.h, m.dim)
 
 
 def frozen_matrix(setup, state):
@@ -80,8 +78,7 @@ def metrics_seconds(case, setup) -> float:
     if unknowns <= drag.DENSE_EXACT_MAX:
         return drag.exact_seconds(unknowns, 0)
     pairs = m.gas_dust_pairs(st.gas.x, st.dust.x)  # the list the checks before a run hold already
-    s = drag.s_coefficients(pairs, m.drag.K, st.gas.rhohat, st.dust.rhohat, m.h, m.dim, m.drag.eta2,
-                            fast=m.drag.fast, kernel_name=m.drag.kernel)
+    s = drag.coefficients(m.drag, pairs, st.gas, st.dust, m.h, m.dim)
     norm = drag.drag_matrix_norm1(pairs, s, st.gas.m, st.dust.m) * setup.dt * setup.steps
     return drag.exact_seconds(unknowns, drag.matrix_entries(len(pairs), m.dim, st.gas.n + st.dust.n), norm)
 
@@ -117,15 +114,15 @@ def frozen_velocities(setup, state, times):
             drag.check_expm_norm(drag.drag_matrix_norm1(pairs, s, state.gas.m, state.dust.m) * t_max, mass.size, what)
         A = drag.drag_matrix(pairs, s, state.gas.m, state.dust.m)
         del pairs, s
-        return theory.frozen_trajectory(A, mass, v0, times, what=what), ""
+        return drag.frozen_trajectory(A, mass, v0, times, what=what), ""
     except drag.TooCostly as exc:
         return None, str(exc)
 
 
 def metrics(case, setup, frames) -> dict:
-    s0 = frames[0][2]
-    t = np.array([f[1] for f in frames])
-    v = np.array([f[2].dust.v[0, 0] for f in frames])
+    s0 = frames[0].state
+    t = np.array([f.t for f in frames])
+    v = np.array([f.state.dust.v[0, 0] for f in frames])
     v0 = s0.dust.v[0, 0]
     K, rh_d = case["drag.K"], s0.dust.rhohat[0]
     box = setup.model.box
@@ -140,7 +137,7 @@ def metrics(case, setup, frames) -> dict:
         "exact_summed": (v0 * np.exp(-lam * t)).tolist(),
         "exact_frozen": (np.full(t.size, np.nan) if frozen is None else frozen[:, -1]).tolist(),
         "summed_rate_over_continuum": float(lam * rh_d / K),
-        "max_gas_speed": float(np.abs(frames[-1][2].gas.v).max()),
+        "max_gas_speed": float(np.abs(frames[-1].state.gas.v).max()),
     }
     if frozen is None:
         out["exact_frozen__unmeasured"] = why
