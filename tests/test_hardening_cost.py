@@ -67,7 +67,7 @@ def test_frozen_trajectory_agrees_with_expm_multiply():
     """The dense modal path against scipy's expm_multiply where the latter is cheap."""
     case = load_case(STREAMS, {"gas.n": 30, "dust.n": 30, "drag.K": 30.0})
     setup = runner.prepare(case)
-    from dustysph.scenes.single_dust import frozen_matrix
+    from dustysph.scenes.drag_only import frozen_matrix
 
     st = setup.state
     A = frozen_matrix(setup, st)
@@ -82,7 +82,7 @@ def test_frozen_trajectory_agrees_with_expm_multiply():
 def test_frozen_exact_refuses_unbounded_cost():
     case = load_case(STREAMS, {"gas.n": 2000, "dust.n": 2000, "drag.K": 1e7})
     setup = runner.prepare(case)
-    from dustysph.scenes.single_dust import frozen_matrix
+    from dustysph.scenes.drag_only import frozen_matrix
 
     A = frozen_matrix(setup, setup.state)
     with pytest.raises(drag.TooCostly, match="exceeds"):

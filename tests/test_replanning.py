@@ -30,12 +30,13 @@ from pathlib import Path
 
 import pytest
 
+import dustysph.scenes
 from dustysph import paths
 from dustysph.config import read_case_file
 from dustysph.studies.declaration import case_files, declarations
 
 ROOT = paths.ROOT
-SCENES = sorted(p.stem for p in (ROOT / "src" / "dustysph" / "scenes").glob("*.py") if p.stem not in ("__init__", "common"))
+SCENES = sorted(m.__name__.rsplit(".", 1)[1] for m in dustysph.scenes.SCENES.values())  # modules with a NAME
 AFTER_EVERY_STUDY = {"claims", "provenance", "report", "all"}
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None or shutil.which("git") is None

@@ -50,7 +50,7 @@ from .. import lattice
 from ..case import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
-from .single_dust import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)

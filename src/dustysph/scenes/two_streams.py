@@ -19,7 +19,7 @@ from ..case import CaseError
 from ..kernel import SUPPORT
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
-from .single_dust import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "two_streams"
 DIMS = (1,)

@@ -66,7 +66,7 @@ def metric_names(decl: dict) -> set[str]:
 def lambda_max(case, K=None) -> float:
     """Largest eigenvalue of the SPH drag matrix A at the initial state (dv/dt = -A v) of a case
     (or of a case file at drag coefficient K)."""
-    from ..scenes.single_dust import frozen_matrix
+    from ..scenes.drag_only import frozen_matrix
 
     if K is not None:
         case = base.load(case, {"drag.K": K})
