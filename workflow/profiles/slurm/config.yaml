@@ -8,15 +8,11 @@
 # --cpus-per-task, --mem and --time.  What goes where:
 #
 # * local: every figure rule, provenance, claims and the report (and `all`) are listed in
-#   `localrules:` in their .smk files and run on the submitting node; they read tables and
-#   take a second or two each.
-# * grouped: the small simulations and studies take seconds each, so each topic's are one
-#   SLURM job: the `group:` of the rules (drag, waves), with every connected
-#   component of a group merged by `group-components` below.  A group job asks for the sum of
-#   the threads and memory of the jobs it runs side by side and the sum of the runtimes of
-#   those it runs in turn.
-# * alone: the speed-against-accuracy rules (performance.smk) measure time, and each is its
-#   own job.
+#   `localrules:` in their .smk files and run on the submitting node; they read metrics and
+#   tables and take a second or two each.
+# * one SLURM job each: every study's measurement, each of its robustness variations (or all of
+#   them, for a study whose declaration says `split: false`), each relaxed glass. The timing
+#   studies (a declaration's `resources: {exclusive: true}`) ask for every core of their node.
 #
 # Set your account and partition below (or with --default-resources on the command line).
 # numba's compiled-code cache lives in src/dustysph/__pycache__, so a shared file system lets
@@ -27,9 +23,6 @@ latency-wait: 60             # seconds to wait for outputs to appear on a shared
 retries: 1
 rerun-incomplete: true
 printshellcmds: true
-group-components:
-  - drag=100
-  - waves=100
 default-resources:
   mem_mb: 1000
   runtime: 10
