@@ -50,7 +50,7 @@ def results(tmp_path, monkeypatch):
     base.seal(res, "toy")
     records._READ.clear()
     records._WROTE.clear()
-    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy"])  # the workflow of this results folder
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, **steps: ["toy"])  # the workflow of this results folder
     return res
 
 
@@ -90,7 +90,7 @@ def test_a_metrics_file_no_study_wrote_fails(results):
 def test_a_step_of_the_workflow_that_has_not_run_fails_and_a_left_over_one_is_ignored(results, monkeypatch):
     (results / "digests" / "gone.json").write_text('{"study": "gone", "source_sha256": "0"}\n')  # a step no longer in it
     chain.verify(results)
-    monkeypatch.setattr(chain, "expected_steps", lambda config=None: ["toy", "other"])
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, **steps: ["toy", "other"])
     with pytest.raises(chain.ChainError, match="other.json: missing"):
         chain.verify(results)
 

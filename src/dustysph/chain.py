@@ -78,6 +78,15 @@ def source_digest(package: Path = PACKAGE) -> str:
 
 # ---------------------------------------------------------------- sidecars
 
+def source_key(path) -> str:
+    """How a sidecar names a project file it rests on: relative to the repository (so that a moved
+    project verifies), or absolute for a file outside it (a claims file given by hand)."""
+    from .paths import ROOT
+
+    path = Path(path).resolve()
+    return path.relative_to(ROOT).as_posix() if path.is_relative_to(ROOT) else path.as_posix()
+
+
 def code_digests(files) -> dict[str, str]:
     """{repository-relative file: SHA-256} of the code a step ran."""
     from .paths import ROOT

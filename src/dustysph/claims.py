@@ -1036,18 +1036,17 @@ def seal(results, claims_path, metrics_dir, out) -> None:
     a hand-edited ``claims.csv`` and one judged on other metrics or other claims."""
     from . import chain
     from .codebase import study_code
-    from .paths import PAPER_DATA, ROOT
+    from .paths import PAPER_DATA
 
     results = Path(results).resolve()
 
-    def rel(p):
-        return Path(p).resolve().relative_to(results).as_posix()
+    def rel(p):  # as the report's sidecar names its outputs: relative to the results folder (../ outside it)
+        return Path(os.path.relpath(Path(p).resolve(), results)).as_posix()
 
     inputs = {rel(p): chain.sha256_file(p) for p in sorted(Path(metrics_dir).glob("*.json"))}
     claims_path = Path(claims_path)
     files = sorted(claims_path.glob("*.yaml")) if claims_path.is_dir() else [claims_path]
-    sources = {Path(p).resolve().relative_to(ROOT).as_posix(): chain.sha256_file(p)
-               for p in files + [PAPER_DATA / "choices.yaml"]}
+    sources = {chain.source_key(p): chain.sha256_file(p) for p in files + [PAPER_DATA / "choices.yaml"]}
     chain.write_sidecar(results, chain.CLAIMS_STEP, inputs, {rel(out): chain.sha256_file(out)},
                         study_code("src/dustysph/claims.py"), sources)
 
