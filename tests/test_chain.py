@@ -1,5 +1,7 @@
 """The chain of digests (dustysph.chain): a stale, hand-edited or truncated result fails with one line."""
 
+import csv
+import hashlib
 import json
 import shutil
 from pathlib import Path
@@ -123,6 +125,96 @@ def test_the_claims_step_verifies_first(results, tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith("error: ") and err.count("\n") == 1 and "toy.json" in err
     assert not (tmp_path / "c.csv").exists()  # nothing half-written
+
+
+TOY_CLAIM = [{"id": "toy", "section": "s", "statement": "x", "paper": {"value": None, "text": "x"},
+              "reference": "zero", "ours": "toy.drift", "compare": "abs", "tolerance": 0.001,
+              "tolerance_why": "x", "checked_in": "x", "robustness": {"none": "x"}}]
+
+
+def _every_step(monkeypatch, steps=("toy",), last=("claims", "report")):
+    """The workflow of a toy results folder: its steps, and those of ``last`` (the claims, the report) that
+    ``chain.expected_steps`` is asked for."""
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, figures=True, claims=False, report=False:
+                        sorted([*steps] + ["claims"] * (claims and "claims" in last)
+                               + ["report"] * (report and "report" in last)))
+
+
+def test_a_falsified_claims_csv_fails_chain_verify(results, tmp_path, monkeypatch, capsys):
+    """results/claims.csv is sealed by the claims step: a verdict edited by hand fails `chain verify`
+    (and so the report step, which verifies first) with one line naming the file."""
+    _every_step(monkeypatch)
+    claims_file = tmp_path / "claims.yaml"
+    claims_file.write_text(json.dumps(TOY_CLAIM))
+    out = results / "claims.csv"
+    assert claims.main(["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(out),
+                        "--verify", str(results)]) == 0
+    assert chain.main(["verify", str(results)]) == 0
+    capsys.readouterr()
+    verdict = next(csv.DictReader(out.open(encoding="utf-8")))["verdict"]
+    out.write_text(out.read_text(encoding="utf-8").replace(verdict, "refuted"), encoding="utf-8")
+    assert chain.main(["verify", str(results)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and err.count("\n") == 1
+    assert "claims.csv: differs from what the study wrote" in err
+    assert chain.main(["verify", str(results), "--before-report"]) == 2  # what the report step runs first
+    (results / "digests" / "claims.json").unlink()  # verdicts nothing sealed are no verdicts either
+    assert chain.main(["verify", str(results)]) == 2
+    assert "claims.json: missing" in capsys.readouterr().err
+
+
+@pytest.fixture
+def sealed_report(tmp_path, monkeypatch):
+    """The fixture report (tests/data/report) built with --seal into a results folder of its own."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location("report_build", ROOT / "report" / "build.py")
+    build = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, "report_build", build)  # dataclasses look their module up here
+    spec.loader.exec_module(build)
+    data, results = ROOT / "tests" / "data" / "report", tmp_path / "results"
+    results.mkdir()
+    html = tmp_path / "report" / "r.html"
+
+    def make(seal=True):
+        return build.main(["--manifest", str(data / "report.yaml"), "--claims", str(data / "claims.yaml"),
+                           "--metrics", str(data / "metrics"), "--provenance", str(data / "provenance.json"),
+                           "--root", str(data), "--html", str(html), "--pdf", str(html.with_suffix(".pdf")),
+                           "--build-dir", str(tmp_path / "build")] + (["--seal", str(results)] if seal else []))
+
+    _every_step(monkeypatch, steps=(), last=("report",))  # the report alone
+    assert make() == 0
+    return results, html, make
+
+
+def test_a_hand_edited_report_fails_chain_verify(sealed_report, capsys):
+    results, html, _ = sealed_report
+    assert chain.main(["verify", str(results)]) == 0
+    text = html.read_text(encoding="utf-8")
+    assert "reproduced" in text
+    html.write_text(text.replace("reproduced", "refuted", 1), encoding="utf-8")
+    assert chain.main(["verify", str(results)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and err.count("\n") == 1 and "r.html: differs from what the study wrote" in err
+
+
+def test_a_report_that_does_not_print_its_inputs_digest_fails_chain_verify(sealed_report, capsys):
+    """A report built without the digest of its inputs, its sidecar made to match it: caught all the same."""
+    results, html, make = sealed_report
+    sidecar = results / "digests" / "report.json"
+    doc = json.loads(sidecar.read_text())
+    printed = "sha256:" + hashlib.sha256("".join(f"{k}\0{v}\0" for d in (doc["inputs"], doc["sources"])
+                                                 for k, v in sorted(d.items())).encode()).hexdigest()[:16]
+    assert printed in html.read_text(encoding="utf-8")  # the digest chain verify recomputes
+    assert make(seal=False) == 0  # the same report, without its digest
+    assert printed not in html.read_text(encoding="utf-8")
+    for out in doc["outputs"]:
+        doc["outputs"][out] = chain.sha256_file(results / out)
+    sidecar.write_text(json.dumps(doc))
+    assert chain.main(["verify", str(results)]) == 2
+    err = capsys.readouterr().err
+    assert "r.html: does not print the digest of its inputs" in err and err.count("\n") == 1
 
 
 def test_provenance_lists_every_run_and_warns_of_another_commit(results, monkeypatch, capsys):
