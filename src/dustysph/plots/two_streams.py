@@ -4,13 +4,15 @@ BE (top row) and the two-stage scheme (bottom row), from the snapshots the study
 
 from __future__ import annotations
 
+from ..studies.declaration import slug
 from . import style
 
 SCHEMES = {"backward_euler": "BE", "two_stage": "two-stage"}
 
 
 def _ktag(K: float) -> str:
-    return "K" + f"{K:g}".replace(".", "p")
+    """K as the study's names show it, every digit kept (``studies.two_streams.ktag``)."""
+    return f"K{slug(K)}"
 
 
 def figure(name: str, inputs: style.Inputs):

@@ -168,14 +168,20 @@ SCHEMA = {
 }
 
 
-def slug(value) -> str:
-    """A value as a label shows it, every digit kept: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, 10.0 -> 10,
-    100.00001 -> 100p00001, True -> true (two values never share a label)."""
+def value_text(value) -> str:
+    """A value as text with every digit kept (the shortest text that reads back as the same float):
+    10.0 -> 10, 1234.5678 -> 1234.5678, 100.00001 -> 100.00001, 1e-05 -> 1e-05, True -> true."""
     if isinstance(value, bool):
         return str(value).lower()
     if isinstance(value, float):
-        value = repr(int(value)) if value.is_integer() and abs(value) < 1e16 else repr(value)
-    return str(value).replace("+", "").replace(".", "p").replace("-", "m")
+        return repr(int(value)) if value.is_integer() and abs(value) < 1e16 else repr(value)
+    return str(value)
+
+
+def slug(value) -> str:
+    """A value as a label shows it, every digit kept: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, 10.0 -> 10,
+    100.00001 -> 100p00001, True -> true (two values never share a label)."""
+    return value_text(value).replace("+", "").replace(".", "p").replace("-", "m")
 
 
 def _axis_values(path, grid: str, axis: str, spec: dict, config: dict) -> dict[str, dict]:

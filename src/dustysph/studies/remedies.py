@@ -46,7 +46,8 @@ from . import base, declaration
 from . import waves_linear as lin
 
 def _k(K) -> str:
-    return f"k{float(K):g}".replace(".", "p")
+    """K as it appears in metric names, every digit kept: k30, k0p5, k1234p5678."""
+    return f"k{declaration.slug(K)}"
 
 
 # ------------------------------------------------------------------ damping

@@ -13,10 +13,16 @@ from __future__ import annotations
 import pandas as pd
 
 from . import base, frozen
+from .declaration import slug
 from .stability import bisect
 
 GROWTH_LIMIT = 10.0  # a wave whose largest speed grows 10-fold has gone unstable (the physical wave decays)
 DRAG = (("implicit", "two_stage", 2), ("explicit", "explicit", 1))  # (label, scheme, sweeps)
+
+
+def _k(K) -> str:
+    """K as it appears in metric names, every digit kept: K1, K100, K1234p5678."""
+    return f"K{slug(K)}"
 
 
 def measure(study) -> dict:
@@ -28,7 +34,7 @@ def measure(study) -> dict:
         setup = case.scene.build(case)
         lam = frozen.freeze(setup).lambda_max
         h, cs = setup.model.h, case["gas.c"]
-        m[f"K{K:g}_drag_limit_courant"] = 2.0 / lam * cs / h  # explicit drag alone: dt < 2 / lambda_max
+        m[f"{_k(K)}_drag_limit_courant"] = 2.0 / lam * cs / h  # explicit drag alone: dt < 2 / lambda_max
         v0 = setup.state.max_speed()
         for label, scheme, sweeps in DRAG:
             def stable(courant):
@@ -40,11 +46,11 @@ def measure(study) -> dict:
                 return not (res.diverged or grown)
 
             lo, hi = bisect(stable, 0.0, c["courant_hi"], c["bisections"])
-            m[f"K{K:g}_{label}_courant_limit"] = lo
-            m[f"K{K:g}_{label}_courant_limit_upper"] = hi
-        m[f"K{K:g}_explicit_over_min_of_limits"] = (m[f"K{K:g}_explicit_courant_limit"]
-                                                    / min(m[f"K{K:g}_implicit_courant_limit"],
-                                                          m[f"K{K:g}_drag_limit_courant"]))
+            m[f"{_k(K)}_{label}_courant_limit"] = lo
+            m[f"{_k(K)}_{label}_courant_limit_upper"] = hi
+        m[f"{_k(K)}_explicit_over_min_of_limits"] = (m[f"{_k(K)}_explicit_courant_limit"]
+                                                    / min(m[f"{_k(K)}_implicit_courant_limit"],
+                                                          m[f"{_k(K)}_drag_limit_courant"]))
     m["bisection_resolution"] = c["courant_hi"] / 2 ** c["bisections"]
     study.table("stability_courant", pd.DataFrame(rows))
     return m
@@ -52,7 +58,7 @@ def measure(study) -> dict:
 
 def metric_names(decl: dict) -> set[str]:
     """The names this module writes, for each K of the declaration's config."""
-    ks = [f"K{K:g}" for K in decl["config"]["K"]]
+    ks = [_k(K) for K in decl["config"]["K"]]
     names = base.declare("{k}_drag_limit_courant", "{k}_explicit_over_min_of_limits", k=ks)
     names |= base.declare("{k}_{d}_courant_limit", "{k}_{d}_courant_limit_upper", k=ks, d=[d for d, _, _ in DRAG])
     return names | {"bisection_resolution"}

@@ -24,7 +24,7 @@ import scipy.sparse.linalg as spla
 from .. import drag
 from ..pairs import cross_pairs
 from . import base
-from .declaration import slug
+from .declaration import slug, value_text
 
 SCHEMES = ("backward_euler", "two_stage", "exact")
 IMPLICIT = ("backward_euler", "two_stage")  # the schemes measured against the exact one
@@ -39,13 +39,13 @@ PER_K = ("ts_over_be_error", "exact_dv_final", "continuum_dv_final", "lambda_max
 
 
 def ktag(K) -> str:
-    """K as it appears in metric names: K10, K1000, K0p5."""
-    return "K" + f"{float(K):g}".replace(".", "p")
+    """K as it appears in metric names, every digit kept (``declaration.slug``): K10, K1000, K0p5, K1234p5678."""
+    return f"K{slug(K)}"
 
 
 def label(K, scheme: str, counterfactual: bool = False) -> str:
     """The declaration's label of a run (its grids ``schemes``, ``counterfactual``, ``explicit``)."""
-    return f"K{slug(K)}_{scheme}" + ("_cf" if counterfactual else "")
+    return f"{ktag(K)}_{scheme}" + ("_cf" if counterfactual else "")
 
 
 def metric_names(decl: dict) -> set[str]:
@@ -166,7 +166,7 @@ def table(m: dict, Ks) -> pd.DataFrame:
     rows = []
     for K in Ks:
         k = ktag(K)
-        rows.append({"K": float(K), "λ_max dt": m[f"{k}_lambda_max"] * PAPER_DT,
+        rows.append({"K": value_text(K), "λ_max dt": m[f"{k}_lambda_max"] * PAPER_DT,
                      "largest pair b per sweep": m[f"{k}_pair_b_max_per_sweep"],
                      "BE error vs exact SPH": m[f"{k}_backward_euler_err_vs_exact"],
                      "two-stage error vs exact SPH": m[f"{k}_two_stage_err_vs_exact"],
@@ -185,6 +185,6 @@ def frames(runs, Ks) -> pd.DataFrame:
                 if step not in FRAMES:
                     continue
                 for phase, p in (("gas", state.gas), ("dust", state.dust)):
-                    rows += [{"K": float(K), "scheme": s, "step": step, "t": t, "phase": phase, "id": i,
+                    rows += [{"K": value_text(K), "scheme": s, "step": step, "t": t, "phase": phase, "id": i,
                               "x": p.x[i, 0], "v": p.v[i, 0]} for i in range(p.n)]
     return pd.DataFrame(rows, columns=["K", "scheme", "step", "t", "phase", "id", "x", "v"])

@@ -190,13 +190,13 @@ def measure(study) -> dict:
     if h_rows:  # the consistent run is the sweep's own h (1.3 dx), in increasing h
         h_rows = sorted(h_rows + [dict(cons)], key=lambda r: r["h_over_dx"])
         for r in h_rows:
-            r["label"] = f"consistent_h{r['h_over_dx']:g}"
+            r["label"] = f"consistent_h{declaration.value_text(r['h_over_dx'])}"
         metrics.update(h_metrics(h_rows, cons))
     L_rows = _present(rows, grid_labels(decl, "box_lengths"))
     if L_rows:  # the consistent run's box first: the paper's
         L_rows = [dict(cons)] + L_rows
         for r in L_rows:
-            r["label"] = f"consistent_L{r['box_length']:g}"
+            r["label"] = f"consistent_L{declaration.value_text(r['box_length'])}"
         metrics.update(box_metrics(L_rows))
     _refuse(metrics, [k for k in metrics if "stated" in k], _refusals([stated]))
     _refuse(metrics, [k for k in metrics if "consistent" in k], _refusals(refused_consistent))

@@ -1,0 +1,79 @@
+"""No wrong or stale verdict with exit 0 (issue 18, items 4 and 6): each finding of the reliability probe,
+checked where it was found.
+
+* a --config value keeps every digit in the labels of its runs and the names of its metrics;
+
+(the claims and the built report in the chain: tests/test_chain.py.)
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from dustysph import records
+from dustysph.studies import declaration, engine, two_streams
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDIES = ROOT / "workflow" / "studies"
+needs_snakemake = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
+
+
+def snakemake(*args, cwd=ROOT, timeout=120):
+    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False)
+
+
+def error_lines(r) -> list[str]:
+    return [line for line in (r.stdout + r.stderr).splitlines() if "error" in line.lower()]
+
+
+# -- --config values keep every digit ------------------------------------------------------------------
+
+TYPED = [1234.5678, 100.00001, 100.00002]  # 6 significant digits made 1234.57, and 100 of both others
+
+
+def test_config_values_keep_every_digit_in_run_labels():
+    decl = declaration.load(STUDIES / "two_streams.yaml", config={"K": [10, 1000, *TYPED]})
+    for K, tag in zip(TYPED, ("K1234p5678", "K100p00001", "K100p00002")):
+        for scheme in ("backward_euler", "two_stage", "exact"):
+            assert decl["runs"][f"{tag}_{scheme}"]["drag.K"] == K  # its own run, at the value typed
+    assert len(decl["runs"]) == len(set(decl["runs"])) == 5 * 5 + 1  # 3 schemes + 2 counterfactual a K, explicit
+
+
+@pytest.mark.parametrize("study, config, reference", [
+    ("two_streams", {"K": [10, 1000, *TYPED]}, "K10"),
+    ("remedies", {"damping": {"K": [1, 30, 100, *TYPED]}}, "k100"),
+    ("stability_courant", {"K": [1, 100, *TYPED]}, "K100"),
+])
+def test_config_values_keep_every_digit_in_metric_names(study, config, reference):
+    """Each value has its own metrics, as many as a default K's, named by its every digit (under 6 digits
+    100.00001 and 100.00002 were one name, the second K's numbers overwriting the first's)."""
+    names = engine.metric_names(declaration.load(STUDIES / f"{study}.yaml", config=config))
+    prefix = reference.rstrip("0123456789")
+
+    def count(tag):
+        return sum(tag in name.split("_") for name in names)
+
+    assert count(reference) > 0
+    for value in TYPED:
+        assert count(prefix + declaration.slug(value)) == count(reference), value
+
+
+def test_the_two_streams_table_has_one_row_per_typed_value_carrying_it(tmp_path):
+    Ks = [10, 1000, *TYPED]
+    decl = declaration.load(STUDIES / "two_streams.yaml", config={"K": Ks})
+    metrics = {name: float(i) for i, name in enumerate(sorted(engine.metric_names(decl)))}
+    records.write_csv(tmp_path / "t.csv", two_streams.table(metrics, Ks))
+    rows = (tmp_path / "t.csv").read_text(encoding="utf-8").splitlines()[1:]
+    assert [r.split(",")[0] for r in rows] == ["10", "1000", "1234.5678", "100.00001", "100.00002"]
+    assert len({r.split(",", 1)[1] for r in rows}) == len(rows)  # each row its own K's numbers
+
+
+@pytest.mark.parametrize("value", [1234.5678, 100.00001, 100.00002, 0.1 + 0.2, 1e-05, 3.0e300, 10.0, 7])
+def test_a_label_reads_back_as_the_value(value):
+    assert float(declaration.value_text(value)) == value
+    assert declaration.slug(value) == declaration.value_text(value).replace("+", "").replace(".", "p").replace("-", "m")
+    assert declaration.slug(100.00001) != declaration.slug(100.00002)
