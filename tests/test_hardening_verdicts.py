@@ -2,6 +2,7 @@
 checked where it was found.
 
 * a --config value keeps every digit in the labels of its runs and the names of its metrics;
+* --config is read as YAML 1.2 and bounded in size;
 
 (the claims and the built report in the chain: tests/test_chain.py.)
 """
@@ -15,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from dustysph import records
+from dustysph import workflow as wf
 from dustysph.studies import declaration, engine, two_streams
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,3 +79,41 @@ def test_a_label_reads_back_as_the_value(value):
     assert float(declaration.value_text(value)) == value
     assert declaration.slug(value) == declaration.value_text(value).replace("+", "").replace(".", "p").replace("-", "m")
     assert declaration.slug(100.00001) != declaration.slug(100.00002)
+
+
+# -- --config: YAML 1.2, bounded --------------------------------------------------------------------------
+
+def test_config_strings_are_read_as_yaml_1_2():
+    """Snakemake hands --config values over as text; each is read as a YAML 1.2 scalar."""
+    typed = wf.typed({"two_streams": {"K": ["10", "1000", "1234.5678", "1e3", "0o10"]}, "studies": {"large": "false"}})
+    assert typed == {"two_streams": {"K": [10, 1000, 1234.5678, 1000.0, 8]}, "studies": {"large": False}}
+    assert [type(v) for v in typed["two_streams"]["K"]] == [int, int, float, float, int]
+    assert wf.typed({"waves": {"h_factors": ["1:30", "on"]}}) == {"waves": {"h_factors": ["1:30", "on"]}}  # text
+    with pytest.raises(wf.ConfigValueError, match=r"^config two_streams\.K\[2\]: .*leading zero.*YAML 1\.1 reads it "
+                                                  r"as octal 8"):
+        wf.typed({"two_streams": {"K": ["10", "1000", "010"]}})
+
+
+def test_config_size_is_bounded():
+    at_most = {"two_streams": {"K": list(range(1, wf.MAX_CONFIG_LIST + 1))}}
+    assert wf.config_size_problem(at_most) == ""
+    one_more = {"two_streams": {"K": list(range(1, wf.MAX_CONFIG_LIST + 2))}}
+    assert wf.config_size_problem(one_more) == (f"config two_streams.K: a list of {wf.MAX_CONFIG_LIST + 1} values; "
+                                                f"at most {wf.MAX_CONFIG_LIST}")
+    many = {f"s{i}": {"K": list(range(wf.MAX_CONFIG_LIST))} for i in range(wf.MAX_CONFIG_SCALARS // wf.MAX_CONFIG_LIST + 1)}
+    assert wf.config_size_problem(many) == f"config: more than {wf.MAX_CONFIG_SCALARS} values in all"
+
+
+@needs_snakemake
+@pytest.mark.parametrize("config, error", [
+    ("two_streams={K: [10, 1000, 010]}",
+     ("error: config two_streams.K[2]: the integer '010' has a leading zero: YAML 1.1 reads it as octal 8, YAML 1.2 "
+      "as 10; write 10 (or 0o10 for octal) (line 1)")),
+    ("two_streams={K: [" + ", ".join(str(k) for k in range(1, 2003)) + "]}",
+     "error: config two_streams.K: a list of 2002 values; at most 64"),
+], ids=["octal_010", "2002_values"])
+def test_the_dry_run_refuses_a_yaml_1_1_number_and_a_config_too_large(config, error):
+    """Refused when the Snakefile is parsed, in one line (a K = 8 run was planned; 2,002 values planned for
+    over 10 minutes)."""
+    r = snakemake("-n", "--config", config, timeout=60)
+    assert r.returncode == 2 and error_lines(r) == [error] and "Traceback" not in r.stderr
