@@ -103,3 +103,29 @@ def test_bad_input_is_one_line_and_exit_2(argv, word, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert err.startswith("error:") and word in err and err.count("\n") == 1
+
+
+def test_the_order_cost_interleaves_the_orders_on_the_cpu_clock(monkeypatch):
+    """The symmetric sweep's cost (claim remedy-symmetric-cost): each round sweeps the same pairs in both
+    orders, the first order turning round by round, each timed by this thread's CPU clock; the best of each."""
+    calls, ticks = [], iter(range(1000))
+    real = bench._sweeper
+
+    def spy(order, threads, pool):
+        sweep = real(order, threads, pool)
+
+        def timed(*args):
+            calls.append(order)
+            return sweep(*args)
+        return timed
+
+    monkeypatch.setattr(bench, "_sweeper", spy)
+    monkeypatch.setattr(bench.time, "thread_time", lambda: float(next(ticks)) ** 2)  # a clock whose steps grow
+    cost = bench.order_cost(200, repeat=4)
+    gm, sy = "gas_major", "symmetric"
+    assert calls == [gm, sy] + [gm, sy, sy, gm, gm, sy, sy, gm]  # the warm-up, then the rounds
+    # (t1^2 - t0^2 for consecutive ticks: 1, 5, 9, ... in the order the sweeps ran)
+    assert cost["samples"] == {gm: [1.0, 13.0, 17.0, 29.0], sy: [5.0, 9.0, 21.0, 25.0]}
+    assert cost["best"] == {gm: 1.0, sy: 5.0}
+    monkeypatch.undo()
+    assert cost["pair_updates"] == 2 * bench.run_drag_bench(200, repeat=1, reference=False, coloured=False)["n_pairs"]

@@ -41,9 +41,15 @@ def write_baseline(data: dict) -> None:
                         encoding="utf-8")
 
 
+# Claims on a cost measured on the machine (their `timing` says how, and how much the load moves it): their
+# verdict is the machine's at that moment, so it is not pinned; their robust flag and holds_for are.
+TIMING = {row["id"] for row in CLAIMS if "timing" in row}
+
+
 def pinned(row: dict) -> dict:
     robust = {"true": True, "false": False}.get(row["robust"], "n/a")
-    return {"verdict": row["verdict"], "robust": robust, "holds_for": row.get("holds_for", "")}
+    kept = {"verdict": row["verdict"], "robust": robust, "holds_for": row.get("holds_for", "")}
+    return {k: v for k, v in kept.items() if not (k == "verdict" and row["id"] in TIMING)}
 
 
 @needs_results
@@ -74,6 +80,31 @@ def test_the_baseline_names_only_claims_that_exist(request):
         write_baseline({k: v for k, v in baseline.items() if k in IDS})
         pytest.fail(f"baseline: dropped {stale}")
     assert not stale, f"baseline entries for claims that no longer exist: {stale} (--force-regen drops them)"
+
+
+def _refs(row: dict) -> list[str]:
+    """Every metric a claim row rests on."""
+    refs = [row.get(k) for k in ("ours", "theory", "run", "where")]
+    refs += [row.get("counterfactual", {}).get(k) for k in ("ours", "theory")]
+    refs += [e.get(k) for e in row.get("evidence", []) for k in ("ours", "theory")]
+    refs.append(row.get("model", {}).get("predicts"))
+    return [r for r in refs if r]
+
+
+TIMED_STUDIES = ("performance",)  # the benchmark: its numbers are the machine's times (workflow/studies/performance.yaml)
+
+
+@pytest.mark.parametrize("row", CLAIMS, ids=IDS)
+def test_a_claim_on_a_timing_says_so_and_is_not_pinned(row):
+    """remedy-symmetric-cost (a ratio of two sweeps' times) came out 1.159 at load 7 and 1.07 at load 2.8, so
+    its pinned verdict failed on a busy machine."""
+    timed = any(ref.split(".", 1)[0] in TIMED_STUDIES for ref in _refs(row))
+    assert timed == ("timing" in row), f"claim '{row['id']}': rests on a timing without a timing key" if timed else \
+        f"claim '{row['id']}': a timing key but no timing"
+    csv_row = {"id": row["id"], "verdict": "reproduced", "robust": "n/a", "holds_for": ""}
+    flipped = pinned({**csv_row, "verdict": "not reproduced"})
+    assert (flipped == pinned(csv_row)) == timed  # its verdict is pinned unless it is a timing's
+    assert pinned({**csv_row, "robust": "true"}) != pinned(csv_row)  # its robust flag always
 
 
 def _value(metrics, ref):

@@ -128,9 +128,10 @@
   compare: rel
   tolerance: 0.1
   tolerance_why: "The same pair updates (counted equal); 10 % is what separates the medians of two benchmark runs of the same sweep on a shared machine (their spread is up to 20 %, the speed issue's goal)."
-  note: "At {{ m.performance.symmetric_n }} particles per phase: {{ m.performance.symmetric_sweeps_seconds | fmt(3) }} s against {{ m.performance.symmetric_gas_major_sweeps_seconds | fmt(3) }} s (medians); the whole step {{ m.performance.symmetric_step_over_gas_major | fmt(3) }} times; pair updates {{ m.performance.symmetric_pair_updates }} and {{ m.performance.gas_major_pair_updates }}."
+  timing: "A cost on this machine at this moment: the best of 7 interleaved samples of each order's sweeps in CPU seconds (performance.symmetric_cost) leaves out the time other processes held the core, not their share of the caches and memory (from 0.99 to 1.06 at load 2.7), so its verdict is not pinned by tests/test_verdicts.py (its robust flag and holds_for are)."
+  note: "At {{ m.performance.symmetric_n }} particles per phase: {{ m.performance.symmetric_sweeps_seconds | fmt(3) }} s against {{ m.performance.symmetric_gas_major_sweeps_seconds | fmt(3) }} s (the best of interleaved samples, CPU time); the whole step {{ m.performance.symmetric_step_over_gas_major | fmt(3) }} times (medians, wall clock); pair updates {{ m.performance.symmetric_pair_updates }} and {{ m.performance.gas_major_pair_updates }}."
   checked_in: "study performance"
-  robustness: {none: "a cost ratio from the benchmark (performance.symmetric_*), not a discretised quantity: both orders make the same pair updates, counted in the note, and the timing's spread is the benchmark's (medians of its repeats)"}
+  robustness: {none: "a cost ratio from the benchmark (performance.symmetric_*), not a discretised quantity: both orders make the same pair updates, counted in the note, and the timing is the best of interleaved samples (its spread: the timing key)"}
 
 - id: remedy-quadratic-1d
   section: remedies

@@ -437,6 +437,34 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     return out
 
 
+def order_cost(n: int, scheme: str = "two_stage", sweeps: int = 2, K: float = 1000.0, repeat: int = 7,
+               orders=("gas_major", "symmetric")) -> dict:
+    """The sweeps of one drag step in each pair order, on the same pairs of the 1D two-stream lattice, timed
+    in CPU seconds of this thread (``time.thread_time``: what the sweep itself spent, not the time other
+    processes held the core) and interleaved: ``repeat`` rounds, each sweeping in every order, the first
+    order of a round turning round by round.  Returns {order: best CPU seconds}, {order: the samples} and
+    the pair updates of one sweep set; the best of interleaved samples on the CPU clock is what a busy
+    machine leaves of the cost (its wall-clock medians came out 1.07 and 1.16 apart for the same work)."""
+    _, setup = build_lattice(n, scheme, sweeps, "gas_major", K)
+    model, state, dt = setup.model, setup.state, setup.dt
+    g, d = state.gas, state.dust
+    pool = ArrayPool()
+    xg_mid, xd_mid = g.x + 0.5 * dt * g.v, d.x + 0.5 * dt * d.v
+    pairs = order_pairs(cross_pairs(xg_mid, xd_mid, model.radius, model.box, pool=pool), "gas_major")
+    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+    sweepers = {order: _sweeper(order, 1, pool) for order in orders}
+    args = (pairs, None, s, g.m, d.m, g.v, d.v, dt, sweeps, drag.PAIRWISE[scheme])
+    for sweep in sweepers.values():  # warm-up: loads the compiled code, fills the storage
+        sweep(*args)
+    samples = {order: [] for order in orders}
+    for k in range(repeat):
+        for order in orders[k % len(orders):] + orders[:k % len(orders)]:
+            t0 = time.thread_time()
+            sweepers[order](*args)
+            samples[order].append(time.thread_time() - t0)
+    return {"best": {o: min(v) for o, v in samples.items()}, "samples": samples, "pair_updates": sweeps * len(pairs)}
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)

@@ -101,6 +101,10 @@ too much) two levels give the change on refining, "N: Δ = 3.29×10⁻⁶,
 A row's ``note`` is a Jinja2 template over the metrics (``{{ m.study.key | fmt(3) }}``), so the
 numbers it quotes are read from the files like every other number of the report.
 
+A row whose ``ours`` is a cost measured on the machine (a time, not a count) says so in ``timing``: how
+it is measured and how much the load moves it.  It is judged like any other; tests/test_verdicts.py pins
+its robust flag and ``holds_for`` but not its verdict, which the machine's load can move.
+
 A missing metric is an error, never a pass.
 
 CLI::
@@ -252,6 +256,8 @@ CLAIM_SCHEMA = {
             },
         ]},
         "note": _TEXT,
+        # a measured cost of the machine that ran it (a time, not a count): why its verdict is not pinned
+        "timing": _TEXT,
         "where": _REF,
         "checked_in": _TEXT,
     },

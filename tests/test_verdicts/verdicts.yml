@@ -129,7 +129,6 @@ remedy-symmetric-asymmetry:
 remedy-symmetric-cost:
   holds_for: ''
   robust: n/a
-  verdict: not reproduced
 resolution-criterion-2d-3d:
   holds_for: ''
   robust: true

@@ -159,7 +159,8 @@ report:
         ({{ m.remedies.pulse_asymmetry_symmetric | fmt(2) }}), with the same pair updates
         ({{ m.remedies.pulse_pair_updates_symmetric }} against {{ m.remedies.pulse_pair_updates_gas_major }}). The benchmark at
         {{ m.performance.symmetric_n }} particles per phase times its two sweeps at {{ m.performance.symmetric_sweeps_over_gas_major | fmt(3) }}
-        of two gas-major sweeps (medians; the backward sweep walks the pair list downwards).
+        of two gas-major sweeps (the best of interleaved samples of each, in CPU time; the backward sweep walks the
+        pair list downwards).
       - >-
         *The drag law (2.14).* `drag.law: quadratic` sets K_aj = ρ_g θ_d C_D |v_a − v_j| / r_d for each pair (the full relative
         speed, of which the pair update changes only the part along r); backward Euler then solves x₁ (1 + c |Δv₁|) = x₀ exactly

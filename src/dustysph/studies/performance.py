@@ -186,17 +186,20 @@ def measure(study) -> dict:
 
 def symmetric_cost(cfg: dict) -> dict:
     """The symmetric order (issue 14: a forward sweep, then the same pairs backward) against two
-    gas-major sweeps, by the benchmark at one N: the same steps, one after the other, each
-    ``repeat`` samples; ratios of the medians (the sweeps alone, and the whole step)."""
+    gas-major sweeps at one N.  The sweeps (claim remedy-symmetric-cost): the same pairs swept in both
+    orders in turn, ``repeat`` rounds, the best CPU time of each (``bench.order_cost``; the medians of two
+    benchmark runs one after the other came out 1.07 and 1.16 apart on a loaded machine).  The whole
+    step: the benchmark in each order, ratio of the medians (its wall clock, as the benchmark's)."""
     c = cfg["symmetric"]
     runs = {order: bench.run_drag_bench(c["n"], cfg["scheme"], cfg["sweeps"], order, cfg["K"], c["repeat"],
                                         reference=False, coloured=False) for order in ("gas_major", "symmetric")}
     gm, sy = runs["gas_major"], runs["symmetric"]
+    best = bench.order_cost(c["n"], cfg["scheme"], cfg["sweeps"], cfg["K"], c["repeat"])["best"]
     return {"symmetric_n": int(sy["n_per_phase"]), "symmetric_pair_updates": int(sy["n_pairs"] * sy["sweeps"]),
             "gas_major_pair_updates": int(gm["n_pairs"] * gm["sweeps"]),
-            "symmetric_sweeps_seconds": float(sy["sweeps_seconds_median"]),
-            "symmetric_gas_major_sweeps_seconds": float(gm["sweeps_seconds_median"]),
-            "symmetric_sweeps_over_gas_major": float(sy["sweeps_seconds_median"] / gm["sweeps_seconds_median"]),
+            "symmetric_sweeps_seconds": float(best["symmetric"]),
+            "symmetric_gas_major_sweeps_seconds": float(best["gas_major"]),
+            "symmetric_sweeps_over_gas_major": float(best["symmetric"] / best["gas_major"]),
             "symmetric_step_over_gas_major": float(sy["seconds_per_step_median"] / gm["seconds_per_step_median"]),
             "symmetric_load_average": sy["load_average"]}
 
