@@ -3,12 +3,14 @@ checked where it was found.
 
 * a --config value keeps every digit in the labels of its runs and the names of its metrics;
 * --config is read as YAML 1.2 and bounded in size;
+* summary.json does not depend on how the case path was typed;
 
 (the claims and the built report in the chain: tests/test_chain.py.)
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 from pathlib import Path
@@ -117,3 +119,32 @@ def test_the_dry_run_refuses_a_yaml_1_1_number_and_a_config_too_large(config, er
     over 10 minutes)."""
     r = snakemake("-n", "--config", config, timeout=60)
     assert r.returncode == 2 and error_lines(r) == [error] and "Traceback" not in r.stderr
+
+
+# -- summary.json does not depend on how the case path was typed ------------------------------------------------
+
+def test_summary_json_is_the_same_however_the_case_path_was_typed(tmp_path, cli_main, monkeypatch):
+    """Relative, ./, absolute, through ..: the same bytes, naming the case relative to the project; a case
+    outside it by its file name, from any folder. No absolute path in it (it held the path as typed)."""
+    def summary(typed, where):
+        monkeypatch.chdir(where)
+        out = tmp_path / f"run{len(list(tmp_path.glob('run*')))}"
+        rc, _, err = cli_main(["run", typed, "--out", str(out), "--no-progress", "--set", "time.steps=3"])
+        assert rc == 0, err
+        return (out / "summary.json").read_bytes()
+
+    inside = {summary(typed, ROOT) for typed in ("cases/two_streams.yaml", "./cases/two_streams.yaml",
+                                                 str(ROOT / "cases" / "two_streams.yaml"), "src/../cases/two_streams.yaml")}
+    inside.add(summary("../cases/two_streams.yaml", ROOT / "src"))
+    assert len(inside) == 1
+    text = inside.pop().decode("utf-8")
+    assert json.loads(text)["source"] == "cases/two_streams.yaml"
+    mine = tmp_path / "mine" / "two.yaml"
+    mine.parent.mkdir()
+    shutil.copy(ROOT / "cases" / "two_streams.yaml", mine)
+    outside = {summary("two.yaml", mine.parent), summary(str(mine), ROOT), summary("mine/two.yaml", tmp_path)}
+    assert len(outside) == 1
+    other = outside.pop().decode("utf-8")
+    assert json.loads(other)["source"] == "two.yaml"
+    for doc in (text, other):
+        assert str(tmp_path) not in doc and str(ROOT) not in doc and '"/' not in doc  # no absolute path

@@ -496,6 +496,19 @@ def _jsonable(x):
     return x
 
 
+def source_name(source: str) -> str:
+    """The case file a run was made from, as its summary names it whatever way the path was typed
+    (relative, ``./``, absolute, from another folder): relative to the project when the file is in it,
+    else its file name, so the summary holds no absolute path; a source that is no file (``<case>``) as it is."""
+    from .paths import ROOT
+
+    path = Path(source)
+    if not path.is_file():
+        return source
+    real = path.resolve()
+    return real.relative_to(ROOT).as_posix() if real.is_relative_to(ROOT) else real.name
+
+
 def summary(case: Case, setup, result: RunResult) -> dict:
     """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``)."""
     fom = {}
@@ -507,7 +520,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
     return json_safe(_jsonable({
         "case": case.doc,
         "case_hash": case.hash,
-        "source": case.source,
+        "source": source_name(case.source),  # not as typed: the same bytes from any path to it
         "scene": case.scene.NAME,
         "stepper": setup.stepper,
         "physics": {k: v for k, v in case["physics"].items() if v},
