@@ -423,8 +423,13 @@ _PT_PER = {"pt": 1.0, "in": 72.0, "px": 0.75, "mm": PT_PER_MM, "cm": 10 * PT_PER
 
 
 def figure_size(data: bytes, where: str) -> tuple[str, float, float]:
-    """(MIME type, width pt, height pt): the size a figure was drawn at, from its file."""
+    """(MIME type, width pt, height pt): the size a figure was drawn at, from its file (a whole one:
+    a truncated or ill-formed figure is refused, ``dustysph.chain.figure_problem``)."""
+    from dustysph.chain import figure_problem
+
     if data.startswith(PNG_SIGNATURE):
+        if figure_problem(data, ".png"):
+            raise BuildError(f"figure {where}: {figure_problem(data, '.png')}")
         pos = len(PNG_SIGNATURE)
         width = height = None
         while pos + 8 <= len(data):
@@ -440,6 +445,9 @@ def figure_size(data: bytes, where: str) -> tuple[str, float, float]:
     root = _SVG_ROOT.search(data[:4096])
     if root is None:
         raise BuildError(f"figure {where}: neither an SVG nor a PNG file")
+    problem = figure_problem(data, ".svg")  # a truncated SVG is not embedded
+    if problem:
+        raise BuildError(f"figure {where}: {problem}")
     size = []
     for attr in ("width", "height"):
         m = re.search(rb'\s' + attr.encode() + rb'="([^"]*)"', root.group(0))

@@ -127,6 +127,43 @@ def test_the_claims_step_verifies_first(results, tmp_path, capsys):
     assert not (tmp_path / "c.csv").exists()  # nothing half-written
 
 
+def test_a_truncated_figure_fails_even_as_its_step_sealed_it(tmp_path, monkeypatch):
+    """A digest proves a figure is what its step wrote, not that it is whole: a truncated SVG (or PNG) that
+    its step sealed fails too, so `snakemake --report`, which verifies first, never embeds it."""
+    import io
+
+    from dustysph.plots import style
+
+    res = tmp_path / "results"
+    records._READ.clear()
+    records._WROTE.clear()
+    fig, ax = style.mpl().subplots(figsize=(3, 2))
+    ax.plot([0, 1], [0, 1])
+    buf = io.BytesIO()
+    fig.savefig(buf, format="svg")
+    whole = buf.getvalue()
+    records.write_bytes(res / "figures" / "f.svg", whole)
+    records.seal(res, "figs")
+    monkeypatch.setattr(chain, "expected_steps", lambda config=None, **steps: ["figs"])
+    chain.verify(res)
+    for cut in (whole[: len(whole) // 2], whole[:-8], whole.replace(b"<svg", b"<html", 1)):
+        records._WROTE.clear()
+        records.write_bytes(res / "figures" / "f.svg", cut)
+        records.seal(res, "figs")
+        with pytest.raises(chain.ChainError, match=r"f\.svg: (not a well-formed SVG|its root element is <html>)") as e:
+            chain.verify(res)
+        assert "\n" not in str(e.value)
+    records._WROTE.clear()
+    png = b"\x89PNG\r\n\x1a\n" + b"\x00" * 40 + chain.PNG_END
+    records.write_bytes(res / "figures" / "f.svg", whole)
+    records.write_bytes(res / "figures" / "g.png", png[:-3])
+    records.seal(res, "figs")
+    with pytest.raises(chain.ChainError, match=r"g\.png: a PNG without its end chunk"):
+        chain.verify(res)
+    records._READ.clear()
+    records._WROTE.clear()
+
+
 TOY_CLAIM = [{"id": "toy", "section": "s", "statement": "x", "paper": {"value": None, "text": "x"},
               "reference": "zero", "ours": "toy.drift", "compare": "abs", "tolerance": 0.001,
               "tolerance_why": "x", "checked_in": "x", "robustness": {"none": "x"}}]

@@ -158,6 +158,17 @@ def test_figure_without_its_data_or_wider_than_the_text_is_refused(tmp_path, cap
     assert not (tmp_path / "out").exists()
 
 
+def test_a_truncated_figure_is_refused(tmp_path, capsys):
+    """The header of an SVG gave its size, so a file cut after it was embedded (issue 18, item 4)."""
+    data = broken_copy(tmp_path, "report.yaml", "layout: layout.yaml", "layout: layout.yaml")
+    svg = data / "figures" / "wave_profile.svg"
+    svg.write_bytes(svg.read_bytes()[: len(svg.read_bytes()) // 2])
+    assert build.main(argv(data, tmp_path / "out")) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: figure ") and err.count("\n") == 1 and "not a well-formed SVG" in err
+    assert not (tmp_path / "out").exists()
+
+
 def test_figures_are_printed_at_the_size_they_were_drawn(two_builds):
     svg = (FIXTURE / "figures" / "wave_profile.svg").read_bytes()
     mime, width, height = build.figure_size(svg, "fixture")

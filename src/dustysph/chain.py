@@ -11,7 +11,9 @@ every recorded digest against the files as they are now:
 * the claims, provenance and report steps call :func:`verify` first, which
   fails with one line naming the file when a metrics file was hand-edited, a
   ``particles.csv`` was truncated, a run output changed after a study read it,
-  or a result was made with another solver source (a stale result).
+  a figure is truncated or ill-formed (even as its step wrote it), or a result
+  was made with another solver source (a stale result); ``snakemake --report``
+  runs it first, so it never embeds such a file.
 
 The Snakefile makes the same solver source (:func:`solver_sources`) an input
 of every rule that runs the solver, so an edit of the solver replans the runs,
@@ -175,6 +177,36 @@ def _check_report_digest(results: Path, doc: dict) -> None:
                              f"{REGENERATE.format(path=path)}")
 
 
+PNG_END = b"\x00\x00\x00\x00IEND\xaeB`\x82"  # a PNG's last chunk
+
+
+def figure_problem(data: bytes, suffix: str) -> str:
+    """Why a figure file is not whole ('' if it is): an SVG must parse as XML with an <svg> root (a
+    truncated one leaves its elements open), a PNG end with its IEND chunk."""
+    if suffix == ".png":
+        return "" if data.endswith(PNG_END) else "a PNG without its end chunk (truncated?)"
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError as e:
+        return f"not a well-formed SVG ({e}): truncated?"
+    if root.tag.rsplit("}", 1)[-1] != "svg":
+        return f"its root element is <{root.tag}>, not <svg>"
+    return ""
+
+
+def _check_figures(results: Path, sidecar: Path, outputs) -> None:
+    """Every figure a step wrote is a whole file (its digest proves only that it is what the step wrote)."""
+    for rel in outputs:
+        path = results / rel
+        if path.suffix in (".svg", ".png"):
+            problem = figure_problem(path.read_bytes(), path.suffix)
+            if problem:
+                raise ChainError(f"{path}: {problem} (written by the step of {sidecar}); "
+                                 f"{REGENERATE.format(path=path)}")
+
+
 def _short(digest) -> str:
     return f"sha256:{digest[:12]}" if isinstance(digest, str) else "none recorded"
 
@@ -212,7 +244,8 @@ def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
     The sidecars checked are those of the workflow's steps (``steps``, default :func:`expected_steps`):
     each must be there, and what it recorded reading and writing must be as it is now; a sidecar of a
     step the workflow no longer has is not part of the results, but every metrics file must have been
-    written by one of its steps.  The runs checked are those a step recorded reading.
+    written by one of its steps, and every figure one wrote must be a whole SVG or PNG
+    (:func:`figure_problem`).  The runs checked are those a step recorded reading.
 
     ``source`` is the solver source digest that a sidecar without its own code digests must have been
     made with (default: :func:`source_digest` of the installed package).  Raises :class:`ChainError` at
@@ -248,6 +281,7 @@ def verify(results: str | Path, source: str | None = None, steps=None) -> dict:
                     raise ChainError(f"{path}: missing, recorded in {sidecar}; rerun the workflow") from None
                 if now != digest:
                     raise ChainError(f"{path}: {verb} (recorded in {sidecar}); {REGENERATE.format(path=path)}")
+        _check_figures(results, sidecar, doc.get("outputs", {}))
         covered |= set(doc.get("outputs", {}))
         studies[sidecar.stem] = doc
         if step == REPORT_STEP:
