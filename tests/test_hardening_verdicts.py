@@ -1,37 +1,151 @@
 """No wrong or stale verdict with exit 0 (issue 18, items 4 and 6): each finding of the reliability probe,
 checked where it was found.
 
+* a user's run folder cannot become a verdict: the studies make their runs in process and read no
+  run folder (the workflow has none);
+* every file a study reads is an input of its rule: the audit hook's record of every file a step opened
+  (its sidecar's ``sources``, ``dustysph.records``) against the rule's inputs;
 * a --config value keeps every digit in the labels of its runs and the names of its metrics;
 * --config is read as YAML 1.2 and bounded in size;
 * summary.json does not depend on how the case path was typed;
 
-(the claims and the built report in the chain: tests/test_chain.py.)
+The checks of every step's sidecar need the workflow's results (as in .ci/run, after the workflow);
+they are skipped on a bare checkout.  (The claims and the built report in the chain:
+tests/test_chain.py.)
 """
 
 from __future__ import annotations
 
+import base64
 import json
+import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-from dustysph import records
+from dustysph import chain, records, runner
 from dustysph import workflow as wf
+from dustysph.config import load_case
 from dustysph.studies import declaration, engine, two_streams
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDIES = ROOT / "workflow" / "studies"
+RESULTS = ROOT / "results"
+METADATA = ROOT / ".snakemake" / "metadata"  # Snakemake's record of each output's job: its rule, its inputs
 needs_snakemake = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
+needs_results = pytest.mark.skipif(not (RESULTS / "claims.csv").is_file() or not (ROOT / "report" / "dustysph.html").is_file()
+                                   or not METADATA.is_dir(), reason="the workflow has not run here")
 
 
 def snakemake(*args, cwd=ROOT, timeout=120):
-    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False)
+    env = {**os.environ, "PYTHONPATH": str(Path(cwd) / "src")}  # the project's own package, wherever it is
+    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False,
+                          env=env)
 
 
 def error_lines(r) -> list[str]:
     return [line for line in (r.stdout + r.stderr).splitlines() if "error" in line.lower()]
+
+
+def measure(name: str, out: Path) -> dict:
+    """A study's measure step, as its rule runs it (in the project, a process of its own); its sidecar."""
+    r = subprocess.run([sys.executable, "-m", "dustysph.studies", "measure", "--declaration",
+                        f"workflow/studies/{name}.yaml", "--out", str(out)], cwd=ROOT, capture_output=True, text=True,
+                       timeout=120, check=False)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return json.loads((out / "digests" / f"study_{name}.json").read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="module")
+def kernels_measured(tmp_path_factory):
+    """The two streams with both kernels (a study of 4 runs of 15 steps) measured into a results folder
+    that holds, where the workflow used to keep the run of its label stream_paper, a user's run of the
+    same case at K = 1 (as `dustysph run ... --out results/runs/two_streams/<variant> --set drag.K=1`)."""
+    out = tmp_path_factory.mktemp("kernels") / "results"
+    decl = declaration.load(STUDIES / "two_streams_kernels.yaml")
+    planted = out / "runs" / "two_streams" / ",".join(f"{k}={v}" for k, v in sorted(decl["runs"]["stream_paper"].items()))
+    case = load_case(ROOT / decl["case"], [f"{k}={v}" for k, v in decl["runs"]["stream_paper"].items()] + ["drag.K=1"])
+    runner.write_outputs(planted, case, *runner.simulate(case, progress=False))
+    return out, decl, measure("two_streams_kernels", out)
+
+
+# -- a run folder is never read -----------------------------------------------------------------------------
+
+def test_a_user_run_in_a_run_folder_is_never_read(kernels_measured):
+    """The audit hook records every file the step opened: none under results/runs (the planted K = 1 run),
+    nothing of the results folder at all (this study reads no other study), and the chain reads no run."""
+    out, _, sidecar = kernels_measured
+    assert sidecar["inputs"] == {}
+    assert not [f for f in sidecar["sources"] if "runs/" in f]
+    found = chain.verify(out, steps=["study_two_streams_kernels"])
+    assert found["runs"] == {}
+    # the run it measured is its own, at the declaration's K = 10 (the planted one is at K = 1)
+    table = (out / "tables" / "two_streams_kernels_runs.csv").read_text(encoding="utf-8")
+    assert table.splitlines()[1].startswith("stream_paper,paper,")
+
+
+@needs_results
+def test_no_step_of_the_workflow_read_a_run_folder():
+    found = chain.verify(RESULTS, steps=chain.expected_steps(claims=True, report=True))
+    assert found["runs"] == {}  # the runs a step recorded reading: none
+    for doc in found["studies"].values():
+        assert not [f for f in list(doc.get("inputs", {})) + list(doc.get("sources", {})) if f.startswith(("runs/", "results/runs/"))]
+
+
+# -- every file a study reads is an input of its rule ---------------------------------------------------------
+
+def test_a_studys_sources_are_inputs_of_its_rule(kernels_measured):
+    """What the audit hook saw the step open, against what its rule lists (workflow.study_inputs, its
+    declaration and its code)."""
+    _, decl, sidecar = kernels_measured
+    rule_inputs = set(wf.study_inputs(decl, wf.declarations())) | {decl["path"]} | set(wf.measure_code(decl))
+    assert set(sidecar["sources"]) == {"cases/two_streams.yaml", "workflow/studies/two_streams_kernels.yaml"}
+    assert set(sidecar["sources"]) <= rule_inputs and set(sidecar["code"]) <= rule_inputs
+
+
+def test_every_case_a_studys_config_names_is_an_input_of_its_rules():
+    """A study that loads cases beside its runs' (a config's {case: ..., set: ...}) names them in ``cases:``:
+    the remedies study loads cases/waves.yaml, dustybox.yaml and two_streams.yaml (changing K in waves.yaml
+    left results/metrics/remedies.json as it was)."""
+    declared = wf.declarations()
+    for name, decl in declared.items():
+        named = {case for case, _, _ in wf.config_cases(decl["config"], name)}
+        assert named <= set(wf.study_inputs(decl, declared)), name
+        if "robustness" in decl:
+            assert named <= set(wf.study_inputs(decl, declared, robustness=True)), name
+    assert {"cases/waves.yaml", "cases/dustybox.yaml", "cases/two_streams.yaml"} <= \
+        set(wf.study_inputs(declared["remedies"], declared))
+
+
+def _metadata() -> dict[str, dict]:
+    """{output file: Snakemake's record of the job that wrote it} (.snakemake/metadata, names base64)."""
+    records_ = {}
+    for f in METADATA.iterdir():
+        try:
+            records_[base64.b64decode(f.name).decode()] = json.loads(f.read_text(encoding="utf-8"))
+        except (ValueError, UnicodeDecodeError):
+            continue
+    return records_
+
+
+@needs_results
+def test_every_file_each_step_read_is_an_input_of_its_job():
+    """For every sidecar: the files its step opened (sources) and the results it read (inputs) are inputs of
+    the job that wrote it, as Snakemake recorded that job (so an edit of any of them replans it)."""
+    jobs = _metadata()
+    for step in chain.expected_steps(claims=True, report=True):
+        doc = json.loads((RESULTS / "digests" / f"{step}.json").read_text(encoding="utf-8"))
+        job = jobs.get(f"results/digests/{step}.json")
+        assert job is not None, f"{step}: no Snakemake record of the job that sealed it"
+        assert "sources" in doc, f"{step}: its sidecar records no sources"
+        read = set(doc["sources"]) | {os.path.normpath(f"results/{f}") for f in doc.get("inputs", {})}
+        missing = sorted(read - set(job["input"]))
+        assert not missing, f"rule {job['rule']} read {missing} without them among its inputs"
+    remedies = json.loads((RESULTS / "digests" / "study_remedies.json").read_text(encoding="utf-8"))
+    assert {"cases/waves.yaml", "cases/dustybox.yaml", "cases/two_streams.yaml"} <= set(remedies["sources"])
 
 
 # -- --config values keep every digit ------------------------------------------------------------------

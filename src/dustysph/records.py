@@ -240,6 +240,8 @@ def sources(out) -> dict[str, str]:
         rel = real.relative_to(root)
         if rel.parts[0] in (".snakemake", ".git") or "__pycache__" in rel.parts or real.suffix in (".py", ".pyc"):
             continue
+        if any(part.endswith((".egg-info", ".dist-info")) for part in rel.parts):
+            continue  # the installed package's metadata (numba reads its entry points when it compiles)
         found[rel.as_posix()] = chain.sha256_file(real)
     return found
 

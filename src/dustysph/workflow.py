@@ -225,6 +225,18 @@ def case_files(decl: dict) -> list[str]:
     return files(decl) + [paths.rel(paths.PAPER_DATA / f"paper_{t}.yaml") for t in decl["paper"]]
 
 
+def study_inputs(decl: dict, declared: dict[str, dict], robustness: bool = False) -> list[str]:
+    """The files a study's measure (``robustness``: vary) step reads, but its declaration and its code,
+    as its rule lists them: its case files and the paper's data (:func:`case_files`), its other files
+    (``files:``), the metrics of the studies it reads (under ``robustness``: their robustness metrics)
+    with their declarations, and its glasses.  Every file the step opens is one of these (its sidecar's
+    ``sources``, ``dustysph.records``; tests/test_hardening_verdicts.py)."""
+    read = [f"robustness_{i}" if robustness else i for i in decl["inputs"]]
+    return (case_files(decl) + list(decl["files"]) + [paths.rel(paths.metrics_file(i)) for i in read]
+            + [declared[i]["path"] for i in decl["inputs"]]
+            + [paths.rel(paths.glass_file(decl["name"], g)) for g in decl["glasses"]])
+
+
 def set_options(overrides: dict) -> str:
     """``--set key=value`` options of overrides, shell-quoted, every digit of a float kept."""
     import shlex

@@ -22,10 +22,8 @@ for _name, _decl in DECLARED.items():
     _files = wf.declared_files(_decl)
     _params = wf.study_params(config, _name)
     _code = wf.measure_code(_decl)
-    _cases = wf.case_files(_decl)
-    _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
+    _cases = wf.case_files(_decl)  # (its code names the scenes of its cases: every step reads them)
     _glasses = [str(paths.glass_file(_name, g)) for g in _decl["glasses"]]
-    _inputs += _glasses
     _res = _decl.get("resources", {})
     _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
@@ -36,9 +34,7 @@ for _name, _decl in DECLARED.items():
         name:
             f"study_{_name}"
         input:
-            _cases,
-            _decl["files"],
-            _inputs,
+            wf.study_inputs(_decl, DECLARED),  # its cases, files, the metrics it reads, its glasses
             declaration=_decl["path"],
             code=_code,
         output:
@@ -122,8 +118,6 @@ for _name, _decl in DECLARED.items():
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
-        _rob_inputs = [str(paths.metrics_file(f"robustness_{i}")) for i in _decl["inputs"]] + \
-            [DECLARED[i]["path"] for i in _decl["inputs"]] + _glasses
         REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
         METRICS += [str(paths.metrics_file(f"robustness_{_name}"))]
 
@@ -131,9 +125,7 @@ for _name, _decl in DECLARED.items():
             name:
                 f"robustness_{_name}_variation"
             input:
-                _cases,
-                _decl["files"],
-                _rob_inputs,
+                wf.study_inputs(_decl, DECLARED, robustness=True),
                 declaration=_decl["path"],
                 code=_code,
             output:
@@ -164,6 +156,7 @@ for _name, _decl in DECLARED.items():
                 f"robustness_{_name}"
             input:
                 [str(paths.robustness_part(_name, v)) for v in _variations],
+                _cases,
                 declaration=_decl["path"],
                 code=_code,
             output:

@@ -11,7 +11,8 @@ measure: dustysph.studies.economy
 cases: [cases/dustybox.yaml, cases/dustywave.yaml, cases/sedimentation.yaml, cases/single_dust.yaml,
         cases/two_streams.yaml, cases/waves.yaml]
 # the claims the checks name (their tolerances)
-files: [report/claims/drag.yaml, report/claims/remedies.yaml, report/claims/sedimentation.yaml]
+files: [report/claims/drag.yaml, report/claims/remedies.yaml, report/claims/sedimentation.yaml,
+        src/dustysph/data/choices.yaml]   # (the claims reader checks their choices against it)
 tables: [economy_cases, economy_trials, economy_cheapest]
 resources:
   # one BLAS thread per job (threads: 1); the dense eigen-solves here are small

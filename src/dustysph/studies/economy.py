@@ -29,14 +29,17 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..claims import load_claims
+from ..claims import CHOICES_FILE, load_claims
 from ..config import CaseError
+from ..paths import ROOT
 from . import base
 
 
 def claim_tolerances(files) -> dict:
-    """{claim id: tolerance} of every claim of the claims files (strict reader)."""
-    return {row["id"]: float(row["tolerance"]) for path in files for row in load_claims(path)}
+    """{claim id: tolerance} of every claim of the claims files among ``files`` (strict reader); the paper's
+    choices, which the reader checks the claims against, are among them as an input, not as claims."""
+    claims = [f for f in files if (ROOT / f).resolve() != CHOICES_FILE.resolve()]
+    return {row["id"]: float(row["tolerance"]) for path in claims for row in load_claims(path)}
 
 
 class CaseRuns:
