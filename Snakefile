@@ -37,3 +37,4 @@ rule all:
     input:
         "report/dustysph.html",
         "report/dustysph.pdf",
+        OUTPUTS,  # every step's outputs (workflow/rules/common.smk): a deleted one is made again

@@ -8,9 +8,11 @@ checked where it was found.
 * a --config value keeps every digit in the labels of its runs and the names of its metrics;
 * --config is read as YAML 1.2 and bounded in size;
 * summary.json does not depend on how the case path was typed;
+* a deleted result is made again: ``snakemake -n`` plans its step (it said "Nothing to be done");
+* a moved project has nothing to do (item 6): a copy of the finished tree elsewhere plans nothing.
 
-The checks of every step's sidecar need the workflow's results (as in .ci/run, after the workflow);
-they are skipped on a bare checkout.  (The claims and the built report in the chain:
+The last two, and the sidecars of every step, need the workflow's results (as in .ci/run, after the
+workflow); they are skipped on a bare checkout.  (The claims and the built report in the chain:
 tests/test_chain.py.)
 """
 
@@ -262,3 +264,96 @@ def test_summary_json_is_the_same_however_the_case_path_was_typed(tmp_path, cli_
     assert json.loads(other)["source"] == "two.yaml"
     for doc in (text, other):
         assert str(tmp_path) not in doc and str(ROOT) not in doc and '"/' not in doc  # no absolute path
+
+
+# -- a deleted result is made again; a moved project has nothing to do ---------------------------------------
+
+def planned(r) -> dict[str, int]:
+    """{rule: jobs} a dry run plans ({} for "Nothing to be done")."""
+    assert r.returncode == 0, r.stderr[-2000:]
+    text = r.stdout + r.stderr
+    if "Nothing to be done" in text:
+        return {}
+    lines = text[text.index("Job stats:"):].splitlines()[3:]
+    jobs = {}
+    for line in lines:
+        name, _, count = line.rpartition(" ")
+        if name.strip() == "total" or not count.isdigit():
+            break
+        jobs[name.strip()] = int(count)
+    return jobs
+
+
+@pytest.fixture(scope="module")
+def moved(tmp_path_factory):
+    """The finished project copied to another folder (`cp -a`: contents and times) with its results,
+    reports and Snakemake's records, without the repository's history, caches and locks; and what
+    `snakemake -n` plans there."""
+    copy = tmp_path_factory.mktemp("elsewhere") / "dustysph"
+    skip = {".git", ".hypothesis", ".pytest_cache", ".benchmarks", "__pycache__", ".ruff_cache"}
+    shutil.copytree(ROOT, copy, symlinks=True, ignore=lambda d, names: [
+        n for n in names if n in skip or (Path(d) == ROOT / ".snakemake" and n != "metadata")])
+    return copy, planned(snakemake("-n", cwd=copy))
+
+
+@needs_results
+@needs_snakemake
+def test_a_moved_project_has_nothing_to_do(moved):
+    """Nothing in the rules' inputs, params or code depends on where the project is (a copy of a
+    finished tree planned the whole workflow: "Rules with provenance triggered jobs")."""
+    copy, jobs = moved
+    if jobs and planned(snakemake("-n")) == jobs:
+        pytest.skip("the workflow here is not up to date (it plans the same jobs): run it first")
+    assert jobs == {}
+    verified = subprocess.run([sys.executable, "-m", "dustysph.chain", "verify", "results"], cwd=copy, capture_output=True,
+                              text=True, timeout=120, check=False, env={**os.environ, "PYTHONPATH": str(copy / "src")})
+    assert verified.returncode == 0, verified.stderr  # its sidecars name the project's files relative to it
+
+
+@needs_results
+@needs_snakemake
+def test_a_deleted_result_is_made_again(moved):
+    """A metrics file (or a step's seal) deleted is a missing output Snakemake makes again, and what rests on
+    it after it: it said "Nothing to be done" while the chain named the file missing."""
+    copy, jobs = moved
+    if jobs:
+        pytest.skip("the workflow here is not up to date: run it first")
+    deleted = {"results/metrics/remedies.json": "study_remedies",
+               "results/digests/figures_two_streams.json": "figures_two_streams"}
+    for path in deleted:
+        (copy / path).rename(copy / f"{path}.away")
+    try:
+        again = planned(snakemake("-n", cwd=copy))
+    finally:
+        for path in deleted:
+            (copy / f"{path}.away").rename(copy / path)
+    for step in [*deleted.values(), "claims", "report"]:
+        assert again.get(step) == 1, (step, again)
+
+
+@needs_results
+@needs_snakemake
+def test_snakemake_report_refuses_a_truncated_figure(moved):
+    """A figure cut in half, its step's seal made to match: `snakemake --report` exits 2 naming it, and
+    writes no report (it embedded the truncated SVG and exited 0). (That the chain refuses the figure
+    itself, whatever the seals say: tests/test_chain.py.)"""
+    copy, _ = moved
+    sidecar = copy / "results" / "digests" / "figures_two_streams.json"
+    doc = json.loads(sidecar.read_text(encoding="utf-8"))
+    rel = next(f for f in sorted(doc["outputs"]) if f.endswith(".svg"))
+    svg = copy / "results" / rel
+    kept = {p: (p.read_bytes(), p.stat()) for p in (svg, sidecar)}
+    try:
+        cut = kept[svg][0][: len(kept[svg][0]) // 2]
+        svg.write_bytes(cut)
+        sidecar.write_text(json.dumps({**doc, "outputs": {**doc["outputs"], rel: chain.sha256_bytes(cut)}}),
+                           encoding="utf-8")
+        r = snakemake("--report", str(copy / "embedded.html"), cwd=copy)
+    finally:
+        for p, (data, st) in kept.items():  # as it was, times too (the other tests plan from them)
+            p.write_bytes(data)
+            os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert r.returncode == 2, (r.stdout + r.stderr)[-2000:]
+    errors = [line for line in (r.stdout + r.stderr).splitlines() if line.startswith("error:")]
+    assert len(errors) == 1 and f"results/{rel}: " in errors[0], errors  # (its seal, or what the report read)
+    assert not (copy / "embedded.html").exists()

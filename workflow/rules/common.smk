@@ -9,3 +9,8 @@ include: "report_marks.smk"
 # the declarations whose sections it prints).
 METRICS = []
 REPORT_INPUTS = []
+# Every file a step writes (but its log): what `rule all` asks for, so that a deleted one is a missing
+# output that Snakemake makes again. (A file only other rules' inputs ask for is an intermediate: with
+# the report newer than it, Snakemake would not remake it and said "Nothing to be done", while the
+# chain named it missing.)
+OUTPUTS = []

@@ -1,5 +1,9 @@
 # The claims verdicts, the provenance record, and the HTML and PDF reports.
 
+OUTPUTS += [str(paths.provenance_file()), str(paths.claims_file()), str(paths.digest_file("claims")),
+            str(paths.digest_file("report"))]
+
+
 # Seconds each, reading only files: on a cluster, on the submitting node.
 localrules:
     provenance,

@@ -29,6 +29,7 @@ for _name, _decl in DECLARED.items():
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
     METRICS += _files["metrics"]
+    OUTPUTS += _files["metrics"] + _files["tables"] + [_files["digest"]] + _glasses
 
     rule:
         name:
@@ -85,6 +86,7 @@ for _name, _decl in DECLARED.items():
     if _decl["figures"]:
         # seconds, reading only the study's files: on a cluster, on the submitting node (localrules)
         workflow.localrules(f"figures_{_name}")
+        OUTPUTS += _files["figures"] + [str(paths.digest_file(f"figures_{_name}"))]
 
         rule:
             name:
@@ -120,6 +122,9 @@ for _name, _decl in DECLARED.items():
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
         REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
         METRICS += [str(paths.metrics_file(f"robustness_{_name}"))]
+        OUTPUTS += [str(paths.robustness_part(_name, v)) for v in _variations]
+        OUTPUTS += [str(paths.digest_file(f"robustness_{_name}_{v}")) for v in (_variations if _split else ["all"])]
+        OUTPUTS += [str(paths.metrics_file(f"robustness_{_name}")), str(paths.digest_file(f"robustness_{_name}"))]
 
         rule:
             name:
