@@ -115,16 +115,16 @@ def test_the_claims_step_verifies_first(results, tmp_path, capsys):
              "tolerance_why": "x", "checked_in": "x", "robustness": {"none": "x"}}]
     claims_file = tmp_path / "claims.yaml"
     claims_file.write_text(json.dumps(rows))
-    argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(tmp_path / "c.csv"),
+    argv = ["--claims", str(claims_file), "--metrics", str(results / "metrics"), "--out", str(results / "claims.csv"),
             "--verify", str(results)]
     assert claims.main(argv) == 0
     capsys.readouterr()
-    (tmp_path / "c.csv").unlink()
+    (results / "claims.csv").unlink()
     (results / "metrics" / "toy.json").write_text('{"drift": 0.0}\n')
     assert claims.main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and err.count("\n") == 1 and "toy.json" in err
-    assert not (tmp_path / "c.csv").exists()  # nothing half-written
+    assert not (results / "claims.csv").exists()  # nothing half-written
 
 
 def test_a_truncated_figure_fails_even_as_its_step_sealed_it(tmp_path, monkeypatch):

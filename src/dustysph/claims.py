@@ -136,7 +136,8 @@ from pathlib import Path
 
 import jsonschema
 
-from .config import CaseError, parse_yaml
+from .case import CaseError
+from .config import parse_yaml
 from .io import atomic_write_bytes
 
 VERDICTS = ("reproduced", "explained", "refuted", "not reproduced")  # the order the report counts them in
@@ -1042,7 +1043,7 @@ def seal(results, claims_path, metrics_dir, out) -> None:
     a hand-edited ``claims.csv`` and one judged on other metrics or other claims."""
     from . import chain
     from .codebase import study_code
-    from .paths import PAPER_DATA
+    from .paths import PAPER_DATA, ROOT
 
     results = Path(results).resolve()
 
@@ -1052,7 +1053,11 @@ def seal(results, claims_path, metrics_dir, out) -> None:
     inputs = {rel(p): chain.sha256_file(p) for p in sorted(Path(metrics_dir).glob("*.json"))}
     claims_path = Path(claims_path)
     files = sorted(claims_path.glob("*.yaml")) if claims_path.is_dir() else [claims_path]
-    sources = {chain.source_key(p): chain.sha256_file(p) for p in files + [PAPER_DATA / "choices.yaml"]}
+    def source(p):  # a claims file of the project by its path in it; one from elsewhere by its own
+        p = Path(p).resolve()
+        return p.relative_to(ROOT).as_posix() if p.is_relative_to(ROOT) else p.as_posix()
+
+    sources = {source(p): chain.sha256_file(p) for p in files + [PAPER_DATA / "choices.yaml"]}
     chain.write_sidecar(results, chain.CLAIMS_STEP, inputs, {rel(out): chain.sha256_file(out)},
                         study_code("src/dustysph/claims.py"), sources)
 

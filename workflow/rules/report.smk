@@ -23,6 +23,8 @@ rule provenance:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("provenance")),
+    benchmark:
+        str(paths.benchmark_file("provenance")),
     threads: 1
     resources:
         mem_mb=300,
@@ -45,6 +47,8 @@ rule claims:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("claims")),
+    benchmark:
+        str(paths.benchmark_file("claims")),
     threads: 1
     resources:
         mem_mb=300,
@@ -75,6 +79,8 @@ rule report:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("report")),
+    benchmark:
+        str(paths.benchmark_file("report")),
     threads: 1
     resources:
         mem_mb=1000,

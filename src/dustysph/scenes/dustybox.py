@@ -23,7 +23,7 @@ Exact solutions (``theory.drag``).
   while the phases stay nearly at rest relative to each other.  Without the
   factor s of (3.3) that rate would be 1/s of it (``summed_rate_without_s``).
 * The exact solution of the SPH drag system frozen at the initial positions,
-  exp(-A t) v0 (``theory.drag.frozen_trajectory``): the reference of the run
+  exp(-A t) v0 (``drag.frozen_trajectory``): the reference of the run
   while the phases are nearly at rest (their relative displacement over the
   run is a small fraction of a spacing); streaming phases leave it, since the
   drag rate depends on how the particles sit (the issue-11 table).
@@ -47,10 +47,10 @@ from __future__ import annotations
 import numpy as np
 
 from .. import lattice
-from ..config import CaseError
+from ..case import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
-from .single_dust import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)
@@ -125,17 +125,17 @@ def continuum(case, t: np.ndarray, rhohat_g: float, rhohat_d: float, speed0: flo
 
 
 def metrics(case, setup, frames) -> dict:
-    s0 = frames[0][2]
+    s0 = frames[0].state
     model = setup.model
     dim = s0.dim
-    t = np.array([f[1] for f in frames])
+    t = np.array([f.t for f in frames])
     v_rel0 = lattice.vector(case["dust.v0"], dim) - lattice.vector(case["gas.v0"], dim)
     speed0 = float(np.linalg.norm(v_rel0))
     e = v_rel0 / speed0 if speed0 > 0 else np.eye(dim)[0]
     rh_g, rh_d = s0.gas.rhohat[0], s0.dust.rhohat[0]
     K = case["drag.K"] if case["drag.law"] == "constant" else 1.0  # (the summed rate over K does not depend on K)
     rate_c, continuum_ratio = continuum(case, t, rh_g, rh_d, speed0)
-    dv = np.array([relative_velocity(f[2], e) for f in frames])
+    dv = np.array([relative_velocity(f.state, e) for f in frames])
     ratio = dv / dv[0] if dv[0] != 0.0 else np.full(t.size, np.nan)
     rate = decay_rate(t, ratio, case["drag.law"])
     box = model.box
@@ -152,7 +152,7 @@ def metrics(case, setup, frames) -> dict:
         frozen_ratio = ((fd - fg) @ e) / dv[0]
     else:
         frozen_ratio = np.full(t.size, np.nan)
-    p = np.array([f[2].momentum() for f in frames])
+    p = np.array([f.state.momentum() for f in frames])
     scale_p = float((s0.gas.m * np.linalg.norm(s0.gas.v, axis=1)).sum()
                     + (s0.dust.m * np.linalg.norm(s0.dust.v, axis=1)).sum()) or 1.0
     out = {
@@ -175,7 +175,7 @@ def metrics(case, setup, frames) -> dict:
         for key in ("relative_velocity_frozen", "frozen_max_deviation"):
             out[f"{key}__unmeasured"] = why
     if box is None and dim > 1:
-        Lz = np.array([angular_momentum(f[2]) for f in frames])
+        Lz = np.array([angular_momentum(f.state) for f in frames])
         scale_l = float(sum((q.m * np.linalg.norm(q.x, axis=1) * np.linalg.norm(q.v, axis=1)).sum()
                             for q in (s0.gas, s0.dust))) or 1.0
         out["angular_momentum_drift"] = float(np.abs(Lz - Lz[0]).max()) / scale_l

@@ -8,17 +8,15 @@ here for the studies.
 
 from __future__ import annotations
 
-import copy
 import json
 from pathlib import Path
 
 import yaml
 
-from ..config import apply_override, read_case_file, validate
+from ..config import apply_override, plain_copy, read_case_file, validate
 from ..records import (UNMEASURED, declare, paper, read_bytes, read_json, read_particles,  # noqa: F401 (re-exported)
                        read_summary, seal, study_main, unmeasured, write_bytes, write_csv, write_json,
                        write_metrics)
-from ..runner import simulate
 
 
 _DOCUMENTS: dict[tuple, dict] = {}  # (name, resolved path, mtime, size) -> the parsed case file
@@ -39,7 +37,7 @@ def load(case_path, overrides: dict | None = None):
         if key is None:
             return _validated(doc, case_path, overrides)
         _DOCUMENTS[key] = doc
-    return _validated(copy.deepcopy(_DOCUMENTS[key]), case_path, overrides)
+    return _validated(plain_copy(_DOCUMENTS[key]), case_path, overrides)
 
 
 def _validated(doc: dict, case_path, overrides: dict | None):
@@ -50,6 +48,8 @@ def _validated(doc: dict, case_path, overrides: dict | None):
 
 def run(case_path, overrides: dict | None = None):
     """Run a case in memory: (case, setup, result)."""
+    from ..runner import simulate  # the solver, imported where a run is made: merging and drawing need none of it
+
     case = load(case_path, overrides)
     setup, result = simulate(case, progress=False)
     return case, setup, result

@@ -97,7 +97,7 @@ def one_pair_b(setup) -> tuple[float, object]:
     pairs = order_pairs(model.gas_dust_pairs(x_g, x_d), model.drag.order)
     if len(pairs) != 1:
         raise ValueError(f"stability: the one-pair case has {len(pairs)} pairs; adjust kernel.h_factor or scene.x0")
-    s = drag.s_coefficients(pairs, model.drag.K, st.gas.rhohat, st.dust.rhohat, model.h, model.dim, model.drag.eta2)
+    s = drag.coefficients(model.drag, pairs, st.gas, st.dust, model.h, model.dim)
     a, j = pairs.i[0], pairs.j[0]
     return float(dt * (st.gas.m[a] + st.dust.m[j]) * s[0] * pairs.r[0] ** 2), pairs
 
@@ -112,7 +112,7 @@ def one_pair_ratio(study, cfg: dict, b: float, scheme: str, steps: int = 1):
     run = study.run(cfg["case"], {**sets, "drag.K": K, "drag.scheme": scheme, "time.steps": steps})
     setup, res = run.setup, run.result
     a, j = pairs.i[0], pairs.j[0]
-    rel = np.array([f[2].gas.v[a, 0] - f[2].dust.v[j, 0] for f in res.frames])
+    rel = np.array([f.state.gas.v[a, 0] - f.state.dust.v[j, 0] for f in res.frames])
     b_run, _ = one_pair_b(setup)
     return rel, b_run, K
 
