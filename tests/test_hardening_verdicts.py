@@ -43,9 +43,11 @@ needs_results = pytest.mark.skipif(not (RESULTS / "claims.csv").is_file() or not
 
 
 def snakemake(*args, cwd=ROOT, timeout=120):
-    env = {**os.environ, "PYTHONPATH": str(Path(cwd) / "src")}  # the project's own package, wherever it is
-    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False,
-                          env=env)
+    """snakemake in a project, with its own package (wherever it is); --nolock: dry runs and --report only,
+    and the suite's workers may run them in one folder at once (pytest-xdist)."""
+    env = {**os.environ, "PYTHONPATH": str(Path(cwd) / "src")}
+    return subprocess.run(["snakemake", "--nolock", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout,
+                          check=False, env=env)
 
 
 def error_lines(r) -> list[str]:
