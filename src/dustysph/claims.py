@@ -101,6 +101,10 @@ too much) two levels give the change on refining, "N: Δ = 3.29×10⁻⁶,
 A row's ``note`` is a Jinja2 template over the metrics (``{{ m.study.key | fmt(3) }}``), so the
 numbers it quotes are read from the files like every other number of the report.
 
+A row whose ``ours`` is a cost measured on the machine (a time, not a count) says so in ``timing``: how
+it is measured and how much the load moves it.  It is judged like any other; tests/test_verdicts.py pins
+its robust flag and ``holds_for`` but not its verdict, which the machine's load can move.
+
 A missing metric is an error, never a pass.
 
 CLI::
@@ -253,6 +257,8 @@ CLAIM_SCHEMA = {
             },
         ]},
         "note": _TEXT,
+        # a measured cost of the machine that ran it (a time, not a count): why its verdict is not pinned
+        "timing": _TEXT,
         "where": _REF,
         "checked_in": _TEXT,
     },
@@ -1041,8 +1047,8 @@ def seal(results, claims_path, metrics_dir, out) -> None:
 
     results = Path(results).resolve()
 
-    def rel(p):
-        return Path(p).resolve().relative_to(results).as_posix()
+    def rel(p):  # as the report's sidecar names its outputs: relative to the results folder (../ outside it)
+        return Path(os.path.relpath(Path(p).resolve(), results)).as_posix()
 
     inputs = {rel(p): chain.sha256_file(p) for p in sorted(Path(metrics_dir).glob("*.json"))}
     claims_path = Path(claims_path)
