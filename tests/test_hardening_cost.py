@@ -17,7 +17,6 @@ import scipy.sparse.linalg as spla
 from dustysph import drag, runner
 from dustysph.config import Limits, load_case
 from dustysph.paths import CASES
-from dustysph.theory import drag as theory
 
 STREAMS = CASES / "two_streams.yaml"
 
@@ -68,14 +67,14 @@ def test_frozen_trajectory_agrees_with_expm_multiply():
     """The dense modal path against scipy's expm_multiply where the latter is cheap."""
     case = load_case(STREAMS, {"gas.n": 30, "dust.n": 30, "drag.K": 30.0})
     setup = runner.prepare(case)
-    from dustysph.scenes.single_dust import frozen_matrix
+    from dustysph.scenes.drag_only import frozen_matrix
 
     st = setup.state
     A = frozen_matrix(setup, st)
     mass = np.concatenate([st.gas.m, st.dust.m])
     v0 = np.concatenate([st.gas.v, st.dust.v]).ravel()
     times = np.array([0.0, 0.003, 0.01, 0.045])
-    traj = theory.frozen_trajectory(A, mass, v0, times)
+    traj = drag.frozen_trajectory(A, mass, v0, times)
     for k, t in enumerate(times):
         np.testing.assert_allclose(traj[k], spla.expm_multiply(-t * A, v0), rtol=0, atol=1e-13)
 
@@ -83,11 +82,11 @@ def test_frozen_trajectory_agrees_with_expm_multiply():
 def test_frozen_exact_refuses_unbounded_cost():
     case = load_case(STREAMS, {"gas.n": 2000, "dust.n": 2000, "drag.K": 1e7})
     setup = runner.prepare(case)
-    from dustysph.scenes.single_dust import frozen_matrix
+    from dustysph.scenes.drag_only import frozen_matrix
 
     A = frozen_matrix(setup, setup.state)
     with pytest.raises(drag.TooCostly, match="exceeds"):
-        theory.frozen_exact(A, np.ones(A.shape[0]), 0.003)
+        drag.frozen_exact(A, np.ones(A.shape[0]), 0.003)
 
 
 # -- what check and run refuse before computing -----------------------------------------------------

@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -244,7 +245,7 @@ def test_the_paper_step_is_first_order(small_orders):
     for q in ("amplitude", "phase"):
         orders = small_orders[f"order_paper_{q}_orders"]
         gaps = [1.0 - p for p in orders]
-        assert all(0.0 < g2 < g1 for g1, g2 in zip(gaps, gaps[1:])) and gaps[-1] < 0.05, (q, orders)
+        assert all(0.0 < g2 < g1 for g1, g2 in pairwise(gaps)) and gaps[-1] < 0.05, (q, orders)
 
 
 def test_the_two_stage_update_under_strang_falls_towards_first_order(small_orders):
@@ -256,7 +257,7 @@ def test_the_two_stage_update_under_strang_falls_towards_first_order(small_order
     the first order carries it on. (The phase's dt^3 term is larger at this b: there only the fall is checked.)"""
     for q in ("amplitude", "phase"):
         orders = small_orders[f"order_strang_{q}_orders"]
-        assert all(b < a for a, b in zip(orders, orders[1:])), (q, orders)
+        assert all(b < a for a, b in pairwise(orders)), (q, orders)
     np.testing.assert_allclose(small_orders["order_strang_amplitude_two_term"],
                                small_orders["order_strang_amplitude_orders"], rtol=0, atol=0.01)
     assert small_orders["order_strang"] < small_orders["order_strang_exponential"] - 0.05
@@ -366,7 +367,7 @@ def test_the_self_convergence_levels_end_at_the_same_time(monkeypatch):
 
     def spy(self, case, over=None, label=""):
         out = run(self, case, over, label)
-        finals.append(out.frames[-1][1])  # (step, t, state): the time of the last frame
+        finals.append(out.frames[-1].t)  # the time of the last frame
         return out
 
     monkeypatch.setattr(engine.Study, "run", spy)

@@ -45,7 +45,8 @@ def typed(node, where: str = ""):
     string leaf as a YAML 1.2 scalar, as case files and --set values are (``config.parse_yaml``): numbers
     are numbers, '010' is refused (YAML 1.1 would read 8), '1:30' and 'on' stay text (the schema then
     refuses a word where a number belongs)."""
-    from .config import CaseError, parse_yaml
+    from .case import CaseError
+    from .config import parse_yaml
 
     if isinstance(node, dict):
         return {k: typed(v, f"{where}.{k}" if where else str(k)) for k, v in node.items()}
@@ -191,7 +192,8 @@ def check_cases(config: dict) -> str:
 
 
 def _check_cases(config: dict) -> str:
-    from .config import CaseError, load_case
+    from .case import CaseError
+    from .config import load_case
 
     try:
         declarations(config)
@@ -260,6 +262,18 @@ def case_files(decl: dict) -> list[str]:
     from .studies.declaration import case_files as files
 
     return files(decl) + [paths.rel(paths.PAPER_DATA / f"paper_{t}.yaml") for t in decl["paper"]]
+
+
+def study_inputs(decl: dict, declared: dict[str, dict], robustness: bool = False) -> list[str]:
+    """The files a study's measure (``robustness``: vary) step reads, but its declaration and its code,
+    as its rule lists them: its case files and the paper's data (:func:`case_files`), its other files
+    (``files:``), the metrics of the studies it reads (under ``robustness``: their robustness metrics)
+    with their declarations, and its glasses.  Every file the step opens is one of these (its sidecar's
+    ``sources``, ``dustysph.records``; tests/test_hardening_verdicts.py)."""
+    read = [f"robustness_{i}" if robustness else i for i in decl["inputs"]]
+    return (case_files(decl) + list(decl["files"]) + [paths.rel(paths.metrics_file(i)) for i in read]
+            + [declared[i]["path"] for i in decl["inputs"]]
+            + [paths.rel(paths.glass_file(decl["name"], g)) for g in decl["glasses"]])
 
 
 def set_options(overrides: dict) -> str:

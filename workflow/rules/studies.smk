@@ -22,23 +22,20 @@ for _name, _decl in DECLARED.items():
     _files = wf.declared_files(_decl)
     _params = wf.study_params(config, _name)
     _code = wf.measure_code(_decl)
-    _cases = wf.case_files(_decl)
-    _inputs = [str(paths.metrics_file(i)) for i in _decl["inputs"]] + [DECLARED[i]["path"] for i in _decl["inputs"]]
+    _cases = wf.case_files(_decl)  # (its code names the scenes of its cases: every step reads them)
     _glasses = [str(paths.glass_file(_name, g)) for g in _decl["glasses"]]
-    _inputs += _glasses
     _res = _decl.get("resources", {})
     _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
     METRICS += _files["metrics"]
+    OUTPUTS += _files["metrics"] + _files["tables"] + [_files["digest"]] + _glasses
 
     rule:
         name:
             f"study_{_name}"
         input:
-            _cases,
-            _decl["files"],
-            _inputs,
+            wf.study_inputs(_decl, DECLARED),  # its cases, files, the metrics it reads, its glasses
             declaration=_decl["path"],
             code=_code,
         output:
@@ -91,6 +88,7 @@ for _name, _decl in DECLARED.items():
     if _decl["figures"]:
         # seconds, reading only the study's files: on a cluster, on the submitting node (localrules)
         workflow.localrules(f"figures_{_name}")
+        OUTPUTS += _files["figures"] + [str(paths.digest_file(f"figures_{_name}"))]
 
         rule:
             name:
@@ -126,18 +124,17 @@ for _name, _decl in DECLARED.items():
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
-        _rob_inputs = [str(paths.metrics_file(f"robustness_{i}")) for i in _decl["inputs"]] + \
-            [DECLARED[i]["path"] for i in _decl["inputs"]] + _glasses
         REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
         METRICS += [str(paths.metrics_file(f"robustness_{_name}"))]
+        OUTPUTS += [str(paths.robustness_part(_name, v)) for v in _variations]
+        OUTPUTS += [str(paths.digest_file(f"robustness_{_name}_{v}")) for v in (_variations if _split else ["all"])]
+        OUTPUTS += [str(paths.metrics_file(f"robustness_{_name}")), str(paths.digest_file(f"robustness_{_name}"))]
 
         rule:
             name:
                 f"robustness_{_name}_variation"
             input:
-                _cases,
-                _decl["files"],
-                _rob_inputs,
+                wf.study_inputs(_decl, DECLARED, robustness=True),
                 declaration=_decl["path"],
                 code=_code,
             output:
@@ -170,6 +167,7 @@ for _name, _decl in DECLARED.items():
                 f"robustness_{_name}"
             input:
                 [str(paths.robustness_part(_name, v)) for v in _variations],
+                _cases,
                 declaration=_decl["path"],
                 code=_code,
             output:

@@ -49,7 +49,8 @@ from . import base, declaration
 from . import waves_linear as lin
 
 def _k(K) -> str:
-    return f"k{float(K):g}".replace(".", "p")
+    """K as it appears in metric names, every digit kept: k30, k0p5, k1234p5678."""
+    return f"k{declaration.slug(K)}"
 
 
 # ------------------------------------------------------------------ damping
@@ -123,7 +124,7 @@ def mode_at_end(case, frames) -> complex:
     sc = case.scene
     medium, k, kv = sc.medium(case), sc.wavenumber(case), sc.wave_vector(case)
     _, e, left = sc.right_mode(medium, k)
-    a = [complex(sc.fourier_amplitudes(frames[n][2], medium, kv) @ left / (left @ e)) for n in (0, -1)]
+    a = [complex(sc.fourier_amplitudes(frames[n].state, medium, kv) @ left / (left @ e)) for n in (0, -1)]
     return a[1] / a[0]
 
 
