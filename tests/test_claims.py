@@ -608,15 +608,57 @@ def test_holds_for_is_derived_from_the_scans():
     assert r.scans.endswith("1.4: does not enter")
 
 
-def test_reproduced_only_at_its_own_value_is_conditional_and_says_so():
-    """Rule 7: reproduced at the row's h (the paper's) and at no other value scanned."""
+def test_reproduced_only_at_its_own_value_by_a_cancellation_is_not_reproduced():
+    """Rule 7 (issue 20): reproduced at the row's h (the paper's) and at no other value scanned, with no
+    semi-discrete value to show the equations accurate there, or one outside the tolerance: the agreement
+    rests on errors that cancel, and the row is not reproduced; holds_for says where the run agreed."""
     r = scanned({"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, paper=1.3)
-    assert r.verdict == "reproduced" and r.holds_for == "h/Δx ∈ {1.3}"
-    assert "1.3 (this row's, the paper's): reproduced" in r.scans
+    assert r.verdict == "not reproduced" and r.holds_for == "reproduced only at h/Δx ∈ {1.3}, by errors that cancel"
+    assert "1.3 (this row's, the paper's): reproduced" in r.scans  # the ladder's verdict there, shown
     assert "reproduced at this row's h/Δx = 1.3 (the paper's) only, not at 1, 2" in r.note
-    assert cl.reproduced_groups([r]) == {"robust": 0, "fragile": 0, "conditional": 1, "robust n/a": 0}
+    assert "names no semi-discrete value" in r.note and r.ours == 1.008 and r.error == pytest.approx(0.008)
+    assert cl.reproduced_groups([r]) == {"robust": 0, "fragile": 0, "conditional": 0, "robust n/a": 0}
+    # the semi-discrete equations alone miss the reference there (1.05 against 1, tolerance 0.01)
+    r = judge({**METRICS, "robust": SCAN}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
+        "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, "paper": 1.3, "semi_discrete": "waves.model_far"}}})
+    assert r.verdict == "not reproduced" and r.holds_for.startswith("reproduced only at h/Δx ∈ {1.3}")
+    assert "the semi-discrete equations (no time stepping) give 1.05 there, error 0.05, outside 0.01" in r.note
+    # robust is judged against the final verdict: a variation that reproduces (the same cancellation) differs
+    r = judge({**METRICS, "robust": {**SCAN, **ROBUST}}, robustness={
+        "from": "robust", "variations": ["order_random", "dt_half"],
+        "scans": {"kernel.h_factor": {"at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}}}})
+    assert r.verdict == "not reproduced" and r.robust is False
+    assert r.robustness == "order=random: reproduced; dt/2: not reproduced"
     r = scanned({"h1p0": 1.0, "base": 1.3}, paper=1.2)
     assert r.scans.endswith("; the paper's h/Δx = 1.2 is not scanned") and "(the paper's)" not in r.note
+
+
+def test_reproduced_only_where_the_semi_discrete_equations_are_accurate_is_conditional():
+    """The other way to rest on one value: the equations themselves (no time stepping) are within the
+    tolerance there (1.0075 against 1), so no cancellation is needed: reproduced, conditional."""
+    r = judge({**METRICS, "robust": SCAN}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
+        "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, "semi_discrete": "waves.model"}}})
+    assert r.verdict == "reproduced" and r.holds_for == "h/Δx ∈ {1.3}"
+    assert "the equations are accurate there, no cancellation" in r.note
+    assert "there, error 0.0075, within 0.01" in r.note  # the semi-discrete value's error, not the run's 0.008
+    assert cl.reproduced_groups([r]) == {"robust": 0, "fragile": 0, "conditional": 1, "robust n/a": 0}
+    # an unmeasured semi-discrete value shows nothing: the rule bites
+    r = judge({**METRICS, "robust": SCAN}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
+        "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, "semi_discrete": "waves.gone"}}})
+    assert r.verdict == "not reproduced" and "unmeasured (the fit refused: too few frames)" in r.note
+
+
+def test_an_unmeasured_scanned_value_takes_no_part_in_where_it_holds():
+    """A large_only scan in the default workflow: shown as unmeasured, neither a failure nor a pass."""
+    scan = {**SCAN, "waves.c_ours@h1p2": None, "waves.c_ours@h1p2__unmeasured": "rerun only with large",
+            "waves.c_theory@h1p2": None, "waves.c_theory@h1p2__unmeasured": "rerun only with large"}
+    r = judge({**METRICS, "robust": scan}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
+        "at": {"base": 1.3, "h1p2": 1.2, "h1p5": 1.5}}}})
+    assert r.verdict == "reproduced" and r.holds_for == ""
+    assert "1.2: unmeasured (robust.waves.c_ours@h1p2 unmeasured: rerun only with large" in r.scans
+    r = judge({**METRICS, "robust": scan}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
+        "at": {"base": 1.3, "h1p2": 1.2}}}})
+    assert r.verdict == "reproduced" and r.holds_for == "" and r.note == ""  # no value measured but its own
 
 
 def test_a_scan_is_declared_over_a_choice_with_its_own_value(tmp_path):

@@ -85,6 +85,9 @@ def test_every_claim_resolves_against_the_declarations(declared, row):
         for v in cl.row_variations(row):  # the robustness variations and the scanned values
             for what, ref in cl._refs(row, v).items():
                 check_ref(declared, ref, f"claim '{row['id']}' ({what} under {v})")
+        for key, scan in rob.get("scans", {}).items():
+            if "semi_discrete" in scan:
+                check_ref(declared, scan["semi_discrete"], f"claim '{row['id']}' (scans.{key}.semi_discrete)")
         for axis, levels in rob.get("convergence", {}).items():
             for level in levels:
                 if level != "base":

@@ -81,10 +81,23 @@ keys only; ``paper`` is the paper's value of the choice, where the row states
 it). Each value is judged with the ladder; ``holds_for`` is derived from them:
 empty when the verdict is the same at every value scanned, else the values where
 it holds, e.g. "h/Δx ∈ {1, 2}". A scan's values are conditions, not
-perturbations: a variation is in ``variations`` or in a scan, never both. A row
-reproduced at its own value of a scan and at none of the others rests on that
-choice (errors that cancel there, or a value at which the method is exact): its
-note says so, and the summary counts it as conditional, not robust.
+perturbations: a variation is in ``variations`` or in a scan, never both. A value
+whose rerun is unmeasured (a ``large_only`` variation in the default workflow) is
+shown so and takes no part in ``holds_for``.
+
+A row reproduced at its own value of a scan and at none of the others rests on
+that choice: either two errors cancel there, or the method is accurate there. The
+scan's ``semi_discrete`` tells which: a metric reference to the row's quantity as
+the method's semi-discrete equations give it, without time stepping (the
+linearised SPH operator on the run's lattice), judged at the row's own value
+against the row's reference with its compare and tolerance. Within it, the
+equations themselves are accurate there: the row stays reproduced, conditional
+(``holds_for`` names the value). Outside it, or where the row names none, the
+agreement rests on a cancellation of two errors (the equations' own against the
+time stepping's), and a reproduced value that rests on a cancellation is not
+reproduced: the verdict is ``not reproduced``, ``holds_for`` says where the run
+agreed ("reproduced only at h/Δx ∈ {1.3}, by errors that cancel"), the note
+gives the semi-discrete value, and ``robust`` is judged against that verdict.
 
 Convergence (the one definition, quoted by the report). ``convergence`` names,
 for dt and for N, the levels q_1 … q_k of the value, coarse to fine, each
@@ -235,6 +248,8 @@ CLAIM_SCHEMA = {
                             "at": {"type": "object", "minProperties": 2,
                                    "additionalProperties": {"type": ["number", "string"]}},
                             "paper": {"type": ["number", "string"]},
+                            # the row's quantity from the semi-discrete equations (no time stepping), at base
+                            "semi_discrete": _REF,
                         },
                     }},
                     "convergence": {"type": "object", "additionalProperties": False, "minProperties": 1,
@@ -874,42 +889,74 @@ def _value_text(x) -> str:
     return f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else str(x)
 
 
-def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, str, list]:
-    """(scans column, holds_for, notes) from the row's scans; each value judged with the ladder."""
-    texts, holds, notes = [], [], []
+def _semi_discrete(row: dict, metrics, base: _Judged, ref: str) -> tuple[bool, str]:
+    """(within, text): the scan's semi-discrete value at the row's own value, judged like the row."""
+    try:
+        value = _number(metrics, ref, row["id"], "semi_discrete")
+    except Unmeasured as u:
+        return False, f"the semi-discrete equations' value is unmeasured ({u.reason})"
+    if base.reference is None:
+        return False, "the reference is unmeasured"
+    ok, err = _within(value, base.reference, row["compare"], float(row["tolerance"]))
+    return ok, (f"the semi-discrete equations (no time stepping) give {_g(value)} there, error {_g(err)}, "
+                f"{'within' if ok else 'outside'} {_g(float(row['tolerance']))}")
+
+
+def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, str, list, bool]:
+    """(scans column, holds_for, notes, cancels) from the row's scans; each value judged with the ladder.
+
+    ``cancels``: the row is reproduced at its own value of a scan only, and its semi-discrete value
+    there is not (or it names none): the agreement rests on errors that cancel (module docstring)."""
+    texts, holds, notes, cancels = [], [], [], False
     for key, scan in row["robustness"].get("scans", {}).items():
         symbol, paper = choices.symbol(key), scan.get("paper")
         judged = []
         for v, value in scan["at"].items():
             vj = base if v == "base" else _judge(row, metrics, _refs(row, v), choices)
-            enters = v == "base" or _enters(row, base, vj)
-            judged.append((value, v == "base", vj, enters))
+            measured = v == "base" or (vj.ours is not None and vj.reference is not None)
+            enters = v == "base" or (measured and _enters(row, base, vj))
+            judged.append((value, v == "base", vj, enters, measured))
         if all(isinstance(x[0], (int, float)) for x in judged):
             judged.sort(key=lambda x: x[0])
         parts = []
-        for value, own, vj, enters in judged:
+        for value, own, vj, enters, measured in judged:
             tags = (["this row's"] if own else []) + (["the paper's"] if paper is not None and value == paper else [])
             shown = _value_text(value) + (f" ({', '.join(tags)})" if tags else "")
-            result = "does not enter" if not enters else vj.verdict + (
-                f" (error {_g(vj.error)})" if vj.error is not None else "")
+            result = ("unmeasured" + (f" ({'; '.join(vj.reasons)})" if vj.reasons else "") if not measured
+                      else "does not enter" if not enters
+                      else vj.verdict + (f" (error {_g(vj.error)})" if vj.error is not None else ""))
             parts.append(f"{shown}: {result}")
         paper_note = ("" if paper is None or any(x[0] == paper for x in judged)
                       else f"; the paper's {symbol} = {_value_text(paper)} is not scanned")
         texts.append(f"{symbol}: " + "; ".join(parts) + paper_note)
+        judged = [x for x in judged if x[4]]  # the values measured: the rest take no part in where it holds
         same = [x for x in judged if x[2].verdict == base.verdict]
-        if len(same) < len(judged):
-            holds.append(f"{symbol} ∈ {{{', '.join(_value_text(x[0]) for x in same)}}}")
-            if base.verdict == "reproduced":
-                own_value = next(x[0] for x in judged if x[1])
-                others = ", ".join(_value_text(x[0]) for x in judged if x not in same)
-                if len(same) == 1:
-                    whose = " (the paper's)" if paper is not None and own_value == paper else ""
-                    notes.append(f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, "
-                                 f"not at {others}: the agreement rests on that choice (errors that cancel there, "
-                                 "or a value at which the method is exact: the row must say which)")
-                else:
-                    notes.append(f"reproduced only at {holds[-1]} of the {symbol} scanned, not at {others}")
-    return " | ".join(texts), "; ".join(holds), notes
+        if len(same) == len(judged):
+            continue
+        where = f"{symbol} ∈ {{{', '.join(_value_text(x[0]) for x in same)}}}"
+        if base.verdict != "reproduced":
+            holds.append(where)
+            continue
+        own_value = next(x[0] for x in judged if x[1])
+        others = ", ".join(_value_text(x[0]) for x in judged if x not in same)
+        if len(same) > 1:
+            holds.append(where)
+            notes.append(f"reproduced only at {where} of the {symbol} scanned, not at {others}")
+            continue
+        whose = " (the paper's)" if paper is not None and own_value == paper else ""
+        said = f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, not at {others}"
+        exact, why = (_semi_discrete(row, metrics, base, scan["semi_discrete"]) if "semi_discrete" in scan
+                      else (False, "the row names no semi-discrete value that could show the equations "
+                                   "accurate there"))
+        if exact:
+            holds.append(where)
+            notes.append(f"{said}: the equations are accurate there, no cancellation ({why})")
+        else:
+            cancels = True
+            holds.append(f"reproduced only at {where}, by errors that cancel")
+            notes.append(f"{said}: the agreement rests on errors that cancel there ({why}), so it is not "
+                         "reproduced")
+    return " | ".join(texts), "; ".join(holds), notes, cancels
 
 
 def evaluate_claim(row: dict, metrics: dict[str, dict], choices: Choices | None = None) -> ClaimResult:
@@ -936,6 +983,9 @@ def evaluate_claim(row: dict, metrics: dict[str, dict], choices: Choices | None 
     if "none" in rob:
         robustness, robust = "not applicable: " + " ".join(rob["none"].split()), None
     else:
+        scans, holds_for, scan_notes, cancels = _scans(row, metrics, j, choices)
+        if cancels:  # a reproduced value that rests on a cancellation of two errors is not reproduced
+            j.verdict = "not reproduced"
         parts, entering = [], []
         for v in rob.get("variations", []):
             vj = _judge(row, metrics, _refs(row, v), choices)
@@ -949,7 +999,6 @@ def evaluate_claim(row: dict, metrics: dict[str, dict], choices: Choices | None 
         else:
             robust = all(entering)
         robustness = "; ".join(parts)
-        scans, holds_for, scan_notes = _scans(row, metrics, j, choices)
         notes += scan_notes
         orders = []
         for axis, levels in rob.get("convergence", {}).items():
