@@ -262,3 +262,51 @@ def test_the_2d_layer_is_the_same_in_every_column():
     y_d = 0.6 + (np.arange(25) + 0.5) * 0.008
     prof = scene.layer_profile(X, y_d, np.full(25, 0.001 * 1000.0 * 0.008), 0.04, 2)
     assert abs(np.trapezoid(prof, X) - 0.2 * 0.001 * 1000.0) < 1e-9  # theta_d rho_d times the layer's thickness
+
+
+# -- the dusty wave against its lattice operator (claim resolution-criterion-2d-3d) ---------------------
+
+def _wave_run(**over):
+    from dustysph.studies import base
+    from dustysph.studies.engine import Run
+
+    case = base.load(CASES / "dustywave.yaml", {"domain.dim": 2, "gas.n": 16, "dust.n": 16, "kernel.h_factor": 2.0,
+                                                "drag.K": 30, "time.t_end": 0.4, "output.every": 2, **over})
+    setup, result = simulate(case, progress=False)
+    return Run("d2_axis_k30", case, setup, result)
+
+
+def test_the_time_stepping_is_the_runs_shortfall_against_its_lattice_operator():
+    """Past h = c t_s the run damps less than the linearised SPH operator on its lattice (which has no time
+    stepping) predicts, by a share first order in dt: halving dt halves it (the tolerance of the claim)."""
+    from dustysph.studies.dustywave_dims import model_metrics
+
+    shares = []
+    for courant in (0.3, 0.15):
+        run = _wave_run(**{"time.courant": courant})
+        m = model_metrics("d2_axis_k30", run)
+        fom = run.metrics
+        assert m["d2_axis_k30__damping_rate_rel_error_model"] > 1.0  # over-damped: more than twice the exact rate
+        assert m["d2_axis_k30__damping_rate_model"] == pytest.approx(
+            fom["damping_rate_exact"] * (1 + m["d2_axis_k30__damping_rate_rel_error_model"]), rel=1e-12)
+        assert m["d2_axis_k30__damping_rate_rel_error_residual"] == pytest.approx(
+            fom["damping_rate_rel_error"] - m["d2_axis_k30__damping_rate_rel_error_model"], abs=1e-12)
+        shares.append(fom["damping_rate"] / m["d2_axis_k30__damping_rate_model"] - 1.0)
+    assert shares[0] < shares[1] < 0.0
+    assert 1.6 < shares[0] / shares[1] < 2.2  # first order in dt (ratio 2 asymptotically)
+
+
+def test_the_overdamping_check_takes_the_run_farthest_from_its_operator():
+    from dustysph.studies.dimensions import overdamping_vs_model
+
+    study = {"a__damping_rate_rel_error": 2.0, "a__damping_rate_rel_error_model": 2.3,    # 3 / 3.3
+             "b__damping_rate_rel_error": 1.0, "b__damping_rate_rel_error_model": 1.5,    # 2 / 2.5
+             "c__damping_rate_rel_error": 9.0, "c__damping_rate_rel_error_model": 11.0}   # 10 / 12
+    spec = {"study": "w", "runs": {"2d": ["a", "b"], "3d": ["c"]}}
+    m = overdamping_vs_model(spec, {"w": study})
+    assert m["overdamping_where_2d"] == "b" and m["overdamping_factor_2d"] == 2.0
+    assert m["overdamping_factor_model_2d"] == 2.5 and m["overdamping_residual_2d"] == pytest.approx(-0.2)
+    assert m["overdamping_where_2d3d"] == "b" and m["overdamping_residual_3d"] == pytest.approx(10 / 12 - 1)
+    m = overdamping_vs_model(spec, {"w": {**study, "c__damping_rate_rel_error_model": None}})
+    assert m["overdamping_factor_3d"] is None and m["overdamping_where_2d3d"] is None
+    assert "not measured" in m["overdamping_factor_2d3d__unmeasured"] and m["overdamping_where_2d"] == "b"

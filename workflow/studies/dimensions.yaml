@@ -12,10 +12,11 @@ figures:
 robustness:
   # Recomputed from the reruns of the studies it reads (their robustness blocks); a study that does not
   # define a variation leaves what it enters unmeasured under it. A second in all: one job.
+  # h1p0, h1p2, h1p5: the h/dx scan of the dusty waves (dustywave_dims; the claims' scans).
   split: false
-  variations: [order_random, h_plus, dt_half, dt_double, n_double, n_double_all]
+  variations: [order_random, h_plus, dt_half, dt_double, n_double, n_double_all, h1p0, h1p2, h1p5]
   labels: {order_random: "order=random", h_plus: "h/Δx+0.1", dt_half: "dt/2", dt_double: "2dt", n_double: "2N per side",
-           n_double_all: "2N per side (every run)"}
+           n_double_all: "2N per side (every run)", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5"}
 config:
   # Each check: a quantity measured in 1D, 2D and 3D with the tolerance of its 1D claim. "within": holds
   # when the worst run is within the tolerance of the target; "beyond": when every run is beyond it.
@@ -48,6 +49,7 @@ config:
       metric: phase_speed_rel_error
       tolerance: 0.02
       expect: within
+      semi_discrete: true   # the runs' linearised SPH operator too (the claims' scans)
       runs: {1d: [d1_axis_k1], 2d: [d2_axis_k1, d2_diagonal_k1], 3d: [d3_axis_k1, d3_diagonal_k1]}
     wave_damping:
       what: "dusty wave where h < c t_s (K = 1): damping rate relative error (waves-dispersion bar 2 %)"
@@ -55,6 +57,7 @@ config:
       metric: damping_rate_rel_error
       tolerance: 0.02
       expect: within
+      semi_discrete: true   # the runs' linearised SPH operator too (the claims' scans)
       runs: {1d: [d1_axis_k1], 2d: [d2_axis_k1, d2_diagonal_k1], 3d: [d3_axis_k1, d3_diagonal_k1]}
     overdamping:
       what: "dusty wave past h = c t_s (K = 30): over-damped beyond the 2 % bar (the resolution criterion)"
@@ -77,6 +80,11 @@ config:
       tolerance: 0.05
       expect: within
       runs: {1d: [d1], 2d: [d2]}
+  # Claim resolution-criterion-2d-3d: past h = c t_s, each run's damping rate against the one the
+  # linearised SPH operator on its own lattice, N, h and K predicts (dustywave_dims: <run>__*_model).
+  overdamping_vs_model:
+    study: dustywave_dims
+    runs: {2d: [d2_axis_k30, d2_diagonal_k30], 3d: [d3_axis_k30]}
 report:
   - id: dimensions
     title: "Two and three dimensions: the factor s, the drag kernels, angular momentum"

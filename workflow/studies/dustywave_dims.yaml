@@ -1,18 +1,24 @@
 # The dusty wave in 1D, 2D and 3D (issue 11, item 4): cases/dustywave.yaml along an axis and along the
 # lattice diagonal, at a K where h < c t_s (K = 1) and one past the resolution criterion (K = 30),
-# measured by the scene's own metrics (dustysph.scenes.dustywave) through the generic scene study.
+# measured by the scene's own metrics (dustysph.scenes.dustywave) and, beside each run, the linearised
+# SPH operator on its lattice (dustysph.studies.dustywave_dims: the run without time stepping).
 #
 # Resolutions: 1D at the dispersion study's 32 per wavelength with h = dx (where the M4 lattice sums are
-# exact); 2D at 32 per wavelength and 3D at 12, both with h = 2 dx, the one kernel width at which the
-# staggered lattices do not couple the phases (measured in 2D at 32 per wavelength: h/dx = 1.0, 1.2,
-# 1.5, 2.0 give phase errors of -2.9, +7.4, -13, -0.25 %). 12 per side is the smallest 3D lattice whose
-# kernel support 2h = 4 dx is under half the box. Larger resolutions (64 per side in 2D, 24 in 3D: the
+# exact); 2D at 32 per wavelength and 3D at 12, both with h = 2 dx, the kernel width at which the
+# staggered lattices couple the phases least. The numbers behind that choice are generated, never
+# typed: this study's own scan over h/dx = 1, 1.2, 1.5 (robustness variations h1p0, h1p2, h1p5 of the
+# 2D and 3D runs, in robustness_dustywave_dims.json and in the scans column of the claims
+# dustywave-2d, dustywave-3d, dustywave-damping-2d-3d), and the lattice study's 2D series at 16, 32, 64
+# per side (lattice.d2axis_n32_h<H>__phase_speed_rel_error, workflow/studies/lattice.yaml); the
+# report's section quotes both. 12 per side is the smallest 3D lattice whose kernel support 2h = 4 dx
+# is under half the box. Larger resolutions (64 per side in 2D, 24 in 3D: the
 # diagonal 3D wave at the 2D resolution per wavelength, about 15 minutes): large_runs, run with
 # `snakemake --cores 2 --config 'studies={large: true}'`.
 # t_end = 0.4 (0.4 of a period): the phase and the decay are fitted over 21 frames (2D) and 9 (3D).
 order: 120               # its report section's place among the declared studies
 priority: 10              # the Snakemake priority of its job: long chains start first
 description: "The dusty wave in 1D, 2D and 3D, along an axis and obliquely, below and past the resolution criterion h = c t_s."
+measure: dustysph.studies.dustywave_dims
 case: cases/dustywave.yaml
 runs:
   d1_axis_k1: {domain.dim: 1, gas.n: 32, dust.n: 32, kernel.h_factor: 1.0, drag.K: 1, time.t_end: 0.4, output.every: 2}
@@ -33,18 +39,31 @@ robustness:
   # The runs rerun at h = 2.1 dx (the lattice coupling of non-integer h/dx, see the report) and at twice
   # the step (dt c/h = 0.6); at 2N per side the K = 1 runs of 1D and 2D (64^2), and every run only under
   # --config 'studies={large: true}' (whose base runs are the large_runs: 2N is then 128^2 and 48^3,
-  # far longer than the default workflow's five minutes). About 45 s in all on one core.
+  # far longer than the default workflow's five minutes).
+  # The h/dx scan (issue 20): the 2D and 3D runs (those of the claims) at h/dx = 1, 1.2, 1.5 besides
+  # their own 2 ({replace: v}: the runs set h themselves), at the claims' sizes; the 1D runs are no
+  # claim's and are not rerun. dt/2: the K = 30 runs of 2D and 3D, the time stepping's share of their
+  # over-damping against the lattice operator (claim resolution-criterion-2d-3d).
   # First among the ready jobs: the remedies' 2D/3D part waits for it.
   priority: 10
   variations:
     h_plus: {kernel.h_factor: {add: 0.1}}
     dt_double: {time.courant: {scale: 2}}
+    dt_half: {time.courant: {scale: 0.5}}
     n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
     n_double_all: {gas.n: {scale: 2}, dust.n: {scale: 2}}
+    h1p0: {kernel.h_factor: {replace: 1.0}}
+    h1p2: {kernel.h_factor: {replace: 1.2}}
+    h1p5: {kernel.h_factor: {replace: 1.5}}
   runs:
     n_double: [d1_axis_k1, d1_axis_k30, d2_axis_k1, d2_diagonal_k1]
+    dt_half: [d2_axis_k30, d2_diagonal_k30, d3_axis_k30]
+    h1p0: ["d2_*", "d3_*"]
+    h1p2: ["d2_*", "d3_*"]
+    h1p5: ["d2_*", "d3_*"]
   large_only: [n_double_all]
-  labels: {h_plus: "h/Δx+0.1", dt_double: "2dt", n_double: "2N per side (1D, 2D)", n_double_all: "2N per side"}
+  labels: {h_plus: "h/Δx+0.1", dt_double: "2dt", dt_half: "dt/2", n_double: "2N per side (1D, 2D)",
+           n_double_all: "2N per side", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5"}
 metrics: [phase_speed_rel_error, damping_rate_rel_error, h_over_c_ts, phase_speed, phase_speed_exact, damping_rate,
           damping_rate_exact, max_error_v_gas]
 table: [domain.dim, scene.direction, gas.n, kernel.h_factor, drag.K, h_over_c_ts, phase_speed, phase_speed_exact,
@@ -59,7 +78,15 @@ report:
         the lattice diagonal (k = 2π (1, 1[, 1]), a wavelength √s shorter), against the same exact dispersion relation: the linear
         theory along k does not depend on the dimension. 2D uses 32 particles per side, 3D 12, both with h = 2Δx: at non-integer
         h/Δx the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D,
-        and h = Δx leaves too few neighbours in 2D and 3D (the declaration's comment gives the exploratory runs).
+        and the radial kernel's 2D and 3D transform vanishes at no reciprocal-lattice wavenumber, so even h = Δx is not exact.
+        The h/Δx scan of the claims shows it: along x at K = 1 the 2D phase error is {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }},
+        {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }} and {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} at h/Δx = 1, 1.2 and 1.5, against
+        {{ m.dustywave_dims.d2_axis_k1__phase_speed_rel_error | fmt(2) }} at 2 (3D: {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }}, {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }},
+        {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}); the linearised SPH operator
+        on the same lattice, which has no time stepping, gives {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error_model@h1p2"] | fmt(2) }}
+        at h = 1.2Δx in 2D, so the error is the lattice's, not the time stepping's. The lattice study's 2D series (16 to 64 per side) shows that it does not
+        shrink with N at h/Δx = 1.2 or 1.5 ({{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} and
+        {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at 64 per side).
         1D is run at the dispersion study's 32 per wavelength with h = Δx.
       - >-
         Where h < c t_s (K = 1, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},

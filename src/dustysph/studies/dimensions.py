@@ -11,7 +11,15 @@ Reads the metrics of the declared dimensional studies (``workflow/studies/dustyb
   of the streaming dustybox's decay rate;
 * the checks of the 1D claims in each dimension (``config.checks``): each a quantity, its tolerance
   and the runs it is measured on; ``generalisation_2d3d`` counts the 2D and 3D checks whose verdict
-  differs from the 1D one.
+  differs from the 1D one.  A check with ``semi_discrete: true`` also gives the same worst value of the
+  runs' semi-discrete predictions (``<metric>_model``: the linearised SPH operator on each run's
+  lattice, no time stepping) as ``check_<name>_<d>d_model`` and ``check_<name>_2d3d_model``, counted in
+  no verdict: what the SPH equations alone give where a claim holds at one h/dx only;
+* the over-damping past h = c t_s against the lattice operator (``config.overdamping_vs_model``): per
+  dimension, of the runs the one whose damping rate is farthest from the operator's (relative),
+  ``overdamping_factor_<d>`` (its damping rate over the exact one), ``overdamping_factor_model_<d>``
+  (the operator's), ``overdamping_residual_<d>`` (the run's rate over the operator's, minus 1: the time
+  stepping's share) and ``overdamping_where_<d>`` (the run), d = 2d, 3d and 2d3d (the worse of the two).
 
 Writes ``results/metrics/dimensions.json``, ``results/tables/dimensions_summed_rate.csv`` and
 ``results/tables/dimensions_checks.csv`` (its figure: ``dustysph.plots.dimensions``).  Under a
@@ -46,6 +54,11 @@ def metric_names(decl: dict) -> set[str]:
     for c, check in checks.items():
         names |= {f"check_{c}_{d}" for d in check["runs"]}
     names |= base.declare("check_{c}_2d3d", c=list(checks))
+    for c, check in checks.items():
+        if check.get("semi_discrete"):
+            names |= {f"check_{c}_{d}_model" for d in check["runs"] if d != "1d"} | {f"check_{c}_2d3d_model"}
+    names |= base.declare("overdamping_{q}_{d}", q=("factor", "factor_model", "residual", "where"),
+                          d=("2d", "3d", "2d3d"))
     names |= {"angular_momentum_drift_max", "angular_momentum_drift_max_where", "generalisation_2d3d",
               "generalisation_checks", "generalisation_mismatches", "h_over_dx"}
     return names
@@ -89,11 +102,7 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
         for d in dims:
             runs = check["runs"][f"{d}d"]
             values = [metrics[check["study"]][f"{r}__{check['metric']}"] for r in runs]
-            if any(v is None for v in values):
-                value = None
-            else:  # the worst run: farthest from the target (within), closest to it (beyond)
-                dev = [abs(v - check.get("target", 0.0)) for v in values]
-                value = float(max(dev) if check["expect"] == "within" else min(dev))
+            value = None if any(v is None for v in values) else _worst(check, values)
             passed = None if value is None else (value <= check["tolerance"]) == (check["expect"] == "within")
             m[f"check_{name}_{d}d"] = value
             if value is None:
@@ -117,6 +126,60 @@ def check_rows(cfg: dict, metrics: dict) -> tuple[pd.DataFrame, dict]:
         for k in ("generalisation_2d3d", "generalisation_mismatches"):
             base.unmeasured(m, k, "a check is unmeasured")
     return pd.DataFrame(rows), m
+
+
+def _worst(check: dict, values: list) -> float:
+    """The worst run of a check: farthest from the target (within), closest to it (beyond)."""
+    dev = [abs(v - check.get("target", 0.0)) for v in values]
+    return float(max(dev) if check["expect"] == "within" else min(dev))
+
+
+def semi_discrete_rows(cfg: dict, metrics: dict) -> dict:
+    """``check_<name>_<d>d_model``: a check's worst value over its runs' semi-discrete predictions (2D, 3D)."""
+    m = {}
+    for name, check in cfg["checks"].items():
+        if not check.get("semi_discrete"):
+            continue
+        multi = []
+        for d in sorted(int(key[0]) for key in check["runs"] if key != "1d"):
+            values = [metrics[check["study"]][f"{r}__{check['metric']}_model"] for r in check["runs"][f"{d}d"]]
+            key = f"check_{name}_{d}d_model"
+            if any(v is None for v in values):
+                base.unmeasured(m, key, "the semi-discrete prediction of a run of the check was not measured")
+            else:
+                m[key] = _worst(check, values)
+            multi.append(m[key])
+        if None in multi:
+            base.unmeasured(m, f"check_{name}_2d3d_model", "a semi-discrete prediction was not measured")
+        else:
+            m[f"check_{name}_2d3d_model"] = max(multi) if check["expect"] == "within" else min(multi)
+    return m
+
+
+def overdamping_vs_model(spec: dict, metrics: dict) -> dict:
+    """The damping rates past h = c t_s over the exact ones, of the runs and of the lattice operator on
+    each run's lattice; per dimension the run farthest from the operator (module docstring)."""
+    study = metrics[spec["study"]]
+    m, worst = {}, {}
+    for d, runs in spec["runs"].items():
+        rows = []
+        for r in runs:
+            ours, model = study[f"{r}__damping_rate_rel_error"], study[f"{r}__damping_rate_rel_error_model"]
+            if ours is None or model is None:
+                rows = None
+                break
+            rows.append((abs((1.0 + ours) / (1.0 + model) - 1.0), r, 1.0 + ours, 1.0 + model))
+        worst[d] = None if rows is None else max(rows)
+    worst["2d3d"] = None if None in worst.values() else max(worst.values())
+    for d, row in worst.items():
+        keys = [f"overdamping_{q}_{d}" for q in ("factor", "factor_model", "residual", "where")]
+        if row is None:
+            for k in keys:
+                base.unmeasured(m, k, "a run (or its operator's prediction) of the over-damping was not measured")
+            continue
+        _, run, factor, model = row
+        m.update(dict(zip(keys, (factor, model, factor / model - 1.0, run))))
+    return m
 
 
 def _inputs(study) -> dict:
@@ -186,4 +249,6 @@ def compute_from(decl: dict, metrics: dict) -> tuple[dict, pd.DataFrame, pd.Data
         m["angular_momentum_drift_max"], m["angular_momentum_drift_max_where"] = drifts[where], where
     checks, cm = check_rows(cfg, metrics)
     m.update(cm)
+    m.update(semi_discrete_rows(cfg, metrics))
+    m.update(overdamping_vs_model(cfg["overdamping_vs_model"], metrics))
     return m, curve, checks
