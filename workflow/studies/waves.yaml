@@ -81,6 +81,9 @@ robustness:
   # under the variations that do not change h itself (claim waves-h-variation); under 4N only the
   # claims' own runs (stated, consistent, the h sweep), no counterfactual. About 40 s in all on one
   # core: one job per variation.
+  # The h/dx scan of the claims (issue 20): the claims' runs (stated, its random-order counterfactual,
+  # consistent) at h/dx = 1, 1.2, 1.5, 2 besides their own 1.3 (h1p2 is the value h_minus also sets:
+  # a scanned value is a condition, the -0.1 a perturbation, and a claim reads one or the other).
   variations:
     order_dust_major: {drag.order: dust_major}
     order_distance: {drag.order: distance}
@@ -92,6 +95,10 @@ robustness:
     dt_half: {time.courant: 0.15}
     n_double: {gas.n: 200, dust.n: 200, scene.width: 20}
     n_quadruple: {gas.n: 400, dust.n: 400, scene.width: 40}
+    h1p0: {kernel.h_factor: 1.0}
+    h1p2: {kernel.h_factor: 1.2}
+    h1p5: {kernel.h_factor: 1.5}
+    h2p0: {kernel.h_factor: 2.0}
   runs:
     default: [stated, stated_random_order, consistent]
     order_distance: [stated, stated_random_order, consistent, "consistent_h*"]
@@ -103,7 +110,8 @@ robustness:
     n_quadruple: [stated, consistent, "consistent_h*"]   # convergence: the claims' own runs
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
            h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", placement_lattice: "gas placement=lattice", dt_double: "2dt",
-           dt_half: "dt/2", n_double: "2N", n_quadruple: "4N"}
+           dt_half: "dt/2", n_double: "2N", n_quadruple: "4N", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5",
+           h2p0: "h/Δx=2"}
 report:
   - id: waves
     title: "Waves: the Gaussian pulse (Fig. 3)"

@@ -73,6 +73,8 @@ robustness:
   # The claims' runs (64 per wavelength, h = dx: no drag, and K = 30, the strongest K of the config with
   # h < c t_s there) rerun in each pair order, at h/dx = 0.9, 1.1 and the paper's 1.3, at 2dt, dt/2, N/2
   # and 2N. The runs do not set N or h themselves (the case's own), so each variation's value applies.
+  # The h/dx scan of the claims (issue 20): h/dx = 1.2, 1.3 (h_paper), 1.5, 2 besides their own 1; the
+  # strongest resolved K stays the declared resolution's (K = 30), whatever h the scan sets.
   # About 6 s in all on one core: one job.
   split: false
   variations:
@@ -82,6 +84,9 @@ robustness:
     h_minus: {kernel.h_factor: 0.9}
     h_plus: {kernel.h_factor: 1.1}
     h_paper: {kernel.h_factor: 1.3}
+    h1p2: {kernel.h_factor: 1.2}
+    h1p5: {kernel.h_factor: 1.5}
+    h2p0: {kernel.h_factor: 2.0}
     dt_double: {time.courant: 0.6}
     dt_half: {time.courant: 0.15}
     n_half: {gas.n: 32, dust.n: 32}
@@ -90,7 +95,7 @@ robustness:
     default: [n64_h1_K0, n64_h1_K30]
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
            h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", h_paper: "h/Δx=1.3 (the paper's)", dt_double: "2dt",
-           dt_half: "dt/2", n_half: "N/2", n_double: "2N"}
+           dt_half: "dt/2", n_half: "N/2", n_double: "2N", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5", h2p0: "h/Δx=2"}
 report:
   - id: waves-dispersion
     title: "Dusty waves at every drag strength"
