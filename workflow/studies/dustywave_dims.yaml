@@ -84,9 +84,9 @@ report:
         {{ m.dustywave_dims.d2_axis_k1__phase_speed_rel_error | fmt(2) }} at 2 (3D: {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }}, {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }},
         {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}); the linearised SPH operator
         on the same lattice, which has no time stepping, gives {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error_model@h1p2"] | fmt(2) }}
-        at h = 1.2Δx in 2D, so the error is the lattice's, not the time stepping's. The lattice study's 2D series (16 to 64 per side) shows that it does not
-        shrink with N at h/Δx = 1.2 or 1.5 ({{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} and
-        {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at 64 per side).
+        at h = 1.2Δx in 2D, so the error is the lattice's, not the time stepping's. Whether it shrinks with N is the lattice study's 2D series (its own
+        window, t = 0.2): at 16, 32 and 64 per side it gives {{ m.lattice.d2axis_n16_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at h/Δx = 1.2,
+        {{ m.lattice.d2axis_n16_h1p5__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h1p5__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at 1.5 and {{ m.lattice.d2axis_n16_h2p0__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h2p0__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h2p0__phase_speed_rel_error | fmt(2) }} at 2.
         1D is run at the dispersion study's 32 per wavelength with h = Δx.
       - >-
         Where h < c t_s (K = 1, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},
@@ -105,7 +105,10 @@ report:
         over-damped in every dimension, as in 1D: the damping rate is {{ m.dustywave_dims.d1_axis_k30__damping_rate_rel_error | fmt(2) }},
         {{ m.dustywave_dims.d2_axis_k30__damping_rate_rel_error | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k30__damping_rate_rel_error | fmt(2) }}
         too high (relative; 2D diagonal {{ m.dustywave_dims.d2_diagonal_k30__damping_rate_rel_error | fmt(2) }}): the drag couples
-        velocities a kernel width apart, an effective viscosity that grows with h² K.
+        velocities a kernel width apart, an effective viscosity that grows with h² K. The linearised SPH operator on each
+        run's own lattice predicts it: {{ m.dustywave_dims.d2_axis_k30__damping_rate_rel_error_model | fmt(2) }} (2D) and
+        {{ m.dustywave_dims.d3_axis_k30__damping_rate_rel_error_model | fmt(2) }} (3D) too high without time stepping; the runs damp
+        less than that by the time stepping's share, which halves with dt (claim resolution-criterion-2d-3d).
     tables:
       - path: results/tables/dustywave_dims_runs.csv
         caption: "The dusty wave in each dimension, along an axis and along the lattice diagonal: phase speed and damping rate against the exact dispersion relation, below (K = 1) and past (K = 30) the resolution criterion h = c t_s."
