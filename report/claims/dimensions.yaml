@@ -152,6 +152,8 @@
     from: robustness_dimensions
     variations: [h_plus, dt_double, n_double]
     convergence: {dt: [dt_double, base], N: [base, n_double]}
+    scans:   # the h/Δx scan (issue 20): where the 2 % bar holds
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, h1p5: 1.5, base: 2.0}, semi_discrete: dimensions.check_wave_phase_2d_model}
 
 - id: dustywave-3d
   section: dustywave-dims
@@ -162,12 +164,14 @@
   compare: abs
   tolerance: 0.02
   tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
-  note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is √3 shorter, so it has √3 fewer kernel widths per wavelength."
+  note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is √3 shorter, so it has √3 fewer kernel widths per wavelength. The linearised SPH operator on the same lattices (no time stepping) gives {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error_model | fmt(2) }} and {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error_model | fmt(2) }}: the error is the lattice's."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
     from: robustness_dimensions
     variations: [h_plus, dt_double]
     convergence: {dt: [dt_double, base], N: [base, n_double_all]}
+    scans:   # the h/Δx scan (issue 20): where the 2 % bar holds
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, h1p5: 1.5, base: 2.0}, semi_discrete: dimensions.check_wave_phase_3d_model}
 
 - id: dustywave-damping-2d-3d
   section: dustywave-dims
@@ -184,23 +188,46 @@
     from: robustness_dimensions
     variations: [h_plus, dt_double]
     convergence: {dt: [dt_double, base], N: [base, n_double_all]}
+    scans:   # the h/Δx scan (issue 20): where the 2 % bar holds
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, h1p5: 1.5, base: 2.0}, semi_discrete: dimensions.check_wave_damping_2d3d_model}
 
 - id: resolution-criterion-2d-3d
   section: dustywave-dims
-  statement: "Past the resolution criterion h = c t_s the two-fluid SPH wave is over-damped, in 2D and 3D as in 1D (Laibe & Price 2012a)."
+  statement: "Past the resolution criterion h = c t_s the two-fluid SPH wave is over-damped in 2D and 3D, as in 1D (Laibe & Price 2012a), by as much as the linearised SPH equations on the run's own lattice predict: its damping rate over the exact one, for the run farthest from its prediction."
   paper: {value: null, text: "Not in the paper; the suite's 1D over-damping finding"}
-  reference: threshold
-  threshold: 0.02
-  ours: dimensions.check_overdamping_2d3d
-  compare: at_least
-  tolerance: 0
-  tolerance_why: "Over-damped means a damping error beyond the 2 % bar that holds where h < c t_s; the least over-damped run counts."
-  note: "At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D) the damping rate is {{ m.dimensions.check_overdamping_2d | fmt(3) }} (2D) and {{ m.dimensions.check_overdamping_3d | fmt(3) }} (3D) too high, relative."
+  reference: theory   # was threshold 0.02 with at_least: any scheme that damps too much met it (issue 20, item 7)
+  theory: dimensions.overdamping_factor_model_2d3d
+  theory_from: {computed: "the linearised SPH equations (2.5), (2.6), (2.11), (2.17)-(2.19) on the run's own lattice, N, h and K (theory.lattice, the Bloch operator): the run's initial state evolved by expm(B(k) t) to its frame times, without time stepping, and fitted as the run is (studies.dustywave_dims)"}
+  ours: dimensions.overdamping_factor_2d3d
+  compare: rel
+  tolerance: 0.25
+  tolerance_why: >-
+    What the time stepping adds, and nothing else: the operator has no time stepping, and the section-6 step kicks the pressure
+    and then solves the drag, a splitting whose error is first order in dt/t_s, which is largest (dt/t_s = 0.3 h/(c t_s)) in the 3D
+    run. Measured as the run's rate over the operator's at the run's dt and at dt/2 (robustness dt/2; the convergence column,
+    2dt, dt, dt/2): the shortfall nearly halves with each halving of dt, so it is the splitting's, and at the runs' dt it stays
+    under a quarter of the rate at every h/Δx scanned (note). A quarter refuses a scheme that misses the predicted over-damping
+    (a factor of a few in 2D, tens in 3D) by more than that, where the former bar (≥ 2 % too high) admitted any scheme that damps
+    too much. At 2dt the splitting's share exceeds it: a refinement level, shown in the convergence column, not a perturbation.
+  note: >-
+    At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D)
+    the damping rate is {{ m.dimensions.overdamping_factor_2d | fmt(3) }} (2D) and {{ m.dimensions.overdamping_factor_3d | fmt(3) }} (3D) times
+    the exact one, against {{ m.dimensions.overdamping_factor_model_2d | fmt(3) }} and {{ m.dimensions.overdamping_factor_model_3d | fmt(3) }}
+    from the lattice operator (runs {{ m.dimensions.overdamping_where_2d }}, {{ m.dimensions.overdamping_where_3d }}). The run's rate over
+    the operator's, minus 1 (the time stepping's share), is {{ m.dimensions.overdamping_residual_2d3d | fmt(3) }} at the runs' dt and
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_half"] | fmt(3) }} at dt/2
+    ({{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_double"] | fmt(3) }} at 2dt); over the h/Δx scan
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p0"] | fmt(3) }},
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p2"] | fmt(3) }} and
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p5"] | fmt(3) }} at h/Δx = 1, 1.2, 1.5. The former bar:
+    the least over-damped run is {{ m.dimensions.check_overdamping_2d3d | fmt(3) }} too high.
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
     from: robustness_dimensions
-    variations: [h_plus, dt_double]
-    convergence: {dt: [dt_double, base], N: [base, n_double_all]}
+    variations: [h_plus, dt_half]
+    convergence: {dt: [dt_double, base, dt_half], N: [base, n_double_all]}
+    scans:   # the h/Δx scan (issue 20): h/(c t_s), the lattice and the operator's prediction all change with h
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, h1p5: 1.5, base: 2.0}}
 
 - id: layer-2d-delta-v
   section: layer-2d

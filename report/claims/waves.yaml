@@ -38,6 +38,8 @@
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
+    scans:   # the h/Δx scan (issue 20); h/Δx ± 0.1 stays a perturbation
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, base: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3, semi_discrete: waves.pulse_speed_stated_sph_linear}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-sph-matches-theory
@@ -56,14 +58,20 @@
     The issue's target for consistent parameters and 100 particles per phase; the exact linear pulse at K = 500
     moves within 0.03 % of (7.2), and the speed measurement itself is good to 0.1 %.
   note: >-
-    The agreement rests on errors that cancel: the h = 1.3Δx lattice error
-    ({{ m.waves.lattice_sound_speed_ratio_h1p3 | fmt(4) }} c at long wavelengths) and the over-damping of an
-    unresolved stopping length (h/(c t_s) = {{ m.waves.h_over_c_ts_consistent | fmt(3) }}) push the speed in
-    opposite directions; see the robustness column.
+    The agreement rests on errors that cancel, and so is not a reproduction: the linearised SPH equations on the
+    same lattice (no time stepping) move the pulse at {{ m.waves.pulse_speed_consistent_sph_linear | fmt(4) }} at
+    h = 1.3Δx (the h = 1.3Δx lattice error, {{ m.waves.lattice_sound_speed_ratio_h1p3 | fmt(4) }} c at long
+    wavelengths, and the over-damping of an unresolved stopping length, h/(c t_s) =
+    {{ m.waves.h_over_c_ts_consistent | fmt(3) }}), {{ (100 * m.waves.pulse_speed_consistent_sph_linear / m.waves.c_infinite_drag_consistent - 100) | fmt(2) }} %
+    from (7.2), and the time stepping at dt far above the stopping time puts the run
+    {{ (100 * m.waves.rel_error_consistent_vs_sph_linear) | fmt(2) }} % from the equations, back onto (7.2); the scan over
+    h/Δx (the scans column) finds the agreement at 1.3 only.
   robustness:
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
+    scans:   # the h/Δx scan (issue 20); h/Δx ± 0.1 stays a perturbation
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, base: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3, semi_discrete: waves.pulse_speed_consistent_sph_linear}
   checked_in: tests/test_waves_pulse.py::test_consistent_parameters_give_a_speed_near_the_papers
 
 - id: waves-h-variation
@@ -113,6 +121,8 @@
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
+    scans:   # the h/Δx scan (issue 20); h/Δx ± 0.1 stays a perturbation
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, base: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3}
   checked_in: "study waves"
 
 - id: waves-phases-together
@@ -132,6 +142,8 @@
     from: robustness_waves
     variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, placement_lattice, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [base, n_double, n_quadruple]}
+    scans:   # the h/Δx scan (issue 20); h/Δx ± 0.1 stays a perturbation
+      kernel.h_factor: {at: {h1p0: 1.0, h1p2: 1.2, base: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3}
   checked_in: "study waves"
 
 - id: waves-zero-drag
@@ -147,8 +159,10 @@
   tolerance_why: The O((kh)²) kernel error at 64 particles per wavelength, (kh)² = 0.0096, with h = Δx.
   robustness:
     from: robustness_waves_dispersion
-    variations: [h_minus, h_plus, h_paper, dt_half, n_double]
+    variations: [h_minus, h_plus, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
+    scans:   # the h/Δx scan (issue 20); the paper's 1.3 is a scanned value, h/Δx ± 0.1 a perturbation
+      kernel.h_factor: {at: {base: 1.0, h1p2: 1.2, h_paper: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3}
   checked_in: tests/test_waves_dustywave.py::test_linearised_sph_converges_to_7_1_at_second_order_with_h_equal_dx
 
 - id: waves-large-drag
@@ -167,6 +181,8 @@
   note: "At the paper's h = 1.3Δx the strongest resolved drag is K = {{ m.waves_dispersion.strong_resolved_K_n64_h1p3 | int }}, whose speed is {{ (100 * m.waves_dispersion.strong_resolved_rel_error_vs_7_2_n64_h1p3) | fmt(2) }} % from (7.2)."
   robustness:
     from: robustness_waves_dispersion
-    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, h_paper, dt_half, n_double]
+    variations: [order_dust_major, order_distance, order_random, h_minus, h_plus, dt_half, n_double]
     convergence: {dt: [dt_double, base, dt_half], N: [n_half, base, n_double]}
+    scans:   # the h/Δx scan (issue 20); the paper's 1.3 is a scanned value, h/Δx ± 0.1 a perturbation
+      kernel.h_factor: {at: {base: 1.0, h1p2: 1.2, h_paper: 1.3, h1p5: 1.5, h2p0: 2.0}, paper: 1.3}
   checked_in: tests/test_waves_dustywave.py::test_exact_dispersion_limits_are_7_1_and_7_2_for_the_case_medium

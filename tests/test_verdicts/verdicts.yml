@@ -15,7 +15,7 @@ dustybox-exact-sph:
   robust: true
   verdict: reproduced
 dustywave-2d:
-  holds_for: ''
+  holds_for: h/Δx ∈ {2}
   robust: true
   verdict: reproduced
 dustywave-3d:
@@ -23,7 +23,7 @@ dustywave-3d:
   robust: true
   verdict: not reproduced
 dustywave-damping-2d-3d:
-  holds_for: ''
+  holds_for: h/Δx ∈ {2}
   robust: false
   verdict: reproduced
 explicit-diverges:
@@ -259,7 +259,7 @@ waves-h-variation:
   robust: false
   verdict: refuted
 waves-large-drag:
-  holds_for: ''
+  holds_for: h/Δx ∈ {1, 2}
   robust: false
   verdict: reproduced
 waves-phases-together:
@@ -267,13 +267,13 @@ waves-phases-together:
   robust: false
   verdict: not reproduced
 waves-pulse-splits:
-  holds_for: ''
+  holds_for: h/Δx ∈ {1, 1.2, 1.3}
   robust: false
   verdict: explained
 waves-sph-matches-theory:
-  holds_for: ''
+  holds_for: reproduced only at h/Δx ∈ {1.3}, by errors that cancel
   robust: false
-  verdict: reproduced
+  verdict: not reproduced
 waves-sph-speed:
   holds_for: ''
   robust: true
@@ -283,6 +283,6 @@ waves-theory-speed:
   robust: n/a
   verdict: not reproduced
 waves-zero-drag:
-  holds_for: ''
+  holds_for: h/Δx ∈ {1, 1.3, 2}
   robust: false
   verdict: reproduced
