@@ -69,9 +69,11 @@ from pathlib import Path
 import numpy as np
 
 from . import colouring, drag
+from .arguments import Parser
 from .config import load_case
+from .drag import DragModel
 from .integrators import drag_only_step
-from .model import DragModel, Model
+from .model import Model
 from .pairs import Box, cross_pairs, order_pairs
 from .paths import CASES
 from .state import Phase, State
@@ -232,7 +234,7 @@ def _sweeper(order: str, threads: int, pool: ArrayPool):
         out = empty(pool, v_g.shape), empty(pool, v_d.shape)
         if order == "colour":
             scheme = next(k for k, v in drag.PAIRWISE.items() if v == code)
-            return colouring.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
+            return drag.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
         return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out,
                                     alternate=order == "symmetric")
     return sweep
@@ -272,8 +274,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         xd_mid = model.box.lo + np.mod(xd_mid - model.box.lo, model.box.length)
     raw = cross_pairs(xg_mid, xd_mid, model.radius, model.box, pool=outputs)
     pairs, bounds = _ordered(raw, order, outputs)
-    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
-                            out=outputs.take(len(pairs)))
+    s = drag.coefficients(model.drag, pairs, g, d, model.h, model.dim, out=outputs.take(len(pairs)))
     sweep_args = (pairs, bounds, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
     sweep(*sweep_args)  # warm-up: loads the compiled code
     one_thread = _sweeper(order, 1, outputs) if threads > 1 else None
@@ -340,8 +341,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         # the search itself, not Model's cache of recent pair lists
         tp, found = _timed(cross_pairs, xg_mid, xd_mid, model.radius, model.box, pool=pool)
         to, _ = _timed(_ordered, found, order, pool)
-        tc, _ = _timed(drag.s_coefficients, pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2,
-                       out=pool.take(len(pairs)))
+        tc, _ = _timed(drag.coefficients, model.drag, pairs, g, d, model.h, model.dim, out=pool.take(len(pairs)))
         if k:  # the first fills the storage
             pf_t.append(tp)
             ord_t.append(to)
@@ -418,9 +418,9 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     if coloured:
         tcol, colour = _timed(colouring.edge_colouring, pairs.i, pairs.j, True, outputs)
         tgrp, (cp, cbounds) = _timed(colouring.group_by_colour, pairs, colour, outputs)
-        cs = drag.s_coefficients(cp, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+        cs = drag.coefficients(model.drag, cp, g, d, model.h, model.dim)
         args = (cp.i, cp.j, cp.dx, cs, cbounds, g.m, d.m, g.v, d.v, dt, sweeps, code)
-        tcs, vc = _timed(colouring.coloured_sweeps, *args)
+        tcs, vc = _timed(drag.coloured_sweeps, *args)
         seq = drag.pairwise_sweeps(cp.i, cp.j, cp.dx, cs, g.m, d.m, g.v, d.v, dt, sweeps, code)
         out.update({
             "colours": int(colour.max()) + 1 if colour.size else 0,
@@ -435,6 +435,34 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     else:
         out["colouring_seconds"] = None
     return out
+
+
+def order_cost(n: int, scheme: str = "two_stage", sweeps: int = 2, K: float = 1000.0, repeat: int = 7,
+               orders=("gas_major", "symmetric")) -> dict:
+    """The sweeps of one drag step in each pair order, on the same pairs of the 1D two-stream lattice, timed
+    in CPU seconds of this thread (``time.thread_time``: what the sweep itself spent, not the time other
+    processes held the core) and interleaved: ``repeat`` rounds, each sweeping in every order, the first
+    order of a round turning round by round.  Returns {order: best CPU seconds}, {order: the samples} and
+    the pair updates of one sweep set; the best of interleaved samples on the CPU clock is what a busy
+    machine leaves of the cost (its wall-clock medians came out 1.07 and 1.16 apart for the same work)."""
+    _, setup = build_lattice(n, scheme, sweeps, "gas_major", K)
+    model, state, dt = setup.model, setup.state, setup.dt
+    g, d = state.gas, state.dust
+    pool = ArrayPool()
+    xg_mid, xd_mid = g.x + 0.5 * dt * g.v, d.x + 0.5 * dt * d.v
+    pairs = order_pairs(cross_pairs(xg_mid, xd_mid, model.radius, model.box, pool=pool), "gas_major")
+    s = drag.s_coefficients(pairs, K, g.rhohat, d.rhohat, model.h, model.dim, model.drag.eta2)
+    sweepers = {order: _sweeper(order, 1, pool) for order in orders}
+    args = (pairs, None, s, g.m, d.m, g.v, d.v, dt, sweeps, drag.PAIRWISE[scheme])
+    for sweep in sweepers.values():  # warm-up: loads the compiled code, fills the storage
+        sweep(*args)
+    samples = {order: [] for order in orders}
+    for k in range(repeat):
+        for order in orders[k % len(orders):] + orders[:k % len(orders)]:
+            t0 = time.thread_time()
+            sweepers[order](*args)
+            samples[order].append(time.thread_time() - t0)
+    return {"best": {o: min(v) for o, v in samples.items()}, "samples": samples, "pair_updates": sweeps * len(pairs)}
 
 
 def _positive_int(text: str) -> int:
@@ -509,10 +537,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """``python -m dustysph.bench drag ...``: the same as ``dustysph bench drag ...``."""
-    from .cli import _Parser
-
-    parser = _Parser(prog="dustysph bench")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    parser = Parser(prog="dustysph bench")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     add_parser(sub)
     args = parser.parse_args(["bench", *(sys.argv[1:] if argv is None else argv)])
     return args.func(args)

@@ -55,7 +55,6 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
 
 from __future__ import annotations
 
-import copy
 import fnmatch
 import itertools
 import string
@@ -168,14 +167,20 @@ SCHEMA = {
 }
 
 
-def slug(value) -> str:
-    """A value as a label shows it, every digit kept: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, 10.0 -> 10,
-    100.00001 -> 100p00001, True -> true (two values never share a label)."""
+def value_text(value) -> str:
+    """A value as text with every digit kept (the shortest text that reads back as the same float):
+    10.0 -> 10, 1234.5678 -> 1234.5678, 100.00001 -> 100.00001, 1e-05 -> 1e-05, True -> true."""
     if isinstance(value, bool):
         return str(value).lower()
     if isinstance(value, float):
-        value = repr(int(value)) if value.is_integer() and abs(value) < 1e16 else repr(value)
-    return str(value).replace("+", "").replace(".", "p").replace("-", "m")
+        return repr(int(value)) if value.is_integer() and abs(value) < 1e16 else repr(value)
+    return str(value)
+
+
+def slug(value) -> str:
+    """A value as a label shows it, every digit kept: 0.01 -> 0p01, -1 -> m1, 1e+16 -> 1e16, 10.0 -> 10,
+    100.00001 -> 100p00001, True -> true (two values never share a label)."""
+    return value_text(value).replace("+", "").replace(".", "p").replace("-", "m")
 
 
 def _axis_values(path, grid: str, axis: str, spec: dict, config: dict) -> dict[str, dict]:
@@ -221,9 +226,11 @@ def expand_grid(path, name: str, grid: dict, config: dict) -> dict[str, dict]:
 
 def merge(base: dict, over: dict) -> dict:
     """``over`` merged into a copy of ``base`` key by key (mappings recursively; anything else replaced)."""
-    out = copy.deepcopy(base)
+    from ..config import plain_copy
+
+    out = plain_copy(base)
     for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else plain_copy(v)
     return out
 
 
@@ -238,7 +245,8 @@ _PARSED: dict[tuple, dict] = {}
 
 def _parsed(path: Path) -> dict:
     """A declaration file parsed and checked against :data:`SCHEMA`, once per process while unchanged."""
-    from ..config import CaseError, parse_yaml
+    from ..case import CaseError
+    from ..config import parse_yaml, plain_copy
 
     try:
         st = path.stat()
@@ -256,7 +264,7 @@ def _parsed(path: Path) -> dict:
         if errors:
             raise _error(path, errors)
         _PARSED[key] = doc
-    return copy.deepcopy(_PARSED[key])
+    return plain_copy(_PARSED[key])
 
 
 def _config_error(name: str, errors) -> ValueError:
