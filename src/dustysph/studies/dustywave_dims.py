@@ -36,7 +36,7 @@ def _finite(x) -> bool:
 
 def model_metrics(label: str, run) -> dict:
     """The model's prediction of one run, and the run's residual against it (module docstring)."""
-    pred = model_prediction(run.case, run.setup, [f[1] for f in run.frames])
+    pred = model_prediction(run.case, run.setup, [f.t for f in run.frames])
     fom, out = run.metrics, {}
     for q in QUANTITIES:
         model, ours = pred.get(q), fom.get(q)
