@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from dustysph import claims as cl
+from dustysph import convergence
 from dustysph import schema
 from dustysph.scenes import SCENES
 
@@ -536,7 +537,7 @@ def test_observed_orders_over_five_levels():
     assert cl.convergence_text("dt", wobbly) == \
         "dt: p = 1.00, 1.00, 1.00 (5 levels; differences change sign at p_1, p_2, p_3)"
     assert cl.convergence_text("dt", [1.0, 0.5, 0.5, 0.5]) == "dt: p = ∞, 0/0 (4 levels; too few for an asymptotic order)"
-    assert cl._p(-math.inf) == "−∞"
+    assert convergence._p(-math.inf) == "−∞"
 
 
 def test_a_claimed_order_holds_only_if_the_last_two_observed_orders_meet_it():

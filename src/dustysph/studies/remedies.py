@@ -15,7 +15,7 @@ What is run is the declaration's ``config`` (every run a case file and ``--set``
   the right-moving mode's a(t_end) / a(0) (``mode_at_end``, the scene's own projection), whose
   modulus (the decay) and argument (the phase) are each a ladder q_1 ... q_k; their observed
   orders and whether an order holds are the claims engine's one definition
-  (``claims.observed_orders``, ``claims.order_holds``: the last two orders decide), and a
+  (``convergence.observed_orders``, ``convergence.order_holds``: the last two orders decide), and a
   configuration's order is the smaller of the two ladders' (``asymptotic_order``).
 * ``pulse`` -- the symmetric sweep.  The Gaussian pulse of Fig. 3 at the consistent parameters
   in gas-major and in symmetric order: (right - left) / speed of the two half-pulses
@@ -103,17 +103,17 @@ def damping_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
 
 def asymptotic_order(levels: list[float]) -> tuple[float | None, str]:
     """The order a self-convergence ladder q_1 ... q_k (coarse to fine, ratio 2) shows, by the claims
-    engine's one definition (``claims.observed_orders``, ``claims.order_holds``): the smaller of its last
+    engine's one definition (``convergence.observed_orders``, ``convergence.order_holds``): the smaller of its last
     two observed orders, which is the largest order that holds on it, so that a claim "order >= p" on this
     number is ``order_holds(levels, p)``; (None, why) where no order holds (too few levels, differences
     that change sign over the last three, no change at all)."""
-    from .. import claims
+    from .. import convergence  # the claims engine's one definition of an order
 
-    if len(levels) < claims.MIN_ORDER_LEVELS:
-        return None, f"{len(levels)} levels: too few for an asymptotic order (at least {claims.MIN_ORDER_LEVELS})"
-    p = min(claims.observed_orders(levels)[-2:])
-    if not claims.order_holds(levels, p):
-        return None, f"no asymptotic order: {claims.convergence_text('dt', levels)}"
+    if len(levels) < convergence.MIN_ORDER_LEVELS:
+        return None, f"{len(levels)} levels: too few for an asymptotic order (at least {convergence.MIN_ORDER_LEVELS})"
+    p = min(convergence.observed_orders(levels)[-2:])
+    if not convergence.order_holds(levels, p):
+        return None, f"no asymptotic order: {convergence.convergence_text('dt', levels)}"
     return float(p), ""
 
 
@@ -151,7 +151,7 @@ def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
     smaller of the two (None where either has none). Beside it, ``two_term_orders``: the orders that a
     first-order term B dt beside a second-order A dt^2 would give after each ladder's first observed order
     (a model fed with that measured order, so it can show the cause and cannot refute)."""
-    from .. import claims
+    from .. import convergence  # the claims engine's one definition of an order
 
     courant = [float(c) for c in cfg["courant"]]
     if any(not np.isclose(a / b, 2.0) for a, b in zip(courant, courant[1:])):
@@ -178,10 +178,10 @@ def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
         found, why, model, model_why = [], [], [], []
         for q, values in ladders.items():
             p, reason = asymptotic_order(values)
-            orders = claims.observed_orders(values)
+            orders = convergence.observed_orders(values)
             m[f"order_{name}_{q}"] = values
             m[f"order_{name}_{q}_orders"] = orders
-            m[f"order_{name}_{q}_convergence"] = claims.convergence_text("dt", values)
+            m[f"order_{name}_{q}_convergence"] = convergence.convergence_text("dt", values)
             found.append(p)
             why += [f"{q}: {reason}"] if p is None else []
             # the model A dt^2 + B dt, its r fitted to this ladder's first order: the orders it predicts after it
