@@ -46,6 +46,74 @@ generalisation-2d-3d:
   holds_for: ''
   robust: n/a
   verdict: not reproduced
+glass-2d-pairing:
+  holds_for: ''
+  robust: n/a
+  verdict: not reproduced
+glass-2d-phase-axis:
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
+glass-2d-phase-diagonal:
+  holds_for: ''
+  robust: true
+  verdict: not reproduced
+lattice-1d-damping-h1p0:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-1d-damping-h2p0:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-1d-dilute-h1p1:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-1d-dilute-h1p2:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-1d-phase-h1p0:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-1d-phase-h1p1:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-1d-phase-h1p2:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-1d-phase-h1p3:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-1d-phase-h1p5:
+  holds_for: ''
+  robust: false
+  verdict: refuted
+lattice-1d-phase-h2p0:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
+lattice-2d-phase-h1p0:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-2d-phase-h1p2:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-2d-phase-h1p5:
+  holds_for: ''
+  robust: true
+  verdict: refuted
+lattice-2d-phase-h2p0:
+  holds_for: ''
+  robust: true
+  verdict: reproduced
 layer-2d-delta-v:
   holds_for: ''
   robust: false
