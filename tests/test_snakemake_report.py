@@ -27,4 +27,6 @@ def test_snakemake_report_carries_every_figure_and_table_of_the_report(tmp_path)
     assert shown and shown <= added, sorted(shown - added)
     assert {"dustysph.html", "dustysph.pdf", "claims.csv"} <= added
     html = out.read_text(encoding="utf-8", errors="replace")
-    assert "Figs 1 (K = 10) and 2 (K = 1000) of the paper regenerated" in html  # a caption, from workflow/report/
+    # every study's figures and tables carry the study caption (workflow/report/study.rst), which sends the
+    # reader to the declaration's report section
+    assert "A figure or table of a declared study" in html

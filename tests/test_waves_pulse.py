@@ -111,7 +111,8 @@ def test_speed_changes_with_h_over_dx_as_the_linearised_sph_predicts(tmp_path):
 
 def test_each_variation_reruns_the_runs_of_the_claims_it_judges():
     # The claims' runs (stated, its random-order counterfactual, consistent) under every variation;
-    # the h/dx sweep (claim waves-h-variation) only under those that leave h alone; under 4N only the
+    # the h/dx sweep (claim waves-h-variation) only under those that leave h alone (not the +-0.1
+    # perturbations, nor the h/dx scan h1p0 ... h2p0, which sets h itself); under 4N only the
     # claims' own runs, no counterfactual. Read from the declaration as the engine plans it.
     from dustysph.studies import declaration, engine
 
@@ -120,7 +121,7 @@ def test_each_variation_reruns_the_runs_of_the_claims_it_judges():
     sweep = {"consistent_h1", "consistent_h1p2", "consistent_h1p5", "consistent_h2"}
     for v in decl["robustness"]["variations"]:
         plan = set(engine.Study(decl, "results", v).plan())
-        if v in ("order_dust_major", "h_minus", "h_plus"):
+        if v in ("order_dust_major", "h_minus", "h_plus", "h1p0", "h1p2", "h1p5", "h2p0"):
             assert plan == claims, v
         elif v == "n_quadruple":
             assert plan == (claims - {"stated_random_order"}) | sweep, v
