@@ -1,22 +1,30 @@
-# The report: its title, introduction, and the order of the topic sections.
-# Each topic keeps its sections in report/sections/<topic>.yaml and its claims
-# in report/claims/<topic>.yaml.  Every number in the text is read from
-# results/metrics/*.json by a Jinja2 expression, never typed.
+# The report: its title, its introduction, and where its sections come from (each declared
+# study's `report:` in workflow/studies/<name>.yaml); the claims are in report/claims/<topic>.yaml.
+# Every number in the text is read from results/metrics/*.json by a Jinja2 expression, never typed.
 layout: tables.yaml   # how each table is shown: columns, headers with units, appendix
 title: "dustysph: a verification of Monaghan (1997), Implicit SPH Drag and Dusty Gas Dynamics"
 introduction:
   - >-
     This report reruns every test of J. J. Monaghan, *Implicit SPH drag and dusty gas dynamics*,
     J. Comput. Phys. 138, 801–820 (1997), with the dustysph solver, and sets each of the paper's
-    claims beside theory computed by code and our own numbers, with a verdict on a ladder: reproduced
-    (within tolerance), explained (the same measurement with one named choice changed recovers the
-    paper's value within the same tolerance), refuted (an independent model computed by the suite
-    predicts our value and contradicts the paper's number or its stated cause) or not reproduced. Each
-    verdict is rerun under the choices the paper leaves open and under refinement of dt and N; a verdict
-    that changes under any of them is marked fragile. The paper's reported numbers are kept in data
-    files labelled as the paper's (src/dustysph/data/paper_*.yaml). Every measured or computed number
-    quoted in this text is read from the files the workflow generated; the set-up parameters are those
-    of the case files.
+    claims beside theory computed by code and our own numbers, with a verdict judged in this order.
+    *Reproduced*: our value is within the claim's tolerance of the reference. *Refuted*: an independent
+    model computed by the suite, never fed with the run's own result, predicts our value and
+    contradicts the paper's number or its stated cause. *Explained*: the same measurement with one
+    choice the paper leaves open changed (a counterfactual; the choices and which of them the paper
+    states are listed in src/dustysph/data/choices.yaml) recovers the paper's value within the same
+    tolerance; changing the method, a condition the claim states or a rule the paper states is shown
+    as evidence and explains nothing. Otherwise *not reproduced*. Each verdict is rerun under the
+    choices the paper leaves open and under refinement of dt and N: a verdict that changes under one
+    that enters is *fragile*, and a rerun that leaves the value bit-identical "does not enter". Where
+    a claim's number depends on a resolution choice it is scanned (h/Δx ∈ {1, 1.2, 1.5, 2}), and the
+    verdict says where it holds; a value reproduced only at the claim's own h/Δx, where the SPH
+    equations themselves miss, rests on errors that cancel and is not reproduced. An order of
+    convergence is observed over at least five levels refined by 2, and a claimed order holds only if
+    the last two observed orders meet it. The paper's reported numbers are kept in data files labelled
+    as the paper's (src/dustysph/data/paper_*.yaml). Every measured or computed number quoted in this
+    text is read from the files the workflow generated; the set-up parameters are those of the case
+    files.
   - >-
     Where the paper leaves a choice open (gas placement, how the phases interleave, the pair order,
     η, boundaries, the viscosity), the case files in cases/ name the choice, and the sections below
