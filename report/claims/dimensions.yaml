@@ -276,7 +276,7 @@
       choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
       ours: two_streams_kernels.stream_dh__decay_rate_over_continuum
       theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
-  note: "The 1D finding of the issue: after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
+  note: "In 1D, after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
   checked_in: "rule study_two_streams_kernels; tests/test_dimensions.py::test_streaming_phases_decay_more_slowly_with_the_papers_kernel"
   robustness:
     from: robustness_two_streams_kernels

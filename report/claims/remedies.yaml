@@ -10,7 +10,7 @@
   ours: remedies.operator_reconstruction_k100
   compare: abs
   tolerance: 0.03
-  tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode. The reconstruction is exact for linear fields, so what it leaves is O((k h)²) ≈ 1 % at 64 per wavelength; the paper's operator is off by a factor of 2.7."
+  tolerance_why: "The damping within 3 % of the exact mode: at this resolution the paper's scheme is within it at K = 30 and misses it by far at K = 100 (the damping table of this section), so the bar separates a resolved decay from an over-damped one. The reconstruction is exact for linear fields, so what it leaves is O((k h)²) ≈ 1 % at 64 per wavelength; the paper's operator is off by a factor of 2.7."
   note: "The paper's operator: {{ m.remedies.operator_paper_k30 | fmt(3) }} at K = 30 and {{ m.remedies.operator_paper_k100 | fmt(3) }} at K = 100; with the reconstruction {{ m.remedies.operator_reconstruction_k30 | fmt(2) }} and {{ m.remedies.operator_reconstruction_k100 | fmt(2) }} (no time stepping: studies.waves_linear)."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_reconstructed_drag_leaves_a_common_linear_field_alone"
   robustness:
@@ -26,7 +26,7 @@
   ours: remedies.damping_remedies_k30
   compare: abs
   tolerance: 0.03
-  tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode."
+  tolerance_why: "The over-damping remedy's bar: the damping within 3 % of the exact mode (see remedy-reconstruction-operator)."
   model:
     name: "the reconstructed operator's damping times Strang's drift (b/2) coth(b/2)"
     inputs: computed
@@ -50,7 +50,7 @@
   ours: remedies.damping_remedies_k100
   compare: abs
   tolerance: 0.03
-  tolerance_why: "The issue's goal for the over-damping remedy: damping within 3 % of the exact mode."
+  tolerance_why: "The over-damping remedy's bar: the damping within 3 % of the exact mode (see remedy-reconstruction-operator)."
   evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: time.courant
       choice: "dt/2 (dt c/h = 0.15)"
@@ -95,7 +95,7 @@
   ours: remedies.order_strang
   compare: at_least
   tolerance: 0.0
-  tolerance_why: "The issue's goal, 1.8, is itself the allowance below 2 for a measured order. Ours is the smaller of the last two observed orders of the mode's decay |a(t)/a(0)| and of its phase (studies.remedies.asymptotic_order), so ours ≥ 1.8 is claims.order_holds on both ladders: the claims' one definition of an asymptotic order (at least 5 levels, the last two orders decide)."
+  tolerance_why: "1.8 is the allowance below 2 for a measured order of a second-order scheme. Ours is the smaller of the last two observed orders of the mode's decay |a(t)/a(0)| and of its phase (studies.remedies.asymptotic_order), so ours ≥ 1.8 is claims.order_holds on both ladders: the claims' one definition of an asymptotic order (at least 5 levels, the last two orders decide)."
   model:
     name: "a first-order term B dt beside Strang's A dt² (r = B/(A dt) from the first observed order)"
     inputs: measured
@@ -134,7 +134,7 @@
   ours: remedies.pulse_asymmetry_symmetric
   compare: abs
   tolerance: 0.005
-  tolerance_why: "The issue's goal: the asymmetry below 0.5 %, a fifth of the gas-major sweep's."
+  tolerance_why: "The asymmetry below 0.5 %, a fifth of the gas-major sweep's: a remedy must remove most of the defect it is for."
   note: "Gas-major: right {{ m.remedies.pulse_speed_right_gas_major | fmt(4) }}, left {{ m.remedies.pulse_speed_left_gas_major | fmt(4) }} ({{ m.remedies.pulse_asymmetry_gas_major | fmt(2) }}); symmetric: {{ m.remedies.pulse_speed_right_symmetric | fmt(4) }} and {{ m.remedies.pulse_speed_left_symmetric | fmt(4) }}, with {{ m.remedies.pulse_pair_updates_symmetric }} pair updates against {{ m.remedies.pulse_pair_updates_gas_major }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_the_symmetric_order_sweeps_the_same_pairs_backward"
   robustness:
@@ -151,7 +151,7 @@
   ours: performance.symmetric_sweeps_over_gas_major
   compare: rel
   tolerance: 0.1
-  tolerance_why: "The same pair updates (counted equal); 10 % is what separates the medians of two benchmark runs of the same sweep on a shared machine (their spread is up to 20 %, the speed issue's goal)."
+  tolerance_why: "The same pair updates (counted equal); 10 % is what separates the medians of two benchmark runs of the same sweep on a shared machine (their spread is up to 20 %)."
   timing: "A cost on this machine at this moment: the best of 7 interleaved samples of each order's sweeps in CPU seconds (performance.symmetric_cost) leaves out the time other processes held the core, not their share of the caches and memory (from 0.99 to 1.06 at load 2.7), so its verdict is not pinned by tests/test_verdicts.py (its robust flag and holds_for are)."
   note: "At {{ m.performance.symmetric_n }} particles per phase: {{ m.performance.symmetric_sweeps_seconds | fmt(3) }} s against {{ m.performance.symmetric_gas_major_sweeps_seconds | fmt(3) }} s (the best of interleaved samples, CPU time); the whole step {{ m.performance.symmetric_step_over_gas_major | fmt(3) }} times (medians, wall clock); pair updates {{ m.performance.symmetric_pair_updates }} and {{ m.performance.gas_major_pair_updates }}."
   checked_in: "study performance"
@@ -250,7 +250,7 @@
   ours: remedies.dims_d2_axis_k30_damping
   compare: abs
   tolerance: 0.03
-  tolerance_why: "The 1D goal of the over-damping remedy, carried to 2D."
+  tolerance_why: "The over-damping remedy's 1D bar (the damping within 3 % of the exact mode), carried to 2D."
   evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: time.courant
       choice: "dt/2 (dt c/h = 0.15)"

@@ -58,7 +58,7 @@
 - id: sed-bar-delta-v
   section: sedimentation-velocity
   statement: "Quality bar (not a paper claim): ΔV in the interior of the layer within 1 % of (7.6), in the terminal state (equilibrium start, paper's η² = 0.001 h², mean over t > 0.22)."
-  paper: {value: null, text: "the issue's target; the paper says 'close to 1.0'"}
+  paper: {value: null, text: "the paper says 'close to 1.0'"}
   reference: theory
   theory: sedimentation.equilibrium_delta_v_76_late
   theory_from: {measured: "(7.6) with the run's θ_d and SPH ρ_g at the dust particles, mean over t > 0.22"}
@@ -211,7 +211,7 @@
   ours: sedimentation.rest_grad_inside_magnitude
   compare: rel
   tolerance: 0.05
-  tolerance_why: "The issue's target (the paper itself was 10 % off): the SPH gradient of a smooth density on 12 particles is exact to far better than 1 %, so 5 % leaves room for the layer's own scatter."
+  tolerance_why: "5 % (the paper itself was 10 % off): the SPH gradient of a smooth density on 12 particles is exact to far better than 1 %, so 5 % leaves room for the layer's own scatter."
   evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: scene.start
       choice: "start in the terminal state (scene.start = equilibrium, quasi-static gas velocity)"

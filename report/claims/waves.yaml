@@ -55,7 +55,7 @@
   compare: rel
   tolerance: 0.005
   tolerance_why: >-
-    The issue's target for consistent parameters and 100 particles per phase; the exact linear pulse at K = 500
+    Half a per cent, for consistent parameters and 100 particles per phase: the exact linear pulse at K = 500
     moves within 0.03 % of (7.2), and the speed measurement itself is good to 0.1 %.
   note: >-
     The agreement rests on errors that cancel, and so is not a reproduction: the linearised SPH equations on the

@@ -59,7 +59,7 @@ config:
                          both: {integrator: strang, drag.order: symmetric, drag.reconstruction: limited}}}
       checks:
         - {claim: remedy-damping-k100, kind: rel_diff, a: damping_rate, reference: damping_rate_exact, tolerance: 0.03,
-           why: "the damping rate within 3 % of the exact mode, the over-damping remedy's goal"}
+           why: "the damping rate within 3 % of the exact mode, the over-damping remedy's bar"}
     - name: sedimentation
       case: cases/sedimentation.yaml
       set: {}
@@ -121,7 +121,7 @@ report:
         {{ m.economy.dustywave_cheapest_sweeps }} sweep ({{ (m.economy.dustywave_cheapest_work_fraction * 100) | fmt(2) }} %);
         the dust layer needs its full dt (doubling it diverges) but {{ m.economy.sedimentation_cheapest_sweeps }} sweep
         is enough. Checks use the tolerances of the claims they stand for, read from the claims files.
-        Beyond the paper, the remedies are knobs too where a scene fails without them (issue 14): the over-damped
+        Beyond the paper, the remedies are knobs too where a scene fails without them: the over-damped
         dusty wave at K = 100 (damping within 3 % of the exact mode) is first passed by
         "{{ m.economy.dustywave_k100_cheapest_remedy }}" at resolution × {{ m.economy.dustywave_k100_cheapest_resolution | fmt(2) }}
         and dt × {{ m.economy.dustywave_k100_cheapest_dt_factor | fmt(2) }} after {{ m.economy.dustywave_k100_configurations_tried }}

@@ -111,13 +111,13 @@ report:
       - >-
         The whole step against its sweeps (medians of {{ m.performance.repeat_max_n }} steps; the timing rules run
         alone). In 1D at N = {{ m.performance.n_max | fmt(2) }} a step costs {{ m.performance.step_over_sweeps_max_n | fmt(3) }}
-        times its sweeps (goal at most 2), its samples {{ (m.performance.seconds_per_step_spread_max_n * 100) | fmt(2) }} % apart
-        (goal under 20 %): nothing is allocated per step, the model's reused storage holding
+        times its sweeps (bar: at most 2), its samples {{ (m.performance.seconds_per_step_spread_max_n * 100) | fmt(2) }} % apart
+        (bar: under 20 %): nothing is allocated per step, the model's reused storage holding
         {{ (m.performance.pair_storage_bytes_max_n / 1e6) | fmt(3) }} MB against {{ (m.performance.pair_list_bytes_max_n / 1e6) | fmt(3) }} MB
         for one pair list. In 3D (periodic lattice, {{ m.performance.n_max_3d }} particles per phase,
         {{ m.performance.pairs_per_particle_3d | fmt(3) }} pairs each) the compiled cell-list search costs
-        {{ m.performance.pair_finding_over_sweeps_max_n_3d | fmt(3) }} times the sweeps (goal at most 3) and the whole step
-        {{ m.performance.step_over_sweeps_max_n_3d | fmt(3) }} times (goal at most 5); time per step against N has slope
+        {{ m.performance.pair_finding_over_sweeps_max_n_3d | fmt(3) }} times the sweeps (bar: at most 3) and the whole step
+        {{ m.performance.step_over_sweeps_max_n_3d | fmt(3) }} times (bar: at most 5); time per step against N has slope
         {{ m.performance.slope_seconds_per_step_3d | fmt(3) }} in 3D up to that N (1e6 per phase: `dustysph bench drag --dim 3 --n 1e6`).
         {% if m.performance.thread_speedup is not none %}The colour-group sweep on {{ m.performance.threads }} threads runs
         {{ m.performance.thread_speedup | fmt(3) }} times as fast as on one at N = {{ m.performance.n_threads_row | fmt(2) }},

@@ -109,4 +109,4 @@ report:
         caption: "Fig. 2 regenerated: K = 1000, as Fig. 1."
     tables:
       - path: results/tables/two_streams_K.csv
-        caption: "The two streams at every K of the configuration (the study's config K, workflow/studies/two_streams.yaml; add one with --config, see the README): λ_max dt, the largest pair b of one sweep, the errors of BE and two-stage against the exact SPH solution and their ratio, BE after one step, and dt over the explicit limit."
+        caption: "The two streams at every K of the configuration (the study's configured K; another is added with snakemake --config 'two_streams={K: [10, 100, 1000]}'): λ_max dt, the largest pair b of one sweep, the errors of BE and two-stage against the exact SPH solution and their ratio, BE after one step, and dt over the explicit limit."

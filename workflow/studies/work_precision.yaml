@@ -116,7 +116,7 @@ report:
         fine-dt run is reached most cheaply by {{ m.work_precision_wave.cheapest_dt_err1e2_method }} at
         dt c/h = {{ m.work_precision_wave.cheapest_dt_err1e2_courant | fmt(2) }}.
       - >-
-        Beyond the paper, the remedies of the section "Beyond the paper" are on the same charts (issue 14): on the
+        Beyond the paper, the remedies of the section "Beyond the paper" are on the same charts: on the
         frozen drag scenes the symmetric order (open markers) and the exact pair update (`exponential`); on the wave
         the Strang coupling and the midpoint reconstruction, each measured against itself at the fine dt (the
         reconstruction changes the SPH equations, and the Strang coupling converges to a limit the section-6 step
