@@ -14,16 +14,13 @@ from __future__ import annotations
 import numpy as np
 
 from . import kernel
-from .pairs import PairList
+from .pairs import PairList, scatter_add
 
 
 def _self_rate(pp: PairList, m, v, h, dim, F=None):
     F = kernel.F(pp.r, h, dim) if F is None else F
     vr = np.einsum("pd,pd->p", v[pp.i] - v[pp.j], pp.dx) * F
-    rate = np.zeros(m.size)
-    np.add.at(rate, pp.i, m[pp.j] * vr)
-    np.add.at(rate, pp.j, m[pp.i] * vr)  # v_ji . r_ji = v_ij . r_ij
-    return rate
+    return scatter_add(m.size, (pp.i, m[pp.j] * vr), (pp.j, m[pp.i] * vr))  # v_ji . r_ji = v_ij . r_ij
 
 
 def continuity_rate(pp: PairList, m, v, h, dim, F=None) -> np.ndarray:
@@ -38,15 +35,12 @@ def void_fraction_rate(gd: PairList, m_d, v_g, v_d, rho_d: float, h, dim, n_gas:
     """d theta_a/dt of the gas, eq. (2.11); ``F`` as in :func:`continuity_rate`."""
     F = kernel.F(gd.r, h, dim) if F is None else F
     vr = np.einsum("pd,pd->p", v_g[gd.i] - v_d[gd.j], gd.dx) * F
-    rate = np.zeros(n_gas)
-    np.add.at(rate, gd.i, -m_d[gd.j] * vr / rho_d)
-    return rate
+    return scatter_add(n_gas, (gd.i, -m_d[gd.j] * vr / rho_d))
 
 
 def void_fraction_summation(gd: PairList, m_d, rho_d: float, h, dim, n_gas: int) -> np.ndarray:
     """theta_a = 1 - (1/rho_d) sum_j m_j W_aj, eq. (2.10)."""
-    s = np.zeros(n_gas)
-    np.add.at(s, gd.i, m_d[gd.j] * kernel.W(gd.r, h, dim))
+    s = scatter_add(n_gas, (gd.i, m_d[gd.j] * kernel.W(gd.r, h, dim)))
     return 1.0 - s / rho_d
 
 

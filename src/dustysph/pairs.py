@@ -659,6 +659,35 @@ def brute_force_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     return _finish(xa, xb, ia.ravel(), jb.ravel(), radius, box)
 
 
+def scatter_add(n: int, *terms) -> np.ndarray:
+    """out[k] = sum of w[p] over idx[p] = k for the terms (idx, w) in turn: the pair sums of (2.5), (2.18).
+
+    The same numbers as ``out = np.zeros(...)`` followed by ``np.add.at(out, idx, w)`` for each term
+    in turn (``scatter_add_at``, the oracle): np.bincount adds its weights into zeros one after the
+    other in index order, as np.add.at does, so the terms are concatenated rather than summed.
+    w is [p] (out [n]) or [p, dim] (out [n, dim]).
+    """
+    if len(terms) == 1:
+        idx, w = terms[0]
+    else:
+        idx = np.concatenate([t[0] for t in terms])
+        w = np.concatenate([t[1] for t in terms])
+    if w.ndim == 1:
+        return np.bincount(idx, weights=w, minlength=n)
+    out = np.empty((n, w.shape[1]))
+    for d in range(w.shape[1]):  # (one index for every axis: cheaper than a flattened [p * dim] index)
+        out[:, d] = np.bincount(idx, weights=w[:, d], minlength=n)
+    return out
+
+
+def scatter_add_at(n: int, *terms) -> np.ndarray:
+    """The oracle of :func:`scatter_add`: np.add.at of each term in turn into zeros."""
+    out = np.zeros((n,) + terms[0][1].shape[1:])
+    for idx, w in terms:
+        np.add.at(out, idx, w)
+    return out
+
+
 def order_pairs(pairs: PairList, order: str, seed: int = 0) -> PairList:
     """Return the pairs in the named sweep order.
 

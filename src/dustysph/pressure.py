@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import kernel
-from .pairs import PairList
+from .pairs import PairList, scatter_add
 
 
 def isothermal_pressure(rhohat_g: np.ndarray, theta_g: np.ndarray, c: float) -> np.ndarray:
@@ -35,18 +35,13 @@ def gas_gas_acceleration(gg: PairList, m_g, rhohat_g, theta_g, P, h, dim, Pi=Non
         bracket = bracket + Pi
     F = kernel.F(gg.r, h, dim) if F is None else F
     f = (bracket * F)[:, None] * gg.dx
-    acc = np.zeros((m_g.size, gg.dx.shape[1]))
-    np.add.at(acc, gg.i, -m_g[gg.j, None] * f)
-    np.add.at(acc, gg.j, m_g[gg.i, None] * f)
-    return acc
+    return scatter_add(m_g.size, (gg.i, -m_g[gg.j, None] * f), (gg.j, m_g[gg.i, None] * f))
 
 
 def gas_dust_acceleration(gd: PairList, m_g, m_d, rhohat_g, rhohat_d, theta_d, P, h, dim, F=None):
     """Second sum of (2.18) (on the gas) and the sum of (2.19) (on the dust); ``F`` as above."""
     F = kernel.F(gd.r, h, dim) if F is None else F
     c = (P[gd.i] / (rhohat_g[gd.i] * rhohat_d[gd.j]) * theta_d[gd.j] * F)[:, None] * gd.dx
-    acc_g = np.zeros((m_g.size, gd.dx.shape[1]))
-    acc_d = np.zeros((m_d.size, gd.dx.shape[1]))
-    np.add.at(acc_g, gd.i, -m_d[gd.j, None] * c)
-    np.add.at(acc_d, gd.j, m_g[gd.i, None] * c)  # r_ja = -r_aj
+    acc_g = scatter_add(m_g.size, (gd.i, -m_d[gd.j, None] * c))
+    acc_d = scatter_add(m_d.size, (gd.j, m_g[gd.i, None] * c))  # r_ja = -r_aj
     return acc_g, acc_d
