@@ -30,3 +30,17 @@ def test_scatter_add_of_no_pairs_is_zero():
     idx = np.zeros(0, np.int64)
     assert scatter_add(4, (idx, np.zeros((0, 2)))).tobytes() == np.zeros((4, 2)).tobytes()
     assert scatter_add(0, (idx, np.zeros(0))).shape == (0,)
+
+
+def test_phase_with_is_dataclasses_replace():
+    import dataclasses
+
+    from dustysph.state import Phase
+
+    p = Phase(*(np.arange(3.0).reshape(3, 1),) * 2, *(np.arange(3.0),) * 3)
+    assert [f.name for f in dataclasses.fields(Phase)] == ["x", "v", "m", "rhohat", "theta"]
+    for changes in ({}, {"x": np.zeros((3, 1))}, {"rhohat": np.ones(3), "theta": np.ones(3)}):
+        a, b = p.with_(**changes), dataclasses.replace(p, **changes)
+        assert all(getattr(a, f) is getattr(b, f) for f in ("x", "v", "m", "rhohat", "theta"))
+    with pytest.raises(TypeError):
+        p.with_(rho=np.ones(3))

@@ -61,8 +61,9 @@ class _CacheEntry:
     F: np.ndarray | None = None
 
     def holds(self, xa: np.ndarray, xb: np.ndarray | None) -> bool:
-        return (self.xa.shape == xa.shape and np.array_equal(self.xa, xa)
-                and (xb is None or (self.xb is not None and self.xb.shape == xb.shape and np.array_equal(self.xb, xb))))
+        # np.array_equal's test (equal shapes, every element ==), without its conversions
+        return (self.xa.shape == xa.shape and bool((self.xa == xa).all())
+                and (xb is None or (self.xb is not None and self.xb.shape == xb.shape and bool((self.xb == xb).all()))))
 
 
 def _copy(x: np.ndarray, old: np.ndarray | None) -> np.ndarray:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -34,7 +34,16 @@ class Phase:
         return self.rhohat / self.theta
 
     def with_(self, **changes) -> "Phase":
-        return replace(self, **changes)
+        """dataclasses.replace(self, **changes), without its per-call field introspection (a step makes dozens)."""
+        for key in changes:
+            if key not in _PHASE_FIELDS:
+                raise TypeError(f"Phase has no field {key!r}")
+        get = changes.get
+        return Phase(get("x", self.x), get("v", self.v), get("m", self.m), get("rhohat", self.rhohat),
+                     get("theta", self.theta))
+
+
+_PHASE_FIELDS = ("x", "v", "m", "rhohat", "theta")
 
 
 @dataclass(frozen=True)
