@@ -1032,6 +1032,7 @@ def seal(results, claims_path, metrics_dir, out) -> None:
     inputs = {rel(p): chain.sha256_file(p) for p in sorted(Path(metrics_dir).glob("*.json"))}
     claims_path = Path(claims_path)
     files = sorted(claims_path.glob("*.yaml")) if claims_path.is_dir() else [claims_path]
+
     def source(p):  # a claims file of the project by its path in it; one from elsewhere by its own
         p = Path(p).resolve()
         return p.relative_to(ROOT).as_posix() if p.is_relative_to(ROOT) else p.as_posix()

@@ -34,7 +34,6 @@ from pathlib import Path
 
 import jsonschema
 import yaml
-import yaml.cyaml  # noqa: F401 (libyaml's parser, where PyYAML has it)
 from yaml.nodes import MappingNode, ScalarNode
 
 from . import schema as schema_mod
@@ -231,7 +230,9 @@ class _FastStrictLoader(_StrictLoader):
         self._events.dispose()
 
 
-if not getattr(yaml, "__with_libyaml__", False):  # pragma: no cover - PyYAML built without libyaml
+if getattr(yaml, "__with_libyaml__", False):
+    import yaml.cyaml  # libyaml's parser: importing it fails where PyYAML was built without libyaml
+else:  # pragma: no cover - PyYAML built without libyaml: the Python reader alone
     _FastStrictLoader = None
 
 
@@ -245,7 +246,7 @@ def parse_yaml(text: str, what: str = "case"):
     if _FastStrictLoader is not None:
         try:
             return yaml.load(text, Loader=_FastStrictLoader)
-        except (CaseError, yaml.YAMLError, RecursionError, ValueError):
+        except (yaml.YAMLError, RecursionError, ValueError):  # ValueError: a CaseError too
             pass  # said below as the Python reader says it
     try:
         return yaml.load(text, Loader=_StrictLoader)

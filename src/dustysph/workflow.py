@@ -174,7 +174,7 @@ def check_cases(config: dict) -> str:
 
     Every run of every study and robustness variation is validated (about a thousand cases, 5 s), so
     the digest of what it read is kept after a check that passed (``CHECKED``) and the same inputs
-    are not checked again: a dry run of an unchanged project parses in a second or two.
+    are not checked again (a dry run of an unchanged, finished project: about 4.6 CPU s in all).
     """
     digest = _check_digest(config)
     marker = paths.ROOT / CHECKED
