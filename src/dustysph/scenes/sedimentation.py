@@ -697,9 +697,18 @@ def eta_bias(case, setup) -> float:
     gas = setup.state.gas
     x = gas.x[:, 0]
     i = int(np.argmin(np.abs(x - 0.5 * (case["scene.layer_bottom"] + case["scene.layer_top"]))))
-    phases = np.linspace(x[i], x[i + 1], 2001)[:-1]
-    S = [summed_drag_rate(p, x, gas.m, gas.rhohat, 1.0, 1.0, setup.model.h, 1, case["drag.eta2"]) for p in phases]
-    return float(1.0 / np.mean(S))
+    h, eta2 = setup.model.h, case["drag.eta2"]
+    # computed once per gas lattice, h and eta^2 (a study's runs and its reruns in the pair orders, at other
+    # dt or without viscosity share them): 2000 kernel sums
+    key = (x.tobytes(), gas.m.tobytes(), gas.rhohat.tobytes(), i, h, eta2)
+    if key not in _ETA_BIAS:
+        phases = np.linspace(x[i], x[i + 1], 2001)[:-1]
+        S = [summed_drag_rate(p, x, gas.m, gas.rhohat, 1.0, 1.0, h, 1, eta2) for p in phases]
+        _ETA_BIAS[key] = float(1.0 / np.mean(S))
+    return _ETA_BIAS[key]
+
+
+_ETA_BIAS: dict = {}
 
 
 # The figures of merit of the 1D column (:func:`column_metrics`); in 2D, or without dust, each is null
