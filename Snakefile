@@ -40,6 +40,16 @@ rule all:
         OUTPUTS,  # every step's outputs (workflow/rules/common.smk): a deleted one is made again
 
 
+# Run on this machine, the scheduler needs no rate limit: the cores bound the jobs, and a job's end wakes
+# the scheduler. Snakemake's default limit (--max-jobs-per-timespan 100/1s) also wakes it every second,
+# and each wake stats the inputs of every job that is ready (each lists the code it runs, about 40 files):
+# measured here, that was 117 of the 127 CPU seconds Snakemake's own process took over a run from clean
+# (9 with the limit off). On a cluster (a profile's executor) the limit stays as given.
+onstart:
+    if workflow.local_exec and getattr(workflow, "scheduler", None) is not None:
+        workflow.scheduler.job_rate_limiter = None
+
+
 # At the end of a successful run: the verdicts, one line per section, and where the report is
 # (the same counts as the report's summary at a glance: dustysph.verdicts).
 onsuccess:

@@ -224,8 +224,7 @@ def expected_steps(config: dict | None = None, figures: bool = True, claims: boo
         if "robustness" in decl:
             variations = list(decl["robustness"]["variations"])
             split = decl["robustness"].get("split", True)
-            steps += [f"robustness_{name}"] + ([f"robustness_{name}_{v}" for v in variations] if split
-                                               else [f"robustness_{name}_all"])
+            steps += [f"robustness_{name}"] + ([f"robustness_{name}_{v}" for v in variations] if split else [])
     return sorted(steps)
 
 

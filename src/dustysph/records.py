@@ -261,7 +261,10 @@ def _results_reads(out) -> None:
 
 
 def study_main(name: str, out, action, code: list[str] | None = None) -> int:
-    """Run ``action()`` and seal the study; a broken link becomes one ``error:`` line, exit 2."""
+    """Run ``action()`` and seal the study; a broken link becomes one ``error:`` line, exit 2.
+
+    At the end the step prints what it cost (:func:`usage_line`) to stderr, the last line of its log.
+    """
     start_tracing()
     try:
         action()
@@ -270,4 +273,36 @@ def study_main(name: str, out, action, code: list[str] | None = None) -> int:
         return 2
     _results_reads(out)
     seal(out, name, code)
+    print(usage_line(name), file=sys.stderr)
     return 0
+
+
+def _seconds_since_start() -> float:
+    """How long this process has run, from /proc (its start in clock ticks after boot, and the uptime,
+    both to 1/100 s); where /proc is missing, since this module was imported."""
+    import time
+
+    try:
+        with open("/proc/self/stat") as f:
+            ticks = float(f.read().rsplit(")", 1)[1].split()[19])  # field 22, counted from field 3
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        return uptime - ticks / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError):
+        return time.time() - _IMPORTED
+
+
+_IMPORTED = __import__("time").time()
+
+
+def usage_line(name: str) -> str:
+    """``usage: <name>: wall W s, cpu C s, peak rss R MB`` of this process (and the children it waited
+    for) since it started: the record of a workflow step's cost (the measurements also have Snakemake's
+    ``benchmark:`` file)."""
+    import resource
+
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+    wall = _seconds_since_start()
+    rss_mb = max(own.ru_maxrss, children.ru_maxrss) / 1024.0  # kB on Linux
+    return f"usage: {name}: wall {wall:.2f} s, cpu {cpu:.2f} s, peak rss {rss_mb:.0f} MB"

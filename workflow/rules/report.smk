@@ -24,8 +24,6 @@ rule provenance:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("provenance")),
-    benchmark:
-        str(paths.benchmark_file("provenance")),
     params:
         # the config keys --config or --configfile changed (the report's header shows them)
         overrides=json.dumps(wf.config_overrides(config), sort_keys=True),
@@ -52,8 +50,6 @@ rule claims:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("claims")),
-    benchmark:
-        str(paths.benchmark_file("claims")),
     threads: 1
     resources:
         mem_mb=300,
@@ -85,8 +81,6 @@ rule report:
         "../envs/dustysph.yaml"
     log:
         str(paths.log_file("report")),
-    benchmark:
-        str(paths.benchmark_file("report")),
     threads: 1
     resources:
         mem_mb=1000,

@@ -51,6 +51,9 @@ for _name, _decl in DECLARED.items():
         log:
             _files["log"],
         benchmark:
+            # the measurements' time and memory, by Snakemake's sampler (the timing studies' record); the
+            # other steps print theirs as the last line of their logs (dustysph.records.study_main), as the
+            # sampler costs Snakemake's own process a scan of the job's process tree every half second
             _files["benchmark"]
         threads: wf.every_core(workflow) if _res.get("exclusive") else 1
         resources:
@@ -76,8 +79,6 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"glass_{_name}_{_glass}")),
-            benchmark:
-                str(paths.benchmark_file(f"glass_{_name}_{_glass}")),
             threads: 1
             resources:
                 mem_mb=500,
@@ -109,8 +110,6 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"figures_{_name}")),
-            benchmark:
-                str(paths.benchmark_file(f"figures_{_name}")),
             threads: 1
             resources:
                 mem_mb=500,
@@ -120,19 +119,21 @@ for _name, _decl in DECLARED.items():
                 " {params.large} --out results > {log} 2>&1"
 
     # Its robustness (its `robustness:` block, dustysph.studies.variations): the measurement rerun under
-    # each variation, one job per variation so that the cores share them, then joined.
+    # each variation, one job per variation so that the cores share them, then joined (robustness_<name>);
+    # or, with `split: false` (cheap studies), one job robustness_<name> that reruns all and joins them.
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
         _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
-        REPORT_INPUTS += [str(paths.metrics_file(f"robustness_{_name}"))]
-        METRICS += [str(paths.metrics_file(f"robustness_{_name}"))]
+        _joined = str(paths.metrics_file(f"robustness_{_name}"))
+        REPORT_INPUTS += [_joined]
+        METRICS += [_joined]
         OUTPUTS += [str(paths.robustness_part(_name, v)) for v in _variations]
-        OUTPUTS += [str(paths.digest_file(f"robustness_{_name}_{v}")) for v in (_variations if _split else ["all"])]
-        OUTPUTS += [str(paths.metrics_file(f"robustness_{_name}")), str(paths.digest_file(f"robustness_{_name}"))]
+        OUTPUTS += [str(paths.digest_file(f"robustness_{_name}_{v}")) for v in _variations] if _split else []
+        OUTPUTS += [_joined, str(paths.digest_file(f"robustness_{_name}"))]
 
         rule:
             name:
-                f"robustness_{_name}_variation"
+                f"robustness_{_name}_variation" if _split else f"robustness_{_name}"
             input:
                 wf.study_inputs(_decl, DECLARED, robustness=True),
                 declaration=_decl["path"],
@@ -140,7 +141,8 @@ for _name, _decl in DECLARED.items():
             output:
                 part=str(paths.robustness_part(_name, "{variation}")) if _split
                 else [str(paths.robustness_part(_name, v)) for v in _variations],
-                digest=str(paths.digest_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
+                metrics=[] if _split else _joined,
+                digest=str(paths.digest_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}")),
             wildcard_constraints:
                 variation="|".join(_variations),
             params:
@@ -151,9 +153,7 @@ for _name, _decl in DECLARED.items():
             conda:
                 "../envs/dustysph.yaml"
             log:
-                str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
-            benchmark:
-                str(paths.benchmark_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}_all")),
+                str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}")),
             threads: 1
             resources:
                 mem_mb=_res.get("mem_mb", 800),
@@ -162,30 +162,30 @@ for _name, _decl in DECLARED.items():
                 f"{_env}python -m dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
                 " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
-        rule:
-            name:
-                f"robustness_{_name}"
-            input:
-                [str(paths.robustness_part(_name, v)) for v in _variations],
-                _cases,
-                declaration=_decl["path"],
-                code=_code,
-            output:
-                metrics=str(paths.metrics_file(f"robustness_{_name}")),
-                digest=str(paths.digest_file(f"robustness_{_name}")),
-            params:
-                config=_params,
-                large=LARGE,
-            conda:
-                "../envs/dustysph.yaml"
-            log:
-                str(paths.log_file(f"robustness_{_name}")),
-            benchmark:
-                str(paths.benchmark_file(f"robustness_{_name}")),
-            threads: 1
-            resources:
-                mem_mb=500,
-                runtime=2,
-            shell:
-                "python -m dustysph.studies merge --declaration {input.declaration} --config {params.config:q}"
-                " {params.large} --out results > {log} 2>&1"
+        if _split:
+
+            rule:
+                name:
+                    f"robustness_{_name}"
+                input:
+                    [str(paths.robustness_part(_name, v)) for v in _variations],
+                    _cases,
+                    declaration=_decl["path"],
+                    code=_code,
+                output:
+                    metrics=_joined,
+                    digest=str(paths.digest_file(f"robustness_{_name}")),
+                params:
+                    config=_params,
+                    large=LARGE,
+                conda:
+                    "../envs/dustysph.yaml"
+                log:
+                    str(paths.log_file(f"robustness_{_name}")),
+                threads: 1
+                resources:
+                    mem_mb=500,
+                    runtime=2,
+                shell:
+                    "python -m dustysph.studies merge --declaration {input.declaration} --config {params.config:q}"
+                    " {params.large} --out results > {log} 2>&1"

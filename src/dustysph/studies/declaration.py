@@ -113,7 +113,7 @@ ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
         "runs": {"type": "object", "propertyNames": _NAME,
                  "additionalProperties": {"type": "array", "items": {"type": "string", "pattern": r"^[A-Za-z0-9_*?]+$"}}},
         "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "split": {"type": "boolean", "description": "one job per variation (default), or one for all (cheap studies)"},
+        "split": {"type": "boolean", "description": "one job per variation, then one joining them (default), or one job that reruns all and joins them (cheap studies)"},
         "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
     },
 }

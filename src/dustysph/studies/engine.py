@@ -247,12 +247,18 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
     if verb == "merge":
         return base.study_main(f"robustness_{decl['name']}", out, lambda: merge(decl, out), code)
     if verb == "vary":
-        chosen = list(variations.spec(decl)["variations"]) if variation == "all" else [variation]
+        # one variation (a study whose robustness is split, one job a variation, then `merge`), or all of
+        # them, then joined in the same step (``split: false``: one job, robustness_<name>)
+        every = variation == "all"
+        chosen = list(variations.spec(decl)["variations"]) if every else [variation]
 
         def action():
             for v in chosen:
                 print(f"{decl['name']}: under {v}", flush=True)
                 base.write_json(paths.robustness_part(decl["name"], v, out), measure_under(decl, v, out))
+            if every:
+                merge(decl, out)
 
-        return base.study_main(f"robustness_{decl['name']}_{variation}", out, action, code)
+        step = f"robustness_{decl['name']}" + ("" if every else f"_{variation}")
+        return base.study_main(step, out, action, code)
     raise ValueError(f"unknown verb {verb!r}")

@@ -13,7 +13,7 @@ A declaration's ``robustness`` block (``workflow/studies/*.yaml``)::
       runs: {n_double: [d1_axis_k1], # the runs (or the module's parts) a variation reruns (default: all),
              default: ["*_stated"]}  # labels or patterns; `default` for the variations not named
       large_only: [n_quadruple]      # rerun only under --config 'studies={large: true}' (costly)
-      split: false                   # one job for every variation (default: one job each)
+      split: false                   # one job for every variation, which joins them too (default: one job each, then `merge`)
       priority: 5                    # the jobs' Snakemake priority (long chains first)
 
 How a variation changes a run (:func:`apply`):
