@@ -228,11 +228,13 @@ def robustness_names(decl: dict) -> set[str]:
     return {f"{decl['name']}.{k}@{v}" for k in own for v in variations.spec(decl)["variations"]} | {"variation_labels"}
 
 
-def merge(decl: dict, out: Path) -> None:
+def merge(decl: dict, out: Path, parts: dict | None = None) -> None:
+    """robustness_<name>.json: the parts of every variation joined; ``parts`` {variation: part} when this
+    step measured them itself (else each is read from its file, the output of another step)."""
     rob = variations.spec(decl)
     m = {}
     for v in rob["variations"]:
-        m.update(base.read_json(paths.robustness_part(decl["name"], v, out)))
+        m.update(parts[v] if parts is not None else base.read_json(paths.robustness_part(decl["name"], v, out)))
     m["variation_labels"] = {v: variations.label(decl, v) for v in rob["variations"]}
     base.write_metrics(out, f"robustness_{decl['name']}", m, robustness_names(decl))
 
@@ -253,11 +255,13 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
         chosen = list(variations.spec(decl)["variations"]) if every else [variation]
 
         def action():
+            parts = {}
             for v in chosen:
                 print(f"{decl['name']}: under {v}", flush=True)
-                base.write_json(paths.robustness_part(decl["name"], v, out), measure_under(decl, v, out))
+                parts[v] = measure_under(decl, v, out)
+                base.write_json(paths.robustness_part(decl["name"], v, out), parts[v])
             if every:
-                merge(decl, out)
+                merge(decl, out, parts)
 
         step = f"robustness_{decl['name']}" + ("" if every else f"_{variation}")
         return base.study_main(step, out, action, code)
