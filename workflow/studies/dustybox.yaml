@@ -111,6 +111,10 @@ figures:
     ylabel: "Δv / Δv₀"
     yscale: log
     title: "3D dustybox, 8³ per phase"
+  dustybox_slice:
+    # the jittered 3D box streaming, one stopping time in: each dust particle's drag sum differs
+    snapshot: {run: d3_jitter_stream_paper, time: 1.0, field: vx, deviation: true}
+    title: "3D dustybox, jittered, streaming"
 report:
   - id: dustybox
     title: "The dustybox in 1D, 2D and 3D"
@@ -163,6 +167,8 @@ report:
     figures:
       - path: results/figures/dustybox_decay.svg
         caption: "The relative velocity of the 3D dustybox against time, at rest and streaming, with the continuum decay."
+      - path: results/figures/dustybox_slice.svg
+        caption: "The particles of the jittered 3D dustybox (8³ gas and 8³ dust, h = 1.2 Δx, the dust streaming at $\\Delta v_0 = 1$ through gas at rest) one stopping time in, in a slice through the middle of the box: gas (left) and dust (right), each particle coloured by its velocity along x less the mean of its phase in the slice. On jittered particles each dust particle's SPH drag sum (3.3) differs from its neighbours', so each relaxes towards the gas at a rate of its own and the gas it pushes takes up the difference: the velocities scatter about the phases' means, with no pattern at the scale of the box (the colour bars give the scatter)."
     tables:
       - path: results/tables/dustybox_runs.csv
         caption: "Every dustybox run: the measured decay rate over the continuum's, the SPH-summed drag rate with and without the factor s, the deviation from the exact solution of the SPH system, and the momentum drifts."

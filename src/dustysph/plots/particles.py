@@ -124,13 +124,17 @@ def slice_of(frame, dim: int) -> tuple[object, str]:
     return frame[np.abs(z - mid) < dp], f"slice |z − {mid:.3g}| < {dp:.3g}"
 
 
-def scatter_panel(fig, ax, rows, field: str, limits=None, size: float | None = None):
-    """One phase's particles as dots coloured by ``field`` (equal aspect; a colour bar beside)."""
+def scatter_panel(fig, ax, rows, field: str, limits=None, size: float | None = None, deviation: bool = False):
+    """One phase's particles as dots coloured by ``field`` (equal aspect; a colour bar beside); with
+    ``deviation``, by its difference from the phase's mean over these particles, on a diverging map."""
     values = field_values(rows, field)
     cmap = FIELDS[field][1]
+    if deviation:
+        values = values - float(values.mean()) if values.size else values
+        cmap = "coolwarm"
     if limits is None:
         lo, hi = (float(values.min()), float(values.max())) if values.size else (0.0, 1.0)
-        if field in SIGNED:
+        if field in SIGNED or deviation:
             top = max(abs(lo), abs(hi)) or 1.0
             lo, hi = -top, top
         limits = (lo, hi if hi > lo else lo + 1.0)
@@ -142,7 +146,8 @@ def scatter_panel(fig, ax, rows, field: str, limits=None, size: float | None = N
     ax.grid(False)
     bar = fig.colorbar(dots, cax=ax.inset_axes([1.04, 0.0, 0.05, 1.0]))  # as tall as the drawn panel
     bar.formatter.set_useOffset(False)  # the values themselves (rhohat = 0.99006), not 6e-5 + 0.99
-    bar.set_label(label(field))
+    name = FIELDS[field][0]
+    bar.set_label(f"{name} − ⟨{name}⟩{UNITS}" if deviation else label(field))
     bar.ax.grid(False)
     return dots
 
@@ -158,8 +163,9 @@ def panels(plt, nrows: int, ncols: int, aspect: float, width: float = style.TEXT
     return fig, axes
 
 
-def scatter_figure(frame, field: str, index: int, title: str = ""):
-    """2D, 3D: frame ``index`` (into the table's steps), gas and dust in panels of their own."""
+def scatter_figure(frame, field: str, index: int, title: str = "", deviation: bool = False):
+    """2D, 3D: frame ``index`` (into the table's steps), gas and dust in panels of their own (each
+    coloured by ``field``, or with ``deviation`` by its difference from the phase's mean in the picture)."""
     plt = style.mpl()
     dim = dim_of(frame)
     steps = frame_steps(frame)
@@ -171,7 +177,7 @@ def scatter_figure(frame, field: str, index: int, title: str = ""):
     fig, axes = panels(plt, 1, len(phases), extent[1] / extent[0] if extent[0] > 0 else 1.0)
     for ax, phase in zip(axes[0], phases):
         sel = rows[rows["phase"] == phase]
-        scatter_panel(fig, ax, sel, field)
+        scatter_panel(fig, ax, sel, field, deviation=deviation)
         ax.set_title(f"{phase} ({len(sel)} particles)")
         ax.set_xlabel("x" + UNITS)
         ax.set_ylabel("y" + UNITS)

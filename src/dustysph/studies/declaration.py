@@ -38,7 +38,8 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     schema they are validated against;
 ``metrics``, ``table``, ``figures``
     for the scene study: the scene's figures of merit to keep per run, the columns of its table, and its
-    figures (runs and series); ``tables`` and ``figures`` name what another module writes;
+    figures (runs and series, or ``snapshot: {run, time, field}``: a picture of one run's particles);
+    ``tables`` and ``figures`` name what another module writes;
 ``resources``
     what its jobs ask for: ``mem_mb``, ``runtime``; ``exclusive`` for a study whose timings are
     published (it runs alone, with every core); ``threads_env``, the environment its measure and vary
@@ -147,7 +148,16 @@ SCHEMA = {
                            "once": {"type": "array", "items": _NAME},
                            "labels": {"type": "object", "additionalProperties": {"type": "string"}},
                            "x": _NAME, "xlabel": {"type": "string"}, "ylabel": {"type": "string"},
-                           "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"}}}},
+                           "yscale": {"enum": ["linear", "log"]}, "title": {"type": "string"},
+                           # a picture of the particles instead of series: one run's frame nearest `time`,
+                           # coloured by `field` (a 3D run: a slice through the middle; plots.particles)
+                           "snapshot": {"type": "object", "additionalProperties": False,
+                                        "required": ["run", "time", "field"],
+                                        "properties": {"run": _NAME, "time": {"type": "number", "minimum": 0},
+                                                       "field": {"enum": ["speed", "vx", "vy", "vz", "rhohat",
+                                                                          "theta"]},
+                                                       # coloured by the difference from the phase's mean
+                                                       "deviation": {"type": "boolean"}}}}}},
         "config": {"type": "object"},
         "config_schema": {"type": "object"},
         "priority": {"type": "integer", "description": "Snakemake priority of the study's job (long chains first)"},
@@ -345,8 +355,13 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
                              f"({', '.join(sorted(made)) or 'none declared'})")
     decl.setdefault("files", [])
     decl["figures"] = figures
+    pictures = [f for f, spec in figures.items() if "snapshot" in spec]
+    for f in pictures:
+        if figures[f]["snapshot"]["run"] not in runs:
+            raise ValueError(f"{path}: figures.{f}.snapshot.run: '{figures[f]['snapshot']['run']}' is none of its runs")
     decl["tables"] = list(doc.get("tables", [])) + ([f"{name}_runs"] if "table" in doc else []) + \
-        ([f"{name}_series"] if measure == SCENE_STUDY and figures else [])
+        ([f"{name}_series"] if measure == SCENE_STUDY and len(pictures) < len(figures) else []) + \
+        ([f"{name}_snapshots"] if measure == SCENE_STUDY and pictures else [])
     if figures and "plots" not in doc:
         decl["plots"] = "dustysph.plots.scene" if measure == SCENE_STUDY else None
         if decl["plots"] is None:

@@ -7,7 +7,9 @@ file and its runs; the scene's ``metrics(case, setup, frames)`` measures each.  
 * ``results/tables/<name>_runs.csv`` (with ``table:``): one row per run, the declared columns (a
   figure of merit of the run, or a key of its resolved case);
 * ``results/tables/<name>_series.csv`` (with ``figures:``): the series each figure draws, one row per
-  point (figure, run, series, x, y), which ``dustysph.plots.scene`` plots.
+  point (figure, run, series, x, y), which ``dustysph.plots.scene`` plots;
+* ``results/tables/<name>_snapshots.csv`` (with a ``snapshot:`` figure): the particles of that run at
+  the frame nearest the figure's time (``studies.snapshots``: positions, velocities, ρ̂, θ).
 
 So a new scene needs no study code: its module measures, its declaration says what to run and show.
 """
@@ -19,6 +21,8 @@ import pandas as pd
 
 from ..case import get
 from . import base
+from .snapshots import FIELDS as SNAPSHOT_FIELDS
+from .snapshots import snapshot_table
 
 
 def metric_name(run: str, metric: str) -> str:
@@ -58,7 +62,7 @@ def _series(decl: dict, run: str, fom: dict) -> list[dict]:
     """The points of every figure series of this run: (figure, run, series, x, y)."""
     rows = []
     for fig, spec in sorted(decl["figures"].items()):
-        if run not in spec["runs"]:
+        if "snapshot" in spec or run not in spec["runs"]:
             continue
         x = np.asarray(fom[spec.get("x", "t")], dtype=float)
         once = spec.get("once", []) if run == spec["runs"][0] else []
@@ -92,4 +96,19 @@ def measure(study) -> dict:
         study.table(f"{decl['name']}_runs", pd.DataFrame(rows))
     if f"{decl['name']}_series" in decl["tables"]:
         study.table(f"{decl['name']}_series", pd.DataFrame(series, columns=["figure", "run", "series", "x", "y"]))
+    if f"{decl['name']}_snapshots" in decl["tables"]:
+        study.table(f"{decl['name']}_snapshots", _snapshots(study))
     return m
+
+
+def _snapshots(study) -> pd.DataFrame:
+    """The particles each ``snapshot:`` figure shows: its run at the frame nearest its time, with the
+    velocity components, ρ̂ and θ (``studies.snapshots``)."""
+    parts = []
+    for _, spec in sorted(study.decl["figures"].items()):
+        if "snapshot" in spec:
+            pic = spec["snapshot"]
+            dim = study.runs[pic["run"]].case["domain.dim"] if pic["run"] in study.runs else 1
+            fields = {f: SNAPSHOT_FIELDS[f] for f in ("vx", "vy", "vz")[:dim] + ("rhohat", "theta")}
+            parts.append(snapshot_table(study, [pic["run"]], [pic["time"]], fields))
+    return pd.concat(parts, ignore_index=True).drop_duplicates(ignore_index=True)
