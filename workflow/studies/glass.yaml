@@ -5,8 +5,9 @@
 # an equilibrium of (2.18)-(2.19) on a disordered set, dustysph.glass), measured as the lattice study
 # measures its runs (dustysph.studies.glass). In 2D an M4 glass exists only at h/dx <= 1.2: at 1.3 and
 # above the minimisation pairs the particles (the M4 pairing instability); `pairing` measures it.
-# 128 per side is not run (a relaxation of about a minute and runs of minutes each, past the workflow's
-# five minutes, and a large run can only replace a run of the same label, not add a level): two levels.
+# 128 per side is the third level of a large build only (`--config 'studies={large: true}'`: its
+# relaxation takes about a minute and its runs minutes each, past the workflow's five minutes): the
+# default build has two levels.
 order: 180
 description: "The dusty wave on relaxed glass particles in 2D, and the h/Δx at which an M4 glass exists."
 measure: dustysph.studies.glass
@@ -20,6 +21,11 @@ runs:
   d2glassdiagonal_n32_h1p2: {domain.dim: 2, gas.n: 32, dust.n: 32, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1, layout.glass_file: results/glass/glass/g_n32_h1p2_s1.glass, drag.K: 1.0, time.t_end: 0.2, output.every: 2, scene.direction: diagonal}
   d2glassaxis_n64_h1p2: {domain.dim: 2, gas.n: 64, dust.n: 64, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1, layout.glass_file: results/glass/glass/g_n64_h1p2_s1.glass, drag.K: 1.0, time.t_end: 0.2, output.every: 2, scene.direction: axis}
   d2glassdiagonal_n64_h1p2: {domain.dim: 2, gas.n: 64, dust.n: 64, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1, layout.glass_file: results/glass/glass/g_n64_h1p2_s1.glass, drag.K: 1.0, time.t_end: 0.2, output.every: 2, scene.direction: diagonal}
+large_glasses:
+  g_n128_h1p2_s1: {domain.dim: 2, gas.n: 128, dust.n: 128, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1}
+large_added_runs:
+  d2glassaxis_n128_h1p2: {domain.dim: 2, gas.n: 128, dust.n: 128, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1, layout.glass_file: results/glass/glass/g_n128_h1p2_s1.glass, drag.K: 1.0, time.t_end: 0.2, output.every: 2, scene.direction: axis}
+  d2glassdiagonal_n128_h1p2: {domain.dim: 2, gas.n: 128, dust.n: 128, kernel.h_factor: 1.2, layout.kind: glass, layout.interleave: coincident, layout.seed: 1, layout.glass_file: results/glass/glass/g_n128_h1p2_s1.glass, drag.K: 1.0, time.t_end: 0.2, output.every: 2, scene.direction: diagonal}
 config:
   pairing: {n: 32, seed: 1, h_over_dx: [1.2, 1.3, 1.5, 2.0]}
 figures:

@@ -18,7 +18,9 @@ rules the Snakefile generates from it (``workflow/rules/studies.smk``).  A decla
     mapping label -> value, ``null`` for the case's own value, or ``{config: name}`` for a list of the
     study's config) or several (``values:`` a mapping label -> overrides); the label of a grid run is its
     template (``label: "K{K}_{scheme}"``) filled with the axes' labels.  Under ``--config
-    'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label;
+    'studies={large: true}'`` each ``large_runs`` entry replaces the run of the same label, and the
+    runs of ``large_added_runs`` (a finer level of a series, for a measurement that takes every level
+    it is given) are added, with the glasses of ``large_glasses`` they start on;
 ``glasses``
     relaxed particle sets (``dustysph.glass``) its runs start on: name -> the ``--set`` overrides of
     ``case`` that say which (``layout.kind: glass``, n, h/dx, seed); each is made once, by a rule of its
@@ -136,6 +138,10 @@ SCHEMA = {
         "runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
         "grids": {"type": "object", "propertyNames": _NAME, "additionalProperties": _GRID},
         "large_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL},
+        "large_added_runs": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL,
+                             "description": "runs only a large build makes (a finer level), beside the others"},
+        "large_glasses": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL,
+                          "description": "glasses only a large build relaxes (for large_added_runs)"},
         "glasses": {"type": "object", "additionalProperties": _SETS, "propertyNames": _LABEL,
                     "description": "relaxed particle sets its runs start on, each made once by a rule of its own"},
         "metrics": {"type": "array", "items": _NAME, "minItems": 1},
@@ -293,7 +299,7 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     (the workflow's ``--config '<name>={...}'``); a problem is a one-line ValueError naming the key.
 
     ``large``: the runs of ``large_runs`` (larger resolutions) replace the runs of the same label, so
-    every metric keeps its name.
+    every metric keeps its name; those of ``large_added_runs`` are added (with ``large_glasses``).
     """
     path = Path(path)
     doc = _parsed(path)
@@ -319,6 +325,12 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
     extra = sorted(set(doc.get("large_runs", {})) - set(runs))
     if extra:
         raise ValueError(f"{path}: large_runs: '{extra[0]}' replaces no run of the same label")
+    again = sorted(set(doc.get("large_added_runs", {})) & set(runs))
+    if again:
+        raise ValueError(f"{path}: large_added_runs: '{again[0]}' is a run already (large_runs replaces one)")
+    twice = sorted(set(doc.get("large_glasses", {})) & set(doc.get("glasses", {})))
+    if twice:
+        raise ValueError(f"{path}: large_glasses: '{twice[0]}' is a glass already")
     measure = doc.get("measure", SCENE_STUDY)
     if measure == SCENE_STUDY:
         for key in ("case", "metrics"):
@@ -341,12 +353,13 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
                 raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' matches none of its runs")
     if large:
         runs = {run: doc.get("large_runs", {}).get(run, over) for run, over in runs.items()}
+        runs.update(doc.get("large_added_runs", {}))
     figures = doc.get("figures", {})
     decl = dict(doc, name=name, path=paths.rel(path), measure=measure, config=cfg, runs=runs, large=large)
     decl.setdefault("inputs", [])
     decl.setdefault("cases", [])
     decl.setdefault("paper", [])
-    decl.setdefault("glasses", {})
+    decl["glasses"] = dict(doc.get("glasses", {}), **(doc.get("large_glasses", {}) if large else {}))
     made = {paths.rel(paths.glass_file(name, g)) for g in decl["glasses"]}
     for run, over in runs.items():
         wanted = over.get("layout.glass_file")
