@@ -93,24 +93,24 @@ report:
     paragraphs:
       - >-
         The paper states that its equations generalise to two and three dimensions because they are in vector form;
-        the drag of (3.3) carries the number of dimensions s explicitly. In s dimensions the angular average of
-        (v·r) r/r² is v/s, which s undoes: a dust particle in gas at rest decays at the SPH-summed rate
-        λ = (s K/ρ̂_j) Σ_a (m_a/ρ̂_a) W_aj x_aj²/(r_aj² + η²), the continuum's K/ρ̂_j when the neighbourhood is
-        isotropic and the kernel sums to one. With the dust at the centre of a gas cell (h = {{ m.dimensions.h_over_dx }} Δx)
+        the drag of (3.3) carries the number of dimensions $s$ explicitly. In $s$ dimensions the angular average of
+        $(v \cdot r)\,r/r^2$ is $v/s$, which $s$ undoes: a dust particle in gas at rest decays at the SPH-summed rate
+        $\lambda = (s K/\hat\rho_j) \sum_a (m_a/\hat\rho_a) W_{aj} x_{aj}^2/(r_{aj}^2 + \eta^2)$, the continuum's $K/\hat\rho_j$ when the neighbourhood is
+        isotropic and the kernel sums to one. With the dust at the centre of a gas cell ($h$ = {{ m.dimensions.h_over_dx }} $\Delta x$)
         the sum is {{ m.dimensions.summed_rate_paper_1d_diagonal | fmt(4) }}, {{ m.dimensions.summed_rate_paper_2d_diagonal | fmt(4) }}
-        and {{ m.dimensions.summed_rate_paper_3d_diagonal | fmt(4) }} of the continuum's in 1D, 2D and 3D; without s it would be
+        and {{ m.dimensions.summed_rate_paper_3d_diagonal | fmt(4) }} of the continuum's in 1D, 2D and 3D; without $s$ it would be
         {{ m.dimensions.summed_rate_without_s_2d | fmt(3) }} and {{ m.dimensions.summed_rate_without_s_3d | fmt(3) }} in 2D and 3D.
       - >-
         The same sum depends on where the dust sits (figure): with the dust on a gas site it is
         {{ m.dimensions.summed_rate_paper_1d_coincident | fmt(3) }}, {{ m.dimensions.summed_rate_paper_2d_coincident | fmt(3) }},
-        {{ m.dimensions.summed_rate_paper_3d_coincident | fmt(3) }} (1D, 2D, 3D; the η clipping removes the nearest pair), half a
-        spacing away along x {{ m.dimensions.summed_rate_paper_1d_half | fmt(3) }}, {{ m.dimensions.summed_rate_paper_2d_half | fmt(3) }},
+        {{ m.dimensions.summed_rate_paper_3d_coincident | fmt(3) }} (1D, 2D, 3D; the $\eta$ clipping removes the nearest pair), half a
+        spacing away along $x$ {{ m.dimensions.summed_rate_paper_1d_half | fmt(3) }}, {{ m.dimensions.summed_rate_paper_2d_half | fmt(3) }},
         {{ m.dimensions.summed_rate_paper_3d_half | fmt(3) }}. Streaming phases see the average over these arrangements,
         {{ m.dimensions.streaming_model_paper_1d | fmt(3) }}, {{ m.dimensions.streaming_model_paper_2d | fmt(3) }} and
         {{ m.dimensions.streaming_model_paper_3d | fmt(3) }} of the continuum rate, which the streaming dustybox follows to
         {{ m.dimensions.streaming_model_error_max_paper | fmt(2) }} (claim streaming-drag-paper-kernel). The double-hump drag
-        kernel of @laibe2012a, D(q) ∝ q² f(q) with ∫ D dV = 1 and s_aj = s K D_aj/(ρ̂_a ρ̂_j r²), puts the r² in the
-        kernel and needs no η: its sum varies by {{ m.dimensions.summed_rate_double_hump_1d_spread | fmt(2) }},
+        kernel of @laibe2012a, $D(q) \propto q^2 f(q)$ with ∫$D\,\mathrm{d}V$ = 1 and $s_{aj} = s K D_{aj}/(\hat\rho_a \hat\rho_j r^2)$, puts the $r^2$ in the
+        kernel and needs no $\eta$: its sum varies by {{ m.dimensions.summed_rate_double_hump_1d_spread | fmt(2) }},
         {{ m.dimensions.summed_rate_double_hump_2d_spread | fmt(2) }} and {{ m.dimensions.summed_rate_double_hump_3d_spread | fmt(2) }}
         over the offsets (the paper's kernel: {{ m.dimensions.summed_rate_paper_1d_spread | fmt(2) }},
         {{ m.dimensions.summed_rate_paper_2d_spread | fmt(2) }}, {{ m.dimensions.summed_rate_paper_3d_spread | fmt(2) }}), and the
@@ -118,16 +118,16 @@ report:
       - >-
         *The 1D verdicts in 2D and 3D.* Each 1D check that has a counterpart in more dimensions is repeated there with the same
         tolerance (table): the dustybox at rest against the continuum and against its exact SPH solution, momentum, and the
-        dusty wave's phase speed and damping where h < c t_s and its over-damping past h = c t_s, and the falling layer against
+        dusty wave's phase speed and damping where $h < c\,t_\mathrm{s}$ and its over-damping past $h = c\,t_\mathrm{s}$, and the falling layer against
         (7.6) and (7.7) (in 2D).
         {{ m.dimensions.generalisation_2d3d }} of the {{ m.dimensions.generalisation_checks }} 2D and 3D checks differ from
         1D ({{ m.dimensions.generalisation_mismatches }}). Nothing else in the solver changed for 2D and 3D: the dimension is
         data (`domain.dim`) from the case file to particles.csv.
     figures:
       - path: results/figures/dimensions_summed_rate.svg
-        caption: "The SPH-summed drag rate of a dust particle in a cubic gas lattice against its offset along x, h = 1.2 Δx, for the paper's kernel and the double hump, over the continuum's: solid with the transverse offsets at half a spacing (the staggered lattices of the runs), dotted with none (the dust on a gas lattice line)."
+        caption: "The SPH-summed drag rate of a dust particle in a cubic gas lattice against its offset along $x$, $h = 1.2\\,\\Delta x$, for the paper's kernel and the double hump, over the continuum's: solid with the transverse offsets at half a spacing (the staggered lattices of the runs), dotted with none (the dust on a gas lattice line)."
     tables:
       - path: results/tables/dimensions_checks.csv
         caption: "The 1D checks repeated in 2D and 3D: the worst run's value, the 1D claim's tolerance, and whether the check holds."
       - path: results/tables/dimensions_summed_rate.csv
-        caption: "The lattice summed drag rate against the dust offset, per kernel and dimension, with and without the factor s of (3.3)."
+        caption: "The lattice summed drag rate against the dust offset, per kernel and dimension, with and without the factor $s$ of (3.3)."

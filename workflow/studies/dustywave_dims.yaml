@@ -77,23 +77,23 @@ report:
     title: "The dusty wave in 2D and 3D"
     paragraphs:
       - >-
-        The periodic dusty wave of the dispersion study (θ_g = 0.99, ρ_d = 100, one wavelength in the box [0, 1]^s, the right-moving
-        eigenmode of the linear theory, velocities along the wave vector) is run in 2D and 3D with the wave vector along x and along
-        the lattice diagonal (k = 2π (1, 1[, 1]), a wavelength √s shorter), against the same exact dispersion relation: the linear
-        theory along k does not depend on the dimension. 2D uses 32 particles per side, 3D 12, both with h = 2Δx: at non-integer
-        h/Δx the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D,
-        and the radial kernel's 2D and 3D transform vanishes at no reciprocal-lattice wavenumber, so even h = Δx is not exact.
-        The h/Δx scan of the claims shows it: along x at K = 1 the 2D phase error is {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }},
-        {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }} and {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} at h/Δx = 1, 1.2 and 1.5, against
+        The periodic dusty wave of the dispersion study ($\theta_\mathrm{g}$ = 0.99, $\rho_\mathrm{d}$ = 100, one wavelength in the box $[0, 1]^s$, the right-moving
+        eigenmode of the linear theory, velocities along the wave vector) is run in 2D and 3D with the wave vector along $x$ and along
+        the lattice diagonal ($k = 2\pi\,(1, 1[, 1])$, a wavelength $\sqrt{s}$ shorter), against the same exact dispersion relation: the linear
+        theory along $k$ does not depend on the dimension. 2D uses 32 particles per side, 3D 12, both with $h = 2\Delta x$: at non-integer
+        $h/\Delta x$ the two staggered lattices couple through the kernel sums (the lattice error of the pulse study), in 2D as in 1D,
+        and the radial kernel's 2D and 3D transform vanishes at no reciprocal-lattice wavenumber, so even $h = \Delta x$ is not exact.
+        The $h/\Delta x$ scan of the claims shows it: along $x$ at $K$ = 1 the 2D phase error is {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }},
+        {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }} and {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} at $h/\Delta x$ = 1, 1.2 and 1.5, against
         {{ m.dustywave_dims.d2_axis_k1__phase_speed_rel_error | fmt(2) }} at 2 (3D: {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p0"] | fmt(2) }}, {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p2"] | fmt(2) }},
         {{ m.robustness_dustywave_dims["dustywave_dims.d3_axis_k1__phase_speed_rel_error@h1p5"] | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}); the linearised SPH operator
         on the same lattice, which has no time stepping, gives {{ m.robustness_dustywave_dims["dustywave_dims.d2_axis_k1__phase_speed_rel_error_model@h1p2"] | fmt(2) }}
-        at h = 1.2Δx in 2D, so the error is the lattice's, not the time stepping's. Whether it shrinks with N is the lattice study's 2D series (its own
-        window, t = 0.2): at 16, 32 and 64 per side it gives {{ m.lattice.d2axis_n16_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at h/Δx = 1.2,
+        at $h = 1.2\Delta x$ in 2D, so the error is the lattice's, not the time stepping's. Whether it shrinks with $N$ is the lattice study's 2D series (its own
+        window, $t$ = 0.2): at 16, 32 and 64 per side it gives {{ m.lattice.d2axis_n16_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h1p2__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at $h/\Delta x$ = 1.2,
         {{ m.lattice.d2axis_n16_h1p5__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h1p5__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at 1.5 and {{ m.lattice.d2axis_n16_h2p0__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n32_h2p0__phase_speed_rel_error | fmt(2) }}, {{ m.lattice.d2axis_n64_h2p0__phase_speed_rel_error | fmt(2) }} at 2.
-        1D is run at the dispersion study's 32 per wavelength with h = Δx.
+        1D is run at the dispersion study's 32 per wavelength with $h = \Delta x$.
       - >-
-        Where h < c t_s (K = 1, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},
+        Where $h < c\,t_\mathrm{s}$ ($K$ = 1, $h/(c\,t_\mathrm{s})$ = {{ m.dustywave_dims.d1_axis_k1__h_over_c_ts | fmt(2) }},
         {{ m.dustywave_dims.d2_axis_k1__h_over_c_ts | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k1__h_over_c_ts | fmt(2) }} in 1D, 2D,
         3D) the phase speed is off by {{ m.dustywave_dims.d1_axis_k1__phase_speed_rel_error | fmt(2) }} (1D),
         {{ m.dustywave_dims.d2_axis_k1__phase_speed_rel_error | fmt(2) }} and {{ m.dustywave_dims.d2_diagonal_k1__phase_speed_rel_error | fmt(2) }}
@@ -101,21 +101,21 @@ report:
         {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }} (3D), relative, and the damping rate by
         {{ m.dustywave_dims.d1_axis_k1__damping_rate_rel_error | fmt(2) }}, {{ m.dustywave_dims.d2_axis_k1__damping_rate_rel_error | fmt(2) }},
         {{ m.dustywave_dims.d2_diagonal_k1__damping_rate_rel_error | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k1__damping_rate_rel_error | fmt(2) }},
-        {{ m.dustywave_dims.d3_diagonal_k1__damping_rate_rel_error | fmt(2) }}. The 3D diagonal wave has √3 fewer kernel widths per
+        {{ m.dustywave_dims.d3_diagonal_k1__damping_rate_rel_error | fmt(2) }}. The 3D diagonal wave has $\sqrt{3}$ fewer kernel widths per
         wavelength than the axis wave on the same 12³ lattice; it is the one run outside the 1D bar of 2 %.
       - >-
-        Past the resolution criterion (K = 30, h/(c t_s) = {{ m.dustywave_dims.d1_axis_k30__h_over_c_ts | fmt(2) }},
+        Past the resolution criterion ($K$ = 30, $h/(c\,t_\mathrm{s})$ = {{ m.dustywave_dims.d1_axis_k30__h_over_c_ts | fmt(2) }},
         {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(2) }}, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(2) }}) the wave is
         over-damped in every dimension, as in 1D: the damping rate is {{ m.dustywave_dims.d1_axis_k30__damping_rate_rel_error | fmt(2) }},
         {{ m.dustywave_dims.d2_axis_k30__damping_rate_rel_error | fmt(2) }} and {{ m.dustywave_dims.d3_axis_k30__damping_rate_rel_error | fmt(2) }}
         too high (relative; 2D diagonal {{ m.dustywave_dims.d2_diagonal_k30__damping_rate_rel_error | fmt(2) }}): the drag couples
-        velocities a kernel width apart, an effective viscosity that grows with h² K. The linearised SPH operator on each
+        velocities a kernel width apart, an effective viscosity that grows with $h^2 K$. The linearised SPH operator on each
         run's own lattice predicts it: {{ m.dustywave_dims.d2_axis_k30__damping_rate_rel_error_model | fmt(2) }} (2D) and
         {{ m.dustywave_dims.d3_axis_k30__damping_rate_rel_error_model | fmt(2) }} (3D) too high without time stepping; the runs damp
-        less than that by the time stepping's share, which halves with dt (claim resolution-criterion-2d-3d).
+        less than that by the time stepping's share, which halves with $\mathrm{d}t$ (claim resolution-criterion-2d-3d).
     figures:
       - path: results/figures/dustywave_dims_fields.svg
-        caption: "The particles of the 2D dusty wave at K = 1 (32² gas and 32² dust particles, h = 2Δx) at the last frame of the fitted window (t ≈ 0.4): the wave vector along x (top) and along the lattice diagonal (bottom: two crests across the box, a wavelength √2 shorter). Each square is a particle, coloured by its density perturbation ρ̂ − ⟨ρ̂⟩ (the phase's mean at that time) and by its velocity along the wave vector, gas and dust in columns of their own; each column has one colour scale for both rows, symmetric about 0. The dust's velocity is smaller than the gas's and its crest trails the gas's (the wave moves towards +k): the drag couples the phases with a finite stopping time. The crests are straight and perpendicular to k in both directions: the lattice's anisotropy is in the numbers above (the phase and damping errors along the axis and the diagonal), not in the shape of the wave."
+        caption: "The particles of the 2D dusty wave at $K$ = 1 (32² gas and 32² dust particles, $h = 2\\Delta x$) at the last frame of the fitted window ($t$ ≈ 0.4): the wave vector along $x$ (top) and along the lattice diagonal (bottom: two crests across the box, a wavelength $\\sqrt{2}$ shorter). Each square is a particle, coloured by its density perturbation $\\hat\\rho$ − ⟨$\\hat\\rho$⟩ (the phase's mean at that time) and by its velocity along the wave vector, gas and dust in columns of their own; each column has one colour scale for both rows, symmetric about 0. The dust's velocity is smaller than the gas's and its crest trails the gas's (the wave moves towards $+k$): the drag couples the phases with a finite stopping time. The crests are straight and perpendicular to $k$ in both directions: the lattice's anisotropy is in the numbers above (the phase and damping errors along the axis and the diagonal), not in the shape of the wave."
     tables:
       - path: results/tables/dustywave_dims_runs.csv
-        caption: "The dusty wave in each dimension, along an axis and along the lattice diagonal: phase speed and damping rate against the exact dispersion relation, below (K = 1) and past (K = 30) the resolution criterion h = c t_s."
+        caption: "The dusty wave in each dimension, along an axis and along the lattice diagonal: phase speed and damping rate against the exact dispersion relation, below ($K$ = 1) and past ($K$ = 30) the resolution criterion $h = c\\,t_\\mathrm{s}$."

@@ -110,21 +110,21 @@ report:
       - >-
         Every case as it stands (table "cases"): the physics switched on, particle counts, steps, drag pair
         updates and wall time on this machine ({{ m.economy.wall_seconds_all_cases | fmt(2) }} s for all
-        {{ m.economy.cases | length }} cases). For the cases with checks, the knobs (resolution, dt at a fixed end
+        {{ m.economy.cases | length }} cases). For the cases with checks, the knobs (resolution, $\mathrm{d}t$ at a fixed end
         time, sweeps) are tried from the least work up and the first configuration that passes every check
         is the cheapest (table "cheapest"): Table I's test needs {{ m.economy.single_dust_cheapest_n_gas }} gas particles,
-        dt × {{ m.economy.single_dust_cheapest_dt_factor | fmt(2) }} and {{ m.economy.single_dust_cheapest_sweeps }} sweep
+        $\mathrm{d}t$ × {{ m.economy.single_dust_cheapest_dt_factor | fmt(2) }} and {{ m.economy.single_dust_cheapest_sweeps }} sweep
         ({{ (m.economy.single_dust_cheapest_work_fraction * 100) | fmt(2) }} % of the work); the two streams
-        {{ m.economy.two_streams_cheapest_n_gas }} particles per phase, dt × {{ m.economy.two_streams_cheapest_dt_factor | fmt(2) }},
+        {{ m.economy.two_streams_cheapest_n_gas }} particles per phase, $\mathrm{d}t$ × {{ m.economy.two_streams_cheapest_dt_factor | fmt(2) }},
         {{ m.economy.two_streams_cheapest_sweeps }} sweeps ({{ (m.economy.two_streams_cheapest_work_fraction * 100) | fmt(2) }} %);
-        the dusty wave {{ m.economy.dustywave_cheapest_n_gas }} per phase, dt × {{ m.economy.dustywave_cheapest_dt_factor | fmt(2) }},
+        the dusty wave {{ m.economy.dustywave_cheapest_n_gas }} per phase, $\mathrm{d}t$ × {{ m.economy.dustywave_cheapest_dt_factor | fmt(2) }},
         {{ m.economy.dustywave_cheapest_sweeps }} sweep ({{ (m.economy.dustywave_cheapest_work_fraction * 100) | fmt(2) }} %);
-        the dust layer needs its full dt (doubling it diverges) but {{ m.economy.sedimentation_cheapest_sweeps }} sweep
+        the dust layer needs its full $\mathrm{d}t$ (doubling it diverges) but {{ m.economy.sedimentation_cheapest_sweeps }} sweep
         is enough. Checks use the tolerances of the claims they stand for, read from the claims files.
         Beyond the paper, the remedies are knobs too where a scene fails without them: the over-damped
-        dusty wave at K = 100 (damping within 3 % of the exact mode) is first passed by
+        dusty wave at $K$ = 100 (damping within 3 % of the exact mode) is first passed by
         "{{ m.economy.dustywave_k100_cheapest_remedy }}" at resolution × {{ m.economy.dustywave_k100_cheapest_resolution | fmt(2) }}
-        and dt × {{ m.economy.dustywave_k100_cheapest_dt_factor | fmt(2) }} after {{ m.economy.dustywave_k100_configurations_tried }}
+        and $\mathrm{d}t$ × {{ m.economy.dustywave_k100_cheapest_dt_factor | fmt(2) }} after {{ m.economy.dustywave_k100_configurations_tried }}
         configurations (the work counts particles × steps; a remedy's extra cost per step is in the wall time,
         {{ m.economy.dustywave_k100_cheapest_wall_seconds | fmt(2) }} s).
     tables:

@@ -38,19 +38,19 @@ report:
     paragraphs:
       - >-
         Lattices are not what SPH users run on: a glass is a disordered set relaxed until its density is
-        uniform. The gas is relaxed in the periodic square (n² points at random, seeded, then the energy
-        Σ W_ab minimised until every particle's kernel-gradient sum vanishes: the summation density is uniform
+        uniform. The gas is relaxed in the periodic square ($n^2$ points at random, seeded, then the energy
+        $\sum W_{ab}$ minimised until every particle's kernel-gradient sum vanishes: the summation density is uniform
         to {{ m.glass.glass_g_n32_h1p2_s1__density_rms | fmt(2) }} rms at 32 per side and
         {{ m.glass.glass_g_n64_h1p2_s1__density_rms | fmt(2) }} at 64), and the dust sits on the gas's own sites,
         the one placement in which the uniform medium at rest is an equilibrium of (2.18)-(2.19) on a
         disordered set (the coincident partner then carries no drag: the summed drag rate is
         {{ m.glass.d2glassaxis_n64_h1p2__drag_sum | fmt(3) }} of the continuum's). An M4 glass exists only at
-        h/Δx ≤ 1.2 in 2D: at 1.3, 1.5 and 2 the minimisation pairs
+        $h/\Delta x$ ≤ 1.2 in 2D: at 1.3, 1.5 and 2 the minimisation pairs
         {{ m.glass.pairing_h1p3__paired_fraction | fmt(2) }}, {{ m.glass.pairing_h1p5__paired_fraction | fmt(2) }} and
         {{ m.glass.pairing_h2p0__paired_fraction | fmt(2) }} of the particles (the M4 pairing instability: the
         kernel's 2D transform is negative at some wavenumber, {@dehnen2012}).
       - >-
-        On the h = 1.2Δx glass the dusty wave's phase error along x is
+        On the $h = 1.2\Delta x$ glass the dusty wave's phase error along $x$ is
         {{ m.glass.d2glassaxis_n32_h1p2__phase_speed_rel_error | fmt(2) }} at 32 per side and
         {{ m.glass.d2glassaxis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at 64 (diagonal
         {{ m.glass.d2glassdiagonal_n32_h1p2__phase_speed_rel_error | fmt(2) }} and
@@ -58,6 +58,6 @@ report:
         {{ m.glass.d2glassaxis_n32_h1p2__damping_rate_rel_error | fmt(2) }} and {{ m.glass.d2glassaxis_n64_h1p2__damping_rate_rel_error | fmt(2) }}.
     figures:
       - path: results/figures/glass_d2glassaxis.svg
-        caption: "2D glass at h = 1.2Δx, the wave along x: |error| against N per side."
+        caption: "2D glass at $h = 1.2\\Delta x$, the wave along $x$: |error| against $N$ per side."
       - path: results/figures/glass_d2glassdiagonal.svg
         caption: "2D glass, the wave along the diagonal."

@@ -62,51 +62,51 @@ report:
     title: "Convergence with N at fixed h/Δx: the dusty wave on lattices"
     paragraphs:
       - >-
-        A referee asks of any SPH result whether it converges as the particles get more at a fixed h/Δx. The
-        periodic dusty wave of the dispersion study (θ_g = 0.99, ρ_d = 100, K = 1, so h < c t_s) is run on
-        lattices of N = 32, 64, 128 and 256 particles per wavelength in 1D, at h/Δx = 1, 1.1, 1.2, 1.3, 1.5 and 2,
+        A referee asks of any SPH result whether it converges as the particles get more at a fixed $h/\Delta x$. The
+        periodic dusty wave of the dispersion study ($\theta_\mathrm{g}$ = 0.99, $\rho_\mathrm{d}$ = 100, $K$ = 1, so $h < c\,t_\mathrm{s}$) is run on
+        lattices of $N$ = 32, 64, 128 and 256 particles per wavelength in 1D, at $h/\Delta x$ = 1, 1.1, 1.2, 1.3, 1.5 and 2,
         and its phase-speed and damping errors against the exact dispersion relation are set beside what the
         linearised SPH equations on the same lattice predict without any time stepping (the lattice operator:
         one Bloch matrix per wavenumber, the run's own initial state evolved to the run's frame times and
-        fitted as the run is). A dilute medium (θ_d = 10⁻⁴, K = 0.02, the same stopping time) isolates the gas
-        lattice's own error, since the dust's coupling to the lattice scales with θ_d.
+        fitted as the run is). A dilute medium ($\theta_\mathrm{d}$ = 10⁻⁴, $K$ = 0.02, the same stopping time) isolates the gas
+        lattice's own error, since the dust's coupling to the lattice scales with $\theta_\mathrm{d}$.
       - >-
-        *1D.* At h = Δx the phase error falls from {{ m.lattice.d1case_n32_h1p0__phase_speed_rel_error | fmt(2) }}
-        at N = 32 to {{ m.lattice.d1case_n256_h1p0__phase_speed_rel_error | fmt(2) }} at 256, and at h = 2Δx from
+        *1D.* At $h = \Delta x$ the phase error falls from {{ m.lattice.d1case_n32_h1p0__phase_speed_rel_error | fmt(2) }}
+        at $N$ = 32 to {{ m.lattice.d1case_n256_h1p0__phase_speed_rel_error | fmt(2) }} at 256, and at $h = 2\Delta x$ from
         {{ m.lattice.d1case_n32_h2p0__phase_speed_rel_error | fmt(2) }} to {{ m.lattice.d1case_n256_h2p0__phase_speed_rel_error | fmt(2) }};
         the damping error goes to the lattice's own limit, {{ m.lattice.d1case_h1p0__damping_rate_rel_error_model_limit | fmt(2) }}
-        and {{ m.lattice.d1case_h2p0__damping_rate_rel_error_model_limit | fmt(2) }} (the η clipping of close pairs).
-        At h = 1.1Δx and 1.2Δx the phase error stalls: {{ m.lattice.d1case_n256_h1p1__phase_speed_rel_error | fmt(3) }}
-        and {{ m.lattice.d1case_n256_h1p2__phase_speed_rel_error | fmt(3) }} at N = 256, slopes in N of
+        and {{ m.lattice.d1case_h2p0__damping_rate_rel_error_model_limit | fmt(2) }} (the $\eta$ clipping of close pairs).
+        At $h = 1.1\Delta x$ and $1.2\Delta x$ the phase error stalls: {{ m.lattice.d1case_n256_h1p1__phase_speed_rel_error | fmt(3) }}
+        and {{ m.lattice.d1case_n256_h1p2__phase_speed_rel_error | fmt(3) }} at $N$ = 256, slopes in $N$ of
         {{ m.lattice.d1case_h1p1__phase_speed_rel_error_slope | fmt(2) }} and {{ m.lattice.d1case_h1p2__phase_speed_rel_error_slope | fmt(2) }};
         the dilute medium stalls at {{ m.lattice.d1dilute_n256_h1p1__phase_speed_rel_error | fmt(3) }} and
         {{ m.lattice.d1dilute_n256_h1p2__phase_speed_rel_error | fmt(3) }}, the gas's own lattice sound-speed
         error ({{ m.lattice.d1dilute_h1p1__gas_sound_speed_error | fmt(3) }}, {{ m.lattice.d1dilute_h1p2__gas_sound_speed_error | fmt(3) }}).
-        At h = 1.3Δx and 1.5Δx the error does not converge at all: a mode of the lattice in which gas and dust
-        move against each other (its frequency grows with N) crosses the wave at N ≈
+        At $h = 1.3\Delta x$ and $1.5\Delta x$ the error does not converge at all: a mode of the lattice in which gas and dust
+        move against each other (its frequency grows with $N$) crosses the wave at $N$ ≈
         {{ m.lattice.d1case_h1p3__optical_crossing_n | fmt(3) }} and {{ m.lattice.d1case_h1p5__optical_crossing_n | fmt(3) }}
-        per wavelength and hybridises with it. The cubic spline's transform, a power of sinc(kh/2), vanishes at
-        every reciprocal-lattice wavenumber 2πm/Δx only where h/Δx is whole: elsewhere the SPH sums see the
-        wave's image at k + 2πm/Δx at an amplitude that does not shrink with N. The lattice operator predicts
+        per wavelength and hybridises with it. The cubic spline's transform, a power of $\mathrm{sinc}(kh/2)$, vanishes at
+        every reciprocal-lattice wavenumber $2\pi m/\Delta x$ only where $h/\Delta x$ is whole: elsewhere the SPH sums see the
+        wave's image at $k + 2\pi m/\Delta x$ at an amplitude that does not shrink with $N$. The lattice operator predicts
         every one of these runs (the phase to {{ m.lattice.d1case_h1p2__phase_speed_rel_error_max_residual | fmt(2) }}
-        at h = 1.2Δx over all N, the time stepping's share): the error belongs to the equations on the
+        at $h = 1.2\Delta x$ over all $N$, the time stepping's share): the error belongs to the equations on the
         lattice, not to the time integration.
       - >-
-        *2D.* The radial M4 kernel's 2D transform is zero at no reciprocal-lattice wavenumber, so no h/Δx is
-        exact; at h = 2Δx the error along x stays at {{ m.lattice.d2axis_n64_h2p0__phase_speed_rel_error | fmt(2) }}
+        *2D.* The radial M4 kernel's 2D transform is zero at no reciprocal-lattice wavenumber, so no $h/\Delta x$ is
+        exact; at $h = 2\Delta x$ the error along $x$ stays at {{ m.lattice.d2axis_n64_h2p0__phase_speed_rel_error | fmt(2) }}
         at 64 per side (diagonal {{ m.lattice.d2diagonal_n64_h2p0__phase_speed_rel_error | fmt(2) }}), against
-        {{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at 1.2Δx and
-        {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at 1.5Δx: this scan is why the 2D and 3D
-        dusty waves of the dimension study run at h = 2Δx. 2D lattices are linearly unstable: the lattice
-        operator's largest growth rate at 64 per side is {{ m.lattice.d2axis_h2p0__max_growth_rate | fmt(3) }} c/L
-        at h = 2Δx ({{ m.lattice.d2axis_h2p0__growth_e_folds | fmt(2) }} e-folds over these runs, from round-off:
+        {{ m.lattice.d2axis_n64_h1p2__phase_speed_rel_error | fmt(2) }} at $1.2\Delta x$ and
+        {{ m.lattice.d2axis_n64_h1p5__phase_speed_rel_error | fmt(2) }} at $1.5\Delta x$: this scan is why the 2D and 3D
+        dusty waves of the dimension study run at $h = 2\Delta x$. 2D lattices are linearly unstable: the lattice
+        operator's largest growth rate at 64 per side is {{ m.lattice.d2axis_h2p0__max_growth_rate | fmt(3) }} $c/L$
+        at $h = 2\Delta x$ ({{ m.lattice.d2axis_h2p0__growth_e_folds | fmt(2) }} e-folds over these runs, from round-off:
         harmless here, not in longer or finer runs).
     figures:
       - path: results/figures/lattice_d1case.svg
-        caption: "1D lattices, the case's medium: |phase-speed| and |damping| error against N per wavelength, one line per h/Δx (markers: the runs; dashed: the lattice operator), with the fitted slope."
+        caption: "1D lattices, the case's medium: |phase-speed| and |damping| error against $N$ per wavelength, one line per $h/\\Delta x$ (markers: the runs; dashed: the lattice operator), with the fitted slope."
       - path: results/figures/lattice_d1dilute.svg
-        caption: "1D lattices, a dilute medium (θ_d = 10⁻⁴): the same; the stall at non-whole h/Δx is the gas lattice's own sound-speed error."
+        caption: "1D lattices, a dilute medium ($\\theta_\\mathrm{d}$ = 10⁻⁴): the same; the stall at non-whole $h/\\Delta x$ is the gas lattice's own sound-speed error."
       - path: results/figures/lattice_d2axis.svg
-        caption: "2D lattices, the wave along x: error against N per side, one line per h/Δx."
+        caption: "2D lattices, the wave along $x$: error against $N$ per side, one line per $h/\\Delta x$."
       - path: results/figures/lattice_d2diagonal.svg
         caption: "2D lattices, the wave along the diagonal."

@@ -25,13 +25,13 @@ report:
         {{ m.lattice_pulse.pulse_n100_h1p0__pulse_speed | fmt(3) }}, {{ m.lattice_pulse.pulse_n100_h1p1__pulse_speed | fmt(3) }},
         {{ m.lattice_pulse.pulse_n100_h1p2__pulse_speed | fmt(3) }}, {{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed | fmt(3) }},
         {{ m.lattice_pulse.pulse_n100_h1p5__pulse_speed | fmt(3) }} and {{ m.lattice_pulse.pulse_n100_h2p0__pulse_speed | fmt(3) }}
-        at h/Δx = 1, 1.1, 1.2, 1.3, 1.5 and 2. The same pulse under the linearised SPH equations on its lattice
-        moves at {{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed_model | fmt(3) }} at the paper's h = 1.3Δx: the
+        at $h/\Delta x$ = 1, 1.1, 1.2, 1.3, 1.5 and 2. The same pulse under the linearised SPH equations on its lattice
+        moves at {{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed_model | fmt(3) }} at the paper's $h = 1.3\Delta x$: the
         lattice alone puts the speed {{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed_model_rel_error_vs_7_2 | fmt(2) }}
         off (7.2), and the run's closeness to (7.2) there ({{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed_rel_error_vs_7_2 | fmt(2) }})
         is that lattice error cancelled by the run's own departure from the linearised equations
         ({{ m.lattice_pulse.pulse_n100_h1p3__pulse_speed_residual | fmt(2) }} of the run against the operator:
-        what the time stepping, at dt far above the stopping time, and the finite amplitude add).
+        what the time stepping, at $\mathrm{d}t$ far above the stopping time, and the finite amplitude add).
     figures:
       - path: results/figures/lattice_pulse.svg
-        caption: "The pulse speed against h/Δx: the runs, the linearised SPH operator on the lattice, and (7.2)."
+        caption: "The pulse speed against $h/\\Delta x$: the runs, the linearised SPH operator on the lattice, and (7.2)."

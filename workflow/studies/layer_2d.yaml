@@ -46,21 +46,21 @@ report:
     paragraphs:
       - >-
         The layer test of section 7 in two dimensions: the same column (100 gas particles on cell centres, 25 dust particles across
-        0.6 ≤ y ≤ 0.8, h = 2 dp, c = 10, K = 10, g = 10 towards −y, rigid walls at y = 0 and 1 made of hydrostatic mirror ghosts)
-        repeated across a periodic x of width 0.12, started at rest. At t = 0.433 the relative velocity in the layer is
+        $0.6 \le y \le 0.8$, $h = 2\,\mathrm{d}p$, $c$ = 10, $K$ = 10, $g$ = 10 towards $-y$, rigid walls at $y$ = 0 and 1 made of hydrostatic mirror ghosts)
+        repeated across a periodic $x$ of width 0.12, started at rest. At $t$ = 0.433 the relative velocity in the layer is
         {{ m.layer_2d.d2__delta_v_interior | fmt(4) }} against {{ m.layer_2d.d2__delta_v_theory_interior | fmt(4) }} from (7.6),
         {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} % (1D: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %,
-        which the η clipping of (2.16) explains there; the clipping's bias depends on the dimension). At t =
+        which the $\eta$ clipping of (2.16) explains there; the clipping's bias depends on the dimension). At $t$ =
         {{ m.layer_2d.d2__grad_time | fmt(3) }} the gas density gradient inside the layer is {{ m.layer_2d.d2__grad_inside | fmt(3) }}
         against {{ m.layer_2d.d2__grad_inside_theory | fmt(3) }} from (7.7), {{ (100 * m.layer_2d.d2__grad_inside_rel_error) | fmt(2) }} %
         (1D: {{ (100 * m.layer_2d.d1__grad_inside_rel_error) | fmt(2) }} %; the rest start is not yet in its terminal state). The
-        momentum budget along y (gravity and the walls' impulse) closes to {{ m.layer_2d.d2__momentum_budget_rel | fmt(2) }}.
+        momentum budget along $y$ (gravity and the walls' impulse) closes to {{ m.layer_2d.d2__momentum_budget_rel | fmt(2) }}.
       - >-
         The 2D layer does not stay a set of identical columns. The 12 gas and 15 dust columns sit at different offsets, so each
         gas column sees a slightly different dust sum (2.10): its void fraction differs from the row's mean by up to
         {{ m.layer_2d.d2__theta_gas_column_spread | fmt(2) }} at the start. From that seed a horizontal gas flow grows: its rms is
-        {{ m.layer_2d.d2__v_gas_horizontal_rms_at_gradient_time | fmt(2) }} at t = {{ m.layer_2d.d2__grad_time | fmt(3) }} and
-        {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} at t = 0.433, when the layer is {{ m.layer_2d.d2__layer_thickness | fmt(3) }}
+        {{ m.layer_2d.d2__v_gas_horizontal_rms_at_gradient_time | fmt(2) }} at $t$ = {{ m.layer_2d.d2__grad_time | fmt(3) }} and
+        {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} at $t$ = 0.433, when the layer is {{ m.layer_2d.d2__layer_thickness | fmt(3) }}
         thick (1D: {{ m.layer_2d.d1__layer_thickness | fmt(3) }}, from 0.2) and the gas in it moves at
         {{ m.layer_2d.d2__v_gas_layer | fmt(2) }} (1D: {{ m.layer_2d.d1__v_gas_layer | fmt(2) }}). A heavy dusty layer over lighter
         gas is Rayleigh–Taylor unstable, fastest at the shortest wavelengths the strip holds; the 1D test cannot show it, and the
@@ -68,7 +68,7 @@ report:
         study of the growth rate). The gradient is measured before the flow matters.
     figures:
       - path: results/figures/layer_2d_flow.svg
-        caption: "The particles of the 2D strip (1200 gas, 375 dust) at t = 0, 0.161, 0.322 and 0.433, gas and dust side by side at their true aspect (0.12 wide, 1 high), each coloured by its horizontal velocity v_x on one scale per phase for all times (the gas's rms is {{ m.layer_2d.d2__v_gas_horizontal_rms_at_gradient_time | fmt(2) }} at t = 0.161 and {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} at 0.433; the dust's scale is finer). At t = 0.161, when the gradient is measured, the flow is faint; by t = 0.322 bands of gas moving left and right have grown just below the falling layer and at the top of the column, and the dust layer carries flows of its own, opposite in its upper and lower halves; at t = 0.433 the strongest gas flow is a band below the layer."
+        caption: "The particles of the 2D strip (1200 gas, 375 dust) at $t$ = 0, 0.161, 0.322 and 0.433, gas and dust side by side at their true aspect (0.12 wide, 1 high), each coloured by its horizontal velocity $v_x$ on one scale per phase for all times (the gas's rms is {{ m.layer_2d.d2__v_gas_horizontal_rms_at_gradient_time | fmt(2) }} at $t$ = 0.161 and {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} at 0.433; the dust's scale is finer). At $t$ = 0.161, when the gradient is measured, the flow is faint; by $t$ = 0.322 bands of gas moving left and right have grown just below the falling layer and at the top of the column, and the dust layer carries flows of its own, opposite in its upper and lower halves; at $t$ = 0.433 the strongest gas flow is a band below the layer."
     tables:
       - path: results/tables/layer_2d_runs.csv
-        caption: "The falling layer in 1D and in the 2D strip: the relative velocity at t = 0.433 against (7.6) and the gas density gradient inside the layer at t = 0.161 against (7.7)."
+        caption: "The falling layer in 1D and in the 2D strip: the relative velocity at $t$ = 0.433 against (7.6) and the gas density gradient inside the layer at $t$ = 0.161 against (7.7)."

@@ -94,46 +94,46 @@ report:
     title: "The falling dust layer: set-up and the choices the paper leaves open"
     paragraphs:
       - >-
-        Gas fills 0 ≤ x ≤ 1 between rigid walls under gravity g = 10 towards x = 0, c = 10, ρ_g(0) = 1;
-        25 dust particles (ρ_d = 1000, θ_d = 0.001, so ρ̂_d = 1) occupy the cell centres of
-        0.6 ≤ x ≤ 0.8; K = 10; the predictor–corrector of section 6 with the two-stage drag, two sweeps,
-        gas-major pairs, η² = 0.001 h², a Monaghan viscosity (α = 1, β = 2), gas void fraction by the rate
-        (2.11) starting from its summation (2.10), dt = 0.001 (the times the paper quotes, 0.161, 0.166
-        and 0.433, are whole multiples of it; c dt/h = 0.5), 433 steps. Terminal theory: ΔV = (7.6) =
-        {{ m.sedimentation.kynch_delta_v | fmt(4) }} for θ_d = 0.001 and ρ_g at the layer's centre,
-        and the dust's stopping time τ = ρ̂_d/K = {{ m.sedimentation.tau_dust | fmt(2) }}.
+        Gas fills $0 \le x \le 1$ between rigid walls under gravity $g$ = 10 towards $x$ = 0, $c$ = 10, $\rho_\mathrm{g}(0)$ = 1;
+        25 dust particles ($\rho_\mathrm{d}$ = 1000, $\theta_\mathrm{d}$ = 0.001, so $\hat\rho_\mathrm{d}$ = 1) occupy the cell centres of
+        $0.6 \le x \le 0.8$; $K$ = 10; the predictor–corrector of section 6 with the two-stage drag, two sweeps,
+        gas-major pairs, $\eta^2 = 0.001\,h^2$, a Monaghan viscosity ($\alpha$ = 1, $\beta$ = 2), gas void fraction by the rate
+        (2.11) starting from its summation (2.10), $\mathrm{d}t$ = 0.001 (the times the paper quotes, 0.161, 0.166
+        and 0.433, are whole multiples of it; $c\,\mathrm{d}t/h$ = 0.5), 433 steps. Terminal theory: $\Delta V$ = (7.6) =
+        {{ m.sedimentation.kynch_delta_v | fmt(4) }} for $\theta_\mathrm{d}$ = 0.001 and $\rho_\mathrm{g}$ at the layer's centre,
+        and the dust's stopping time $\tau = \hat\rho_\mathrm{d}/K$ = {{ m.sedimentation.tau_dust | fmt(2) }}.
       - >-
-        *Walls: hydrostatic mirror ghosts.* Every gas particle within 2h of a wall has a ghost at its
-        mirror point with the opposite velocity, the same θ, and density and mass multiplied by
-        e^(±2gd/c²) (d its distance to the wall), so the ghost's pressure continues the real particle's
-        hydrostatically across the wall and its volume m/ρ̂ is mirrored. Ghosts enter the same pair sums
+        *Walls: hydrostatic mirror ghosts.* Every gas particle within $2h$ of a wall has a ghost at its
+        mirror point with the opposite velocity, the same $\theta$, and density and mass multiplied by
+        $e^{\pm 2gd/c^2}$ ($d$ its distance to the wall), so the ghost's pressure continues the real particle's
+        hydrostatically across the wall and its volume $m/\hat\rho$ is mirrored. Ghosts enter the same pair sums
         as real particles, so the wall force is a sum of pair forces whose impulse we record; the
         momentum budget (change of momentum = gravity impulse + wall impulse) closes to
         {{ m.sedimentation.momentum_budget_rel_max | fmt(2) }} (relative) over every run. A plain mirror
         makes the pressure even about the wall, i.e. a zero gradient there: the first particle then feels
-        an unbalanced {{ m.sedimentation_walls.mirror_residual_acceleration_max | fmt(2) }} (g = 10).
+        an unbalanced {{ m.sedimentation_walls.mirror_residual_acceleration_max | fmt(2) }} ($g$ = 10).
       - >-
-        *Gas particles: a uniform lattice with unequal masses, and h = 2 Δx.* The paper's equal masses in
-        an exponential atmosphere make the particle spacing vary by 10 % across the box, and with a fixed h
-        the SPH pressure gradient then carries a lattice error that depends on the local h/Δx: it leaves
+        *Gas particles: a uniform lattice with unequal masses, and* $h = 2\,\Delta x$*.* The paper's equal masses in
+        an exponential atmosphere make the particle spacing vary by 10 % across the box, and with a fixed $h$
+        the SPH pressure gradient then carries a lattice error that depends on the local $h/\Delta x$: it leaves
         {{ m.sedimentation_walls.equal_mass_residual_acceleration_max | fmt(2) }} of unbalanced
         acceleration, and the atmosphere starts to move at up to
-        {{ m.sedimentation_walls.equal_mass_v_max | fmt(2) }}. This matters here because c = 10 makes the
+        {{ m.sedimentation_walls.equal_mass_v_max | fmt(2) }}. This matters here because $c$ = 10 makes the
         pressure about 700 times its own change over one smoothing length. On a uniform lattice with
-        masses m_a = ρ̂_g(x_a) Δx the error is the same everywhere, and for h = 2 Δx it vanishes, because
-        the cubic spline is the cubic B-spline of knot spacing h, whose lattice sums are then exact; what
-        is left is the kernel's smoothing of e^(−gx/c²), g((sinh u/u)⁴ − 1) with u = gh/2c², i.e.
-        {{ m.sedimentation_walls.hydrostatic_residual_acceleration_max | fmt(2) }}. h = 1.5 Δx (the
+        masses $m_a = \hat\rho_\mathrm{g}(x_a)\,\Delta x$ the error is the same everywhere, and for $h = 2\,\Delta x$ it vanishes, because
+        the cubic spline is the cubic B-spline of knot spacing $h$, whose lattice sums are then exact; what
+        is left is the kernel's smoothing of $e^{-gx/c^2}$, $g((\mathrm{sinh}\,u/u)^4 - 1)$ with $u = gh/2c^2$, i.e.
+        {{ m.sedimentation_walls.hydrostatic_residual_acceleration_max | fmt(2) }}. $h = 1.5\,\Delta x$ (the
         section-5 value) leaves {{ m.sedimentation_walls.h_alt_residual_acceleration_max | fmt(2) }}. The
-        same lattice sums appear in the dust's pressure term (2.19), which has no −P_j subtraction, so at
-        h = 1.5 Δx each dust particle also feels a force that depends on where it sits between gas
-        particles, and the layer breaks up (section "layer" below). We therefore run with h = 2 Δx.
+        same lattice sums appear in the dust's pressure term (2.19), which has no $-P_j$ subtraction, so at
+        $h = 1.5\,\Delta x$ each dust particle also feels a force that depends on where it sits between gas
+        particles, and the layer breaks up (section "layer" below). We therefore run with $h = 2\,\Delta x$.
     figures:
       - path: results/figures/sedimentation_walls.svg
         caption: "The atmosphere without dust between the walls: largest gas speed against time for the walls and lattice used and for the alternatives."
     tables:
       - path: results/tables/sedimentation_summary.csv
-        caption: "Every run of the layer (rest or equilibrium start; _summation: dust density by summation; _eta_small: η² = 1e-6 h²; _h_alt: h = 1.5 Δx): ΔV at t = 0.433 and (7.6) for the same particles, and their ratio averaged over t > 0.22; gas velocity in the layer at t = 0.433 and the quasi-static compressible value; the highest dust particle against the rear of both kinematic theories, and which is nearer; thickness over the initial one; rear kink; gas density gradient inside the layer at t = 0.161 and (7.7). All runs: results/tables/sedimentation_runs.csv."
+        caption: "Every run of the layer (rest or equilibrium start; _summation: dust density by summation; _eta_small: $\\eta^2 = 10^{-6} h^2$; _h_alt: $h = 1.5\\,\\Delta x$): $\\Delta V$ at $t$ = 0.433 and (7.6) for the same particles, and their ratio averaged over $t$ > 0.22; gas velocity in the layer at $t$ = 0.433 and the quasi-static compressible value; the highest dust particle against the rear of both kinematic theories, and which is nearer; thickness over the initial one; rear kink; gas density gradient inside the layer at $t$ = 0.161 and (7.7). All runs: results/tables/sedimentation_runs.csv."
 
   - id: sedimentation-walls
     title: "The walls hold the atmosphere at rest"
@@ -142,9 +142,9 @@ report:
         Without dust, the atmosphere (7.8) set up at rest stays at rest: the largest gas speed over the
         {{ m.sedimentation_walls.t_end | fmt(3) }} time units of the test is
         {{ m.sedimentation_walls.hydrostatic_v_max | fmt(2) }}
-        ({{ m.sedimentation_walls.v_max_over_c | fmt(2) }} c), driven by the smoothing residue above.
+        ({{ m.sedimentation_walls.v_max_over_c | fmt(2) }} $c$), driven by the smoothing residue above.
         With a plain mirror it is {{ m.sedimentation_walls.mirror_v_max | fmt(2) }}, with equal masses
-        {{ m.sedimentation_walls.equal_mass_v_max | fmt(2) }}, with h = 1.5 Δx
+        {{ m.sedimentation_walls.equal_mass_v_max | fmt(2) }}, with $h = 1.5\,\Delta x$
         {{ m.sedimentation_walls.h_alt_v_max | fmt(2) }}; the dust's own terminal speed is 1 and the gas
         speed (7.10) predicts in the layer is 0.001, so only the chosen walls and lattice leave the gas
         velocity of the layer test free of a spurious atmosphere motion.
@@ -154,51 +154,51 @@ report:
     paragraphs:
       - >-
         From the paper's start (the atmosphere of (7.8), dust and gas at rest) the interior relative
-        velocity at t = 0.433 is {{ m.sedimentation.rest_delta_v | fmt(4) }} against
+        velocity at $t$ = 0.433 is {{ m.sedimentation.rest_delta_v | fmt(4) }} against
         {{ m.sedimentation.rest_delta_v_76 | fmt(4) }} from (7.6) for the same particles (each particle's
-        own θ_d) — {{ (m.sedimentation.rest_delta_v_rel_error * 100) | fmt(2) }} % high, although the
-        relaxation from rest should still leave it 1 − e^(−t/τ) = {{ m.sedimentation.relaxation_factor_final | fmt(4) }}
+        own $\theta_\mathrm{d}$) — {{ (m.sedimentation.rest_delta_v_rel_error * 100) | fmt(2) }} % high, although the
+        relaxation from rest should still leave it $1 - e^{-t/\tau}$ = {{ m.sedimentation.relaxation_factor_final | fmt(4) }}
         of terminal. The dust velocity is {{ m.sedimentation.rest_v_dust | fmt(4) }} against
         {{ m.sedimentation.rest_v_dust_711 | fmt(4) }} from (7.11).
       - >-
-        *The η clipping of the drag.* The drag (2.17) weighs each pair by r²/(r² + η²). In one dimension a
+        *The* $\eta$ *clipping of the drag.* The drag (2.17) weighs each pair by $r^2/(r^2 + \eta^2)$. In one dimension a
         falling dust particle passes right by every gas particle, and each time that pair's drag drops to
-        zero over a distance ~η. Averaged over one gas spacing, the drag sum of a dust particle is
-        <S> = 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K for η² = 0.001 h²: the drag is
+        zero over a distance $\sim\eta$. Averaged over one gas spacing, the drag sum of a dust particle is
+        ⟨$S$⟩ = 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of $K$ for $\eta^2 = 0.001\,h^2$: the drag is
         {{ (100 * (1 - 1 / m.sedimentation.eta_bias_sph)) | fmt(2) }} % weak, so
-        the terminal ΔV is (7.6) × {{ m.sedimentation.eta_bias_sph | fmt(4) }}. The SPH terminal state
-        (equilibrium start, mean over t > 0.22) gives {{ m.sedimentation.equilibrium_delta_v_late_ratio | fmt(4) }}
+        the terminal $\Delta V$ is (7.6) × {{ m.sedimentation.eta_bias_sph | fmt(4) }}. The SPH terminal state
+        (equilibrium start, mean over $t$ > 0.22) gives {{ m.sedimentation.equilibrium_delta_v_late_ratio | fmt(4) }}
         × (7.6), {{ (m.sedimentation.equilibrium_delta_v_late_vs_eta_bias * 100) | fmt(2) }} % from that
-        prediction; the rest of the gap is the lag of ΔV behind the particles' slowly changing θ_d
-        (ΔV ∝ θ_d follows θ_d with the stopping time τ). With η² = 1e-6 h² (bias
+        prediction; the rest of the gap is the lag of $\Delta V$ behind the particles' slowly changing $\theta_\mathrm{d}$
+        ($\Delta V \propto \theta_\mathrm{d}$ follows $\theta_\mathrm{d}$ with the stopping time $\tau$). With $\eta^2 = 10^{-6} h^2$ (bias
         {{ m.sedimentation.eta_bias_sph_small | fmt(4) }}) the same measurement is
         {{ m.sedimentation.equilibrium_eta_small_delta_v_late_ratio | fmt(4) }} × (7.6), inside the 1 %
-        quality bar, and the rest start at t = 0.433 gives {{ m.sedimentation.rest_eta_small_delta_v_ratio | fmt(4) }}
+        quality bar, and the rest start at $t$ = 0.433 gives {{ m.sedimentation.rest_eta_small_delta_v_ratio | fmt(4) }}
         × (7.6), the relaxation factor above, and {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} %
-        from (7.6) at the layer's nominal θ_d, just outside the 2 % of claim sed-relative-velocity ({{ claims['sed-relative-velocity'].verdict }}).
-        With the paper's η the quality bar is missed, and the reason is this term of the method, not the walls or
+        from (7.6) at the layer's nominal $\theta_\mathrm{d}$, just outside the 2 % of claim sed-relative-velocity ({{ claims['sed-relative-velocity'].verdict }}).
+        With the paper's $\eta$ the quality bar is missed, and the reason is this term of the method, not the walls or
         the time step (claim sed-bar-delta-v: {{ claims['sed-bar-delta-v'].verdict }}). The kicks the dip gives each dust particle as it passes
         a gas particle are also one source of the velocity scatter of the dust in Fig. 5.
       - >-
-        *The gas velocity.* In the layer at t = 0.433 the gas moves at
+        *The gas velocity.* In the layer at $t$ = 0.433 the gas moves at
         {{ m.sedimentation.rest_v_gas_layer | fmt(2) }} against {{ m.sedimentation.rest_v_gas_710 | fmt(2) }}
         from (7.10) ({{ m.sedimentation.rest_v_gas_over_710 | fmt(2) }} times larger): near zero on the
-        scale of Fig. 5, as the paper says, and of the order of a percent of ΔV, larger than predicted as the paper
+        scale of Fig. 5, as the paper says, and of the order of a percent of $\Delta V$, larger than predicted as the paper
         also found, but not (7.10) (claim sed-gas-velocity: {{ claims['sed-gas-velocity'].verdict }}). To test the paper's explanation (an
         initial state not in exact equilibrium) we start in the terminal state: the gas column in the balance
         (7.7) with the layer's weight, the same gas mass, the dust at (7.11) and the gas at (7.10). The gas
-        velocity in the layer at t = 0.433 is then {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }}, still
+        velocity in the layer at $t$ = 0.433 is then {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }}, still
         {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }} times (7.10): the start-up transient explains only
         the acoustic part of the excess (the rest start's gas oscillates at up to
         {{ m.sedimentation.rest_v_gas_max_run | fmt(2) }} during the run, the equilibrium start's at
         {{ m.sedimentation.equilibrium_v_gas_max_run | fmt(2) }}).
       - >-
         What remains is the compressibility of the gas that (7.10) neglects ("we neglect the time and
-        space variations of ρ_g in the gas continuity equation"). The layer's weight, g M_d = 2, is carried
+        space variations of $\rho_\mathrm{g}$ in the gas continuity equation"). The layer's weight, $g M_\mathrm{d}$ = 2, is carried
         by the gas below it; as the layer falls, that pressure step moves down with it, and gas must flow to
         keep every column in the balance (7.7). Keeping the gas in that balance at every instant gives a
         linear ODE for the gas flux with zero flux at both walls (scenes.sedimentation.quasi_static_gas_flux);
-        its velocity is of order g M_d V/c² = 0.02 V. For the dust as it is at t = 0.433 it predicts
+        its velocity is of order $g M_\mathrm{d} V/c^2 = 0.02\,V$. For the dust as it is at $t$ = 0.433 it predicts
         {{ m.sedimentation.equilibrium_quasi_static_v_gas_quasi_static | fmt(2) }} in the layer against
         the SPH {{ m.sedimentation.equilibrium_quasi_static_v_gas_layer | fmt(2) }} (equilibrium start with
         that velocity; rms difference over the whole column
@@ -210,100 +210,100 @@ report:
         acoustic oscillation, so there it accounts for part of the excess only.
     figures:
       - path: results/figures/sedimentation_fig5.svg
-        caption: "Fig. 5 regenerated: gas and dust velocities at t = 0.433 with 1.0 added, as in the paper (workflow/studies/sedimentation.yaml: config velocity_offset), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
+        caption: "Fig. 5 regenerated: gas and dust velocities at $t$ = 0.433 with 1.0 added, as in the paper (workflow/studies/sedimentation.yaml: config velocity_offset), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
 
   - id: sedimentation-layer
     title: "The layer (Figs 4 and 6): a unit, with sharp front and rear"
     paragraphs:
       - >-
         With the dust density by continuity (2.6), as in the paper, the layer falls as a unit: at
-        t = 0.433 its thickness is {{ m.sedimentation.rest_thickness_ratio | fmt(4) }} of the initial one,
+        $t$ = 0.433 its thickness is {{ m.sedimentation.rest_thickness_ratio | fmt(4) }} of the initial one,
         and the five outermost particles at the front and at the rear span
         {{ m.sedimentation.rest_front_spread | fmt(3) }} and {{ m.sedimentation.rest_rear_spread | fmt(3) }}
         interior spacings per spacing (1 for an edge as sharp as the particles allow). Each particle keeps
-        the θ_d it started with unless its neighbours' velocities differ, so the drop at each edge stays
+        the $\theta_\mathrm{d}$ it started with unless its neighbours' velocities differ, so the drop at each edge stays
         within one particle spacing.
       - >-
-        The density inside the layer is not flat, however: at t = 0.433 the particles' ρ̂_d spans
+        The density inside the layer is not flat, however: at $t$ = 0.433 the particles' $\hat\rho_\mathrm{d}$ spans
         {{ m.sedimentation.rest_rhohat_d_min | fmt(3) }} to {{ m.sedimentation.rest_rhohat_d_max | fmt(3) }}
         (largest interior deviation from the median {{ (m.sedimentation.rest_interior_scatter * 100) | fmt(2) }} %).
         The dust has no pressure, so every velocity difference between neighbours accumulates as a
-        density difference, and with constant K a denser patch falls faster (ΔV ∝ θ_d) and steepens. The
-        seeds are the η kicks above, the gas velocity gradient across the layer, and the one-sided
+        density difference, and with constant $K$ a denser patch falls faster ($\Delta V \propto \theta_\mathrm{d}$) and steepens. The
+        seeds are the $\eta$ kicks above, the gas velocity gradient across the layer, and the one-sided
         continuity sums at its edges. The rear kink we measure (largest excess of the five rearmost
         particles over the interior median) is {{ (m.sedimentation.rest_rear_kink * 100) | fmt(2) }} %, against
         the {{ (m.sedimentation.rest_interior_scatter * 100) | fmt(2) }} % scatter inside the layer; from the equilibrium start it is
-        {{ (m.sedimentation.equilibrium_rear_kink * 100) | fmt(2) }} % and with η² = 1e-6 h²
+        {{ (m.sedimentation.equilibrium_rear_kink * 100) | fmt(2) }} % and with $\eta^2 = 10^{-6} h^2$
         {{ (m.sedimentation.rest_eta_small_rear_kink * 100) | fmt(2) }} % (interior scatter
         {{ (m.sedimentation.rest_eta_small_interior_scatter * 100) | fmt(2) }} %). Its sign and size change from
         run to run with the scatter, so we cannot confirm the paper's {{ (100 * m.sedimentation.paper_rear_kink) | fmt(1) }} % kink as a property of the
         kinematic shock: where the excess lies within the interior scatter the measurement refuses to give a
-        number (claim sed-rear-kink: unmeasured, not reproduced). At h = 1.5 Δx the density spans {{ m.sedimentation.rest_h_alt_rhohat_d_min | fmt(2) }}
+        number (claim sed-rear-kink: unmeasured, not reproduced). At $h = 1.5\,\Delta x$ the density spans {{ m.sedimentation.rest_h_alt_rhohat_d_min | fmt(2) }}
         to {{ m.sedimentation.rest_h_alt_rhohat_d_max | fmt(2) }} and the edges spread
         ({{ m.sedimentation.rest_h_alt_rear_spread | fmt(2) }} spacings at the rear): the lattice force of
         (2.19) breaks the layer up.
     figures:
       - path: results/figures/sedimentation_fig4.svg
-        caption: "Fig. 4 regenerated: gas density ρ_g and dust bulk density ρ̂_d at t = 0.166 (grey: t = 0), dust by continuity (the paper's) and by summation."
+        caption: "Fig. 4 regenerated: gas density $\\rho_\\mathrm{g}$ and dust bulk density $\\hat\\rho_\\mathrm{d}$ at $t$ = 0.166 (grey: $t$ = 0), dust by continuity (the paper's) and by summation."
       - path: results/figures/sedimentation_fig6.svg
-        caption: "Fig. 6 regenerated: densities at t = 0.433."
+        caption: "Fig. 6 regenerated: densities at $t$ = 0.433."
 
   - id: sedimentation-kynch
     title: "Which kinematic theory the layer follows"
     paragraphs:
       - >-
         The paper's kinematic equation (7.12), a kinematic theory of sedimentation in the sense of
-        @kynch1952, holds ΔV constant: the front is a fan of width 2ΔVθ̂t
-        ({{ m.sedimentation.kynch_constant_dv_fan_width_final | fmt(2) }} at t = 0.433, less than a tenth of a
-        particle spacing) and the rear a kinematic shock. But with the constant K the paper runs, (7.6)
-        makes ΔV ∝ θ_d: the dust flux is f = −A θ²(1 − θ)², A = g(ρ_d − ρ_g)/K =
+        @kynch1952, holds $\Delta V$ constant: the front is a fan of width $2\Delta V \hat\theta t$
+        ({{ m.sedimentation.kynch_constant_dv_fan_width_final | fmt(2) }} at $t$ = 0.433, less than a tenth of a
+        particle spacing) and the rear a kinematic shock. But with the constant $K$ the paper runs, (7.6)
+        makes $\Delta V \propto \theta_\mathrm{d}$: the dust flux is $f = -A \theta^2 (1 - \theta)^2$, $A = g(\rho_\mathrm{d} - \rho_\mathrm{g})/K$ =
         {{ m.sedimentation.kynch_A | fmt(4) }}, and the entropy solution of the top-hat layer is then a front
         shock and a rear fan (dilute dust barely falls), whose foot overtakes the front shock at
-        t = {{ m.sedimentation.kynch_t_interaction_constant_k | fmt(3) }}; after that we use a Godunov solution on
+        $t$ = {{ m.sedimentation.kynch_t_interaction_constant_k | fmt(3) }}; after that we use a Godunov solution on
         4000 cells (checked against the analytic one to {{ m.sedimentation.godunov_vs_exact_constant_k_max | fmt(2) }}
-        in every mass quantile at t = {{ m.sedimentation.godunov_check_time | fmt(3) }}). Both theories assume the
-        terminal velocity from t = 0, so they are compared at the kinematic time t − τ(1 − e^(−t/τ)) for the
-        rest start. We compare the rear (where the theories differ: at t = 0.433 the constant-ΔV rear is at
-        {{ m.sedimentation.rest_rear_constant_dv | fmt(3) }}, the constant-K one at
+        in every mass quantile at $t$ = {{ m.sedimentation.godunov_check_time | fmt(3) }}). Both theories assume the
+        terminal velocity from $t$ = 0, so they are compared at the kinematic time $t - \tau(1 - e^{-t/\tau})$ for the
+        rest start. We compare the rear (where the theories differ: at $t$ = 0.433 the constant-$\Delta V$ rear is at
+        {{ m.sedimentation.rest_rear_constant_dv | fmt(3) }}, the constant-$K$ one at
         {{ m.sedimentation.rest_rear_constant_k | fmt(3) }}) with the highest dust particle.
       - >-
         *Continuity (2.6), the paper's choice:* the rear is at {{ m.sedimentation.rest_rear | fmt(3) }} and the
         layer follows the {{ m.sedimentation.rest_follows }} theory; from the equilibrium start the rear is at
         {{ m.sedimentation.equilibrium_rear | fmt(3) }} against {{ m.sedimentation.equilibrium_rear_constant_dv | fmt(3) }}
         ({{ m.sedimentation.equilibrium_follows }}). It does so not because (7.12) is the right continuum
-        theory but because a Lagrangian particle that carries its θ_d never creates the intermediate θ_d a
+        theory but because a Lagrangian particle that carries its $\theta_\mathrm{d}$ never creates the intermediate $\theta_\mathrm{d}$ a
         rear fan is made of: the top hat is a weak solution the particles can hold, although it is not the
         entropy solution of the drag law used. The fronts are {{ m.sedimentation.rest_front | fmt(3) }}
-        (SPH) against {{ m.sedimentation.rest_front_constant_dv | fmt(3) }} (constant ΔV): the layer falls
-        faster by the η bias of ΔV.
+        (SPH) against {{ m.sedimentation.rest_front_constant_dv | fmt(3) }} (constant $\Delta V$): the layer falls
+        faster by the $\eta$ bias of $\Delta V$.
       - >-
-        *Summation:* the edge particles start with partial kernel sums, so intermediate θ_d exist from
+        *Summation:* the edge particles start with partial kernel sums, so intermediate $\theta_\mathrm{d}$ exist from
         the start, the dilute rear falls slowly and opens into a fan while the front steepens into a shock.
         The rear is at {{ m.sedimentation.rest_summation_rear | fmt(3) }} and the layer follows the
         {{ m.sedimentation.rest_summation_follows }} theory (equilibrium start: rear
         {{ m.sedimentation.equilibrium_summation_rear | fmt(3) }}, {{ m.sedimentation.equilibrium_summation_follows }});
         its thickness has grown by a factor {{ m.sedimentation.rest_summation_thickness_ratio | fmt(3) }}. The
-        top particle does not stay at 0.8 as the fan's edge does, because its summed θ_d is about a quarter
-        of θ̂_d, not zero. So the answer depends on how the dust density evolves: continuity follows the
-        paper's constant-ΔV picture, summation the constant-K theory of the drag law actually used.
+        top particle does not stay at 0.8 as the fan's edge does, because its summed $\theta_\mathrm{d}$ is about a quarter
+        of $\hat\theta_\mathrm{d}$, not zero. So the answer depends on how the dust density evolves: continuity follows the
+        paper's constant-$\Delta V$ picture, summation the constant-$K$ theory of the drag law actually used.
     figures:
       - path: results/figures/sedimentation_kynch.svg
-        caption: "Left: lowest and highest dust particle against kinematic time, continuity and summation (rest start) and continuity (equilibrium start), against the 2 % and 98 % mass quantiles of the constant-ΔV theory (7.12) and the constant-K theory. Right: θ_d/θ̂_d of the particles at t = 0.433 against both theories."
+        caption: "Left: lowest and highest dust particle against kinematic time, continuity and summation (rest start) and continuity (equilibrium start), against the 2 % and 98 % mass quantiles of the constant-$\\Delta V$ theory (7.12) and the constant-$K$ theory. Right: $\\theta_\\mathrm{d}/\\hat\\theta_\\mathrm{d}$ of the particles at $t$ = 0.433 against both theories."
 
   - id: sedimentation-gradient
     title: "The gas density gradient (Fig. 7)"
     paragraphs:
       - >-
-        At t = 0.161 a straight-line fit to ρ_g over the {{ m.sedimentation.rest_n_inside }} gas particles more
-        than 2h inside the layer gives {{ m.sedimentation.rest_grad_inside | fmt(3) }}, against
+        At $t$ = 0.161 a straight-line fit to $\rho_\mathrm{g}$ over the {{ m.sedimentation.rest_n_inside }} gas particles more
+        than $2h$ inside the layer gives {{ m.sedimentation.rest_grad_inside | fmt(3) }}, against
         {{ m.sedimentation.rest_grad_inside_theory | fmt(3) }} from (7.7) for the same particles
         ({{ (m.sedimentation.rest_grad_inside_rel_error * 100) | fmt(2) }} %; the paper found
         {{ m.sedimentation.paper_gradient_inside }} against {{ m.sedimentation.paper_gradient_inside_theory }});
         outside the layer {{ m.sedimentation.rest_grad_outside | fmt(3) }} against
-        {{ m.sedimentation.rest_grad_outside_theory | fmt(3) }} (the paper: {{ m.sedimentation.paper_gradient_outside }}). At t = 0.161 the rest start
+        {{ m.sedimentation.rest_grad_outside_theory | fmt(3) }} (the paper: {{ m.sedimentation.paper_gradient_outside }}). At $t$ = 0.161 the rest start
         is not in the terminal state (7.7) describes: the dust is still accelerating and the gas oscillating.
         The mixture's momentum balance with the accelerations measured from the neighbouring frames,
-        c² dρ_g/dx = −g(ρ̂_g + ρ̂_d) − ρ̂_g a_g − ρ̂_d a_d, gives {{ m.sedimentation.rest_grad_inside_dynamic | fmt(3) }}
+        $c^2\,\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x = -g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d}) - \hat\rho_\mathrm{g} a_\mathrm{g} - \hat\rho_\mathrm{d} a_\mathrm{d}$, gives {{ m.sedimentation.rest_grad_inside_dynamic | fmt(3) }}
         inside ({{ (m.sedimentation.rest_grad_inside_vs_dynamic * 100) | fmt(2) }} % from the SPH) and
         {{ m.sedimentation.rest_grad_outside_dynamic | fmt(3) }} outside. From the equilibrium start the
         gradient inside is {{ m.sedimentation.equilibrium_quasi_static_grad_inside | fmt(3) }} against
@@ -312,11 +312,11 @@ report:
         against the 5 % quality bar, which it meets; the start is a condition the claim states, so this
         explains nothing (claim sed-gradient-inside: {{ claims['sed-gradient-inside'].verdict }}). We could
         not reproduce the paper's {{ m.sedimentation.paper_gradient_inside }}; we note
-        without drawing a conclusion that our h = 1.5 Δx run gives {{ m.sedimentation.rest_h_alt_grad_inside | fmt(3) }}
+        without drawing a conclusion that our $h = 1.5\,\Delta x$ run gives {{ m.sedimentation.rest_h_alt_grad_inside | fmt(3) }}
         inside and {{ m.sedimentation.rest_h_alt_grad_outside | fmt(3) }} outside, the lattice error of
         section "set-up" at work.
     figures:
       - path: results/figures/sedimentation_fig7.svg
-        caption: "Fig. 7 regenerated: close-up of the gas density at t = 0.161 with the fitted gradient inside the layer and that of (7.7)."
+        caption: "Fig. 7 regenerated: close-up of the gas density at $t$ = 0.161 with the fitted gradient inside the layer and that of (7.7)."
       - path: results/figures/sedimentation_gradient.svg
-        caption: "Local gas density gradient between neighbouring gas particles at t = 0.161, rest and equilibrium starts, against (7.7) for each and the dust-free (7.8)."
+        caption: "Local gas density gradient between neighbouring gas particles at $t$ = 0.161, rest and equilibrium starts, against (7.7) for each and the dust-free (7.8)."

@@ -103,56 +103,56 @@ report:
     title: "Stability where methods fail"
     paragraphs:
       - >-
-        Explicit Euler, bisection on dt in real two-stream runs (200 steps, positions moving; a run is
+        Explicit Euler, bisection on $\mathrm{d}t$ in real two-stream runs (200 steps, positions moving; a run is
         unstable when the runner records a divergence, including any growth of the kinetic energy, which
-        drag alone must dissipate): at K = 1000 the boundary is dt K = {{ m.stability.two_streams_K1000_dtK_measured | fmt(4) }}
-        against the paper's 0.5 and the exact 2K/λ_max = {{ m.stability.two_streams_K1000_dtK_theory_sph | fmt(4) }}
-        of the SPH drag matrix (λ_max = {{ m.stability.two_streams_K1000_lambda_max | fmt(4) }}). The paper's rule is
-        {{ ((1 - m.stability.two_streams_K1000_paper_over_theory) * 100) | fmt(2) }} % conservative; its dt = 0.003 is
+        drag alone must dissipate): at $K$ = 1000 the boundary is $\mathrm{d}t\,K$ = {{ m.stability.two_streams_K1000_dtK_measured | fmt(4) }}
+        against the paper's 0.5 and the exact $2K/\lambda_\mathrm{max}$ = {{ m.stability.two_streams_K1000_dtK_theory_sph | fmt(4) }}
+        of the SPH drag matrix ($\lambda_\mathrm{max}$ = {{ m.stability.two_streams_K1000_lambda_max | fmt(4) }}). The paper's rule is
+        {{ ((1 - m.stability.two_streams_K1000_paper_over_theory) * 100) | fmt(2) }} % conservative; its $\mathrm{d}t$ = 0.003 is
         {{ m.stability.two_streams_K1000_paper_dt_over_measured_limit | fmt(3) }} times the measured limit
-        (the paper: 6). At K = 10 the measured boundary is {{ m.stability.two_streams_K10_dtK_measured | fmt(4) }}
-        ({{ m.stability.two_streams_K10_measured_over_theory | fmt(4) }} × 2K/λ_max: at dt ≈ 0.05 the 200 steps
-        last 10 time units and the free ends of the lattice spread, so A changes). For the single dust
-        particle (K = 1) the boundary is dt K = {{ m.stability.single_dust_K1_dtK_measured | fmt(3) }}, the
-        exact {{ m.stability.single_dust_K1_dtK_theory_sph | fmt(3) }}: 0.5/K is a rule for the two streams
+        (the paper: 6). At $K$ = 10 the measured boundary is {{ m.stability.two_streams_K10_dtK_measured | fmt(4) }}
+        ({{ m.stability.two_streams_K10_measured_over_theory | fmt(4) }} × $2K/\lambda_\mathrm{max}$: at $\mathrm{d}t$ ≈ 0.05 the 200 steps
+        last 10 time units and the free ends of the lattice spread, so $A$ changes). For the single dust
+        particle ($K$ = 1) the boundary is $\mathrm{d}t\,K$ = {{ m.stability.single_dust_K1_dtK_measured | fmt(3) }}, the
+        exact {{ m.stability.single_dust_K1_dtK_theory_sph | fmt(3) }}: $0.5/K$ is a rule for the two streams
         only, the light dust particle relaxing {{ m.stability.single_dust_K1_paper_over_theory | fmt(3) }} times faster.
       - >-
-        The two-stage scheme's amplification (4.4) is negative for b > 2.5, shown in runs of one gas–dust
-        pair (the Table I case with h = 0.3 dp and the dust at x = 0.01, so that it sees exactly one gas
+        The two-stage scheme's amplification (4.4) is negative for $b$ > 2.5, shown in runs of one gas–dust
+        pair (the Table I case with $h = 0.3\,\mathrm{d}p$ and the dust at $x$ = 0.01, so that it sees exactly one gas
         particle; one sweep): the measured ratio of the pair's relative velocity over one step equals (4.4)
         to {{ m.stability.one_pair_max_abs_diff_from_4p4 | fmt(2) }} and BE's (4.6) to
         {{ m.stability.one_pair_max_abs_diff_from_4p6 | fmt(2) }}; it changes sign at
-        b = {{ m.stability.two_stage_sign_change_b_measured | fmt(6) }} and reaches
-        {{ m.stability.two_stage_min_ratio | fmt(3) }} at b = {{ m.stability.two_stage_min_ratio_b | fmt(2) }}
-        (the minimum of (4.4) is {{ m.stability.two_stage_min_ratio_theory | fmt(4) }}). At b = 4 the pair's
+        $b$ = {{ m.stability.two_stage_sign_change_b_measured | fmt(6) }} and reaches
+        {{ m.stability.two_stage_min_ratio | fmt(3) }} at $b$ = {{ m.stability.two_stage_min_ratio_b | fmt(2) }}
+        (the minimum of (4.4) is {{ m.stability.two_stage_min_ratio_theory | fmt(4) }}). At $b$ = 4 the pair's
         relative velocity flips sign at {{ m.stability.oscillation_sign_flips }} of {{ m.stability.oscillation_steps }}
-        steps while decaying; BE stays positive. Stable, then, but oscillating: with n sweeps each sub-step
-        has b/n, which is why more sweeps tame it.
+        steps while decaying; BE stays positive. Stable, then, but oscillating: with $n$ sweeps each sub-step
+        has $b/n$, which is why more sweeps tame it.
       - >-
-        Explicit against implicit at the same dt, two streams at K = 1000 (table "same dt"): explicit Euler
-        at dt = 0.003 diverges at step {{ m.stability.same_dt_explicit_x1_dt0p003_diverged_step }}
-        (recorded as data); with 6 substeps (dt K = 0.5 per substep, just below its measured limit {{ m.stability.two_streams_K1000_dtK_measured | fmt(3) }}) it survives
+        Explicit against implicit at the same $\mathrm{d}t$, two streams at $K$ = 1000 (table "same $\mathrm{d}t$"): explicit Euler
+        at $\mathrm{d}t$ = 0.003 diverges at step {{ m.stability.same_dt_explicit_x1_dt0p003_diverged_step }}
+        (recorded as data); with 6 substeps ($\mathrm{d}t\,K$ = 0.5 per substep, just below its measured limit {{ m.stability.two_streams_K1000_dtK_measured | fmt(3) }}) it survives
         but is still ringing (error {{ m.stability.same_dt_explicit_x6_dt0p003_error | fmt(2) }} at the end), with
         7 it is at {{ m.stability.same_dt_explicit_x7_dt0p003_error | fmt(2) }}; BE, two-stage (two sweeps) and
-        exact_be at dt = 0.003 end within {{ m.stability.same_dt_backward_euler_x2_dt0p003_error | fmt(2) }},
+        exact_be at $\mathrm{d}t$ = 0.003 end within {{ m.stability.same_dt_backward_euler_x2_dt0p003_error | fmt(2) }},
         {{ m.stability.same_dt_two_stage_x2_dt0p003_error | fmt(2) }} and {{ m.stability.same_dt_exact_be_x1_dt0p003_error | fmt(2) }}
         of the exact solution of the frozen system (interior means, final frame).
       - >-
         The Courant limit of the predictor–corrector, measured on the dusty wave (32 particles per phase,
-        h = 1.3 dp; a run of 40 steps is unstable when it diverges or its largest speed grows ten-fold):
-        with the drag implicit (two-stage, two sweeps) dt c/h < {{ m.stability_courant.K1_implicit_courant_limit | fmt(3) }}
-        at K = 1 and < {{ m.stability_courant.K100_implicit_courant_limit | fmt(3) }} at K = 100. With explicit drag the
-        limit is the smaller of that and the drag limit 2/λ_max in the same units:
-        at K = 1 the drag limit is {{ m.stability_courant.K1_drag_limit_courant | fmt(3) }} and the measured limit
-        {{ m.stability_courant.K1_explicit_courant_limit | fmt(3) }} is the Courant one; at K = 100 the drag limit is
+        $h = 1.3\,\mathrm{d}p$; a run of 40 steps is unstable when it diverges or its largest speed grows ten-fold):
+        with the drag implicit (two-stage, two sweeps) $\mathrm{d}t\,c/h$ < {{ m.stability_courant.K1_implicit_courant_limit | fmt(3) }}
+        at $K$ = 1 and < {{ m.stability_courant.K100_implicit_courant_limit | fmt(3) }} at $K$ = 100. With explicit drag the
+        limit is the smaller of that and the drag limit $2/\lambda_\mathrm{max}$ in the same units:
+        at $K$ = 1 the drag limit is {{ m.stability_courant.K1_drag_limit_courant | fmt(3) }} and the measured limit
+        {{ m.stability_courant.K1_explicit_courant_limit | fmt(3) }} is the Courant one; at $K$ = 100 the drag limit is
         {{ m.stability_courant.K100_drag_limit_courant | fmt(3) }} and the measured
         {{ m.stability_courant.K100_explicit_courant_limit | fmt(3) }} is the drag one
         ({{ m.stability_courant.K100_explicit_over_min_of_limits | fmt(3) }} × the smaller limit; bisection resolution
         {{ m.stability_courant.bisection_resolution | fmt(2) }}). Implicit drag removes the drag limit and
         leaves the Courant limit unchanged.
     figures:
-      - {path: results/figures/stability_explicit.svg, caption: "Explicit Euler: the runs of the bisection on dt, in units of the exact limit 2/λ_max; bars: the paper's 0.5/K."}
-      - {path: results/figures/stability_two_stage.svg, caption: "One gas–dust pair: measured one-step ratio against (4.4), (4.6) and exp(−b); right, b = 4 over several steps."}
+      - {path: results/figures/stability_explicit.svg, caption: "Explicit Euler: the runs of the bisection on $\\mathrm{d}t$, in units of the exact limit $2/\\lambda_\\mathrm{max}$; bars: the paper's $0.5/K$."}
+      - {path: results/figures/stability_two_stage.svg, caption: "One gas–dust pair: measured one-step ratio against (4.4), (4.6) and $\\exp(-b)$; right, $b$ = 4 over several steps."}
     tables:
-      - {path: results/tables/stability_same_dt_K1000.csv, caption: "Same dt: explicit against implicit schemes on two streams at K = 1000 (divergence is data)."}
+      - {path: results/tables/stability_same_dt_K1000.csv, caption: "Same $\\mathrm{d}t$: explicit against implicit schemes on two streams at $K$ = 1000 (divergence is data)."}
       - {path: results/tables/stability_courant.csv, caption: "Courant limit bisection on the dusty wave, drag implicit and explicit."}

@@ -83,18 +83,18 @@ report:
     paragraphs:
       - >-
         At infinite drag every pair update sets the pair to its centre-of-mass velocity (3.10), so only the
-        pair graph and the order count. Measured with the library's sweep (BE at K = 1e16) on a periodic
-        lattice of alternating gas and dust, uniform streams, reduction factor = |Δv before|/|Δv after| over
+        pair graph and the order count. Measured with the library's sweep (BE at $K$ = 1e16) on a periodic
+        lattice of alternating gas and dust, uniform streams, reduction factor = $|\Delta v \text{ before}|/|\Delta v \text{ after}|$ over
         the middle half of the lattice. Nearest-neighbour coupling (two pairs per particle), gas-major:
-        two sweeps reduce Δv by {{ m.sweeps.nearest_gas_major_sweeps2_reduction | fmt(4) }}; the chain
-        calculation gives exactly {{ m.sweeps.nn_theory_reduction_two_sweeps | fmt(4) }} (each sweep multiplies Δv by
+        two sweeps reduce $\Delta v$ by {{ m.sweeps.nearest_gas_major_sweeps2_reduction | fmt(4) }}; the chain
+        calculation gives exactly {{ m.sweeps.nn_theory_reduction_two_sweeps | fmt(4) }} (each sweep multiplies $\Delta v$ by
         {{ m.sweeps.nn_theory_factor_one_sweep | fmt(4) }}: it overshoots). This is the paper's "factor close to 10".
         Dust-major and distance order give the same on this chain; a random order gives a median of
         {{ m.sweeps.nearest_random_sweeps2_reduction | fmt(3) }}; the colour order (all pairs of a perfect
         matching first) equalises uniform streams in one sweep.
       - >-
-        With the paper's h = 1.5 dp ({{ m.sweeps.real_pairs_per_particle | fmt(2) }} pairs per particle) the result
-        depends strongly on the order: gas-major (and dust-major) reduce Δv only by
+        With the paper's $h = 1.5\,\mathrm{d}p$ ({{ m.sweeps.real_pairs_per_particle | fmt(2) }} pairs per particle) the result
+        depends strongly on the order: gas-major (and dust-major) reduce $\Delta v$ only by
         {{ m.sweeps.real_gas_major_sweeps2_reduction | fmt(3) }} in two sweeps, because each particle meets its
         far neighbours on one side last and passes the difference along; by distance (nearest pairs first)
         {{ m.sweeps.real_distance_sweeps2_reduction | fmt(3) }}, random {{ m.sweeps.real_random_sweeps2_reduction | fmt(3) }}
@@ -104,23 +104,23 @@ report:
         {{ claims['perf-two-sweeps-tenfold-real'].verdict }}).
       - >-
         What "two sweeps are satisfactory" means in numbers (table "satisfactory"): the largest error over
-        every step at the paper's dt against the exact solution of the SPH system, per scene. Two-stage, two
-        sweeps: Table I K = 0.01 {{ m.sweeps.single_dust_K0p01_two_stage_error_sweeps2 | fmt(2) }},
-        K = 0.1 {{ m.sweeps.single_dust_K0p1_two_stage_error_sweeps2 | fmt(2) }},
-        K = 1 {{ m.sweeps.single_dust_K1_two_stage_error_sweeps2 | fmt(2) }}; two streams K = 10
-        {{ m.sweeps.two_streams_K10_two_stage_error_sweeps2 | fmt(2) }}, K = 1000
+        every step at the paper's $\mathrm{d}t$ against the exact solution of the SPH system, per scene. Two-stage, two
+        sweeps: Table I $K$ = 0.01 {{ m.sweeps.single_dust_K0p01_two_stage_error_sweeps2 | fmt(2) }},
+        $K$ = 0.1 {{ m.sweeps.single_dust_K0p1_two_stage_error_sweeps2 | fmt(2) }},
+        $K$ = 1 {{ m.sweeps.single_dust_K1_two_stage_error_sweeps2 | fmt(2) }}; two streams $K$ = 10
+        {{ m.sweeps.two_streams_K10_two_stage_error_sweeps2 | fmt(2) }}, $K$ = 1000
         {{ m.sweeps.two_streams_K1000_two_stage_error_sweeps2 | fmt(2) }} (BE:
         {{ m.sweeps.two_streams_K1000_backward_euler_error_sweeps2 | fmt(2) }}). {{ m.sweeps.two_stage_two_sweeps_scenes_satisfactory }}
-        of {{ m.sweeps.two_stage_scenes }} scenes are within 1 % of the velocity spread at every step; at K = 1000
+        of {{ m.sweeps.two_stage_scenes }} scenes are within 1 % of the velocity spread at every step; at $K$ = 1000
         the first step leaves {{ m.sweeps.two_streams_K1000_two_stage_error_sweeps2 | fmt(2) }} of the spread, and by
         the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}.
         The claim is about every step, so it is not reproduced; with the pairs taken nearest first the largest
         error over every step and scene falls to {{ m.sweeps.two_stage_two_sweeps_error_max_over_scenes_cf | fmt(2) }},
         still above 1 %. Going from two to eight sweeps
-        cuts the two-stream K = 10 error by a factor {{ m.sweeps.two_streams_K10_two_stage_two_over_eight | fmt(2) }}, at four
+        cuts the two-stream $K$ = 10 error by a factor {{ m.sweeps.two_streams_K10_two_stage_two_over_eight | fmt(2) }}, at four
         times the cost. For the wave see the work–precision section: its error is dominated by the
         pressure stepping, not by the sweeps.
     figures:
-      - {path: results/figures/sweeps_orders.svg, caption: "Infinite drag: remaining velocity difference after n sweeps, every pair order; left nearest neighbours (dotted: 3⁻ⁿ), right h = 1.5 dp; band: 8 random orders."}
+      - {path: results/figures/sweeps_orders.svg, caption: "Infinite drag: remaining velocity difference after $n$ sweeps, every pair order; left nearest neighbours (dotted: $3^{-n}$), right $h = 1.5\\,\\mathrm{d}p$; band: 8 random orders."}
     tables:
-      - {path: results/tables/sweeps_satisfactory.csv, caption: "Error of 1, 2, 4, 8 sweeps at the paper's dt, every drag scene, with its time-stepping and pair-splitting parts."}
+      - {path: results/tables/sweeps_satisfactory.csv, caption: "Error of 1, 2, 4, 8 sweeps at the paper's $\\mathrm{d}t$, every drag scene, with its time-stepping and pair-splitting parts."}

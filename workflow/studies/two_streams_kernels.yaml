@@ -36,16 +36,16 @@ report:
     title: "The two streams with both drag kernels"
     paragraphs:
       - >-
-        In the two streams of Fig. 1 (K = 10, backward Euler, 50 particles of each phase, the dust staggered half a spacing) the
+        In the two streams of Fig. 1 ($K$ = 10, backward Euler, 50 particles of each phase, the dust staggered half a spacing) the
         interior's relative velocity after 15 steps is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }}
         (from 1) where the continuum leaves {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }}:
         over the run it decays at {{ m.two_streams_kernels.stream_paper__decay_rate_over_continuum | fmt(3) }}
         of the continuum rate with the paper's kernel, {{ m.two_streams_kernels.stream_dh__decay_rate_over_continuum | fmt(3) }} with the
-        double hump. Nearly at rest (Δv₀ = 2×10⁻⁴) the two kernels give {{ m.two_streams_kernels.rest_paper__decay_rate_over_continuum | fmt(3) }}
+        double hump. Nearly at rest ($\Delta v_0$ = 2×10⁻⁴) the two kernels give {{ m.two_streams_kernels.rest_paper__decay_rate_over_continuum | fmt(3) }}
         and {{ m.two_streams_kernels.rest_dh__decay_rate_over_continuum | fmt(3) }}: the paper's kernel is right for phases at rest on
         staggered lattices and slow for phases that slide through each other, as the dustybox shows in every dimension (at
-        rest the deficit of both is backward Euler's: its two sweeps of b/2, b = dt/t_s = 0.12, relax a coupled mode at
-        2 ln(1 + b/2)/b = 0.97 of the exact rate).
+        rest the deficit of both is backward Euler's: its two sweeps of $b/2$, $b = \mathrm{d}t/t_\mathrm{s}$ = 0.12, relax a coupled mode at
+        $2 \ln(1 + b/2)/b$ = 0.97 of the exact rate).
     tables:
       - path: results/tables/two_streams_kernels_runs.csv
         caption: "The two streams of Fig. 1 with both drag kernels, streaming and nearly at rest: the interior relative velocity after 15 steps against the continuum, and the decay rate over the continuum's."

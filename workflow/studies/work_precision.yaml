@@ -63,72 +63,72 @@ report:
       - >-
         The paper's case for implicit drag is an efficiency argument, so every drag scheme is charted as
         error against cost. For each scene the drag system is frozen at the initial positions (pairs and
-        s_aj of (3.3) fixed), so dv/dt = −A v has the exact solution exp(−A t) v0, computed from the
-        eigenmodes of A. Each scheme is then stepped with the library's own drag update to
-        t_end = 16 × 0.003 over dt = t_end/2 … t_end/1024: explicit Euler, backward Euler (BE) and the
-        two-stage scheme with 1, 2, 4 and 8 sweeps (each sweep dt/n), and the coupled backward Euler
+        $s_{aj}$ of (3.3) fixed), so $\mathrm{d}v/\mathrm{d}t = -A v$ has the exact solution $\exp(-A t)\,v_0$, computed from the
+        eigenmodes of $A$. Each scheme is then stepped with the library's own drag update to
+        $t_\mathrm{end}$ = 16 × 0.003 over $\mathrm{d}t = t_\mathrm{end}/2 \ldots t_\mathrm{end}/1024$: explicit Euler, backward Euler (BE) and the
+        two-stage scheme with 1, 2, 4 and 8 sweeps (each sweep $\mathrm{d}t/n$), and the coupled backward Euler
         exact_be (a sparse LU). The error is the largest velocity error over all particles and all
         steps, in units of the initial velocity spread; the cost is the single-core time
         (median step × steps) and, independent of the machine, the pair updates (exact_be counts one
         pass over the pairs per step; its LU is extra). Pairs are taken gas-major.
       - >-
         Cheapest way to an error of 1e-2 and 1e-4, by pair updates (table "work–precision: cheapest"):
-        single dust particle at K = 0.1,
+        single dust particle at $K$ = 0.1,
         {{ m.work_precision.single_dust_K0p1_cheapest_err1e2_by_updates_method }} and
         {{ m.work_precision.single_dust_K0p1_cheapest_err1e4_by_updates_method }};
-        two streams at K = 10, {{ m.work_precision.two_streams_K10_cheapest_err1e2_by_updates_method }}
-        and {{ m.work_precision.two_streams_K10_cheapest_err1e4_by_updates_method }}; at K = 1000,
+        two streams at $K$ = 10, {{ m.work_precision.two_streams_K10_cheapest_err1e2_by_updates_method }}
+        and {{ m.work_precision.two_streams_K10_cheapest_err1e4_by_updates_method }}; at $K$ = 1000,
         {{ m.work_precision.two_streams_K1000_cheapest_err1e2_by_updates_method }} for 1e-2 and
         {{ m.work_precision.two_streams_K1000_cheapest_err1e4_by_updates_method }} reaches 1e-4 within
-        the dt ladder: the error of the first steps, where λ_max dt is large, dominates the
-        whole-trajectory error. Explicit Euler is never the cheapest: at K = 1000 it diverges at every
-        dt above its limit and where stable it needs far more work for the same error.
+        the $\mathrm{d}t$ ladder: the error of the first steps, where $\lambda_\mathrm{max}\,\mathrm{d}t$ is large, dominates the
+        whole-trajectory error. Explicit Euler is never the cheapest: at $K$ = 1000 it diverges at every
+        $\mathrm{d}t$ above its limit and where stable it needs far more work for the same error.
       - >-
         The error splits into time-stepping error (the coupled scheme with the same substeps against the
         exact solution) and pair-splitting error (the sweeps against the coupled scheme); figure
-        "split". Measured orders at small dt (table "orders"): BE with two sweeps
+        "split". Measured orders at small $\mathrm{d}t$ (table "orders"): BE with two sweeps
         {{ m.work_precision.two_streams_K10_BE_x2_order_time | fmt(3) }} (time-stepping) and
-        {{ m.work_precision.two_streams_K10_BE_x2_order_split | fmt(3) }} (splitting) at K = 10;
+        {{ m.work_precision.two_streams_K10_BE_x2_order_split | fmt(3) }} (splitting) at $K$ = 10;
         the two-stage scheme {{ m.work_precision.two_streams_K10_two_stage_x2_order_time | fmt(3) }} and
         {{ m.work_precision.two_streams_K10_two_stage_x2_order_split | fmt(3) }}: formally first order,
-        as (4.4) says (y1 = y0(1 − b + 0.51 b²)), with a time-stepping error
+        as (4.4) says ($y^1 = y^0 (1 - b + 0.51\,b^2)$), with a time-stepping error
         {{ (m.work_precision.two_streams_K10_BE_x2_error_time_paper_dt / m.work_precision.two_streams_K10_two_stage_x2_error_time_paper_dt) | fmt(2) }}
-        times smaller than BE's at the paper's dt. For the two-stage scheme the pair splitting is the
-        larger part: at the paper's dt it is {{ m.work_precision.two_streams_K10_two_stage_x2_error_split_paper_dt | fmt(2) }}
+        times smaller than BE's at the paper's $\mathrm{d}t$. For the two-stage scheme the pair splitting is the
+        larger part: at the paper's $\mathrm{d}t$ it is {{ m.work_precision.two_streams_K10_two_stage_x2_error_split_paper_dt | fmt(2) }}
         against a time-stepping error of {{ m.work_precision.two_streams_K10_two_stage_x2_error_time_paper_dt | fmt(2) }}
-        (K = 10), and {{ m.work_precision.two_streams_K1000_two_stage_x2_error_split_paper_dt | fmt(2) }}
-        against {{ m.work_precision.two_streams_K1000_two_stage_x2_error_time_paper_dt | fmt(2) }} at K = 1000.
-        So at K = 1000 two-stage with two sweeps (error {{ m.work_precision.two_streams_K1000_two_stage_x2_error_paper_dt | fmt(2) }})
+        ($K$ = 10), and {{ m.work_precision.two_streams_K1000_two_stage_x2_error_split_paper_dt | fmt(2) }}
+        against {{ m.work_precision.two_streams_K1000_two_stage_x2_error_time_paper_dt | fmt(2) }} at $K$ = 1000.
+        So at $K$ = 1000 two-stage with two sweeps (error {{ m.work_precision.two_streams_K1000_two_stage_x2_error_paper_dt | fmt(2) }})
         is less accurate over the first steps than BE with two sweeps
         ({{ m.work_precision.two_streams_K1000_BE_x2_error_paper_dt | fmt(2) }}): its better time stepping
         is lost to the splitting. Checks of the split itself: explicit Euler has no pair splitting
         (largest split error {{ m.work_precision.max_split_error_explicit | fmt(2) }} over its stable runs),
         and exact_be equals the coupled BE ({{ m.work_precision.max_split_error_exact_be | fmt(2) }}).
       - >-
-        The wave (figure "dustywave"): the dusty wave at K = {{ m.work_precision_wave.K | fmt(3) }} with
+        The wave (figure "dustywave"): the dusty wave at $K$ = {{ m.work_precision_wave.K | fmt(3) }} with
         every term on (predictor–corrector of section 6, 32 particles per phase per wavelength), against
-        a run of the same particles with the exact frozen drag at a four times smaller dt (the
+        a run of the same particles with the exact frozen drag at a four times smaller $\mathrm{d}t$ (the
         time-stepping and drag error) and, faint, against the exact linear solution (which adds the SPH
         discretisation error, here a floor of {{ m.work_precision_wave.error_floor_linear_theory | fmt(2) }}
-        of the amplitude). Explicit drag fails at dt c/h = {{ m.work_precision_wave.explicit_x1_diverged_at_courant | join(", ") }};
+        of the amplitude). Explicit drag fails at $\mathrm{d}t\,c/h$ = {{ m.work_precision_wave.explicit_x1_diverged_at_courant | join(", ") }};
         the two-stage scheme with one sweep converges at order {{ m.work_precision_wave.two_stage_x1_order_dt | fmt(2) }},
         with two {{ m.work_precision_wave.two_stage_x2_order_dt | fmt(2) }}. An error of 1e-2 against the
-        fine-dt run is reached most cheaply by {{ m.work_precision_wave.cheapest_dt_err1e2_method }} at
-        dt c/h = {{ m.work_precision_wave.cheapest_dt_err1e2_courant | fmt(2) }}.
+        fine-$\mathrm{d}t$ run is reached most cheaply by {{ m.work_precision_wave.cheapest_dt_err1e2_method }} at
+        $\mathrm{d}t\,c/h$ = {{ m.work_precision_wave.cheapest_dt_err1e2_courant | fmt(2) }}.
       - >-
         Beyond the paper, the remedies of the section "Beyond the paper" are on the same charts: on the
         frozen drag scenes the symmetric order (open markers) and the exact pair update (`exponential`); on the wave
-        the Strang coupling and the midpoint reconstruction, each measured against itself at the fine dt (the
+        the Strang coupling and the midpoint reconstruction, each measured against itself at the fine $\mathrm{d}t$ (the
         reconstruction changes the SPH equations, and the Strang coupling converges to a limit the section-6 step
         reaches only at first order). The Strang coupling is less stable there: its error exceeds the wave at
-        dt c/h = {{ m.work_precision_wave.two_stage_x2_strang_symmetric_diverged_at_courant | join(", ") }}, the paper's
+        $\mathrm{d}t\,c/h$ = {{ m.work_precision_wave.two_stage_x2_strang_symmetric_diverged_at_courant | join(", ") }}, the paper's
         step only at {{ m.work_precision_wave.two_stage_x2_diverged_at_courant | join(", ") }}. Its middle step moves the
-        gas under the pressure alone, undamped by the drag, over the whole dt, so its limit is that of weak drag: the
-        section-6 step is stable to dt c/h = {{ m.stability_courant.K1_implicit_courant_limit | fmt(3) }} at K = 1 and to
-        {{ m.stability_courant.K100_implicit_courant_limit | fmt(3) }} at K = 100 (the Courant limits of the stability study), where its
+        gas under the pressure alone, undamped by the drag, over the whole $\mathrm{d}t$, so its limit is that of weak drag: the
+        section-6 step is stable to $\mathrm{d}t\,c/h$ = {{ m.stability_courant.K1_implicit_courant_limit | fmt(3) }} at $K$ = 1 and to
+        {{ m.stability_courant.K100_implicit_courant_limit | fmt(3) }} at $K$ = 100 (the Courant limits of the stability study), where its
         positions move with the velocities after the drag, which has locked the phases together. At two-stage ×2 the symmetric order's error at the
-        paper's dt is {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_error_paper_dt | fmt(2) }} on the two
-        streams at K = 10 ({{ m.work_precision.two_streams_K10_two_stage_x2_error_paper_dt | fmt(2) }} gas-major), its
+        paper's $\mathrm{d}t$ is {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_error_paper_dt | fmt(2) }} on the two
+        streams at $K$ = 10 ({{ m.work_precision.two_streams_K10_two_stage_x2_error_paper_dt | fmt(2) }} gas-major), its
         pair-splitting error converging at order {{ m.work_precision.two_streams_K10_two_stage_x2_symmetric_order_split | fmt(3) }}
         ({{ m.work_precision.two_streams_K10_two_stage_x2_order_split | fmt(3) }} gas-major), with a far smaller constant: a
         forward-then-backward sweep is second order only when each pair update is itself symmetric in time, as the exact
@@ -142,11 +142,11 @@ report:
         {{ m.work_precision_wave.two_stage_x2_reconstruction_error_linear_theory_min | fmt(2) }} with the reconstruction and
         {{ m.work_precision_wave.two_stage_x2_strang_symmetric_reconstruction_error_linear_theory_min | fmt(2) }} with both.
     figures:
-      - {path: results/figures/work_precision_single_dust_K0p1.svg, caption: "Work–precision, one dust particle (Table I, K = 0.1): error against time and against pair updates, every scheme over dt = t_end/2 … t_end/1024."}
-      - {path: results/figures/work_precision_two_streams_K10.svg, caption: "Work–precision, two streams at K = 10 (Fig. 1)."}
-      - {path: results/figures/work_precision_two_streams_K1000.svg, caption: "Work–precision, two streams at K = 1000 (Fig. 2); explicit Euler diverges above its limit (not shown)."}
-      - {path: results/figures/work_precision_dustywave_K100.svg, caption: "Work–precision, dusty wave at K = 100, every term on: error against a fine-dt run (faint: against the linear theory)."}
-      - {path: results/figures/work_precision_split.svg, caption: "Time-stepping error (solid) and pair-splitting error (dashed) of BE and two-stage with two sweeps, against dt."}
+      - {path: results/figures/work_precision_single_dust_K0p1.svg, caption: "Work–precision, one dust particle (Table I, $K$ = 0.1): error against time and against pair updates, every scheme over $\\mathrm{d}t = t_\\mathrm{end}/2 \\ldots t_\\mathrm{end}/1024$."}
+      - {path: results/figures/work_precision_two_streams_K10.svg, caption: "Work–precision, two streams at $K$ = 10 (Fig. 1)."}
+      - {path: results/figures/work_precision_two_streams_K1000.svg, caption: "Work–precision, two streams at $K$ = 1000 (Fig. 2); explicit Euler diverges above its limit (not shown)."}
+      - {path: results/figures/work_precision_dustywave_K100.svg, caption: "Work–precision, dusty wave at $K$ = 100, every term on: error against a fine-$\\mathrm{d}t$ run (faint: against the linear theory)."}
+      - {path: results/figures/work_precision_split.svg, caption: "Time-stepping error (solid) and pair-splitting error (dashed) of BE and two-stage with two sweeps, against $\\mathrm{d}t$."}
     tables:
       - {path: results/tables/work_precision_cheapest.csv, caption: "Work–precision: the cheapest run reaching each error, by pair updates and by time."}
-      - {path: results/tables/work_precision_orders.csv, caption: "Orders: slopes of log error against log dt over the four smallest dt (total, time-stepping, pair-splitting)."}
+      - {path: results/tables/work_precision_orders.csv, caption: "Orders: slopes of log error against log $\\mathrm{d}t$ over the four smallest $\\mathrm{d}t$ (total, time-stepping, pair-splitting)."}
