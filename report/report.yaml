@@ -16,13 +16,13 @@ introduction:
     states are listed in src/dustysph/data/choices.yaml) recovers the paper's value within the same
     tolerance; changing the method, a condition the claim states or a rule the paper states is shown
     as evidence and explains nothing. Otherwise *not reproduced*. Each verdict is rerun under the
-    choices the paper leaves open and under refinement of dt and N: a verdict that changes under one
+    choices the paper leaves open and under refinement of $\mathrm{d}t$ and $N$: a verdict that changes under one
     that enters is *fragile*, and a rerun that leaves the value bit-identical "does not enter". Where
     a claim's number depends on a resolution choice it is scanned ($h/\Delta x \in \{1, 1.2, 1.5, 2\}$), and the
-    verdict says where it holds; a value reproduced only at the claim's own h/Δx rests on errors that
+    verdict says where it holds; a value reproduced only at the claim's own $h/\Delta x$ rests on errors that
     cancel, and is not reproduced, where the SPH equations themselves (no time stepping) miss there or,
     where those are not computed, where the deviation from the reference changes sign across that
-    h/Δx; otherwise it holds there only, and the verdict says so. An order of
+    $h/\Delta x$; otherwise it holds there only, and the verdict says so. An order of
     convergence is observed over at least five levels refined by 2, and a claimed order holds only if
     the last two observed orders meet it. The paper's reported numbers are kept in data files labelled
     as the paper's (src/dustysph/data/paper_*.yaml). Every measured or computed number quoted in this
@@ -30,7 +30,7 @@ introduction:
     files.
   - >-
     Where the paper leaves a choice open (gas placement, how the phases interleave, the pair order,
-    η, boundaries, the viscosity), the case files in cases/ name the choice, and the sections below
+    $\eta$, boundaries, the viscosity), the case files in cases/ name the choice, and the sections below
     say which choice was made and measure its effect where it matters.
 sections:
   - declared: ../workflow/studies   # the report sections of the declared studies (workflow/studies/*.yaml)

@@ -116,9 +116,9 @@ report:
     title: "The dustybox in 1D, 2D and 3D"
     paragraphs:
       - >-
-        The dustybox test of @laibe2011: uniform gas and dust (ρ = 1 and θ = 0.5 each, so $\hat\rho_\mathrm{g} = \hat\rho_\mathrm{d} = 0.5$) fill the periodic box $[0, 1]^s$ on
+        The dustybox test of @laibe2011: uniform gas and dust ($\rho$ = 1 and $\theta$ = 0.5 each, so $\hat\rho_\mathrm{g} = \hat\rho_\mathrm{d} = 0.5$) fill the periodic box $[0, 1]^s$ on
         lattices of 32, 16 and 8 particles per side in 1D, 2D and 3D, the dust at the centres of the gas cells,
-        h = 1.2 Δx, K = 0.25, so that the continuum relaxes the relative velocity at $1/t_\mathrm{s} = K (1/\hat\rho_\mathrm{g} + 1/\hat\rho_\mathrm{d}) = 1$.
+        $h = 1.2\,\Delta x$, $K$ = 0.25, so that the continuum relaxes the relative velocity at $1/t_\mathrm{s} = K (1/\hat\rho_\mathrm{g} + 1/\hat\rho_\mathrm{d}) = 1$.
         Drag only, stepped as in section 5 (two-stage, two sweeps, $\mathrm{d}t = t_\mathrm{s}/40$, three stopping times). The gas
         starts at rest and the dust at $\Delta v_0$ = 10⁻⁴ ("at rest": the particles' arrangement is frozen over the run)
         or 1 ("streaming": the dust slides {{ m.dustybox.d3_lattice_stream_paper__relative_displacement | fmt(2) }}
@@ -133,7 +133,7 @@ report:
         which are the lattice summed rates {{ m.dustybox.d1_lattice_rest_paper__summed_rate | fmt(4) }},
         {{ m.dustybox.d2_lattice_rest_paper__summed_rate | fmt(4) }}, {{ m.dustybox.d3_lattice_rest_paper__summed_rate | fmt(4) }}:
         on a perfect lattice every dust particle sees the same gas, so the SPH system decays as one mode.
-        Without the factor s of (3.3) the same sums would be {{ m.dustybox.d2_lattice_rest_paper__summed_rate_without_s | fmt(3) }}
+        Without the factor $s$ of (3.3) the same sums would be {{ m.dustybox.d2_lattice_rest_paper__summed_rate_without_s | fmt(3) }}
         in 2D and {{ m.dustybox.d3_lattice_rest_paper__summed_rate_without_s | fmt(3) }} in 3D. Jittered particles
         no longer see one neighbourhood (the summed rate spreads by {{ m.dustybox.d3_jitter_rest_paper__summed_rate_spread | fmt(2) }}
         over the dust particles in 3D) and the mean relative velocity decays at
@@ -165,4 +165,4 @@ report:
         caption: "The relative velocity of the 3D dustybox against time, at rest and streaming, with the continuum decay."
     tables:
       - path: results/tables/dustybox_runs.csv
-        caption: "Every dustybox run: the measured decay rate over the continuum's, the SPH-summed drag rate with and without the factor s, the deviation from the exact solution of the SPH system, and the momentum drifts."
+        caption: "Every dustybox run: the measured decay rate over the continuum's, the SPH-summed drag rate with and without the factor $s$, the deviation from the exact solution of the SPH system, and the momentum drifts."

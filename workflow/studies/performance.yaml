@@ -85,12 +85,12 @@ report:
     paragraphs:
       - >-
         The pair-by-pair update is sequential. Two ways to make it fast were built and measured on the
-        two-stream lattice: (a) an edge colouring of the bipartite gas–dust pair graph with exactly Δ
-        colours (Δ = {{ m.performance.max_degree }} here, {{ m.performance.colours }} colours used; alternating-path method,
+        two-stream lattice: (a) an edge colouring of the bipartite gas–dust pair graph with exactly $\Delta$
+        colours ($\Delta$ = {{ m.performance.max_degree }} here, {{ m.performance.colours }} colours used; alternating-path method,
         König's theorem), whose colour groups numpy updates at once, exactly a sequential sweep in the
         colour order (largest difference {{ m.performance.coloured_max_abs_difference | fmt(2) }}); (b) the loop
         compiled by numba, the same arithmetic in the same order as the Python oracle. At
-        N = {{ m.performance.n_max | fmt(2) }} per phase ({{ m.performance.n_pairs_max | fmt(3) }} pairs) the compiled sweep does
+        $N$ = {{ m.performance.n_max | fmt(2) }} per phase ({{ m.performance.n_pairs_max | fmt(3) }} pairs) the compiled sweep does
         {{ m.performance.pair_updates_per_s | fmt(3) }} pair updates per second, {{ m.performance.ratio_to_reference_c | fmt(3) }}
         times a single-core C loop compiled with gcc -O3 in the same run
         ({{ m.performance.reference_c_pair_updates_per_s | fmt(3) }}/s, identical results to
@@ -100,32 +100,32 @@ report:
         fast path (numba an optional extra; without it the Python loop runs, and the colour order with the
         numpy sweep is the vectorised alternative).
       - >-
-        A whole drag-only step at N = {{ m.performance.n_max | fmt(2) }} takes {{ m.performance.seconds_per_step_max_n | fmt(3) }} s:
+        A whole drag-only step at $N$ = {{ m.performance.n_max | fmt(2) }} takes {{ m.performance.seconds_per_step_max_n | fmt(3) }} s:
         sweeps {{ m.performance.sweeps_seconds_max_n | fmt(3) }} s, pair finding (a compiled sorted search)
         {{ m.performance.pair_finding_seconds_max_n | fmt(3) }} s ({{ m.performance.pair_finding_in_sweeps_max_n | fmt(2) }} sweeps' worth),
         coefficients (3.3) {{ m.performance.coefficients_seconds_max_n | fmt(3) }} s; the per-step overhead beyond the
         sweeps is {{ m.performance.overhead_seconds_per_step_max_n | fmt(3) }} s ({{ m.performance.overhead_in_sweeps_max_n | fmt(2) }}
-        sweeps' worth). Time per step against N = 10³ … 10⁶ has a log–log slope of
+        sweeps' worth). Time per step against $N$ = 10³ … 10⁶ has a log–log slope of
         {{ m.performance.slope_seconds_per_step | fmt(3) }} (sweeps alone {{ m.performance.slope_sweeps | fmt(3) }}). All of these are timings of
         the machine that ran the workflow; `dustysph bench drag --n 1e6` repeats them.
       - >-
         The whole step against its sweeps (medians of {{ m.performance.repeat_max_n }} steps; the timing rules run
-        alone). In 1D at N = {{ m.performance.n_max | fmt(2) }} a step costs {{ m.performance.step_over_sweeps_max_n | fmt(3) }}
+        alone). In 1D at $N$ = {{ m.performance.n_max | fmt(2) }} a step costs {{ m.performance.step_over_sweeps_max_n | fmt(3) }}
         times its sweeps (bar: at most 2), its samples {{ (m.performance.seconds_per_step_spread_max_n * 100) | fmt(2) }} % apart
         (bar: under 20 %): nothing is allocated per step, the model's reused storage holding
         {{ (m.performance.pair_storage_bytes_max_n / 1e6) | fmt(3) }} MB against {{ (m.performance.pair_list_bytes_max_n / 1e6) | fmt(3) }} MB
         for one pair list. In 3D (periodic lattice, {{ m.performance.n_max_3d }} particles per phase,
         {{ m.performance.pairs_per_particle_3d | fmt(3) }} pairs each) the compiled cell-list search costs
         {{ m.performance.pair_finding_over_sweeps_max_n_3d | fmt(3) }} times the sweeps (bar: at most 3) and the whole step
-        {{ m.performance.step_over_sweeps_max_n_3d | fmt(3) }} times (bar: at most 5); time per step against N has slope
-        {{ m.performance.slope_seconds_per_step_3d | fmt(3) }} in 3D up to that N (1e6 per phase: `dustysph bench drag --dim 3 --n 1e6`).
+        {{ m.performance.step_over_sweeps_max_n_3d | fmt(3) }} times (bar: at most 5); time per step against $N$ has slope
+        {{ m.performance.slope_seconds_per_step_3d | fmt(3) }} in 3D up to that $N$ (1e6 per phase: `dustysph bench drag --dim 3 --n 1e6`).
         {% if m.performance.thread_speedup is not none %}The colour-group sweep on {{ m.performance.threads }} threads runs
-        {{ m.performance.thread_speedup | fmt(3) }} times as fast as on one at N = {{ m.performance.n_threads_row | fmt(2) }},
+        {{ m.performance.thread_speedup | fmt(3) }} times as fast as on one at $N$ = {{ m.performance.n_threads_row | fmt(2) }},
         with the same velocities (largest difference {{ m.performance.threads_max_abs_difference | fmt(2) }}); its colouring
         costs {{ m.performance.colour_ordering_seconds | fmt(2) }} s a step. Its accuracy, a different sweep order from
         gas-major, is on the work–precision charts (open markers).{% else %}The colour-group sweep on threads was not
         measured: the machine that ran the workflow offered one thread.{% endif %}
     figures:
-      - {path: results/figures/scaling.svg, caption: "Time per step and its pieces against N (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
+      - {path: results/figures/scaling.svg, caption: "Time per step and its pieces against $N$ (left) and pair updates per second (right): ours, the gcc -O3 loop, the numpy colour sweep."}
     tables:
-      - {path: results/tables/scaling.csv, caption: "The benchmark at each N (JSON fields of dustysph bench drag)."}
+      - {path: results/tables/scaling.csv, caption: "The benchmark at each $N$ (JSON fields of dustysph bench drag)."}

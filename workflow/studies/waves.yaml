@@ -119,26 +119,26 @@ report:
     title: "Waves: the Gaussian pulse (Fig. 3)"
     paragraphs:
       - >-
-        *Set-up.* A uniform dusty gas at rest, c0 = {{ m.waves.c0 }}, $\rho_\mathrm{g}$ = {{ m.waves.rho_g }}, $\rho_\mathrm{d}$ = {{ m.waves.rho_d | fmt }},
-        K = {{ m.waves.K | fmt }}, is given the velocity pulse (7.3), v = {{ m.waves.amplitude }} c0 $\exp(-x^2/d^2)$ with
-        d = {{ m.waves.width_in_dx | fmt }}Δx, in both phases; h = {{ m.waves.h_over_dx }}Δx,
-        dt = {{ m.waves.courant }} h/c0, {{ m.waves.n_particles_per_phase }} particles of each phase, pressure by (2.18)–(2.19),
+        *Set-up.* A uniform dusty gas at rest, $c_0$ = {{ m.waves.c0 }}, $\rho_\mathrm{g}$ = {{ m.waves.rho_g }}, $\rho_\mathrm{d}$ = {{ m.waves.rho_d | fmt }},
+        $K$ = {{ m.waves.K | fmt }}, is given the velocity pulse (7.3), $v$ = {{ m.waves.amplitude }} $c_0 \exp(-x^2/d^2)$ with
+        $d$ = {{ m.waves.width_in_dx | fmt }}$\Delta x$, in both phases; $h$ = {{ m.waves.h_over_dx }}$\Delta x$,
+        $\mathrm{d}t$ = {{ m.waves.courant }} $h/c_0$, {{ m.waves.n_particles_per_phase }} particles of each phase, pressure by (2.18)–(2.19),
         densities by (2.5)–(2.6), $\theta_\mathrm{g}$ by (2.11), the section-6 predictor–corrector with the two-stage two-sweep
         drag, pairs gas-major. The paper does not state the domain, the boundaries or how the phases interleave.
-        We use the periodic box [−1, 1) (length {{ m.waves.box_length | fmt }}, so Δx = {{ m.waves.dx | fmt }}: the
+        We use the periodic box [−1, 1) (length {{ m.waves.box_length | fmt }}, so $\Delta x$ = {{ m.waves.dx | fmt }}: the
         interval of the section-5 tests, and periodic so that the pulses travel through uniform gas with no
         wall to reflect from), gas on cell centres and dust half a spacing from the gas (so both lattices are
         mirror-symmetric about the pulse centre), and no artificial viscosity (a pulse this weak forms no
         shock). These choices are in cases/waves.yaml.
       - >-
         *How the speed is measured.* At every output time the peak of each half-pulse of the gas velocity is
-        located as the vertex of a least-squares parabola through the particles within d/2 of the fastest particle
-        of that half (right half in (0, L/2), left half in (−L/2, 0)). The speed is the slope of a straight-line fit
+        located as the vertex of a least-squares parabola through the particles within $d/2$ of the fastest particle
+        of that half (right half in $(0, L/2)$, left half in $(-L/2, 0)$). The speed is the slope of a straight-line fit
         of the half-separation of the two peaks against time, over the frames in which both peaks are at least
-        {{ m.waves.fit_from_widths }} d from the origin and from its antipode (for the consistent run
-        t = {{ m.waves.t_fit_first_consistent | fmt(2) }} to {{ m.waves.t_fit_last_consistent | fmt(2) }}). The same
+        {{ m.waves.fit_from_widths }} $d$ from the origin and from its antipode (for the consistent run
+        $t$ = {{ m.waves.t_fit_first_consistent | fmt(2) }} to {{ m.waves.t_fit_last_consistent | fmt(2) }}). The same
         measurement is applied to two references: the exact linear solution of the continuum equations at the
-        run's finite K (every Fourier mode of the box advanced by expm(M t)), and the exact solution of the
+        run's finite $K$ (every Fourier mode of the box advanced by $\exp(M t)$), and the exact solution of the
         *linearised SPH equations* on the same lattice (studies/waves_linear.py: the Bloch matrix of the SPH
         rates, no time stepping). The first says what the physics should do, the second what the kernel
         discretisation does.
@@ -155,19 +155,19 @@ report:
         {{ m.waves.mass_ratio_consistent | fmt(3) }}) is {{ m.waves.c_infinite_drag_consistent | fmt(4) }} (the
         paper's "SPH {{ m.waves.paper_sph_speed }}"). Our answer: the paper's run most likely had
         $\theta_\mathrm{g}$ = {{ m.waves.theta_g_consistent }} rather than {{ m.waves.theta_g_stated }}, its SPH speed agreed with the full (7.2), and its
-        quoted theory value is the dilute-limit formula $c_0/\sqrt{1 + f}$ at a mass ratio f of one.
+        quoted theory value is the dilute-limit formula $c_0/\sqrt{1 + f}$ at a mass ratio $f$ of one.
         The solver supports this: with $\theta_\mathrm{g}$ = {{ m.waves.theta_g_consistent }} and everything else as in the paper it gives
         {{ m.waves.pulse_speed_consistent | fmt(4) }}, {{ (m.waves.rel_error_consistent_vs_7_2 * 100) | fmt(2) }} %
         from (7.2) and {{ (m.waves.rel_error_consistent_vs_paper_sph * 100) | fmt(2) }} % from the paper's {{ m.waves.paper_sph_speed }}.
       - >-
         *Why that agreement is partly luck.* Three effects of comparable size are at work, each measured.
-        (1) The kernel at h = 1.3Δx: the M4 lattice sums are exact only at h/Δx = 1 and 2 (the B-spline
+        (1) The kernel at $h = 1.3\Delta x$: the M4 lattice sums are exact only at $h/\Delta x$ = 1 and 2 (the B-spline
         partition of unity); at 1.3 the long-wave sound speed of continuity SPH is
-        {{ m.waves.lattice_sound_speed_ratio_h1p3 | fmt(4) }} c (from the lattice sums), and the dust volume fraction
+        {{ m.waves.lattice_sound_speed_ratio_h1p3 | fmt(4) }} $c$ (from the lattice sums), and the dust volume fraction
         that the second sum of (2.18) sees ripples by {{ m.waves.lattice_ripple_h1p3 | fmt(2) }} with the offset
         from the dust lattice. (2) Over-damping: here $h/(c\,t_\mathrm{s})$ = {{ m.waves.h_over_c_ts_consistent | fmt(3) }}, far
         beyond the $h \lesssim c\,t_\mathrm{s}$ that strong drag needs (section "Where the scheme over-damps"), so the pulses spread
-        like a diffusing wave: at t = {{ m.waves.t_end_consistent }} the right pulse's peak is
+        like a diffusing wave: at $t$ = {{ m.waves.t_end_consistent }} the right pulse's peak is
         {{ m.waves.amp_ratio_consistent_to_linear_theory | fmt(2) }} of the exact linear one, and the linearised SPH
         operator predicts the same peak ({{ m.waves.amp_right_end_consistent_sph_linear | fmt(3) }} against
         {{ m.waves.amp_right_end_consistent | fmt(3) }} run). The peak of such a pulse does not move at a sound
@@ -181,11 +181,11 @@ report:
         {{ (m.waves.drag_variant_asymmetry[1] * 100) | fmt(2) }} and {{ (m.waves.drag_variant_asymmetry[2] * 100) | fmt(2) }} %,
         and the mean speed moves by up to {{ (m.waves.drag_variant_speed_spread * 100) | fmt(2) }} %.
       - >-
-        *Dependence on h/Δx.* The paper reports variations of {{ (m.waves.paper_h_variation * 100) | fmt(1) }} % with h/Δx. Over h/Δx = {{ m.waves.h_factors[0] }} to
+        *Dependence on* $h/\Delta x$*.* The paper reports variations of {{ (m.waves.paper_h_variation * 100) | fmt(1) }} % with $h/\Delta x$. Over $h/\Delta x$ = {{ m.waves.h_factors[0] }} to
         {{ m.waves.h_factors[-1] }} our speed varies by up to {{ (m.waves.h_spread_max_rel * 100) | fmt(2) }} % about the
-        h = 1.3Δx value; the linearised SPH operator predicts a spread of
+        $h = 1.3\Delta x$ value; the linearised SPH operator predicts a spread of
         {{ (m.waves.h_spread_sph_linear_max_rel * 100) | fmt(2) }} % and follows the runs to within
-        {{ (m.waves.h_sim_vs_sph_linear_max_rel * 100) | fmt(2) }} % at every h. We therefore do not reproduce the
+        {{ (m.waves.h_sim_vs_sph_linear_max_rel * 100) | fmt(2) }} % at every $h$. We therefore do not reproduce the
         paper's ±{{ (m.waves.paper_h_variation * 100) | fmt(1) }} %; the spread is the kernel's lattice error combined with the over-damping of an under-resolved
         stopping length, both properties of the SPH equations (2.17)–(2.19) and not of our implementation.
       - >-
@@ -195,16 +195,16 @@ report:
         {{ (m.waves.box_rel_error_vs_sph_linear[2] * 100) | fmt(2) }} %, and both sit
         {{ (m.waves.box_rel_error_vs_linear_theory[1] * 100) | fmt(2) }} and
         {{ (m.waves.box_rel_error_vs_linear_theory[2] * 100) | fmt(2) }} % from the exact linear theory: once the
-        drag is resolved, what remains is the h = 1.3Δx lattice error. (In the smallest box the pulse is no longer
+        drag is resolved, what remains is the $h = 1.3\Delta x$ lattice error. (In the smallest box the pulse is no longer
         in the infinite-drag limit: its exact linear speed is {{ m.waves.resolved_speed_linear_theory | fmt(4) }}.)
-        With {{ m.waves.n_particles_per_phase }} particles per phase and d = {{ m.waves.width_in_dx | fmt }}Δx, the pulse cannot be both
-        resolved ($h < c\,t_\mathrm{s}$) and effectively at infinite drag ($k c\,t_\mathrm{s} \ll 1$), since d/h is only
+        With {{ m.waves.n_particles_per_phase }} particles per phase and $d$ = {{ m.waves.width_in_dx | fmt }}$\Delta x$, the pulse cannot be both
+        resolved ($h < c\,t_\mathrm{s}$) and effectively at infinite drag ($k c\,t_\mathrm{s} \ll 1$), since $d/h$ is only
         {{ m.waves.width_over_h | fmt(2) }}.
       - >-
-        *Zero drag.* With K = 0 the gas pulses move at {{ m.waves.pulse_speed_consistent_zero_drag | fmt(4) }}
+        *Zero drag.* With $K$ = 0 the gas pulses move at {{ m.waves.pulse_speed_consistent_zero_drag | fmt(4) }}
         against (7.1) = {{ m.waves.c_no_drag_consistent | fmt(4) }}, {{ (m.waves.rel_error_zero_drag_vs_7_1 * 100) | fmt(2) }} %;
         the linearised SPH operator accounts for all but {{ (m.waves.rel_error_zero_drag_vs_sph_linear * 100) | fmt(2) }} %
-        (the lattice error of h = 1.3Δx again).
+        (the lattice error of $h = 1.3\Delta x$ again).
     figures:
       - path: results/figures/waves_fig3.svg
         caption: >-
@@ -214,7 +214,7 @@ report:
           spread far more than the physics allows.
       - path: results/figures/waves_pulse_speed.svg
         caption: >-
-          Measured pulse speed against h/Δx (left) and against $h/(c\,t_\mathrm{s})$ by shrinking the box (right), beside (7.2),
+          Measured pulse speed against $h/\Delta x$ (left) and against $h/(c\,t_\mathrm{s})$ by shrinking the box (right), beside (7.2),
           the exact linear solution and the linearised SPH operator measured the same way.
     tables:
       - path: results/tables/waves_pulse_summary.csv
