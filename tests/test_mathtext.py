@@ -36,6 +36,8 @@ build = sys.modules["report_build"]
     (r"0.1 \times \omega \approx \epsilon", "0.1 times omega approx epsilon.alt"),
     (r"\bar v \sim \sqrt{c^2}", "macron(v) tilde.op sqrt(c^2)"),
     (r"\text{N s}", '"N s"'),
+    (r"c\,\mathrm{d}t/h", 'c thin"d"t \\/ h'),    # no space beside an upright string: Typst would print it
+    (r"\sum m|v| + |r||v|", "sum m|v|+|r| |v|"),  # nor beside a bar (spaced bars print spaced); || is ‖
 ])
 def test_each_form_of_the_subset_becomes_typst_maths(tex, typst):
     assert mathtext.to_typst(tex) == typst

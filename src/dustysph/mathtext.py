@@ -73,6 +73,19 @@ def _tokens(tex: str) -> list[tuple[str, str]]:
     return out
 
 
+def _join(atoms: list[str]) -> str:
+    """Atoms space-separated (``e^(i k x)``: three variables, not Typst's one name ``ikx``), except where
+    Typst would set the space that LaTeX does not: beside an upright string (``"d"t``, where a space
+    after ``"d"`` prints) and beside a bar (``m|v|``: spaced bars print as spaced relations), but two
+    bars keep theirs (``||`` is Typst's double bar)."""
+    out = ""
+    for i, atom in enumerate(atoms):
+        before = atoms[i - 1] if i else ""
+        glued = atom.startswith('"') or before.startswith('"') or (atom == "|") != (before == "|")
+        out += atom if not i or glued else " " + atom
+    return out
+
+
 class _Parser:
     """Recursive descent over the tokens of one formula, writing Typst maths."""
 
@@ -98,12 +111,12 @@ class _Parser:
             if tok is None:
                 if closing:
                     self.fail("a '{' never closed")
-                return " ".join(atoms)
+                return _join(atoms)
             if tok == ("char", "}"):
                 if not closing:
                     self.fail("a '}' never opened")
                 self.i += 1
-                return " ".join(atoms)
+                return _join(atoms)
             if tok[0] == "char" and tok[1] in "_^":
                 if not atoms:
                     self.fail(f"'{tok[1]}' with nothing before it")
