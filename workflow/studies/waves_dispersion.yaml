@@ -121,7 +121,7 @@ report:
         cubic to the precision of the particle sampling (tests/test_waves_dustywave.py).
       - >-
         *Quality bar: phase speed and damping within {{ (m.waves_dispersion.quality_bar_rel * 100) | fmt(1) }} % of exact
-        where $h < c\,t_\mathrm{s}$.* With {{ m.waves_dispersion.n_n32_h1 }} per wavelength ($K$ ≤ {{ m.waves_dispersion.K_max_resolved_n32_h1 | fmt }})
+        where* $h < c\,t_\mathrm{s}$*.* With {{ m.waves_dispersion.n_n32_h1 }} per wavelength ($K$ ≤ {{ m.waves_dispersion.K_max_resolved_n32_h1 | fmt }})
         the largest errors are {{ (m.waves_dispersion.max_abs_phase_rel_error_resolved_n32_h1 * 100) | fmt(2) }} % in phase speed and
         {{ (m.waves_dispersion.max_abs_damping_rel_error_resolved_n32_h1 * 100) | fmt(2) }} % in damping
         (bar met: {{ m.waves_dispersion.meets_bar_n32_h1 }} of 1). With {{ m.waves_dispersion.n_n64_h1 }} ($K$ ≤ {{ m.waves_dispersion.K_max_resolved_n64_h1 | fmt }})
