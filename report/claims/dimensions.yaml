@@ -6,13 +6,13 @@
 - id: dustybox-continuum-rest
   section: dustybox
   statement: "In a dustybox on staggered lattices with the phases nearly at rest relative to each other, the SPH drag (3.3) relaxes the relative velocity at the continuum rate $K (1/\\hat\\rho_\\mathrm{g} + 1/\\hat\\rho_\\mathrm{d})$, in 3D."
-  paper: {value: null, text: "Section 3: (3.3) with the factor s makes the pair sum the continuum drag; not tested in 2D or 3D"}
+  paper: {value: null, text: "Section 3: (3.3) with the factor $s$ makes the pair sum the continuum drag; not tested in 2D or 3D"}
   reference: threshold
   threshold: 1.0
   ours: dustybox.d3_lattice_rest_paper__decay_rate_over_continuum
   compare: rel
   tolerance: 0.01
-  tolerance_why: "On the staggered lattice at h = 1.2 Δx the summed rate of (3.3) is within 0.7 % of 1 (the suite's lattice sums); the two-stage steps add 1e-5 (the exact-solution claim). 1 % holds both with room for neither to hide a factor."
+  tolerance_why: "On the staggered lattice at $h = 1.2\\,\\Delta x$ the summed rate of (3.3) is within 0.7 % of 1 (the suite's lattice sums); the two-stage steps add 1e-5 (the exact-solution claim). 1 % holds both with room for neither to hide a factor."
   note: "1D: {{ m.dustybox.d1_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }}, 2D: {{ m.dustybox.d2_lattice_rest_paper__decay_rate_over_continuum | fmt(4) }} of the continuum rate; the lattice summed rate predicts {{ m.dimensions.summed_rate_lattice_3d | fmt(4) }} in 3D."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_at_rest_decays_at_the_summed_rate"
   robustness:
@@ -30,8 +30,8 @@
   ours: dimensions.check_exact_sph_3d
   compare: abs
   tolerance: 1.0e-4
-  tolerance_why: "The two-stage amplification (4.4) is 0.01 b² per step away from the exact one, b = dt/t_s = 0.025: over 120 steps about 1e-4 of Δv₀ at most, before the decay e^(−3) shrinks it."
-  note: "Largest deviation from the frozen exact solution in units of Δv₀: 1D {{ m.dimensions.check_exact_sph_1d | fmt(2) }}, 2D {{ m.dimensions.check_exact_sph_2d | fmt(2) }}, 3D {{ m.dimensions.check_exact_sph_3d | fmt(2) }}."
+  tolerance_why: "The two-stage amplification (4.4) is $0.01\\,b^2$ per step away from the exact one, $b = \\mathrm{d}t/t_\\mathrm{s}$ = 0.025: over 120 steps about 1e-4 of $\\Delta v_0$ at most, before the decay $e^{-3}$ shrinks it."
+  note: "Largest deviation from the frozen exact solution in units of $\\Delta v_0$: 1D {{ m.dimensions.check_exact_sph_1d | fmt(2) }}, 2D {{ m.dimensions.check_exact_sph_2d | fmt(2) }}, 3D {{ m.dimensions.check_exact_sph_3d | fmt(2) }}."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_the_dustybox_follows_its_exact_sph_solution"
   robustness:
     from: robustness_dimensions
@@ -42,17 +42,17 @@
 
 - id: factor-s-2d
   section: dimensions
-  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in two dimensions (the angular average of $(v \\cdot r)\\,r/r^2$ is v/s)."
-  paper: {value: null, text: "Section 3: s_aj = s K W/(ρ̂_a ρ̂_j (r² + η²)), 's is the number of dimensions'"}
+  statement: "The factor $s$ in (3.3) makes the SPH-summed drag rate equal the continuum's in two dimensions (the angular average of $(v \\cdot r)\\,r/r^2$ is $v/s$)."
+  paper: {value: null, text: "Section 3: $s_{aj} = s K W/(\\hat\\rho_a \\hat\\rho_j (r^2 + \\eta^2))$, '$s$ is the number of dimensions'"}
   reference: threshold
   threshold: 1.0
   ours: dimensions.summed_rate_lattice_2d
   compare: rel
   tolerance: 0.01
-  tolerance_why: "On cubic lattices with the dust at the half diagonal the summed rate is within 0.7 % of 1 for h/Δx between 1 and 2 (the suite's lattice sums); 1 % tells s from 1 (a factor 2) by far."
+  tolerance_why: "On cubic lattices with the dust at the half diagonal the summed rate is within 0.7 % of 1 for $h/\\Delta x$ between 1 and 2 (the suite's lattice sums); 1 % tells $s$ from 1 (a factor 2) by far."
   evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: factor_s
-      choice: "(3.3) without the factor s"
+      choice: "(3.3) without the factor $s$"
       ours: dimensions.summed_rate_without_s_2d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
   robustness:
@@ -64,17 +64,17 @@
 
 - id: factor-s-3d
   section: dimensions
-  statement: "The factor s in (3.3) makes the SPH-summed drag rate equal the continuum's in three dimensions."
-  paper: {value: null, text: "Section 3: s_aj = s K W/(ρ̂_a ρ̂_j (r² + η²)), 's is the number of dimensions'"}
+  statement: "The factor $s$ in (3.3) makes the SPH-summed drag rate equal the continuum's in three dimensions."
+  paper: {value: null, text: "Section 3: $s_{aj} = s K W/(\\hat\\rho_a \\hat\\rho_j (r^2 + \\eta^2))$, '$s$ is the number of dimensions'"}
   reference: threshold
   threshold: 1.0
   ours: dimensions.summed_rate_lattice_3d
   compare: rel
   tolerance: 0.01
-  tolerance_why: "As in 2D: within 0.7 % of 1 on the staggered lattice (the suite's lattice sums); without s the rate is a third."
+  tolerance_why: "As in 2D: within 0.7 % of 1 on the staggered lattice (the suite's lattice sums); without $s$ the rate is a third."
   evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: factor_s
-      choice: "(3.3) without the factor s"
+      choice: "(3.3) without the factor $s$"
       ours: dimensions.summed_rate_without_s_3d
   checked_in: "rule study_dustybox; rule study_dimensions; tests/test_dimensions.py::test_the_factor_s_makes_the_summed_rate_one"
   robustness:
@@ -92,7 +92,7 @@
   ours: dimensions.angular_momentum_drift_max
   compare: abs
   tolerance: 1.0e-13
-  tolerance_why: "Round-off: the change of Σ m r × v over Σ m |r||v| after 10 steps of about 50 pair updates per particle in double precision (ε = 2.2e-16) is a few hundred ε at most; a torque of any pair update would show at the size of the velocity change, 1e-2."
+  tolerance_why: "Round-off: the change of $\\sum m\\,r \\times v$ over $\\sum m\\,|r||v|$ after 10 steps of about 50 pair updates per particle in double precision ($\\varepsilon$ = 2.2e-16) is a few hundred $\\varepsilon$ at most; a torque of any pair update would show at the size of the velocity change, 1e-2."
   note: "Largest drift {{ m.dimensions.angular_momentum_drift_max | fmt(2) }} in run {{ m.dimensions.angular_momentum_drift_max_where }} (explicit, backward Euler, two-stage, exact_be and exact, in 2D and 3D)."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_every_scheme_keeps_the_angular_momentum_of_a_jittered_cloud"
   robustness:
@@ -102,7 +102,7 @@
 
 - id: streaming-drag-paper-kernel
   section: dimensions
-  statement: "The SPH drag (3.3) relaxes streaming phases at the continuum rate $K (1/\\hat\\rho_\\mathrm{g} + 1/\\hat\\rho_\\mathrm{d})$ (the phases stream many particle spacings through each other), with the paper's kernel W and η clipping."
+  statement: "The SPH drag (3.3) relaxes streaming phases at the continuum rate $K (1/\\hat\\rho_\\mathrm{g} + 1/\\hat\\rho_\\mathrm{d})$ (the phases stream many particle spacings through each other), with the paper's kernel $W$ and $\\eta$ clipping."
   paper: {value: null, text: "Sections 2–3: the SPH drag terms (2.17) are the discretisation of (2.12)–(2.13); the paper's tests stream in 1D only"}
   reference: threshold
   threshold: 1.0
@@ -134,7 +134,7 @@
 - id: streaming-drag-double-hump
   section: dimensions
   statement: "With the double-hump drag kernel the SPH drag relaxes streaming phases at the continuum rate in 1D, 2D and 3D (the suite's own claim: beyond the paper)."
-  paper: {value: null, text: "Not in the paper: @laibe2012a, D(q) ∝ q² f(q), ∫ D dV = 1"}
+  paper: {value: null, text: "Not in the paper: @laibe2012a, $D(q) \\propto q^2 f(q)$, ∫$D\\,\\mathrm{d}V$ = 1"}
   reference: threshold
   threshold: 1.0
   ours: dimensions.streaming_rate_worst_double_hump
@@ -158,7 +158,7 @@
   ours: dimensions.check_wave_phase_2d
   compare: abs
   tolerance: 0.02
-  tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
     from: robustness_dimensions
@@ -175,8 +175,8 @@
   ours: dimensions.check_wave_phase_3d
   compare: abs
   tolerance: 0.02
-  tolerance_why: "The 1D dispersion study's bar where h < c t_s (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
-  note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is √3 shorter, so it has √3 fewer kernel widths per wavelength. The linearised SPH operator on the same lattices (no time stepping) gives {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error_model | fmt(2) }} and {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error_model | fmt(2) }}: the error is the lattice's."
+  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is $\\sqrt{3}$ shorter, so it has $\\sqrt{3}$ fewer kernel widths per wavelength. The linearised SPH operator on the same lattices (no time stepping) gives {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error_model | fmt(2) }} and {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error_model | fmt(2) }}: the error is the lattice's."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
     from: robustness_dimensions
@@ -193,7 +193,7 @@
   ours: dimensions.check_wave_damping_2d3d
   compare: abs
   tolerance: 0.02
-  tolerance_why: "The 1D dispersion study's bar where h < c t_s."
+  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$."
   note: "Worst run in 2D {{ m.dimensions.check_wave_damping_2d | fmt(2) }}, in 3D {{ m.dimensions.check_wave_damping_3d | fmt(2) }}."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
@@ -215,23 +215,23 @@
   tolerance: 0.25
   tolerance_why: >-
     What the time stepping adds, and nothing else: the operator has no time stepping, and the section-6 step kicks the pressure
-    and then solves the drag, a splitting whose error is first order in dt/t_s, which is largest (dt/t_s = 0.3 h/(c t_s)) in the 3D
-    run. Measured as the run's rate over the operator's at the run's dt and at dt/2 (robustness dt/2; the convergence column,
-    2dt, dt, dt/2): the shortfall nearly halves with each halving of dt, so it is the splitting's, and at the runs' dt it stays
-    under a quarter of the rate at every h/Δx scanned (note). A quarter refuses a scheme that misses the predicted over-damping
+    and then solves the drag, a splitting whose error is first order in $\mathrm{d}t/t_\mathrm{s}$, which is largest ($\mathrm{d}t/t_\mathrm{s} = 0.3\,h/(c\,t_\mathrm{s})$) in the 3D
+    run. Measured as the run's rate over the operator's at the run's $\mathrm{d}t$ and at $\mathrm{d}t/2$ (robustness $\mathrm{d}t/2$; the convergence column,
+    $2\,\mathrm{d}t$, $\mathrm{d}t$, $\mathrm{d}t/2$): the shortfall nearly halves with each halving of $\mathrm{d}t$, so it is the splitting's, and at the runs' $\mathrm{d}t$ it stays
+    under a quarter of the rate at every $h/\Delta x$ scanned (note). A quarter refuses a scheme that misses the predicted over-damping
     (a factor of a few in 2D, tens in 3D) by more than that, where the former bar (≥ 2 % too high) admitted any scheme that damps
-    too much. At 2dt the splitting's share exceeds it: a refinement level, shown in the convergence column, not a perturbation.
+    too much. At $2\,\mathrm{d}t$ the splitting's share exceeds it: a refinement level, shown in the convergence column, not a perturbation.
   note: >-
-    At K = 30 (h/(c t_s) = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D)
+    At $K$ = 30 ($h/(c\,t_\mathrm{s})$ = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D)
     the damping rate is {{ m.dimensions.overdamping_factor_2d | fmt(3) }} (2D) and {{ m.dimensions.overdamping_factor_3d | fmt(3) }} (3D) times
     the exact one, against {{ m.dimensions.overdamping_factor_model_2d | fmt(3) }} and {{ m.dimensions.overdamping_factor_model_3d | fmt(3) }}
     from the lattice operator (runs {{ m.dimensions.overdamping_where_2d }}, {{ m.dimensions.overdamping_where_3d }}). The run's rate over
-    the operator's, minus 1 (the time stepping's share), is {{ m.dimensions.overdamping_residual_2d3d | fmt(3) }} at the runs' dt and
-    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_half"] | fmt(3) }} at dt/2
-    ({{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_double"] | fmt(3) }} at 2dt); over the h/Δx scan
+    the operator's, minus 1 (the time stepping's share), is {{ m.dimensions.overdamping_residual_2d3d | fmt(3) }} at the runs' $\mathrm{d}t$ and
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_half"] | fmt(3) }} at $\mathrm{d}t/2$
+    ({{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_double"] | fmt(3) }} at $2\,\mathrm{d}t$); over the $h/\Delta x$ scan
     {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p0"] | fmt(3) }},
     {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p2"] | fmt(3) }} and
-    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p5"] | fmt(3) }} at h/Δx = 1, 1.2, 1.5. The former bar:
+    {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@h1p5"] | fmt(3) }} at $h/\Delta x$ = 1, 1.2, 1.5. The former bar:
     the least over-damped run is {{ m.dimensions.check_overdamping_2d3d | fmt(3) }} too high.
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
@@ -243,14 +243,14 @@
 
 - id: layer-2d-delta-v
   section: layer-2d
-  statement: "In 2D (a periodic x, walls in y) the relative velocity in the falling layer at t = 0.433 is that of (7.6) within 1 % (the 1D quality bar)."
-  paper: {value: null, text: "Section 7: ΔV = g (ρ_d − ρ_g) θ_g θ_d / K (7.6), 'close to 1.0' at t = 0.433 (1D)"}
+  statement: "In 2D (a periodic $x$, walls in $y$) the relative velocity in the falling layer at $t$ = 0.433 is that of (7.6) within 1 % (the 1D quality bar)."
+  paper: {value: null, text: "Section 7: $\\Delta V = g (\\rho_\\mathrm{d} - \\rho_\\mathrm{g}) \\theta_\\mathrm{g} \\theta_\\mathrm{d} / K$ (7.6), 'close to 1.0' at $t$ = 0.433 (1D)"}
   reference: zero
   ours: layer_2d.d2__delta_v_rel_error
   compare: abs
   tolerance: 0.01
   tolerance_why: "The 1D claim's bar (sed-bar-delta-v): the layer's relative velocity is a mean over its interior, resolved to far better than 1 %."
-  note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the η clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %, with the layer no longer one column: a horizontal gas flow of rms {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} has grown across it (section: the falling dust layer in 2D)."
+  note: "1D at the same resolution: {{ (100 * m.layer_2d.d1__delta_v_rel_error) | fmt(2) }} %, which the $\\eta$ clipping of (2.16) explains in 1D; in 2D it is {{ (100 * m.layer_2d.d2__delta_v_rel_error) | fmt(2) }} %, with the layer no longer one column: a horizontal gas flow of rms {{ m.layer_2d.d2__v_gas_horizontal_rms | fmt(2) }} has grown across it (section: the falling dust layer in 2D)."
   checked_in: "rule study_layer_2d; tests/test_scenes.py"
   robustness:
     from: robustness_layer_2d
@@ -261,7 +261,7 @@
 
 - id: layer-2d-gradient
   section: layer-2d
-  statement: "In 2D the gas density gradient inside the falling layer at t = 0.161 is that of the pressure gradient (7.7) within 5 % (the 1D quality bar)."
+  statement: "In 2D the gas density gradient inside the falling layer at $t$ = 0.161 is that of the pressure gradient (7.7) within 5 % (the 1D quality bar)."
   paper: {value: 0.22, text: "Fig. 7: the gradient inside the layer is 0.22 against 0.20 from (7.7) (1D)"}
   reference: zero
   ours: layer_2d.d2__grad_inside_rel_error
@@ -279,20 +279,20 @@
 
 - id: two-streams-kernel
   section: two-streams-kernels
-  statement: "The streaming phases of Fig. 1 relax at the rate the same drag gives phases nearly at rest (the same scheme, dt and lattices), with the paper's kernel."
+  statement: "The streaming phases of Fig. 1 relax at the rate the same drag gives phases nearly at rest (the same scheme, $\\mathrm{d}t$ and lattices), with the paper's kernel."
   paper: {value: null, text: "Section 5, Fig. 1: the streams relax to the common velocity; the paper does not compare the rate with the continuum's"}
   reference: run   # was theory: the value is another of our runs (phases at rest), not a theory
   run: two_streams_kernels.rest_paper__decay_rate_over_continuum
   ours: two_streams_kernels.stream_paper__decay_rate_over_continuum
   compare: rel
   tolerance: 0.02
-  tolerance_why: "Both runs share backward Euler's time error (two sweeps of b/2, b = 0.12, relax a coupled mode at 2 ln(1 + b/2)/b = 0.97 of the exact rate): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
+  tolerance_why: "Both runs share backward Euler's time error (two sweeps of $b/2$, $b$ = 0.12, relax a coupled mode at $2 \\ln(1 + b/2)/b$ = 0.97 of the exact rate): what is left is how the pair sums change as the particles slide; 2 % is the dustybox's bar for streaming phases."
   evidence:   # was the counterfactual: it changes the method (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: drag.kernel
       choice: "drag.kernel = double_hump (Laibe & Price 2012a)"
       ours: two_streams_kernels.stream_dh__decay_rate_over_continuum
       theory: two_streams_kernels.rest_dh__decay_rate_over_continuum
-  note: "In 1D, after 15 steps the SPH Δv is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
+  note: "In 1D, after 15 steps the SPH $\\Delta v$ is {{ m.two_streams_kernels.stream_paper__relative_velocity_final | fmt(3) }} against the continuum's {{ m.two_streams_kernels.stream_paper__relative_velocity_continuum_final | fmt(3) }} (double hump: {{ m.two_streams_kernels.stream_dh__relative_velocity_final | fmt(3) }})."
   checked_in: "rule study_two_streams_kernels; tests/test_dimensions.py::test_streaming_phases_decay_more_slowly_with_the_papers_kernel"
   robustness:
     from: robustness_two_streams_kernels

@@ -5,13 +5,13 @@
 # particles (c dt/h kept at 0.5); the N levels of the convergence order are N/2, N and 2N, all at dt/2.
 - id: sed-walls-at-rest
   section: sedimentation-walls
-  statement: "With no dust, the isothermal atmosphere (7.8) set up at rest between the rigid walls stays at rest until t = 0.433 (largest gas speed)."
+  statement: "With no dust, the isothermal atmosphere (7.8) set up at rest between the rigid walls stays at rest until $t$ = 0.433 (largest gas speed)."
   paper: {value: null, text: "the gas is at rest under gravity in (7.8), between rigid walls (the test's premise)"}
   reference: zero
   ours: sedimentation_walls.hydrostatic_v_max
   compare: abs
   tolerance: 1.0e-5
-  tolerance_why: "The only force left on the atmosphere is the kernel-smoothing bias g((sinh u/u)^4 − 1) = 6.7e-6, u = gh/(2c²) (tested to 1e-9); it can drive at most 6.7e-6 × 0.433 = 2.9e-6. 1e-5 leaves a factor three."
+  tolerance_why: "The only force left on the atmosphere is the kernel-smoothing bias $g((\\mathrm{sinh}\\,u/u)^4 - 1)$ = 6.7e-6, $u = gh/(2c^2)$ (tested to 1e-9); it can drive at most 6.7e-6 × 0.433 = 2.9e-6. 1e-5 leaves a factor three."
   robustness:
     from: robustness_sedimentation_walls
     scans:   # the h/Δx scan: the walls' own h is 2 Δx (h = 2 dp)
@@ -39,7 +39,7 @@
 
 - id: sed-relative-velocity
   section: sedimentation-velocity
-  statement: "Fig. 5: at t = 0.433 the relative velocity of gas and dust in the layer is close to the theoretical value 1.0 of (7.6)."
+  statement: "Fig. 5: at $t$ = 0.433 the relative velocity of gas and dust in the layer is close to the theoretical value 1.0 of (7.6)."
   paper: {value: 1.0, text: "The relative velocity is close to the theoretical value of 1.0"}
   reference: theory
   theory: sedimentation.kynch_delta_v
@@ -47,12 +47,12 @@
   ours: sedimentation.rest_delta_v
   compare: rel
   tolerance: 0.02
-  tolerance_why: "From rest the relative velocity relaxes as 1 − e^(−t/τ), τ = ρ̂_d/K = 0.1, which still leaves 1.3 % at t = 0.433; 'close to' is read as that plus 0.7 % for the particle scatter."
+  tolerance_why: "From rest the relative velocity relaxes as $1 - e^{-t/\\tau}$, $\\tau = \\hat\\rho_\\mathrm{d}/K$ = 0.1, which still leaves 1.3 % at $t$ = 0.433; 'close to' is read as that plus 0.7 % for the particle scatter."
   evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: drag.eta2
-      choice: "η² = 1e-6 h² instead of 0.001 h² (the r²/(r² + η²) clipping of (2.17) nearly removed)"
+      choice: "$\\eta^2 = 10^{-6} h^2$ instead of $0.001\\,h^2$ (the $r^2/(r^2 + \\eta^2)$ clipping of (2.17) nearly removed)"
       ours: sedimentation.rest_eta_small_delta_v
-  note: "The excess is the η clipping (the mean drag sum of a dust particle passing the gas lattice is 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of K); with η² = 1e-6 h² ΔV is {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} % from (7.6), the relaxation deficit plus the thinning of the layer, just outside the 2 %."
+  note: "The excess is the $\\eta$ clipping (the mean drag sum of a dust particle passing the gas lattice is 1/{{ m.sedimentation.eta_bias_sph | fmt(4) }} of $K$); with $\\eta^2 = 10^{-6} h^2$ $\\Delta V$ is {{ (100 * (m.sedimentation.rest_eta_small_delta_v / m.sedimentation.kynch_delta_v - 1)) | fmt(2) }} % from (7.6), the relaxation deficit plus the thinning of the layer, just outside the 2 %."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -63,7 +63,7 @@
 
 - id: sed-bar-delta-v
   section: sedimentation-velocity
-  statement: "Quality bar (not a paper claim): ΔV in the interior of the layer within 1 % of (7.6), in the terminal state (equilibrium start, paper's η² = 0.001 h², mean over t > 0.22)."
+  statement: "Quality bar (not a paper claim): $\\Delta V$ in the interior of the layer within 1 % of (7.6), in the terminal state (equilibrium start, paper's $\\eta^2 = 0.001\\,h^2$, mean over $t$ > 0.22)."
   paper: {value: null, text: "the paper says 'close to 1.0'"}
   reference: theory
   theory: sedimentation.equilibrium_delta_v_76_late
@@ -74,10 +74,10 @@
   tolerance_why: "The target set for the suite: the drag balance (7.6) is what the terminal state solves, so a consistent discretisation should meet it to the particle scatter."
   evidence:   # was the counterfactual: it changes a rule the paper states (src/dustysph/data/choices.yaml), so it cannot explain
     - changes: drag.eta2
-      choice: "η² = 1e-6 h²"
+      choice: "$\\eta^2 = 10^{-6} h^2$"
       ours: sedimentation.equilibrium_eta_small_delta_v_late
       theory: sedimentation.equilibrium_eta_small_delta_v_76_late
-  note: "Missed by the η clipping of (2.17): bias 1/<S> = {{ m.sedimentation.eta_bias_sph | fmt(4) }}, computed from the gas lattice."
+  note: "Missed by the $\\eta$ clipping of (2.17): bias 1/⟨$S$⟩ = {{ m.sedimentation.eta_bias_sph | fmt(4) }}, computed from the gas lattice."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -88,7 +88,7 @@
 
 - id: sed-gas-velocity
   section: sedimentation-velocity
-  statement: "Fig. 5: the gas velocity in the layer at t = 0.433 is the small value (7.10) predicts, $\\theta_\\mathrm{d} \\Delta V$."
+  statement: "Fig. 5: the gas velocity in the layer at $t$ = 0.433 is the small value (7.10) predicts, $\\theta_\\mathrm{d} \\Delta V$."
   paper: {value: null, text: "the gas velocity ... is close to zero; although small, larger than predicted by a few percentages"}
   reference: theory
   theory: sedimentation.rest_v_gas_710
@@ -116,7 +116,7 @@
 
 - id: sed-gas-velocity-equilibrium
   section: sedimentation-velocity
-  statement: "The gas velocity exceeds (7.10) because the initial state is not in exact equilibrium: started in the terminal state (the (7.7) gas column carrying the layer, its quasi-static gas velocity, the dust at (7.11)), the gas velocity in the layer at t = 0.433 would be (7.10)."
+  statement: "The gas velocity exceeds (7.10) because the initial state is not in exact equilibrium: started in the terminal state (the (7.7) gas column carrying the layer, its quasi-static gas velocity, the dust at (7.11)), the gas velocity in the layer at $t$ = 0.433 would be (7.10)."
   paper: {value: null, text: "this is due to the initial state not being in exact equilibrium"}
   reference: theory
   theory: sedimentation.equilibrium_quasi_static_v_gas_710
@@ -133,7 +133,7 @@
     compare: abs
     tolerance: 0.001
     tolerance_why: "The same precision as the claim's: the model must account for the excess over (7.10) to the size of (7.10)."
-  note: "Started with the gas at (7.10) instead the gas moves at {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }} at t = 0.433, {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }} times (7.10)."
+  note: "Started with the gas at (7.10) instead the gas moves at {{ m.sedimentation.equilibrium_v_gas_layer | fmt(2) }} at $t$ = 0.433, {{ m.sedimentation.equilibrium_v_gas_over_710 | fmt(2) }} times (7.10)."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -150,7 +150,7 @@
   ours: sedimentation.rest_moves_as_unit
   compare: abs
   tolerance: 0
-  tolerance_why: "A yes/no property measured by the two thresholds in the statement (a rear fan spreading at 2ΔVt would double the thickness by t = 0.1)."
+  tolerance_why: "A yes/no property measured by the two thresholds in the statement (a rear fan spreading at $2\\Delta V t$ would double the thickness by $t$ = 0.1)."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -161,7 +161,7 @@
 
 - id: sed-rear-kink
   section: sedimentation-layer
-  statement: "Fig. 6: a kink of 4 % in the dust density at the rear of the layer at t = 0.433 (largest excess of the five rearmost particles over the interior median, measured only where it stands out of the interior scatter)."
+  statement: "Fig. 6: a kink of 4 % in the dust density at the rear of the layer at $t$ = 0.433 (largest excess of the five rearmost particles over the interior median, measured only where it stands out of the interior scatter)."
   paper: {value: 0.04, text: "The kink of 4% in the density at the rear is associated with the kinematic shock"}
   reference: paper
   ours: sedimentation.rest_rear_kink_clean
@@ -178,16 +178,16 @@
 
 - id: sed-theory-continuity
   section: sedimentation-kynch
-  statement: "With the dust density by continuity (2.6) the layer follows the paper's kinematic theory (7.12) with constant ΔV (rear shock), not the constant-K theory (rear fan): the highest dust particle at t = 0.433 against the constant-ΔV rear."
-  paper: {value: null, text: "in agreement with the approximate theory: front fan of width 2ΔVθ̂t, rear kinematic shock"}
+  statement: "With the dust density by continuity (2.6) the layer follows the paper's kinematic theory (7.12) with constant $\\Delta V$ (rear shock), not the constant-$K$ theory (rear fan): the highest dust particle at $t$ = 0.433 against the constant-$\\Delta V$ rear."
+  paper: {value: null, text: "in agreement with the approximate theory: front fan of width $2\\Delta V \\hat\\theta t$, rear kinematic shock"}
   reference: theory
   theory: sedimentation.rest_rear_constant_dv
   theory_from: {formula: "(7.12) with constant ΔV (7.6) for the top-hat layer, its rear at the run's kinematic time"}
   ours: sedimentation.rest_rear
   compare: abs
   tolerance: 0.03
-  tolerance_why: "An eighth of the 0.26 between the two theories' rears at t = 0.433, so agreement tells them apart; a dust particle spacing is 0.008."
-  note: "The constant-K rear is {{ m.sedimentation.rest_rear_constant_k | fmt(3) }}."
+  tolerance_why: "An eighth of the 0.26 between the two theories' rears at $t$ = 0.433, so agreement tells them apart; a dust particle spacing is 0.008."
+  note: "The constant-$K$ rear is {{ m.sedimentation.rest_rear_constant_k | fmt(3) }}."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -198,7 +198,7 @@
 
 - id: sed-theory-summation
   section: sedimentation-kynch
-  statement: "With the dust density by summation the layer also follows (7.12) with constant ΔV (the paper ran continuity; this is the same claim for the other density option)."
+  statement: "With the dust density by summation the layer also follows (7.12) with constant $\\Delta V$ (the paper ran continuity; this is the same claim for the other density option)."
   paper: {value: null, text: "(the paper ran continuity; this is the same claim for the other density option)"}
   reference: theory
   theory: sedimentation.rest_summation_rear_constant_dv
@@ -208,11 +208,11 @@
   tolerance: 0.03
   tolerance_why: "As for continuity: an eighth of the separation of the two theories' rears."
   model:
-    name: "constant-K Kynch theory (front shock, rear fan; Godunov)"
+    name: "constant-$K$ Kynch theory (front shock, rear fan; Godunov)"
     inputs: computed
-    statement: "With summation the edge particles start with partial kernel sums, so intermediate θ_d exist, and with constant K (ΔV ∝ θ_d) the dilute rear opens into a fan."
+    statement: "With summation the edge particles start with partial kernel sums, so intermediate $\\theta_\\mathrm{d}$ exist, and with constant $K$ ($\\Delta V \\propto \\theta_\\mathrm{d}$) the dilute rear opens into a fan."
     predicts: sedimentation.rest_summation_rear_constant_k
-  note: "The summation layer's rear is nearer the constant-K rear, but its top particle keeps a quarter of θ̂_d and does not reach the fan's edge."
+  note: "The summation layer's rear is nearer the constant-$K$ rear, but its top particle keeps a quarter of $\\hat\\theta_\\mathrm{d}$ and does not reach the fan's edge."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
@@ -223,7 +223,7 @@
 
 - id: sed-gradient-inside
   section: sedimentation-gradient
-  statement: "Fig. 7 and quality bar: at t = 0.161 the gas density gradient inside the layer is that of the pressure gradient (7.7), within 5 % (the paper's rest start)."
+  statement: "Fig. 7 and quality bar: at $t$ = 0.161 the gas density gradient inside the layer is that of the pressure gradient (7.7), within 5 % (the paper's rest start)."
   paper: {value: 0.22, text: "the gradient changes ... to 0.22, compared with the theoretical value of 0.20 deduced from (7.7)"}
   reference: theory
   theory: sedimentation.rest_grad_inside_theory_magnitude
@@ -237,7 +237,7 @@
       choice: "start in the terminal state (scene.start = equilibrium, quasi-static gas velocity)"
       ours: sedimentation.equilibrium_quasi_static_grad_inside_magnitude
       theory: sedimentation.equilibrium_quasi_static_grad_inside_theory_magnitude
-  note: "At t = 0.161 the rest start is not in its terminal state: the mixture's momentum balance with the measured accelerations gives the SPH gradient to {{ (100 * m.sedimentation.rest_grad_inside_vs_dynamic) | fmt(2) }} %."
+  note: "At $t$ = 0.161 the rest start is not in its terminal state: the mixture's momentum balance with the measured accelerations gives the SPH gradient to {{ (100 * m.sedimentation.rest_grad_inside_vs_dynamic) | fmt(2) }} %."
   robustness:
     from: robustness_sedimentation
     scans:   # the h/Δx scan: the layer's own h is 2 Δx (h = 2 dp)
