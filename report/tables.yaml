@@ -90,7 +90,7 @@ tables:
       B: "B, ours"
       A_eta0: "A, η = 0"
       B_full: "B, full dt per sweep"
-    note: "Dust velocity v_j in units of v_j(0) = 1, at dt = 0.003."
+    note: "Dust velocity $v_j$ in units of $v_j(0)$ = 1, at $\\mathrm{d}t$ = 0.003."
 
   results/tables/table1_hypotheses.csv:
     headers:
@@ -100,29 +100,29 @@ tables:
       candidate: "candidate"
       max_dev: "largest |deviation|"
       rms_dev: "rms deviation"
-    note: "Deviations in units of v_j(0) = 1."
+    note: "Deviations in units of $v_j(0)$ = 1."
 
   results/tables/waves_pulse_summary.csv:
     headers:
       L: "L [length]"
-      A/c0: "amplitude / c0"
-      "(7.2)": "(7.2) / c0"
-      exact linear: "exact linear / c0"
-      linearised SPH: "linearised SPH / c0"
-      SPH run: "SPH run / c0"
-      right half: "right half / c0"
-      left half: "left half / c0"
-    note: "Pulse speeds in units of the gas sound speed c0."
+      A/c0: "amplitude / c₀"
+      "(7.2)": "(7.2) / c₀"
+      exact linear: "exact linear / c₀"
+      linearised SPH: "linearised SPH / c₀"
+      SPH run: "SPH run / c₀"
+      right half: "right half / c₀"
+      left half: "left half / c₀"
+    note: "Pulse speeds in units of the gas sound speed $c_0$."
 
   results/tables/waves_dispersion_summary.csv:
     headers:
-      c exact: "c exact / c0"
-      c linearised SPH: "c linearised SPH / c0"
-      c SPH run: "c SPH run / c0"
+      c exact: "c exact / c₀"
+      c linearised SPH: "c linearised SPH / c₀"
+      c SPH run: "c SPH run / c₀"
       γ exact: "γ exact [1/time]"
       γ linearised SPH: "γ linearised SPH [1/time]"
       γ SPH run: "γ SPH run [1/time]"
-    note: "c: phase speed; γ: damping rate."
+    note: "$c$: phase speed; $\\gamma$: damping rate."
 
   results/tables/sedimentation_summary.csv:
     transpose: true
@@ -212,7 +212,7 @@ tables:
       b: "b = dt / tₛ"
       damping_rel_error: "γ / exact γ − 1"
       phase_rel_error: "c / exact c − 1"
-    note: "The dusty wave at 64 per wavelength, h = Δx, dt c/h = 0.3 (dt/2 where named); the linearised SPH operators have no time step."
+    note: "The dusty wave at 64 per wavelength, $h = \\Delta x$, $\\mathrm{d}t\\,c/h$ = 0.3 ($\\mathrm{d}t/2$ where named); the linearised SPH operators have no time step."
 
   results/tables/remedies_order.csv:
     headers:
@@ -225,7 +225,7 @@ tables:
       phase: "arg a(t)/a(0)"
       phase_difference_to_next: "arg change on halving dt"
       phase_order: "observed order pᵢ of arg"
-    note: "The right-moving mode a(t) at t_end of the dusty wave at K = 10 (64 per wavelength, h = Δx), each level's dt half the one before; p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), the claims' one definition of an observed order."
+    note: "The right-moving mode $a(t)$ at $t_\\mathrm{end}$ of the dusty wave at $K$ = 10 (64 per wavelength, $h = \\Delta x$), each level's $\\mathrm{d}t$ half the one before; $p_i = \\log_2(|q_i - q_{i+1}| / |q_{i+1} - q_{i+2}|)$, the claims' one definition of an observed order."
 
   results/tables/remedies_quadratic.csv:
     show: [run, scene, dim, kernel, dv0, decay_over_continuum, summed_rate, deviation, relative_velocity_final, relative_velocity_continuum_final]
