@@ -147,7 +147,7 @@ report:
         {{ m.dustybox.d3_lattice_stream_paper__decay_rate_over_continuum | fmt(3) }} of the continuum rate, the jittered ones at
         {{ m.dustybox.d1_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }},
         {{ m.dustybox.d2_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }} and
-        {{ m.dustybox.d3_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }}. The pair term weights W by $(v \cdot r)\,r/r^2$, so the
+        {{ m.dustybox.d3_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }}. The pair term weights $W$ by $(v \cdot r)\,r/r^2$, so the
         summed rate depends on where the dust sits in the gas lattice (section "Two and three dimensions"), and streaming phases
         average it over every arrangement; the frozen exact solution, which keeps the initial arrangement, is then
         {{ m.dustybox.d3_lattice_stream_paper__frozen_max_deviation | fmt(2) }} of $\Delta v_0$ away (3D). With the double-hump kernel the same
