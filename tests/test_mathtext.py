@@ -116,3 +116,113 @@ def test_a_formula_outside_the_subset_stops_the_build_naming_the_text(tmp_path, 
     err = capsys.readouterr().err
     assert err.startswith("error: section 'drag-one-particle' paragraph 1: unknown command \\mathbf in '$t_\\mathbf{s}$'")
     assert err.count("\n") == 1 and not (tmp_path / "out" / "r.html").exists()
+
+
+# ---------------------------------------------------------------- the report's own texts
+
+_PLACEHOLDER = re.compile(r"\{\{.*?\}\}|\{%.*?%\}", re.S)  # a Jinja expression: rendered before the maths is split
+_CODE_SPAN = re.compile(r"`[^`\n]+`")                      # code: the builder sets it as it is, no maths
+_UNITS = re.compile(r"\[(?:mass|length|time|[/²³ ])+\]")    # a unit in brackets ([mass/length²]) is text
+# ASCII (or Unicode) maths outside $...$: a letter with an underscore subscript (t_s, ρ_g, v_j; not an
+# identifier such as rest_v_gas), any ^ (e^(-t/τ), h^2, 10^-4), a Greek letter, a super- or subscript after
+# a letter (h², Δv₀, tₛ; 10⁻⁴ after a digit is a number), and dt or c0 as words.
+_ASCII_MATHS = re.compile(r"(?<![\w.])(?:[A-Za-zα-ωΑ-Ω]\u0302?|rho|theta|tau|eta|lambda|Delta)_(?:\{|[A-Za-z0-9]+(?![\w.]))"
+                          r"|\^|[α-ωΑ-Ωϑϕϵ]"
+                          r"|(?<=[A-Za-z)\u0302])[⁰¹²³⁴⁵⁶⁷⁸⁹⁻ⁿ₀₁₂₃₄₅₆₇₈₉ₛₐⱼₖ]|\b(?:dt|c0)\b")
+
+
+def report_texts():
+    """(where, text, prose_only) for every text the report prints through its inline markup: the
+    introduction and each section's paragraphs and captions (report.yaml with the declared studies'
+    report blocks), the claims' fields the cards show (statement, the paper's text, tolerance_why, note,
+    the counterfactual's and the evidence's choice, the model's name and statement, robustness: none)
+    and the table notes. prose_only: a text the maths check below does not hold to the ASCII patterns
+    (robustness: none, which sits in the robustness block)."""
+    from dustysph.claims import load_claims, load_yaml
+
+    manifest = build.expand_includes(load_yaml(REPO / "report" / "report.yaml"), REPO / "report" / "report.yaml")
+    for i, text in enumerate(manifest["introduction"]):
+        yield f"introduction {i + 1}", text, False
+    for s in manifest["sections"]:
+        for i, text in enumerate(s.get("paragraphs", [])):
+            yield f"section {s['id']} paragraph {i + 1}", text, False
+        for kind in ("figures", "tables"):
+            for i, item in enumerate(s.get(kind, [])):
+                yield f"section {s['id']} {kind[:-1]} {i + 1}", item["caption"], False
+    for row in load_claims(REPO / "report" / "claims"):
+        cid = row["id"]
+        fields = {"statement": row["statement"], "paper": row["paper"]["text"], "tolerance_why": row["tolerance_why"],
+                  "note": row.get("note"), "counterfactual": row.get("counterfactual", {}).get("choice"),
+                  "model": row.get("model", {}).get("name"), "model statement": row.get("model", {}).get("statement"),
+                  **{f"evidence {i + 1}": e["choice"] for i, e in enumerate(row.get("evidence", []))}}
+        for name, text in fields.items():
+            if text is not None:
+                yield f"claim {cid} {name}", text, False
+        if "none" in row["robustness"]:
+            yield f"claim {cid} robustness", row["robustness"]["none"], True
+    layout = build.load_layout(REPO / "report" / "tables.yaml")
+    for path, spec in layout["tables"].items():
+        if "note" in spec:
+            yield f"table {path} note", spec["note"], False
+
+
+def maths_problems(text: str, prose_only: bool = False) -> list[str]:
+    """What is wrong with the maths of one report text: a formula that does not convert to Typst or
+    MathML, maths left as ASCII outside $...$, or an emphasis *...* that a formula cuts in two (the
+    builder splits the maths first: its asterisks would print)."""
+    text = _CODE_SPAN.sub("`code`", _PLACEHOLDER.sub("1.5", text))
+    try:
+        pieces = mathtext.split_maths(text)
+    except mathtext.MathError as e:
+        return [str(e)]
+    found = []
+    for formula in pieces[1::2]:
+        try:
+            mathtext.to_typst(formula)
+            mathtext.to_mathml(formula)
+        except Exception as e:  # noqa: BLE001 - latex2mathml's own errors too
+            found.append(f"${formula}$: {e}")
+    prose = " ".join(_UNITS.sub("", _CODE_SPAN.sub("", p)) for p in pieces[0::2])
+    if not prose_only:
+        found += [f"ASCII maths {m.group()!r} in '...{prose[max(0, m.start() - 20):m.end() + 20]}...'"
+                  for m in _ASCII_MATHS.finditer(prose)]
+    whole = len(build._EMPHASIS.findall(_CODE_SPAN.sub("", re.sub(r"(?<!\\)\$(?:[^$\\]|\\.)+?\$", "x", text))))
+    if sum(len(build._EMPHASIS.findall(_CODE_SPAN.sub("", p))) for p in pieces[0::2]) != whole:
+        found.append("a formula inside *...* (close the emphasis before it: *The* $\\eta$ *clipping*)")
+    return found
+
+
+def test_every_text_of_the_report_writes_its_maths_as_maths():
+    found = [f"{where}: {p}" for where, text, prose_only in report_texts() for p in maths_problems(text, prose_only)]
+    assert not found, f"{len(found)} problems:\n" + "\n".join(found[:40])
+
+
+def test_titles_and_table_headers_hold_no_maths():
+    """The builder prints section titles and table headers as text, with no maths: a $...$ there would print
+    as it is written (their symbols are Unicode: ΔV, h / (c tₛ))."""
+    from dustysph.claims import load_yaml
+
+    manifest = build.expand_includes(load_yaml(REPO / "report" / "report.yaml"), REPO / "report" / "report.yaml")
+    layout = build.load_layout(REPO / "report" / "tables.yaml")
+    texts = [manifest["title"], *(s["title"] for s in manifest["sections"]), *layout["headers"].values(),
+             *(h for spec in layout["tables"].values() for h in spec.get("headers", {}).values())]
+    assert len(texts) > 100 and [t for t in texts if "$" in t] == []
+
+
+@pytest.mark.parametrize("text", [
+    "the stopping time t_s", "θ_d = 0.01", "$\\theta_\\mathrm{d}$ and rho_g", "relaxes as e^(-t/τ)", "h^2",
+    "at 10^-4", "the η clipping", "h² and", "Δv₀ away", "a step dt/t_s", "c0 = 1", "$t_\\foo$",
+    "*The $\\eta$ clipping of the drag.*", "at $t = 1",
+])
+def test_the_maths_check_finds_ascii_maths_and_bad_formulas(text):
+    assert maths_problems(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the stopping time $t_\\mathrm{s}$ and {{ m.dustybox.d1_lattice_rest_paper__summed_rate | fmt(4) }}",
+    "*The* $\\eta$ *clipping of the drag.* at 10⁻⁴ on 32² lattices",
+    "drag.eta2 in `drag.eta2: 1e-6` and results/tables/sedimentation_runs.csv, [mass/length²]",
+    "$\\Delta V$ = (7.6) = {{ m.sedimentation.kynch_delta_v | fmt(4) }} for $\\theta_\\mathrm{d}$ = 0.001",
+])
+def test_the_maths_check_passes_maths_and_prose(text):
+    assert maths_problems(text) == []
