@@ -120,9 +120,9 @@ report:
     title: "The dustybox in 1D, 2D and 3D"
     paragraphs:
       - >-
-        The dustybox test of @laibe2011: uniform gas and dust (ρ = 1 and θ = 0.5 each, so $\hat\rho_\mathrm{g} = \hat\rho_\mathrm{d} = 0.5$) fill the periodic box $[0, 1]^s$ on
+        The dustybox test of @laibe2011: uniform gas and dust ($\rho$ = 1 and $\theta$ = 0.5 each, so $\hat\rho_\mathrm{g} = \hat\rho_\mathrm{d} = 0.5$) fill the periodic box $[0, 1]^s$ on
         lattices of 32, 16 and 8 particles per side in 1D, 2D and 3D, the dust at the centres of the gas cells,
-        h = 1.2 Δx, K = 0.25, so that the continuum relaxes the relative velocity at $1/t_\mathrm{s} = K (1/\hat\rho_\mathrm{g} + 1/\hat\rho_\mathrm{d}) = 1$.
+        $h = 1.2\,\Delta x$, $K$ = 0.25, so that the continuum relaxes the relative velocity at $1/t_\mathrm{s} = K (1/\hat\rho_\mathrm{g} + 1/\hat\rho_\mathrm{d}) = 1$.
         Drag only, stepped as in section 5 (two-stage, two sweeps, $\mathrm{d}t = t_\mathrm{s}/40$, three stopping times). The gas
         starts at rest and the dust at $\Delta v_0$ = 10⁻⁴ ("at rest": the particles' arrangement is frozen over the run)
         or 1 ("streaming": the dust slides {{ m.dustybox.d3_lattice_stream_paper__relative_displacement | fmt(2) }}
@@ -137,7 +137,7 @@ report:
         which are the lattice summed rates {{ m.dustybox.d1_lattice_rest_paper__summed_rate | fmt(4) }},
         {{ m.dustybox.d2_lattice_rest_paper__summed_rate | fmt(4) }}, {{ m.dustybox.d3_lattice_rest_paper__summed_rate | fmt(4) }}:
         on a perfect lattice every dust particle sees the same gas, so the SPH system decays as one mode.
-        Without the factor s of (3.3) the same sums would be {{ m.dustybox.d2_lattice_rest_paper__summed_rate_without_s | fmt(3) }}
+        Without the factor $s$ of (3.3) the same sums would be {{ m.dustybox.d2_lattice_rest_paper__summed_rate_without_s | fmt(3) }}
         in 2D and {{ m.dustybox.d3_lattice_rest_paper__summed_rate_without_s | fmt(3) }} in 3D. Jittered particles
         no longer see one neighbourhood (the summed rate spreads by {{ m.dustybox.d3_jitter_rest_paper__summed_rate_spread | fmt(2) }}
         over the dust particles in 3D) and the mean relative velocity decays at
@@ -151,7 +151,7 @@ report:
         {{ m.dustybox.d3_lattice_stream_paper__decay_rate_over_continuum | fmt(3) }} of the continuum rate, the jittered ones at
         {{ m.dustybox.d1_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }},
         {{ m.dustybox.d2_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }} and
-        {{ m.dustybox.d3_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }}. The pair term weights W by $(v \cdot r)\,r/r^2$, so the
+        {{ m.dustybox.d3_jitter_stream_paper__decay_rate_over_continuum | fmt(3) }}. The pair term weights $W$ by $(v \cdot r)\,r/r^2$, so the
         summed rate depends on where the dust sits in the gas lattice (section "Two and three dimensions"), and streaming phases
         average it over every arrangement; the frozen exact solution, which keeps the initial arrangement, is then
         {{ m.dustybox.d3_lattice_stream_paper__frozen_max_deviation | fmt(2) }} of $\Delta v_0$ away (3D). With the double-hump kernel the same
@@ -171,4 +171,4 @@ report:
         caption: "The particles of the jittered 3D dustybox (8³ gas and 8³ dust, h = 1.2 Δx, the dust streaming at $\\Delta v_0 = 1$ through gas at rest) one stopping time in, in a slice through the middle of the box: gas (left) and dust (right), each particle coloured by its velocity along x less the mean of its phase in the slice. On jittered particles each dust particle's SPH drag sum (3.3) differs from its neighbours', so each relaxes towards the gas at a rate of its own and the gas it pushes takes up the difference: the velocities scatter about the phases' means, with no pattern at the scale of the box (the colour bars give the scatter)."
     tables:
       - path: results/tables/dustybox_runs.csv
-        caption: "Every dustybox run: the measured decay rate over the continuum's, the SPH-summed drag rate with and without the factor s, the deviation from the exact solution of the SPH system, and the momentum drifts."
+        caption: "Every dustybox run: the measured decay rate over the continuum's, the SPH-summed drag rate with and without the factor $s$, the deviation from the exact solution of the SPH system, and the momentum drifts."
