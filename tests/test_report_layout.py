@@ -1,0 +1,208 @@
+"""The PDF report's pages as a referee sees them: no blank band, and every figure inside its section.
+
+* A blank band is a run of pixel rows with no ink inside the text area (report/build.py's PAGE less
+  its margins: the page number below it is not counted): between the first and the last inked rows
+  of a page, and, on any page but the document's last, from the last inked row to the bottom of the
+  text area (the blank a block leaves when it does not fit and moves on). None may exceed
+  MAX_BAND of the text area's height.
+* A figure prints between its section's heading and the next heading (PDF outline), read from where
+  its caption ("Figure N. ...") starts in the text layer; its section is the one the HTML report, built
+  from the same manifest, has it in.
+
+Checked on the fixture report (always) and on the real report/dustysph.pdf when the workflow has
+built it; a made-up document shows that both checks do fail.
+"""
+
+import importlib.util
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pdfium = pytest.importorskip("pypdfium2")
+import pypdfium2.raw as pdfium_c  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+FIXTURE = REPO / "tests" / "data" / "report"
+REPORT = REPO / "report"
+
+if "report_build" not in sys.modules:
+    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
+    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
+    _spec.loader.exec_module(sys.modules["report_build"])
+build = sys.modules["report_build"]
+
+MAX_BAND = 0.10     # of the text area's height (26.5 mm of A4): a referee sees a gap, not spacing; the
+                    # widest spacing the template sets (above a heading, 1.2 em + the heading's own
+                    # leading) is under 3 %
+SCALE = 0.5         # pixels per pt: a row is 2 pt, well below the 75 pt the limit allows, and
+                    # 38 pages render in under half a second
+INK = 250           # a pixel darker than this (of 255) is ink: the lightest the report prints is a
+                    # 0.5 pt rule in luma(190), which a 2 pt pixel averages to about 240
+
+
+def text_area_rows(page) -> tuple[np.ndarray, float]:
+    """Which pixel rows of the page's text area hold ink (top to bottom), and the pt per row."""
+    _, height = page.get_size()
+    rows = np.asarray(page.render(scale=SCALE, grayscale=True).to_pil().convert("L"))
+    margin = build.PAGE["margin_y_mm"] * build.PT_PER_MM
+    top, bottom = int(np.floor(margin * SCALE)), int(np.ceil((height - margin) * SCALE))
+    return (rows[top:bottom] < INK).any(axis=1), 1.0 / SCALE
+
+
+def widest_band(inked: np.ndarray, to_the_bottom: bool) -> tuple[int, int]:
+    """The widest run of blank rows, as (first row, end row): between inked rows, and from the last inked
+    row to the bottom when ``to_the_bottom``. A page with no ink at all is one band."""
+    ink = np.flatnonzero(inked)
+    if len(ink) == 0:
+        return 0, len(inked)
+    starts, ends = ink[:-1] + 1, ink[1:]
+    if to_the_bottom:
+        starts, ends = np.append(starts, ink[-1] + 1), np.append(ends, len(inked))
+    if len(starts) == 0:
+        return 0, 0
+    k = int(np.argmax(ends - starts))
+    return int(starts[k]), int(ends[k])
+
+
+def blank_bands(path: Path) -> list[str]:
+    """Every page (but the last) with a blank band over MAX_BAND of its text area, as 'page N: ...'."""
+    problems = []
+    pdf = pdfium.PdfDocument(str(path))
+    try:
+        margin = build.PAGE["margin_y_mm"] * build.PT_PER_MM
+        for number, page in enumerate(pdf, start=1):
+            inked, pt = text_area_rows(page)
+            start, end = widest_band(inked, to_the_bottom=number < len(pdf))
+            if end - start > MAX_BAND * len(inked):
+                problems.append(
+                    f"page {number}: blank from {(margin + start * pt) / build.PT_PER_MM:.0f} mm to "
+                    f"{(margin + end * pt) / build.PT_PER_MM:.0f} mm below the page's top, "
+                    f"{(end - start) / len(inked):.1%} of the text area")
+    finally:
+        pdf.close()
+    return problems
+
+
+def figure_sections(html: str) -> dict[int, int]:
+    """Figure number -> the number of the section the HTML report prints it in."""
+    sections, section = {}, None
+    for m in re.finditer(r'<h2 id="[^"]*">(\d+)\. |<h2[ >]|<figcaption>Figure (\d+)\. ', html):
+        if m.group(0).startswith("<h2"):
+            section = int(m.group(1)) if m.group(1) else None
+        elif section is not None:
+            sections[int(m.group(2))] = section
+    return sections
+
+
+def caption_places(pdf) -> dict[int, tuple[int, float]]:
+    """Figure number -> (page index, pt from the page's top) of its caption, a line opening 'Figure N.'."""
+    places = {}
+    for index, page in enumerate(pdf):
+        _, height = page.get_size()
+        text = page.get_textpage()
+        chars = "".join(chr(pdfium_c.FPDFText_GetUnicode(text.raw, i)) for i in range(text.count_chars()))
+        for m in re.finditer(r"(?:^|(?<=\n))Figure (\d+)\. ", chars):
+            places.setdefault(int(m.group(1)), (index, height - text.get_charbox(m.start())[3]))
+    return places
+
+
+def misplaced_figures(path: Path, sections: dict[int, int]) -> list[str]:
+    """Every figure whose caption is not between its section's heading and the next heading."""
+    pdf = pdfium.PdfDocument(str(path))
+    try:
+        headings = []  # (title, page index, pt from the top) in document order
+        for mark in pdf.get_toc():
+            dest = mark.get_dest()
+            height = pdf[dest.get_index()].get_size()[1]
+            headings.append((mark.get_title(), dest.get_index(), height - dest.get_view()[1][1]))
+        numbered = {int(m.group(1)): k for k, (title, _, _) in enumerate(headings)
+                    if (m := re.match(r"(\d+)\. ", title))}
+        places = caption_places(pdf)
+        problems = []
+        for figure, section in sorted(sections.items()):
+            if figure not in places or section not in numbered:
+                problems.append(f"figure {figure}: no caption or no heading of section {section} found")
+                continue
+            k = numbered[section]
+            at = places[figure]
+            if at < headings[k][1:]:
+                where = "above its section's heading"
+            elif k + 1 < len(headings) and at > headings[k + 1][1:]:
+                where = f"below the next heading, {headings[k + 1][0]!r} (page {headings[k + 1][1] + 1})"
+            else:
+                continue
+            problems.append(f"figure {figure} of section {headings[k][0]!r} (page {headings[k][1] + 1}) prints "
+                            f"on page {at[0] + 1} at {at[1] / build.PT_PER_MM:.0f} mm, {where}")
+        return problems
+    finally:
+        pdf.close()
+
+
+def _report(problems: list[str]) -> str:
+    return f"{len(problems)} problems:\n" + "\n".join(problems)
+
+
+@pytest.fixture(scope="module")
+def fixture_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("layout")
+    argv = ["--manifest", str(FIXTURE / "report.yaml"), "--claims", str(FIXTURE / "claims.yaml"),
+            "--metrics", str(FIXTURE / "metrics"), "--provenance", str(FIXTURE / "provenance.json"),
+            "--root", str(FIXTURE), "--html", str(out / "r.html"), "--pdf", str(out / "r.pdf"),
+            "--build-dir", str(out / "build")]
+    assert build.main(argv) == 0
+    return out
+
+
+def test_the_fixture_report_has_no_blank_band_and_its_figures_in_their_sections(fixture_report):
+    sections = figure_sections((fixture_report / "r.html").read_text(encoding="utf-8"))
+    assert sections == {1: 2}
+    problems = blank_bands(fixture_report / "r.pdf") + misplaced_figures(fixture_report / "r.pdf", sections)
+    assert not problems, _report(problems)
+
+
+@pytest.mark.skipif(not (REPORT / "dustysph.pdf").exists(), reason="report/dustysph.pdf not built (run the workflow)")
+def test_the_report_pdf_has_no_blank_band():
+    problems = blank_bands(REPORT / "dustysph.pdf")
+    assert not problems, _report(problems)
+
+
+@pytest.mark.skipif(not (REPORT / "dustysph.pdf").exists() or not (REPORT / "dustysph.html").exists(),
+                    reason="report/dustysph.pdf and .html not built (run the workflow)")
+def test_the_report_pdf_prints_every_figure_in_its_section():
+    sections = figure_sections((REPORT / "dustysph.html").read_text(encoding="utf-8"))
+    assert len(sections) > 10
+    problems = misplaced_figures(REPORT / "dustysph.pdf", sections)
+    assert not problems, _report(problems)
+
+
+def test_the_checks_find_blank_bands_and_a_figure_outside_its_section(tmp_path):
+    """Page 1: a band of 120 pt between two paragraphs; page 2: section 1's last lines, section 2 with its
+    figure floated to the top, above section 1's lines, and a page break (the rest of the text area blank);
+    page 3, the last, as short."""
+    import typst
+
+    page = build.PAGE
+    source = tmp_path / "bad.typ"
+    source.write_text(
+        f'#set page(paper: "a4", margin: (x: {page["margin_x_mm"]}mm, y: {page["margin_y_mm"]}mm))\n'
+        '#set text(font: "Libertinus Serif", size: 10pt)\n#set heading(numbering: "1.")\n'
+        '= One\n#lorem(60)\n#v(120pt)\n#lorem(800)\n'
+        '= Two\n#lorem(30)\n#figure(rect(width: 50%, height: 40pt), placement: top, numbering: none,'
+        ' caption: [Figure 1. A box.])\n#lorem(30)\n#pagebreak()\n'
+        '= Three\n#lorem(30)\n', encoding="utf-8")
+    (tmp_path / "bad.pdf").write_bytes(typst.compile(str(source), font_paths=[], ignore_system_fonts=True))
+
+    bands = blank_bands(tmp_path / "bad.pdf")
+    assert [p.split(":")[0] for p in bands] == ["page 1", "page 2"], bands
+    # page 1's band is the 120 pt and the blank of the leading about it (under 1 em): 120-130 of 751 pt
+    assert 0.159 < float(re.search(r"([\d.]+)% of the text area", bands[0]).group(1)) / 100 < 0.174, bands
+
+    html = '<h2 id="a">1. One</h2> <h2 id="b">2. Two</h2> <figcaption>Figure 1. A box.</figcaption>'
+    assert figure_sections(html) == {1: 2}
+    misplaced = misplaced_figures(tmp_path / "bad.pdf", figure_sections(html))
+    assert len(misplaced) == 1 and misplaced[0].startswith("figure 1 of section '2. Two' (page 2) prints on page 2")
+    assert misplaced[0].endswith("above its section's heading"), misplaced
+    assert misplaced_figures(tmp_path / "bad.pdf", {1: 1}) == []  # above section 2's heading: in section 1
