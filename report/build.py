@@ -1306,7 +1306,9 @@ def _typst_cite(ref: Reference, text: str) -> str:
     return f"#link(<ref-{typst_label(ref.key)}>)[{typst_escape(text)}];"
 
 
-def render_typst(report: Report, link_prefix: str = "") -> str:
+def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] = frozenset()) -> str:
+    """The report as Typst; ``in_text``: the figures printed in the text where their section's first
+    paragraph ends, the others floated (see :func:`compile_pdf`)."""
     # Every {{ }} output is escaped unless a filter has already made it markup.
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=False, undefined=jinja2.StrictUndefined,
@@ -1325,22 +1327,45 @@ def render_typst(report: Report, link_prefix: str = "") -> str:
     )
     return env.get_template("report.typ.j2").render(report=report, link=link_prefix, page=PAGE,
                                                     table_font=TABLE_FONT_PT, inset=CELL_INSET_PT,
-                                                    glance_columns=GLANCE_COLUMNS)
+                                                    glance_columns=GLANCE_COLUMNS, in_text=in_text)
 
 
-def compile_pdf(source: str, figures: list[Figure], build_dir: Path, stem: str) -> bytes:
-    """Write the .typ file and figures into ``build_dir``; return the PDF bytes."""
-    for fig in figures:
+LAYOUT_ROUNDS = 6  # layouts compile_pdf makes at most; the real report settles in 2 (one move)
+
+
+def compile_pdf(render, report: Report, build_dir: Path, stem: str) -> bytes:
+    """Write the .typ file and figures into ``build_dir``; return the PDF bytes.
+
+    ``render(in_text)`` gives the Typst source with the figures ``in_text`` printed in the text and the
+    others floated. A section's figures follow its first paragraph; floated, Typst sets each at the top
+    of the first page with room for it. A figure that lands on the paragraph's own page is printed in
+    the text there instead (the same room, so no other page break moves), and the source laid out
+    again, until no figure moves: the first layout floats every figure, and the probes in the source
+    (``<layout-probe>``: a key and the page it printed on) say where each landed. Should that not settle
+    in LAYOUT_ROUNDS layouts, the last one is kept, with a warning naming the figures still moving."""
+    for fig in report.figures:
         write_atomic(build_dir / fig.name, fig.data)
     main = build_dir / f"{stem}.typ"
-    write_atomic(main, source)
-    try:
-        pdf, warnings = typst.compile_with_warnings(
-            str(main), root=str(build_dir), font_paths=[str(figure_fonts())], ignore_system_fonts=True,
-            format="pdf")
-    except typst.TypstError as e:
-        where = re.search(r"┌─ (\S+)", getattr(e, "diagnostic", "") or "")
-        raise BuildError(f"typst ({where.group(1) if where else main}): {e.message}") from None
+    anchors = {f"fig-{f.number}": (f.number, f"sec-{s.id}") for s in report.sections for f in s.figures}
+    in_text: frozenset[int] = frozenset()
+    for _ in range(LAYOUT_ROUNDS):
+        write_atomic(main, render(in_text))
+        try:
+            compiler = typst.Compiler(str(main), root=str(build_dir), font_paths=[str(figure_fonts())],
+                                      ignore_system_fonts=True)
+            pdf, warnings = compiler.compile_with_warnings(format="pdf")
+            probes = json.loads(compiler.query("<layout-probe>", field="value"))
+        except typst.TypstError as e:
+            where = re.search(r"┌─ (\S+)", getattr(e, "diagnostic", "") or "")
+            raise BuildError(f"typst ({where.group(1) if where else main}): {e.message}") from None
+        page = {p["key"]: p["page"] for p in probes}
+        landed = frozenset(number for key, (number, anchor) in anchors.items() if page[key] == page[anchor])
+        if landed == in_text:
+            break
+        moving, in_text = sorted(landed ^ in_text), landed
+    else:
+        print(f"warning: the figures' places did not settle in {LAYOUT_ROUNDS} layouts (figures "
+              f"{', '.join(map(str, moving))} still moving): kept the last", file=sys.stderr)
     for w in warnings:
         print(f"warning: typst: {w.message}", file=sys.stderr)
     return pdf
@@ -1488,7 +1513,8 @@ def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=
     if problems:
         more = f" (and {len(problems) - 3} more)" if len(problems) > 3 else ""
         raise BuildError("the report's text: " + "; ".join(problems[:3]) + more)
-    pdf_bytes = compile_pdf(render_typst(report, _link_prefix(Path(root), pdf.parent)), report.figures,
+    prefix = _link_prefix(Path(root), pdf.parent)
+    pdf_bytes = compile_pdf(lambda in_text: render_typst(report, prefix, in_text), report,
                             Path(build_dir) if build_dir else pdf.parent / "build", pdf.stem)
     copy_data(report, Path(root), (html.parent, pdf.parent))
     write_atomic(html, html_text)

@@ -15,6 +15,7 @@ built it; a made-up document shows that both checks do fail.
 
 import importlib.util
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -145,22 +146,64 @@ def _report(problems: list[str]) -> str:
     return f"{len(problems)} problems:\n" + "\n".join(problems)
 
 
-@pytest.fixture(scope="module")
-def fixture_report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("layout")
-    argv = ["--manifest", str(FIXTURE / "report.yaml"), "--claims", str(FIXTURE / "claims.yaml"),
-            "--metrics", str(FIXTURE / "metrics"), "--provenance", str(FIXTURE / "provenance.json"),
-            "--root", str(FIXTURE), "--html", str(out / "r.html"), "--pdf", str(out / "r.pdf"),
-            "--build-dir", str(out / "build")]
-    assert build.main(argv) == 0
-    return out
-
-
-def test_the_fixture_report_has_no_blank_band_and_its_figures_in_their_sections(fixture_report):
-    sections = figure_sections((fixture_report / "r.html").read_text(encoding="utf-8"))
+def test_the_fixture_report_has_no_blank_band_and_its_figures_in_their_sections(tmp_path):
+    out = tmp_path / "out"
+    assert build.main(fixture_argv(FIXTURE, out)) == 0
+    assert '#section_figure("fig-1", true' in (out / "build" / "r.typ").read_text(encoding="utf-8")
+    sections = figure_sections((out / "r.html").read_text(encoding="utf-8"))
     assert sections == {1: 2}
-    problems = blank_bands(fixture_report / "r.pdf") + misplaced_figures(fixture_report / "r.pdf", sections)
+    problems = blank_bands(out / "r.pdf") + misplaced_figures(out / "r.pdf", sections)
     assert not problems, _report(problems)
+
+
+def fixture_argv(data: Path, out: Path) -> list[str]:
+    return ["--manifest", str(data / "report.yaml"), "--claims", str(data / "claims.yaml"),
+            "--metrics", str(data / "metrics"), "--provenance", str(data / "provenance.json"),
+            "--root", str(data), "--html", str(out / "r.html"), "--pdf", str(out / "r.pdf"),
+            "--build-dir", str(out / "build")]
+
+
+def five_figures(tmp_path: Path) -> Path:
+    """The fixture with five copies of section 2's figure (each about 190 pt with its caption): more than
+    the rest of the page holds."""
+    data = tmp_path / "data"
+    shutil.copytree(FIXTURE, data)
+    manifest = data / "report.yaml"
+    figure = ('      - path: figures/wave_profile.svg\n'
+              '        caption: "The initial velocity perturbation, {{ m.waves.n_particles }} particles."\n')
+    text = manifest.read_text(encoding="utf-8")
+    assert figure in text
+    manifest.write_text(text.replace(figure, figure * 5), encoding="utf-8")
+    return data
+
+
+def test_figures_that_do_not_fit_float_to_the_next_page_in_order_and_inside_their_section(tmp_path):
+    out = tmp_path / "out"
+    assert build.main(fixture_argv(five_figures(tmp_path), out)) == 0
+    typ = (out / "build" / "r.typ").read_text(encoding="utf-8")
+    in_text = [m.group(2) == "true" for m in re.finditer(r'#section_figure\("fig-(\d+)", (true|false)', typ)]
+    # the first ones print in the text after the section's paragraph, the rest float after them
+    assert len(in_text) == 5 and in_text[0] and not in_text[-1] and in_text == sorted(in_text, reverse=True)
+    pdf = pdfium.PdfDocument(str(out / "r.pdf"))
+    try:
+        places = caption_places(pdf)
+    finally:
+        pdf.close()
+    assert sorted(places) == [1, 2, 3, 4, 5] and [places[n] for n in range(1, 6)] == sorted(places.values())
+    sections = figure_sections((out / "r.html").read_text(encoding="utf-8"))
+    assert sections == dict.fromkeys(range(1, 6), 2)
+    assert misplaced_figures(out / "r.pdf", sections) == []
+
+
+def test_a_layout_that_does_not_settle_is_kept_with_a_warning(tmp_path, monkeypatch, capsys):
+    """One layout only: the first floats every figure, and the fixture's one figure lands on its
+    paragraph's page, so it would move into the text; the build keeps that first layout and says so."""
+    monkeypatch.setattr(build, "LAYOUT_ROUNDS", 1)
+    out = tmp_path / "out"
+    assert build.main(fixture_argv(FIXTURE, out)) == 0
+    err = capsys.readouterr().err
+    assert "warning: the figures' places did not settle in 1 layouts (figures 1 still moving)" in err
+    assert '#section_figure("fig-1", false' in (out / "build" / "r.typ").read_text(encoding="utf-8")
 
 
 @pytest.mark.skipif(not (REPORT / "dustysph.pdf").exists(), reason="report/dustysph.pdf not built (run the workflow)")

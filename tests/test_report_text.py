@@ -30,11 +30,13 @@ INVISIBLE = {"\u200b": "zero-width space", "\u2060": "word joiner", "\u00ad": "s
 def pdf_text(path: Path) -> str:
     """The PDF's text. PDFium reads a hyphen that ends a line as U+FFFE (it cannot tell a word's own hyphen
     from a soft one), or as the hyphen and a line end: a name broken after its hyphen ("dustybox-continuum-/rest")
-    reads back whole."""
+    reads back whole, on one page or over a page break (each page's text ends with its number, the footer,
+    which the running text skips)."""
     import re
 
     doc = pdfium.PdfDocument(str(path))
-    text = "\n".join(doc[i].get_textpage().get_text_range() for i in range(len(doc)))
+    pages = [doc[i].get_textpage().get_text_range() for i in range(len(doc))]
+    text = "\n".join(re.sub(rf"(?<!\d){i + 1}\s*$", "", page) for i, page in enumerate(pages))
     text = re.sub(r"\ufffe\r?\n?", "-", text)
     # a name broken at one of its own hyphens, which PDFium keeps as a hyphen and a line end ("table1-k1-/floor")
     return re.sub(r"(?<=[a-z0-9])-\r?\n(?=[a-z0-9])", "-", text)
