@@ -10,9 +10,12 @@ files.
 What the reader gets: a table of contents; a summary that names the claims not
 reproduced and the fragile ones first, each linked to its section and figures;
 the provenance warnings, if any, at the top; figures printed at the size they
-were drawn (never wider than the text), each linked to the CSV of what it draws;
+were drawn (never wider than the text), each linked to the CSV of what it draws
+and, in the PDF, inside its section: in the text where it fits, else at the top
+of the next page (:func:`compile_pdf`);
 tables that fit the page (numbers to 4 figures, long text as footnotes, wide
-tables transposed or split, long ones in the appendix), each linked to its CSV.
+tables transposed or split, long ones in the appendix; a table breaks between
+rows, its header repeated), each linked to its CSV.
 
 Outputs are written atomically; the PDF is compiled by the Typst compiler in
 the ``typst`` wheel, with its bundled fonts only and no document date, so equal

@@ -35,9 +35,9 @@ if "report_build" not in sys.modules:
     _spec.loader.exec_module(sys.modules["report_build"])
 build = sys.modules["report_build"]
 
-MAX_BAND = 0.10     # of the text area's height (26.5 mm of A4): a referee sees a gap, not spacing; the
-                    # widest spacing the template sets (above a heading, 1.2 em + the heading's own
-                    # leading) is under 3 %
+MAX_BAND = 0.10     # of the text area's height (26.5 mm of A4): a referee sees a gap, not spacing. The
+                    # widest spacing the template sets, above a heading, is under 3 % (blank rows from
+                    # the line above to the heading's capitals); more is room a page could not fill
 SCALE = 0.5         # pixels per pt: a row is 2 pt, well below the 75 pt the limit allows, and
                     # 38 pages render in under half a second
 INK = 250           # a pixel darker than this (of 255) is ink: the lightest the report prints is a
@@ -146,6 +146,13 @@ def _report(problems: list[str]) -> str:
     return f"{len(problems)} problems:\n" + "\n".join(problems)
 
 
+def fixture_argv(data: Path, out: Path) -> list[str]:
+    return ["--manifest", str(data / "report.yaml"), "--claims", str(data / "claims.yaml"),
+            "--metrics", str(data / "metrics"), "--provenance", str(data / "provenance.json"),
+            "--root", str(data), "--html", str(out / "r.html"), "--pdf", str(out / "r.pdf"),
+            "--build-dir", str(out / "build")]
+
+
 def test_the_fixture_report_has_no_blank_band_and_its_figures_in_their_sections(tmp_path):
     out = tmp_path / "out"
     assert build.main(fixture_argv(FIXTURE, out)) == 0
@@ -154,13 +161,6 @@ def test_the_fixture_report_has_no_blank_band_and_its_figures_in_their_sections(
     assert sections == {1: 2}
     problems = blank_bands(out / "r.pdf") + misplaced_figures(out / "r.pdf", sections)
     assert not problems, _report(problems)
-
-
-def fixture_argv(data: Path, out: Path) -> list[str]:
-    return ["--manifest", str(data / "report.yaml"), "--claims", str(data / "claims.yaml"),
-            "--metrics", str(data / "metrics"), "--provenance", str(data / "provenance.json"),
-            "--root", str(data), "--html", str(out / "r.html"), "--pdf", str(out / "r.pdf"),
-            "--build-dir", str(out / "build")]
 
 
 def five_figures(tmp_path: Path) -> Path:
