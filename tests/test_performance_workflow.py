@@ -44,7 +44,7 @@ def test_the_workflow_dry_runs_with_the_slurm_profile():
 def test_performance_rules_dry_run_with_resources_and_local_figures(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm")
     snakefile = tmp_path / "Snakefile"
-    configs = "".join(f'configfile: "{p}"\n' for p in sorted((ROOT / "workflow" / "config").glob("*.yaml")))
+    configs = f'configfile: "{ROOT / "config" / "config.yaml"}"\n'  # the workflow's one config file
     snakefile.write_text(
         configs + "".join(f'include: "{ROOT / "workflow" / "rules" / name}.smk"\n'
                           for name in ("config", "common", "studies"))
