@@ -18,8 +18,9 @@ profile. From the records:
 * Snakemake's job rate limiter stayed on (the Snakefile's onstart turns it off for local runs only);
 * every job ended COMPLETED, and the outputs are those the steps recorded (dustysph.chain.verify).
 
-About 20 s on two cores (three Snakemake start-ups in a row: the run, the job, its step). The stand-ins
-alone (states, exit codes, scancel) take a second.
+20 to 25 s on two cores: three Snakemake start-ups in a row (the run, the job, its step, 3.5 s each),
+the measurement (3 s; 7 s when numba compiles its sweeps: the copy takes the project's cache of them
+if it has one) and the figures (3 s). The stand-ins alone (states, exit codes, scancel) take a second.
 """
 
 from __future__ import annotations
