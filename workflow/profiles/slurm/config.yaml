@@ -12,9 +12,13 @@
 #   tables and take a second or two each.
 # * one SLURM job each: every study's measurement, each of its robustness variations (or all of
 #   them, for a study whose declaration says `split: false`), each relaxed glass. The timing
-#   studies (a declaration's `resources: {exclusive: true}`) ask for every core of their node.
+#   studies (a declaration's `resources: {exclusive: true}`) take every core Snakemake is given,
+#   but a cluster run gives it none (no --cores): here they ask for one CPU like the others, and
+#   share their node.
 #
-# Set your account and partition below (or with --default-resources on the command line).
+# Set your account and partition below (or with --default-resources on the command line, which
+# takes the place of this whole list).  tests/test_slurm_standin.py runs this profile against
+# stand-ins for sbatch, sacct and srun and checks what reaches them.
 # numba's compiled-code cache lives in src/dustysph/__pycache__, so a shared file system lets
 # jobs reuse it.
 executor: slurm
