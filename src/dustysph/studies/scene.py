@@ -96,7 +96,7 @@ def measure(study) -> dict:
         study.table(f"{decl['name']}_runs", pd.DataFrame(rows))
     if f"{decl['name']}_series" in decl["tables"]:
         study.table(f"{decl['name']}_series", pd.DataFrame(series, columns=["figure", "run", "series", "x", "y"]))
-    if f"{decl['name']}_snapshots" in decl["tables"]:
+    if any("snapshot" in spec for spec in decl["figures"].values()):
         study.table(f"{decl['name']}_snapshots", _snapshots(study))
     return m
 
