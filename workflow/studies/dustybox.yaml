@@ -107,6 +107,8 @@ figures:
     runs: [d3_lattice_rest_paper, d3_lattice_stream_paper, d3_lattice_stream_dh]
     series: [relative_velocity]
     once: [relative_velocity_continuum]
+    labels: {d3_lattice_rest_paper: "at rest, paper kernel", d3_lattice_stream_paper: "streaming, paper kernel",
+             d3_lattice_stream_dh: "streaming, double hump", relative_velocity_continuum: "continuum"}
     xlabel: "t [time]"
     ylabel: "Δv / Δv₀"
     yscale: log
