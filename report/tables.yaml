@@ -67,9 +67,9 @@ headers:   # every table: CSV column -> header
   delta_v_theory_interior: "ΔV of (7.6) inside [length/time]"
   delta_v_rel_error: "ΔV / (7.6) − 1"
   grad_time: "t of the gradient [time]"
-  grad_inside: "dρ_g/dx inside [mass/length²]"
-  grad_inside_theory: "dρ_g/dx of (7.7) [mass/length²]"
-  grad_inside_rel_error: "dρ_g/dx / (7.7) − 1"
+  grad_inside: "gas density gradient inside [mass/length²]"
+  grad_inside_theory: "gas density gradient of (7.7) [mass/length²]"
+  grad_inside_rel_error: "gas density gradient / (7.7) − 1"
   v_gas_layer: "gas velocity in the layer [length/time]"
   v_gas_horizontal_rms: "rms horizontal gas velocity [length/time]"
   layer_thickness: "layer thickness [length]"
@@ -84,7 +84,7 @@ tables:
       paper_exact: "paper Exact"
       paper_A: "paper A"
       paper_B: "paper B"
-      exact_continuum: "exp(−Kt/ρ̂_d)"
+      exact_continuum: "exact, continuum"
       exact_sph: "exact, SPH"
       A: "A, ours"
       B: "B, ours"
@@ -139,8 +139,8 @@ tables:
       follows: "nearer theory"
       thickness_ratio: "thickness / initial"
       rear_kink: "rear kink"
-      grad_inside: "dρ_g/dx inside, t = 0.161 [mass/length²]"
-      grad_inside_theory: "dρ_g/dx of (7.7) [mass/length²]"
+      grad_inside: "gas density gradient inside, t = 0.161 [mass/length²]"
+      grad_inside_theory: "gas density gradient of (7.7) [mass/length²]"
 
   results/tables/work_precision_cheapest.csv:
     headers:
