@@ -1,10 +1,8 @@
 """dustysph.mathtext: the report's inline maths ($...$) as Typst maths (PDF) and MathML (HTML), and
 the fixture report carrying it into both."""
 
-import importlib.util
 import re
 import shutil
-import sys
 import unicodedata
 from pathlib import Path
 
@@ -15,11 +13,7 @@ from dustysph import mathtext
 REPO = Path(__file__).resolve().parents[1]
 FIXTURE = REPO / "tests" / "data" / "report"
 
-if "report_build" not in sys.modules:
-    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
-    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
-    _spec.loader.exec_module(sys.modules["report_build"])
-build = sys.modules["report_build"]
+from report_module import build  # noqa: E402  (report/build.py, loaded once)
 
 
 @pytest.mark.parametrize("tex, typst", [

@@ -1,6 +1,5 @@
 """report/build.py: the fixture report builds, reproducibly, and bad input fails cleanly."""
 
-import importlib.util
 import re
 import shutil
 import subprocess
@@ -13,10 +12,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 FIXTURE = REPO / "tests" / "data" / "report"
 
-_spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
-build = importlib.util.module_from_spec(_spec)
-sys.modules["report_build"] = build  # dataclasses look their module up here
-_spec.loader.exec_module(build)
+from report_module import build  # noqa: E402  (report/build.py, loaded once)
 
 
 def argv(data: Path, out: Path) -> list[str]:

@@ -13,10 +13,8 @@ Checked on the fixture report (always) and on the real report/dustysph.pdf when 
 built it; a made-up document shows that both checks do fail.
 """
 
-import importlib.util
 import re
 import shutil
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -29,11 +27,7 @@ REPO = Path(__file__).resolve().parents[1]
 FIXTURE = REPO / "tests" / "data" / "report"
 REPORT = REPO / "report"
 
-if "report_build" not in sys.modules:
-    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
-    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
-    _spec.loader.exec_module(sys.modules["report_build"])
-build = sys.modules["report_build"]
+from report_module import build  # noqa: E402  (report/build.py, loaded once)
 
 MAX_BAND = 0.10     # of the text area's height (26.5 mm of A4): a referee sees a gap, not spacing. The
                     # widest spacing the template sets, above a heading, is under 3 % (blank rows from

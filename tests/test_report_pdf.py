@@ -14,8 +14,6 @@ workflow has built it (CI runs the workflow first); a deliberately broken page s
 check does fail.
 """
 
-import importlib.util
-import sys
 import unicodedata
 from pathlib import Path
 
@@ -28,11 +26,7 @@ import pypdfium2.raw as pdfium_c  # noqa: E402
 REPO = Path(__file__).resolve().parents[1]
 REPORT_PDF = REPO / "report" / "dustysph.pdf"
 
-if "report_build" not in sys.modules:
-    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
-    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
-    _spec.loader.exec_module(sys.modules["report_build"])
-build = sys.modules["report_build"]
+from report_module import build  # noqa: E402  (report/build.py, loaded once)
 
 MARGIN_SLACK_PT = (1.5, 2.0)  # (x, y): ink may overhang the text area a little: Typst hangs a line's
                               # final comma or full stop into the margin (at most ~0.14 em), and the

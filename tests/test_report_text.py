@@ -6,8 +6,6 @@ workflow has built them; a made-up text shows that the checks do fail.
 """
 
 import csv
-import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,11 +16,7 @@ REPO = Path(__file__).resolve().parents[1]
 FIXTURE = REPO / "tests" / "data" / "report"
 REPORT = REPO / "report"
 
-if "report_build" not in sys.modules:
-    _spec = importlib.util.spec_from_file_location("report_build", REPO / "report" / "build.py")
-    sys.modules["report_build"] = importlib.util.module_from_spec(_spec)
-    _spec.loader.exec_module(sys.modules["report_build"])
-build = sys.modules["report_build"]
+from report_module import build  # noqa: E402  (report/build.py, loaded once)
 
 INVISIBLE = {"\u200b": "zero-width space", "\u2060": "word joiner", "\u00ad": "soft hyphen", "\ufeff": "BOM"}
 
