@@ -26,6 +26,7 @@ import json
 import math
 import os
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -280,8 +281,6 @@ def study_main(name: str, out, action, code: list[str] | None = None) -> int:
 def _seconds_since_start() -> float:
     """How long this process has run, from /proc (its start in clock ticks after boot, and the uptime,
     both to 1/100 s); where /proc is missing, since this module was imported."""
-    import time
-
     try:
         with open("/proc/self/stat") as f:
             ticks = float(f.read().rsplit(")", 1)[1].split()[19])  # field 22, counted from field 3
@@ -292,7 +291,7 @@ def _seconds_since_start() -> float:
         return time.time() - _IMPORTED
 
 
-_IMPORTED = __import__("time").time()
+_IMPORTED = time.time()
 
 
 def usage_line(name: str) -> str:
