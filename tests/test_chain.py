@@ -3,6 +3,7 @@
 import csv
 import hashlib
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -282,3 +283,15 @@ def test_a_study_rule_lists_every_helper_its_module_imports():
     assert "src/dustysph/studies/frozen.py" in study_code("src/dustysph/studies/stability.py")
     rules = "\n".join(p.read_text(encoding="utf-8") for p in (ROOT / "workflow" / "rules").glob("*.smk"))
     assert 'code="' not in rules  # every rule's code is the closure, none a single file
+
+
+def test_a_step_prints_what_it_cost_as_the_last_line_of_its_log(tmp_path, capsys):
+    from dustysph import records
+
+    assert records.study_main("toy_step", tmp_path, lambda: sum(i * i for i in range(200_000))) == 0
+    last = capsys.readouterr().err.strip().splitlines()[-1]
+    m = re.fullmatch(r"usage: toy_step: wall ([\d.]+) s, cpu ([\d.]+) s, peak rss (\d+) MB", last)
+    assert m, last
+    wall, cpu, rss = float(m.group(1)), float(m.group(2)), int(m.group(3))
+    # this test process has run for at least the import of numpy and the sum: some time and memory
+    assert wall > 0 and cpu > 0 and rss > 10, last
