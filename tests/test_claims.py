@@ -11,6 +11,7 @@ import yaml
 
 from dustysph import claims as cl
 from dustysph import convergence
+from dustysph.mathtext import plain
 from dustysph import schema
 from dustysph.scenes import SCENES
 
@@ -530,13 +531,17 @@ def test_a_variation_metric_that_is_missing_is_an_error():
 def test_observed_orders_over_five_levels():
     second = [1 + (0.5 ** i) ** 2 for i in range(5)]  # q = 1 + h², h halved per level
     assert [round(p, 12) for p in cl.observed_orders(second)] == [2.0, 2.0, 2.0]
-    assert cl.convergence_text("dt", second) == "dt: p = 2.00, 2.00, 2.00 (5 levels)"
+    # in the report's maths markup (dustysph.mathtext), read back as plain text
+    assert cl.convergence_text("dt", second) == r"$\mathrm{d}t$: $p$ = 2.00, 2.00, 2.00 (5 levels)"
+    assert plain(cl.convergence_text("dt", second)) == "dt: p = 2.00, 2.00, 2.00 (5 levels)"
     first = [1 + 0.5 ** i for i in range(3)]
-    assert cl.convergence_text("N", first) == "N: p = 1.00 (3 levels; too few for an asymptotic order)"
+    assert plain(cl.convergence_text("N", first)) == "N: p = 1.00 (3 levels; too few for an asymptotic order)"
     wobbly = [1.0, 1.5, 1.25, 1.375, 1.3125]
-    assert cl.convergence_text("dt", wobbly) == \
-        "dt: p = 1.00, 1.00, 1.00 (5 levels; differences change sign at p_1, p_2, p_3)"
-    assert cl.convergence_text("dt", [1.0, 0.5, 0.5, 0.5]) == "dt: p = ∞, 0/0 (4 levels; too few for an asymptotic order)"
+    assert cl.convergence_text("dt", wobbly).endswith("differences change sign at $p_1$, $p_2$, $p_3$)")
+    assert plain(cl.convergence_text("dt", wobbly)) == \
+        "dt: p = 1.00, 1.00, 1.00 (5 levels; differences change sign at p₁, p₂, p₃)"
+    assert plain(cl.convergence_text("dt", [1.0, 0.5, 0.5, 0.5])) == \
+        "dt: p = ∞, 0/0 (4 levels; too few for an asymptotic order)"
     assert convergence._p(-math.inf) == "−∞"
 
 
@@ -562,22 +567,23 @@ def test_the_convergence_column_over_the_levels_of_a_row():
     # ours 1.008, 1.02, 1.0: differences -0.012 and 0.02 change sign
     r = judge(metrics, robustness={"from": "robust", "variations": ["dt_half"],
                                    "convergence": {"dt": ["base", "dt_half", "dt_quarter"]}})
-    assert r.convergence == "dt: p = -0.74 (3 levels; too few for an asymptotic order; differences change sign at p_1)"
+    assert plain(r.convergence) == \
+        "dt: p = −0.74 (3 levels; too few for an asymptotic order; differences change sign at p₁)"
     unmeasured = {**METRICS, "robust": {**ROBUST, "waves.c_ours@dt_quarter": None,
                                         "waves.c_ours@dt_quarter__unmeasured": "too costly"}}
     unmeasured["robust"]["waves.c_ours@dt_quarter__unmeasured"] = "too costly"
     r = judge(unmeasured, robustness={"from": "robust", "variations": ["dt_half"],
                                       "convergence": {"dt": ["base", "dt_half", "dt_quarter"]}})
-    assert r.convergence == "dt: unmeasured (dt_quarter: too costly)"
+    assert r.convergence == r"$\mathrm{d}t$: unmeasured (dt_quarter: too costly)"
 
 
 def test_two_levels_give_the_change_on_refining():
-    assert cl.convergence_text("N", [1.0, 1.0]) == "N: Δ = 0 (2 levels)"
-    assert cl.convergence_text("N", [2.0, 2.01]) == "N: Δ = 0.0100, 0.0050 relative (2 levels)"
-    assert cl.convergence_text("dt", [0.0, 0.5]) == "dt: Δ = 0.500 (2 levels)"
+    assert cl.convergence_text("N", [1.0, 1.0]) == r"$N$: $\Delta$ = 0 (2 levels)"
+    assert plain(cl.convergence_text("N", [2.0, 2.01])) == "N: Δ = 0.0100, 0.0050 relative (2 levels)"
+    assert plain(cl.convergence_text("dt", [0.0, 0.5])) == "dt: Δ = 0.500 (2 levels)"
     metrics = {**METRICS, "robust": ROBUST}
     r = judge(metrics, robustness={"from": "robust", "variations": ["dt_half"], "convergence": {"N": ["base", "dt_half"]}})
-    assert r.convergence == "N: Δ = 0.0120, 0.012 relative (2 levels)"  # ours 1.008, then 1.02
+    assert plain(r.convergence) == "N: Δ = 0.0120, 0.012 relative (2 levels)"  # ours 1.008, then 1.02
 
 
 # ---------------------------------------------------------------- scans and where a verdict holds (rules 6, 7)
@@ -597,12 +603,13 @@ def scanned(at, paper=None, **row):
 def test_holds_for_is_derived_from_the_scans():
     r = scanned({"base": 1.3, "h1p5": 1.5})
     assert r.verdict == "reproduced" and r.holds_for == ""  # holds at every value scanned
-    assert r.scans == "h/Δx: 1.3 (this row's): reproduced (error 0.008); 1.5: reproduced (error 0.002)"
+    assert r.scans == r"$h/\Delta x$: 1.3 (this row's): reproduced (error 0.008); 1.5: reproduced (error 0.002)"
     assert r.robust is None and r.robustness == "robust n/a: no variations, only scans"
     r = scanned({"h1p0": 1.0, "base": 1.3, "h1p5": 1.5, "h2p0": 2.0})
-    assert r.holds_for == "h/Δx ∈ {1.3, 1.5}" and r.verdict == "reproduced"
-    assert r.scans.startswith("h/Δx: 1: not reproduced (error 0.03); 1.3 (this row's): reproduced")
-    assert "reproduced only at h/Δx ∈ {1.3, 1.5} of the h/Δx scanned, not at 1, 2" in r.note
+    assert r.holds_for == r"$h/\Delta x \in \{1.3, 1.5\}$" and r.verdict == "reproduced"
+    assert plain(r.holds_for) == "h/Δx ∈ {1.3, 1.5}"
+    assert plain(r.scans).startswith("h/Δx: 1: not reproduced (error 0.03); 1.3 (this row's): reproduced")
+    assert "reproduced only at h/Δx ∈ {1.3, 1.5} of the h/Δx scanned, not at 1, 2" in plain(r.note)
     r = scanned({"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, tolerance=0.005)  # not reproduced anywhere
     assert r.verdict == "not reproduced" and r.holds_for == "" and r.note == ""
     r = scanned({"base": 1.3, "same": 1.4})
@@ -614,9 +621,9 @@ def test_reproduced_only_at_its_own_value_by_a_cancellation_is_not_reproduced():
     semi-discrete value to show the equations accurate there, or one outside the tolerance: the agreement
     rests on errors that cancel, and the row is not reproduced; holds_for says where the run agreed."""
     r = scanned({"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, paper=1.3)
-    assert r.verdict == "not reproduced" and r.holds_for == "reproduced only at h/Δx ∈ {1.3}, by errors that cancel"
+    assert r.verdict == "not reproduced" and plain(r.holds_for) == "reproduced only at h/Δx ∈ {1.3}, by errors that cancel"
     assert "1.3 (this row's, the paper's): reproduced" in r.scans  # the ladder's verdict there, shown
-    assert "reproduced at this row's h/Δx = 1.3 (the paper's) only, not at 1, 2" in r.note
+    assert r"reproduced at this row's $h/\Delta x = 1.3$ (the paper's) only, not at 1, 2" in r.note
     # no semi-discrete value: the scan shows the cancellation, the deviation crossing zero at 1.3
     assert ("the deviation from the reference changes sign across it (0.03 at 1, -0.03 at 2)" in r.note
             and r.ours == 1.008 and r.error == pytest.approx(0.008))
@@ -624,7 +631,7 @@ def test_reproduced_only_at_its_own_value_by_a_cancellation_is_not_reproduced():
     # the semi-discrete equations alone miss the reference there (1.05 against 1, tolerance 0.01)
     r = judge({**METRICS, "robust": SCAN}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
         "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, "paper": 1.3, "semi_discrete": "waves.model_far"}}})
-    assert r.verdict == "not reproduced" and r.holds_for.startswith("reproduced only at h/Δx ∈ {1.3}")
+    assert r.verdict == "not reproduced" and plain(r.holds_for).startswith("reproduced only at h/Δx ∈ {1.3}")
     assert "the semi-discrete equations (no time stepping) give 1.05 there, error 0.05, outside 0.01" in r.note
     # robust is judged against the final verdict: a variation that reproduces (the same cancellation) differs
     r = judge({**METRICS, "robust": {**SCAN, **ROBUST}}, robustness={
@@ -633,7 +640,7 @@ def test_reproduced_only_at_its_own_value_by_a_cancellation_is_not_reproduced():
     assert r.verdict == "not reproduced" and r.robust is False
     assert r.robustness == "order=random: reproduced; dt/2: not reproduced"
     r = scanned({"h1p0": 1.0, "base": 1.3}, paper=1.2)
-    assert r.scans.endswith("; the paper's h/Δx = 1.2 is not scanned") and "(the paper's)" not in r.note
+    assert plain(r.scans).endswith("; the paper's h/Δx = 1.2 is not scanned") and "(the paper's)" not in r.note
 
 
 def test_reproduced_only_at_its_own_value_without_a_crossing_is_conditional():
@@ -643,9 +650,9 @@ def test_reproduced_only_at_its_own_value_without_a_crossing_is_conditional():
     one_side = {**SCAN, "waves.c_ours@h2p0": 1.02}  # +0.03 at 1, +0.008 at 1.3, +0.02 at 2
     r = judge({**METRICS, "robust": one_side}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
         "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}}}})
-    assert r.verdict == "reproduced" and r.holds_for == "h/Δx ∈ {1.3}"
+    assert r.verdict == "reproduced" and plain(r.holds_for) == "h/Δx ∈ {1.3}"
     assert "the deviations at 1 and 2 lie on the same side of the reference (0.03, 0.02)" in r.note
-    assert "the method needs this h/Δx" in r.note
+    assert "the method needs this h/Δx" in plain(r.note)
     assert cl.reproduced_groups([r]) == {"robust": 0, "fragile": 0, "conditional": 1, "robust n/a": 0}
     r = scanned({"h1p0": 1.0, "base": 1.3})  # at the end of the scan
     assert r.verdict == "reproduced" and "this row's value is at an end of the values scanned" in r.note
@@ -656,7 +663,7 @@ def test_reproduced_only_where_the_semi_discrete_equations_are_accurate_is_condi
     tolerance there (1.0075 against 1), so no cancellation is needed: reproduced, conditional."""
     r = judge({**METRICS, "robust": SCAN}, robustness={"from": "robust", "scans": {"kernel.h_factor": {
         "at": {"h1p0": 1.0, "base": 1.3, "h2p0": 2.0}, "semi_discrete": "waves.model"}}})
-    assert r.verdict == "reproduced" and r.holds_for == "h/Δx ∈ {1.3}"
+    assert r.verdict == "reproduced" and plain(r.holds_for) == "h/Δx ∈ {1.3}"
     assert "the equations are accurate there, no cancellation" in r.note
     assert "there, error 0.0075, within 0.01" in r.note  # the semi-discrete value's error, not the run's 0.008
     assert cl.reproduced_groups([r]) == {"robust": 0, "fragile": 0, "conditional": 1, "robust n/a": 0}

@@ -125,7 +125,7 @@ def test_the_scene_study_reruns_each_run_and_says_why_where_it_does_not(tmp_path
     assert part["toy.a__summed_rate@h_plus"] != measured["a__summed_rate"]
     # run b is not rerun under h_plus: unmeasured, with the reason
     assert part["toy.b__summed_rate@h_plus"] is None
-    assert "not rerun under h_plus" in part["toy.b__summed_rate@h_plus__unmeasured"]
+    assert "not rerun under $h/\\Delta x + 0.1$" in part["toy.b__summed_rate@h_plus__unmeasured"]  # its label
     part = engine.measure_under(decl, "n_big", tmp_path)
     assert part["toy.a__summed_rate@n_big"] is None
     assert "studies={large: true}" in part["toy.a__summed_rate@n_big__unmeasured"]
@@ -163,7 +163,7 @@ def test_merge_writes_every_declared_name_and_the_labels(tmp_path, monkeypatch):
     assert {k for k in m if not k.endswith("__unmeasured")} == names | {"variation_labels"}
     assert m["variation_labels"] == {"h_plus": "h/Δx+0.1"}
     assert m["toy.a__summed_rate@h_plus"] > 0 and m["toy.b__summed_rate@h_plus"] is None
-    assert "not rerun under h_plus" in m["toy.b__summed_rate@h_plus__unmeasured"]
+    assert "not rerun under h/Δx+0.1" in m["toy.b__summed_rate@h_plus__unmeasured"]  # the declaration's label
 
 
 def test_a_variation_naming_no_key_fails_the_dry_run_check(tmp_path, monkeypatch):

@@ -15,6 +15,7 @@ import pytest
 import yaml
 
 from dustysph import claims as cl
+from dustysph.mathtext import plain
 
 ROOT = Path(__file__).resolve().parents[1]
 CLAIMS_CSV = ROOT / "results" / "claims.csv"
@@ -47,8 +48,10 @@ TIMING = {row["id"] for row in CLAIMS if "timing" in row}
 
 
 def pinned(row: dict) -> dict:
+    """The pinned fields of a claims.csv row; holds_for as plain text (its maths markup, $h/\\Delta x \\in
+    \\{2\\}$, read as "h/Δx ∈ {2}": the baseline is read by people, and pins where the verdict holds)."""
     robust = {"true": True, "false": False}.get(row["robust"], "n/a")
-    kept = {"verdict": row["verdict"], "robust": robust, "holds_for": row.get("holds_for", "")}
+    kept = {"verdict": row["verdict"], "robust": robust, "holds_for": plain(row.get("holds_for", ""))}
     return {k: v for k, v in kept.items() if not (k == "verdict" and row["id"] in TIMING)}
 
 

@@ -12,7 +12,7 @@ from dustysph.claims import reproduced_groups
 
 COLUMNS = ["id", "section", "verdict", "robust", "holds_for", "error", "tolerance", "compare"]
 ROWS = [("a1", "alpha", "reproduced", "true", ""), ("a2", "alpha", "reproduced", "false", ""),
-        ("a3", "alpha", "not reproduced", "true", ""), ("b1", "beta", "reproduced", "false", "h/Δx ∈ {2}"),
+        ("a3", "alpha", "not reproduced", "true", ""), ("b1", "beta", "reproduced", "false", r"$h/\Delta x \in \{2\}$"),
         ("b2", "beta", "reproduced", "n/a", ""), ("b3", "beta", "refuted", "true", ""),
         ("b4", "beta", "explained", "false", "")]
 
@@ -40,6 +40,7 @@ def test_one_line_per_section_then_the_total_then_the_report(claims_csv, tmp_pat
         "1 refuted, 1 not reproduced",
         f"the report: {report}",
     ]
+    assert "$" not in out and "\\" not in out  # the terminal reads no maths markup (claims.csv's holds_for has it)
 
 
 def test_the_counts_are_reproduced_groups(claims_csv):

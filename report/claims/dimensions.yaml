@@ -209,7 +209,7 @@
   paper: {value: null, text: "Not in the paper; the suite's 1D over-damping finding"}
   reference: theory   # was threshold 0.02 with at_least: any scheme that damps too much met it (issue 20, item 7)
   theory: dimensions.overdamping_factor_model_2d3d
-  theory_from: {computed: "the linearised SPH equations (2.5), (2.6), (2.11), (2.17)-(2.19) on the run's own lattice, N, h and K (theory.lattice, the Bloch operator): the run's initial state evolved by expm(B(k) t) to its frame times, without time stepping, and fitted as the run is (studies.dustywave_dims)"}
+  theory_from: {computed: "the linearised SPH equations (2.5), (2.6), (2.11), (2.17)-(2.19) on the run's own lattice, $N$, $h$ and $K$ (theory.lattice, the Bloch operator): the run's initial state evolved by expm(B(k) t) to its frame times, without time stepping, and fitted as the run is (studies.dustywave_dims)"}
   ours: dimensions.overdamping_factor_2d3d
   compare: rel
   tolerance: 0.25

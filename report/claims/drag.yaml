@@ -14,7 +14,7 @@
   tolerance_why: "(5.1) is evaluated exactly; the paper prints three decimals (±0.0005), and a further 0.001 allows for its own rounding of $t$."
   note: "The paper's Exact column decays at {{ m.table1.paper_exact_implied_rate | fmt(4) }} $K/\\hat\\rho_\\mathrm{d}$ (fitted to its own entries); (5.1) decays at 1 $K/\\hat\\rho_\\mathrm{d}$ and the SPH-summed rate of the gas lattice never exceeds {{ m.table1.summed_rate_max_over_offsets | fmt(4) }} $K/\\hat\\rho_\\mathrm{d}$ at any offset, so neither gives it; we did not find what does."
   checked_in: "study table1; tests/test_drag_regression.py::test_table1"
-  robustness: {none: "a closed form, (5.1) at the table's K and times: no discretisation and no unstated choice enters"}
+  robustness: {none: "a closed form, (5.1) at the table's $K$ and times: no discretisation and no unstated choice enters"}
 
 - id: table1-column-exact
   section: table1
@@ -175,7 +175,7 @@
   paper: {value: 50, text: "an error which is a factor 50 smaller than the BE scheme"}
   reference: theory
   theory: table1.theory_error_ratio_K0p01
-  theory_from: {formula: "the amplification factors (4.4) and (4.6) of two sweeps of b/2 against e^(−b), at b = K dt/ρ̂_d"}
+  theory_from: {formula: "the amplification factors (4.4) and (4.6) of two sweeps of $b/2$ against $e^{-b}$, at $b = K\\,\\mathrm{d}t/\\hat\\rho_\\mathrm{d}$"}
   ours: table1.error_ratio_K0p01
   compare: rel
   tolerance: 0.05
@@ -216,7 +216,7 @@
   tolerance: 1.0e-12
   tolerance_why: "The residual relative velocity is $1/(1 + \\beta)$ of the initial one with $\\beta \\sim K\\,\\mathrm{d}t\\,M s r^2$ ≈ 1e16 (two-stage: $1/\\beta$), plus round-off of the velocities (1e-16): 1e-12 leaves four orders of margin and would still catch the catastrophic cancellation of the literal two-stage update (4.8) at this $\\beta$."
   checked_in: "study table1; tests/test_drag_schemes.py"
-  robustness: {none: "an identity of one pair update (3.10) at K = 1e16: one pair and one sweep, so neither the pair order nor h, dt or N enters (the update depends on them only through b, which is infinite here)"}
+  robustness: {none: "an identity of one pair update (3.10) at $K = 10^{16}$: one pair and one sweep, so neither the pair order nor $h$, $\\mathrm{d}t$ or $N$ enters (the update depends on them only through $b$, which is infinite here)"}
 
 - id: two-streams-k10
   section: two-streams

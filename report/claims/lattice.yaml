@@ -191,7 +191,7 @@
   paper: {value: null, text: "Not in the paper"}
   reference: theory
   theory: lattice.d1case_h1p0__damping_rate_rel_error_model_limit
-  theory_from: {computed: "the acoustic branch of the linearised SPH operator on the lattice at N = 65536 per wavelength (theory.lattice): the error left as N grows"}
+  theory_from: {computed: "the acoustic branch of the linearised SPH operator on the lattice at $N = 65536$ per wavelength (theory.lattice): the error left as $N$ grows"}
   ours: lattice.d1case_n256_h1p0__damping_rate_rel_error
   compare: abs
   tolerance: 0.003
@@ -209,7 +209,7 @@
   paper: {value: null, text: "Not in the paper"}
   reference: theory
   theory: lattice.d1case_h2p0__damping_rate_rel_error_model_limit
-  theory_from: {computed: "the acoustic branch of the linearised SPH operator on the lattice at N = 65536 per wavelength (theory.lattice): the error left as N grows"}
+  theory_from: {computed: "the acoustic branch of the linearised SPH operator on the lattice at $N = 65536$ per wavelength (theory.lattice): the error left as $N$ grows"}
   ours: lattice.d1case_n256_h2p0__damping_rate_rel_error
   compare: abs
   tolerance: 0.003

@@ -22,7 +22,7 @@
   paper: {value: null, text: "(not in the paper) forward Euler on $\\mathrm{d}v/\\mathrm{d}t = -A v$ is stable iff $\\mathrm{d}t\\,\\lambda \\le 2$ for every eigenvalue $\\lambda$ of $A$"}
   reference: theory
   theory: stability.two_streams_K1000_dtK_theory_sph
-  theory_from: {computed: "2/λ_max of the SPH drag matrix at the initial positions, in units of 1/K (no time stepping)"}
+  theory_from: {computed: "$2/\\lambda_\\mathrm{max}$ of the SPH drag matrix at the initial positions, in units of $1/K$ (no time stepping)"}
   ours: stability.two_streams_K1000_dtK_measured
   compare: rel
   tolerance: 0.003
@@ -40,7 +40,7 @@
   paper: {value: 10, text: "after two sweeps with infinite drag, the velocity difference between the dust and gas fluids is reduced by a factor close to 10"}
   reference: theory
   theory: sweeps.nn_theory_reduction_two_sweeps
-  theory_from: {formula: "the nearest-neighbour chain's reduction after two sweeps, 1/f² with f the one-sweep factor of the particles' masses"}
+  theory_from: {formula: "the nearest-neighbour chain's reduction after two sweeps, $1/f^2$ with $f$ the one-sweep factor of the particles' masses"}
   ours: sweeps.nearest_gas_major_sweeps2_reduction
   compare: rel
   tolerance: 1.0e-6
@@ -108,7 +108,7 @@
   tolerance: 1.0e-5
   tolerance_why: "The bisection on $b$ runs 20 halvings of [2, 3] (1e-6); the pair update is (4.4) exactly, so only the bisection limits the agreement."
   checked_in: "study stability; tests/test_performance_studies.py"
-  robustness: {none: "a property of the one-pair amplification factor (4.4): one pair and one sweep, so it depends on dt, K and h only through b, the quantity bisected"}
+  robustness: {none: "a property of the one-pair amplification factor (4.4): one pair and one sweep, so it depends on $\\mathrm{d}t$, $K$ and $h$ only through $b$, the quantity bisected"}
 
 - id: generalisation-2d-3d
   section: dimensions

@@ -43,7 +43,7 @@
   paper: {value: 1.0, text: "The relative velocity is close to the theoretical value of 1.0"}
   reference: theory
   theory: sedimentation.kynch_delta_v
-  theory_from: {formula: "(7.6) with the layer's θ̂_d and ρ_g of (7.8) at its centre"}
+  theory_from: {formula: "(7.6) with the layer's $\\hat\\theta_\\mathrm{d}$ and $\\rho_\\mathrm{g}$ of (7.8) at its centre"}
   ours: sedimentation.rest_delta_v
   compare: rel
   tolerance: 0.02
@@ -67,7 +67,7 @@
   paper: {value: null, text: "the paper says 'close to 1.0'"}
   reference: theory
   theory: sedimentation.equilibrium_delta_v_76_late
-  theory_from: {measured: "(7.6) with the run's θ_d and SPH ρ_g at the dust particles, mean over t > 0.22"}
+  theory_from: {measured: "(7.6) with the run's $\\theta_\\mathrm{d}$ and SPH $\\rho_\\mathrm{g}$ at the dust particles, mean over $t > 0.22$"}
   ours: sedimentation.equilibrium_delta_v_late
   compare: rel
   tolerance: 0.01
@@ -92,7 +92,7 @@
   paper: {value: null, text: "the gas velocity ... is close to zero; although small, larger than predicted by a few percentages"}
   reference: theory
   theory: sedimentation.rest_v_gas_710
-  theory_from: {measured: "(7.10) with the run's θ_d and ρ_g at the gas particles in the layer"}
+  theory_from: {measured: "(7.10) with the run's $\\theta_\\mathrm{d}$ and $\\rho_\\mathrm{g}$ at the gas particles in the layer"}
   ours: sedimentation.rest_v_gas_layer
   compare: abs
   tolerance: 0.001
@@ -120,7 +120,7 @@
   paper: {value: null, text: "this is due to the initial state not being in exact equilibrium"}
   reference: theory
   theory: sedimentation.equilibrium_quasi_static_v_gas_710
-  theory_from: {measured: "(7.10) with the run's θ_d and ρ_g at the gas particles in the layer"}
+  theory_from: {measured: "(7.10) with the run's $\\theta_\\mathrm{d}$ and $\\rho_\\mathrm{g}$ at the gas particles in the layer"}
   ours: sedimentation.equilibrium_quasi_static_v_gas_layer
   compare: abs
   tolerance: 0.001
@@ -182,7 +182,7 @@
   paper: {value: null, text: "in agreement with the approximate theory: front fan of width $2\\Delta V \\hat\\theta t$, rear kinematic shock"}
   reference: theory
   theory: sedimentation.rest_rear_constant_dv
-  theory_from: {formula: "(7.12) with constant ΔV (7.6) for the top-hat layer, its rear at the run's kinematic time"}
+  theory_from: {formula: "(7.12) with constant $\\Delta V$ (7.6) for the top-hat layer, its rear at the run's kinematic time"}
   ours: sedimentation.rest_rear
   compare: abs
   tolerance: 0.03
@@ -202,7 +202,7 @@
   paper: {value: null, text: "(the paper ran continuity; this is the same claim for the other density option)"}
   reference: theory
   theory: sedimentation.rest_summation_rear_constant_dv
-  theory_from: {formula: "(7.12) with constant ΔV (7.6) for the top-hat layer, its rear at the run's kinematic time"}
+  theory_from: {formula: "(7.12) with constant $\\Delta V$ (7.6) for the top-hat layer, its rear at the run's kinematic time"}
   ours: sedimentation.rest_summation_rear
   compare: abs
   tolerance: 0.03
@@ -227,7 +227,7 @@
   paper: {value: 0.22, text: "the gradient changes ... to 0.22, compared with the theoretical value of 0.20 deduced from (7.7)"}
   reference: theory
   theory: sedimentation.rest_grad_inside_theory_magnitude
-  theory_from: {measured: "(7.7), −g (ρ̂_g + ρ̂_d)/c², with the run's ρ̂_g and SPH ρ̂_d at the gas inside the layer at t = 0.161"}
+  theory_from: {measured: "(7.7), $-g\\,(\\hat\\rho_\\mathrm{g} + \\hat\\rho_\\mathrm{d})/c^2$, with the run's $\\hat\\rho_\\mathrm{g}$ and SPH $\\hat\\rho_\\mathrm{d}$ at the gas inside the layer at $t = 0.161$"}
   ours: sedimentation.rest_grad_inside_magnitude
   compare: rel
   tolerance: 0.05
@@ -252,7 +252,7 @@
   paper: {value: 0.1, text: "the isothermal atmosphere value of 0.1"}
   reference: theory
   theory: sedimentation.rest_grad_outside_theory_magnitude
-  theory_from: {measured: "−g ρ̂_g/c² with the run's ρ̂_g outside the layer at t = 0.161"}
+  theory_from: {measured: "$-g\\,\\hat\\rho_\\mathrm{g}/c^2$ with the run's $\\hat\\rho_\\mathrm{g}$ outside the layer at $t = 0.161$"}
   ours: sedimentation.rest_grad_outside_magnitude
   compare: rel
   tolerance: 0.05

@@ -50,7 +50,7 @@
   paper: {value: 0.712, text: "Section 7: SPH 0.712 against theory 0.707, '$K$ is effectively infinite'"}
   reference: theory
   theory: waves.c_infinite_drag_consistent
-  theory_from: {formula: "(7.2) at θ_g = 0.99, ρ_g = 1, ρ_d = 100"}
+  theory_from: {formula: "(7.2) at $\\theta_\\mathrm{g} = 0.99$, $\\rho_\\mathrm{g} = 1$, $\\rho_\\mathrm{d} = 100$"}
   ours: waves.pulse_speed_consistent
   compare: rel
   tolerance: 0.005
@@ -152,7 +152,7 @@
   paper: {value: null, text: "Section 7, (7.1): $c^2 = c_0^2 (1 + \\theta_\\mathrm{d} \\rho_\\mathrm{g}/(\\theta_\\mathrm{g} \\rho_\\mathrm{d}))$ when the drag is zero"}
   reference: theory
   theory: waves_dispersion.c_no_drag
-  theory_from: {formula: "(7.1) at the dusty wave's θ_g, ρ_g, ρ_d"}
+  theory_from: {formula: "(7.1) at the dusty wave's $\\theta_\\mathrm{g}$, $\\rho_\\mathrm{g}$, $\\rho_\\mathrm{d}$"}
   ours: waves_dispersion.zero_drag_phase_speed_n64_h1
   compare: rel
   tolerance: 0.01
@@ -171,7 +171,7 @@
   paper: {value: null, text: "Section 7, (7.2): $c^2 = c_0^2/(\\theta_\\mathrm{g} (\\theta_\\mathrm{g} + \\theta_\\mathrm{d} \\rho_\\mathrm{d}/\\rho_\\mathrm{g}))$ when the drag is infinite"}
   reference: theory
   theory: waves_dispersion.c_infinite_drag
-  theory_from: {formula: "(7.2) at the dusty wave's θ_g, ρ_g, ρ_d"}
+  theory_from: {formula: "(7.2) at the dusty wave's $\\theta_\\mathrm{g}$, $\\rho_\\mathrm{g}$, $\\rho_\\mathrm{d}$"}
   ours: waves_dispersion.strong_resolved_phase_speed_n64_h1
   compare: rel
   tolerance: 0.01

@@ -80,7 +80,8 @@ h2p0: 2.0}, paper: 1.3}}`` (variation: value, since claims files have string
 keys only; ``paper`` is the paper's value of the choice, where the row states
 it). Each value is judged with the ladder; ``holds_for`` is derived from them:
 empty when the verdict is the same at every value scanned, else the values where
-it holds, e.g. "h/Δx ∈ {1, 2}". A scan's values are conditions, not
+it holds, e.g. "$h/\\Delta x \\in \\{1, 2\\}$" (the report's maths markup, dustysph.mathtext: ``plain``
+reads it "h/Δx ∈ {1, 2}"). A scan's values are conditions, not
 perturbations: a variation is in ``variations`` or in a scan, never both. A value
 whose rerun is unmeasured (a ``large_only`` variation in the default workflow) is
 shown so and takes no part in ``holds_for``.
@@ -102,19 +103,19 @@ same side, or the row's value at an end of the scan) nothing shows a
 cancellation: the row stays reproduced, conditional, and the note says that the
 method needs that value. A reproduced value that rests on a cancellation is not
 reproduced: the verdict is ``not reproduced``, ``holds_for`` says where the run
-agreed ("reproduced only at h/Δx ∈ {1.3}, by errors that cancel"), the note
+agreed ("reproduced only at $h/\\Delta x \\in \\{1.3\\}$, by errors that cancel"), the note
 gives the semi-discrete value, and ``robust`` is judged against that verdict.
 
 Convergence (the one definition, quoted by the report). ``convergence`` names,
 for dt and for N, the levels q_1 … q_k of the value, coarse to fine, each
 refining by 2. From k ≥ 3 levels the column gives the observed orders
 p_i = log2(|q_i − q_{i+1}| / |q_{i+1} − q_{i+2}|), i = 1 … k − 2, as
-"dt: p = 2.01, 1.99, 2.00 (5 levels)"; an order is asymptotic only over at least
+"$\\mathrm{d}t$: $p$ = 2.01, 1.99, 2.00 (5 levels)" (in the report's maths markup); an order is asymptotic only over at least
 5 levels, and a claimed order holds only if the last two observed orders meet it
 (``order_holds``); fewer levels are marked "too few for an asymptotic order", and
 differences that change sign are named. ∞ is a finer difference of zero, 0/0 two
 zero differences. For a value that should not move (or where a third level costs
-too much) two levels give the change on refining, "N: Δ = 3.29×10⁻⁶,
+too much) two levels give the change on refining, "$N$: $\\Delta$ = 3.29×10⁻⁶,
 3.3×10⁻⁶ relative (2 levels)".
 
 A row's ``note`` is a Jinja2 template over the metrics (``{{ m.study.key | fmt(3) }}``), so the
@@ -155,7 +156,8 @@ from pathlib import Path
 import jsonschema
 
 from .case import CaseError
-from .convergence import MIN_ORDER_LEVELS, convergence_text, fmt, observed_orders, order_holds  # noqa: F401 (re-exported)
+from .convergence import (MIN_ORDER_LEVELS, axis_text, convergence_text, fmt, observed_orders,  # noqa: F401 (re-exported)
+                          order_holds)
 from .config import parse_yaml
 from .io import atomic_write_bytes
 
@@ -646,7 +648,12 @@ def _within(ours: float, reference: float, compare: str, tolerance: float) -> tu
 
 
 def _g(x: float) -> str:
-    return f"{x:.4g}"
+    """``x`` to 4 figures, short (0.2388, 1.5), a power of ten as ×10ⁿ (1.2×10⁻⁵, not 1.2e-05)."""
+    mantissa, _, exponent = f"{x:.4g}".partition("e")
+    return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def _same(a: float | None, b: float | None) -> bool:
@@ -832,6 +839,32 @@ def _value_text(x) -> str:
     return f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else str(x)
 
 
+def _numeric(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _formula(symbol: str) -> str | None:
+    """The inside of a symbol that is one formula ("$h/\\Delta x$" -> "h/\\Delta x"), else None (words:
+    "pair order")."""
+    m = re.fullmatch(r"\$((?:[^$\\]|\\.)+)\$", symbol)
+    return m.group(1) if m else None
+
+
+def _is_value(symbol: str, value) -> str:
+    """'$h/\\Delta x = 1.3$' (a formula and a number: one formula), else 'pair order = random'."""
+    tex = _formula(symbol)
+    return f"${tex} = {_value_text(value)}$" if tex and _numeric(value) else f"{symbol} = {_value_text(value)}"
+
+
+def _in_set(symbol: str, values: list) -> str:
+    """Where a verdict holds: '$h/\\Delta x \\in \\{1, 2\\}$' (a formula and numbers: one formula), else
+    'pair order $\\in$ {random, distance}'."""
+    tex = _formula(symbol)
+    if tex and all(_numeric(v) for v in values):
+        return f"${tex} \\in \\{{{', '.join(_value_text(v) for v in values)}\\}}$"
+    return f"{symbol} $\\in$ {{{', '.join(_value_text(v) for v in values)}}}"
+
+
 def _semi_discrete(row: dict, metrics, base: _Judged, ref: str) -> tuple[bool, str]:
     """(within, text): the scan's semi-discrete value at the row's own value, judged like the row."""
     try:
@@ -890,13 +923,13 @@ def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, st
                       else vj.verdict + (f" (error {_g(vj.error)})" if vj.error is not None else ""))
             parts.append(f"{shown}: {result}")
         paper_note = ("" if paper is None or any(x[0] == paper for x in judged)
-                      else f"; the paper's {symbol} = {_value_text(paper)} is not scanned")
+                      else f"; the paper's {_is_value(symbol, paper)} is not scanned")
         texts.append(f"{symbol}: " + "; ".join(parts) + paper_note)
         judged = [x for x in judged if x[4]]  # the values measured: the rest take no part in where it holds
         same = [x for x in judged if x[2].verdict == base.verdict]
         if len(same) == len(judged):
             continue
-        where = f"{symbol} ∈ {{{', '.join(_value_text(x[0]) for x in same)}}}"
+        where = _in_set(symbol, [x[0] for x in same])
         if base.verdict != "reproduced":
             holds.append(where)
             continue
@@ -907,7 +940,7 @@ def _scans(row: dict, metrics, base: _Judged, choices: Choices) -> tuple[str, st
             notes.append(f"reproduced only at {where} of the {symbol} scanned, not at {others}")
             continue
         whose = " (the paper's)" if paper is not None and own_value == paper else ""
-        said = f"reproduced at this row's {symbol} = {_value_text(own_value)}{whose} only, not at {others}"
+        said = f"reproduced at this row's {_is_value(symbol, own_value)}{whose} only, not at {others}"
         if "semi_discrete" in scan:
             exact, why = _semi_discrete(row, metrics, base, scan["semi_discrete"])
         else:
@@ -978,7 +1011,8 @@ def evaluate_claim(row: dict, metrics: dict[str, dict], choices: Choices | None 
                     vals.append(_number(metrics, ref, cid, f"convergence {axis}"))
                 except Unmeasured as u:
                     missing.append(f"{_label(metrics, rob['from'], level)}: {u.reason}")
-            orders.append(f"{axis}: unmeasured ({'; '.join(missing)})" if missing else convergence_text(axis, vals))
+            orders.append(f"{axis_text(axis)}: unmeasured ({'; '.join(missing)})" if missing
+                          else convergence_text(axis, vals))
         convergence = "; ".join(orders)
     paper_value = row["paper"]["value"]
     theory_from = "; ".join(f"{k}: {' '.join(v.split())}" for k, v in row.get("theory_from", {}).items())

@@ -49,25 +49,36 @@ def order_holds(values: list[float], order: float) -> bool:
 
 
 def _p(x: float) -> str:
-    return "0/0" if math.isnan(x) else "∞" if x == math.inf else "−∞" if x == -math.inf else f"{x:.2f}"
+    return "0/0" if math.isnan(x) else "∞" if x == math.inf else "−∞" if x == -math.inf else f"{x:.2f}".replace("-", "−")
+
+
+# How the convergence column names a refinement: in the report's maths markup (dustysph.mathtext), as its
+# texts write dt and N.
+AXES = {"dt": r"$\mathrm{d}t$", "N": "$N$"}
+
+
+def axis_text(axis: str) -> str:
+    """A refinement's name as the convergence column writes it: dt -> $\\mathrm{d}t$, N -> $N$."""
+    return AXES.get(axis, axis)
 
 
 def convergence_text(axis: str, values: list[float]) -> str:
-    """One axis of the convergence column (module docstring): observed orders, or the change of two levels."""
-    k = len(values)
+    """One axis of the convergence column (module docstring): observed orders, or the change of two levels,
+    its symbols in the report's maths markup ("$\\mathrm{d}t$: $p$ = 2.01, 1.99, 2.00 (5 levels)")."""
+    k, name = len(values), axis_text(axis)
     if k == 2:
         d = values[1] - values[0]
         if d == 0.0:
-            return f"{axis}: Δ = 0 (2 levels)"
+            return f"{name}: $\\Delta$ = 0 (2 levels)"
         rel = f", {fmt(abs(d / values[0]), 2)} relative" if values[0] else ""
-        return f"{axis}: Δ = {fmt(d)}{rel} (2 levels)"
+        return f"{name}: $\\Delta$ = {fmt(d)}{rel} (2 levels)"
     notes = [f"{k} levels"]
     if k < MIN_ORDER_LEVELS:
         notes.append("too few for an asymptotic order")
     flips = [i + 1 for i, (x, y) in enumerate(pairwise(_differences(values))) if x * y < 0]
     if flips:
-        notes.append("differences change sign at " + ", ".join(f"p_{i}" for i in flips))
-    return f"{axis}: p = {', '.join(_p(p) for p in observed_orders(values))} ({'; '.join(notes)})"
+        notes.append("differences change sign at " + ", ".join(f"$p_{i}$" for i in flips))
+    return f"{name}: $p$ = {', '.join(_p(p) for p in observed_orders(values))} ({'; '.join(notes)})"
 
 
 def fmt(x, sig: int = 3) -> str:

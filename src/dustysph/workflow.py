@@ -260,6 +260,14 @@ def study_overrides(config: dict) -> dict[str, dict]:
     return {k: v for k, v in (config or {}).items() if k not in TOP_LEVEL and isinstance(v, dict)}
 
 
+def plain_title(title: str) -> str:
+    """A report section's title as plain text (its ``$...$`` maths in Unicode, ``dustysph.mathtext.plain``):
+    the category Snakemake's own report files a study's results under."""
+    from .mathtext import plain
+
+    return plain(title)
+
+
 def declarations(config: dict | None = None, folder=None) -> dict[str, dict]:
     """Every study declaration (``workflow/studies/*.yaml``), by name, with the config's overrides and
     its ``studies.large`` switch."""

@@ -25,7 +25,8 @@ for _name, _decl in DECLARED.items():
     _cases = wf.case_files(_decl)  # (its code names the scenes of its cases: every step reads them)
     _glasses = [str(paths.glass_file(_name, g)) for g in _decl["glasses"]]
     _res = _decl.get("resources", {})
-    _category = _decl["report"][0]["title"] if _decl.get("report") else _name  # snakemake --report
+    # snakemake --report: the first section's title, its maths as plain text (dustysph.mathtext)
+    _category = wf.plain_title(_decl["report"][0]["title"]) if _decl.get("report") else _name
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
     METRICS += _files["metrics"]

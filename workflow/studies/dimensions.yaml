@@ -16,9 +16,9 @@ robustness:
   # the dustyboxes (dustybox, whose own h is 1.2): the claims' scans.
   split: false
   variations: [order_random, h_plus, dt_half, dt_double, n_double, n_double_all, h1p0, h1p2, h1p5, h2p0]
-  labels: {order_random: "order=random", h_plus: "h/Δx+0.1", dt_half: "dt/2", dt_double: "2dt", n_double: "2N per side",
-           n_double_all: "2N per side (every run)", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5",
-           h2p0: "h/Δx=2"}
+  labels: {order_random: "order=random", h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$", dt_double: "$2\\,\\mathrm{d}t$", n_double: "$2N$ per side",
+           n_double_all: "$2N$ per side (every run)", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$",
+           h2p0: "$h/\\Delta x = 2$"}
 config:
   # Each check: a quantity measured in 1D, 2D and 3D with the tolerance of its 1D claim. "within": holds
   # when the worst run is within the tolerance of the target; "beyond": when every run is beyond it.
@@ -32,21 +32,21 @@ config:
       expect: within
       runs: {1d: [d1_lattice_rest_paper], 2d: [d2_lattice_rest_paper], 3d: [d3_lattice_rest_paper]}
     exact_sph:
-      what: "dustybox at rest: largest deviation of Δv/Δv₀ from the exact solution of the SPH system (claim dustybox-exact-sph; in 1D claim table1-two-stage-accuracy)"
+      what: "dustybox at rest: largest deviation of $\\Delta v/\\Delta v_0$ from the exact solution of the SPH system (claim dustybox-exact-sph; in 1D claim table1-two-stage-accuracy)"
       study: dustybox
       metric: frozen_max_deviation
       tolerance: 1.0e-4
       expect: within
       runs: {1d: [d1_lattice_rest_paper, d1_lattice_rest_dh, d1_jitter_rest_paper, d1_jitter_rest_dh], 2d: [d2_lattice_rest_paper, d2_lattice_rest_dh, d2_jitter_rest_paper, d2_jitter_rest_dh], 3d: [d3_lattice_rest_paper, d3_lattice_rest_dh, d3_jitter_rest_paper, d3_jitter_rest_dh]}
     momentum:
-      what: "dustybox: linear momentum drift over the momentum scale Σ m|v| (as two-streams momentum in 1D)"
+      what: "dustybox: linear momentum drift over the momentum scale $\\sum m|v|$ (as two-streams momentum in 1D)"
       study: dustybox
       metric: momentum_drift
       tolerance: 1.0e-13
       expect: within
       runs: {1d: [d1_lattice_rest_paper, d1_lattice_rest_dh, d1_lattice_stream_paper, d1_lattice_stream_dh, d1_jitter_rest_paper, d1_jitter_rest_dh, d1_jitter_stream_paper, d1_jitter_stream_dh], 2d: [d2_lattice_rest_paper, d2_lattice_rest_dh, d2_lattice_stream_paper, d2_lattice_stream_dh, d2_jitter_rest_paper, d2_jitter_rest_dh, d2_jitter_stream_paper, d2_jitter_stream_dh], 3d: [d3_lattice_rest_paper, d3_lattice_rest_dh, d3_lattice_stream_paper, d3_lattice_stream_dh, d3_jitter_rest_paper, d3_jitter_rest_dh, d3_jitter_stream_paper, d3_jitter_stream_dh]}
     wave_phase:
-      what: "dusty wave where h < c t_s (K = 1): phase speed relative error (waves-dispersion bar 2 %)"
+      what: "dusty wave where $h < c\\,t_\\mathrm{s}$ ($K$ = 1): phase speed relative error (waves-dispersion bar 2 %)"
       study: dustywave_dims
       metric: phase_speed_rel_error
       tolerance: 0.02
@@ -54,7 +54,7 @@ config:
       semi_discrete: true   # the runs' linearised SPH operator too (the claims' scans)
       runs: {1d: [d1_axis_k1], 2d: [d2_axis_k1, d2_diagonal_k1], 3d: [d3_axis_k1, d3_diagonal_k1]}
     wave_damping:
-      what: "dusty wave where h < c t_s (K = 1): damping rate relative error (waves-dispersion bar 2 %)"
+      what: "dusty wave where $h < c\\,t_\\mathrm{s}$ ($K$ = 1): damping rate relative error (waves-dispersion bar 2 %)"
       study: dustywave_dims
       metric: damping_rate_rel_error
       tolerance: 0.02
@@ -62,7 +62,7 @@ config:
       semi_discrete: true   # the runs' linearised SPH operator too (the claims' scans)
       runs: {1d: [d1_axis_k1], 2d: [d2_axis_k1, d2_diagonal_k1], 3d: [d3_axis_k1, d3_diagonal_k1]}
     overdamping:
-      what: "dusty wave past h = c t_s (K = 30): over-damped beyond the 2 % bar (the resolution criterion)"
+      what: "dusty wave past $h = c\\,t_\\mathrm{s}$ ($K$ = 30): over-damped beyond the 2 % bar (the resolution criterion)"
       study: dustywave_dims
       metric: damping_rate_rel_error
       tolerance: 0.02

@@ -96,8 +96,8 @@ robustness:
                d2_lattice_rest_paper, d2_lattice_rest_dh, d2_lattice_stream_paper, d2_lattice_stream_dh,
                d2_jitter_rest_paper, d2_jitter_rest_dh, d2_jitter_stream_paper, d2_jitter_stream_dh,
                d3_lattice_rest_paper, d3_lattice_stream_paper]
-  labels: {order_random: "order=random", h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N per side",
-           h1p0: "h/Δx=1", h1p5: "h/Δx=1.5", h2p0: "h/Δx=2"}
+  labels: {order_random: "order=random", h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$ per side",
+           h1p0: "$h/\\Delta x = 1$", h1p5: "$h/\\Delta x = 1.5$", h2p0: "$h/\\Delta x = 2$"}
 metrics: [decay_rate_over_continuum, summed_rate, summed_rate_without_s, summed_rate_spread, frozen_max_deviation,
           relative_displacement, momentum_drift, angular_momentum_drift]
 table: [domain.dim, layout.jitter, dust.v0, drag.kernel, drag.scheme, decay_rate_over_continuum, summed_rate,
@@ -109,8 +109,8 @@ figures:
     once: [relative_velocity_continuum]
     labels: {d3_lattice_rest_paper: "at rest, paper kernel", d3_lattice_stream_paper: "streaming, paper kernel",
              d3_lattice_stream_dh: "streaming, double hump", relative_velocity_continuum: "continuum"}
-    xlabel: "t [time]"
-    ylabel: "Δv / Δv₀"
+    xlabel: "$t$ [time]"
+    ylabel: "$\\Delta v/\\Delta v_0$"
     yscale: log
     title: "3D dustybox, 8³ per phase"
   dustybox_slice:

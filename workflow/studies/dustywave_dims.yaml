@@ -64,8 +64,8 @@ robustness:
     h1p2: ["d2_*", "d3_*"]
     h1p5: ["d2_*", "d3_*"]
   large_only: [n_double_all]
-  labels: {h_plus: "h/Δx+0.1", dt_double: "2dt", dt_half: "dt/2", n_double: "2N per side (1D, 2D)",
-           n_double_all: "2N per side", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5"}
+  labels: {h_plus: "$h/\\Delta x + 0.1$", dt_double: "$2\\,\\mathrm{d}t$", dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$ per side (1D, 2D)",
+           n_double_all: "$2N$ per side", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$"}
 figures:
   dustywave_dims_fields: {runs: [d2_axis_k1, d2_diagonal_k1]}
 metrics: [phase_speed_rel_error, damping_rate_rel_error, h_over_c_ts, phase_speed, phase_speed_exact, damping_rate,

@@ -29,15 +29,15 @@ large_added_runs:
 config:
   pairing: {n: 32, seed: 1, h_over_dx: [1.2, 1.3, 1.5, 2.0]}
 figures:
-  glass_d2glassaxis: {series: [d2glassaxis], title: "2D glass (h = 1.2 Δx), the wave along x"}
-  glass_d2glassdiagonal: {series: [d2glassdiagonal], title: "2D glass (h = 1.2 Δx), the wave along the diagonal"}
+  glass_d2glassaxis: {series: [d2glassaxis], title: "2D glass ($h = 1.2\\,\\Delta x$), the wave along $x$"}
+  glass_d2glassdiagonal: {series: [d2glassdiagonal], title: "2D glass ($h = 1.2\\,\\Delta x$), the wave along the diagonal"}
 robustness:
   # The finest glass runs at half the step (the pairing part is not rerun: no step enters it).
   split: false
   variations:
     dt_half: {time.courant: {scale: 0.5}, time.dt: {scale: 0.5}, time.steps: {scale: 2}}
   runs: {dt_half: ["*_n64_h1p2"]}
-  labels: {dt_half: "dt/2"}
+  labels: {dt_half: "$\\mathrm{d}t/2$"}
 report:
   - id: glass
     title: "The dusty wave on relaxed (glass) particles"

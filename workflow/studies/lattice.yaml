@@ -45,9 +45,9 @@ grids:
       n: {values: {"16": {gas.n: 16, dust.n: 16}, "32": {gas.n: 32, dust.n: 32}, "64": {gas.n: 64, dust.n: 64}}}
       h: {key: kernel.h_factor, values: {"1p0": 1.0, "1p2": 1.2, "1p5": 1.5, "2p0": 2.0}}
 figures:
-  lattice_d1case: {series: [d1case], title: "1D lattice, the case's medium (θ_d = 0.01, K = 1)"}
-  lattice_d1dilute: {series: [d1dilute], title: "1D lattice, a dilute medium (θ_d = 10⁻⁴)"}
-  lattice_d2axis: {series: [d2axis], title: "2D lattice, the wave along x"}
+  lattice_d1case: {series: [d1case], title: "1D lattice, the case's medium ($\\theta_\\mathrm{d} = 0.01$, $K = 1$)"}
+  lattice_d1dilute: {series: [d1dilute], title: "1D lattice, a dilute medium ($\\theta_\\mathrm{d} = 10^{-4}$)"}
+  lattice_d2axis: {series: [d2axis], title: "2D lattice, the wave along $x$"}
   lattice_d2diagonal: {series: [d2diagonal], title: "2D lattice, the wave along the diagonal"}
 robustness:
   # The finest level of each series rerun at half the step: the stalls are not the time stepping's
@@ -56,10 +56,10 @@ robustness:
   variations:
     dt_half: {time.courant: {scale: 0.5}, time.dt: {scale: 0.5}, time.steps: {scale: 2}}
   runs: {dt_half: ["d1case_n256_*", "d1dilute_n256_*", "d2axis_n64_*"]}
-  labels: {dt_half: "dt/2"}
+  labels: {dt_half: "$\\mathrm{d}t/2$"}
 report:
   - id: lattice
-    title: "Convergence with N at fixed h/Δx: the dusty wave on lattices"
+    title: "Convergence with $N$ at fixed $h/\\Delta x$: the dusty wave on lattices"
     paragraphs:
       - >-
         A referee asks of any SPH result whether it converges as the particles get more at a fixed $h/\Delta x$. The

@@ -17,7 +17,7 @@ figures:
   lattice_pulse: {series: [pulse]}
 report:
   - id: lattice-pulse
-    title: "The wave test's pulse over h/Δx"
+    title: "The wave test's pulse over $h/\\Delta x$"
     paragraphs:
       - >-
         The pulse of the wave test at the parameters for which (7.2) gives the paper's value

@@ -31,8 +31,8 @@ robustness:
     h1p2: {kernel.h_factor: {replace: 1.2}}
     h1p5: {kernel.h_factor: {replace: 1.5}}
   large_only: [dt_half, n_double]
-  labels: {h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N at dt/2", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2",
-           h1p5: "h/Δx=1.5"}
+  labels: {h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$ at $\\mathrm{d}t/2$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$",
+           h1p5: "$h/\\Delta x = 1.5$"}
 figures:
   layer_2d_flow: {runs: [d2]}
 metrics: [delta_v_rel_error, delta_v_interior, delta_v_theory_interior, grad_inside, grad_inside_theory,

@@ -41,8 +41,8 @@ robustness:
     dt_half: [damping, pulse, quadratic]
     n_double: [damping]
     order_random: [quadratic]
-  labels: {h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N", order_random: "order=random",
-           h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5", h2p0: "h/Δx=2"}
+  labels: {h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$", order_random: "order=random",
+           h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$", h2p0: "$h/\\Delta x = 2$"}
 config:
   damping:
     # The over-damping at 64 per wavelength, h = dx (h / (c t_s) = 0.03, 0.94, 3.1 at K = 1, 30, 100),

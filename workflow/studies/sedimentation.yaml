@@ -85,10 +85,10 @@ robustness:
     h1p2: [rest, equilibrium, equilibrium_quasi_static, rest_summation]
     h1p5: [rest, equilibrium, equilibrium_quasi_static, rest_summation]
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
-           h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", placement_equal_mass: "gas lattice=equal masses",
-           viscosity_off: "viscosity off", dt_half: "dt/2", dt_quarter: "dt/4", n_double: "2N",
-           n_half_dt_half: "N/2 at dt/2", start_710: "equilibrium start with the (7.10) gas velocity",
-           h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5"}
+           h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", placement_equal_mass: "gas lattice=equal masses",
+           viscosity_off: "viscosity off", dt_half: "$\\mathrm{d}t/2$", dt_quarter: "$\\mathrm{d}t/4$", n_double: "$2N$",
+           n_half_dt_half: "$N/2$ at $\\mathrm{d}t/2$", start_710: "equilibrium start with the (7.10) gas velocity",
+           h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$"}
 report:
   - id: sedimentation-setup
     title: "The falling dust layer: set-up and the choices the paper leaves open"
@@ -150,7 +150,7 @@ report:
         velocity of the layer test free of a spurious atmosphere motion.
 
   - id: sedimentation-velocity
-    title: "Velocities (Fig. 5): ΔV, the η clipping, and the gas velocity"
+    title: "Velocities (Fig. 5): $\\Delta V$, the $\\eta$ clipping, and the gas velocity"
     paragraphs:
       - >-
         From the paper's start (the atmosphere of (7.8), dust and gas at rest) the interior relative

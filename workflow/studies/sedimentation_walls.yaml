@@ -15,8 +15,8 @@ case: cases/sedimentation.yaml
 tables: [sedimentation_walls]
 figures:
   sedimentation_walls:
-    labels: {hydrostatic: "hydrostatic ghosts, uniform lattice, h = 2 dp (used)", mirror: "plain mirror ghosts",
-             equal_mass: "equal masses (h = 2 dp mean spacing)", h_alt: "h = 1.5 dp"}
+    labels: {hydrostatic: "hydrostatic ghosts, uniform lattice, $h = 2\\,\\mathrm{d}p$ (used)", mirror: "plain mirror ghosts",
+             equal_mass: "equal masses ($h = 2\\,\\mathrm{d}p$ mean spacing)", h_alt: "$h = 1.5\\,\\mathrm{d}p$"}
 runs:                    # dust.n = 0 in each: a variation of the layer's particle counts puts no dust here
   hydrostatic: {dust.n: 0}
   mirror: {dust.n: 0, scene.wall_ghosts: mirror}
@@ -41,6 +41,6 @@ robustness:
     h1p5: {kernel.h_factor: 1.5}
   runs:
     default: [hydrostatic]
-  labels: {h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", placement_equal_mass: "gas lattice=equal masses", dt_half: "dt/2",
-           dt_quarter: "dt/4", n_double: "2N", n_half_dt_half: "N/2 at dt/2", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2",
-           h1p5: "h/Δx=1.5"}
+  labels: {h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", placement_equal_mass: "gas lattice=equal masses", dt_half: "$\\mathrm{d}t/2$",
+           dt_quarter: "$\\mathrm{d}t/4$", n_double: "$2N$", n_half_dt_half: "$N/2$ at $\\mathrm{d}t/2$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$",
+           h1p5: "$h/\\Delta x = 1.5$"}

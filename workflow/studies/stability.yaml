@@ -47,7 +47,7 @@ robustness:
     h1p2: {kernel.h_factor: 1.2}
     h2p0: {kernel.h_factor: 2.0}
   runs: {default: [explicit_two_streams_K1000]}
-  labels: {h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h2p0: "h/Δx=2"}
+  labels: {h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h2p0: "$h/\\Delta x = 2$"}
 config:
   explicit:
     # bisection on dt of real runs (drag_only, positions moving) with explicit Euler

@@ -26,7 +26,7 @@ robustness:
     h1p0: {kernel.h_factor: 1.0}
     h1p2: {kernel.h_factor: 1.2}
     h2p0: {kernel.h_factor: 2.0}
-  labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h2p0: "h/Δx=2"}
+  labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h2p0: "$h/\\Delta x = 2$"}
 config:
   # infinite drag: every pair update sets the pair to its centre-of-mass velocity (3.10)
   case: cases/two_streams.yaml
@@ -83,7 +83,7 @@ report:
     paragraphs:
       - >-
         At infinite drag every pair update sets the pair to its centre-of-mass velocity (3.10), so only the
-        pair graph and the order count. Measured with the library's sweep (BE at $K$ = 1e16) on a periodic
+        pair graph and the order count. Measured with the library's sweep (BE at $K = 10^{16}$) on a periodic
         lattice of alternating gas and dust, uniform streams, reduction factor = $|\Delta v \text{ before}|/|\Delta v \text{ after}|$ over
         the middle half of the lattice. Nearest-neighbour coupling (two pairs per particle), gas-major:
         two sweeps reduce $\Delta v$ by {{ m.sweeps.nearest_gas_major_sweeps2_reduction | fmt(4) }}; the chain

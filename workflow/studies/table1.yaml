@@ -65,8 +65,8 @@ robustness:
   runs:
     default: ["*_cell_centred_*", "exact_*_cell_centred", "A_eta0_*", "A_intrinsic_*", "B_full_eta0_*", "cm_*"]
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
-           placement_lattice: "gas placement=lattice", h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", dt_half: "dt/2",
-           n_double: "2N", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h2p0: "h/Δx=2"}
+           placement_lattice: "gas placement=lattice", h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$",
+           n_double: "$2N$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h2p0: "$h/\\Delta x = 2$"}
 report:
   - id: table1
     title: "One dust particle (Table I)"
@@ -132,7 +132,7 @@ report:
         pair splitting, the same for both schemes, is most of A's error. At $K$ = 1 BE is seriously in error, as
         the paper says, but in the other direction: after one step our B is {{ (100 * m.table1.B_K1_rel_error_step1) | fmt(2) }} %
         above the exact solution (BE's $1/(1 + b)$ decays too slowly), the paper's {{ (100 * m.table1.paper_B_K1_rel_error_step1) | fmt(2) }} %
-        below its Exact. At infinite drag ($K$ = 1e16, one gas–dust pair, one sweep) both schemes leave the pair at
+        below its Exact. At infinite drag ($K = 10^{16}$, one gas–dust pair, one sweep) both schemes leave the pair at
         its centre-of-mass velocity (3.10) to {{ m.table1.cm_limit_rel_dev_max | fmt(2) }} of the initial relative velocity.
     figures:
       - path: results/figures/table1.svg

@@ -67,7 +67,7 @@ robustness:
     h1p2: {kernel.h_factor: 1.2}
     h2p0: {kernel.h_factor: 2.0}
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
-           h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", dt_half: "dt/2", n_double: "2N", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h2p0: "h/Δx=2"}
+           h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h2p0: "$h/\\Delta x = 2$"}
 report:
   - id: two-streams
     title: "Two streams (Figs 1 and 2)"
@@ -113,4 +113,4 @@ report:
         caption: "Fig. 2 regenerated: $K$ = 1000, as Fig. 1."
     tables:
       - path: results/tables/two_streams_K.csv
-        caption: "The two streams at every $K$ of the configuration (the study's configured $K$; another is added with snakemake --config 'two_streams={K: [10, 100, 1000]}'): $\\lambda_\\mathrm{max}\\,\\mathrm{d}t$, the largest pair $b$ of one sweep, the errors of BE and two-stage against the exact SPH solution and their ratio, BE after one step, and $\\mathrm{d}t$ over the explicit limit."
+        caption: "The two streams at every $K$ of the configuration (the study's configured $K$; another is added with `snakemake --config 'two_streams={K: [10, 100, 1000]}'`): $\\lambda_\\mathrm{max}\\,\\mathrm{d}t$, the largest pair $b$ of one sweep, the errors of BE and two-stage against the exact SPH solution and their ratio, BE after one step, and $\\mathrm{d}t$ over the explicit limit."

@@ -26,8 +26,8 @@ robustness:
     h1p0: {kernel.h_factor: 1.0}
     h1p2: {kernel.h_factor: 1.2}
     h2p0: {kernel.h_factor: 2.0}
-  labels: {order_dust_major: "order=dust-major", order_random: "order=random", h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1",
-           dt_half: "dt/2", dt_quarter: "dt/4", n_double: "2N", n_quadruple: "4N", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h2p0: "h/Δx=2"}
+  labels: {order_dust_major: "order=dust-major", order_random: "order=random", h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$",
+           dt_half: "$\\mathrm{d}t/2$", dt_quarter: "$\\mathrm{d}t/4$", n_double: "$2N$", n_quadruple: "$4N$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h2p0: "$h/\\Delta x = 2$"}
 metrics: [decay_rate_over_continuum, relative_velocity_final, relative_velocity_continuum_final, momentum_drift]
 table: [drag.kernel, gas.v0, dust.v0, relative_velocity_final, relative_velocity_continuum_final, decay_rate_over_continuum,
         momentum_drift]

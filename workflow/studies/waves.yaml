@@ -111,9 +111,9 @@ robustness:
     n_double: [stated, stated_random_order, consistent, "consistent_h*"]
     n_quadruple: [stated, consistent, "consistent_h*"]   # convergence: the claims' own runs
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
-           h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", placement_lattice: "gas placement=lattice", dt_double: "2dt",
-           dt_half: "dt/2", n_double: "2N", n_quadruple: "4N", h1p0: "h/Δx=1", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5",
-           h2p0: "h/Δx=2"}
+           h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", placement_lattice: "gas placement=lattice", dt_double: "$2\\,\\mathrm{d}t$",
+           dt_half: "$\\mathrm{d}t/2$", n_double: "$2N$", n_quadruple: "$4N$", h1p0: "$h/\\Delta x = 1$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$",
+           h2p0: "$h/\\Delta x = 2$"}
 report:
   - id: waves
     title: "Waves: the Gaussian pulse (Fig. 3)"

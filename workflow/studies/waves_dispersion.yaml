@@ -94,8 +94,8 @@ robustness:
   runs:
     default: [n64_h1_K0, n64_h1_K30]
   labels: {order_dust_major: "order=dust-major", order_distance: "order=distance", order_random: "order=random",
-           h_minus: "h/Δx−0.1", h_plus: "h/Δx+0.1", h_paper: "h/Δx=1.3 (the paper's)", dt_double: "2dt",
-           dt_half: "dt/2", n_half: "N/2", n_double: "2N", h1p2: "h/Δx=1.2", h1p5: "h/Δx=1.5", h2p0: "h/Δx=2"}
+           h_minus: "$h/\\Delta x - 0.1$", h_plus: "$h/\\Delta x + 0.1$", h_paper: "$h/\\Delta x = 1.3$ (the paper's)", dt_double: "$2\\,\\mathrm{d}t$",
+           dt_half: "$\\mathrm{d}t/2$", n_half: "$N/2$", n_double: "$2N$", h1p2: "$h/\\Delta x = 1.2$", h1p5: "$h/\\Delta x = 1.5$", h2p0: "$h/\\Delta x = 2$"}
 report:
   - id: waves-dispersion
     title: "Dusty waves at every drag strength"

@@ -11,7 +11,8 @@
 #
 # A key with a dot is a case key (src/dustysph/schema.py, or a scene's parameter under scene.); a key
 # without one is a named choice, with the case keys it stands for in `keys` (none where no case key
-# expresses it).  `symbol` is how a scan over the choice is written (claims: robustness.scans).
+# expresses it).  `symbol` is how a scan over the choice is written (claims: robustness.scans): words,
+# or one formula in $...$ as the report's texts write maths (dustysph.mathtext).
 # Where the same case key is stated for some tests and open for others, the open one is a named
 # choice of its own (layer_h_factor, layer_dt, wave_domain).
 source: "Monaghan (1997), J. Comput. Phys. 138, 801 (extracted text) and /work/shared/SPEC.md"
@@ -58,18 +59,18 @@ unstated:
     what: "the smoothing length of the layer test, h/Δx"
     paper: "Section 7, The Fall of a Layer of Dust: '100 SPH gas particles and 25 SPH dust particles'; no h (the other tests state theirs: kernel.h_factor)."
     keys: [kernel.h_factor]
-    symbol: "h/Δx"
+    symbol: "$h/\\Delta x$"
   layer_dt:
     what: "the time step of the layer test"
     paper: "Section 7: 'the courant time step is actually much smaller than the time step required by the drag'; no value (the other tests state theirs: time.dt, time.courant)."
     keys: [time.dt]
-    symbol: "dt"
+    symbol: "$\\mathrm{d}t$"
 
 stated:
   drag.eta2:
     what: "the clipping constant η² = 0.001 h² of the drag"
     paper: "Section 2, after (2.16): 'η² is a clipping constant ≈ 0.001h² which prevents singularities when a gas and a dust particle coincide'."
-    symbol: "η²/h²"
+    symbol: "$\\eta^2/h^2$"
   drag.sweep_dt:
     what: "the time each sweep advances: with n sweeps, dt/n (BE) or Δ/n (two-stage)"
     paper: "Section 3, end: 'If n sweeps are used the time step in each sweep should be replaced by dt/n'; section 4: 'Δ should be replaced by Δ/n, that is 0.5dt/n'."
@@ -79,15 +80,15 @@ stated:
   kernel.h_factor:
     what: "h/Δx of each test that states it"
     paper: "Section 5, One Dust Particle: 'spacing 0.04 and h = 0.06' (1.5); Two Streams: 'The spacing and time step (0.003) are as before' (h read as before too, SPEC); section 7, Waves: 'for the results of Fig. 3 we take h = 1.3 Δx'. The layer test gives none: layer_h_factor."
-    symbol: "h/Δx"
+    symbol: "$h/\\Delta x$"
   time.dt:
     what: "the time step of the drag-only tests"
     paper: "Section 5: 'We choose dt = 0.003' (Table I); Two Streams: 'The spacing and time step (0.003) are as before'. The layer test gives none: layer_dt."
-    symbol: "dt"
+    symbol: "$\\mathrm{d}t$"
   time.courant:
     what: "the wave test's time step dt = 0.3 h/c0"
     paper: "Section 7, Waves: 'we take c0 = 1 and time step dt = 0.3h/c0'."
-    symbol: "c dt/h"
+    symbol: "$c\\,\\mathrm{d}t/h$"
   density.void_fraction:
     what: "the gas void fraction by its rate (2.11), not by summation (2.10)"
     paper: "Section 2, after (2.11): 'In the tests we use (2.11) rather than (2.10)'."
@@ -103,7 +104,7 @@ stated:
   gas.theta:
     what: "the gas volume fraction θ_g of each test"
     paper: "Section 5: θ_g = 0.9 (Table I), 'equal void fraction with ρ̂ = 0.5' (two streams); section 7: θ_g = 0.9 (Waves), θ_g = 0.999 (layer)."
-    symbol: "θ_g"
+    symbol: "$\\theta_\\mathrm{g}$"
   dust.rho:
     what: "the intrinsic dust density ρ_d of each test"
     paper: "Section 5: ρ_d = 0.01 (Table I), ρ = 1.0 (two streams); section 7: ρ_d = 100 (Waves), ρ_d = 1000 (layer)."
@@ -113,7 +114,7 @@ stated:
   drag.K:
     what: "the drag coefficient K of each test"
     paper: "Table I: K = 0.01, 0.1, 1; Figs 1 and 2: K = 10 and 1000; section 7: K = 500 (Waves), K = 10 (layer)."
-    symbol: "K"
+    symbol: "$K$"
   gas.c:
     what: "the sound speed"
     paper: "Section 7: c0 = 1 (Waves), c = 10 (layer)."
@@ -123,7 +124,7 @@ stated:
   gas.n:
     what: "the number of gas particles"
     paper: "Section 5: '50 gas SPH particles'; section 7: '100 particles in the domain' (Waves: not said whether of each phase or in all), '100 SPH gas particles' (layer)."
-    symbol: "N"
+    symbol: "$N$"
   dust.n:
     what: "the number of dust particles"
     paper: "Section 5: one dust particle (Table I); section 7: '25 SPH dust particles' (layer)."

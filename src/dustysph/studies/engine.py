@@ -183,7 +183,7 @@ def _checked(decl: dict, metrics: dict, names: set[str], variation: str | None) 
     for k in sorted(names - set(metrics)):
         if variation is None:
             raise RuntimeError(f"{decl['name']}: declared metric '{k}' was not measured")
-        base.unmeasured(out, k, f"not rerun under {variation}")
+        base.unmeasured(out, k, f"not rerun under {variations.label(decl, variation)}")  # as the report names it
     return out
 
 

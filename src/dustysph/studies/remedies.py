@@ -202,8 +202,9 @@ def order_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
                 m[f"order_{name}_{q}_two_term"] = two_term_orders(orders[0], len(orders))
                 model.append(min(m[f"order_{name}_{q}_two_term"][-2:]))
             else:
-                reason = (f"{q}: its first observed order {orders[0]:.4f} is outside (1, 2), where A dt^2 + B dt "
-                          "(A, B > 0) has none" if orders else f"{q}: no observed order (fewer than 3 levels)")
+                reason = (f"{q}: its first observed order {orders[0]:.4f} is outside (1, 2), where "
+                          r"$A\,\mathrm{d}t^2 + B\,\mathrm{d}t$ ($A, B > 0$) has none" if orders
+                          else f"{q}: no observed order (fewer than 3 levels)")
                 base.unmeasured(m, f"order_{name}_{q}_two_term", reason)
                 model_why.append(reason)
         if why:

@@ -104,7 +104,8 @@ def score_column(table: pd.DataFrame, ours: str, paper_col: str) -> dict:
         return {"max_dev": float("nan"), "rms_dev": float("nan"), "max_dev_where": None}
     i = d[ok].idxmax()
     return {"max_dev": float(d[ok].max()), "rms_dev": float(np.sqrt(np.mean(d[ok] ** 2))),
-            "max_dev_where": f"K = {table.loc[i, 'K']:g}, t/dt = {int(table.loc[i, 't/dt'])}"}
+            # in the report's maths markup (dustysph.mathtext), as its texts write K and t/dt
+            "max_dev_where": f"$K = {table.loc[i, 'K']:g}$, $t/\\mathrm{{d}}t = {int(table.loc[i, 't/dt'])}$"}
 
 
 def measure(study) -> dict:

@@ -9,7 +9,7 @@ A declaration's ``robustness`` block (``workflow/studies/*.yaml``)::
         dt_half: {time.dt: {scale: 0.5}, time.courant: {scale: 0.5}, time.steps: {scale: 2}}
         n_double: {gas.n: {scale: 2}, dust.n: {scale: 2}}
         start_710: {scene.equilibrium_gas_velocity: {replace: incompressible}}  # even where a run sets it
-      labels: {h_minus: "h/Δx−0.1"}  # how the report shows a variation (else the workflow's labels)
+      labels: {h_minus: "$h/\\Delta x - 0.1$"}  # how the report shows a variation (else LABELS), maths in $...$
       runs: {n_double: [d1_axis_k1], # the runs (or the module's parts) a variation reruns (default: all),
              default: ["*_stated"]}  # labels or patterns; `default` for the variations not named
       large_only: [n_quadruple]      # rerun only under --config 'studies={large: true}' (costly)
@@ -44,12 +44,13 @@ import math
 from ..case import get
 from . import base
 
-# How the report shows a variation when its declaration gives no label.
+# How the report shows a variation when its declaration gives no label: its maths in the report's markup
+# (dustysph.mathtext), as the report's texts write h/Δx, dt and N.
 LABELS = {
     "order_dust_major": "order=dust-major", "order_distance": "order=distance", "order_random": "order=random",
-    "h_minus": "h/Δx−0.1", "h_plus": "h/Δx+0.1", "placement_lattice": "gas placement=lattice",
-    "dt_half": "dt/2", "dt_double": "2dt", "dt_quarter": "dt/4", "n_half": "N/2", "n_double": "2N",
-    "n_quadruple": "4N",
+    "h_minus": r"$h/\Delta x - 0.1$", "h_plus": r"$h/\Delta x + 0.1$", "placement_lattice": "gas placement=lattice",
+    "dt_half": r"$\mathrm{d}t/2$", "dt_double": r"$2\,\mathrm{d}t$", "dt_quarter": r"$\mathrm{d}t/4$", "n_half": "$N/2$",
+    "n_double": "$2N$", "n_quadruple": "$4N$",
 }
 
 

@@ -348,7 +348,7 @@ def box_metrics(L_rows: list[dict]) -> dict:
         m.update({f"resolved_{k}": best[v] for k, v in RESOLVED.items()})
     else:
         for k in RESOLVED:
-            base.unmeasured(m, f"resolved_{k}", "no box length of the configuration resolves h < c t_s")
+            base.unmeasured(m, f"resolved_{k}", r"no box length of the configuration resolves $h < c\,t_\mathrm{s}$")
     return m
 
 

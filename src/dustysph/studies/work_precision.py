@@ -236,16 +236,17 @@ def measure(study) -> dict:
 
 
 def _reasons(m: dict) -> None:
-    """Say why a metric is null: no run of the ladder reaches the error, or no order could be fitted."""
+    """Say why a metric is null: no run of the ladder reaches the error, or no order could be fitted (the
+    reasons' maths in the report's markup, dustysph.mathtext: the claims' notes quote them)."""
     for key, value in list(m.items()):
         if value is None or (isinstance(value, float) and not np.isfinite(value)):
             if "_cheapest_" in key:
-                base.unmeasured(m, key, "no run of the dt ladder reaches this error")
+                base.unmeasured(m, key, r"no run of the $\mathrm{d}t$ ladder reaches this error")
             elif "_order" in key:
-                base.unmeasured(m, key, f"fewer than {ORDER_FIT_POINTS} dt above the round-off floor where "
-                                        f"lambda_max dt <= {ASYMPTOTIC_B}: no order fitted")
+                base.unmeasured(m, key, f"fewer than {ORDER_FIT_POINTS} values of $\\mathrm{{d}}t$ above the round-off "
+                                        f"floor where $\\lambda_\\mathrm{{max}}\\,\\mathrm{{d}}t \\le {ASYMPTOTIC_B}$: no order fitted")
             elif key.endswith("paper_dt"):
-                base.unmeasured(m, key, "the run diverged at the paper's dt")
+                base.unmeasured(m, key, r"the run diverged at the paper's $\mathrm{d}t$")
 
 
 def _slug(label: str) -> str:

@@ -103,7 +103,7 @@ def measure(study) -> dict:
     study.table("work_precision_wave", frame)
     for key, value in list(m.items()):
         if value is None and key.startswith("cheapest_"):
-            base.unmeasured(m, key, "no run of the dt ladder reaches this error")
+            base.unmeasured(m, key, r"no run of the $\mathrm{d}t$ ladder reaches this error")
         elif isinstance(value, float) and not np.isfinite(value):
             base.unmeasured(m, key, "fewer than two stable runs: no order fitted")
     return m
