@@ -281,14 +281,21 @@ class Figure:
     @property
     def smallest_text_pt(self) -> float:
         """The smallest text of the figure at its print size: an SVG's smallest font-size (user units
-        scaled by its viewBox); a PNG's text is not read back, so the floor dustysph.plots.style holds
-        every figure to (MIN_FONT_PT)."""
+        scaled by its viewBox), a text set as maths (matplotlib's mathtext: one <tspan> a glyph) by its
+        largest glyph, its sub- and superscripts being 70 % of it as in print; a PNG's text is not read
+        back, so the floor dustysph.plots.style holds every figure to (MIN_FONT_PT)."""
         if self.mime != "image/svg+xml":
             return MIN_FIGURE_FONT_PT
-        head = self.data[:4096].decode("utf-8", "replace")
-        box = re.search(r'viewBox="[-\d.]+ [-\d.]+ ([\d.]+) [\d.]+"', head)
+        text = self.data.decode("utf-8", "replace")
+        box = re.search(r'viewBox="[-\d.]+ [-\d.]+ ([\d.]+) [\d.]+"', text[:4096])
         scale = self.width_pt / float(box.group(1)) if box and float(box.group(1)) > 0 else 1.0
-        sizes = [float(s) for s in re.findall(r'font-size[:=]\s*"?([\d.]+)', self.data.decode("utf-8", "replace"))]
+        size = re.compile(r'font-size[:=]\s*"?([\d.]+)')
+        sizes = []
+        for m in re.finditer(r"<text\b([^>]*)>(.*?)</text>", text, re.DOTALL):
+            inner = [float(x) for x in size.findall(m.group(2))]
+            own = size.search(m.group(1))
+            if inner or own:
+                sizes.append(max(inner) if inner else float(own.group(1)))
         return min(sizes) * scale if sizes else MIN_FIGURE_FONT_PT
 
     @property
@@ -951,13 +958,21 @@ def display_cell(cell: str) -> str:
     return text.replace("-", "−", 1) if text.startswith("-") else text
 
 
+def _measured(text: str) -> str:
+    """``text`` as the table measures it: each formula replaced by as many letters as it shows in print
+    (``$h/\\Delta x + 0.1$``: the 10 of "h/Δx + 0.1", not its 18 of markup), which never wrap."""
+    pieces = mathtext.split_maths(text)
+    return "".join("M" * mathtext.shown_length(f"${p}$") if i % 2 else p for i, p in enumerate(pieces))
+
+
 def _width(text: str, bold: bool = False) -> float:
-    return len(text) * CHAR_EM * TABLE_FONT_PT * (BOLD if bold else 1.0)
+    return len(_measured(text)) * CHAR_EM * TABLE_FONT_PT * (BOLD if bold else 1.0)
 
 
 def _words(text: str) -> list[str]:
-    """The pieces a cell can wrap into: words, and long words after _ + / , ; = &."""
-    return [w for w in WRAP_AFTER.sub(r"\1 ", text).split() if w] or [""]
+    """The pieces a cell can wrap into: words, and long words after _ + / , ; = & (outside its formulas,
+    which print whole)."""
+    return [w for w in WRAP_AFTER.sub(r"\1 ", _measured(text)).split() if w] or [""]
 
 
 def _fit_widths(header: list[str], rows: list[list[str]], numeric: list[bool],
@@ -968,7 +983,7 @@ def _fit_widths(header: list[str], rows: list[list[str]], numeric: list[bool],
     out = []
     for j, head in enumerate(header):
         cells = [r[j] for r in rows]
-        head_words = [_width(w, True) for w in (_words(head) if wrap_headers else head.split() or [""])]
+        head_words = [_width(w, True) for w in (_words(head) if wrap_headers else _measured(head).split() or [""])]
         if numeric[j]:
             narrow = max([_width(c) for c in cells] + head_words)
         else:
@@ -1042,6 +1057,11 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
         numeric.append(bool(cells) and sum(_is_number(c) for c in cells) * 2 > len(cells)
                        and not (spec.get("transpose") and j == 0))
     body = [[display_cell(c) for c in r] for r in body]
+    for text in [*labels, *(c for r in body for c in r), *footnotes]:
+        try:
+            mathtext.plain(text)
+        except mathtext.MathError as e:
+            raise BuildError(f"table {path}: {e}") from None
     fits = _fit_widths(labels, body, numeric, wrap_headers=bool(spec.get("transpose")))
     parts = [_part(labels, body, numeric, cols, fits, bool(spec.get("transpose")))
              for cols in split_columns([f[0] for f in fits])]
@@ -1084,11 +1104,32 @@ def read_verdicts(path: Path, results: list[ClaimResult]) -> list[dict]:
     return sorted(rows, key=lambda row: order[row["id"]])
 
 
+_WORD = re.compile(r"(?:(?<!\\)\$(?:[^$\\]|\\.)+?\$|\S)+")  # a word: non-space characters and whole formulas
+
+
+# A formula's character in print (Typst's maths font, italic) against one of prose, measured at 7.5 pt:
+# h/Δx 1.25, N 1.30, ΔV 1.27 times the width of the same characters in Libertinus Serif.
+MATHS_EM = 1.3
+
+
+def _printed_length(text: str) -> float:
+    """About how many characters of prose ``text`` takes in print: a formula's characters (its Unicode
+    form) each MATHS_EM."""
+    pieces = mathtext.split_maths(text)
+    return sum(MATHS_EM * mathtext.shown_length(f"${p}$") if i % 2 else len(p) for i, p in enumerate(pieces))
+
+
 def _short(title: str, limit: int = 36) -> str:
-    """A section title cut at a word to fit the glance figure's row labels."""
-    if len(title) <= limit:
+    """A section title cut at a word to fit the glance figure's row labels: about ``limit`` characters as
+    printed, the " …" that ends a cut title among them (:func:`_printed_length`; a formula is never cut)."""
+    if _printed_length(title) <= limit:
         return title
-    return title[:limit].rsplit(" ", 1)[0].rstrip(",:;") + " …"
+    kept = ""
+    for word in _WORD.findall(title):
+        if _printed_length((f"{kept} {word}" if kept else word) + " …") > limit:
+            break
+        kept = f"{kept} {word}" if kept else word
+    return kept.rstrip(",:;") + " …"
 
 
 def make_glance(rows: list[dict], sections: list[Section], source: str) -> Glance:
@@ -1098,7 +1139,9 @@ def make_glance(rows: list[dict], sections: list[Section], source: str) -> Glanc
 
     shown = [s for s in sections if any(r["section"] == s.id for r in rows)]
     try:
-        data = glance.svg(glance.figure(rows, [(s.id, f"{s.number}. {_short(s.title)}") for s in shown]))
+        # the figure's labels are plain text (dustysph.plots.glance), measured so
+        data = glance.svg(glance.figure(rows, [(s.id, f"{s.number}. {_short(mathtext.plain(s.title))}")
+                                               for s in shown]))
     except ValueError as e:  # the print-size checks of dustysph.plots.style
         raise BuildError(f"glance figure: {e}") from None
     mime, width, height = figure_size(data, "glance figure")
@@ -1219,24 +1262,49 @@ def _inline(text: str, escape, emph, code=None, cite=None, maths=None) -> str:
     return "".join(emph(escape(p)) if i % 2 else escape(p) for i, p in enumerate(parts))
 
 
+def with_maths(text, prose, formula) -> str:
+    """A generated text (a table's cell or header, a rerun's label, where a verdict holds, a title) for a
+    target: its prose through ``prose``, its ``$...$`` formulas through ``formula`` (the path the human
+    texts' maths takes, :func:`_inline`); a formula outside the subset stops the build naming the text."""
+    text = str(text)
+    try:
+        pieces = mathtext.split_maths(text)
+        return "".join(formula(p) if i % 2 else prose(p) for i, p in enumerate(pieces) if p)
+    except mathtext.MathError as e:
+        short = " ".join(text.split())
+        raise BuildError(f"the text '{short[:70]}{'...' if len(short) > 70 else ''}': {e}") from None
+
+
 def _common_filters(env) -> None:
     env.filters.update(num=num, given=given, meaning=lambda v: VERDICT_MEANING.get(v, ""), datafile=data_name,
                        refwords=reference_words, tolwords=lambda c: tolerance_words(c.tolerance, c.compare, c.target),
                        slug=lambda v: re.sub(r"[^a-z0-9]+", "-", str(v).lower()).strip("-"))
 
 
-def html_breakable(text) -> Markup:
+def html_literal(text) -> Markup:
     """Escaped text that may wrap after _ + / , ; = & (a <wbr> there; split before escaping, so that
-    no <wbr> lands inside an entity such as &#39;)."""
+    no <wbr> lands inside an entity such as &#39;), with no maths: a path, an id, a digest."""
     return Markup("".join(str(escape(p)) + ("<wbr>" if WRAP_AFTER.fullmatch(p) else "")
                           for p in WRAP_AFTER.split(str(text)) if p))
 
 
+def html_breakable(text) -> Markup:
+    """:func:`html_literal` for a generated text, its ``$...$`` formulas as MathML (each whole)."""
+    return Markup(with_maths(text, html_literal, mathtext.to_mathml))
+
+
+def html_maths(text) -> Markup:
+    """Escaped text, its ``$...$`` formulas as MathML."""
+    return Markup(with_maths(text, lambda p: str(escape(p)), mathtext.to_mathml))
+
+
 def html_header_breaks(text) -> Markup:
     """A header escaped, breakable at spaces and after '/' and '_' only (a <wbr> there): never inside
-    a word (the CSS sets overflow-wrap: normal and hyphens: manual on headers)."""
-    return Markup("".join(str(escape(p)) + ("<wbr>" if p in ("/", "_") else "")
-                          for p in re.split(r"([/_])", str(text)) if p))
+    a word (the CSS sets overflow-wrap: normal and hyphens: manual on headers); its formulas as MathML."""
+    def prose(text):
+        return "".join(str(escape(p)) + ("<wbr>" if p in ("/", "_") else "") for p in re.split(r"([/_])", text) if p)
+
+    return Markup(with_maths(text, prose, mathtext.to_mathml))
 
 
 def _html_cite(ref: Reference, text: str) -> str:
@@ -1252,7 +1320,8 @@ def render_html(report: Report, link_prefix: str = "") -> str:
                                         lambda s: f"<code>{escape(s)}</code>", (report.citations, _html_cite),
                                         mathtext.to_mathml)),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
-        breakable=html_breakable, header_breaks=html_header_breaks,
+        breakable=html_breakable, header_breaks=html_header_breaks, literal=html_literal, maths=html_maths,
+        plain=lambda t: mathtext.plain(str(t)), tex=lambda f: Markup(mathtext.to_mathml(f)),
     )
     return env.get_template("report.html.j2").render(report=report, link=link_prefix,
                                                      glance_columns=GLANCE_COLUMNS)
@@ -1277,24 +1346,45 @@ def typst_string(text: str) -> TypstMarkup:
     return TypstMarkup(json.dumps(text, ensure_ascii=False))
 
 
+def typst_formula(tex: str) -> str:
+    """One formula as inline Typst maths."""
+    return f"${mathtext.to_typst(tex)}$"
+
+
+def typst_maths(text) -> TypstMarkup:
+    """Escaped text, its ``$...$`` formulas as Typst maths."""
+    return TypstMarkup(with_maths(text, typst_escape, typst_formula))
+
+
 def typst_header(text: str) -> TypstMarkup:
     """Escaped header text that wraps at spaces only: a word with a / in it is kept whole in a box
-    (no character is added to the text layer)."""
-    return TypstMarkup(" ".join(f"#box[{typst_escape(w)}];" if "/" in w else typst_escape(w)
-                                for w in text.split(" ")))
+    (no character is added to the text layer); its formulas as Typst maths (each whole)."""
+    def prose(text):
+        return " ".join(f"#box[{typst_escape(w)}];" if "/" in w else typst_escape(w) for w in text.split(" "))
+
+    return TypstMarkup(with_maths(text, prose, typst_formula))
+
+
+def typst_literal(text: str) -> TypstMarkup:
+    """Escaped text that may wrap at its spaces and after _ + / , ; = &: in a word with one of them each
+    piece up to it is a box, and a line may break between boxes (no zero-width space enters the text
+    layer); the spaces stay outside the boxes (a box neither breaks at nor keeps a space at its edge).
+    No maths (a path, an id)."""
+    out = []
+    for word in re.split(r"( +)", str(text)):
+        pieces, current = [], ""
+        for p in WRAP_AFTER.split(word):
+            current += p
+            if WRAP_AFTER.fullmatch(p):
+                pieces.append(current)
+                current = ""
+        out.append("".join(f"#box[{typst_escape(p)}];" for p in pieces) + typst_escape(current))
+    return TypstMarkup("".join(out))
 
 
 def typst_breakable(text: str) -> TypstMarkup:
-    """Escaped text that may wrap after _ + / , ; = &: each piece up to one of them is a box, and a
-    line may break between boxes (no zero-width space enters the text layer)."""
-    pieces, current = [], ""
-    for p in WRAP_AFTER.split(text):
-        current += p
-        if WRAP_AFTER.fullmatch(p):
-            pieces.append(current)
-            current = ""
-    boxed = "".join(f"#box[{typst_escape(p)}];" for p in pieces)
-    return TypstMarkup(boxed + typst_escape(current))
+    """:func:`typst_literal` for a generated text, its ``$...$`` formulas as Typst maths (each whole)."""
+    return TypstMarkup(with_maths(text, typst_literal, typst_formula))
 
 
 def typst_label(name) -> TypstMarkup:
@@ -1323,8 +1413,9 @@ def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] 
         given=lambda x: TypstMarkup(typst_escape(given(x))),
         inline=lambda t: TypstMarkup(_inline(t, typst_escape, lambda s: f"#emph[{s}];",
                                              lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});",
-                                             (report.citations, _typst_cite), lambda f: f"${mathtext.to_typst(f)}$")),
-        tstr=typst_string, breakable=typst_breakable, header=typst_header,
+                                             (report.citations, _typst_cite), typst_formula)),
+        tstr=typst_string, breakable=typst_breakable, header=typst_header, literal=typst_literal, maths=typst_maths,
+        plain=lambda t: mathtext.plain(str(t)), tex=lambda f: TypstMarkup(typst_formula(f)),
         pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
         markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it
     )

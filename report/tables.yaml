@@ -10,8 +10,8 @@
 # counts and errors relative to a stated scale have no unit.
 
 headers:   # every table: CSV column -> header
-  K: "K"
-  dt: "dt [time]"
+  K: "$K$"
+  dt: "$\\mathrm{d}t$ [time]"
   steps: "steps"
   sweeps: "sweeps"
   scheme: "scheme"
@@ -38,11 +38,11 @@ headers:   # every table: CSV column -> header
   kernel: "drag kernel"
   drag.kernel: "drag kernel"
   drag.scheme: "drag scheme"
-  drag.K: "K"
-  gas.n: "N per side"
-  kernel.h_factor: "h/Δx"
-  gas.v0: "gas v₀ [length/time]"
-  dust.v0: "dust v₀ [length/time]"
+  drag.K: "$K$"
+  gas.n: "$N$ per side"
+  kernel.h_factor: "$h/\\Delta x$"
+  gas.v0: "gas $v_0$ [length/time]"
+  dust.v0: "dust $v_0$ [length/time]"
   layout.jitter: "jitter [spacings]"
   direction: "wave direction"
   scene.direction: "wave direction"
@@ -50,23 +50,23 @@ headers:   # every table: CSV column -> header
   offset_x: "offset along x [spacings]"
   offset_transverse: "transverse offset [spacings]"
   summed_rate: "summed drag rate / continuum's"
-  summed_rate_without_s: "summed rate without s / continuum's"
+  summed_rate_without_s: "summed rate without $s$ / continuum's"
   decay_rate_over_continuum: "decay rate / continuum's"
-  frozen_max_deviation: "largest |Δv/Δv₀ − exact SPH|"
+  frozen_max_deviation: "largest $|\\Delta v/\\Delta v_0 - \\text{exact SPH}|$"
   relative_displacement: "dust slide [spacings]"
-  momentum_drift: "momentum drift / Σ m|v|"
+  momentum_drift: "momentum drift / $\\sum m|v|$"
   angular_momentum_drift: "angular momentum drift (relative)"
-  h_over_c_ts: "h / (c tₛ)"
+  h_over_c_ts: "$h/(c\\,t_\\mathrm{s})$"
   phase_speed: "phase speed [length/time]"
   phase_speed_exact: "exact phase speed [length/time]"
   phase_speed_rel_error: "phase speed / exact − 1"
   damping_rate: "damping rate [1/time]"
   damping_rate_exact: "exact damping rate [1/time]"
   damping_rate_rel_error: "damping rate / exact − 1"
-  delta_v_interior: "ΔV inside [length/time]"
-  delta_v_theory_interior: "ΔV of (7.6) inside [length/time]"
-  delta_v_rel_error: "ΔV / (7.6) − 1"
-  grad_time: "t of the gradient [time]"
+  delta_v_interior: "$\\Delta V$ inside [length/time]"
+  delta_v_theory_interior: "$\\Delta V$ of (7.6) inside [length/time]"
+  delta_v_rel_error: "$\\Delta V$ / (7.6) − 1"
+  grad_time: "$t$ of the gradient [time]"
   grad_inside: "gas density gradient inside [mass/length²]"
   grad_inside_theory: "gas density gradient of (7.7) [mass/length²]"
   grad_inside_rel_error: "gas density gradient / (7.7) − 1"
@@ -74,13 +74,13 @@ headers:   # every table: CSV column -> header
   v_gas_horizontal_rms: "rms horizontal gas velocity [length/time]"
   layer_thickness: "layer thickness [length]"
   momentum_budget_rel: "momentum budget (relative)"
-  relative_velocity_final: "final Δv [length/time]"
-  relative_velocity_continuum_final: "continuum final Δv [length/time]"
+  relative_velocity_final: "final $\\Delta v$ [length/time]"
+  relative_velocity_continuum_final: "continuum final $\\Delta v$ [length/time]"
 
 tables:
   results/tables/table1.csv:
     headers:
-      t/dt: "step t/dt"
+      t/dt: "step $t/\\mathrm{d}t$"
       paper_exact: "paper Exact"
       paper_A: "paper A"
       paper_B: "paper B"
@@ -88,8 +88,8 @@ tables:
       exact_sph: "exact, SPH"
       A: "A, ours"
       B: "B, ours"
-      A_eta0: "A, η = 0"
-      B_full: "B, full dt per sweep"
+      A_eta0: "A, $\\eta = 0$"
+      B_full: "B, full $\\mathrm{d}t$ per sweep"
     note: "Dust velocity $v_j$ in units of $v_j(0)$ = 1, at $\\mathrm{d}t$ = 0.003."
 
   results/tables/table1_hypotheses.csv:
@@ -104,42 +104,42 @@ tables:
 
   results/tables/waves_pulse_summary.csv:
     headers:
-      L: "L [length]"
-      A/c0: "amplitude / c₀"
-      "(7.2)": "(7.2) / c₀"
-      exact linear: "exact linear / c₀"
-      linearised SPH: "linearised SPH / c₀"
-      SPH run: "SPH run / c₀"
-      right half: "right half / c₀"
-      left half: "left half / c₀"
+      L: "$L$ [length]"
+      A/c0: "amplitude / $c_0$"
+      "(7.2)": "(7.2) / $c_0$"
+      exact linear: "exact linear / $c_0$"
+      linearised SPH: "linearised SPH / $c_0$"
+      SPH run: "SPH run / $c_0$"
+      right half: "right half / $c_0$"
+      left half: "left half / $c_0$"
     note: "Pulse speeds in units of the gas sound speed $c_0$."
 
   results/tables/waves_dispersion_summary.csv:
     headers:
-      c exact: "c exact / c₀"
-      c linearised SPH: "c linearised SPH / c₀"
-      c SPH run: "c SPH run / c₀"
-      γ exact: "γ exact [1/time]"
-      γ linearised SPH: "γ linearised SPH [1/time]"
-      γ SPH run: "γ SPH run [1/time]"
+      c exact: "$c$ exact / $c_0$"
+      c linearised SPH: "$c$ linearised SPH / $c_0$"
+      c SPH run: "$c$ SPH run / $c_0$"
+      γ exact: "$\\gamma$ exact [1/time]"
+      γ linearised SPH: "$\\gamma$ linearised SPH [1/time]"
+      γ SPH run: "$\\gamma$ SPH run [1/time]"
     note: "$c$: phase speed; $\\gamma$: damping rate."
 
   results/tables/sedimentation_summary.csv:
     transpose: true
     headers:
       run: "run"
-      delta_v: "ΔV at t = 0.433 [length/time]"
-      delta_v_76: "ΔV of (7.6) [length/time]"
-      delta_v_late_ratio: "ΔV / (7.6), mean over t > 0.22"
+      delta_v: "$\\Delta V$ at $t = 0.433$ [length/time]"
+      delta_v_76: "$\\Delta V$ of (7.6) [length/time]"
+      delta_v_late_ratio: "$\\Delta V$ / (7.6), mean over $t > 0.22$"
       v_gas_layer: "gas velocity in the layer [length/time]"
       v_gas_quasi_static: "quasi-static gas velocity [length/time]"
       rear: "highest dust particle [length]"
-      rear_constant_dv: "rear, constant-ΔV theory [length]"
-      rear_constant_k: "rear, constant-K theory [length]"
+      rear_constant_dv: "rear, constant-$\\Delta V$ theory [length]"
+      rear_constant_k: "rear, constant-$K$ theory [length]"
       follows: "nearer theory"
       thickness_ratio: "thickness / initial"
       rear_kink: "rear kink"
-      grad_inside: "gas density gradient inside, t = 0.161 [mass/length²]"
+      grad_inside: "gas density gradient inside, $t = 0.161$ [mass/length²]"
       grad_inside_theory: "gas density gradient of (7.7) [mass/length²]"
 
   results/tables/work_precision_cheapest.csv:
@@ -158,21 +158,21 @@ tables:
   results/tables/stability_same_dt_K1000.csv:
     footnotes: [reason]
     headers:
-      dt_sub_K: "K × dt per sweep"
+      dt_sub_K: "$K \\times \\mathrm{d}t$ per sweep"
       diverged_step: "diverged at step"
       reason: "why it stopped"
-      dv_final: "final Δv [length/time]"
+      dv_final: "final $\\Delta v$ [length/time]"
       error_vs_exact_interior: "error against exact (interior)"
 
   results/tables/stability_courant.csv:
     headers:
       drag: "drag"
-      courant: "c dt / h"
+      courant: "$c\\,\\mathrm{d}t/h$"
       grown: "short-wave mode grown"
 
   results/tables/sweeps_satisfactory.csv:
     headers:
-      b_max: "largest b"
+      b_max: "largest $b$"
       error: "error, every step"
       error_final: "error, last step"
       error_time: "time-stepping part"
@@ -183,7 +183,7 @@ tables:
     show: [n_per_phase, n_pairs, seconds_per_step, sweeps_seconds, pair_finding_seconds,
            coefficients_seconds, pair_updates_per_s, reference_c_pair_updates_per_s, ratio_to_reference_c]
     headers:
-      n_per_phase: "N per phase"
+      n_per_phase: "$N$ per phase"
       n_pairs: "pairs"
       seconds_per_step: "step [s]"
       sweeps_seconds: "sweeps [s]"
@@ -202,47 +202,47 @@ tables:
     headers:
       checks: "checks passed"
       resolution: "resolution × default"
-      dt_factor: "dt × default"
+      dt_factor: "$\\mathrm{d}t$ × default"
       remedy: "remedy (beyond the paper)"
 
   results/tables/remedies_damping.csv:
     headers:
       configuration: "configuration"
-      h_over_c_ts: "h / (c tₛ)"
-      b: "b = dt / tₛ"
-      damping_rel_error: "γ / exact γ − 1"
-      phase_rel_error: "c / exact c − 1"
+      h_over_c_ts: "$h/(c\\,t_\\mathrm{s})$"
+      b: "$b = \\mathrm{d}t/t_\\mathrm{s}$"
+      damping_rel_error: "$\\gamma$ / exact $\\gamma$ − 1"
+      phase_rel_error: "$c$ / exact $c$ − 1"
     note: "The dusty wave at 64 per wavelength, $h = \\Delta x$, $\\mathrm{d}t\\,c/h$ = 0.3 ($\\mathrm{d}t/2$ where named); the linearised SPH operators have no time step."
 
   results/tables/remedies_order.csv:
     headers:
       configuration: "configuration"
-      courant: "dt c/h"
-      b: "b = dt / tₛ"
-      amplitude: "|a(t)/a(0)|"
-      amplitude_difference_to_next: "|a| change on halving dt"
-      amplitude_order: "observed order pᵢ of |a|"
-      phase: "arg a(t)/a(0)"
-      phase_difference_to_next: "arg change on halving dt"
-      phase_order: "observed order pᵢ of arg"
+      courant: "$\\mathrm{d}t\\,c/h$"
+      b: "$b = \\mathrm{d}t/t_\\mathrm{s}$"
+      amplitude: "$|a(t)/a(0)|$"
+      amplitude_difference_to_next: "$|a|$ change on halving $\\mathrm{d}t$"
+      amplitude_order: "observed order $p_i$ of $|a|$"
+      phase: "$\\arg a(t)/a(0)$"
+      phase_difference_to_next: "arg change on halving $\\mathrm{d}t$"
+      phase_order: "observed order $p_i$ of arg"
     note: "The right-moving mode $a(t)$ at $t_\\mathrm{end}$ of the dusty wave at $K$ = 10 (64 per wavelength, $h = \\Delta x$), each level's $\\mathrm{d}t$ half the one before; $p_i = \\log_2(|q_i - q_{i+1}| / |q_{i+1} - q_{i+2}|)$, the claims' one definition of an observed order."
 
   results/tables/remedies_quadratic.csv:
     show: [run, scene, dim, kernel, dv0, decay_over_continuum, summed_rate, deviation, relative_velocity_final, relative_velocity_continuum_final]
     headers:
-      dv0: "Δv₀ [length/time]"
+      dv0: "$\\Delta v_0$ [length/time]"
       decay_over_continuum: "decay / continuum's"
       summed_rate: "lattice summed rate"
-      deviation: "largest |Δv/Δv₀ − exact|"
-      relative_velocity_final: "final Δv [length/time]"
-      relative_velocity_continuum_final: "continuum final Δv [length/time]"
+      deviation: "largest $|\\Delta v/\\Delta v_0 - \\text{exact}|$"
+      relative_velocity_final: "final $\\Delta v$ [length/time]"
+      relative_velocity_continuum_final: "continuum final $\\Delta v$ [length/time]"
 
   results/tables/remedies_dims.csv:
     headers:
       n_per_side: "per side"
-      h_over_dx: "h/Δx"
-      h_over_c_ts: "h / (c tₛ)"
-      courant: "dt c/h"
-      damping_rel_error_paper: "γ / exact γ − 1, paper"
-      damping_rel_error_remedies: "γ / exact γ − 1, remedies"
-      phase_rel_error_remedies: "c / exact c − 1, remedies"
+      h_over_dx: "$h/\\Delta x$"
+      h_over_c_ts: "$h/(c\\,t_\\mathrm{s})$"
+      courant: "$\\mathrm{d}t\\,c/h$"
+      damping_rel_error_paper: "$\\gamma$ / exact $\\gamma$ − 1, paper"
+      damping_rel_error_remedies: "$\\gamma$ / exact $\\gamma$ − 1, remedies"
+      phase_rel_error_remedies: "$c$ / exact $c$ − 1, remedies"

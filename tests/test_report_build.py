@@ -430,12 +430,10 @@ RAW_KEY = re.compile(r"[A-Za-z0-9][._][A-Za-z]{2,}|^[a-z0-9]+(?:[._][a-z0-9]+)+$
 
 def raw_headers(html: str) -> list[str]:
     """Headers of a report's data tables that are CSV keys, not words (the headers of a transposed table,
-    its first column's values, aside)."""
-    import html as html_lib
-
+    its first column's values, aside), read as words (their maths, MathML, by its text)."""
     found = []
     for table in re.findall(r'<table class="data-table"[^>]*>(.*?)</table>', html, re.S):
-        heads = [html_lib.unescape(h.replace("<wbr>", "")) for h in re.findall(r"<th[^>]*>(.*?)</th>", table)]
+        heads = [" ".join(build.plain_text(h).split()) for h in re.findall(r"<th[^>]*>(.*?)</th>", table)]
         found += [h for h in heads if RAW_KEY.search(h)]
     return found
 

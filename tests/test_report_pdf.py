@@ -7,7 +7,9 @@ the text layer, page by page:
 * outside the margins: a box beyond the text area of report/build.py's PAGE by more than
   MARGIN_SLACK_PT, except the page number centred in the footer;
 * overprinted: two words whose boxes overlap by more than OVERLAP_FRACTION of the smaller
-  one (words on neighbouring lines touch at most by a descender).
+  one (words on neighbouring lines touch at most by a descender), unless the smaller is a
+  formula's script or accent set in the other's box (a figure's mathtext places its glyphs
+  one by one: the subscript of ρ̂_d and the hat of ρ̂ come apart from the ρ in the text layer).
 
 The check runs on the fixture report (always) and on the real report/dustysph.pdf when the
 workflow has built it (CI runs the workflow first); a deliberately broken page shows that the
@@ -32,10 +34,13 @@ MARGIN_SLACK_PT = (1.5, 2.0)  # (x, y): ink may overhang the text area a little:
                               # final comma or full stop into the margin (at most ~0.14 em), and the
                               # first line's ascenders rise above its top edge (the cap height)
 OVERLAP_FRACTION = 0.25       # of the smaller word's box
+SCRIPT_RATIO = 0.8            # a word at most this font size of the other's is a script (mathtext's and
+                              # Typst's are 0.7 of their base; a table cell's words are all one size)
 
 
-def page_words(page) -> tuple[list[str], np.ndarray]:
-    """The words of a page and their boxes [n, 4] (left, bottom, right, top), in pt.
+def page_words(page) -> tuple[list[str], np.ndarray, np.ndarray]:
+    """The words of a page, their boxes [n, 4] (left, bottom, right, top), in pt, and their font sizes
+    (the largest of their characters').
 
     A word is a run of visible characters in text order, ended by a space, a line break
     or a zero-width space (where a table cell may wrap); its box is the union of the tight
@@ -43,14 +48,15 @@ def page_words(page) -> tuple[list[str], np.ndarray]:
     never count against it.
     """
     text = page.get_textpage()
-    words, boxes, word, box, prev = [], [], "", None, None
+    words, boxes, sizes, word, box, prev, size = [], [], [], "", None, None, 0.0
 
     def end():
-        nonlocal word, box, prev
+        nonlocal word, box, prev, size
         if word:
             words.append(word)
             boxes.append(box)
-        word, box, prev = "", None, None
+            sizes.append(size)
+        word, box, prev, size = "", None, None, 0.0
 
     n = text.count_chars()
     chars = [chr(pdfium_c.FPDFText_GetUnicode(text.raw, i)) for i in range(n)]
@@ -72,10 +78,11 @@ def page_words(page) -> tuple[list[str], np.ndarray]:
                                                           and not bottom < 0.5 * (prev[1] + prev[3]) < top)):
             end()  # x went back (a new line, or text placed over text), or another baseline
         word += ch
+        size = max(size, pdfium_c.FPDFText_GetFontSize(text.raw, i))
         prev = (left, bottom, right, top)
         box = prev if box is None else (min(box[0], left), min(box[1], bottom), max(box[2], right), max(box[3], top))
     end()
-    return words, np.array(boxes, dtype=float).reshape(-1, 4)
+    return words, np.array(boxes, dtype=float).reshape(-1, 4), np.array(sizes, dtype=float)
 
 
 def outside_margins(words: list[str], boxes: np.ndarray, width: float, height: float) -> list[str]:
@@ -89,10 +96,13 @@ def outside_margins(words: list[str], boxes: np.ndarray, width: float, height: f
             for i in np.flatnonzero(bad)]
 
 
-def overprinted(words: list[str], boxes: np.ndarray) -> list[str]:
-    """Pairs of words whose boxes overlap by more than OVERLAP_FRACTION (a sweep over x)."""
+def overprinted(words: list[str], boxes: np.ndarray, sizes: np.ndarray | None = None) -> list[str]:
+    """Pairs of words whose boxes overlap by more than OVERLAP_FRACTION (a sweep over x), a formula's
+    script or accent in its base's box aside (``sizes``: the words' font sizes)."""
     if len(boxes) < 2:
         return []
+    sizes = np.ones(len(boxes)) if sizes is None else np.asarray(sizes, dtype=float)
+    marks = np.array([all(unicodedata.combining(c) for c in w) for w in words], dtype=bool)
     order = np.argsort(boxes[:, 0], kind="stable")
     b = boxes[order]
     area = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
@@ -105,6 +115,12 @@ def overprinted(words: list[str], boxes: np.ndarray) -> list[str]:
         dx = np.minimum(b[i, 2], b[j, 2]) - np.maximum(b[i, 0], b[j, 0])
         dy = np.minimum(b[i, 3], b[j, 3]) - np.maximum(b[i, 1], b[j, 1])
         hit = (dx > 0) & (dy > 0) & (dx * dy > OVERLAP_FRACTION * np.minimum(area[i], area[j]))
+        p, q = order[i], order[j]
+        first = np.where(marks[p] | marks[q], marks[p], sizes[p] <= sizes[q])  # p is the script (or mark)
+        small, large = np.where(first, i, j), np.where(first, j, i)  # it and its base, in b's order
+        within = (b[small, 0] >= b[large, 0] - 1.0) & (b[small, 2] <= b[large, 2] + 1.0)  # in the base's x range
+        script = (np.minimum(sizes[p], sizes[q]) <= SCRIPT_RATIO * np.maximum(sizes[p], sizes[q])) | marks[p] | marks[q]
+        hit &= ~(script & within)
         found += [tuple(sorted((order[p], order[q]))) for p, q in zip(i[hit], j[hit])]
     return [f"{words[p]!r} and {words[q]!r} at x = {boxes[p, 0]:.1f}, y = {boxes[p, 1]:.1f}"
             for p, q in sorted(found)]
@@ -117,9 +133,9 @@ def check_pdf(path: Path) -> list[str]:
     try:
         for number, page in enumerate(pdf, start=1):
             width, height = page.get_size()
-            words, boxes = page_words(page)
+            words, boxes, sizes = page_words(page)
             problems += [f"page {number}: outside the margins: {p}" for p in outside_margins(words, boxes, width, height)]
-            problems += [f"page {number}: overprinted: {p}" for p in overprinted(words, boxes)]
+            problems += [f"page {number}: overprinted: {p}" for p in overprinted(words, boxes, sizes)]
     finally:
         pdf.close()
     return problems

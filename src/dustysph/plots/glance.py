@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 import re
 
+from .. import mathtext
 from . import style
 
 # The report's verdict colours (report/templates: the verdict badges).
@@ -114,7 +115,9 @@ def figure(rows: list[dict], sections: list[tuple[str, str]]):
                                c=colour, edgecolors="black" if fragile(r) else "white",
                                linewidths=0.9 if fragile(r) else 0.4, zorder=3, label=r["id"])
     ax.set_ylim(len(shown) - 0.5, -0.5)
-    ax.set_yticks(range(len(shown)), [label for _, label in shown])
+    # the titles' $...$ maths as Unicode text: the SVG's text is set in the report's serif (svg), whose
+    # glyphs mathtext, placing each at DejaVu's advance, would space out
+    ax.set_yticks(range(len(shown)), [mathtext.plain(label) for _, label in shown])
     ax.tick_params(axis="y", length=0)
     ax.set_xlabel("|ours − reference| / tolerance (log scale; left of 1: within tolerance)")
     apart.set_xticks(range(len(APART)), ["error\n0", "tol. 0,\nmissed", "one-\nsided", "not\nmeasured"])
@@ -125,7 +128,7 @@ def figure(rows: list[dict], sections: list[tuple[str, str]]):
     handles += [Line2D([], [], ls="", marker="o", ms=4.5, mfc="#888888", mec="black", mew=0.9,
                        label="fragile (black ring)"),
                 Line2D([], [], ls="", marker="^", ms=5.5, mfc="#888888", mec="white",
-                       label="conditional: holds for some h/Δx only")]
+                       label="conditional: holds for some h/Δx only")]  # no mathtext here (above)
     fig.legend(handles=handles, loc="outside lower center", ncol=6, handletextpad=0.2, columnspacing=0.9)
     return fig
 
