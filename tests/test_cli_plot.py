@@ -28,7 +28,14 @@ def runs(tmp_path_factory):
 
 
 def _texts(svg: bytes) -> list[str]:
-    return [t.decode() for t in re.findall(rb"<text[^>]*>([^<]*)</text>", svg)]
+    """The SVG's texts: a plain one whole, one set as maths (mathtext: a <tspan> a glyph) read glyph by
+    glyph from left to right, with its spaces (a maths space is a gap, no glyph: "t=0.3" for $t = 0.3$)."""
+    out = []
+    for inner in re.findall(r"<text\b[^>]*>(.*?)</text>", svg.decode(), re.S):
+        spans = re.findall(r'<tspan x="([-\d.]+)"[^>]*>([^<]*)</tspan>', inner)
+        text = "".join(t for _, t in sorted(spans, key=lambda s: float(s[0]))) if spans else inner
+        out.append(text.replace("\xa0", " "))
+    return out
 
 
 def test_a_1d_run_is_drawn_as_profiles_with_time_on_a_ramp(runs, cli_main):
@@ -37,8 +44,9 @@ def test_a_1d_run_is_drawn_as_profiles_with_time_on_a_ramp(runs, cli_main):
     svg = (runs / "d1" / "particles.svg").read_bytes()
     texts = _texts(svg)
     # v and rhohat against x in code units; the gas and the dust distinguished; four frames of the five
-    assert {"x (code units)", "v (code units)", "ρ̂ (code units)", "gas", "dust"} <= set(texts)
-    assert sum(t.startswith("t = ") for t in texts) == 4 and "t = 0" in texts and "t = 0.3" in texts
+    assert {"x (code units)", "v (code units)", "gas", "dust"} <= set(texts)
+    assert any(t.startswith("ρ") and t.endswith("(code units)") for t in texts)  # ρ̂: the hat a glyph of its own
+    assert sum(t.startswith("t=") for t in texts) == 4 and "t=0" in texts and "t=0.3" in texts
     assert (runs / "d1" / "particles.csv").stat().st_size > 0  # the run's own csv is left alone
     rc, _, err = cli_main(["plot", str(runs / "d1"), "--out", str(runs / "again.svg")])
     assert rc == 0, err
@@ -55,12 +63,12 @@ def test_a_2d_run_is_drawn_as_particles_coloured_by_a_field(runs, cli_main):
     texts = _texts((runs / "d2" / "particles.svg").read_bytes())
     assert "gas (100 particles)" in texts and "dust (100 particles)" in texts
     assert "|v| (code units)" in texts and "y (code units)" in texts
-    assert any(t.startswith("d2: t = ") and t.endswith("step 2") for t in texts)  # the last frame by default
+    assert any(t.startswith("d2: t=") and t.endswith("step 2") for t in texts)  # the last frame by default
     rc, _, err = cli_main(["plot", str(runs / "d2"), "--field", "rhohat", "--frame", "0",
                            "--out", str(runs / "d2_first.svg")])
     assert rc == 0, err
     texts = _texts((runs / "d2_first.svg").read_bytes())
-    assert "ρ̂ (code units)" in texts and "d2: t = 0, step 0" in texts
+    assert any(t.startswith("ρ") and t.endswith("(code units)") for t in texts) and "d2: t=0, step 0" in texts
 
 
 @pytest.mark.parametrize("args, says", [

@@ -24,8 +24,8 @@ def figure(name: str, inputs: style.Inputs):
                 ax.plot(c["offset_x"], c["summed_rate"], line, color=color,
                         label=f"{k.replace('_', ' ')} kernel" + ("" if t == 0.5 else ", transverse offset 0"))
         ax.axhline(1.0, color="0.4", linewidth=0.6, label="continuum")
-        ax.set_title(f"{d}D, h = {h_over_dx:g} Δx")
-        ax.set_xlabel("dust offset along x [Δx]")
+        ax.set_title(rf"{d}D, $h = {h_over_dx:g}\,\Delta x$")
+        ax.set_xlabel(r"dust offset along $x$ [$\Delta x$]")
     axes[0].set_ylabel("summed drag rate / continuum")
     style.figure_legend(fig, axes, ncol=3)  # solid: the transverse offsets at 1/2 (the runs' lattices)
     return fig

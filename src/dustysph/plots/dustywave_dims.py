@@ -13,10 +13,10 @@ import numpy as np
 
 from . import style
 
-COLUMNS = (("drhohat", "gas", "gas δρ̂"), ("drhohat", "dust", "dust δρ̂"),
+COLUMNS = (("drhohat", "gas", r"gas $\delta\hat\rho$"), ("drhohat", "dust", r"dust $\delta\hat\rho$"),
            ("v_k", "gas", "gas v∥"), ("v_k", "dust", "dust v∥"))
-BAR_LABELS = {"drhohat": "ρ̂ − ⟨ρ̂⟩", "v_k": "v · k/|k|"}
-ROW_LABELS = {"axis": "k along x", "diagonal": "k diagonal"}
+BAR_LABELS = {"drhohat": r"$\hat\rho - \langle\hat\rho\rangle$", "v_k": r"$v \cdot k/|k|$"}
+ROW_LABELS = {"axis": "$k$ along $x$", "diagonal": "$k$ diagonal"}
 
 
 def fields_figure(table, runs: list[str], title: str = ""):
@@ -46,16 +46,16 @@ def fields_figure(table, runs: list[str], title: str = ""):
                 ax.set_title(head)
             if c == 0:
                 direction = "diagonal" if "diagonal" in run else "axis"
-                ax.set_ylabel(f"y ({ROW_LABELS[direction]})")
+                ax.set_ylabel(f"$y$ ({ROW_LABELS[direction]})")
             if r == len(runs) - 1:
-                ax.set_xlabel("x")
+                ax.set_xlabel("$x$")
         bar = fig.colorbar(dots, ax=axes[:, c], location="bottom", shrink=0.9, aspect=12)
         bar.ax.xaxis.set_major_locator(ticker.MaxNLocator(nbins=3, symmetric=True))
         bar.formatter.set_powerlimits((0, 0))
         bar.formatter.set_useMathText(True)
         bar.set_label(BAR_LABELS[field])
         bar.ax.grid(False)
-    fig.suptitle((f"{title}, " if title else "") + f"t = {t_last:.3g}")
+    fig.suptitle((f"{title}, " if title else "") + f"$t = {t_last:.3g}$")
     return fig
 
 

@@ -50,14 +50,14 @@ def convergence_figure(metrics: dict, series: str, quantities=QUANTITIES, title:
             mod = np.array([np.nan if metrics.get(f"{nm}__{q}_model") is None else abs(metrics[f"{nm}__{q}_model"])
                             for _, nm in members])
             slope = metrics.get(f"{series_key(series, h)}__{q}_slope")
-            tag = f"h/Δx = {h:g}: slope {slope:+.2f}" if slope is not None else f"h/Δx = {h:g}: no slope"
+            tag = rf"$h/\Delta x = {h:g}$: slope {slope:+.2f}" if slope is not None else rf"$h/\Delta x = {h:g}$: no slope"
             ax.plot(ns, run, "o-", color=col, label=tag)
             if np.isfinite(mod).any():
                 ax.plot(ns, mod, "--", color=col, linewidth=0.8)
         ax.plot([], [], "k--", linewidth=0.8, label="linearised SPH operator")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("particles per side N")
+        ax.set_xlabel("particles per side $N$")
         ax.set_ylabel("|relative error|")
         ax.set_title(TITLES.get(q, q))
         # each panel's own legend below it: the slopes differ between panels
@@ -94,7 +94,7 @@ def pulse_figure(metrics: dict, series: str):
     ax.plot(hs, col("pulse_speed"), "o-", label="SPH run")
     ax.plot(hs, col("pulse_speed_model"), "s--", label="linearised SPH operator")
     ax.axhline(float(col("c_infinite_drag")[0]), color="k", linewidth=0.8, label="(7.2)")
-    ax.set_xlabel("h/Δx")
+    ax.set_xlabel(r"$h/\Delta x$")
     ax.set_ylabel("pulse speed")
     base.figure_legend(fig, ax, ncol=3)
     return fig

@@ -43,17 +43,17 @@ def flow_figure(table, run: str, title: str = ""):
             ax.set_xticks([0.0, 0.1])
             ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
             ax.set_title(phase)
-            ax.set_xlabel("x")
+            ax.set_xlabel("$x$")
             if n == 0 and c == 0:
-                ax.set_ylabel("y")
+                ax.set_ylabel("$y$")
             else:
                 ax.tick_params(labelleft=False)
-        sub.suptitle(f"t = {t:.3g}")
+        sub.suptitle(f"$t = {t:.3g}$")
     bars = bottom.subplots(1, len(PHASES))
     for cax, (phase, _) in zip(bars, PHASES):
         bar = fig.colorbar(drawn[phase], cax=cax, orientation="horizontal")
         bar.ax.xaxis.set_major_locator(ticker.MaxNLocator(nbins=5, symmetric=True))
-        bar.set_label(f"{phase} v_x (code units)")
+        bar.set_label(f"{phase} $v_x$ (code units)")
         bar.ax.grid(False)
     if title:
         fig.suptitle(title)

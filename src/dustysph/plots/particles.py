@@ -21,16 +21,16 @@ from . import style
 
 AXES = ("x", "y", "z")
 PHASES = ("gas", "dust")
-# name -> (the colour bar's or axis's label, colour map); all in code units
+# name -> (the colour bar's or axis's label, its maths in $...$ (dustysph.mathtext), colour map); code units
 FIELDS = {
-    "speed": ("|v|", "viridis"),
-    "v": ("v", "coolwarm"),
-    "vx": ("v_x", "coolwarm"),
-    "vy": ("v_y", "coolwarm"),
-    "vz": ("v_z", "coolwarm"),
-    "rhohat": ("ρ̂", "viridis"),
-    "theta": ("θ", "viridis"),
-    "m": ("m", "viridis"),
+    "speed": ("$|v|$", "viridis"),
+    "v": ("$v$", "coolwarm"),
+    "vx": ("$v_x$", "coolwarm"),
+    "vy": ("$v_y$", "coolwarm"),
+    "vz": ("$v_z$", "coolwarm"),
+    "rhohat": (r"$\hat\rho$", "viridis"),
+    "theta": (r"$\theta$", "viridis"),
+    "m": ("$m$", "viridis"),
 }
 SIGNED = {"v", "vx", "vy", "vz"}  # a diverging map, centred on 0
 UNITS = " (code units)"
@@ -96,8 +96,8 @@ def profile_figure(frame, field: str = "rhohat", frames: list[int] | None = None
             for phase in shown:
                 sel = rows[rows["phase"] == phase].sort_values("x")
                 ax.plot(sel["x"], field_values(sel, q), color=colour, **looks[phase],
-                        label=f"t = {t:.4g}" if phase == phases[0] else None)
-        ax.set_xlabel("x" + UNITS)
+                        label=f"$t = {t:.4g}$" if phase == phases[0] else None)
+        ax.set_xlabel("$x$" + UNITS)
         ax.set_ylabel(label(q))
         if len(shown) == 1:
             ax.set_title(shown[0])
@@ -121,7 +121,7 @@ def slice_of(frame, dim: int) -> tuple[object, str]:
     extent = np.prod([np.ptp(gas[a].to_numpy(dtype=float)) for a in AXES]) ** (1.0 / 3.0)
     dp = extent / max(per_side - 1.0, 1.0) if extent > 0 else 1.0
     mid = 0.5 * (z.min() + z.max())
-    return frame[np.abs(z - mid) < dp], f"slice |z − {mid:.3g}| < {dp:.3g}"
+    return frame[np.abs(z - mid) < dp], f"slice $|z - {mid:.3g}| < {dp:.3g}$"
 
 
 def scatter_panel(fig, ax, rows, field: str, limits=None, size: float | None = None, deviation: bool = False):
@@ -179,8 +179,8 @@ def scatter_figure(frame, field: str, index: int, title: str = "", deviation: bo
         sel = rows[rows["phase"] == phase]
         scatter_panel(fig, ax, sel, field, deviation=deviation)
         ax.set_title(f"{phase} ({len(sel)} particles)")
-        ax.set_xlabel("x" + UNITS)
-        ax.set_ylabel("y" + UNITS)
-    head = f"t = {t:.4g}, step {int(steps[index])}" + (f", {where}" if where else "")
+        ax.set_xlabel("$x$" + UNITS)
+        ax.set_ylabel("$y$" + UNITS)
+    head = f"$t = {t:.4g}$, step {int(steps[index])}" + (f", {where}" if where else "")
     fig.suptitle(f"{title}: {head}" if title else head)
     return fig

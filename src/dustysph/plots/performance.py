@@ -28,7 +28,7 @@ def figure(name: str, inputs: style.Inputs):
         ax.loglog(f3["n_per_phase"], f3["sweeps_seconds_median"], "C0^-", mfc="none", label="3D sweeps")
         ax.loglog(f3["n_per_phase"], f3["pair_finding_seconds_median"], "C1s--", mfc="none", label="3D pair finding")
     ax.loglog(n, f["seconds_per_step_median"].iloc[-1] * n / n.iloc[-1], color="0.6", lw=0.8, ls=":", label="slope 1")
-    ax.set_xlabel("particles per phase N")
+    ax.set_xlabel("particles per phase $N$")
     ax.set_ylabel("seconds per step (median)")
     ax.set_title(f"two-stream lattices, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
     ax = axes[1]
@@ -47,7 +47,7 @@ def figure(name: str, inputs: style.Inputs):
                     label=f"1D numba, colour groups, {int(c['threads'])} threads")
     if not f3.empty:
         ax.semilogx(f3["n_per_phase"], f3["pair_updates_per_s"], "C0^-", mfc="none", label="3D ours (numba, sequential)")
-    ax.set_xlabel("particles per phase N")
+    ax.set_xlabel("particles per phase $N$")
     ax.set_ylabel("pair updates per second")
     ax.set_ylim(bottom=0)
     ax.set_title("sweep rate (timings of this machine)")

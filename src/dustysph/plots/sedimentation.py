@@ -36,15 +36,15 @@ def _densities(inputs, label):
     fig, ax = plt.subplots()
     g, d = sel("rest", label, "gas"), sel("rest", label, "dust")
     g0, d0 = sel("rest", "0", "gas"), sel("rest", "0", "dust")
-    ax.plot(g0.x, g0.rhohat / g0.theta, color="0.6", lw=0.8, ls="--", label="gas, t = 0")
-    ax.plot(d0.x, d0.rhohat, color="0.6", lw=0.8, ls=":", label="dust, t = 0")
-    ax.plot(g.x, g.rhohat / g.theta, ".-", ms=3, lw=0.8, label="gas ρ_g")
-    ax.plot(d.x, d.rhohat, "o-", ms=3, lw=0.8, label="dust ρ̂_d (continuity)")
+    ax.plot(g0.x, g0.rhohat / g0.theta, color="0.6", lw=0.8, ls="--", label="gas, $t = 0$")
+    ax.plot(d0.x, d0.rhohat, color="0.6", lw=0.8, ls=":", label="dust, $t = 0$")
+    ax.plot(g.x, g.rhohat / g.theta, ".-", ms=3, lw=0.8, label=r"gas $\rho_\mathrm{g}$")
+    ax.plot(d.x, d.rhohat, "o-", ms=3, lw=0.8, label=r"dust $\hat\rho_\mathrm{d}$ (continuity)")
     ds = sel("rest_summation", label, "dust")
-    ax.plot(ds.x, ds.rhohat, "s-", ms=2, lw=0.6, alpha=0.7, label="dust ρ̂_d (summation)")
-    ax.set_xlabel("x (length)")
+    ax.plot(ds.x, ds.rhohat, "s-", ms=2, lw=0.6, alpha=0.7, label=r"dust $\hat\rho_\mathrm{d}$ (summation)")
+    ax.set_xlabel("$x$ (length)")
     ax.set_ylabel("density (mass/length)")
-    ax.set_title(f"Densities at t = {g.t.iloc[0]:.3f} (rest start)")
+    ax.set_title(f"Densities at $t = {g.t.iloc[0]:.3f}$ (rest start)")
     ax.legend(loc="lower left")
     return fig
 
@@ -60,14 +60,14 @@ def _velocities(inputs):
                                         ("equilibrium_quasi_static", "equilibrium start"))):
         g, d = sel(run, "fig5_6", "gas"), sel(run, "fig5_6", "dust")
         top, bottom = axes[0][col], axes[1][col]
-        top.plot(g.x, g.v + offset, ".-", ms=3, lw=0.8, label=f"gas v_g + {offset:g}")
-        top.plot(g.x, g.v_quasi_static + offset, "k--", lw=0.8, label=f"quasi-static v_g + {offset:g}")
+        top.plot(g.x, g.v + offset, ".-", ms=3, lw=0.8, label=rf"gas $v_\mathrm{{g}} + {offset:g}$")
+        top.plot(g.x, g.v_quasi_static + offset, "k--", lw=0.8, label=rf"quasi-static $v_\mathrm{{g}} + {offset:g}$")
         top.axhline(offset, color="0.5", lw=0.5)
-        bottom.plot(d.x, d.v + offset, "o", color="C1", ms=3, label=f"dust v_d + {offset:g}")
-        bottom.set_xlabel("x (length)")
-        top.set_title(f"{title}, t = {g.t.iloc[0]:.3f}")
-    axes[0][0].set_ylabel(f"gas v_g + {offset:g} (length/time)")  # one line: two ran past the left edge
-    axes[1][0].set_ylabel(f"dust v_d + {offset:g} (length/time)")
+        bottom.plot(d.x, d.v + offset, "o", color="C1", ms=3, label=rf"dust $v_\mathrm{{d}} + {offset:g}$")
+        bottom.set_xlabel("$x$ (length)")
+        top.set_title(f"{title}, $t = {g.t.iloc[0]:.3f}$")
+    axes[0][0].set_ylabel(rf"gas $v_\mathrm{{g}} + {offset:g}$ (length/time)")  # one line: two ran past the left edge
+    axes[1][0].set_ylabel(rf"dust $v_\mathrm{{d}} + {offset:g}$ (length/time)")
     axes[0][0].legend(loc="lower center")
     axes[1][0].legend(loc="lower right")
     return fig
@@ -82,7 +82,7 @@ def _close_up(inputs):
     g, d = sel("rest", "fig7", "gas"), sel("rest", "fig7", "dust")
     lo, hi = d.x.min(), d.x.max()
     win = (g.x > lo - 0.15) & (g.x < hi + 0.15)
-    ax.plot(g.x[win], (g.rhohat / g.theta)[win], "o", ms=3, label="gas ρ_g (SPH)")
+    ax.plot(g.x[win], (g.rhohat / g.theta)[win], "o", ms=3, label=r"gas $\rho_\mathrm{g}$ (SPH)")
     r = runs.loc["rest"]
     xm = 0.5 * (lo + hi)
     rho_m = float(np.interp(xm, g.x, g.rhohat / g.theta))
@@ -90,9 +90,9 @@ def _close_up(inputs):
     ax.plot(xx, rho_m + r.grad_inside_theory * (xx - xm), "k-", lw=1, label=f"(7.7): slope {r.grad_inside_theory:.3f}")
     ax.plot(xx, rho_m + r.grad_inside * (xx - xm), "r--", lw=1, label=f"fit inside: slope {r.grad_inside:.3f}")
     ax.axvspan(lo, hi, color="C1", alpha=0.1, label="dust layer")
-    ax.set_xlabel("x (length)")
-    ax.set_ylabel("gas density ρ_g (mass/length)")
-    ax.set_title(f"Close-up at t = {g.t.iloc[0]:.3f} (outside: fit {r.grad_outside:.3f}, "
+    ax.set_xlabel("$x$ (length)")
+    ax.set_ylabel(r"gas density $\rho_\mathrm{g}$ (mass/length)")
+    ax.set_title(f"Close-up at $t = {g.t.iloc[0]:.3f}$ (outside: fit {r.grad_outside:.3f}, "
                  f"theory {r.grad_outside_theory:.3f})")
     ax.legend(loc="lower left")
     return fig
@@ -109,23 +109,23 @@ def _kynch(inputs):
         s = se[se.run == run]
         ax.plot(s.t_kinematic, s.front, "C0" + line, lw=1.2, label=f"SPH front, {run}")
         ax.plot(s.t_kinematic, s.rear, "C3" + line, lw=1.2, label=f"SPH rear, {run}")
-    ax.plot(ky.t_kinematic, ky.front_constant_dv, "k--", lw=0.8, label="constant ΔV (7.12)")
+    ax.plot(ky.t_kinematic, ky.front_constant_dv, "k--", lw=0.8, label=r"constant $\Delta V$ (7.12)")
     ax.plot(ky.t_kinematic, ky.rear_constant_dv, "k--", lw=0.8)
-    ax.plot(ky.t_kinematic, ky.front_constant_k, color="0.5", lw=2, alpha=0.6, label="constant K")
+    ax.plot(ky.t_kinematic, ky.front_constant_k, color="0.5", lw=2, alpha=0.6, label="constant $K$")
     ax.plot(ky.t_kinematic, ky.rear_constant_k, color="0.5", lw=2, alpha=0.6)
-    ax.set_xlabel("kinematic time t − τ(1 − e^(−t/τ)) (time)")
-    ax.set_ylabel("x of the lowest / highest dust particle (length)")
+    ax.set_xlabel(r"kinematic time $t - \tau(1 - e^{-t/\tau})$ (time)")
+    ax.set_ylabel("$x$ of the lowest / highest dust particle (length)")
     ax.set_title("Front and rear of the layer")
     ax = axes[1]
-    ax.plot(pr.x, pr.constant_dv, "k--", lw=0.8, label="constant ΔV (7.12)")
-    ax.plot(pr.x, pr.constant_k, color="0.5", lw=2, alpha=0.6, label="constant K (Godunov)")
+    ax.plot(pr.x, pr.constant_dv, "k--", lw=0.8, label=r"constant $\Delta V$ (7.12)")
+    ax.plot(pr.x, pr.constant_k, color="0.5", lw=2, alpha=0.6, label="constant $K$ (Godunov)")
     for run, mk in (("rest", "o"), ("rest_summation", "s")):
         d = sel(run, "fig5_6", "dust")
-        ax.plot(d.x, d.theta / 0.001, mk, ms=3, label=f"SPH θ_d/θ̂, {run}")
+        ax.plot(d.x, d.theta / 0.001, mk, ms=3, label=r"SPH $\theta_\mathrm{d}/\hat\theta$, " + run)
     ax.set_xlim(0.0, 1.0)
-    ax.set_xlabel("x (length)")
-    ax.set_ylabel("θ_d / θ̂_d")
-    ax.set_title(f"Dust fraction at t = 0.433 (kinematic time {pr.t_kinematic.iloc[0]:.3f})")
+    ax.set_xlabel("$x$ (length)")
+    ax.set_ylabel(r"$\theta_\mathrm{d}/\hat\theta_\mathrm{d}$")
+    ax.set_title(f"Dust fraction at $t = 0.433$ (kinematic time {pr.t_kinematic.iloc[0]:.3f})")
     style.figure_legend(fig, axes, ncol=3)
     return fig
 
@@ -138,13 +138,13 @@ def _gradient(inputs):
     fig, ax = plt.subplots(figsize=(style.SINGLE[0], 3.6))
     for run, mk, col in (("rest", "o", "C0"), ("equilibrium_quasi_static", "s", "C1")):
         d = gr[gr.run == run]
-        ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=f"SPH −dρ_g/dx, {run} start")
-        ax.plot(d.x, -d.grad_theory, "-", color=col, lw=1, label=f"(7.7): g(ρ̂_g + ρ̂_d)/c², {run} start")
+        ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=r"SPH $-\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x$, " + f"{run} start")
+        ax.plot(d.x, -d.grad_theory, "-", color=col, lw=1, label=r"(7.7): $g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d})/c^2$, " + f"{run} start")
     d = gr[gr.run == "rest"]
-    ax.plot(d.x, -d.grad_theory_no_dust, "k:", lw=1, label="(7.8): g ρ_g/c²")
-    ax.set_xlabel("x (length)")
-    ax.set_ylabel("−dρ_g/dx (mass/length²)")
-    ax.set_title(f"Gas density gradient at t = {d.t.iloc[0]:.3f}")
+    ax.plot(d.x, -d.grad_theory_no_dust, "k:", lw=1, label=r"(7.8): $g\,\rho_\mathrm{g}/c^2$")
+    ax.set_xlabel("$x$ (length)")
+    ax.set_ylabel(r"$-\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x$ (mass/length²)")
+    ax.set_title(f"Gas density gradient at $t = {d.t.iloc[0]:.3f}$")
     style.figure_legend(fig, ax, ncol=1)
     return fig
 
@@ -159,8 +159,8 @@ def _walls(inputs, name):
     for run in wa.run.unique():
         d = wa[wa.run == run]
         ax.semilogy(d.t, np.maximum(d.v_max, 1e-16), label=labels.get(run, run))
-    ax.set_xlabel("t (time)")
-    ax.set_ylabel("max |v_g| (length/time)")
+    ax.set_xlabel("$t$ (time)")
+    ax.set_ylabel(r"max $|v_\mathrm{g}|$ (length/time)")
     ax.set_title("Atmosphere without dust between the walls")
     ax.legend()
     return fig

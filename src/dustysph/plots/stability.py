@@ -17,14 +17,14 @@ def two_stage(inputs: style.Inputs):
     ax = axes[0]
     ax.plot(b, (1 - 0.4 * b) / (1 + 0.3 * b) ** 2, "C0-", lw=1, label="(4.4) two-stage")
     ax.plot(b, 1 / (1 + b), "C3-", lw=1, label="(4.6) backward Euler")
-    ax.plot(b, np.exp(-b), "k:", lw=1, label="exact exp(-b)")
+    ax.plot(b, np.exp(-b), "k:", lw=1, label=r"exact $\exp(-b)$")
     for scheme, colour, marker in (("two_stage", "C0", "^"), ("backward_euler", "C3", "s")):
         g = amp[amp["scheme"] == scheme]
         ax.plot(g["b"], g["ratio"], marker, color=colour, ms=5, mfc="none", label=f"run: {scheme.replace('_', ' ')}")
     ax.axhline(0, color="0.5", lw=0.7)
     ax.axvline(2.5, color="0.5", lw=0.7, ls="--")
     ax.set_xscale("log")
-    ax.set_xlabel("b = dt (m_a + m_j) s_aj r² (one pair)")
+    ax.set_xlabel(r"$b = \mathrm{d}t\,(m_a + m_j)\,s_{aj} r^2$ (one pair)")
     ax.set_ylabel("relative velocity after one step / before")
     ax.set_title("one gas-dust pair, one sweep")
     ax.legend()
@@ -36,7 +36,7 @@ def two_stage(inputs: style.Inputs):
     ax.semilogy(osc["step"], osc["exact"], "k:", label="exact")
     ax.set_xlabel("step")
     ax.set_ylabel("|relative velocity| / initial")
-    ax.set_title("b = 4: the sign flips every step")  # the longer title ran past the right edge
+    ax.set_title("$b = 4$: the sign flips every step")  # the longer title ran past the right edge
     ax.legend(loc="lower left")
     return fig
 
@@ -55,12 +55,12 @@ def explicit(inputs: style.Inputs):
         ax.plot(x[~ok], np.full((~ok).sum(), k), "x", color="C3", ms=6, label="diverged run" if k == 0 else None)
         if case.startswith("two_streams"):  # the paper's rule dt < 0.5/K is stated for the two streams
             ax.plot(m[f"{case}_paper_over_theory"], k, "k|", ms=16, mew=2,
-                    label="the paper's 0.5/K" if k == len(cases) - 1 else None)
-    ax.axvline(1.0, color="k", lw=0.8, ls="--", label="exact limit 2/λ_max")
+                    label="the paper's $0.5/K$" if k == len(cases) - 1 else None)
+    ax.axvline(1.0, color="k", lw=0.8, ls="--", label=r"exact limit $2/\lambda_\mathrm{max}$")
     ax.set_yticks(range(len(cases)), cases)
     ax.set_xlim(0.4, 1.6)
-    ax.set_xlabel("dt / (2/λ_max), λ_max the largest eigenvalue of the SPH drag matrix")
-    ax.set_title("explicit Euler: bisection on dt in real runs (positions moving)")
+    ax.set_xlabel(r"$\mathrm{d}t/(2/\lambda_\mathrm{max})$, $\lambda_\mathrm{max}$ the largest eigenvalue of the SPH drag matrix")
+    ax.set_title(r"explicit Euler: bisection on $\mathrm{d}t$ in real runs (positions moving)")
     ax.legend(loc="upper left")
     return fig
 

@@ -96,15 +96,32 @@ def _figures(fig):
 def check_print_size(fig, drawn: bool = False) -> None:
     """Refuse a figure wider than the text, with text under MIN_FONT_PT or cut off at the figure's
     edge, with panel titles (or a suptitle) that overprint each other, or with tick labels closer
-    than MIN_TICK_GAP_PT (or overlapping)."""
-    from matplotlib.text import Text
+    than MIN_TICK_GAP_PT (or overlapping).
 
+    ``drawn``: the figure was just saved as SVG, which laid it out with the SVG renderer's text metrics at
+    72 dpi (its unit, the pt); it is measured with those, as laid out and as printed (the raster renderer
+    rounds a formula's box and a hinted glyph to whole pixels of its own dpi: a formula measured so can
+    overhang the layout by a pixel)."""
     width, _ = fig.get_size_inches()
     if width > TEXT_WIDTH + 1e-9:
         raise ValueError(f"figure is {width:g} in wide; the report prints at most {TEXT_WIDTH} in")
-    renderer = fig.canvas.get_renderer()
     if not drawn:  # lay the figure out (save_figure checks after saving, which drew it)
         fig.draw_without_rendering()
+        _check_layout(fig, fig.canvas.get_renderer())
+        return
+    from matplotlib.backends.backend_svg import RendererSVG
+
+    dpi = fig.dpi
+    fig.set_dpi(72)
+    try:
+        _check_layout(fig, RendererSVG(*(fig.get_size_inches() * 72), io.StringIO()))
+    finally:
+        fig.set_dpi(dpi)
+
+
+def _check_layout(fig, renderer) -> None:
+    """The checks of :func:`check_print_size` on the figure as laid out, measured by ``renderer``."""
+    from matplotlib.text import Text
     edge = fig.bbox.padded(1.0)  # a pixel of slack for antialiasing
     undrawn = set()  # tick labels outside the axis limits: matplotlib keeps them but does not draw them
     for ax in fig.axes:
@@ -160,13 +177,16 @@ def figure_legend(fig, axes, ncol: int) -> None:
 
 
 def _data_rows(fig) -> list[list]:
-    """Every line, point set and shaded area of the figure, in data coordinates, as drawn."""
+    """Every line, point set and shaded area of the figure, in data coordinates, as drawn; its titles,
+    axis labels and series as plain text (their $...$ maths in Unicode, ``dustysph.mathtext.plain``)."""
     from matplotlib.collections import PolyCollection
+
+    from ..mathtext import plain
 
     rows = []
     for number, ax in enumerate(fig.axes, start=1):
         panel = f"{number}: {ax.get_title()}" if ax.get_title() else str(number)
-        head = [" ".join(t.split()) for t in (panel, ax.get_xlabel(), ax.get_ylabel())]
+        head = [plain(" ".join(t.split())) for t in (panel, ax.get_xlabel(), ax.get_ylabel())]
         to_data = ax.transData.inverted()
 
         def as_drawn(artist, xy):
@@ -176,7 +196,7 @@ def _data_rows(fig) -> list[list]:
 
         def label(artist, kind):
             name = artist.get_label()
-            return kind if not name or name.startswith("_") else name
+            return kind if not name or name.startswith("_") else plain(name)
 
         for line in ax.get_lines():
             xy = np.column_stack([np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)])

@@ -26,11 +26,11 @@ def figure(name: str, inputs: style.Inputs):
                 ax.fill_between(med.index, lo.values, hi.values, color=f"C{k}", alpha=0.2)
         n = np.array(sorted(g["sweeps"].unique()))
         if c == "nearest":
-            ax.semilogy(n, abs(m["nn_theory_factor_one_sweep"]) ** n, "k:", lw=1.2, label="theory, gas-major: 3⁻ⁿ")
+            ax.semilogy(n, abs(m["nn_theory_factor_one_sweep"]) ** n, "k:", lw=1.2, label="theory, gas-major: $3^{-n}$")
         ax.axhline(0.1, color="0.5", lw=0.7, ls="--")
         ax.set_title(f"{c}: {m[f'{c}_pairs_per_particle']:.0f} pairs per particle")
-        ax.set_xlabel("sweeps n")
+        ax.set_xlabel("sweeps $n$")
     # one line (two ran past the left edge): Δv_n after n sweeps over Δv_0 before, at infinite drag
-    np.atleast_1d(axes)[0].set_ylabel("|Δv_n| / |Δv_0| at infinite drag")
+    np.atleast_1d(axes)[0].set_ylabel(r"$|\Delta v_n|/|\Delta v_0|$ at infinite drag")
     style.figure_legend(fig, np.atleast_1d(axes)[0], ncol=6)
     return fig

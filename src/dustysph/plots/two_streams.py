@@ -34,7 +34,7 @@ def figure(name: str, inputs: style.Inputs):
             ax.axhline(v_cm, color="0.6", lw=0.8, ls="--", label="centre of mass")
             ax.set_title(f"{title}, step {step}")
             if row == len(SCHEMES) - 1:
-                ax.set_xlabel("x")
-        axes[row][0].set_ylabel("velocity v")
+                ax.set_xlabel("$x$")
+        axes[row][0].set_ylabel("velocity $v$")
     style.figure_legend(fig, axes[0][0], ncol=3)
     return fig

@@ -30,8 +30,8 @@ def fig3(inputs: style.Inputs):
     plt = style.mpl()
     fig, axes = plt.subplots(2, 1, figsize=(style.TEXT_WIDTH, 4.4), sharex=True)
     first = _first(pulse)
-    titles = {v: f"{'stated' if v == 'stated' else 'consistent'}: θ_g = {first[v].theta_g:g}, "
-                 f"ρ_d = {first[v].rho_d:g}, K = {first[v].K:g}" for v in ("stated", "consistent")}
+    titles = {v: f"{'stated' if v == 'stated' else 'consistent'}: $\\theta_\\mathrm{{g}} = {first[v].theta_g:g}$, "
+                 f"$\\rho_\\mathrm{{d}} = {first[v].rho_d:g}$, $K = {first[v].K:g}$" for v in ("stated", "consistent")}
     for ax, variant in zip(axes, ("stated", "consistent")):
         sub = profiles[profiles.variant == variant]
         for i, t in enumerate(sorted(sub.t.unique())):
@@ -39,13 +39,13 @@ def fig3(inputs: style.Inputs):
             g = sub[(sub.t == t) & (sub.curve == "gas")].sort_values("x")
             d = sub[(sub.t == t) & (sub.curve == "dust")].sort_values("x")
             lt = sub[(sub.t == t) & (sub.curve == "linear_theory")].sort_values("x")
-            ax.plot(g.x, g.v, "o-", ms=2.5, lw=0.8, color=col, label=f"gas, t = {t:.2f}")
+            ax.plot(g.x, g.v, "o-", ms=2.5, lw=0.8, color=col, label=f"gas, $t = {t:.2f}$")
             ax.plot(d.x, d.v, "x", ms=2.5, color=col)
             ax.plot(lt.x, lt.v, "--", lw=0.8, color=col)
         ax.set_title(titles[variant])
-        ax.set_ylabel("velocity v / c0")
+        ax.set_ylabel("velocity $v/c_0$")
         ax.legend(ncol=2, loc="upper right")
-    axes[1].set_xlabel("x")
+    axes[1].set_xlabel("$x$")
     axes[0].text(0.01, 0.95, "dots: gas, x: dust, dashed: exact linear theory", transform=axes[0].transAxes,
                  fontsize=7, va="top")
     return fig
@@ -68,20 +68,20 @@ def pulse_speed(inputs: style.Inputs):
     a1.plot(cons.h_over_dx, cons.speed_left, "v", ms=3, label="left half")
     a1.plot(cons.h_over_dx, cons.speed_sph_linear, "s--", ms=3, label="linearised SPH")
     a1.axhline(c72, color="k", lw=0.8, label="(7.2)")
-    a1.axhline(float(cons.speed_linear_theory.iloc[0]), color="k", ls=":", lw=0.8, label="exact linear, K = 500")
+    a1.axhline(float(cons.speed_linear_theory.iloc[0]), color="k", ls=":", lw=0.8, label="exact linear, $K = 500$")
     c_p, dv = paper["sph_speed"], paper["h_variation"]
     a1.axhspan(c_p * (1 - dv), c_p * (1 + dv), color="0.85", label=f"paper: {c_p:g} ± {100 * dv:g} %")
-    a1.set_xlabel("h / Δx")
-    a1.set_ylabel("pulse speed / c0")
-    a1.set_title(f"θ_g = {first['consistent'].theta_g:g}, box length {first['consistent'].box_length:g}")
+    a1.set_xlabel(r"$h/\Delta x$")
+    a1.set_ylabel("pulse speed / $c_0$")
+    a1.set_title(rf"$\theta_\mathrm{{g}} = {first['consistent'].theta_g:g}$, box length {first['consistent'].box_length:g}")
     a1.legend()
     a2.semilogx(boxes.h_over_c_ts, boxes.speed, "o-", label="SPH run")
     a2.semilogx(boxes.h_over_c_ts, boxes.speed_sph_linear, "s--", ms=3, label="linearised SPH")
-    a2.semilogx(boxes.h_over_c_ts, boxes.speed_linear_theory, "k:", label="exact linear, K = 500")
+    a2.semilogx(boxes.h_over_c_ts, boxes.speed_linear_theory, "k:", label="exact linear, $K = 500$")
     a2.axhline(c72, color="k", lw=0.8, label="(7.2)")
-    a2.set_xlabel("h / (c_f t_s)  (box length varied)")
-    a2.set_ylabel("pulse speed / c0")
-    a2.set_title(f"h = {first['consistent'].h_over_dx:g} Δx")
+    a2.set_xlabel(r"$h/(c_\mathrm{f}\,t_\mathrm{s})$ (box length varied)")
+    a2.set_ylabel("pulse speed / $c_0$")
+    a2.set_title(rf"$h = {first['consistent'].h_over_dx:g}\,\Delta x$")
     a2.legend()
     return fig
 
@@ -97,7 +97,7 @@ def dispersion(inputs: style.Inputs):
         sub = disp[(disp.label == lab) & (disp.K > 0)]
         col = f"C{i}"
         n, hx = int(sub.n.iloc[0]), float(sub.h_over_dx.iloc[0])
-        name = f"SPH, {n} per wavelength, h = {hx:g} Δx"
+        name = rf"SPH, {n} per wavelength, $h = {hx:g}\,\Delta x$"
         ok = sub[sub.stable.astype(bool)]
         bad = sub[~sub.stable.astype(bool)]
         a1.semilogx(ok.K, ok.phase_speed, MARKS[i % 4], color=col, ms=4, mfc="none", label=name)
@@ -107,11 +107,11 @@ def dispersion(inputs: style.Inputs):
         key = f"damping_rate_smoothed_{lab}"
         if key in th:
             a1.semilogx(th.K, th[f"phase_speed_smoothed_{lab}"], "--", color=col, lw=0.8)
-            a2.loglog(th.K, th[key], "--", color=col, lw=0.8, label=f"drag-smoothed theory, {n}, h = {hx:g} Δx")
+            a2.loglog(th.K, th[key], "--", color=col, lw=0.8, label=rf"drag-smoothed theory, {n}, $h = {hx:g}\,\Delta x$")
     a1.axhline(float(th.phase_speed_exact.iloc[0]), color="0.5", lw=0.5)
-    a1.set_ylabel("phase speed / c0")
-    a2.set_ylabel("damping rate γ (1/time)")
-    a2.set_xlabel("drag coefficient K")
+    a1.set_ylabel("phase speed / $c_0$")
+    a2.set_ylabel(r"damping rate $\gamma$ (1/time)")
+    a2.set_xlabel("drag coefficient $K$")
     style.figure_legend(fig, (a1, a2), ncol=2)
     return fig
 
@@ -126,14 +126,14 @@ def overdamping(inputs: style.Inputs):
         sub = disp[(disp.label == lab) & (disp.K > 0) & disp.stable.astype(bool)].sort_values("h_over_c_ts")
         n, hx = int(sub.n.iloc[0]), float(sub.h_over_dx.iloc[0])
         ax.loglog(sub.h_over_c_ts, np.abs(sub.damping_rel_error), MARKS[i % 4] + "-", color=f"C{i}", ms=4,
-                  label=f"SPH run, {n} per wavelength, h = {hx:g} Δx")
+                  label=rf"SPH run, {n} per wavelength, $h = {hx:g}\,\Delta x$")
         ax.loglog(sub.h_over_c_ts, np.abs(sub.damping_rel_error_sph_linear), ":", color=f"C{i}", lw=0.8)
         r = np.array(th[f"damping_rate_smoothed_{lab}"]) / np.array(th.damping_rate_exact) - 1.0
         ax.loglog(th[f"h_over_c_ts_{lab}"], np.abs(r), "--", color=f"C{i}", lw=0.6)
     ax.axhline(bar, color="r", lw=0.8, label=f"{100 * bar:g} % bar")
-    ax.axvline(1.0, color="0.5", lw=0.8, label="h = c t_s")
-    ax.set_xlabel("h / (c_f t_s)")
-    ax.set_ylabel("|γ_SPH / γ_exact − 1|")
+    ax.axvline(1.0, color="0.5", lw=0.8, label=r"$h = c\,t_\mathrm{s}$")
+    ax.set_xlabel(r"$h/(c_\mathrm{f}\,t_\mathrm{s})$")
+    ax.set_ylabel(r"$|\gamma_\mathrm{SPH}/\gamma_\mathrm{exact} - 1|$")
     ax.set_title("dotted: linearised SPH operator (no time stepping); dashed: drag-smoothed theory")
     ax.legend()
     return fig

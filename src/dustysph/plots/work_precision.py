@@ -23,7 +23,7 @@ def scene_title(scene: str) -> str:
     name, sep, k = scene.rpartition("_K")
     if not sep:
         return SCENE_NAMES.get(scene, scene.replace("_", " "))
-    return f"{SCENE_NAMES.get(name, name.replace('_', ' '))}, K = {k.replace('p', '.').replace('m', '-')}"
+    return f"{SCENE_NAMES.get(name, name.replace('_', ' '))}, $K = {k.replace('p', '.').replace('m', '-')}$"
 
 
 def runs_text(n: int) -> str:
@@ -68,7 +68,7 @@ def scene_chart(frame, scene: str):
         raise ValueError(f"work_precision: no scene '{scene}' in the table")
     fig, axes = plt.subplots(1, 2, figsize=(style.TEXT_WIDTH, 3.3), sharey=True)
     work_precision_axes(axes, f, "error", ["seconds", "pair_updates"],
-                        ["whole drag steps to t_end, one core [s]", "pair updates to t_end"])
+                        [r"whole drag steps to $t_\mathrm{end}$, one core [s]", r"pair updates to $t_\mathrm{end}$"])
     axes[0].set_ylabel("max error / initial velocity spread")
     n_div = int(f["diverged"].sum())
     fig.suptitle(f"{scene_title(scene)}: error against work" + (f" ({runs_text(n_div)} not shown)" if n_div else "")
@@ -94,7 +94,7 @@ def split_chart(frame):
         dt = np.array([f["dt"].min(), f["dt"].max()])
         ax.loglog(dt, 0.3 * f["error_split"].max() * dt / dt.max(), "k:", lw=0.8, label="slope 1")
         ax.set_title(scene_title(scene))
-        ax.set_xlabel("dt")
+        ax.set_xlabel(r"$\mathrm{d}t$")
     np.atleast_1d(axes)[0].set_ylabel("max error / initial velocity spread")
     style.figure_legend(fig, np.atleast_1d(axes)[0], ncol=3)
     return fig

@@ -14,13 +14,13 @@ def figure(name: str, inputs: style.Inputs):
     plt = style.mpl()
     fig, axes = plt.subplots(1, 2, figsize=(style.TEXT_WIDTH, 3.3), sharey=True)
     work_precision_axes(axes, w, "error_dt", ["seconds", "pair_updates"],
-                        ["time to t_end, single core [s]", "drag pair updates to t_end"])
+                        [r"time to $t_\mathrm{end}$, single core [s]", r"drag pair updates to $t_\mathrm{end}$"])
     for method, g in w.groupby("method", sort=False):
         g = g[~g["diverged"]]
         colour, marker, dash, _ = method_style(method)
         axes[0].loglog(g["seconds"], g["error"], dash, color=colour, lw=0.6, alpha=0.4)
     axes[0].set_ylabel("max velocity error / wave amplitude")
-    fig.suptitle(f"{scene_title(w['scene'].iloc[0])}: error against a fine-dt run (faint: against the linear theory)")
+    fig.suptitle(f"{scene_title(w['scene'].iloc[0])}: error against a fine-$\\mathrm{{d}}t$ run (faint: against the linear theory)")
     axes[0].set_title("against CPU time")
     axes[1].set_title("against drag pair updates")
     style.figure_legend(fig, axes[1], ncol=3)  # not over the data
