@@ -57,27 +57,9 @@ def run(case_path, overrides: dict | None = None):
 
 # ---------------------------------------------------------------- figures
 #
-# Figures are drawn by the plotting modules (dustysph.plots) from what the studies wrote. The names
-# below forward there for the studies not yet split into a measurement and a plotting module.
-
-
-def mpl():
-    from ..plots import style
-
-    return style.mpl()
-
-
-def save_figure(fig, path) -> None:
-    from ..plots import style
-
-    style.save_figure(fig, path)
-
-
-def figure_legend(fig, axes, ncol: int) -> None:
-    from ..plots import style
-
-    style.figure_legend(fig, axes, ncol)
-
+# Figures are drawn by the plotting modules (dustysph.plots) from what the studies wrote; a study's
+# measurement imports none of them (its rules list the code it imports: restyling a figure, or the
+# maths its labels are set in, reruns no measurement).
 
 TEXT_WIDTH = 6.5      # inches: a full-width figure (dustysph.plots.style)
 WIDE = (TEXT_WIDTH, 2.7)
