@@ -176,6 +176,9 @@ BOLD = 1.10               # headers are bold (measured 1.09-1.10 times wider)
 LONG_TABLE_ROWS = 15      # a table with more rows goes to the appendix (unless its layout says)
 EXCERPT_ROWS = 16         # rows of an appendix table the PDF prints, over all its parts: two thirds of a page at 7.5 pt
 WRAP_AFTER = re.compile(r"([_+/,;=&])")  # where a long word in a text cell may wrap
+# A formula's character in print (Typst's maths font, italic) against one of prose, measured at 7.5 pt:
+# h/Δx 1.25, N 1.30, ΔV 1.27 times the width of the same characters in Libertinus Serif.
+MATHS_EM = 1.3
 
 VERDICT_MEANING = {  # the ladder of dustysph.claims (judged in the order of claims.LADDER: refuted before explained)
     "reproduced": "error within tolerance",
@@ -959,10 +962,12 @@ def display_cell(cell: str) -> str:
 
 
 def _measured(text: str) -> str:
-    """``text`` as the table measures it: each formula replaced by as many letters as it shows in print
-    (``$h/\\Delta x + 0.1$``: the 10 of "h/Δx + 0.1", not its 18 of markup), which never wrap."""
+    """``text`` as the table measures it: each formula as its Unicode form, every character MATHS_EM wide
+    (``$h/\\Delta x + 0.1$``: the 10 characters of "h/Δx + 0.1", not its 18 of markup), and wrapping
+    where Typst may break it, at the spaces about its relations and operators (not at a thin space)."""
     pieces = mathtext.split_maths(text)
-    return "".join("M" * mathtext.shown_length(f"${p}$") if i % 2 else p for i, p in enumerate(pieces))
+    return "".join(" ".join("M" * math.ceil(MATHS_EM * len(w)) for w in mathtext.formula_plain(p).split(" "))
+                   if i % 2 else p for i, p in enumerate(pieces))
 
 
 def _width(text: str, bold: bool = False) -> float:
@@ -1105,11 +1110,6 @@ def read_verdicts(path: Path, results: list[ClaimResult]) -> list[dict]:
 
 
 _WORD = re.compile(r"(?:(?<!\\)\$(?:[^$\\]|\\.)+?\$|\S)+")  # a word: non-space characters and whole formulas
-
-
-# A formula's character in print (Typst's maths font, italic) against one of prose, measured at 7.5 pt:
-# h/Δx 1.25, N 1.30, ΔV 1.27 times the width of the same characters in Libertinus Serif.
-MATHS_EM = 1.3
 
 
 def _printed_length(text: str) -> float:

@@ -196,4 +196,5 @@ def test_start_710_replaces_the_quasi_static_run_s_gas_velocity(tmp_path):
     assert part["sedimentation.equilibrium_quasi_static_delta_v@start_710"] == equilibrium["delta_v_interior"]
     assert own.runs["equilibrium_quasi_static"].metrics["v_gas_layer"] != equilibrium["v_gas_layer"]
     assert part["sedimentation.rest_delta_v@start_710"] is None
-    assert "not rerun under start_710" in part["sedimentation.rest_delta_v@start_710__unmeasured"]
+    assert part["sedimentation.rest_delta_v@start_710__unmeasured"] == \
+        "not rerun under equilibrium start with the (7.10) gas velocity"  # the variation by its label

@@ -200,7 +200,8 @@ def test_under_a_variation_the_claims_metrics_are_measured_and_the_rest_is_not(t
     assert part["waves_dispersion.strong_resolved_phase_speed_n64_h1@n_half"] == strong["phase_speed"]
     assert part["waves_dispersion.c_no_drag@n_half"] == float(dustywave.medium(load()).c_no_drag)
     assert part["waves_dispersion.phase_speed_n32_h1@n_half"] is None
-    assert part["waves_dispersion.phase_speed_n32_h1@n_half__unmeasured"] == "not rerun under n_half"
+    # the variation by its label
+    assert part["waves_dispersion.phase_speed_n32_h1@n_half__unmeasured"] == "not rerun under $N/2$"
 
 
 @pytest.mark.parametrize("kernel_name", ["paper", "double_hump"])

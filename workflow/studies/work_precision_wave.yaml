@@ -51,7 +51,7 @@ grids:
                                                          drag.order: symmetric, drag.reconstruction: limited}
 config:
   name: dustywave_K100          # the scene's name in the table and the figure's
-  label: "dusty wave, K = 100"
+  label: "dusty wave, $K = 100$"  # in the report's maths markup (dustysph.mathtext)
   tolerances: [1.0e-2, 1.0e-4]  # the errors against the fine-dt run whose cheapest method is found
 config_schema:
   type: object

@@ -139,7 +139,8 @@ def _gradient(inputs):
     for run, mk, col in (("rest", "o", "C0"), ("equilibrium_quasi_static", "s", "C1")):
         d = gr[gr.run == run]
         ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=r"SPH $-\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x$, " + f"{run} start")
-        ax.plot(d.x, -d.grad_theory, "-", color=col, lw=1, label=r"(7.7): $g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d})/c^2$, " + f"{run} start")
+        ax.plot(d.x, -d.grad_theory, "-", color=col, lw=1,
+                label=r"(7.7): $g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d})/c^2$, " + f"{run} start")
     d = gr[gr.run == "rest"]
     ax.plot(d.x, -d.grad_theory_no_dust, "k:", lw=1, label=r"(7.8): $g\,\rho_\mathrm{g}/c^2$")
     ax.set_xlabel("$x$ (length)")

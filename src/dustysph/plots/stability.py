@@ -59,7 +59,8 @@ def explicit(inputs: style.Inputs):
     ax.axvline(1.0, color="k", lw=0.8, ls="--", label=r"exact limit $2/\lambda_\mathrm{max}$")
     ax.set_yticks(range(len(cases)), cases)
     ax.set_xlim(0.4, 1.6)
-    ax.set_xlabel(r"$\mathrm{d}t/(2/\lambda_\mathrm{max})$, $\lambda_\mathrm{max}$ the largest eigenvalue of the SPH drag matrix")
+    ax.set_xlabel(r"$\mathrm{d}t/(2/\lambda_\mathrm{max})$, $\lambda_\mathrm{max}$ the largest eigenvalue of the SPH "
+                  "drag matrix")
     ax.set_title(r"explicit Euler: bisection on $\mathrm{d}t$ in real runs (positions moving)")
     ax.legend(loc="upper left")
     return fig

@@ -20,7 +20,8 @@ def figure(name: str, inputs: style.Inputs):
         colour, marker, dash, _ = method_style(method)
         axes[0].loglog(g["seconds"], g["error"], dash, color=colour, lw=0.6, alpha=0.4)
     axes[0].set_ylabel("max velocity error / wave amplitude")
-    fig.suptitle(f"{scene_title(w['scene'].iloc[0])}: error against a fine-$\\mathrm{{d}}t$ run (faint: against the linear theory)")
+    fig.suptitle(f"{scene_title(w['scene'].iloc[0])}: error against a fine-" r"$\mathrm{d}t$ run (faint: against the "
+                 "linear theory)")
     axes[0].set_title("against CPU time")
     axes[1].set_title("against drag pair updates")
     style.figure_legend(fig, axes[1], ncol=3)  # not over the data

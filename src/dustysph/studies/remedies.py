@@ -77,8 +77,8 @@ def damping_part(study, cfg: dict) -> tuple[dict, pd.DataFrame]:
             fom = case.scene.metrics(case, setup, result.frames)
             medium = case.scene.medium(case)
             b = setup.dt / float(medium.stopping_time)
-            _scene_value(m, f"damping_{name}_{k}", fom, "damping_rate_rel_error", f"run {name} at K = {K}")
-            _scene_value(m, f"phase_{name}_{k}", fom, "phase_speed_rel_error", f"run {name} at K = {K}")
+            _scene_value(m, f"damping_{name}_{k}", fom, "damping_rate_rel_error", f"run {name} at $K = {K}$")
+            _scene_value(m, f"phase_{name}_{k}", fom, "phase_speed_rel_error", f"run {name} at $K = {K}$")
             m[f"b_{name}_{k}"] = b
             rows.append({"K": K, "configuration": name, "h_over_c_ts": fom["h_over_c_ts"], "b": b,
                          "damping_rel_error": fom["damping_rate_rel_error"], "phase_rel_error": fom["phase_speed_rel_error"]})

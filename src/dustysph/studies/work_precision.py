@@ -243,8 +243,9 @@ def _reasons(m: dict) -> None:
             if "_cheapest_" in key:
                 base.unmeasured(m, key, r"no run of the $\mathrm{d}t$ ladder reaches this error")
             elif "_order" in key:
-                base.unmeasured(m, key, f"fewer than {ORDER_FIT_POINTS} values of $\\mathrm{{d}}t$ above the round-off "
-                                        f"floor where $\\lambda_\\mathrm{{max}}\\,\\mathrm{{d}}t \\le {ASYMPTOTIC_B}$: no order fitted")
+                base.unmeasured(m, key, f"fewer than {ORDER_FIT_POINTS} values of $\\mathrm{{d}}t$ above the "
+                                        r"round-off floor where $\lambda_\mathrm{max}\,\mathrm{d}t \le "
+                                        f"{ASYMPTOTIC_B}$: no order fitted")
             elif key.endswith("paper_dt"):
                 base.unmeasured(m, key, r"the run diverged at the paper's $\mathrm{d}t$")
 
