@@ -15,6 +15,7 @@
 # (OMP, OpenBLAS, numba) in its measure and vary steps: its timings depend on them.
 
 DECLARED = wf.declarations(config)
+EXCLUSIVE_FIRST, FIGURES_LAST = 100, -10  # Snakemake priorities (a declaration's own lie between)
 LARGE = "--large" if config["studies"]["large"] else ""
 REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's sections
 
@@ -45,7 +46,9 @@ for _name, _decl in DECLARED.items():
         params:
             config=_params,
             large=LARGE,
-        priority: _decl.get("priority", 0)
+        # a timing study holds every core: it goes first, while nothing else waits for a core (at the end
+        # it would start only once the last other job had finished, one core idle the while)
+        priority: EXCLUSIVE_FIRST if _res.get("exclusive") else _decl.get("priority", 0)
         conda:
             "../envs/dustysph.yaml"
         log:
@@ -110,6 +113,8 @@ for _name, _decl in DECLARED.items():
                 "../envs/dustysph.yaml"
             log:
                 str(paths.log_file(f"figures_{_name}")),
+            # seconds each: after the long jobs, filling the cores at the end (longest jobs first)
+            priority: FIGURES_LAST
             threads: 1
             resources:
                 mem_mb=500,

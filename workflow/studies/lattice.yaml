@@ -15,6 +15,7 @@
 # which the model tracks). 2D lattices are linearly unstable (theory.lattice.max_growth_rate: the
 # growth from round-off is measured, and harmless over these windows).
 order: 170
+priority: 6               # an 18 s job: started before the short ones
 description: "Convergence with N at fixed h/Δx: the dusty wave on 1D and 2D lattices against the exact dispersion relation, beside the linearised SPH operator on the lattice."
 measure: dustysph.studies.lattice
 plots: dustysph.plots.lattice
@@ -50,6 +51,7 @@ figures:
   lattice_d2axis: {series: [d2axis], title: "2D lattice, the wave along x"}
   lattice_d2diagonal: {series: [d2diagonal], title: "2D lattice, the wave along the diagonal"}
 robustness:
+  priority: 6    # a 17 s job: started before the short ones
   # The finest level of each series rerun at half the step: the stalls are not the time stepping's
   # (the model, which has none, predicts them; here the runs show it). One job.
   split: false
