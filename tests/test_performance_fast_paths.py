@@ -122,3 +122,54 @@ def test_coloured_numpy_sweep_equals_sequential_sweep_in_colour_order(scheme, di
     want = drag.pairwise_sweeps_python(cp.i, cp.j, cp.dx, s, m_g, m_d, v_g, v_d, 0.01, 2, code)
     np.testing.assert_array_equal(got[0], want[0])  # the same arithmetic in the same order, in any dimension
     np.testing.assert_array_equal(got[1], want[1])
+
+
+# -- the per-step checks: the compiled passes against their numpy oracles --------------------------
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_compiled_equality_of_positions_equals_numpy(seed):
+    from dustysph import pairs
+
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=(rng.integers(1, 50), rng.integers(1, 4)))
+    for b, expect in ((a.copy(), True), (a[:-1].copy(), False), (a.T.copy(), a.shape == a.T.shape)):
+        assert pairs.same_values(a, b) is expect is bool((a.shape == b.shape) and (a == b).all())
+    b = a.copy()
+    k = rng.integers(a.size)
+    b.flat[k] = np.nextafter(b.flat[k], np.inf) if seed % 2 else b.flat[k] + 1.0  # one element: a ulp, or more
+    assert pairs.same_values(a, b) is False
+    c = a.copy()
+    c[0, 0] = np.nan  # NaN equals nothing, itself included, as (a == b).all() says
+    assert pairs.same_values(c, c.copy()) is False
+
+
+def _phase(rng, n, dim):
+    from dustysph.state import Phase
+
+    return Phase(x=rng.normal(size=(n, dim)), v=rng.normal(size=(n, dim)), m=rng.uniform(0.1, 1.0, n),
+                 rhohat=rng.uniform(0.1, 1.0, n), theta=rng.uniform(0.1, 1.0, n))
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_compiled_physical_check_equals_numpy(seed, monkeypatch):
+    """Each way a phase can be unphysical (a non-finite value in any field, a mass or density <= 0, a
+    fraction outside (0, top]) is caught by the compiled pass exactly where the numpy pass catches it."""
+    from dustysph import runner
+
+    rng = np.random.default_rng(seed)
+    dim = 1 + seed % 3
+    bad = [("x", np.inf), ("v", np.nan), ("m", 0.0), ("m", np.inf), ("rhohat", -1.0), ("rhohat", np.nan),
+           ("theta", 0.0), ("theta", 1.0 + 2e-3), ("theta", np.nan)]
+    cases = [(_phase(rng, 20, dim), True)]
+    for field, value in bad:
+        p = _phase(rng, 20, dim)
+        arr = getattr(p, field).copy()
+        arr.flat[rng.integers(arr.size)] = value
+        cases.append((p.with_(**{field: arr}), False))
+    for p, expect in cases:
+        compiled = runner._physical(p, 1.0 + 1e-3)
+        monkeypatch.setattr(runner, "HAVE_NUMBA", False)
+        oracle = runner._physical(p, 1.0 + 1e-3)
+        monkeypatch.setattr(runner, "HAVE_NUMBA", True)
+        assert compiled is expect and oracle is expect

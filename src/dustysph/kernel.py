@@ -71,7 +71,7 @@ def F(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.n
     lists' r); the same operations in the same order as the numpy expression below, its oracle,
     so the same bits.
     """
-    if fast and HAVE_NUMBA and np.ndim(h) == 0 and isinstance(r, np.ndarray) and r.dtype == np.float64 \
+    if fast and HAVE_NUMBA and (type(h) is float or np.ndim(h) == 0) and isinstance(r, np.ndarray) and r.dtype == np.float64 \
             and r.ndim == 1:
         out = np.empty(r.size)
         _F_compiled(r, float(h), _sigma(dim), float(np.power(h, dim + 2)), out)

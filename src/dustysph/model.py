@@ -20,7 +20,7 @@ from . import continuity, drag, kernel, pressure, reconstruction, viscosity
 from .colouring import colour_order
 from .drag import DragModel, coloured_drag
 from .kernel import SUPPORT
-from .pairs import Box, PairList, SkinList, order_pairs
+from .pairs import Box, PairList, SkinList, order_pairs, same_values
 from .state import Phase, State
 from .storage import ArrayPool, empty
 
@@ -62,8 +62,7 @@ class _CacheEntry:
 
     def holds(self, xa: np.ndarray, xb: np.ndarray | None) -> bool:
         # np.array_equal's test (equal shapes, every element ==), without its conversions
-        return (self.xa.shape == xa.shape and bool((self.xa == xa).all())
-                and (xb is None or (self.xb is not None and self.xb.shape == xb.shape and bool((self.xb == xb).all()))))
+        return same_values(self.xa, xa) and (xb is None or (self.xb is not None and same_values(self.xb, xb)))
 
 
 def _copy(x: np.ndarray, old: np.ndarray | None) -> np.ndarray:

@@ -656,6 +656,19 @@ def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool 
     return _search(x, x, radius, box, True, fast, pool)
 
 
+_UNIT = {d: np.ones(d) for d in (1, 2, 3)}  # the compiled filters' box lengths where no axis is periodic (unused)
+
+
+def same_values(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether a and b have the same shape and equal elements (``(a == b).all()``; compiled, stopping at the
+    first difference, when numba is present: a step asks this of its positions several times)."""
+    if a.shape != b.shape:
+        return False
+    if HAVE_NUMBA and a.dtype == np.float64 and b.dtype == np.float64 and a.ndim == 2:
+        return _same_values_compiled(a, b)
+    return bool((a == b).all())
+
+
 SKIN = 0.25  # a SkinList's skin, in units of the search radius
 SKIN_MAX_CANDIDATES = 1 << 20  # more candidates: plain searches (their copies, 16 MB, beside memory.BASE_BYTES)
 
@@ -666,7 +679,7 @@ def _filtered(xa, xb, ci, cj, radius, box, pool) -> PairList:
     if HAVE_NUMBA:
         dim = xa.shape[1]
         periodic = box is not None and box.periodic
-        L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
         ia, ja = empty(pool, ci.size, np.int64), empty(pool, ci.size, np.int64)
         dx, r = empty(pool, (ci.size, dim)), empty(pool, ci.size)
         n = _filter_compiled(xa, xb, ci, cj, L, periodic, float(radius), ia, ja, dx, r)
@@ -685,7 +698,7 @@ def _moved_less(x: np.ndarray, x0: np.ndarray, limit: float, box: Box | None) ->
     """Whether every point of x lies within ``limit`` of the same point of x0 (minimum image)."""
     if HAVE_NUMBA:
         periodic = box is not None and box.periodic
-        L = np.asarray(box.length, dtype=float) if periodic else np.ones(x.shape[1])
+        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[x.shape[1]]
         return _moved_less_compiled(x, x0, L, periodic, float(limit))
     d2 = _distance(_wrap(x - x0, box)) if x.size else np.zeros(0)
     return bool((d2 <= limit).all())
@@ -776,6 +789,14 @@ if HAVE_NUMBA:
                 r[n] = rr
                 n += 1
         return n
+
+    @numba.njit(cache=True)
+    def _same_values_compiled(a, b):  # pragma: no cover - compiled
+        for k in range(a.shape[0]):
+            for d in range(a.shape[1]):
+                if not a[k, d] == b[k, d]:
+                    return False
+        return True
 
     @numba.njit(cache=True)
     def _moved_less_compiled(x, x0, L, periodic, limit):  # pragma: no cover - compiled

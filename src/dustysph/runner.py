@@ -53,6 +53,13 @@ from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
 from .pairs import count_pairs as pair_count
 from .state import State
 
+try:  # the compiled check is an optional extra; the numpy pass is its oracle
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
+
 # The rate form (2.11) of the gas void fraction does not keep theta_g <= 1 exactly where dust leaves a
 # region: the paper's falling layer overshoots 1 by 2e-8.  A thousandth of the volume is far beyond that
 # round-off of the method and still a small fraction of any dust fraction that matters.
@@ -103,6 +110,32 @@ def _where(p, i: int) -> str:
     return f"particle {i} (x = {', '.join(f'{c:.6g}' for c in p.x[i])})"
 
 
+def _physical(p, top: float) -> bool:
+    """Whether every value of the phase is finite, m > 0, rhohat > 0 and 0 < theta <= top: the checks of
+    :func:`unphysical`, in one compiled pass when numba is present (a step's few microseconds).  The numpy
+    pass may also fail a physical state whose sums overflow; :func:`unphysical` then looks closer."""
+    if HAVE_NUMBA and p.x.dtype == np.float64 and p.v.dtype == np.float64 and p.x.ndim == 2:
+        return _physical_compiled(p.x, p.v, np.asarray(p.m, dtype=float), np.asarray(p.rhohat, dtype=float),
+                                  np.asarray(p.theta, dtype=float), float(top))
+    with np.errstate(all="ignore"):
+        return bool(np.isfinite(p.x.sum() + p.v.sum() + p.m.sum() + p.rhohat.sum() + p.theta.sum())
+                    and p.m.min() > 0.0 and p.rhohat.min() > 0.0 and p.theta.min() > 0.0 and p.theta.max() <= top)
+
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _physical_compiled(x, v, m, rhohat, theta, top):  # pragma: no cover - compiled
+        for a in range(x.shape[0]):
+            for d in range(x.shape[1]):
+                if not (np.isfinite(x[a, d]) and np.isfinite(v[a, d])):
+                    return False
+            if not (m[a] > 0.0 and rhohat[a] > 0.0 and theta[a] > 0.0 and theta[a] <= top
+                    and np.isfinite(m[a]) and np.isfinite(rhohat[a])):
+                return False
+        return True
+
+
 def unphysical(state) -> tuple[str, str]:
     """(kind, what) for a state that is not physical, kind 'non-finite value' or 'unphysical state'; ('', '') if it is.
 
@@ -111,11 +144,8 @@ def unphysical(state) -> tuple[str, str]:
     (0, 1 + VOID_FRACTION_SLACK]; the dust volume fraction in (0, 1].
     """
     phases = [(name, p) for name, p in (("gas", state.gas), ("dust", state.dust)) if p.n]
-    with np.errstate(all="ignore"):  # one cheap pass; only a state that fails it is examined particle by particle
-        if all(np.isfinite(p.x.sum() + p.v.sum() + p.m.sum() + p.rhohat.sum() + p.theta.sum())
-               and p.m.min() > 0.0 and p.rhohat.min() > 0.0 and p.theta.min() > 0.0
-               and p.theta.max() <= (1.0 + VOID_FRACTION_SLACK if name == "gas" else 1.0) for name, p in phases):
-            return "", ""
+    if all(_physical(p, 1.0 + VOID_FRACTION_SLACK if name == "gas" else 1.0) for name, p in phases):
+        return "", ""  # (one cheap pass; only a state that fails it is examined particle by particle)
     for name, p in phases:
         for label, values in (("position", p.x), ("velocity", p.v), ("mass", p.m), ("density rhohat", p.rhohat),
                               ("volume fraction", p.theta)):

@@ -67,7 +67,7 @@ class State:
         return 0.5 * float((self.gas.m * (self.gas.v**2).sum(1)).sum() + (self.dust.m * (self.dust.v**2).sum(1)).sum())
 
     def max_speed(self) -> float:
-        speeds = [np.sqrt((p.v**2).sum(1)).max() for p in (self.gas, self.dust) if p.n]
+        speeds = [np.sqrt((p.v**2).sum(1).max()) for p in (self.gas, self.dust) if p.n]  # (sqrt is monotone)
         return float(max(speeds)) if speeds else 0.0
 
     def finite(self) -> bool:
