@@ -69,7 +69,6 @@ from __future__ import annotations
 import functools
 
 import numpy as np
-from scipy.integrate import cumulative_trapezoid
 
 from .. import kernel, lattice
 from ..case import CaseError
@@ -79,6 +78,14 @@ from ..state import Phase, State
 from ..theory import sedimentation as theory
 from ..walls import walls_for
 from .common import make_setup
+
+
+def _cumulative_trapezoid(y, x, initial=0.0):
+    """scipy.integrate.cumulative_trapezoid, imported on first use: scipy.integrate (and the numpy.f2py it
+    imports) costs a fifth of a second, which every step that imports the scenes would pay otherwise."""
+    from scipy.integrate import cumulative_trapezoid
+
+    return cumulative_trapezoid(y, x, initial=initial)
 
 NAME = "sedimentation"
 DIMS = (1, 2)
@@ -148,8 +155,8 @@ def equilibrium_gas_density(x, theta_g, rhohat_d, lam, mass):
     Lambda = lambda int theta_g:
     rho_g = e^{-Lambda} (rho_0 - lambda int_0^x e^{Lambda} rhohat_d).
     """
-    Lam = lam * cumulative_trapezoid(theta_g, x, initial=0.0)
-    inner = lam * cumulative_trapezoid(np.exp(Lam) * rhohat_d, x, initial=0.0)
+    Lam = lam * _cumulative_trapezoid(theta_g, x, initial=0.0)
+    inner = lam * _cumulative_trapezoid(np.exp(Lam) * rhohat_d, x, initial=0.0)
     unit, load = np.exp(-Lam), np.exp(-Lam) * inner  # rho_g = rho_0 unit - load
     rho0 = (mass + np.trapezoid(theta_g * load, x)) / np.trapezoid(theta_g * unit, x)
     return rho0 * unit - load
@@ -163,11 +170,11 @@ def quasi_static_gas_flux(x, theta_g, rho_g, J_d, rho_d, lam):
     x [n] a fine increasing grid; theta_g, rho_g [n] the gas void fraction and
     intrinsic density; J_d [n] the dust mass flux rhohat_d v_d.  Returns (F, r0).
     """
-    Lam = lam * cumulative_trapezoid(theta_g, x, initial=0.0)
+    Lam = lam * _cumulative_trapezoid(theta_g, x, initial=0.0)
     dJ = np.gradient(J_d, x)
 
     def solve(source):  # F = e^{-Lambda} int e^{Lambda} source, F(x0) = 0
-        return np.exp(-Lam) * cumulative_trapezoid(np.exp(Lam) * source, x, initial=0.0)
+        return np.exp(-Lam) * _cumulative_trapezoid(np.exp(Lam) * source, x, initial=0.0)
 
     F_a = solve(-theta_g * lam * J_d - rho_g / rho_d * dJ)
     F_b = solve(-theta_g)
@@ -253,7 +260,7 @@ def interior(x_p, margin):
 
 def equal_mass_positions(x, rhohat, n):
     """n equal-mass particles at the mass medians of the bulk density rhohat on grid x: (positions, m)."""
-    M = cumulative_trapezoid(rhohat, x, initial=0.0)
+    M = _cumulative_trapezoid(rhohat, x, initial=0.0)
     m = M[-1] / n
     return np.interp((np.arange(n) + 0.5) * m, M, x), m
 

@@ -74,7 +74,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.integrate
 import scipy.special
 
 from .. import kernel
@@ -395,6 +394,8 @@ def kernel_transform(q, h: float, dim: int = 1):
             if dim == 2:
                 return 2.0 * np.pi * kernel.W(r, h, 2) * scipy.special.j0(qq * r) * r
             return 4.0 * np.pi * kernel.W(r, h, 3) * np.sinc(qq * r / np.pi) * r * r
+
+        import scipy.integrate  # (on first use: a fifth of a second to import, for this quadrature only)
 
         for n, qq in enumerate(q.ravel()):
             lim = max(50, int(4 * qq * h))
