@@ -226,17 +226,35 @@ def start_tracing() -> None:
         _TRACING = True
 
 
+def _opened_files() -> list[Path]:
+    """The files this process opened for reading (``_OPENED``, sorted), each by its real path: ``Path.resolve``
+    of each, with each directory resolved once for every file opened in it (a step opens a few thousand
+    files, its imports and numba's cache among them, in a few dozen directories), then the file itself
+    where it is a link."""
+    dirs: dict[Path, Path] = {}
+    files = []
+    for p in sorted(_OPENED):
+        try:
+            parent = dirs.get(p.parent)
+            if parent is None:
+                parent = dirs[p.parent] = p.parent.resolve()
+            real = parent / p.name
+            if real.is_symlink():
+                real = real.resolve()
+        except OSError:
+            continue
+        if real.is_file():
+            files.append(real)
+    return files
+
+
 def sources(out) -> dict[str, str]:
     """{repository-relative file: SHA-256} of the project files this process opened for reading, outside
     the results folder ``out`` and the package's code (which ``seal`` records as ``code``)."""
     root, results = paths.ROOT.resolve(), Path(out).resolve()
     found = {}
-    for p in sorted(_OPENED):
-        try:
-            real = p.resolve()
-        except OSError:
-            continue
-        if not real.is_file() or not real.is_relative_to(root) or real.is_relative_to(results):
+    for real in _opened_files():
+        if not real.is_relative_to(root) or real.is_relative_to(results):
             continue
         rel = real.relative_to(root)
         if rel.parts[0] in (".snakemake", ".git") or "__pycache__" in rel.parts or real.suffix in (".py", ".pyc"):
@@ -251,12 +269,8 @@ def _results_reads(out) -> None:
     """Files of the results folder this process opened without ``read_*`` (a plain ``pd.read_csv``):
     recorded as read, like the others, unless it wrote them itself."""
     results = Path(out).resolve()
-    for p in sorted(_OPENED):
-        try:
-            real = p.resolve()
-        except OSError:
-            continue
-        if real.is_file() and real.is_relative_to(results) and real not in _WROTE and real not in _READ:
+    for real in _opened_files():
+        if real.is_relative_to(results) and real not in _WROTE and real not in _READ:
             if real.relative_to(results).parts[0] != chain.DIGESTS:
                 _READ[real] = chain.sha256_file(real)
 
