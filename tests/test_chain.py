@@ -101,10 +101,15 @@ def test_a_step_of_the_workflow_that_has_not_run_fails_and_a_left_over_one_is_ig
 def test_the_workflows_steps_are_every_declared_studys():
     steps = chain.expected_steps()
     for step in ("study_table1", "figures_table1", "robustness_table1",
-                 "study_dustybox", "robustness_dustybox_h_plus", "robustness_dustybox"):
+                 "study_dustybox", "robustness_dustybox_order_random__h_plus", "robustness_dustybox_h2p0",
+                 "robustness_dustybox", "study_sedimentation_walls"):
         assert step in steps
     # a study whose robustness is one job (split: false) reruns and joins in that one step
     assert not any(s.startswith("robustness_table1_") for s in steps), steps
+    # split: 2 (the dustybox): its seven variations in four jobs, two a job in the declared order, the last alone
+    assert sorted(s for s in steps if s.startswith("robustness_dustybox_")) == sorted(
+        ["robustness_dustybox_order_random__h_plus", "robustness_dustybox_dt_half__n_double",
+         "robustness_dustybox_h1p0__h1p5", "robustness_dustybox_h2p0"])
 
 
 def test_a_result_of_another_solver_source_is_stale(results):

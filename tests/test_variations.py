@@ -193,3 +193,34 @@ def test_a_non_finite_number_under_a_variation_is_null_with_a_reason(tmp_path, m
     assert part["toy.a@v"] is None and "nan" in part["toy.a@v__unmeasured"]
     assert part["toy.b@v"] == [1.0, None] and part["toy.c@v"] == 2.0
     base.write_json(tmp_path / "part.json", part)  # strict JSON: it would raise on a NaN
+
+
+def test_split_k_reruns_k_variations_a_job_each_part_the_same_bytes(tmp_path, monkeypatch):
+    """`split: 2`: the variations in jobs of two in the declared order (the last alone), each job one step
+    sealed as robustness_<name>_<v1>__<v2>, writing each variation's part as its own job would have."""
+    monkeypatch.chdir(tmp_path)
+    block = """\
+        robustness:
+          split: {split}
+          variations:
+            h_plus: {{kernel.h_factor: {{add: 0.1}}}}
+            h_minus: {{kernel.h_factor: {{add: -0.1}}}}
+            k_half: {{drag.K: {{scale: 0.5}}}}
+          runs: {{h_plus: [a], h_minus: [a], k_half: [a]}}
+        """
+    decl = load_declaration(_declaration(tmp_path, block.format(split=2)))
+    assert variations.jobs(decl) == [("h_plus", "h_minus"), ("k_half",)]
+    assert variations.job_step("toy", ("h_plus", "h_minus")) == "robustness_toy_h_plus__h_minus"
+    one = load_declaration(_declaration(tmp_path, block.format(split="true")))
+    assert variations.jobs(one) == [("h_plus",), ("h_minus",), ("k_half",)]
+    assert variations.jobs(load_declaration(_declaration(tmp_path, block.format(split="false")))) is None
+    with pytest.raises(ValueError, match="robustness"):
+        load_declaration(_declaration(tmp_path, block.format(split=1)))  # 1 is `true`; 0 and 1 are refused
+    grouped, single = tmp_path / "grouped", tmp_path / "single"
+    assert engine.run_verb("vary", decl, grouped, "h_plus,h_minus") == 0
+    for v in ("h_plus", "h_minus"):
+        assert engine.run_verb("vary", one, single, v) == 0
+        assert (paths.robustness_part("toy", v, grouped).read_bytes()
+                == paths.robustness_part("toy", v, single).read_bytes())
+    assert paths.digest_file("robustness_toy_h_plus__h_minus", grouped).is_file()
+    assert not paths.robustness_part("toy", "k_half", grouped).exists()

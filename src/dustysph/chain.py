@@ -214,7 +214,7 @@ def expected_steps(config: dict | None = None, figures: bool = True, claims: boo
     ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (with ``figures``:
     the claims rest on the measurements alone); then the claims step and the report's (``claims``,
     ``report``)."""
-    from .studies import declaration
+    from .studies import declaration, variations
 
     steps = [CLAIMS_STEP] * claims + [REPORT_STEP] * report
     for name, decl in declaration.declarations(config=config).items():
@@ -222,9 +222,7 @@ def expected_steps(config: dict | None = None, figures: bool = True, claims: boo
         if decl["figures"] and figures:
             steps.append(f"figures_{name}")
         if "robustness" in decl:
-            variations = list(decl["robustness"]["variations"])
-            split = decl["robustness"].get("split", True)
-            steps += [f"robustness_{name}"] + ([f"robustness_{name}_{v}" for v in variations] if split else [])
+            steps += [f"robustness_{name}"] + [variations.job_step(name, job) for job in variations.jobs(decl) or []]
     return sorted(steps)
 
 

@@ -2,7 +2,8 @@
 # are generated here, the same four for every study:
 #
 #   study_<name>              its measurement: results/metrics/<name>.json and its tables
-#   robustness_<name>_<v>     the same measurement under one robustness variation (or all, for cheap studies)
+#   robustness_<name>_<v>     the same measurement under one robustness variation (or several: `split: k`,
+#                             robustness_<name>_<v1>__<v2>; or all, for cheap studies)
 #   robustness_<name>         the variations joined: results/metrics/robustness_<name>.json
 #   figures_<name>            its figures, from its metrics and tables alone (dustysph.plots)
 #
@@ -13,6 +14,8 @@
 # `--config '<name>={...}'` overrides a study's parameters (its `config:`).
 # A declaration's `resources: {threads_env: {...}}` sets the thread counts the libraries start with
 # (OMP, OpenBLAS, numba) in its measure and vary steps: its timings depend on them.
+
+from dustysph.studies import variations
 
 DECLARED = wf.declarations(config)
 EXCLUSIVE_FIRST, FIGURES_LAST = 100, -10  # Snakemake priorities (a declaration's own lie between)
@@ -125,48 +128,50 @@ for _name, _decl in DECLARED.items():
                 " {params.large} --out results > {log} 2>&1"
 
     # Its robustness (its `robustness:` block, dustysph.studies.variations): the measurement rerun under
-    # each variation, one job per variation so that the cores share them, then joined (robustness_<name>);
-    # or, with `split: false` (cheap studies), one job robustness_<name> that reruns all and joins them.
+    # each variation, one job per variation (or per `split: k` variations) so that the cores share them,
+    # then joined (robustness_<name>); or, with `split: false` (cheap studies), one job robustness_<name>
+    # that reruns all and joins them.
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
-        _split = _decl["robustness"].get("split", True)  # one job per variation, or one for all
+        _jobs = variations.jobs(_decl)  # [(variations of one job), ...], or None: one job for all
+        _split = _jobs is not None
         _joined = str(paths.metrics_file(f"robustness_{_name}"))
         REPORT_INPUTS += [_joined]
         METRICS += [_joined]
         OUTPUTS += [str(paths.robustness_part(_name, v)) for v in _variations]
-        OUTPUTS += [str(paths.digest_file(f"robustness_{_name}_{v}")) for v in _variations] if _split else []
+        OUTPUTS += [str(paths.digest_file(variations.job_step(_name, j))) for j in _jobs or []]
         OUTPUTS += [_joined, str(paths.digest_file(f"robustness_{_name}"))]
 
-        rule:
-            name:
-                f"robustness_{_name}_variation" if _split else f"robustness_{_name}"
-            input:
-                wf.study_inputs(_decl, DECLARED, robustness=True),
-                declaration=_decl["path"],
-                code=_code,
-            output:
-                part=str(paths.robustness_part(_name, "{variation}")) if _split
-                else [str(paths.robustness_part(_name, v)) for v in _variations],
-                metrics=[] if _split else _joined,
-                digest=str(paths.digest_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}")),
-            wildcard_constraints:
-                variation="|".join(_variations),
-            params:
-                config=_params,
-                large=LARGE,
-                variation=(lambda wc: wc.variation) if _split else "all",
-            priority: _decl["robustness"].get("priority", 0)
-            conda:
-                "../envs/dustysph.yaml"
-            log:
-                str(paths.log_file(f"robustness_{_name}_{{variation}}" if _split else f"robustness_{_name}")),
-            threads: 1
-            resources:
-                mem_mb=_res.get("mem_mb", 800),
-                runtime=_res.get("runtime", 10),
-            shell:
-                f"{_env}python -m dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
-                " --config {params.config:q} {params.large} --out results > {log} 2>&1"
+        for _job in _jobs or [None]:
+            _step = variations.job_step(_name, _job) if _job else f"robustness_{_name}"
+
+            rule:
+                name:
+                    _step
+                input:
+                    wf.study_inputs(_decl, DECLARED, robustness=True),
+                    declaration=_decl["path"],
+                    code=_code,
+                output:
+                    parts=[str(paths.robustness_part(_name, v)) for v in (_job or _variations)],
+                    metrics=[] if _job else _joined,
+                    digest=str(paths.digest_file(_step)),
+                params:
+                    config=_params,
+                    large=LARGE,
+                    variation=",".join(_job) if _job else "all",
+                priority: _decl["robustness"].get("priority", 0)
+                conda:
+                    "../envs/dustysph.yaml"
+                log:
+                    str(paths.log_file(_step)),
+                threads: 1
+                resources:
+                    mem_mb=_res.get("mem_mb", 800),
+                    runtime=_res.get("runtime", 10),
+                shell:
+                    f"{_env}python -m dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
+                    " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         if _split:
 

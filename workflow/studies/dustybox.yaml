@@ -67,7 +67,8 @@ large_runs:
   d3_lattice_stream_dh: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: double_hump}
   d3_lattice_stream_paper: {domain.dim: 3, gas.n: 12, dust.n: 12, dust.v0: 1.0, drag.kernel: paper}
 robustness:
-  priority: 6    # eight jobs of 10-20 s: started before the short ones, so that none runs alone at the end
+  priority: 6    # four jobs of 10-35 s: started before the short ones, so that none runs alone at the end
+  split: 2       # two variations a job (each job's start-up, a second or two, paid half as often)
   # The runs rerun under the choices the case leaves open (the pair order, h/dx) and refined in dt and
   # N (dustysph.studies.variations), about 10 s a variation on one core. 2N per side: a perfect lattice
   # sees the same neighbourhood at any size, so the at-rest rates should not move; in 3D only the two

@@ -38,6 +38,7 @@ large_runs:
   d3_axis_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, time.t_end: 0.4, output.every: 2}
   d3_diagonal_k1: {domain.dim: 3, gas.n: 24, dust.n: 24, kernel.h_factor: 2.0, drag.K: 1, scene.direction: diagonal, time.t_end: 0.4, output.every: 2}
 robustness:
+  split: 2       # two variations a job (each job's start-up, a second or two, paid half as often)
   # The runs rerun at h = 2.1 dx (the lattice coupling of non-integer h/dx, see the report) and at twice
   # the step (dt c/h = 0.6); at 2N per side the K = 1 runs of 1D and 2D (64^2), and every run only under
   # --config 'studies={large: true}' (whose base runs are the large_runs: 2N is then 128^2 and 48^3,

@@ -14,6 +14,7 @@ inputs: [dustywave_dims]
 tables: [remedies_damping, remedies_order, remedies_quadratic, remedies_quadratic_curves, remedies_dims]
 figures: {remedies_damping: {}, remedies_order: {}, remedies_quadratic: {}}
 robustness:
+  split: 2       # two variations a job (each job's start-up, a second or two, paid half as often)
   # Each part rerun with the variation on top of every run it makes (runs: the parts a variation
   # reruns). The pair order is varied only in the drag law's runs: elsewhere the order is the remedy.
   # The self-convergence (order) is itself a study in dt. About 50 s in all on one core.

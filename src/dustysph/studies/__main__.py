@@ -1,7 +1,7 @@
 """The one command line of the workflow's study steps (``dustysph.studies.engine``).
 
     python -m dustysph.studies measure --declaration workflow/studies/table1.yaml --out results
-    python -m dustysph.studies vary    --declaration ... --variation h_plus   (or all)
+    python -m dustysph.studies vary    --declaration ... --variation h_plus   (or h_plus,dt_half, or all)
     python -m dustysph.studies merge   --declaration ...
 
 ``--large`` takes the declaration's ``large_runs`` and its ``large_only`` variations; ``--config JSON``
@@ -24,7 +24,8 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m dustysph.studies", description=__doc__.split("\n")[0])
     p.add_argument("verb", choices=("measure", "vary", "merge"))
     p.add_argument("--declaration", required=True, type=Path)
-    p.add_argument("--variation", help="vary: the variation to measure under ('all': each in turn)")
+    p.add_argument("--variation", help="vary: the variation to measure under (several joined by commas, or 'all': "
+                                       "each in turn)")
     p.add_argument("--large", action="store_true", help="the declaration's large_runs and large_only variations")
     p.add_argument("--config", default="{}", help="the study's parameters' overrides, as JSON")
     p.add_argument("--out", default="results", type=Path)

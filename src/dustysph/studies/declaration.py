@@ -116,7 +116,8 @@ ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
         "runs": {"type": "object", "propertyNames": _NAME,
                  "additionalProperties": {"type": "array", "items": {"type": "string", "pattern": r"^[A-Za-z0-9_*?]+$"}}},
         "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
-        "split": {"type": "boolean", "description": "one job per variation, then one joining them (default), or one job that reruns all and joins them (cheap studies)"},
+        "split": {"oneOf": [{"type": "boolean"}, {"type": "integer", "minimum": 2}],
+                  "description": "one job per variation, then one joining them (true, the default); k variations a job, in the declared order, then one joining them (an integer k >= 2); or one job that reruns all and joins them (false: cheap studies)"},
         "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
     },
 }

@@ -249,10 +249,11 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
     if verb == "merge":
         return base.study_main(f"robustness_{decl['name']}", out, lambda: merge(decl, out), code)
     if verb == "vary":
-        # one variation (a study whose robustness is split, one job a variation, then `merge`), or all of
-        # them, then joined in the same step (``split: false``: one job, robustness_<name>)
+        # one job of a study whose robustness is split (``variations.jobs``: one variation, or several
+        # joined by commas, then `merge`), or all of them, then joined in the same step (``split: false``:
+        # one job, robustness_<name>)
         every = variation == "all"
-        chosen = list(variations.spec(decl)["variations"]) if every else [variation]
+        chosen = list(variations.spec(decl)["variations"]) if every else variation.split(",")
 
         def action():
             parts = {}
@@ -263,6 +264,6 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
             if every:
                 merge(decl, out, parts)
 
-        step = f"robustness_{decl['name']}" + ("" if every else f"_{variation}")
+        step = f"robustness_{decl['name']}" if every else variations.job_step(decl["name"], chosen)
         return base.study_main(step, out, action, code)
     raise ValueError(f"unknown verb {verb!r}")
