@@ -75,7 +75,7 @@ def test_a_variations_value_does_not_replace_a_value_the_run_sets_itself():
     assert variations.apply(DUSTYBOX, {}, {"drag.order": "random"})["drag.order"] == "random"
 
 
-def _declaration(tmp_path, robustness: str):
+def _declaration(tmp_path, robustness: str, metrics: str = "decay_rate_over_continuum, summed_rate"):
     """A toy declaration, named relative to tmp_path (the working directory of these tests)."""
     path = Path("toy.yaml")
     path.write_text(textwrap.dedent(f"""\
@@ -84,7 +84,7 @@ def _declaration(tmp_path, robustness: str):
         runs:
           a: {{gas.n: 8, dust.n: 8, time.t_end: 0.1}}
           b: {{gas.n: 8, dust.n: 8, time.t_end: 0.1, drag.kernel: double_hump}}
-        metrics: [decay_rate_over_continuum, summed_rate]
+        metrics: [{metrics}]
         report: [{{id: toy, title: Toy}}]
         """) + textwrap.dedent(robustness), encoding="utf-8")
     return path
@@ -224,3 +224,34 @@ def test_split_k_reruns_k_variations_a_job_each_part_the_same_bytes(tmp_path, mo
                 == paths.robustness_part("toy", v, single).read_bytes())
     assert paths.digest_file("robustness_toy_h_plus__h_minus", grouped).is_file()
     assert not paths.robustness_part("toy", "k_half", grouped).exists()
+
+
+def test_the_exact_references_are_recomputed_under_a_variation_only_for_the_runs_asked(tmp_path, monkeypatch):
+    """robustness.references: the frozen exact solution of the dustybox (its scene's REFERENCES) under a
+    variation only for the runs listed; the others' reference metrics unmeasured with the reason, their other
+    metrics measured as before. The study itself measures every run's."""
+    from dustysph.scenes import drag_only
+
+    monkeypatch.chdir(tmp_path)
+    decl = load_declaration(_declaration(tmp_path, """\
+        robustness:
+          variations: {h_plus: {kernel.h_factor: {add: 0.1}}}
+          references: [a]
+        """, metrics="decay_rate_over_continuum, frozen_max_deviation"))
+    own = scene.measure(engine.Study(decl, tmp_path))
+    assert all(isinstance(own[f"{r}__frozen_max_deviation"], float) for r in "ab")  # measured (a number)
+    part = engine.measure_under(decl, "h_plus", tmp_path)
+    assert isinstance(part["toy.a__frozen_max_deviation@h_plus"], float)
+    assert part["toy.b__frozen_max_deviation@h_plus"] is None
+    assert part["toy.b__frozen_max_deviation@h_plus__unmeasured"] == drag_only.NOT_ASKED
+    everyone = load_declaration(_declaration(tmp_path, """\
+        robustness:
+          variations: {h_plus: {kernel.h_factor: {add: 0.1}}}
+        """, metrics="decay_rate_over_continuum, frozen_max_deviation"))
+    again = engine.measure_under(everyone, "h_plus", tmp_path)
+    assert isinstance(again["toy.b__frozen_max_deviation@h_plus"], float)
+    for k in ("a__decay_rate_over_continuum", "b__decay_rate_over_continuum", "a__frozen_max_deviation"):
+        assert part[f"toy.{k}@h_plus"] == again[f"toy.{k}@h_plus"]  # the same numbers where measured
+    with pytest.raises(ValueError, match="robustness.references: 'c' matches none of its runs"):
+        load_declaration(_declaration(tmp_path, "robustness: {variations: {h: {kernel.h_factor: {add: 0.1}}}, "
+                                                "references: [c]}"))

@@ -69,6 +69,10 @@ large_runs:
 robustness:
   priority: 6    # four jobs of 10-35 s: started before the short ones, so that none runs alone at the end
   split: 2       # two variations a job (each job's start-up, a second or two, paid half as often)
+  # the frozen exact solution (a third of a rerun's time) only where a claim reads it under the
+  # variations: the at-rest runs (dimensions' exact_sph check); the streaming and free-cloud runs' is
+  # measured in the study itself
+  references: ["*_rest_*"]
   # The runs rerun under the choices the case leaves open (the pair order, h/dx) and refined in dt and
   # N (dustysph.studies.variations), about 10 s a variation on one core. 2N per side: a perfect lattice
   # sees the same neighbourhood at any size, so the at-rest rates should not move; in 3D only the two

@@ -29,6 +29,8 @@ def frozen_matrix(setup, state):
 
 
 NONLINEAR = "the drag law (2.14) is nonlinear: the SPH drag system has no frozen linear solution exp(-A t) v0"
+NOT_ASKED = ("the frozen exact solution is computed only for the runs a study asks it of (its declaration's "
+             "robustness.references)")
 
 
 def metrics_seconds(case, setup) -> float:

@@ -50,7 +50,7 @@ from .. import lattice
 from ..case import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
-from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import NOT_ASKED, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)
@@ -124,7 +124,13 @@ def continuum(case, t: np.ndarray, rhohat_g: float, rhohat_d: float, speed0: flo
     return rate, np.exp(-rate * t)
 
 
-def metrics(case, setup, frames) -> dict:
+# The exact references among the metrics: the exact solution of the frozen SPH drag system (dearer than the
+# run itself: a dense eigendecomposition or expm_multiply of the whole system), computed only where asked
+# (``metrics(..., references=False)``: unmeasured, with the reason).
+REFERENCES = ("relative_velocity_frozen", "frozen_max_deviation")
+
+
+def metrics(case, setup, frames, references: bool = True) -> dict:
     s0 = frames[0].state
     model = setup.model
     dim = s0.dim
@@ -143,7 +149,7 @@ def metrics(case, setup, frames) -> dict:
     summed = theory.summed_drag_rates(pairs, s0.gas.m, s0.gas.rhohat, s0.dust.rhohat, K, model.h, dim,
                                       case["drag.eta2"], s0.dust.n, direction=e,
                                       kernel_name=case["drag.kernel"]) * s0.dust.rhohat / K
-    frozen, why = frozen_velocities(setup, s0, t)
+    frozen, why = frozen_velocities(setup, s0, t) if references else (None, NOT_ASKED)
     n_g = s0.gas.n
     if frozen is not None:
         fv = frozen.reshape(t.size, -1, dim)

@@ -116,6 +116,8 @@ ROBUSTNESS_SCHEMA = {  # see dustysph.studies.variations
         "runs": {"type": "object", "propertyNames": _NAME,
                  "additionalProperties": {"type": "array", "items": {"type": "string", "pattern": r"^[A-Za-z0-9_*?]+$"}}},
         "large_only": {"type": "array", "items": _NAME, "uniqueItems": True},
+        "references": {"type": "array", "items": {"type": "string", "pattern": r"^[A-Za-z0-9_*?]+$"},
+                       "description": "the runs (labels or patterns) whose exact references the variations recompute (a scene's REFERENCES, such as the frozen exact solution: dearer than the run); the others' are unmeasured. Default: every run's"},
         "split": {"oneOf": [{"type": "boolean"}, {"type": "integer", "minimum": 2}],
                   "description": "one job per variation, then one joining them (true, the default); k variations a job, in the declared order, then one joining them (an integer k >= 2); or one job that reruns all and joins them (false: cheap studies)"},
         "priority": {"type": "integer", "description": "Snakemake priority of its jobs (long chains first)"},
@@ -352,6 +354,9 @@ def load(path, large: bool = False, config: dict | None = None) -> dict:
             unknown = [p for p in listed if not fnmatch.filter(runs, p)]
             if unknown and (measure == SCENE_STUDY or any(c in unknown[0] for c in "*?")):
                 raise ValueError(f"{path}: robustness.runs.{variation}: '{unknown[0]}' matches none of its runs")
+        unknown = [p for p in rob.get("references", []) if not fnmatch.filter(runs, p)]
+        if unknown:
+            raise ValueError(f"{path}: robustness.references: '{unknown[0]}' matches none of its runs")
     if large:
         runs = {run: doc.get("large_runs", {}).get(run, over) for run, over in runs.items()}
         runs.update(doc.get("large_added_runs", {}))
@@ -411,6 +416,13 @@ def rerun(decl: dict, variation: str) -> list[str] | None:
         matched = fnmatch.filter(decl["runs"], entry) if any(c in entry for c in "*?") else [entry]
         out += [m for m in matched if m not in out]
     return out
+
+
+def references(decl: dict, variation: str | None, run: str) -> bool:
+    """Whether ``run`` computes its exact references (a scene's ``REFERENCES``): always in the study itself;
+    under a variation where ``robustness.references`` lists it (or lists nothing)."""
+    listed = decl.get("robustness", {}).get("references") if variation is not None else None
+    return listed is None or any(fnmatch.fnmatchcase(run, p) for p in listed)
 
 
 def case_files(decl: dict) -> list[str]:

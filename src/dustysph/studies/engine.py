@@ -44,6 +44,7 @@ class Run:
     case: object   # case.Case
     setup: object  # scenes.common.Setup
     result: object  # runner.RunResult
+    references: bool = True  # whether its metrics include the scene's exact references (declaration.references)
     _metrics: dict | None = field(default=None, repr=False)
 
     @property
@@ -56,9 +57,12 @@ class Run:
 
     @property
     def metrics(self) -> dict:
-        """The scene's figures of merit of this run (``scene.metrics(case, setup, frames)``), computed once."""
+        """The scene's figures of merit of this run (``scene.metrics(case, setup, frames)``), computed once;
+        without the scene's exact references (``REFERENCES``) where the study does not ask for them."""
         if self._metrics is None:
-            self._metrics = self.case.scene.metrics(self.case, self.setup, self.result.frames)
+            scene = self.case.scene
+            skip = {} if self.references or not getattr(scene, "REFERENCES", ()) else {"references": False}
+            self._metrics = scene.metrics(self.case, self.setup, self.result.frames, **skip)
         return self._metrics
 
     def summary(self) -> dict:
@@ -144,7 +148,7 @@ class Study:
 
         case = self.load(case_path, overrides)
         setup, result = simulate(case, progress=False)
-        return Run(label, case, setup, result)
+        return Run(label, case, setup, result, declaration.references(self.decl, self.variation, label))
 
     # -- other studies, tables ---------------------------------------------------------------------
 
