@@ -189,6 +189,9 @@ for _name, _decl in DECLARED.items():
                 params:
                     config=_params,
                     large=LARGE,
+                # as its parts: a study reading this one's robustness (remedies reads dustywave_dims') waits
+                # for it, and a priority-0 join ran last of all
+                priority: _decl["robustness"].get("priority", 0)
                 conda:
                     "../envs/dustysph.yaml"
                 log:
