@@ -71,7 +71,7 @@ def convergence_text(axis: str, values: list[float]) -> str:
         if d == 0.0:
             return f"{name}: $\\Delta$ = 0 (2 levels)"
         rel = f", {fmt(abs(d / values[0]), 2)} relative" if values[0] else ""
-        return f"{name}: $\\Delta$ = {fmt(d)}{rel} (2 levels)"
+        return f"{name}: $\\Delta$ = {fmt(d).replace('-', '−', 1)}{rel} (2 levels)"  # (a minus sign, not a hyphen)
     notes = [f"{k} levels"]
     if k < MIN_ORDER_LEVELS:
         notes.append("too few for an asymptotic order")
