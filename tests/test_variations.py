@@ -9,7 +9,7 @@ import pytest
 
 from dustysph import paths
 from dustysph.paths import CASES
-from dustysph.studies import base, engine, scene, variations
+from dustysph.studies import base, declaration, engine, scene, variations
 from dustysph.workflow import check_cases, declarations, load_declaration
 
 DUSTYBOX = str(CASES / "dustybox.yaml")
@@ -209,11 +209,11 @@ def test_split_k_reruns_k_variations_a_job_each_part_the_same_bytes(tmp_path, mo
           runs: {{h_plus: [a], h_minus: [a], k_half: [a]}}
         """
     decl = load_declaration(_declaration(tmp_path, block.format(split=2)))
-    assert variations.jobs(decl) == [("h_plus", "h_minus"), ("k_half",)]
-    assert variations.job_step("toy", ("h_plus", "h_minus")) == "robustness_toy_h_plus__h_minus"
+    assert declaration.jobs(decl) == [("h_plus", "h_minus"), ("k_half",)]
+    assert declaration.job_step("toy", ("h_plus", "h_minus")) == "robustness_toy_h_plus__h_minus"
     one = load_declaration(_declaration(tmp_path, block.format(split="true")))
-    assert variations.jobs(one) == [("h_plus",), ("h_minus",), ("k_half",)]
-    assert variations.jobs(load_declaration(_declaration(tmp_path, block.format(split="false")))) is None
+    assert declaration.jobs(one) == [("h_plus",), ("h_minus",), ("k_half",)]
+    assert declaration.jobs(load_declaration(_declaration(tmp_path, block.format(split="false")))) is None
     with pytest.raises(ValueError, match="robustness"):
         load_declaration(_declaration(tmp_path, block.format(split=1)))  # 1 is `true`; 0 and 1 are refused
     grouped, single = tmp_path / "grouped", tmp_path / "single"

@@ -214,7 +214,7 @@ def expected_steps(config: dict | None = None, figures: bool = True, claims: boo
     ``study_<name>``, its robustness steps, and ``figures_<name>`` when it has figures (with ``figures``:
     the claims rest on the measurements alone); then the claims step and the report's (``claims``,
     ``report``)."""
-    from .studies import declaration, variations
+    from .studies import declaration
 
     steps = [CLAIMS_STEP] * claims + [REPORT_STEP] * report
     for name, decl in declaration.declarations(config=config).items():
@@ -222,7 +222,7 @@ def expected_steps(config: dict | None = None, figures: bool = True, claims: boo
         if decl["figures"] and figures:
             steps.append(f"figures_{name}")
         if "robustness" in decl:
-            steps += [f"robustness_{name}"] + [variations.job_step(name, job) for job in variations.jobs(decl) or []]
+            steps += [f"robustness_{name}"] + [declaration.job_step(name, job) for job in declaration.jobs(decl) or []]
     return sorted(steps)
 
 

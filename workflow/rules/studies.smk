@@ -15,7 +15,7 @@
 # A declaration's `resources: {threads_env: {...}}` sets the thread counts the libraries start with
 # (OMP, OpenBLAS, numba) in its measure and vary steps: its timings depend on them.
 
-from dustysph.studies import variations
+from dustysph.studies import declaration as _declarations
 
 DECLARED = wf.declarations(config)
 EXCLUSIVE_FIRST, FIGURES_LAST = 100, -10  # Snakemake priorities (a declaration's own lie between)
@@ -133,17 +133,17 @@ for _name, _decl in DECLARED.items():
     # that reruns all and joins them.
     if "robustness" in _decl:
         _variations = list(_decl["robustness"]["variations"])
-        _jobs = variations.jobs(_decl)  # [(variations of one job), ...], or None: one job for all
+        _jobs = _declarations.jobs(_decl)  # [(variations of one job), ...], or None: one job for all
         _split = _jobs is not None
         _joined = str(paths.metrics_file(f"robustness_{_name}"))
         REPORT_INPUTS += [_joined]
         METRICS += [_joined]
         OUTPUTS += [str(paths.robustness_part(_name, v)) for v in _variations]
-        OUTPUTS += [str(paths.digest_file(variations.job_step(_name, j))) for j in _jobs or []]
+        OUTPUTS += [str(paths.digest_file(_declarations.job_step(_name, j))) for j in _jobs or []]
         OUTPUTS += [_joined, str(paths.digest_file(f"robustness_{_name}"))]
 
         for _job in _jobs or [None]:
-            _step = variations.job_step(_name, _job) if _job else f"robustness_{_name}"
+            _step = _declarations.job_step(_name, _job) if _job else f"robustness_{_name}"
 
             rule:
                 name:

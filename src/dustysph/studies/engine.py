@@ -253,7 +253,7 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
     if verb == "merge":
         return base.study_main(f"robustness_{decl['name']}", out, lambda: merge(decl, out), code)
     if verb == "vary":
-        # one job of a study whose robustness is split (``variations.jobs``: one variation, or several
+        # one job of a study whose robustness is split (``declaration.jobs``: one variation, or several
         # joined by commas, then `merge`), or all of them, then joined in the same step (``split: false``:
         # one job, robustness_<name>)
         every = variation == "all"
@@ -268,6 +268,6 @@ def run_verb(verb: str, decl: dict, out: Path, variation: str | None = None) -> 
             if every:
                 merge(decl, out, parts)
 
-        step = f"robustness_{decl['name']}" if every else variations.job_step(decl["name"], chosen)
+        step = f"robustness_{decl['name']}" if every else declaration.job_step(decl["name"], chosen)
         return base.study_main(step, out, action, code)
     raise ValueError(f"unknown verb {verb!r}")

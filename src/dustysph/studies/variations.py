@@ -114,23 +114,6 @@ def spec(decl: dict) -> dict:
     return {**rob, "variations": variations}
 
 
-def jobs(decl: dict) -> list[tuple[str, ...]] | None:
-    """The robustness jobs of a declaration, each the variations it reruns, in the declared order: one a job
-    (``split: true``, the default), ``split: k`` a job (k >= 2: fewer start-ups, each a second or more);
-    None for ``split: false``, one job that reruns them all and joins them (``robustness_<name>``)."""
-    split = decl["robustness"].get("split", True)
-    if split is False:
-        return None
-    per_job = 1 if split is True else int(split)
-    names = list(spec(decl)["variations"])
-    return [tuple(names[k:k + per_job]) for k in range(0, len(names), per_job)]
-
-
-def job_step(name: str, variations) -> str:
-    """The step (rule, log and sidecar name) of the robustness job of study ``name`` that reruns ``variations``."""
-    return f"robustness_{name}_" + "__".join(variations)
-
-
 def label(decl: dict, variation: str) -> str:
     return decl["robustness"].get("labels", {}).get(variation, LABELS.get(variation, variation))
 
