@@ -18,7 +18,11 @@
 from dustysph.studies import declaration as _declarations
 
 DECLARED = wf.declarations(config)
-EXCLUSIVE_FIRST, FIGURES_LAST = 100, -10  # Snakemake priorities (a declaration's own lie between)
+# Snakemake priorities (a declaration's own lie above both): the timing studies hold every core, so they run
+# once no other measurement waits (a 1-core job fits beside a running one, they do not); first, on a fresh
+# clone they paid numba's compilation of everything (20 s) with the other core idle. The figures last
+# (seconds each), beside the last measurements and after the timing studies'.
+EXCLUSIVE, FIGURES_LAST = -5, -10
 LARGE = "--large" if config["studies"]["large"] else ""
 REPORT_INPUTS += [d["path"] for d in DECLARED.values()]  # the report takes each one's sections
 
@@ -50,9 +54,7 @@ for _name, _decl in DECLARED.items():
         params:
             config=_params,
             large=LARGE,
-        # a timing study holds every core: it goes first, while nothing else waits for a core (at the end
-        # it would start only once the last other job had finished, one core idle the while)
-        priority: EXCLUSIVE_FIRST if _res.get("exclusive") else _decl.get("priority", 0)
+        priority: EXCLUSIVE if _res.get("exclusive") else _decl.get("priority", 0)
         conda:
             "../envs/dustysph.yaml"
         log:
