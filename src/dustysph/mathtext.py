@@ -140,9 +140,18 @@ class _Parser:
             self.fail("an argument missing")
         if tok == ("char", "{"):
             self.i += 1
-            inner = self.sequence(closing=True)
-            return f"({inner})" if script else inner
-        return self.atom()
+            return self.group(self.sequence(closing=True), script)
+        return self.text(self.atom())
+
+    @staticmethod
+    def group(inner: str, script: bool) -> str:
+        """A braced argument's text: in parentheses where it is a script (Typst's ``x_(a b)``)."""
+        return f"({inner})" if script else inner
+
+    @staticmethod
+    def text(atom) -> str:
+        """An atom's text (:meth:`atom` gives it as it is)."""
+        return atom
 
     def braced_text(self, cmd: str) -> str:
         """The plain letters of \\mathrm{...} or \\text{...}, as a Typst string."""
@@ -263,15 +272,13 @@ class _PlainParser(_Parser):
                 out += text + (" " if kind == "," else "")
         return out.strip(" ")
 
-    def argument(self, script: bool = False) -> str:
-        self.skip_spaces()
-        tok = self.peek()
-        if tok is None:
-            self.fail("an argument missing")
-        if tok == ("char", "{"):
-            self.i += 1
-            return self.sequence(closing=True)
-        return self.atom()[0]
+    @staticmethod
+    def group(inner: str, script: bool) -> str:
+        return inner  # (a script's text is marked by _script, not by parentheses)
+
+    @staticmethod
+    def text(atom) -> str:
+        return atom[0]  # (atom gives (text, kind))
 
     def atom(self):
         kind, value = self.peek()
