@@ -27,7 +27,7 @@ REPO = Path(__file__).resolve().parents[1]
 FIXTURE = REPO / "tests" / "data" / "report"
 REPORT = REPO / "report"
 
-from report_module import build  # noqa: E402  (report/build.py, loaded once)
+from report_module import build, typst_pdf  # noqa: E402  (report/build.py, loaded once)
 
 MAX_BAND = 0.10     # of the text area's height (26.5 mm of A4): a referee sees a gap, not spacing. The
                     # widest spacing the template sets, above a heading, is under 3 % (blank rows from
@@ -219,27 +219,23 @@ def test_the_checks_find_blank_bands_and_a_figure_outside_its_section(tmp_path):
     """Page 1: a band of 120 pt between two paragraphs; page 2: section 1's last lines, section 2 with its
     figure floated to the top, above section 1's lines, and a page break (the rest of the text area blank);
     page 3, the last, as short."""
-    import typst
-
     page = build.PAGE
-    source = tmp_path / "bad.typ"
-    source.write_text(
+    pdf = typst_pdf(tmp_path, (
         f'#set page(paper: "a4", margin: (x: {page["margin_x_mm"]}mm, y: {page["margin_y_mm"]}mm))\n'
         '#set text(font: "Libertinus Serif", size: 10pt)\n#set heading(numbering: "1.")\n'
         '= One\n#lorem(60)\n#v(120pt)\n#lorem(800)\n'
         '= Two\n#lorem(30)\n#figure(rect(width: 50%, height: 40pt), placement: top, numbering: none,'
         ' caption: [Figure 1. A box.])\n#lorem(30)\n#pagebreak()\n'
-        '= Three\n#lorem(30)\n', encoding="utf-8")
-    (tmp_path / "bad.pdf").write_bytes(typst.compile(str(source), font_paths=[], ignore_system_fonts=True))
+        '= Three\n#lorem(30)\n'))
 
-    bands = blank_bands(tmp_path / "bad.pdf")
+    bands = blank_bands(pdf)
     assert [p.split(":")[0] for p in bands] == ["page 1", "page 2"], bands
     # page 1's band is the 120 pt and the blank of the leading about it (under 1 em): 120-130 of 751 pt
     assert 0.159 < float(re.search(r"([\d.]+)% of the text area", bands[0]).group(1)) / 100 < 0.174, bands
 
     html = '<h2 id="a">1. One</h2> <h2 id="b">2. Two</h2> <figcaption>Figure 1. A box.</figcaption>'
     assert figure_sections(html) == {1: 2}
-    misplaced = misplaced_figures(tmp_path / "bad.pdf", figure_sections(html))
+    misplaced = misplaced_figures(pdf, figure_sections(html))
     assert len(misplaced) == 1 and misplaced[0].startswith("figure 1 of section '2. Two' (page 2) prints on page 2")
     assert misplaced[0].endswith("above its section's heading"), misplaced
-    assert misplaced_figures(tmp_path / "bad.pdf", {1: 1}) == []  # above section 2's heading: in section 1
+    assert misplaced_figures(pdf, {1: 1}) == []  # above section 2's heading: in section 1

@@ -28,7 +28,7 @@ import pypdfium2.raw as pdfium_c  # noqa: E402
 REPO = Path(__file__).resolve().parents[1]
 REPORT_PDF = REPO / "report" / "dustysph.pdf"
 
-from report_module import build  # noqa: E402  (report/build.py, loaded once)
+from report_module import build, typst_pdf  # noqa: E402  (report/build.py, loaded once)
 
 MARGIN_SLACK_PT = (1.5, 2.0)  # (x, y): ink may overhang the text area a little: Typst hangs a line's
                               # final comma or full stop into the margin (at most ~0.14 em), and the
@@ -168,16 +168,12 @@ def test_the_check_finds_overprinted_and_outside_text(tmp_path):
     """A page with two words set over each other (as an overfull table cell runs into the next)
     and one pushed past the right margin. (PDFium drops a word drawn twice at the same place,
     the fake-bold trick, so the two words differ.)"""
-    import typst
-
-    source = tmp_path / "bad.typ"
-    source.write_text(
+    pdf = typst_pdf(tmp_path, (
         '#set page(paper: "a4", margin: (x: 20mm, y: 22mm))\n'
         '#set text(font: "Libertinus Serif", size: 10pt)\n'
         'Plain words. #place(dx: 0pt, dy: 0pt)[Overprinted] #place(dx: 4pt, dy: 0.5pt)[Collision]\n'
-        '#place(dx: 480pt, dy: 40pt)[Outside]\n', encoding="utf-8")
-    (tmp_path / "bad.pdf").write_bytes(typst.compile(str(source), font_paths=[], ignore_system_fonts=True))
-    problems = check_pdf(tmp_path / "bad.pdf")
+        '#place(dx: 480pt, dy: 40pt)[Outside]\n'))
+    problems = check_pdf(pdf)
     assert [p for p in problems if "overprinted" in p] == [
         p for p in problems if "'Overprinted' and 'Collision'" in p or "'Collision' and 'Overprinted'" in p] != []
     assert [p.split(" at ")[0] for p in problems if "outside" in p] == ["page 1: outside the margins: 'Outside'"]
