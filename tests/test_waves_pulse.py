@@ -141,3 +141,21 @@ def test_the_h_sweep_is_the_consistent_run_at_each_h_and_refuses_its_own_h():
     assert base.load(CASE)["kernel.h_factor"] == 1.3
     with pytest.raises(ValueError, match="^config waves.h_factors: "):
         declaration.load("workflow/studies/waves.yaml", config={"h_factors": [1, 1.3]})
+
+
+def test_peak_parabola_is_numpy_polyfit_to_round_off():
+    # The oracle: np.polyfit (an SVD of the scaled Vandermonde matrix). The closed form solves the
+    # normal equations, whose condition number is the square of polyfit's; on the few nearly even
+    # points around a peak (3 to 20, spacings 1e-4 to 0.1, jittered by 30 %) that is still ~1e3, so
+    # the vertices agree to well under 1e-9 of a spacing (measured: 6e-13), far below the 1e-7
+    # relative of the speeds' regression above.
+    rng = np.random.default_rng(7)
+    for _ in range(500):
+        n, dx = int(rng.integers(3, 20)), 10 ** rng.uniform(-4, -1)
+        u = (np.arange(n) - rng.integers(0, n)) * dx * (1 + 0.3 * rng.uniform(-1, 1, n))
+        v = 0.01 * (1 - ((u - rng.uniform(-dx, dx)) / (n * dx)) ** 2) + 1e-6 * rng.normal(size=n)
+        a, b = waves.parabola(u, v)
+        A, B, _ = np.polyfit(u, v, 2)
+        assert abs(-0.5 * b / a + 0.5 * B / A) < 1e-9 * dx
+        assert abs(a - A) <= 1e-9 * abs(A)
+    assert np.isnan(waves.parabola(np.zeros(3), np.ones(3))[0])  # no spread: no parabola

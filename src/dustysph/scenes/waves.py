@@ -110,10 +110,34 @@ def peak_position(s, v, half_window) -> float:
     near = np.abs(s - s[i]) <= half_window
     if near.sum() < 3:
         return float(s[i])
-    a, b, _ = np.polyfit(s[near] - s[i], v[near], 2)
-    if a >= 0.0:
+    a, b = parabola(s[near] - s[i], v[near])
+    if not a < 0.0:  # (a nan from three points on a vertical line, too: no vertex)
         return float(s[i])
     return float(s[i] - 0.5 * b / a)
+
+
+def parabola(u, v) -> tuple[float, float]:
+    """(a, b) of the least-squares parabola v = a u^2 + b u + c through >= 3 points.
+
+    The normal equations [S4 S3 S2; S3 S2 S1; S2 S1 S0] (a, b, c) = (T2, T1, T0), S_k = sum u^k and
+    T_k = sum u^k v, solved by Cramer's rule: np.polyfit's answer (its SVD, the oracle in the tests) to
+    round-off for the few, centred points of a peak, at a tenth of its cost (a pulse is fitted at
+    every frame of every run).
+    """
+    u, v = np.asarray(u, dtype=float), np.asarray(v, dtype=float)
+    scale = float(np.abs(u).max())  # fitted in u / scale, of order one (np.polyfit scales its columns too)
+    if not scale > 0.0:
+        return float("nan"), float("nan")
+    u = u / scale
+    u2 = u * u
+    s0, s1, s2, s3, s4 = float(u.size), float(u.sum()), float(u2.sum()), float((u2 * u).sum()), float((u2 * u2).sum())
+    t0, t1, t2 = float(v.sum()), float((u * v).sum()), float((u2 * v).sum())
+    det = s4 * (s2 * s0 - s1 * s1) - s3 * (s3 * s0 - s1 * s2) + s2 * (s3 * s1 - s2 * s2)
+    if det == 0.0:
+        return float("nan"), float("nan")
+    a = (t2 * (s2 * s0 - s1 * s1) - s3 * (t1 * s0 - s1 * t0) + s2 * (t1 * s1 - s2 * t0)) / det
+    b = (s4 * (t1 * s0 - t0 * s1) - t2 * (s3 * s0 - s1 * s2) + s2 * (s3 * t0 - t1 * s2)) / det
+    return a / (scale * scale), b / scale
 
 
 def pulse_track(case, times, positions, velocities) -> dict:
