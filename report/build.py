@@ -557,6 +557,11 @@ class GlanceRow:
     section_id: str | None   # None: the total
     counts: dict[str, int]
 
+    @property
+    def words(self) -> str:
+        """The row in words, as a phone shows it in place of the columns (and the terminal prints it)."""
+        return verdicts_mod.in_words(self.counts)
+
 
 @dataclass
 class Glance:

@@ -554,6 +554,42 @@ def test_below_600_px_the_cards_are_one_column_and_nothing_widens_the_page(two_b
     assert '<div class="claim-cards">' in html and "<table class=\"claims\">" not in html
 
 
+def _media(style: str, query: str) -> str:
+    block = style[style.index(f"@media ({query})"):]
+    return block[:block.index("\n}\n")]
+
+
+def test_below_640_px_the_summary_at_a_glance_reads_as_cards_in_words(two_builds, verdicts):
+    """The summary's nine columns need about 610 px: narrower, each row is a card, its section and its counts
+    in words (dustysph.verdicts.in_words, the terminal's), the columns and headers hidden (none can break);
+    wider, the words are hidden and the columns shown."""
+    from dustysph import verdicts as verdicts_mod
+
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    style = html[html.index("<style>"):html.index("</style>")]
+    phone = _media(style, "max-width: 640px")
+    assert style.index("\ntable.glance .words { display: none; }\n") < style.index(phone)  # outside the query
+    assert "table.glance, table.glance tbody, table.glance tr { display: block; }" in phone
+    assert "table.glance thead, table.glance td.num, table.glance th.num { display: none; }" in phone
+    assert "table.glance .words { display: block;" in phone
+    glance = html[html.index('id="glance"'):html.index('<nav class="toc"')]
+    rows = build.verdicts_mod.read(verdicts)
+    words = re.findall(r'<t[dh] class="words">(.*?)</t[dh]>', glance)
+    assert words[-1] == verdicts_mod.in_words(verdicts_mod.tally(rows))
+    assert words[-1] == "7 claims: 4 reproduced (4 nothing varies), 2 explained, 1 not reproduced"
+    assert len(words) == glance.count("<tr>") - 2  # every row but the two of the header
+
+
+def test_below_600_px_the_claims_index_reads_as_cards(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    style = html[html.index("<style>"):html.index("</style>")]
+    phone = _media(style, "max-width: 600px")
+    cards = "table.claims-index, table.claims-index tbody, table.claims-index tr, table.claims-index td"
+    assert cards + " { display: block; }" in phone
+    assert "table.claims-index thead { display: none; }" in phone
+    assert "table.provenance td { overflow-wrap: anywhere; }" in phone  # a digest wraps rather than widen its table
+
+
 def test_a_figure_scrolls_rather_than_shrink_its_text_below_9_px():
     svg = (b'<svg width="468pt" height="100pt" viewBox="0 0 468 100" xmlns="http://www.w3.org/2000/svg">'
            b'<text style="font-size: 8px">a</text><text style="font-size: 7px">b</text></svg>')

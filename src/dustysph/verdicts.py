@@ -53,13 +53,20 @@ def read(path) -> list[dict]:
     return rows
 
 
-def _line(label: str, counts: dict[str, int], width: int) -> str:
+def in_words(counts: dict[str, int], total_width: int = 0) -> str:
+    """The counts of one section (or of all) in words, the columns that are 0 left out: "12 claims:
+    4 reproduced (2 robust, 1 fragile, 1 nothing varies), 8 not reproduced" (the total right-aligned in
+    ``total_width`` characters). The terminal's lines and the report's summary on a phone read this."""
     reproduced = sum(counts[k] for k, over, _ in COLUMNS if over)
     groups = ", ".join(f"{counts[k]} {head}" for k, over, head in COLUMNS if over and counts[k])
     rest = ", ".join(f"{counts[k]} {k}" for k, over, _ in COLUMNS if not over and k != "total" and counts[k])
     parts = [f"{reproduced} reproduced" + (f" ({groups})" if groups else "")] if reproduced else []
     noun = "claim" if counts["total"] == 1 else "claims"
-    return f"{label:<{width}}  {counts['total']:>3} {noun}: " + ", ".join(parts + ([rest] if rest else []))
+    return f"{counts['total']:>{total_width}} {noun}: " + ", ".join(parts + ([rest] if rest else []))
+
+
+def _line(label: str, counts: dict[str, int], width: int) -> str:
+    return f"{label:<{width}}  " + in_words(counts, 3)
 
 
 def summary(rows: list[dict]) -> list[str]:
