@@ -53,6 +53,8 @@ from markupsafe import Markup, escape
 from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate, load_claims,
                              load_metrics, load_yaml, validate, write_atomic)
 from dustysph import mathtext
+from dustysph import typography
+from dustysph.typography import minus_signs
 from dustysph import verdicts as verdicts_mod
 from dustysph.claims import fmt as claims_fmt
 
@@ -69,12 +71,23 @@ class BuildError(Exception):
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
+# The report prints a sign before a number as a minus (dustysph.typography.minus_signs): the numbers it
+# formats (fmt, given, short_number, display_cell) and the text it reads from claims.csv (its prose
+# filters, not code, a path or an id); the data files it links keep their ASCII hyphen-minus.
+
+
+def ascii_minus_problems(text: str) -> list[str]:
+    """Each hyphen-minus in a report's plain text that stands as a sign before a number (with its context)."""
+    return [f"an ASCII hyphen as a minus: ...{' '.join(text[max(0, m.start() - 40):m.end() + 12].split())}..."
+            for m in typography.SIGN.finditer(text)]
+
+
 def fmt(x, sig: int = 3) -> str:
-    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶ (``dustysph.claims.fmt``,
-    which the claims' notes use too)."""
+    """``x`` to ``sig`` significant figures: 0.000123, 0.700, 1.23×10⁶, −2.5 (``dustysph.claims.fmt``,
+    which the claims' notes in claims.csv use, with its sign as a minus: this is the report's)."""
     if isinstance(x, jinja2.Undefined):
         x._fail_with_undefined_error()
-    return claims_fmt(x, sig)
+    return minus_signs(claims_fmt(x, sig))
 
 
 def num(x, sig: int = 4) -> str:
@@ -84,14 +97,14 @@ def num(x, sig: int = 4) -> str:
 
 def given(x) -> str:
     """A number typed in the claims file (paper value, tolerance), in short %g form."""
-    return "—" if x is None else f"{x:g}"
+    return "—" if x is None else minus_signs(f"{x:g}")
 
 
 def short_number(x: float) -> str:
-    """A number typed in a claims file, in words a reader takes in: 0.01, 1.8, 1×10⁻¹³."""
+    """A number typed in a claims file, in words a reader takes in: 0.01, 1.8, 1×10⁻¹³, −0.19."""
     text = f"{x:g}"
     mantissa, _, exponent = text.partition("e")
-    return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
+    return minus_signs(f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa)
 
 
 def reference_words(kind: str) -> str:
@@ -963,7 +976,7 @@ def display_cell(cell: str) -> str:
     text = f"{x:.4g}"
     mantissa, _, exponent = text.partition("e")
     text = f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}" if exponent else mantissa
-    return text.replace("-", "−", 1) if text.startswith("-") else text
+    return minus_signs(text)
 
 
 def _measured(text: str) -> str:
@@ -1294,20 +1307,22 @@ def html_literal(text) -> Markup:
 
 
 def html_breakable(text) -> Markup:
-    """:func:`html_literal` for a generated text, its ``$...$`` formulas as MathML (each whole)."""
-    return Markup(with_maths(text, html_literal, mathtext.to_mathml))
+    """:func:`html_literal` for a generated text (its signs as minus signs), its ``$...$`` formulas as
+    MathML (each whole)."""
+    return Markup(with_maths(text, lambda p: html_literal(minus_signs(p)), mathtext.to_mathml))
 
 
 def html_maths(text) -> Markup:
-    """Escaped text, its ``$...$`` formulas as MathML."""
-    return Markup(with_maths(text, lambda p: str(escape(p)), mathtext.to_mathml))
+    """Escaped text (its signs as minus signs), its ``$...$`` formulas as MathML."""
+    return Markup(with_maths(text, lambda p: str(escape(minus_signs(p))), mathtext.to_mathml))
 
 
 def html_header_breaks(text) -> Markup:
     """A header escaped, breakable at spaces and after '/' and '_' only (a <wbr> there): never inside
     a word (the CSS sets overflow-wrap: normal and hyphens: manual on headers); its formulas as MathML."""
     def prose(text):
-        return "".join(str(escape(p)) + ("<wbr>" if p in ("/", "_") else "") for p in re.split(r"([/_])", text) if p)
+        return "".join(str(escape(p)) + ("<wbr>" if p in ("/", "_") else "")
+                       for p in re.split(r"([/_])", minus_signs(text)) if p)
 
     return Markup(with_maths(text, prose, mathtext.to_mathml))
 
@@ -1321,7 +1336,7 @@ def render_html(report: Report, link_prefix: str = "") -> str:
                              undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
     _common_filters(env)
     env.filters.update(
-        inline=lambda t: Markup(_inline(t, lambda s: str(escape(s)), lambda s: f"<em>{s}</em>",
+        inline=lambda t: Markup(_inline(t, lambda s: str(escape(minus_signs(s))), lambda s: f"<em>{s}</em>",
                                         lambda s: f"<code>{escape(s)}</code>", (report.citations, _html_cite),
                                         mathtext.to_mathml)),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
@@ -1357,15 +1372,16 @@ def typst_formula(tex: str) -> str:
 
 
 def typst_maths(text) -> TypstMarkup:
-    """Escaped text, its ``$...$`` formulas as Typst maths."""
-    return TypstMarkup(with_maths(text, typst_escape, typst_formula))
+    """Escaped text (its signs as minus signs), its ``$...$`` formulas as Typst maths."""
+    return TypstMarkup(with_maths(text, lambda p: typst_escape(minus_signs(p)), typst_formula))
 
 
 def typst_header(text: str) -> TypstMarkup:
     """Escaped header text that wraps at spaces only: a word with a / in it is kept whole in a box
     (no character is added to the text layer); its formulas as Typst maths (each whole)."""
     def prose(text):
-        return " ".join(f"#box[{typst_escape(w)}];" if "/" in w else typst_escape(w) for w in text.split(" "))
+        return " ".join(f"#box[{typst_escape(w)}];" if "/" in w else typst_escape(w)
+                        for w in minus_signs(text).split(" "))
 
     return TypstMarkup(with_maths(text, prose, typst_formula))
 
@@ -1388,8 +1404,9 @@ def typst_literal(text: str) -> TypstMarkup:
 
 
 def typst_breakable(text: str) -> TypstMarkup:
-    """:func:`typst_literal` for a generated text, its ``$...$`` formulas as Typst maths (each whole)."""
-    return TypstMarkup(with_maths(text, typst_literal, typst_formula))
+    """:func:`typst_literal` for a generated text (its signs as minus signs), its ``$...$`` formulas as
+    Typst maths (each whole)."""
+    return TypstMarkup(with_maths(text, lambda p: typst_literal(minus_signs(p)), typst_formula))
 
 
 def typst_label(name) -> TypstMarkup:
@@ -1416,7 +1433,7 @@ def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] 
     env.filters.update(
         num=lambda x, sig=4: TypstMarkup(typst_escape(num(x, sig))),
         given=lambda x: TypstMarkup(typst_escape(given(x))),
-        inline=lambda t: TypstMarkup(_inline(t, typst_escape, lambda s: f"#emph[{s}];",
+        inline=lambda t: TypstMarkup(_inline(t, lambda s: typst_escape(minus_signs(s)), lambda s: f"#emph[{s}];",
                                              lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});",
                                              (report.citations, _typst_cite), typst_formula)),
         tstr=typst_string, breakable=typst_breakable, header=typst_header, literal=typst_literal, maths=typst_maths,

@@ -75,6 +75,26 @@ def test_the_csv_beside_a_figure_holds_what_it_draws(plt, tmp_path):
     assert {r["kind"] for r in rows} == {"line", "area"}
 
 
+def test_a_figure_prints_its_signs_as_minus_signs_and_its_csv_keeps_the_hyphen(plt, tmp_path):
+    """Legend, title and labels print "slope −0.28" (U+2212, as matplotlib prints its tick labels); the
+    CSV beside the figure, which is data, keeps the ASCII "-0.28" of the label as written; a hyphen in a
+    word or a formula's own minus is left alone."""
+    fig, ax = plt.subplots(figsize=(3.0, 2.0))
+    ax.plot([0, 1], [1.0, 0.5], label="fit: slope -0.28")
+    ax.plot([0, 1], [0.8, 0.4], label="gas-major, $10^{-3}$")
+    ax.legend()
+    ax.set_title("outside: fit -0.100")
+    ax.set_xlabel("x [length]")
+    base.save_figure(fig, tmp_path / "f.svg")
+    svg = (tmp_path / "f.svg").read_text(encoding="utf-8")
+    assert "fit: slope \u22120.28" in svg and "outside: fit \u22120.100" in svg
+    assert "slope -0.28" not in svg and "fit -0.100" not in svg and "gas-major" in svg
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "f.csv").read_text(encoding="utf-8"))))
+    assert {r["series"] for r in rows} == {"fit: slope -0.28", "gas-major, 10⁻³"}
+    assert {r["panel"] for r in rows} == {"1: outside: fit -0.100"}
+    assert ax.get_title() == "outside: fit -0.100"  # the figure reads as written after it is drawn
+
+
 def test_short_log_axes_get_plain_labels_that_do_not_collide(plt, tmp_path):
     def draw():
         fig, ax = plt.subplots(figsize=(2.2, 2.0))

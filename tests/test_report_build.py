@@ -112,10 +112,37 @@ def test_text_numbers_come_from_metrics_and_markup_is_escaped(two_builds):
 
 @pytest.mark.parametrize("x, sig, text", [
     (0.7, 3, "0.700"), (0.40123, 4, "0.4012"), (100, 3, "100"), (0.003, 3, "0.00300"),
-    (1.2345e-5, 3, "1.23×10⁻⁵"), (123456789, 2, "1.2×10⁸"), (-2.5, 2, "-2.5"),
+    (1.2345e-5, 3, "1.23×10⁻⁵"), (123456789, 2, "1.2×10⁸"), (-2.5, 2, "−2.5"), (-0.00042, 2, "−0.00042"),
 ])
 def test_fmt_significant_figures(x, sig, text):
+    """The report's ``fmt`` filter: what its text prints, a negative number with a minus sign (U+2212)."""
     assert build.fmt(x, sig) == text
+
+
+def test_the_data_keep_the_ascii_hyphen_the_report_prints_a_minus():
+    """``dustysph.claims.fmt`` writes the notes of claims.csv, which is data: an ASCII hyphen-minus. The
+    report prints the same number with a minus sign, both its own numbers and the text it reads from claims.csv."""
+    from dustysph.claims import fmt as data_fmt
+
+    assert data_fmt(-2.5, 2) == "-2.5" and build.fmt(-2.5, 2) == "\u22122.5"
+    assert build.given(-0.19) == "\u22120.19" and build.short_number(-1e-13) == "\u22121×10⁻¹³"
+    note = "dt: 0.55; N: -0.48 (error -2.4 %, within)"
+    assert str(build.html_breakable(note)) == "dt: 0.55;<wbr> N: \u22120.48 (error \u22122.4 %,<wbr> within)"
+    assert str(build.typst_breakable(note)).count("\u2212") == 2 and "\\-" not in str(build.typst_breakable(note))
+    assert str(build.html_literal("g_n32_h1-2/-1.csv")) == "g_<wbr>n32_<wbr>h1-2/<wbr>-1.csv"  # a path: as it is
+
+
+@pytest.mark.parametrize("text, printed", [
+    ("ours -0.183 against -0.193 (-5.5 %)", "ours −0.183 against −0.193 (−5.5 %)"),
+    ("[-3, -.5]; x=-1", "[−3, −.5]; x=−1"),
+    ("k1-2, 2026-12-24, order=dust-major, --cores 1, -n 0", "k1-2, 2026-12-24, order=dust-major, --cores 1, -n 0"),
+    ("$10^{-6}$ and -1", "$10^{-6}$ and −1"),  # a formula's minus is its typesetter's
+])
+def test_a_sign_before_a_number_is_a_minus_and_nothing_else_changes(text, printed):
+    assert build.minus_signs(text) == printed
+    if "$" not in text:  # the check reads a report's plain text, whose formulas are typeset already
+        assert build.ascii_minus_problems(printed) == []
+        assert len(build.ascii_minus_problems(text)) == text.count("-") - printed.count("-")  # finds each one
 
 
 def test_fmt_rejects_non_numbers():

@@ -1,5 +1,6 @@
-"""The report's text as a referee reads it: no internal wording, no claim that does not exist, and a
-clean PDF text layer (no zero-width spaces or word joiners, which a search or a copy would carry).
+"""The report's text as a referee reads it: no internal wording, no claim that does not exist, a sign
+before a number printed as a minus (U+2212, not the data's ASCII hyphen), and a clean PDF text layer (no
+zero-width spaces or word joiners, which a search or a copy would carry).
 
 Checked on the fixture report (always) and on the real report/dustysph.html and .pdf when the
 workflow has built them; a made-up text shows that the checks do fail.
@@ -40,6 +41,7 @@ def problems(html: Path, pdf: Path, claim_ids) -> list[str]:
     found = []
     for name, text in (("HTML", build.plain_text(html.read_text(encoding="utf-8"))), ("PDF", pdf_text(pdf))):
         found += [f"{name}: {p}" for p in build.wording_problems(text, claim_ids)]
+        found += [f"{name}: {p}" for p in build.ascii_minus_problems(text)]  # a sign printed as a minus
         found += [f"{name}: {what} ({text.count(ch)})" for ch, what in INVISIBLE.items() if ch in text]
     return found
 
@@ -63,6 +65,10 @@ def test_the_fixture_report_reads_clean(fixture_report):
     # the fixture's long ids and paths do wrap (in boxes), and read back whole
     text = pdf_text(fixture_report / "r.pdf")
     assert "table1-two-stage-k0p1" in text and "tables/table1_k0p1.csv" in text
+    # a negative number of the metrics reads with its minus sign in both (the check above sees one)
+    html = build.plain_text((fixture_report / "r.html").read_text(encoding="utf-8"))
+    assert "the gas density gradient inside is \u22120.183." in " ".join(html.split())
+    assert "the gas density gradient inside is \u22120.183." in " ".join(text.split())
 
 
 @pytest.mark.skipif(not (REPORT / "dustysph.pdf").exists() or not (REPO / "results" / "claims.csv").exists(),

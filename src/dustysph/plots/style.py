@@ -10,6 +10,7 @@ for the chain of digests (``dustysph.chain``).
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 from pathlib import Path
@@ -223,20 +224,41 @@ def figure_data_csv(fig) -> str:
     return buf.getvalue()
 
 
+@contextlib.contextmanager
+def _printed_minus(fig):
+    """While the figure is drawn, its texts (titles, labels, legends, notes) set a sign before a number
+    as a minus (``dustysph.typography``: "slope −0.28", as matplotlib sets its tick labels); after, they
+    read as written again, so the CSV beside the figure keeps the ASCII hyphen-minus of the data."""
+    from matplotlib.text import Text
+
+    from ..typography import minus_signs
+
+    changed = [(t, t.get_text()) for t in fig.findobj(Text) if minus_signs(t.get_text()) != t.get_text()]
+    try:
+        for t, text in changed:
+            t.set_text(minus_signs(text))
+        yield
+    finally:
+        for t, text in changed:
+            t.set_text(text)
+
+
 def figure_bytes(fig, suffix: str) -> bytes:
     """The figure as ``.svg`` or ``.png`` bytes, deterministic (no date, no software stamp, fixed SVG
-    ids), after the print-size checks (:func:`check_print_size`, on the layout just drawn)."""
+    ids), its signs printed as minus signs, after the print-size checks (:func:`check_print_size`, on
+    the layout just drawn)."""
     if suffix not in (".svg", ".png"):
         raise ValueError(f"a figure is .svg or .png, not {suffix or 'a name without a suffix'}")
     _tidy_log_axes(fig)
     buf = io.BytesIO()
-    if suffix == ".svg":
-        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
-    else:
-        fig.savefig(buf, format="png", metadata={"Software": None})
-    # on the layout just drawn (SVG), or laid out again at the figure's own dpi (a PNG is drawn at
-    # savefig.dpi, and the text boxes matplotlib keeps from it are in that dpi's pixels)
-    check_print_size(fig, drawn=suffix == ".svg")
+    with _printed_minus(fig):
+        if suffix == ".svg":
+            fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+        else:
+            fig.savefig(buf, format="png", metadata={"Software": None})
+        # on the layout just drawn (SVG), or laid out again at the figure's own dpi (a PNG is drawn at
+        # savefig.dpi, and the text boxes matplotlib keeps from it are in that dpi's pixels)
+        check_print_size(fig, drawn=suffix == ".svg")
     return buf.getvalue()
 
 

@@ -38,4 +38,4 @@ sections:
       - >-
         ΔV = {{ m.layer.delta_v_theory | fmt }} from (7.6); the layer moves as a unit:
         {{ m.layer.moves_as_unit }}. Small numbers print as {{ 0.000012345 | fmt }} and large
-        ones as {{ 123456789 | fmt(2) }}.
+        ones as {{ 123456789 | fmt(2) }}; the gas density gradient inside is {{ m.layer.grad_inside | fmt(3) }}.
