@@ -1046,6 +1046,33 @@ def split_columns(low: list[float], keys: int = 1) -> list[list[int]]:
     return groups
 
 
+def _greek(name: str) -> bool:
+    """Whether ``name`` is a Greek letter's name that the report's maths knows (eta, tau, Delta)."""
+    import unicodedata
+
+    case = "CAPITAL" if name[:1].isupper() else "SMALL"
+    try:
+        unicodedata.lookup(f"GREEK {case} LETTER {name.upper()}")
+    except KeyError:
+        return False
+    return name in mathtext.SYMBOLS
+
+
+def label_words(label: str) -> str:
+    """A run's label (a snake_case id of the data files: ``rest_eta_small``) as a header reads it: its
+    words apart, a Greek letter's name and a one-letter name as maths ("rest $\\eta$ small",
+    "rest $h$ alt"). The data files keep the id."""
+    words = []
+    for word in label.split("_"):
+        if _greek(word):
+            words.append(f"$\\{word}$")
+        elif len(word) == 1 and word.isalpha():
+            words.append(f"${word}$")
+        else:
+            words.append(word)
+    return " ".join(w for w in words if w)
+
+
 def build_table(number: int, caption: str, path: str, header: list[str], rows: list[list[str]],
                 spec: dict, headers: dict) -> Table:
     """A CSV as the report shows it: the chosen columns with their headers (units), numbers to
@@ -1071,9 +1098,9 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
                 cells.append(row[i])
         body.append(cells)
     labels = [spec.get("headers", {}).get(c) or headers.get(c) or c for c in shown]
-    if spec.get("transpose"):
-        labels, body = [labels[0]] + [r[0] for r in body], [[labels[j]] + [r[j] for r in body]
-                                                             for j in range(1, len(labels))]
+    if spec.get("transpose"):  # the runs' labels become the headers, in words
+        labels, body = [labels[0]] + [label_words(r[0]) for r in body], [[labels[j]] + [r[j] for r in body]
+                                                                          for j in range(1, len(labels))]
     numeric = []
     for j in range(len(labels)):
         cells = [r[j] for r in body if r[j] != ""]

@@ -280,8 +280,28 @@ def test_wide_tables_split_into_parts_that_fit_the_text_width():
         assert part.header[0] == "run" and sum(part.widths_pt) <= build.TEXT_WIDTH_PT + 1e-6
     assert [h for part in table.parts for h in part.header[1:]] == header[1:]
     transposed = build.build_table(1, "t", "t.csv", header[:4], [r[:4] for r in rows], {"transpose": True}, {})
-    assert transposed.parts[0].header == ["run", "variant_0", "variant_1", "variant_2"]
+    assert transposed.parts[0].header == ["run", "variant 0", "variant 1", "variant 2"]  # the runs' ids in words
     assert [r[0] for r in transposed.parts[0].rows] == header[1:4]
+
+
+@pytest.mark.parametrize("label, words", [
+    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi static"),
+    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta$ $v$"),
+    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"), ("d1_axis_k1", "d1 axis k1"),
+])
+def test_a_runs_label_in_words(label, words):
+    assert build.label_words(label) == words
+
+
+def test_a_transposed_tables_run_labels_are_headers_in_words_and_ids_in_the_data():
+    """The runs of a transposed table head its columns in words (their maths typeset); the CSV the table links
+    keeps the ids: the builder changes what it prints only."""
+    rows = [["rest_summation", "0.7691"], ["rest_eta_small", "0.9725"]]
+    table = build.build_table(1, "t", "t.csv", ["run", "delta_v"], [list(r) for r in rows], {"transpose": True}, {})
+    assert table.parts[0].header == ["run", "rest summation", "rest $\\eta$ small"]
+    assert rows == [["rest_summation", "0.7691"], ["rest_eta_small", "0.9725"]]
+    assert "rest <math" in str(build.html_header_breaks(table.parts[0].header[2]))
+    assert str(build.typst_header(table.parts[0].header[2])) == "rest $eta$ small"
 
 
 @pytest.mark.parametrize("cell, shown", [
@@ -456,8 +476,8 @@ RAW_KEY = re.compile(r"[A-Za-z0-9][._][A-Za-z]{2,}|^[a-z0-9]+(?:[._][a-z0-9]+)+$
 
 
 def raw_headers(html: str) -> list[str]:
-    """Headers of a report's data tables that are CSV keys, not words (the headers of a transposed table,
-    its first column's values, aside), read as words (their maths, MathML, by its text)."""
+    """Headers of a report's data tables that are CSV keys, not words (a transposed table's too, its runs'
+    labels), read as words (their maths, MathML, by its text)."""
     found = []
     for table in re.findall(r'<table class="data-table"[^>]*>(.*?)</table>', html, re.S):
         heads = [" ".join(build.plain_text(h).split()) for h in re.findall(r"<th[^>]*>(.*?)</th>", table)]
@@ -475,9 +495,7 @@ def test_the_reports_table_headers_are_words():
     """Every header of the real report's tables is in words with units (report/tables.yaml's one mapping),
     every true/false shown as yes/no, and the claims tables' targets and tolerances in words."""
     html = (REPO / "report" / "dustysph.html").read_text(encoding="utf-8")
-    transposed_runs = {"equilibrium_eta_small", "equilibrium_quasi_static", "equilibrium_summation",
-                       "rest_eta_small", "rest_h_alt", "rest_summation"}  # the sedimentation runs, a transposed table's data
-    assert [h for h in raw_headers(html) if h not in transposed_runs] == []
+    assert raw_headers(html) == []  # the sedimentation runs of a transposed table too, in words
     assert not re.search(r'<td class="(?:num|text)">(?:True|False|true|false)</td>', html)
     claims = "".join(re.findall(r'<p class="in-words">(.*?)</p>', html, re.S))
     assert not re.search(r"\((?:zero|threshold|run|abs|rel|at_least|at_most)\)", claims)
