@@ -470,6 +470,39 @@ def test_the_glance_marks_fragile_and_conditional_claims():
     assert [counts[k] for k, _, _ in build.GLANCE_COLUMNS] == [1, 1, 1, 0, 0, 1, 0, 4]
 
 
+def _svg_texts(svg: str) -> list[str]:
+    import html as html_lib
+
+    return [" ".join(html_lib.unescape(re.sub(r"<[^>]+>", "", t)).split())
+            for t in re.findall(r"<text\b[^>]*>(.*?)</text>", svg, re.S)]
+
+
+ASCII_MATHS = re.compile(r"[$\\^{}]|_[A-Za-z{]|\b(?:Delta|eta|tau|theta|rho)\b")  # $..$, \Delta, t_s, e^x
+
+
+def test_the_glance_labels_are_a_sections_title_in_unicode_not_its_markup():
+    """The glance figure's row labels are text of the SVG, which the report sets in its serif: a title's
+    formulas read as Unicode (ΔV, η, h/Δx), never as their markup, in both formats (one SVG)."""
+    rows = [{"id": f"c{i}", "section": sid, "verdict": "reproduced", "robust": "true", "holds_for": "",
+             "error": "0.01", "tolerance": "0.1", "compare": "abs"} for i, sid in enumerate(("a", "b"))]
+    sections = [build.Section(1, "a", "Velocities (Fig. 5): $\\Delta V$, the $\\eta$ clipping", []),
+                build.Section(2, "b", "Convergence with $N$ at fixed $h/\\Delta x$", [])]
+    labels = _svg_texts(build.make_glance(rows, sections, "").figure.data.decode("utf-8"))
+    assert "1. Velocities (Fig. 5): ΔV, the η …" in labels and "2. Convergence with N at fixed h/Δx" in labels
+    assert not [t for t in labels if ASCII_MATHS.search(t)]
+
+
+@pytest.mark.skipif(not (REPO / "report" / "dustysph.html").exists(), reason="report/dustysph.html not built")
+def test_the_reports_glance_labels_read_as_unicode():
+    import base64
+
+    html = (REPO / "report" / "dustysph.html").read_text(encoding="utf-8")
+    glance = html[html.index('id="figure-glance"'):]
+    svg = base64.b64decode(re.search(r'src="data:image/svg\+xml;base64,([^"]+)"', glance).group(1)).decode("utf-8")
+    labels = [t for t in _svg_texts(svg) if re.match(r"\d+\. ", t)]
+    assert len(labels) >= 10 and not [t for t in labels if ASCII_MATHS.search(t)]
+
+
 # ---------------------------------------------------------------- readable tables
 
 RAW_KEY = re.compile(r"[A-Za-z0-9][._][A-Za-z]{2,}|^[a-z0-9]+(?:[._][a-z0-9]+)+$")  # domain.dim, h_over_c_ts
