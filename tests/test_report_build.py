@@ -112,10 +112,37 @@ def test_text_numbers_come_from_metrics_and_markup_is_escaped(two_builds):
 
 @pytest.mark.parametrize("x, sig, text", [
     (0.7, 3, "0.700"), (0.40123, 4, "0.4012"), (100, 3, "100"), (0.003, 3, "0.00300"),
-    (1.2345e-5, 3, "1.23×10⁻⁵"), (123456789, 2, "1.2×10⁸"), (-2.5, 2, "-2.5"),
+    (1.2345e-5, 3, "1.23×10⁻⁵"), (123456789, 2, "1.2×10⁸"), (-2.5, 2, "−2.5"), (-0.00042, 2, "−0.00042"),
 ])
 def test_fmt_significant_figures(x, sig, text):
+    """The report's ``fmt`` filter: what its text prints, a negative number with a minus sign (U+2212)."""
     assert build.fmt(x, sig) == text
+
+
+def test_the_data_keep_the_ascii_hyphen_the_report_prints_a_minus():
+    """``dustysph.claims.fmt`` writes the notes of claims.csv, which is data: an ASCII hyphen-minus. The
+    report prints the same number with a minus sign, both its own numbers and the text it reads from claims.csv."""
+    from dustysph.claims import fmt as data_fmt
+
+    assert data_fmt(-2.5, 2) == "-2.5" and build.fmt(-2.5, 2) == "\u22122.5"
+    assert build.given(-0.19) == "\u22120.19" and build.short_number(-1e-13) == "\u22121×10⁻¹³"
+    note = "dt: 0.55; N: -0.48 (error -2.4 %, within)"
+    assert str(build.html_breakable(note)) == "dt: 0.55;<wbr> N: \u22120.48 (error \u22122.4 %,<wbr> within)"
+    assert str(build.typst_breakable(note)).count("\u2212") == 2 and "\\-" not in str(build.typst_breakable(note))
+    assert str(build.html_literal("g_n32_h1-2/-1.csv")) == "g_<wbr>n32_<wbr>h1-2/<wbr>-1.csv"  # a path: as it is
+
+
+@pytest.mark.parametrize("text, printed", [
+    ("ours -0.183 against -0.193 (-5.5 %)", "ours −0.183 against −0.193 (−5.5 %)"),
+    ("[-3, -.5]; x=-1", "[−3, −.5]; x=−1"),
+    ("k1-2, 2026-12-24, order=dust-major, --cores 1, -n 0", "k1-2, 2026-12-24, order=dust-major, --cores 1, -n 0"),
+    ("$10^{-6}$ and -1", "$10^{-6}$ and −1"),  # a formula's minus is its typesetter's
+])
+def test_a_sign_before_a_number_is_a_minus_and_nothing_else_changes(text, printed):
+    assert build.minus_signs(text) == printed
+    if "$" not in text:  # the check reads a report's plain text, whose formulas are typeset already
+        assert build.ascii_minus_problems(printed) == []
+        assert len(build.ascii_minus_problems(text)) == text.count("-") - printed.count("-")  # finds each one
 
 
 def test_fmt_rejects_non_numbers():
@@ -253,8 +280,28 @@ def test_wide_tables_split_into_parts_that_fit_the_text_width():
         assert part.header[0] == "run" and sum(part.widths_pt) <= build.TEXT_WIDTH_PT + 1e-6
     assert [h for part in table.parts for h in part.header[1:]] == header[1:]
     transposed = build.build_table(1, "t", "t.csv", header[:4], [r[:4] for r in rows], {"transpose": True}, {})
-    assert transposed.parts[0].header == ["run", "variant_0", "variant_1", "variant_2"]
+    assert transposed.parts[0].header == ["run", "variant 0", "variant 1", "variant 2"]  # the runs' ids in words
     assert [r[0] for r in transposed.parts[0].rows] == header[1:4]
+
+
+@pytest.mark.parametrize("label, words", [
+    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi static"),
+    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta$ $v$"),
+    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"), ("d1_axis_k1", "d1 axis k1"),
+])
+def test_a_runs_label_in_words(label, words):
+    assert build.label_words(label) == words
+
+
+def test_a_transposed_tables_run_labels_are_headers_in_words_and_ids_in_the_data():
+    """The runs of a transposed table head its columns in words (their maths typeset); the CSV the table links
+    keeps the ids: the builder changes what it prints only."""
+    rows = [["rest_summation", "0.7691"], ["rest_eta_small", "0.9725"]]
+    table = build.build_table(1, "t", "t.csv", ["run", "delta_v"], [list(r) for r in rows], {"transpose": True}, {})
+    assert table.parts[0].header == ["run", "rest summation", "rest $\\eta$ small"]
+    assert rows == [["rest_summation", "0.7691"], ["rest_eta_small", "0.9725"]]
+    assert "rest <math" in str(build.html_header_breaks(table.parts[0].header[2]))
+    assert str(build.typst_header(table.parts[0].header[2])) == "rest $eta$ small"
 
 
 @pytest.mark.parametrize("cell, shown", [
@@ -423,14 +470,47 @@ def test_the_glance_marks_fragile_and_conditional_claims():
     assert [counts[k] for k, _, _ in build.GLANCE_COLUMNS] == [1, 1, 1, 0, 0, 1, 0, 4]
 
 
+def _svg_texts(svg: str) -> list[str]:
+    import html as html_lib
+
+    return [" ".join(html_lib.unescape(re.sub(r"<[^>]+>", "", t)).split())
+            for t in re.findall(r"<text\b[^>]*>(.*?)</text>", svg, re.S)]
+
+
+ASCII_MATHS = re.compile(r"[$\\^{}]|_[A-Za-z{]|\b(?:Delta|eta|tau|theta|rho)\b")  # $..$, \Delta, t_s, e^x
+
+
+def test_the_glance_labels_are_a_sections_title_in_unicode_not_its_markup():
+    """The glance figure's row labels are text of the SVG, which the report sets in its serif: a title's
+    formulas read as Unicode (ΔV, η, h/Δx), never as their markup, in both formats (one SVG)."""
+    rows = [{"id": f"c{i}", "section": sid, "verdict": "reproduced", "robust": "true", "holds_for": "",
+             "error": "0.01", "tolerance": "0.1", "compare": "abs"} for i, sid in enumerate(("a", "b"))]
+    sections = [build.Section(1, "a", "Velocities (Fig. 5): $\\Delta V$, the $\\eta$ clipping", []),
+                build.Section(2, "b", "Convergence with $N$ at fixed $h/\\Delta x$", [])]
+    labels = _svg_texts(build.make_glance(rows, sections, "").figure.data.decode("utf-8"))
+    assert "1. Velocities (Fig. 5): ΔV, the η …" in labels and "2. Convergence with N at fixed h/Δx" in labels
+    assert not [t for t in labels if ASCII_MATHS.search(t)]
+
+
+@pytest.mark.skipif(not (REPO / "report" / "dustysph.html").exists(), reason="report/dustysph.html not built")
+def test_the_reports_glance_labels_read_as_unicode():
+    import base64
+
+    html = (REPO / "report" / "dustysph.html").read_text(encoding="utf-8")
+    glance = html[html.index('id="figure-glance"'):]
+    svg = base64.b64decode(re.search(r'src="data:image/svg\+xml;base64,([^"]+)"', glance).group(1)).decode("utf-8")
+    labels = [t for t in _svg_texts(svg) if re.match(r"\d+\. ", t)]
+    assert len(labels) >= 10 and not [t for t in labels if ASCII_MATHS.search(t)]
+
+
 # ---------------------------------------------------------------- readable tables
 
 RAW_KEY = re.compile(r"[A-Za-z0-9][._][A-Za-z]{2,}|^[a-z0-9]+(?:[._][a-z0-9]+)+$")  # domain.dim, h_over_c_ts
 
 
 def raw_headers(html: str) -> list[str]:
-    """Headers of a report's data tables that are CSV keys, not words (the headers of a transposed table,
-    its first column's values, aside), read as words (their maths, MathML, by its text)."""
+    """Headers of a report's data tables that are CSV keys, not words (a transposed table's too, its runs'
+    labels), read as words (their maths, MathML, by its text)."""
     found = []
     for table in re.findall(r'<table class="data-table"[^>]*>(.*?)</table>', html, re.S):
         heads = [" ".join(build.plain_text(h).split()) for h in re.findall(r"<th[^>]*>(.*?)</th>", table)]
@@ -448,9 +528,7 @@ def test_the_reports_table_headers_are_words():
     """Every header of the real report's tables is in words with units (report/tables.yaml's one mapping),
     every true/false shown as yes/no, and the claims tables' targets and tolerances in words."""
     html = (REPO / "report" / "dustysph.html").read_text(encoding="utf-8")
-    transposed_runs = {"equilibrium_eta_small", "equilibrium_quasi_static", "equilibrium_summation",
-                       "rest_eta_small", "rest_h_alt", "rest_summation"}  # the sedimentation runs, a transposed table's data
-    assert [h for h in raw_headers(html) if h not in transposed_runs] == []
+    assert raw_headers(html) == []  # the sedimentation runs of a transposed table too, in words
     assert not re.search(r'<td class="(?:num|text)">(?:True|False|true|false)</td>', html)
     claims = "".join(re.findall(r'<p class="in-words">(.*?)</p>', html, re.S))
     assert not re.search(r"\((?:zero|threshold|run|abs|rel|at_least|at_most)\)", claims)
@@ -552,6 +630,42 @@ def test_below_600_px_the_cards_are_one_column_and_nothing_widens_the_page(two_b
     assert images and len(images) == html.count("<img ")
     assert all(int(low) <= int(width) for width, low in images)
     assert '<div class="claim-cards">' in html and "<table class=\"claims\">" not in html
+
+
+def _media(style: str, query: str) -> str:
+    block = style[style.index(f"@media ({query})"):]
+    return block[:block.index("\n}\n")]
+
+
+def test_below_640_px_the_summary_at_a_glance_reads_as_cards_in_words(two_builds, verdicts):
+    """The summary's nine columns need about 610 px: narrower, each row is a card, its section and its counts
+    in words (dustysph.verdicts.in_words, the terminal's), the columns and headers hidden (none can break);
+    wider, the words are hidden and the columns shown."""
+    from dustysph import verdicts as verdicts_mod
+
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    style = html[html.index("<style>"):html.index("</style>")]
+    phone = _media(style, "max-width: 640px")
+    assert style.index("\ntable.glance .words { display: none; }\n") < style.index(phone)  # outside the query
+    assert "table.glance, table.glance tbody, table.glance tr { display: block; }" in phone
+    assert "table.glance thead, table.glance td.num, table.glance th.num { display: none; }" in phone
+    assert "table.glance .words { display: block;" in phone
+    glance = html[html.index('id="glance"'):html.index('<nav class="toc"')]
+    rows = build.verdicts_mod.read(verdicts)
+    words = re.findall(r'<t[dh] class="words">(.*?)</t[dh]>', glance)
+    assert words[-1] == verdicts_mod.in_words(verdicts_mod.tally(rows))
+    assert words[-1] == "7 claims: 4 reproduced (4 nothing varies), 2 explained, 1 not reproduced"
+    assert len(words) == glance.count("<tr>") - 2  # every row but the two of the header
+
+
+def test_below_600_px_the_claims_index_reads_as_cards(two_builds):
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    style = html[html.index("<style>"):html.index("</style>")]
+    phone = _media(style, "max-width: 600px")
+    cards = "table.claims-index, table.claims-index tbody, table.claims-index tr, table.claims-index td"
+    assert cards + " { display: block; }" in phone
+    assert "table.claims-index thead { display: none; }" in phone
+    assert "table.provenance td { overflow-wrap: anywhere; }" in phone  # a digest wraps rather than widen its table
 
 
 def test_a_figure_scrolls_rather_than_shrink_its_text_below_9_px():
