@@ -26,7 +26,12 @@ the pieces of one drag-only step and prints JSON:
   ``*_spread``: (max - min) / median of the samples;
 * ``sweeps_seconds_one_thread``, ``thread_speedup``  with ``--threads T > 1``
                             the same sweep on one thread, interleaved with the
-                            T-thread samples, and the ratio of the medians;
+                            T-thread samples, and the ratio of the medians; the
+                            T-thread sweep chooses its count call by call as a
+                            model does (``drag.ThreadChoice``: at most T, one
+                            where T loses), ``threads_chosen``, ``thread_fallback``;
+                            ``forced_thread_speedup``: every call on T threads;
+                            ``--compete N`` runs N busy processes beside it;
 * ``pair_storage_bytes``    what the model's ``storage.ArrayPool`` holds after the steps
                             (its one cached list, the coefficients and the search
                             scratch), against ``pair_list_bytes`` of one list;
@@ -54,6 +59,7 @@ is used by a test.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import ctypes
 import json
 import os
@@ -225,16 +231,18 @@ def build_lattice_nd(n: int, dim: int, scheme: str, sweeps: int, order: str, K: 
     return model, State(phase(x_g, 1.5), phase(x_d, 0.5)), 0.003
 
 
-def _sweeper(order: str, threads: int, pool: ArrayPool):
+def _sweeper(order: str, threads: int, pool: ArrayPool, choice: "drag.ThreadChoice | None" = None):
     """The sweep of the step for this order: f(pairs, bounds, s, m_g, m_d, v_g, v_d, dt, sweeps, code).
 
-    Its outputs come from ``pool``, as a model's do.
+    Its outputs come from ``pool``, as a model's do.  ``choice``: the colour-group sweep's thread count
+    chosen call by call, as a model chooses it (``drag.ThreadChoice``); without it, always ``threads``.
     """
     def sweep(p, bounds, s, m_g, m_d, v_g, v_d, dt, n, code):
         out = empty(pool, v_g.shape), empty(pool, v_d.shape)
         if order == "colour":
             scheme = next(k for k, v in drag.PAIRWISE.items() if v == code)
-            return drag.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out)
+            return drag.coloured_drag(scheme, p, bounds, s, m_g, m_d, v_g, v_d, dt, n, threads=threads, out=out,
+                                      choice=choice)
         return drag.pairwise_sweeps(p.i, p.j, p.dx, s, m_g, m_d, v_g, v_d, dt, n, code, out=out,
                                     alternate=order == "symmetric")
     return sweep
@@ -265,7 +273,10 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     code = drag.PAIRWISE[scheme]
     g, d = state.gas, state.dust
     outputs = ArrayPool()  # the outputs of the sweeps and of the C loop, reused as a model reuses its own
-    sweep = _sweeper(order, threads, outputs)
+    # --threads T: the model's choice (at most T, never slower than one thread, drag.ThreadChoice), and T
+    # forced, both timed
+    choice = drag.ThreadChoice(threads) if threads > 1 else None
+    sweep = _sweeper(order, threads, outputs, choice)
 
     # The inputs of the sweep, as a step makes them (positions at the half step).
     xg_mid, xd_mid = g.x + 0.5 * dt * g.v, d.x + 0.5 * dt * d.v
@@ -278,6 +289,10 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     sweep_args = (pairs, bounds, s, g.m, d.m, g.v, d.v, dt, sweeps, code)
     sweep(*sweep_args)  # warm-up: loads the compiled code
     one_thread = _sweeper(order, 1, outputs) if threads > 1 else None
+    forced = _sweeper(order, threads, outputs) if threads > 1 else None
+    if choice is not None:  # the choice's first calls try both counts: made before the samples
+        while choice.calls < 2 * choice.PROBES:
+            sweep(*sweep_args)
 
     ref, ref_info = None, {}
     compiler = find_compiler() if reference and dim == 1 else None
@@ -302,7 +317,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
             st = drag_only_step(model, st, dt)
         times = [(time.perf_counter() - t1) / steps_per_sample]
         outs = []
-        for fn in (sweep, one_thread):
+        for fn in (sweep, one_thread, forced):
             if fn is not None:
                 t, v = _timed(fn, *sweep_args)
                 times.append(t)
@@ -328,6 +343,7 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
     columns = list(zip(*samples))
     step_t, sweep_t = list(columns[0]), list(columns[1])
     one_t = list(columns[2]) if one_thread is not None else []
+    forced_t = list(columns[3]) if forced is not None else []
     ref_t = list(columns[-1]) if ref is not None else []
     ours = outs[0]
     single = outs[1] if one_thread is not None else None
@@ -397,6 +413,11 @@ def run_drag_bench(n: int, scheme: str = "two_stage", sweeps: int = 2, order: st
         o_min, o_med = _best(one_t)
         out.update({"sweeps_seconds_one_thread": o_min, "sweeps_seconds_one_thread_median": o_med,
                     "thread_speedup": o_med / sw_med,
+                    # the threads every call forced to T, against one thread (what the choice guards against)
+                    "sweeps_seconds_forced_threads_median": statistics.median(forced_t),
+                    "forced_thread_speedup": o_med / statistics.median(forced_t),
+                    "threads_chosen": choice.best(), "thread_fallback": choice.fell_back,
+                    "thread_calls": {str(k): v for k, v in sorted(choice.used.items())},
                     "threads_max_abs_difference": float(max(np.abs(single[0] - ours[0]).max(),
                                                             np.abs(single[1] - ours[1]).max()))})
     else:
@@ -475,6 +496,16 @@ def _positive_int(text: str) -> int:
     return v
 
 
+def _count(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {v}")
+    return v
+
+
 def _lattice_size(text: str) -> int:
     """Particles per phase; 1e6 and 1000000 both accepted."""
     try:
@@ -496,18 +527,34 @@ def _positive_float(text: str) -> float:
     return v
 
 
+@contextlib.contextmanager
+def competing(n: int):
+    """n busy processes (a Python loop each, on any core) for the duration: a loaded machine, for
+    ``--compete`` (the colour sweep's threads must not lose to one thread there, ``drag.ThreadChoice``)."""
+    procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(n)]
+    try:
+        yield procs
+    finally:
+        for p in procs:
+            p.kill()
+        for p in procs:
+            p.wait()
+
+
 def _cmd_drag(args) -> int:
     if args.threads > 1 and args.order != "colour":
         args.parser.error("--threads: only the colour-group sweep runs on threads (use it with --order colour)")
     if args.threads > max_threads():
         args.parser.error(f"--threads: at most {max_threads()} threads here (numba's pool), got {args.threads}")
     try:
-        result = run_drag_bench(args.n, args.scheme, args.sweeps, args.order, args.K, args.repeat,
-                                reference=not args.no_reference, coloured=not args.no_colouring,
-                                dim=args.dim, threads=args.threads)
+        with competing(args.compete):
+            result = run_drag_bench(args.n, args.scheme, args.sweeps, args.order, args.K, args.repeat,
+                                    reference=not args.no_reference, coloured=not args.no_colouring,
+                                    dim=args.dim, threads=args.threads)
     except MemoryError:
         print(f"error: --n: not enough memory for {args.n} particles per phase", file=sys.stderr)
         return 2
+    result["competing_processes"] = args.compete
     print(json.dumps(result, indent=2, sort_keys=True))
     return 0
 
@@ -531,6 +578,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--repeat", type=_positive_int, default=3, help="timing samples; the minimum is reported")
     p.add_argument("--no-reference", action="store_true", help="skip the compiled C reference loop")
     p.add_argument("--no-colouring", action="store_true", help="skip the edge colouring and the numpy sweep")
+    p.add_argument("--compete", type=_count, default=0, metavar="N",
+                   help="run N busy processes beside the benchmark (a loaded machine; default 0)")
     p.set_defaults(func=_cmd_drag, parser=p)
     return bench
 

@@ -50,6 +50,8 @@ Beyond the paper (issue 14; the paper's scheme stays the default everywhere):
 from __future__ import annotations
 
 import math
+import statistics
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -999,15 +1001,68 @@ def coloured_sweeps(i, j, dx, s, bounds, m_g, m_d, v_g, v_d, dt, n, scheme):
     return v_g, v_d
 
 
+class ThreadChoice:
+    """How many threads the colour-group sweep runs on, chosen by its own timings: never slower than one.
+
+    On a loaded machine a threaded sweep can lose to one thread: each colour group ends at a barrier,
+    and a thread that another process holds off its core stalls every group (measured: 0.70x one
+    thread at 1e6 pairs with a competing process; 1.93x on a quiet machine).  So the first
+    ``2 PROBES`` calls alternate between ``threads`` and one thread; after them each call uses the
+    count whose recent calls took less time per pair update (the median of its last ``PROBES``), and
+    every ``EVERY``-th call tries the other count, so that a change of load is followed.  Any count
+    gives the same numbers (``_coloured_sweeps_compiled``): the choice changes the time, never a bit.
+    """
+
+    PROBES = 3
+    EVERY = 16
+
+    def __init__(self, threads: int):
+        self.threads = int(threads)
+        self.seconds: dict[int, list[float]] = {self.threads: [], 1: []}
+        self.calls = 0
+        self.used = {self.threads: 0, 1: 0}
+
+    def best(self) -> int:
+        """The count with the smaller median time per pair update so far (the requested one on a tie)."""
+        t = {k: statistics.median(v[-self.PROBES:]) for k, v in self.seconds.items() if v}
+        if len(t) < 2:
+            return self.threads
+        return 1 if t[1] < t[self.threads] else self.threads
+
+    def next(self) -> int:
+        """The thread count of the next call."""
+        if self.threads <= 1:
+            return 1
+        k = self.calls
+        if k < 2 * self.PROBES:
+            return self.threads if k % 2 == 0 else 1
+        best = self.best()
+        if k % self.EVERY == 0:
+            return 1 if best == self.threads else self.threads
+        return best
+
+    def record(self, threads: int, seconds: float, updates: int) -> None:
+        self.calls += 1
+        self.used[threads] = self.used.get(threads, 0) + 1
+        self.seconds.setdefault(threads, []).append(seconds / max(updates, 1))
+        del self.seconds[threads][:-self.PROBES]
+
+    @property
+    def fell_back(self) -> bool:
+        """Whether one thread is now the faster (the requested count lost on this machine, at this load)."""
+        return self.threads > 1 and self.best() == 1
+
+
 def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, sweeps: int,
-                  threads: int = 1, fast: bool = True, out=None):
+                  threads: int = 1, fast: bool = True, out=None, choice: ThreadChoice | None = None):
     """``implicit_drag`` for pairs in colour order (``colouring.colour_order``), the sweeps on ``threads`` threads.
 
     The pairwise schemes run colour group by colour group: compiled and
     threaded when numba is present, else the numpy ``coloured_sweeps``; both
     equal the sequential sweep in this order.  The other schemes do not
     depend on the order and are ``implicit_drag`` itself.  ``out``:
-    storage for the result, as in ``pairwise_sweeps``.
+    storage for the result, as in ``pairwise_sweeps``.  ``choice``: a
+    :class:`ThreadChoice` that picks the count call by call (at most ``threads``), timing each call.
     """
     if scheme not in PAIRWISE:
         return implicit_drag(scheme, pairs, s, m_g, m_d, v_g, v_d, dt, sweeps, fast=fast)
@@ -1016,8 +1071,11 @@ def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, 
         v_g, v_d = coloured_sweeps(pairs.i, pairs.j, pairs.dx, s, bounds, m_g, m_d, v_g, v_d, dt, sweeps, code)
         return (v_g, v_d) if out is None else _outputs(v_g, v_d, out)
     v_g, v_d = _outputs(v_g, v_d, out)
+    if choice is not None:
+        threads = choice.next()
     previous = numba.get_num_threads()
     numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+    t0 = time.perf_counter()
     try:
         _coloured_sweeps_compiled(np.ascontiguousarray(pairs.i, dtype=np.int64),
                                   np.ascontiguousarray(pairs.j, dtype=np.int64),
@@ -1027,4 +1085,6 @@ def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, 
                                   v_g, v_d, float(dt), int(sweeps), int(code))
     finally:
         numba.set_num_threads(previous)
+    if choice is not None:
+        choice.record(threads, time.perf_counter() - t0, sweeps * len(pairs))
     return v_g, v_d

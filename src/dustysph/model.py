@@ -105,6 +105,9 @@ class Model:
     _pair_cache: dict = field(default_factory=dict, init=False, compare=False, repr=False)  # fresh per model
     _skin_lists: dict = field(default_factory=dict, init=False, compare=False, repr=False)  # see _cached_pairs
     pool: ArrayPool = field(default_factory=ArrayPool, init=False, compare=False, repr=False)  # see ``storage``
+    # the colour-group sweep's thread count, chosen call by call by its timings (``drag.ThreadChoice``; the
+    # numbers do not depend on it)
+    thread_choice: dict = field(default_factory=dict, init=False, compare=False, repr=False)
 
     @property
     def radius(self) -> float:
@@ -268,8 +271,11 @@ class Model:
         self.counters["pair_updates"] += d.sweeps * len(pairs)
         out = empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)
         if d.order == "colour":
+            choice = None
+            if d.threads > 1:
+                choice = self.thread_choice.setdefault(d.threads, drag.ThreadChoice(d.threads))
             v1_g, v1_d = coloured_drag(d.scheme, pairs, bounds, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
-                                       threads=d.threads, fast=d.fast, out=out)
+                                       threads=d.threads, fast=d.fast, out=out, choice=choice)
         else:
             v1_g, v1_d = drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
                                             fast=d.fast, out=out, chi=chi, alternate=d.order == "symmetric",

@@ -121,7 +121,11 @@ report:
         {{ m.performance.slope_seconds_per_step_3d | fmt(3) }} in 3D up to that $N$ (1e6 per phase: `dustysph bench drag --dim 3 --n 1e6`).
         {% if m.performance.thread_speedup is not none %}The colour-group sweep on {{ m.performance.threads }} threads runs
         {{ m.performance.thread_speedup | fmt(3) }} times as fast as on one at $N$ = {{ m.performance.n_threads_row | fmt(2) }},
-        with the same velocities (largest difference {{ m.performance.threads_max_abs_difference | fmt(2) }}); its colouring
+        with the same velocities (largest difference {{ m.performance.threads_max_abs_difference | fmt(2) }}). The thread
+        count is chosen call by call from the sweep's own timings, so that a loaded machine, where a thread held off its
+        core stalls every colour group, falls back to one thread: it kept {{ m.performance.threads_chosen }} here, and
+        every call forced onto {{ m.performance.threads }} threads ran {{ m.performance.forced_thread_speedup | fmt(3) }}
+        times as fast as one (under a competing process: `dustysph bench drag --order colour --threads 2 --compete 1`). Its colouring
         costs {{ m.performance.colour_ordering_seconds | fmt(2) }} s a step. Its accuracy, a different sweep order from
         gas-major, is on the work–precision charts (open markers).{% else %}The colour-group sweep on threads was not
         measured: the machine that ran the workflow offered one thread.{% endif %}

@@ -43,7 +43,7 @@ import pandas as pd
 from .. import bench
 from . import base
 
-SAMPLE_KEYS = ("seconds_per_step_samples", "sweeps_seconds_samples")  # lists: kept out of the table
+SAMPLE_KEYS = ("seconds_per_step_samples", "sweeps_seconds_samples", "thread_calls")  # lists, a dict: kept out of the table
 
 
 def loglog_slope(n, t) -> float:
@@ -140,6 +140,9 @@ def measure(study) -> dict:
                   "colour_sweeps_seconds_threads": float(c["sweeps_seconds_median"]),
                   "colour_sweeps_seconds_one_thread": float(c["sweeps_seconds_one_thread_median"]),
                   "thread_speedup": float(c["thread_speedup"]),
+                  # every call on `threads` threads (drag.ThreadChoice not asked), and the count the choice kept
+                  "forced_thread_speedup": float(c["forced_thread_speedup"]),
+                  "threads_chosen": int(c["threads_chosen"]),
                   "threads_max_abs_difference": float(c["threads_max_abs_difference"]),
                   "colour_seconds_per_step": float(c["seconds_per_step_median"]),
                   "colour_ordering_seconds": float(c["ordering_seconds"]),
@@ -218,7 +221,7 @@ THREE_D = tuple(f"{k}_3d" for k in HEADLINE) + ("pairs_per_particle_3d", "goal_3
                                                 "goal_slope_3d_ok")
 THREADS = ("threads", "n_threads_row", "colour_sweeps_seconds_threads", "colour_sweeps_seconds_one_thread",
            "thread_speedup", "threads_max_abs_difference", "colour_seconds_per_step", "colour_ordering_seconds",
-           "load_average_threads", "goal_thread_speedup_ok")
+           "load_average_threads", "goal_thread_speedup_ok", "forced_thread_speedup", "threads_chosen")
 LOADS = ("load_average_max_n", "load_average_max_n_3d", "load_average_threads")
 
 
