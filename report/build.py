@@ -406,6 +406,16 @@ class Claim:
         return numbers_in_words(self)
 
     @property
+    def paper_number(self) -> str:
+        """The paper's number as the card gives it (``given``), a dash where the paper gives none."""
+        return given(self.paper_value)
+
+    @property
+    def ours_number(self) -> str:
+        """Ours as the card's numbers in words give it (``fmt`` to 4 figures), or 'not measured'."""
+        return "not measured" if self.ours is None else fmt(self.ours, 4)
+
+    @property
     def passes_if(self) -> str:
         """'' for a claim reproduced; else :func:`would_pass`."""
         return "" if self.verdict == "reproduced" else would_pass(self)
@@ -1430,6 +1440,13 @@ def typst_literal(text: str) -> TypstMarkup:
     return TypstMarkup("".join(out))
 
 
+def typst_id(text: str) -> TypstMarkup:
+    """A claim id that may wrap after each hyphen, a digit after it too (Unicode's line breaking keeps
+    "2d-3d" whole, which overran a narrow column of the claims index): each piece up to a hyphen a box."""
+    pieces = re.findall(r"[^-]*-|[^-]+$", str(text))
+    return TypstMarkup("".join(f"#box[{typst_escape(p)}];" for p in pieces))
+
+
 def typst_breakable(text: str) -> TypstMarkup:
     """:func:`typst_literal` for a generated text (its signs as minus signs), its ``$...$`` formulas as
     Typst maths (each whole)."""
@@ -1463,7 +1480,8 @@ def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] 
         inline=lambda t: TypstMarkup(_inline(t, lambda s: typst_escape(minus_signs(s)), lambda s: f"#emph[{s}];",
                                              lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});",
                                              (report.citations, _typst_cite), typst_formula)),
-        tstr=typst_string, breakable=typst_breakable, header=typst_header, literal=typst_literal, maths=typst_maths,
+        tstr=typst_string, breakable=typst_breakable, claim_id=typst_id, header=typst_header, literal=typst_literal,
+        maths=typst_maths,
         plain=lambda t: mathtext.plain(str(t)), tex=lambda f: TypstMarkup(typst_formula(f)),
         pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
         markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it

@@ -337,6 +337,32 @@ def test_summary_names_the_claims_not_reproduced_first(two_builds):
     assert '<a href="#drag-one-particle">§1</a>' in index and '<a href="#figure-1">1</a>' in index
 
 
+def test_the_claims_index_shows_the_papers_number_and_ours(two_builds):
+    """Each index row carries the paper's number and ours as the claim's card gives them (given, fmt to 4
+    figures; 'not measured' for a value the suite could not measure), in the HTML (a phone shows them with
+    their names) and under the verdict in the PDF."""
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    index = html[html.index('id="claims-index"'):html.index('id="drag-one-particle"')]
+    rows = re.findall(r'<tr><td>.*?href="#claim-([^"]+)".*?<td class="num paper"><span class="key">paper </span>'
+                      r'(.*?)</td><td class="num ours"><span class="key">ours </span>(.*?)</td>', index)
+    numbers = {cid: (paper, ours) for cid, paper, ours in rows}
+    assert len(numbers) == 7
+    report = build.assemble(FIXTURE / "report.yaml", FIXTURE / "claims.yaml", FIXTURE / "metrics",
+                            FIXTURE / "provenance.json", root=FIXTURE)
+    for c in report.claims:
+        paper = build.given(c.paper_value)
+        ours = "not measured" if c.ours is None else build.fmt(c.ours, 4)
+        assert numbers[c.id] == (paper, ours), c.id
+        if c.ours is not None:
+            assert f"ours {ours}" in c.in_words  # the card's own number
+    assert numbers["table1-two-stage-k0p1"][0] == "0.401"
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    block = typ[typ.index("Every claim, the ones not reproduced"):typ.index("#legend[Under each verdict")]
+    for c in report.claims:
+        ours = "not measured" if c.ours is None else build.fmt(c.ours, 4)
+        assert f"\\ {build.typst_escape(build.given(c.paper_value))} / {build.typst_escape(ours)}]" in block, c.id
+
+
 def test_provenance_warnings_are_shown_at_the_top(two_builds):
     html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
     warn = html.index("2 runs were made at another commit")
