@@ -53,7 +53,8 @@ from markupsafe import Markup, escape
 from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate, load_claims,
                              load_metrics, load_yaml, validate, write_atomic)
 from dustysph import mathtext
-from dustysph import typography
+from dustysph import schema as case_schema
+from dustysph import typography, wording
 from dustysph.typography import minus_signs
 from dustysph import verdicts as verdicts_mod
 from dustysph.claims import fmt as claims_fmt
@@ -1056,31 +1057,10 @@ def split_columns(low: list[float], keys: int = 1) -> list[list[int]]:
     return groups
 
 
-def _greek(name: str) -> bool:
-    """Whether ``name`` is a Greek letter's name that the report's maths knows (eta, tau, Delta)."""
-    import unicodedata
-
-    case = "CAPITAL" if name[:1].isupper() else "SMALL"
-    try:
-        unicodedata.lookup(f"GREEK {case} LETTER {name.upper()}")
-    except KeyError:
-        return False
-    return name in mathtext.SYMBOLS
-
-
-def label_words(label: str) -> str:
-    """A run's label (a snake_case id of the data files: ``rest_eta_small``) as a header reads it: its
-    words apart, a Greek letter's name and a one-letter name as maths ("rest $\\eta$ small",
-    "rest $h$ alt"). The data files keep the id."""
-    words = []
-    for word in label.split("_"):
-        if _greek(word):
-            words.append(f"$\\{word}$")
-        elif len(word) == 1 and word.isalpha():
-            words.append(f"${word}$")
-        else:
-            words.append(word)
-    return " ".join(w for w in words if w)
+# A run's id (``rest_eta_small``) as a header or a cell reads it: dustysph.wording, which the figures'
+# legends use too. The data files keep the id.
+label_words = wording.label_words
+id_words = wording.id_words
 
 
 def build_table(number: int, caption: str, path: str, header: list[str], rows: list[list[str]],
@@ -1116,7 +1096,7 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
         cells = [r[j] for r in body if r[j] != ""]
         numeric.append(bool(cells) and sum(_is_number(c) for c in cells) * 2 > len(cells)
                        and not (spec.get("transpose") and j == 0))
-    body = [[display_cell(c) for c in r] for r in body]
+    body = [[id_words(display_cell(c)) for c in r] for r in body]  # a run's or a choice's id in words
     for text in [*labels, *(c for r in body for c in r), *footnotes]:
         try:
             mathtext.plain(text)

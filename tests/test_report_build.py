@@ -259,7 +259,7 @@ def test_tables_are_laid_out_by_the_layout_file(two_builds):
     typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
     # headers with units from the layout; text columns left, numbers right
     assert '<th class="num">step t/<wbr>dt</th>' in html and "first quantity [length/<wbr>time]" in html
-    assert '<td class="text">run_<wbr>00</td><td class="num">0.01</td>' in html
+    assert '<td class="text">run 00</td><td class="num">0.01</td>' in html  # the CSV's run_00, in words
     # the long table: a pointer in its section, the table itself in the appendix
     pointer = html.index('id="table-2-pointer"')
     assert pointer < html.index('id="appendix"') < html.index('id="table-2"')
@@ -285,12 +285,35 @@ def test_wide_tables_split_into_parts_that_fit_the_text_width():
 
 
 @pytest.mark.parametrize("label, words", [
-    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi static"),
-    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta$ $v$"),
-    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"), ("d1_axis_k1", "d1 axis k1"),
+    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi-static"),
+    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta v$"),
+    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"),
+    ("d1_axis_k1", "1D axis, $K = 1$"), ("single_dust_K0p1", "one dust particle, $K = 0.1$"),
+    ("two_streams_K1000", "two streams, $K = 1000$"), ("n64_h1p3", "$N = 64$, $h/\\Delta x = 1.3$"),
+    ("consistent_h1.2", "consistent, $h/\\Delta x = 1.2$"), ("consistent_L0.02", "consistent, $L = 0.02$"),
+    ("d2_axis_k30_dt_half", "2D axis, $K = 30$, $\\mathrm{d}t/2$"), ("d1_lattice_rest_dh", "1D lattice rest double-hump"),
+    ("backward_euler", "backward Euler"), ("exact_be", "exact backward Euler"), ("two_stage", "two-stage"),
+    ("constant_dv", "constant $\\Delta V$"), ("constant_k", "constant $K$"), ("strang_gas_major", "Strang gas-major"),
 ])
 def test_a_runs_label_in_words(label, words):
     assert build.label_words(label) == words
+    assert build.id_words(label) == (words if "_" in label else label)  # a word alone is no id
+
+
+def test_a_cell_of_ids_reads_as_words_and_other_text_as_it_is():
+    assert build.id_words("d1_rest d3_rest") == "1D rest; 3D rest"
+    for text in ("stated", "two-stage x1", "tables/table1_k0p1.csv", "0.5", "(1)", "run d2 diverged", "—"):
+        assert build.id_words(text) == text
+
+
+def test_a_tables_ids_read_as_words_and_the_data_keep_them():
+    """Every cell that is a snake_case id (a run's, a scene's, a scheme's) is printed in words; the CSV the
+    table links keeps it (the builder changes what it prints only)."""
+    rows = [["single_dust_K0p1", "two_stage", "0.001"], ["two_streams_K10", "backward_euler", "0.002"]]
+    table = build.build_table(1, "t", "t.csv", ["scene", "scheme", "error"], [list(r) for r in rows], {}, {})
+    assert [r[:2] for r in table.parts[0].rows] == [["one dust particle, $K = 0.1$", "two-stage"],
+                                                    ["two streams, $K = 10$", "backward Euler"]]
+    assert rows[0][0] == "single_dust_K0p1"
 
 
 def test_a_transposed_tables_run_labels_are_headers_in_words_and_ids_in_the_data():

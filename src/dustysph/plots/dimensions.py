@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .. import wording
 from . import style
 
 DIMS = (1, 2, 3)
@@ -22,7 +23,7 @@ def figure(name: str, inputs: style.Inputs):
                 if c.empty or (d == 1 and t == 0.0):
                     continue
                 ax.plot(c["offset_x"], c["summed_rate"], line, color=color,
-                        label=f"{k.replace('_', ' ')} kernel" + ("" if t == 0.5 else ", transverse offset 0"))
+                        label=f"{wording.label_words(k)} kernel" + ("" if t == 0.5 else ", transverse offset 0"))
         ax.axhline(1.0, color="0.4", linewidth=0.6, label="continuum")
         ax.set_title(rf"{d}D, $h = {h_over_dx:g}\,\Delta x$")
         ax.set_xlabel(r"dust offset along $x$ [$\Delta x$]")

@@ -3,6 +3,7 @@ ours, the gcc -O3 loop, the numpy colour-group sweep and the threaded one (from 
 
 from __future__ import annotations
 
+from .. import wording
 from . import style
 
 
@@ -30,7 +31,7 @@ def figure(name: str, inputs: style.Inputs):
     ax.loglog(n, f["seconds_per_step_median"].iloc[-1] * n / n.iloc[-1], color="0.6", lw=0.8, ls=":", label="slope 1")
     ax.set_xlabel("particles per phase $N$")
     ax.set_ylabel("seconds per step (median)")
-    ax.set_title(f"two-stream lattices, {f['scheme'].iloc[0].replace('_', '-')}, {f['sweeps'].iloc[0]} sweeps")
+    ax.set_title(f"two-stream lattices, {wording.label_words(f['scheme'].iloc[0])}, {f['sweeps'].iloc[0]} sweeps")
     ax = axes[1]
     ax.semilogx(n, f["pair_updates_per_s"], "C0^-", label="1D ours (numba, sequential)")
     if "reference_c_pair_updates_per_s" in f and f["reference_c_pair_updates_per_s"].notna().all():

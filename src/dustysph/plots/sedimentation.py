@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import wording
 from . import style
 
 
@@ -107,8 +108,8 @@ def _kynch(inputs):
     ax = axes[0]
     for run, line in (("rest", "-"), ("rest_summation", "-."), ("equilibrium", ":")):
         s = se[se.run == run]
-        ax.plot(s.t_kinematic, s.front, "C0" + line, lw=1.2, label=f"SPH front, {run}")
-        ax.plot(s.t_kinematic, s.rear, "C3" + line, lw=1.2, label=f"SPH rear, {run}")
+        ax.plot(s.t_kinematic, s.front, "C0" + line, lw=1.2, label=f"SPH front, {wording.label_words(run)}")
+        ax.plot(s.t_kinematic, s.rear, "C3" + line, lw=1.2, label=f"SPH rear, {wording.label_words(run)}")
     ax.plot(ky.t_kinematic, ky.front_constant_dv, "k--", lw=0.8, label=r"constant $\Delta V$ (7.12)")
     ax.plot(ky.t_kinematic, ky.rear_constant_dv, "k--", lw=0.8)
     ax.plot(ky.t_kinematic, ky.front_constant_k, color="0.5", lw=2, alpha=0.6, label="constant $K$")
@@ -121,7 +122,8 @@ def _kynch(inputs):
     ax.plot(pr.x, pr.constant_k, color="0.5", lw=2, alpha=0.6, label="constant $K$ (Godunov)")
     for run, mk in (("rest", "o"), ("rest_summation", "s")):
         d = sel(run, "fig5_6", "dust")
-        ax.plot(d.x, d.theta / 0.001, mk, ms=3, label=r"SPH $\theta_\mathrm{d}/\hat\theta$, " + run)
+        ax.plot(d.x, d.theta / 0.001, mk, ms=3,
+                label=r"SPH $\theta_\mathrm{d}/\hat\theta$, " + wording.label_words(run))
     ax.set_xlim(0.0, 1.0)
     ax.set_xlabel("$x$ (length)")
     ax.set_ylabel(r"$\theta_\mathrm{d}/\hat\theta_\mathrm{d}$")
@@ -138,9 +140,10 @@ def _gradient(inputs):
     fig, ax = plt.subplots(figsize=(style.SINGLE[0], 3.6))
     for run, mk, col in (("rest", "o", "C0"), ("equilibrium_quasi_static", "s", "C1")):
         d = gr[gr.run == run]
-        ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=r"SPH $-\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x$, " + f"{run} start")
+        start = f"{wording.label_words(run)} start"  # "equilibrium quasi-static start", not the run's id
+        ax.plot(d.x, -d.grad, mk, color=col, ms=3, label=r"SPH $-\mathrm{d}\rho_\mathrm{g}/\mathrm{d}x$, " + start)
         ax.plot(d.x, -d.grad_theory, "-", color=col, lw=1,
-                label=r"(7.7): $g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d})/c^2$, " + f"{run} start")
+                label=r"(7.7): $g(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d})/c^2$, " + start)
     d = gr[gr.run == "rest"]
     ax.plot(d.x, -d.grad_theory_no_dust, "k:", lw=1, label=r"(7.8): $g\,\rho_\mathrm{g}/c^2$")
     ax.set_xlabel("$x$ (length)")

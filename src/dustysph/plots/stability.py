@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import wording
 from . import style
 
 
@@ -20,7 +21,7 @@ def two_stage(inputs: style.Inputs):
     ax.plot(b, np.exp(-b), "k:", lw=1, label=r"exact $\exp(-b)$")
     for scheme, colour, marker in (("two_stage", "C0", "^"), ("backward_euler", "C3", "s")):
         g = amp[amp["scheme"] == scheme]
-        ax.plot(g["b"], g["ratio"], marker, color=colour, ms=5, mfc="none", label=f"run: {scheme.replace('_', ' ')}")
+        ax.plot(g["b"], g["ratio"], marker, color=colour, ms=5, mfc="none", label=f"run: {wording.label_words(scheme)}")
     ax.axhline(0, color="0.5", lw=0.7)
     ax.axvline(2.5, color="0.5", lw=0.7, ls="--")
     ax.set_xscale("log")
@@ -57,7 +58,7 @@ def explicit(inputs: style.Inputs):
             ax.plot(m[f"{case}_paper_over_theory"], k, "k|", ms=16, mew=2,
                     label="the paper's $0.5/K$" if k == len(cases) - 1 else None)
     ax.axvline(1.0, color="k", lw=0.8, ls="--", label=r"exact limit $2/\lambda_\mathrm{max}$")
-    ax.set_yticks(range(len(cases)), cases)
+    ax.set_yticks(range(len(cases)), [wording.label_words(c) for c in cases])  # two streams, $K = 10$
     ax.set_xlim(0.4, 1.6)
     ax.set_xlabel(r"$\mathrm{d}t/(2/\lambda_\mathrm{max})$, $\lambda_\mathrm{max}$ the largest eigenvalue of the SPH "
                   "drag matrix")

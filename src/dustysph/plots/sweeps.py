@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import wording
 from . import style
 
 
@@ -19,7 +20,7 @@ def figure(name: str, inputs: style.Inputs):
         g = f[f["coupling"] == c]
         for k, (order, go) in enumerate(g.groupby("order", sort=False)):
             med = go.groupby("sweeps")["residual_middle"].median().clip(lower=floor)
-            ax.semilogy(med.index, med.values, "o-", color=f"C{k}", ms=4, label=order.replace("_", "-"))  # gas-major, not the key's gas_major
+            ax.semilogy(med.index, med.values, "o-", color=f"C{k}", ms=4, label=wording.label_words(order))  # gas-major, not the key's gas_major
             if order == "random":
                 lo = go.groupby("sweeps")["residual_middle"].min().clip(lower=floor)
                 hi = go.groupby("sweeps")["residual_middle"].max().clip(lower=floor)

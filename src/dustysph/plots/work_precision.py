@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import wording
 from . import style
 
 STYLE = {"explicit": ("k", "o"), "BE": ("C3", "s"), "two-stage": ("C0", "^"), "exact_be": ("C2", "D"),
@@ -14,16 +15,12 @@ DASH = {1: ":", 2: "-", 4: "--", 8: "-."}
 # the reconstruction, both), marker "*" with the reconstruction
 REMEDY_COLOURS = {"strang": "C5", "reconstruction": "C1", "strang reconstruction": "C6"}
 PREFIX = "work_precision_"
-SCENE_NAMES = {"single_dust": "one dust particle", "two_streams": "two streams", "dustywave": "dusty wave"}
 
 
 def scene_title(scene: str) -> str:
-    """A scene's label in words: single_dust_K0p1 -> "one dust particle, K = 0.1" (the table's labels are
-    the study's slugs, ``declaration.slug``)."""
-    name, sep, k = scene.rpartition("_K")
-    if not sep:
-        return SCENE_NAMES.get(scene, scene.replace("_", " "))
-    return f"{SCENE_NAMES.get(name, name.replace('_', ' '))}, $K = {k.replace('p', '.').replace('m', '-')}$"
+    """A scene's label in words: single_dust_K0p1 -> "one dust particle, $K = 0.1$" (the table's labels are
+    the study's slugs, ``declaration.slug``; dustysph.wording, the report's words for them)."""
+    return wording.label_words(scene)
 
 
 def runs_text(n: int) -> str:
@@ -54,7 +51,8 @@ def work_precision_axes(axes, frame, err_col, x_cols, x_labels):
             continue
         colour, marker, dash, face = method_style(method)
         for ax, x in zip(axes, x_cols):
-            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, mfc=face, ms=3.5, lw=1.1, label=method)
+            ax.loglog(g[x], g[err_col], dash, color=colour, marker=marker, mfc=face, ms=3.5, lw=1.1,
+                      label=wording.id_words(method))  # exact_be: "exact backward Euler"
     for ax, lab in zip(axes, x_labels):
         ax.set_xlabel(lab)
         for tol in (1e-2, 1e-4):
