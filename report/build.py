@@ -158,6 +158,7 @@ class MetricUndefined(jinja2.StrictUndefined):
 _TEXT_ENV = jinja2.Environment(undefined=MetricUndefined, autoescape=False,
                                finalize=lambda v: str(v).lower() if isinstance(v, bool) else v)
 _TEXT_ENV.filters["fmt"] = fmt
+_TEXT_ENV.filters["words"] = wording.ids_in_words  # a run's id from the metrics in words (the data keep the id)
 
 
 def render_text(template: str, context: dict, where: str) -> str:

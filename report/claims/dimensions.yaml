@@ -93,7 +93,7 @@
   compare: abs
   tolerance: 1.0e-13
   tolerance_why: "Round-off: the change of $\\sum m\\,r \\times v$ over $\\sum m\\,|r||v|$ after 10 steps of about 50 pair updates per particle in double precision ($\\varepsilon$ = 2.2e-16) is a few hundred $\\varepsilon$ at most; a torque of any pair update would show at the size of the velocity change, 1e-2."
-  note: "Largest drift {{ m.dimensions.angular_momentum_drift_max | fmt(2) }} in run {{ m.dimensions.angular_momentum_drift_max_where }} (explicit, backward Euler, two-stage, exact_be and exact, in 2D and 3D)."
+  note: "Largest drift {{ m.dimensions.angular_momentum_drift_max | fmt(2) }} in run {{ m.dimensions.angular_momentum_drift_max_where | words }} (explicit, backward Euler, two-stage, exact backward Euler and exact, in 2D and 3D)."
   checked_in: "rule study_dustybox; tests/test_dimensions.py::test_every_scheme_keeps_the_angular_momentum_of_a_jittered_cloud"
   robustness:
     from: robustness_dimensions
@@ -158,7 +158,7 @@
   ours: dimensions.check_wave_phase_2d
   compare: abs
   tolerance: 0.02
-  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (`dispersion.quality_bar_rel` of `workflow/config/waves.yaml`; 1D meets it at 32 per wavelength)."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
     from: robustness_dimensions
@@ -175,7 +175,7 @@
   ours: dimensions.check_wave_phase_3d
   compare: abs
   tolerance: 0.02
-  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (dispersion.quality_bar_rel of workflow/config/waves.yaml; 1D meets it at 32 per wavelength)."
+  tolerance_why: "The 1D dispersion study's bar where $h < c\\,t_\\mathrm{s}$ (`dispersion.quality_bar_rel` of `workflow/config/waves.yaml`; 1D meets it at 32 per wavelength)."
   note: "Along the axis {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error | fmt(2) }}, along the diagonal {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error | fmt(2) }}: on the same lattice the diagonal wave is $\\sqrt{3}$ shorter, so it has $\\sqrt{3}$ fewer kernel widths per wavelength. The linearised SPH operator on the same lattices (no time stepping) gives {{ m.dustywave_dims.d3_axis_k1__phase_speed_rel_error_model | fmt(2) }} and {{ m.dustywave_dims.d3_diagonal_k1__phase_speed_rel_error_model | fmt(2) }}: the error is the lattice's."
   checked_in: "rule study_dustywave_dims; rule study_dimensions"
   robustness:
@@ -225,7 +225,7 @@
     At $K$ = 30 ($h/(c\,t_\mathrm{s})$ = {{ m.dustywave_dims.d2_axis_k30__h_over_c_ts | fmt(3) }} in 2D, {{ m.dustywave_dims.d3_axis_k30__h_over_c_ts | fmt(3) }} in 3D)
     the damping rate is {{ m.dimensions.overdamping_factor_2d | fmt(3) }} (2D) and {{ m.dimensions.overdamping_factor_3d | fmt(3) }} (3D) times
     the exact one, against {{ m.dimensions.overdamping_factor_model_2d | fmt(3) }} and {{ m.dimensions.overdamping_factor_model_3d | fmt(3) }}
-    from the lattice operator (runs {{ m.dimensions.overdamping_where_2d }}, {{ m.dimensions.overdamping_where_3d }}). The run's rate over
+    from the lattice operator (runs {{ m.dimensions.overdamping_where_2d | words }} and {{ m.dimensions.overdamping_where_3d | words }}). The run's rate over
     the operator's, minus 1 (the time stepping's share), is {{ m.dimensions.overdamping_residual_2d3d | fmt(3) }} at the runs' $\mathrm{d}t$ and
     {{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_half"] | fmt(3) }} at $\mathrm{d}t/2$
     ({{ m.robustness_dimensions["dimensions.overdamping_residual_2d3d@dt_double"] | fmt(3) }} at $2\,\mathrm{d}t$); over the $h/\Delta x$ scan

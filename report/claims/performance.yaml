@@ -60,7 +60,7 @@
   ours: sweeps.real_gas_major_sweeps2_reduction
   compare: abs
   tolerance: 1.5
-  tolerance_why: "'Close to 10': within 1.5 of it, which the nearest-neighbour chain's exact 9 meets. (Was at_least 8.5, 'more is better'; a one-sided compare cannot judge the paper's 'close to 10', so it is two-sided until the row is regraded.)"
+  tolerance_why: "'Close to 10': within 1.5 of it, which the nearest-neighbour chain's exact 9 meets. Two-sided: 'close to 10' bounds the factor from above as well as below, which a one-sided bar ('at least 8.5') could not judge."
   counterfactual:
     kind: unstated
     changes: drag.order
@@ -88,7 +88,7 @@
     changes: drag.order
     choice: "pairs taken nearest first (drag.order = distance)"
     ours: sweeps.two_stage_two_sweeps_error_max_over_scenes_cf
-  note: "The largest error is the first step at $K$ = 1000 ($\\lambda_\\mathrm{max}\\,\\mathrm{d}t$ ≈ 12) in the {{ m.sweeps.two_stage_two_sweeps_worst_scene }} scene; by the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}, but the criterion is every step."
+  note: "The largest error is the first step at $K$ = 1000 ($\\lambda_\\mathrm{max}\\,\\mathrm{d}t$ ≈ 12) in the scene {{ m.sweeps.two_stage_two_sweeps_worst_scene | words }}; by the last frame every scene is within {{ m.sweeps.two_stage_two_sweeps_error_final_max_over_scenes | fmt(2) }}, but the criterion is every step."
   robustness:
     from: robustness_sweeps
     scans:   # the h/Δx scan: the case's own h is 1.5 Δx (h = 0.06, the paper's)
@@ -119,7 +119,7 @@
   compare: abs
   tolerance: 0
   tolerance_why: "A count: every 1D check repeated in 2D and 3D (the dustybox at rest against the continuum and against the exact SPH solution, momentum, the dusty wave's phase and damping below $h = c\\,t_\\mathrm{s}$ and its over-damping past it) must give its 1D verdict."
-  note: "{{ m.dimensions.generalisation_2d3d }} of {{ m.dimensions.generalisation_checks }} checks differ from 1D: {{ m.dimensions.generalisation_mismatches }} (table: the 1D checks repeated in 2D and 3D)."
+  note: "{{ m.dimensions.generalisation_2d3d }} of {{ m.dimensions.generalisation_checks }} checks differ from 1D: {{ m.dimensions.generalisation_mismatches | words }} (table: the 1D checks repeated in 2D and 3D)."
   checked_in: "rule study_dimensions; tests/test_scenes.py"
   robustness:
     from: robustness_dimensions

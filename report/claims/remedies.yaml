@@ -11,7 +11,7 @@
   compare: abs
   tolerance: 0.03
   tolerance_why: "The damping within 3 % of the exact mode: at this resolution the paper's scheme is within it at $K$ = 30 and misses it by far at $K$ = 100 (the damping table of this section), so the bar separates a resolved decay from an over-damped one. The reconstruction is exact for linear fields, so what it leaves is $O((kh)^2)$ ≈ 1 % at 64 per wavelength; the paper's operator is off by a factor of 2.7."
-  note: "The paper's operator: {{ m.remedies.operator_paper_k30 | fmt(3) }} at $K$ = 30 and {{ m.remedies.operator_paper_k100 | fmt(3) }} at $K$ = 100; with the reconstruction {{ m.remedies.operator_reconstruction_k30 | fmt(2) }} and {{ m.remedies.operator_reconstruction_k100 | fmt(2) }} (no time stepping: studies.waves_linear)."
+  note: "The paper's operator: {{ m.remedies.operator_paper_k30 | fmt(3) }} at $K$ = 30 and {{ m.remedies.operator_paper_k100 | fmt(3) }} at $K$ = 100; with the reconstruction {{ m.remedies.operator_reconstruction_k30 | fmt(2) }} and {{ m.remedies.operator_reconstruction_k100 | fmt(2) }} (no time stepping: `studies.waves_linear`)."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_reconstructed_drag_leaves_a_common_linear_field_alone"
   robustness:
     from: robustness_remedies
@@ -103,7 +103,7 @@
   ours: remedies.order_strang
   compare: at_least
   tolerance: 0.0
-  tolerance_why: "1.8 is the allowance below 2 for a measured order of a second-order scheme. Ours is the smaller of the last two observed orders of the mode's decay $|a(t)/a(0)|$ and of its phase (studies.remedies.asymptotic_order), so ours ≥ 1.8 is claims.order_holds on both ladders: the claims' one definition of an asymptotic order (at least 5 levels, the last two orders decide)."
+  tolerance_why: "1.8 is the allowance below 2 for a measured order of a second-order scheme. Ours is the smaller of the last two observed orders of the mode's decay $|a(t)/a(0)|$ and of its phase (`studies.remedies.asymptotic_order`), so ours ≥ 1.8 is `claims.order_holds` on both ladders: the claims' one definition of an asymptotic order (at least 5 levels, the last two orders decide)."
   model:
     name: "a first-order term $B\\,\\mathrm{d}t$ beside Strang's $A\\,\\mathrm{d}t^2$ ($r = B/(A\\,\\mathrm{d}t)$ from the first observed order)"
     inputs: measured
@@ -129,7 +129,7 @@
   ours: remedies.order_strang_exponential
   compare: at_least
   tolerance: 0.0
-  tolerance_why: "As for the two-stage update (remedy-strang-order): 1.8 is the allowance below 2, and ours ≥ 1.8 is claims.order_holds on the decay's and the phase's ladders."
+  tolerance_why: "As for the two-stage update (remedy-strang-order): 1.8 is the allowance below 2, and ours ≥ 1.8 is `claims.order_holds` on the decay's and the phase's ladders."
   note: "Observed orders: decay {{ m.remedies.order_strang_exponential_amplitude_convergence }}, phase {{ m.remedies.order_strang_exponential_phase_convergence }}; the paper's two-stage update in the same runs: decay {{ m.remedies.order_strang_amplitude_convergence }}, phase {{ m.remedies.order_strang_phase_convergence }}."
   checked_in: "rule study_remedies; tests/test_remedies.py::test_strang_with_symmetric_exact_pair_updates_is_second_order"
   robustness:

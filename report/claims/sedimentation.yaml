@@ -98,7 +98,7 @@
   tolerance: 0.001
   tolerance_why: "(7.10) itself is 0.001: 'predicted' is read as within its own size; anything larger is an order of magnitude the formula does not contain."
   model:
-    name: "quasi-static compressible gas column (scenes.sedimentation.quasi_static_gas_flux)"
+    name: "quasi-static compressible gas column (`scenes.sedimentation.quasi_static_gas_flux`)"
     inputs: measured
     statement: "Keeping every gas column in the balance (7.7) as the layer falls gives the gas flux of a compressible gas; (7.10) neglects the compressibility."
     predicts: sedimentation.rest_v_gas_quasi_static

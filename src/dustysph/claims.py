@@ -160,6 +160,7 @@ from .convergence import (MIN_ORDER_LEVELS, axis_text, convergence_text, fmt, ob
                           order_holds)
 from .config import parse_yaml
 from .io import atomic_write_bytes
+from . import wording
 
 VERDICTS = ("reproduced", "explained", "refuted", "not reproduced")  # the order the report counts them in
 LADDER = ("reproduced", "refuted", "explained", "not reproduced")    # the order they are judged in
@@ -815,6 +816,7 @@ def render_note(text: str, metrics: dict, claim_id: str) -> str:
 
     env = jinja2.Environment(undefined=jinja2.StrictUndefined, autoescape=False)
     env.filters["fmt"] = fmt
+    env.filters["words"] = wording.ids_in_words  # a run's id from the metrics in words, as the report prints it
     try:
         out = env.from_string(text).render(m=metrics)
     except (jinja2.TemplateError, TypeError) as e:

@@ -121,7 +121,7 @@ report:
         dusty wave's phase speed and damping where $h < c\,t_\mathrm{s}$ and its over-damping past $h = c\,t_\mathrm{s}$, and the falling layer against
         (7.6) and (7.7) (in 2D).
         {{ m.dimensions.generalisation_2d3d }} of the {{ m.dimensions.generalisation_checks }} 2D and 3D checks differ from
-        1D ({{ m.dimensions.generalisation_mismatches }}). Nothing else in the solver changed for 2D and 3D: the dimension is
+        1D ({{ m.dimensions.generalisation_mismatches | words }}). Nothing else in the solver changed for 2D and 3D: the dimension is
         data (`domain.dim`) from the case file to particles.csv.
     figures:
       - path: results/figures/dimensions_summed_rate.svg

@@ -197,7 +197,7 @@ report:
         space variations of $\rho_\mathrm{g}$ in the gas continuity equation"). The layer's weight, $g M_\mathrm{d}$ = 2, is carried
         by the gas below it; as the layer falls, that pressure step moves down with it, and gas must flow to
         keep every column in the balance (7.7). Keeping the gas in that balance at every instant gives a
-        linear ODE for the gas flux with zero flux at both walls (scenes.sedimentation.quasi_static_gas_flux);
+        linear ODE for the gas flux with zero flux at both walls (`scenes.sedimentation.quasi_static_gas_flux`);
         its velocity is of order $g M_\mathrm{d} V/c^2 = 0.02\,V$. For the dust as it is at $t$ = 0.433 it predicts
         {{ m.sedimentation.equilibrium_quasi_static_v_gas_quasi_static | fmt(2) }} in the layer against
         the SPH {{ m.sedimentation.equilibrium_quasi_static_v_gas_layer | fmt(2) }} (equilibrium start with
@@ -210,7 +210,7 @@ report:
         acoustic oscillation, so there it accounts for part of the excess only.
     figures:
       - path: results/figures/sedimentation_fig5.svg
-        caption: "Fig. 5 regenerated: gas and dust velocities at $t$ = 0.433 with 1.0 added, as in the paper (workflow/studies/sedimentation.yaml: config velocity_offset), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
+        caption: "Fig. 5 regenerated: gas and dust velocities at $t$ = 0.433 with 1.0 added, as in the paper (the study's setting `velocity_offset`), for the paper's rest start and for an equilibrium start; dashed: the quasi-static compressible gas velocity."
 
   - id: sedimentation-layer
     title: "The layer (Figs 4 and 6): a unit, with sharp front and rear"
@@ -268,9 +268,9 @@ report:
         {{ m.sedimentation.rest_rear_constant_k | fmt(3) }}) with the highest dust particle.
       - >-
         *Continuity (2.6), the paper's choice:* the rear is at {{ m.sedimentation.rest_rear | fmt(3) }} and the
-        layer follows the {{ m.sedimentation.rest_follows }} theory; from the equilibrium start the rear is at
+        layer follows the {{ m.sedimentation.rest_follows | words }} theory; from the equilibrium start the rear is at
         {{ m.sedimentation.equilibrium_rear | fmt(3) }} against {{ m.sedimentation.equilibrium_rear_constant_dv | fmt(3) }}
-        ({{ m.sedimentation.equilibrium_follows }}). It does so not because (7.12) is the right continuum
+        ({{ m.sedimentation.equilibrium_follows | words }}). It does so not because (7.12) is the right continuum
         theory but because a Lagrangian particle that carries its $\theta_\mathrm{d}$ never creates the intermediate $\theta_\mathrm{d}$ a
         rear fan is made of: the top hat is a weak solution the particles can hold, although it is not the
         entropy solution of the drag law used. The fronts are {{ m.sedimentation.rest_front | fmt(3) }}
@@ -280,8 +280,8 @@ report:
         *Summation:* the edge particles start with partial kernel sums, so intermediate $\theta_\mathrm{d}$ exist from
         the start, the dilute rear falls slowly and opens into a fan while the front steepens into a shock.
         The rear is at {{ m.sedimentation.rest_summation_rear | fmt(3) }} and the layer follows the
-        {{ m.sedimentation.rest_summation_follows }} theory (equilibrium start: rear
-        {{ m.sedimentation.equilibrium_summation_rear | fmt(3) }}, {{ m.sedimentation.equilibrium_summation_follows }});
+        {{ m.sedimentation.rest_summation_follows | words }} theory (equilibrium start: rear
+        {{ m.sedimentation.equilibrium_summation_rear | fmt(3) }}, {{ m.sedimentation.equilibrium_summation_follows | words }});
         its thickness has grown by a factor {{ m.sedimentation.rest_summation_thickness_ratio | fmt(3) }}. The
         top particle does not stay at 0.8 as the fan's edge does, because its summed $\theta_\mathrm{d}$ is about a quarter
         of $\hat\theta_\mathrm{d}$, not zero. So the answer depends on how the dust density evolves: continuity follows the

@@ -134,7 +134,7 @@ report:
         (recorded as data); with 6 substeps ($\mathrm{d}t\,K$ = 0.5 per substep, just below its measured limit {{ m.stability.two_streams_K1000_dtK_measured | fmt(3) }}) it survives
         but is still ringing (error {{ m.stability.same_dt_explicit_x6_dt0p003_error | fmt(2) }} at the end), with
         7 it is at {{ m.stability.same_dt_explicit_x7_dt0p003_error | fmt(2) }}; BE, two-stage (two sweeps) and
-        exact_be at $\mathrm{d}t$ = 0.003 end within {{ m.stability.same_dt_backward_euler_x2_dt0p003_error | fmt(2) }},
+        exact backward Euler at $\mathrm{d}t$ = 0.003 end within {{ m.stability.same_dt_backward_euler_x2_dt0p003_error | fmt(2) }},
         {{ m.stability.same_dt_two_stage_x2_dt0p003_error | fmt(2) }} and {{ m.stability.same_dt_exact_be_x1_dt0p003_error | fmt(2) }}
         of the exact solution of the frozen system (interior means, final frame).
       - >-

@@ -139,7 +139,7 @@ report:
         $t$ = {{ m.waves.t_fit_first_consistent | fmt(2) }} to {{ m.waves.t_fit_last_consistent | fmt(2) }}). The same
         measurement is applied to two references: the exact linear solution of the continuum equations at the
         run's finite $K$ (every Fourier mode of the box advanced by $\exp(M t)$), and the exact solution of the
-        *linearised SPH equations* on the same lattice (studies/waves_linear.py: the Bloch matrix of the SPH
+        *linearised SPH equations* on the same lattice (`studies.waves_linear`: the Bloch matrix of the SPH
         rates, no time stepping). The first says what the physics should do, the second what the kernel
         discretisation does.
       - >-

@@ -136,7 +136,7 @@ report:
         {{ (m.waves_dispersion.max_abs_damping_rel_error_sph_linear_resolved_n64_h1 * 100) | fmt(2) }} % above exact at the
         largest resolved $K$ with {{ m.waves_dispersion.n_n64_h1 }} per wavelength. The time stepping under-damps: section 6
         applies the explicit pressure kick and then the implicit drag, a sequential splitting whose error is first
-        order in $\mathrm{d}t/t_\mathrm{s}$. At $K$ = {{ m.waves_dispersion.dt_check_K | fmt }} ({{ m.waves_dispersion.dt_check_resolution }}) the run's
+        order in $\mathrm{d}t/t_\mathrm{s}$. At $K$ = {{ m.waves_dispersion.dt_check_K | fmt }} ({{ m.waves_dispersion.dt_check_resolution | words }}) the run's
         damping error minus the operator's is {{ (m.waves_dispersion.dt_check_time_stepping_share[0] * 100) | fmt(2) }},
         {{ (m.waves_dispersion.dt_check_time_stepping_share[1] * 100) | fmt(2) }} and
         {{ (m.waves_dispersion.dt_check_time_stepping_share[2] * 100) | fmt(2) }} % at $\mathrm{d}t/t_\mathrm{s}$ =
@@ -173,7 +173,7 @@ report:
         $K (v_\mathrm{g} - \hat W(kh)\,v_\mathrm{d})/\hat\rho_\mathrm{g}$ (and likewise for the dust), $\hat W = \mathrm{sinc}^4(kh/2)$ the kernel's transform: the pairs
         couple velocities a kernel width apart, so to $O(k^2)$ the drag carries a viscosity $K h^2/6$ on each phase and
         the wave damps at an extra $\nu k^2/2$ with $\nu = K h^2/(3(\hat\rho_\mathrm{g} + \hat\rho_\mathrm{d}))$. Since the physical damping falls as $1/K$,
-        the relative excess grows as $(h/(c\,t_\mathrm{s}))^2$. This "drag-smoothed" continuum (studies/waves_linear.py)
+        the relative excess grows as $(h/(c\,t_\mathrm{s}))^2$. This "drag-smoothed" continuum (`studies.waves_linear`)
         predicts that the damping exceeds the exact value by {{ (m.waves_dispersion.quality_bar_rel * 100) | fmt(1) }} % from
         $h/(c\,t_\mathrm{s})$ = {{ m.waves_dispersion.predicted_h_over_c_ts_at_bar | fmt(2) }} on.
       - >-
@@ -191,7 +191,7 @@ report:
       - >-
         *Stability at extreme drag.* Each two-stage pair update is dissipative by itself, but inside the section-6
         step the two sweeps do not keep every mode bounded when $\mathrm{d}t \gg t_\mathrm{s}$: at $K$ = {{ m.waves_dispersion.stability_K | fmt }}
-        ({{ m.waves_dispersion.stability_resolution }}, $\mathrm{d}t/t_\mathrm{s}$ = {{ m.waves_dispersion.stability_dt_over_ts_two_stage | fmt(3) }}) the largest
+        ({{ m.waves_dispersion.stability_resolution | words }}, $\mathrm{d}t/t_\mathrm{s}$ = {{ m.waves_dispersion.stability_dt_over_ts_two_stage | fmt(3) }}) the largest
         speed grows by a factor {{ m.waves_dispersion.stability_growth_two_stage | fmt(3) }} by $t$ = {{ m.waves_dispersion.stability_t_end }}
         (a short-wave mode), while the exact frozen drag $\exp(-A\,\mathrm{d}t)$ in the same step keeps it at
         {{ m.waves_dispersion.stability_growth_exact | fmt(3) }} of its initial value. The dispersion points at the largest $K$

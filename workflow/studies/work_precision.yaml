@@ -67,9 +67,9 @@ report:
         eigenmodes of $A$. Each scheme is then stepped with the library's own drag update to
         $t_\mathrm{end}$ = 16 × 0.003 over $\mathrm{d}t = t_\mathrm{end}/2 \ldots t_\mathrm{end}/1024$: explicit Euler, backward Euler (BE) and the
         two-stage scheme with 1, 2, 4 and 8 sweeps (each sweep $\mathrm{d}t/n$), and the coupled backward Euler
-        exact_be (a sparse LU). The error is the largest velocity error over all particles and all
+        (a sparse LU; "exact backward Euler" in the tables and figures). The error is the largest velocity error over all particles and all
         steps, in units of the initial velocity spread; the cost is the single-core time
-        (median step × steps) and, independent of the machine, the pair updates (exact_be counts one
+        (median step × steps) and, independent of the machine, the pair updates (the exact backward Euler counts one
         pass over the pairs per step; its LU is extra). Pairs are taken gas-major.
       - >-
         Cheapest way to an error of 1e-2 and 1e-4, by pair updates (table "work–precision: cheapest"):
@@ -103,7 +103,7 @@ report:
         ({{ m.work_precision.two_streams_K1000_BE_x2_error_paper_dt | fmt(2) }}): its better time stepping
         is lost to the splitting. Checks of the split itself: explicit Euler has no pair splitting
         (largest split error {{ m.work_precision.max_split_error_explicit | fmt(2) }} over its stable runs),
-        and exact_be equals the coupled BE ({{ m.work_precision.max_split_error_exact_be | fmt(2) }}).
+        and the exact backward Euler equals the coupled BE ({{ m.work_precision.max_split_error_exact_be | fmt(2) }}).
       - >-
         The wave (figure "dustywave"): the dusty wave at $K$ = {{ m.work_precision_wave.K | fmt(3) }} with
         every term on (predictor–corrector of section 6, 32 particles per phase per wavelength), against
