@@ -455,6 +455,59 @@ def split_outside(text: str, sep: str = "; ") -> list[str]:
     return [p.strip() for p in parts if p.strip()]
 
 
+# claims.csv writes a value that could not be measured as "<metric> unmeasured: <reason>" (the metric of a
+# rerun as robustness_<study>.<study>.<key>@<variation>), once per metric, and a solver's message names its
+# fields in ASCII (rhohat, theta_g): data for a program. The report prints each reason once, without the
+# metric's key, the fields as the paper's symbols and a variation's id in words; the data keep them.
+_UNMEASURED_REF = re.compile(r"(?<![\w.])[a-z]\w*(?:\.\w+)+(?:@\w+)? unmeasured: ")
+SOLVER_SYMBOLS = {"rhohat": "$\\hat\\rho$", "theta_g": "$\\theta_\\mathrm{g}$", "theta_d": "$\\theta_\\mathrm{d}$"}
+_SOLVER_SYMBOL = re.compile(r"(?<![\w\\])(" + "|".join(SOLVER_SYMBOLS) + r")(?!\w)")
+_UNDER = re.compile(r"\bunder (\w+)")
+_FORMULA = re.compile(r"((?<!\\)\$(?:[^$\\]|\\.)*?(?<!\\)\$|`[^`\n]+`)")  # a formula or a code span
+
+
+def reason_words(text: str, lead: str = "") -> str:
+    """A reason of claims.csv as the report prints it: each '; '-part's "<metric> unmeasured: " prefix as
+    ``lead``, a part repeated (the same reason for two metrics) once, the solver's field names as maths
+    ("gas density rhohat = -2.03948" → "gas density $\\hat\\rho$ = -2.03948"), "under h1p0" and a run's id
+    in words ("consistent_h1: ..." → "consistent, $h/\\Delta x = 1$: ...")."""
+    def prose(piece: str) -> str:
+        piece = wording.ids_in_words(_SOLVER_SYMBOL.sub(lambda m: SOLVER_SYMBOLS[m.group(1)], piece))
+        return _UNDER.sub(lambda m: "under " + (label_words(m.group(1)) if "_" in m.group(1)
+                                                 or wording.PARAMETER.fullmatch(m.group(1)) else m.group(1)), piece)
+
+    parts = []
+    for part in split_outside(text or ""):
+        part = _UNMEASURED_REF.sub(lead, part)
+        part = "".join(p if i % 2 else prose(p) for i, p in enumerate(_FORMULA.split(part)))
+        if part not in parts:
+            parts.append(part)
+    return "; ".join(parts)
+
+
+def note_words(text: str) -> str:
+    """A claim's note as printed: its reasons (:func:`reason_words`, a metric's "unmeasured" as "Not
+    measured"), ending as a sentence."""
+    text = reason_words(text, lead="Not measured: ")
+    return text if not text or text.rstrip()[-1] in ".!?)" else text + "."
+
+
+# A case's setting named in a claim's text ("drag.kernel = double_hump", "[drag.sweep_dt, ...]"): a key a
+# reader passes to --config or writes in a case file, printed as code (the sections of dustysph.schema).
+_CASE_SECTIONS = [k for k in case_schema.BASE["properties"] if k != "description"]   # drag, kernel, gas, ...
+_CONFIG_KEY = re.compile(r"(?<![\w.`/])(?:" + "|".join(_CASE_SECTIONS) + r")\.\w+(?: = [\w.+-]+)?(?![\w/`])")
+
+
+def config_code(text: str) -> str:
+    """``text`` with each case setting in it (:data:`_CONFIG_KEY`) and the key a claim's evidence changes
+    ("[factor_s, the method: evidence, ...]") as `code`, outside its formulas and code."""
+    def prose(piece: str) -> str:
+        piece = _CONFIG_KEY.sub(lambda m: f"`{m.group(0)}`", piece)
+        return re.sub(r"(?<=\[)(\w+)(?=, )", r"`\1`", piece)
+
+    return "".join(p if i % 2 else prose(p) for i, p in enumerate(_FORMULA.split(str(text))))
+
+
 @dataclass
 class Rerun:
     """One rerun of a claim as claims.csv records it: a variation of a choice or a refinement
@@ -469,6 +522,11 @@ class Rerun:
     @property
     def quiet(self) -> bool:
         return self.outcome in ("does not enter", "unmeasured")
+
+    @property
+    def shown_detail(self) -> str:
+        """The detail as printed: a reason once, in words (:func:`reason_words`)."""
+        return reason_words(self.detail)
 
 
 def parse_reruns(text: str, verdict: str) -> tuple[list[Rerun], str]:
@@ -1313,6 +1371,7 @@ def with_maths(text, prose, formula) -> str:
 
 def _common_filters(env) -> None:
     env.filters.update(num=num, given=given, meaning=lambda v: VERDICT_MEANING.get(v, ""), datafile=data_name,
+                       reasons=note_words, detail=reason_words, keys=config_code,
                        refwords=reference_words, tolwords=lambda c: tolerance_words(c.tolerance, c.compare, c.target),
                        slug=lambda v: re.sub(r"[^a-z0-9]+", "-", str(v).lower()).strip("-"))
 

@@ -627,6 +627,33 @@ def test_the_evidence_columns_read_back_with_flips_marked():
         build.parse_scans("h/Δx: 1: fine", "reproduced")
 
 
+def test_a_reruns_reason_prints_once_with_the_papers_symbols_and_without_the_metrics_key():
+    """claims.csv repeats a reason for each metric it left unmeasured, after the metric's key, and the solver
+    names its fields in ASCII: the report prints the reason once, ρ̂ as maths, a variation's id in words."""
+    reason = ("run rest diverged: unphysical state at step 11: gas density rhohat = -2.03948 at particle 51, "
+              "which must be > 0 (9 gas particles) (under h1p0)")
+    detail = "; ".join(f"robustness_sedimentation.sedimentation.{key}@h1p0 unmeasured: {reason}"
+                       for key in ("rest_delta_v", "kynch_delta_v"))
+    shown = ("run rest diverged: unphysical state at step 11: gas density $\\hat\\rho$ = -2.03948 at particle 51, "
+             "which must be > 0 (9 gas particles) (under $h/\\Delta x = 1.0$)")
+    assert build.reason_words(detail) == shown
+    _, scans = build.parse_scans(f"h/Δx: 1: unmeasured ({detail}); 2 (this row's): reproduced (error 0)", "reproduced")
+    assert scans[0].detail == detail and scans[0].shown_detail == shown  # the data keep the ASCII
+    assert build.reason_words("void fraction theta_g = 1.2; `rhohat` as code; $\\hat\\rho$ = 1; consistent_h1: flat") == (
+        "void fraction $\\theta_\\mathrm{g}$ = 1.2; `rhohat` as code; $\\hat\\rho$ = 1; consistent, $h/\\Delta x = 1$: flat")
+    assert build.note_words("A 4 % kink. sedimentation.rest_rear_kink_clean unmeasured: within the scatter") == (
+        "A 4 % kink. Not measured: within the scatter.")
+
+
+def test_a_case_setting_in_a_claims_text_prints_as_code():
+    assert build.config_code("the kernel (drag.kernel = double_hump) [drag.kernel, the method: evidence]: 0.99") == (
+        "the kernel (`drag.kernel = double_hump`) [`drag.kernel`, the method: evidence]: 0.99")
+    assert build.config_code("[factor_s, the method: evidence, cannot explain]") == (
+        "[`factor_s`, the method: evidence, cannot explain]")
+    for text in ("tables/drag.kernel.csv", "`drag.order = distance`", "$drag.x$", "claims.csv", "studies.waves_linear"):
+        assert build.config_code(text) == text
+
+
 def test_would_pass_names_the_tested_choices_that_pass():
     nothing = _judged(robustness="dt/2: not reproduced", scans="h/Δx: 1: not reproduced (error 0.3)")
     assert nothing.passes_if == "no tested choice passes"
