@@ -244,7 +244,9 @@ LAYOUT_SCHEMA = {
             "type": "object", "additionalProperties": False,
             "properties": {"show": _NAMES, "headers": _HEADERS, "footnotes": _NAMES,
                            "transpose": {"type": "boolean"}, "appendix": {"type": "boolean"},
-                           "note": {"type": "string", "minLength": 1}},
+                           "note": {"type": "string", "minLength": 1},
+                           # other files of the same runs the legend links (path: what it holds)
+                           "also": _HEADERS},
         }},
     },
 }
@@ -346,6 +348,7 @@ class Table:
     note: str | None
     appendix: bool
     transposed: bool
+    also: list[tuple[str, str]] = field(default_factory=list)  # (what it holds, path): other files it links
 
     @property
     def excerpt_rows(self) -> int:
@@ -684,6 +687,7 @@ class Report:
         """Every file the report links (root-relative): the CSVs behind its figures and tables, the verdicts,
         the provenance. The build copies them into the report's own data folder (:func:`data_name`)."""
         paths = [f.csv for f in self.figures] + [t.csv for s in self.sections for t in s.tables]
+        paths += [path for s in self.sections for t in s.tables for _, path in t.also]
         paths += [self.glance.source] if self.glance and self.glance.source else []
         paths += [self.provenance_source] if self.provenance_source else []
         return list(dict.fromkeys(p for p in paths if p))
@@ -1168,7 +1172,8 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
     return Table(number, caption, path, parts, len(rows), len(header),
                  [spec.get("headers", {}).get(c) or headers.get(c) or c
                   for c in header if c not in shown and c not in footnote_cols], footnotes,
-                 spec.get("note"), appendix, bool(spec.get("transpose")))
+                 spec.get("note"), appendix, bool(spec.get("transpose")),
+                 [(what, other) for other, what in spec.get("also", {}).items()])
 
 
 # ---------------------------------------------------------------- assembling
@@ -1299,6 +1304,9 @@ def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".",
         for tab in spec.get("tables", []):
             n_tab += 1
             header, rows = read_csv_table(root / tab["path"])
+            for other in layout["tables"].get(tab["path"], {}).get("also", {}):
+                if not (root / other).is_file():
+                    raise BuildError(f"table {tab['path']}: the layout links {other}, which does not exist")
             section.tables.append(build_table(
                 n_tab, render_text(tab["caption"], context, f"section '{sid}' table {n_tab}"), tab["path"],
                 header, rows, layout["tables"].get(tab["path"], {}), layout["headers"]))
@@ -1404,6 +1412,16 @@ def html_header_breaks(text) -> Markup:
     return Markup(with_maths(text, prose, mathtext.to_mathml))
 
 
+def column_name(header: str) -> bool:
+    """Whether a table's header is a CSV column's own name, no header in words given (``pair_updates_per_s``):
+    the legend that lists the columns a table leaves out prints it as code, a name to look for in the CSV."""
+    return "$" not in header and "_" in header and re.fullmatch(r"[\w.]+", header) is not None
+
+
+def html_column(header: str) -> Markup:
+    return Markup(f"<code>{html_literal(header)}</code>") if column_name(header) else html_maths(header)
+
+
 def _html_cite(ref: Reference, text: str) -> str:
     return f'<a class="cite" href="#ref-{ref.key}">{escape(text)}</a>'
 
@@ -1418,6 +1436,7 @@ def render_html(report: Report, link_prefix: str = "") -> str:
                                         mathtext.to_mathml)),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
         breakable=html_breakable, header_breaks=html_header_breaks, literal=html_literal, maths=html_maths,
+        column=html_column,
         plain=lambda t: mathtext.plain(str(t)), tex=lambda f: Markup(mathtext.to_mathml(f)),
     )
     return env.get_template("report.html.j2").render(report=report, link=link_prefix,
@@ -1493,6 +1512,11 @@ def typst_breakable(text: str) -> TypstMarkup:
     return TypstMarkup(with_maths(text, lambda p: typst_literal(minus_signs(p)), typst_formula))
 
 
+def typst_column(header: str) -> TypstMarkup:
+    """A left-out column in a table's legend: a CSV column's own name as code (:func:`column_name`)."""
+    return TypstMarkup(f"#mono[{typst_literal(header)}]") if column_name(header) else typst_breakable(header)
+
+
 def typst_label(name) -> TypstMarkup:
     """The name inside a Typst label <...>: ids are slugs, numbers are numbers."""
     text = str(name)
@@ -1521,7 +1545,7 @@ def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] 
                                              lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});",
                                              (report.citations, _typst_cite), typst_formula)),
         tstr=typst_string, breakable=typst_breakable, claim_id=typst_id, header=typst_header, literal=typst_literal,
-        maths=typst_maths,
+        maths=typst_maths, column=typst_column,
         plain=lambda t: mathtext.plain(str(t)), tex=lambda f: TypstMarkup(typst_formula(f)),
         pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
         markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it

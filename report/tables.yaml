@@ -129,6 +129,7 @@ tables:
 
   results/tables/sedimentation_summary.csv:
     transpose: true
+    also: {results/tables/sedimentation_runs.csv: "every measurement of every run"}
     headers:
       run: "run"
       delta_v: "$\\Delta V$ at $t = 0.433$ [length/time]"

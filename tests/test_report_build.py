@@ -172,6 +172,8 @@ def broken_copy(tmp_path, file, old, new):
     ("layout.yaml", "show: [case, K, steps, note]", "show: [case, K, stepz]",
      "table tables/long.csv: the layout names columns not in the CSV: stepz"),
     ("layout.yaml", "    footnotes: [note]", "    footnote: [note]", "unknown key 'tables.tables/long.csv.footnote'"),
+    ("layout.yaml", "    footnotes: [note]", "    footnotes: [note]\n    also: {tables/gone.csv: every run}",
+     "table tables/long.csv: the layout links tables/gone.csv, which does not exist"),
     ("provenance.json", '"warnings": [', '"warnings": [1, ', "'warnings' must be a list of strings"),
     ("report.yaml", "- id: dust-layer", "- id: dust-layers", "claim 'layer-relative-velocity': section 'dust-layer'"),
     ("claims.yaml", "ours: layer.rear_kink", "ours: layer.rear_kinks", "claim 'layer-rear-kink' (ours)"),
@@ -269,6 +271,31 @@ def test_tables_are_laid_out_by_the_layout_file(two_builds):
     assert "1 more columns (wall time [s])" in html  # named by their headers
     # the wide table is split, each part within the text width, its first column repeated
     assert "Table 3 (continued)." in html and "Table 3 (continued)]" in typ
+
+
+def test_a_table_links_the_other_files_of_its_runs_from_the_reports_own_data_folder(tmp_path):
+    """A table's layout may name other files of the same runs (``also``): its legend links the report's own
+    copy of each (data/...), as it links its CSV, never a path of the results tree."""
+    data = broken_copy(tmp_path, "layout.yaml", "    footnotes: [note]",
+                       "    footnotes: [note]\n    also: {tables/wide.csv: every column of every run}")
+    out = tmp_path / "out"
+    assert build.main(argv(data, out)) == 0
+    html = (out / "r.html").read_text(encoding="utf-8")
+    assert ('Data: <a class="data" href="data/tables/long.csv">data/<wbr>tables/<wbr>long.csv</a>; every column of every '
+            'run: <a class="data" href="data/tables/wide.csv">') in html
+    typ = (out / "build" / "r.typ").read_text(encoding="utf-8")
+    assert '; every column of every run: #link("data/tables/wide.csv")' in typ
+    assert (out / "data" / "tables" / "wide.csv").read_bytes() == (data / "tables" / "wide.csv").read_bytes()
+
+
+def test_the_columns_a_table_leaves_out_are_named_by_their_headers_or_as_code():
+    """The legend lists the columns a table does not show: by their headers in words, or, where the layout
+    gives none, by the CSV's own name as code (a name to look for in the CSV, not a phrase)."""
+    assert build.column_name("pair_updates_per_s") and build.column_name("h_over_dp")
+    assert not any(build.column_name(h) for h in ("wall time [s]", "$K$", "scheme", "dimensions"))
+    assert str(build.html_column("pair_updates_per_s")) == "<code>pair_<wbr>updates_<wbr>per_<wbr>s</code>"
+    assert build.typst_column("steps_per_sample") == "#mono[#box[steps\\_];#box[per\\_];sample]"
+    assert "<math" in str(build.html_column("$K$"))
 
 
 def test_wide_tables_split_into_parts_that_fit_the_text_width():

@@ -133,7 +133,7 @@ report:
         caption: "The atmosphere without dust between the walls: largest gas speed against time for the walls and lattice used and for the alternatives."
     tables:
       - path: results/tables/sedimentation_summary.csv
-        caption: "Every run of the layer (rest or equilibrium start; summation: dust density by summation; quasi static: the gas at the quasi-static compressible velocity; $\\eta$ small: $\\eta^2 = 10^{-6} h^2$; $h$ alt: the alternative $h = 1.5\\,\\Delta x$): $\\Delta V$ at $t$ = 0.433 and (7.6) for the same particles, and their ratio averaged over $t$ > 0.22; gas velocity in the layer at $t$ = 0.433 and the quasi-static compressible value; the highest dust particle against the rear of both kinematic theories, and which is nearer; thickness over the initial one; rear kink; gas density gradient inside the layer at $t$ = 0.161 and (7.7). All runs: results/tables/sedimentation_runs.csv."
+        caption: "Every run of the layer (rest or equilibrium start; summation: dust density by summation; quasi static: the gas at the quasi-static compressible velocity; $\\eta$ small: $\\eta^2 = 10^{-6} h^2$; $h$ alt: the alternative $h = 1.5\\,\\Delta x$): $\\Delta V$ at $t$ = 0.433 and (7.6) for the same particles, and their ratio averaged over $t$ > 0.22; gas velocity in the layer at $t$ = 0.433 and the quasi-static compressible value; the highest dust particle against the rear of both kinematic theories, and which is nearer; thickness over the initial one; rear kink; gas density gradient inside the layer at $t$ = 0.161 and (7.7)."
 
   - id: sedimentation-walls
     title: "The walls hold the atmosphere at rest"
