@@ -1652,6 +1652,44 @@ def wording_problems(text: str, claim_ids) -> list[str]:
     return problems
 
 
+# A run's id where a reader meets it as an id: in a table (the builder prints ids in words: a cell that
+# still holds one came another way) or in a figure's text (a legend, a label, a title, drawn by the study's
+# plotting module from the run ids of its tables).
+_SVG_TEXT = re.compile(r"<!-- (.*?) -->|<text\b[^>]*>([^<]*)</text>", re.S)
+
+
+def snake_case_ids(text: str) -> list[str]:
+    """The snake_case ids (``equilibrium_quasi_static``, ``single_dust_K0p1``) in a printed text, outside
+    its formulas and code spans (a file's name, a dotted key and a hyphenated name are none)."""
+    return [m.group(0) for i, p in enumerate(_FORMULA.split(str(text))) if not i % 2
+            for m in wording.ID_IN_TEXT.finditer(p)]
+
+
+def figure_text(data: bytes) -> list[str]:
+    """The texts of an SVG figure as matplotlib writes them: each plain ``<text>``'s string, and each label
+    set with maths by its source (the comment before its glyphs); none for a PNG."""
+    import html as html_lib
+
+    if not data.lstrip().startswith((b"<?xml", b"<svg", b"<!--")):
+        return []
+    return [html_lib.unescape(comment or text) for comment, text in _SVG_TEXT.findall(data.decode("utf-8"))]
+
+
+def id_problems(report: Report) -> list[str]:
+    """Each snake_case id a table's cell (or a transposed table's header: its runs) or a figure's text prints,
+    with where it is. (A header is a column's name: the layout gives it in words, or it is the CSV's own.)"""
+    problems = []
+    for s in report.sections:
+        for t in s.tables:
+            for part in t.parts:
+                for cell in [*(part.header[1:] if t.transposed else []), *(c for row in part.rows for c in row)]:
+                    problems += [f"table {t.number} prints the id '{i}' ('{cell[:60]}')" for i in snake_case_ids(cell)]
+    for f in report.figures:
+        for text in figure_text(f.data):
+            problems += [f"{f.source} prints the id '{i}' ('{text[:60]}')" for i in snake_case_ids(text)]
+    return list(dict.fromkeys(problems))
+
+
 # ---------------------------------------------------------------- entry point
 
 DATA_DIR = "data"   # beside the HTML and PDF: the copies of the files they link
@@ -1734,7 +1772,7 @@ def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=
     if uncited:
         raise BuildError(f"references never cited in the report: {', '.join(uncited)}")
     problems = list(dict.fromkeys(wording_problems(plain_text(html_text), [c.id for c in report.claims])
-                                  + unlinked_citations(html_text, report.title)))
+                                  + unlinked_citations(html_text, report.title) + id_problems(report)))
     if problems:
         more = f" (and {len(problems) - 3} more)" if len(problems) > 3 else ""
         raise BuildError("the report's text: " + "; ".join(problems[:3]) + more)

@@ -118,6 +118,85 @@ def test_the_build_refuses_internal_wording(tmp_path, capsys):
     assert not (tmp_path / "r.html").exists() and not (tmp_path / "r.pdf").exists()
 
 
+# ---------------------------------------------------------------- run ids as words
+
+def prose_ids(html: Path, pdf: Path) -> list[str]:
+    """The snake_case ids (``equilibrium_quasi_static``) a reader meets as prose: in the HTML outside code,
+    data links, claim ids, maths and the provenance table; in the PDF in every character not set in the
+    monospaced font of code (figures' text included). File names, dotted keys and hyphenated names are none."""
+    import ctypes
+    import re
+
+    import pypdfium2.raw as raw
+
+    text = re.sub(r'<code\b.*?</code>|<a class="(?:data|id)"[^>]*>.*?</a>|<span class="id">.*?</span>'
+                  r'|<table class="provenance">.*?</table>|<math\b.*?</math>', " ", html.read_text(encoding="utf-8"),
+                  flags=re.S)
+    found = [f"HTML: {i}" for i in build.snake_case_ids(build.plain_text(text))]
+    doc, font, flags = pdfium.PdfDocument(str(pdf)), ctypes.create_string_buffer(128), ctypes.c_int()
+    for number in range(len(doc)):
+        page = doc[number].get_textpage()
+        chars = []
+        for k in range(raw.FPDFText_CountChars(page.raw)):
+            raw.FPDFText_GetFontInfo(page.raw, k, font, len(font), ctypes.byref(flags))
+            chars.append(" " if b"Mono" in font.value else chr(raw.FPDFText_GetUnicode(page.raw, k)))
+        found += [f"PDF p. {number + 1}: {i}" for i in build.snake_case_ids("".join(chars))]
+    return found
+
+
+@pytest.mark.parametrize("text, ids", [
+    ("SPH front, rest_summation", ["rest_summation"]), ("two_streams_K1000", ["two_streams_K1000"]),
+    ("run consistent_h1.2: flat", ["consistent_h1.2"]), ("the constant_dv theory", ["constant_dv"]),
+    ("data/tables/sedimentation_runs.csv", []), ("drag.sweep_dt = full", []), ("table1-k1-floor", []),
+    ("$t_\\mathrm{s}$ and $h/(c\\,t_\\mathrm{s})$", []), ("`scenes.sedimentation.quasi_static_gas_flux`", []),
+    ("one dust particle, $K = 0.1$", []),
+])
+def test_the_check_finds_a_runs_id_in_prose_and_passes_names_and_maths(text, ids):
+    assert build.snake_case_ids(text) == ids
+
+
+def test_the_check_finds_a_runs_id_in_a_tables_cell_and_a_figures_legend():
+    """What the builder prints in words (a table's cells: build_table) passes; an id that reached a table
+    another way, or a figure's legend drawn from a run's id, is named."""
+    table = build.build_table(1, "t", "t.csv", ["run", "scheme"], [["rest_summation", "two_stage"]], {}, {})
+    svg = (b'<svg xmlns="http://www.w3.org/2000/svg" width="100pt" height="50pt"><g><text>two_streams_K10</text>'
+           b'<!-- SPH $-\\mathrm{d}\\rho_\\mathrm{g}/\\mathrm{d}x$, equilibrium_quasi_static start --></g></svg>')
+    figure = build.Figure(1, "figures/f.svg", "figure-01.svg", "", svg, "image/svg+xml", 100.0, 50.0, "f.csv")
+    section = build.Section(1, "s", "S", [], [figure], [table])
+    report = build.Report("t", [], [section], [], [], [])
+    found = build.id_problems(report)
+    assert len(found) == 2 and found[0] == "figures/f.svg prints the id 'two_streams_K10' ('two_streams_K10')"
+    assert found[1].startswith("figures/f.svg prints the id 'equilibrium_quasi_static' ('SPH $-\\mathrm{d}")
+    table.parts[0].rows[0][0] = "rest_summation"  # an id the builder did not print in words
+    assert build.id_problems(report)[0] == "table 1 prints the id 'rest_summation' ('rest_summation')"
+
+
+def test_the_build_refuses_a_figure_whose_legend_prints_a_runs_id(tmp_path, capsys):
+    import shutil
+
+    data = tmp_path / "data"
+    shutil.copytree(FIXTURE, data)
+    svg = data / "figures" / "wave_profile.svg"
+    text = svg.read_text(encoding="utf-8")
+    assert "<!-- gas -->" in text
+    svg.write_text(text.replace("<!-- gas -->", "<!-- gas, rest_summation -->"), encoding="utf-8")
+    argv = ["--manifest", str(data / "report.yaml"), "--claims", str(data / "claims.yaml"), "--metrics",
+            str(data / "metrics"), "--provenance", str(data / "provenance.json"), "--root", str(data),
+            "--html", str(tmp_path / "r.html"), "--pdf", str(tmp_path / "r.pdf"), "--build-dir", str(tmp_path / "build")]
+    assert build.main(argv) == 2
+    assert "figures/wave_profile.svg prints the id 'rest_summation'" in capsys.readouterr().err
+    assert not (tmp_path / "r.html").exists()
+
+
+@pytest.mark.skipif(not (REPORT / "dustysph.pdf").exists(), reason="report/dustysph.pdf not built (run the workflow)")
+def test_the_report_prints_no_runs_id_and_the_solvers_fields_as_symbols():
+    """Every run's, scene's and choice's id of the data prints in words (tables, legends, prose, reasons),
+    and a solver's message its fields as the paper's symbols (ρ̂, not rhohat): nowhere but in code."""
+    assert prose_ids(REPORT / "dustysph.html", REPORT / "dustysph.pdf") == []
+    html = build.plain_text((REPORT / "dustysph.html").read_text(encoding="utf-8"))
+    assert not any(name in html.split() or f"{name} =" in html for name in build.SOLVER_SYMBOLS)
+
+
 # ---------------------------------------------------------------- references
 
 REFERENCES = """\

@@ -110,10 +110,10 @@ def id_words(text: str) -> str:
 
 # A snake_case id inside a text: words of letters and digits (a point only inside a number, h1.2) joined by
 # underscores, not part of a path, a dotted key (drag.sweep_dt) or a hyphenated name.
-_ID_IN_TEXT = re.compile(r"(?<![\w./-])[A-Za-z0-9]+(?:\.\d+)?(?:_[A-Za-z0-9]+(?:\.\d+)?)+(?![\w/-]|\.\w)")
+ID_IN_TEXT = re.compile(r"(?<![\w./-])[A-Za-z0-9]+(?:\.\d+)?(?:_[A-Za-z0-9]+(?:\.\d+)?)+(?![\w/-]|\.\w)")
 
 
 def ids_in_words(text) -> str:
     """A text (a metric's words in a sentence: "wave_phase 3D (1D holds, 3D fails)") with each snake_case id
     in it in words (:func:`label_words`): the ``words`` filter of the report's and the claims' texts."""
-    return _ID_IN_TEXT.sub(lambda m: label_words(m.group(0)), str(text))
+    return ID_IN_TEXT.sub(lambda m: label_words(m.group(0)), str(text))
