@@ -284,8 +284,11 @@ def test_a_table_links_the_other_files_of_its_runs_from_the_reports_own_data_fol
     assert ('Data: <a class="data" href="data/tables/long.csv">data/<wbr>tables/<wbr>long.csv</a>; every column of every '
             'run: <a class="data" href="data/tables/wide.csv">') in html
     typ = (out / "build" / "r.typ").read_text(encoding="utf-8")
-    assert '; every column of every run: #link("data/tables/wide.csv")' in typ
+    assert '\\; every column of every run: #link("data/tables/wide.csv")' in typ  # a ; after a link ends its code: escaped
     assert (out / "data" / "tables" / "wide.csv").read_bytes() == (data / "tables" / "wide.csv").read_bytes()
+    pdf = pytest.importorskip("pypdfium2").PdfDocument(str(out / "r.pdf"))
+    text = " ".join(" ".join(pdf[i].get_textpage().get_text_range() for i in range(len(pdf))).split())
+    assert "data/tables/long.csv; every column of every run: data/tables/wide.csv." in text.replace("/ ", "/")
 
 
 def test_the_columns_a_table_leaves_out_are_named_by_their_headers_or_as_code():
