@@ -1066,10 +1066,15 @@ def _width(text: str, bold: bool = False) -> float:
     return len(_measured(text)) * CHAR_EM * TABLE_FONT_PT * (BOLD if bold else 1.0)
 
 
+# An en dash between words ("predictor–corrector"), after which a line breaks in print and on screen
+# (Unicode's line breaking). A hyphen is kept whole: a table laid out to keep "double-hump" on one line keeps it.
+_DASH_BREAK = re.compile(r"(?<=[A-Za-z])(–)(?=[A-Za-z])")
+
+
 def _words(text: str) -> list[str]:
-    """The pieces a cell can wrap into: words, and long words after _ + / , ; = & (outside its formulas,
-    which print whole)."""
-    return [w for w in WRAP_AFTER.sub(r"\1 ", _measured(text)).split() if w] or [""]
+    """The pieces a cell can wrap into: words, and long words after _ + / , ; = & and after an en dash
+    between words (outside its formulas, which print whole)."""
+    return [w for w in _DASH_BREAK.sub(r"\1 ", WRAP_AFTER.sub(r"\1 ", _measured(text))).split() if w] or [""]
 
 
 def _fit_widths(header: list[str], rows: list[list[str]], numeric: list[bool],

@@ -291,6 +291,13 @@ def test_a_table_links_the_other_files_of_its_runs_from_the_reports_own_data_fol
     assert "data/tables/long.csv; every column of every run: data/tables/wide.csv." in text.replace("/ ", "/")
 
 
+def test_a_cell_may_wrap_after_an_en_dash_between_words():
+    """"predictor–corrector" (the words of the id predictor_corrector) breaks after its dash as the id broke
+    after its underscore: the table keeps its width (a split table for one word otherwise)."""
+    assert build._words("predictor–corrector") == ["predictor–", "corrector"]
+    assert build._words("double-hump") == ["double-hump"] and build._words("−0.5–1") == ["−0.5–1"]
+
+
 def test_the_columns_a_table_leaves_out_are_named_by_their_headers_or_as_code():
     """The legend lists the columns a table does not show: by their headers in words, or, where the layout
     gives none, by the CSV's own name as code (a name to look for in the CSV, not a phrase)."""
