@@ -53,7 +53,8 @@ from markupsafe import Markup, escape
 from dustysph.claims import (SLUG, VERDICTS, ClaimResult, ClaimsError, evaluate, load_claims,
                              load_metrics, load_yaml, validate, write_atomic)
 from dustysph import mathtext
-from dustysph import typography
+from dustysph import schema as case_schema
+from dustysph import typography, wording
 from dustysph.typography import minus_signs
 from dustysph import verdicts as verdicts_mod
 from dustysph.claims import fmt as claims_fmt
@@ -157,6 +158,7 @@ class MetricUndefined(jinja2.StrictUndefined):
 _TEXT_ENV = jinja2.Environment(undefined=MetricUndefined, autoescape=False,
                                finalize=lambda v: str(v).lower() if isinstance(v, bool) else v)
 _TEXT_ENV.filters["fmt"] = fmt
+_TEXT_ENV.filters["words"] = wording.ids_in_words  # a run's id from the metrics in words (the data keep the id)
 
 
 def render_text(template: str, context: dict, where: str) -> str:
@@ -242,7 +244,9 @@ LAYOUT_SCHEMA = {
             "type": "object", "additionalProperties": False,
             "properties": {"show": _NAMES, "headers": _HEADERS, "footnotes": _NAMES,
                            "transpose": {"type": "boolean"}, "appendix": {"type": "boolean"},
-                           "note": {"type": "string", "minLength": 1}},
+                           "note": {"type": "string", "minLength": 1},
+                           # other files of the same runs the legend links (path: what it holds)
+                           "also": _HEADERS},
         }},
     },
 }
@@ -344,6 +348,7 @@ class Table:
     note: str | None
     appendix: bool
     transposed: bool
+    also: list[tuple[str, str]] = field(default_factory=list)  # (what it holds, path): other files it links
 
     @property
     def excerpt_rows(self) -> int:
@@ -406,6 +411,16 @@ class Claim:
         return numbers_in_words(self)
 
     @property
+    def paper_number(self) -> str:
+        """The paper's number as the card gives it (``given``), a dash where the paper gives none."""
+        return given(self.paper_value)
+
+    @property
+    def ours_number(self) -> str:
+        """Ours as the card's numbers in words give it (``fmt`` to 4 figures), or 'not measured'."""
+        return "not measured" if self.ours is None else fmt(self.ours, 4)
+
+    @property
     def passes_if(self) -> str:
         """'' for a claim reproduced; else :func:`would_pass`."""
         return "" if self.verdict == "reproduced" else would_pass(self)
@@ -443,6 +458,59 @@ def split_outside(text: str, sep: str = "; ") -> list[str]:
     return [p.strip() for p in parts if p.strip()]
 
 
+# claims.csv writes a value that could not be measured as "<metric> unmeasured: <reason>" (the metric of a
+# rerun as robustness_<study>.<study>.<key>@<variation>), once per metric, and a solver's message names its
+# fields in ASCII (rhohat, theta_g): data for a program. The report prints each reason once, without the
+# metric's key, the fields as the paper's symbols and a variation's id in words; the data keep them.
+_UNMEASURED_REF = re.compile(r"(?<![\w.])[a-z]\w*(?:\.\w+)+(?:@\w+)? unmeasured: ")
+SOLVER_SYMBOLS = {"rhohat": "$\\hat\\rho$", "theta_g": "$\\theta_\\mathrm{g}$", "theta_d": "$\\theta_\\mathrm{d}$"}
+_SOLVER_SYMBOL = re.compile(r"(?<![\w\\])(" + "|".join(SOLVER_SYMBOLS) + r")(?!\w)")
+_UNDER = re.compile(r"\bunder (\w+)")
+_FORMULA = re.compile(r"((?<!\\)\$(?:[^$\\]|\\.)*?(?<!\\)\$|`[^`\n]+`)")  # a formula or a code span
+
+
+def reason_words(text: str, lead: str = "") -> str:
+    """A reason of claims.csv as the report prints it: each '; '-part's "<metric> unmeasured: " prefix as
+    ``lead``, a part repeated (the same reason for two metrics) once, the solver's field names as maths
+    ("gas density rhohat = -2.03948" → "gas density $\\hat\\rho$ = -2.03948"), "under h1p0" and a run's id
+    in words ("consistent_h1: ..." → "consistent, $h/\\Delta x = 1$: ...")."""
+    def prose(piece: str) -> str:
+        piece = wording.ids_in_words(_SOLVER_SYMBOL.sub(lambda m: SOLVER_SYMBOLS[m.group(1)], piece))
+        return _UNDER.sub(lambda m: "under " + (label_words(m.group(1)) if "_" in m.group(1)
+                                                 or wording.PARAMETER.fullmatch(m.group(1)) else m.group(1)), piece)
+
+    parts = []
+    for part in split_outside(text or ""):
+        part = _UNMEASURED_REF.sub(lead, part)
+        part = "".join(p if i % 2 else prose(p) for i, p in enumerate(_FORMULA.split(part)))
+        if part not in parts:
+            parts.append(part)
+    return "; ".join(parts)
+
+
+def note_words(text: str) -> str:
+    """A claim's note as printed: its reasons (:func:`reason_words`, a metric's "unmeasured" as "Not
+    measured"), ending as a sentence."""
+    text = reason_words(text, lead="Not measured: ")
+    return text if not text or text.rstrip()[-1] in ".!?)" else text + "."
+
+
+# A case's setting named in a claim's text ("drag.kernel = double_hump", "[drag.sweep_dt, ...]"): a key a
+# reader passes to --config or writes in a case file, printed as code (the sections of dustysph.schema).
+_CASE_SECTIONS = [k for k in case_schema.BASE["properties"] if k != "description"]   # drag, kernel, gas, ...
+_CONFIG_KEY = re.compile(r"(?<![\w.`/])(?:" + "|".join(_CASE_SECTIONS) + r")\.\w+(?: = [\w.+-]+)?(?![\w/`])")
+
+
+def config_code(text: str) -> str:
+    """``text`` with each case setting in it (:data:`_CONFIG_KEY`) and the key a claim's evidence changes
+    ("[factor_s, the method: evidence, ...]") as `code`, outside its formulas and code."""
+    def prose(piece: str) -> str:
+        piece = _CONFIG_KEY.sub(lambda m: f"`{m.group(0)}`", piece)
+        return re.sub(r"(?<=\[)(\w+)(?=, )", r"`\1`", piece)
+
+    return "".join(p if i % 2 else prose(p) for i, p in enumerate(_FORMULA.split(str(text))))
+
+
 @dataclass
 class Rerun:
     """One rerun of a claim as claims.csv records it: a variation of a choice or a refinement
@@ -457,6 +525,11 @@ class Rerun:
     @property
     def quiet(self) -> bool:
         return self.outcome in ("does not enter", "unmeasured")
+
+    @property
+    def shown_detail(self) -> str:
+        """The detail as printed: a reason once, in words (:func:`reason_words`)."""
+        return reason_words(self.detail)
 
 
 def parse_reruns(text: str, verdict: str) -> tuple[list[Rerun], str]:
@@ -614,6 +687,7 @@ class Report:
         """Every file the report links (root-relative): the CSVs behind its figures and tables, the verdicts,
         the provenance. The build copies them into the report's own data folder (:func:`data_name`)."""
         paths = [f.csv for f in self.figures] + [t.csv for s in self.sections for t in s.tables]
+        paths += [path for s in self.sections for t in s.tables for _, path in t.also]
         paths += [self.glance.source] if self.glance and self.glance.source else []
         paths += [self.provenance_source] if self.provenance_source else []
         return list(dict.fromkeys(p for p in paths if p))
@@ -992,10 +1066,15 @@ def _width(text: str, bold: bool = False) -> float:
     return len(_measured(text)) * CHAR_EM * TABLE_FONT_PT * (BOLD if bold else 1.0)
 
 
+# An en dash between words ("predictor–corrector"), after which a line breaks in print and on screen
+# (Unicode's line breaking). A hyphen is kept whole: a table laid out to keep "double-hump" on one line keeps it.
+_DASH_BREAK = re.compile(r"(?<=[A-Za-z])(–)(?=[A-Za-z])")
+
+
 def _words(text: str) -> list[str]:
-    """The pieces a cell can wrap into: words, and long words after _ + / , ; = & (outside its formulas,
-    which print whole)."""
-    return [w for w in WRAP_AFTER.sub(r"\1 ", _measured(text)).split() if w] or [""]
+    """The pieces a cell can wrap into: words, and long words after _ + / , ; = & and after an en dash
+    between words (outside its formulas, which print whole)."""
+    return [w for w in _DASH_BREAK.sub(r"\1 ", WRAP_AFTER.sub(r"\1 ", _measured(text))).split() if w] or [""]
 
 
 def _fit_widths(header: list[str], rows: list[list[str]], numeric: list[bool],
@@ -1046,31 +1125,10 @@ def split_columns(low: list[float], keys: int = 1) -> list[list[int]]:
     return groups
 
 
-def _greek(name: str) -> bool:
-    """Whether ``name`` is a Greek letter's name that the report's maths knows (eta, tau, Delta)."""
-    import unicodedata
-
-    case = "CAPITAL" if name[:1].isupper() else "SMALL"
-    try:
-        unicodedata.lookup(f"GREEK {case} LETTER {name.upper()}")
-    except KeyError:
-        return False
-    return name in mathtext.SYMBOLS
-
-
-def label_words(label: str) -> str:
-    """A run's label (a snake_case id of the data files: ``rest_eta_small``) as a header reads it: its
-    words apart, a Greek letter's name and a one-letter name as maths ("rest $\\eta$ small",
-    "rest $h$ alt"). The data files keep the id."""
-    words = []
-    for word in label.split("_"):
-        if _greek(word):
-            words.append(f"$\\{word}$")
-        elif len(word) == 1 and word.isalpha():
-            words.append(f"${word}$")
-        else:
-            words.append(word)
-    return " ".join(w for w in words if w)
+# A run's id (``rest_eta_small``) as a header or a cell reads it: dustysph.wording, which the figures'
+# legends use too. The data files keep the id.
+label_words = wording.label_words
+id_words = wording.id_words
 
 
 def build_table(number: int, caption: str, path: str, header: list[str], rows: list[list[str]],
@@ -1106,7 +1164,7 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
         cells = [r[j] for r in body if r[j] != ""]
         numeric.append(bool(cells) and sum(_is_number(c) for c in cells) * 2 > len(cells)
                        and not (spec.get("transpose") and j == 0))
-    body = [[display_cell(c) for c in r] for r in body]
+    body = [[id_words(display_cell(c)) for c in r] for r in body]  # a run's or a choice's id in words
     for text in [*labels, *(c for r in body for c in r), *footnotes]:
         try:
             mathtext.plain(text)
@@ -1119,7 +1177,8 @@ def build_table(number: int, caption: str, path: str, header: list[str], rows: l
     return Table(number, caption, path, parts, len(rows), len(header),
                  [spec.get("headers", {}).get(c) or headers.get(c) or c
                   for c in header if c not in shown and c not in footnote_cols], footnotes,
-                 spec.get("note"), appendix, bool(spec.get("transpose")))
+                 spec.get("note"), appendix, bool(spec.get("transpose")),
+                 [(what, other) for other, what in spec.get("also", {}).items()])
 
 
 # ---------------------------------------------------------------- assembling
@@ -1250,6 +1309,9 @@ def assemble(manifest_path, claims_path, metrics_dir, provenance_path, root=".",
         for tab in spec.get("tables", []):
             n_tab += 1
             header, rows = read_csv_table(root / tab["path"])
+            for other in layout["tables"].get(tab["path"], {}).get("also", {}):
+                if not (root / other).is_file():
+                    raise BuildError(f"table {tab['path']}: the layout links {other}, which does not exist")
             section.tables.append(build_table(
                 n_tab, render_text(tab["caption"], context, f"section '{sid}' table {n_tab}"), tab["path"],
                 header, rows, layout["tables"].get(tab["path"], {}), layout["headers"]))
@@ -1322,6 +1384,7 @@ def with_maths(text, prose, formula) -> str:
 
 def _common_filters(env) -> None:
     env.filters.update(num=num, given=given, meaning=lambda v: VERDICT_MEANING.get(v, ""), datafile=data_name,
+                       reasons=note_words, detail=reason_words, keys=config_code,
                        refwords=reference_words, tolwords=lambda c: tolerance_words(c.tolerance, c.compare, c.target),
                        slug=lambda v: re.sub(r"[^a-z0-9]+", "-", str(v).lower()).strip("-"))
 
@@ -1354,6 +1417,16 @@ def html_header_breaks(text) -> Markup:
     return Markup(with_maths(text, prose, mathtext.to_mathml))
 
 
+def column_name(header: str) -> bool:
+    """Whether a table's header is a CSV column's own name, no header in words given (``pair_updates_per_s``):
+    the legend that lists the columns a table leaves out prints it as code, a name to look for in the CSV."""
+    return "$" not in header and "_" in header and re.fullmatch(r"[\w.]+", header) is not None
+
+
+def html_column(header: str) -> Markup:
+    return Markup(f"<code>{html_literal(header)}</code>") if column_name(header) else html_maths(header)
+
+
 def _html_cite(ref: Reference, text: str) -> str:
     return f'<a class="cite" href="#ref-{ref.key}">{escape(text)}</a>'
 
@@ -1368,6 +1441,7 @@ def render_html(report: Report, link_prefix: str = "") -> str:
                                         mathtext.to_mathml)),
         b64=lambda b: base64.b64encode(b).decode("ascii"),
         breakable=html_breakable, header_breaks=html_header_breaks, literal=html_literal, maths=html_maths,
+        column=html_column,
         plain=lambda t: mathtext.plain(str(t)), tex=lambda f: Markup(mathtext.to_mathml(f)),
     )
     return env.get_template("report.html.j2").render(report=report, link=link_prefix,
@@ -1430,10 +1504,22 @@ def typst_literal(text: str) -> TypstMarkup:
     return TypstMarkup("".join(out))
 
 
+def typst_id(text: str) -> TypstMarkup:
+    """A claim id that may wrap after each hyphen, a digit after it too (Unicode's line breaking keeps
+    "2d-3d" whole, which overran a narrow column of the claims index): each piece up to a hyphen a box."""
+    pieces = re.findall(r"[^-]*-|[^-]+$", str(text))
+    return TypstMarkup("".join(f"#box[{typst_escape(p)}];" for p in pieces))
+
+
 def typst_breakable(text: str) -> TypstMarkup:
     """:func:`typst_literal` for a generated text (its signs as minus signs), its ``$...$`` formulas as
     Typst maths (each whole)."""
     return TypstMarkup(with_maths(text, lambda p: typst_literal(minus_signs(p)), typst_formula))
+
+
+def typst_column(header: str) -> TypstMarkup:
+    """A left-out column in a table's legend: a CSV column's own name as code (:func:`column_name`)."""
+    return TypstMarkup(f"#mono[{typst_literal(header)}]") if column_name(header) else typst_breakable(header)
 
 
 def typst_label(name) -> TypstMarkup:
@@ -1463,7 +1549,8 @@ def render_typst(report: Report, link_prefix: str = "", in_text: frozenset[int] 
         inline=lambda t: TypstMarkup(_inline(t, lambda s: typst_escape(minus_signs(s)), lambda s: f"#emph[{s}];",
                                              lambda s: f"#raw({json.dumps(s, ensure_ascii=False)});",
                                              (report.citations, _typst_cite), typst_formula)),
-        tstr=typst_string, breakable=typst_breakable, header=typst_header, literal=typst_literal, maths=typst_maths,
+        tstr=typst_string, breakable=typst_breakable, claim_id=typst_id, header=typst_header, literal=typst_literal,
+        maths=typst_maths, column=typst_column,
         plain=lambda t: mathtext.plain(str(t)), tex=lambda f: TypstMarkup(typst_formula(f)),
         pt=lambda x: TypstMarkup(f"{float(x):.2f}pt"), lbl=typst_label,
         markup=TypstMarkup,  # a macro's output: its expressions were escaped inside it
@@ -1570,6 +1657,44 @@ def wording_problems(text: str, claim_ids) -> list[str]:
     return problems
 
 
+# A run's id where a reader meets it as an id: in a table (the builder prints ids in words: a cell that
+# still holds one came another way) or in a figure's text (a legend, a label, a title, drawn by the study's
+# plotting module from the run ids of its tables).
+_SVG_TEXT = re.compile(r"<!-- (.*?) -->|<text\b[^>]*>([^<]*)</text>", re.S)
+
+
+def snake_case_ids(text: str) -> list[str]:
+    """The snake_case ids (``equilibrium_quasi_static``, ``single_dust_K0p1``) in a printed text, outside
+    its formulas and code spans (a file's name, a dotted key and a hyphenated name are none)."""
+    return [m.group(0) for i, p in enumerate(_FORMULA.split(str(text))) if not i % 2
+            for m in wording.ID_IN_TEXT.finditer(p)]
+
+
+def figure_text(data: bytes) -> list[str]:
+    """The texts of an SVG figure as matplotlib writes them: each plain ``<text>``'s string, and each label
+    set with maths by its source (the comment before its glyphs); none for a PNG."""
+    import html as html_lib
+
+    if not data.lstrip().startswith((b"<?xml", b"<svg", b"<!--")):
+        return []
+    return [html_lib.unescape(comment or text) for comment, text in _SVG_TEXT.findall(data.decode("utf-8"))]
+
+
+def id_problems(report: Report) -> list[str]:
+    """Each snake_case id a table's cell (or a transposed table's header: its runs) or a figure's text prints,
+    with where it is. (A header is a column's name: the layout gives it in words, or it is the CSV's own.)"""
+    problems = []
+    for s in report.sections:
+        for t in s.tables:
+            for part in t.parts:
+                for cell in [*(part.header[1:] if t.transposed else []), *(c for row in part.rows for c in row)]:
+                    problems += [f"table {t.number} prints the id '{i}' ('{cell[:60]}')" for i in snake_case_ids(cell)]
+    for f in report.figures:
+        for text in figure_text(f.data):
+            problems += [f"{f.source} prints the id '{i}' ('{text[:60]}')" for i in snake_case_ids(text)]
+    return list(dict.fromkeys(problems))
+
+
 # ---------------------------------------------------------------- entry point
 
 DATA_DIR = "data"   # beside the HTML and PDF: the copies of the files they link
@@ -1652,7 +1777,7 @@ def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=
     if uncited:
         raise BuildError(f"references never cited in the report: {', '.join(uncited)}")
     problems = list(dict.fromkeys(wording_problems(plain_text(html_text), [c.id for c in report.claims])
-                                  + unlinked_citations(html_text, report.title)))
+                                  + unlinked_citations(html_text, report.title) + id_problems(report)))
     if problems:
         more = f" (and {len(problems) - 3} more)" if len(problems) > 3 else ""
         raise BuildError("the report's text: " + "; ".join(problems[:3]) + more)

@@ -57,6 +57,9 @@ headers:   # every table: CSV column -> header
   momentum_drift: "momentum drift / $\\sum m|v|$"
   angular_momentum_drift: "angular momentum drift (relative)"
   h_over_c_ts: "$h/(c\\,t_\\mathrm{s})$"
+  h/(c t_s): "$h/(c\\,t_\\mathrm{s})$"
+  θ_g: "$\\theta_\\mathrm{g}$"
+  h/Δx: "$h/\\Delta x$"
   phase_speed: "phase speed [length/time]"
   phase_speed_exact: "exact phase speed [length/time]"
   phase_speed_rel_error: "phase speed / exact − 1"
@@ -126,6 +129,7 @@ tables:
 
   results/tables/sedimentation_summary.csv:
     transpose: true
+    also: {results/tables/sedimentation_runs.csv: "every measurement of every run"}
     headers:
       run: "run"
       delta_v: "$\\Delta V$ at $t = 0.433$ [length/time]"

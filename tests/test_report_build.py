@@ -172,6 +172,8 @@ def broken_copy(tmp_path, file, old, new):
     ("layout.yaml", "show: [case, K, steps, note]", "show: [case, K, stepz]",
      "table tables/long.csv: the layout names columns not in the CSV: stepz"),
     ("layout.yaml", "    footnotes: [note]", "    footnote: [note]", "unknown key 'tables.tables/long.csv.footnote'"),
+    ("layout.yaml", "    footnotes: [note]", "    footnotes: [note]\n    also: {tables/gone.csv: every run}",
+     "table tables/long.csv: the layout links tables/gone.csv, which does not exist"),
     ("provenance.json", '"warnings": [', '"warnings": [1, ', "'warnings' must be a list of strings"),
     ("report.yaml", "- id: dust-layer", "- id: dust-layers", "claim 'layer-relative-velocity': section 'dust-layer'"),
     ("claims.yaml", "ours: layer.rear_kink", "ours: layer.rear_kinks", "claim 'layer-rear-kink' (ours)"),
@@ -259,7 +261,7 @@ def test_tables_are_laid_out_by_the_layout_file(two_builds):
     typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
     # headers with units from the layout; text columns left, numbers right
     assert '<th class="num">step t/<wbr>dt</th>' in html and "first quantity [length/<wbr>time]" in html
-    assert '<td class="text">run_<wbr>00</td><td class="num">0.01</td>' in html
+    assert '<td class="text">run 00</td><td class="num">0.01</td>' in html  # the CSV's run_00, in words
     # the long table: a pointer in its section, the table itself in the appendix
     pointer = html.index('id="table-2-pointer"')
     assert pointer < html.index('id="appendix"') < html.index('id="table-2"')
@@ -269,6 +271,41 @@ def test_tables_are_laid_out_by_the_layout_file(two_builds):
     assert "1 more columns (wall time [s])" in html  # named by their headers
     # the wide table is split, each part within the text width, its first column repeated
     assert "Table 3 (continued)." in html and "Table 3 (continued)]" in typ
+
+
+def test_a_table_links_the_other_files_of_its_runs_from_the_reports_own_data_folder(tmp_path):
+    """A table's layout may name other files of the same runs (``also``): its legend links the report's own
+    copy of each (data/...), as it links its CSV, never a path of the results tree."""
+    data = broken_copy(tmp_path, "layout.yaml", "    footnotes: [note]",
+                       "    footnotes: [note]\n    also: {tables/wide.csv: every column of every run}")
+    out = tmp_path / "out"
+    assert build.main(argv(data, out)) == 0
+    html = (out / "r.html").read_text(encoding="utf-8")
+    assert ('Data: <a class="data" href="data/tables/long.csv">data/<wbr>tables/<wbr>long.csv</a>; every column of every '
+            'run: <a class="data" href="data/tables/wide.csv">') in html
+    typ = (out / "build" / "r.typ").read_text(encoding="utf-8")
+    assert '\\; every column of every run: #link("data/tables/wide.csv")' in typ  # a ; after a link ends its code: escaped
+    assert (out / "data" / "tables" / "wide.csv").read_bytes() == (data / "tables" / "wide.csv").read_bytes()
+    pdf = pytest.importorskip("pypdfium2").PdfDocument(str(out / "r.pdf"))
+    text = " ".join(" ".join(pdf[i].get_textpage().get_text_range() for i in range(len(pdf))).split())
+    assert "data/tables/long.csv; every column of every run: data/tables/wide.csv." in text.replace("/ ", "/")
+
+
+def test_a_cell_may_wrap_after_an_en_dash_between_words():
+    """"predictor–corrector" (the words of the id predictor_corrector) breaks after its dash as the id broke
+    after its underscore: the table keeps its width (a split table for one word otherwise)."""
+    assert build._words("predictor–corrector") == ["predictor–", "corrector"]
+    assert build._words("double-hump") == ["double-hump"] and build._words("−0.5–1") == ["−0.5–1"]
+
+
+def test_the_columns_a_table_leaves_out_are_named_by_their_headers_or_as_code():
+    """The legend lists the columns a table does not show: by their headers in words, or, where the layout
+    gives none, by the CSV's own name as code (a name to look for in the CSV, not a phrase)."""
+    assert build.column_name("pair_updates_per_s") and build.column_name("h_over_dp")
+    assert not any(build.column_name(h) for h in ("wall time [s]", "$K$", "scheme", "dimensions"))
+    assert str(build.html_column("pair_updates_per_s")) == "<code>pair_<wbr>updates_<wbr>per_<wbr>s</code>"
+    assert build.typst_column("steps_per_sample") == "#mono[#box[steps\\_];#box[per\\_];sample]"
+    assert "<math" in str(build.html_column("$K$"))
 
 
 def test_wide_tables_split_into_parts_that_fit_the_text_width():
@@ -285,12 +322,35 @@ def test_wide_tables_split_into_parts_that_fit_the_text_width():
 
 
 @pytest.mark.parametrize("label, words", [
-    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi static"),
-    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta$ $v$"),
-    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"), ("d1_axis_k1", "d1 axis k1"),
+    ("rest", "rest"), ("rest_summation", "rest summation"), ("equilibrium_quasi_static", "equilibrium quasi-static"),
+    ("rest_eta_small", "rest $\\eta$ small"), ("rest_h_alt", "rest $h$ alt"), ("Delta_v", "$\\Delta v$"),
+    ("theta_d", "$\\theta$ $d$"), ("beta", "$\\beta$"), ("metal_run", "metal run"),
+    ("d1_axis_k1", "1D axis, $K = 1$"), ("single_dust_K0p1", "one dust particle, $K = 0.1$"),
+    ("two_streams_K1000", "two streams, $K = 1000$"), ("n64_h1p3", "$N = 64$, $h/\\Delta x = 1.3$"),
+    ("consistent_h1.2", "consistent, $h/\\Delta x = 1.2$"), ("consistent_L0.02", "consistent, $L = 0.02$"),
+    ("d2_axis_k30_dt_half", "2D axis, $K = 30$, $\\mathrm{d}t/2$"), ("d1_lattice_rest_dh", "1D lattice rest double-hump"),
+    ("backward_euler", "backward Euler"), ("exact_be", "exact backward Euler"), ("two_stage", "two-stage"),
+    ("constant_dv", "constant $\\Delta V$"), ("constant_k", "constant $K$"), ("strang_gas_major", "Strang gas-major"),
 ])
 def test_a_runs_label_in_words(label, words):
     assert build.label_words(label) == words
+    assert build.id_words(label) == (words if "_" in label else label)  # a word alone is no id
+
+
+def test_a_cell_of_ids_reads_as_words_and_other_text_as_it_is():
+    assert build.id_words("d1_rest d3_rest") == "1D rest; 3D rest"
+    for text in ("stated", "two-stage x1", "tables/table1_k0p1.csv", "0.5", "(1)", "run d2 diverged", "—"):
+        assert build.id_words(text) == text
+
+
+def test_a_tables_ids_read_as_words_and_the_data_keep_them():
+    """Every cell that is a snake_case id (a run's, a scene's, a scheme's) is printed in words; the CSV the
+    table links keeps it (the builder changes what it prints only)."""
+    rows = [["single_dust_K0p1", "two_stage", "0.001"], ["two_streams_K10", "backward_euler", "0.002"]]
+    table = build.build_table(1, "t", "t.csv", ["scene", "scheme", "error"], [list(r) for r in rows], {}, {})
+    assert [r[:2] for r in table.parts[0].rows] == [["one dust particle, $K = 0.1$", "two-stage"],
+                                                    ["two streams, $K = 10$", "backward Euler"]]
+    assert rows[0][0] == "single_dust_K0p1"
 
 
 def test_a_transposed_tables_run_labels_are_headers_in_words_and_ids_in_the_data():
@@ -335,6 +395,32 @@ def test_summary_names_the_claims_not_reproduced_first(two_builds):
     assert ids[0] == "layer-rear-kink" and len(ids) == 7  # the one not reproduced, then the rest
     assert ids.index("table1-backward-euler-k0p1") < ids.index("table1-two-stage-k0p1")  # explained before reproduced
     assert '<a href="#drag-one-particle">§1</a>' in index and '<a href="#figure-1">1</a>' in index
+
+
+def test_the_claims_index_shows_the_papers_number_and_ours(two_builds):
+    """Each index row carries the paper's number and ours as the claim's card gives them (given, fmt to 4
+    figures; 'not measured' for a value the suite could not measure), in the HTML (a phone shows them with
+    their names) and under the verdict in the PDF."""
+    html = (two_builds[0] / "r.html").read_text(encoding="utf-8")
+    index = html[html.index('id="claims-index"'):html.index('id="drag-one-particle"')]
+    rows = re.findall(r'<tr><td>.*?href="#claim-([^"]+)".*?<td class="num paper"><span class="key">paper </span>'
+                      r'(.*?)</td><td class="num ours"><span class="key">ours </span>(.*?)</td>', index)
+    numbers = {cid: (paper, ours) for cid, paper, ours in rows}
+    assert len(numbers) == 7
+    report = build.assemble(FIXTURE / "report.yaml", FIXTURE / "claims.yaml", FIXTURE / "metrics",
+                            FIXTURE / "provenance.json", root=FIXTURE)
+    for c in report.claims:
+        paper = build.given(c.paper_value)
+        ours = "not measured" if c.ours is None else build.fmt(c.ours, 4)
+        assert numbers[c.id] == (paper, ours), c.id
+        if c.ours is not None:
+            assert f"ours {ours}" in c.in_words  # the card's own number
+    assert numbers["table1-two-stage-k0p1"][0] == "0.401"
+    typ = (two_builds[0] / "build" / "r.typ").read_text(encoding="utf-8")
+    block = typ[typ.index("Every claim, the ones not reproduced"):typ.index("#legend[Under each verdict")]
+    for c in report.claims:
+        ours = "not measured" if c.ours is None else build.fmt(c.ours, 4)
+        assert f"\\ {build.typst_escape(build.given(c.paper_value))} / {build.typst_escape(ours)}]" in block, c.id
 
 
 def test_provenance_warnings_are_shown_at_the_top(two_builds):
@@ -576,6 +662,33 @@ def test_the_evidence_columns_read_back_with_flips_marked():
         ("2", "not reproduced", "", "error 0.277", True)]
     with pytest.raises(build.BuildError, match="cannot read"):
         build.parse_scans("h/Δx: 1: fine", "reproduced")
+
+
+def test_a_reruns_reason_prints_once_with_the_papers_symbols_and_without_the_metrics_key():
+    """claims.csv repeats a reason for each metric it left unmeasured, after the metric's key, and the solver
+    names its fields in ASCII: the report prints the reason once, ρ̂ as maths, a variation's id in words."""
+    reason = ("run rest diverged: unphysical state at step 11: gas density rhohat = -2.03948 at particle 51, "
+              "which must be > 0 (9 gas particles) (under h1p0)")
+    detail = "; ".join(f"robustness_sedimentation.sedimentation.{key}@h1p0 unmeasured: {reason}"
+                       for key in ("rest_delta_v", "kynch_delta_v"))
+    shown = ("run rest diverged: unphysical state at step 11: gas density $\\hat\\rho$ = -2.03948 at particle 51, "
+             "which must be > 0 (9 gas particles) (under $h/\\Delta x = 1.0$)")
+    assert build.reason_words(detail) == shown
+    _, scans = build.parse_scans(f"h/Δx: 1: unmeasured ({detail}); 2 (this row's): reproduced (error 0)", "reproduced")
+    assert scans[0].detail == detail and scans[0].shown_detail == shown  # the data keep the ASCII
+    assert build.reason_words("void fraction theta_g = 1.2; `rhohat` as code; $\\hat\\rho$ = 1; consistent_h1: flat") == (
+        "void fraction $\\theta_\\mathrm{g}$ = 1.2; `rhohat` as code; $\\hat\\rho$ = 1; consistent, $h/\\Delta x = 1$: flat")
+    assert build.note_words("A 4 % kink. sedimentation.rest_rear_kink_clean unmeasured: within the scatter") == (
+        "A 4 % kink. Not measured: within the scatter.")
+
+
+def test_a_case_setting_in_a_claims_text_prints_as_code():
+    assert build.config_code("the kernel (drag.kernel = double_hump) [drag.kernel, the method: evidence]: 0.99") == (
+        "the kernel (`drag.kernel = double_hump`) [`drag.kernel`, the method: evidence]: 0.99")
+    assert build.config_code("[factor_s, the method: evidence, cannot explain]") == (
+        "[`factor_s`, the method: evidence, cannot explain]")
+    for text in ("tables/drag.kernel.csv", "`drag.order = distance`", "$drag.x$", "claims.csv", "studies.waves_linear"):
+        assert build.config_code(text) == text
 
 
 def test_would_pass_names_the_tested_choices_that_pass():
