@@ -1,4 +1,5 @@
-"""Shared pytest set-up, and the ``cli_main`` fixture (the CLI run in this interpreter).
+"""Shared pytest set-up, the ``cli_main`` fixture (the CLI run in this interpreter) and the
+``project_snakemake`` fixture (Snakemake's command line in the project, one interpreter for all).
 
 Hypothesis runs derandomized by default, so CI draws the same examples every
 time and a red run can be replayed; set HYPOTHESIS_PROFILE=explore to draw
@@ -6,6 +7,7 @@ fresh random examples when hunting for failures.
 """
 
 import os
+from pathlib import Path
 
 import pytest
 from hypothesis import settings
@@ -30,6 +32,19 @@ def cli_main(capsys):
         return rc, out, err
 
     return run
+
+
+@pytest.fixture(scope="session")
+def project_snakemake():
+    """``snakemake ARGS`` in the project with its own package (``src`` first on PYTHONPATH), as
+    ``subprocess.run(..., capture_output=True, text=True)`` returns it; the command lines of a
+    worker all run in one interpreter, so that Snakemake starts once (tests/snakemake_session.py)."""
+    from snakemake_session import Session
+
+    root = Path(__file__).resolve().parents[1]
+    session = Session(root, env={**os.environ, "PYTHONPATH": str(root / "src")})
+    yield session.run
+    session.close()
 
 
 @pytest.fixture(autouse=True)

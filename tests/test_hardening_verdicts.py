@@ -27,6 +27,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from snakemake_session import Session
 
 from dustysph import chain, records, runner
 from dustysph import workflow as wf
@@ -37,17 +38,22 @@ ROOT = Path(__file__).resolve().parents[1]
 STUDIES = ROOT / "workflow" / "studies"
 RESULTS = ROOT / "results"
 METADATA = ROOT / ".snakemake" / "metadata"  # Snakemake's record of each output's job: its rule, its inputs
+CHECKED = Path(wf.CHECKED).name  # the case check's record, beside it (read here before a test redirects it)
 needs_snakemake = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
 needs_results = pytest.mark.skipif(not (RESULTS / "claims.csv").is_file() or not (ROOT / "report" / "dustysph.html").is_file()
                                    or not METADATA.is_dir(), reason="the workflow has not run here")
 
 
-def snakemake(*args, cwd=ROOT, timeout=120):
-    """snakemake in a project, with its own package (wherever it is); --nolock: dry runs and --report only,
-    and the suite's workers may run them in one folder at once (pytest-xdist)."""
-    env = {**os.environ, "PYTHONPATH": str(Path(cwd) / "src")}
-    return subprocess.run(["snakemake", "--nolock", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                          check=False, env=env)
+def in_project(cwd: Path) -> Session:
+    """snakemake in a project, with its own package (wherever it is), its command lines in one interpreter
+    (tests/snakemake_session.py)."""
+    return Session(cwd, env={**os.environ, "PYTHONPATH": str(cwd / "src")})
+
+
+def snakemake(run, *args, timeout=120):
+    """``run("--nolock", *args)``: --nolock: dry runs and --report only, and the suite's workers may run them
+    in one folder at once (pytest-xdist)."""
+    return run("--nolock", *args, timeout=timeout)
 
 
 def error_lines(r) -> list[str]:
@@ -232,10 +238,10 @@ def test_config_size_is_bounded():
     ("two_streams={K: [" + ", ".join(str(k) for k in range(1, 2003)) + "]}",
      "error: config two_streams.K: a list of 2002 values; at most 64"),
 ], ids=["octal_010", "2002_values"])
-def test_the_dry_run_refuses_a_yaml_1_1_number_and_a_config_too_large(config, error):
+def test_the_dry_run_refuses_a_yaml_1_1_number_and_a_config_too_large(project_snakemake, config, error):
     """Refused when the Snakefile is parsed, in one line (a K = 8 run was planned; 2,002 values planned for
     over 10 minutes)."""
-    r = snakemake("-n", "--config", config, timeout=60)
+    r = snakemake(project_snakemake, "-n", "--config", config, timeout=60)
     assert r.returncode == 2 and error_lines(r) == [error] and "Traceback" not in r.stderr
 
 
@@ -289,22 +295,28 @@ def planned(r) -> dict[str, int]:
 @pytest.fixture(scope="module")
 def moved(tmp_path_factory):
     """The finished project copied to another folder (`cp -a`: contents and times) with its results,
-    reports and Snakemake's records, without the repository's history, caches and locks; and what
-    `snakemake -n` plans there."""
+    reports, Snakemake's records and the case check's (``workflow.CHECKED``: its digest names the files
+    relative to the project, so it holds there too), without the repository's history, caches and locks;
+    what `snakemake -n` plans there, and the Snakemake session there."""
     copy = tmp_path_factory.mktemp("elsewhere") / "dustysph"
     skip = {".git", ".hypothesis", ".pytest_cache", ".benchmarks", "__pycache__", ".ruff_cache"}
+    kept = {"metadata", CHECKED}
     shutil.copytree(ROOT, copy, symlinks=True, ignore=lambda d, names: [
-        n for n in names if n in skip or (Path(d) == ROOT / ".snakemake" and n != "metadata")])
-    return copy, planned(snakemake("-n", cwd=copy))
+        n for n in names if n in skip or (Path(d) == ROOT / ".snakemake" and n not in kept)])
+    there = in_project(copy)
+    try:
+        yield copy, planned(snakemake(there.run, "-n")), there.run
+    finally:
+        there.close()
 
 
 @needs_results
 @needs_snakemake
-def test_a_moved_project_has_nothing_to_do(moved):
+def test_a_moved_project_has_nothing_to_do(moved, project_snakemake):
     """Nothing in the rules' inputs, params or code depends on where the project is (a copy of a
     finished tree planned the whole workflow: "Rules with provenance triggered jobs")."""
-    copy, jobs = moved
-    if jobs and planned(snakemake("-n")) == jobs:
+    copy, jobs, _ = moved
+    if jobs and planned(snakemake(project_snakemake, "-n")) == jobs:
         pytest.skip("the workflow here is not up to date (it plans the same jobs): run it first")
     assert jobs == {}
     verified = subprocess.run([sys.executable, "-m", "dustysph.chain", "verify", "results"], cwd=copy, capture_output=True,
@@ -317,7 +329,7 @@ def test_a_moved_project_has_nothing_to_do(moved):
 def test_a_deleted_result_is_made_again(moved):
     """A metrics file (or a step's seal) deleted is a missing output Snakemake makes again, and what rests on
     it after it: it said "Nothing to be done" while the chain named the file missing."""
-    copy, jobs = moved
+    copy, jobs, there = moved
     if jobs:
         pytest.skip("the workflow here is not up to date: run it first")
     deleted = {"results/metrics/remedies.json": "study_remedies",
@@ -325,7 +337,7 @@ def test_a_deleted_result_is_made_again(moved):
     for path in deleted:
         (copy / path).rename(copy / f"{path}.away")
     try:
-        again = planned(snakemake("-n", cwd=copy))
+        again = planned(snakemake(there, "-n"))
     finally:
         for path in deleted:
             (copy / f"{path}.away").rename(copy / path)
@@ -339,7 +351,7 @@ def test_snakemake_report_refuses_a_truncated_figure(moved):
     """A figure cut in half, its step's seal made to match: `snakemake --report` exits 2 naming it, and
     writes no report (it embedded the truncated SVG and exited 0). (That the chain refuses the figure
     itself, whatever the seals say: tests/test_chain.py.)"""
-    copy, _ = moved
+    copy, _, there = moved
     sidecar = copy / "results" / "digests" / "figures_two_streams.json"
     doc = json.loads(sidecar.read_text(encoding="utf-8"))
     rel = next(f for f in sorted(doc["outputs"]) if f.endswith(".svg"))
@@ -350,7 +362,7 @@ def test_snakemake_report_refuses_a_truncated_figure(moved):
         svg.write_bytes(cut)
         sidecar.write_text(json.dumps({**doc, "outputs": {**doc["outputs"], rel: chain.sha256_bytes(cut)}}),
                            encoding="utf-8")
-        r = snakemake("--report", str(copy / "embedded.html"), cwd=copy)
+        r = snakemake(there, "--report", str(copy / "embedded.html"))
     finally:
         for p, (data, st) in kept.items():  # as it was, times too (the other tests plan from them)
             p.write_bytes(data)

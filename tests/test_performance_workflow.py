@@ -11,7 +11,6 @@ runs (nothing is executed).
 
 import re
 import shutil
-import subprocess
 
 import pytest
 import yaml
@@ -25,8 +24,9 @@ PERFORMANCE = ("work_precision", "work_precision_wave", "stability", "stability_
                "economy")
 
 
-def dry_run(*args, cwd=ROOT):
-    return subprocess.run([SNAKEMAKE, "-n", "--nolock", *args], cwd=cwd, capture_output=True, text=True, timeout=120)
+@pytest.fixture
+def dry_run(project_snakemake):
+    return lambda *args: project_snakemake("-n", "--nolock", *args)
 
 
 def test_slurm_profile_is_the_slurm_executor():
@@ -35,13 +35,13 @@ def test_slurm_profile_is_the_slurm_executor():
     assert {"mem_mb", "runtime"} <= set(cfg["default-resources"])
 
 
-def test_the_workflow_dry_runs_with_the_slurm_profile():
+def test_the_workflow_dry_runs_with_the_slurm_profile(dry_run):
     pytest.importorskip("snakemake_executor_plugin_slurm")
     res = dry_run("--profile", str(PROFILE.relative_to(ROOT)))
     assert res.returncode == 0, res.stderr[-2000:]
 
 
-def test_performance_rules_dry_run_with_resources_and_local_figures(tmp_path):
+def test_performance_rules_dry_run_with_resources_and_local_figures(dry_run, tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm")
     snakefile = tmp_path / "Snakefile"
     configs = f'configfile: "{ROOT / "config" / "config.yaml"}"\n'  # the workflow's one config file
@@ -76,7 +76,7 @@ THREADS_ENV = {"study_performance": "OMP_NUM_THREADS={n} OPENBLAS_NUM_THREADS=1 
 
 
 @pytest.mark.parametrize("cores", [1, 2])
-def test_timing_rules_take_every_core_and_record_a_benchmark(cores):
+def test_timing_rules_take_every_core_and_record_a_benchmark(dry_run, cores):
     # threads = workflow.cores: Snakemake runs nothing beside them, so their published timings are clean
     res = dry_run("--cores", str(cores), "--forceall", "--printshellcmds", *TIMING_RULES.values())
     assert res.returncode == 0, res.stderr[-2000:]
@@ -91,10 +91,9 @@ def test_timing_rules_take_every_core_and_record_a_benchmark(cores):
         assert shell in res.stdout, res.stdout[-3000:]
 
 
-def test_a_bad_value_in_a_studys_config_case_fails_the_dry_run_with_one_line():
+def test_a_bad_value_in_a_studys_config_case_fails_the_dry_run_with_one_line(dry_run):
     # the cases the computations load (here the infinite-drag lattice) are validated when the Snakefile is parsed
-    r = subprocess.run([SNAKEMAKE, "-n", "--nolock", "--config", "sweeps={set: {gas.n: big}}"], cwd=ROOT, capture_output=True,
-                       text=True, timeout=120)
+    r = dry_run("--config", "sweeps={set: {gas.n: big}}")
     assert r.returncode == 2
     errors = [line for line in (r.stdout + r.stderr).splitlines() if "error" in line.lower()]
     assert errors == ["error: config study sweeps.config: cases/two_streams.yaml: gas.n: must be of type integer, "

@@ -23,12 +23,10 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import pytest
+from snakemake_session import Session
 
 import dustysph.scenes
 from dustysph import paths
@@ -43,18 +41,17 @@ pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None or shutil.whic
                                 or not (ROOT / ".git").exists(), reason="needs snakemake and the project's git checkout")
 
 
-def _snakemake(cwd: Path, *args) -> str:
-    env = {**os.environ, "PYTHONPATH": str(cwd / "src")}
-    res = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", *args], cwd=cwd, env=env,
-                         capture_output=True, text=True, timeout=600)
+def _snakemake(session: Session, *args) -> str:
+    res = session.run("--cores", "1", *args, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
     return res.stdout
 
 
 @pytest.fixture(scope="module")
-def finished(tmp_path_factory) -> Path:
+def finished(tmp_path_factory):
     """A copy of the project's tracked files with every output of the workflow present and newer
-    than every source (what Snakemake sees after a build: 'Nothing to be done')."""
+    than every source (what Snakemake sees after a build: 'Nothing to be done'), and Snakemake there
+    with the copy's own package, its command lines in one interpreter (tests/snakemake_session.py)."""
     copy = tmp_path_factory.mktemp("project") / "p"
     listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True).stdout
     for name in filter(None, listed.decode().split("\0")):
@@ -62,27 +59,37 @@ def finished(tmp_path_factory) -> Path:
             continue
         (copy / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, copy / name)
-    summary = _snakemake(copy, "--summary")
-    outputs = [row["output_file"] for row in csv.DictReader(io.StringIO(summary), delimiter="\t")]
-    assert len(outputs) > 100
-    now = time.time_ns()
-    for p in copy.rglob("*"):
-        if p.is_file():
-            os.utime(p, ns=(now - 10**12, now - 10**12))
-    for name in outputs:
-        (copy / name).parent.mkdir(parents=True, exist_ok=True)
-        (copy / name).touch()
-        os.utime(copy / name, ns=(now - 10**11, now - 10**11))
-    return copy  # (that it plans nothing as it is, the plotting test below shows: it plans figures only)
+    session = Session(copy, env={**os.environ, "PYTHONPATH": str(copy / "src")})
+    try:
+        summary = _snakemake(session, "--summary")
+        outputs = [row["output_file"] for row in csv.DictReader(io.StringIO(summary), delimiter="\t")]
+        assert len(outputs) > 100
+        now = time.time_ns()
+        for p in copy.rglob("*"):
+            if p.is_file():
+                os.utime(p, ns=(now - 10**12, now - 10**12))
+        for name in outputs:
+            (copy / name).parent.mkdir(parents=True, exist_ok=True)
+            (copy / name).touch()
+            os.utime(copy / name, ns=(now - 10**11, now - 10**11))
+        yield copy, session  # (that it plans nothing as it is, the plotting test below shows: it plans figures only)
+    finally:
+        session.close()
 
 
-def _planned_after_editing(finished: Path, edited: str, tmp_path: Path) -> set[str]:
-    """The rules `snakemake -n` plans after a comment line is appended to ``edited`` in a copy."""
-    copy = tmp_path / Path(edited).stem
-    shutil.copytree(finished, copy, symlinks=True)
-    with open(copy / edited, "a", encoding="utf-8") as f:
-        f.write("# an edit\n")
-    out = _snakemake(copy, "-n")
+def _planned_after_editing(finished, edited: str) -> set[str]:
+    """The rules `snakemake -n` plans after a comment line is appended to ``edited``; the file is put
+    back as it was (its bytes and its time) afterwards, so the copy is finished again for the next edit."""
+    copy, session = finished
+    path = copy / edited
+    text, times = path.read_bytes(), path.stat()
+    try:
+        with open(path, "a", encoding="utf-8") as f:
+            f.write("# an edit\n")
+        out = _snakemake(session, "-n")
+    finally:
+        path.write_bytes(text)
+        os.utime(path, ns=(times.st_atime_ns, times.st_mtime_ns))
     stats = out[out.index("Job stats:"):].split("\n\n")[0] if "Job stats:" in out else ""
     return set(re.findall(r"^(\w+)\s+\d+$", stats, flags=re.M)) - {"total"}
 
@@ -107,11 +114,9 @@ def _study_of(rule: str, studies) -> str | None:
     return None
 
 
-def test_an_edit_of_a_scene_module_replans_that_scenes_studies_and_no_other(finished, tmp_path):
+def test_an_edit_of_a_scene_module_replans_that_scenes_studies_and_no_other(finished):
     studies = set(declarations())
-    edits = [f"src/dustysph/scenes/{s}.py" for s in SCENES]
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        plans = dict(zip(SCENES, pool.map(lambda e: _planned_after_editing(finished, e, tmp_path), edits)))
+    plans = {scene: _planned_after_editing(finished, f"src/dustysph/scenes/{scene}.py") for scene in SCENES}
     for scene, planned in plans.items():
         expected = _studies_of_scene(scene)
         assert expected, f"no study runs the scene {scene}"
@@ -122,8 +127,8 @@ def test_an_edit_of_a_scene_module_replans_that_scenes_studies_and_no_other(fini
         assert others <= AFTER_EVERY_STUDY, (scene, sorted(others))
 
 
-def test_an_edit_of_a_plotting_module_replans_figures_and_the_report_only(finished, tmp_path):
-    planned = _planned_after_editing(finished, "src/dustysph/plots/table1.py", tmp_path)
+def test_an_edit_of_a_plotting_module_replans_figures_and_the_report_only(finished):
+    planned = _planned_after_editing(finished, "src/dustysph/plots/table1.py")
     assert "figures_table1" in planned
     assert all(r.startswith("figures_") or r in {"provenance", "report", "all"} for r in planned), sorted(planned)
     assert not any(r.startswith("figures_") and r != "figures_table1" for r in planned), sorted(planned)

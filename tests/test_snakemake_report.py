@@ -6,7 +6,6 @@ has built the report (CI runs the workflow first) and is skipped on a bare check
 
 import re
 import shutil
-import subprocess
 import zipfile
 from pathlib import Path
 
@@ -17,9 +16,9 @@ BUILT = (ROOT / "report" / "dustysph.pdf").exists() and (ROOT / ".snakemake").is
 
 
 @pytest.mark.skipif(shutil.which("snakemake") is None or not BUILT, reason="the workflow has not run here")
-def test_snakemake_report_carries_every_figure_and_table_of_the_report(tmp_path):
+def test_snakemake_report_carries_every_figure_and_table_of_the_report(project_snakemake, tmp_path):
     out = tmp_path / "snakemake-report.zip"  # the files as they are, zipped: the .html form base64-embeds 17 MB
-    res = subprocess.run(["snakemake", "--report", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    res = project_snakemake("--report", str(out), timeout=300)
     assert res.returncode == 0, res.stderr[-2000:]
     added = set(re.findall(r"^Adding (\S+) \(", res.stdout + res.stderr, flags=re.M))
     sections = "\n".join(p.read_text(encoding="utf-8") for p in sorted((ROOT / "report" / "sections").glob("*.yaml"))

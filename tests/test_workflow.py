@@ -1,22 +1,20 @@
 """The Snakemake workflow: the dry run and the linter are clean (no results/ needed)."""
 
 import shutil
-import subprocess
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
 
 
-def snakemake(*args, cwd=ROOT):
+@pytest.fixture
+def snakemake(project_snakemake):
     # --nolock: dry runs only, and the suite runs on several workers at once (pytest-xdist), whose
     # dry runs in the same project would otherwise find it locked by one another
-    return subprocess.run(["snakemake", "--nolock", *args], cwd=cwd, capture_output=True, text=True, timeout=120)
+    return lambda *args: project_snakemake("--nolock", *args)
 
 
-def test_dry_run_plans_the_report():
+def test_dry_run_plans_the_report(snakemake):
     r = snakemake("-n", "--forceall", "--quiet", "rules")
     assert r.returncode == 0, r.stderr[-2000:]
     out = r.stdout + r.stderr
@@ -25,7 +23,7 @@ def test_dry_run_plans_the_report():
         assert rule in out
 
 
-def test_lint_is_clean():
+def test_lint_is_clean(snakemake):
     r = snakemake("--lint")
     # --lint exits non-zero when it has findings; the only finding we accept is the advice to add
     # conda/container environments, which this project replaces with pyproject.toml.
@@ -35,7 +33,7 @@ def test_lint_is_clean():
     assert not findings, text[-3000:]
 
 
-def test_a_bad_config_value_fails_the_dry_run_with_one_line():
+def test_a_bad_config_value_fails_the_dry_run_with_one_line(snakemake):
     r = snakemake("-n", "--config", "two_streams={K: [ten]}")
     assert r.returncode == 2
     errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
@@ -43,7 +41,7 @@ def test_a_bad_config_value_fails_the_dry_run_with_one_line():
     assert "Traceback" not in r.stderr
 
 
-def test_a_bad_value_in_a_planned_runs_case_fails_the_dry_run_with_one_line():
+def test_a_bad_value_in_a_planned_runs_case_fails_the_dry_run_with_one_line(snakemake):
     """A value the study's config schema takes (a positive h/dx) but that makes one of its runs an invalid
     case: the run it plans is named, with the case file and the key."""
     r = snakemake("-n", "--config", "waves={h_factors: [1, 1.2, 11]}")
@@ -53,14 +51,14 @@ def test_a_bad_value_in_a_planned_runs_case_fails_the_dry_run_with_one_line():
                       "must be <= 10.0, got 11"]
 
 
-def test_a_config_for_no_study_fails_the_dry_run_with_one_line():
+def test_a_config_for_no_study_fails_the_dry_run_with_one_line(snakemake):
     r = snakemake("-n", "--config", "drag={two_streams: {K: [10, 100, 1000]}}")  # the old form of the override
     assert r.returncode == 2
     errors = [l for l in (r.stdout + r.stderr).splitlines() if "error" in l.lower()]
     assert len(errors) == 1 and errors[0].startswith("error: config drag: not a study")
 
 
-def test_a_config_override_reaches_the_study():
+def test_a_config_override_reaches_the_study(snakemake):
     r = snakemake("-n", "--forceall", "--printshellcmds", "--config", "two_streams={K: [10, 100, 1000]}")
     assert r.returncode == 0, r.stderr[-2000:]
     out = r.stdout + r.stderr
