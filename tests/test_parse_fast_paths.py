@@ -71,6 +71,25 @@ def test_the_case_check_is_not_repeated_for_the_same_inputs(tmp_path, monkeypatc
     assert len(calls) == 1
     assert workflow.check_cases({"studies": {"large": True}}) == ""  # another configuration: checked
     assert len(calls) == 2
+    assert workflow.check_cases(cfg) == ""  # the first again: its check is still on record
+    assert len(calls) == 2
+
+
+def test_the_case_check_keeps_the_last_checks_on_record(tmp_path, monkeypatch):
+    calls = []
+    monkeypatch.setattr(workflow, "_check_cases", lambda cfg: calls.append(cfg) or "")
+    monkeypatch.setattr(workflow, "CHECKED", str(tmp_path / "checked"))
+    monkeypatch.setattr(workflow.paths, "ROOT", ROOT)
+    configs = [{"two_streams": {"K": [k]}} for k in range(workflow.CHECKED_KEPT + 1)]
+    for cfg in configs:
+        assert workflow.check_cases(cfg) == ""
+    kept = (tmp_path / "checked").read_text().split()
+    assert kept == [workflow._check_digest(cfg) for cfg in reversed(configs[1:])]  # the most recent first
+    for cfg in configs[1:]:
+        workflow.check_cases(cfg)
+    assert len(calls) == len(configs)
+    workflow.check_cases(configs[0])  # the oldest was dropped: checked again
+    assert len(calls) == len(configs) + 1
 
 
 def test_a_failed_check_is_repeated(tmp_path, monkeypatch):

@@ -138,9 +138,10 @@ def study_config(config: dict, *path: str) -> str:
     return json.dumps(node, sort_keys=True, separators=(",", ":"))
 
 
-def cases_to_check(config: dict):
-    """(case file, overrides, where) for every run the configuration asks for."""
-    for name, decl in declarations(config).items():
+def cases_to_check(config: dict, declared: dict[str, dict] | None = None):
+    """(case file, overrides, where) for every run the configuration asks for (``declared``: its
+    :func:`declarations`, read here when not given)."""
+    for name, decl in (declarations(config) if declared is None else declared).items():
         for run, over in decl["runs"].items():
             yield decl["case"], over, f"study {name}.runs.{run}"
         yield from config_cases(decl["config"], f"study {name}.config")
@@ -159,10 +160,11 @@ def config_cases(node, where: str):
             yield from config_cases(value, f"{where}[{i}]")
 
 
-def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict, dict, str]]:
+def variations_to_check(config: dict | None = None, declared: dict[str, dict] | None = None
+                        ) -> Iterator[tuple[str, dict, dict, str]]:
     """(case, a run's overrides, a robustness variation, where) for every declared run a study's
-    ``robustness`` block reruns (``studies.variations``)."""
-    for name, decl in declarations(config).items():
+    ``robustness`` block reruns (``studies.variations``; ``declared`` as for :func:`cases_to_check`)."""
+    for name, decl in (declarations(config) if declared is None else declared).items():
         variations = decl.get("robustness", {}).get("variations")
         for label, change in (variations.items() if isinstance(variations, dict) else ()):
             from .studies.declaration import rerun
@@ -172,7 +174,8 @@ def variations_to_check(config: dict | None = None) -> Iterator[tuple[str, dict,
                     yield decl["case"], decl["runs"][run], change, f"study {name}.robustness.{label}.{run}"
 
 
-CHECKED = ".snakemake/dustysph-checked"  # the digest of the inputs of the last check that passed
+CHECKED = ".snakemake/dustysph-checked"  # the digests of the inputs of the last checks that passed, one a line
+CHECKED_KEPT = 16  # digests kept: the configurations one works with in turn (the tests' overrides among them)
 
 
 def _check_digest(config: dict) -> str:
@@ -194,19 +197,23 @@ def check_cases(config: dict) -> str:
     Every run of every study and robustness variation is validated (about a thousand cases, 5 s), so
     the digest of what it read is kept after a check that passed (``CHECKED``) and the same inputs
     are not checked again (a dry run of an unchanged, finished project: about 4.6 CPU s in all).
+    The last ``CHECKED_KEPT`` digests are kept, most recent first: a dry run with a --config override
+    between two without it does not make the next one check everything again.
     """
     digest = _check_digest(config)
     marker = paths.ROOT / CHECKED
     try:
-        if marker.read_text(encoding="utf-8") == digest:
-            return ""
+        passed = marker.read_text(encoding="utf-8").split()
     except OSError:
-        pass
+        passed = []
+    if digest in passed:
+        return ""
     problem = _check_cases(config)
     if not problem and marker.parent.is_dir():
         from .io import atomic_write_bytes
 
-        atomic_write_bytes(marker, digest.encode())
+        kept = [digest, *(d for d in passed if d != digest)][:CHECKED_KEPT]
+        atomic_write_bytes(marker, "".join(f"{d}\n" for d in kept).encode())
     return problem
 
 
@@ -215,7 +222,7 @@ def _check_cases(config: dict) -> str:
     from .config import load_case
 
     try:
-        declarations(config)
+        declared = declarations(config)
     except ValueError as e:  # a study declaration that does not parse, or a study's config that does not validate
         problem = " ".join(str(e).split())
         return problem if problem.startswith("config ") else f"study declaration {problem}"
@@ -227,14 +234,14 @@ def _check_cases(config: dict) -> str:
             load_case(case, {k: ("null" if v is None else _set_text(v)) for k, v in over.items()})
             checked.add(key)
 
-    for case, over, where in cases_to_check(config):
+    for case, over, where in cases_to_check(config, declared):
         try:
             check(case, over)
         except (CaseError, OSError) as e:
             return f"config {where}: {case}: {' '.join(str(e).split())}"
     from .studies.variations import VariationError, apply
 
-    for case, over, change, where in variations_to_check(config):  # resolved against the run, then validated
+    for case, over, change, where in variations_to_check(config, declared):  # resolved against the run, then validated
         try:
             check(case, apply(case, over, change))
         except VariationError as e:
