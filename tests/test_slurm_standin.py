@@ -18,9 +18,11 @@ profile. From the records:
 * Snakemake's job rate limiter stayed on (the Snakefile's onstart turns it off for local runs only);
 * every job ended COMPLETED, and the outputs are those the steps recorded (dustysph.chain.verify).
 
-20 to 25 s on two cores: three Snakemake start-ups in a row (the run, the job, its step, 3.5 s each),
-the measurement (3 s; 7 s when numba compiles its sweeps: the copy takes the project's cache of them
-if it has one) and the figures (3 s). The stand-ins alone (states, exit codes, scancel) take a second.
+20 to 25 s on two cores: three Snakemake start-ups in a row (the run, the job, its step, 3.5 s each,
+and 3 s more for each that validates every case: the copy takes the project's record of the case
+check if it has one), the measurement (3 s; 7 s when numba compiles its sweeps: the copy takes the
+project's cache of them if it has one) and the figures (3 s). The stand-ins alone (states, exit
+codes, scancel) take a second.
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from dustysph import workflow as wf
 from dustysph.paths import ROOT
 
 pytest.importorskip("snakemake_executor_plugin_slurm", reason="the SLURM executor plugin is not installed "
@@ -49,6 +52,7 @@ pytestmark = pytest.mark.skipif(shutil.which("git") is None or not (ROOT / ".git
                                 reason="needs the project's git checkout (the copy is of its tracked files)")
 
 STANDIN = ROOT / "tests" / "slurm_standin"
+CHECKED = Path(wf.CHECKED)  # the case check's record (read here before a test redirects it)
 PROFILE = Path("workflow/profiles/slurm/config.yaml")
 TARGET = "figures_table1"
 ACCOUNT = PARTITION = "standin"  # the stand-in cluster's one account and partition (slurm_standin.py)
@@ -77,14 +81,16 @@ def is_local(rule: str) -> bool:
 
 
 def copy_project(dest: Path) -> Path:
-    """The project's tracked files but the tests, with their times (a fresh checkout), and numba's
-    cache of compiled functions where the project has one (it is valid for files of the same times)."""
+    """The project's tracked files but the tests, with their times (a fresh checkout), numba's cache
+    of compiled functions where the project has one (it is valid for files of the same times) and the
+    record of the case check (``workflow.CHECKED``: valid for the same case files, declarations and
+    package, which its digests name relative to the project)."""
     listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True).stdout
     for name in filter(None, listed.decode().split("\0")):
         if not name.startswith("tests/") and (ROOT / name).is_file():
             (dest / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(ROOT / name, dest / name)
-    for cached in (ROOT / "src").rglob("__pycache__/*.nb[ic]"):
+    for cached in [*(ROOT / "src").rglob("__pycache__/*.nb[ic]"), *(ROOT / CHECKED).parent.glob(CHECKED.name)]:
         (dest / cached.relative_to(ROOT)).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(cached, dest / cached.relative_to(ROOT))
     return dest
