@@ -1,4 +1,5 @@
-"""Shared pytest set-up, and the ``cli_main`` fixture (the CLI run in this interpreter).
+"""Shared pytest set-up, the ``cli_main`` fixture (the CLI run in this interpreter) and the
+``project_snakemake`` fixture (Snakemake's command line in the project, one interpreter for all).
 
 Hypothesis runs derandomized by default, so CI draws the same examples every
 time and a red run can be replayed; set HYPOTHESIS_PROFILE=explore to draw
@@ -6,6 +7,7 @@ fresh random examples when hunting for failures.
 """
 
 import os
+from pathlib import Path
 
 import pytest
 from hypothesis import settings
@@ -32,6 +34,19 @@ def cli_main(capsys):
     return run
 
 
+@pytest.fixture(scope="session")
+def project_snakemake():
+    """``snakemake ARGS`` in the project with its own package (``src`` first on PYTHONPATH), as
+    ``subprocess.run(..., capture_output=True, text=True)`` returns it; the command lines of a
+    worker all run in one interpreter, so that Snakemake starts once (tests/snakemake_session.py)."""
+    from snakemake_session import Session
+
+    root = Path(__file__).resolve().parents[1]
+    session = Session(root, env={**os.environ, "PYTHONPATH": str(root / "src")})
+    yield session.run
+    session.close()
+
+
 @pytest.fixture(autouse=True)
 def _fresh_case_check(tmp_path_factory, monkeypatch):
     """In process, the workflow's case check runs every time (tests change what it reads by
@@ -42,15 +57,16 @@ def _fresh_case_check(tmp_path_factory, monkeypatch):
     monkeypatch.setattr(workflow, "CHECKED", str(tmp_path_factory.getbasetemp() / "no-such-folder" / "checked"))
 
 
-# The files that take longest, longest first (seconds on two loaded cores, 2026-12: Snakemake start-ups
-# of 2-3 s each dominate them). pytest-xdist's --dist loadfile keeps a file on one worker and, with
-# --no-loadscope-reorder (pyproject.toml), hands out files in this order: the long ones start first, the
-# many short files fill in behind them, and the two workers end together. With xdist's own order (most
-# tests first) these files, which hold few tests, came last, and one worker ran the last of them alone:
-# 50 s of a 250 s run with the other idle.
-LONGEST_FIRST = ("test_replanning.py", "test_workflow.py", "test_performance_workflow.py", "test_slurm_standin.py",
-                 "test_hardening_atomic.py", "test_hardening_inputs.py", "test_reproducible_bytes.py",
-                 "test_report_build.py")
+# The files that take longest, longest first (wall seconds on two loaded cores, 2026-12: processes of
+# their own, killed runs and workflows, the SLURM stand-in's polling, dry runs that validate every case).
+# pytest-xdist's --dist loadfile keeps a file on one worker and, with --no-loadscope-reorder
+# (pyproject.toml), hands out files in this order: the long ones start first, the many short files fill
+# in behind them, and the two workers end together. With xdist's own order (most tests first) these
+# files, which hold few tests, came last, and one worker ran the last of them alone: 50 s of a 250 s run
+# with the other idle.
+LONGEST_FIRST = ("test_hardening_atomic.py", "test_slurm_standin.py", "test_replanning.py", "test_reproducible_bytes.py",
+                 "test_hardening_verdicts.py", "test_hardening_inputs.py", "test_hardening_outputs.py",
+                 "test_report_build.py", "test_report_text.py")
 
 
 def pytest_collection_modifyitems(config, items):
