@@ -27,7 +27,47 @@ def test_run_writes_the_two_outputs_and_exits_0(tmp_path, monkeypatch, capsys):
     assert rc == 0, err
     assert sorted(p.name for p in (tmp_path / "res").iterdir()) == ["particles.csv", "summary.json"]
     assert json.loads((tmp_path / "res" / "summary.json").read_text())["diverged"] is False
-    assert out == "" and err.count("\n") == 1 and "15 of 15 steps" in err
+    assert out == "" and err.count("\n") == 2 and "15 of 15 steps" in err
+    assert err.splitlines()[0].startswith("references skipped: exact_frozen (")  # one line: what, why, how to ask
+
+
+def test_the_frozen_exact_solution_is_computed_only_on_request(tmp_path, monkeypatch, capsys):
+    """Without --references the summary skips the scene's REFERENCES, says so in one line (what, its cost,
+    how to ask), and counts nothing for them in the estimates; with it they are computed, equal to what a
+    study measures (scenes.measure); particles.csv is the same bytes either way."""
+    from dustysph import runner, scenes
+
+    monkeypatch.chdir(tmp_path)
+    sets = ["--set", "domain.dim=2", "--set", "gas.n=8", "--set", "dust.n=8", "--set", "time.t_end=0.5"]
+    box = str(CASES / "dustybox.yaml")
+    rc, _, err = run(["run", box, "--out", "plain", "--no-progress", *sets], capsys)
+    assert rc == 0, err
+    rc, _, err_asked = run(["run", box, "--out", "asked", "--no-progress", "--references", *sets], capsys)
+    assert rc == 0 and err_asked.count("\n") == 1, err_asked
+    plain, asked = (json.loads((tmp_path / d / "summary.json").read_text()) for d in ("plain", "asked"))
+    note = plain["references"]
+    assert note.startswith("skipped: relative_velocity_frozen, frozen_max_deviation (") and "\n" not in note
+    assert "a dense eigendecomposition of 256 unknowns, about " in note and "--references" in note
+    assert err.splitlines()[0] == f"references {note}"
+    assert asked["references"] == "computed"
+    fom, fom_asked = plain["figures_of_merit"], asked["figures_of_merit"]
+    assert fom["frozen_max_deviation"] is None and "--references" in fom["frozen_max_deviation__unmeasured"]
+    assert 0.0 <= fom_asked["frozen_max_deviation"] < 0.1  # measured (the study's own test bounds it closer)
+    assert {k: v for k, v in fom.items() if "frozen" not in k} == \
+        {k: v for k, v in fom_asked.items() if "frozen" not in k}
+    assert (tmp_path / "plain" / "particles.csv").read_bytes() == (tmp_path / "asked" / "particles.csv").read_bytes()
+    case = config.load_case(box, {"domain.dim": 2, "gas.n": 8, "dust.n": 8, "time.t_end": 0.5})
+    setup, result = runner.simulate(case, progress=False)
+    assert fom_asked["frozen_max_deviation"] == scenes.measure(case, setup, result.frames)["frozen_max_deviation"]
+    counts = runner.count_pairs(setup)
+    skipped, _ = runner.estimate_bytes(case, setup, counts)
+    computed, _ = runner.estimate_bytes(case, setup, counts, references=True)
+    assert skipped < computed <= skipped + case.scene.metrics_bytes(case, setup, counts.gas_dust)  # (the largest transient)
+    # a scene without REFERENCES has nothing to skip
+    rc, _, err = run(["run", str(CASES / "dustywave.yaml"), "--out", "wave", "--no-progress",
+                      "--set", "time.t_end=0.01"], capsys)
+    assert rc == 0 and err.count("\n") == 1, err
+    assert json.loads((tmp_path / "wave" / "summary.json").read_text())["references"] == "none"
 
 
 @pytest.mark.parametrize("argv", [[], ["frobnicate"], ["run"], ["run", "x.yaml"], ["run", "--out", "o"],

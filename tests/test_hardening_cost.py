@@ -44,7 +44,8 @@ def bounded_expm(monkeypatch):
 @pytest.mark.parametrize("K", [1e7, 1e300])
 def test_stiff_frozen_solution_is_exact_and_bounded(K, tmp_path, cli_main, bounded_expm, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    rc, _, err = cli_main(["run", str(STREAMS), "--out", "out", "--no-progress", "--set", f"drag.K={K}"])
+    rc, _, err = cli_main(["run", str(STREAMS), "--out", "out", "--no-progress", "--set", f"drag.K={K}",
+                           "--references"])
     assert rc == 0, err
     fom = json.loads((tmp_path / "out" / "summary.json").read_text())["figures_of_merit"]
     # At K t >= 1e7 * 0.003 every relative motion has decayed: the exact solution is the centre of mass.
@@ -57,7 +58,7 @@ def test_a_large_stiff_system_is_unmeasured_not_hung(bounded_expm):
     """4000 unknowns at K = 1e7: too large for the dense path, too stiff for expm_multiply: null, with why."""
     case = load_case(STREAMS, {"gas.n": 2000, "dust.n": 2000, "drag.K": 1e7, "time.steps": 2})
     setup, result = runner.simulate(case, progress=False)
-    fom = runner.summary(case, setup, result)["figures_of_merit"]
+    fom = runner.summary(case, setup, result, references=True)["figures_of_merit"]
     assert all(v is None for v in fom["v_gas_frozen"] + fom["v_dust_frozen"])  # JSON null
     assert "exceeds" in fom["v_gas_frozen__unmeasured"] and "||A t||_1" in fom["v_gas_frozen__unmeasured"]
     assert np.isfinite(fom["v_gas_interior"]).all()  # the run itself is measured

@@ -42,7 +42,7 @@ def test_check_at_the_particle_limit_refuses_what_would_not_fit_before_listing_a
     """12 GB estimated (the sparse frozen solution of 5.4 million pairs) against 2000 MB: refused with one
     line naming the key, the estimate and the flag, from the pair counts alone (the lists would be 0.3 GB)."""
     cmd = [sys.executable, "-m", "dustysph", "check", str(CASES / "dustybox.yaml"), *AT_THE_LIMIT,
-           "--max-memory", "2000"]
+           "--max-memory", "2000", "--references"]
     rc, out, err, rss = child_peak_rss(cmd)
     assert rc == 2 and out == "", err
     assert err.startswith("error: gas.n: asks for about ") and err.count("\n") == 1, err
@@ -58,12 +58,12 @@ def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(tmp_pa
     sets = {"domain.dim": 3, "gas.n": 14, "dust.n": 14, "time.steps": 3, "time.t_end": None, "output.every": 3}
     case = load_case(CASES / "dustybox.yaml", sets)
     setup = runner.build(case)
-    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup))
+    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup), references=True)
     assert key == "gas.n"
     argv = [a for k, v in sets.items() for a in ("--set", f"{k}={'' if v is None else v}")]
     python = [sys.executable] if drag.HAVE_NUMBA else [sys.executable, str(ROOT / "tests" / "without_numba.py")]
     cmd = [*python, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out", str(tmp_path),
-           "--no-progress"]
+           "--no-progress", "--references"]
     rc, _, err, rss = child_peak_rss(cmd)
     assert rc == 0, err
     assert rss <= estimate <= 1.6 * rss, (rss, estimate)

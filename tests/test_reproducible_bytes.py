@@ -40,8 +40,8 @@ CASE_SETS = {
     "dustywave_colour": ("dustywave.yaml", {"drag.order": "colour", "time.t_end": 0.5}),
 }
 
-# Run in a fresh interpreter: argv[1] the output root, argv[2] the cases.  Writes each case as `dustysph run`
-# does (runner.simulate, runner.write_outputs); the colour sweep is given numba's whole pool.
+# Run in a fresh interpreter: argv[1] the output root, argv[2] the cases.  Writes each case as `dustysph run
+# --references` does (runner.simulate, runner.write_outputs); the colour sweep is given numba's whole pool.
 DRIVER = r"""
 import json, sys
 from dataclasses import replace
@@ -62,7 +62,7 @@ for name, (path, sets) in json.loads(sys.argv[2]).items():
     if case["drag.order"] == "colour":  # the colour-group sweep on every thread of numba's pool
         setup = replace(setup, model=replace(setup.model, drag=replace(setup.model.drag, threads=threads)))
     setup, result = runner.simulate(case, setup, progress=False)
-    runner.write_outputs(Path(sys.argv[1]) / name, case, setup, result)
+    runner.write_outputs(Path(sys.argv[1]) / name, case, setup, result, references=True)
 print(json.dumps({"numba": drag.HAVE_NUMBA, "threads": threads}))
 """
 WITHOUT_NUMBA = ROOT / "tests" / "without_numba.py"

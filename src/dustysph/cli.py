@@ -1,8 +1,8 @@
 """The ``dustysph`` command line.
 
     dustysph run CASE.yaml --out DIR [--set KEY=VALUE ...] [--max-particles N] [--max-steps N]
-                 [--max-rows N] [--max-seconds N] [--max-memory MB] [--no-progress]
-    dustysph check CASE.yaml [--set KEY=VALUE ...] [--max-...]
+                 [--max-rows N] [--max-seconds N] [--max-memory MB] [--references] [--no-progress]
+    dustysph check CASE.yaml [--set KEY=VALUE ...] [--max-...] [--references]
     dustysph glass CASE.yaml --out FILE.glass [--set KEY=VALUE ...]
     dustysph plot RUN_DIR [--out FILE.svg|FILE.png] [--field NAME] [--frame K]
     dustysph schema [--markdown]
@@ -25,6 +25,11 @@ The output directory is then opened once and locked (``io.OutputDir``): a
 second run into the same directory at the same time is refused.  What can
 only fail when writing (a full disk) exits 2 with one line, and leaves no
 half-written outputs.
+
+A scene's exact references that cost more than the run itself (the frozen exact solution of the SPH
+drag system: a dense eigendecomposition or expm_multiply of every unknown) are computed only with
+``--references``; without it summary.json says they were skipped, and why, in one line
+(``references``), and the run's line on stderr repeats it.
 """
 
 from __future__ import annotations
@@ -74,7 +79,7 @@ def _cmd_run(args) -> int:
     limits = _limits(args)
     out = check_out_dir(args.out, names=OUTPUTS)
     case = load_case(args.case, args.set or [], limits=limits)
-    setup = prepare(case, limits)
+    setup = prepare(case, limits, args.references)
     _check_free_space(out, case, setup)
     try:
         od = OutputDir.open(out)
@@ -89,11 +94,13 @@ def _cmd_run(args) -> int:
         invalidate(od)  # only now that the input is known to be good, and the directory is ours
         _, result = simulate(case, setup, progress=None if not args.no_progress else False)
         try:
-            write_outputs(od, case, setup, result)
+            summ = write_outputs(od, case, setup, result, args.references)
         except OSError as exc:
             name = exc.filename or "the outputs"
             raise CaseError("--out", f"cannot write {name} in {out}: {exc.strerror or exc}; nothing was kept") \
                 from None
+    if summ["references"].startswith("skipped"):
+        print(f"references {summ['references']}", file=sys.stderr)
     print(f"dustysph: {case.scene.NAME}: {result.frames[-1].step} of {setup.steps} steps "
           f"in {result.wall_time:.3g} s -> {out}", file=sys.stderr)
     if result.diverged:
@@ -109,8 +116,8 @@ def _cmd_check(args) -> int:
     limits = _limits(args)
     case = load_case(args.case, args.set or [], limits=limits)
     setup = build(case)
-    seconds = check_setup(case, setup, limits)
-    peak, _ = estimate_bytes(case, setup, count_pairs(setup))
+    seconds = check_setup(case, setup, limits, args.references)
+    peak, _ = estimate_bytes(case, setup, count_pairs(setup), args.references)
     print(f"ok: {args.case}: scene {case.scene.NAME}, {setup.state.gas.n} gas + {setup.state.dust.n} dust "
           f"particles, {setup.steps} steps of dt = {setup.dt:.6g}, about {seconds:.2g} s of computing and "
           f"{megabytes(peak)} of memory, case sha256 {case.hash[:16]}")
@@ -237,6 +244,11 @@ def _add_case_arguments(p) -> None:
     p.add_argument("case", help="case YAML file (its name must end in .yaml or .yml)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a case key by its dotted path; VALUE is read as YAML 1.2 (default: none)")
+    p.add_argument("--references", action="store_true",
+                   help="also compute the scene's exact references that cost more than the run itself (the frozen "
+                        "exact solution of the SPH drag system of single_dust, two_streams and dustybox: a dense "
+                        "eigendecomposition or expm_multiply of every unknown), and count them in the time and "
+                        "memory estimates (default: skipped, and summary.json's 'references' says so)")
     for name, flag in Limits.FLAGS.items():
         default = getattr(Limits, name)
         if name in Limits.DEFAULT_TEXT:

@@ -13,7 +13,8 @@ check`` as in ``run``; ``--max-memory`` (``config.Limits``) now refuses what wou
   continuity, counted by ``pairs.count_pairs`` before any list is built);
 * the largest of what is allocated for a while: the text of particles.csv as it is written
   (``csv_bytes``), the exact drag schemes' matrices (``drag.exact_bytes``, ``drag.lu_bytes``), the
-  scene's exact solution (its ``metrics_bytes``), the Python loop's lists without numba
+  scene's exact solution (its ``metrics_bytes``; only with ``dustysph run --references`` for a
+  scene whose exact solution is one of its ``REFERENCES``), the Python loop's lists without numba
   (SWEEP_LIST_BYTES a gas-dust pair).
 
 The coefficients are peak resident sets of runs on the development machine (Linux x86_64,

@@ -301,7 +301,17 @@ def _compiled(model) -> tuple[bool, bool]:
     return drag.HAVE_NUMBA, drag.HAVE_NUMBA and (model.drag is None or model.drag.fast)
 
 
-def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
+def _post_hook(case: Case, name: str, references: bool):
+    """The scene's cost hook ``name`` (``metrics_seconds``, ``metrics_bytes``) of its metrics, or None.
+
+    A scene with exact references (``REFERENCES``) estimates those in its hooks: they count only
+    when the run computes them (``references``, ``dustysph run --references``)."""
+    if getattr(case.scene, "REFERENCES", ()) and not references:
+        return None
+    return getattr(case.scene, name, None)
+
+
+def estimate_seconds(case: Case, setup, n_pairs: int, references: bool = False) -> tuple[float, str]:
     """Estimated computing time of a run, and the key that dominates it.
 
     A cost model, not a measurement: seconds per step measured on the
@@ -315,7 +325,8 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     exact_be 4e-7 per unknown and (1 + substeps) for the solves and one sparse LU
     factorization a drag solve (``drag.lu_seconds``, which grows as k^2.6 in 3D); exact
     ``drag.exact_seconds`` per step; plus the scene's post-processing
-    (``metrics_seconds`` of the scene, if it has one).
+    (``metrics_seconds`` of the scene, if it has one; that of its exact references only
+    with ``references``).
 
     Without numba (or with ``run.fast: false``) the sweeps are the Python loop:
     2e-6 (1 + dim) s per pair update more (measured on the loaded machine 2.7 us in 1D,
@@ -355,7 +366,7 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
             per_step += 0.0 if search_compiled else 4e-6 * n_pairs * drags
         elif not sweeps_compiled:
             per_step += 2e-6 * (1 + model.dim) * updates
-    post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
+    post = (_post_hook(case, "metrics_seconds", references) or (lambda c, s: 0.0))(case, setup)
     total = setup.steps * (per_step + scheme) + post
     key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")
     return total, key
@@ -388,12 +399,13 @@ def count_pairs(setup) -> PairCounts:
     return PairCounts(gd, gg, dd)
 
 
-def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
+def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = False) -> tuple[float, str]:
     """Estimated peak memory of a run in bytes, and the key that dominates it (the model of ``memory``).
 
     peak = base + frames + pair lists + the largest transient: particles.csv as it is written, the
     exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's LU factors), the
-    scene's exact solution (``metrics_bytes`` of the scene), the Python loop's lists without numba.
+    scene's exact solution (``metrics_bytes`` of the scene; of its exact references only with
+    ``references``), the Python loop's lists without numba.
     """
     model, st = setup.model, setup.state
     n, dim = st.gas.n + st.dust.n, model.dim
@@ -415,7 +427,7 @@ def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
             transient["drag.scheme"] = drag.lu_bytes(k, dim, entries)
         elif d.scheme in drag.PAIRWISE and not sweeps_compiled and d.order != "colour":
             transient[key_n] = memory.SWEEP_LIST_BYTES * counts.gas_dust
-    post = getattr(case.scene, "metrics_bytes", None)
+    post = _post_hook(case, "metrics_bytes", references)
     if post is not None:
         transient["metrics"] = post(case, setup, counts.gas_dust)
     top = max(transient, key=transient.get)
@@ -426,14 +438,15 @@ def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
     return total, key_n if key == "metrics" else key
 
 
-def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
+def check_setup(case: Case, setup, limits: Limits | None = None, references: bool = False) -> float:
     """Refuse a built setup that cannot run, or that asks for more than ``limits``.
 
     These are the checks that need the scene's numbers (the particle spacing,
     the smoothing length, dt from a Courant number, the pairs).  The memory
     estimate (``estimate_bytes``, from pair counts) is checked before any pair
     list is built.  Returns the estimated computing time in seconds
-    (``estimate_seconds``).
+    (``estimate_seconds``).  ``references``: whether the run's summary will compute the scene's exact
+    references (``summary``), whose cost then counts.
     """
     t = case["time"]
     dt_key = "time.dt" if t["dt"] is not None else "time.courant"
@@ -449,9 +462,9 @@ def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
     if limits is not None:
         limits.check(n_g + n_d, setup.steps, case["output.every"],
                      key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
-        limits.check_memory(*estimate_bytes(case, setup, count_pairs(setup)))
+        limits.check_memory(*estimate_bytes(case, setup, count_pairs(setup), references))
     n_pairs = _check_interactions(setup)
-    seconds, key = estimate_seconds(case, setup, n_pairs)
+    seconds, key = estimate_seconds(case, setup, n_pairs, references)
     if limits is not None:
         limits.check_seconds(seconds, key)
     return seconds
@@ -468,10 +481,10 @@ def build(case: Case):
                                  "(gas.n, dust.n) or the limits (--max-particles, --max-memory)") from None
 
 
-def prepare(case: Case, limits: Limits | None = None):
+def prepare(case: Case, limits: Limits | None = None, references: bool = False):
     """Build a case's setup and check it (``check_setup``); bad values raise CaseError."""
     setup = build(case)
-    check_setup(case, setup, limits)
+    check_setup(case, setup, limits, references)
     return setup
 
 
@@ -550,12 +563,42 @@ def source_name(source: str) -> str:
     return real.relative_to(ROOT).as_posix() if real.is_relative_to(ROOT) else real.name
 
 
-def summary(case: Case, setup, result: RunResult) -> dict:
-    """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``)."""
+NOT_ASKED = "not asked for: dustysph run computes it only with --references (see the summary's references)"
+
+
+def references_note(case: Case, setup, references: bool) -> str:
+    """One line on the scene's exact references (``REFERENCES``): 'none' (it has none), 'computed', or
+    'skipped: ...' with what they are, what they would cost (``metrics_bytes``) and how to ask for them."""
+    names = getattr(case.scene, "REFERENCES", ())
+    if not names:
+        return "none"
+    if references:
+        return "computed"
+    st, model = setup.state, setup.model
+    unknowns = (st.gas.n + st.dust.n) * model.dim
+    how = "a dense eigendecomposition" if unknowns <= drag.DENSE_EXACT_MAX else "expm_multiply"
+    cost = ""
+    hook = getattr(case.scene, "metrics_bytes", None)
+    if hook is not None and st.gas.n and st.dust.n:
+        need = hook(case, setup, pair_count(st.gas.x, st.dust.x, model.radius, model.box))
+        cost = f", about {memory.megabytes(need)}" if need > 0 else ""
+    what = getattr(case.scene, "REFERENCE", "the scene's exact references")
+    return (f"skipped: {', '.join(names)} ({what}: {how} of {unknowns} unknowns{cost}, dearer than the run); "
+            "dustysph run --references computes them")
+
+
+def summary(case: Case, setup, result: RunResult, references: bool = False) -> dict:
+    """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``).
+
+    The scene's exact references (``REFERENCES``: the frozen exact solution, dearer than the run) are
+    computed only with ``references`` (``dustysph run --references``); ``references`` in the summary
+    says whether, and why not (``references_note``)."""
+    from .scenes import measure
+
     fom = {}
     if result.frames:
         try:
-            fom = case.scene.metrics(case, setup, result.frames)
+            fom = measure(case, setup, result.frames, references, why=NOT_ASKED)
         except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:  # a diverged run may have none
             fom = {"error": str(exc)}
     return json_safe(_jsonable({
@@ -578,6 +621,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "divergence_reason": result.reason,
         "pair_updates": result.counters.get("pair_updates", 0),
         "figures_of_merit": fom,
+        "references": references_note(case, setup, references),
         "provenance": provenance(),
         "source_sha256": source_digest(),  # the solver source the run was made with (dustysph.chain)
     }))
@@ -619,16 +663,17 @@ def finished(out_dir: str | Path) -> bool:
     return summ.get("particles_sha256") == hashlib.sha256(rows).hexdigest()
 
 
-def write_outputs(out_dir, case: Case, setup, result: RunResult) -> dict:
+def write_outputs(out_dir, case: Case, setup, result: RunResult, references: bool = False) -> dict:
     """Write particles.csv, then summary.json, each atomically (temporary file + rename).
 
     summary.json is the mark of a finished run: it is removed first and
     written last, and it records the SHA-256 of the particles.csv it belongs
     to.  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
     path.  If anything fails (a full disk, a signal), what this call wrote is
-    removed again: the directory holds the whole run or none of it.
+    removed again: the directory holds the whole run or none of it.  ``references``: compute the
+    scene's exact references in the summary (``summary``).
     """
-    summ = summary(case, setup, result)
+    summ = summary(case, setup, result, references)
     rows = particle_rows(result.frames).encode("utf-8")
     summ["particles_sha256"] = hashlib.sha256(rows).hexdigest()
     text = canonical_json(summ).encode("utf-8")

@@ -31,6 +31,9 @@ def frozen_matrix(setup, state):
 NONLINEAR = "the drag law (2.14) is nonlinear: the SPH drag system has no frozen linear solution exp(-A t) v0"
 NOT_ASKED = ("the frozen exact solution is computed only for the runs a study asks it of (its declaration's "
              "robustness.references)")
+# The scenes' exact references (``REFERENCES`` of each scene that imports this module): what they are, for the
+# line of a run's summary that says one was skipped (``runner.references_note``).
+REFERENCE = "the exact solution of the SPH drag system frozen at the initial positions"
 
 
 def metrics_seconds(case, setup) -> float:
@@ -63,16 +66,18 @@ def metrics_bytes(case, setup, n_pairs: int) -> float:
     return drag.exact_bytes(n * m.dim, drag.matrix_entries(n_pairs, m.dim, n), frames)
 
 
-def frozen_velocities(setup, state, times):
+def frozen_velocities(setup, state, times, asked: bool = True):
     """The exact solution of the SPH drag system frozen at ``state``: ([n_t, n] stacked velocities, reason).
 
     The velocities are None, with the reason, when the exact solution would
     cost more than ``drag.TooCostly`` allows (a large, very stiff system: judged
-    from the pairs, before A is built), or when the drag law is not linear
-    (``drag.law: quadratic``).
+    from the pairs, before A is built), when the drag law is not linear
+    (``drag.law: quadratic``), or when it was not ``asked`` for (``NOT_ASKED``).
     """
     if setup.model.drag is not None and setup.model.drag.law != "constant":
         return None, NONLINEAR
+    if not asked:
+        return None, NOT_ASKED
     pairs, s = frozen_system(setup, state)
     mass = np.repeat(np.concatenate([state.gas.m, state.dust.m]), state.dim)
     v0 = np.concatenate([state.gas.v, state.dust.v]).ravel()

@@ -50,7 +50,7 @@ from .. import lattice
 from ..case import CaseError
 from ..theory import drag as theory
 from .common import make_setup, uniform_phases
-from .drag_only import NOT_ASKED, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import REFERENCE, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "dustybox"
 DIMS = (1, 2, 3)
@@ -149,7 +149,7 @@ def metrics(case, setup, frames, references: bool = True) -> dict:
     summed = theory.summed_drag_rates(pairs, s0.gas.m, s0.gas.rhohat, s0.dust.rhohat, K, model.h, dim,
                                       case["drag.eta2"], s0.dust.n, direction=e,
                                       kernel_name=case["drag.kernel"]) * s0.dust.rhohat / K
-    frozen, why = frozen_velocities(setup, s0, t) if references else (None, NOT_ASKED)
+    frozen, why = frozen_velocities(setup, s0, t, references)
     n_g = s0.gas.n
     if frozen is not None:
         fv = frozen.reshape(t.size, -1, dim)

@@ -17,13 +17,16 @@ from ..case import CaseError
 from ..schema import choice, num
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
-from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import REFERENCE, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "single_dust"
 DIMS = (1,)
 # Overrides that make cases/single_dust.yaml a run of a fraction of a second (the registry test,
 # tests/test_scenes.py).
 QUICK = {"time.steps": 2}
+# The exact reference among the metrics (the frozen linear SPH system), computed only where asked
+# (``metrics(..., references=False)``: unmeasured, with the reason; ``scenes.measure``).
+REFERENCES = ("exact_frozen",)
 PARAMS = {
     "x0": num("Initial position of the dust particle.", 0.0, "length"),
     "dust_mass": choice("Dust particle mass: `bulk` m = rhohat_d dp (section 5's rule) or `intrinsic` "
@@ -47,7 +50,7 @@ def build(case):
     return make_setup(case, state, dp)
 
 
-def metrics(case, setup, frames) -> dict:
+def metrics(case, setup, frames, references: bool = True) -> dict:
     s0 = frames[0].state
     t = np.array([f.t for f in frames])
     v = np.array([f.state.dust.v[0, 0] for f in frames])
@@ -57,7 +60,7 @@ def metrics(case, setup, frames) -> dict:
     lam = theory.summed_drag_rate(s0.dust.x[0, 0], s0.gas.x[:, 0], s0.gas.m, s0.gas.rhohat, rh_d, K,
                                   setup.model.h, 1, case["drag.eta2"],
                                   box_length=float(box.length[0]) if box is not None and box.periodic else None)
-    frozen, why = frozen_velocities(setup, s0, t)
+    frozen, why = frozen_velocities(setup, s0, t, references)
     out = {
         "t": t.tolist(),
         "v_dust": v.tolist(),

@@ -19,7 +19,7 @@ from ..case import CaseError
 from ..kernel import SUPPORT
 from ..theory import drag as theory
 from .common import lattice, make_setup, uniform_phases
-from .drag_only import frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
+from .drag_only import REFERENCE, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
 
 NAME = "two_streams"
 DIMS = (1,)
@@ -28,6 +28,9 @@ LAWS = ("constant", "quadratic")  # drag.law values whose exact solution the sce
 # tests/test_scenes.py).
 QUICK = {"gas.n": 10, "dust.n": 10, "time.steps": 2}
 PARAMS = {}
+# The exact references among the metrics (the frozen linear SPH system), computed only where asked
+# (``metrics(..., references=False)``: unmeasured, with the reason; ``scenes.measure``).
+REFERENCES = ("v_gas_frozen", "v_dust_frozen")
 
 
 def check(doc: dict) -> None:
@@ -49,7 +52,7 @@ def interior(x, xmin, xmax, margin):
     return (x > xmin + margin) & (x < xmax - margin)
 
 
-def metrics(case, setup, frames) -> dict:
+def metrics(case, setup, frames, references: bool = True) -> dict:
     s0 = frames[0].state
     t = np.array([f.t for f in frames])
     margin = 2 * SUPPORT * setup.model.h  # free edges: keep two kernel supports away
@@ -104,7 +107,7 @@ def metrics(case, setup, frames) -> dict:
         out["decay_rate_over_continuum__unmeasured"] = ("the interior relative velocity changed sign or vanished: "
                                                         "no exponential decay to measure")
     ng = s0.gas.n
-    frozen, why = frozen_velocities(setup, s0, t)
+    frozen, why = frozen_velocities(setup, s0, t, references)
     if frozen is None:
         out.update({"v_gas_frozen": nan.tolist(), "v_dust_frozen": nan.tolist(),
                     "v_gas_frozen__unmeasured": why, "v_dust_frozen__unmeasured": why})

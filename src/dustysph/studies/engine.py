@@ -60,16 +60,16 @@ class Run:
         """The scene's figures of merit of this run (``scene.metrics(case, setup, frames)``), computed once;
         without the scene's exact references (``REFERENCES``) where the study does not ask for them."""
         if self._metrics is None:
-            scene = self.case.scene
-            skip = {} if self.references or not getattr(scene, "REFERENCES", ()) else {"references": False}
-            self._metrics = scene.metrics(self.case, self.setup, self.result.frames, **skip)
+            from ..scenes import measure
+
+            self._metrics = measure(self.case, self.setup, self.result.frames, self.references)
         return self._metrics
 
     def summary(self) -> dict:
-        """The run's summary.json as ``dustysph run`` writes it."""
+        """The run's summary.json as ``dustysph run`` writes it (with ``--references`` where the study asks for them)."""
         from ..runner import summary
 
-        return summary(self.case, self.setup, self.result)
+        return summary(self.case, self.setup, self.result, references=self.references)
 
 
 class Runs(Mapping):
