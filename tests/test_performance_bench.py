@@ -7,6 +7,7 @@ last bit where a compiler is present).
 """
 
 import json
+import sys
 
 import numpy as np
 import pytest
@@ -129,3 +130,37 @@ def test_the_order_cost_interleaves_the_orders_on_the_cpu_clock(monkeypatch):
     assert cost["best"] == {gm: 1.0, sy: 5.0}
     monkeypatch.undo()
     assert cost["pair_updates"] == 2 * bench.run_drag_bench(200, repeat=1, reference=False, coloured=False)["n_pairs"]
+
+
+def test_the_memory_probe_sees_what_its_child_holds():
+    """The peak of a child that touches 200 MB is at least that above a child that does not (os-level
+    ru_maxrss of that child alone, not of the benchmark's process nor of the earlier children)."""
+    small = bench._child_peak([sys.executable, "-c", "import numpy"], 60)
+    big = bench._child_peak([sys.executable, "-c", "import numpy; a = numpy.ones(25_000_000)"], 60)
+    assert small[0] == big[0] == 0
+    assert 200e6 <= big[1] - small[1] < 215e6  # 8 bytes x 25e6, and numpy's few pages of rounding
+    assert bench._child_peak([sys.executable, "-c", "import sys; sys.exit('no')"], 60)[:1] == (1,)
+
+
+def test_the_memory_benchmark_reports_bytes_per_particle(capsys):
+    assert bench.main(["memory", "--sizes", "5", "--dims", "3", "--steps", "1"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["benchmark"] == "memory" and out["steps"] == 1
+    assert 0 < out["baseline_bytes"] <= out["fixed_bytes"]
+    (row,) = out["runs"]
+    assert row["status"] == "ok" and row["dim"] == 3 and row["n_per_side"] == 5 and row["particles"] == 250
+    assert row["peak_rss_bytes"] >= out["baseline_bytes"]
+    assert row["bytes_per_particle"] == round((row["peak_rss_bytes"] - out["baseline_bytes"]) / 250, 1)
+    assert row["marginal_bytes_per_particle"] == round((row["peak_rss_bytes"] - out["fixed_bytes"]) / 250, 1)
+    assert row["pairs"] == 125 * 56  # the staggered 5^3 lattices at 2h = 2.4 dx: 56 dust neighbours a gas particle
+    assert [bench.comparable_side(32, d) for d in (1, 2, 3)] == [32768, 181, 32]
+
+
+@pytest.mark.parametrize("argv, word", [(["memory", "--sizes", "4"], "--sizes"), (["memory", "--dims", "4"], "--dims"),
+                                        (["memory", "--steps", "-1"], "--steps"), ([], "--memory")])
+def test_memory_bad_input_is_one_line_and_exit_2(argv, word, capsys):
+    with pytest.raises(SystemExit) as exc:
+        bench.main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error:") and word in err and err.count("\n") == 1

@@ -1,4 +1,7 @@
-"""The drag benchmark: ``dustysph bench drag --n N --scheme two_stage --sweeps 2 [--dim D] [--threads T]``.
+"""The benchmarks: ``dustysph bench drag`` (the speed of a drag step) and ``dustysph bench memory`` (the
+memory of a run, also spelled ``dustysph bench --memory``).
+
+The drag benchmark: ``dustysph bench drag --n N --scheme two_stage --sweeps 2 [--dim D] [--threads T]``.
 
 In 1D it builds the two-stream lattice of ``cases/two_streams.yaml``
 (Monaghan 1997, section 5, Fig. 2: K = 1000, dt = 0.003, h = 1.5 dp) with N
@@ -49,6 +52,30 @@ samples of the step, of the sweeps and of the C loop are interleaved, so all
 see the same machine.  ``load_average`` is the 1-minute load when the
 benchmark started.  Timings are of this machine at this moment; nothing here
 is used by a test.
+
+The memory benchmark: ``dustysph bench memory [--sizes 16,32,64] [--dims 1,2,3] [--steps 10]``.
+It runs ``cases/dustybox.yaml`` as it stands (the paper's scheme: two-stage sweeps, two of them,
+gas-major; drag only, h = 1.2 dx, the dust staggered in a periodic box) with ``dustysph run`` for
+``--steps`` steps, each run in a fresh interpreter of its own, at n^3 particles per phase in 3D for
+each n of ``--sizes`` and at the same particles per phase in 2D (round(n^1.5)^2) and 1D (n^3), and
+prints JSON:
+
+* ``baseline_bytes``        the peak resident set of ``python -m dustysph --version`` (the
+                            interpreter with the package: what no run can go below);
+* ``fixed_bytes``           that of the smallest run (1D, 16 particles per phase, as many steps):
+                            the baseline and what any run loads besides (scipy, numba's compiled
+                            code, about 50 MB);
+* ``runs``                  one row per run: ``dim``, ``n_per_side``, ``particles`` (both phases),
+                            ``peak_rss_bytes`` (the child's own ``ru_maxrss``, by ``os.wait4``),
+                            ``bytes_per_particle`` = (peak - baseline) / particles,
+                            ``marginal_bytes_per_particle`` = (peak - fixed) / particles, ``pairs``
+                            (gas-dust, from the summary's pair updates), ``bytes_per_pair`` likewise,
+                            ``seconds`` (wall, the whole process), ``status`` ('ok' or the run's
+                            error line, then null figures).
+
+The summary's exact references are not asked for (``dustysph run --references``), as a user's run.
+A peak is of this machine, these library versions and this run's length (the frames it keeps);
+nothing in the workflow runs it (it takes minutes at 64^3).
 """
 
 from __future__ import annotations
@@ -496,6 +523,141 @@ def _positive_float(text: str) -> float:
     return v
 
 
+MEMORY_SIZES = (16, 32, 64)  # per side in 3D: 8,192 to 524,288 particles
+
+
+def comparable_side(n3: int, dim: int) -> int:
+    """Particles per side in ``dim`` dimensions for about ``n3``^3 particles per phase (n^3 in 1D, round(n^1.5) in 2D)."""
+    return {1: n3**3, 2: round(n3**1.5), 3: n3}[dim]
+
+
+# A fresh interpreter that runs argv[1] (JSON) as its only child: RUSAGE_CHILDREN is then that child's alone.
+_PEAK_OF_CHILD = """
+import json, resource, subprocess, sys
+argv, timeout = json.loads(sys.argv[1]), float(sys.argv[2])
+try:
+    p = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout)
+    rc, err = p.returncode, p.stderr
+except subprocess.TimeoutExpired:
+    rc, err = -1, f"stopped after {timeout:g} s (--timeout)"
+lines = err.strip().splitlines()
+print(json.dumps([rc, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024, lines[-1] if lines else ""]))
+"""
+
+
+def _child_peak(argv: list[str], timeout: float) -> tuple[int, int, str, float]:
+    """(exit status, peak resident set in bytes, last stderr line, wall seconds) of ``argv`` in a process of its own."""
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", _PEAK_OF_CHILD, json.dumps(argv), str(timeout)],
+                          capture_output=True, text=True)
+    seconds = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(f"the memory probe failed: {proc.stderr.strip().splitlines()[-1:]}")
+    rc, peak, last = json.loads(proc.stdout)
+    return rc, peak, last, seconds
+
+
+def run_memory_bench(sizes=MEMORY_SIZES, dims=(1, 2, 3), steps: int = 10, timeout: float = 1800.0) -> dict:
+    """The peak memory of the dustybox at each size and dimension, each in a fresh interpreter (see the module)."""
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
+    python = [sys.executable, "-m", "dustysph"]
+    rc, baseline, last, _ = _child_peak([*python, "--version"], timeout)
+    if rc != 0:
+        raise RuntimeError(f"python -m dustysph --version failed: {last}")
+    case = CASES / "dustybox.yaml"
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="dustysph-bench-memory-") as tmp:
+
+        def run(dim, n):
+            out = Path(tmp) / f"d{dim}_n{n}"
+            sets = {"domain.dim": dim, "gas.n": n, "dust.n": n, "time.steps": steps, "time.t_end": ""}
+            argv = [*python, "run", str(case), "--out", str(out), "--no-progress",
+                    *(a for k, v in sets.items() for a in ("--set", f"{k}={v}"))]
+            return out, *_child_peak(argv, timeout)
+
+        _, rc, fixed, last, _ = run(1, 16)
+        if rc != 0:
+            raise RuntimeError(f"the smallest run (1D, 16 particles per phase) failed: {last}")
+        for n3 in sizes:
+            for dim in dims:
+                n = comparable_side(n3, dim)
+                out, rc, peak, last, seconds = run(dim, n)
+                particles = 2 * n**dim
+                row = {"dim": dim, "n_per_side": n, "particles": particles, "steps": steps,
+                       "seconds": round(seconds, 2), "status": "ok" if rc == 0 else (last or f"exit status {rc}"),
+                       "peak_rss_bytes": None, "bytes_per_particle": None, "marginal_bytes_per_particle": None,
+                       "pairs": None, "bytes_per_pair": None}
+                if rc == 0:
+                    summary = json.loads((out / "summary.json").read_text())
+                    drag = summary["case"]["drag"]
+                    pairs = summary["pair_updates"] // (drag["sweeps"] * steps) if steps else 0
+                    above = peak - baseline
+                    row.update(peak_rss_bytes=peak, bytes_per_particle=round(above / particles, 1), pairs=pairs,
+                               marginal_bytes_per_particle=round((peak - fixed) / particles, 1),
+                               bytes_per_pair=round(above / pairs, 1) if pairs else None)
+                shutil.rmtree(out, ignore_errors=True)  # (the next run's disk, not its memory)
+                rows.append(row)
+    return {"benchmark": "memory", "case": "cases/dustybox.yaml", "steps": steps, "baseline_bytes": baseline,
+            "fixed_bytes": fixed,
+            "baseline_command": "python -m dustysph --version", "runs": rows, "load_average": load}
+
+
+def _sizes(text: str) -> tuple[int, ...]:
+    """'16,32,64': particles per side in 3D, each >= 5 (the case's kernel, 2h = 2.4 dx, within half the box)."""
+    try:
+        sizes = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected sizes per side like 16,32,64, got {text!r}") from None
+    if not sizes or min(sizes) < 5:
+        raise argparse.ArgumentTypeError(f"expected sizes per side >= 5 (2h = 2.4 dx must be less than half the "
+                                         f"box), got {text!r}")
+    return sizes
+
+
+def _dims(text: str) -> tuple[int, ...]:
+    dims = tuple(t.strip() for t in text.split(","))
+    if not dims or any(d not in ("1", "2", "3") for d in dims):
+        raise argparse.ArgumentTypeError(f"expected dimensions among 1,2,3, got {text!r}")
+    return tuple(int(d) for d in dims)
+
+
+def _cmd_memory(args) -> int:
+    try:
+        result = run_memory_bench(args.sizes, args.dims, args.steps, args.timeout)
+    except RuntimeError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(json.dumps(result, indent=2, sort_keys=True))
+    return 0
+
+
+def _add_memory_arguments(p) -> None:
+    p.add_argument("--sizes", type=_sizes, default=MEMORY_SIZES,
+                   help="particles per side in 3D, comma-separated; 1D and 2D runs take the same particles per "
+                        "phase (default 16,32,64)")
+    p.add_argument("--dims", type=_dims, default=(1, 2, 3), help="dimensions, comma-separated (default 1,2,3)")
+    p.add_argument("--steps", type=_nonnegative_int, default=10, help="steps of each run (default 10)")
+    p.add_argument("--timeout", type=_positive_float, default=1800.0,
+                   help="seconds a run may take before it is stopped (default 1800)")
+
+
+def _nonnegative_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {v}")
+    return v
+
+
+def _cmd_bench(args) -> int:
+    """``dustysph bench --memory`` (the memory benchmark with its defaults), else a benchmark's name is needed."""
+    if not args.memory:
+        args.bench_parser.error("name a benchmark (drag, memory) or give --memory")
+    return _cmd_memory(args)
+
+
 def _cmd_drag(args) -> int:
     if args.threads > 1 and args.order != "colour":
         args.parser.error("--threads: only the colour-group sweep runs on threads (use it with --order colour)")
@@ -517,7 +679,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     from .pairs import ORDERS
 
     bench = subparsers.add_parser("bench", help="benchmarks (prints JSON)")
-    sub = bench.add_subparsers(dest="benchmark", required=True, parser_class=type(bench))
+    bench.add_argument("--memory", action="store_true",
+                       help="the memory benchmark with its defaults (the same as dustysph bench memory)")
+    _add_memory_arguments(bench)
+    bench.set_defaults(func=_cmd_bench, bench_parser=bench)
+    sub = bench.add_subparsers(dest="benchmark", required=False, parser_class=type(bench))
     p = sub.add_parser("drag", help="one drag step on the two-stream lattice, against a C reference loop (1D)")
     p.add_argument("--n", type=_lattice_size, default=100_000,
                    help="particles per phase (default 1e5; in 2D/3D rounded to a square/cubic lattice)")
@@ -532,11 +698,16 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--no-reference", action="store_true", help="skip the compiled C reference loop")
     p.add_argument("--no-colouring", action="store_true", help="skip the edge colouring and the numpy sweep")
     p.set_defaults(func=_cmd_drag, parser=p)
+    m = sub.add_parser("memory", help="the peak memory of the 3D dustybox at 16^3, 32^3, 64^3 per phase (and 1D, "
+                                      "2D at as many particles), each run in a fresh interpreter, in bytes per "
+                                      "particle above the interpreter's")
+    _add_memory_arguments(m)
+    m.set_defaults(func=_cmd_memory)
     return bench
 
 
 def main(argv=None) -> int:
-    """``python -m dustysph.bench drag ...``: the same as ``dustysph bench drag ...``."""
+    """``python -m dustysph.bench drag ...``: the same as ``dustysph bench drag ...`` (``memory``, ``--memory`` too)."""
     parser = Parser(prog="dustysph bench")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     add_parser(sub)
