@@ -73,7 +73,8 @@ prints JSON:
                             ``seconds`` (wall, the whole process), ``status`` ('ok' or the run's
                             error line, then null figures).
 
-The summary's exact references are not asked for (``dustysph run --references``), as a user's run.
+The summary's exact references are not asked for (``dustysph run --references``), as a user's run;
+``--max-particles`` is raised to the run's particles (the other limits are the defaults).
 A peak is of this machine, these library versions and this run's length (the frames it keeps);
 nothing in the workflow runs it (it takes minutes at 64^3).
 """
@@ -97,7 +98,7 @@ import numpy as np
 
 from . import colouring, drag
 from .arguments import Parser
-from .config import load_case
+from .config import Limits, load_case
 from .drag import DragModel
 from .integrators import drag_only_step
 from .model import Model
@@ -571,8 +572,8 @@ def run_memory_bench(sizes=MEMORY_SIZES, dims=(1, 2, 3), steps: int = 10, timeou
         def run(dim, n):
             out = Path(tmp) / f"d{dim}_n{n}"
             sets = {"domain.dim": dim, "gas.n": n, "dust.n": n, "time.steps": steps, "time.t_end": ""}
-            argv = [*python, "run", str(case), "--out", str(out), "--no-progress",
-                    *(a for k, v in sets.items() for a in ("--set", f"{k}={v}"))]
+            argv = [*python, "run", str(case), "--out", str(out), "--no-progress", "--max-particles",
+                    str(max(Limits.particles, 2 * n**dim)), *(a for k, v in sets.items() for a in ("--set", f"{k}={v}"))]
             return out, *_child_peak(argv, timeout)
 
         _, rc, fixed, last, _ = run(1, 16)
