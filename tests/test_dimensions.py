@@ -163,6 +163,28 @@ def test_the_pair_sum_of_the_run_is_the_lattice_sum():
     np.testing.assert_allclose(rates, theory.lattice_summed_rate([0.5, 0.5], 1.2, 2), rtol=1e-12)
 
 
+@pytest.mark.parametrize("kernel_name", ["paper", "double_hump"])
+def test_the_summed_rates_a_chunk_at_a_time_are_those_of_the_whole_list(kernel_name, monkeypatch):
+    """summed_drag_rates takes its pairs PAIR_CHUNK at a time (its temporaries a few MB at any size): to the
+    last bit the sum over the whole list in one pass, the formula written out here (3.2)-(3.3)."""
+    rng = np.random.default_rng(11)
+    xg, xd = rng.uniform(0, 1, (300, 3)), rng.uniform(0, 1, (200, 3))
+    box = Box(np.zeros(3), np.ones(3), periodic=True)
+    p = cross_pairs(xg, xd, 0.3, box)
+    m_g, rh_g, rh_d = rng.uniform(0.5, 1, 300), rng.uniform(0.5, 1, 300), rng.uniform(0.5, 1, 200)
+    e = np.array([1.0, 0.5, 0.0]) / np.linalg.norm([1.0, 0.5, 0.0])
+    along2 = (p.dx @ e) ** 2
+    w = (kernel.double_hump_over_r2(p.r, 0.15, 3) * along2 if kernel_name == "double_hump"
+         else kernel.W(p.r, 0.15, 3) * along2 / (p.r * p.r + 0.001 * 0.15 * 0.15))
+    whole = np.zeros(200)
+    np.add.at(whole, p.j, m_g[p.i] / rh_g[p.i] * w)
+    whole = 3 * 2.0 / rh_d * whole
+    monkeypatch.setattr(theory, "PAIR_CHUNK", 97)  # many chunks, none a divisor of the pairs
+    got = theory.summed_drag_rates(p, m_g, rh_g, rh_d, 2.0, 0.15, 3, 0.001, 200, direction=[1.0, 0.5, 0.0],
+                                   kernel_name=kernel_name)
+    assert len(p) > 20 * 97 and got.tobytes() == whole.tobytes()
+
+
 def test_s_coefficients_of_the_double_hump_need_no_eta():
     pairs = PairList(np.array([0, 0]), np.array([0, 1]), np.array([[0.0, 0.0], [0.3, 0.4]]), np.array([0.0, 0.5]))
     s = drag.s_coefficients(pairs, 2.0, np.ones(1), np.ones(2), 0.4, 2, 0.0, kernel_name="double_hump")

@@ -213,3 +213,42 @@ def test_the_energy_check_is_the_same_bits_without_numba():
         m_g, m_d = rng.random(ng) + 0.1, rng.random(nd) + 0.1
         v = [rng.normal(size=(k, dim)) * scale for k in (ng, nd, ng, nd)]
         assert drag._energies_vectorised(m_g, m_d, *v) == drag._energies(m_g, m_d, *v)
+
+
+def test_a_growing_request_leaves_no_outgrown_storage_behind():
+    """A pair list that grows a little, step by step (the dustybox's count drifts as the phases stream),
+    asks for slightly more than each idle array: the pool keeps one array for it, not one per growth
+    (before, 32^3 per phase ended with 80 MB of idle outgrown lists)."""
+    pool = ArrayPool()
+    n = storage.MIN_BYTES
+    first = pool.take(n)
+    small = pool.take(n // 3)  # another kind of request, a third the size: kept
+    del first, small
+    for k in range(6):
+        a = pool.take(n + k * n // 8)  # each beyond the last one's room (n/16)
+        del a
+    sizes = sorted(b.size for b in pool._pool)
+    assert len(sizes) == 2 and sizes[0] == n // 3 + n // 3 // 16 and sizes[1] >= n + 5 * n // 8
+
+
+@pytest.mark.skipif(not drag.HAVE_NUMBA, reason="the counting pass is the compiled cell search's")
+def test_beyond_its_limit_a_skin_list_allocates_no_candidate_list(monkeypatch):
+    """More candidates than SKIN_MAX_CANDIDATES: the skin is given up after a count, before any list as long
+    as the candidates exists (before: 314 MB of them stayed in the pool at 32^3 per phase); the pairs are
+    still those of a plain search, and a search with a limit it does not reach is the search itself."""
+    rng = np.random.default_rng(3)
+    box = Box(np.zeros(3), np.ones(3), periodic=True)
+    xa, xb = rng.uniform(0, 1, (3000, 3)), rng.uniform(0, 1, (3000, 3))
+    plain = cross_pairs(xa, xb, 0.1, box)
+    assert cross_pairs(xa, xb, 0.125, box, limit=len(plain)) is None  # (the candidates at 1.25 radius: more)
+    within = cross_pairs(xa, xb, 0.1, box, limit=len(plain))
+    assert all(getattr(within, f).tobytes() == getattr(plain, f).tobytes() for f in ("i", "j", "dx", "r"))
+    monkeypatch.setattr(pairs, "SKIN_MAX_CANDIDATES", len(plain))
+    made = []
+    monkeypatch.setattr(pairs, "empty", lambda pool, shape, dtype=float: made.append(np.prod(shape)) or
+                        storage.empty(pool, shape, dtype))
+    skin = pairs.SkinList(0.1, box, False, pool=ArrayPool())
+    got = skin(xa, xb)
+    assert skin.plain and skin.searches == 1
+    assert all(getattr(got, f).tobytes() == getattr(plain, f).tobytes() for f in ("i", "j", "dx", "r"))
+    assert max(made) <= 3 * (len(plain) + len(plain) // 16 + 16)  # the plain list's dx at most, never the candidates'

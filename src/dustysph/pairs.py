@@ -517,8 +517,8 @@ def _in_box_1d(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                   pool: ArrayPool | None) -> PairList:
-    """The compiled 1D search: one merge for the candidate windows, one pass to fill."""
+                   pool: ArrayPool | None, limit: int | None = None) -> PairList | None:
+    """The compiled 1D search: one merge for the candidate windows, one pass to fill (None beyond ``limit``)."""
     a = np.ascontiguousarray(xa[:, 0], dtype=float)  # a view when xa is a C-contiguous [n, 1] array
     b = np.ascontiguousarray(xb[:, 0], dtype=float)
     radius = float(radius)
@@ -552,6 +552,8 @@ def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | Non
     ia, ja = empty(pool, bound, np.int64), empty(pool, bound, np.int64)
     dx, r = empty(pool, bound), empty(pool, bound)
     n = _fill_1d(a, b, xs, index, lo, hi, radius, L, upper, ia, ja, dx, r)
+    if limit is not None and n > limit:
+        return None
     return PairList(ia[:n], ja[:n], dx[:n].reshape(n, 1), r[:n])
 
 
@@ -578,8 +580,9 @@ def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
 
 
 def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                      pool: ArrayPool | None) -> PairList:
-    """The compiled cell-list search (2D, 3D)."""
+                      pool: ArrayPool | None, limit: int | None = None) -> PairList | None:
+    """The compiled cell-list search (2D, 3D); None when there are more than ``limit`` pairs, found by a
+    counting pass (outputs of length 0) before any output as long as the pairs is allocated."""
     dim = xa.shape[1]
     radius = float(radius)
     _check_periodic(radius, box)
@@ -610,6 +613,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
     cap = 0 if last is None else last + last // 16 + 16  # the last count and a little: no second pass as it grows
+    if limit is not None:
+        cap = min(cap, limit)
     while True:
         ia, ja = empty(pool, cap, np.int64), empty(pool, cap, np.int64)
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
@@ -618,6 +623,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
         if n <= cap:
             break
         del ia, ja, dx, r  # release the short arrays before asking for long ones
+        if limit is not None and n > limit:
+            return None
         cap = n
     hints[key] = n
     return PairList(ia[:n], ja[:n], dx[:n], r[:n])
@@ -627,33 +634,36 @@ def _fast(fast: bool, dim: int) -> bool:
     return fast and HAVE_NUMBA and dim in (1, 2, 3)
 
 
-def _search(xa, xb, radius, box, upper, fast, pool) -> PairList:
+def _search(xa, xb, radius, box, upper, fast, pool, limit=None) -> PairList | None:
     dim = xa.shape[1]
     if not radius > 0.0:
         return _empty(dim)
     if _fast(fast, dim):
-        return (_pairs_1d_fast if dim == 1 else _pairs_cells_fast)(xa, xb, radius, box, upper, pool)
+        return (_pairs_1d_fast if dim == 1 else _pairs_cells_fast)(xa, xb, radius, box, upper, pool, limit)
     ia, jb = _candidates(xa, xb, radius, box)
     if upper:
         keep = ia < jb
         ia, jb = ia[keep], jb[keep]
-    return _finish(xa, xb, ia, jb, radius, box)
+    found = _finish(xa, xb, ia, jb, radius, box)
+    return None if limit is not None and len(found) > limit else found
 
 
 def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
-                fast: bool = True, pool: ArrayPool | None = None) -> PairList:
+                fast: bool = True, pool: ArrayPool | None = None, limit: int | None = None) -> PairList | None:
     """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim].
 
     ``fast`` uses the compiled search when numba is present; both paths give
     identical pair lists.  ``pool``: storage to reuse (``storage.ArrayPool``).
+    ``limit``: None instead of a list of more pairs than that (in 2D and 3D the compiled
+    search counts them first, so that such a list is never allocated).
     """
-    return _search(xa, xb, radius, box, False, fast, pool)
+    return _search(xa, xb, radius, box, False, fast, pool, limit)
 
 
 def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True,
-               pool: ArrayPool | None = None) -> PairList:
-    """Unordered pairs (i < j) within one set closer than ``radius``."""
-    return _search(x, x, radius, box, True, fast, pool)
+               pool: ArrayPool | None = None, limit: int | None = None) -> PairList | None:
+    """Unordered pairs (i < j) within one set closer than ``radius`` (``limit`` as for :func:`cross_pairs`)."""
+    return _search(x, x, radius, box, True, fast, pool, limit)
 
 
 _UNIT = {d: np.ones(d) for d in (1, 2, 3)}  # the compiled filters' box lengths where no axis is periodic (unused)
@@ -718,7 +728,10 @@ class SkinList:
 
     Where the candidates serve fewer than two lists twice running (particles faster than a quarter
     skin a step: the search with the skin would cost more than plain ones), or there are more than
-    SKIN_MAX_CANDIDATES, the list gives up its skin and every call is a plain search.
+    SKIN_MAX_CANDIDATES, the list gives up its skin and every call is a plain search.  The candidate
+    search takes no storage from the pool: its lists would stay there, idle and as long as the
+    candidates, for the rest of the run (a 3D dustybox of 32^3 per phase kept 314 MB of them); beyond
+    SKIN_MAX_CANDIDATES it is only counted (``limit``).
     """
 
     def __init__(self, radius: float, box: Box | None, upper: bool, skin: float | None = None,
@@ -744,8 +757,7 @@ class SkinList:
             if self._strikes >= 2:
                 self.plain, self._x0, self._ci, self._cj = True, None, None, None
                 return self(xa, xb)
-            self._search(xa, xb)
-            if self._ci.size > SKIN_MAX_CANDIDATES:
+            if not self._search(xa, xb):
                 self.plain, self._x0, self._ci, self._cj = True, None, None, None
                 return self(xa, xb)
         self._served += 1
@@ -757,20 +769,24 @@ class SkinList:
             return False
         return _moved_less(xa, x0a, limit, self.box) and (xb is None or _moved_less(xb, x0b, limit, self.box))
 
-    def _search(self, xa, xb) -> None:
+    def _search(self, xa, xb) -> bool:
+        """Search the candidates at the given positions; False when there are more than SKIN_MAX_CANDIDATES."""
         reach = self.radius + self.skin
-        if xb is None:
-            cand = self_pairs(xa, reach, self.box, pool=self.pool)
-        else:
-            cand = cross_pairs(xa, xb, reach, self.box, pool=self.pool)
-        self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (copies: the search's storage goes back to the pool)
         self.searches += 1
+        if xb is None:
+            cand = self_pairs(xa, reach, self.box, limit=SKIN_MAX_CANDIDATES)
+        else:
+            cand = cross_pairs(xa, xb, reach, self.box, limit=SKIN_MAX_CANDIDATES)
+        if cand is None:
+            return False
+        self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (of their length: the search's arrays may be longer)
         self._served = 0
         scale = max([float(np.abs(x).max()) for x in (xa, xb) if x is not None and x.size] + [reach])
         if self.box is not None:
             scale = max(scale, float(np.abs(self.box.lo).max()), float(np.abs(self.box.hi).max()))
         slack = 1e-9 * self.radius + 64.0 * np.finfo(float).eps * scale
         self._x0 = (xa.copy(), None if xb is None else xb.copy(), 0.5 * max(0.0, self.skin - slack))
+        return True
 
 
 if HAVE_NUMBA:

@@ -595,6 +595,7 @@ def summary(case: Case, setup, result: RunResult, references: bool = False) -> d
     says whether, and why not (``references_note``)."""
     from .scenes import measure
 
+    setup.model.clear_pairs()  # the run is over: its pair lists go back to the pool, for the metrics' own
     fom = {}
     if result.frames:
         try:

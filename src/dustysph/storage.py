@@ -72,7 +72,7 @@ class ArrayPool:
         dtype = np.dtype(dtype)
         if n * dtype.itemsize < MIN_BYTES:
             return np.empty(n, dtype)
-        best, small = -1, -1
+        best, small, outgrown = -1, -1, []
         for k in range(len(self._pool)):  # (no local name for a pooled array: it would count as a user)
             if self._pool[k].dtype != dtype or not self._idle(k):
                 continue
@@ -81,10 +81,16 @@ class ArrayPool:
                 best = k  # (a much larger array is kept for a request of its own size)
             elif size < n:
                 small = k
+                if 2 * size >= n:
+                    outgrown.append(k)
         if best >= 0:
             return self._pool[best][:n]
         buf = _fresh(n + n // 16, dtype)  # a little room, so that a slowly growing count still fits
-        if small >= 0:
+        if outgrown:  # idle arrays of half the request or more: the earlier storage of a list that grew, all dropped
+            self._pool[outgrown[0]] = buf  # (dropping only one would leave one behind at each growth)
+            for k in reversed(outgrown[1:]):
+                del self._pool[k]
+        elif small >= 0:
             self._pool[small] = buf  # the idle array that was too small is dropped
         else:
             self._pool.append(buf)

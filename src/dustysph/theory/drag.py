@@ -60,20 +60,27 @@ def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_fac
     return dim * K / rhohat_d * np.sum(m_g / rhohat_g * w)
 
 
+PAIR_CHUNK = 1 << 18  # pairs at a time in summed_drag_rates: its temporaries a few MB at any size
+
+
 def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_dust, direction=None,
                       kernel_name="paper"):
     """``summed_drag_rate`` of every dust particle at once, from the gas-dust pair list of the run
     (``pairs.i`` gas, ``pairs.j`` dust, minimum-image separations): [n_dust].  Re-derived from (3.3),
-    independently of ``drag.coefficients`` (see ``summed_drag_rate``)."""
+    independently of ``drag.coefficients`` (see ``summed_drag_rate``).  Memory: one array as long as the
+    pairs, the rest PAIR_CHUNK pairs at a time."""
     e = np.eye(dim)[0] if direction is None else np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    along2 = (pairs.dx @ e) ** 2
-    r = pairs.r
-    if kernel_name == "double_hump":
-        w = kernel.double_hump_over_r2(r, h, dim) * along2
-    else:
-        w = kernel.W(r, h, dim) * along2 / (r * r + eta2_factor * h * h)
+    along2 = pairs.dx @ e  # (of the whole list: where a matrix product's blocks start could change its rounding)
+    along2 *= along2  # (r.e)^2, as ** 2 squares
     out = np.zeros(n_dust)
-    np.add.at(out, pairs.j, m_g[pairs.i] / rhohat_g[pairs.i] * w)
+    for lo in range(0, len(pairs), PAIR_CHUNK):  # the rest pair by pair, a chunk at a time: the same numbers
+        sl = slice(lo, lo + PAIR_CHUNK)
+        r, i = pairs.r[sl], pairs.i[sl]
+        if kernel_name == "double_hump":
+            w = kernel.double_hump_over_r2(r, h, dim) * along2[sl]
+        else:
+            w = kernel.W(r, h, dim) * along2[sl] / (r * r + eta2_factor * h * h)
+        np.add.at(out, pairs.j[sl], m_g[i] / rhohat_g[i] * w)  # (in the pairs' order, as over the whole list)
     return dim * K / np.asarray(rhohat_d, dtype=float) * out
 
 
