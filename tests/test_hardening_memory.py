@@ -129,3 +129,62 @@ def test_without_numba_the_sweep_is_estimated_at_the_python_loop_s_cost(monkeypa
     updates = setup.steps * case["drag.sweeps"] * n_pairs
     assert python - compiled == pytest.approx(setup.steps * 1e-6 * n_pairs + 2e-6 * 4 * updates, rel=1e-9)
     assert python > 20 * compiled
+
+
+def test_the_run_s_frames_on_disk_are_its_frames_bit_for_bit(tmp_path):
+    """runner.SpilledFrames (dustysph run keeps its output frames in an unlinked file): every frame, read
+    back, is the in-memory frame to the bit; negative indices and slices as a list's; the arrays the first
+    frame shares with the others (masses, and rhohat and theta under drag alone) written once."""
+    case = load_case(CASES / "dustywave.yaml", {"domain.dim": 2, "gas.n": 8, "dust.n": 8, "time.t_end": 0.4,
+                                                 "output.every": 2})
+    _, kept = runner.simulate(case, progress=False)
+    with open(tmp_path / "frames", "w+b") as f:
+        _, spilled = runner.simulate(case, progress=False, frames=runner.SpilledFrames(f.fileno()))
+        frames = spilled.frames
+        assert len(frames) == len(kept.frames) > 4
+        for a, b in zip(kept.frames, [*frames, frames[-1]][:len(frames)]):
+            assert (a.step, a.t, a.state.step, a.state.t) == (b.step, b.t, b.state.step, b.state.t)
+            for p, q in ((a.state.gas, b.state.gas), (a.state.dust, b.state.dust)):
+                for name in runner.SpilledFrames.FIELDS:
+                    assert getattr(p, name).tobytes() == getattr(q, name).tobytes(), name
+        assert frames[-2].step == kept.frames[-2].step and [f.step for f in frames[1:3]] == \
+            [f.step for f in kept.frames[1:3]]
+        with pytest.raises(IndexError):
+            frames[len(frames)]
+        n, dim = 64, 2  # per phase: x and v change, m does not (rhohat and theta do, by continuity)
+        middle = len(frames) - 2
+        assert f.seek(0, 2) == middle * 2 * n * 8 * (2 * dim + 2)
+
+
+def test_dustysph_run_streams_its_outputs_and_gives_the_bytes_of_the_run_in_memory(tmp_path):
+    """The command keeps its frames on disk and writes particles.csv a piece at a time (io.particle_chunks,
+    hashed on the way): the same bytes as the frames in memory written whole, with pieces of 7 rows too."""
+    from dustysph import io
+
+    sets = {"domain.dim": 3, "gas.n": 6, "dust.n": 6, "layout.jitter": 0.3, "time.t_end": 0.5}
+    argv = [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+    proc = subprocess.run([sys.executable, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out",
+                           str(tmp_path / "cli"), "--no-progress"], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in (tmp_path / "cli").iterdir()) == ["particles.csv", "summary.json"]
+    case = load_case(CASES / "dustybox.yaml", sets)
+    setup, result = runner.simulate(case, progress=False)
+    runner.write_outputs(tmp_path / "mem", case, setup, result)
+    for name in ("particles.csv", "summary.json"):
+        assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "mem" / name).read_bytes(), name
+    whole = io.particle_rows(result.frames)
+    g = lambda v: format(v, ".17g")  # noqa: E731 (every number with 17 significant digits: the bits, read back)
+    rows = [f"{s},{g(t)},{ph},{i},{g(m)},{','.join(map(g, x))},{','.join(map(g, v))},{g(rh)},{g(th)}"
+            for s, t, st in result.frames for ph, p in (("gas", st.gas), ("dust", st.dust))
+            for i, (m, x, v, rh, th) in enumerate(zip(p.m.tolist(), p.x.tolist(), p.v.tolist(), p.rhohat.tolist(),
+                                                       p.theta.tolist()))]
+    assert whole == ",".join(io.particle_columns(3)) + "\n" + "\n".join(rows) + "\n"
+    import dustysph.io as io_module
+
+    small = pytest.MonkeyPatch()
+    small.setattr(io_module, "CSV_CHUNK_ROWS", 7)
+    try:
+        pieces = list(io.particle_chunks(result.frames))
+    finally:
+        small.undo()
+    assert len(pieces) > 2 * len(result.frames) * 216 // 7 and "".join(pieces) == whole

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import os
 import signal
 import sys
 
@@ -74,7 +75,7 @@ def _check_free_space(out, case, setup) -> None:
 
 def _cmd_run(args) -> int:
     from .io import OutputDir, OutputInUse, check_out_dir
-    from .runner import OUTPUTS, invalidate, prepare, simulate, write_outputs
+    from .runner import OUTPUTS, SpilledFrames, invalidate, prepare, simulate, write_outputs
 
     limits = _limits(args)
     out = check_out_dir(args.out, names=OUTPUTS)
@@ -92,13 +93,20 @@ def _cmd_run(args) -> int:
             raise CaseError("--out", f"{out} is in use by another dustysph run; wait for it to finish "
                                      "or choose another --out") from None
         invalidate(od)  # only now that the input is known to be good, and the directory is ours
-        _, result = simulate(case, setup, progress=None if not args.no_progress else False)
         try:
+            scratch = od.scratch("particles.csv")  # the output frames, on disk until they are written (SpilledFrames)
+        except OSError as exc:
+            raise CaseError("--out", f"cannot write in {out}: {exc.strerror or exc}") from None
+        try:
+            _, result = simulate(case, setup, progress=None if not args.no_progress else False,
+                                 frames=SpilledFrames(scratch))
             summ = write_outputs(od, case, setup, result, args.references)
         except OSError as exc:
             name = exc.filename or "the outputs"
             raise CaseError("--out", f"cannot write {name} in {out}: {exc.strerror or exc}; nothing was kept") \
                 from None
+        finally:
+            os.close(scratch)
     if summ["references"].startswith("skipped"):
         print(f"references {summ['references']}", file=sys.stderr)
     print(f"dustysph: {case.scene.NAME}: {result.frames[-1].step} of {setup.steps} steps "

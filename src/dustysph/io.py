@@ -61,11 +61,12 @@ def _tmp_name(name: str) -> str:
     return f".{name}.{secrets.token_hex(6)}.tmp"
 
 
-def _replace_atomically(dir_fd: int, name: str, data: bytes) -> None:
+def _replace_atomically(dir_fd: int, name: str, data) -> None:
     """Write ``data`` to a new temporary file in the directory ``dir_fd``, fsync it, rename it to ``name``.
 
-    The temporary file is created exclusively (O_EXCL) and nothing follows a
-    link (O_NOFOLLOW); on any failure, a signal included, it is removed.
+    ``data``: bytes, or an iterable of bytes written one after the other (a file formed as it is
+    written, never whole in memory).  The temporary file is created exclusively (O_EXCL) and nothing
+    follows a link (O_NOFOLLOW); on any failure, a signal included, it is removed.
     """
     tmp = _tmp_name(name)
     try:
@@ -76,7 +77,8 @@ def _replace_atomically(dir_fd: int, name: str, data: bytes) -> None:
     try:
         try:
             os.fchmod(fd, _FILE_MODE)
-            _write_all(fd, data)
+            for part in ((data,) if isinstance(data, (bytes, bytearray, memoryview)) else data):
+                _write_all(fd, part)
             os.fsync(fd)
         finally:
             os.close(fd)
@@ -196,9 +198,23 @@ class OutputDir:
         except BlockingIOError:
             raise OutputInUse(errno.EBUSY, "in use by another dustysph run", str(self.path)) from None
 
-    def write_bytes(self, name: str, data: bytes) -> None:
-        """Atomically replace ``name`` in this directory by ``data`` (see ``_replace_atomically``)."""
+    def write_bytes(self, name: str, data) -> None:
+        """Atomically replace ``name`` in this directory by ``data``, bytes or an iterable of bytes
+        (see ``_replace_atomically``)."""
         _replace_atomically(self.fd, name, data)
+
+    def scratch(self, name: str) -> int:
+        """A file descriptor of a new, already unlinked file here (read and write): scratch space that
+        vanishes when it is closed or the process ends, named while it is made as a temporary of ``name``
+        (which ``remove_temporaries`` of ``name`` removes, should the process die in between)."""
+        tmp = _tmp_name(name)
+        fd = os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600, dir_fd=self.fd)
+        try:
+            os.unlink(tmp, dir_fd=self.fd)
+        except BaseException:
+            os.close(fd)
+            raise
+        return fd
 
     def remove(self, name: str) -> None:
         try:
@@ -281,19 +297,30 @@ def _fmt(a: np.ndarray) -> list[str]:
     return [format(float(x), ".17g") for x in a]
 
 
-def particle_rows(frames) -> str:
-    """The particle table as CSV text: one row per particle per output frame."""
-    out = _io.StringIO()
+CSV_CHUNK_ROWS = 1 << 14  # rows of particles.csv formed at a time: a few MB of text and strings at any size
+
+
+def particle_chunks(frames):
+    """The particle table as CSV text, in pieces of at most CSV_CHUNK_ROWS rows (the header first): one row
+    per particle per output frame.  Joined, :func:`particle_rows`; written one by one, never whole in memory."""
     dim = frames[0].state.dim if frames else 1
-    out.write(",".join(particle_columns(dim)) + "\n")
+    yield ",".join(particle_columns(dim)) + "\n"
     for step, t, state in frames:
         ts = format(float(t), ".17g")
         for name, p in (("gas", state.gas), ("dust", state.dust)):
-            cols = [_fmt(p.m), *(_fmt(p.x[:, a]) for a in range(dim)), *(_fmt(p.v[:, a]) for a in range(dim)),
-                    _fmt(p.rhohat), _fmt(p.theta)]
-            for i in range(p.n):
-                out.write(f"{step},{ts},{name},{i}," + ",".join(c[i] for c in cols) + "\n")
-    return out.getvalue()
+            for lo in range(0, p.n, CSV_CHUNK_ROWS):
+                sl = slice(lo, lo + CSV_CHUNK_ROWS)
+                cols = [_fmt(p.m[sl]), *(_fmt(p.x[sl, a]) for a in range(dim)),
+                        *(_fmt(p.v[sl, a]) for a in range(dim)), _fmt(p.rhohat[sl]), _fmt(p.theta[sl])]
+                out = _io.StringIO()
+                for k in range(len(cols[0])):
+                    out.write(f"{step},{ts},{name},{lo + k}," + ",".join(c[k] for c in cols) + "\n")
+                yield out.getvalue()
+
+
+def particle_rows(frames) -> str:
+    """The particle table as CSV text: one row per particle per output frame (``particle_chunks`` joined)."""
+    return "".join(particle_chunks(frames))
 
 
 def git_commit() -> str:

@@ -35,8 +35,10 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -49,9 +51,9 @@ from .chain import source_digest
 from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
-from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
+from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
 from .pairs import count_pairs as pair_count
-from .state import State
+from .state import Phase, State
 
 try:  # the compiled check is an optional extra; the numpy pass is its oracle
     import numba
@@ -76,9 +78,89 @@ class Frame(NamedTuple):
     state: State
 
 
+class SpilledFrames(Sequence):
+    """A run's output frames with all but the first and the last in a file: a sequence of :class:`Frame`,
+    each read back when asked for, with the same bits (raw float64).
+
+    The frames of a long run are the largest thing it holds (3D: 48 bytes a particle and frame, 13
+    frames at 32^3 per phase 41 MB), and the outputs are formed from them only at the end, so
+    ``dustysph run`` keeps them in an unlinked temporary file of its output directory
+    (``OutputDir.scratch``): in memory stay the first frame (the setup's state), the last, and the one
+    read last.  Arrays that are those of the first frame (the masses; drag alone holds rhohat and
+    theta) are written once, as the first frame's.
+    """
+
+    FIELDS = ("x", "v", "m", "rhohat", "theta")
+
+    def __init__(self, fd: int):
+        self._fd, self._end = fd, 0
+        self._entries: list = []  # a Frame in memory, or (step, t, layout) of one in the file
+        self._read: tuple[int, Frame] | None = None
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def append(self, frame: Frame) -> None:
+        if len(self._entries) > 1 and isinstance(self._entries[-1], Frame):  # the last one goes to the file
+            self._entries[-1] = self._spill(self._entries[-1])
+        self._entries.append(frame)
+
+    def _spill(self, frame: Frame):
+        first = self._entries[0].state
+        layout = []
+        for p, p0 in ((frame.state.gas, first.gas), (frame.state.dust, first.dust)):
+            fields = []
+            for name in self.FIELDS:
+                a = getattr(p, name)
+                if a is getattr(p0, name):
+                    fields.append(None)  # the first frame's array itself
+                    continue
+                a = np.ascontiguousarray(a)
+                data = memoryview(a).cast("B")
+                while data:
+                    data = data[os.pwrite(self._fd, data, self._end + a.nbytes - len(data)):]
+                fields.append((self._end, a.shape, a.dtype.str))
+                self._end += a.nbytes
+            layout.append(fields)
+        return frame.step, frame.t, layout
+
+    def __getitem__(self, k):
+        if isinstance(k, slice):
+            return [self[i] for i in range(*k.indices(len(self)))]
+        k = range(len(self))[k]  # (negative indices, and IndexError)
+        entry = self._entries[k]
+        if isinstance(entry, Frame):
+            return entry
+        if self._read is not None and self._read[0] == k:
+            return self._read[1]
+        step, t, layout = entry
+        first = self._entries[0].state
+        phases = []
+        for fields, p0 in zip(layout, (first.gas, first.dust)):
+            arrays = {}
+            for name, where in zip(self.FIELDS, fields):
+                if where is None:
+                    arrays[name] = getattr(p0, name)
+                    continue
+                offset, shape, dtype = where
+                a = np.empty(shape, np.dtype(dtype))
+                view = memoryview(a).cast("B")
+                while view:
+                    got = os.preadv(self._fd, [view], offset + a.nbytes - len(view))
+                    if not got:
+                        raise OSError(f"the frames' file ended early at frame {k}")
+                    view = view[got:]
+                arrays[name] = a
+            phases.append(Phase(**arrays))
+        frame = Frame(step, t, State(phases[0], phases[1], t, step))
+        self._read = (k, frame)
+        return frame
+
+
 @dataclass
 class RunResult:
-    """What a run produced.  ``frames``: a :class:`Frame` for every output step, the first at t = 0."""
+    """What a run produced.  ``frames``: a :class:`Frame` for every output step, the first at t = 0 (a list,
+    or :class:`SpilledFrames`)."""
 
     frames: list[Frame]
     diverged: bool = False
@@ -491,11 +573,12 @@ def prepare(case: Case, limits: Limits | None = None, references: bool = False):
 # -- the run ------------------------------------------------------------------------------------------
 
 
-def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[object, RunResult]:
+def simulate(case: Case, setup=None, progress: bool | None = None, frames=None) -> tuple[object, RunResult]:
     """Run a validated case in memory.  Returns (setup, result).
 
     ``result.wall_time`` is kept in memory only: the files a run writes
-    depend on nothing but the case, the code and the libraries.
+    depend on nothing but the case, the code and the libraries.  ``frames``: an empty sequence to
+    keep the output frames in (:class:`SpilledFrames`: on disk), else a list.
     """
     setup = setup or prepare(case)
     every = case["output.every"]
@@ -503,7 +586,8 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
     if progress is None:
         progress = sys.stderr.isatty()
     state = setup.state
-    frames = [Frame(0, 0.0, state)]
+    frames = [] if frames is None else frames
+    frames.append(Frame(0, 0.0, state))
     result = RunResult(frames)
     t0 = time.perf_counter()
     bar = None
@@ -669,21 +753,29 @@ def write_outputs(out_dir, case: Case, setup, result: RunResult, references: boo
 
     summary.json is the mark of a finished run: it is removed first and
     written last, and it records the SHA-256 of the particles.csv it belongs
-    to.  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
+    to.  particles.csv is formed a piece at a time as it is written (``io.particle_chunks``), and
+    hashed on the way: its text is never whole in memory (at 32^3 per phase and 14 frames it
+    was 174 MB, held two to three times over while written).  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
     path.  If anything fails (a full disk, a signal), what this call wrote is
     removed again: the directory holds the whole run or none of it.  ``references``: compute the
     scene's exact references in the summary (``summary``).
     """
     summ = summary(case, setup, result, references)
-    rows = particle_rows(result.frames).encode("utf-8")
-    summ["particles_sha256"] = hashlib.sha256(rows).hexdigest()
-    text = canonical_json(summ).encode("utf-8")
+    digest = hashlib.sha256()
+
+    def rows():
+        for text in particle_chunks(result.frames):
+            data = text.encode("utf-8")
+            digest.update(data)
+            yield data
+
     od, own = _open(out_dir)
     try:
         invalidate(od)
         try:
-            od.write_bytes("particles.csv", rows)
-            od.write_bytes("summary.json", text)
+            od.write_bytes("particles.csv", rows())
+            summ["particles_sha256"] = digest.hexdigest()
+            od.write_bytes("summary.json", canonical_json(summ).encode("utf-8"))
         except BaseException:
             od.remove("summary.json")
             od.remove("particles.csv")
