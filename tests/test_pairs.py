@@ -188,6 +188,11 @@ def test_the_numpy_filter_is_the_compiled_one(dim):
         slow = pairs_module._filtered_numpy(y, y, cand.i, cand.j, 0.1, box)
         for f in ("i", "j", "dx", "r"):
             assert getattr(fast, f).tobytes() == getattr(slow, f).tobytes()
+        # outputs sized from the last count: too short (made again), and enough (as long as the pairs and a little)
+        for last in (1, len(slow)):
+            sized = pairs_module._filtered(y, y, cand.i, cand.j, 0.1, box, None, last=last)
+            assert all(getattr(sized, f).tobytes() == getattr(slow, f).tobytes() for f in ("i", "j", "dx", "r"))
+            assert sized.r.base.size <= len(slow) + len(slow) // 16 + 16 < cand.r.size
 
 
 def test_a_skin_list_of_fast_particles_gives_up_its_skin_and_still_the_bytes_of_a_search():

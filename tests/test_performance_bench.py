@@ -138,7 +138,8 @@ def test_the_memory_probe_sees_what_its_child_holds():
     small = bench._child_peak([sys.executable, "-c", "import numpy"], 60)
     big = bench._child_peak([sys.executable, "-c", "import numpy; a = numpy.ones(25_000_000)"], 60)
     assert small[0] == big[0] == 0
-    assert 200e6 <= big[1] - small[1] < 215e6  # 8 bytes x 25e6, and numpy's few pages of rounding
+    # 8 bytes x 25e6, and the interpreter's own variation (a few MB; one in the probe's ru_maxrss is its own child's)
+    assert 200e6 <= big[1] - small[1] < 260e6
     assert bench._child_peak([sys.executable, "-c", "import sys; sys.exit('no')"], 60)[:1] == (1,)
 
 

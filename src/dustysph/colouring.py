@@ -32,6 +32,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .pairs import index_array
 from .storage import empty
 
 try:
@@ -116,8 +117,7 @@ def edge_colouring(i: np.ndarray, j: np.ndarray, compiled: bool = True, pool=Non
     particle.  Deterministic: it depends only on the pairs and their order.
     ``pool``: a ``storage.ArrayPool`` to take the storage from.
     """
-    i = np.ascontiguousarray(i, dtype=np.int64)
-    j = np.ascontiguousarray(j, dtype=np.int64)
+    i, j = index_array(i), index_array(j)
     if i.size == 0:
         return np.zeros(0, np.int64)
     delta = max_degree(i, j)
@@ -197,7 +197,7 @@ def group_by_colour(pairs, colour, pool=None):
     n, dim = len(pairs), pairs.dx.shape[1]
     n_colours = int(colour.max()) + 1
     bounds = np.empty(n_colours + 1, np.int64)
-    gi, gj = empty(pool, n, np.int64), empty(pool, n, np.int64)
+    gi, gj = empty(pool, n, pairs.i.dtype), empty(pool, n, pairs.j.dtype)
     gdx, gr = empty(pool, (n, dim)), empty(pool, n)
     _group_by_colour(colour, n_colours, pairs.i, pairs.j, np.ascontiguousarray(pairs.dx), pairs.r, bounds,
                      gi, gj, gdx, gr)

@@ -57,7 +57,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from . import kernel
-from .pairs import PairList
+from .pairs import PairList, index_array
 
 SCHEMES = ("explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact")
 PAIRWISE = {"backward_euler": 0, "two_stage": 1, "exponential": 2}
@@ -860,8 +860,7 @@ def pairwise_sweeps(i, j, dx, s, m_g, m_d, v_g, v_d, dt, n, scheme, fast=True, o
         dx = np.ascontiguousarray(dx, dtype=float)
         args = (np.ascontiguousarray(s, dtype=float), np.ascontiguousarray(m_g, dtype=float),
                 np.ascontiguousarray(m_d, dtype=float))
-        i = np.ascontiguousarray(i, dtype=np.int64)
-        j = np.ascontiguousarray(j, dtype=np.int64)
+        i, j = index_array(i), index_array(j)
         if scheme == QUADRATIC_BE:
             _quadratic_sweeps_compiled(i, j, dx, *args, v_g, v_d, float(dt), int(n), *extra)
         elif dx.shape[1] == 1:  # flat arrays: the inner loop over dimensions costs a third here
@@ -1019,8 +1018,7 @@ def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, 
     previous = numba.get_num_threads()
     numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
     try:
-        _coloured_sweeps_compiled(np.ascontiguousarray(pairs.i, dtype=np.int64),
-                                  np.ascontiguousarray(pairs.j, dtype=np.int64),
+        _coloured_sweeps_compiled(index_array(pairs.i), index_array(pairs.j),
                                   np.ascontiguousarray(pairs.dx, dtype=float), np.ascontiguousarray(s, dtype=float),
                                   np.ascontiguousarray(bounds, dtype=np.int64),
                                   np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float),

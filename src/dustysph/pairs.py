@@ -20,7 +20,9 @@ in axis order, the same arithmetic on every path.
 
 Storage: a search may be given a ``storage.ArrayPool``, whose arrays it
 reuses from one search to the next (a model keeps one), so that a time step
-allocates nothing proportional to the number of pairs.
+allocates nothing proportional to the number of pairs.  The particle indices
+``i``, ``j`` of a list are int32 (``INDEX``: 4 bytes a pair each, where int64
+took 8; particle counts stay far below 2^31), the separations float64.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ ORDERS = ("gas_major", "dust_major", "distance", "random", "colour", "symmetric"
 # points closer than the radius two cells apart.
 CELL_MARGIN = 1e-6
 MAX_CELLS_PER_POINT = 4  # a sparse, spread-out set gets coarser cells rather than a huge empty grid
+INDEX = np.int32  # the dtype of a pair list's particle indices (a search refuses sets of 2^31 points or more)
 
 
 @dataclass(frozen=True)
@@ -65,7 +68,7 @@ class Box:
 class PairList:
     """Pairs (i, j) of a first set A and a second set B with |r_i - r_j| < radius.
 
-    Shapes: ``i``, ``j``, ``r`` are [n_pairs]; ``dx`` = r_i - r_j is
+    Shapes: ``i``, ``j``, ``r`` are [n_pairs] (``i``, ``j`` of dtype ``INDEX``); ``dx`` = r_i - r_j is
     [n_pairs, dim] (minimum image on periodic axes).
     """
 
@@ -79,6 +82,14 @@ class PairList:
 
     def take(self, idx: np.ndarray) -> "PairList":
         return PairList(self.i[idx], self.j[idx], self.dx[idx], self.r[idx])
+
+
+def index_array(a) -> np.ndarray:
+    """Particle indices for a compiled loop: a pair list's own (``INDEX``, or int64) as they are when
+    C-contiguous, anything else as C-contiguous int64 (only then a copy as long as the pairs)."""
+    if isinstance(a, np.ndarray) and a.dtype in (np.int32, np.int64) and a.flags.c_contiguous:
+        return a
+    return np.ascontiguousarray(a, dtype=np.int64)
 
 
 def _check_periodic(radius: float, box: Box | None) -> None:
@@ -148,11 +159,11 @@ def _finish(xa, xb, ia, jb, radius, box) -> PairList:
     keep = r < radius
     ia, jb, dx, r = ia[keep], jb[keep], dx[keep], r[keep]
     order = np.lexsort((jb, ia))
-    return PairList(ia[order], jb[order], dx[order], r[order])
+    return PairList(ia[order].astype(INDEX), jb[order].astype(INDEX), dx[order], r[order])
 
 
 def _empty(dim: int) -> PairList:
-    return PairList(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, dim)), np.zeros(0))
+    return PairList(np.zeros(0, INDEX), np.zeros(0, INDEX), np.zeros((0, dim)), np.zeros(0))
 
 
 if HAVE_NUMBA:
@@ -549,7 +560,7 @@ def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | Non
     if bound < 0:  # the queries are far from sorted: merge them in sorted order
         _, perm = _sort_with_index(aw, np.zeros(0, np.int64), pool)
         bound = _search_window(xs, aw, radius, perm, lo, hi)
-    ia, ja = empty(pool, bound, np.int64), empty(pool, bound, np.int64)
+    ia, ja = empty(pool, bound, INDEX), empty(pool, bound, INDEX)
     dx, r = empty(pool, bound), empty(pool, bound)
     n = _fill_1d(a, b, xs, index, lo, hi, radius, L, upper, ia, ja, dx, r)
     if limit is not None and n > limit:
@@ -616,7 +627,7 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     if limit is not None:
         cap = min(cap, limit)
     while True:
-        ia, ja = empty(pool, cap, np.int64), empty(pool, cap, np.int64)
+        ia, ja = empty(pool, cap, INDEX), empty(pool, cap, INDEX)
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
         n = _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
                         ia, ja, dx, r, *scratch)
@@ -636,6 +647,9 @@ def _fast(fast: bool, dim: int) -> bool:
 
 def _search(xa, xb, radius, box, upper, fast, pool, limit=None) -> PairList | None:
     dim = xa.shape[1]
+    if max(xa.shape[0], xb.shape[0]) >= np.iinfo(INDEX).max:
+        raise ValueError(f"pairs: {max(xa.shape[0], xb.shape[0])} points are more than the pair lists' "
+                         f"{np.dtype(INDEX).name} indices hold")
     if not radius > 0.0:
         return _empty(dim)
     if _fast(fast, dim):
@@ -683,17 +697,26 @@ SKIN = 0.25  # a SkinList's skin, in units of the search radius
 SKIN_MAX_CANDIDATES = 1 << 20  # more candidates: plain searches (their copies, 16 MB, beside memory.BASE_BYTES)
 
 
-def _filtered(xa, xb, ci, cj, radius, box, pool) -> PairList:
+def _filtered(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> PairList:
     """The candidates (ci, cj) closer than radius, with the separations and distances of ``_finish``
-    (the numpy path; ``_filter_compiled`` is the compiled one); the candidates' order is kept."""
+    (the numpy path; ``_filter_compiled`` is the compiled one); the candidates' order is kept.
+
+    ``last``: the number of pairs the last filter of these candidates kept; the outputs are made that
+    long and a little (the pairs change little from one step to the next), not as long as the
+    candidates (about 2.4 times the pairs in 3D), and made again of the right length when too short."""
     if HAVE_NUMBA:
         dim = xa.shape[1]
         periodic = box is not None and box.periodic
         L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
-        ia, ja = empty(pool, ci.size, np.int64), empty(pool, ci.size, np.int64)
-        dx, r = empty(pool, (ci.size, dim)), empty(pool, ci.size)
-        n = _filter_compiled(xa, xb, ci, cj, L, periodic, float(radius), ia, ja, dx, r)
-        return PairList(ia[:n], ja[:n], dx[:n], r[:n])
+        cap = ci.size if last is None else min(ci.size, last + last // 16 + 16)
+        while True:
+            ia, ja = empty(pool, cap, INDEX), empty(pool, cap, INDEX)
+            dx, r = empty(pool, (cap, dim)), empty(pool, cap)
+            n = _filter_compiled(xa, xb, ci, cj, L, periodic, float(radius), ia, ja, dx, r)
+            if n <= cap:
+                return PairList(ia[:n], ja[:n], dx[:n], r[:n])
+            del ia, ja, dx, r
+            cap = n
     return _filtered_numpy(xa, xb, ci, cj, radius, box)
 
 
@@ -744,6 +767,7 @@ class SkinList:
         self.searches = 0  # how many candidate searches were made (the tests count them)
         self.plain = False  # True once the skin is given up
         self._served = 0  # lists made from the current candidates
+        self._kept = None  # pairs the last filter kept (the length of the next one's outputs)
         self._strikes = 0  # candidate sets in a row that served fewer than two lists
 
     def __call__(self, xa: np.ndarray, xb: np.ndarray | None = None) -> PairList:
@@ -761,7 +785,10 @@ class SkinList:
                 self.plain, self._x0, self._ci, self._cj = True, None, None, None
                 return self(xa, xb)
         self._served += 1
-        return _filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool)
+        found = _filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool,
+                          self._kept)
+        self._kept = len(found)
+        return found
 
     def _still(self, xa, xb) -> bool:
         x0a, x0b, limit = self._x0
@@ -793,16 +820,22 @@ if HAVE_NUMBA:
 
     @numba.njit(cache=True)
     def _filter_compiled(xa, xb, ci, cj, L, periodic, radius, ia, ja, dx, r):  # pragma: no cover - compiled
-        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order."""
+        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order.
+        Writes while there is room in the outputs and returns the number of pairs (as ``_fill_cells``)."""
+        cap = ia.size
+        e = np.empty((1, xa.shape[1]))
         n = 0
         for p in range(ci.size):
             a = ci[p]
             b = cj[p]
-            rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, dx, n))
+            rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, e, 0))
             if rr < radius:
-                ia[n] = a
-                ja[n] = b
-                r[n] = rr
+                if n < cap:
+                    ia[n] = a
+                    ja[n] = b
+                    for d in range(xa.shape[1]):
+                        dx[n, d] = e[0, d]
+                    r[n] = rr
                 n += 1
         return n
 

@@ -335,6 +335,9 @@ def _check_initial_state(setup) -> None:
     raise CaseError(key, f"the initial state is unphysical: {what}{hint}")
 
 
+CHECK_CHUNK = 1 << 18  # pairs at a time in the finiteness check of the first step's coefficients
+
+
 def _check_interactions(setup) -> int:
     """The pairs the first step will use exist and give finite coefficients; returns the gas-dust pair count."""
     model, state = setup.model, setup.state
@@ -353,16 +356,20 @@ def _check_interactions(setup) -> int:
                                          " use drag.eta2 > 0 (or layout.interleave: staggered)")
         with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
             s = model.drag_coefficients(state.gas, state.dust, pairs)
-            # beta = dt (m_a + m_j) s r^2, in place (one temporary as long as the pairs, not five; finite or not
-            # alike in any order of the products)
-            beta = state.gas.m[pairs.i]
-            beta += state.dust.m[pairs.j]
-            for factor in (setup.dt, s, pairs.r, pairs.r):
-                beta *= factor
-        if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):
+            finite, s_max, beta_max = True, np.nan, np.nan
+            for lo in range(0, len(pairs), CHECK_CHUNK):  # (temporaries of a chunk, not of the whole list)
+                sl = slice(lo, lo + CHECK_CHUNK)
+                # beta = dt (m_a + m_j) s r^2, in place (finite or not alike in any order of the products)
+                beta = state.gas.m[pairs.i[sl]]
+                beta += state.dust.m[pairs.j[sl]]
+                for factor in (setup.dt, s[sl], pairs.r[sl], pairs.r[sl]):
+                    beta *= factor
+                finite = finite and bool(np.isfinite(s[sl]).all() and np.isfinite(beta).all())
+                s_max, beta_max = np.fmax(s_max, np.fmax.reduce(s[sl])), np.fmax(beta_max, np.fmax.reduce(beta))
+        if not finite:  # (the largest values, NaN left out, as np.nanmax gives them)
             key, value = ("drag.K", d.K) if d.law == "constant" else ("drag.cd", d.cd)
             raise CaseError(key, f"= {value:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
-                                 f"{np.nanmax(s):.3g}, dt (m_a + m_j) s_aj r^2 = {np.nanmax(beta):.3g})")
+                                 f"{s_max:.3g}, dt (m_a + m_j) s_aj r^2 = {beta_max:.3g})")
         n_pairs = len(pairs)
         unknowns = (state.gas.n + state.dust.n) * model.dim
         if d.scheme == "exact" and unknowns > drag.DENSE_EXACT_MAX:
@@ -679,7 +686,8 @@ def summary(case: Case, setup, result: RunResult, references: bool = False) -> d
     says whether, and why not (``references_note``)."""
     from .scenes import measure
 
-    setup.model.clear_pairs()  # the run is over: its pair lists go back to the pool, for the metrics' own
+    setup.model.clear_pairs()  # the run is over: its pair lists and the pool's idle storage are freed (the
+    setup.model.pool.release()  # last coefficients, ...), before the metrics make their own
     fom = {}
     if result.frames:
         try:

@@ -99,6 +99,10 @@ class ArrayPool:
                 del self._pool[drop]
         return buf[:n]
 
+    def release(self) -> None:
+        """Forget every idle array (its memory is freed); those in use stay, for reuse once they are idle."""
+        self._pool = [self._pool[k] for k in range(len(self._pool)) if not self._idle(k)]
+
     @property
     def nbytes(self) -> int:
         """Bytes held by the pool (idle or in use)."""
