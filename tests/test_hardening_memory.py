@@ -51,19 +51,21 @@ def test_check_at_the_particle_limit_refuses_what_would_not_fit_before_listing_a
     assert rss < 300e6  # the particles and a kd-tree; before, the check itself took 10.1 GB
 
 
-def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(tmp_path):
-    """A 3D dustybox of 2 x 14^3 particles, 153,664 pairs, whose frozen solution takes expm_multiply:
-    the estimate must not be below the peak (it would not protect) nor far above it (it would refuse
-    what fits). Measured 1.10 to 1.40 times on 14 runs of 2,000 to 128,000 particles."""
-    sets = {"domain.dim": 3, "gas.n": 14, "dust.n": 14, "time.steps": 3, "time.t_end": None, "output.every": 3}
+@pytest.mark.parametrize("n, references", [(14, True), (24, False)])
+def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(n, references, tmp_path):
+    """A 3D dustybox of 2 x 14^3 particles, 153,664 pairs, whose frozen solution takes expm_multiply
+    (--references), and one of 2 x 24^3, 774,144 pairs, as dustysph run makes it (the pair list, the
+    particles): the estimate must not be below the peak (it would not protect) nor far above it (it
+    would refuse what fits). Measured 1.06 to 1.33 times on the runs of ``memory``."""
+    sets = {"domain.dim": 3, "gas.n": n, "dust.n": n, "time.steps": 3, "time.t_end": None, "output.every": 3}
     case = load_case(CASES / "dustybox.yaml", sets)
     setup = runner.build(case)
-    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup), references=True)
+    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup), references=references)
     assert key == "gas.n"
     argv = [a for k, v in sets.items() for a in ("--set", f"{k}={'' if v is None else v}")]
     python = [sys.executable] if drag.HAVE_NUMBA else [sys.executable, str(ROOT / "tests" / "without_numba.py")]
     cmd = [*python, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out", str(tmp_path),
-           "--no-progress", "--references"]
+           "--no-progress", *(["--references"] if references else [])]
     rc, _, err, rss = child_peak_rss(cmd)
     assert rc == 0, err
     assert rss <= estimate <= 1.6 * rss, (rss, estimate)

@@ -80,7 +80,7 @@ def test_not_enough_free_space_is_refused_before_computing(tmp_path, cli_main, m
     monkeypatch.setattr(io, "free_bytes", lambda path: 1000)
     monkeypatch.setattr(runner, "simulate", lambda *a, **k: pytest.fail("simulate() was called"))
     rc, _, err = cli_main(["run", CASE, "--out", "out", "--no-progress"])
-    one_error_line(rc, err, "error: --out: particles.csv needs at least")
+    one_error_line(rc, err, "error: --out: particles.csv (and the frames kept on disk until it is written) needs at least")
     assert not (tmp_path / "out").exists()
 
 

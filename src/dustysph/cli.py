@@ -66,11 +66,14 @@ def _check_free_space(out, case, setup) -> None:
     from .io import free_bytes
     from .runner import BYTES_PER_ROW_AT_LEAST
 
+    from .memory import frame_bytes
+
     rows = (setup.state.gas.n + setup.state.dust.n) * (setup.steps // case["output.every"] + 2)
-    need, free = rows * BYTES_PER_ROW_AT_LEAST, free_bytes(out)
+    # particles.csv, and beside it until it is written the frames' scratch file (runner.SpilledFrames, at most)
+    need, free = rows * BYTES_PER_ROW_AT_LEAST + frame_bytes(rows, setup.model.dim), free_bytes(out)
     if free is not None and need > free:
-        raise CaseError("--out", f"particles.csv needs at least {need / 1e6:.3g} MB, but only {free / 1e6:.3g} MB "
-                                 f"are free on the filesystem of {out}")
+        raise CaseError("--out", f"particles.csv (and the frames kept on disk until it is written) needs at least "
+                                 f"{need / 1e6:.3g} MB, but only {free / 1e6:.3g} MB are free on the filesystem of {out}")
 
 
 def _cmd_run(args) -> int:

@@ -32,7 +32,6 @@ from dataclasses import replace
 
 import numpy as np
 
-from .pairs import index_array
 from .storage import empty
 
 try:
@@ -117,7 +116,8 @@ def edge_colouring(i: np.ndarray, j: np.ndarray, compiled: bool = True, pool=Non
     particle.  Deterministic: it depends only on the pairs and their order.
     ``pool``: a ``storage.ArrayPool`` to take the storage from.
     """
-    i, j = index_array(i), index_array(j)
+    i, j = (np.ascontiguousarray(a if a.dtype in (np.int32, np.int64) else a.astype(np.int64))
+            for a in (np.asarray(i), np.asarray(j)))  # a pair list's own indices (int32) without a copy
     if i.size == 0:
         return np.zeros(0, np.int64)
     delta = max_degree(i, j)

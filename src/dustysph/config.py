@@ -684,8 +684,9 @@ class Limits:
 
         In 2D and 3D gas.n and dust.n count particles per side (of the longest side), so a phase has at
         most n^dim particles: that bound is checked before anything is allocated, and so is the memory
-        the output frames alone need (``memory.output_bytes``: the particles themselves are built only
-        after it; ``runner.check_setup`` then checks the whole estimate before any pair list).
+        the outputs alone need (``memory.output_bytes``: the frames in memory and every frame's own bytes;
+        the particles themselves are built only after it; ``runner.check_setup`` then checks the whole
+        estimate before any pair list).
         """
         from . import memory
 
@@ -698,9 +699,10 @@ class Limits:
             steps = step_count(t["t_end"], t["dt"])
         key_n = "gas.n" if n_g >= n_d else "dust.n"
         self.check(n_g + n_d, steps or 0, doc["output"]["every"], key_n=key_n, key_steps=key_steps)
-        rows = (n_g + n_d) * ((steps or 0) // doc["output"]["every"] + 2)
-        self.check_memory(memory.BASE_BYTES[False] + memory.output_bytes(rows, dim),
-                          "output.every" if rows > 2 * (n_g + n_d) else key_n)
+        frames = (steps or 0) // doc["output"]["every"] + 2
+        held = memory.frame_bytes(memory.FRAMES_HELD * (n_g + n_d), dim)
+        self.check_memory(memory.BASE_BYTES[False] + memory.output_bytes(n_g + n_d, frames, dim),
+                          "output.every" if memory.FRAME_BYTES * frames > held else key_n)
 
 
 def _positive(value, name: str) -> int:

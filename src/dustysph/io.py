@@ -297,7 +297,7 @@ def _fmt(a: np.ndarray) -> list[str]:
     return [format(float(x), ".17g") for x in a]
 
 
-CSV_CHUNK_ROWS = 1 << 14  # rows of particles.csv formed at a time: a few MB of text and strings at any size
+from .memory import CSV_CHUNK_ROWS  # noqa: E402 (rows of particles.csv formed at a time: a few MB at any size)
 
 
 def particle_chunks(frames):

@@ -2,39 +2,64 @@
 
 A 3D dustybox of 2 x 46^3 particles (under the particle limit) peaked at 10 GB, in ``dustysph
 check`` as in ``run``; ``--max-memory`` (``config.Limits``) now refuses what would not fit.  Like
-``runner.estimate_seconds`` this is a model, not a measurement:
+``runner.estimate_seconds`` this is a model, not a measurement, of ``dustysph run``:
 
     peak = base + held + max(transients)
 
-* base: the interpreter with numpy and scipy, and numba's compiled sweeps when it is there;
-* held to the end of the run: every output frame, (3 + 2 dim) floats a particle
-  (``frame_bytes``), and each pair list the model keeps, PAIR_BYTES a pair (the list, the drag
-  coefficients, the reused storage; gas-dust, and gas-gas and dust-dust with pressure or
-  continuity, counted by ``pairs.count_pairs`` before any list is built);
-* the largest of what is allocated for a while: the text of particles.csv as it is written
-  (``csv_bytes``), the exact drag schemes' matrices (``drag.exact_bytes``, ``drag.lu_bytes``), the
-  scene's exact solution (its ``metrics_bytes``; only with ``dustysph run --references`` for a
-  scene whose exact solution is one of its ``REFERENCES``), the Python loop's lists without numba
-  (SWEEP_LIST_BYTES a gas-dust pair).
+* base: the interpreter with numpy and scipy, and numba's compiled code when it is there (a run
+  loads about 50 MB of it beyond ``dustysph --version``);
+* held to the end of the run: PARTICLE_BYTES a particle (the states a step makes and the frames
+  in memory: the first, the last and the one read last, the others are on disk, ``runner.SpilledFrames``;
+  the search's scratch), FRAME_BYTES an output frame (its place in the frames' file and the
+  summary's figures of it), and each pair list the model keeps, ``pair_bytes`` a pair (i, j,
+  dx, r, the drag coefficients, the pool's room; gas-dust, and gas-gas and dust-dust with
+  pressure or continuity, counted by ``pairs.count_pairs`` before any list is built), with
+  FORCE_PAIR_BYTES more where the pressure, viscosity or continuity sums run over it;
+* the largest of what is allocated for a while: a piece of particles.csv as it is written
+  (``csv_bytes``: the file is formed a piece at a time), the exact drag schemes' matrices
+  (``drag.exact_bytes``, ``drag.lu_bytes``), the scene's exact solution (its ``metrics_bytes``;
+  only with ``dustysph run --references`` for a scene whose exact solution is one of its
+  ``REFERENCES``), the colour order's regrouped copy of the list and its colouring
+  (COLOUR_PAIR_BYTES a pair), a skin list's candidate search (``skin_bytes``), the Python loop's
+  lists without numba (SWEEP_LIST_BYTES a gas-dust pair).
 
 The coefficients are peak resident sets of runs on the development machine (Linux x86_64,
-Python 3.11, numpy 2.4, numba 0.68), each rounded up: the model is 1.10 to 1.40 times the
-measured peak on the 14 runs it was checked on with numba (3D dustyboxes of 2,000 to 128,000
-particles, 0.06 to 3.7 million pairs, peaks 0.34 to 7.1 GB; the dusty wave in 2D and 3D; the two
-streams with 2 million output rows and with the dense exact scheme), 1.05 to 1.40 times on 6 of
-them without numba; ``tests/test_hardening_memory.py`` checks one.  Units: bytes.
+Python 3.11, numpy 2.4, numba 0.68), each rounded up: the model is 1.06x to 1.33x the measured
+peak on the 13 runs it was checked on with numba (the 3D dustybox from 8,192 to 524,288 particles,
+0.2 to 15 million pairs, peaks 0.23 to 1.1 GB; the dustybox in 1D and 2D at as many particles; the
+colour order; the dusty wave in 2D and 3D; the two streams with 200,000 output frames and with
+the dense exact scheme; the frozen exact solution), and 1.24x on one of them without numba;
+``tests/test_hardening_memory.py`` checks two.  Units: bytes.
 """
 
 from __future__ import annotations
 
-BASE_BYTES = {True: 250e6, False: 100e6}  # with numba (its compiled code loaded), without: measured 203-250, 98
-PAIR_BYTES = 150  # measured 110-160 a listed pair (1D-3D); the colour order adds its regrouped copy (~40)
+BASE_BYTES = {True: 210e6, False: 90e6}  # with numba (its compiled code loaded), without: measured 184-192, 81
+PARTICLE_BYTES = {1: 180, 2: 240, 3: 300}  # a particle: measured 153, 229, 278 (the 1D-3D dustybox, 524,288)
+FRAME_BYTES = 1000  # an output frame: measured 870 (two streams, 200,000 frames of 20 particles)
+FORCE_PAIR_BYTES = 8  # F of (2.8), kept with a list the pressure, viscosity or continuity sums use
+COLOUR_PAIR_BYTES = 16  # the colour order: the colouring (colour, path), beside its regrouped list
 SWEEP_LIST_BYTES = 300  # without numba: Python lists of the pairs for the plain loop (measured 280 in 3D)
-CSV_FACTOR = 2.5  # writing particles.csv holds about 2-2.5 times its text (the text, the joined copy, the bytes)
+CSV_FACTOR = 2.5  # a piece of particles.csv is held about 2-2.5 times (its strings, the text, the bytes)
+CSV_CHUNK_ROWS = 1 << 14  # rows of particles.csv formed at a time (io.CSV_CHUNK_ROWS)
+SKIN_CANDIDATES = 1.3  # a skin list's candidates a pair, over the volume ratio 1.25^dim (2.43 measured in 3D: 1.25)
+FRAMES_HELD = 3  # frames in memory at once (runner.SpilledFrames: the first, the last, the one read last)
+
+
+def pair_bytes(dim: int) -> float:
+    """A listed pair: i and j (int32), dx (dim floats), r and the drag coefficient s, and the pool's room
+    (1/16), its growth and the temporaries of a step (measured 51 to 60 bytes in 3D)."""
+    return 1.25 * (4 + 4 + 8 * dim + 8 + 8)
+
+
+def skin_bytes(candidates: int, dim: int) -> float:
+    """A skin list's candidate search (``pairs.SkinList``, at most SKIN_MAX_CANDIDATES of them): its list
+    while the candidates' indices are copied."""
+    return candidates * (4 + 4 + 8 * dim + 8 + 8)
 
 
 def frame_bytes(rows: int, dim: int) -> float:
-    """The output frames a run keeps: m, x, v, rhohat, theta, (3 + 2 dim) floats a row (particle x frame)."""
+    """Output frames in memory: m, x, v, rhohat, theta, (3 + 2 dim) floats a row (particle x frame)."""
     return 8.0 * (3 + 2 * dim) * rows
 
 
@@ -44,13 +69,14 @@ def csv_row_chars(dim: int) -> int:
 
 
 def csv_bytes(rows: int, dim: int) -> float:
-    """Memory while particles.csv is formed and written."""
-    return CSV_FACTOR * rows * csv_row_chars(dim)
+    """Memory while particles.csv is formed and written: a piece of at most CSV_CHUNK_ROWS rows."""
+    return CSV_FACTOR * min(rows, CSV_CHUNK_ROWS) * csv_row_chars(dim)
 
 
-def output_bytes(rows: int, dim: int) -> float:
-    """What the outputs alone need, known from the case document before anything is built."""
-    return frame_bytes(rows, dim) + csv_bytes(rows, dim)
+def output_bytes(particles: int, frames: int, dim: int) -> float:
+    """What the outputs alone need, known from the case document before anything is built: the frames
+    in memory, every frame's own bytes, a piece of particles.csv."""
+    return frame_bytes(FRAMES_HELD * particles, dim) + FRAME_BYTES * frames + csv_bytes(particles * frames, dim)
 
 
 def megabytes(n_bytes: float) -> str:

@@ -38,8 +38,9 @@ import math
 import os
 import sys
 import time
+from array import array
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import astuple, dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
@@ -52,6 +53,7 @@ from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
+from .pairs import SKIN_MAX_CANDIDATES
 from .pairs import count_pairs as pair_count
 from .state import Phase, State
 
@@ -85,74 +87,81 @@ class SpilledFrames(Sequence):
     The frames of a long run are the largest thing it holds (3D: 48 bytes a particle and frame, 13
     frames at 32^3 per phase 41 MB), and the outputs are formed from them only at the end, so
     ``dustysph run`` keeps them in an unlinked temporary file of its output directory
-    (``OutputDir.scratch``): in memory stay the first frame (the setup's state), the last, and the one
-    read last.  Arrays that are those of the first frame (the masses; drag alone holds rhohat and
-    theta) are written once, as the first frame's.
+    (``OutputDir.scratch``): in memory stay the first frame (the setup's state), the last, the one
+    read last, and 26 bytes of every other (its step, time, place in the file and which arrays it
+    wrote).  Arrays that are the first frame's own (the masses; drag alone holds rhohat and theta)
+    are not written again.  A run's phases keep their sizes, so every frame's arrays have the
+    first frame's shapes.
     """
 
     FIELDS = ("x", "v", "m", "rhohat", "theta")
 
     def __init__(self, fd: int):
         self._fd, self._end = fd, 0
-        self._entries: list = []  # a Frame in memory, or (step, t, layout) of one in the file
+        self._first: Frame | None = None
+        self._last: Frame | None = None
+        self._step, self._t, self._offset, self._written = (array("q"), array("d"), array("q"), array("H"))
         self._read: tuple[int, Frame] | None = None
 
     def __len__(self) -> int:
-        return len(self._entries)
+        return len(self._step) + (self._first is not None) + (self._last is not None)
+
+    def _arrays(self, state):
+        return [getattr(p, name) for p in (state.gas, state.dust) for name in self.FIELDS]
 
     def append(self, frame: Frame) -> None:
-        if len(self._entries) > 1 and isinstance(self._entries[-1], Frame):  # the last one goes to the file
-            self._entries[-1] = self._spill(self._entries[-1])
-        self._entries.append(frame)
+        if self._first is None:
+            self._first = frame
+            return
+        if self._last is not None:  # the last one goes to the file
+            self._spill(self._last)
+        self._last = frame
 
-    def _spill(self, frame: Frame):
-        first = self._entries[0].state
-        layout = []
-        for p, p0 in ((frame.state.gas, first.gas), (frame.state.dust, first.dust)):
-            fields = []
-            for name in self.FIELDS:
-                a = getattr(p, name)
-                if a is getattr(p0, name):
-                    fields.append(None)  # the first frame's array itself
-                    continue
-                a = np.ascontiguousarray(a)
-                data = memoryview(a).cast("B")
-                while data:
-                    data = data[os.pwrite(self._fd, data, self._end + a.nbytes - len(data)):]
-                fields.append((self._end, a.shape, a.dtype.str))
-                self._end += a.nbytes
-            layout.append(fields)
-        return frame.step, frame.t, layout
+    def _spill(self, frame: Frame) -> None:
+        mask, offset = 0, self._end
+        for k, (a, a0) in enumerate(zip(self._arrays(frame.state), self._arrays(self._first.state))):
+            if a is a0:
+                continue  # the first frame's array itself
+            if a.shape != a0.shape or a.dtype != a0.dtype:
+                raise ValueError("SpilledFrames: a frame's arrays must have the first frame's shapes")
+            data = memoryview(np.ascontiguousarray(a)).cast("B")
+            while data:
+                data = data[os.pwrite(self._fd, data, self._end + a.nbytes - len(data)):]
+            self._end += a.nbytes
+            mask |= 1 << k
+        self._step.append(frame.step)
+        self._t.append(frame.t)
+        self._offset.append(offset)
+        self._written.append(mask)
 
     def __getitem__(self, k):
         if isinstance(k, slice):
             return [self[i] for i in range(*k.indices(len(self)))]
         k = range(len(self))[k]  # (negative indices, and IndexError)
-        entry = self._entries[k]
-        if isinstance(entry, Frame):
-            return entry
+        if k == 0:
+            return self._first
+        if k == len(self) - 1:
+            return self._last
         if self._read is not None and self._read[0] == k:
             return self._read[1]
-        step, t, layout = entry
-        first = self._entries[0].state
-        phases = []
-        for fields, p0 in zip(layout, (first.gas, first.dust)):
-            arrays = {}
-            for name, where in zip(self.FIELDS, fields):
-                if where is None:
-                    arrays[name] = getattr(p0, name)
-                    continue
-                offset, shape, dtype = where
-                a = np.empty(shape, np.dtype(dtype))
-                view = memoryview(a).cast("B")
-                while view:
-                    got = os.preadv(self._fd, [view], offset + a.nbytes - len(view))
-                    if not got:
-                        raise OSError(f"the frames' file ended early at frame {k}")
-                    view = view[got:]
-                arrays[name] = a
-            phases.append(Phase(**arrays))
-        frame = Frame(step, t, State(phases[0], phases[1], t, step))
+        q, offset, mask = k - 1, self._offset[k - 1], self._written[k - 1]
+        arrays = []
+        for bit, a0 in enumerate(self._arrays(self._first.state)):
+            if not mask >> bit & 1:
+                arrays.append(a0)
+                continue
+            a = np.empty(a0.shape, a0.dtype)
+            view = memoryview(a).cast("B")
+            while view:
+                got = os.preadv(self._fd, [view], offset + a.nbytes - len(view))
+                if not got:
+                    raise OSError(f"the frames' file ended early at frame {k}")
+                view = view[got:]
+            offset += a.nbytes
+            arrays.append(a)
+        f = len(self.FIELDS)
+        gas, dust = Phase(*arrays[:f]), Phase(*arrays[f:])
+        frame = Frame(self._step[q], self._t[q], State(gas, dust, self._t[q], self._step[q]))
         self._read = (k, frame)
         return frame
 
@@ -489,24 +498,33 @@ def count_pairs(setup) -> PairCounts:
 
 
 def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = False) -> tuple[float, str]:
-    """Estimated peak memory of a run in bytes, and the key that dominates it (the model of ``memory``).
+    """Estimated peak memory of ``dustysph run`` in bytes, and the key that dominates it (the model of
+    ``memory``).
 
-    peak = base + frames + pair lists + the largest transient: particles.csv as it is written, the
-    exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's LU factors), the
-    scene's exact solution (``metrics_bytes`` of the scene; of its exact references only with
-    ``references``), the Python loop's lists without numba.
+    peak = base + particles + frames + pair lists + the largest transient: a piece of particles.csv
+    as it is written, the exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's
+    LU factors), the scene's exact solution (``metrics_bytes`` of the scene; of its exact references
+    only with ``references``), the colour order's regrouped list, a skin list's candidate search, the
+    Python loop's lists without numba.
     """
     model, st = setup.model, setup.state
     n, dim = st.gas.n + st.dust.n, model.dim
     d = model.drag
     search_compiled, sweeps_compiled = _compiled(model)
-    rows = n * (setup.steps // case["output.every"] + 2)
+    frames = setup.steps // case["output.every"] + 2
     key_n = "gas.n" if st.gas.n >= st.dust.n else "dust.n"
-    listed = counts.gas_dust + counts.gas_gas + counts.dust_dust
-    if d is not None and d.order == "colour":
-        listed += counts.gas_dust  # the pairs regrouped colour by colour
-    held = {key_n: memory.PAIR_BYTES * listed, "output.every": memory.frame_bytes(rows, dim)}
-    transient = {"output.every": memory.csv_bytes(rows, dim)}
+    summed = (model.pressure or model.continuity) and counts.gas_gas  # the lists the force and density sums use
+    listed = memory.pair_bytes(dim) * (counts.gas_dust + counts.gas_gas + counts.dust_dust)
+    listed += memory.FORCE_PAIR_BYTES * (counts.gas_dust + counts.gas_gas + counts.dust_dust) if summed else 0.0
+    # a skin list (pairs.SkinList) keeps its candidates' indices, and searched them, where there are at most
+    # SKIN_MAX_CANDIDATES (beyond, it only counts them): at least 1.25^dim a pair (the volume ratio), up to
+    # SKIN_CANDIDATES times that (2.43 measured in 3D)
+    candidates = [min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim) for c in astuple(counts)
+                  if c * 1.25**dim <= SKIN_MAX_CANDIDATES]
+    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed + 8.0 * sum(candidates),
+            "output.every": memory.output_bytes(n, frames, dim) - memory.csv_bytes(n * frames, dim)}
+    transient = {"output.every": memory.csv_bytes(n * frames, dim),
+                 key_n: memory.skin_bytes(max(candidates, default=0), dim)}
     if d is not None and d.active and counts.gas_dust:
         k = n * dim
         entries = drag.matrix_entries(counts.gas_dust, dim, n)
@@ -514,8 +532,10 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
             transient["drag.scheme"] = drag.exact_bytes(k, entries)
         elif d.scheme == "exact_be":
             transient["drag.scheme"] = drag.lu_bytes(k, dim, entries)
-        elif d.scheme in drag.PAIRWISE and not sweeps_compiled and d.order != "colour":
-            transient[key_n] = memory.SWEEP_LIST_BYTES * counts.gas_dust
+        elif d.order == "colour":  # the pairs regrouped colour by colour, and the colouring
+            transient["drag.order"] = (memory.pair_bytes(dim) + memory.COLOUR_PAIR_BYTES) * counts.gas_dust
+        elif d.scheme in drag.PAIRWISE and not sweeps_compiled:
+            transient[key_n] = max(transient[key_n], memory.SWEEP_LIST_BYTES * counts.gas_dust)
     post = _post_hook(case, "metrics_bytes", references)
     if post is not None:
         transient["metrics"] = post(case, setup, counts.gas_dust)
