@@ -133,13 +133,14 @@ def test_the_order_cost_interleaves_the_orders_on_the_cpu_clock(monkeypatch):
 
 
 def test_the_memory_probe_sees_what_its_child_holds():
-    """The peak of a child that touches 200 MB is at least that above a child that does not (os-level
+    """The peak of a child that touches 200 MB is about that above a child that does not (os-level
     ru_maxrss of that child alone, not of the benchmark's process nor of the earlier children)."""
     small = bench._child_peak([sys.executable, "-c", "import numpy"], 60)
     big = bench._child_peak([sys.executable, "-c", "import numpy; a = numpy.ones(25_000_000)"], 60)
     assert small[0] == big[0] == 0
-    # 8 bytes x 25e6, and the interpreter's own variation (a few MB; one in the probe's ru_maxrss is its own child's)
-    assert 200e6 <= big[1] - small[1] < 260e6
+    # 8 bytes x 25e6 (200 MB), against peaks that vary by a few MB between two interpreters (an import's
+    # transient memory, freed before the array is made, is in both peaks)
+    assert 190e6 <= big[1] - small[1] < 260e6
     assert bench._child_peak([sys.executable, "-c", "import sys; sys.exit('no')"], 60)[:1] == (1,)
 
 

@@ -41,9 +41,10 @@ CASE_SETS = {
 }
 
 # Run in a fresh interpreter: argv[1] the output root, argv[2] the cases.  Writes each case as `dustysph run
-# --references` does (runner.simulate, runner.write_outputs); the colour sweep is given numba's whole pool.
+# --references` does (runner.simulate into runner.SpilledFrames, runner.write_outputs); the colour sweep is
+# given numba's whole pool.
 DRIVER = r"""
-import json, sys
+import json, sys, tempfile
 from dataclasses import replace
 from pathlib import Path
 
@@ -61,8 +62,9 @@ for name, (path, sets) in json.loads(sys.argv[2]).items():
     setup = runner.prepare(case)
     if case["drag.order"] == "colour":  # the colour-group sweep on every thread of numba's pool
         setup = replace(setup, model=replace(setup.model, drag=replace(setup.model.drag, threads=threads)))
-    setup, result = runner.simulate(case, setup, progress=False)
-    runner.write_outputs(Path(sys.argv[1]) / name, case, setup, result, references=True)
+    with tempfile.TemporaryFile() as scratch:  # the frames on disk until they are written, as the command keeps them
+        setup, result = runner.simulate(case, setup, progress=False, frames=runner.SpilledFrames(scratch.fileno()))
+        runner.write_outputs(Path(sys.argv[1]) / name, case, setup, result, references=True)
 print(json.dumps({"numba": drag.HAVE_NUMBA, "threads": threads}))
 """
 WITHOUT_NUMBA = ROOT / "tests" / "without_numba.py"

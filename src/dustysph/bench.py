@@ -74,7 +74,7 @@ prints JSON:
                             error line, then null figures).
 
 The summary's exact references are not asked for (``dustysph run --references``), as a user's run;
-``--max-particles`` is raised to the run's particles (the other limits are the defaults).
+``--max-particles`` and ``--max-rows`` are raised to the run's (the other limits are the defaults).
 A peak is of this machine, these library versions and this run's length (the frames it keeps);
 nothing in the workflow runs it (it takes minutes at 64^3).
 """
@@ -566,14 +566,17 @@ def run_memory_bench(sizes=MEMORY_SIZES, dims=(1, 2, 3), steps: int = 10, timeou
     if rc != 0:
         raise RuntimeError(f"python -m dustysph --version failed: {last}")
     case = CASES / "dustybox.yaml"
+    every = load_case(case)["output.every"]
     rows = []
     with tempfile.TemporaryDirectory(prefix="dustysph-bench-memory-") as tmp:
 
         def run(dim, n):
             out = Path(tmp) / f"d{dim}_n{n}"
             sets = {"domain.dim": dim, "gas.n": n, "dust.n": n, "time.steps": steps, "time.t_end": ""}
-            argv = [*python, "run", str(case), "--out", str(out), "--no-progress", "--max-particles",
-                    str(max(Limits.particles, 2 * n**dim)), *(a for k, v in sets.items() for a in ("--set", f"{k}={v}"))]
+            rows = 2 * n**dim * (steps // every + 2)
+            argv = [*python, "run", str(case), "--out", str(out), "--no-progress",
+                    "--max-particles", str(max(Limits.particles, 2 * n**dim)), "--max-rows", str(max(Limits.rows, rows)),
+                    *(a for k, v in sets.items() for a in ("--set", f"{k}={v}"))]
             return out, *_child_peak(argv, timeout)
 
         _, rc, fixed, last, _ = run(1, 16)
