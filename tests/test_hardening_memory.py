@@ -42,7 +42,7 @@ def test_check_at_the_particle_limit_refuses_what_would_not_fit_before_listing_a
     """12 GB estimated (the sparse frozen solution of 5.4 million pairs) against 2000 MB: refused with one
     line naming the key, the estimate and the flag, from the pair counts alone (the lists would be 0.3 GB)."""
     cmd = [sys.executable, "-m", "dustysph", "check", str(CASES / "dustybox.yaml"), *AT_THE_LIMIT,
-           "--max-memory", "2000"]
+           "--max-memory", "2000", "--references"]
     rc, out, err, rss = child_peak_rss(cmd)
     assert rc == 2 and out == "", err
     assert err.startswith("error: gas.n: asks for about ") and err.count("\n") == 1, err
@@ -51,19 +51,21 @@ def test_check_at_the_particle_limit_refuses_what_would_not_fit_before_listing_a
     assert rss < 300e6  # the particles and a kd-tree; before, the check itself took 10.1 GB
 
 
-def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(tmp_path):
-    """A 3D dustybox of 2 x 14^3 particles, 153,664 pairs, whose frozen solution takes expm_multiply:
-    the estimate must not be below the peak (it would not protect) nor far above it (it would refuse
-    what fits). Measured 1.10 to 1.40 times on 14 runs of 2,000 to 128,000 particles."""
-    sets = {"domain.dim": 3, "gas.n": 14, "dust.n": 14, "time.steps": 3, "time.t_end": None, "output.every": 3}
+@pytest.mark.parametrize("n, references", [(14, True), (24, False)])
+def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(n, references, tmp_path):
+    """A 3D dustybox of 2 x 14^3 particles, 153,664 pairs, whose frozen solution takes expm_multiply
+    (--references), and one of 2 x 24^3, 774,144 pairs, as dustysph run makes it (the pair list, the
+    particles): the estimate must not be below the peak (it would not protect) nor far above it (it
+    would refuse what fits). Measured 1.06 to 1.33 times on the runs of ``memory``."""
+    sets = {"domain.dim": 3, "gas.n": n, "dust.n": n, "time.steps": 3, "time.t_end": None, "output.every": 3}
     case = load_case(CASES / "dustybox.yaml", sets)
     setup = runner.build(case)
-    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup))
+    estimate, key = runner.estimate_bytes(case, setup, runner.count_pairs(setup), references=references)
     assert key == "gas.n"
     argv = [a for k, v in sets.items() for a in ("--set", f"{k}={'' if v is None else v}")]
     python = [sys.executable] if drag.HAVE_NUMBA else [sys.executable, str(ROOT / "tests" / "without_numba.py")]
     cmd = [*python, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out", str(tmp_path),
-           "--no-progress"]
+           "--no-progress", *(["--references"] if references else [])]
     rc, _, err, rss = child_peak_rss(cmd)
     assert rc == 0, err
     assert rss <= estimate <= 1.6 * rss, (rss, estimate)
@@ -129,3 +131,62 @@ def test_without_numba_the_sweep_is_estimated_at_the_python_loop_s_cost(monkeypa
     updates = setup.steps * case["drag.sweeps"] * n_pairs
     assert python - compiled == pytest.approx(setup.steps * 1e-6 * n_pairs + 2e-6 * 4 * updates, rel=1e-9)
     assert python > 20 * compiled
+
+
+def test_the_run_s_frames_on_disk_are_its_frames_bit_for_bit(tmp_path):
+    """runner.SpilledFrames (dustysph run keeps its output frames in an unlinked file): every frame, read
+    back, is the in-memory frame to the bit; negative indices and slices as a list's; the arrays the first
+    frame shares with the others (masses, and rhohat and theta under drag alone) written once."""
+    case = load_case(CASES / "dustywave.yaml", {"domain.dim": 2, "gas.n": 8, "dust.n": 8, "time.t_end": 0.4,
+                                                 "output.every": 2})
+    _, kept = runner.simulate(case, progress=False)
+    with open(tmp_path / "frames", "w+b") as f:
+        _, spilled = runner.simulate(case, progress=False, frames=runner.SpilledFrames(f.fileno()))
+        frames = spilled.frames
+        assert len(frames) == len(kept.frames) > 4
+        for a, b in zip(kept.frames, [*frames, frames[-1]][:len(frames)]):
+            assert (a.step, a.t, a.state.step, a.state.t) == (b.step, b.t, b.state.step, b.state.t)
+            for p, q in ((a.state.gas, b.state.gas), (a.state.dust, b.state.dust)):
+                for name in runner.SpilledFrames.FIELDS:
+                    assert getattr(p, name).tobytes() == getattr(q, name).tobytes(), name
+        assert frames[-2].step == kept.frames[-2].step and [f.step for f in frames[1:3]] == \
+            [f.step for f in kept.frames[1:3]]
+        with pytest.raises(IndexError):
+            frames[len(frames)]
+        n, dim = 64, 2  # per phase: x and v change, m does not (rhohat and theta do, by continuity)
+        middle = len(frames) - 2
+        assert f.seek(0, 2) == middle * 2 * n * 8 * (2 * dim + 2)
+
+
+def test_dustysph_run_streams_its_outputs_and_gives_the_bytes_of_the_run_in_memory(tmp_path):
+    """The command keeps its frames on disk and writes particles.csv a piece at a time (io.particle_chunks,
+    hashed on the way): the same bytes as the frames in memory written whole, with pieces of 7 rows too."""
+    from dustysph import io
+
+    sets = {"domain.dim": 3, "gas.n": 6, "dust.n": 6, "layout.jitter": 0.3, "time.t_end": 0.5}
+    argv = [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+    proc = subprocess.run([sys.executable, "-m", "dustysph", "run", str(CASES / "dustybox.yaml"), *argv, "--out",
+                           str(tmp_path / "cli"), "--no-progress"], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in (tmp_path / "cli").iterdir()) == ["particles.csv", "summary.json"]
+    case = load_case(CASES / "dustybox.yaml", sets)
+    setup, result = runner.simulate(case, progress=False)
+    runner.write_outputs(tmp_path / "mem", case, setup, result)
+    for name in ("particles.csv", "summary.json"):
+        assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "mem" / name).read_bytes(), name
+    whole = io.particle_rows(result.frames)
+    g = lambda v: format(v, ".17g")  # noqa: E731 (every number with 17 significant digits: the bits, read back)
+    rows = [f"{s},{g(t)},{ph},{i},{g(m)},{','.join(map(g, x))},{','.join(map(g, v))},{g(rh)},{g(th)}"
+            for s, t, st in result.frames for ph, p in (("gas", st.gas), ("dust", st.dust))
+            for i, (m, x, v, rh, th) in enumerate(zip(p.m.tolist(), p.x.tolist(), p.v.tolist(), p.rhohat.tolist(),
+                                                       p.theta.tolist()))]
+    assert whole == ",".join(io.particle_columns(3)) + "\n" + "\n".join(rows) + "\n"
+    import dustysph.io as io_module
+
+    small = pytest.MonkeyPatch()
+    small.setattr(io_module, "CSV_CHUNK_ROWS", 7)
+    try:
+        pieces = list(io.particle_chunks(result.frames))
+    finally:
+        small.undo()
+    assert len(pieces) > 2 * len(result.frames) * 216 // 7 and "".join(pieces) == whole

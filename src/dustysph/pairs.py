@@ -20,7 +20,9 @@ in axis order, the same arithmetic on every path.
 
 Storage: a search may be given a ``storage.ArrayPool``, whose arrays it
 reuses from one search to the next (a model keeps one), so that a time step
-allocates nothing proportional to the number of pairs.
+allocates nothing proportional to the number of pairs.  The particle indices
+``i``, ``j`` of a list are int32 (``INDEX``: 4 bytes a pair each, where int64
+took 8; particle counts stay far below 2^31), the separations float64.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ ORDERS = ("gas_major", "dust_major", "distance", "random", "colour", "symmetric"
 # points closer than the radius two cells apart.
 CELL_MARGIN = 1e-6
 MAX_CELLS_PER_POINT = 4  # a sparse, spread-out set gets coarser cells rather than a huge empty grid
+INDEX = np.int32  # the dtype of a pair list's particle indices (a search refuses sets of 2^31 points or more)
 
 
 @dataclass(frozen=True)
@@ -65,7 +68,7 @@ class Box:
 class PairList:
     """Pairs (i, j) of a first set A and a second set B with |r_i - r_j| < radius.
 
-    Shapes: ``i``, ``j``, ``r`` are [n_pairs]; ``dx`` = r_i - r_j is
+    Shapes: ``i``, ``j``, ``r`` are [n_pairs] (``i``, ``j`` of dtype ``INDEX``); ``dx`` = r_i - r_j is
     [n_pairs, dim] (minimum image on periodic axes).
     """
 
@@ -79,6 +82,14 @@ class PairList:
 
     def take(self, idx: np.ndarray) -> "PairList":
         return PairList(self.i[idx], self.j[idx], self.dx[idx], self.r[idx])
+
+
+def index_array(a) -> np.ndarray:
+    """Particle indices for a compiled loop: a pair list's own (``INDEX``, or int64) as they are when
+    C-contiguous, anything else as C-contiguous int64 (only then a copy as long as the pairs)."""
+    if isinstance(a, np.ndarray) and a.dtype in (np.int32, np.int64) and a.flags.c_contiguous:
+        return a
+    return np.ascontiguousarray(a, dtype=np.int64)
 
 
 def _check_periodic(radius: float, box: Box | None) -> None:
@@ -148,11 +159,11 @@ def _finish(xa, xb, ia, jb, radius, box) -> PairList:
     keep = r < radius
     ia, jb, dx, r = ia[keep], jb[keep], dx[keep], r[keep]
     order = np.lexsort((jb, ia))
-    return PairList(ia[order], jb[order], dx[order], r[order])
+    return PairList(ia[order].astype(INDEX), jb[order].astype(INDEX), dx[order], r[order])
 
 
 def _empty(dim: int) -> PairList:
-    return PairList(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, dim)), np.zeros(0))
+    return PairList(np.zeros(0, INDEX), np.zeros(0, INDEX), np.zeros((0, dim)), np.zeros(0))
 
 
 if HAVE_NUMBA:
@@ -517,8 +528,8 @@ def _in_box_1d(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                   pool: ArrayPool | None) -> PairList:
-    """The compiled 1D search: one merge for the candidate windows, one pass to fill."""
+                   pool: ArrayPool | None, limit: int | None = None) -> PairList | None:
+    """The compiled 1D search: one merge for the candidate windows, one pass to fill (None beyond ``limit``)."""
     a = np.ascontiguousarray(xa[:, 0], dtype=float)  # a view when xa is a C-contiguous [n, 1] array
     b = np.ascontiguousarray(xb[:, 0], dtype=float)
     radius = float(radius)
@@ -549,9 +560,11 @@ def _pairs_1d_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | Non
     if bound < 0:  # the queries are far from sorted: merge them in sorted order
         _, perm = _sort_with_index(aw, np.zeros(0, np.int64), pool)
         bound = _search_window(xs, aw, radius, perm, lo, hi)
-    ia, ja = empty(pool, bound, np.int64), empty(pool, bound, np.int64)
+    ia, ja = empty(pool, bound, INDEX), empty(pool, bound, INDEX)
     dx, r = empty(pool, bound), empty(pool, bound)
     n = _fill_1d(a, b, xs, index, lo, hi, radius, L, upper, ia, ja, dx, r)
+    if limit is not None and n > limit:
+        return None
     return PairList(ia[:n], ja[:n], dx[:n].reshape(n, 1), r[:n])
 
 
@@ -578,8 +591,9 @@ def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
 
 
 def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                      pool: ArrayPool | None) -> PairList:
-    """The compiled cell-list search (2D, 3D)."""
+                      pool: ArrayPool | None, limit: int | None = None) -> PairList | None:
+    """The compiled cell-list search (2D, 3D); None when there are more than ``limit`` pairs, found by a
+    counting pass (outputs of length 0) before any output as long as the pairs is allocated."""
     dim = xa.shape[1]
     radius = float(radius)
     _check_periodic(radius, box)
@@ -610,14 +624,18 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
     cap = 0 if last is None else last + last // 16 + 16  # the last count and a little: no second pass as it grows
+    if limit is not None:
+        cap = min(cap, limit)
     while True:
-        ia, ja = empty(pool, cap, np.int64), empty(pool, cap, np.int64)
+        ia, ja = empty(pool, cap, INDEX), empty(pool, cap, INDEX)
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
         n = _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
                         ia, ja, dx, r, *scratch)
         if n <= cap:
             break
         del ia, ja, dx, r  # release the short arrays before asking for long ones
+        if limit is not None and n > limit:
+            return None
         cap = n
     hints[key] = n
     return PairList(ia[:n], ja[:n], dx[:n], r[:n])
@@ -627,33 +645,39 @@ def _fast(fast: bool, dim: int) -> bool:
     return fast and HAVE_NUMBA and dim in (1, 2, 3)
 
 
-def _search(xa, xb, radius, box, upper, fast, pool) -> PairList:
+def _search(xa, xb, radius, box, upper, fast, pool, limit=None) -> PairList | None:
     dim = xa.shape[1]
+    if max(xa.shape[0], xb.shape[0]) >= np.iinfo(INDEX).max:
+        raise ValueError(f"pairs: {max(xa.shape[0], xb.shape[0])} points are more than the pair lists' "
+                         f"{np.dtype(INDEX).name} indices hold")
     if not radius > 0.0:
         return _empty(dim)
     if _fast(fast, dim):
-        return (_pairs_1d_fast if dim == 1 else _pairs_cells_fast)(xa, xb, radius, box, upper, pool)
+        return (_pairs_1d_fast if dim == 1 else _pairs_cells_fast)(xa, xb, radius, box, upper, pool, limit)
     ia, jb = _candidates(xa, xb, radius, box)
     if upper:
         keep = ia < jb
         ia, jb = ia[keep], jb[keep]
-    return _finish(xa, xb, ia, jb, radius, box)
+    found = _finish(xa, xb, ia, jb, radius, box)
+    return None if limit is not None and len(found) > limit else found
 
 
 def cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
-                fast: bool = True, pool: ArrayPool | None = None) -> PairList:
+                fast: bool = True, pool: ArrayPool | None = None, limit: int | None = None) -> PairList | None:
     """All pairs (a in A, b in B) closer than ``radius``; xa [na, dim], xb [nb, dim].
 
     ``fast`` uses the compiled search when numba is present; both paths give
     identical pair lists.  ``pool``: storage to reuse (``storage.ArrayPool``).
+    ``limit``: None instead of a list of more pairs than that (in 2D and 3D the compiled
+    search counts them first, so that such a list is never allocated).
     """
-    return _search(xa, xb, radius, box, False, fast, pool)
+    return _search(xa, xb, radius, box, False, fast, pool, limit)
 
 
 def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool = True,
-               pool: ArrayPool | None = None) -> PairList:
-    """Unordered pairs (i < j) within one set closer than ``radius``."""
-    return _search(x, x, radius, box, True, fast, pool)
+               pool: ArrayPool | None = None, limit: int | None = None) -> PairList | None:
+    """Unordered pairs (i < j) within one set closer than ``radius`` (``limit`` as for :func:`cross_pairs`)."""
+    return _search(x, x, radius, box, True, fast, pool, limit)
 
 
 _UNIT = {d: np.ones(d) for d in (1, 2, 3)}  # the compiled filters' box lengths where no axis is periodic (unused)
@@ -673,17 +697,26 @@ SKIN = 0.25  # a SkinList's skin, in units of the search radius
 SKIN_MAX_CANDIDATES = 1 << 20  # more candidates: plain searches (their copies, 16 MB, beside memory.BASE_BYTES)
 
 
-def _filtered(xa, xb, ci, cj, radius, box, pool) -> PairList:
+def _filtered(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> PairList:
     """The candidates (ci, cj) closer than radius, with the separations and distances of ``_finish``
-    (the numpy path; ``_filter_compiled`` is the compiled one); the candidates' order is kept."""
+    (the numpy path; ``_filter_compiled`` is the compiled one); the candidates' order is kept.
+
+    ``last``: the number of pairs the last filter of these candidates kept; the outputs are made that
+    long and a little (the pairs change little from one step to the next), not as long as the
+    candidates (about 2.4 times the pairs in 3D), and made again of the right length when too short."""
     if HAVE_NUMBA:
         dim = xa.shape[1]
         periodic = box is not None and box.periodic
         L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
-        ia, ja = empty(pool, ci.size, np.int64), empty(pool, ci.size, np.int64)
-        dx, r = empty(pool, (ci.size, dim)), empty(pool, ci.size)
-        n = _filter_compiled(xa, xb, ci, cj, L, periodic, float(radius), ia, ja, dx, r)
-        return PairList(ia[:n], ja[:n], dx[:n], r[:n])
+        cap = ci.size if last is None else min(ci.size, last + last // 16 + 16)
+        while True:
+            ia, ja = empty(pool, cap, INDEX), empty(pool, cap, INDEX)
+            dx, r = empty(pool, (cap, dim)), empty(pool, cap)
+            n = _filter_compiled(xa, xb, ci, cj, L, periodic, float(radius), ia, ja, dx, r)
+            if n <= cap:
+                return PairList(ia[:n], ja[:n], dx[:n], r[:n])
+            del ia, ja, dx, r
+            cap = n
     return _filtered_numpy(xa, xb, ci, cj, radius, box)
 
 
@@ -718,7 +751,10 @@ class SkinList:
 
     Where the candidates serve fewer than two lists twice running (particles faster than a quarter
     skin a step: the search with the skin would cost more than plain ones), or there are more than
-    SKIN_MAX_CANDIDATES, the list gives up its skin and every call is a plain search.
+    SKIN_MAX_CANDIDATES, the list gives up its skin and every call is a plain search.  The candidate
+    search takes no storage from the pool: its lists would stay there, idle and as long as the
+    candidates, for the rest of the run (a 3D dustybox of 32^3 per phase kept 314 MB of them); beyond
+    SKIN_MAX_CANDIDATES it is only counted (``limit``).
     """
 
     def __init__(self, radius: float, box: Box | None, upper: bool, skin: float | None = None,
@@ -731,6 +767,7 @@ class SkinList:
         self.searches = 0  # how many candidate searches were made (the tests count them)
         self.plain = False  # True once the skin is given up
         self._served = 0  # lists made from the current candidates
+        self._kept = None  # pairs the last filter kept (the length of the next one's outputs)
         self._strikes = 0  # candidate sets in a row that served fewer than two lists
 
     def __call__(self, xa: np.ndarray, xb: np.ndarray | None = None) -> PairList:
@@ -744,12 +781,14 @@ class SkinList:
             if self._strikes >= 2:
                 self.plain, self._x0, self._ci, self._cj = True, None, None, None
                 return self(xa, xb)
-            self._search(xa, xb)
-            if self._ci.size > SKIN_MAX_CANDIDATES:
+            if not self._search(xa, xb):
                 self.plain, self._x0, self._ci, self._cj = True, None, None, None
                 return self(xa, xb)
         self._served += 1
-        return _filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool)
+        found = _filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool,
+                          self._kept)
+        self._kept = len(found)
+        return found
 
     def _still(self, xa, xb) -> bool:
         x0a, x0b, limit = self._x0
@@ -757,36 +796,46 @@ class SkinList:
             return False
         return _moved_less(xa, x0a, limit, self.box) and (xb is None or _moved_less(xb, x0b, limit, self.box))
 
-    def _search(self, xa, xb) -> None:
+    def _search(self, xa, xb) -> bool:
+        """Search the candidates at the given positions; False when there are more than SKIN_MAX_CANDIDATES."""
         reach = self.radius + self.skin
-        if xb is None:
-            cand = self_pairs(xa, reach, self.box, pool=self.pool)
-        else:
-            cand = cross_pairs(xa, xb, reach, self.box, pool=self.pool)
-        self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (copies: the search's storage goes back to the pool)
         self.searches += 1
+        if xb is None:
+            cand = self_pairs(xa, reach, self.box, limit=SKIN_MAX_CANDIDATES)
+        else:
+            cand = cross_pairs(xa, xb, reach, self.box, limit=SKIN_MAX_CANDIDATES)
+        if cand is None:
+            return False
+        self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (of their length: the search's arrays may be longer)
         self._served = 0
         scale = max([float(np.abs(x).max()) for x in (xa, xb) if x is not None and x.size] + [reach])
         if self.box is not None:
             scale = max(scale, float(np.abs(self.box.lo).max()), float(np.abs(self.box.hi).max()))
         slack = 1e-9 * self.radius + 64.0 * np.finfo(float).eps * scale
         self._x0 = (xa.copy(), None if xb is None else xb.copy(), 0.5 * max(0.0, self.skin - slack))
+        return True
 
 
 if HAVE_NUMBA:
 
     @numba.njit(cache=True)
     def _filter_compiled(xa, xb, ci, cj, L, periodic, radius, ia, ja, dx, r):  # pragma: no cover - compiled
-        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order."""
+        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order.
+        Writes while there is room in the outputs and returns the number of pairs (as ``_fill_cells``)."""
+        cap = ia.size
+        e = np.empty((1, xa.shape[1]))
         n = 0
         for p in range(ci.size):
             a = ci[p]
             b = cj[p]
-            rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, dx, n))
+            rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, e, 0))
             if rr < radius:
-                ia[n] = a
-                ja[n] = b
-                r[n] = rr
+                if n < cap:
+                    ia[n] = a
+                    ja[n] = b
+                    for d in range(xa.shape[1]):
+                        dx[n, d] = e[0, d]
+                    r[n] = rr
                 n += 1
         return n
 

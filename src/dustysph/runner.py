@@ -35,9 +35,12 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 import sys
 import time
-from dataclasses import dataclass, field
+from array import array
+from collections.abc import Sequence
+from dataclasses import astuple, dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
@@ -49,9 +52,10 @@ from .chain import source_digest
 from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
-from .io import OutputDir, canonical_json, json_safe, particle_rows, provenance
+from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
+from .pairs import SKIN_MAX_CANDIDATES
 from .pairs import count_pairs as pair_count
-from .state import State
+from .state import Phase, State
 
 try:  # the compiled check is an optional extra; the numpy pass is its oracle
     import numba
@@ -76,9 +80,96 @@ class Frame(NamedTuple):
     state: State
 
 
+class SpilledFrames(Sequence):
+    """A run's output frames with all but the first and the last in a file: a sequence of :class:`Frame`,
+    each read back when asked for, with the same bits (raw float64).
+
+    The frames of a long run are the largest thing it holds (3D: 48 bytes a particle and frame, 13
+    frames at 32^3 per phase 41 MB), and the outputs are formed from them only at the end, so
+    ``dustysph run`` keeps them in an unlinked temporary file of its output directory
+    (``OutputDir.scratch``): in memory stay the first frame (the setup's state), the last, the one
+    read last, and 26 bytes of every other (its step, time, place in the file and which arrays it
+    wrote).  Arrays that are the first frame's own (the masses; drag alone holds rhohat and theta)
+    are not written again.  A run's phases keep their sizes, so every frame's arrays have the
+    first frame's shapes.
+    """
+
+    FIELDS = ("x", "v", "m", "rhohat", "theta")
+
+    def __init__(self, fd: int):
+        self._fd, self._end = fd, 0
+        self._first: Frame | None = None
+        self._last: Frame | None = None
+        self._step, self._t, self._offset, self._written = (array("q"), array("d"), array("q"), array("H"))
+        self._read: tuple[int, Frame] | None = None
+
+    def __len__(self) -> int:
+        return len(self._step) + (self._first is not None) + (self._last is not None)
+
+    def _arrays(self, state):
+        return [getattr(p, name) for p in (state.gas, state.dust) for name in self.FIELDS]
+
+    def append(self, frame: Frame) -> None:
+        if self._first is None:
+            self._first = frame
+            return
+        if self._last is not None:  # the last one goes to the file
+            self._spill(self._last)
+        self._last = frame
+
+    def _spill(self, frame: Frame) -> None:
+        mask, offset = 0, self._end
+        for k, (a, a0) in enumerate(zip(self._arrays(frame.state), self._arrays(self._first.state))):
+            if a is a0:
+                continue  # the first frame's array itself
+            if a.shape != a0.shape or a.dtype != a0.dtype:
+                raise ValueError("SpilledFrames: a frame's arrays must have the first frame's shapes")
+            data = memoryview(np.ascontiguousarray(a)).cast("B")
+            while data:
+                data = data[os.pwrite(self._fd, data, self._end + a.nbytes - len(data)):]
+            self._end += a.nbytes
+            mask |= 1 << k
+        self._step.append(frame.step)
+        self._t.append(frame.t)
+        self._offset.append(offset)
+        self._written.append(mask)
+
+    def __getitem__(self, k):
+        if isinstance(k, slice):
+            return [self[i] for i in range(*k.indices(len(self)))]
+        k = range(len(self))[k]  # (negative indices, and IndexError)
+        if k == 0:
+            return self._first
+        if k == len(self) - 1:
+            return self._last
+        if self._read is not None and self._read[0] == k:
+            return self._read[1]
+        q, offset, mask = k - 1, self._offset[k - 1], self._written[k - 1]
+        arrays = []
+        for bit, a0 in enumerate(self._arrays(self._first.state)):
+            if not mask >> bit & 1:
+                arrays.append(a0)
+                continue
+            a = np.empty(a0.shape, a0.dtype)
+            view = memoryview(a).cast("B")
+            while view:
+                got = os.preadv(self._fd, [view], offset + a.nbytes - len(view))
+                if not got:
+                    raise OSError(f"the frames' file ended early at frame {k}")
+                view = view[got:]
+            offset += a.nbytes
+            arrays.append(a)
+        f = len(self.FIELDS)
+        gas, dust = Phase(*arrays[:f]), Phase(*arrays[f:])
+        frame = Frame(self._step[q], self._t[q], State(gas, dust, self._t[q], self._step[q]))
+        self._read = (k, frame)
+        return frame
+
+
 @dataclass
 class RunResult:
-    """What a run produced.  ``frames``: a :class:`Frame` for every output step, the first at t = 0."""
+    """What a run produced.  ``frames``: a :class:`Frame` for every output step, the first at t = 0 (a list,
+    or :class:`SpilledFrames`)."""
 
     frames: list[Frame]
     diverged: bool = False
@@ -253,6 +344,9 @@ def _check_initial_state(setup) -> None:
     raise CaseError(key, f"the initial state is unphysical: {what}{hint}")
 
 
+CHECK_CHUNK = 1 << 18  # pairs at a time in the finiteness check of the first step's coefficients
+
+
 def _check_interactions(setup) -> int:
     """The pairs the first step will use exist and give finite coefficients; returns the gas-dust pair count."""
     model, state = setup.model, setup.state
@@ -271,16 +365,20 @@ def _check_interactions(setup) -> int:
                                          " use drag.eta2 > 0 (or layout.interleave: staggered)")
         with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
             s = model.drag_coefficients(state.gas, state.dust, pairs)
-            # beta = dt (m_a + m_j) s r^2, in place (one temporary as long as the pairs, not five; finite or not
-            # alike in any order of the products)
-            beta = state.gas.m[pairs.i]
-            beta += state.dust.m[pairs.j]
-            for factor in (setup.dt, s, pairs.r, pairs.r):
-                beta *= factor
-        if not (np.all(np.isfinite(s)) and np.all(np.isfinite(beta))):
+            finite, s_max, beta_max = True, np.nan, np.nan
+            for lo in range(0, len(pairs), CHECK_CHUNK):  # (temporaries of a chunk, not of the whole list)
+                sl = slice(lo, lo + CHECK_CHUNK)
+                # beta = dt (m_a + m_j) s r^2, in place (finite or not alike in any order of the products)
+                beta = state.gas.m[pairs.i[sl]]
+                beta += state.dust.m[pairs.j[sl]]
+                for factor in (setup.dt, s[sl], pairs.r[sl], pairs.r[sl]):
+                    beta *= factor
+                finite = finite and bool(np.isfinite(s[sl]).all() and np.isfinite(beta).all())
+                s_max, beta_max = np.fmax(s_max, np.fmax.reduce(s[sl])), np.fmax(beta_max, np.fmax.reduce(beta))
+        if not finite:  # (the largest values, NaN left out, as np.nanmax gives them)
             key, value = ("drag.K", d.K) if d.law == "constant" else ("drag.cd", d.cd)
             raise CaseError(key, f"= {value:g} makes the drag coefficients (3.3) overflow (largest s_aj = "
-                                 f"{np.nanmax(s):.3g}, dt (m_a + m_j) s_aj r^2 = {np.nanmax(beta):.3g})")
+                                 f"{s_max:.3g}, dt (m_a + m_j) s_aj r^2 = {beta_max:.3g})")
         n_pairs = len(pairs)
         unknowns = (state.gas.n + state.dust.n) * model.dim
         if d.scheme == "exact" and unknowns > drag.DENSE_EXACT_MAX:
@@ -301,7 +399,17 @@ def _compiled(model) -> tuple[bool, bool]:
     return drag.HAVE_NUMBA, drag.HAVE_NUMBA and (model.drag is None or model.drag.fast)
 
 
-def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
+def _post_hook(case: Case, name: str, references: bool):
+    """The scene's cost hook ``name`` (``metrics_seconds``, ``metrics_bytes``) of its metrics, or None.
+
+    A scene with exact references (``REFERENCES``) estimates those in its hooks: they count only
+    when the run computes them (``references``, ``dustysph run --references``)."""
+    if getattr(case.scene, "REFERENCES", ()) and not references:
+        return None
+    return getattr(case.scene, name, None)
+
+
+def estimate_seconds(case: Case, setup, n_pairs: int, references: bool = False) -> tuple[float, str]:
     """Estimated computing time of a run, and the key that dominates it.
 
     A cost model, not a measurement: seconds per step measured on the
@@ -315,7 +423,8 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
     exact_be 4e-7 per unknown and (1 + substeps) for the solves and one sparse LU
     factorization a drag solve (``drag.lu_seconds``, which grows as k^2.6 in 3D); exact
     ``drag.exact_seconds`` per step; plus the scene's post-processing
-    (``metrics_seconds`` of the scene, if it has one).
+    (``metrics_seconds`` of the scene, if it has one; that of its exact references only
+    with ``references``).
 
     Without numba (or with ``run.fast: false``) the sweeps are the Python loop:
     2e-6 (1 + dim) s per pair update more (measured on the loaded machine 2.7 us in 1D,
@@ -355,7 +464,7 @@ def estimate_seconds(case: Case, setup, n_pairs: int) -> tuple[float, str]:
             per_step += 0.0 if search_compiled else 4e-6 * n_pairs * drags
         elif not sweeps_compiled:
             per_step += 2e-6 * (1 + model.dim) * updates
-    post = getattr(case.scene, "metrics_seconds", lambda c, s: 0.0)(case, setup)
+    post = (_post_hook(case, "metrics_seconds", references) or (lambda c, s: 0.0))(case, setup)
     total = setup.steps * (per_step + scheme) + post
     key = "drag.scheme" if scheme > per_step else ("time.steps" if case["time.steps"] is not None else "time.t_end")
     return total, key
@@ -388,24 +497,34 @@ def count_pairs(setup) -> PairCounts:
     return PairCounts(gd, gg, dd)
 
 
-def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
-    """Estimated peak memory of a run in bytes, and the key that dominates it (the model of ``memory``).
+def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = False) -> tuple[float, str]:
+    """Estimated peak memory of ``dustysph run`` in bytes, and the key that dominates it (the model of
+    ``memory``).
 
-    peak = base + frames + pair lists + the largest transient: particles.csv as it is written, the
-    exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's LU factors), the
-    scene's exact solution (``metrics_bytes`` of the scene), the Python loop's lists without numba.
+    peak = base + particles + frames + pair lists + the largest transient: a piece of particles.csv
+    as it is written, the exact schemes' matrices (a dense or sparse exp(-A dt) every step, exact_be's
+    LU factors), the scene's exact solution (``metrics_bytes`` of the scene; of its exact references
+    only with ``references``), the colour order's regrouped list, a skin list's candidate search, the
+    Python loop's lists without numba.
     """
     model, st = setup.model, setup.state
     n, dim = st.gas.n + st.dust.n, model.dim
     d = model.drag
     search_compiled, sweeps_compiled = _compiled(model)
-    rows = n * (setup.steps // case["output.every"] + 2)
+    frames = setup.steps // case["output.every"] + 2
     key_n = "gas.n" if st.gas.n >= st.dust.n else "dust.n"
-    listed = counts.gas_dust + counts.gas_gas + counts.dust_dust
-    if d is not None and d.order == "colour":
-        listed += counts.gas_dust  # the pairs regrouped colour by colour
-    held = {key_n: memory.PAIR_BYTES * listed, "output.every": memory.frame_bytes(rows, dim)}
-    transient = {"output.every": memory.csv_bytes(rows, dim)}
+    summed = (model.pressure or model.continuity) and counts.gas_gas  # the lists the force and density sums use
+    listed = memory.pair_bytes(dim) * (counts.gas_dust + counts.gas_gas + counts.dust_dust)
+    listed += memory.FORCE_PAIR_BYTES * (counts.gas_dust + counts.gas_gas + counts.dust_dust) if summed else 0.0
+    # a skin list (pairs.SkinList) keeps its candidates' indices, and searched them, where there are at most
+    # SKIN_MAX_CANDIDATES (beyond, it only counts them): at least 1.25^dim a pair (the volume ratio), up to
+    # SKIN_CANDIDATES times that (2.43 measured in 3D)
+    candidates = [min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim) for c in astuple(counts)
+                  if c * 1.25**dim <= SKIN_MAX_CANDIDATES]
+    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed + 8.0 * sum(candidates),
+            "output.every": memory.output_bytes(n, frames, dim) - memory.csv_bytes(n * frames, dim)}
+    transient = {"output.every": memory.csv_bytes(n * frames, dim),
+                 key_n: memory.skin_bytes(max(candidates, default=0), dim)}
     if d is not None and d.active and counts.gas_dust:
         k = n * dim
         entries = drag.matrix_entries(counts.gas_dust, dim, n)
@@ -413,9 +532,11 @@ def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
             transient["drag.scheme"] = drag.exact_bytes(k, entries)
         elif d.scheme == "exact_be":
             transient["drag.scheme"] = drag.lu_bytes(k, dim, entries)
-        elif d.scheme in drag.PAIRWISE and not sweeps_compiled and d.order != "colour":
-            transient[key_n] = memory.SWEEP_LIST_BYTES * counts.gas_dust
-    post = getattr(case.scene, "metrics_bytes", None)
+        elif d.order == "colour":  # the pairs regrouped colour by colour, and the colouring
+            transient["drag.order"] = (memory.pair_bytes(dim) + memory.COLOUR_PAIR_BYTES) * counts.gas_dust
+        elif d.scheme in drag.PAIRWISE and not sweeps_compiled:
+            transient[key_n] = max(transient[key_n], memory.SWEEP_LIST_BYTES * counts.gas_dust)
+    post = _post_hook(case, "metrics_bytes", references)
     if post is not None:
         transient["metrics"] = post(case, setup, counts.gas_dust)
     top = max(transient, key=transient.get)
@@ -426,14 +547,15 @@ def estimate_bytes(case: Case, setup, counts: PairCounts) -> tuple[float, str]:
     return total, key_n if key == "metrics" else key
 
 
-def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
+def check_setup(case: Case, setup, limits: Limits | None = None, references: bool = False) -> float:
     """Refuse a built setup that cannot run, or that asks for more than ``limits``.
 
     These are the checks that need the scene's numbers (the particle spacing,
     the smoothing length, dt from a Courant number, the pairs).  The memory
     estimate (``estimate_bytes``, from pair counts) is checked before any pair
     list is built.  Returns the estimated computing time in seconds
-    (``estimate_seconds``).
+    (``estimate_seconds``).  ``references``: whether the run's summary will compute the scene's exact
+    references (``summary``), whose cost then counts.
     """
     t = case["time"]
     dt_key = "time.dt" if t["dt"] is not None else "time.courant"
@@ -449,9 +571,9 @@ def check_setup(case: Case, setup, limits: Limits | None = None) -> float:
     if limits is not None:
         limits.check(n_g + n_d, setup.steps, case["output.every"],
                      key_n="gas.n" if n_g >= n_d else "dust.n", key_steps=key_steps)
-        limits.check_memory(*estimate_bytes(case, setup, count_pairs(setup)))
+        limits.check_memory(*estimate_bytes(case, setup, count_pairs(setup), references))
     n_pairs = _check_interactions(setup)
-    seconds, key = estimate_seconds(case, setup, n_pairs)
+    seconds, key = estimate_seconds(case, setup, n_pairs, references)
     if limits is not None:
         limits.check_seconds(seconds, key)
     return seconds
@@ -468,21 +590,22 @@ def build(case: Case):
                                  "(gas.n, dust.n) or the limits (--max-particles, --max-memory)") from None
 
 
-def prepare(case: Case, limits: Limits | None = None):
+def prepare(case: Case, limits: Limits | None = None, references: bool = False):
     """Build a case's setup and check it (``check_setup``); bad values raise CaseError."""
     setup = build(case)
-    check_setup(case, setup, limits)
+    check_setup(case, setup, limits, references)
     return setup
 
 
 # -- the run ------------------------------------------------------------------------------------------
 
 
-def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[object, RunResult]:
+def simulate(case: Case, setup=None, progress: bool | None = None, frames=None) -> tuple[object, RunResult]:
     """Run a validated case in memory.  Returns (setup, result).
 
     ``result.wall_time`` is kept in memory only: the files a run writes
-    depend on nothing but the case, the code and the libraries.
+    depend on nothing but the case, the code and the libraries.  ``frames``: an empty sequence to
+    keep the output frames in (:class:`SpilledFrames`: on disk), else a list.
     """
     setup = setup or prepare(case)
     every = case["output.every"]
@@ -490,7 +613,8 @@ def simulate(case: Case, setup=None, progress: bool | None = None) -> tuple[obje
     if progress is None:
         progress = sys.stderr.isatty()
     state = setup.state
-    frames = [Frame(0, 0.0, state)]
+    frames = [] if frames is None else frames
+    frames.append(Frame(0, 0.0, state))
     result = RunResult(frames)
     t0 = time.perf_counter()
     bar = None
@@ -550,12 +674,44 @@ def source_name(source: str) -> str:
     return real.relative_to(ROOT).as_posix() if real.is_relative_to(ROOT) else real.name
 
 
-def summary(case: Case, setup, result: RunResult) -> dict:
-    """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``)."""
+NOT_ASKED = "not asked for: dustysph run computes it only with --references (see the summary's references)"
+
+
+def references_note(case: Case, setup, references: bool) -> str:
+    """One line on the scene's exact references (``REFERENCES``): 'none' (it has none), 'computed', or
+    'skipped: ...' with what they are, what they would cost (``metrics_bytes``) and how to ask for them."""
+    names = getattr(case.scene, "REFERENCES", ())
+    if not names:
+        return "none"
+    if references:
+        return "computed"
+    st, model = setup.state, setup.model
+    unknowns = (st.gas.n + st.dust.n) * model.dim
+    how = "a dense eigendecomposition" if unknowns <= drag.DENSE_EXACT_MAX else "expm_multiply"
+    cost = ""
+    hook = getattr(case.scene, "metrics_bytes", None)
+    if hook is not None and st.gas.n and st.dust.n:
+        need = hook(case, setup, pair_count(st.gas.x, st.dust.x, model.radius, model.box))
+        cost = f", about {memory.megabytes(need)}" if need > 0 else ""
+    what = getattr(case.scene, "REFERENCE", "the scene's exact references")
+    return (f"skipped: {', '.join(names)} ({what}: {how} of {unknowns} unknowns{cost}, dearer than the run); "
+            "dustysph run --references computes them")
+
+
+def summary(case: Case, setup, result: RunResult, references: bool = False) -> dict:
+    """The run summary (strict JSON: a non-finite figure of merit is null with its reason, ``io.json_safe``).
+
+    The scene's exact references (``REFERENCES``: the frozen exact solution, dearer than the run) are
+    computed only with ``references`` (``dustysph run --references``); ``references`` in the summary
+    says whether, and why not (``references_note``)."""
+    from .scenes import measure
+
+    setup.model.clear_pairs()  # the run is over: its pair lists and the pool's idle storage are freed (the
+    setup.model.pool.release()  # last coefficients, ...), before the metrics make their own
     fom = {}
     if result.frames:
         try:
-            fom = case.scene.metrics(case, setup, result.frames)
+            fom = measure(case, setup, result.frames, references, why=NOT_ASKED)
         except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:  # a diverged run may have none
             fom = {"error": str(exc)}
     return json_safe(_jsonable({
@@ -578,6 +734,7 @@ def summary(case: Case, setup, result: RunResult) -> dict:
         "divergence_reason": result.reason,
         "pair_updates": result.counters.get("pair_updates", 0),
         "figures_of_merit": fom,
+        "references": references_note(case, setup, references),
         "provenance": provenance(),
         "source_sha256": source_digest(),  # the solver source the run was made with (dustysph.chain)
     }))
@@ -619,25 +776,34 @@ def finished(out_dir: str | Path) -> bool:
     return summ.get("particles_sha256") == hashlib.sha256(rows).hexdigest()
 
 
-def write_outputs(out_dir, case: Case, setup, result: RunResult) -> dict:
+def write_outputs(out_dir, case: Case, setup, result: RunResult, references: bool = False) -> dict:
     """Write particles.csv, then summary.json, each atomically (temporary file + rename).
 
     summary.json is the mark of a finished run: it is removed first and
     written last, and it records the SHA-256 of the particles.csv it belongs
-    to.  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
+    to.  particles.csv is formed a piece at a time as it is written (``io.particle_chunks``), and
+    hashed on the way: its text is never whole in memory (at 32^3 per phase and 14 frames it
+    was 174 MB, held two to three times over while written).  ``out_dir`` is an open :class:`io.OutputDir` (the CLI's, locked) or a
     path.  If anything fails (a full disk, a signal), what this call wrote is
-    removed again: the directory holds the whole run or none of it.
+    removed again: the directory holds the whole run or none of it.  ``references``: compute the
+    scene's exact references in the summary (``summary``).
     """
-    summ = summary(case, setup, result)
-    rows = particle_rows(result.frames).encode("utf-8")
-    summ["particles_sha256"] = hashlib.sha256(rows).hexdigest()
-    text = canonical_json(summ).encode("utf-8")
+    summ = summary(case, setup, result, references)
+    digest = hashlib.sha256()
+
+    def rows():
+        for text in particle_chunks(result.frames):
+            data = text.encode("utf-8")
+            digest.update(data)
+            yield data
+
     od, own = _open(out_dir)
     try:
         invalidate(od)
         try:
-            od.write_bytes("particles.csv", rows)
-            od.write_bytes("summary.json", text)
+            od.write_bytes("particles.csv", rows())
+            summ["particles_sha256"] = digest.hexdigest()
+            od.write_bytes("summary.json", canonical_json(summ).encode("utf-8"))
         except BaseException:
             od.remove("summary.json")
             od.remove("particles.csv")
