@@ -57,15 +57,16 @@ def _fresh_case_check(tmp_path_factory, monkeypatch):
     monkeypatch.setattr(workflow, "CHECKED", str(tmp_path_factory.getbasetemp() / "no-such-folder" / "checked"))
 
 
-# The files that take longest, longest first (seconds on two loaded cores, 2026-12: Snakemake start-ups
-# of 2-3 s each dominate them). pytest-xdist's --dist loadfile keeps a file on one worker and, with
-# --no-loadscope-reorder (pyproject.toml), hands out files in this order: the long ones start first, the
-# many short files fill in behind them, and the two workers end together. With xdist's own order (most
-# tests first) these files, which hold few tests, came last, and one worker ran the last of them alone:
-# 50 s of a 250 s run with the other idle.
-LONGEST_FIRST = ("test_replanning.py", "test_workflow.py", "test_performance_workflow.py", "test_slurm_standin.py",
-                 "test_hardening_atomic.py", "test_hardening_inputs.py", "test_reproducible_bytes.py",
-                 "test_report_build.py")
+# The files that take longest, longest first (wall seconds on two loaded cores, 2026-12: processes of
+# their own, killed runs and workflows, the SLURM stand-in's polling, dry runs that validate every case).
+# pytest-xdist's --dist loadfile keeps a file on one worker and, with --no-loadscope-reorder
+# (pyproject.toml), hands out files in this order: the long ones start first, the many short files fill
+# in behind them, and the two workers end together. With xdist's own order (most tests first) these
+# files, which hold few tests, came last, and one worker ran the last of them alone: 50 s of a 250 s run
+# with the other idle.
+LONGEST_FIRST = ("test_hardening_atomic.py", "test_slurm_standin.py", "test_replanning.py", "test_reproducible_bytes.py",
+                 "test_hardening_verdicts.py", "test_hardening_inputs.py", "test_hardening_outputs.py",
+                 "test_report_build.py", "test_report_text.py")
 
 
 def pytest_collection_modifyitems(config, items):

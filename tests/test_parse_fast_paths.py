@@ -80,6 +80,7 @@ def test_the_case_check_keeps_the_last_checks_on_record(tmp_path, monkeypatch):
     monkeypatch.setattr(workflow, "_check_cases", lambda cfg: calls.append(cfg) or "")
     monkeypatch.setattr(workflow, "CHECKED", str(tmp_path / "checked"))
     monkeypatch.setattr(workflow.paths, "ROOT", ROOT)
+    monkeypatch.setattr(workflow, "CHECKED_KEPT", 3)  # (each digest reads the whole package: a few will do)
     configs = [{"two_streams": {"K": [k]}} for k in range(workflow.CHECKED_KEPT + 1)]
     for cfg in configs:
         assert workflow.check_cases(cfg) == ""
