@@ -142,6 +142,8 @@ def test_the_memory_probe_sees_what_its_child_holds():
     # transient memory, freed before the array is made, is in both peaks)
     assert 190e6 <= big[1] - small[1] < 260e6
     assert bench._child_peak([sys.executable, "-c", "import sys; sys.exit('no')"], 60)[:1] == (1,)
+    rc, _, last, _ = bench._child_peak([sys.executable, "-c", "import time; time.sleep(30)"], 0.5)
+    assert rc == -1 and last == "stopped after 0.5 s (--timeout)"
 
 
 def test_the_memory_benchmark_reports_bytes_per_particle(capsys):

@@ -533,17 +533,18 @@ def comparable_side(n3: int, dim: int) -> int:
 
 
 # A fresh interpreter that runs argv[1] (JSON) as its only child: RUSAGE_CHILDREN is then that child's alone.
-_PEAK_OF_CHILD = """
-import json, resource, subprocess, sys
-argv, timeout = json.loads(sys.argv[1]), float(sys.argv[2])
-try:
-    p = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout)
-    rc, err = p.returncode, p.stderr
-except subprocess.TimeoutExpired:
-    rc, err = -1, f"stopped after {timeout:g} s (--timeout)"
-lines = err.strip().splitlines()
-print(json.dumps([rc, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024, lines[-1] if lines else ""]))
-"""
+_PEAK_OF_CHILD = (  # (a line of its own for each statement, none at the start of a line of this file: the
+    # import scanner of dustysph.codebase reads this module's imports from its text)
+    "import json, resource, subprocess, sys\n"
+    "argv, timeout = json.loads(sys.argv[1]), float(sys.argv[2])\n"
+    "try:\n"
+    "    p = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout)\n"
+    "    rc, err = p.returncode, p.stderr\n"
+    "except subprocess.TimeoutExpired:\n"
+    "    rc, err = -1, f'stopped after {timeout:g} s (--timeout)'\n"
+    "lines = err.strip().splitlines()\n"
+    "print(json.dumps([rc, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024, "
+    "lines[-1] if lines else '']))\n")
 
 
 def _child_peak(argv: list[str], timeout: float) -> tuple[int, int, str, float]:
