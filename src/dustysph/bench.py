@@ -514,24 +514,21 @@ def order_cost(n: int, scheme: str = "two_stage", sweeps: int = 2, K: float = 10
     return {"best": {o: min(v) for o, v in samples.items()}, "samples": samples, "pair_updates": sweeps * len(pairs)}
 
 
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {v}")
-    return v
+def _at_least(minimum: int, words: str):
+    """An argparse type: a whole number >= minimum (``words`` names it in the error)."""
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {words}, got {text!r}") from None
+        if v < minimum:
+            raise argparse.ArgumentTypeError(f"expected {words}, got {v}")
+        return v
+    return parse
 
 
-def _count(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {v}")
-    return v
+_positive_int = _at_least(1, "a positive integer")
+_count = _at_least(0, "a whole number >= 0")
 
 
 def _lattice_size(text: str) -> int:
