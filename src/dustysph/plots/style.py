@@ -69,7 +69,37 @@ def mpl():
     import matplotlib.pyplot as plt
 
     plt.rcParams.update(_RC)
+    _share_mathtext_parser()
     return plt
+
+
+_SHARED_PARSES = 1024  # distinct (text, size) a process keeps parsed: a study's figures have under 200
+
+
+def _share_mathtext_parser() -> None:
+    """One mathtext parser for every renderer of the process, with a cache of its parses.
+
+    matplotlib's text-to-path converter (which measures and draws the SVG's maths) makes a new
+    ``MathTextParser`` for every renderer, and its parse cache is keyed by the parser, so a figure's
+    labels were parsed again at every layout pass and every save: 220 parses of 68 distinct strings in
+    the sedimentation figures, a quarter of their job.  A parse is a pure function of (text, dpi, font
+    properties), so sharing it changes no byte of any figure (tests/test_figures.py)."""
+    import functools
+
+    from matplotlib import mathtext, textpath
+
+    if getattr(textpath.TextToPath, "_dustysph_shared", False):
+        return
+    cached = mathtext.MathTextParser._parse_cached
+    mathtext.MathTextParser._parse_cached = functools.lru_cache(_SHARED_PARSES)(getattr(cached, "__wrapped__", cached))
+    shared = mathtext.MathTextParser("path")
+
+    def init(self):
+        self.mathtext_parser = shared
+        self._texmanager = None
+
+    textpath.TextToPath.__init__ = init
+    textpath.TextToPath._dustysph_shared = True
 
 
 def plain_ticks(axis, minor: bool = False) -> None:
@@ -235,6 +265,21 @@ def figure_data_csv(fig) -> str:
     return buf.getvalue()
 
 
+def _texts_but_ticks(artist, Text):
+    """The texts of ``artist`` and its children, less the axes' tick labels and offset texts: ``findobj``
+    without making every tick of every axis (a log axis's minor ticks are a third of a figure's draw).
+    The draw sets the tick labels from the axis's formatter, so a text written into one would not last."""
+    from matplotlib.axis import Axis
+
+    for child in artist.get_children():
+        if isinstance(child, Axis):
+            yield child.label
+            continue
+        if isinstance(child, Text):
+            yield child
+        yield from _texts_but_ticks(child, Text)
+
+
 @contextlib.contextmanager
 def _printed_minus(fig):
     """While the figure is drawn, its texts (titles, labels, legends, notes) set a sign before a number
@@ -244,7 +289,7 @@ def _printed_minus(fig):
 
     from ..typography import minus_signs
 
-    changed = [(t, t.get_text()) for t in fig.findobj(Text) if minus_signs(t.get_text()) != t.get_text()]
+    changed = [(t, t.get_text()) for t in _texts_but_ticks(fig, Text) if minus_signs(t.get_text()) != t.get_text()]
     try:
         for t, text in changed:
             t.set_text(minus_signs(text))
