@@ -77,8 +77,9 @@ def test_the_pair_counts_are_those_of_the_lists():
         for box in (None, pairs.Box(np.zeros(dim), np.ones(dim), periodic=True)):
             xa, xb = rng.random((300, dim)), rng.random((250, dim))
             radius = 0.05 if dim == 1 else 0.2
-            assert pairs.count_pairs(xa, xb, radius, box) == len(pairs.cross_pairs(xa, xb, radius, box))
-            assert pairs.count_pairs(xa, None, radius, box) == len(pairs.self_pairs(xa, radius, box))
+            for fast in (True, False):  # the compiled search's count, scipy's kd-tree
+                assert pairs.count_pairs(xa, xb, radius, box, fast) == len(pairs.cross_pairs(xa, xb, radius, box))
+                assert pairs.count_pairs(xa, None, radius, box, fast) == len(pairs.self_pairs(xa, radius, box))
     assert pairs.count_pairs(np.zeros((0, 2)), np.zeros((3, 2)), 1.0) == 0
 
 

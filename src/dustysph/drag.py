@@ -55,8 +55,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from . import kernel
 from .pairs import PairList, index_array
@@ -296,12 +294,14 @@ def drag_acceleration(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.n
     return a_g, a_d
 
 
-def drag_matrix(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray) -> sp.csr_matrix:
+def drag_matrix(pairs: PairList, s: np.ndarray, m_g: np.ndarray, m_d: np.ndarray) -> "scipy.sparse.csr_matrix":
     """The matrix A with dv/dt = -A v for v = [v_g; v_d] flattened, [n*dim, n*dim].
 
     Built from (3.1)/(3.2): each pair adds m s r r^T blocks.  A = M^-1 L with
     L symmetric positive semi-definite, so its eigenvalues are real and >= 0.
     """
+    import scipy.sparse as sp  # (on first use: scipy.sparse is a third of a second to import)
+
     ng, dim = m_g.size, pairs.dx.shape[1]
     n = (ng + m_d.size) * dim
     a = pairs.i
@@ -341,6 +341,9 @@ def explicit_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n, chi=None, law="consta
 
 def exact_be_substeps(pairs, s, m_g, m_d, v_g, v_d, dt, n):
     """The coupled backward Euler (3.3)/(3.4), (I + dt/n A) v1 = v0, n times, by sparse LU."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
     ng, dim = v_g.shape
     A = drag_matrix(pairs, s, m_g, m_d)
     lu = spla.splu((sp.identity(A.shape[0], format="csc") + (dt / n) * A).tocsc())
@@ -525,6 +528,8 @@ def frozen_trajectory(A, mass, v0, times, what: str = "the frozen exact solution
         return FrozenModes.of(A, mass).evolve(v0, times)
     if A.shape[0] > DENSE_EXACT_MAX:
         check_expm_cost(A, float(times.max(initial=0.0)), what)
+    import scipy.sparse.linalg as spla
+
     out = np.empty((times.size, v0.size))
     v, now = v0, 0.0
     for k in np.argsort(times, kind="stable"):

@@ -362,6 +362,7 @@ def provenance() -> dict:
     tracked files differ from it), the interpreter, the numerical libraries (with the BLAS kernels
     and thread counts) and the YAML/schema readers, and the platform."""
     import scipy
+    import scipy.linalg  # noqa: F401  (scipy's own BLAS loaded, so that the list below is the same whatever ran first)
 
     info = {
         "dustysph": __version__,

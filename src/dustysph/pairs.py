@@ -30,7 +30,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from .storage import ArrayPool, empty
 
@@ -143,6 +142,8 @@ def _candidates(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
             index = np.concatenate([index, index[left], index[right]])
         ia, jb = _sorted_search_1d(a, b, radius)
         return ia, index[jb]
+    from scipy.spatial import cKDTree  # (on first use: the numpy path's search; scipy.spatial is half a second)
+
     if box is not None and box.periodic:
         L = box.length
         ta = cKDTree(np.mod(xa - box.lo, L), boxsize=L)
@@ -636,9 +637,10 @@ def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
 
 
 def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                      pool: ArrayPool | None, limit: int | None = None) -> PairList | None:
+                      pool: ArrayPool | None, limit: int | None = None, count: bool = False) -> PairList | int | None:
     """The compiled cell-list search (2D, 3D); None when there are more than ``limit`` pairs, found by a
-    counting pass (outputs of length 0) before any output as long as the pairs is allocated."""
+    counting pass (outputs of length 0) before any output as long as the pairs is allocated; with
+    ``count`` only that pass, and the number of pairs (memory proportional to the points)."""
     dim = xa.shape[1]
     radius = float(radius)
     _check_periodic(radius, box)
@@ -667,7 +669,7 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     key = (na, nb, dim, upper)
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
-    cap = 0 if last is None else last + last // 16 + 16  # the last count and a little: no second pass as it grows
+    cap = 0 if last is None or count else last + last // 16 + 16  # the last count and a little: no second pass
     if limit is not None:
         cap = min(cap, limit)
     while True:
@@ -675,6 +677,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
         n = _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
                         ia, ja, dx, r, *scratch)
+        if count:
+            return int(n)
         if n <= cap:
             break
         del ia, ja, dx, r  # release the short arrays before asking for long ones
@@ -951,17 +955,25 @@ if HAVE_NUMBA:
         return most
 
 
-def count_pairs(xa: np.ndarray, xb: np.ndarray | None, radius: float, box: Box | None = None) -> int:
+def count_pairs(xa: np.ndarray, xb: np.ndarray | None, radius: float, box: Box | None = None,
+                fast: bool = True) -> int:
     """How many pairs ``cross_pairs(xa, xb, ...)`` finds (``self_pairs(xa, ...)`` when xb is None), without
     listing them: memory O(n), where the list takes 48 bytes a pair in 3D (the memory estimate of
     ``runner.estimate_bytes``, made before any list is built).
 
-    scipy's kd-tree counts the pairs with r <= the largest float below ``radius``, that is r < radius,
-    from distances it rounds its own way: a pair at r = radius to round-off may be counted differently.
+    With numba, the compiled search's count (its counting pass in 2D and 3D; in 1D, where a point has a few
+    pairs, its list); without (or ``fast=False``), scipy's kd-tree, which counts the pairs with r <= the largest float below
+    ``radius``, that is r < radius, from distances it rounds its own way: a pair at r = radius to round-off
+    may be counted differently (the estimate only, never a result).
     """
     if not radius > 0.0 or xa.shape[0] == 0 or (xb is not None and xb.shape[0] == 0):
         return 0
     _check_periodic(radius, box)
+    if _fast(fast, xa.shape[1]):  # the compiled search's own count: exactly the pairs it would list
+        if xa.shape[1] == 1:  # (in 1D listed: a few pairs a point, as much memory as the points)
+            return len(_pairs_1d_fast(xa, xa if xb is None else xb, radius, box, xb is None, None))
+        return _pairs_cells_fast(xa, xa if xb is None else xb, radius, box, xb is None, None, count=True)
+    from scipy.spatial import cKDTree
 
     def tree(x):
         if box is None or not box.periodic:

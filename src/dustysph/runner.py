@@ -55,6 +55,7 @@ from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
 from .pairs import SKIN_MAX_CANDIDATES
 from .pairs import count_pairs as pair_count
+from .pairs import self_pairs
 from .state import Phase, State
 
 try:  # the compiled check is an optional extra; the numpy pass is its oracle
@@ -296,11 +297,17 @@ def advance(setup, state, factor: float, energy_rtol: float, vref: float | None 
 # -- the checks before a run ---------------------------------------------------------------------
 
 
-def _spacing(x: np.ndarray) -> float:
-    """The smallest distance between distinct positions of one phase (inf for fewer than two)."""
+def _spacing(x: np.ndarray, within: float = math.inf) -> float:
+    """The smallest distance between distinct positions of one phase (inf for fewer than two); with
+    ``within`` finite, inf when none is closer than that (the compiled pair search's distances: no kd-tree,
+    and scipy.spatial is half a second to import)."""
     if x.shape[1] == 1 or x.shape[0] < 2:
         xs = np.unique(x[:, 0]) if x.size else x[:, 0]
         return float(np.diff(xs).min()) if xs.size > 1 else math.inf
+    if math.isfinite(within) and drag.HAVE_NUMBA:
+        r = self_pairs(x, within).r
+        r = r[r > 0.0]
+        return float(r.min()) if r.size else math.inf
     from scipy.spatial import cKDTree
 
     xs = np.unique(x, axis=0)
@@ -324,9 +331,9 @@ def _check_geometry(case: Case, setup) -> None:
     far = max(xmin, xmax)
     step = float(np.spacing(far))
     if model.species is None:
-        dust_spacing = _spacing(state.dust.x)
+        dust_spacing = _spacing(state.dust.x, model.h)  # (only a spacing under h matters below)
     else:  # several species may share sites (they do not interact): each species' own spacing
-        dust_spacing = min(_spacing(state.dust.x[model.species == k]) for k in np.unique(model.species))
+        dust_spacing = min(_spacing(state.dust.x[model.species == k], model.h) for k in np.unique(model.species))
     spacing = min(setup.dp, dust_spacing, model.h)
     if step > POSITION_RESOLUTION * spacing:
         key = "domain.xmin" if xmin >= xmax else "domain.xmax"

@@ -15,14 +15,50 @@ asks that of it.
 
 import importlib
 import pkgutil
+import re
+from collections.abc import Mapping
+from pathlib import Path
 
-SCENES = {}
-for _info in sorted(pkgutil.iter_modules(__path__), key=lambda i: i.name):
-    if _info.name == "common":
-        continue
-    _module = importlib.import_module(f"{__name__}.{_info.name}")
-    if hasattr(_module, "NAME"):
-        SCENES[_module.NAME] = _module
+_NAME_LINE = re.compile(r'^NAME = "([a-z0-9_]+)"$', re.MULTILINE)
+
+
+class _Registry(Mapping):
+    """The scene modules by NAME, each imported when first asked for.
+
+    A module of this package is a scene when it states ``NAME = "<its module name>"`` (read from its
+    source, without importing it); a process that runs one scene imports that one and what it needs, not
+    every scene's theory (scipy's optimisers and integrators among them: about half a second a process).
+    Iterating over the values imports them all."""
+
+    def __init__(self, folder: Path):
+        self._modules = {}
+        self._names = []
+        for info in sorted(pkgutil.iter_modules([str(folder)]), key=lambda i: i.name):
+            found = _NAME_LINE.search((folder / f"{info.name}.py").read_text(encoding="utf-8"))
+            if found is not None:
+                if found.group(1) != info.name:
+                    raise ImportError(f"{__name__}.{info.name}: NAME = {found.group(1)!r}, the module's name expected")
+                self._names.append(info.name)
+
+    def __getitem__(self, name):
+        if name not in self._names:
+            raise KeyError(name)
+        module = self._modules.get(name)
+        if module is None:
+            module = self._modules[name] = importlib.import_module(f"{__name__}.{name}")
+        return module
+
+    def __contains__(self, name) -> bool:
+        return name in self._names
+
+    def __iter__(self):
+        return iter(self._names)
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+
+SCENES = _Registry(Path(__file__).parent)
 
 
 def measure(case, setup, frames, references: bool = True, why: str | None = None) -> dict:
