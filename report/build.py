@@ -36,6 +36,8 @@ from __future__ import annotations
 
 import argparse
 import base64
+import concurrent.futures
+import dataclasses
 import csv
 import io
 import json
@@ -1771,18 +1773,28 @@ def build(manifest, claims, metrics, provenance, html, pdf, root=".", build_dir=
     if seal is not None:
         inputs, sources = report_inputs(Path(seal), Path(root))
         report.facts.append(("inputs", "sha256:" + inputs_digest(inputs, sources)[:16]))
-    html_text = render_html(report, _link_prefix(Path(root), html.parent))
-    uncited = sorted(set(report.citations.refs) - report.citations.used)
-    if uncited:
-        raise BuildError(f"references never cited in the report: {', '.join(uncited)}")
-    problems = list(dict.fromkeys(wording_problems(plain_text(html_text), [c.id for c in report.claims])
-                                  + unlinked_citations(html_text, report.title) + id_problems(report)))
-    if problems:
-        more = f" (and {len(problems) - 3} more)" if len(problems) > 3 else ""
-        raise BuildError("the report's text: " + "; ".join(problems[:3]) + more)
+    # The PDF is laid out (typst, which releases the GIL) while the HTML is rendered and checked: a second
+    # or two of the report step. Its text keeps its own record of the citations, so that the HTML's
+    # check below reads the HTML's alone, whatever the order of the two.
     prefix = _link_prefix(Path(root), pdf.parent)
-    pdf_bytes = compile_pdf(lambda in_text: render_typst(report, prefix, in_text), report,
-                            Path(build_dir) if build_dir else pdf.parent / "build", pdf.stem)
+    pdf_report = dataclasses.replace(report, citations=Citations(report.citations.refs))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        pdf_job = pool.submit(compile_pdf, lambda in_text: render_typst(pdf_report, prefix, in_text), pdf_report,
+                              Path(build_dir) if build_dir else pdf.parent / "build", pdf.stem)
+        try:
+            html_text = render_html(report, _link_prefix(Path(root), html.parent))
+            uncited = sorted(set(report.citations.refs) - report.citations.used)
+            if uncited:
+                raise BuildError(f"references never cited in the report: {', '.join(uncited)}")
+            problems = list(dict.fromkeys(wording_problems(plain_text(html_text), [c.id for c in report.claims])
+                                          + unlinked_citations(html_text, report.title) + id_problems(report)))
+            if problems:
+                more = f" (and {len(problems) - 3} more)" if len(problems) > 3 else ""
+                raise BuildError("the report's text: " + "; ".join(problems[:3]) + more)
+        except BaseException:
+            pdf_job.cancel()
+            raise
+        pdf_bytes = pdf_job.result()
     copy_data(report, Path(root), (html.parent, pdf.parent))
     write_atomic(html, html_text)
     write_atomic(pdf, pdf_bytes)
