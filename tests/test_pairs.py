@@ -264,3 +264,28 @@ def test_the_compiled_wrap_into_the_box_is_numpys_remainder_bit_for_bit():
                 np.signbit(got) == np.signbit(want))[~np.isnan(want)].all()
             inplace = x.copy()
             assert wrap_into_box(inplace, box, inplace) is inplace and inplace.tobytes() == got.tobytes()
+
+
+@pytest.mark.parametrize("dim", [1, 3])
+def test_a_skin_list_keeps_its_candidates_while_every_point_streams_alike(dim):
+    """pairs.SkinList measures the moves from the points' common displacement: a periodic box streaming as
+    a whole (each step further than the skin) keeps its candidates, and every list is a new search's."""
+    from dustysph.pairs import SkinList
+
+    rng = np.random.default_rng(20 + dim)
+    box = Box(np.zeros(dim), np.ones(dim), periodic=True)
+    radius = 0.05 if dim == 1 else 0.2
+    xa, xb = rng.uniform(0, 1, (80, dim)), rng.uniform(0, 1, (90, dim))
+    skin = SkinList(radius, box, False)
+    drift = np.full(dim, 0.7 * radius)  # more than the widest skin a step
+    for step in range(10):
+        jiggle = rng.uniform(-1e-3, 1e-3, (2, dim)) * radius  # the points' own moves, far under the skin
+        xa, xb = np.mod(xa + drift + jiggle[0], 1.0), np.mod(xb + drift + jiggle[1], 1.0)
+        got, want = skin(xa, xb), cross_pairs(xa, xb, radius, box)
+        assert all(getattr(got, f).tobytes() == getattr(want, f).tobytes() for f in ("i", "j", "dx", "r"))
+    assert skin.searches - skin.narrowings == 1 and not skin.plain  # (a narrowing: the points barely move)
+    # one set streaming against the other: the relative move counts (half of it each side of c)
+    xa = np.mod(xa + 0.6 * radius, 1.0)
+    got, want = skin(xa, xb), cross_pairs(xa, xb, radius, box)
+    assert all(getattr(got, f).tobytes() == getattr(want, f).tobytes() for f in ("i", "j", "dx", "r"))
+    assert skin.searches - skin.narrowings == 2

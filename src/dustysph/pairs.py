@@ -729,6 +729,7 @@ def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool 
 
 
 _UNIT = {d: np.ones(d) for d in (1, 2, 3)}  # the compiled filters' box lengths where no axis is periodic (unused)
+_UNIT_ZERO = {d: np.zeros(d) for d in (1, 2, 3)}  # no common displacement (pairs._largest_move)
 
 
 def same_values(a: np.ndarray, b: np.ndarray) -> bool:
@@ -778,14 +779,27 @@ def _filtered_numpy(xa, xb, ci, cj, radius, box) -> PairList:
     return PairList(ci[keep], cj[keep], dx[keep], r[keep])
 
 
-def _largest_move(x: np.ndarray, x0: np.ndarray, box: Box | None) -> float:
-    """The largest distance of a point of x from the same point of x0 (minimum image; 0 for no points,
-    nan where a distance is nan)."""
+def _mean_move(x: np.ndarray, x0: np.ndarray, box: Box | None) -> np.ndarray:
+    """The mean displacement [dim] of the points of x from the same points of x0 (minimum image; zeros for
+    no points)."""
+    if not x.size:
+        return np.zeros(x.shape[1])
     if HAVE_NUMBA:
         periodic = box is not None and box.periodic
         L = np.asarray(box.length, dtype=float) if periodic else _UNIT[x.shape[1]]
-        return _largest_move_compiled(x, x0, L, periodic)
-    d = _distance(_wrap(x - x0, box)) if x.size else np.zeros(1)
+        return _mean_move_compiled(x, x0, L, periodic)
+    return _wrap(x - x0, box).mean(axis=0)
+
+
+def _largest_move(x: np.ndarray, x0: np.ndarray, box: Box | None, c: np.ndarray | None = None) -> float:
+    """The largest distance of a point of x from the same point of x0 (minimum image) shifted by the common
+    displacement ``c`` (none when None); 0 for no points, nan where a distance is nan."""
+    c = _UNIT_ZERO[x.shape[1]] if c is None else np.ascontiguousarray(c, dtype=float)
+    if HAVE_NUMBA:
+        periodic = box is not None and box.periodic
+        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[x.shape[1]]
+        return _largest_move_compiled(x, x0, L, periodic, c)
+    d = _distance(_wrap(x - x0, box) - c) if x.size else np.zeros(1)
     return float(np.nan if np.isnan(d).any() else d.max())
 
 
@@ -866,9 +880,15 @@ class SkinList:
         x0a, x0b, limit = self._x0
         if x0a.shape != xa.shape or (xb is None) != (x0b is None) or (xb is not None and x0b.shape != xb.shape):
             return False
-        moved = _largest_move(xa, x0a, self.box)
+        # A distance is the same after any common translation c of every point: a pair's distance has
+        # changed by at most |d_i - c| + |d_j - c| (d a point's displacement), so the moves are measured
+        # from c, the mean of the two sets' mean displacements (a box streaming as a whole keeps its pairs).
+        c = _mean_move(xa, x0a, self.box)
+        if xb is not None:
+            c = 0.5 * (c + _mean_move(xb, x0b, self.box))
+        moved = _largest_move(xa, x0a, self.box, c)
         if moved <= limit and xb is not None:
-            moved_b = _largest_move(xb, x0b, self.box)
+            moved_b = _largest_move(xb, x0b, self.box, c)
             moved = moved_b if not moved_b <= limit else max(moved, moved_b)
         if moved > self._moved:  # (the move that ends the candidates' life too: the next skin's speed)
             self._moved = moved
@@ -940,7 +960,18 @@ if HAVE_NUMBA:
         return True
 
     @numba.njit(cache=True)
-    def _largest_move_compiled(x, x0, L, periodic):  # pragma: no cover - compiled
+    def _mean_move_compiled(x, x0, L, periodic):  # pragma: no cover - compiled
+        out = np.zeros(x.shape[1])
+        for k in range(x.shape[0]):
+            for d in range(x.shape[1]):
+                e = x[k, d] - x0[k, d]
+                if periodic:
+                    e = _minimum_image(e, L[d])
+                out[d] += e
+        return out / x.shape[0]
+
+    @numba.njit(cache=True)
+    def _largest_move_compiled(x, x0, L, periodic, c):  # pragma: no cover - compiled
         most = 0.0
         for k in range(x.shape[0]):
             r2 = 0.0
@@ -948,6 +979,7 @@ if HAVE_NUMBA:
                 e = x[k, d] - x0[k, d]
                 if periodic:
                     e = _minimum_image(e, L[d])
+                e -= c[d]
                 r2 += e * e
             if np.isnan(r2):
                 return np.nan
