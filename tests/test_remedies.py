@@ -147,6 +147,27 @@ def test_velocity_gradient_is_exact_for_linear_fields(dim):
     np.testing.assert_allclose(G, np.broadcast_to(A, G.shape), rtol=0, atol=1e-12 * np.abs(A).max())
 
 
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_the_compiled_gradients_and_offsets_are_numpy_s_bit_for_bit(dim):
+    """reconstruction's compiled sums (velocity_gradient's M and L, midpoint_offsets' slopes) against their
+    numpy forms (np.bincount in the pairs' order, np.einsum), on jittered particles with random fields."""
+    from dustysph import kernel
+
+    if not reconstruction.HAVE_NUMBA:
+        pytest.skip("numba is not installed: there is no compiled path")
+    x = jittered({1: 40, 2: 225, 3: 343}[dim], dim, 10 + dim)
+    h = 1.3 * x.shape[0] ** (-1.0 / dim)
+    pairs = self_pairs(x, 2.0 * h)
+    rng = np.random.default_rng(dim)
+    m, rhohat, v = rng.uniform(0.5, 2.0, x.shape[0]), rng.uniform(0.5, 2.0, x.shape[0]), rng.normal(size=x.shape)
+    F = kernel.F(pairs.r, h, dim)
+    G = [reconstruction.velocity_gradient(pairs, m, rhohat, v, F, x.shape[0], fast) for fast in (True, False)]
+    assert G[0].tobytes() == G[1].tobytes() and np.abs(G[0]).max() > 0.0
+    chi = [reconstruction.midpoint_offsets(pairs, G[0], G[0][::-1].copy(), limiter, fast)
+           for limiter in ("mc", "mean") for fast in (True, False)]
+    assert chi[0].tobytes() == chi[1].tobytes() and chi[2].tobytes() == chi[3].tobytes()
+
+
 def test_the_mc_limiter():
     a = np.array([1.0, 1.0, 1.0, -2.0, 1.0, 0.0, 3.0])
     b = np.array([1.0, 3.0, -1.0, -1.0, 10.0, 1.0, 1.2])

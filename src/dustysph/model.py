@@ -301,10 +301,12 @@ class Model:
         """
         full, n_real = self._gas_with_ghosts(gas.with_(v=v_g))
         gg = self.same_phase_pairs(full.x)
-        G_g = reconstruction.velocity_gradient(gg, full.m, full.rhohat, full.v, self.kernel_F(gg), full.n)[:n_real]
+        fast = self.drag is None or self.drag.fast
+        G_g = reconstruction.velocity_gradient(gg, full.m, full.rhohat, full.v, self.kernel_F(gg), full.n,
+                                               fast)[:n_real]
         dd = self.dust_pairs(dust.x)
-        G_d = reconstruction.velocity_gradient(dd, dust.m, dust.rhohat, v_d, self.kernel_F(dd), dust.n)
-        return reconstruction.midpoint_offsets(pairs, G_g, G_d, limiter)
+        G_d = reconstruction.velocity_gradient(dd, dust.m, dust.rhohat, v_d, self.kernel_F(dd), dust.n, fast)
+        return reconstruction.midpoint_offsets(pairs, G_g, G_d, limiter, fast)
 
     def drag_coefficients(self, gas: Phase, dust: Phase, pairs: PairList) -> np.ndarray:
         """s_aj of (3.3) for the pairs (``drag.coefficients``), into the model's reused storage."""
