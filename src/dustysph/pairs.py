@@ -729,7 +729,6 @@ def self_pairs(x: np.ndarray, radius: float, box: Box | None = None, fast: bool 
 
 
 _UNIT = {d: np.ones(d) for d in (1, 2, 3)}  # the compiled filters' box lengths where no axis is periodic (unused)
-_UNIT_ZERO = {d: np.zeros(d) for d in (1, 2, 3)}  # no common displacement (pairs._largest_move)
 
 
 def same_values(a: np.ndarray, b: np.ndarray) -> bool:
@@ -779,27 +778,21 @@ def _filtered_numpy(xa, xb, ci, cj, radius, box) -> PairList:
     return PairList(ci[keep], cj[keep], dx[keep], r[keep])
 
 
-def _mean_move(x: np.ndarray, x0: np.ndarray, box: Box | None) -> np.ndarray:
-    """The mean displacement [dim] of the points of x from the same points of x0 (minimum image; zeros for
-    no points)."""
-    if not x.size:
-        return np.zeros(x.shape[1])
+def _relative_move(xa, x0a, xb, x0b, box: Box | None, common: bool = True, L=None) -> float:
+    """The largest distance of a point of xa or xb from the same point of x0a or x0b (minimum image), less
+    the points' common displacement c (``common``; else c = 0): c the mean of the two sets' mean
+    displacements (of xa's alone when xb is empty).  0 for no points, nan where a distance is nan.
+    ``L``: the box's lengths, when the caller has them at hand."""
+    periodic = box is not None and box.periodic
+    if L is None:
+        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[xa.shape[1]]
     if HAVE_NUMBA:
-        periodic = box is not None and box.periodic
-        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[x.shape[1]]
-        return _mean_move_compiled(x, x0, L, periodic)
-    return _wrap(x - x0, box).mean(axis=0)
-
-
-def _largest_move(x: np.ndarray, x0: np.ndarray, box: Box | None, c: np.ndarray | None = None) -> float:
-    """The largest distance of a point of x from the same point of x0 (minimum image) shifted by the common
-    displacement ``c`` (none when None); 0 for no points, nan where a distance is nan."""
-    c = _UNIT_ZERO[x.shape[1]] if c is None else np.ascontiguousarray(c, dtype=float)
-    if HAVE_NUMBA:
-        periodic = box is not None and box.periodic
-        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[x.shape[1]]
-        return _largest_move_compiled(x, x0, L, periodic, c)
-    d = _distance(_wrap(x - x0, box) - c) if x.size else np.zeros(1)
+        return _relative_move_compiled(xa, x0a, xb, x0b, L, periodic, common)
+    da, db = _wrap(xa - x0a, box), _wrap(xb - x0b, box)
+    c = np.zeros(xa.shape[1])
+    if common and da.size:
+        c = da.mean(axis=0) if not db.size else 0.5 * (da.mean(axis=0) + db.mean(axis=0))
+    d = np.concatenate([_distance(da - c), _distance(db - c), np.zeros(1)])
     return float(np.nan if np.isnan(d).any() else d.max())
 
 
@@ -834,6 +827,8 @@ class SkinList:
     def __init__(self, radius: float, box: Box | None, upper: bool, skin: float | None = None,
                  pool: ArrayPool | None = None):
         self.radius, self.box, self.upper, self.pool = float(radius), box, upper, pool
+        self._L = None if box is None or not box.periodic else np.asarray(box.length, dtype=float)
+        self._none = {d: np.zeros((0, d)) for d in (1, 2, 3)}  # (no second set: a self list)
         self.widest = SKIN * self.radius if skin is None else float(skin)
         if box is not None and box.periodic:  # the candidates' radius must pass _check_periodic too
             self.widest = max(0.0, min(self.widest, 0.5 * (0.5 * float(np.min(box.length)) - self.radius)))
@@ -883,13 +878,9 @@ class SkinList:
         # A distance is the same after any common translation c of every point: a pair's distance has
         # changed by at most |d_i - c| + |d_j - c| (d a point's displacement), so the moves are measured
         # from c, the mean of the two sets' mean displacements (a box streaming as a whole keeps its pairs).
-        c = _mean_move(xa, x0a, self.box)
-        if xb is not None:
-            c = 0.5 * (c + _mean_move(xb, x0b, self.box))
-        moved = _largest_move(xa, x0a, self.box, c)
-        if moved <= limit and xb is not None:
-            moved_b = _largest_move(xb, x0b, self.box, c)
-            moved = moved_b if not moved_b <= limit else max(moved, moved_b)
+        none = self._none[xa.shape[1]]
+        moved = _relative_move(xa, x0a, none if xb is None else xb, none if xb is None else x0b, self.box,
+                               L=self._L)
         if moved > self._moved:  # (the move that ends the candidates' life too: the next skin's speed)
             self._moved = moved
         return moved <= limit  # (nan: never still)
@@ -960,30 +951,33 @@ if HAVE_NUMBA:
         return True
 
     @numba.njit(cache=True)
-    def _mean_move_compiled(x, x0, L, periodic):  # pragma: no cover - compiled
-        out = np.zeros(x.shape[1])
-        for k in range(x.shape[0]):
-            for d in range(x.shape[1]):
-                e = x[k, d] - x0[k, d]
-                if periodic:
-                    e = _minimum_image(e, L[d])
-                out[d] += e
-        return out / x.shape[0]
-
-    @numba.njit(cache=True)
-    def _largest_move_compiled(x, x0, L, periodic, c):  # pragma: no cover - compiled
+    def _relative_move_compiled(xa, x0a, xb, x0b, L, periodic, common):  # pragma: no cover - compiled
+        dim = xa.shape[1]
+        c = np.zeros(dim)
+        if common and xa.shape[0]:
+            for x, x0, w in ((xa, x0a, 1.0 if not xb.shape[0] else 0.5), (xb, x0b, 0.5)):
+                if x.shape[0]:
+                    for d in range(dim):
+                        total = 0.0
+                        for k in range(x.shape[0]):
+                            e = x[k, d] - x0[k, d]
+                            if periodic:
+                                e = _minimum_image(e, L[d])
+                            total += e
+                        c[d] += w * (total / x.shape[0])
         most = 0.0
-        for k in range(x.shape[0]):
-            r2 = 0.0
-            for d in range(x.shape[1]):
-                e = x[k, d] - x0[k, d]
-                if periodic:
-                    e = _minimum_image(e, L[d])
-                e -= c[d]
-                r2 += e * e
-            if np.isnan(r2):
-                return np.nan
-            most = max(most, np.sqrt(r2))
+        for x, x0 in ((xa, x0a), (xb, x0b)):
+            for k in range(x.shape[0]):
+                r2 = 0.0
+                for d in range(dim):
+                    e = x[k, d] - x0[k, d]
+                    if periodic:
+                        e = _minimum_image(e, L[d])
+                    e -= c[d]
+                    r2 += e * e
+                if np.isnan(r2):
+                    return np.nan
+                most = max(most, np.sqrt(r2))
         return most
 
 
