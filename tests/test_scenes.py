@@ -26,6 +26,27 @@ def quick_case(name: str, dim: int):
     return load_case(CASES / f"{name}.yaml", {**module.QUICK, **extra, "domain.dim": dim})
 
 
+def test_the_registry_imports_a_scene_when_asked_and_refuses_a_name_not_its_module_s(tmp_path):
+    """scenes.SCENES knows the scenes from their NAME lines and imports one when asked for: validating a
+    dustybox case imports no other scene (a fresh interpreter); a NAME that is not the module's is refused."""
+    import subprocess
+    import sys
+
+    from dustysph import scenes
+
+    code = ("import sys; from dustysph.config import load_case; from dustysph.paths import CASES; "
+            "load_case(CASES / 'dustybox.yaml'); "
+            "print(sorted(m for m in sys.modules if m.startswith('dustysph.scenes.')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert eval(out) == ["dustysph.scenes.common", "dustysph.scenes.drag_only", "dustysph.scenes.dustybox"]
+    (tmp_path / "good.py").write_text('NAME = "good"\n')
+    (tmp_path / "helper.py").write_text("X = 1\n")
+    assert list(scenes._Registry(tmp_path)) == ["good"]
+    (tmp_path / "bad.py").write_text('NAME = "other"\n')
+    with pytest.raises(ImportError, match="bad: NAME = 'other'"):
+        scenes._Registry(tmp_path)
+
+
 def test_every_scene_follows_the_protocol():
     for name, module in SCENES.items():
         assert (CASES / f"{name}.yaml").is_file(), f"scene {name} has no case file cases/{name}.yaml"
