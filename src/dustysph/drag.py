@@ -57,7 +57,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kernel
-from .pairs import PairList, index_array
+from .pairs import Box, CompactPairs, PairList, index_array
 
 SCHEMES = ("explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact")
 PAIRWISE = {"backward_euler": 0, "two_stage": 1, "exponential": 2}
@@ -67,6 +67,8 @@ NO_CHI = np.zeros(0)  # "no reconstruction" for the compiled sweeps (an empty ar
 
 try:  # the compiled sweep is an optional extra; the Python loop is the oracle
     import numba
+
+    from .pairs import _minimum_image, _separation
 
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - exercised on machines without numba
@@ -688,12 +690,32 @@ if HAVE_NUMBA:
         norm = sigma / h**dim
         c0 = dim * K
         for p in range(r.size):
-            q = r[p] / h
-            u = 2.0 - q
-            inner = 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q)
-            outer = 0.25 * (u * u * u)
-            f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
-            out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
+            out[p] = _s_pair(r[p], rhohat_g[i[p]], rhohat_d[j[p]], c0, norm, h, eta2)
+
+    @numba.njit(cache=True, error_model="numpy", inline="always")
+    def _s_pair(r, rg, rd, c0, norm, h, eta2):  # pragma: no cover - compiled
+        """s_aj of (3.3) of one pair at distance r: c0 = dim K, norm = sigma h^-dim (``_s_compiled``)."""
+        q = r / h
+        u = 2.0 - q
+        inner = 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q)
+        outer = 0.25 * (u * u * u)
+        f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
+        return c0 * (norm * f) / (rg * rd * (r * r + eta2))
+
+    @numba.njit(cache=True, error_model="numpy")
+    def _s_rows_compiled(rows, partner, by_first, x_g, x_d, L, periodic, K, rhohat_g, rhohat_d, h, dim, sigma,
+                         eta2, out):  # pragma: no cover - compiled
+        """``_s_compiled`` for pairs by rows (``pairs.CompactPairs`` of gas x_g and dust x_d), r from the
+        positions by the search's arithmetic (``pairs._separation``): the same numbers."""
+        norm = sigma / h**dim
+        c0 = dim * K
+        e = np.empty((1, x_g.shape[1]))
+        for k in range(rows.size - 1):
+            for p in range(rows[k], rows[k + 1]):
+                a = k if by_first else partner[p]
+                b = partner[p] if by_first else k
+                r = np.sqrt(_separation(x_g, a, x_d, b, L, periodic, e, 0))
+                out[p] = _s_pair(r, rhohat_g[a], rhohat_d[b], c0, norm, h, eta2)
 
     @numba.njit(cache=True)
     def _max_abs(v):  # pragma: no cover - compiled
@@ -872,6 +894,90 @@ if HAVE_NUMBA:
             else:
                 for p in range(P):
                     _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
+
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True, inline="always")
+    def _rows_pair_update(a, b, p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e):  # pragma: no cover
+        """``_pair_update`` (``_pair_update_1d`` in 1D) of gas a and dust b, pair p, its separation taken from the
+        positions into e [dim] by the search's arithmetic (``pairs._separation``): the same numbers."""
+        dim = x_g.shape[1]
+        if dim == 1:
+            r = x_g[a, 0] - x_d[b, 0]
+            if periodic:
+                r = _minimum_image(r, L[0])
+            x0 = (v_g[a, 0] - v_d[b, 0]) * r - 0.0
+            ca, cj = _pair_coefficients(x0, r * r, m_g[a], m_d[b], s[p], h, scheme)
+            v_g[a, 0] -= ca * r
+            v_d[b, 0] += cj * r
+            return
+        x0 = 0.0
+        r2 = 0.0
+        for d in range(dim):
+            t = x_g[a, d] - x_d[b, d]
+            if periodic:
+                t = _minimum_image(t, L[d])
+            e[d] = t
+            x0 += (v_g[a, d] - v_d[b, d]) * t
+            r2 += t * t
+        ca, cj = _pair_coefficients(x0 - 0.0, r2, m_g[a], m_d[b], s[p], h, scheme)
+        for d in range(dim):
+            v_g[a, d] -= ca * e[d]
+            v_d[b, d] += cj * e[d]
+
+    @numba.njit(cache=True)
+    def _rows_sweeps_compiled(rows, partner, by_first, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, dt, n, scheme,
+                              alternate):  # pragma: no cover - compiled
+        """``_sweeps_compiled`` (no offsets) for pairs by rows (``pairs.CompactPairs``): the pairs in the list's
+        order (every second sweep backward when ``alternate``), each updated as there."""
+        h = dt / n
+        e = np.empty(x_g.shape[1])
+        nr = rows.size - 1
+        for sweep in range(n):
+            back = alternate and sweep % 2 == 1
+            for q in range(nr):
+                k = nr - 1 - q if back else q
+                lo = rows[k]
+                hi = rows[k + 1]
+                for t in range(hi - lo):
+                    p = hi - 1 - t if back else lo + t
+                    if by_first:
+                        _rows_pair_update(k, partner[p], p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e)
+                    else:
+                        _rows_pair_update(partner[p], k, p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e)
+
+
+def rows_sweeps(pairs: CompactPairs, x_g, x_d, box: Box | None, s, m_g, m_d, v_g, v_d, dt, n, scheme: str,
+                out=None, alternate: bool = False):
+    """``pairwise_sweeps`` (compiled, no reconstruction) for gas-dust pairs by rows (``pairs.CompactPairs`` of
+    x_g, x_d): the separations of each pair taken from the positions as the search takes them, in every
+    sweep, instead of read from a list, so the same numbers as ``implicit_drag`` on the list in this order.
+    ``scheme``: one of ``PAIRWISE``; ``out`` as for ``pairwise_sweeps``.  Needs numba."""
+    v_g, v_d = _outputs(v_g, v_d, out)
+    dim = v_g.shape[1]
+    periodic = box is not None and box.periodic
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    _rows_sweeps_compiled(pairs.start, pairs.partner, bool(pairs.by_first), np.ascontiguousarray(x_g, dtype=float),
+                          np.ascontiguousarray(x_d, dtype=float), L, periodic, np.ascontiguousarray(s, dtype=float),
+                          np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float), v_g, v_d,
+                          float(dt), int(n), int(PAIRWISE[scheme]), bool(alternate))
+    return v_g, v_d
+
+
+def rows_coefficients(params: DragModel, pairs: CompactPairs, gas, dust, h: float, dim: int, box: Box | None,
+                      out: np.ndarray | None = None) -> np.ndarray:
+    """``coefficients`` (the paper's kernel, one constant K) for gas-dust pairs by rows (``pairs.CompactPairs``),
+    r from the positions as the search takes it: the same numbers (``_s_compiled``'s pair by pair).
+    Needs numba."""
+    out = np.empty(len(pairs)) if out is None else out
+    periodic = box is not None and box.periodic
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    _s_rows_compiled(pairs.start, pairs.partner, bool(pairs.by_first), np.ascontiguousarray(gas.x, dtype=float),
+                     np.ascontiguousarray(dust.x, dtype=float), L, periodic, float(params.K),
+                     np.ascontiguousarray(gas.rhohat, dtype=float), np.ascontiguousarray(dust.rhohat, dtype=float),
+                     float(h), int(dim), kernel.SIGMA[dim], float(params.eta2 * h * h), out)
+    return out
 
 
 def _outputs(v_g, v_d, out):

@@ -12,7 +12,7 @@ gas-gas pairs and evaluates no pressure.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -20,7 +20,7 @@ from . import continuity, drag, kernel, pressure, reconstruction, viscosity
 from .colouring import colour_order
 from .drag import DragModel, coloured_drag
 from .kernel import SUPPORT
-from .pairs import Box, PairList, SkinList, order_pairs, same_values
+from .pairs import Box, CompactPairs, PairList, SkinList, expand, order_pairs, same_values
 from .state import Phase, State
 from .storage import ArrayPool, empty
 
@@ -144,7 +144,9 @@ class Model:
     # with a skin, filtered, the same list as a new search (see there), a filter instead of a search
     # while the particles move less than half the skin (and plain searches where they move faster).
 
-    def _cached_pairs(self, kind: str, xa: np.ndarray, xb: np.ndarray | None) -> PairList:
+    def _cached_pairs(self, kind: str, xa: np.ndarray, xb: np.ndarray | None, rows: bool = False):
+        """The pairs of one kind at these positions: a PairList, or with ``rows`` ``pairs.CompactPairs`` by
+        rows of xa (cross pairs)."""
         entry = self._pair_cache.get(kind)
         if entry is not None and entry.holds(xa, xb):
             return entry.pairs
@@ -153,7 +155,7 @@ class Model:
         entry = None
         skin = self._skin_lists.get(kind)
         if skin is None:
-            skin = self._skin_lists[kind] = SkinList(self.radius, self.box, xb is None, pool=self.pool)
+            skin = self._skin_lists[kind] = SkinList(self.radius, self.box, xb is None, pool=self.pool, rows=rows)
         pairs = skin(xa, xb)
         self._pair_cache[kind] = _CacheEntry(_copy(xa, old_xa), None if xb is None else _copy(xb, old_xb), pairs)
         return pairs
@@ -190,6 +192,28 @@ class Model:
 
     def gas_dust_pairs(self, x_g, x_d) -> PairList:
         return self._cached_pairs("gas-dust", x_g, x_d)
+
+    def compact_drag(self) -> bool:
+        """Whether ``implicit_drag`` takes its gas-dust pairs by rows (``gas_dust_rows``) instead of a PairList.
+
+        With numba, for drag alone (no pressure, no continuity: no other sum asks for the gas-dust list), one
+        dust species, the paper's kernel, one constant K, a pairwise scheme without reconstruction, in the
+        orders gas_major, dust_major and symmetric: the same numbers as the list (the separations are taken
+        from the positions by the search's arithmetic, ``drag.rows_sweeps``) in 12 bytes a pair (partner,
+        s_aj) where the list and s took 48 in 3D.
+        """
+        d = self.drag
+        return (drag.HAVE_NUMBA and d is not None and d.fast and not self.pressure and not self.continuity
+                and self.species is None and d.kernel == "paper" and d.law == "constant" and np.ndim(d.K) == 0
+                and d.reconstruction == "none" and d.scheme in drag.PAIRWISE
+                and d.order in ("gas_major", "dust_major", "symmetric"))
+
+    def gas_dust_rows(self, x_g, x_d) -> CompactPairs:
+        """The gas-dust pairs by rows in the drag's order (``compact_drag``): rows of gas particles (gas_major,
+        symmetric), or of dust particles (dust_major, searched as dust-gas pairs: the same pairs)."""
+        if self.drag.order == "dust_major":
+            return replace(self._cached_pairs("dust-gas-rows", x_d, x_g, rows=True), by_first=False)
+        return self._cached_pairs("gas-dust-rows", x_g, x_d, rows=True)
 
     def same_phase_pairs(self, x, phase: str = "gas") -> PairList:
         """Pairs i < j within one phase ('gas', ghosts included, or 'dust')."""
@@ -306,8 +330,12 @@ class Model:
         G_d = reconstruction.velocity_gradient(dd, dust.m, dust.rhohat, v_d, self.kernel_F(dd), dust.n)
         return reconstruction.midpoint_offsets(pairs, G_g, G_d, limiter)
 
-    def drag_coefficients(self, gas: Phase, dust: Phase, pairs: PairList) -> np.ndarray:
-        """s_aj of (3.3) for the pairs (``drag.coefficients``), into the model's reused storage."""
+    def drag_coefficients(self, gas: Phase, dust: Phase, pairs: PairList | CompactPairs) -> np.ndarray:
+        """s_aj of (3.3) for the pairs (``drag.coefficients``, by rows ``drag.rows_coefficients``), into the model's
+        reused storage."""
+        if isinstance(pairs, CompactPairs):
+            return drag.rows_coefficients(self.drag, pairs, gas, dust, self.h, self.dim, self.box,
+                                          out=self.pool.take(len(pairs)))
         return drag.coefficients(self.drag, pairs, gas, dust, self.h, self.dim, out=self.pool.take(len(pairs)),
                                  species=self.species)
 
@@ -316,6 +344,8 @@ class Model:
         d = self.drag
         if d is None or not d.active or not dust.n or not gas.n:
             return v_g, v_d
+        if self.compact_drag():
+            return self._rows_drag(gas, dust, v_g, v_d, dt)
         pairs = self.gas_dust_pairs(gas.x, dust.x)
         if d.order == "colour":  # colour groups: the sweep in that order, on d.threads threads
             pairs, bounds = colour_order(pairs, self.pool)
@@ -326,12 +356,7 @@ class Model:
         if self.species is not None:  # the species in the sweep's order (colour: interleaved only, config)
             pairs = drag.species_ordered(pairs, self.species, d.species_order)
         s = self.drag_coefficients(gas, dust, pairs)
-        if not np.isfinite(np.sum(s)):  # (a sum, not a mask: nothing as long as the pairs per step)
-            bad = np.flatnonzero(~np.isfinite(s))
-            if bad.size:
-                p = bad[0]
-                raise drag.DragError(f"the drag coefficient (3.3) of gas particle {pairs.i[p]} and dust particle "
-                                     f"{pairs.j[p]} is {s[p]} (r = {pairs.r[p]:.3g}, eta^2 = {d.eta2:g} h^2)")
+        self._check_coefficients(s, pairs)
         chi = self.reconstruction_offsets(gas, dust, v_g, v_d, pairs) if d.reconstruction == "limited" else None
         dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
         self.counters["pair_updates"] += d.sweeps * len(pairs)
@@ -346,7 +371,35 @@ class Model:
             v1_g, v1_d = drag.implicit_drag(d.scheme, pairs, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
                                             fast=d.fast, out=out, chi=chi, alternate=d.order == "symmetric",
                                             law=d.law)
-        # drag must dissipate: the largest gain since the runner last looked (runner.divergence)
+        return self._dissipated(gas, dust, v_g, v_d, v1_g, v1_d)
+
+    def _rows_drag(self, gas: Phase, dust: Phase, v_g, v_d, dt: float):
+        """``implicit_drag`` on the pairs by rows (``compact_drag``): the same numbers as on the list."""
+        d = self.drag
+        rows = self.gas_dust_rows(gas.x, dust.x)
+        s = self.drag_coefficients(gas, dust, rows)
+        self._check_coefficients(s, rows, gas.x, dust.x)
+        dt_total = dt * d.sweeps if d.sweep_dt == "full" else dt
+        self.counters["pair_updates"] += d.sweeps * len(rows)
+        out = empty(self.pool, v_g.shape), empty(self.pool, v_d.shape)
+        v1_g, v1_d = drag.rows_sweeps(rows, gas.x, dust.x, self.box, s, gas.m, dust.m, v_g, v_d, dt_total, d.sweeps,
+                                      d.scheme, out=out, alternate=d.order == "symmetric")
+        return self._dissipated(gas, dust, v_g, v_d, v1_g, v1_d)
+
+    def _check_coefficients(self, s, pairs, x_g=None, x_d=None) -> None:
+        """Raise DragError when a coefficient of (3.3) is not finite (by rows: that pair's separation from x_g, x_d)."""
+        if np.isfinite(np.sum(s)):  # (a sum, not a mask: nothing as long as the pairs per step)
+            return
+        bad = np.flatnonzero(~np.isfinite(s))
+        if bad.size:
+            p = int(bad[0])
+            one = expand(pairs, x_g, x_d, self.box, p, p + 1) if isinstance(pairs, CompactPairs) else pairs.take([p])
+            raise drag.DragError(f"the drag coefficient (3.3) of gas particle {one.i[0]} and dust particle "
+                                 f"{one.j[0]} is {s[p]} (r = {one.r[0]:.3g}, eta^2 = {self.drag.eta2:g} h^2)")
+
+    def _dissipated(self, gas: Phase, dust: Phase, v_g, v_d, v1_g, v1_d):
+        """(v1_g, v1_d), with the energy gain of the update recorded: drag must dissipate (the largest gain since
+        the runner last looked, runner.divergence)."""
         gain = drag.energy_gain(gas.m, dust.m, v_g, v_d, v1_g, v1_d)
         self.counters["drag_energy_gain"] = max(self.counters.get("drag_energy_gain", gain), gain)
         return v1_g, v1_d

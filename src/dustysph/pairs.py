@@ -27,7 +27,7 @@ took 8; particle counts stay far below 2^31), the separations float64.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -81,6 +81,27 @@ class PairList:
 
     def take(self, idx: np.ndarray) -> "PairList":
         return PairList(self.i[idx], self.j[idx], self.dx[idx], self.r[idx])
+
+
+@dataclass(frozen=True)
+class CompactPairs:
+    """The pairs of a :class:`PairList` of sets A and B, by rows and without their separations.
+
+    ``by_first``: the rows are the points of A, the pairs in canonical order (by i, then j); else the
+    points of B, the pairs by j, then i (the order ``dust_major`` of a gas-dust list).  Row k's
+    partners (points of B, resp. A) are ``partner[start[k]:start[k + 1]]``, increasing.  Shapes:
+    ``start`` [n_rows + 1] int64, ``partner`` [n_pairs] ``INDEX``.  The separations dx = x_a - x_b and
+    r are not held: whoever needs them takes them from the positions by the search's own arithmetic
+    (``_separation``; :func:`expand`), so that they are the numbers of the list, bit for bit.  4 bytes
+    a pair (and 8 a row) where a PairList holds 8 + 8 (dim + 1): 40 in 3D.
+    """
+
+    start: np.ndarray
+    partner: np.ndarray
+    by_first: bool = True
+
+    def __len__(self) -> int:
+        return int(self.partner.size)
 
 
 def index_array(a) -> np.ndarray:
@@ -378,29 +399,10 @@ if HAVE_NUMBA:
             return c - nc, shift_hi, periodic
         return c, 0.0, True
 
-    @numba.njit(cache=True)
-    def _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
-                    ia, ja, dx, r, key, spare):  # pragma: no cover - compiled
-        """The pairs of A with the points of B in the 3^dim cells around each a, in canonical order.
-
-        B is grouped by cell: ``order`` its indices, ``start`` the cell
-        boundaries (``_counting_sort``), ``wb`` [nb, 3] its grid positions in
-        that order; ``wa``, ``cell_a`` those of A (``_bin``).  A candidate is
-        screened on the grid positions, shifted by -L, 0 or +L per axis from
-        the cell offset (no division per candidate), with a margin ``slack``
-        for their rounding; a survivor gets the exact separation and
-        distance of ``_finish`` from the original positions and the exact
-        test r < radius.  The survivors of a's screen are sorted by j first
-        (indices only, in ``key``, scratch as long as B), then given their
-        separations in that order, straight into the outputs: the pairs of a
-        come out in canonical order.  Writes while there is room in the
-        outputs and returns the number of pairs, so that a second call with
-        longer outputs completes a first one that ran out (``spare`` [1, dim]:
-        the separation of a pair beyond the room).
-        """
-        dim = xa.shape[1]
-        cap = ia.size
-        lim2 = (radius + slack) * (radius + slack)
+    @numba.njit(cache=True, inline="always")
+    def _grid_offsets(dim, nc, L, periodic):  # pragma: no cover - compiled
+        """The cell offsets of ``_fill_cells``' neighbourhoods: (ncp, off_lo, off_hi, shift_lo, shift_hi, Lw,
+        use_shift), three axes always (those beyond dim one cell wide)."""
         shift_lo = np.zeros(3)
         shift_hi = np.zeros(3)
         off_lo = np.zeros(3, np.int64)
@@ -421,55 +423,89 @@ if HAVE_NUMBA:
         Lw = np.ones(3)
         for d in range(dim):
             Lw[d] = L[d]
+        return ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift
+
+    @numba.njit(cache=True, inline="always")
+    def _screen(a, wa, cell_a, wb, order, start, ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift,
+                periodic, lim2, upper, ca, key):  # pragma: no cover - compiled
+        """The candidates b of a (screened on the grid positions, see ``_fill_cells``) into key[:m], sorted by
+        b; returns m."""
+        c = cell_a[a]
+        for d in range(2, -1, -1):
+            ca[d] = c % ncp[d]
+            c //= ncp[d]
+        w0 = wa[a, 0]
+        w1 = wa[a, 1]
+        w2 = wa[a, 2]
+        m = 0
+        for o0 in range(off_lo[0], off_hi[0] + 1):
+            c0, sh0, ok0 = _neighbour_cell(ca[0] + o0, ncp[0], periodic, shift_lo[0], shift_hi[0])
+            if not ok0:
+                continue
+            for o1 in range(off_lo[1], off_hi[1] + 1):
+                c1, sh1, ok1 = _neighbour_cell(ca[1] + o1, ncp[1], periodic, shift_lo[1], shift_hi[1])
+                if not ok1:
+                    continue
+                for o2 in range(off_lo[2], off_hi[2] + 1):
+                    c2, sh2, ok2 = _neighbour_cell(ca[2] + o2, ncp[2], periodic, shift_lo[2], shift_hi[2])
+                    if not ok2:
+                        continue
+                    cc = (c0 * ncp[1] + c1) * ncp[2] + c2
+                    s0 = w0 + sh0  # a moved by the wrap of this cell: b's image near a is wb - sh
+                    s1 = w1 + sh1
+                    s2 = w2 + sh2
+                    for k in range(start[cc], start[cc + 1]):
+                        e0 = s0 - wb[k, 0]
+                        e1 = s1 - wb[k, 1]
+                        e2 = s2 - wb[k, 2]
+                        if not use_shift:
+                            e0 = e0 - Lw[0] * np.rint(e0 / Lw[0])
+                            e1 = e1 - Lw[1] * np.rint(e1 / Lw[1])
+                            e2 = e2 - Lw[2] * np.rint(e2 / Lw[2])
+                        if e0 * e0 + e1 * e1 + e2 * e2 >= lim2:
+                            continue
+                        b = order[k]
+                        if upper and b <= a:
+                            continue
+                        key[m] = b
+                        m += 1
+        for q in range(1, m):  # insertion sort of the candidates by j (a handful, nearly in order)
+            kq = key[q]
+            t = q
+            while t > 0 and key[t - 1] > kq:
+                key[t] = key[t - 1]
+                t -= 1
+            key[t] = kq
+        return m
+
+    @numba.njit(cache=True)
+    def _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
+                    ia, ja, dx, r, key, spare):  # pragma: no cover - compiled
+        """The pairs of A with the points of B in the 3^dim cells around each a, in canonical order.
+
+        B is grouped by cell: ``order`` its indices, ``start`` the cell
+        boundaries (``_counting_sort``), ``wb`` [nb, 3] its grid positions in
+        that order; ``wa``, ``cell_a`` those of A (``_bin``).  A candidate is
+        screened on the grid positions, shifted by -L, 0 or +L per axis from
+        the cell offset (no division per candidate), with a margin ``slack``
+        for their rounding; a survivor gets the exact separation and
+        distance of ``_finish`` from the original positions and the exact
+        test r < radius.  The survivors of a's screen are sorted by j first
+        (indices only, in ``key``, scratch as long as B), then given their
+        separations in that order, straight into the outputs: the pairs of a
+        come out in canonical order.  Writes while there is room in the
+        outputs and returns the number of pairs, so that a second call with
+        longer outputs completes a first one that ran out (``spare`` [1, dim]:
+        the separation of a pair beyond the room).
+        """
+        cap = ia.size
+        lim2 = (radius + slack) * (radius + slack)
+        ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift = _grid_offsets(xa.shape[1], nc, L, periodic)
         ca = np.zeros(3, np.int64)
         p = 0
         for a in range(xa.shape[0]):
-            c = cell_a[a]
-            for d in range(2, -1, -1):
-                ca[d] = c % ncp[d]
-                c //= ncp[d]
-            w0 = wa[a, 0]
-            w1 = wa[a, 1]
-            w2 = wa[a, 2]
-            m = 0
-            for o0 in range(off_lo[0], off_hi[0] + 1):
-                c0, sh0, ok0 = _neighbour_cell(ca[0] + o0, ncp[0], periodic, shift_lo[0], shift_hi[0])
-                if not ok0:
-                    continue
-                for o1 in range(off_lo[1], off_hi[1] + 1):
-                    c1, sh1, ok1 = _neighbour_cell(ca[1] + o1, ncp[1], periodic, shift_lo[1], shift_hi[1])
-                    if not ok1:
-                        continue
-                    for o2 in range(off_lo[2], off_hi[2] + 1):
-                        c2, sh2, ok2 = _neighbour_cell(ca[2] + o2, ncp[2], periodic, shift_lo[2], shift_hi[2])
-                        if not ok2:
-                            continue
-                        cc = (c0 * ncp[1] + c1) * ncp[2] + c2
-                        s0 = w0 + sh0  # a moved by the wrap of this cell: b's image near a is wb - sh
-                        s1 = w1 + sh1
-                        s2 = w2 + sh2
-                        for k in range(start[cc], start[cc + 1]):
-                            e0 = s0 - wb[k, 0]
-                            e1 = s1 - wb[k, 1]
-                            e2 = s2 - wb[k, 2]
-                            if not use_shift:
-                                e0 = e0 - Lw[0] * np.rint(e0 / Lw[0])
-                                e1 = e1 - Lw[1] * np.rint(e1 / Lw[1])
-                                e2 = e2 - Lw[2] * np.rint(e2 / Lw[2])
-                            if e0 * e0 + e1 * e1 + e2 * e2 >= lim2:
-                                continue
-                            b = order[k]
-                            if upper and b <= a:
-                                continue
-                            key[m] = b
-                            m += 1
-            for q in range(1, m):  # insertion sort of the candidates by j (a handful, nearly in order)
-                kq = key[q]
-                t = q
-                while t > 0 and key[t - 1] > kq:
-                    key[t] = key[t - 1]
-                    t -= 1
-                key[t] = kq
+            m = _screen(a, wa, cell_a, wb, order, start, ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift,
+                        periodic, lim2, upper, ca, key)
             for q in range(m):  # exact, in canonical order: as _finish, from the original positions
                 b = key[q]
                 if p < cap:
@@ -483,6 +519,49 @@ if HAVE_NUMBA:
                         r[p] = rr
                     p += 1
         return p
+
+    @numba.njit(cache=True)
+    def _fill_cells_rows(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
+                         rows, ja, key, spare):  # pragma: no cover - compiled
+        """``_fill_cells`` without the separations: the pairs by rows (``CompactPairs``), rows[a + 1] the
+        pairs of a and those before (rows [na + 1]), ja their partners while there is room; returns their
+        number.  The same screen and the same exact test r < radius, on the same arithmetic."""
+        cap = ja.size
+        lim2 = (radius + slack) * (radius + slack)
+        ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift = _grid_offsets(xa.shape[1], nc, L, periodic)
+        ca = np.zeros(3, np.int64)
+        p = 0
+        rows[0] = 0
+        for a in range(xa.shape[0]):
+            m = _screen(a, wa, cell_a, wb, order, start, ncp, off_lo, off_hi, shift_lo, shift_hi, Lw, use_shift,
+                        periodic, lim2, upper, ca, key)
+            for q in range(m):
+                b = key[q]
+                if np.sqrt(_separation(xa, a, xb, b, L, periodic, spare, 0)) < radius:
+                    if p < cap:
+                        ja[p] = b
+                    p += 1
+            rows[a + 1] = p
+        return p
+
+    @numba.njit(cache=True)
+    def _expand_rows(rows, partner, by_first, xa, xb, L, periodic, lo, hi, ia, ja, dx, r):  # pragma: no cover
+        """Pairs lo..hi-1 of a ``CompactPairs`` as a PairList's fields (i in A, j in B, dx = x_a - x_b, r),
+        by ``_separation``: the numbers of the search."""
+        k = np.searchsorted(rows, lo, side="right") - 1
+        for p in range(lo, hi):
+            while rows[k + 1] <= p:
+                k += 1
+            if by_first:
+                a = k
+                b = partner[p]
+            else:
+                a = partner[p]
+                b = k
+            q = p - lo
+            ia[q] = a
+            ja[q] = b
+            r[q] = np.sqrt(_separation(xa, a, xb, b, L, periodic, dx, q))
 
 
 if HAVE_NUMBA:
@@ -689,6 +768,114 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     return PairList(ia[:n], ja[:n], dx[:n], r[:n])
 
 
+def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None,
+                     pool: ArrayPool | None) -> CompactPairs:
+    """``_pairs_cells_fast`` by rows (``_fill_cells_rows``): no array as long as the pairs but the partners.
+    The same grid, screen and exact test, so the same pairs in the same order."""
+    dim = xa.shape[1]
+    radius = float(radius)
+    _check_periodic(radius, box)
+    na, nb = xa.shape[0], xb.shape[0]
+    rows = np.zeros(na + 1, np.int64)
+    if na == 0 or nb == 0:
+        return CompactPairs(rows, np.zeros(0, INDEX))
+    xa = np.ascontiguousarray(xa, dtype=float)
+    xb = np.ascontiguousarray(xb, dtype=float)
+    origin, width, nc, periodic = cell_grid(xa, xb, radius, box)
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    scale = max(-float(xa.min()), float(xa.max()), -float(xb.min()), float(xb.max()),
+                float(np.abs(origin).max()), float(L.max()))
+    slack = 1e-12 * radius + 64.0 * np.finfo(float).eps * scale  # (as _pairs_cells_fast)
+    ncell = int(np.prod(nc))
+    cell_a, cell_b = empty(pool, na, np.int64), empty(pool, nb, np.int64)
+    wa, wb0 = empty(pool, (na, 3)), empty(pool, (nb, 3))
+    _bin(xa, origin, width, nc, L, periodic, wa, cell_a)
+    _bin(xb, origin, width, nc, L, periodic, wb0, cell_b)
+    start, order = empty(pool, ncell + 1, np.int64), empty(pool, nb, np.int64)
+    _counting_sort(cell_b, ncell, start, order)
+    wb = empty(pool, (nb, 3))
+    np.take(wb0, order, axis=0, out=wb)
+    del wb0
+    scratch = (empty(pool, nb, np.int64), np.empty((1, dim)))
+    key = ("rows", na, nb, dim)
+    hints = pool.hints if pool is not None else {}
+    last = hints.get(key)
+    cap = 0 if last is None else last + last // 16 + 16
+    while True:
+        ja = empty(pool, cap, INDEX)
+        n = _fill_cells_rows(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, False,
+                             rows, ja, *scratch)
+        if n <= cap:
+            break
+        del ja
+        cap = n
+    hints[key] = n
+    return CompactPairs(rows, ja[:n])
+
+
+def compact_of(pairs: PairList, n_rows: int, by_first: bool = True) -> CompactPairs:
+    """The pairs of a list (canonical order) by rows: of its first set (``by_first``, n_rows points) or of its
+    second (the pairs by j, then i).  The oracle of :func:`compact_cross_pairs`."""
+    i, j = pairs.i, pairs.j
+    if not by_first:
+        idx = np.lexsort((i, j))
+        i, j = j[idx], i[idx]
+    rows = np.zeros(n_rows + 1, np.int64)
+    np.cumsum(np.bincount(i, minlength=n_rows), out=rows[1:])
+    return CompactPairs(rows, np.ascontiguousarray(j, dtype=INDEX), by_first)
+
+
+def compact_cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
+                        by_first: bool = True, pool: ArrayPool | None = None) -> CompactPairs:
+    """The pairs of ``cross_pairs(xa, xb, radius, box)`` as :class:`CompactPairs`, by rows of xa
+    (``by_first``) or of xb.
+
+    In 2D and 3D with numba the cell search fills the rows directly (``_fill_cells_rows``): nothing as long
+    as the pairs is made but the partners.  Rows of xb are the search of (xb, xa): the distances of
+    x_b - x_a are those of x_a - x_b (a difference and its minimum image change sign exactly, the
+    squares not at all), so it finds the same pairs, in the order by j, then i.  Elsewhere (1D, or
+    without numba) the list itself, made into rows (``compact_of``): a transient of the list's size.
+    """
+    rows_x, other = (xa, xb) if by_first else (xb, xa)
+    if HAVE_NUMBA and xa.shape[1] in (2, 3) and radius > 0.0:
+        if max(xa.shape[0], xb.shape[0]) >= np.iinfo(INDEX).max:
+            raise ValueError(f"pairs: {max(xa.shape[0], xb.shape[0])} points are more than the pair lists' "
+                             f"{np.dtype(INDEX).name} indices hold")
+        return replace(_rows_cells_fast(rows_x, other, radius, box, pool), by_first=by_first)
+    return compact_of(cross_pairs(xa, xb, radius, box, pool=pool), xa.shape[0], True) if by_first else \
+        replace(compact_of(cross_pairs(xb, xa, radius, box, pool=pool), xb.shape[0], True), by_first=False)
+
+
+def expand(pairs: CompactPairs, xa: np.ndarray, xb: np.ndarray, box: Box | None, lo: int = 0,
+           hi: int | None = None) -> PairList:
+    """Pairs lo..hi-1 of ``pairs`` (of the sets xa, xb) as a PairList in their order: i in A, j in B, the
+    separations and distances the search gives them (compiled ``_separation``, or ``_wrap`` and
+    ``_distance`` without numba, as the numpy search)."""
+    hi = len(pairs) if hi is None else min(hi, len(pairs))
+    lo = min(lo, hi)
+    n, dim = hi - lo, xa.shape[1]
+    ia, ja = np.empty(n, INDEX), np.empty(n, INDEX)
+    dx, r = np.empty((n, dim)), np.empty(n)
+    if HAVE_NUMBA:
+        periodic = box is not None and box.periodic
+        L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
+        _expand_rows(pairs.start, pairs.partner, pairs.by_first, np.ascontiguousarray(xa, dtype=float),
+                     np.ascontiguousarray(xb, dtype=float), L, periodic, lo, hi, ia, ja, dx, r)
+        return PairList(ia, ja, dx, r)
+    row = np.searchsorted(pairs.start, np.arange(lo, hi), side="right") - 1
+    part = pairs.partner[lo:hi]
+    a, b = (row, part) if pairs.by_first else (part, row)
+    dx = _wrap(xa[a] - xb[b], box)
+    return PairList(a.astype(INDEX), b.astype(INDEX), dx, _distance(dx))
+
+
+def pieces(pairs: CompactPairs, xa: np.ndarray, xb: np.ndarray, box: Box | None, size: int):
+    """The pairs as PairLists of at most ``size`` pairs (``expand``), in order: a sum over them pair by pair
+    visits the pairs of the whole list in its order."""
+    for lo in range(0, len(pairs), size):
+        yield expand(pairs, xa, xb, box, lo, lo + size)
+
+
 def _fast(fast: bool, dim: int) -> bool:
     return fast and HAVE_NUMBA and dim in (1, 2, 3)
 
@@ -772,6 +959,25 @@ def _filtered(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> Pai
     return _filtered_numpy(xa, xb, ci, cj, radius, box)
 
 
+def _filtered_rows(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> CompactPairs:
+    """``_filtered`` by rows of xa (the candidates come in canonical order): the same pairs, without their
+    separations (``_filter_rows_compiled``; without numba ``_filtered_numpy`` made into rows)."""
+    if not HAVE_NUMBA:
+        return compact_of(_filtered_numpy(xa, xb, ci, cj, radius, box), xa.shape[0])
+    dim = xa.shape[1]
+    periodic = box is not None and box.periodic
+    L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
+    cap = ci.size if last is None else min(ci.size, last + last // 16 + 16)
+    rows = np.zeros(xa.shape[0] + 1, np.int64)
+    while True:
+        ja = empty(pool, cap, INDEX)
+        n = _filter_rows_compiled(xa, xb, ci, cj, L, periodic, float(radius), rows, ja)
+        if n <= cap:
+            return CompactPairs(rows, ja[:n])
+        del ja
+        cap = n
+
+
 def _filtered_numpy(xa, xb, ci, cj, radius, box) -> PairList:
     dx = _wrap(xa[ci] - xb[cj], box)
     r = _distance(dx)
@@ -832,8 +1038,11 @@ class SkinList:
     """
 
     def __init__(self, radius: float, box: Box | None, upper: bool, skin: float | None = None,
-                 pool: ArrayPool | None = None):
+                 pool: ArrayPool | None = None, rows: bool = False):
         self.radius, self.box, self.upper, self.pool = float(radius), box, upper, pool
+        self.rows = rows  # CompactPairs by rows of xa (cross pairs only) instead of PairLists
+        if rows and upper:
+            raise ValueError("pairs: a skin list by rows is of cross pairs")
         self.widest = SKIN * self.radius if skin is None else float(skin)
         if box is not None and box.periodic:  # the candidates' radius must pass _check_periodic too
             self.widest = max(0.0, min(self.widest, 0.5 * (0.5 * float(np.min(box.length)) - self.radius)))
@@ -853,6 +1062,8 @@ class SkinList:
         if self.plain:
             if xb is None:
                 return self_pairs(xa, self.radius, self.box, pool=self.pool)
+            if self.rows:
+                return compact_cross_pairs(xa, xb, self.radius, self.box, pool=self.pool)
             return cross_pairs(xa, xb, self.radius, self.box, pool=self.pool)
         if self._x0 is None or not self._still(xa, xb):
             if self._x0 is not None:
@@ -871,8 +1082,9 @@ class SkinList:
                 self.narrowings += 1
                 self._search(xa, xb)  # (fewer candidates than the wider skin's: within the limit)
         self._served += 1
-        found = _filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool,
-                          self._kept)
+        filtered = _filtered_rows if self.rows else _filtered
+        found = filtered(xa, xa if xb is None else xb, self._ci, self._cj, self.radius, self.box, self.pool,
+                         self._kept)
         self._kept = len(found)
         return found
 
@@ -949,6 +1161,29 @@ if HAVE_NUMBA:
                         dx[n, d] = e[0, d]
                     r[n] = rr
                 n += 1
+        return n
+
+    @numba.njit(cache=True)
+    def _filter_rows_compiled(xa, xb, ci, cj, L, periodic, radius, rows, ja):  # pragma: no cover - compiled
+        """``_filter_compiled`` by rows: the candidates (ci ascending) closer than radius, rows[a + 1] the
+        pairs of a and those before, ja their partners while there is room; returns their number."""
+        cap = ja.size
+        e = np.empty((1, xa.shape[1]))
+        n = 0
+        row = 0
+        rows[0] = 0
+        for p in range(ci.size):
+            a = ci[p]
+            while row < a:
+                row += 1
+                rows[row] = n
+            if np.sqrt(_separation(xa, a, xb, cj[p], L, periodic, e, 0)) < radius:
+                if n < cap:
+                    ja[n] = cj[p]
+                n += 1
+        while row < xa.shape[0]:
+            row += 1
+            rows[row] = n
         return n
 
     @numba.njit(cache=True)

@@ -53,7 +53,7 @@ from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
-from .pairs import SKIN_MAX_CANDIDATES
+from .pairs import SKIN_MAX_CANDIDATES, expand
 from .pairs import count_pairs as pair_count
 from .pairs import self_pairs
 from .state import Phase, State
@@ -364,25 +364,36 @@ def _check_interactions(setup) -> int:
     d = model.drag
     n_pairs = 0
     if d is not None and d.active and state.gas.n and state.dust.n:
-        pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
+        # the list the first step will use (by rows where the step takes them so, ``Model.compact_drag``)
+        rows = model.compact_drag()
+        pairs = model.gas_dust_rows(state.gas.x, state.dust.x) if rows else model.gas_dust_pairs(state.gas.x,
+                                                                                                 state.dust.x)
         if not len(pairs):
             raise CaseError("kernel.h_factor", f"no gas-dust pair lies within the kernel support 2h = "
                                                f"{model.radius:.6g}, so the drag would do nothing")
-        if d.kernel == "paper" and d.eta2 == 0.0 and np.any(pairs.r == 0.0):
-            p = int(np.flatnonzero(pairs.r == 0.0)[0])
-            where = ", ".join(f"{c:.6g}" for c in state.gas.x[pairs.i[p]])
-            raise CaseError("drag.eta2", f"is 0 while gas particle {pairs.i[p]} and dust particle {pairs.j[p]} "
-                                         f"coincide (x = {where}), so (3.3) divides by zero;"
-                                         " use drag.eta2 > 0 (or layout.interleave: staggered)")
+
+        def chunks():  # (start, the pairs from there as a PairList): temporaries of a chunk, not of the whole list
+            for lo in range(0, len(pairs), CHECK_CHUNK):
+                yield lo, (expand(pairs, state.gas.x, state.dust.x, model.box, lo, lo + CHECK_CHUNK) if rows else
+                           pairs.take(slice(lo, lo + CHECK_CHUNK)))
+
+        if d.kernel == "paper" and d.eta2 == 0.0:
+            for _, piece in chunks():
+                if np.any(piece.r == 0.0):
+                    p = int(np.flatnonzero(piece.r == 0.0)[0])
+                    where = ", ".join(f"{c:.6g}" for c in state.gas.x[piece.i[p]])
+                    raise CaseError("drag.eta2", f"is 0 while gas particle {piece.i[p]} and dust particle "
+                                                 f"{piece.j[p]} coincide (x = {where}), so (3.3) divides by zero;"
+                                                 " use drag.eta2 > 0 (or layout.interleave: staggered)")
         with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
             s = model.drag_coefficients(state.gas, state.dust, pairs)
             finite, s_max, beta_max = True, np.nan, np.nan
-            for lo in range(0, len(pairs), CHECK_CHUNK):  # (temporaries of a chunk, not of the whole list)
+            for lo, piece in chunks():
                 sl = slice(lo, lo + CHECK_CHUNK)
                 # beta = dt (m_a + m_j) s r^2, in place (finite or not alike in any order of the products)
-                beta = state.gas.m[pairs.i[sl]]
-                beta += state.dust.m[pairs.j[sl]]
-                for factor in (setup.dt, s[sl], pairs.r[sl], pairs.r[sl]):
+                beta = state.gas.m[piece.i]
+                beta += state.dust.m[piece.j]
+                for factor in (setup.dt, s[sl], piece.r, piece.r):
                     beta *= factor
                 finite = finite and bool(np.isfinite(s[sl]).all() and np.isfinite(beta).all())
                 s_max, beta_max = np.fmax(s_max, np.fmax.reduce(s[sl])), np.fmax(beta_max, np.fmax.reduce(beta))

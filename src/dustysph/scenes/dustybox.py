@@ -48,6 +48,7 @@ import numpy as np
 
 from .. import lattice
 from ..case import CaseError
+from ..pairs import compact_cross_pairs, pieces
 from ..theory import drag as theory
 from .common import lattice_positions, make_setup, uniform_phases
 from .drag_only import REFERENCE, frozen_velocities, metrics_bytes, metrics_seconds  # noqa: F401 (the scene's cost hooks)
@@ -169,7 +170,11 @@ def metrics(case, setup, frames, references: bool = True) -> dict:
     ratio = dv / dv[0] if dv[0] != 0.0 else np.full(t.size, np.nan)
     rate = decay_rate(t, ratio, case["drag.law"])
     box = model.box
-    pairs = model.gas_dust_pairs(s0.gas.x, s0.dust.x)
+    if model.compact_drag():  # the list a piece at a time, as the run had it (by rows): no list of all the pairs
+        rows = compact_cross_pairs(s0.gas.x, s0.dust.x, model.radius, box, pool=model.pool)
+        pairs = pieces(rows, s0.gas.x, s0.dust.x, box, theory.PAIR_CHUNK)
+    else:
+        pairs = model.gas_dust_pairs(s0.gas.x, s0.dust.x)
     summed = theory.summed_drag_rates(pairs, s0.gas.m, s0.gas.rhohat, s0.dust.rhohat, K, model.h, dim,
                                       case["drag.eta2"], s0.dust.n, direction=e,
                                       kernel_name=case["drag.kernel"]) * s0.dust.rhohat / K

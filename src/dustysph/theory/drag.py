@@ -77,16 +77,23 @@ def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_
     """``summed_drag_rate`` of every dust particle at once, from the gas-dust pair list of the run
     (``pairs.i`` gas, ``pairs.j`` dust, minimum-image separations): [n_dust].  Re-derived from (3.3),
     independently of ``drag.coefficients`` (see ``summed_drag_rate``).  Memory: one array as long as the
-    pairs, the rest PAIR_CHUNK pairs at a time."""
+    pairs, the rest PAIR_CHUNK pairs at a time.
+
+    ``pairs`` may also be the list in pieces (an iterable of PairLists, in order; every piece but the last
+    of PAIR_CHUNK pairs, ``pairs.pieces``): then nothing is as long as the whole list.  The same numbers:
+    the sums run pair by pair in the same order, and a matrix product over rows starting at multiples of
+    PAIR_CHUNK (2^18) rounds as over the whole list (OpenBLAS's gemv treats blocks of rows alike; a
+    product over rows from an odd start may not, hence whole pieces, ``test_drag_benchmarks``)."""
     e = np.eye(dim)[0] if direction is None else np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    along2 = pairs.dx @ e  # (of the whole list: where a matrix product's blocks start could change its rounding)
-    along2 *= along2  # (r.e)^2, as ** 2 squares
     out = np.zeros(n_dust)
-    for lo in range(0, len(pairs), PAIR_CHUNK):  # the rest pair by pair, a chunk at a time: the same numbers
-        sl = slice(lo, lo + PAIR_CHUNK)
-        r, i = pairs.r[sl], pairs.i[sl]
-        w = _pair_weight(r, r * r, along2[sl], h, dim, kernel_name, eta2_factor)
-        np.add.at(out, pairs.j[sl], m_g[i] / rhohat_g[i] * w)  # (in the pairs' order, as over the whole list)
+    for piece in ((pairs,) if hasattr(pairs, "dx") else pairs):
+        along2 = piece.dx @ e  # (of the whole piece: where a matrix product's blocks start could change its rounding)
+        along2 *= along2  # (r.e)^2, as ** 2 squares
+        for lo in range(0, len(piece), PAIR_CHUNK):  # the rest pair by pair, a chunk at a time: the same numbers
+            sl = slice(lo, lo + PAIR_CHUNK)
+            r, i = piece.r[sl], piece.i[sl]
+            w = _pair_weight(r, r * r, along2[sl], h, dim, kernel_name, eta2_factor)
+            np.add.at(out, piece.j[sl], m_g[i] / rhohat_g[i] * w)  # (in the pairs' order, as over the whole list)
     return dim * K / np.asarray(rhohat_d, dtype=float) * out
 
 
