@@ -68,7 +68,7 @@ NO_CHI = np.zeros(0)  # "no reconstruction" for the compiled sweeps (an empty ar
 try:  # the compiled sweep is an optional extra; the Python loop is the oracle
     import numba
 
-    from .pairs import _minimum_image, _separation
+    from .pairs import _minimum_image
 
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - exercised on machines without numba
@@ -709,13 +709,43 @@ if HAVE_NUMBA:
         positions by the search's arithmetic (``pairs._separation``): the same numbers."""
         norm = sigma / h**dim
         c0 = dim * K
-        e = np.empty((1, x_g.shape[1]))
-        for k in range(rows.size - 1):
-            for p in range(rows[k], rows[k + 1]):
-                a = k if by_first else partner[p]
-                b = partner[p] if by_first else k
-                r = np.sqrt(_separation(x_g, a, x_d, b, L, periodic, e, 0))
-                out[p] = _s_pair(r, rhohat_g[a], rhohat_d[b], c0, norm, h, eta2)
+        nd = x_g.shape[1]
+        L0 = L[0]
+        L1 = L[1] if nd > 1 else 1.0
+        L2 = L[2] if nd > 2 else 1.0
+        for k in range(rows.size - 1):  # (the row's position read once, as in _rows_sweeps_compiled)
+            if by_first:
+                y0 = x_g[k, 0]
+                y1 = x_g[k, 1] if nd > 1 else 0.0
+                y2 = x_g[k, 2] if nd > 2 else 0.0
+                rk = rhohat_g[k]
+                for p in range(rows[k], rows[k + 1]):
+                    c = partner[p]
+                    e = _gap(y0, x_d[c, 0], L0, periodic)
+                    r2 = e * e  # (0.0 + e e: the same number, as _separation adds them)
+                    if nd > 1:
+                        e = _gap(y1, x_d[c, 1], L1, periodic)
+                        r2 += e * e
+                    if nd > 2:
+                        e = _gap(y2, x_d[c, 2], L2, periodic)
+                        r2 += e * e
+                    out[p] = _s_pair(np.sqrt(r2), rk, rhohat_d[c], c0, norm, h, eta2)
+            else:
+                y0 = x_d[k, 0]
+                y1 = x_d[k, 1] if nd > 1 else 0.0
+                y2 = x_d[k, 2] if nd > 2 else 0.0
+                rk = rhohat_d[k]
+                for p in range(rows[k], rows[k + 1]):
+                    c = partner[p]
+                    e = _gap(x_g[c, 0], y0, L0, periodic)
+                    r2 = e * e
+                    if nd > 1:
+                        e = _gap(x_g[c, 1], y1, L1, periodic)
+                        r2 += e * e
+                    if nd > 2:
+                        e = _gap(x_g[c, 2], y2, L2, periodic)
+                        r2 += e * e
+                    out[p] = _s_pair(np.sqrt(r2), rhohat_g[c], rk, c0, norm, h, eta2)
 
     @numba.njit(cache=True)
     def _max_abs(v):  # pragma: no cover - compiled
@@ -899,53 +929,92 @@ if HAVE_NUMBA:
 if HAVE_NUMBA:
 
     @numba.njit(cache=True, inline="always")
-    def _rows_pair_update(a, b, p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e):  # pragma: no cover
-        """``_pair_update`` (``_pair_update_1d`` in 1D) of gas a and dust b, pair p, its separation taken from the
-        positions into e [dim] by the search's arithmetic (``pairs._separation``): the same numbers."""
-        dim = x_g.shape[1]
-        if dim == 1:
-            r = x_g[a, 0] - x_d[b, 0]
-            if periodic:
-                r = _minimum_image(r, L[0])
-            x0 = (v_g[a, 0] - v_d[b, 0]) * r - 0.0
-            ca, cj = _pair_coefficients(x0, r * r, m_g[a], m_d[b], s[p], h, scheme)
-            v_g[a, 0] -= ca * r
-            v_d[b, 0] += cj * r
-            return
-        x0 = 0.0
-        r2 = 0.0
-        for d in range(dim):
-            t = x_g[a, d] - x_d[b, d]
-            if periodic:
-                t = _minimum_image(t, L[d])
-            e[d] = t
-            x0 += (v_g[a, d] - v_d[b, d]) * t
-            r2 += t * t
-        ca, cj = _pair_coefficients(x0 - 0.0, r2, m_g[a], m_d[b], s[p], h, scheme)
-        for d in range(dim):
-            v_g[a, d] -= ca * e[d]
-            v_d[b, d] += cj * e[d]
+    def _gap(u, w, L, periodic):  # pragma: no cover - compiled
+        """u - w, to the minimum image on a periodic box: a component of ``pairs._separation``."""
+        e = u - w
+        if periodic:
+            e = _minimum_image(e, L)
+        return e
+
+    @numba.njit(cache=True, inline="always")
+    def _rows_pair_update(a, b, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover
+        """``_pair_update`` (``_pair_update_1d`` in 1D) of gas a and dust b, pair p, separated by (e0, e1, e2):
+        the same arithmetic in the same order."""
+        if dim == 1:  # (the 1D sweep's: one product, no sum from 0.0)
+            x0 = (v_g[a, 0] - v_d[b, 0]) * e0 - 0.0
+            r2 = e0 * e0
+        else:
+            x0 = 0.0
+            x0 += (v_g[a, 0] - v_d[b, 0]) * e0
+            x0 += (v_g[a, 1] - v_d[b, 1]) * e1
+            r2 = 0.0
+            r2 += e0 * e0
+            r2 += e1 * e1
+            if dim > 2:
+                x0 += (v_g[a, 2] - v_d[b, 2]) * e2
+                r2 += e2 * e2
+            x0 = x0 - 0.0
+        ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+        v_g[a, 0] -= ca * e0
+        v_d[b, 0] += cj * e0
+        if dim > 1:
+            v_g[a, 1] -= ca * e1
+            v_d[b, 1] += cj * e1
+        if dim > 2:
+            v_g[a, 2] -= ca * e2
+            v_d[b, 2] += cj * e2
 
     @numba.njit(cache=True)
     def _rows_sweeps_compiled(rows, partner, by_first, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, dt, n, scheme,
                               alternate):  # pragma: no cover - compiled
         """``_sweeps_compiled`` (no offsets) for pairs by rows (``pairs.CompactPairs``): the pairs in the list's
-        order (every second sweep backward when ``alternate``), each updated as there."""
+        order (every second sweep backward when ``alternate``), each updated as there.
+
+        The row's position is read once a row, into scalars (the velocity updates could alias it, and it
+        would be read again at every pair: 2.5 times the time), and the separation of each pair is written
+        out here in both loops (rows of gas, rows of dust): through one more inlined function the sweep
+        took 2.5 times as long too (numba 0.68).
+        """
         h = dt / n
-        e = np.empty(x_g.shape[1])
         nr = rows.size - 1
+        dim = x_g.shape[1]
+        L0 = L[0]
+        L1 = L[1] if dim > 1 else 1.0
+        L2 = L[2] if dim > 2 else 1.0
+        e1 = 0.0
+        e2 = 0.0
         for sweep in range(n):
             back = alternate and sweep % 2 == 1
             for q in range(nr):
                 k = nr - 1 - q if back else q
                 lo = rows[k]
                 hi = rows[k + 1]
-                for t in range(hi - lo):
-                    p = hi - 1 - t if back else lo + t
-                    if by_first:
-                        _rows_pair_update(k, partner[p], p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e)
-                    else:
-                        _rows_pair_update(partner[p], k, p, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, h, scheme, e)
+                if by_first:  # rows of gas: x_a - x_b = y - x_d[c]
+                    y0 = x_g[k, 0]
+                    y1 = x_g[k, 1] if dim > 1 else 0.0
+                    y2 = x_g[k, 2] if dim > 2 else 0.0
+                    for t in range(hi - lo):
+                        p = hi - 1 - t if back else lo + t
+                        c = partner[p]
+                        e0 = _gap(y0, x_d[c, 0], L0, periodic)
+                        if dim > 1:
+                            e1 = _gap(y1, x_d[c, 1], L1, periodic)
+                        if dim > 2:
+                            e2 = _gap(y2, x_d[c, 2], L2, periodic)
+                        _rows_pair_update(k, c, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme)
+                else:  # rows of dust: x_a - x_b = x_g[c] - y
+                    y0 = x_d[k, 0]
+                    y1 = x_d[k, 1] if dim > 1 else 0.0
+                    y2 = x_d[k, 2] if dim > 2 else 0.0
+                    for t in range(hi - lo):
+                        p = hi - 1 - t if back else lo + t
+                        c = partner[p]
+                        e0 = _gap(x_g[c, 0], y0, L0, periodic)
+                        if dim > 1:
+                            e1 = _gap(x_g[c, 1], y1, L1, periodic)
+                        if dim > 2:
+                            e2 = _gap(x_g[c, 2], y2, L2, periodic)
+                        _rows_pair_update(c, k, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme)
 
 
 def rows_sweeps(pairs: CompactPairs, x_g, x_d, box: Box | None, s, m_g, m_d, v_g, v_d, dt, n, scheme: str,
