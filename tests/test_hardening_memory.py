@@ -17,7 +17,7 @@ import sys
 import numpy as np
 import pytest
 
-from dustysph import drag, pairs, runner
+from dustysph import drag, memory, pairs, runner
 from dustysph.config import Limits, load_case, machine_memory_mb
 from dustysph.paths import CASES, ROOT
 
@@ -69,6 +69,29 @@ def test_the_memory_estimate_is_above_the_measured_peak_and_not_far_above(n, ref
     rc, _, err, rss = child_peak_rss(cmd)
     assert rc == 0, err
     assert rss <= estimate <= 1.6 * rss, (rss, estimate)
+
+
+@pytest.mark.skipif(not drag.HAVE_NUMBA, reason="the pairs by rows are compiled")
+def test_under_drag_alone_the_estimate_holds_the_gas_dust_pairs_by_rows():
+    """The dustybox sweeps its pairs by rows (``Model.compact_drag``): the estimate counts its partner and s
+    (``memory.rows_pair_bytes``, 15 bytes a pair with the pool's room) where the list took ``pair_bytes``
+    (60 in 3D), and the pieces it expands (``memory.piece_bytes``); the dusty wave, whose pressure and
+    continuity sum over the list itself, still holds the list."""
+    case = load_case(CASES / "dustybox.yaml", {"domain.dim": 3, "gas.n": 24, "dust.n": 24})
+    setup = runner.build(case)
+    counts = runner.count_pairs(setup)
+    by_rows, _ = runner.estimate_bytes(case, setup, counts)
+    assert setup.model.compact_drag()
+    original = runner.memory.rows_pair_bytes
+    try:
+        runner.memory.rows_pair_bytes = lambda: memory.pair_bytes(3)
+        listed, _ = runner.estimate_bytes(case, setup, counts)
+    finally:
+        runner.memory.rows_pair_bytes = original
+    assert listed - by_rows == pytest.approx((memory.pair_bytes(3) - memory.rows_pair_bytes()) * counts.gas_dust)
+    assert memory.rows_pair_bytes() == 15.0 and memory.pair_bytes(3) == 60.0
+    wave = load_case(CASES / "dustywave.yaml", {"domain.dim": 2, "gas.n": 12, "dust.n": 12})
+    assert not runner.build(wave).model.compact_drag()
 
 
 def test_the_pair_counts_are_those_of_the_lists():

@@ -14,14 +14,16 @@ check`` as in ``run``; ``--max-memory`` (``config.Limits``) now refuses what wou
   summary's figures of it), and each pair list the model keeps, ``pair_bytes`` a pair (i, j,
   dx, r, the drag coefficients, the pool's room; gas-dust, and gas-gas and dust-dust with
   pressure or continuity, counted by ``pairs.count_pairs`` before any list is built), with
-  FORCE_PAIR_BYTES more where the pressure, viscosity or continuity sums run over it;
+  FORCE_PAIR_BYTES more where the pressure, viscosity or continuity sums run over it; under drag
+  alone the gas-dust pairs by rows, ``rows_pair_bytes`` a pair (the partner and s: no separations);
 * the largest of what is allocated for a while: a piece of particles.csv as it is written
   (``csv_bytes``: the file is formed a piece at a time), the exact drag schemes' matrices
   (``drag.exact_bytes``, ``drag.lu_bytes``), the scene's exact solution (its ``metrics_bytes``;
   only with ``dustysph run --references`` for a scene whose exact solution is one of its
   ``REFERENCES``), the colour order's regrouped copy of the list and its colouring
   (COLOUR_PAIR_BYTES a pair), a skin list's candidate search (``skin_bytes``), the Python loop's
-  lists without numba (SWEEP_LIST_BYTES a gas-dust pair).
+  lists without numba (SWEEP_LIST_BYTES a gas-dust pair), the pairs by rows expanded a piece at a
+  time (``piece_bytes``), in 1D the list a search by rows makes before its rows.
 
 The coefficients are peak resident sets of runs on the development machine (Linux x86_64,
 Python 3.11, numpy 2.4, numba 0.68), each rounded up: the model is 1.06x to 1.33x the measured
@@ -44,12 +46,26 @@ CSV_FACTOR = 2.5  # a piece of particles.csv is held about 2-2.5 times (its stri
 CSV_CHUNK_ROWS = 1 << 14  # rows of particles.csv formed at a time (io.CSV_CHUNK_ROWS)
 SKIN_CANDIDATES = 1.3  # a skin list's candidates a pair, over the volume ratio 1.25^dim (2.43 measured in 3D: 1.25)
 FRAMES_HELD = 3  # frames in memory at once (runner.SpilledFrames: the first, the last, the one read last)
+PIECE_PAIRS = 1 << 18  # pairs of a piece of a list by rows (runner.CHECK_CHUNK, theory.drag.PAIR_CHUNK)
 
 
 def pair_bytes(dim: int) -> float:
     """A listed pair: i and j (int32), dx (dim floats), r and the drag coefficient s, and the pool's room
     (1/16), its growth and the temporaries of a step (measured 51 to 60 bytes in 3D)."""
     return 1.25 * (4 + 4 + 8 * dim + 8 + 8)
+
+
+def rows_pair_bytes() -> float:
+    """A gas-dust pair by rows (``Model.compact_drag``: drag alone, ``pairs.CompactPairs``): its partner (int32)
+    and drag coefficient s (float64), the pool's room (1/16) and growth, as ``pair_bytes`` (measured 13.8
+    traced a pair in 3D, tests/test_compact_pairs.py; the row starts, 8 bytes a row, are in PARTICLE_BYTES)."""
+    return 1.25 * (4 + 8)
+
+
+def piece_bytes(n_pairs: int, dim: int) -> float:
+    """The list by rows expanded a piece at a time (``pairs.pieces``: the checks before a run, the dustybox's
+    summed rate): at most PIECE_PAIRS pairs of a list, and as much again of their temporaries."""
+    return min(n_pairs, PIECE_PAIRS) * 2 * pair_bytes(dim)
 
 
 def skin_bytes(candidates: int, dim: int) -> float:

@@ -355,7 +355,7 @@ def _check_initial_state(setup) -> None:
     raise CaseError(key, f"the initial state is unphysical: {what}{hint}")
 
 
-CHECK_CHUNK = 1 << 18  # pairs at a time in the finiteness check of the first step's coefficients
+CHECK_CHUNK = 1 << 16  # pairs at a time in the finiteness check of the first step's coefficients (2.6 MB a piece by rows)
 
 
 def _check_interactions(setup) -> int:
@@ -537,7 +537,9 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
     frames = setup.steps // case["output.every"] + 2
     key_n = "gas.n" if st.gas.n >= st.dust.n else "dust.n"
     summed = (model.pressure or model.continuity) and counts.gas_gas  # the lists the force and density sums use
-    listed = memory.pair_bytes(dim) * (counts.gas_dust + counts.gas_gas + counts.dust_dust)
+    rows = model.compact_drag()  # the gas-dust pairs by rows: no separations held (Model.compact_drag)
+    listed = memory.pair_bytes(dim) * (counts.gas_gas + counts.dust_dust)
+    listed += (memory.rows_pair_bytes() if rows else memory.pair_bytes(dim)) * counts.gas_dust
     listed += memory.FORCE_PAIR_BYTES * (counts.gas_dust + counts.gas_gas + counts.dust_dust) if summed else 0.0
     # a skin list (pairs.SkinList) keeps its candidates' indices, and searched them, where there are at most
     # SKIN_MAX_CANDIDATES (beyond, it only counts them, and tries the narrowest skin, at least a candidate a
@@ -548,6 +550,9 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
             "output.every": memory.output_bytes(n, frames, dim) - memory.csv_bytes(n * frames, dim)}
     transient = {"output.every": memory.csv_bytes(n * frames, dim),
                  key_n: memory.skin_bytes(max(candidates, default=0), dim)}
+    if rows and counts.gas_dust:  # the rows expanded a piece at a time; in 1D the list a search makes first
+        whole = memory.pair_bytes(dim) * counts.gas_dust if dim == 1 else 0.0
+        transient[key_n] = max(transient[key_n], memory.piece_bytes(counts.gas_dust, dim), whole)
     if d is not None and d.active and counts.gas_dust:
         k = n * dim
         entries = drag.matrix_entries(counts.gas_dust, dim, n)
