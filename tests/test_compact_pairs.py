@@ -174,3 +174,25 @@ def test_the_rows_allocate_about_12_bytes_a_pair_where_the_list_takes_four_times
     assert v_rows[0].tobytes() == v_list[0].tobytes() and v_rows[1].tobytes() == v_list[1].tobytes()
     assert rows_peak / n_pairs <= 15.0, rows_peak / n_pairs  # measured 13.8 (13.0 + the particles' 0.8)
     assert list_peak / n_pairs >= 48.0, list_peak / n_pairs  # measured 48.9: the comparison measures what it should
+
+
+@pytest.mark.parametrize("direction", [None, [1.0, 0.5, 0.25]])
+def test_the_summed_rate_of_the_pieces_is_that_of_the_whole_list(direction):
+    """The dustybox's summed drag rate (theory.drag.summed_drag_rates) from the list a piece at a time, as a
+    run by rows gives it (``pairs.pieces`` of PAIR_CHUNK pairs), bit for bit the rate of the whole list: on
+    more than two pieces (600,000 pairs), along x and along a direction of three components (a matrix product
+    per piece)."""
+    from dustysph.theory import drag as theory
+
+    rng = np.random.default_rng(11)
+    box = Box(np.zeros(3), np.ones(3), periodic=True)
+    x_g, x_d = rng.random((12000, 3)), rng.random((10000, 3))
+    radius = 0.107
+    whole = pairs.cross_pairs(x_g, x_d, radius, box)
+    assert len(whole) > 2 * theory.PAIR_CHUNK + 1000
+    m_g, rh_g, rh_d = rng.random(12000) + 0.5, rng.random(12000) + 0.5, rng.random(10000) + 0.5
+    args = (m_g, rh_g, rh_d, 0.25, radius / 2, 3, 0.001, 10000)
+    want = theory.summed_drag_rates(whole, *args, direction=direction)
+    rows = compact_cross_pairs(x_g, x_d, radius, box)
+    got = theory.summed_drag_rates(pairs.pieces(rows, x_g, x_d, box, theory.PAIR_CHUNK), *args, direction=direction)
+    assert got.tobytes() == want.tobytes()

@@ -702,6 +702,14 @@ if HAVE_NUMBA:
         f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
         return c0 * (norm * f) / (rg * rd * (r * r + eta2))
 
+    @numba.njit(cache=True, inline="always")
+    def _gap(u, w, L, periodic):  # pragma: no cover - compiled
+        """u - w, to the minimum image on a periodic box: a component of ``pairs._separation``."""
+        e = u - w
+        if periodic:
+            e = _minimum_image(e, L)
+        return e
+
     @numba.njit(cache=True, error_model="numpy")
     def _s_rows_compiled(rows, partner, by_first, x_g, x_d, L, periodic, K, rhohat_g, rhohat_d, h, dim, sigma,
                          eta2, out):  # pragma: no cover - compiled
@@ -927,14 +935,6 @@ if HAVE_NUMBA:
 
 
 if HAVE_NUMBA:
-
-    @numba.njit(cache=True, inline="always")
-    def _gap(u, w, L, periodic):  # pragma: no cover - compiled
-        """u - w, to the minimum image on a periodic box: a component of ``pairs._separation``."""
-        e = u - w
-        if periodic:
-            e = _minimum_image(e, L)
-        return e
 
     @numba.njit(cache=True, inline="always")
     def _rows_pair_update(a, b, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover

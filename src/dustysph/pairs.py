@@ -18,6 +18,11 @@ it (see :func:`order_pairs`).  Separations are dx = x_a - x_b, wrapped to the
 minimum image on periodic boxes, and r = sqrt(dx_0^2 + dx_1^2 + ...) summed
 in axis order, the same arithmetic on every path.
 
+By rows (:class:`CompactPairs`, :func:`compact_cross_pairs`): the same pairs in the same order as the
+partner of each pair and where each row's partners start, without the separations (4 bytes a pair,
+where a list of i, j, dx, r takes 40 in 3D); whoever needs the separations takes them from the
+positions by the search's own arithmetic (:func:`expand`; the drag sweeps by rows, ``drag.rows_sweeps``).
+
 Storage: a search may be given a ``storage.ArrayPool``, whose arrays it
 reuses from one search to the next (a model keeps one), so that a time step
 allocates nothing proportional to the number of pairs.  The particle indices
@@ -385,7 +390,9 @@ if HAVE_NUMBA:
     @numba.njit(cache=True, inline="always")
     def _minimum_image(e, L):  # pragma: no cover - compiled
         """e - L rint(e / L), the same number, without the division where |e| <= L / 4: there rint gives
-        +-0, so the result is e itself, but +0 for e = -0 (-0 - (-0) = +0), which is e + 0.0."""
+        +-0, so the result is e itself, but +0 for e = -0 (-0 - (-0) = +0), which is e + 0.0.
+        Inlined into drag.py's sweeps by rows too: numba's cache sees only that file, so after an edit
+        here touch it (or clear its __pycache__)."""
         if abs(e) <= 0.25 * L:
             return e + 0.0
         return e - L * np.rint(e / L)

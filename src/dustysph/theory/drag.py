@@ -83,7 +83,7 @@ def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_
     of PAIR_CHUNK pairs, ``pairs.pieces``): then nothing is as long as the whole list.  The same numbers:
     the sums run pair by pair in the same order, and a matrix product over rows starting at multiples of
     PAIR_CHUNK (2^18) rounds as over the whole list (OpenBLAS's gemv treats blocks of rows alike; a
-    product over rows from an odd start may not, hence whole pieces, ``test_drag_benchmarks``)."""
+    product over rows from an odd start may not, hence whole pieces; ``test_compact_pairs``)."""
     e = np.eye(dim)[0] if direction is None else np.asarray(direction, dtype=float) / np.linalg.norm(direction)
     out = np.zeros(n_dust)
     for piece in ((pairs,) if hasattr(pairs, "dx") else pairs):
