@@ -41,7 +41,11 @@ def _same_list(got, want, what: str) -> None:
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
 @pytest.mark.parametrize("periodic", [False, True])
-def test_the_rows_are_the_brute_force_list_by_rows_and_give_back_its_separations(dim, periodic):
+@pytest.mark.parametrize("compiled", [True, False])
+def test_the_rows_are_the_brute_force_list_by_rows_and_give_back_its_separations(dim, periodic, compiled,
+                                                                                  monkeypatch):
+    if not compiled:
+        monkeypatch.setattr(pairs, "HAVE_NUMBA", False)
     for k, (xa, xb, radius, box) in enumerate(_configurations(dim, periodic)):
         brute = brute_force_pairs(xa, xb, radius, box)
         for by_first in (True, False):
@@ -56,7 +60,10 @@ def test_the_rows_are_the_brute_force_list_by_rows_and_give_back_its_separations
 
 
 @pytest.mark.parametrize("dim", [2, 3])
-def test_a_skin_list_by_rows_gives_the_rows_of_a_new_search_as_the_points_move(dim):
+@pytest.mark.parametrize("compiled", [True, False])
+def test_a_skin_list_by_rows_gives_the_rows_of_a_new_search_as_the_points_move(dim, compiled, monkeypatch):
+    if not compiled:  # the numpy path (as without numba): the list made into rows
+        monkeypatch.setattr(pairs, "HAVE_NUMBA", False)
     rng = np.random.default_rng(7 + dim)
     box = Box(np.zeros(dim), np.ones(dim), periodic=True)
     xa, xb = rng.random((300, dim)), rng.random((250, dim))

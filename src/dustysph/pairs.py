@@ -776,9 +776,9 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
 
 
 def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None,
-                     pool: ArrayPool | None) -> CompactPairs:
+                     pool: ArrayPool | None, limit: int | None = None) -> CompactPairs | None:
     """``_pairs_cells_fast`` by rows (``_fill_cells_rows``): no array as long as the pairs but the partners.
-    The same grid, screen and exact test, so the same pairs in the same order."""
+    The same grid, screen and exact test, so the same pairs in the same order (None beyond ``limit``)."""
     dim = xa.shape[1]
     radius = float(radius)
     _check_periodic(radius, box)
@@ -808,6 +808,8 @@ def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | N
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
     cap = 0 if last is None else last + last // 16 + 16
+    if limit is not None:
+        cap = min(cap, limit)
     while True:
         ja = empty(pool, cap, INDEX)
         n = _fill_cells_rows(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, False,
@@ -815,6 +817,8 @@ def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | N
         if n <= cap:
             break
         del ja
+        if limit is not None and n > limit:
+            return None
         cap = n
     hints[key] = n
     return CompactPairs(rows, ja[:n])
@@ -833,7 +837,8 @@ def compact_of(pairs: PairList, n_rows: int, by_first: bool = True) -> CompactPa
 
 
 def compact_cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None = None,
-                        by_first: bool = True, pool: ArrayPool | None = None) -> CompactPairs:
+                        by_first: bool = True, pool: ArrayPool | None = None,
+                        limit: int | None = None) -> CompactPairs | None:
     """The pairs of ``cross_pairs(xa, xb, radius, box)`` as :class:`CompactPairs`, by rows of xa
     (``by_first``) or of xb.
 
@@ -842,15 +847,18 @@ def compact_cross_pairs(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box 
     x_b - x_a are those of x_a - x_b (a difference and its minimum image change sign exactly, the
     squares not at all), so it finds the same pairs, in the order by j, then i.  Elsewhere (1D, or
     without numba) the list itself, made into rows (``compact_of``): a transient of the list's size.
+    ``limit``: None instead of more pairs than that (counted first, as ``cross_pairs``).
     """
     rows_x, other = (xa, xb) if by_first else (xb, xa)
     if HAVE_NUMBA and xa.shape[1] in (2, 3) and radius > 0.0:
         if max(xa.shape[0], xb.shape[0]) >= np.iinfo(INDEX).max:
             raise ValueError(f"pairs: {max(xa.shape[0], xb.shape[0])} points are more than the pair lists' "
                              f"{np.dtype(INDEX).name} indices hold")
-        return replace(_rows_cells_fast(rows_x, other, radius, box, pool), by_first=by_first)
-    return compact_of(cross_pairs(xa, xb, radius, box, pool=pool), xa.shape[0], True) if by_first else \
-        replace(compact_of(cross_pairs(xb, xa, radius, box, pool=pool), xb.shape[0], True), by_first=False)
+        found = _rows_cells_fast(rows_x, other, radius, box, pool, limit)
+    else:
+        listed = cross_pairs(rows_x, other, radius, box, pool=pool, limit=limit)
+        found = None if listed is None else compact_of(listed, rows_x.shape[0], True)
+    return None if found is None else replace(found, by_first=by_first)
 
 
 def expand(pairs: CompactPairs, xa: np.ndarray, xb: np.ndarray, box: Box | None, lo: int = 0,
@@ -966,19 +974,21 @@ def _filtered(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> Pai
     return _filtered_numpy(xa, xb, ci, cj, radius, box)
 
 
-def _filtered_rows(xa, xb, ci, cj, radius, box, pool, last: int | None = None) -> CompactPairs:
-    """``_filtered`` by rows of xa (the candidates come in canonical order): the same pairs, without their
-    separations (``_filter_rows_compiled``; without numba ``_filtered_numpy`` made into rows)."""
+def _filtered_rows(xa, xb, starts, partners, radius, box, pool, last: int | None = None) -> CompactPairs:
+    """``_filtered`` by rows of xa, of candidates by rows (``starts``, ``partners``: a ``CompactPairs``'s): the
+    same pairs, without their separations (``_filter_rows_compiled``; without numba ``_filtered_numpy`` made
+    into rows)."""
     if not HAVE_NUMBA:
-        return compact_of(_filtered_numpy(xa, xb, ci, cj, radius, box), xa.shape[0])
+        ci = np.repeat(np.arange(xa.shape[0]), np.diff(starts))
+        return compact_of(_filtered_numpy(xa, xb, ci, partners, radius, box), xa.shape[0])
     dim = xa.shape[1]
     periodic = box is not None and box.periodic
     L = np.asarray(box.length, dtype=float) if periodic else _UNIT[dim]
-    cap = ci.size if last is None else min(ci.size, last + last // 16 + 16)
+    cap = partners.size if last is None else min(partners.size, last + last // 16 + 16)
     rows = np.zeros(xa.shape[0] + 1, np.int64)
     while True:
         ja = empty(pool, cap, INDEX)
-        n = _filter_rows_compiled(xa, xb, ci, cj, L, periodic, float(radius), rows, ja)
+        n = _filter_rows_compiled(xa, xb, starts, partners, L, periodic, float(radius), rows, ja)
         if n <= cap:
             return CompactPairs(rows, ja[:n])
         del ja
@@ -1042,6 +1052,10 @@ class SkinList:
     search takes no storage from the pool: its lists would stay there, idle and as long as the
     candidates, for the rest of the run (a 3D dustybox of 32^3 per phase kept 314 MB of them); beyond
     SKIN_MAX_CANDIDATES it is only counted (``limit``).
+
+    ``rows``: the pairs (of two sets) as :class:`CompactPairs` by rows of xa, and the candidates by rows
+    too (their row starts and partners, 4 bytes a candidate where their indices took 8, and no list of
+    them as a transient: ``compact_cross_pairs``).
     """
 
     def __init__(self, radius: float, box: Box | None, upper: bool, skin: float | None = None,
@@ -1133,11 +1147,16 @@ class SkinList:
         self._moved, self._narrowed = 0.0, False
         if xb is None:
             cand = self_pairs(xa, reach, self.box, limit=SKIN_MAX_CANDIDATES)
+        elif self.rows:  # (by rows too: the row starts and partners, no list of the candidates)
+            cand = compact_cross_pairs(xa, xb, reach, self.box, limit=SKIN_MAX_CANDIDATES)
         else:
             cand = cross_pairs(xa, xb, reach, self.box, limit=SKIN_MAX_CANDIDATES)
         if cand is None:
             return False
-        self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (of their length: the search's arrays may be longer)
+        if self.rows:  # _ci, _cj: the candidates' row starts and partners
+            self._ci, self._cj = cand.start.copy(), cand.partner.copy()
+        else:
+            self._ci, self._cj = cand.i.copy(), cand.j.copy()  # (of their length: the search's arrays may be longer)
         self._served = 0
         scale = max([float(np.abs(x).max()) for x in (xa, xb) if x is not None and x.size] + [reach])
         if self.box is not None:
@@ -1171,26 +1190,22 @@ if HAVE_NUMBA:
         return n
 
     @numba.njit(cache=True)
-    def _filter_rows_compiled(xa, xb, ci, cj, L, periodic, radius, rows, ja):  # pragma: no cover - compiled
-        """``_filter_compiled`` by rows: the candidates (ci ascending) closer than radius, rows[a + 1] the
-        pairs of a and those before, ja their partners while there is room; returns their number."""
+    def _filter_rows_compiled(xa, xb, starts, partners, L, periodic, radius, rows, ja):  # pragma: no cover
+        """``_filter_compiled`` by rows: the candidates of each a (partners[starts[a]:starts[a + 1]]) closer than
+        radius, rows[a + 1] the pairs of a and those before, ja their partners while there is room; returns
+        their number."""
         cap = ja.size
         e = np.empty((1, xa.shape[1]))
         n = 0
-        row = 0
         rows[0] = 0
-        for p in range(ci.size):
-            a = ci[p]
-            while row < a:
-                row += 1
-                rows[row] = n
-            if np.sqrt(_separation(xa, a, xb, cj[p], L, periodic, e, 0)) < radius:
-                if n < cap:
-                    ja[n] = cj[p]
-                n += 1
-        while row < xa.shape[0]:
-            row += 1
-            rows[row] = n
+        for a in range(xa.shape[0]):
+            for k in range(starts[a], starts[a + 1]):
+                b = partners[k]
+                if np.sqrt(_separation(xa, a, xb, b, L, periodic, e, 0)) < radius:
+                    if n < cap:
+                        ja[n] = b
+                    n += 1
+            rows[a + 1] = n
         return n
 
     @numba.njit(cache=True)

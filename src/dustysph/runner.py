@@ -544,12 +544,16 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
     # a skin list (pairs.SkinList) keeps its candidates' indices, and searched them, where there are at most
     # SKIN_MAX_CANDIDATES (beyond, it only counts them, and tries the narrowest skin, at least a candidate a
     # pair): at least 1.25^dim a pair (the volume ratio), up to SKIN_CANDIDATES times that (2.43 measured in 3D)
-    candidates = [min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim) for c in astuple(counts)
-                  if c <= SKIN_MAX_CANDIDATES]
-    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed + 8.0 * sum(candidates),
+    # (by rows, the gas-dust candidates are their partners, 4 bytes each, searched by rows: no list of them)
+    candidates = {kind: min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim)
+                  for kind, c in zip(("gas_dust", "gas_gas", "dust_dust"), astuple(counts)) if c <= SKIN_MAX_CANDIDATES}
+    by_rows = {kind: rows and kind == "gas_dust" for kind in candidates}
+    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed
+            + sum((4.0 if by_rows[k] else 8.0) * c for k, c in candidates.items()),
             "output.every": memory.output_bytes(n, frames, dim) - memory.csv_bytes(n * frames, dim)}
     transient = {"output.every": memory.csv_bytes(n * frames, dim),
-                 key_n: memory.skin_bytes(max(candidates, default=0), dim)}
+                 key_n: max([8.0 * c if by_rows[k] else memory.skin_bytes(c, dim) for k, c in candidates.items()],
+                            default=0.0)}
     if rows and counts.gas_dust:  # the rows expanded a piece at a time; in 1D the list a search makes first
         whole = memory.pair_bytes(dim) * counts.gas_dust if dim == 1 else 0.0
         transient[key_n] = max(transient[key_n], memory.piece_bytes(counts.gas_dust, dim), whole)
