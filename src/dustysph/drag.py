@@ -1019,10 +1019,12 @@ if HAVE_NUMBA:
 
 def rows_sweeps(pairs: CompactPairs, x_g, x_d, box: Box | None, s, m_g, m_d, v_g, v_d, dt, n, scheme: str,
                 out=None, alternate: bool = False):
-    """``pairwise_sweeps`` (compiled, no reconstruction) for gas-dust pairs by rows (``pairs.CompactPairs`` of
-    x_g, x_d): the separations of each pair taken from the positions as the search takes them, in every
-    sweep, instead of read from a list, so the same numbers as ``implicit_drag`` on the list in this order.
-    ``scheme``: one of ``PAIRWISE``; ``out`` as for ``pairwise_sweeps``.  Needs numba."""
+    """n Gauss-Seidel sweeps of (3.7)-(3.9), (4.7)-(4.10) or the exact pair update, Monaghan (1997) sections 3
+    and 4, over gas-dust pairs by rows (``pairs.CompactPairs`` of x_g, x_d): ``pairwise_sweeps`` (compiled, no
+    reconstruction), the separation r_aj of each pair taken from the positions as the search takes it, in
+    every sweep, instead of read from a list: the same numbers as ``implicit_drag`` on the list in this order
+    (rows of gas: gas_major; of dust: dust_major; ``alternate``: symmetric).  ``scheme``: one of ``PAIRWISE``;
+    ``out`` as for ``pairwise_sweeps``.  Needs numba."""
     v_g, v_d = _outputs(v_g, v_d, out)
     dim = v_g.shape[1]
     periodic = box is not None and box.periodic
@@ -1036,9 +1038,10 @@ def rows_sweeps(pairs: CompactPairs, x_g, x_d, box: Box | None, s, m_g, m_d, v_g
 
 def rows_coefficients(params: DragModel, pairs: CompactPairs, gas, dust, h: float, dim: int, box: Box | None,
                       out: np.ndarray | None = None) -> np.ndarray:
-    """``coefficients`` (the paper's kernel, one constant K) for gas-dust pairs by rows (``pairs.CompactPairs``),
-    r from the positions as the search takes it: the same numbers (``_s_compiled``'s pair by pair).
-    Needs numba."""
+    """s_aj = s K W_aj / (rhohat_a rhohat_j (r_aj^2 + eta^2)), Monaghan (1997), eq. (3.3), for gas-dust pairs by
+    rows (``pairs.CompactPairs``), in their order: ``coefficients`` with the paper's kernel and one constant
+    K, r_aj from the positions as the search takes it, so the same numbers (``_s_compiled``'s, pair by
+    pair).  Needs numba."""
     out = np.empty(len(pairs)) if out is None else out
     periodic = box is not None and box.periodic
     L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
