@@ -31,9 +31,9 @@ peak on the 13 runs it was checked on with numba (the 3D dustybox from 8,192 to 
 0.2 to 15 million pairs, peaks 0.23 to 1.1 GB; the dustybox in 1D and 2D at as many particles; the
 colour order; the dusty wave in 2D and 3D; the two streams with 200,000 output frames and with
 the dense exact scheme; the frozen exact solution), and 1.24x on one of them without numba;
-with the gas-dust pairs by rows under drag alone, 1.04x to 1.41x on the nine dustybox runs of
-``dustysph bench memory`` (1D-3D, 8,192 to 524,288 particles, peaks 0.21 to 0.52 GB) and 1.45x at
-2 x 100^3 in 3D (1.45 GB); ``tests/test_hardening_memory.py`` checks two.  Units: bytes.
+with the gas-dust pairs by rows under drag alone, 1.17x to 1.46x on the nine dustybox runs of
+``dustysph bench memory`` (1D-3D, 8,192 to 524,288 particles, peaks 0.18 to 0.50 GB) and 1.49x at
+2 x 100^3 in 3D (1.42 GB); ``tests/test_hardening_memory.py`` checks two.  Units: bytes.
 """
 
 from __future__ import annotations
