@@ -57,7 +57,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kernel
-from .pairs import PairList, index_array
+from .pairs import Box, CompactPairs, PairList, index_array
 
 SCHEMES = ("explicit", "backward_euler", "two_stage", "exponential", "exact_be", "exact")
 PAIRWISE = {"backward_euler": 0, "two_stage": 1, "exponential": 2}
@@ -67,6 +67,8 @@ NO_CHI = np.zeros(0)  # "no reconstruction" for the compiled sweeps (an empty ar
 
 try:  # the compiled sweep is an optional extra; the Python loop is the oracle
     import numba
+
+    from .pairs import _minimum_image
 
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - exercised on machines without numba
@@ -688,12 +690,70 @@ if HAVE_NUMBA:
         norm = sigma / h**dim
         c0 = dim * K
         for p in range(r.size):
-            q = r[p] / h
-            u = 2.0 - q
-            inner = 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q)
-            outer = 0.25 * (u * u * u)
-            f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
-            out[p] = c0 * (norm * f) / (rhohat_g[i[p]] * rhohat_d[j[p]] * (r[p] * r[p] + eta2))
+            out[p] = _s_pair(r[p], rhohat_g[i[p]], rhohat_d[j[p]], c0, norm, h, eta2)
+
+    @numba.njit(cache=True, error_model="numpy", inline="always")
+    def _s_pair(r, rg, rd, c0, norm, h, eta2):  # pragma: no cover - compiled
+        """s_aj of (3.3) of one pair at distance r: c0 = dim K, norm = sigma h^-dim (``_s_compiled``)."""
+        q = r / h
+        u = 2.0 - q
+        inner = 1.0 - 1.5 * (q * q) + 0.75 * (q * q * q)
+        outer = 0.25 * (u * u * u)
+        f = inner if q < 1.0 else (outer if q < 2.0 else 0.0)
+        return c0 * (norm * f) / (rg * rd * (r * r + eta2))
+
+    @numba.njit(cache=True, inline="always")
+    def _gap(u, w, L, periodic):  # pragma: no cover - compiled
+        """u - w, to the minimum image on a periodic box: a component of ``pairs._separation``."""
+        e = u - w
+        if periodic:
+            e = _minimum_image(e, L)
+        return e
+
+    @numba.njit(cache=True, error_model="numpy")
+    def _s_rows_compiled(rows, partner, by_first, x_g, x_d, L, periodic, K, rhohat_g, rhohat_d, h, dim, sigma,
+                         eta2, out):  # pragma: no cover - compiled
+        """``_s_compiled`` for pairs by rows (``pairs.CompactPairs`` of gas x_g and dust x_d), r from the
+        positions by the search's arithmetic (``pairs._separation``): the same numbers."""
+        norm = sigma / h**dim
+        c0 = dim * K
+        nd = x_g.shape[1]
+        L0 = L[0]
+        L1 = L[1] if nd > 1 else 1.0
+        L2 = L[2] if nd > 2 else 1.0
+        for k in range(rows.size - 1):  # (the row's position read once, as in _rows_sweeps_compiled)
+            if by_first:
+                y0 = x_g[k, 0]
+                y1 = x_g[k, 1] if nd > 1 else 0.0
+                y2 = x_g[k, 2] if nd > 2 else 0.0
+                rk = rhohat_g[k]
+                for p in range(rows[k], rows[k + 1]):
+                    c = partner[p]
+                    e = _gap(y0, x_d[c, 0], L0, periodic)
+                    r2 = e * e  # (0.0 + e e: the same number, as _separation adds them)
+                    if nd > 1:
+                        e = _gap(y1, x_d[c, 1], L1, periodic)
+                        r2 += e * e
+                    if nd > 2:
+                        e = _gap(y2, x_d[c, 2], L2, periodic)
+                        r2 += e * e
+                    out[p] = _s_pair(np.sqrt(r2), rk, rhohat_d[c], c0, norm, h, eta2)
+            else:
+                y0 = x_d[k, 0]
+                y1 = x_d[k, 1] if nd > 1 else 0.0
+                y2 = x_d[k, 2] if nd > 2 else 0.0
+                rk = rhohat_d[k]
+                for p in range(rows[k], rows[k + 1]):
+                    c = partner[p]
+                    e = _gap(x_g[c, 0], y0, L0, periodic)
+                    r2 = e * e
+                    if nd > 1:
+                        e = _gap(x_g[c, 1], y1, L1, periodic)
+                        r2 += e * e
+                    if nd > 2:
+                        e = _gap(x_g[c, 2], y2, L2, periodic)
+                        r2 += e * e
+                    out[p] = _s_pair(np.sqrt(r2), rhohat_g[c], rk, c0, norm, h, eta2)
 
     @numba.njit(cache=True)
     def _max_abs(v):  # pragma: no cover - compiled
@@ -872,6 +932,124 @@ if HAVE_NUMBA:
             else:
                 for p in range(P):
                     _pair_update(p, i, j, dx, s, m_g, m_d, v_g, v_d, h, scheme, 0.0)
+
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True, inline="always")
+    def _rows_pair_update(a, b, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme):  # pragma: no cover
+        """``_pair_update`` (``_pair_update_1d`` in 1D) of gas a and dust b, pair p, separated by (e0, e1, e2):
+        the same arithmetic in the same order."""
+        if dim == 1:  # (the 1D sweep's: one product, no sum from 0.0)
+            x0 = (v_g[a, 0] - v_d[b, 0]) * e0 - 0.0
+            r2 = e0 * e0
+        else:
+            x0 = 0.0
+            x0 += (v_g[a, 0] - v_d[b, 0]) * e0
+            x0 += (v_g[a, 1] - v_d[b, 1]) * e1
+            r2 = 0.0
+            r2 += e0 * e0
+            r2 += e1 * e1
+            if dim > 2:
+                x0 += (v_g[a, 2] - v_d[b, 2]) * e2
+                r2 += e2 * e2
+            x0 = x0 - 0.0
+        ca, cj = _pair_coefficients(x0, r2, m_g[a], m_d[b], s[p], h, scheme)
+        v_g[a, 0] -= ca * e0
+        v_d[b, 0] += cj * e0
+        if dim > 1:
+            v_g[a, 1] -= ca * e1
+            v_d[b, 1] += cj * e1
+        if dim > 2:
+            v_g[a, 2] -= ca * e2
+            v_d[b, 2] += cj * e2
+
+    @numba.njit(cache=True)
+    def _rows_sweeps_compiled(rows, partner, by_first, x_g, x_d, L, periodic, s, m_g, m_d, v_g, v_d, dt, n, scheme,
+                              alternate):  # pragma: no cover - compiled
+        """``_sweeps_compiled`` (no offsets) for pairs by rows (``pairs.CompactPairs``): the pairs in the list's
+        order (every second sweep backward when ``alternate``), each updated as there.
+
+        The row's position is read once a row, into scalars (the velocity updates could alias it, and it
+        would be read again at every pair: 2.5 times the time), and the separation of each pair is written
+        out here in both loops (rows of gas, rows of dust): through one more inlined function the sweep
+        took 2.5 times as long too (numba 0.68).
+        """
+        h = dt / n
+        nr = rows.size - 1
+        dim = x_g.shape[1]
+        L0 = L[0]
+        L1 = L[1] if dim > 1 else 1.0
+        L2 = L[2] if dim > 2 else 1.0
+        e1 = 0.0
+        e2 = 0.0
+        for sweep in range(n):
+            back = alternate and sweep % 2 == 1
+            for q in range(nr):
+                k = nr - 1 - q if back else q
+                lo = rows[k]
+                hi = rows[k + 1]
+                if by_first:  # rows of gas: x_a - x_b = y - x_d[c]
+                    y0 = x_g[k, 0]
+                    y1 = x_g[k, 1] if dim > 1 else 0.0
+                    y2 = x_g[k, 2] if dim > 2 else 0.0
+                    for t in range(hi - lo):
+                        p = hi - 1 - t if back else lo + t
+                        c = partner[p]
+                        e0 = _gap(y0, x_d[c, 0], L0, periodic)
+                        if dim > 1:
+                            e1 = _gap(y1, x_d[c, 1], L1, periodic)
+                        if dim > 2:
+                            e2 = _gap(y2, x_d[c, 2], L2, periodic)
+                        _rows_pair_update(k, c, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme)
+                else:  # rows of dust: x_a - x_b = x_g[c] - y
+                    y0 = x_d[k, 0]
+                    y1 = x_d[k, 1] if dim > 1 else 0.0
+                    y2 = x_d[k, 2] if dim > 2 else 0.0
+                    for t in range(hi - lo):
+                        p = hi - 1 - t if back else lo + t
+                        c = partner[p]
+                        e0 = _gap(x_g[c, 0], y0, L0, periodic)
+                        if dim > 1:
+                            e1 = _gap(x_g[c, 1], y1, L1, periodic)
+                        if dim > 2:
+                            e2 = _gap(x_g[c, 2], y2, L2, periodic)
+                        _rows_pair_update(c, k, p, e0, e1, e2, dim, s, m_g, m_d, v_g, v_d, h, scheme)
+
+
+def rows_sweeps(pairs: CompactPairs, x_g, x_d, box: Box | None, s, m_g, m_d, v_g, v_d, dt, n, scheme: str,
+                out=None, alternate: bool = False):
+    """n Gauss-Seidel sweeps of (3.7)-(3.9), (4.7)-(4.10) or the exact pair update, Monaghan (1997) sections 3
+    and 4, over gas-dust pairs by rows (``pairs.CompactPairs`` of x_g, x_d): ``pairwise_sweeps`` (compiled, no
+    reconstruction), the separation r_aj of each pair taken from the positions as the search takes it, in
+    every sweep, instead of read from a list: the same numbers as ``implicit_drag`` on the list in this order
+    (rows of gas: gas_major; of dust: dust_major; ``alternate``: symmetric).  ``scheme``: one of ``PAIRWISE``;
+    ``out`` as for ``pairwise_sweeps``.  Needs numba."""
+    v_g, v_d = _outputs(v_g, v_d, out)
+    dim = v_g.shape[1]
+    periodic = box is not None and box.periodic
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    _rows_sweeps_compiled(pairs.start, pairs.partner, bool(pairs.by_first), np.ascontiguousarray(x_g, dtype=float),
+                          np.ascontiguousarray(x_d, dtype=float), L, periodic, np.ascontiguousarray(s, dtype=float),
+                          np.ascontiguousarray(m_g, dtype=float), np.ascontiguousarray(m_d, dtype=float), v_g, v_d,
+                          float(dt), int(n), int(PAIRWISE[scheme]), bool(alternate))
+    return v_g, v_d
+
+
+def rows_coefficients(params: DragModel, pairs: CompactPairs, gas, dust, h: float, dim: int, box: Box | None,
+                      out: np.ndarray | None = None) -> np.ndarray:
+    """s_aj = s K W_aj / (rhohat_a rhohat_j (r_aj^2 + eta^2)), Monaghan (1997), eq. (3.3), for gas-dust pairs by
+    rows (``pairs.CompactPairs``), in their order: ``coefficients`` with the paper's kernel and one constant
+    K, r_aj from the positions as the search takes it, so the same numbers (``_s_compiled``'s, pair by
+    pair).  Needs numba."""
+    out = np.empty(len(pairs)) if out is None else out
+    periodic = box is not None and box.periodic
+    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
+    _s_rows_compiled(pairs.start, pairs.partner, bool(pairs.by_first), np.ascontiguousarray(gas.x, dtype=float),
+                     np.ascontiguousarray(dust.x, dtype=float), L, periodic, float(params.K),
+                     np.ascontiguousarray(gas.rhohat, dtype=float), np.ascontiguousarray(dust.rhohat, dtype=float),
+                     float(h), int(dim), kernel.SIGMA[dim], float(params.eta2 * h * h), out)
+    return out
 
 
 def _outputs(v_g, v_d, out):

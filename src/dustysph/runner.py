@@ -53,7 +53,7 @@ from .config import Limits
 from .integrators import STEPPERS
 from .lattice import domain as lattice_domain
 from .io import OutputDir, canonical_json, json_safe, particle_chunks, provenance
-from .pairs import SKIN_MAX_CANDIDATES
+from .pairs import SKIN_MAX_CANDIDATES, expand
 from .pairs import count_pairs as pair_count
 from .pairs import self_pairs
 from .state import Phase, State
@@ -355,7 +355,7 @@ def _check_initial_state(setup) -> None:
     raise CaseError(key, f"the initial state is unphysical: {what}{hint}")
 
 
-CHECK_CHUNK = 1 << 18  # pairs at a time in the finiteness check of the first step's coefficients
+CHECK_CHUNK = 1 << 16  # pairs at a time in the finiteness check of the first step's coefficients (2.6 MB a piece by rows)
 
 
 def _check_interactions(setup) -> int:
@@ -364,25 +364,36 @@ def _check_interactions(setup) -> int:
     d = model.drag
     n_pairs = 0
     if d is not None and d.active and state.gas.n and state.dust.n:
-        pairs = model.gas_dust_pairs(state.gas.x, state.dust.x)
+        # the list the first step will use (by rows where the step takes them so, ``Model.compact_drag``)
+        rows = model.compact_drag()
+        pairs = model.gas_dust_rows(state.gas.x, state.dust.x) if rows else model.gas_dust_pairs(state.gas.x,
+                                                                                                 state.dust.x)
         if not len(pairs):
             raise CaseError("kernel.h_factor", f"no gas-dust pair lies within the kernel support 2h = "
                                                f"{model.radius:.6g}, so the drag would do nothing")
-        if d.kernel == "paper" and d.eta2 == 0.0 and np.any(pairs.r == 0.0):
-            p = int(np.flatnonzero(pairs.r == 0.0)[0])
-            where = ", ".join(f"{c:.6g}" for c in state.gas.x[pairs.i[p]])
-            raise CaseError("drag.eta2", f"is 0 while gas particle {pairs.i[p]} and dust particle {pairs.j[p]} "
-                                         f"coincide (x = {where}), so (3.3) divides by zero;"
-                                         " use drag.eta2 > 0 (or layout.interleave: staggered)")
+
+        def chunks():  # (start, the pairs from there as a PairList): temporaries of a chunk, not of the whole list
+            for lo in range(0, len(pairs), CHECK_CHUNK):
+                yield lo, (expand(pairs, state.gas.x, state.dust.x, model.box, lo, lo + CHECK_CHUNK) if rows else
+                           pairs.take(slice(lo, lo + CHECK_CHUNK)))
+
+        if d.kernel == "paper" and d.eta2 == 0.0:
+            for _, piece in chunks():
+                if np.any(piece.r == 0.0):
+                    p = int(np.flatnonzero(piece.r == 0.0)[0])
+                    where = ", ".join(f"{c:.6g}" for c in state.gas.x[piece.i[p]])
+                    raise CaseError("drag.eta2", f"is 0 while gas particle {piece.i[p]} and dust particle "
+                                                 f"{piece.j[p]} coincide (x = {where}), so (3.3) divides by zero;"
+                                                 " use drag.eta2 > 0 (or layout.interleave: staggered)")
         with np.errstate(all="ignore"):  # the coefficients the first step will use (the law (2.14) at |dv| = 1)
             s = model.drag_coefficients(state.gas, state.dust, pairs)
             finite, s_max, beta_max = True, np.nan, np.nan
-            for lo in range(0, len(pairs), CHECK_CHUNK):  # (temporaries of a chunk, not of the whole list)
+            for lo, piece in chunks():
                 sl = slice(lo, lo + CHECK_CHUNK)
                 # beta = dt (m_a + m_j) s r^2, in place (finite or not alike in any order of the products)
-                beta = state.gas.m[pairs.i[sl]]
-                beta += state.dust.m[pairs.j[sl]]
-                for factor in (setup.dt, s[sl], pairs.r[sl], pairs.r[sl]):
+                beta = state.gas.m[piece.i]
+                beta += state.dust.m[piece.j]
+                for factor in (setup.dt, s[sl], piece.r, piece.r):
                     beta *= factor
                 finite = finite and bool(np.isfinite(s[sl]).all() and np.isfinite(beta).all())
                 s_max, beta_max = np.fmax(s_max, np.fmax.reduce(s[sl])), np.fmax(beta_max, np.fmax.reduce(beta))
@@ -526,17 +537,26 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
     frames = setup.steps // case["output.every"] + 2
     key_n = "gas.n" if st.gas.n >= st.dust.n else "dust.n"
     summed = (model.pressure or model.continuity) and counts.gas_gas  # the lists the force and density sums use
-    listed = memory.pair_bytes(dim) * (counts.gas_dust + counts.gas_gas + counts.dust_dust)
+    rows = model.compact_drag()  # the gas-dust pairs by rows: no separations held (Model.compact_drag)
+    listed = memory.pair_bytes(dim) * (counts.gas_gas + counts.dust_dust)
+    listed += (memory.rows_pair_bytes() if rows else memory.pair_bytes(dim)) * counts.gas_dust
     listed += memory.FORCE_PAIR_BYTES * (counts.gas_dust + counts.gas_gas + counts.dust_dust) if summed else 0.0
     # a skin list (pairs.SkinList) keeps its candidates' indices, and searched them, where there are at most
     # SKIN_MAX_CANDIDATES (beyond, it only counts them, and tries the narrowest skin, at least a candidate a
     # pair): at least 1.25^dim a pair (the volume ratio), up to SKIN_CANDIDATES times that (2.43 measured in 3D)
-    candidates = [min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim) for c in astuple(counts)
-                  if c <= SKIN_MAX_CANDIDATES]
-    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed + 8.0 * sum(candidates),
+    # (by rows, the gas-dust candidates are their partners, 4 bytes each, searched by rows: no list of them)
+    candidates = {kind: min(SKIN_MAX_CANDIDATES, c * memory.SKIN_CANDIDATES * 1.25**dim)
+                  for kind, c in zip(("gas_dust", "gas_gas", "dust_dust"), astuple(counts)) if c <= SKIN_MAX_CANDIDATES}
+    by_rows = {kind: rows and kind == "gas_dust" for kind in candidates}
+    held = {key_n: memory.PARTICLE_BYTES[dim] * n + listed
+            + sum((4.0 if by_rows[k] else 8.0) * c for k, c in candidates.items()),
             "output.every": memory.output_bytes(n, frames, dim) - memory.csv_bytes(n * frames, dim)}
     transient = {"output.every": memory.csv_bytes(n * frames, dim),
-                 key_n: memory.skin_bytes(max(candidates, default=0), dim)}
+                 key_n: max([8.0 * c if by_rows[k] else memory.skin_bytes(c, dim) for k, c in candidates.items()],
+                            default=0.0)}
+    if rows and counts.gas_dust:  # the rows expanded a piece at a time; in 1D the list a search makes first
+        whole = memory.pair_bytes(dim) * counts.gas_dust if dim == 1 else 0.0
+        transient[key_n] = max(transient[key_n], memory.piece_bytes(counts.gas_dust, dim), whole)
     if d is not None and d.active and counts.gas_dust:
         k = n * dim
         entries = drag.matrix_entries(counts.gas_dust, dim, n)
