@@ -33,6 +33,7 @@ took 8; particle counts stay far below 2^31), the separations float64.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -722,17 +723,25 @@ def cell_grid(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None):
     return origin, width, nc, bool(box is not None and box.periodic)
 
 
-def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
-                      pool: ArrayPool | None, limit: int | None = None, count: bool = False) -> PairList | int | None:
-    """The compiled cell-list search (2D, 3D); None when there are more than ``limit`` pairs, found by a
-    counting pass (outputs of length 0) before any output as long as the pairs is allocated; with
-    ``count`` only that pass, and the number of pairs (memory proportional to the points)."""
+class _Binned(NamedTuple):
+    """Both sets binned on the cell grid for the compiled cell searches (``_fill_cells``, ``_fill_cells_rows``)."""
+
+    wa: np.ndarray      # [na, 3] xa's grid positions
+    cell_a: np.ndarray  # [na] xa's cells
+    wb: np.ndarray      # [nb, 3] xb's grid positions, in the cell order
+    order: np.ndarray   # [nb] xb's points in the cell order
+    start: np.ndarray   # [ncell + 1] each cell's first place in ``order``
+    nc: np.ndarray      # [dim] cells per axis
+    L: np.ndarray       # [dim] the box's lengths (ones without a periodic box)
+    periodic: bool
+    slack: float        # the screen's margin on the rounded grid positions
+    scratch: tuple      # the fill's scratch arrays
+
+
+def _binned(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, pool: ArrayPool | None):
+    """(xa, xb as C-contiguous floats, their :class:`_Binned` grid): the set-up both cell searches share."""
     dim = xa.shape[1]
-    radius = float(radius)
-    _check_periodic(radius, box)
     na, nb = xa.shape[0], xb.shape[0]
-    if na == 0 or nb == 0:
-        return _empty(dim)
     xa = np.ascontiguousarray(xa, dtype=float)
     xb = np.ascontiguousarray(xb, dtype=float)
     origin, width, nc, periodic = cell_grid(xa, xb, radius, box)
@@ -752,6 +761,21 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     np.take(wb0, order, axis=0, out=wb)
     del wb0
     scratch = (empty(pool, nb, np.int64), np.empty((1, dim)))
+    return xa, xb, _Binned(wa, cell_a, wb, order, start, nc, L, periodic, slack, scratch)
+
+
+def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | None, upper: bool,
+                      pool: ArrayPool | None, limit: int | None = None, count: bool = False) -> PairList | int | None:
+    """The compiled cell-list search (2D, 3D); None when there are more than ``limit`` pairs, found by a
+    counting pass (outputs of length 0) before any output as long as the pairs is allocated; with
+    ``count`` only that pass, and the number of pairs (memory proportional to the points)."""
+    dim = xa.shape[1]
+    radius = float(radius)
+    _check_periodic(radius, box)
+    na, nb = xa.shape[0], xb.shape[0]
+    if na == 0 or nb == 0:
+        return _empty(dim)
+    xa, xb, grid = _binned(xa, xb, radius, box, pool)
     key = (na, nb, dim, upper)
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
@@ -761,8 +785,8 @@ def _pairs_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | 
     while True:
         ia, ja = empty(pool, cap, INDEX), empty(pool, cap, INDEX)
         dx, r = empty(pool, (cap, dim)), empty(pool, cap)
-        n = _fill_cells(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, upper,
-                        ia, ja, dx, r, *scratch)
+        n = _fill_cells(xa, grid.wa, grid.cell_a, xb, grid.wb, grid.order, grid.start, grid.nc, grid.L,
+                        grid.periodic, radius, grid.slack, upper, ia, ja, dx, r, *grid.scratch)
         if count:
             return int(n)
         if n <= cap:
@@ -786,24 +810,7 @@ def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | N
     rows = np.zeros(na + 1, np.int64)
     if na == 0 or nb == 0:
         return CompactPairs(rows, np.zeros(0, INDEX))
-    xa = np.ascontiguousarray(xa, dtype=float)
-    xb = np.ascontiguousarray(xb, dtype=float)
-    origin, width, nc, periodic = cell_grid(xa, xb, radius, box)
-    L = np.asarray(box.length, dtype=float) if periodic else np.ones(dim)
-    scale = max(-float(xa.min()), float(xa.max()), -float(xb.min()), float(xb.max()),
-                float(np.abs(origin).max()), float(L.max()))
-    slack = 1e-12 * radius + 64.0 * np.finfo(float).eps * scale  # (as _pairs_cells_fast)
-    ncell = int(np.prod(nc))
-    cell_a, cell_b = empty(pool, na, np.int64), empty(pool, nb, np.int64)
-    wa, wb0 = empty(pool, (na, 3)), empty(pool, (nb, 3))
-    _bin(xa, origin, width, nc, L, periodic, wa, cell_a)
-    _bin(xb, origin, width, nc, L, periodic, wb0, cell_b)
-    start, order = empty(pool, ncell + 1, np.int64), empty(pool, nb, np.int64)
-    _counting_sort(cell_b, ncell, start, order)
-    wb = empty(pool, (nb, 3))
-    np.take(wb0, order, axis=0, out=wb)
-    del wb0
-    scratch = (empty(pool, nb, np.int64), np.empty((1, dim)))
+    xa, xb, grid = _binned(xa, xb, radius, box, pool)
     key = ("rows", na, nb, dim)
     hints = pool.hints if pool is not None else {}
     last = hints.get(key)
@@ -812,8 +819,8 @@ def _rows_cells_fast(xa: np.ndarray, xb: np.ndarray, radius: float, box: Box | N
         cap = min(cap, limit)
     while True:
         ja = empty(pool, cap, INDEX)
-        n = _fill_cells_rows(xa, wa, cell_a, xb, wb, order, start, nc, L, periodic, radius, slack, False,
-                             rows, ja, *scratch)
+        n = _fill_cells_rows(xa, grid.wa, grid.cell_a, xb, grid.wb, grid.order, grid.start, grid.nc, grid.L,
+                             grid.periodic, radius, grid.slack, False, rows, ja, *grid.scratch)
         if n <= cap:
             break
         del ja
