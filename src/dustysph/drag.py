@@ -714,46 +714,35 @@ if HAVE_NUMBA:
     def _s_rows_compiled(rows, partner, by_first, x_g, x_d, L, periodic, K, rhohat_g, rhohat_d, h, dim, sigma,
                          eta2, out):  # pragma: no cover - compiled
         """``_s_compiled`` for pairs by rows (``pairs.CompactPairs`` of gas x_g and dust x_d), r from the
-        positions by the search's arithmetic (``pairs._separation``): the same numbers."""
+        positions by the search's arithmetic (``pairs._separation``): the same numbers.  Rows of dust take
+        the separation from the dust particle, x_j - x_a: the minimum image of a negated difference is the
+        negated image, so its square, r and s_aj (rhohat_a rhohat_j in either order) are the same bits."""
         norm = sigma / h**dim
         c0 = dim * K
         nd = x_g.shape[1]
         L0 = L[0]
         L1 = L[1] if nd > 1 else 1.0
         L2 = L[2] if nd > 2 else 1.0
+        if by_first:
+            x_row, x_other, rho_row, rho_other = x_g, x_d, rhohat_g, rhohat_d
+        else:
+            x_row, x_other, rho_row, rho_other = x_d, x_g, rhohat_d, rhohat_g
         for k in range(rows.size - 1):  # (the row's position read once, as in _rows_sweeps_compiled)
-            if by_first:
-                y0 = x_g[k, 0]
-                y1 = x_g[k, 1] if nd > 1 else 0.0
-                y2 = x_g[k, 2] if nd > 2 else 0.0
-                rk = rhohat_g[k]
-                for p in range(rows[k], rows[k + 1]):
-                    c = partner[p]
-                    e = _gap(y0, x_d[c, 0], L0, periodic)
-                    r2 = e * e  # (0.0 + e e: the same number, as _separation adds them)
-                    if nd > 1:
-                        e = _gap(y1, x_d[c, 1], L1, periodic)
-                        r2 += e * e
-                    if nd > 2:
-                        e = _gap(y2, x_d[c, 2], L2, periodic)
-                        r2 += e * e
-                    out[p] = _s_pair(np.sqrt(r2), rk, rhohat_d[c], c0, norm, h, eta2)
-            else:
-                y0 = x_d[k, 0]
-                y1 = x_d[k, 1] if nd > 1 else 0.0
-                y2 = x_d[k, 2] if nd > 2 else 0.0
-                rk = rhohat_d[k]
-                for p in range(rows[k], rows[k + 1]):
-                    c = partner[p]
-                    e = _gap(x_g[c, 0], y0, L0, periodic)
-                    r2 = e * e
-                    if nd > 1:
-                        e = _gap(x_g[c, 1], y1, L1, periodic)
-                        r2 += e * e
-                    if nd > 2:
-                        e = _gap(x_g[c, 2], y2, L2, periodic)
-                        r2 += e * e
-                    out[p] = _s_pair(np.sqrt(r2), rhohat_g[c], rk, c0, norm, h, eta2)
+            y0 = x_row[k, 0]
+            y1 = x_row[k, 1] if nd > 1 else 0.0
+            y2 = x_row[k, 2] if nd > 2 else 0.0
+            rk = rho_row[k]
+            for p in range(rows[k], rows[k + 1]):
+                c = partner[p]
+                e = _gap(y0, x_other[c, 0], L0, periodic)
+                r2 = e * e  # (0.0 + e e: the same number, as _separation adds them)
+                if nd > 1:
+                    e = _gap(y1, x_other[c, 1], L1, periodic)
+                    r2 += e * e
+                if nd > 2:
+                    e = _gap(y2, x_other[c, 2], L2, periodic)
+                    r2 += e * e
+                out[p] = _s_pair(np.sqrt(r2), rk, rho_other[c], c0, norm, h, eta2)
 
     @numba.njit(cache=True)
     def _max_abs(v):  # pragma: no cover - compiled
