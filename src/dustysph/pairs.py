@@ -1008,19 +1008,19 @@ def _filtered_numpy(xa, xb, ci, cj, radius, box) -> PairList:
     return PairList(ci[keep], cj[keep], dx[keep], r[keep])
 
 
-def _relative_move(xa, x0a, xb, x0b, box: Box | None, common: bool = True, L=None) -> float:
+def _relative_move(xa, x0a, xb, x0b, box: Box | None, L=None) -> float:
     """The largest distance of a point of xa or xb from the same point of x0a or x0b (minimum image), less
-    the points' common displacement c (``common``; else c = 0): c the mean of the two sets' mean
-    displacements (of xa's alone when xb is empty).  0 for no points, nan where a distance is nan.
-    ``L``: the box's lengths, when the caller has them at hand."""
+    the points' common displacement c: the mean of the two sets' mean displacements (of xa's alone when xb
+    is empty).  0 for no points, nan where a distance is nan.  ``L``: the box's lengths, when the caller
+    has them at hand."""
     periodic = box is not None and box.periodic
     if L is None:
         L = np.asarray(box.length, dtype=float) if periodic else _UNIT[xa.shape[1]]
     if HAVE_NUMBA:
-        return _relative_move_compiled(xa, x0a, xb, x0b, L, periodic, common)
+        return _relative_move_compiled(xa, x0a, xb, x0b, L, periodic)
     da, db = _wrap(xa - x0a, box), _wrap(xb - x0b, box)
     c = np.zeros(xa.shape[1])
-    if common and da.size:
+    if da.size:
         c = da.mean(axis=0) if not db.size else 0.5 * (da.mean(axis=0) + db.mean(axis=0))
     d = np.concatenate([_distance(da - c), _distance(db - c), np.zeros(1)])
     return float(np.nan if np.isnan(d).any() else d.max())
@@ -1215,10 +1215,10 @@ if HAVE_NUMBA:
         return True
 
     @numba.njit(cache=True)
-    def _relative_move_compiled(xa, x0a, xb, x0b, L, periodic, common):  # pragma: no cover - compiled
+    def _relative_move_compiled(xa, x0a, xb, x0b, L, periodic):  # pragma: no cover - compiled
         dim = xa.shape[1]
         c = np.zeros(dim)
-        if common and xa.shape[0]:
+        if xa.shape[0]:
             for x, x0, w in ((xa, x0a, 1.0 if not xb.shape[0] else 0.5), (xb, x0b, 0.5)):
                 if x.shape[0]:
                     for d in range(dim):
@@ -1252,9 +1252,9 @@ def count_pairs(xa: np.ndarray, xb: np.ndarray | None, radius: float, box: Box |
     ``runner.estimate_bytes``, made before any list is built).
 
     With numba, the compiled search's count (its counting pass in 2D and 3D; in 1D, where a point has a few
-    pairs, its list); without (or ``fast=False``), scipy's kd-tree, which counts the pairs with r <= the largest float below
-    ``radius``, that is r < radius, from distances it rounds its own way: a pair at r = radius to round-off
-    may be counted differently (the estimate only, never a result).
+    pairs, its list); without (or ``fast=False``), scipy's kd-tree, which counts the pairs with r <= the
+    largest float below ``radius``, that is r < radius, from distances it rounds its own way: a pair at
+    r = radius to round-off may be counted differently (the estimate only, never a result).
     """
     if not radius > 0.0 or xa.shape[0] == 0 or (xb is not None and xb.shape[0] == 0):
         return 0

@@ -299,12 +299,12 @@ def advance(setup, state, factor: float, energy_rtol: float, vref: float | None 
 
 def _spacing(x: np.ndarray, within: float = math.inf) -> float:
     """The smallest distance between distinct positions of one phase (inf for fewer than two); with
-    ``within`` finite, inf when none is closer than that (the compiled pair search's distances: no kd-tree,
-    and scipy.spatial is half a second to import)."""
+    ``within`` finite, inf when none is closer than that (the pair search's distances: with numba no
+    kd-tree, and scipy.spatial is half a second to import)."""
     if x.shape[1] == 1 or x.shape[0] < 2:
         xs = np.unique(x[:, 0]) if x.size else x[:, 0]
         return float(np.diff(xs).min()) if xs.size > 1 else math.inf
-    if math.isfinite(within) and drag.HAVE_NUMBA:
+    if math.isfinite(within):
         r = self_pairs(x, within).r
         r = r[r > 0.0]
         return float(r.min()) if r.size else math.inf

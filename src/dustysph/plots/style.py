@@ -265,11 +265,12 @@ def figure_data_csv(fig) -> str:
     return buf.getvalue()
 
 
-def _texts_but_ticks(artist, Text):
+def _texts_but_ticks(artist):
     """The texts of ``artist`` and its children, less the axes' tick labels and offset texts: ``findobj``
     without making every tick of every axis (a log axis's minor ticks are a third of a figure's draw).
     The draw sets the tick labels from the axis's formatter, so a text written into one would not last."""
     from matplotlib.axis import Axis
+    from matplotlib.text import Text
 
     for child in artist.get_children():
         if isinstance(child, Axis):
@@ -277,7 +278,7 @@ def _texts_but_ticks(artist, Text):
             continue
         if isinstance(child, Text):
             yield child
-        yield from _texts_but_ticks(child, Text)
+        yield from _texts_but_ticks(child)
 
 
 @contextlib.contextmanager
@@ -285,11 +286,9 @@ def _printed_minus(fig):
     """While the figure is drawn, its texts (titles, labels, legends, notes) set a sign before a number
     as a minus (``dustysph.typography``: "slope −0.28", as matplotlib sets its tick labels); after, they
     read as written again, so the CSV beside the figure keeps the ASCII hyphen-minus of the data."""
-    from matplotlib.text import Text
-
     from ..typography import minus_signs
 
-    changed = [(t, t.get_text()) for t in _texts_but_ticks(fig, Text) if minus_signs(t.get_text()) != t.get_text()]
+    changed = [(t, t.get_text()) for t in _texts_but_ticks(fig) if minus_signs(t.get_text()) != t.get_text()]
     try:
         for t, text in changed:
             t.set_text(minus_signs(text))
