@@ -17,6 +17,13 @@ settings.register_profile("explore", derandomize=False)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "deterministic"))
 
 
+def pytest_sessionstart(session):
+    """The package's bytecode, once for every interpreter the tests start (dustysph.process.compile_package)."""
+    from dustysph import process
+
+    process.compile_package()
+
+
 @pytest.fixture
 def cli_main(capsys):
     """Run ``dustysph`` in this interpreter: argv -> (exit status, stdout, stderr), never a traceback."""

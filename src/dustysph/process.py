@@ -1,4 +1,13 @@
-"""How a workflow step's process ends: at once, once its work is done and its outputs are written.
+"""How a workflow step's process starts and ends: its package's bytecode compiled once for every step
+(:func:`compile_package`), and at once, once its work is done and its outputs are written (:func:`exit_now`).
+
+Every step imports 30-60 of the package's modules. Where ``PYTHONDONTWRITEBYTECODE`` is set (as in this
+project's CI environment) Python never writes their ``__pycache__/*.pyc`` and compiles each module's source
+again in every step: measured on the workflow from clean, about 0.15 s a step, 13 CPU seconds over its 86
+steps. A regular (non-editable) install compiles them when it installs; an editable one does not, so the
+workflow compiles them before its first job (the Snakefile's ``onstart``) and the tests before they start.
+Python reads a ``.pyc`` only while its source's size and time stamp match, so an edited module is compiled
+from its source again until the next compilation.
 
 After its last output a step's Python process spent 0.2-0.4 s in the interpreter's teardown (freeing the
 objects of every module it imported: numba's, llvmlite's, scipy's, matplotlib's), which no output depends
@@ -13,7 +22,16 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 from typing import NoReturn
+
+
+def compile_package() -> None:
+    """Write the bytecode of every module of the package that lacks it or whose source changed since
+    (``compileall``; the bytecode of the others is left as it is)."""
+    import compileall
+
+    compileall.compile_dir(Path(__file__).resolve().parent, quiet=2)
 
 
 def exit_now(code: int | None) -> NoReturn:
