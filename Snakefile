@@ -45,18 +45,36 @@ rule all:
 # and each wake stats the inputs of every job that is ready (each lists the code it runs, about 40 files):
 # measured here, that was 117 of the 127 CPU seconds Snakemake's own process took over a run from clean
 # (9 with the limit off). On a cluster (a profile's executor) the limit stays as given.
+#
+# Before the first job, the package's bytecode (dustysph.process.compile_package): every job imports its
+# modules, and where PYTHONDONTWRITEBYTECODE is set each job would compile them from source again. And, run
+# on this machine, the server that starts the steps from an interpreter that has imported the libraries
+# already (dustysph.forkserver: 1.3 s of each step's start-up; DUSTYSPH_NO_FORK_SERVER=1 turns it off).
 onstart:
+    from dustysph import forkserver as _forkserver, process as _process
+
+    _process.compile_package()
     if workflow.local_exec and getattr(workflow, "scheduler", None) is not None:
         workflow.scheduler.job_rate_limiter = None
+    if workflow.local_exec:
+        _forkserver.start_for_jobs(log=".snakemake/dustysph-fork-server.log")
 
 
 # At the end of a successful run: the verdicts, one line per section, and where the report is
 # (the same counts as the report's summary at a glance: dustysph.verdicts).
 onsuccess:
-    from dustysph import verdicts as _verdicts
+    from dustysph import forkserver as _forkserver, verdicts as _verdicts
+
+    _forkserver.stop_for_jobs()
 
     try:
         print("\n".join(_verdicts.summary(_verdicts.read(paths.claims_file()))))
         print("the report: report/dustysph.html or report/dustysph.pdf")
     except ValueError as _e:  # a dry run, or a target that stops before the claims
         print(f"no verdicts to show: {_e}")
+
+
+onerror:
+    from dustysph import forkserver as _forkserver
+
+    _forkserver.stop_for_jobs()

@@ -5,6 +5,11 @@ from dustysph import paths
 
 include: "report_marks.smk"
 
+# How a step's Python runs: `python -m <module>` from the fork server's interpreter, which has imported the
+# libraries already (dustysph.forkserver, started by the Snakefile's onstart), or as its own process where
+# none serves it (a cluster, another environment). The timing studies run as their own process.
+SERVED = f"python -I {paths.rel(paths.ROOT / 'src/dustysph/forkserver.py')}"
+
 # Every metrics file the claims read, and everything the report shows (metrics, tables, figures,
 # the declarations whose sections it prints).
 METRICS = []

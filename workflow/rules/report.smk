@@ -32,7 +32,7 @@ rule provenance:
         mem_mb=300,
         runtime=2,
     shell:
-        "python -m dustysph.studies.provenance --results results --overrides {params.overrides:q} --out {output}"
+        f"{SERVED} dustysph.studies.provenance --results results --overrides {{params.overrides:q}} --out {{output}}"
         " > {log} 2>&1"
 
 
@@ -55,7 +55,7 @@ rule claims:
         mem_mb=300,
         runtime=2,
     shell:
-        "python -m dustysph.claims --claims report/claims --metrics results/metrics --out {output.csv}"
+        f"{SERVED} dustysph.claims --claims report/claims --metrics results/metrics --out {{output.csv}}"
         " --verify results > {log} 2>&1"
 
 
@@ -86,7 +86,7 @@ rule report:
         mem_mb=1000,
         runtime=5,
     shell:
-        "python -m dustysph.chain verify results --before-report > {log} 2>&1 &&"
-        " python report/build.py --manifest report/report.yaml --claims report/claims"
+        f"{SERVED} dustysph.chain verify results --before-report > {{log}} 2>&1 &&"
+        f" {SERVED} report/build.py --manifest report/report.yaml --claims report/claims"
         " --metrics results/metrics --provenance results/provenance.json --verdicts {input.verdicts}"
         " --html {output.html} --pdf {output.pdf} --root . --build-dir results/report-build --seal results >> {log} 2>&1"

@@ -36,41 +36,74 @@ for _name, _decl in DECLARED.items():
     # snakemake --report: the first section's title, its maths as plain text (dustysph.mathtext)
     _category = wf.plain_title(_decl["report"][0]["title"]) if _decl.get("report") else _name
     _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
+    _python = "python -m" if _res.get("exclusive") else SERVED  # (the timing studies: their own process)
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
     METRICS += _files["metrics"]
     OUTPUTS += _files["metrics"] + _files["tables"] + [_files["digest"]] + _glasses
 
-    rule:
-        name:
-            f"study_{_name}"
-        input:
-            wf.study_inputs(_decl, DECLARED),  # its cases, files, the metrics it reads, its glasses
-            declaration=_decl["path"],
-            code=_code,
-        output:
-            _files["metrics"],
-            [report_table(t, "study", _category) for t in _files["tables"]],
-            digest=_files["digest"],
-        params:
-            config=_params,
-            large=LARGE,
-        priority: EXCLUSIVE if _res.get("exclusive") else _decl.get("priority", 0)
-        conda:
-            "../envs/dustysph.yaml"
-        log:
-            _files["log"],
-        benchmark:
-            # the measurements' time and memory, by Snakemake's sampler (the timing studies' record); the
-            # other steps print theirs as the last line of their logs (dustysph.records.study_main), as the
-            # sampler costs Snakemake's own process a scan of the job's process tree every half second
-            _files["benchmark"]
-        threads: wf.every_core(workflow) if _res.get("exclusive") else 1
-        resources:
-            mem_mb=_res.get("mem_mb", 800),
-            runtime=_res.get("runtime", 10),
-        shell:
-            f"{_env}python -m dustysph.studies measure --declaration {{input.declaration}} --config {{params.config:q}}"
-            " {params.large} --out results > {log} 2>&1"
+    _inputs = wf.study_inputs(_decl, DECLARED)  # its cases, files, the metrics it reads, its glasses
+    _outputs = _files["metrics"] + [report_table(t, "study", _category) for t in _files["tables"]]
+    _measure = ("dustysph.studies measure --declaration {input.declaration} --config {params.config:q}"
+                " {params.large} --out results > {log} 2>&1")
+
+    if _res.get("exclusive"):
+        # a timing study: every core, and its own process, whose time and memory Snakemake's sampler records
+        # (its benchmark); the other steps print theirs as the last line of their logs
+        # (dustysph.records.study_main), as the sampler costs Snakemake's own process a scan of the job's
+        # process tree every half second
+        rule:
+            name:
+                f"study_{_name}"
+            input:
+                _inputs,
+                declaration=_decl["path"],
+                code=_code,
+            output:
+                _outputs,
+                digest=_files["digest"],
+            params:
+                config=_params,
+                large=LARGE,
+            priority: EXCLUSIVE
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                _files["log"],
+            benchmark:
+                _files["benchmark"]
+            threads: wf.every_core(workflow)
+            resources:
+                mem_mb=_res.get("mem_mb", 800),
+                runtime=_res.get("runtime", 10),
+            shell:
+                f"{_env}{_python} " + _measure
+
+    else:
+
+        rule:
+            name:
+                f"study_{_name}"
+            input:
+                _inputs,
+                declaration=_decl["path"],
+                code=_code,
+            output:
+                _outputs,
+                digest=_files["digest"],
+            params:
+                config=_params,
+                large=LARGE,
+            priority: _decl.get("priority", 0)
+            conda:
+                "../envs/dustysph.yaml"
+            log:
+                _files["log"],
+            threads: 1
+            resources:
+                mem_mb=_res.get("mem_mb", 800),
+                runtime=_res.get("runtime", 10),
+            shell:
+                f"{_env}{_python} " + _measure
 
     for _glass, _over in _decl["glasses"].items():
 
@@ -126,7 +159,7 @@ for _name, _decl in DECLARED.items():
                 mem_mb=500,
                 runtime=5,
             shell:
-                "python -m dustysph.plots --declaration {input.declaration} --config {params.config:q}"
+                f"{SERVED} dustysph.plots --declaration {{input.declaration}} --config {{params.config:q}}"
                 " {params.large} --out results > {log} 2>&1"
 
     # Its robustness (its `robustness:` block, dustysph.studies.variations): the measurement rerun under
@@ -172,7 +205,7 @@ for _name, _decl in DECLARED.items():
                     mem_mb=_res.get("mem_mb", 800),
                     runtime=_res.get("runtime", 10),
                 shell:
-                    f"{_env}python -m dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
+                    f"{_env}{_python} dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
                     " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         if _split:
@@ -203,5 +236,5 @@ for _name, _decl in DECLARED.items():
                     mem_mb=500,
                     runtime=2,
                 shell:
-                    "python -m dustysph.studies merge --declaration {input.declaration} --config {params.config:q}"
+                    f"{SERVED} dustysph.studies merge --declaration {{input.declaration}} --config {{params.config:q}}"
                     " {params.large} --out results > {log} 2>&1"
