@@ -47,15 +47,24 @@ ENV_SOCKET = "DUSTYSPH_FORKSERVER"  # the server's socket, in the environment th
 # path, the home and temporary folders, the locale): a step is served only where these are the server's.
 STARTUP_PREFIXES = ("PYTHON", "OMP_", "OPENBLAS_", "MKL_", "BLIS_", "GOTO_", "VECLIB_", "NUMEXPR_", "NUMBA_",
                     "KMP_", "GOMP_", "MPL", "LD_", "XDG_", "LC_")
-STARTUP_NAMES = ("HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMP", "TMP", "TZ")
+STARTUP_NAMES = ("HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMPDIR", "TEMP", "TMP", "TZ")
 # The libraries the server imports (besides the package's every module): those of the workflow's steps.
 PRELOAD = ("numpy", "scipy", "scipy.linalg", "scipy.sparse", "scipy.sparse.linalg", "scipy.optimize",
            "scipy.special", "scipy.integrate", "scipy.interpolate", "scipy.stats", "pandas", "yaml", "jsonschema",
            "jinja2", "numba", "matplotlib", "matplotlib.pyplot")
-# The thread counts Snakemake gives a job of ``threads: 1`` (snakemake.shell): the server starts with them, as
-# the steps it serves do.
+# What Snakemake sets in the environment of a job of ``threads: 1`` (snakemake.shell): the thread counts, and
+# the temporary folder (its ``tmpdir`` resource, by default the system's): the server starts with them, as the
+# steps it serves do.
 ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
                                "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")}
+TMPDIR_VARIABLES = ("TMPDIR", "TMP", "TEMPDIR", "TEMP")
+
+
+def job_environment(env) -> dict[str, str]:
+    """``env`` as Snakemake gives it to a one-thread job with the default temporary folder."""
+    import tempfile
+
+    return {**env, **ONE_THREAD, **{k: tempfile.gettempdir() for k in TMPDIR_VARIABLES}}
 _HEADER = struct.Struct("!I")
 
 
@@ -337,14 +346,14 @@ def _run_module(argv: list[str], conn) -> int:
 
 def start(folder, env=None, log=None) -> tuple[object, str]:
     """Start a server (``python -m dustysph.forkserver serve``) on a socket in ``folder``, in the environment
-    ``env`` (this process's) with the thread counts of a one-thread job (``ONE_THREAD``); returns the process
+    ``env`` (this process's) as Snakemake gives it to a one-thread job (:func:`job_environment`); returns the process
     and the socket's path, which the caller puts in the environment of its jobs (``ENV_SOCKET``). Its messages
     (each step it would not serve, and why) go to ``log`` (``folder``/server.log). The jobs that start before it
     listens (it takes a few seconds to import) run as before."""
     import subprocess
 
     path = os.path.join(str(folder), "socket")
-    env = {**(os.environ if env is None else env), **ONE_THREAD}
+    env = job_environment(os.environ if env is None else env)
     env.pop(ENV_SOCKET, None)
     with open(log or os.path.join(str(folder), "server.log"), "ab") as out:
         proc = subprocess.Popen([sys.executable, "-m", "dustysph.forkserver", "serve", path],
