@@ -87,7 +87,7 @@ def test_another_start_up_environment_runs_as_its_own_process(server, probe, tmp
     rc, out, err = _client([probe], path, tmp_path, "refused", env_extra={"OMP_NUM_THREADS": "2"})
     assert rc == 3 and err.strip() == "to stderr"
     assert f"parent {proc.pid} " not in out and out.strip().endswith("omp 2")
-    assert "another start-up environment: OMP_NUM_THREADS" in log.read_text()
+    assert "another start-up environment: OMP_NUM_THREADS='2' (the server's '1')" in log.read_text()
 
 
 def test_without_a_server_the_step_runs_as_its_own_process(probe, tmp_path):
@@ -124,6 +124,7 @@ def test_a_changed_source_is_not_served(tmp_path):
 def test_a_served_study_writes_the_bytes_of_its_own_process(server, tmp_path):
     """The two streams' study, served and as its own process: the same metrics, tables and digests."""
     _, path, log = server
+    seen = len(log.read_text())
     outs = {}
     for name, socket_path in (("served", path), ("own", None)):
         out = tmp_path / name
@@ -131,7 +132,7 @@ def test_a_served_study_writes_the_bytes_of_its_own_process(server, tmp_path):
                               "--out", str(out)], socket_path, tmp_path, name)
         assert rc == 0, err
         outs[name] = {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
-    assert "not serving" not in log.read_text()
+    assert "not serving" not in log.read_text()[seen:]
     assert outs["served"].keys() == outs["own"].keys() and len(outs["own"]) >= 3
     assert outs["served"] == outs["own"]
 

@@ -242,7 +242,9 @@ def _refusal(request: dict, startup: dict, files: dict, cwd: str) -> str:
         return "another working directory"
     theirs = startup_environment(request["env"])
     if theirs != startup:
-        return "another start-up environment: " + ", ".join(sorted(set(theirs.items()) ^ set(startup.items()))[0])
+        differ = sorted(k for k in theirs.keys() | startup.keys() if theirs.get(k) != startup.get(k))
+        return "another start-up environment: " + ", ".join(
+            f"{k}={theirs.get(k)!r} (the server's {startup.get(k)!r})" for k in differ[:3])
     for f, stamp in files.items():
         try:
             st = os.stat(f)
@@ -265,7 +267,7 @@ def _handle(conn, listener, startup, files, cwd, changes, removed) -> None:
         request = json.loads(body)
         why = _refusal(request, startup, files, cwd)
         if why:
-            print(f"fork server: not serving {' '.join(request['argv'][:2])}: {why}", file=sys.stderr, flush=True)
+            print(f"fork server: not serving {' '.join(request['argv'])}: {why}", file=sys.stderr, flush=True)
             conn.sendall(b"R")
             return
         pid = os.fork()
