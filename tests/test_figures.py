@@ -95,6 +95,18 @@ def test_a_figure_prints_its_signs_as_minus_signs_and_its_csv_keeps_the_hyphen(p
     assert ax.get_title() == "outside: fit -0.100"  # the figure reads as written after it is drawn
 
 
+def test_a_coordinate_rounded_to_minus_zero_is_written_as_zero(plt):
+    """An edge a hair below 0 (constrained layout puts a nested subfigure's there or at 0, by the hash
+    seed) is written "0", not "-0"; -0.5, -01 and the like are left alone."""
+    fig = plt.figure(figsize=(2.0, 2.0), layout=None)
+    ax = fig.add_axes([-1e-17, 0.25, 0.5, 0.5])
+    ax.plot([-0.5, 0.5], [0.0, 1.0])
+    ax.set_axis_off()  # (its tick labels would run past the figure's edge)
+    svg = base.figure_bytes(fig, ".svg")
+    assert b"M 0 " in svg and not re.search(rb'[\s,"(]-0[\s,")]', svg)
+    assert base._NEGATIVE_ZERO.sub(b"0", b'd="M -0 35.1 L -0.5 -0\nL -01 -0,2 (-0)"') == b'd="M 0 35.1 L -0.5 0\nL -01 0,2 (0)"'
+
+
 def test_short_log_axes_get_plain_labels_that_do_not_collide(plt, tmp_path):
     def draw():
         fig, ax = plt.subplots(figsize=(2.2, 2.0))

@@ -64,6 +64,7 @@ def test_a_config_override_reaches_the_study(snakemake):
     out = r.stdout + r.stderr
     # the JSON the two-streams study's measure, vary and figures steps get as --config (its runs at
     # K = 100 follow from it: tests/test_two_streams.py)
-    assert "python -m dustysph.studies measure --declaration workflow/studies/two_streams.yaml" \
-        " --config '{\"K\":[10,100,1000]}'" in out
+    # (a step's module and arguments, started by the fork server's client: dustysph.forkserver)
+    assert "python -I src/dustysph/forkserver.py dustysph.studies measure --declaration" \
+        " workflow/studies/two_streams.yaml --config '{\"K\":[10,100,1000]}'" in out
 

@@ -76,7 +76,7 @@ for _name, _decl in DECLARED.items():
                 mem_mb=_res.get("mem_mb", 800),
                 runtime=_res.get("runtime", 10),
             shell:
-                f"{_env}{_python} " + _measure
+                f"{_env}{_python} {_measure}"
 
     else:
 
@@ -103,7 +103,7 @@ for _name, _decl in DECLARED.items():
                 mem_mb=_res.get("mem_mb", 800),
                 runtime=_res.get("runtime", 10),
             shell:
-                f"{_env}{_python} " + _measure
+                f"{_env}{_python} {_measure}"
 
     for _glass, _over in _decl["glasses"].items():
 

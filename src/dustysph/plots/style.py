@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import io
+import re
 from pathlib import Path
 
 import numpy as np
@@ -298,10 +299,16 @@ def _printed_minus(fig):
             t.set_text(text)
 
 
+# A coordinate of an SVG written as "-0": a value that rounds to zero from below. Constrained layout with
+# nested subfigures (layer_2d_flow) puts a subfigure's edge at 0 or at -0 (or a few 1e-17 below), depending
+# on the interpreter's hash seed (PYTHONHASHSEED 0 and 5 drew different bytes), so it is written as 0.
+_NEGATIVE_ZERO = re.compile(rb'(?<=[\s,"(])-0(?=[\s,")])')
+
+
 def figure_bytes(fig, suffix: str) -> bytes:
     """The figure as ``.svg`` or ``.png`` bytes, deterministic (no date, no software stamp, fixed SVG
-    ids), its signs printed as minus signs, after the print-size checks (:func:`check_print_size`, on
-    the layout just drawn)."""
+    ids, no coordinate -0: ``_NEGATIVE_ZERO``), its signs printed as minus signs, after the print-size
+    checks (:func:`check_print_size`, on the layout just drawn)."""
     if suffix not in (".svg", ".png"):
         raise ValueError(f"a figure is .svg or .png, not {suffix or 'a name without a suffix'}")
     _tidy_log_axes(fig)
@@ -314,7 +321,7 @@ def figure_bytes(fig, suffix: str) -> bytes:
         # on the layout just drawn (SVG), or laid out again at the figure's own dpi (a PNG is drawn at
         # savefig.dpi, and the text boxes matplotlib keeps from it are in that dpi's pixels)
         check_print_size(fig, drawn=suffix == ".svg")
-    return buf.getvalue()
+    return _NEGATIVE_ZERO.sub(b"0", buf.getvalue()) if suffix == ".svg" else buf.getvalue()
 
 
 def save_figure(fig, path) -> None:
