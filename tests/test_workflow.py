@@ -1,8 +1,11 @@
 """The Snakemake workflow: the dry run and the linter are clean (no results/ needed)."""
 
 import shutil
+from pathlib import Path
 
 import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
 
@@ -68,3 +71,27 @@ def test_a_config_override_reaches_the_study(snakemake):
     assert "python -I src/dustysph/forkserver.py dustysph.studies measure --declaration" \
         " workflow/studies/two_streams.yaml --config '{\"K\":[10,100,1000]}'" in out
 
+
+
+def test_no_shell_line_reads_a_name_the_rule_loop_changes():
+    """Snakemake evaluates a shell directive's text again when the job runs, with the Snakefile's names as they
+    are then: one made by a loop over the declarations (``_env``, ``_python``) is the last declaration's by
+    then, so the timing studies ran with another study's thread counts. What differs by study reaches the
+    shell line through ``params`` (``{params.env}``); an f-string there may name only constants (SERVED)."""
+    import re
+
+    loop_name = re.compile(r"""f["'][^"']*\{_\w+""")
+    found = []
+    for smk in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        lines = smk.read_text().splitlines()
+        for n, line in enumerate(lines):
+            if line.strip() != "shell:":
+                continue
+            indent = len(line) - len(line.lstrip())
+            for k in range(n + 1, len(lines)):
+                body = lines[k]
+                if body.strip() and len(body) - len(body.lstrip()) <= indent:
+                    break
+                if loop_name.search(body):
+                    found.append(f"{smk.name}:{k + 1}: {body.strip()}")
+    assert not found, found

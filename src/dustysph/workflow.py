@@ -335,6 +335,17 @@ def declared_files(decl: dict) -> dict[str, list[str]]:
             "benchmark": paths.rel(paths.benchmark_file(f"study_{name}"))}
 
 
+def threads_env_param(spec: dict):
+    """A rule's ``params`` entry for a declaration's ``threads_env`` ({variable: count or "threads"}): the
+    text ``VAR=n VAR=n `` that starts its shell line, "threads" the job's own thread count."""
+    items = tuple(spec.items())
+
+    def env(wildcards, threads) -> str:
+        return "".join(f"{k}={threads if v == 'threads' else v} " for k, v in items)
+
+    return env
+
+
 def every_core(workflow) -> int:
     """All the cores Snakemake was given: a rule asking for them runs with nothing beside it.
 

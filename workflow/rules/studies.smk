@@ -35,7 +35,10 @@ for _name, _decl in DECLARED.items():
     _res = _decl.get("resources", {})
     # snakemake --report: the first section's title, its maths as plain text (dustysph.mathtext)
     _category = wf.plain_title(_decl["report"][0]["title"]) if _decl.get("report") else _name
-    _env = "".join(f"{k}={{threads}} " if v == "threads" else f"{k}={v} " for k, v in _res.get("threads_env", {}).items())
+    # A shell directive's text is evaluated again when its job runs, with the names as the loop left them (the
+    # last declaration's), so what differs from study to study reaches the command line through params:
+    # its environment (a function of the job's threads) and how its Python starts.
+    _env = wf.threads_env_param(_res.get("threads_env", {}))
     _python = "python -m" if _res.get("exclusive") else SERVED  # (the timing studies: their own process)
     REPORT_INPUTS += _files["metrics"] + _files["tables"] + _files["figures"]
     METRICS += _files["metrics"]
@@ -43,8 +46,6 @@ for _name, _decl in DECLARED.items():
 
     _inputs = wf.study_inputs(_decl, DECLARED)  # its cases, files, the metrics it reads, its glasses
     _outputs = _files["metrics"] + [report_table(t, "study", _category) for t in _files["tables"]]
-    _measure = ("dustysph.studies measure --declaration {input.declaration} --config {params.config:q}"
-                " {params.large} --out results > {log} 2>&1")
 
     if _res.get("exclusive"):
         # a timing study: every core, and its own process, whose time and memory Snakemake's sampler records
@@ -64,6 +65,8 @@ for _name, _decl in DECLARED.items():
             params:
                 config=_params,
                 large=LARGE,
+                env=_env,
+                python=_python,
             priority: EXCLUSIVE
             conda:
                 "../envs/dustysph.yaml"
@@ -76,7 +79,8 @@ for _name, _decl in DECLARED.items():
                 mem_mb=_res.get("mem_mb", 800),
                 runtime=_res.get("runtime", 10),
             shell:
-                f"{_env}{_python} {_measure}"
+                "{params.env}{params.python} dustysph.studies measure --declaration {input.declaration}"
+                " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
     else:
 
@@ -93,6 +97,8 @@ for _name, _decl in DECLARED.items():
             params:
                 config=_params,
                 large=LARGE,
+                env=_env,
+                python=_python,
             priority: _decl.get("priority", 0)
             conda:
                 "../envs/dustysph.yaml"
@@ -103,7 +109,8 @@ for _name, _decl in DECLARED.items():
                 mem_mb=_res.get("mem_mb", 800),
                 runtime=_res.get("runtime", 10),
             shell:
-                f"{_env}{_python} {_measure}"
+                "{params.env}{params.python} dustysph.studies measure --declaration {input.declaration}"
+                " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
     for _glass, _over in _decl["glasses"].items():
 
@@ -195,6 +202,8 @@ for _name, _decl in DECLARED.items():
                     config=_params,
                     large=LARGE,
                     variation=",".join(_job) if _job else "all",
+                    env=_env,
+                    python=_python,
                 priority: _decl["robustness"].get("priority", 0)
                 conda:
                     "../envs/dustysph.yaml"
@@ -205,7 +214,7 @@ for _name, _decl in DECLARED.items():
                     mem_mb=_res.get("mem_mb", 800),
                     runtime=_res.get("runtime", 10),
                 shell:
-                    f"{_env}{_python} dustysph.studies vary --declaration {{input.declaration}} --variation {{params.variation}}"
+                    "{params.env}{params.python} dustysph.studies vary --declaration {input.declaration} --variation {params.variation}"
                     " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         if _split:
