@@ -98,7 +98,7 @@ def test_a_figure_prints_its_signs_as_minus_signs_and_its_csv_keeps_the_hyphen(p
 def test_a_coordinate_rounded_to_minus_zero_is_written_as_zero(plt):
     """An edge a hair below 0 (constrained layout puts a nested subfigure's there or at 0, by the hash
     seed) is written "0", not "-0"; -0.5, -01 and the like are left alone."""
-    fig = plt.figure(figsize=(2.0, 2.0), layout=None)
+    fig = plt.figure(figsize=(2.0, 2.0), layout="none")
     ax = fig.add_axes([-1e-17, 0.25, 0.5, 0.5])
     ax.plot([-0.5, 0.5], [0.0, 1.0])
     ax.set_axis_off()  # (its tick labels would run past the figure's edge)
