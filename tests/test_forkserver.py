@@ -28,6 +28,8 @@ PROBE = textwrap.dedent("""
     print("to stderr", file=sys.stderr)
     if sys.argv[1:] == ["sleep"]:
         time.sleep(60)
+    if sys.argv[1:] == ["raise"]:
+        raise RuntimeError("the step failed")
     sys.exit(3)
 """)
 
@@ -80,6 +82,13 @@ def test_a_served_step_is_a_child_of_the_server_with_its_status_and_streams(serv
     assert rc == 3
     assert out.strip() == f"argv ['a b', 'c'] parent {proc.pid} omp 1"
     assert err.strip() == "to stderr"
+
+
+def test_a_served_step_that_raises_exits_1_with_its_traceback(server, probe, tmp_path):
+    proc, path, _ = server
+    rc, out, err = _client([probe, "raise"], path, tmp_path, "raised")
+    assert rc == 1 and f"parent {proc.pid} " in out
+    assert "Traceback (most recent call last)" in err and err.strip().endswith("RuntimeError: the step failed")
 
 
 def test_another_start_up_environment_runs_as_its_own_process(server, probe, tmp_path):

@@ -192,7 +192,8 @@ def preload() -> None:
 
 
 def serve(path: str) -> int:
-    """Preload, then serve the steps that connect to ``path`` until the parent process ends or a SIGTERM."""
+    """Preload, then serve the steps that connect to ``path`` until the parent process ends, the socket is removed,
+    or a SIGTERM."""
     parent = os.getppid()
     before = _initial_environment()
     if before is None:
@@ -217,7 +218,7 @@ def serve(path: str) -> int:
     os.replace(tmp, path)  # (clients see a socket that accepts, or none)
     listener.settimeout(1.0)
     try:
-        while os.getppid() == parent:
+        while os.getppid() == parent and os.path.exists(path):  # (its starter gone, or its socket removed)
             try:
                 conn, _ = listener.accept()
             except socket.timeout:
