@@ -61,8 +61,8 @@ def _client(args, socket_path, tmp_path, name, env_extra=None, wait=True):
         env.pop(forkserver.ENV_SOCKET, None)
     else:
         env[forkserver.ENV_SOCKET] = socket_path
-    out, err = open(tmp_path / f"{name}.out", "w"), open(tmp_path / f"{name}.err", "w")
-    proc = subprocess.Popen([sys.executable, "-I", str(CLIENT), *args], cwd=ROOT, env=env, stdout=out, stderr=err)
+    with open(tmp_path / f"{name}.out", "w") as out, open(tmp_path / f"{name}.err", "w") as err:
+        proc = subprocess.Popen([sys.executable, "-I", str(CLIENT), *args], cwd=ROOT, env=env, stdout=out, stderr=err)
     if not wait:
         return proc
     rc = proc.wait(timeout=120)
@@ -106,7 +106,7 @@ def test_without_a_server_the_step_runs_as_its_own_process(probe, tmp_path):
 
 
 def test_a_stopped_client_stops_its_step(server, probe, tmp_path):
-    proc, path, _ = server
+    _, path, _ = server
     client = _client([probe, "sleep"], path, tmp_path, "stopped", wait=False)
     deadline = time.monotonic() + 30
     while "parent" not in (tmp_path / "stopped.out").read_text():
@@ -160,6 +160,7 @@ def test_the_package_reads_no_file_as_it_is_imported():
                        and "__pycache__" not in p}})
         print(bad)
     """)
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120,
+                         check=False)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"

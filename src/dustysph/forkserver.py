@@ -5,17 +5,17 @@ package, and initialises numba's compiler, before it computes anything: measured
 one core a step (1.0 s of imports, 0.3 s of numba's registries and the scipy.linalg they load), about 100 of
 the 530 CPU seconds of the workflow's 86 steps. So the Snakefile starts a server (``serve``) before the first
 job; it imports all of that once and waits on a Unix socket. A step's command line runs this file as a
-script, ``python -I forkserver.py <module> <args>`` (or ``<script.py> <args>``), a client of a few milliseconds that hands the server its
-arguments, working directory, environment and its standard streams (the log), and waits: the server forks,
-and the child runs ``python -m <module> <args>`` as that process would (``runpy``, ``__name__ ==
-"__main__"``), writing to the same log; the client exits with the child's status and passes on the signals
-it gets (Snakemake stopping a job), so to Snakemake the step is the same process as before.
+script, ``python -I forkserver.py <module> <args>`` (or ``<script.py> <args>``), a client of a few milliseconds
+that hands the server its arguments, working directory, environment and standard streams (the log), and
+waits: the server forks, and the child runs ``python -m <module> <args>`` as that process would (``runpy``,
+``__name__ == "__main__"``), writing to the same log; the client exits with the child's status and passes on
+the signals it gets (Snakemake stopping a job), so to Snakemake the step is the same process as before.
 
 What the child computes is what a fresh process computes, so the same inputs give the same bytes; these
 make that so:
 
 * the child is served only where nothing the libraries read when they load differs: the environment
-  variables of ``STARTUP_VARIABLES`` (thread counts, numba's and matplotlib's settings, ``PYTHONPATH``,
+  variables of ``STARTUP_PREFIXES`` and ``STARTUP_NAMES`` (thread counts, numba's and matplotlib's settings, ``PYTHONPATH``,
   ``HOME``, the locale) and the working directory (``sys.path[0]`` of ``python -m``) are the server's, and
   no module of the package the server imported has changed on disk since; otherwise, or with no server, the
   client runs the step itself, as before (``os.execv``: ``python -m <module> <args>``);
@@ -26,7 +26,8 @@ make that so:
   files it read (``records.start_tracing``, from its ``main``) is the same as a fresh process's.
 
 A step served this way does not own the time it took to import: its ``usage:`` line (``records``) counts
-from the fork. The timing studies (``exclusive`` declarations) are not served: their benchmark records the
+from the fork, and its peak resident memory counts the pages it shares with the server (a served two-stream
+study: 185 MB, 207 MB as its own process). The timing studies (``exclusive`` declarations) are not served: their benchmark records the
 process Snakemake started. On a cluster the jobs run elsewhere and find no server: they run as before.
 
 This file is also the client, run by its path with ``python -I`` (no site packages, no ``PYTHON*``
@@ -58,6 +59,8 @@ PRELOAD = ("numpy", "scipy", "scipy.linalg", "scipy.sparse", "scipy.sparse.linal
 ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
                                "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")}
 TMPDIR_VARIABLES = ("TMPDIR", "TMP", "TEMPDIR", "TEMP")
+_HEADER = struct.Struct("!I")  # a request: its length, then its JSON
+FORWARDED = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT)  # what the client passes on to its step
 
 
 def job_environment(env) -> dict[str, str]:
@@ -65,7 +68,6 @@ def job_environment(env) -> dict[str, str]:
     import tempfile
 
     return {**env, **ONE_THREAD, **{k: tempfile.gettempdir() for k in TMPDIR_VARIABLES}}
-_HEADER = struct.Struct("!I")
 
 
 def startup_environment(env) -> dict[str, str]:
@@ -112,25 +114,32 @@ def _command(argv: list[str]) -> list[str]:
 
 
 def _wait(conn: socket.socket) -> int:
-    """The served child's exit status; a signal this process gets (a job stopped) is passed on to it."""
-    try:
-        (pid,) = struct.unpack("!q", _recv_exact(conn, 8))
-    except EOFError:
-        print("error: the fork server ended before it started the step", file=sys.stderr)
-        return 1
+    """The served child's exit status; a signal this process gets (a job stopped) is passed on to it, also one
+    that came before the child's pid did."""
+    child = {"pid": None, "pending": []}
 
     def forward(signum, _frame):
+        if child["pid"] is None:
+            child["pending"].append(signum)
+            return
         try:
-            os.kill(pid, signum)
+            os.kill(child["pid"], signum)
         except ProcessLookupError:
             pass
 
-    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT):
+    for s in FORWARDED:
         signal.signal(s, forward)
+    try:
+        (child["pid"],) = struct.unpack("!q", _recv_exact(conn, 8))
+    except EOFError:
+        print("error: the fork server ended before it started the step", file=sys.stderr)
+        return 1
+    for signum in child["pending"]:
+        forward(signum, None)
     try:
         (status,) = struct.unpack("!i", _recv_exact(conn, 4))
     except EOFError:  # killed before it could say (a signal, the memory's limit)
-        print(f"error: the step (process {pid}) ended without an exit status", file=sys.stderr)
+        print(f"error: the step (process {child['pid']}) ended without an exit status", file=sys.stderr)
         return 1
     return status
 
@@ -221,7 +230,7 @@ def serve(path: str) -> int:
         while os.getppid() == parent and os.path.exists(path):  # (its starter gone, or its socket removed)
             try:
                 conn, _ = listener.accept()
-            except socket.timeout:
+            except TimeoutError:
                 continue
             conn.settimeout(None)
             try:
@@ -284,7 +293,7 @@ def _child(conn, fds, request, changes, removed) -> None:
     """Become the step: its streams, folder, environment and arguments; run its module; report its status."""
     status = 1
     try:
-        for s in (signal.SIGCHLD, signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT):
+        for s in (signal.SIGCHLD, *FORWARDED):
             signal.signal(s, signal.SIG_DFL)
         conn.sendall(b"P" + struct.pack("!q", os.getpid()))
         sys.stdout.flush()
@@ -338,7 +347,7 @@ def _run_module(argv: list[str], conn) -> int:
         status = e.code if isinstance(e.code, int) else 0 if e.code is None else 1
         if not isinstance(e.code, (int, type(None))):
             print(e.code, file=sys.stderr)
-    except BaseException:  # as the interpreter reports an uncaught exception
+    except BaseException:  # noqa: BLE001 (anything uncaught: reported as the interpreter reports it)
         traceback.print_exc()
         return 1
     import atexit
@@ -366,11 +375,13 @@ def start(folder, env=None, log=None) -> tuple[object, str]:
 
 def stop(proc) -> None:
     """End a server ``start`` started (its socket goes with it)."""
+    import subprocess
+
     if proc.poll() is None:
         proc.terminate()
         try:
             proc.wait(timeout=10)
-        except Exception:  # (subprocess.TimeoutExpired)
+        except subprocess.TimeoutExpired:
             proc.kill()
 
 

@@ -214,7 +214,8 @@ for _name, _decl in DECLARED.items():
                     mem_mb=_res.get("mem_mb", 800),
                     runtime=_res.get("runtime", 10),
                 shell:
-                    "{params.env}{params.python} dustysph.studies vary --declaration {input.declaration} --variation {params.variation}"
+                    "{params.env}{params.python} dustysph.studies vary --declaration {input.declaration}"
+                    " --variation {params.variation}"
                     " --config {params.config:q} {params.large} --out results > {log} 2>&1"
 
         if _split:
