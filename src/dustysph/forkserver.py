@@ -15,10 +15,10 @@ What the child computes is what a fresh process computes, so the same inputs giv
 make that so:
 
 * the child is served only where nothing the libraries read when they load differs: the environment
-  variables of ``STARTUP_PREFIXES`` and ``STARTUP_NAMES`` (thread counts, numba's and matplotlib's settings, ``PYTHONPATH``,
-  ``HOME``, the locale) and the working directory (``sys.path[0]`` of ``python -m``) are the server's, and
-  no module of the package the server imported has changed on disk since; otherwise, or with no server, the
-  client runs the step itself, as before (``os.execv``: ``python -m <module> <args>``);
+  variables of ``STARTUP_PREFIXES`` and ``STARTUP_NAMES`` (thread counts, numba's and matplotlib's
+  settings, ``PYTHONPATH``, ``HOME``, the locale) and the working directory (``sys.path[0]`` of ``python -m``)
+  are the server's, and no module of the package the server imported has changed on disk since; otherwise,
+  or with no server, the client runs the step itself, as before (``os.execv``: ``python -m <module> <args>``);
 * the environment changes the package makes when it is imported (``dustysph.threads``: one BLAS thread) are
   made in the child's environment too, as the import would have made them;
 * the server has started no thread (checked: a fork copies only the forking thread) and computes nothing;
@@ -26,8 +26,8 @@ make that so:
   files it read (``records.start_tracing``, from its ``main``) is the same as a fresh process's.
 
 A step served this way does not own the time it took to import: its ``usage:`` line (``records``) counts
-from the fork, and its peak resident memory counts the pages it shares with the server (a served two-stream
-study: 185 MB, 207 MB as its own process). The timing studies (``exclusive`` declarations) are not served: their benchmark records the
+from the fork, and its peak resident memory counts the pages it shares with the server (a served
+two-stream study: 185 MB, 207 MB as its own process). The timing studies (``exclusive`` declarations) are not served: their benchmark records the
 process Snakemake started. On a cluster the jobs run elsewhere and find no server: they run as before.
 
 This file is also the client, run by its path with ``python -I`` (no site packages, no ``PYTHON*``
