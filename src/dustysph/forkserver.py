@@ -27,8 +27,9 @@ make that so:
 
 A step served this way does not own the time it took to import: its ``usage:`` line (``records``) counts
 from the fork, and its peak resident memory counts the pages it shares with the server (a served
-two-stream study: 185 MB, 207 MB as its own process). The timing studies (``exclusive`` declarations) are not served: their benchmark records the
-process Snakemake started. On a cluster the jobs run elsewhere and find no server: they run as before.
+two-stream study: 185 MB, 207 MB as its own process). The timing studies (``exclusive`` declarations) are
+not served: their benchmark records the process Snakemake started. On a cluster the jobs run elsewhere and
+find no server: they run as before.
 
 This file is also the client, run by its path with ``python -I`` (no site packages, no ``PYTHON*``
 variables, not the package): it imports the standard library only.
