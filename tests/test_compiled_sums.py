@@ -80,3 +80,24 @@ def test_the_compiled_F_is_the_numpy_expression(dim):
         r = np.concatenate([rng.uniform(0, 2.5 * h, 20000), [0.0, h, np.nextafter(h, 0), 2 * h, np.nextafter(2 * h, 0)]])
         assert same(kernel.F(r, h, dim), kernel.F(r, h, dim, fast=False))
     assert same(kernel.F(np.zeros(0), 0.1, dim), kernel.F(np.zeros(0), 0.1, dim, fast=False))
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_the_compiled_wall_ghosts_are_the_numpy_forms(dim):
+    """MirrorWalls.extend compiled against its numpy form: ghosts at both walls, at neither, a particle within the
+    support of both (a box narrower than two supports), one on a wall (d = 0) and one at d = radius (no ghost),
+    with and without the hydrostatic factor, on each axis."""
+    rng = np.random.default_rng(7 + dim)
+    gas, _ = phases(rng, dim, 60, 0, 0.1)
+    x = gas.x.copy()
+    x[0, :], x[1, :] = 0.0, 0.2  # on the lower wall; at d_lo = radius exactly
+    gas = gas.with_(x=x)
+    for axis in range(dim):
+        for lo, hi, radius, lam in ((0.0, 1.0, 0.2, 0.3), (0.0, 1.0, 0.2, 0.0), (0.0, 1.0, 0.7, 0.3),
+                                    (-5.0, 5.0, 0.01, 0.3)):
+            walls = MirrorWalls(lo, hi, radius, lam=lam, axis=axis)
+            fast, n_fast = walls.extend(gas)
+            slow, n_slow = walls.extend(gas, fast=False)
+            assert n_fast == n_slow == gas.n
+            for name in ("x", "v", "m", "rhohat", "theta"):
+                assert same(getattr(fast, name), getattr(slow, name)), (axis, lo, hi, radius, lam, name)

@@ -54,6 +54,13 @@ import numpy as np
 
 from .state import Phase
 
+try:  # the compiled ghosts are an optional extra; the numpy expressions are their oracle
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
+
 
 @dataclass(frozen=True)
 class MirrorWalls:
@@ -90,13 +97,28 @@ class MirrorWalls:
         return Phase(x=pos, v=vel, m=gas.m[idx] * factor, rhohat=gas.rhohat[idx] * factor,
                      theta=gas.theta[idx].copy())
 
-    def extend(self, gas: Phase) -> tuple[Phase, int]:
-        """(gas with its ghosts appended, number of real particles)."""
+    def extend(self, gas: Phase, fast: bool = True) -> tuple[Phase, int]:
+        """(gas with its ghosts appended, number of real particles).
+
+        ``fast``: two compiled passes when numba is present (a 1D column's step extends its gas three
+        times, and the two dozen small numpy calls of :meth:`ghosts` were a sixth of the step); the same
+        arithmetic, and numpy's exp for the hydrostatic factor, so the same bits as the numpy path, its oracle.
+        """
+        if fast and HAVE_NUMBA and gas.x.dtype == np.float64:
+            return self._extend_compiled(gas), gas.n
         g = self.ghosts(gas)
         full = Phase(x=np.concatenate([gas.x, g.x]), v=np.concatenate([gas.v, g.v]),
                      m=np.concatenate([gas.m, g.m]), rhohat=np.concatenate([gas.rhohat, g.rhohat]),
                      theta=np.concatenate([gas.theta, g.theta]))
         return full, gas.n
+
+    def _extend_compiled(self, gas: Phase) -> Phase:
+        x = np.ascontiguousarray(gas.x, dtype=float)
+        idx, d, n_lo = _near_walls(x, self.axis, float(self.lo), float(self.hi), float(self.radius))
+        factor = np.exp(2.0 * self.lam * d)  # (numpy's exp, as in ``ghosts``)
+        arrays = (np.ascontiguousarray(gas.v, dtype=float), np.ascontiguousarray(gas.m, dtype=float),
+                  np.ascontiguousarray(gas.rhohat, dtype=float), np.ascontiguousarray(gas.theta, dtype=float))
+        return Phase(*_with_ghosts(x, *arrays, idx, n_lo, factor, self.axis, float(self.lo), float(self.hi)))
 
     def enforce(self, p: Phase) -> Phase:
         """Reflect particles that crossed a wall (position mirrored, normal velocity reversed)."""
@@ -135,6 +157,70 @@ class Walls:
         """Reflections summed over the axes; reflection_impulse is per axis ([dim] along the walls' axes)."""
         return {"reflections": sum(w.counters["reflections"] for w in self.walls),
                 "reflection_impulse": {w.axis: w.counters["reflection_impulse"] for w in self.walls}}
+
+
+if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _near_walls(x, ax, lo, hi, radius):  # pragma: no cover - compiled
+        """``ghosts``' selection: the particles within ``radius`` of the lower wall, then of the upper one
+        (each in index order), their signed distances (d_lo, then -d_hi) for the hydrostatic factor, and how
+        many are the lower wall's."""
+        n = x.shape[0]
+        k = 0
+        for a in range(n):
+            k += (x[a, ax] - lo) < radius
+        for a in range(n):
+            k += (hi - x[a, ax]) < radius
+        idx = np.empty(k, dtype=np.int64)
+        d = np.empty(k)
+        k = 0
+        for a in range(n):
+            d_lo = x[a, ax] - lo
+            if d_lo < radius:
+                idx[k] = a
+                d[k] = d_lo
+                k += 1
+        n_lo = k
+        for a in range(n):
+            d_hi = hi - x[a, ax]
+            if d_hi < radius:
+                idx[k] = a
+                d[k] = -d_hi
+                k += 1
+        return idx, d, n_lo
+
+    @numba.njit(cache=True)
+    def _with_ghosts(x, v, m, rhohat, theta, idx, n_lo, factor, ax, lo, hi):  # pragma: no cover - compiled
+        """The gas and its ghosts appended (``extend`` of ``ghosts``): ghost g of particle idx[g] at the mirror
+        point (lo - d_lo for the first n_lo, the lower wall's; hi + d_hi after), its normal velocity reversed,
+        its mass and rhohat times factor[g], its theta kept."""
+        n, dim = x.shape
+        k = idx.size
+        X = np.empty((n + k, dim))
+        V = np.empty((n + k, dim))
+        M = np.empty(n + k)
+        R = np.empty(n + k)
+        T = np.empty(n + k)
+        X[:n] = x
+        V[:n] = v
+        M[:n] = m
+        R[:n] = rhohat
+        T[:n] = theta
+        for g in range(k):
+            a = idx[g]
+            for c in range(dim):
+                X[n + g, c] = x[a, c]
+                V[n + g, c] = v[a, c]
+            if g < n_lo:
+                X[n + g, ax] = lo - (x[a, ax] - lo)
+            else:
+                X[n + g, ax] = hi + (hi - x[a, ax])
+            V[n + g, ax] = -v[a, ax]
+            M[n + g] = m[a] * factor[g]
+            R[n + g] = rhohat[a] * factor[g]
+            T[n + g] = theta[a]
+        return X, V, M, R, T
 
 
 def walls_for(lo, hi, axes, radius: float, lam: float = 0.0, gravity_axis: int | None = None):
