@@ -57,7 +57,9 @@ robustness:
   # run sets that key itself). The equilibrium start by summation is not rerun (no claim reads it); the h/dx
   # scan at 1, 1.2 and 1.5 reruns the claims' own runs. About 95 s of one core for the fifteen (dt/4 and 2N the longest).
   split: false   # one job for all fifteen (each process's start-up and the scheduler's bookkeeping cost a second or more a job)
-  priority: 8    # a long job: started early, so that it does not run alone at the end
+  priority: 11   # a long job, started first so that it does not run alone at the end; beside the dustywave chain
+                 # (10): on a fresh clone the first two jobs compile numba's code, and two dustywave jobs compiled
+                 # the same 3D search and sweeps twice (this one's 1D functions are about half of theirs)
   variations:
     order_dust_major: {drag.order: dust_major}
     order_distance: {drag.order: distance}
