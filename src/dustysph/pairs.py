@@ -462,21 +462,28 @@ if HAVE_NUMBA:
                     s0 = w0 + sh0  # a moved by the wrap of this cell: b's image near a is wb - sh
                     s1 = w1 + sh1
                     s2 = w2 + sh2
-                    for k in range(start[cc], start[cc + 1]):
-                        e0 = s0 - wb[k, 0]
-                        e1 = s1 - wb[k, 1]
-                        e2 = s2 - wb[k, 2]
-                        if not use_shift:
+                    # Every candidate is written at the next place and kept by counting it (not a jump past
+                    # the write on a test that goes either way: 0.75 times the time in 3D); the two loops
+                    # with and without the wrap by rint written out, as the test is made once a cell.
+                    if use_shift:
+                        for k in range(start[cc], start[cc + 1]):
+                            e0 = s0 - wb[k, 0]
+                            e1 = s1 - wb[k, 1]
+                            e2 = s2 - wb[k, 2]
+                            b = order[k]
+                            key[m] = b
+                            m += (not e0 * e0 + e1 * e1 + e2 * e2 >= lim2) & (not (upper and b <= a))
+                    else:
+                        for k in range(start[cc], start[cc + 1]):
+                            e0 = s0 - wb[k, 0]
+                            e1 = s1 - wb[k, 1]
+                            e2 = s2 - wb[k, 2]
                             e0 = e0 - Lw[0] * np.rint(e0 / Lw[0])
                             e1 = e1 - Lw[1] * np.rint(e1 / Lw[1])
                             e2 = e2 - Lw[2] * np.rint(e2 / Lw[2])
-                        if e0 * e0 + e1 * e1 + e2 * e2 >= lim2:
-                            continue
-                        b = order[k]
-                        if upper and b <= a:
-                            continue
-                        key[m] = b
-                        m += 1
+                            b = order[k]
+                            key[m] = b
+                            m += (not e0 * e0 + e1 * e1 + e2 * e2 >= lim2) & (not (upper and b <= a))
         for q in range(1, m):  # insertion sort of the candidates by j (a handful, nearly in order)
             kq = key[q]
             t = q
@@ -516,16 +523,14 @@ if HAVE_NUMBA:
                         periodic, lim2, upper, ca, key)
             for q in range(m):  # exact, in canonical order: as _finish, from the original positions
                 b = key[q]
-                if p < cap:
+                if p < cap:  # (written, and kept by counting it, as in the screen)
                     rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, dx, p))
+                    ia[p] = a
+                    ja[p] = b
+                    r[p] = rr
                 else:  # (only counted: a second call with longer outputs writes them)
                     rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, spare, 0))
-                if rr < radius:
-                    if p < cap:
-                        ia[p] = a
-                        ja[p] = b
-                        r[p] = rr
-                    p += 1
+                p += rr < radius
         return p
 
     @numba.njit(cache=True)
@@ -1166,25 +1171,82 @@ class SkinList:
 
 if HAVE_NUMBA:
 
-    @numba.njit(cache=True)
-    def _filter_compiled(xa, xb, ci, cj, L, periodic, radius, ia, ja, dx, r):  # pragma: no cover - compiled
-        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order.
-        Writes while there is room in the outputs and returns the number of pairs (as ``_fill_cells``)."""
+    @numba.njit(cache=True, inline="always")
+    def _separation_scalars(xa, a, xb, b, L0, L1, L2, periodic, dim):  # pragma: no cover - compiled
+        """``_separation`` into scalars: (r^2, e0, e1, e2), the components beyond dim 0.0 (L0, L1, L2 the box's
+        lengths); the same arithmetic in the same order.  For a dim known where it is inlined (``_filter_dims``):
+        the axes then stay in registers."""
+        e0 = xa[a, 0] - xb[b, 0]
+        if periodic:
+            e0 = _minimum_image(e0, L0)
+        r2 = 0.0
+        r2 += e0 * e0
+        e1 = 0.0
+        e2 = 0.0
+        if dim > 1:
+            e1 = xa[a, 1] - xb[b, 1]
+            if periodic:
+                e1 = _minimum_image(e1, L1)
+            r2 += e1 * e1
+        if dim > 2:
+            e2 = xa[a, 2] - xb[b, 2]
+            if periodic:
+                e2 = _minimum_image(e2, L2)
+            r2 += e2 * e2
+        return r2, e0, e1, e2
+
+    @numba.njit(cache=True, inline="always")
+    def _filter_dims(xa, xb, ci, cj, L0, L1, L2, periodic, radius, ia, ja, dx, r, dim):  # pragma: no cover
+        """``_filter_compiled`` for a constant dim.  Every candidate is written at the next free place and
+        kept by counting it: the test r < radius decides the count, not a jump past the writes (a jump on a
+        test that goes either way took half the loop's time: in 3D about 40 % of the candidates are kept)."""
         cap = ia.size
-        e = np.empty((1, xa.shape[1]))
         n = 0
         for p in range(ci.size):
             a = ci[p]
             b = cj[p]
-            rr = np.sqrt(_separation(xa, a, xb, b, L, periodic, e, 0))
-            if rr < radius:
+            r2, e0, e1, e2 = _separation_scalars(xa, a, xb, b, L0, L1, L2, periodic, dim)
+            rr = np.sqrt(r2)
+            if n < cap:  # (else only counted: a second call with longer outputs writes them)
+                ia[n] = a
+                ja[n] = b
+                r[n] = rr
+                dx[n, 0] = e0
+                if dim > 1:
+                    dx[n, 1] = e1
+                if dim > 2:
+                    dx[n, 2] = e2
+            n += rr < radius
+        return n
+
+    @numba.njit(cache=True)
+    def _filter_compiled(xa, xb, ci, cj, L, periodic, radius, ia, ja, dx, r):  # pragma: no cover - compiled
+        """``_filtered_numpy`` pair by pair: dx wrapped by rint, r from the squares added in axis order.
+        Writes while there is room in the outputs and returns the number of pairs (as ``_fill_cells``).
+        One loop for each dim (``_filter_dims``): 1.3 to 2 times as fast as one loop over the axes."""
+        dim = xa.shape[1]
+        L0 = L[0]
+        L1 = L[1] if dim > 1 else 1.0
+        L2 = L[2] if dim > 2 else 1.0
+        if dim == 1:
+            return _filter_dims(xa, xb, ci, cj, L0, L1, L2, periodic, radius, ia, ja, dx, r, 1)
+        if dim == 2:
+            return _filter_dims(xa, xb, ci, cj, L0, L1, L2, periodic, radius, ia, ja, dx, r, 2)
+        return _filter_dims(xa, xb, ci, cj, L0, L1, L2, periodic, radius, ia, ja, dx, r, 3)
+
+    @numba.njit(cache=True, inline="always")
+    def _filter_rows_dims(xa, xb, starts, partners, L0, L1, L2, periodic, radius, rows, ja, dim):  # pragma: no cover
+        """``_filter_rows_compiled`` for a constant dim, kept by counting as in ``_filter_dims``."""
+        cap = ja.size
+        n = 0
+        rows[0] = 0
+        for a in range(xa.shape[0]):
+            for k in range(starts[a], starts[a + 1]):
+                b = partners[k]
                 if n < cap:
-                    ia[n] = a
                     ja[n] = b
-                    for d in range(xa.shape[1]):
-                        dx[n, d] = e[0, d]
-                    r[n] = rr
-                n += 1
+                n += np.sqrt(_separation_scalars(xa, a, xb, b, L0, L1, L2, periodic, dim)[0]) < radius
+            rows[a + 1] = n
         return n
 
     @numba.njit(cache=True)
@@ -1192,19 +1254,15 @@ if HAVE_NUMBA:
         """``_filter_compiled`` by rows: the candidates of each a (partners[starts[a]:starts[a + 1]]) closer than
         radius, rows[a + 1] the pairs of a and those before, ja their partners while there is room; returns
         their number."""
-        cap = ja.size
-        e = np.empty((1, xa.shape[1]))
-        n = 0
-        rows[0] = 0
-        for a in range(xa.shape[0]):
-            for k in range(starts[a], starts[a + 1]):
-                b = partners[k]
-                if np.sqrt(_separation(xa, a, xb, b, L, periodic, e, 0)) < radius:
-                    if n < cap:
-                        ja[n] = b
-                    n += 1
-            rows[a + 1] = n
-        return n
+        dim = xa.shape[1]
+        L0 = L[0]
+        L1 = L[1] if dim > 1 else 1.0
+        L2 = L[2] if dim > 2 else 1.0
+        if dim == 1:
+            return _filter_rows_dims(xa, xb, starts, partners, L0, L1, L2, periodic, radius, rows, ja, 1)
+        if dim == 2:
+            return _filter_rows_dims(xa, xb, starts, partners, L0, L1, L2, periodic, radius, rows, ja, 2)
+        return _filter_rows_dims(xa, xb, starts, partners, L0, L1, L2, periodic, radius, rows, ja, 3)
 
     @numba.njit(cache=True)
     def _same_values_compiled(a, b):  # pragma: no cover - compiled
