@@ -74,12 +74,15 @@ def test_the_compiled_sums_are_the_numpy_forms(dim, n, periodic):
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
-def test_the_compiled_F_is_the_numpy_expression(dim):
+def test_the_compiled_F_and_W_are_the_numpy_expressions(dim):
     rng = np.random.default_rng(dim)
     for h in (0.02, 1.0, 0.37):
         r = np.concatenate([rng.uniform(0, 2.5 * h, 20000), [0.0, h, np.nextafter(h, 0), 2 * h, np.nextafter(2 * h, 0)]])
         assert same(kernel.F(r, h, dim), kernel.F(r, h, dim, fast=False))
+        assert same(kernel.W(r, h, dim), kernel.W(r, h, dim, fast=False))
+        assert same(kernel.W(r[::3], np.float64(h), dim), kernel.W(r[::3], h, dim, fast=False))  # (a strided r)
     assert same(kernel.F(np.zeros(0), 0.1, dim), kernel.F(np.zeros(0), 0.1, dim, fast=False))
+    assert same(kernel.W(np.zeros(0), 0.1, dim), kernel.W(np.zeros(0), 0.1, dim, fast=False))
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
@@ -101,3 +104,25 @@ def test_the_compiled_wall_ghosts_are_the_numpy_forms(dim):
             assert n_fast == n_slow == gas.n
             for name in ("x", "v", "m", "rhohat", "theta"):
                 assert same(getattr(fast, name), getattr(slow, name)), (axis, lo, hi, radius, lam, name)
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_the_compiled_double_hump_coefficients_are_the_numpy_expression(dim):
+    """s_aj of the double hump (drag.s_coefficients, kernel_name="double_hump"): the compiled pass against
+    its numpy expression, bit for bit, over both branches of f, their edges (q = 1, 2 and just under),
+    r = 0 and beyond the support, for two K (one whose dim K is not a power of two) and three h."""
+    from dustysph import drag
+
+    rng = np.random.default_rng(10 + dim)
+    n_g, n_d, n = 50, 70, 30000
+    rg, rd = rng.uniform(0.5, 2.0, n_g), rng.uniform(0.001, 1.0, n_d)
+    for h in (0.02, 1.0, 0.37):
+        r = np.concatenate([rng.uniform(0, 2.5 * h, n), [0.0, h, np.nextafter(h, 0), 2 * h, np.nextafter(2 * h, 0)]])
+        m = r.size
+        pl = pairs.PairList(rng.integers(0, n_g, m).astype(pairs.INDEX), rng.integers(0, n_d, m).astype(pairs.INDEX),
+                            np.zeros((m, dim)), r)
+        for K in (0.25, 1.0 / 3.0):
+            got = drag.s_coefficients(pl, K, rg, rd, h, dim, 0.001, kernel_name="double_hump")
+            want = drag.s_coefficients(pl, K, rg, rd, h, dim, 0.001, fast=False, kernel_name="double_hump")
+            assert same(got, want)
+            assert np.count_nonzero(got) < m  # (the pairs beyond 2h are in the list)

@@ -42,8 +42,18 @@ def _sigma(dim: int) -> float:
         raise ValueError(f"kernel: dimension must be 1, 2 or 3, got {dim}") from None
 
 
-def W(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
-    """Kernel value W(r, h) for separations r >= 0."""
+def W(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.ndarray:
+    """Kernel value W(r, h) for separations r >= 0.
+
+    ``fast``: one compiled pass when numba is present, for a scalar h and a float64 r (``F``'s
+    conditions); the same operations in the same order as the numpy expression below, its oracle
+    (q**2 as q q, as numpy squares; q**3 by pow, as numpy computes it), so the same bits.
+    """
+    if fast and HAVE_NUMBA and (type(h) is float or np.ndim(h) == 0) and isinstance(r, np.ndarray) and r.dtype == np.float64 \
+            and r.ndim == 1:
+        out = np.empty(r.size)
+        _W_compiled(r, float(h), _sigma(dim), float(np.power(h, dim)), out)
+        return out
     q = np.asarray(r, dtype=float) / h
     f = np.where(
         q < 1.0,
@@ -102,6 +112,19 @@ def double_hump_over_r2(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.nd
 
 
 if HAVE_NUMBA:
+
+    @numba.njit(cache=True)
+    def _W_compiled(r, h, sigma, h_power, out):  # pragma: no cover - compiled
+        """``W`` pair by pair: h_power = np.power(h, dim), computed by numpy as the expression does."""
+        for p in range(r.size):
+            q = r[p] / h
+            if q < 1.0:
+                f = 1.0 - 1.5 * (q * q) + 0.75 * q**3.0
+            elif q < 2.0:
+                f = 0.25 * (2.0 - q) ** 3.0
+            else:  # (and nan: numpy's where takes neither branch)
+                f = 0.0
+            out[p] = sigma * f / h_power
 
     @numba.njit(cache=True)
     def _F_compiled(r, h, sigma, h_power, out):  # pragma: no cover - compiled
