@@ -18,6 +18,9 @@ compared byte for byte:
 The cases: the two streams with the frozen exact solution and with ``drag.scheme: exact``, a 3D
 dustybox on jittered particles (its frozen solution by a 1296-unknown eigendecomposition), a
 dusty wave in the colour order, and a 3D box of three dust species (per-pair K, descending species order).  About 15 s on two cores.
+
+And the CPU: numpy's loops are its baseline ones once dustysph is imported, the C library's
+functions bit for bit, whatever SIMD the machine has (the last two tests).
 """
 
 from __future__ import annotations
@@ -139,3 +142,41 @@ def test_without_numba_the_same_bytes(one_thread, tmp_path):
         assert json.loads(got[name, "summary.json"])["provenance"]["numba"] is None
         assert without_numba_version(got[name, "summary.json"]) == \
             without_numba_version(one_thread[name, "summary.json"]), name
+
+
+# numpy's float64 loops whose compiled versions for AVX2 or AVX-512 are other functions than the C
+# library's (dustysph.threads): each is compared bit for bit with Python's math module (the C
+# library) on values like the runs' (kernel q in [0, 2.5), drag exponents, phases).
+NUMPY_AGAINST_LIBM = r"""
+import json, math
+import dustysph  # first: numpy's loops are then its baseline ones
+import numpy as np
+from dustysph.threads import numpy_dispatch
+
+x = np.random.default_rng(7).uniform(-3.0, 3.0, 50000)
+q = np.abs(x) * 2.5 / 3.0
+pairs = {
+    "q**3": (q**3, [v**3.0 for v in q]), "q**1.5": (q**1.5, [v**1.5 for v in q]),
+    "exp": (np.exp(x), [math.exp(v) for v in x]), "log": (np.log(q + 1e-3), [math.log(v + 1e-3) for v in q]),
+    "expm1": (np.expm1(x), [math.expm1(v) for v in x]), "log1p": (np.log1p(q), [math.log1p(v) for v in q]),
+    "tanh": (np.tanh(x), [math.tanh(v) for v in x]), "arctan": (np.arctan(x), [math.atan(v) for v in x]),
+    "sin": (np.sin(x), [math.sin(v) for v in x]), "cos": (np.cos(x), [math.cos(v) for v in x]),
+}
+bad = {k: int((a != np.array(b)).sum()) for k, (a, b) in pairs.items()}
+print(json.dumps({"dispatch": numpy_dispatch(), "differ": {k: n for k, n in bad.items() if n}}))
+"""
+
+
+def test_numpy_computes_the_c_librarys_values_whatever_the_cpu():
+    """With dustysph imported, numpy's exp, log, powers, ... are the C library's bit for bit, and no
+    dispatched loop is left: on an AVX-512 machine numpy's own differ in 2 to 30 % of these values."""
+    out = subprocess.run([sys.executable, "-c", NUMPY_AGAINST_LIBM], capture_output=True, text=True,
+                         cwd=ROOT, check=True).stdout
+    assert json.loads(out) == {"dispatch": [], "differ": {}}
+
+
+def test_this_test_process_runs_numpys_baseline_loops():
+    """The bit-for-bit oracles of the compiled loops (test_compiled_sums.py) compare with numpy here."""
+    from dustysph.threads import numpy_dispatch
+
+    assert numpy_dispatch() == []

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .threads import blas_libraries
+from .threads import blas_libraries, numpy_dispatch
 
 PARTICLE_COLUMNS = ("step", "t", "phase", "id", "m", "x", "v", "rhohat", "theta")  # 1D
 AXES = ("x", "y", "z")
@@ -381,6 +381,7 @@ def provenance() -> dict:
     except ImportError:
         info["numba"] = None
     info["blas"] = blas_libraries()  # the kernels and thread counts the bytes depend on (dustysph.threads)
+    info["numpy_dispatch"] = numpy_dispatch()  # [] : numpy's baseline loops, whatever the CPU (dustysph.threads)
     return info
 
 

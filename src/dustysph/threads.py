@@ -24,15 +24,31 @@ pairs a phase, 1D, ``dustysph bench drag --order colour --threads 2 --compete 1`
 threads); waiting passively, 1.01x (0.99x to 1.36x), and 1.79x without the competing process
 (1.27x spinning: the machine had other load).  The wait changes the time, never a number.
 
+numpy's loops are its baseline ones, whatever the CPU.  numpy chooses among several compiled
+versions of a loop by the CPU it runs on (``numpy.show_runtime()``: ``X86_V3`` is AVX2, ``X86_V4``
+and ``AVX512_*`` AVX-512), and the versions of exp, log, expm1, log1p, arctan, tanh and of a
+power such as ``q**3`` are not the same function: on an AMD EPYC with AVX-512, numpy 2.4.6 gave
+other last bits than the C library's ``pow`` in 10,849 of 200,000 values of ``q**3`` (q uniform
+in [0, 2.5)), and of exp in 9,232 of 200,000; an AVX2 machine differs in tanh only, and with the
+baseline loops every one of them is the C library's (``tests/test_reproducible_bytes.py``).  So
+importing dustysph disables numpy's dispatched loops (``NPY_DISABLE_CPU_FEATURES``, set here before
+numpy is first imported, and inherited by the processes this one starts), and a run on an
+AVX-512 machine computes the bytes of one without.  It costs the workflow little: its arrays are
+short and its time goes to compiled code and linear algebra.  ``numpy_dispatch`` names the loops
+numpy still dispatches (none, unless something imported numpy before dustysph), which every run
+records.
+
 What is not promised: the bytes still depend on the BLAS kernels (OpenBLAS chooses them by CPU,
-``OPENBLAS_CORETYPE``), numpy's SIMD loops and the library versions.  ``blas_libraries`` names the
-libraries, kernels and thread counts, which every run records (``io.provenance``).  A BLAS that
-threadpoolctl cannot control (Apple's Accelerate) keeps its own thread count.
+``OPENBLAS_CORETYPE``), the C library's own choice of its exp and pow by CPU, and the library
+versions.  ``blas_libraries`` names the libraries, kernels and thread counts, which every run
+records (``io.provenance``).  A BLAS that threadpoolctl cannot control (Apple's Accelerate) keeps
+its own thread count.
 """
 
 from __future__ import annotations
 
 import os
+import warnings
 
 # A BLAS library loaded after this point (scipy's, when something first imports scipy.linalg) reads
 # its thread count from the environment as it loads; one already loaded is limited by pin_blas below.
@@ -42,7 +58,21 @@ for _var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
 # read by OpenMP (numba's omp layer) when it loads, at the first threaded sweep: see the module docstring
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 
-import numpy  # noqa: E402,F401  (loads numpy's BLAS, so that threadpoolctl finds it)
+# numpy's dispatch targets beyond its baseline, in the names of numpy >= 2.4 (CPU feature groups) and
+# of numpy 1.26 to 2.3 (single features), for x86-64 and AArch64: a name this numpy does not know is
+# left with an ImportWarning, ignored below.
+NUMPY_DISABLED = (
+    "X86_V3 X86_V4 AVX512_ICL AVX512_SPR "
+    "SSSE3 SSE41 POPCNT SSE42 AVX F16C FMA3 AVX2 AVX512F AVX512CD AVX512_KNL AVX512_KNM AVX512_SKX "
+    "AVX512_CLX AVX512_CNL "
+    "ASIMDHP ASIMDDP ASIMDFHM SVE"
+)
+os.environ["NPY_DISABLE_CPU_FEATURES"] = NUMPY_DISABLED
+os.environ.pop("NPY_ENABLE_CPU_FEATURES", None)  # (it would override the list above)
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", ImportWarning)  # the names of the other generation of numpy
+    import numpy  # noqa: E402,F401  (loads numpy's BLAS, so that threadpoolctl finds it)
 from threadpoolctl import threadpool_info, threadpool_limits  # noqa: E402
 
 BLAS_THREADS = 1
@@ -51,6 +81,13 @@ BLAS_THREADS = 1
 def pin_blas() -> None:
     """Limit every BLAS library loaded in this process to BLAS_THREADS threads (kept until changed)."""
     threadpool_limits(limits=BLAS_THREADS, user_api="blas")
+
+
+def numpy_dispatch() -> list[str]:
+    """numpy's dispatch targets still enabled in this process: [] when its loops are the baseline ones."""
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    return [name for name in __cpu_dispatch__ if __cpu_features__.get(name)]
 
 
 def blas_libraries() -> list[str]:
