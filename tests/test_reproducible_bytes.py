@@ -19,14 +19,16 @@ The cases: the two streams with the frozen exact solution and with ``drag.scheme
 dustybox on jittered particles (its frozen solution by a 1296-unknown eigendecomposition), a
 dusty wave in the colour order, and a 3D box of three dust species (per-pair K, descending species order).  About 15 s on two cores.
 
-And the CPU: numpy's loops are its baseline ones once dustysph is imported, the C library's
-functions bit for bit, whatever SIMD the machine has (the last two tests).
+And the CPU: once dustysph is imported numpy's loops are its baseline ones, the C library's
+functions bit for bit, whatever SIMD the machine has, and OpenBLAS's kernels are the same ones
+whatever kernels it would choose for the CPU (the last three tests).
 """
 
 from __future__ import annotations
 
 import json
 import os
+import platform
 import subprocess
 import sys
 
@@ -180,3 +182,38 @@ def test_this_test_process_runs_numpys_baseline_loops():
     from dustysph.threads import numpy_dispatch
 
     assert numpy_dispatch() == []
+
+
+# An eigendecomposition, a matrix product and scipy's eigh (its own OpenBLAS) of one matrix, hashed,
+# with the BLAS libraries' kernels: what OpenBLAS's choice of kernels by CPU changes.
+BLAS_BYTES = r"""
+import hashlib, json
+import dustysph  # first: OpenBLAS then loads its pinned kernels
+import numpy as np
+import scipy.linalg
+from dustysph.threads import blas_libraries
+
+rng = np.random.default_rng(3)
+a = rng.standard_normal((300, 300))
+a = a + a.T
+w, v = np.linalg.eigh(a)
+got = (w, v, a @ a, scipy.linalg.eigh(a, eigvals_only=True))
+print(json.dumps({"blas": blas_libraries(), "bytes": [hashlib.sha256(t.tobytes()).hexdigest() for t in got]}))
+"""
+
+
+@pytest.mark.skipif(platform.machine().lower() not in ("x86_64", "amd64"), reason="the kernels are pinned on x86-64")
+def test_openblas_computes_the_same_bytes_whatever_kernels_the_cpu_would_choose():
+    """OpenBLAS told to take the AVX-512 (SkylakeX) or the AVX2 (Haswell) kernels, as it does by itself on
+    such CPUs, takes the pinned ones (dustysph.threads): the same bytes.  Without the pin the three
+    hashes differ on a machine that runs both (an AMD EPYC with AVX-512: checked)."""
+    seen = []
+    for coretype in ("SkylakeX", "Haswell", None):
+        env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_CORETYPE"}
+        if coretype:
+            env["OPENBLAS_CORETYPE"] = coretype
+        out = subprocess.run([sys.executable, "-c", BLAS_BYTES], capture_output=True, text=True, cwd=ROOT,
+                             env=env, check=True).stdout
+        seen.append(json.loads(out))
+    assert all(s == seen[0] for s in seen), seen
+    assert seen[0]["blas"] and all(" Katmai, " in lib for lib in seen[0]["blas"] if lib.startswith("openblas")), seen[0]

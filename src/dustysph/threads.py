@@ -38,16 +38,30 @@ short and its time goes to compiled code and linear algebra.  ``numpy_dispatch``
 numpy still dispatches (none, unless something imported numpy before dustysph), which every run
 records.
 
-What is not promised: the bytes still depend on the BLAS kernels (OpenBLAS chooses them by CPU,
-``OPENBLAS_CORETYPE``), the C library's own choice of its exp and pow by CPU, and the library
-versions.  ``blas_libraries`` names the libraries, kernels and thread counts, which every run
-records (``io.provenance``).  A BLAS that threadpoolctl cannot control (Apple's Accelerate) keeps
-its own thread count.
+OpenBLAS's kernels are the same on every x86-64 CPU.  OpenBLAS (numpy's and scipy's wheels each
+bring one, built for many CPUs) chooses its kernels by the CPU, and each family adds in another
+order: on the AMD EPYC above, the SkylakeX kernels it chose and the Haswell ones an AVX2-only
+machine gets gave different bytes for the eigenvalues of one 600 x 600 symmetric matrix, its
+eigenvectors and a matrix product, and so did every other family tried.  A 2D glass, a
+minimisation from a seeded start, ended 2.6 % apart in its wave's phase error (0.01098 and
+0.01070, against a tolerance of 0.01).  So importing dustysph sets ``OPENBLAS_CORETYPE=Prescott``
+on x86-64 before numpy loads its BLAS: the kernels of the oldest x86-64 OpenBLAS knows (it names
+them Katmai), which every x86-64 CPU runs.  They take 2.5 times as long for an eigendecomposition
+of 1296 unknowns (0.49 s; 0.20 s with the SkylakeX kernels), and the whole workflow no longer
+than the run-to-run scatter of its time (141 s, 137 s and 141 s).  MKL, where numpy is built on
+it, is given its reproducible mode (``MKL_CBWR=COMPATIBLE``).
+
+What is not promised: the bytes still depend on the C library's own choice of its exp and pow by
+CPU (glibc's variants for CPUs with FMA), on other architectures' kernels (AArch64 is left to
+OpenBLAS), and on the library versions.  ``blas_libraries`` names the libraries, kernels and
+thread counts, which every run records (``io.provenance``).  A BLAS that threadpoolctl cannot
+control (Apple's Accelerate) keeps its own thread count.
 """
 
 from __future__ import annotations
 
 import os
+import platform
 import warnings
 
 # A BLAS library loaded after this point (scipy's, when something first imports scipy.linalg) reads
@@ -57,6 +71,13 @@ for _var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
     os.environ[_var] = "1"  # = BLAS_THREADS; also in the processes this one starts
 # read by OpenMP (numba's omp layer) when it loads, at the first threaded sweep: see the module docstring
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
+
+# read by OpenBLAS (numpy's, and scipy's when scipy.linalg loads) and MKL as they load: see the docstring
+if platform.machine().lower() in ("x86_64", "amd64"):
+    os.environ["OPENBLAS_CORETYPE"] = BLAS_CORETYPE = "Prescott"
+else:
+    BLAS_CORETYPE = None
+os.environ["MKL_CBWR"] = "COMPATIBLE"
 
 # numpy's dispatch targets beyond its baseline, in the names of numpy >= 2.4 (CPU feature groups) and
 # of numpy 1.26 to 2.3 (single features), for x86-64 and AArch64: a name this numpy does not know is
