@@ -868,7 +868,8 @@ def flatten(obj, prefix: str = "") -> list[tuple[str, str]]:
 
 
 _PROVENANCE_LABELS = {"git_commit": "commit", "source_sha256": "solver source", "case_files": "case files",
-                      "cpu": "CPU", "blas": "BLAS", "date": "results date", "config_overrides": "config overrides"}
+                      "cpu": "CPU", "blas": "BLAS", "numpy_dispatch": "numpy's CPU-dispatched loops",
+                      "date": "results date", "config_overrides": "config overrides"}
 
 
 def compact_provenance(data: dict) -> list[tuple[str, str]]:
