@@ -1493,6 +1493,8 @@ def typst_literal(text: str) -> TypstMarkup:
     """Escaped text that may wrap at its spaces and after _ + / , ; = &: in a word with one of them each
     piece up to it is a box, and a line may break between boxes (no zero-width space enters the text
     layer); the spaces stay outside the boxes (a box neither breaks at nor keeps a space at its edge).
+    A run of more than LONG_RUN characters with none of them (a commit, a digest) is boxes of
+    LONG_RUN_PIECE characters, so that it wraps inside a table's column rather than run over the next.
     No maths (a path, an id)."""
     out = []
     for word in re.split(r"( +)", str(text)):
@@ -1502,8 +1504,15 @@ def typst_literal(text: str) -> TypstMarkup:
             if WRAP_AFTER.fullmatch(p):
                 pieces.append(current)
                 current = ""
+        if len(current) > LONG_RUN:
+            cut = (len(current) - 1) // LONG_RUN_PIECE * LONG_RUN_PIECE
+            pieces += [current[i:i + LONG_RUN_PIECE] for i in range(0, cut, LONG_RUN_PIECE)]
+            current = current[cut:]
         out.append("".join(f"#box[{typst_escape(p)}];" for p in pieces) + typst_escape(current))
     return TypstMarkup("".join(out))
+
+
+LONG_RUN, LONG_RUN_PIECE = 24, 8  # (a 40-digit commit is five boxes; a 12-digit digest stays whole)
 
 
 def typst_id(text: str) -> TypstMarkup:

@@ -132,6 +132,15 @@ def test_the_data_keep_the_ascii_hyphen_the_report_prints_a_minus():
     assert str(build.html_literal("g_n32_h1-2/-1.csv")) == "g_<wbr>n32_<wbr>h1-2/<wbr>-1.csv"  # a path: as it is
 
 
+def test_a_commit_wraps_in_the_pdfs_provenance_table():
+    """A 40-digit commit has no place to break: in the PDF it is boxes of 8 digits, between which a line may
+    break (it ran over the next column before); the text layer keeps the digits in order, nothing added."""
+    commit = "a2db423a51a5f13ee6cd64087aac77fe637ecf41"
+    printed = str(build.typst_literal(commit))
+    assert printed == "".join(f"#box[{commit[i:i + 8]}];" for i in range(0, 32, 8)) + commit[32:]
+    assert str(build.typst_literal("sha256:75e190a23833aabc")) == "sha256:75e190a23833aabc"  # short: whole
+
+
 @pytest.mark.parametrize("text, printed", [
     ("ours -0.183 against -0.193 (-5.5 %)", "ours −0.183 against −0.193 (−5.5 %)"),
     ("[-3, -.5]; x=-1", "[−3, −.5]; x=−1"),
