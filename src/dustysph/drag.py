@@ -161,9 +161,8 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
     ``kernel_name = "double_hump"`` replaces W_aj / (r_aj^2 + eta^2) by
     D_aj / r_aj^2 with the drag kernel D of ``kernel.double_hump`` (Laibe &
     Price 2012a): s_aj = s K D_aj / (rhohat_a rhohat_j r_aj^2), finite at
-    r = 0, no eta (eta2_factor is ignored).  With ``fast``, numba and a constant K in one compiled
-    pass (``_s_double_hump_compiled``), the same bits as its numpy expression, which is the oracle and
-    the path without numba.
+    r = 0, no eta (eta2_factor is ignored); with ``fast`` its D / r^2 in one compiled pass
+    (``kernel.double_hump_over_r2``), the same bits as its numpy expression, the oracle.
 
     ``K`` is a constant or one value per pair.  ``fast`` evaluates it in one
     compiled pass when numba is present (the same M4 spline as ``kernel.W``,
@@ -177,14 +176,7 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
     reused storage, see ``storage``).
     """
     if kernel_name == "double_hump":
-        if fast and HAVE_NUMBA and np.ndim(K) == 0 and pairs.r.size:
-            out = np.empty(pairs.r.size) if out is None else out
-            _s_double_hump_compiled(np.ascontiguousarray(pairs.r, dtype=float), pairs.i, pairs.j, float(dim * K),
-                                    np.ascontiguousarray(rhohat_g, dtype=float),
-                                    np.ascontiguousarray(rhohat_d, dtype=float), float(h),
-                                    kernel.SIGMA_DOUBLE_HUMP[dim], float(np.power(h, dim + 2)), out)
-            return out
-        s = dim * K * kernel.double_hump_over_r2(pairs.r, h, dim) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
+        s = dim * K * kernel.double_hump_over_r2(pairs.r, h, dim, fast=fast) / (rhohat_g[pairs.i] * rhohat_d[pairs.j])
         return s if out is None else _into(out, s)
     eta2 = eta2_factor * h * h
     if fast and np.ndim(K) == 0 and pairs.r.size:
@@ -193,7 +185,7 @@ def s_coefficients(pairs: PairList, K: np.ndarray | float, rhohat_g: np.ndarray,
             pairs.r, pairs.i, pairs.j, float(K), np.ascontiguousarray(rhohat_g, dtype=float),
             np.ascontiguousarray(rhohat_d, dtype=float), float(h), int(dim), kernel.SIGMA[dim], float(eta2), out)
         return out
-    Wp = kernel.W(pairs.r, h, dim)
+    Wp = kernel.W(pairs.r, h, dim, fast=fast)
     with np.errstate(divide="ignore", invalid="ignore"):
         s = dim * K * Wp / (rhohat_g[pairs.i] * rhohat_d[pairs.j] * (pairs.r**2 + eta2))
     return s if out is None else _into(out, s)
@@ -700,21 +692,6 @@ if HAVE_NUMBA:
         c0 = dim * K
         for p in range(r.size):
             out[p] = _s_pair(r[p], rhohat_g[i[p]], rhohat_d[j[p]], c0, norm, h, eta2)
-
-    @numba.njit(cache=True, error_model="numpy")
-    def _s_double_hump_compiled(r, i, j, c0, rhohat_g, rhohat_d, h, sigma, h_power, out):  # pragma: no cover
-        """The double hump's s_aj (``s_coefficients``) pair by pair: c0 = dim K, h_power = np.power(h, dim + 2)
-        (computed by numpy, as the expression does), the operations of ``kernel.double_hump_over_r2`` in
-        its order: q**2 as q q (numpy squares), q**3 as pow(q, 3.0) (numpy calls pow), so the same bits."""
-        for p in range(r.size):
-            q = r[p] / h
-            if q < 1.0:
-                f = 1.0 - 1.5 * (q * q) + 0.75 * q**3.0
-            elif q < 2.0:
-                f = 0.25 * (2.0 - q) ** 3.0
-            else:  # (and nan: numpy's where takes neither branch)
-                f = 0.0
-            out[p] = c0 * (sigma * f / h_power) / (rhohat_g[i[p]] * rhohat_d[j[p]])
 
     @numba.njit(cache=True, error_model="numpy", inline="always")
     def _s_pair(r, rg, rd, c0, norm, h, eta2):  # pragma: no cover - compiled

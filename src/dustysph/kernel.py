@@ -42,6 +42,13 @@ def _sigma(dim: int) -> float:
         raise ValueError(f"kernel: dimension must be 1, 2 or 3, got {dim}") from None
 
 
+def _compiled_arguments(r, h) -> bool:
+    """Whether the compiled passes take these arguments: numba present, a scalar h, a 1D float64 r (the
+    pair lists' r)."""
+    return HAVE_NUMBA and (type(h) is float or np.ndim(h) == 0) and isinstance(r, np.ndarray) \
+        and r.dtype == np.float64 and r.ndim == 1
+
+
 def W(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.ndarray:
     """Kernel value W(r, h) for separations r >= 0.
 
@@ -49,10 +56,9 @@ def W(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.n
     conditions); the same operations in the same order as the numpy expression below, its oracle
     (q**2 as q q, as numpy squares; q**3 by pow, as numpy computes it), so the same bits.
     """
-    if fast and HAVE_NUMBA and (type(h) is float or np.ndim(h) == 0) and isinstance(r, np.ndarray) and r.dtype == np.float64 \
-            and r.ndim == 1:
+    if fast and _compiled_arguments(r, h):
         out = np.empty(r.size)
-        _W_compiled(r, float(h), _sigma(dim), float(np.power(h, dim)), out)
+        _spline_compiled(r, float(h), _sigma(dim), float(np.power(h, dim)), out)
         return out
     q = np.asarray(r, dtype=float) / h
     f = np.where(
@@ -81,8 +87,7 @@ def F(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.n
     lists' r); the same operations in the same order as the numpy expression below, its oracle,
     so the same bits.
     """
-    if fast and HAVE_NUMBA and (type(h) is float or np.ndim(h) == 0) and isinstance(r, np.ndarray) and r.dtype == np.float64 \
-            and r.ndim == 1:
+    if fast and _compiled_arguments(r, h):
         out = np.empty(r.size)
         _F_compiled(r, float(h), _sigma(dim), float(np.power(h, dim + 2)), out)
         return out
@@ -104,9 +109,17 @@ def double_hump(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
     return SIGMA_DOUBLE_HUMP[dim] * q**2 * _f(q) / np.power(h, dim)
 
 
-def double_hump_over_r2(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.ndarray:
-    """D(r, h) / r^2 = tau_D h^-(D+2) f(q), finite at r = 0 (the drag pair term of the double hump)."""
+def double_hump_over_r2(r: np.ndarray, h: np.ndarray | float, dim: int, fast: bool = True) -> np.ndarray:
+    """D(r, h) / r^2 = tau_D h^-(D+2) f(q), finite at r = 0 (the drag pair term of the double hump).
+
+    ``fast``: one compiled pass on ``F``'s conditions, the operations of the numpy expression below, its
+    oracle, in its order, so the same bits.
+    """
     _sigma(dim)
+    if fast and _compiled_arguments(r, h):
+        out = np.empty(r.size)
+        _spline_compiled(r, float(h), SIGMA_DOUBLE_HUMP[dim], float(np.power(h, dim + 2)), out)
+        return out
     q = np.asarray(r, dtype=float) / h
     return SIGMA_DOUBLE_HUMP[dim] * _f(q) / np.power(h, dim + 2)
 
@@ -114,8 +127,11 @@ def double_hump_over_r2(r: np.ndarray, h: np.ndarray | float, dim: int) -> np.nd
 if HAVE_NUMBA:
 
     @numba.njit(cache=True)
-    def _W_compiled(r, h, sigma, h_power, out):  # pragma: no cover - compiled
-        """``W`` pair by pair: h_power = np.power(h, dim), computed by numpy as the expression does."""
+    def _spline_compiled(r, h, sigma, h_power, out):  # pragma: no cover - compiled
+        """sigma f(r/h) / h_power pair by pair, in the operations of ``_f`` and their order (q**2 as q q,
+        as numpy squares; q**3 as pow(q, 3.0), as numpy computes it): ``W`` with sigma = sigma_D and
+        h_power = np.power(h, dim), ``double_hump_over_r2`` with tau_D and np.power(h, dim + 2), each
+        h_power computed by numpy as the expression does."""
         for p in range(r.size):
             q = r[p] / h
             if q < 1.0:
