@@ -45,11 +45,12 @@ machine gets gave different bytes for the eigenvalues of one 600 x 600 symmetric
 eigenvectors and a matrix product, and so did every other family tried.  A 2D glass, a
 minimisation from a seeded start, ended 2.6 % apart in its wave's phase error (0.01098 and
 0.01070, against a tolerance of 0.01).  So importing dustysph sets ``OPENBLAS_CORETYPE=Prescott``
-on x86-64 before numpy loads its BLAS: the kernels of the oldest x86-64 OpenBLAS knows (it names
-them Katmai), which every x86-64 CPU runs.  They take 2.5 times as long for an eigendecomposition
-of 1296 unknowns (0.49 s; 0.20 s with the SkylakeX kernels), and the whole workflow no longer
-than the run-to-run scatter of its time (141 s, 137 s and 141 s).  MKL, where numpy is built on
-it, is given its reproducible mode (``MKL_CBWR=COMPATIBLE``).
+on x86-64 before numpy loads its BLAS, over any value the environment gives (the machine above
+set Haswell): the kernels of the oldest x86-64 OpenBLAS knows (it names them Katmai), which every
+x86-64 CPU runs.  They take 2.5 times as long for an eigendecomposition of 1296 unknowns (0.49 s;
+0.20 s with the SkylakeX kernels); the whole workflow took 141 s with them, 137 s and 141 s with
+the Haswell ones, within its run-to-run scatter.  MKL, where numpy is built on it, is given its
+reproducible mode (``MKL_CBWR=COMPATIBLE``).
 
 What is not promised: the bytes still depend on the C library's own choice of its exp and pow by
 CPU (glibc's variants for CPUs with FMA), on other architectures' kernels (AArch64 is left to
