@@ -177,6 +177,17 @@ def test_numpy_computes_the_c_librarys_values_whatever_the_cpu():
     assert json.loads(out) == {"dispatch": [], "differ": {}}
 
 
+@pytest.mark.parametrize("env", [{"NPY_ENABLE_CPU_FEATURES": "X86_V3"}, {"NPY_DISABLE_CPU_FEATURES": "X86_V2"},
+                                 {"NPY_DISABLE_CPU_FEATURES": "AVX512F", "NPY_ENABLE_CPU_FEATURES": "AVX2"}])
+def test_the_baseline_loops_whatever_the_environment_asks(env):
+    """numpy's own variables in the environment (an AVX2 loop asked for; the baseline disabled, which makes
+    numpy refuse to load; both variables at once, which it refuses too) are replaced as dustysph is imported."""
+    code = "import json, dustysph\nfrom dustysph.threads import numpy_dispatch\nprint(json.dumps(numpy_dispatch()))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                         env={**os.environ, **env}, check=True).stdout
+    assert json.loads(out) == []
+
+
 def test_this_test_process_runs_numpys_baseline_loops():
     """The bit-for-bit oracles of the compiled loops (test_compiled_sums.py) compare with numpy here."""
     from dustysph.threads import numpy_dispatch

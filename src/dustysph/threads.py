@@ -31,7 +31,7 @@ power such as ``q**3`` are not the same function: on an AMD EPYC with AVX-512, n
 other last bits than the C library's ``pow`` in 10,849 of 200,000 values of ``q**3`` (q uniform
 in [0, 2.5)), and of exp in 9,232 of 200,000; an AVX2 machine differs in tanh only, and with the
 baseline loops every one of them is the C library's (``tests/test_reproducible_bytes.py``).  So
-importing dustysph disables numpy's dispatched loops (``NPY_DISABLE_CPU_FEATURES``, set here before
+importing dustysph enables none of numpy's dispatched loops (``NPY_ENABLE_CPU_FEATURES``, set here before
 numpy is first imported, and inherited by the processes this one starts), and a run on an
 AVX-512 machine computes the bytes of one without.  It costs the workflow little: its arrays are
 short and its time goes to compiled code and linear algebra.  ``numpy_dispatch`` names the loops
@@ -80,20 +80,16 @@ else:
     BLAS_CORETYPE = None
 os.environ["MKL_CBWR"] = "COMPATIBLE"
 
-# numpy's dispatch targets beyond its baseline, in the names of numpy >= 2.4 (CPU feature groups) and
-# of numpy 1.26 to 2.3 (single features), for x86-64 and AArch64: a name this numpy does not know is
-# left with an ImportWarning, ignored below.
-NUMPY_DISABLED = (
-    "X86_V3 X86_V4 AVX512_ICL AVX512_SPR "
-    "SSSE3 SSE41 POPCNT SSE42 AVX F16C FMA3 AVX2 AVX512F AVX512CD AVX512_KNL AVX512_KNM AVX512_SKX "
-    "AVX512_CLX AVX512_CNL "
-    "ASIMDHP ASIMDDP ASIMDFHM SVE"
-)
-os.environ["NPY_DISABLE_CPU_FEATURES"] = NUMPY_DISABLED
-os.environ.pop("NPY_ENABLE_CPU_FEATURES", None)  # (it would override the list above)
+# numpy enables, besides its baseline, the dispatch targets NPY_ENABLE_CPU_FEATURES lists: a name that no
+# numpy of any architecture dispatches enables none (with an ImportWarning, ignored below). Not
+# NPY_DISABLE_CPU_FEATURES, which must list the targets themselves (their names changed in numpy 2.4),
+# refuses to load numpy if one is in the baseline of that build, and may not be set beside the other.
+NUMPY_ENABLED = "DUSTYSPH_BASELINE_ONLY"
+os.environ.pop("NPY_DISABLE_CPU_FEATURES", None)
+os.environ["NPY_ENABLE_CPU_FEATURES"] = NUMPY_ENABLED
 
 with warnings.catch_warnings():
-    warnings.simplefilter("ignore", ImportWarning)  # the names of the other generation of numpy
+    warnings.simplefilter("ignore", ImportWarning)  # ("You cannot enable CPU features (DUSTYSPH_BASELINE_ONLY)")
     import numpy  # noqa: E402,F401  (loads numpy's BLAS, so that threadpoolctl finds it)
 from threadpoolctl import threadpool_info, threadpool_limits  # noqa: E402
 
