@@ -103,7 +103,10 @@ def pin_blas() -> None:
 
 def numpy_dispatch() -> list[str]:
     """numpy's dispatch targets still enabled in this process: [] when its loops are the baseline ones."""
-    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+    try:
+        from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+    except ImportError:  # numpy < 2
+        from numpy.core._multiarray_umath import __cpu_dispatch__, __cpu_features__
 
     return [name for name in __cpu_dispatch__ if __cpu_features__.get(name)]
 
