@@ -146,6 +146,15 @@ def test_a_served_study_writes_the_bytes_of_its_own_process(server, tmp_path):
     assert outs["served"] == outs["own"]
 
 
+def test_a_served_module_of_the_package_writes_what_its_own_process_writes(server, tmp_path):
+    """``python -m dustysph.claims``, a module the server imported already: served, no runpy warning that the
+    module was in sys.modules (its own process writes none), the same streams and status."""
+    _, path, _ = server
+    got = {name: _client(["dustysph.claims", "--help"], socket_path, tmp_path, name)
+           for name, socket_path in (("served", path), ("own", None))}
+    assert got["served"] == got["own"] and got["own"][0] == 0 and got["own"][2] == ""
+
+
 def test_the_package_reads_no_file_as_it_is_imported():
     """What the server imports for a step opens no file of the project but code: a step's record of the files
     it read (dustysph.records) starts in its main, and would miss one."""

@@ -332,6 +332,7 @@ def _run_module(argv: list[str], conn) -> int:
     ``process.exit_now``'s, 1 on an exception)."""
     import runpy
     import traceback
+    import warnings
 
     from dustysph import process
 
@@ -342,6 +343,10 @@ def _run_module(argv: list[str], conn) -> int:
             sys.path[0] = os.path.dirname(os.path.abspath(argv[0]))
             runpy.run_path(argv[0], run_name="__main__")
         else:
+            # (the server imported the module already, a fresh ``python -m`` has not: runpy's warning of it is not
+            # the step's, and a fresh process would not write it to the log)
+            warnings.filterwarnings("ignore", message=r"'[\w.]+' found in sys\.modules after import of package",
+                                    category=RuntimeWarning, module="runpy")
             runpy.run_module(argv[0], run_name="__main__", alter_sys=True)
         status = 0
     except SystemExit as e:
