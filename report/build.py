@@ -1489,6 +1489,9 @@ def typst_header(text: str) -> TypstMarkup:
     return TypstMarkup(with_maths(text, prose, typst_formula))
 
 
+LONG_RUN, LONG_RUN_PIECE = 24, 8  # (a 40-digit commit is five boxes; a 12-digit digest stays whole)
+
+
 def typst_literal(text: str) -> TypstMarkup:
     """Escaped text that may wrap at its spaces and after _ + / , ; = &: in a word with one of them each
     piece up to it is a box, and a line may break between boxes (no zero-width space enters the text
@@ -1510,9 +1513,6 @@ def typst_literal(text: str) -> TypstMarkup:
             current = current[cut:]
         out.append("".join(f"#box[{typst_escape(p)}];" for p in pieces) + typst_escape(current))
     return TypstMarkup("".join(out))
-
-
-LONG_RUN, LONG_RUN_PIECE = 24, 8  # (a 40-digit commit is five boxes; a 12-digit digest stays whole)
 
 
 def typst_id(text: str) -> TypstMarkup:

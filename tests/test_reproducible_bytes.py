@@ -21,7 +21,7 @@ dusty wave in the colour order, and a 3D box of three dust species (per-pair K, 
 
 And the CPU: once dustysph is imported numpy's loops are its baseline ones, the C library's
 functions bit for bit, whatever SIMD the machine has, and OpenBLAS's kernels are the same ones
-whatever kernels it would choose for the CPU (the last three tests).
+whatever kernels it would choose for the CPU (the last four tests).
 """
 
 from __future__ import annotations
@@ -169,12 +169,18 @@ print(json.dumps({"dispatch": numpy_dispatch(), "differ": {k: n for k, n in bad.
 """
 
 
+def fresh_json(code: str, env: dict | None = None):
+    """What ``code``, run in a fresh interpreter from the project folder (in ``env``: this one's by default),
+    prints as JSON."""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                         env=os.environ if env is None else env, check=True).stdout
+    return json.loads(out)
+
+
 def test_numpy_computes_the_c_librarys_values_whatever_the_cpu():
     """With dustysph imported, numpy's exp, log, powers, ... are the C library's bit for bit, and no
     dispatched loop is left: on an AVX-512 machine numpy's own differ in 2 to 30 % of these values."""
-    out = subprocess.run([sys.executable, "-c", NUMPY_AGAINST_LIBM], capture_output=True, text=True,
-                         cwd=ROOT, check=True).stdout
-    assert json.loads(out) == {"dispatch": [], "differ": {}}
+    assert fresh_json(NUMPY_AGAINST_LIBM) == {"dispatch": [], "differ": {}}
 
 
 @pytest.mark.parametrize("env", [{"NPY_ENABLE_CPU_FEATURES": "X86_V3"}, {"NPY_DISABLE_CPU_FEATURES": "X86_V2"},
@@ -183,9 +189,7 @@ def test_the_baseline_loops_whatever_the_environment_asks(env):
     """numpy's own variables in the environment (an AVX2 loop asked for; the baseline disabled, which makes
     numpy refuse to load; both variables at once, which it refuses too) are replaced as dustysph is imported."""
     code = "import json, dustysph\nfrom dustysph.threads import numpy_dispatch\nprint(json.dumps(numpy_dispatch()))"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
-                         env={**os.environ, **env}, check=True).stdout
-    assert json.loads(out) == []
+    assert fresh_json(code, {**os.environ, **env}) == []
 
 
 def test_this_test_process_runs_numpys_baseline_loops():
@@ -223,8 +227,6 @@ def test_openblas_computes_the_same_bytes_whatever_kernels_the_cpu_would_choose(
         env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_CORETYPE"}
         if coretype:
             env["OPENBLAS_CORETYPE"] = coretype
-        out = subprocess.run([sys.executable, "-c", BLAS_BYTES], capture_output=True, text=True, cwd=ROOT,
-                             env=env, check=True).stdout
-        seen.append(json.loads(out))
+        seen.append(fresh_json(BLAS_BYTES, env))
     assert all(s == seen[0] for s in seen), seen
     assert seen[0]["blas"] and all(" Katmai, " in lib for lib in seen[0]["blas"] if lib.startswith("openblas")), seen[0]

@@ -75,9 +75,7 @@ os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 
 # read by OpenBLAS (numpy's, and scipy's when scipy.linalg loads) and MKL as they load: see the docstring
 if platform.machine().lower() in ("x86_64", "amd64"):
-    os.environ["OPENBLAS_CORETYPE"] = BLAS_CORETYPE = "Prescott"
-else:
-    BLAS_CORETYPE = None
+    os.environ["OPENBLAS_CORETYPE"] = "Prescott"
 os.environ["MKL_CBWR"] = "COMPATIBLE"
 
 # numpy enables, besides its baseline, the dispatch targets NPY_ENABLE_CPU_FEATURES lists: a name that no
