@@ -16,7 +16,6 @@ from __future__ import annotations
 import errno
 import fcntl
 import importlib.metadata
-import io as _io
 import json
 import math
 import os
@@ -326,10 +325,8 @@ def particle_chunks(frames, species=None):
                 sl = slice(lo, min(lo + CSV_CHUNK_ROWS, block.stop))
                 cols = [_fmt(p.m[sl]), *(_fmt(p.x[sl, a]) for a in range(dim)),
                         *(_fmt(p.v[sl, a]) for a in range(dim)), _fmt(p.rhohat[sl]), _fmt(p.theta[sl])]
-                out = _io.StringIO()
-                for k in range(len(cols[0])):
-                    out.write(f"{step},{ts},{name},{lo - block.start + k}," + ",".join(c[k] for c in cols) + "\n")
-                yield out.getvalue()
+                yield "".join([f"{step},{ts},{name},{lo - block.start + k}," + ",".join(row) + "\n"
+                               for k, row in enumerate(zip(*cols))])  # (a list joined: StringIO holds 4 bytes a char)
 
 
 def particle_rows(frames, species=None) -> str:

@@ -69,7 +69,7 @@ def summed_drag_rate(x_dust, x_gas, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_fac
     return dim * K / rhohat_d * np.sum(m_g / rhohat_g * w)
 
 
-PAIR_CHUNK = 1 << 18  # pairs at a time in summed_drag_rates: its temporaries a few MB at any size
+PAIR_CHUNK = 1 << 16  # pairs at a time in summed_drag_rates: its temporaries a few MB at any size (6 MB in 3D)
 
 
 def summed_drag_rates(pairs, m_g, rhohat_g, rhohat_d, K, h, dim, eta2_factor, n_dust, direction=None,
