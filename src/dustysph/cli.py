@@ -324,6 +324,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the report to point to (default: report/dustysph.html and report/dustysph.pdf)")
     v.set_defaults(func=_cmd_verdicts)
 
+    from . import ahead
+
+    ahead.add_parser(sub)
+
     # Hook: `dustysph bench` lives in dustysph/bench.py, which adds its own
     # subparser through bench.add_parser(sub).  Absent module: no subcommand.
     if importlib.util.find_spec(f"{__package__}.bench") is not None:

@@ -83,3 +83,8 @@ def summation_density(pp: PairList, m, h, dim) -> np.ndarray:
     np.add.at(rho, pp.i, m[pp.j] * w)
     np.add.at(rho, pp.j, m[pp.i] * w)
     return rho
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

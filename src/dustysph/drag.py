@@ -1291,3 +1291,8 @@ def coloured_drag(scheme: str, pairs, bounds, s, m_g, m_d, v_g, v_d, dt: float, 
     if choice is not None:
         choice.record(threads, time.perf_counter() - t0, sweeps * len(pairs))
     return v_g, v_d
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

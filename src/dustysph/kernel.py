@@ -155,3 +155,8 @@ if HAVE_NUMBA:
             else:
                 f_over_q = 0.0
             out[p] = sigma * f_over_q / h_power
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

@@ -1400,3 +1400,8 @@ def order_pairs(pairs: PairList, order: str, seed: int = 0) -> PairList:
     else:
         raise ValueError(f"pairs: unknown order {order!r}; expected one of {ORDERS}")
     return pairs.take(idx)
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

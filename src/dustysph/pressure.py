@@ -98,3 +98,8 @@ if HAVE_NUMBA:
                 cd = c * dx[p, d]
                 acc_g[a, d] += -m_d[b] * cd
                 acc_d[b, d] += m_g[a] * cd
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

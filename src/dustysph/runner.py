@@ -844,3 +844,8 @@ def write_outputs(out_dir, case: Case, setup, result: RunResult, references: boo
         if own:
             od.close()
     return summ
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())
