@@ -869,6 +869,7 @@ def flatten(obj, prefix: str = "") -> list[tuple[str, str]]:
 
 _PROVENANCE_LABELS = {"git_commit": "commit", "source_sha256": "solver source", "case_files": "case files",
                       "cpu": "CPU", "blas": "BLAS", "numpy_dispatch": "numpy's CPU-dispatched loops",
+                      "compiled_ahead": "loops compiled ahead of time",
                       "date": "results date", "config_overrides": "config overrides"}
 
 

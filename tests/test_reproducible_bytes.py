@@ -103,7 +103,7 @@ def outputs(out) -> dict:
 
 def without_numba_version(summary: bytes) -> dict:
     doc = json.loads(summary)
-    del doc["provenance"]["numba"]
+    del doc["provenance"]["numba"], doc["provenance"]["compiled_ahead"]  # (with numba only: dustysph.ahead)
     return doc
 
 
@@ -136,12 +136,14 @@ def test_the_default_thread_counts_give_the_bytes_of_one(one_thread, tmp_path):
 
 @pytest.mark.skipif(not drag.HAVE_NUMBA, reason="numba is not installed: every run here is the numpy path already")
 def test_without_numba_the_same_bytes(one_thread, tmp_path):
-    """The fallback: particles.csv identical, summary.json identical but for provenance.numba (null)."""
+    """The fallback: particles.csv identical, summary.json identical but for provenance.numba and
+    .compiled_ahead (null)."""
     run_cases(tmp_path, None, numba=False)
     got = outputs(tmp_path)
     for name in CASE_SETS:
         assert got[name, "particles.csv"] == one_thread[name, "particles.csv"], name
         assert json.loads(got[name, "summary.json"])["provenance"]["numba"] is None
+        assert json.loads(got[name, "summary.json"])["provenance"]["compiled_ahead"] is None
         assert without_numba_version(got[name, "summary.json"]) == \
             without_numba_version(one_thread[name, "summary.json"]), name
 

@@ -7,27 +7,30 @@ on a one-line cached function: 66 MB of resident memory above an interpreter tha
 numba, whatever the size of the run, which is as much as a 3D run of 32^3 particles a phase needs
 for its data.
 
-``dustysph compile`` builds the loops the paper's schemes call (``EXPORTS``: the pair search, the
-drag coefficients and sweeps, the pair sums of pressure and continuity, the kernel) into one
-extension module with numba's ahead-of-time compiler (``numba.pycc``): the same Python functions,
-typed by the same signatures, lowered by the same LLVM, so the same arithmetic in the same order
-and the same bits as the just-in-time code (``tests/test_ahead.py`` compares whole runs byte for
-byte).  Its code is for the generic x86-64 (no instruction the JIT might pick for this CPU but
-the compiled module's reader lacks); without fast-math no instruction set changes a result.  The
-module needs neither numba nor LLVM to run, and costs about 1 MB.
+``dustysph compile`` (``dustysph.ahead_build``) builds the loops the paper's schemes call
+(``EXPORTS``: the pair search, the drag coefficients and sweeps, the pair sums of pressure and
+continuity, the kernel) into two extension modules, one for each of numba's error models the
+loops use, with numba's ahead-of-time compiler (``numba.pycc``): the same Python functions, typed by
+the same signatures, lowered by the same LLVM with the same error model, so the same arithmetic in
+the same order and the same bits as the just-in-time code (``tests/test_ahead.py`` compares whole
+runs byte for byte).  Their code is for the generic x86-64, which runs on any x86-64 CPU; without
+fast-math no instruction set changes a result.  They need neither numba's runtime nor LLVM, and
+cost about 1.5 MB.
 
 Each exported function replaces, in its module, the name the Python code calls (``install``), by
-an ``Ahead``: a call whose arguments have exactly the types of the export's signature (as numba
-would type them: dtype, dimensions, layout, writeable, aligned) runs the module's code; any
-other call, or every call when the module is missing, stale or disabled, goes to numba's
-dispatcher as before.  The module's code reads its arguments as the signature says and does not
-check them, so the types are checked here, before every call (a microsecond or so).
+an ``Ahead``: a call whose arguments have the types of the export's signature (numba's own
+fingerprints of them: dtype, dimensions, layout, read-only; a Python float, int or bool for a
+scalar) runs the module's code; any other call, or every call when the module is missing, stale
+or disabled, goes to numba's dispatcher as before.  The module's code reads its arguments as the
+signature says and does not check them, so they are checked here, before every call (1.2 us for
+19 arguments).
 
-The module is named by a digest of the package's source (every ``src/dustysph/*.py``) and of the
-versions of Python, numpy, numba and llvmlite, and lives beside numba's cache in
-``src/dustysph/__pycache__/`` (or ``$DUSTYSPH_AHEAD_DIR``): after an edit, or another numba, there is no module of that name
-and the JIT runs until ``dustysph compile`` is run again.  ``DUSTYSPH_AHEAD=0`` disables it.
-Only functions no compiled function calls are exported (an ``Ahead`` is not a numba type).
+The modules are named by a digest of the package's source (every ``src/dustysph/*.py``) and of the
+versions of Python, numpy, numba and llvmlite, and live beside numba's cache in
+``src/dustysph/__pycache__/`` (or ``$DUSTYSPH_AHEAD_DIR``): after an edit, or with another numba,
+there are none of that name and the JIT runs until ``dustysph compile`` is run again.
+``DUSTYSPH_AHEAD=0`` turns them off.  Only functions that no compiled function calls are exported
+(an ``Ahead`` is not a numba type).
 """
 
 from __future__ import annotations
@@ -38,11 +41,7 @@ import importlib.machinery
 import importlib.util
 import os
 import re
-import shutil
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
@@ -52,8 +51,9 @@ CACHE = Path(os.environ.get("DUSTYSPH_AHEAD_DIR") or PACKAGE / "__pycache__")  #
 DISABLE = "DUSTYSPH_AHEAD"  # "0": every call goes to numba's dispatcher
 
 # module -> {function: its signature, as numba.pycc takes it}.  Each is the one signature the
-# paper's schemes call it with (the dustybox and the dusty wave in 1D, 2D and 3D); the
-# dispatchers recorded these after such runs.  Shorthand: f8 float64, i8 int64, i4 int32, b1 bool,
+# cases call it with (the dustybox and the dusty wave in 1D, 2D and 3D, the falling layer, the dusty
+# shock, the reconstruction); the dispatchers recorded these after such runs.  The colour order's
+# loops are not here: they run on numba's threads (parallel=True), which pycc does not compile.  Shorthand: f8 float64, i8 int64, i4 int32, b1 bool,
 # [::1] a C-contiguous array, [:, ::1] a C-contiguous 2D array.
 EXPORTS: dict[str, dict[str, str]] = {
     "continuity": {
@@ -103,50 +103,50 @@ EXPORTS: dict[str, dict[str, str]] = {
         "_gas_dust_compiled": "void(i4[::1], i4[::1], f8[:, ::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], "
                               "f8[::1], f8[::1], f8[:, ::1], f8[:, ::1])",
     },
+    "reconstruction": {  # (drag.reconstruction: limited)
+        "_moment_sums_compiled": "UniTuple(f8[:, :, ::1], 2)(i4[::1], i4[::1], f8[:, ::1], f8[::1], f8[:, ::1], "
+                                 "f8[::1], i8)",
+        "_slopes_compiled": "f8[::1](f8[:, ::1], f8[:, :, ::1], i4[::1], f8[::1])",
+    },
     "runner": {
         "_physical_compiled": "b1(f8[:, ::1], f8[:, ::1], f8[::1], f8[::1], f8[::1], f8)",
     },
+    "viscosity": {  # (the falling layer, the dusty shock)
+        "_monaghan_pi_compiled": "void(i4[::1], i4[::1], f8[:, ::1], f8[::1], f8[:, ::1], f8[::1], f8, f8, f8, f8, "
+                                 "f8[::1])",
+    },
+    "walls": {  # (the falling layer, the dusty shock)
+        "_near_walls": "Tuple((i8[::1], f8[::1], i8))(f8[:, ::1], i8, f8, f8, f8)",
+        "_with_ghosts": "Tuple((f8[:, ::1], f8[:, ::1], f8[::1], f8[::1], f8[::1]))(f8[:, ::1], f8[:, ::1], f8[::1], "
+                        "f8[::1], f8[::1], i8[::1], i8, f8[::1], i8, f8, f8)",
+    },
 }
 
-_DTYPES = {"f8": "<f8", "i8": "<i8", "i4": "<i4", "b1": "|b1"}
-_SCALARS = {bool: "b1", np.bool_: "b1", int: "i8", np.int64: "i8", np.int32: "i4", float: "f8", np.float64: "f8"}
+_DTYPES = {"f8": np.float64, "i8": np.int64, "i4": np.int32, "b1": np.bool_}
+_SCALARS = {"f8": 1.0, "i8": 1, "b1": True}  # the Python values the callers pass (float(), int(), bool())
 _ARG = re.compile(r"(\w+)(?:\[([^\]]*)\])?")
 
 
-def argument_types(signature: str) -> tuple:
-    """The types of a signature's arguments as ``argument_type`` gives them for the values it takes:
-    "f8" for a float, ("<f8", 2, "C") for a C-contiguous 2D float64 array."""
+def samples(signature: str) -> tuple:
+    """A value of each argument type of ``signature``, as the callers pass them: a Python float, int
+    or bool for f8, i8, b1; a C-contiguous array of the dtype and dimensions for f8[::1], i4[:, ::1], ...
+    Their fingerprints (numba's own, ``numba._dispatcher.compute_fingerprint``, which tells dtypes,
+    dimensions, layouts and read-only apart) are what a call must match to run the export."""
     head, _, args = signature.rpartition("(")  # the arguments are the last parenthesised group
     if not head or not args.endswith(")"):
         raise ValueError(f"not a signature: {signature!r}")
-    types = []
+    out = []
     for name, dims in _ARG.findall(args[:-1]):
-        if name not in _DTYPES:
-            raise ValueError(f"{signature!r}: {name!r} is none of {sorted(_DTYPES)}")
         if not dims:
-            types.append(name)
+            if name not in _SCALARS:
+                raise ValueError(f"{signature!r}: a scalar {name!r} is none of {sorted(_SCALARS)}")
+            out.append(_SCALARS[name])
             continue
         axes = [a.strip() for a in dims.split(",")]
-        layout = "C" if axes[-1] == "::1" and all(a == ":" for a in axes[:-1]) else "A"
-        if layout == "A" and not all(a == ":" for a in axes):
-            raise ValueError(f"{signature!r}: only C-contiguous ([..., ::1]) or any ([:, :]) arrays")
-        types.append((_DTYPES[name], len(axes), layout))
-    return tuple(types)
-
-
-def argument_type(value):
-    """What numba's dispatcher would compile for ``value``, in ``argument_types``' terms; None where no
-    export can take it (another type; a read-only or unaligned array, which numba types apart)."""
-    kind = _SCALARS.get(type(value))
-    if kind is not None:
-        return kind
-    if type(value) is np.ndarray:
-        flags = value.flags
-        if not (flags.writeable and flags.aligned):
-            return None
-        layout = "C" if flags.c_contiguous else ("F" if flags.f_contiguous else "A")
-        return (value.dtype.str, value.ndim, layout)
-    return None
+        if name not in _DTYPES or axes[-1] != "::1" or any(a != ":" for a in axes[:-1]):
+            raise ValueError(f"{signature!r}: {name}[{dims}] is not a C-contiguous array of {sorted(_DTYPES)}")
+        out.append(np.zeros((2,) * len(axes), dtype=_DTYPES[name]))
+    return tuple(out)
 
 
 def digest() -> str:
@@ -165,68 +165,98 @@ def digest() -> str:
     return h.hexdigest()[:16]
 
 
-MODELS = ("python", "numpy")  # numba's error models: x/0 raises ZeroDivisionError, or is inf as in numpy
+# The modules ("parts"), each built by a process of its own (dustysph compile: the three take 13, 17 and
+# 6 s alone, about 20 s on two cores): pycc compiles a module with one error model of numba's (x/0 raises
+# ZeroDivisionError, "python", or is inf as in numpy, "numpy"), the dispatchers' own.
+PARTS = {"search": "python", "sums": "python", "numpy": "numpy"}  # part: its error model
+SEARCH_MODULES = ("pairs",)
 
 
 def error_model(dispatcher) -> str:
     return dispatcher.targetoptions.get("error_model", "python")
 
 
-def module_name(model: str, key: str | None = None) -> str:
-    return f"_ahead_{key or digest()}_{model}"
+def part_of(module: str, dispatcher) -> str:
+    if error_model(dispatcher) == "numpy":
+        return "numpy"
+    return "search" if module in SEARCH_MODULES else "sums"
 
 
-def module_path(model: str, key: str | None = None) -> Path:
-    return CACHE / (module_name(model, key) + importlib.machinery.EXTENSION_SUFFIXES[0])
+def module_name(part: str, key: str | None = None) -> str:
+    return f"_ahead_{key or digest()}_{part}"
 
 
-_loaded: dict = {}  # model: the extension module once loaded, or None; "reason": why one is not
+def module_path(part: str, key: str | None = None) -> Path:
+    return CACHE / (module_name(part, key) + importlib.machinery.EXTENSION_SUFFIXES[0])
 
 
-def _load(model: str):
-    if model in _loaded:
-        return _loaded[model]
+_loaded: dict = {}  # part: the extension module once loaded, or None; "reason": why one is not
+
+
+def _load(part: str):
+    if part in _loaded:
+        return _loaded[part]
     module = None
     if os.environ.get(DISABLE, "1") == "0":
         _loaded["reason"] = f"disabled ({DISABLE}=0)"
     else:
-        path = module_path(model)
+        path = module_path(part)
         if not path.exists():
             _loaded["reason"] = f"not built for this source ({path.name}; dustysph compile builds it)"
         else:
-            spec = importlib.util.spec_from_file_location(module_name(model), path)
+            spec = importlib.util.spec_from_file_location(module_name(part), path)
             module = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(module)
-    _loaded[model] = module
+    _loaded[part] = module
     return module
 
 
 def status() -> dict:
-    """Whether the compiled-ahead modules are in use in this process, and if not why (for provenance)."""
-    modules = [_load(m) for m in MODELS]
+    """Whether the compiled-ahead modules are in use in this process, and if not why."""
+    modules = [_load(part) for part in PARTS]
     if all(modules):
         return {"modules": [Path(m.__file__).name for m in modules], "reason": None}
     return {"modules": [], "reason": _loaded.get("reason")}
+
+
+def describe() -> str:
+    """``status`` in a line (the provenance's ``compiled_ahead``): the modules' digest, or why none."""
+    st = status()
+    if st["modules"]:
+        return f"{module_name('*')} ({', '.join(PARTS)}; {sum(map(len, EXPORTS.values()))} loops)"
+    return f"none: {st['reason']}"
+
+
+def _fingerprint(value):
+    from numba._dispatcher import compute_fingerprint
+
+    global _fingerprint
+    _fingerprint = compute_fingerprint  # (numba's C function from the first call on)
+    return compute_fingerprint(value)
 
 
 class Ahead:
     """A compiled loop: the ahead-of-time export where the arguments' types are its signature's, else
     numba's dispatcher (see the module)."""
 
-    __slots__ = ("_export", "dispatcher", "symbol", "types")
+    __slots__ = ("_export", "dispatcher", "fingerprints", "part", "signature", "symbol")
 
-    def __init__(self, dispatcher, symbol: str, signature: str):
+    def __init__(self, dispatcher, symbol: str, signature: str, part: str):
+        from numba._dispatcher import compute_fingerprint
+
         self.dispatcher = dispatcher
+        self.part = part
         self.symbol = symbol
-        self.types = argument_types(signature)
+        self.signature = signature
+        self.fingerprints = tuple(map(compute_fingerprint, samples(signature)))
         self._export = None  # resolved at the first call: the export, or False
 
     def __call__(self, *args):
         export = self._export
         if export is None:
-            module = _load(error_model(self.dispatcher))
+            module = _load(self.part)
             export = self._export = getattr(module, self.symbol, False) if module is not None else False
-        if export and len(args) == len(self.types) and tuple(map(argument_type, args)) == self.types:
+        if export and tuple(map(_fingerprint, args)) == self.fingerprints:
             return export(*args)
         return self.dispatcher(*args)
 
@@ -244,103 +274,4 @@ def install(namespace: dict) -> None:
     (a module calls this after defining its compiled functions, when numba is present)."""
     module = namespace["__name__"].rpartition(".")[2]
     for name, signature in EXPORTS.get(module, {}).items():
-        namespace[name] = Ahead(namespace[name], symbol(module, name), signature)
-
-
-def exports_of(model: str, exports: dict[str, dict[str, str]] | None = None) -> dict[str, dict[str, str]]:
-    """The exports whose dispatchers use numba's error model ``model`` (one module each: pycc
-    compiles every function of a module with one set of flags)."""
-    out = {}
-    for module, functions in (EXPORTS if exports is None else exports).items():
-        mod = importlib.import_module(f"dustysph.{module}")
-        for fn, signature in functions.items():
-            dispatcher = getattr(mod.__dict__[fn], "dispatcher", mod.__dict__[fn])
-            if error_model(dispatcher) == model:
-                out.setdefault(module, {})[fn] = signature
-    return out
-
-
-def build(model: str, path: Path | None = None, exports: dict[str, dict[str, str]] | None = None) -> Path:
-    """Compile the exports of error model ``model`` (of ``exports``, default ``EXPORTS``) into the
-    extension module at ``path`` (default ``module_path(model)``), written in a temporary directory
-    beside it and moved into place when complete."""
-    from numba.core import compiler as numba_compiler
-    from numba.pycc import CC
-    from numba.pycc import compiler as pycc_compiler
-
-    path = module_path(model) if path is None else Path(path)
-    name = path.name[: -len(importlib.machinery.EXTENSION_SUFFIXES[0])]
-    cc = CC(name)
-    cc.verbose = False
-    for module, functions in exports_of(model, exports).items():
-        mod = importlib.import_module(f"dustysph.{module}")
-        for fn, signature in functions.items():
-            dispatcher = getattr(mod.__dict__[fn], "dispatcher", mod.__dict__[fn])
-            cc.export(symbol(module, fn), signature)(dispatcher.py_func)
-
-    class Flags(numba_compiler.Flags):  # pycc makes one Flags() for the module: the dispatchers' error model
-        def __init__(self, *args, **kwargs):
-            super().__init__(*args, **kwargs)
-            self.error_model = model
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="dustysph-ahead-", dir=path.parent) as tmp:
-        cc.output_dir = tmp
-        saved, pycc_compiler.Flags = pycc_compiler.Flags, Flags
-        try:
-            cc.compile()
-        finally:
-            pycc_compiler.Flags = saved
-        os.replace(Path(tmp) / path.name, path)
-    return path
-
-
-def prune(keep: list[Path]) -> list[Path]:
-    """Remove the modules of other digests (stale after an edit) beside those of ``keep``."""
-    kept = {p.resolve() for p in keep}
-    gone = [p for p in CACHE.glob("_ahead_*") if p.is_file() and p.resolve() not in kept]
-    for p in gone:
-        p.unlink()
-    return gone
-
-
-def _cmd_compile(args) -> int:
-    try:
-        import numba  # noqa: F401
-    except ImportError:
-        print('error: dustysph compile: needs numba (python -m pip install -e ".[fast]")', file=sys.stderr)
-        return 2
-    paths = [module_path(m) for m in MODELS]
-    if all(p.exists() for p in paths) and not args.force:
-        print(f"dustysph compile: up to date ({', '.join(p.name for p in paths)})")
-        return 0
-    if not any(shutil.which(c) for c in (os.environ.get("CC") or "cc", "gcc")):
-        print("error: dustysph compile: needs a C compiler (cc or gcc) to link the modules", file=sys.stderr)
-        return 2
-    t0 = time.perf_counter()
-    env = {**os.environ, DISABLE: "0"}  # (built from the dispatchers themselves)
-    jobs = [subprocess.Popen([sys.executable, "-m", "dustysph.ahead", m, str(p)], env=env, stderr=subprocess.PIPE,
-                             text=True) for m, p in zip(MODELS, paths)]  # one process a module: two cores
-    failed = [(m, j.communicate()[1]) for m, j in zip(MODELS, jobs) if j.wait() != 0]
-    if failed:
-        for m, err in failed:
-            last = (err.strip().splitlines() or ["(no output)"])[-1]
-            print(f"error: dustysph compile: the {m} module failed: {last}", file=sys.stderr)
-        return 1
-    prune(paths)
-    count = sum(len(f) for f in EXPORTS.values())
-    print(f"dustysph compile: {count} loops into {', '.join(p.name for p in paths)} ({CACHE}) in "
-          f"{time.perf_counter() - t0:.1f} s")
-    return 0
-
-
-def add_parser(subparsers):
-    p = subparsers.add_parser("compile", help="compile the paper's schemes' loops ahead of time (runs then need "
-                              "no numba runtime: about 66 MB less)", description=__doc__.split("\n\n")[0])
-    p.add_argument("--force", action="store_true", help="rebuild even when the modules are up to date")
-    p.set_defaults(func=_cmd_compile)
-    return p
-
-
-if __name__ == "__main__":  # (one module: python -m dustysph.ahead MODEL PATH, from _cmd_compile)
-    build(sys.argv[1], Path(sys.argv[2]))
+        namespace[name] = Ahead(namespace[name], symbol(module, name), signature, part_of(module, namespace[name]))

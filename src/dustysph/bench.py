@@ -79,8 +79,10 @@ prints JSON:
 * ``baseline_bytes``        the peak resident set of ``python -m dustysph --version`` (the
                             interpreter with the package: what no run can go below);
 * ``fixed_bytes``           that of the smallest run (1D, 16 particles per phase, as many steps):
-                            the baseline and what any run loads besides (scipy, numba's compiled
-                            code, about 50 MB);
+                            the baseline and what any run loads besides (scipy's modules, the
+                            compiled loops: about 17 MB with ``dustysph compile``'s modules, 66
+                            MB more without them, numba's runtime, ``dustysph.ahead``);
+* ``compiled_ahead``        those modules, or why none (``ahead.describe``; the runs load the same);
 * ``runs``                  one row per run: ``dim``, ``n_per_side``, ``particles`` (both phases),
                             ``peak_rss_bytes`` (the child's own ``ru_maxrss``, by ``os.wait4``),
                             ``bytes_per_particle`` = (peak - baseline) / particles,
@@ -113,7 +115,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import colouring, continuity, drag, pressure, runner, viscosity
+from . import ahead, colouring, continuity, drag, pressure, runner, viscosity
 from .arguments import Parser
 from .config import Limits, load_case
 from .drag import DragModel
@@ -759,7 +761,7 @@ def run_memory_bench(sizes=MEMORY_SIZES, dims=(1, 2, 3), steps: int = 10, timeou
                 shutil.rmtree(out, ignore_errors=True)  # (the next run's disk, not its memory)
                 rows.append(row)
     return {"benchmark": "memory", "case": "cases/dustybox.yaml", "steps": steps, "baseline_bytes": baseline,
-            "fixed_bytes": fixed,
+            "fixed_bytes": fixed, "compiled_ahead": ahead.describe(),
             "baseline_command": "python -m dustysph --version", "runs": rows, "load_average": load}
 
 

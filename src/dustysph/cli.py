@@ -324,9 +324,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the report to point to (default: report/dustysph.html and report/dustysph.pdf)")
     v.set_defaults(func=_cmd_verdicts)
 
-    from . import ahead
+    from . import ahead_build
 
-    ahead.add_parser(sub)
+    ahead_build.add_parser(sub)
 
     # Hook: `dustysph bench` lives in dustysph/bench.py, which adds its own
     # subparser through bench.add_parser(sub).  Absent module: no subcommand.

@@ -761,7 +761,7 @@ class Limits:
         self.check(n_g + n_d, steps or 0, doc["output"]["every"], key_n=key_n, key_steps=key_steps)
         frames = (steps or 0) // doc["output"]["every"] + 2
         held = memory.frame_bytes(memory.FRAMES_HELD * (n_g + n_d), dim)
-        self.check_memory(memory.BASE_BYTES[False] + memory.output_bytes(n_g + n_d, frames, dim),
+        self.check_memory(memory.BASE_BYTES["numpy"] + memory.output_bytes(n_g + n_d, frames, dim),
                           "output.every" if memory.FRAME_BYTES * frames > held else key_n)
 
 

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__
+from . import __version__, ahead
 from .threads import blas_libraries, numpy_dispatch
 
 PARTICLE_COLUMNS = ("step", "t", "phase", "id", "m", "x", "v", "rhohat", "theta")  # 1D
@@ -377,6 +377,8 @@ def provenance() -> dict:
         info["numba"] = numba.__version__
     except ImportError:
         info["numba"] = None
+    # the loops compiled ahead of time in use (dustysph.ahead), or why not; with numba only
+    info["compiled_ahead"] = ahead.describe() if info["numba"] else None
     info["blas"] = blas_libraries()  # the kernels and thread counts the bytes depend on (dustysph.threads)
     info["numpy_dispatch"] = numpy_dispatch()  # [] : numpy's baseline loops, whatever the CPU (dustysph.threads)
     return info

@@ -6,8 +6,9 @@ check`` as in ``run``; ``--max-memory`` (``config.Limits``) now refuses what wou
 
     peak = base + held + max(transients)
 
-* base: the interpreter with numpy and scipy, and numba's compiled code when it is there (a run
-  loads about 50 MB of it beyond ``dustysph --version``);
+* base: the interpreter with numpy and scipy, and the compiled loops when numba is there: through
+  numba's JIT, whose runtime costs 66 MB at the first call, or compiled ahead (``dustysph.ahead``,
+  where ``dustysph compile`` has built them: every loop but the colour order's);
 * held to the end of the run: PARTICLE_BYTES a particle (the states a step makes and the frames
   in memory: the first, the last and the one read last, the others are on disk, ``runner.SpilledFrames``;
   the search's scratch), FRAME_BYTES an output frame (its place in the frames' file and the
@@ -38,7 +39,9 @@ with the gas-dust pairs by rows under drag alone, 1.17x to 1.46x on the nine dus
 
 from __future__ import annotations
 
-BASE_BYTES = {True: 210e6, False: 90e6}  # with numba (its compiled code loaded), without: measured 184-192, 81
+# the interpreter, the modules and the compiled loops: through numba's JIT (its runtime), compiled ahead
+# (dustysph.ahead), without numba: measured 184-192, 121, 81 (the smallest dustybox)
+BASE_BYTES = {"jit": 210e6, "ahead": 135e6, "numpy": 90e6}
 PARTICLE_BYTES = {1: 180, 2: 240, 3: 300}  # a particle: measured 153, 229, 278 (the 1D-3D dustybox, 524,288)
 FRAME_BYTES = 1000  # an output frame: measured 870 (two streams, 200,000 frames of 20 particles)
 FORCE_PAIR_BYTES = 8  # F of (2.8), kept with a list the pressure, viscosity or continuity sums use

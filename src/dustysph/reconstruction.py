@@ -159,3 +159,8 @@ def midpoint_offsets(pairs: PairList, G_g: np.ndarray, G_d: np.ndarray, limiter:
         slope_g = np.einsum("pi,pik,pk->p", r, G_g[pairs.i], r)
         slope_d = np.einsum("pi,pik,pk->p", r, G_d[pairs.j], r)
     return mc_limiter(slope_g, slope_d) if limiter == "mc" else 0.5 * (slope_g + slope_d)
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

@@ -46,7 +46,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import drag, memory
+from . import ahead, drag, memory
 from .case import Case, CaseError
 from .chain import source_digest
 from .config import Limits
@@ -572,7 +572,11 @@ def estimate_bytes(case: Case, setup, counts: PairCounts, references: bool = Fal
     if post is not None:
         transient["metrics"] = post(case, setup, counts.gas_dust)
     top = max(transient, key=transient.get)
-    total = memory.BASE_BYTES[search_compiled] + sum(held.values()) + transient[top]
+    # numba's runtime starts only where a loop runs through its JIT: without the compiled-ahead modules, or in
+    # the colour order (numba's threads; dustysph.ahead)
+    jit = search_compiled and (not ahead.status()["modules"] or (d is not None and d.active and d.order == "colour"))
+    total = memory.BASE_BYTES["jit" if jit else ("ahead" if search_compiled else "numpy")] + sum(held.values()) \
+        + transient[top]
     parts = dict(held)
     parts[top] = parts.get(top, 0.0) + transient[top]
     key = max(parts, key=parts.get)

@@ -51,3 +51,8 @@ if HAVE_NUMBA:
             mu = h * vr / (r[p] * r[p] + eta2)
             rho_bar = 0.5 * (rhohat[i[p]] + rhohat[j[p]])
             out[p] = (minus_alpha_c * mu + beta * mu * mu) / rho_bar if vr < 0.0 else 0.0
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())

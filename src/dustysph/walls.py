@@ -231,3 +231,8 @@ def walls_for(lo, hi, axes, radius: float, lam: float = 0.0, gravity_axis: int |
     walls = tuple(MirrorWalls(float(lo[a]), float(hi[a]), radius, lam if a == gravity_axis else 0.0, axis=a)
                   for a in axes)
     return walls[0] if len(walls) == 1 else Walls(walls)
+
+if HAVE_NUMBA:  # the paper schemes' loops compiled ahead of time, where built (dustysph.ahead)
+    from . import ahead
+
+    ahead.install(globals())
