@@ -9,13 +9,16 @@ for its data.
 
 ``dustysph compile`` (``dustysph.ahead_build``) builds the loops the paper's schemes call
 (``EXPORTS``: the pair search, the drag coefficients and sweeps, the pair sums of pressure and
-continuity, the kernel) into two extension modules, one for each of numba's error models the
-loops use, with numba's ahead-of-time compiler (``numba.pycc``): the same Python functions, typed by
+continuity, the kernel, the walls' ghosts) into three extension modules (``PARTS``), with numba's
+ahead-of-time compiler (``numba.pycc``): the same Python functions, typed by
 the same signatures, lowered by the same LLVM with the same error model, so the same arithmetic in
 the same order and the same bits as the just-in-time code (``tests/test_ahead.py`` compares whole
-runs byte for byte).  Their code is for the generic x86-64, which runs on any x86-64 CPU; without
-fast-math no instruction set changes a result.  They need neither numba's runtime nor LLVM, and
-cost about 1.5 MB.
+runs byte for byte).  Like the JIT's, their code is for this machine's CPU (LLVM's name of it, e.g.
+znver5): for the generic x86-64 (no AVX) the density sums of the 3D dusty wave took 4 times as long
+and the pair search 1.3 times (``dustysph bench step``); without fast-math
+no instruction set changes a result, and a module is named by the CPU too, so that another CPU
+model sharing the folder runs the JIT.  They need neither numba's runtime nor LLVM, and cost about
+2 MB.
 
 Each exported function replaces, in its module, the name the Python code calls (``install``), by
 an ``Ahead``: a call whose arguments have the types of the export's signature (numba's own
@@ -25,8 +28,8 @@ or disabled, goes to numba's dispatcher as before.  The module's code reads its 
 signature says and does not check them, so they are checked here, before every call (1.2 us for
 19 arguments).
 
-The modules are named by a digest of the package's source (every ``src/dustysph/*.py``) and of the
-versions of Python, numpy, numba and llvmlite, and live beside numba's cache in
+The modules are named by a digest of the package's source (every ``src/dustysph/*.py``), of the
+versions of Python, numpy, numba and llvmlite, and of the CPU, and live beside numba's cache in
 ``src/dustysph/__pycache__/`` (or ``$DUSTYSPH_AHEAD_DIR``): after an edit, or with another numba,
 there are none of that name and the JIT runs until ``dustysph compile`` is run again.
 ``DUSTYSPH_AHEAD=0`` turns them off.  Only functions that no compiled function calls are exported
@@ -149,9 +152,19 @@ def samples(signature: str) -> tuple:
     return tuple(out)
 
 
+def host_cpu() -> tuple[str, str]:
+    """The CPU the modules are compiled for, as LLVM names it and its features (the JIT's target too):
+    a module built here is not loaded on another CPU model (a cluster's nodes sharing the folder)."""
+    try:
+        import llvmlite.binding as ll
+    except ImportError:
+        return ("-", "-")
+    return ll.get_host_cpu_name(), ll.get_host_cpu_features().flatten()
+
+
 def digest() -> str:
-    """What the module is named by: the package's top-level sources, ``EXPORTS`` among them, and the
-    versions of what compiles and runs it."""
+    """What the modules are named by: the package's top-level sources, ``EXPORTS`` among them, the
+    versions of what compiles and runs them, and the CPU they are compiled for."""
     h = hashlib.sha256()
     for path in sorted(PACKAGE.glob("*.py")):
         h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
@@ -161,7 +174,7 @@ def digest() -> str:
             versions.append(importlib.import_module(name).__version__)
         except ImportError:
             versions.append("-")
-    h.update("\0".join(versions).encode())
+    h.update("\0".join(versions + list(host_cpu())).encode())
     return h.hexdigest()[:16]
 
 
@@ -222,8 +235,9 @@ def status() -> dict:
 def describe() -> str:
     """``status`` in a line (the provenance's ``compiled_ahead``): the modules' digest, or why none."""
     st = status()
-    if st["modules"]:
-        return f"{module_name('*')} ({', '.join(PARTS)}; {sum(map(len, EXPORTS.values()))} loops)"
+    if st["modules"]:  # (the digest of the modules loaded, not recomputed: the source may change meanwhile)
+        key = st["modules"][0].split("_")[2]
+        return f"{module_name('*', key)} ({', '.join(PARTS)}; {sum(map(len, EXPORTS.values()))} loops)"
     return f"none: {st['reason']}"
 
 

@@ -59,6 +59,7 @@ def build(part: str, path: Path | None = None, exports: dict[str, dict[str, str]
     name = path.name[: -len(importlib.machinery.EXTENSION_SUFFIXES[0])]
     cc = CC(name)
     cc.verbose = False
+    cc.target_cpu = "host"  # (the JIT's target; the digest names the CPU: ahead.host_cpu)
     for module, functions in exports_of(part, exports).items():
         for fn, signature in functions.items():
             cc.export(symbol(module, fn), signature)(dispatcher_of(module, fn).py_func)

@@ -34,7 +34,10 @@ colour order; the dusty wave in 2D and 3D; the two streams with 200,000 output f
 the dense exact scheme; the frozen exact solution), and 1.24x on one of them without numba;
 with the gas-dust pairs by rows under drag alone, 1.17x to 1.46x on the nine dustybox runs of
 ``dustysph bench memory`` (1D-3D, 8,192 to 524,288 particles, peaks 0.18 to 0.50 GB) and 1.49x at
-2 x 100^3 in 3D (1.42 GB); ``tests/test_hardening_memory.py`` checks two.  Units: bytes.
+2 x 100^3 in 3D (1.42 GB); with the loops compiled ahead (``dustysph.ahead``), particles.csv formed
+2,048 rows at a time and the summed rates 65,536 pairs at a time, 1.07x to 1.52x on those nine (peaks
+0.13 to 0.44 GB): the coefficients were left as they were, on the safe side.
+``tests/test_hardening_memory.py`` checks two.  Units: bytes.
 """
 
 from __future__ import annotations
