@@ -94,7 +94,7 @@ prints JSON:
 The summary's exact references are not asked for (``dustysph run --references``), as a user's run;
 ``--max-particles`` and ``--max-rows`` are raised to the run's (the other limits are the defaults).
 A peak is of this machine, these library versions and this run's length (the frames it keeps);
-nothing in the workflow runs it (it takes minutes at 64^3).
+nothing in the workflow runs it (about a minute and a half, most of it at 64^3).
 """
 
 from __future__ import annotations
