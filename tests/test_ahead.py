@@ -93,7 +93,8 @@ def test_runs_give_the_bytes_of_the_jit_without_its_runtime(built, tmp_path):
         a, j = tmp_path / "ahead" / name, tmp_path / "jit" / name
         assert (a / "particles.csv").read_bytes() == (j / "particles.csv").read_bytes(), name
         assert summary_but_ahead(a / "summary.json") == summary_but_ahead(j / "summary.json"), name
-        assert json.loads((a / "summary.json").read_text())["provenance"]["compiled_ahead"].startswith("_ahead_")
+        assert json.loads((a / "summary.json").read_text())["provenance"]["compiled_ahead"].startswith(
+            f"{sum(map(len, ahead.EXPORTS.values()))} loops by numba.pycc for ")
         assert json.loads((j / "summary.json").read_text())["provenance"]["compiled_ahead"] == \
             "none: disabled (DUSTYSPH_AHEAD=0)"
 

@@ -237,7 +237,8 @@ def describe() -> str:
     st = status()
     if st["modules"]:  # (the digest of the modules loaded, not recomputed: the source may change meanwhile)
         key = st["modules"][0].split("_")[2]
-        return f"{module_name('*', key)} ({', '.join(PARTS)}; {sum(map(len, EXPORTS.values()))} loops)"
+        return (f"{sum(map(len, EXPORTS.values()))} loops by numba.pycc for {host_cpu()[0]} "
+                f"(modules {module_name('*', key)})")
     return f"none: {st['reason']}"
 
 
