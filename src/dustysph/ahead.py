@@ -49,6 +49,11 @@ from pathlib import Path
 
 import numpy as np
 
+try:  # numba's own fingerprint of an argument's type (C: 1.2 us for 19 arguments)
+    from numba._dispatcher import compute_fingerprint
+except ImportError:  # pragma: no cover - without numba nothing is installed
+    compute_fingerprint = None
+
 PACKAGE = Path(__file__).resolve().parent
 CACHE = Path(os.environ.get("DUSTYSPH_AHEAD_DIR") or PACKAGE / "__pycache__")  # (another place: the tests' builds)
 DISABLE = "DUSTYSPH_AHEAD"  # "0": every call goes to numba's dispatcher
@@ -56,8 +61,8 @@ DISABLE = "DUSTYSPH_AHEAD"  # "0": every call goes to numba's dispatcher
 # module -> {function: its signature, as numba.pycc takes it}.  Each is the one signature the
 # cases call it with (the dustybox and the dusty wave in 1D, 2D and 3D, the falling layer, the dusty
 # shock, the reconstruction); the dispatchers recorded these after such runs.  The colour order's
-# loops are not here: they run on numba's threads (parallel=True), which pycc does not compile.  Shorthand: f8 float64, i8 int64, i4 int32, b1 bool,
-# [::1] a C-contiguous array, [:, ::1] a C-contiguous 2D array.
+# loops are not here: they run on numba's threads (parallel=True), which pycc does not compile.
+# Shorthand: f8 float64, i8 int64, i4 int32, b1 bool, [::1] a C-contiguous array, [:, ::1] 2D.
 EXPORTS: dict[str, dict[str, str]] = {
     "continuity": {
         "_self_rate_compiled": "void(i4[::1], i4[::1], f8[:, ::1], f8[::1], f8[::1], f8[:, ::1], f8[::1])",
@@ -242,14 +247,6 @@ def describe() -> str:
     return f"none: {st['reason']}"
 
 
-def _fingerprint(value):
-    from numba._dispatcher import compute_fingerprint
-
-    global _fingerprint
-    _fingerprint = compute_fingerprint  # (numba's C function from the first call on)
-    return compute_fingerprint(value)
-
-
 class Ahead:
     """A compiled loop: the ahead-of-time export where the arguments' types are its signature's, else
     numba's dispatcher (see the module)."""
@@ -257,8 +254,6 @@ class Ahead:
     __slots__ = ("_export", "dispatcher", "fingerprints", "part", "signature", "symbol")
 
     def __init__(self, dispatcher, symbol: str, signature: str, part: str):
-        from numba._dispatcher import compute_fingerprint
-
         self.dispatcher = dispatcher
         self.part = part
         self.symbol = symbol
@@ -271,7 +266,7 @@ class Ahead:
         if export is None:
             module = _load(self.part)
             export = self._export = getattr(module, self.symbol, False) if module is not None else False
-        if export and tuple(map(_fingerprint, args)) == self.fingerprints:
+        if export and tuple(map(compute_fingerprint, args)) == self.fingerprints:
             return export(*args)
         return self.dispatcher(*args)
 

@@ -33,10 +33,10 @@ MODULES = {m.__name__.rpartition(".")[2]: m for m in (continuity, drag, kernel, 
                                                         viscosity, walls)}
 
 
-def exports_of(part: str, exports: dict[str, dict[str, str]] | None = None) -> dict[str, dict[str, str]]:
-    """The exports of module ``part`` (``ahead.PARTS``; of ``exports``, default ``EXPORTS``)."""
+def exports_of(part: str) -> dict[str, dict[str, str]]:
+    """The exports of ``EXPORTS`` in module ``part`` (``ahead.PARTS``)."""
     out = {}
-    for module, functions in (EXPORTS if exports is None else exports).items():
+    for module, functions in EXPORTS.items():
         for fn, signature in functions.items():
             if part_of(module, dispatcher_of(module, fn)) == part:
                 out.setdefault(module, {})[fn] = signature
@@ -48,7 +48,7 @@ def dispatcher_of(module: str, fn: str):
     return getattr(value, "dispatcher", value)  # (under its Ahead)
 
 
-def build(part: str, path: Path | None = None, exports: dict[str, dict[str, str]] | None = None) -> Path:
+def build(part: str, path: Path | None = None) -> Path:
     """Compile the exports of module ``part`` into the extension module at ``path`` (default
     ``module_path(part)``), written in a temporary directory beside it and moved into place when complete."""
     from numba.core import compiler as numba_compiler
@@ -60,7 +60,7 @@ def build(part: str, path: Path | None = None, exports: dict[str, dict[str, str]
     cc = CC(name)
     cc.verbose = False
     cc.target_cpu = "host"  # (the JIT's target; the digest names the CPU: ahead.host_cpu)
-    for module, functions in exports_of(part, exports).items():
+    for module, functions in exports_of(part).items():
         for fn, signature in functions.items():
             cc.export(symbol(module, fn), signature)(dispatcher_of(module, fn).py_func)
 
