@@ -99,6 +99,15 @@ def test_another_start_up_environment_runs_as_its_own_process(server, probe, tmp
     assert "another start-up environment: OMP_NUM_THREADS='2' (the server's '1')" in log.read_text()
 
 
+def test_the_compiled_ahead_modules_turned_off_run_as_their_own_process(server, probe, tmp_path):
+    """The server's processes load the compiled-ahead loops (dustysph.ahead); a step that turns them off
+    must not be served by it."""
+    proc, path, log = server
+    rc, out, err = _client([probe], path, tmp_path, "refused-ahead", env_extra={"DUSTYSPH_AHEAD": "0"})
+    assert rc == 3 and f"parent {proc.pid} " not in out
+    assert "another start-up environment: DUSTYSPH_AHEAD='0' (the server's None)" in log.read_text()
+
+
 def test_without_a_server_the_step_runs_as_its_own_process(probe, tmp_path):
     for name, socket_path in (("unset", None), ("gone", str(tmp_path / "no-such-socket"))):
         rc, out, err = _client([probe], socket_path, tmp_path, name)

@@ -16,7 +16,7 @@ make that so:
 
 * the child is served only where nothing the libraries read when they load differs: the environment
   variables of ``STARTUP_PREFIXES`` and ``STARTUP_NAMES`` (thread counts, numpy's, numba's and matplotlib's
-  settings, ``PYTHONPATH``, ``HOME``, the locale) and the working directory (``sys.path[0]`` of ``python -m``)
+  settings, the compiled-ahead modules' (``dustysph.ahead``), ``PYTHONPATH``, ``HOME``, the locale) and the working directory (``sys.path[0]`` of ``python -m``)
   are the server's, and no module of the package the server imported has changed on disk since; otherwise,
   or with no server, the client runs the step itself, as before (``os.execv``: ``python -m <module> <args>``);
 * the environment changes the package makes when it is imported (``dustysph.threads``: one BLAS thread) are
@@ -48,7 +48,7 @@ ENV_SOCKET = "DUSTYSPH_FORKSERVER"  # the server's socket, in the environment th
 # What the libraries read as they load (thread counts, numba's and matplotlib's configuration, the module
 # path, the home and temporary folders, the locale): a step is served only where these are the server's.
 STARTUP_PREFIXES = ("PYTHON", "NPY_", "OMP_", "OPENBLAS_", "MKL_", "BLIS_", "GOTO_", "VECLIB_", "NUMEXPR_", "NUMBA_",
-                    "KMP_", "GOMP_", "MPL", "LD_", "XDG_", "LC_")
+                    "KMP_", "GOMP_", "MPL", "LD_", "XDG_", "LC_", "DUSTYSPH_AHEAD")
 STARTUP_NAMES = ("HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMPDIR", "TEMP", "TMP", "TZ")
 # The libraries the server imports (besides the package's every module): those of the workflow's steps.
 PRELOAD = ("numpy", "scipy", "scipy.linalg", "scipy.sparse", "scipy.sparse.linalg", "scipy.optimize",
