@@ -39,10 +39,14 @@ jit = sorted(f"{m}.{k}" for m, mod in list(sys.modules.items()) if m.startswith(
 print(json.dumps(jit))
 """
 
-RUNS = {  # the dustybox (drag alone, pairs by rows) and the dusty wave (pressure, continuity, drag)
+RUNS = {  # the dustybox (drag alone, pairs by rows), the dusty wave (pressure, continuity, drag), the falling
+    # layer (walls, viscosity), the reconstruction
     "box1": ("cases/dustybox.yaml", ["gas.n=64", "dust.n=64", "time.steps=4", "time.t_end="]),
     "box3": ("cases/dustybox.yaml", ["domain.dim=3", "gas.n=10", "dust.n=10", "time.steps=4", "time.t_end="]),
     "wave2": ("cases/dustywave.yaml", ["domain.dim=2", "gas.n=16", "dust.n=16", "time.steps=4", "time.t_end="]),
+    "layer": ("cases/sedimentation.yaml", ["time.steps=4", "time.t_end="]),  # (walls, viscosity)
+    "limited2": ("cases/dustybox.yaml", ["domain.dim=2", "gas.n=16", "dust.n=16", "time.steps=4", "time.t_end=",
+                                         "drag.reconstruction=limited"]),
 }
 
 
