@@ -104,7 +104,7 @@ def test_the_compiled_ahead_modules_turned_off_run_as_their_own_process(server, 
     must not be served by it."""
     proc, path, log = server
     rc, out, err = _client([probe], path, tmp_path, "refused-ahead", env_extra={"DUSTYSPH_AHEAD": "0"})
-    assert rc == 3 and f"parent {proc.pid} " not in out
+    assert rc == 3 and err.strip() == "to stderr" and f"parent {proc.pid} " not in out
     assert "another start-up environment: DUSTYSPH_AHEAD='0' (the server's None)" in log.read_text()
 
 
