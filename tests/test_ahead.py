@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from dustysph import ahead, drag
+from dustysph import ahead, bench, drag
 
 pytestmark = pytest.mark.skipif(not drag.HAVE_NUMBA, reason="numba is not installed: nothing is compiled")
 
@@ -64,7 +64,7 @@ def built(tmp_path_factory) -> Path:
         for p in own:
             shutil.copy2(p, where / p.name)
         return where
-    if not any(shutil.which(c) for c in (os.environ.get("CC") or "cc", "gcc")):
+    if bench.find_compiler() is None:
         pytest.skip("no C compiler here: dustysph compile cannot link the modules (it says so: the last test)")
     proc = subprocess.run(check=False, args=[sys.executable, "-m", "dustysph", "compile"], cwd=ROOT, capture_output=True, text=True,
                           env=env_with(DUSTYSPH_AHEAD_DIR=str(where)), timeout=600)

@@ -208,7 +208,9 @@ def module_path(part: str, key: str | None = None) -> Path:
     return CACHE / (module_name(part, key) + importlib.machinery.EXTENSION_SUFFIXES[0])
 
 
-_loaded: dict = {}  # part: the extension module once loaded, or None; "reason": why one is not
+# part: the extension module once loaded, or None; "key": the digest they were looked for by (once a process);
+# "reason": why one is not loaded
+_loaded: dict = {}
 
 
 def _load(part: str):
@@ -218,11 +220,13 @@ def _load(part: str):
     if os.environ.get(DISABLE, "1") == "0":
         _loaded["reason"] = f"disabled ({DISABLE}=0)"
     else:
-        path = module_path(part)
+        if "key" not in _loaded:
+            _loaded["key"] = digest()
+        path = module_path(part, _loaded["key"])
         if not path.exists():
             _loaded["reason"] = f"not built for this source ({path.name}; dustysph compile builds it)"
         else:
-            spec = importlib.util.spec_from_file_location(module_name(part), path)
+            spec = importlib.util.spec_from_file_location(module_name(part, _loaded["key"]), path)
             module = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(module)
     _loaded[part] = module
@@ -241,9 +245,8 @@ def describe() -> str:
     """``status`` in a line (the provenance's ``compiled_ahead``): the modules' digest, or why none."""
     st = status()
     if st["modules"]:  # (the digest of the modules loaded, not recomputed: the source may change meanwhile)
-        key = st["modules"][0].split("_")[2]
         return (f"{sum(map(len, EXPORTS.values()))} loops by numba.pycc for {host_cpu()[0]} "
-                f"(modules {module_name('*', key)})")
+                f"(modules {module_name('*', _loaded['key'])})")
     return f"none: {st['reason']}"
 
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import importlib.machinery
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -27,7 +26,8 @@ from . import (
     viscosity,
     walls,
 )
-from .ahead import DISABLE, EXPORTS, PARTS, module_path, part_of, symbol
+from .ahead import DISABLE, EXPORTS, PARTS, digest, module_path, part_of, symbol
+from .bench import find_compiler
 
 MODULES = {m.__name__.rpartition(".")[2]: m for m in (continuity, drag, kernel, pairs, pressure, reconstruction, runner,
                                                         viscosity, walls)}
@@ -96,12 +96,13 @@ def _cmd_compile(args) -> int:
     except ImportError:
         print('error: dustysph compile: needs numba (python -m pip install -e ".[fast]")', file=sys.stderr)
         return 2
-    paths = [module_path(part) for part in PARTS]
+    key = digest()
+    paths = [module_path(part, key) for part in PARTS]
     if all(p.exists() for p in paths) and not args.force:
         print(f"dustysph compile: up to date ({', '.join(p.name for p in paths)})")
         return 0
-    if not any(shutil.which(c) for c in (os.environ.get("CC") or "cc", "gcc")):
-        print("error: dustysph compile: needs a C compiler (cc or gcc) to link the modules", file=sys.stderr)
+    if find_compiler() is None:  # ($CC or gcc, as the benchmark's C reference loop; pycc links with gcc here)
+        print("error: dustysph compile: needs a C compiler ($CC or gcc) to link the modules", file=sys.stderr)
         return 2
     t0 = time.perf_counter()
     env = {**os.environ, DISABLE: "0"}  # (built from the dispatchers themselves)
